@@ -1,0 +1,80 @@
+cmake_minimum_required(VERSION 3.18)
+project(hybridyn VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(HYBRIDYN_REGENERATE "Regenerate generated/ when a model file or the generator changes (needs GiNaC)" ON)
+option(HYBRIDYN_BUILD_TESTS "Build the tests" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC IMPORTED_TARGET ginac)
+find_package(OpenSSL COMPONENTS Crypto)
+
+add_compile_options(-Wall -Wextra)
+
+# Models shipped with the project; each has models/<name>.yaml and generated/<name>/.
+set(HYBRIDYN_MODELS 3prs_rrp fourbar)
+set(HYBRIDYN_GENERATED_FUNCTIONS
+    constraints constraint_jacobian constraint_bias mass_matrix velocity_product gravity
+    inverse_dynamics kinetic_energy potential_energy points frames derived derived_rates)
+
+set(HYBRIDYN_HAVE_GENERATOR OFF)
+if(GINAC_FOUND AND OpenSSL_FOUND)
+  set(HYBRIDYN_HAVE_GENERATOR ON)
+  add_subdirectory(generator)
+else()
+  message(STATUS "hybridyn: GiNaC or OpenSSL not found: building from the checked-in generated/ only")
+endif()
+
+# One static library per model from generated/<name>/, regenerated in place when
+# the model file or the generator changes (the output is byte-identical when
+# nothing changed, so git shows no difference).
+function(hybridyn_model_library name)
+  set(dir ${CMAKE_CURRENT_SOURCE_DIR}/generated/${name})
+  set(srcs ${dir}/model.cpp)
+  foreach(f IN LISTS HYBRIDYN_GENERATED_FUNCTIONS)
+    list(APPEND srcs ${dir}/${f}.cpp)
+  endforeach()
+  if(HYBRIDYN_HAVE_GENERATOR AND HYBRIDYN_REGENERATE)
+    set(stamp ${CMAKE_CURRENT_BINARY_DIR}/generated-${name}.stamp)
+    add_custom_command(
+      OUTPUT ${stamp}
+      BYPRODUCTS ${srcs} ${dir}/model.hpp ${CMAKE_CURRENT_SOURCE_DIR}/generated/hybridyn_generated_model.hpp
+      COMMAND hybridyn-gen ${CMAKE_CURRENT_SOURCE_DIR}/models/${name}.yaml --out ${CMAKE_CURRENT_SOURCE_DIR}/generated
+      COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
+      DEPENDS hybridyn-gen ${CMAKE_CURRENT_SOURCE_DIR}/models/${name}.yaml
+      COMMENT "hybridyn-gen: deriving models/${name}.yaml into generated/${name}"
+      VERBATIM)
+    add_custom_target(hybridyn_generate_${name} DEPENDS ${stamp})
+    add_dependencies(hybridyn_generate hybridyn_generate_${name})
+  endif()
+  add_library(hybridyn_model_${name} STATIC ${srcs})
+  add_dependencies(hybridyn_model_${name} hybridyn_generate)
+  target_include_directories(hybridyn_model_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/generated>)
+  # Generated code is flat arithmetic; no fast-math, results must not change.
+  target_compile_options(hybridyn_model_${name} PRIVATE -O2 -Wno-unused-variable)
+endfunction()
+
+# Everything that includes generated headers waits for this target.
+add_custom_target(hybridyn_generate)
+foreach(m IN LISTS HYBRIDYN_MODELS)
+  hybridyn_model_library(${m})
+endforeach()
+
+add_subdirectory(runtime)
+
+if(HYBRIDYN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

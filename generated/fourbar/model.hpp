@@ -1,0 +1,85 @@
+// Generated from fourbar.yaml (sha256 595d2852b125ce3cb6e2078928b068c024cb9c177c7e002922b2051b73c049f9) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Sizes, names and parameter order of model 'fourbar' (planar four-bar linkage, crank actuated).
+// Every function has the one signature
+//   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// q, qd, qdd: coordinates, rates, accelerations (nq each, SI units, coordinate order below);
+// p: parameters (np, parameter order below);
+// out: caller-owned, filled completely. Matrices are row-major. No allocation, no exceptions.
+#pragma once
+
+#include "../hybridyn_generated_model.hpp"
+
+namespace hybridyn_fourbar {
+
+inline constexpr const char* model_name = "fourbar";
+inline constexpr const char* model_file = "fourbar.yaml";
+inline constexpr const char* model_sha256 = "595d2852b125ce3cb6e2078928b068c024cb9c177c7e002922b2051b73c049f9";
+inline constexpr bool parameters_baked = false;
+inline constexpr int nq = 3;  // generalized coordinates
+inline constexpr int nc = 2;  // holonomic constraint equations
+inline constexpr int np = 8;  // parameters
+inline constexpr int nu = 1;  // actuated coordinates
+inline constexpr int npoints = 2;
+inline constexpr int nframes = 3;
+inline constexpr int nderived = 0;
+
+inline constexpr const char* coordinate_names[] = {"theta1", "theta2", "theta3"};
+inline constexpr const char* coordinate_units[] = {"rad", "rad", "rad"};
+// Indices into q of the actuated coordinates, and the effort acting on each.
+inline constexpr int actuated_coordinates[] = {0};
+inline constexpr const char* effort_names[] = {"T1"};
+inline constexpr const char* parameter_names[] = {"l0", "l1", "l2", "l3", "m1", "m2", "m3", "g"};
+inline constexpr const char* parameter_units[] = {"m", "m", "m", "m", "kg", "kg", "kg", "m/s^2"};
+// Values from the model file (SI), in parameter order.
+inline constexpr double parameter_defaults[] = {0.29999999999999999, 0.10000000000000001, 0.34999999999999998, 0.20000000000000001, 0.5, 1.0, 0.80000000000000004, 9.8100000000000005};
+// The model's reference pose projected onto the constraints (Gauss-Newton), an assembled pose.
+inline constexpr double reference_pose[] = {1.5646842925791393, -1.2852224891004762, 1.3845585424379894};
+inline constexpr const char* constraint_names[] = {"loop_x", "loop_y"};
+inline constexpr const char* point_names[] = {"coupler_end", "rocker_end"};
+inline constexpr const char* frame_names[] = {"crank", "coupler", "rocker"};
+inline constexpr const char* derived_names[] = {nullptr};
+
+// Holonomic constraints Gamma(q), zero on the assembled mechanism. out[i], i in constraint order. Reads q only (qd, qdd may be null).
+// out: 2 x 1.
+void constraints(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Constraint Jacobian J = dGamma/dq, nc x nq, row-major: out[i*nq + j] = dGamma_i/dq_j. Reads q only (qd, qdd may be null).
+// out: 2 x 3.
+void constraint_jacobian(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Constraint bias Jdot(q, qd) * qd, so that d2Gamma/dt2 = J qdd + bias. out[i]. Reads q, qd.
+// out: 2 x 1.
+void constraint_bias(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Mass matrix M(q) = d2K/dqd2, nq x nq, symmetric, row-major: out[i*nq + j]. Reads q only (qd, qdd may be null).
+// out: 3 x 3.
+void mass_matrix(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Coriolis and centrifugal vector h(q, qd) (the part of tau quadratic in qd). out[j]. Reads q, qd.
+// out: 3 x 1.
+void velocity_product(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Gravity vector g(q) = dU/dq. out[j]. Reads q only (qd, qdd may be null).
+// out: 3 x 1.
+void gravity(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Inverse-dynamics residual tau(q, qd, qdd) = M qdd + h + g (d/dt dK/dqd - dK/dq + dU/dq), generated directly. out[j]. Reads q, qd, qdd.
+// out: 3 x 1.
+void inverse_dynamics(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Kinetic energy K(q, qd) (paper eq. 52), J. out[0]. Reads q, qd.
+// out: 1 x 1.
+void kinetic_energy(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Potential energy U(q) = -sum m g . r_G (paper eqs. 53-54), J. out[0]. Reads q only (qd, qdd may be null).
+// out: 1 x 1.
+void potential_energy(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Named points in world coordinates, npoints x 3, row-major: out[3*k + i], k in point order. Reads q only (qd, qdd may be null).
+// out: 2 x 3.
+void points(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Frame poses in world, nframes x 12: out[12*k + 3*i + j] = R_ij (i, j < 3, row-major), out[12*k + 9 + i] = origin_i. Reads q only (qd, qdd may be null).
+// out: 3 x 12.
+void frames(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Derived angles (passive joint angles), rad. out[k], k in derived order. Reads q only (qd, qdd may be null).
+// out: 0 x 1.
+void derived(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Time derivatives of the derived angles, rad/s. out[k]. Reads q, qd.
+// out: 0 x 1.
+void derived_rates(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+
+// Everything above, for the runtime.
+extern const hybridyn::GeneratedModel model;
+
+}  // namespace hybridyn_fourbar

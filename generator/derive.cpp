@@ -1,0 +1,595 @@
+#include "derive.hpp"
+
+#include <Eigen/Dense>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace hybridyn::gen {
+
+using namespace GiNaC;
+
+namespace {
+
+using V3 = std::array<ex, 3>;
+
+struct FrameState {
+  ex R[3][3];             // orientation in world (columns are the frame's axes)
+  V3 p;                   // origin in world
+  std::vector<V3> Jb;     // angular-velocity Jacobian columns, expressed in this frame
+};
+
+const std::set<std::string>& supported_functions() {
+  static const std::set<std::string> s = {"sin", "cos", "tan", "atan2", "atan", "asin", "acos", "exp", "log", "abs"};
+  return s;
+}
+
+void check_functions(const ex& e, const Expr& src) {
+  if (is_a<function>(e)) {
+    const std::string n = ex_to<function>(e).get_name();
+    if (!supported_functions().count(n))
+      throw ModelError(src.where, "expression '" + src.text + "' uses the function '" + n +
+                                      "', which the generator does not emit (use sin, cos, tan, atan2, atan, asin, "
+                                      "acos, exp, log, abs, sqrt)");
+  }
+  for (std::size_t i = 0; i < e.nops(); ++i) check_functions(e.op(i), src);
+}
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+class Deriver {
+ public:
+  Deriver(const Model& m, const Options& o)
+      : m_(m), o_(o), tape_(std::make_shared<Tape>(static_cast<int>(m.coordinates.size()),
+                                                   static_cast<int>(m.parameters.size()))) {
+    nq_ = static_cast<int>(m.coordinates.size());
+    for (std::size_t i = 0; i < m.parameters.size(); ++i) {
+      pvals_.push_back(m.parameters[i].value);
+      syms_[m.parameters[i].name] = o.bake_parameters ? ex(numeric(m.parameters[i].value)) : ex(tape_->p(i));
+    }
+    for (int i = 0; i < nq_; ++i) syms_[m.coordinates[i].name] = tape_->q(i);
+    for (std::size_t i = 0; i < m.derived.size(); ++i) {
+      placeholders_.emplace_back(m.derived[i].name);
+      syms_[m.derived[i].name] = placeholders_.back();
+    }
+    syms_["pi"] = Pi;
+    syms_["Pi"] = Pi;
+    derived_.resize(m.derived.size());
+    derived_state_.resize(m.derived.size(), 0);
+    V3 zero = {ex(0), ex(0), ex(0)};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) world_.R[i][j] = i == j ? 1 : 0;
+    world_.p = zero;
+    world_.Jb.assign(nq_, zero);
+  }
+
+  std::shared_ptr<Tape> tape() { return tape_; }
+  int nq() const { return nq_; }
+  const std::vector<double>& pvals() const { return pvals_; }
+
+  ex parse(const Expr& src) {
+    ex e;
+    try {
+      parser reader(syms_, true);
+      e = reader(src.text);
+    } catch (const parse_error& err) {
+      throw ModelError(src.where, "cannot read the expression '" + src.text + "': " + err.what() +
+                                      " (expected arithmetic over parameters, coordinates, derived angles and pi)");
+    } catch (const std::exception& err) {
+      throw ModelError(src.where, "cannot read the expression '" + src.text + "': " + err.what());
+    }
+    check_functions(e, src);
+    for (std::size_t i = 0; i < placeholders_.size(); ++i)
+      if (e.has(placeholders_[i])) e = e.subs(placeholders_[i] == derived(static_cast<int>(i)));
+    try {
+      return tape_->intern(e);
+    } catch (const std::exception& err) {
+      throw ModelError(src.where, "the expression '" + src.text + "' is not a real number: " + err.what());
+    }
+  }
+
+  // A constant (parameter-only) expression, checked to depend on no coordinate.
+  ex parse_constant(const Expr& src, const std::string& what) {
+    ex e = parse(src);
+    if (tape_->deps(e).any())
+      throw ModelError(src.where, what + " must not depend on the coordinates, got '" + src.text + "'");
+    return e;
+  }
+  double value(const ex& e) {
+    std::vector<double> z(nq_, 0.0);
+    if (tape_->deps(e).any()) throw std::logic_error("value() of a coordinate-dependent expression");
+    auto tv = tape_->evaluate(z, z, z, pvals_);
+    return tape_->eval(e, tv, z, z, z, pvals_);
+  }
+
+  const FrameState& frame(const std::string& name, const Location& from) {
+    if (name == "world") return world_;
+    auto it = frames_.find(name);
+    if (it != frames_.end()) return it->second;
+    const Frame* f = m_.find_frame(name);
+    if (!f) throw ModelError(from, "unknown frame '" + name + "'");
+    if (!busy_.insert("frame " + name).second)
+      throw ModelError(f->where, "frame '" + name + "' depends on itself (through a derived angle)");
+    FrameState s = frame(f->parent, f->where);
+    for (const Transform& op : f->ops) {
+      ex a = parse(op.amount);
+      switch (op.kind) {
+        case Transform::Kind::RotX: rotate(s, 0, a); break;
+        case Transform::Kind::RotY: rotate(s, 1, a); break;
+        case Transform::Kind::RotZ: rotate(s, 2, a); break;
+        case Transform::Kind::TransX: translate(s, 0, a); break;
+        case Transform::Kind::TransY: translate(s, 1, a); break;
+        case Transform::Kind::TransZ: translate(s, 2, a); break;
+      }
+    }
+    busy_.erase("frame " + name);
+    return frames_.emplace(name, std::move(s)).first->second;
+  }
+
+  V3 point(const std::string& name, const Location& from) {
+    auto it = points_.find(name);
+    if (it != points_.end()) return it->second;
+    const Point* pt = m_.find_point(name);
+    if (!pt) throw ModelError(from, "unknown point '" + name + "'");
+    const FrameState& f = frame(pt->frame, pt->where);
+    ex at[3];
+    for (int i = 0; i < 3; ++i) at[i] = parse(pt->at[i]);
+    V3 r;
+    for (int i = 0; i < 3; ++i) r[i] = tape_->intern(f.p[i] + f.R[i][0] * at[0] + f.R[i][1] * at[1] + f.R[i][2] * at[2]);
+    return points_.emplace(name, r).first->second;
+  }
+
+  ex derived(int i) {
+    if (derived_state_[i] == 2) return derived_[i];
+    const Derived& d = m_.derived[i];
+    if (derived_state_[i] == 1) throw ModelError(d.where, "derived angle '" + d.name + "' depends on itself");
+    derived_state_[i] = 1;
+    const FrameState& f = frame(d.frame, d.where);
+    ex F[3][2];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 2; ++c) F[r][c] = f.R[r][c];
+    V3 v;
+    if (d.toward.is_axis) {
+      const FrameState& g = frame(d.toward.frame, d.where);
+      for (int r = 0; r < 3; ++r) v[r] = d.toward.sign * g.R[r][d.toward.axis];
+    } else {
+      V3 a = point(d.toward.from, d.where), b = point(d.toward.to, d.where);
+      for (int r = 0; r < 3; ++r) v[r] = tape_->intern(b[r] - a[r]);
+    }
+    ex x = tape_->intern(v[0] * F[0][0] + v[1] * F[1][0] + v[2] * F[2][0]);
+    ex y = tape_->intern(v[0] * F[0][1] + v[1] * F[1][1] + v[2] * F[2][1]);
+    // Angle of the frame's own axis in its xy plane: x 0, y pi/2, -x pi, -y -pi/2.
+    ex axis_angle = d.axis == 0 ? (d.sign > 0 ? ex(0) : ex(Pi)) : (d.sign > 0 ? Pi / 2 : -Pi / 2);
+    derived_[i] = tape_->intern(atan2(y, x) - axis_angle);
+    derived_state_[i] = 2;
+    return derived_[i];
+  }
+
+  Derivation run() {
+    using clock = std::chrono::steady_clock;
+    auto t_all = clock::now();
+    Derivation out;
+    out.model = m_;
+    out.options = o_;
+    const int nc = m_.constraint_count();
+    auto timed = [&](Function f, auto build) {
+      auto t0 = clock::now();
+      build(f);
+      f.seconds = std::chrono::duration<double>(clock::now() - t0).count();
+      out.functions.push_back(std::move(f));
+    };
+    auto q_deps_only = " Reads q only (qd, qdd may be null).";
+
+    std::vector<ex> gamma;
+    timed(Function{"constraints", "Holonomic constraints Gamma(q), zero on the assembled mechanism. out[i], i in constraint order." + std::string(q_deps_only), nc, 1}, [&](Function& f) {
+      gamma = constraints();
+      f.outputs = gamma;
+    });
+    timed(Function{"constraint_jacobian", "Constraint Jacobian J = dGamma/dq, nc x nq, row-major: out[i*nq + j] = dGamma_i/dq_j." + std::string(q_deps_only), nc, nq_}, [&](Function& f) {
+      for (int i = 0; i < nc; ++i)
+        for (int j = 0; j < nq_; ++j) f.outputs.push_back(tape_->partial(gamma[i], j));
+    });
+    // Refuse a model whose mobility disagrees before spending time on dynamics.
+    out.mobility = check_mobility(gamma, out.functions.back().outputs);
+    timed(Function{"constraint_bias", "Constraint bias Jdot(q, qd) * qd, so that d2Gamma/dt2 = J qdd + bias. out[i]. Reads q, qd.", nc, 1}, [&](Function& f) {
+      for (int i = 0; i < nc; ++i) f.outputs.push_back(tape_->dt(tape_->dt(gamma[i], false), false));
+    });
+    prepare_bodies();
+    timed(Function{"mass_matrix", "Mass matrix M(q) = d2K/dqd2, nq x nq, symmetric, row-major: out[i*nq + j]." + std::string(q_deps_only), nq_, nq_}, [&](Function& f) {
+      f.outputs = mass_matrix();
+    });
+    timed(Function{"velocity_product", "Coriolis and centrifugal vector h(q, qd) (the part of tau quadratic in qd). out[j]. Reads q, qd.", nq_, 1}, [&](Function& f) {
+      f.outputs = residual(false, false);
+    });
+    timed(Function{"gravity", "Gravity vector g(q) = dU/dq. out[j]." + std::string(q_deps_only), nq_, 1}, [&](Function& f) {
+      f.outputs = gravity_vector();
+    });
+    timed(Function{"inverse_dynamics", "Inverse-dynamics residual tau(q, qd, qdd) = M qdd + h + g (d/dt dK/dqd - dK/dq + dU/dq), generated directly. out[j]. Reads q, qd, qdd.", nq_, 1}, [&](Function& f) {
+      f.outputs = residual(true, true);
+    });
+    timed(Function{"kinetic_energy", "Kinetic energy K(q, qd) (paper eq. 52), J. out[0]. Reads q, qd.", 1, 1}, [&](Function& f) {
+      f.outputs = {kinetic_energy()};
+    });
+    timed(Function{"potential_energy", "Potential energy U(q) = -sum m g . r_G (paper eqs. 53-54), J. out[0]." + std::string(q_deps_only), 1, 1}, [&](Function& f) {
+      f.outputs = {potential_energy()};
+    });
+    timed(Function{"points", "Named points in world coordinates, npoints x 3, row-major: out[3*k + i], k in point order." + std::string(q_deps_only), static_cast<int>(m_.points.size()), 3}, [&](Function& f) {
+      for (const auto& p : m_.points) {
+        out.point_names.push_back(p.name);
+        V3 r = point(p.name, p.where);
+        f.outputs.insert(f.outputs.end(), r.begin(), r.end());
+      }
+    });
+    timed(Function{"frames", "Frame poses in world, nframes x 12: out[12*k + 3*i + j] = R_ij (i, j < 3, row-major), out[12*k + 9 + i] = origin_i." + std::string(q_deps_only), static_cast<int>(m_.frames.size()), 12}, [&](Function& f) {
+      for (const auto& fr : m_.frames) {
+        out.frame_names.push_back(fr.name);
+        const FrameState& s = frame(fr.name, fr.where);
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) f.outputs.push_back(s.R[i][j]);
+        for (int i = 0; i < 3; ++i) f.outputs.push_back(s.p[i]);
+      }
+    });
+    timed(Function{"derived", "Derived angles (passive joint angles), rad. out[k], k in derived order." + std::string(q_deps_only), static_cast<int>(m_.derived.size()), 1}, [&](Function& f) {
+      for (std::size_t i = 0; i < m_.derived.size(); ++i) {
+        out.derived_names.push_back(m_.derived[i].name);
+        f.outputs.push_back(derived(static_cast<int>(i)));
+      }
+    });
+    timed(Function{"derived_rates", "Time derivatives of the derived angles, rad/s. out[k]. Reads q, qd.", static_cast<int>(m_.derived.size()), 1}, [&](Function& f) {
+      for (std::size_t i = 0; i < m_.derived.size(); ++i) f.outputs.push_back(tape_->dt(derived(static_cast<int>(i)), false));
+    });
+
+    for (auto& f : out.functions) {
+      for (const auto& o : f.outputs) {
+        f.ops_before_cse += tape_->tree_ops(o);
+        f.ops_after_cse += Tape::ops(o);
+      }
+      auto temps = tape_->reachable(f.outputs);
+      f.temporaries = static_cast<int>(temps.size());
+      for (int t : temps) f.ops_after_cse += Tape::ops(tape_->def(t));
+    }
+    out.tape = tape_;
+    out.seconds = std::chrono::duration<double>(clock::now() - t_all).count();
+    return out;
+  }
+
+ private:
+  void rotate(FrameState& s, int a, const ex& theta) {
+    if (theta.is_zero()) return;
+    const int u = (a + 1) % 3, v = (a + 2) % 3;
+    ex c = tape_->intern(cos(theta)), sn = tape_->intern(sin(theta));
+    for (int i = 0; i < 3; ++i) {
+      ex ru = s.R[i][u], rv = s.R[i][v];
+      s.R[i][u] = tape_->intern(c * ru + sn * rv);
+      s.R[i][v] = tape_->intern(-sn * ru + c * rv);
+    }
+    for (int j = 0; j < nq_; ++j) {
+      V3& w = s.Jb[j];
+      ex wu = w[u], wv = w[v];
+      w[u] = tape_->intern(c * wu + sn * wv);
+      w[v] = tape_->intern(-sn * wu + c * wv);
+      w[a] = tape_->intern(w[a] + tape_->partial(theta, j));
+    }
+  }
+  void translate(FrameState& s, int a, const ex& d) {
+    if (d.is_zero()) return;
+    for (int i = 0; i < 3; ++i) s.p[i] = tape_->intern(s.p[i] + d * s.R[i][a]);
+  }
+
+  std::vector<ex> constraints() {
+    std::vector<ex> g;
+    for (const auto& k : m_.constraints) {
+      switch (k.kind) {
+        case Constraint::Kind::Distance: {
+          V3 a = point(k.a, k.where), b = point(k.b, k.where);
+          ex L = parse_constant(k.value, "the distance of constraint '" + k.name + "'");
+          if (!(value(L) > 0)) throw ModelError(k.value.where, "expected a positive distance, got " + fmt(value(L)));
+          ex s = 0;
+          for (int i = 0; i < 3; ++i) s += pow(tape_->intern(b[i] - a[i]), 2);
+          // (|AB|^2 - L^2) / (2 L): no square root, and J rows are unit directions.
+          g.push_back(tape_->intern((tape_->intern(s) - L * L) / (2 * L)));
+          break;
+        }
+        case Constraint::Kind::PointOnPlane: {
+          V3 a = point(k.a, k.where);
+          const FrameState& f = frame(k.b, k.where);
+          ex s = 0;
+          for (int i = 0; i < 3; ++i) s += tape_->intern(a[i] - f.p[i]) * f.R[i][k.normal];
+          g.push_back(tape_->intern(s));
+          break;
+        }
+        case Constraint::Kind::Coincident: {
+          V3 a = point(k.a, k.where), b = point(k.b, k.where);
+          for (int c : k.components) g.push_back(tape_->intern(b[c] - a[c]));
+          break;
+        }
+        case Constraint::Kind::Expression: g.push_back(parse(k.value)); break;
+      }
+    }
+    return g;
+  }
+
+  MobilityReport check_mobility(const std::vector<ex>& gamma, const std::vector<ex>& jac) {
+    MobilityReport r;
+    const int nc = static_cast<int>(gamma.size());
+    r.gruebler = m_.mobility.gruebler();
+    r.coordinates = nq_;
+    r.constraint_equations = nc;
+    std::vector<double> q(nq_), z(nq_, 0.0);
+    for (int i = 0; i < nq_; ++i) q[i] = m_.coordinates[i].reference;
+    Eigen::MatrixXd J(nc, nq_);
+    Eigen::VectorXd G(nc);
+    auto eval = [&]() {
+      auto tv = tape_->evaluate(q, z, z, pvals_);
+      for (int i = 0; i < nc; ++i) {
+        G[i] = tape_->eval(gamma[i], tv, q, z, z, pvals_);
+        for (int j = 0; j < nq_; ++j) J(i, j) = tape_->eval(jac[i * nq_ + j], tv, q, z, z, pvals_);
+      }
+    };
+    // Gauss-Newton with minimum-norm steps: the nearest assembled pose.
+    for (int it = 0; it < 50; ++it) {
+      eval();
+      if (!G.allFinite() || !J.allFinite())
+        throw ModelError(m_.mobility.where, "the constraints are not finite at the reference pose (check the coordinates' reference values)");
+      if (G.norm() < 1e-14) break;
+      Eigen::VectorXd dq = J.completeOrthogonalDecomposition().solve(G);
+      for (int i = 0; i < nq_; ++i) q[i] -= dq[i];
+    }
+    eval();
+    r.residual = G.norm();
+    r.pose = q;
+    if (nc > 0) {
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+      auto s = svd.singularValues();
+      r.sigma_max = s[0];
+      r.sigma_min = s[s.size() - 1];
+      r.jacobian_rank = 0;
+      for (int i = 0; i < s.size(); ++i)
+        if (s[i] > 1e-9 * std::max(1.0, s[0])) ++r.jacobian_rank;
+    }
+    std::ostringstream pose;
+    for (int i = 0; i < nq_; ++i) pose << (i ? ", " : "") << m_.coordinates[i].name << "=" << q[i];
+    if (r.residual > 1e-9)
+      throw ModelError(m_.mobility.where, "the reference pose cannot be brought onto the constraints (|Gamma| = " +
+                                              fmt(r.residual) + " after Gauss-Newton, reached " + pose.str() +
+                                              "); give reference values near an assembled pose");
+    if (r.jacobian_rank != nc)
+      throw ModelError(m_.mobility.where,
+                       "the " + std::to_string(nc) + " constraint equations are not independent at the reference pose "
+                       "(rank of the constraint Jacobian is " + std::to_string(r.jacobian_rank) +
+                       "); remove redundant constraints or choose a regular reference pose");
+    if (nq_ - r.jacobian_rank != r.gruebler)
+      throw ModelError(m_.mobility.where,
+                       "mobility mismatch: Gruebler's formula (paper eq. 1) gives " + std::to_string(r.gruebler) +
+                           " degrees of freedom, but " + std::to_string(nq_) + " coordinates minus rank " +
+                           std::to_string(r.jacobian_rank) + " of the constraint Jacobian give " +
+                           std::to_string(nq_ - r.jacobian_rank));
+    return r;
+  }
+
+  struct BodyTerms {
+    const Body* b;
+    ex mass;
+    V3 rG;
+    std::vector<V3> Jv;  // d rG / d q_j
+    // Rigid: body-frame angular Jacobian and inertia about the centre of mass.
+    std::vector<V3> Jb;
+    ex I[3][3];
+    bool has_inertia = false;
+    // Rod: D = to - from, kinetic energy 1/2 k |dD/dt|^2 with k = I_perp / L^2.
+    V3 D;
+    std::vector<V3> JD;
+    ex k;
+  };
+
+  std::vector<V3> jacobian(const V3& r) {
+    std::vector<V3> J(nq_);
+    for (int j = 0; j < nq_; ++j)
+      for (int i = 0; i < 3; ++i) J[j][i] = tape_->partial(r[i], j);
+    return J;
+  }
+
+  void prepare_bodies() {
+    for (const Body& b : m_.bodies) {
+      BodyTerms t;
+      t.b = &b;
+      t.mass = parse_constant(b.mass, "the mass of body '" + b.name + "'");
+      double mv = value(t.mass);
+      if (!(mv >= 0)) throw ModelError(b.mass.where, "expected a mass >= 0 for body '" + b.name + "', got " + fmt(mv));
+      if (b.kind == Body::Kind::Rigid) {
+        const FrameState& f = frame(b.frame, b.where);
+        ex c[3];
+        for (int i = 0; i < 3; ++i) c[i] = parse(b.com[i]);
+        for (int i = 0; i < 3; ++i) t.rG[i] = tape_->intern(f.p[i] + f.R[i][0] * c[0] + f.R[i][1] * c[1] + f.R[i][2] * c[2]);
+        t.Jb = f.Jb;
+        Eigen::Matrix3d In;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) {
+            t.I[i][j] = parse_constant(b.inertia[i][j], "the inertia of body '" + b.name + "'");
+            In(i, j) = value(t.I[i][j]);
+            if (!t.I[i][j].is_zero()) t.has_inertia = true;
+          }
+        const double scale = std::max(1e-300, In.cwiseAbs().maxCoeff());
+        if ((In - In.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale)
+          throw ModelError(b.where, "the inertia tensor of body '" + b.name + "' is not symmetric");
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(In);
+        if (es.eigenvalues().minCoeff() < -1e-12 * scale)
+          throw ModelError(b.where, "the inertia tensor of body '" + b.name +
+                                        "' is not positive semi-definite (smallest eigenvalue " +
+                                        fmt(es.eigenvalues().minCoeff()) + ")");
+        // A physical inertia also satisfies the triangle inequality of its principal moments.
+        auto ev = es.eigenvalues();
+        if (ev[0] + ev[1] < ev[2] - 1e-9 * scale)
+          throw ModelError(b.where, "the inertia tensor of body '" + b.name +
+                                        "' violates the triangle inequality of principal moments (" + fmt(ev[0]) +
+                                        " + " + fmt(ev[1]) + " < " + fmt(ev[2]) + ")");
+      } else {
+        V3 a = point(b.from, b.where), e = point(b.to, b.where);
+        ex L = parse_constant(b.length, "the length of rod '" + b.name + "'");
+        ex c = parse_constant(b.com_from_start, "the centre-of-mass offset of rod '" + b.name + "'");
+        ex Ip = parse_constant(b.inertia_perpendicular, "the inertia of rod '" + b.name + "'");
+        if (!(value(L) > 0)) throw ModelError(b.length.where, "expected a rod length > 0, got " + fmt(value(L)));
+        if (!(value(Ip) >= 0)) throw ModelError(b.inertia_perpendicular.where, "expected an inertia >= 0, got " + fmt(value(Ip)));
+        ex frac = tape_->intern(c / L);
+        for (int i = 0; i < 3; ++i) {
+          t.D[i] = tape_->intern(e[i] - a[i]);
+          t.rG[i] = tape_->intern(a[i] + frac * t.D[i]);
+        }
+        t.k = tape_->intern(Ip / (L * L));
+        t.JD = jacobian(t.D);
+      }
+      t.Jv = jacobian(t.rG);
+      bodies_.push_back(std::move(t));
+    }
+  }
+
+  ex dot(const V3& a, const V3& b) { return tape_->intern(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]); }
+  V3 mat(const ex I[3][3], const V3& w) {
+    V3 r;
+    for (int i = 0; i < 3; ++i) r[i] = tape_->intern(I[i][0] * w[0] + I[i][1] * w[1] + I[i][2] * w[2]);
+    return r;
+  }
+  V3 scale(const ex& s, const V3& v) { return {tape_->intern(s * v[0]), tape_->intern(s * v[1]), tape_->intern(s * v[2])}; }
+  V3 dt(const V3& v, bool qdd) { return {tape_->dt(v[0], qdd), tape_->dt(v[1], qdd), tape_->dt(v[2], qdd)}; }
+  V3 omega(const BodyTerms& t) {
+    V3 w;
+    for (int i = 0; i < 3; ++i) {
+      ex s = 0;
+      for (int j = 0; j < nq_; ++j) s += t.Jb[j][i] * tape_->qd(j);
+      w[i] = tape_->intern(s);
+    }
+    return w;
+  }
+
+  std::vector<ex> mass_matrix() {
+    std::vector<ex> M(nq_ * nq_, 0);
+    for (const auto& t : bodies_) {
+      std::vector<V3> IJ;
+      if (t.has_inertia)
+        for (int j = 0; j < nq_; ++j) IJ.push_back(mat(t.I, t.Jb[j]));
+      for (int i = 0; i < nq_; ++i)
+        for (int j = i; j < nq_; ++j) {
+          ex s = t.mass * dot(t.Jv[i], t.Jv[j]);
+          if (t.b->kind == Body::Kind::Rigid && t.has_inertia) s += dot(t.Jb[i], IJ[j]);
+          if (t.b->kind == Body::Kind::Rod) s += t.k * dot(t.JD[i], t.JD[j]);
+          M[i * nq_ + j] = tape_->intern(M[i * nq_ + j] + s);
+        }
+    }
+    for (int i = 0; i < nq_; ++i)
+      for (int j = 0; j < i; ++j) M[i * nq_ + j] = M[j * nq_ + i];
+    return M;
+  }
+
+  V3 gravity_field() {
+    V3 g;
+    for (int i = 0; i < 3; ++i) g[i] = parse_constant(m_.gravity[i], "gravity");
+    return g;
+  }
+
+  std::vector<ex> gravity_vector() {
+    V3 g = gravity_field();
+    std::vector<ex> out(nq_, 0);
+    for (const auto& t : bodies_)
+      for (int j = 0; j < nq_; ++j) out[j] = tape_->intern(out[j] - t.mass * dot(g, t.Jv[j]));
+    return out;
+  }
+
+  // d'Alembert: sum over bodies of Jv^T m a_G + Jb^T (I alpha + w x I w), + g.
+  std::vector<ex> residual(bool with_qdd, bool with_gravity) {
+    std::vector<ex> out = with_gravity ? gravity_vector() : std::vector<ex>(nq_, 0);
+    for (const auto& t : bodies_) {
+      V3 a = dt(dt(t.rG, false), with_qdd);
+      V3 f = scale(t.mass, a);
+      V3 n = {0, 0, 0};
+      V3 fD = {0, 0, 0};
+      if (t.b->kind == Body::Kind::Rigid && t.has_inertia) {
+        V3 w = omega(t);
+        V3 al = dt(w, with_qdd);
+        V3 Iw = mat(t.I, w), Ia = mat(t.I, al);
+        n = {tape_->intern(Ia[0] + w[1] * Iw[2] - w[2] * Iw[1]), tape_->intern(Ia[1] + w[2] * Iw[0] - w[0] * Iw[2]),
+             tape_->intern(Ia[2] + w[0] * Iw[1] - w[1] * Iw[0])};
+      }
+      if (t.b->kind == Body::Kind::Rod) fD = scale(t.k, dt(dt(t.D, false), with_qdd));
+      for (int j = 0; j < nq_; ++j) {
+        ex s = dot(t.Jv[j], f);
+        if (t.b->kind == Body::Kind::Rigid && t.has_inertia) s += dot(t.Jb[j], n);
+        if (t.b->kind == Body::Kind::Rod) s += dot(t.JD[j], fD);
+        out[j] = tape_->intern(out[j] + s);
+      }
+    }
+    return out;
+  }
+
+  ex kinetic_energy() {
+    ex K = 0;
+    for (const auto& t : bodies_) {
+      V3 v = dt(t.rG, false);
+      K += t.mass * dot(v, v) / 2;
+      if (t.b->kind == Body::Kind::Rigid && t.has_inertia) {
+        V3 w = omega(t);
+        K += dot(w, mat(t.I, w)) / 2;
+      }
+      if (t.b->kind == Body::Kind::Rod) {
+        V3 dD = dt(t.D, false);
+        K += t.k * dot(dD, dD) / 2;
+      }
+      K = tape_->intern(K);
+    }
+    return tape_->intern(K);
+  }
+
+  ex potential_energy() {
+    V3 g = gravity_field();
+    ex U = 0;
+    for (const auto& t : bodies_) U = tape_->intern(U - t.mass * dot(g, t.rG));
+    return U;
+  }
+
+  const Model& m_;
+  Options o_;
+  std::shared_ptr<Tape> tape_;
+  int nq_ = 0;
+  std::vector<double> pvals_;
+  symtab syms_;
+  std::vector<symbol> placeholders_;
+  std::vector<ex> derived_;
+  std::vector<int> derived_state_;
+  FrameState world_;
+  std::map<std::string, FrameState> frames_;
+  std::map<std::string, V3> points_;
+  std::set<std::string> busy_;
+  std::vector<BodyTerms> bodies_;
+};
+
+}  // namespace
+
+Derivation derive(const Model& model, const Options& options) {
+  Deriver d(model, options);
+  return d.run();
+}
+
+struct Evaluator::Impl {
+  Model model;
+  Deriver d;
+  explicit Impl(const Model& m) : model(m), d(model, Options{}) {}
+};
+Evaluator::Evaluator(const Model& model) : impl_(std::make_unique<Impl>(model)) {}
+Evaluator::~Evaluator() = default;
+double Evaluator::operator()(const Expr& e, const std::vector<double>& q) {
+  ex x = impl_->d.parse(e);
+  std::vector<double> z(impl_->d.nq(), 0.0);
+  auto tape = impl_->d.tape();
+  std::vector<double> tv(tape->temp_count(), 0.0);
+  for (int t : tape->reachable({x})) tv[t] = tape->eval(tape->def(t), tv, q, z, z, impl_->d.pvals());
+  return tape->eval(x, tv, q, z, z, impl_->d.pvals());
+}
+
+}  // namespace hybridyn::gen

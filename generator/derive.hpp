@@ -1,0 +1,67 @@
+// Symbolic derivation of a model: frames, points, energies, mass matrix,
+// velocity product, gravity, constraints and their derivatives, inverse
+// dynamics residual, passive angles. All expressions live on one Tape.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model.hpp"
+#include "tape.hpp"
+
+namespace hybridyn::gen {
+
+struct Options {
+  bool bake_parameters = false;  // print parameter values as constants
+};
+
+struct Function {
+  std::string name;   // C++ name, e.g. "mass_matrix"
+  std::string doc;    // one paragraph: what, size, storage order, inputs used
+  int rows = 0, cols = 1;  // out has rows*cols entries, row-major
+  std::vector<GiNaC::ex> outputs;
+  double ops_before_cse = 0;  // expression tree written out without sharing
+  double ops_after_cse = 0;   // the emitted single assignments
+  int temporaries = 0;
+  double seconds = 0;  // derivation time first spent for this function
+};
+
+struct MobilityReport {
+  int gruebler = 0;
+  int coordinates = 0;
+  int constraint_equations = 0;
+  int jacobian_rank = 0;
+  double residual = 0;  // |Gamma| at the projected reference pose
+  double sigma_min = 0, sigma_max = 0;
+  std::vector<double> pose;  // the reference pose projected onto the constraints
+};
+
+struct Derivation {
+  Model model;
+  Options options;
+  std::shared_ptr<Tape> tape;
+  std::vector<Function> functions;
+  MobilityReport mobility;
+  std::vector<std::string> frame_names, point_names, derived_names;
+  double seconds = 0;
+};
+
+// Throws ModelError for a model that is inconsistent (unknown names, negative
+// mass, inertia not symmetric positive semi-definite, mobility mismatch...).
+Derivation derive(const Model& model, const Options& options);
+
+// Numeric values of model expressions with the parameters at their values and
+// given coordinates (tests use it to build independent references).
+class Evaluator {
+ public:
+  explicit Evaluator(const Model& model);
+  ~Evaluator();
+  double operator()(const Expr& e, const std::vector<double>& q);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hybridyn::gen

@@ -1,0 +1,325 @@
+#include "emit.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "version.hpp"
+
+namespace hybridyn::gen {
+
+using namespace GiNaC;
+
+namespace {
+
+std::string literal(double v) {
+  if (!std::isfinite(v)) throw std::domain_error("non-finite constant in generated code");
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::string s = buf;
+  if (s.find_first_of(".en") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string quoted(const std::string& s) {
+  std::string r = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') r += '\\';
+    r += c;
+  }
+  return r + "\"";
+}
+
+// Prints an expression over atoms as C++ (precedence: 0 sum, 1 product, 2 atom).
+class Printer {
+ public:
+  Printer(const Tape& t, const std::map<int, int>& renumber, const Derivation& d)
+      : tape_(t), renumber_(renumber), d_(d) {}
+
+  std::string operator()(const ex& e, int prec = 0) const {
+    if (is_a<numeric>(e) || !has_symbol(e)) {
+      double v = ex_to<numeric>(e.evalf()).to_double();
+      std::string s = literal(v);
+      return (v < 0 && prec > 0) ? "(" + s + ")" : s;
+    }
+    if (is_a<symbol>(e)) return name(e);
+    if (is_a<add>(e)) {
+      std::string s;
+      const std::vector<ex> ops = tape_.sorted_operands(e);
+      for (std::size_t i = 0; i < ops.size(); ++i) {
+        ex term = ops[i];
+        bool neg = negative(term);
+        std::string body = (*this)(neg ? ex(-term) : term, 1);
+        if (i == 0) s = neg ? "-" + body : body;
+        else s += (neg ? " - " : " + ") + body;
+      }
+      return prec > 0 ? "(" + s + ")" : s;
+    }
+    if (is_a<mul>(e)) {
+      if (negative(e)) {
+        std::string s = "-" + (*this)(-e, 2);
+        return prec > 0 ? "(" + s + ")" : s;
+      }
+      std::vector<std::string> num, den;
+      for (const ex& f : tape_.sorted_operands(e)) {
+        if (is_a<power>(f) && is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_integer() &&
+            ex_to<numeric>(f.op(1)).is_negative()) {
+          den.push_back((*this)(pow(f.op(0), -f.op(1)), 2));
+        } else {
+          num.push_back((*this)(f, 2));
+        }
+      }
+      std::string s;
+      for (std::size_t i = 0; i < num.size(); ++i) s += (i ? "*" : "") + num[i];
+      if (num.empty()) s = "1.0";
+      if (!den.empty()) {
+        std::string dd;
+        for (std::size_t i = 0; i < den.size(); ++i) dd += (i ? "*" : "") + den[i];
+        s += "/" + (den.size() > 1 ? "(" + dd + ")" : dd);
+      }
+      return prec > 1 ? "(" + s + ")" : s;
+    }
+    if (is_a<power>(e)) {
+      const ex& b = e.op(0);
+      const ex& x = e.op(1);
+      if (is_a<numeric>(x)) {
+        const numeric n = ex_to<numeric>(x);
+        if (n.is_integer()) {
+          long k = n.to_long();
+          if (k < 0) {
+            std::string s = "1.0/" + (*this)(pow(b, -k), 2);
+            return prec > 0 ? "(" + s + ")" : s;
+          }
+          std::string bb = (*this)(b, 2);
+          std::string s;
+          if (k <= 4) {
+            for (long i = 0; i < k; ++i) s += (i ? "*" : "") + bb;
+          } else {
+            s = "std::pow(" + (*this)(b) + ", " + literal(static_cast<double>(k)) + ")";
+          }
+          return (prec > 1 && k > 1 && k <= 4) ? "(" + s + ")" : s;
+        }
+        if (n.is_equal(numeric(1, 2))) return "std::sqrt(" + (*this)(b) + ")";
+        if (n.is_equal(numeric(-1, 2))) {
+          std::string s = "1.0/std::sqrt(" + (*this)(b) + ")";
+          return prec > 0 ? "(" + s + ")" : s;
+        }
+      }
+      return "std::pow(" + (*this)(b) + ", " + (*this)(x) + ")";
+    }
+    if (is_a<function>(e)) {
+      std::string n = ex_to<function>(e).get_name();
+      if (n == "abs") n = "fabs";
+      std::string s = "std::" + n + "(";
+      for (std::size_t i = 0; i < e.nops(); ++i) s += (i ? ", " : "") + (*this)(e.op(i));
+      return s + ")";
+    }
+    throw std::logic_error("emit: unexpected expression type");
+  }
+
+ private:
+  static bool negative(const ex& e) {
+    if (is_a<numeric>(e)) return ex_to<numeric>(e).is_negative();
+    if (!has_symbol(e)) return ex_to<numeric>(e.evalf()).is_negative();
+    if (is_a<mul>(e))
+      for (std::size_t i = 0; i < e.nops(); ++i)
+        if (is_a<numeric>(e.op(i))) return ex_to<numeric>(e.op(i)).is_negative();
+    return false;
+  }
+  std::string name(const ex& s) const {
+    const Tape::Info* in = tape_.info(s);
+    if (!in) throw std::logic_error("emit: unknown symbol");
+    switch (in->kind) {
+      case Tape::Kind::Q: return "q[" + std::to_string(in->index) + "]";
+      case Tape::Kind::QD: return "qd[" + std::to_string(in->index) + "]";
+      case Tape::Kind::QDD: return "qdd[" + std::to_string(in->index) + "]";
+      case Tape::Kind::P:
+        if (d_.options.bake_parameters) return literal(d_.model.parameters[in->index].value);
+        return "p[" + std::to_string(in->index) + "]";
+      case Tape::Kind::Temp: return "t" + std::to_string(renumber_.at(in->index));
+    }
+    return "";
+  }
+  const Tape& tape_;
+  const std::map<int, int>& renumber_;
+  const Derivation& d_;
+};
+
+std::string stamp(const Derivation& d) {
+  return "// Generated from " + d.model.file_basename + " (sha256 " + d.model.sha256 + ") by hybridyn-gen " +
+         HYBRIDYN_GEN_VERSION + ". Do not edit: change the model file or the generator and regenerate.\n";
+}
+
+std::string ns(const Derivation& d) { return "hybridyn_" + d.model.name; }
+
+const char* kSignature = "(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept";
+
+std::string function_file(const Derivation& d, const Function& f) {
+  const Tape& tape = *d.tape;
+  std::vector<int> temps = tape.emission_order(f.outputs);
+  std::map<int, int> renumber;
+  for (std::size_t i = 0; i < temps.size(); ++i) renumber[temps[i]] = static_cast<int>(i);
+  Printer print(tape, renumber, d);
+  std::ostringstream os;
+  os << stamp(d);
+  os << "// " << f.name << ": " << f.doc << "\n";
+  os << "// " << static_cast<long long>(f.ops_after_cse) << " operations after CSE ("
+     << static_cast<long long>(f.ops_before_cse) << " written out without sharing), " << temps.size()
+     << " temporaries.\n";
+  os << "#include \"model.hpp\"\n\n#include <cmath>\n\nnamespace " << ns(d) << " {\n\n";
+  os << "void " << f.name << kSignature << " {\n";
+  os << "  (void)q;\n  (void)qd;\n  (void)qdd;\n  (void)p;\n";
+  for (int t : temps) os << "  const double t" << renumber[t] << " = " << print(tape.def(t)) << ";\n";
+  for (std::size_t i = 0; i < f.outputs.size(); ++i) os << "  out[" << i << "] = " << print(f.outputs[i]) << ";\n";
+  if (f.outputs.empty()) os << "  (void)out;\n";
+  os << "}\n\n}  // namespace " << ns(d) << "\n";
+  return os.str();
+}
+
+template <class T, class Fn>
+std::string array(const std::string& type, const std::string& name, const std::vector<T>& v, Fn fmt,
+                  const std::string& empty) {
+  std::ostringstream os;
+  os << "inline constexpr " << type << " " << name << "[] = {";
+  if (v.empty()) os << empty;
+  for (std::size_t i = 0; i < v.size(); ++i) os << (i ? ", " : "") << fmt(v[i]);
+  os << "};\n";
+  return os.str();
+}
+
+std::string header(const Derivation& d) {
+  const Model& m = d.model;
+  std::vector<std::string> cn, cu, pn, pu, en, kn;
+  std::vector<double> pd;
+  std::vector<int> act;
+  for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
+    cn.push_back(m.coordinates[i].name);
+    cu.push_back(m.coordinates[i].unit);
+    if (m.coordinates[i].actuated) {
+      act.push_back(static_cast<int>(i));
+      en.push_back(m.coordinates[i].effort);
+    }
+  }
+  for (const auto& p : m.parameters) {
+    pn.push_back(p.name);
+    pu.push_back(p.unit);
+    pd.push_back(p.value);
+  }
+  for (const auto& c : m.constraints) {
+    if (c.kind == Constraint::Kind::Coincident) {
+      for (int k : c.components) kn.push_back(c.name + "_" + "xyz"[k]);
+    } else {
+      kn.push_back(c.name);
+    }
+  }
+  auto q = [](const std::string& s) { return quoted(s); };
+  auto num = [](double v) { return literal(v); };
+  auto integer = [](int v) { return std::to_string(v); };
+  std::ostringstream os;
+  os << stamp(d);
+  os << "// Sizes, names and parameter order of model '" << m.name << "'"
+     << (m.title.empty() ? "" : " (" + m.title + ")") << ".\n";
+  os << "// Every function has the one signature\n//   void f" << kSignature << ";\n"
+     << "// q, qd, qdd: coordinates, rates, accelerations (nq each, SI units, coordinate order below);\n"
+     << "// p: parameters (np, parameter order below";
+  if (d.options.bake_parameters) os << "; this build has them baked in as constants, p is ignored";
+  os << ");\n// out: caller-owned, filled completely. Matrices are row-major. No allocation, no exceptions.\n";
+  os << "#pragma once\n\n#include \"../hybridyn_generated_model.hpp\"\n\nnamespace " << ns(d) << " {\n\n";
+  os << "inline constexpr const char* model_name = " << quoted(m.name) << ";\n";
+  os << "inline constexpr const char* model_file = " << quoted(m.file_basename) << ";\n";
+  os << "inline constexpr const char* model_sha256 = " << quoted(m.sha256) << ";\n";
+  os << "inline constexpr bool parameters_baked = " << (d.options.bake_parameters ? "true" : "false") << ";\n";
+  os << "inline constexpr int nq = " << cn.size() << ";  // generalized coordinates\n";
+  os << "inline constexpr int nc = " << kn.size() << ";  // holonomic constraint equations\n";
+  os << "inline constexpr int np = " << pn.size() << ";  // parameters\n";
+  os << "inline constexpr int nu = " << act.size() << ";  // actuated coordinates\n";
+  os << "inline constexpr int npoints = " << d.point_names.size() << ";\n";
+  os << "inline constexpr int nframes = " << d.frame_names.size() << ";\n";
+  os << "inline constexpr int nderived = " << d.derived_names.size() << ";\n\n";
+  os << array("const char*", "coordinate_names", cn, q, "nullptr");
+  os << array("const char*", "coordinate_units", cu, q, "nullptr");
+  os << "// Indices into q of the actuated coordinates, and the effort acting on each.\n";
+  os << array("int", "actuated_coordinates", act, integer, "-1");
+  os << array("const char*", "effort_names", en, q, "nullptr");
+  os << array("const char*", "parameter_names", pn, q, "nullptr");
+  os << array("const char*", "parameter_units", pu, q, "nullptr");
+  os << "// Values from the model file (SI), in parameter order.\n";
+  os << array("double", "parameter_defaults", pd, num, "0.0");
+  os << "// The model's reference pose projected onto the constraints (Gauss-Newton), an assembled pose.\n";
+  os << array("double", "reference_pose", d.mobility.pose, num, "0.0");
+  os << array("const char*", "constraint_names", kn, q, "nullptr");
+  os << array("const char*", "point_names", d.point_names, q, "nullptr");
+  os << array("const char*", "frame_names", d.frame_names, q, "nullptr");
+  os << array("const char*", "derived_names", d.derived_names, q, "nullptr");
+  os << "\n";
+  for (const auto& f : d.functions) {
+    os << "// " << f.doc << "\n// out: " << f.rows << " x " << f.cols << ".\n";
+    os << "void " << f.name << kSignature << ";\n";
+  }
+  os << "\n// Everything above, for the runtime.\nextern const hybridyn::GeneratedModel model;\n\n}  // namespace " << ns(d)
+     << "\n";
+  return os.str();
+}
+
+std::string descriptor(const Derivation& d) {
+  std::ostringstream os;
+  os << stamp(d) << "#include \"model.hpp\"\n\nnamespace " << ns(d) << " {\n\n";
+  os << "const hybridyn::GeneratedModel model = {\n"
+     << "    model_name, model_file, model_sha256, " << quoted(HYBRIDYN_GEN_VERSION) << ", parameters_baked,\n"
+     << "    nq, nc, np, nu, npoints, nframes, nderived,\n"
+     << "    coordinate_names, coordinate_units, actuated_coordinates, effort_names,\n"
+     << "    parameter_names, parameter_units, parameter_defaults, reference_pose,\n"
+     << "    constraint_names, point_names, frame_names, derived_names,\n   ";
+  for (const auto& f : d.functions) os << " " << f.name << ",";
+  os << "\n};\n\n}  // namespace " << ns(d) << "\n";
+  return os.str();
+}
+
+std::string abi_header(const Derivation& d) {
+  std::ostringstream os;
+  os << "// Generated by hybridyn-gen " << HYBRIDYN_GEN_VERSION
+     << ". Do not edit. The same for every model: what the runtime needs to call one.\n";
+  os << "#pragma once\n\nnamespace hybridyn {\n\n"
+     << "// q, qd, qdd: coordinates, rates, accelerations; p: parameters; out: caller-owned result.\n"
+     << "using GeneratedFunction = void (*)" << kSignature << ";\n\n"
+     << "struct GeneratedModel {\n"
+     << "  const char* name;\n  const char* model_file;\n  const char* model_sha256;\n  const char* generator_version;\n"
+     << "  bool parameters_baked;\n"
+     << "  int nq, nc, np, nu, npoints, nframes, nderived;\n"
+     << "  const char* const* coordinate_names;\n  const char* const* coordinate_units;\n"
+     << "  const int* actuated_coordinates;\n  const char* const* effort_names;\n"
+     << "  const char* const* parameter_names;\n  const char* const* parameter_units;\n"
+     << "  const double* parameter_defaults;\n  const double* reference_pose;\n"
+     << "  const char* const* constraint_names;\n  const char* const* point_names;\n"
+     << "  const char* const* frame_names;\n  const char* const* derived_names;\n";
+  for (const auto& f : d.functions) os << "  GeneratedFunction " << f.name << ";\n";
+  os << "};\n\n}  // namespace hybridyn\n";
+  return os.str();
+}
+
+}  // namespace
+
+FileSet emit(const Derivation& d) {
+  FileSet files;
+  files["hybridyn_generated_model.hpp"] = abi_header(d);
+  const std::string dir = d.model.name + "/";
+  files[dir + "model.hpp"] = header(d);
+  files[dir + "model.cpp"] = descriptor(d);
+  for (const auto& f : d.functions) files[dir + f.name + ".cpp"] = function_file(d, f);
+  return files;
+}
+
+double shared_ops(const Derivation& d, const std::vector<std::string>& names) {
+  std::vector<ex> outs;
+  for (const auto& f : d.functions)
+    for (const auto& n : names)
+      if (f.name == n) outs.insert(outs.end(), f.outputs.begin(), f.outputs.end());
+  double n = 0;
+  for (const auto& o : outs) n += Tape::ops(o);
+  for (int t : d.tape->reachable(outs)) n += Tape::ops(d.tape->def(t));
+  return n;
+}
+
+}  // namespace hybridyn::gen

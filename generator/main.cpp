@@ -1,0 +1,131 @@
+// hybridyn-gen MODEL.yaml --out DIR: derive a model symbolically and write
+// flattened C++ into DIR (DIR/<model name>/ and DIR/hybridyn_generated_model.hpp).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "derive.hpp"
+#include "emit.hpp"
+#include "model.hpp"
+#include "version.hpp"
+
+namespace fs = std::filesystem;
+using namespace hybridyn::gen;
+
+namespace {
+
+std::string read_file(const fs::path& p, bool* ok) {
+  std::ifstream in(p, std::ios::binary);
+  *ok = static_cast<bool>(in);
+  std::ostringstream ss;
+  if (in) ss << in.rdbuf();
+  return ss.str();
+}
+
+// Write to a temporary file beside the target, then rename: never a half-written file.
+void write_atomically(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  fs::path tmp = p;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << text;
+    if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, p);
+}
+
+void report(const Derivation& d, std::ostream& os) {
+  char line[256];
+  os << "hybridyn-gen " << HYBRIDYN_GEN_VERSION << ": model '" << d.model.name << "' from " << d.model.file
+     << " (sha256 " << d.model.sha256.substr(0, 16) << "...)\n";
+  const auto& mo = d.mobility;
+  os << "  mobility: Gruebler (eq. 1) " << mo.gruebler << " = " << mo.coordinates << " coordinates - rank "
+     << mo.jacobian_rank << " of J (" << mo.constraint_equations << " constraint equations) at the reference pose"
+     << " (|Gamma| = " << mo.residual << ", sigma_min/sigma_max = " << mo.sigma_min / mo.sigma_max << ")\n";
+  std::snprintf(line, sizeof line, "  %-20s %8s %16s %12s %10s\n", "function", "outputs", "ops before CSE",
+                "ops after", "time ms");
+  os << line;
+  for (const auto& f : d.functions) {
+    std::snprintf(line, sizeof line, "  %-20s %8d %16.0f %12.0f %10.1f\n", f.name.c_str(), f.rows * f.cols,
+                  f.ops_before_cse, f.ops_after_cse, 1e3 * f.seconds);
+    os << line;
+  }
+  double before = 0, after = 0;
+  const std::vector<std::string> set = {"mass_matrix", "velocity_product", "gravity", "constraint_jacobian",
+                                        "constraint_bias"};
+  for (const auto& f : d.functions)
+    for (const auto& n : set)
+      if (f.name == n) {
+        before += f.ops_before_cse;
+        after += f.ops_after_cse;
+      }
+  os << "  M, h, g, J, Jdot*qd: " << static_cast<long long>(before) << " ops before CSE, "
+     << static_cast<long long>(after) << " after (per function), " << static_cast<long long>(shared_ops(d, set))
+     << " sharing temporaries across them\n";
+  os << "  derivation " << 1e3 * d.seconds << " ms, " << d.tape->temp_count() << " temporaries on the tape\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hybridyn-gen: symbolic dynamics of a closed-loop robot model to allocation-free C++"};
+  std::string model_path, out_dir;
+  bool bake = false, check = false, quiet = false;
+  app.add_option("model", model_path, "model file (YAML, see models/README.md)")->required();
+  app.add_option("--out", out_dir, "output folder; code goes to OUT/<model name>/")->required();
+  app.add_flag("--bake-parameters", bake, "print parameter values as constants (regenerate to change a number)");
+  app.add_flag("--check", check, "write nothing; exit 1 if the files in OUT differ from a fresh generation");
+  app.add_flag("--quiet", quiet, "print nothing but errors");
+  app.set_version_flag("--version", HYBRIDYN_GEN_VERSION);
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    Model m = load_model(model_path);
+    Options o;
+    o.bake_parameters = bake;
+    Derivation d = derive(m, o);
+    FileSet files = emit(d);
+    if (!quiet) report(d, std::cout);
+    if (check) {
+      int stale = 0;
+      for (const auto& [rel, text] : files) {
+        bool ok = false;
+        std::string have = read_file(fs::path(out_dir) / rel, &ok);
+        if (!ok || have != text) {
+          std::cerr << "hybridyn-gen: stale: " << (fs::path(out_dir) / rel).string()
+                    << (ok ? " differs from a fresh generation" : " is missing") << "\n";
+          ++stale;
+        }
+      }
+      if (stale) {
+        std::cerr << "hybridyn-gen: " << stale << " of " << files.size() << " generated files are stale; regenerate with "
+                  << "'hybridyn-gen " << model_path << " --out " << out_dir << "'\n";
+        return 1;
+      }
+      if (!quiet) std::cout << "  " << files.size() << " files in " << out_dir << " match a fresh generation\n";
+      return 0;
+    }
+    int written = 0;
+    for (const auto& [rel, text] : files) {
+      fs::path p = fs::path(out_dir) / rel;
+      bool ok = false;
+      if (read_file(p, &ok) == text && ok) continue;  // unchanged: keep the timestamp, no recompile
+      write_atomically(p, text);
+      ++written;
+    }
+    if (!quiet) std::cout << "  wrote " << written << " of " << files.size() << " files to " << out_dir << "\n";
+    return 0;
+  } catch (const ModelError& e) {
+    std::cerr << "hybridyn-gen: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "hybridyn-gen: error: " << model_path << ": " << e.what() << "\n";
+    return 2;
+  }
+}

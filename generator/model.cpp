@@ -1,0 +1,615 @@
+#include "model.hpp"
+
+#include <openssl/evp.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace hybridyn::gen {
+
+std::string Location::str() const {
+  std::ostringstream os;
+  os << (file.empty() ? "<model>" : file);
+  if (line >= 0) os << ":" << line << ":" << column;
+  if (!path.empty()) os << ": " << path;
+  return os.str();
+}
+
+ModelError::ModelError(const Location& where, const std::string& message)
+    : std::runtime_error(where.str() + ": " + message), where_(where) {}
+
+int Mobility::joint_count() const {
+  int n = 0;
+  for (const auto& j : joints) n += j.count;
+  return n;
+}
+int Mobility::joint_freedoms() const {
+  int n = 0;
+  for (const auto& j : joints) n += j.count * j.dof;
+  return n;
+}
+
+int Model::constraint_count() const {
+  int n = 0;
+  for (const auto& c : constraints) n += c.count();
+  return n;
+}
+const Frame* Model::find_frame(const std::string& n) const {
+  for (const auto& f : frames)
+    if (f.name == n) return &f;
+  return nullptr;
+}
+const Point* Model::find_point(const std::string& n) const {
+  for (const auto& p : points)
+    if (p.name == n) return &p;
+  return nullptr;
+}
+
+namespace {
+
+// A node with its key path and the `foreach` substitutions in force.
+struct Ctx {
+  const std::string* file;
+  std::string path;
+  std::map<std::string, std::string> subst;
+};
+
+std::string node_kind(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Null: return "nothing (null)";
+    case YAML::NodeType::Scalar: return "a scalar '" + n.Scalar() + "'";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a mapping";
+    default: return "an undefined node";
+  }
+}
+
+Location loc(const YAML::Node& n, const Ctx& c) {
+  Location l;
+  l.file = *c.file;
+  if (n.IsDefined()) {
+    auto m = n.Mark();
+    if (m.line >= 0) {
+      l.line = m.line + 1;
+      l.column = m.column + 1;
+    }
+  }
+  l.path = c.path;
+  return l;
+}
+
+[[noreturn]] void fail(const YAML::Node& n, const Ctx& c, const std::string& msg) {
+  throw ModelError(loc(n, c), msg);
+}
+
+Ctx child(const Ctx& c, const std::string& key) {
+  Ctx r = c;
+  r.path = c.path.empty() ? key : c.path + "." + key;
+  return r;
+}
+Ctx child(const Ctx& c, std::size_t i) {
+  Ctx r = c;
+  r.path = c.path + "[" + std::to_string(i) + "]";
+  return r;
+}
+
+std::string substitute(const std::string& s, const Ctx& c) {
+  if (c.subst.empty() || s.find('{') == std::string::npos) return s;
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '{') {
+      auto j = s.find('}', i);
+      if (j != std::string::npos) {
+        auto it = c.subst.find(s.substr(i + 1, j - i - 1));
+        if (it != c.subst.end()) {
+          out += it->second;
+          i = j;
+          continue;
+        }
+      }
+    }
+    out += s[i];
+  }
+  return out;
+}
+
+void require_map(const YAML::Node& n, const Ctx& c, const std::set<std::string>& allowed,
+                 const std::set<std::string>& required) {
+  if (!n.IsMap()) fail(n, c, "expected a mapping, got " + node_kind(n));
+  for (const auto& kv : n) {
+    if (!kv.first.IsScalar()) fail(kv.first, c, "expected a key name, got " + node_kind(kv.first));
+    const std::string k = kv.first.Scalar();
+    if (!allowed.count(k)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(kv.first, child(c, k), "unknown key '" + k + "' (expected one of: " + list + ")");
+    }
+  }
+  for (const auto& r : required)
+    if (!n[r]) fail(n, c, "missing required key '" + r + "'");
+}
+
+std::string scalar(const YAML::Node& n, const Ctx& c) {
+  if (!n.IsScalar()) fail(n, c, "expected a scalar, got " + node_kind(n));
+  return substitute(n.Scalar(), c);
+}
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  for (char ch : s)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_')) return false;
+  return true;
+}
+
+std::string name_of(const YAML::Node& n, const Ctx& c) {
+  std::string s = scalar(n, c);
+  if (!is_identifier(s))
+    fail(n, c, "expected a name made of letters, digits and '_' (not starting with a digit), got '" + s + "'");
+  return s;
+}
+
+double number(const YAML::Node& n, const Ctx& c) {
+  std::string s = scalar(n, c);
+  std::string lower;
+  for (char ch : s) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  for (const char* bad : {".nan", "nan", ".inf", "-.inf", "+.inf", "inf", "-inf", "+inf", "infinity"})
+    if (lower == bad) fail(n, c, "expected a finite number, got '" + s + "'");
+  double v = 0;
+  try {
+    std::size_t used = 0;
+    v = std::stod(s, &used);
+    if (used != s.size()) throw std::invalid_argument(s);
+  } catch (const std::exception&) {
+    fail(n, c, "expected a number, got '" + s + "'");
+  }
+  if (!std::isfinite(v)) fail(n, c, "expected a finite number, got '" + s + "'");
+  return v;
+}
+
+int integer(const YAML::Node& n, const Ctx& c) {
+  double v = number(n, c);
+  if (v != std::floor(v) || std::fabs(v) > 1e6) fail(n, c, "expected a whole number, got '" + scalar(n, c) + "'");
+  return static_cast<int>(v);
+}
+
+Expr expr(const YAML::Node& n, const Ctx& c) {
+  Expr e;
+  e.text = scalar(n, c);
+  e.where = loc(n, c);
+  if (e.text.empty()) fail(n, c, "expected an expression, got an empty string");
+  return e;
+}
+
+void vec3(const YAML::Node& n, const Ctx& c, Expr out[3]) {
+  if (!n.IsSequence() || n.size() != 3)
+    fail(n, c, "expected a list of 3 expressions [x, y, z], got " +
+                   (n.IsSequence() ? "a list of " + std::to_string(n.size()) : node_kind(n)));
+  for (std::size_t i = 0; i < 3; ++i) out[i] = expr(n[i], child(c, i));
+}
+
+int axis_index(const YAML::Node& n, const Ctx& c, int* sign, bool allow_z) {
+  std::string s = scalar(n, c);
+  *sign = 1;
+  if (!s.empty() && (s[0] == '-' || s[0] == '+')) {
+    *sign = s[0] == '-' ? -1 : 1;
+    s = s.substr(1);
+  }
+  if (s == "x") return 0;
+  if (s == "y") return 1;
+  if (s == "z" && allow_z) return 2;
+  fail(n, c, std::string("expected an axis (") + (allow_z ? "x, y or z" : "x or y") +
+                 ", optionally signed), got '" + scalar(n, c) + "'");
+}
+
+// Calls fn(item, ctx) for every item of a list, expanding
+// {foreach: {var: [v1, v2, ...]}, do: [items]} groups with {var} substituted.
+template <class Fn>
+void each(const YAML::Node& list, const Ctx& c, Fn fn) {
+  if (!list.IsSequence()) fail(list, c, "expected a list, got " + node_kind(list));
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node item = list[i];
+    Ctx ci = child(c, i);
+    if (item.IsMap() && item["foreach"]) {
+      require_map(item, ci, {"foreach", "do"}, {"foreach", "do"});
+      const YAML::Node fe = item["foreach"];
+      Ctx cf = child(ci, "foreach");
+      if (!fe.IsMap() || fe.size() != 1) fail(fe, cf, "expected one variable with its values, e.g. {k: [1, 2, 3]}");
+      const std::string var = name_of(fe.begin()->first, cf);
+      const YAML::Node values = fe.begin()->second;
+      if (!values.IsSequence() || values.size() == 0) fail(values, child(cf, var), "expected a non-empty list of values");
+      for (std::size_t v = 0; v < values.size(); ++v) {
+        Ctx cv = child(ci, "do");
+        cv.subst[var] = scalar(values[v], child(child(cf, var), v));
+        cv.path += "(" + var + "=" + cv.subst[var] + ")";
+        each(item["do"], cv, fn);
+      }
+    } else {
+      fn(item, ci);
+    }
+  }
+}
+
+Direction direction(const YAML::Node& n, const Ctx& c) {
+  Direction d;
+  if (n.IsMap() && n["axis"]) {
+    require_map(n, c, {"frame", "axis"}, {"frame", "axis"});
+    d.is_axis = true;
+    d.frame = name_of(n["frame"], child(c, "frame"));
+    d.axis = axis_index(n["axis"], child(c, "axis"), &d.sign, true);
+  } else {
+    require_map(n, c, {"from", "to"}, {"from", "to"});
+    d.from = name_of(n["from"], child(c, "from"));
+    d.to = name_of(n["to"], child(c, "to"));
+  }
+  return d;
+}
+
+void read_inertia(const YAML::Node& n, const Ctx& c, Body& b) {
+  for (auto& row : b.inertia)
+    for (auto& e : row) e = Expr{"0", loc(n, c)};
+  if (n.IsScalar() && scalar(n, c) == "zero") return;
+  if (n.IsMap() && n["diag"]) {
+    require_map(n, c, {"diag"}, {"diag"});
+    Expr d[3];
+    vec3(n["diag"], child(c, "diag"), d);
+    for (int i = 0; i < 3; ++i) b.inertia[i][i] = d[i];
+    return;
+  }
+  if (n.IsMap() && n["matrix"]) {
+    require_map(n, c, {"matrix"}, {"matrix"});
+    const YAML::Node m = n["matrix"];
+    Ctx cm = child(c, "matrix");
+    if (!m.IsSequence() || m.size() != 3) fail(m, cm, "expected 3 rows of 3 expressions");
+    for (std::size_t i = 0; i < 3; ++i) vec3(m[i], child(cm, i), b.inertia[i]);
+    return;
+  }
+  fail(n, c, "expected 'zero', {diag: [Ixx, Iyy, Izz]} or {matrix: [[..], [..], [..]]}, got " + node_kind(n));
+}
+
+const std::map<std::string, int>& joint_dofs() {
+  static const std::map<std::string, int> m = {{"R", 1}, {"P", 1}, {"H", 1}, {"C", 2}, {"U", 2},
+                                               {"S", 3}, {"E", 3}, {"F", 0}};
+  return m;
+}
+
+std::string sha256_hex(const std::string& bytes) {
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  EVP_Digest(bytes.data(), bytes.size(), md, &len, EVP_sha256(), nullptr);
+  static const char* hex = "0123456789abcdef";
+  std::string s;
+  for (unsigned i = 0; i < len; ++i) {
+    s += hex[md[i] >> 4];
+    s += hex[md[i] & 15];
+  }
+  return s;
+}
+
+}  // namespace
+
+Model parse_model(const std::string& text, const std::string& file) {
+  Model m;
+  m.file = file;
+  auto slash = file.find_last_of('/');
+  m.file_basename = slash == std::string::npos ? file : file.substr(slash + 1);
+  m.sha256 = sha256_hex(text);
+  Ctx c{&m.file, "", {}};
+
+  if (text.find('\0') != std::string::npos)
+    throw ModelError(Location{file, -1, -1, ""}, "expected a YAML text file, got binary data (a NUL byte)");
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    Location l{file, e.mark.line >= 0 ? e.mark.line + 1 : -1, e.mark.column >= 0 ? e.mark.column + 1 : -1, ""};
+    throw ModelError(l, "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsDefined() || root.IsNull())
+    throw ModelError(Location{file, -1, -1, ""}, "expected a model (a YAML mapping), got an empty file");
+  require_map(root, c,
+              {"format", "name", "title", "source", "parameters", "gravity", "coordinates", "frames", "points",
+               "derived", "bodies", "constraints", "mobility"},
+              {"format", "name", "parameters", "coordinates", "frames", "bodies", "constraints", "mobility"});
+  {
+    std::string f = scalar(root["format"], child(c, "format"));
+    if (f != "hybridyn-model 1")
+      fail(root["format"], child(c, "format"), "expected 'hybridyn-model 1', got '" + f + "'");
+  }
+  // The model name may start with a digit: it is used behind "hybridyn_".
+  m.name = scalar(root["name"], child(c, "name"));
+  if (!is_identifier("m" + m.name))
+    fail(root["name"], child(c, "name"), "expected a model name of letters, digits and '_', got '" + m.name + "'");
+  if (root["title"]) m.title = scalar(root["title"], child(c, "title"));
+
+  std::set<std::string> names = {"world", "pi", "Pi"};
+  auto claim = [&](const std::string& n, const YAML::Node& node, const Ctx& cc) {
+    if (!names.insert(n).second) fail(node, cc, "the name '" + n + "' is used twice (or is reserved)");
+  };
+
+  // parameters: {name: {value, unit, source, assumption}}
+  {
+    const YAML::Node ps = root["parameters"];
+    Ctx cp = child(c, "parameters");
+    if (!ps.IsMap()) fail(ps, cp, "expected a mapping of parameter names, got " + node_kind(ps));
+    for (const auto& kv : ps) {
+      Parameter p;
+      p.name = name_of(kv.first, cp);
+      Ctx ck = child(cp, p.name);
+      claim(p.name, kv.first, ck);
+      if (kv.second.IsScalar()) {
+        p.value = number(kv.second, ck);
+      } else {
+        require_map(kv.second, ck, {"value", "unit", "source", "assumption"}, {"value"});
+        p.value = number(kv.second["value"], child(ck, "value"));
+        if (kv.second["unit"]) p.unit = scalar(kv.second["unit"], child(ck, "unit"));
+        if (kv.second["source"]) p.source = scalar(kv.second["source"], child(ck, "source"));
+        if (kv.second["assumption"]) p.assumption = scalar(kv.second["assumption"], child(ck, "assumption"));
+      }
+      p.where = loc(kv.first, ck);
+      m.parameters.push_back(p);
+    }
+  }
+
+  // coordinates
+  each(root["coordinates"], child(c, "coordinates"), [&](const YAML::Node& n, const Ctx& cc) {
+    require_map(n, cc, {"name", "unit", "reference", "actuated", "note"}, {"name", "reference"});
+    Coordinate q;
+    q.name = name_of(n["name"], child(cc, "name"));
+    claim(q.name, n["name"], child(cc, "name"));
+    if (n["unit"]) q.unit = scalar(n["unit"], child(cc, "unit"));
+    q.reference = number(n["reference"], child(cc, "reference"));
+    if (n["actuated"]) {
+      const YAML::Node a = n["actuated"];
+      Ctx ca = child(cc, "actuated");
+      require_map(a, ca, {"effort", "unit"}, {"effort"});
+      q.actuated = true;
+      q.effort = name_of(a["effort"], child(ca, "effort"));
+      if (a["unit"]) q.effort_unit = scalar(a["unit"], child(ca, "unit"));
+    }
+    q.where = loc(n, cc);
+    m.coordinates.push_back(q);
+  });
+  if (m.coordinates.empty()) fail(root["coordinates"], child(c, "coordinates"), "expected at least one coordinate");
+
+  if (root["gravity"]) {
+    vec3(root["gravity"], child(c, "gravity"), m.gravity);
+  } else {
+    for (auto& g : m.gravity) g = Expr{"0", Location{file, -1, -1, "gravity"}};
+  }
+
+  // frames
+  std::set<std::string> frame_names = {"world"};
+  each(root["frames"], child(c, "frames"), [&](const YAML::Node& n, const Ctx& cc) {
+    require_map(n, cc, {"name", "parent", "dh", "transforms", "note"}, {"name", "parent"});
+    Frame f;
+    f.name = name_of(n["name"], child(cc, "name"));
+    claim(f.name, n["name"], child(cc, "name"));
+    f.parent = name_of(n["parent"], child(cc, "parent"));
+    f.where = loc(n, cc);
+    if (!frame_names.count(f.parent))
+      fail(n["parent"], child(cc, "parent"),
+           "unknown parent frame '" + f.parent + "' (a frame's parent must be 'world' or listed before it)");
+    if (n["dh"] && n["transforms"]) fail(n, cc, "give either 'dh' or 'transforms', not both");
+    if (n["dh"]) {
+      const YAML::Node d = n["dh"];
+      Ctx cd = child(cc, "dh");
+      require_map(d, cd, {"alpha", "a", "theta", "d"}, {"alpha", "a", "theta", "d"});
+      f.from_dh = true;
+      f.dh_alpha = expr(d["alpha"], child(cd, "alpha"));
+      f.dh_a = expr(d["a"], child(cd, "a"));
+      f.dh_theta = expr(d["theta"], child(cd, "theta"));
+      f.dh_d = expr(d["d"], child(cd, "d"));
+      f.ops = {{Transform::Kind::RotX, f.dh_alpha},
+               {Transform::Kind::TransX, f.dh_a},
+               {Transform::Kind::RotZ, f.dh_theta},
+               {Transform::Kind::TransZ, f.dh_d}};
+    } else if (n["transforms"]) {
+      static const std::map<std::string, Transform::Kind> kinds = {
+          {"rot_x", Transform::Kind::RotX},     {"rot_y", Transform::Kind::RotY},
+          {"rot_z", Transform::Kind::RotZ},     {"trans_x", Transform::Kind::TransX},
+          {"trans_y", Transform::Kind::TransY}, {"trans_z", Transform::Kind::TransZ}};
+      const YAML::Node t = n["transforms"];
+      Ctx ct = child(cc, "transforms");
+      if (!t.IsSequence()) fail(t, ct, "expected a list of {rot_x|rot_y|rot_z|trans_x|trans_y|trans_z: expression}");
+      for (std::size_t i = 0; i < t.size(); ++i) {
+        Ctx ci = child(ct, i);
+        if (!t[i].IsMap() || t[i].size() != 1)
+          fail(t[i], ci, "expected one {rot_x|rot_y|rot_z|trans_x|trans_y|trans_z: expression}, got " + node_kind(t[i]));
+        std::string k = scalar(t[i].begin()->first, ci);
+        auto it = kinds.find(k);
+        if (it == kinds.end())
+          fail(t[i].begin()->first, ci, "unknown transform '" + k + "' (expected rot_x, rot_y, rot_z, trans_x, trans_y or trans_z)");
+        f.ops.push_back({it->second, expr(t[i].begin()->second, child(ci, k))});
+      }
+    } else {
+      fail(n, cc, "expected 'dh: {alpha, a, theta, d}' or 'transforms: [...]'");
+    }
+    frame_names.insert(f.name);
+    m.frames.push_back(f);
+  });
+
+  if (root["points"]) {
+    each(root["points"], child(c, "points"), [&](const YAML::Node& n, const Ctx& cc) {
+      require_map(n, cc, {"name", "frame", "at", "note"}, {"name", "frame", "at"});
+      Point p;
+      p.name = name_of(n["name"], child(cc, "name"));
+      claim(p.name, n["name"], child(cc, "name"));
+      p.frame = name_of(n["frame"], child(cc, "frame"));
+      if (!frame_names.count(p.frame)) fail(n["frame"], child(cc, "frame"), "unknown frame '" + p.frame + "'");
+      vec3(n["at"], child(cc, "at"), p.at);
+      p.where = loc(n, cc);
+      m.points.push_back(p);
+    });
+  }
+  auto need_point = [&](const std::string& p, const YAML::Node& n, const Ctx& cc) {
+    if (!m.find_point(p)) fail(n, cc, "unknown point '" + p + "'");
+  };
+  auto need_frame = [&](const std::string& f, const YAML::Node& n, const Ctx& cc) {
+    if (!frame_names.count(f)) fail(n, cc, "unknown frame '" + f + "'");
+  };
+
+  if (root["derived"]) {
+    each(root["derived"], child(c, "derived"), [&](const YAML::Node& n, const Ctx& cc) {
+      require_map(n, cc, {"name", "unit", "angle", "note"}, {"name", "angle"});
+      Derived d;
+      d.name = name_of(n["name"], child(cc, "name"));
+      claim(d.name, n["name"], child(cc, "name"));
+      if (n["unit"]) d.unit = scalar(n["unit"], child(cc, "unit"));
+      if (n["note"]) d.note = scalar(n["note"], child(cc, "note"));
+      const YAML::Node a = n["angle"];
+      Ctx ca = child(cc, "angle");
+      require_map(a, ca, {"frame", "axis", "toward"}, {"frame", "axis", "toward"});
+      d.frame = name_of(a["frame"], child(ca, "frame"));
+      need_frame(d.frame, a["frame"], child(ca, "frame"));
+      d.axis = axis_index(a["axis"], child(ca, "axis"), &d.sign, false);
+      d.toward = direction(a["toward"], child(ca, "toward"));
+      if (d.toward.is_axis) need_frame(d.toward.frame, a["toward"], child(ca, "toward"));
+      else {
+        need_point(d.toward.from, a["toward"], child(ca, "toward"));
+        need_point(d.toward.to, a["toward"], child(ca, "toward"));
+      }
+      d.where = loc(n, cc);
+      m.derived.push_back(d);
+    });
+  }
+
+  each(root["bodies"], child(c, "bodies"), [&](const YAML::Node& n, const Ctx& cc) {
+    Body b;
+    b.where = loc(n, cc);
+    if (n.IsMap() && n["rod"]) {
+      require_map(n, cc, {"name", "rod", "mass", "com_from_start", "inertia_perpendicular", "assumption", "note"},
+                  {"name", "rod", "mass", "com_from_start", "inertia_perpendicular"});
+      b.kind = Body::Kind::Rod;
+      const YAML::Node r = n["rod"];
+      Ctx cr = child(cc, "rod");
+      require_map(r, cr, {"from", "to", "length"}, {"from", "to", "length"});
+      b.from = name_of(r["from"], child(cr, "from"));
+      b.to = name_of(r["to"], child(cr, "to"));
+      need_point(b.from, r["from"], child(cr, "from"));
+      need_point(b.to, r["to"], child(cr, "to"));
+      b.length = expr(r["length"], child(cr, "length"));
+      b.com_from_start = expr(n["com_from_start"], child(cc, "com_from_start"));
+      b.inertia_perpendicular = expr(n["inertia_perpendicular"], child(cc, "inertia_perpendicular"));
+    } else {
+      require_map(n, cc, {"name", "frame", "mass", "com", "inertia", "assumption", "note"},
+                  {"name", "frame", "mass", "com", "inertia"});
+      b.frame = name_of(n["frame"], child(cc, "frame"));
+      need_frame(b.frame, n["frame"], child(cc, "frame"));
+      vec3(n["com"], child(cc, "com"), b.com);
+      read_inertia(n["inertia"], child(cc, "inertia"), b);
+    }
+    b.name = name_of(n["name"], child(cc, "name"));
+    claim(b.name, n["name"], child(cc, "name"));
+    b.mass = expr(n["mass"], child(cc, "mass"));
+    if (n["assumption"]) b.assumption = scalar(n["assumption"], child(cc, "assumption"));
+    m.bodies.push_back(b);
+  });
+
+  each(root["constraints"], child(c, "constraints"), [&](const YAML::Node& n, const Ctx& cc) {
+    require_map(n, cc, {"name", "distance", "point_on_plane", "coincident", "expression", "paper"}, {"name"});
+    Constraint k;
+    k.name = name_of(n["name"], child(cc, "name"));
+    claim(k.name, n["name"], child(cc, "name"));
+    if (n["paper"]) k.paper = scalar(n["paper"], child(cc, "paper"));
+    k.where = loc(n, cc);
+    int kinds = !!n["distance"] + !!n["point_on_plane"] + !!n["coincident"] + !!n["expression"];
+    if (kinds != 1) fail(n, cc, "expected exactly one of distance, point_on_plane, coincident, expression");
+    if (n["distance"]) {
+      const YAML::Node d = n["distance"];
+      Ctx cd = child(cc, "distance");
+      require_map(d, cd, {"between", "value"}, {"between", "value"});
+      if (!d["between"].IsSequence() || d["between"].size() != 2)
+        fail(d["between"], child(cd, "between"), "expected two point names [A, B]");
+      k.kind = Constraint::Kind::Distance;
+      k.a = name_of(d["between"][0], child(cd, "between"));
+      k.b = name_of(d["between"][1], child(cd, "between"));
+      need_point(k.a, d["between"], child(cd, "between"));
+      need_point(k.b, d["between"], child(cd, "between"));
+      k.value = expr(d["value"], child(cd, "value"));
+    } else if (n["point_on_plane"]) {
+      const YAML::Node d = n["point_on_plane"];
+      Ctx cd = child(cc, "point_on_plane");
+      require_map(d, cd, {"point", "frame", "normal"}, {"point", "frame", "normal"});
+      k.kind = Constraint::Kind::PointOnPlane;
+      k.a = name_of(d["point"], child(cd, "point"));
+      need_point(k.a, d["point"], child(cd, "point"));
+      k.b = name_of(d["frame"], child(cd, "frame"));
+      need_frame(k.b, d["frame"], child(cd, "frame"));
+      int sign = 1;
+      k.normal = axis_index(d["normal"], child(cd, "normal"), &sign, true);
+    } else if (n["coincident"]) {
+      const YAML::Node d = n["coincident"];
+      Ctx cd = child(cc, "coincident");
+      require_map(d, cd, {"points", "components"}, {"points"});
+      if (!d["points"].IsSequence() || d["points"].size() != 2)
+        fail(d["points"], child(cd, "points"), "expected two point names [A, B]");
+      k.kind = Constraint::Kind::Coincident;
+      k.a = name_of(d["points"][0], child(cd, "points"));
+      k.b = name_of(d["points"][1], child(cd, "points"));
+      need_point(k.a, d["points"], child(cd, "points"));
+      need_point(k.b, d["points"], child(cd, "points"));
+      if (d["components"]) {
+        const YAML::Node comp = d["components"];
+        Ctx ck = child(cd, "components");
+        if (!comp.IsSequence() || comp.size() == 0 || comp.size() > 3) fail(comp, ck, "expected a list of x, y, z");
+        for (std::size_t i = 0; i < comp.size(); ++i) {
+          int s = 1;
+          int a = axis_index(comp[i], child(ck, i), &s, true);
+          for (int prev : k.components)
+            if (prev == a) fail(comp[i], child(ck, i), "component listed twice");
+          k.components.push_back(a);
+        }
+      } else {
+        k.components = {0, 1, 2};
+      }
+    } else {
+      k.kind = Constraint::Kind::Expression;
+      k.value = expr(n["expression"], child(cc, "expression"));
+    }
+    m.constraints.push_back(k);
+  });
+
+  {
+    const YAML::Node mo = root["mobility"];
+    Ctx cm = child(c, "mobility");
+    require_map(mo, cm, {"space", "links", "joints", "note"}, {"space", "links", "joints"});
+    m.mobility.where = loc(mo, cm);
+    m.mobility.space = integer(mo["space"], child(cm, "space"));
+    if (m.mobility.space != 3 && m.mobility.space != 6)
+      fail(mo["space"], child(cm, "space"), "expected 3 (planar) or 6 (spatial), got " + std::to_string(m.mobility.space));
+    m.mobility.links = integer(mo["links"], child(cm, "links"));
+    if (m.mobility.links < 1) fail(mo["links"], child(cm, "links"), "expected at least 1 link (the base counts)");
+    const YAML::Node js = mo["joints"];
+    Ctx cj = child(cm, "joints");
+    if (!js.IsMap()) fail(js, cj, "expected a mapping of joint type to count, e.g. {R: 4}");
+    for (const auto& kv : js) {
+      JointCount j;
+      j.type = scalar(kv.first, cj);
+      auto it = joint_dofs().find(j.type);
+      if (it == joint_dofs().end())
+        fail(kv.first, child(cj, j.type), "unknown joint type '" + j.type + "' (expected R, P, H, C, U, S, E or F)");
+      j.dof = it->second;
+      j.count = integer(kv.second, child(cj, j.type));
+      if (j.count < 0) fail(kv.second, child(cj, j.type), "expected a count >= 0");
+      m.mobility.joints.push_back(j);
+    }
+  }
+  if (m.constraint_count() >= static_cast<int>(m.coordinates.size()))
+    fail(root["constraints"], child(c, "constraints"),
+         "expected fewer constraint equations than coordinates (" + std::to_string(m.coordinates.size()) + "), got " +
+             std::to_string(m.constraint_count()));
+  return m;
+}
+
+Model load_model(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ModelError(Location{path, -1, -1, ""}, "cannot open the model file for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_model(ss.str(), path);
+}
+
+}  // namespace hybridyn::gen

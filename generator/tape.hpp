@@ -1,0 +1,106 @@
+// The tape: every subexpression the derivation forms is replaced by a named
+// temporary as soon as it is built (online common-subexpression elimination,
+// as ROBOTRAN and lib_3d_mec_ginac do), so expressions never swell. Partial and
+// time derivatives are taken through the temporaries by the chain rule and are
+// memoized, so each derivative of each temporary is formed once.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <bitset>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace hybridyn::gen {
+
+class Tape {
+ public:
+  static constexpr int kMaxCoordinates = 128;
+  // Bits [0, nq): q, [nq, 2nq): qd, [2nq, 3nq): qdd.
+  using Deps = std::bitset<3 * kMaxCoordinates>;
+  enum class Kind { Q, QD, QDD, P, Temp };
+  struct Info {
+    Kind kind;
+    int index;
+  };
+
+  Tape(int nq, int np);
+
+  const GiNaC::symbol& q(int i) const { return q_[i]; }
+  const GiNaC::symbol& qd(int i) const { return qd_[i]; }
+  const GiNaC::symbol& qdd(int i) const { return qdd_[i]; }
+  const GiNaC::symbol& p(int i) const { return p_[i]; }
+  int nq() const { return nq_; }
+  int np() const { return np_; }
+
+  // Returns an atom (number, symbol, or number * symbol) equal to e, creating
+  // temporaries for e and its subexpressions where they are not known yet.
+  GiNaC::ex intern(const GiNaC::ex& e);
+  // d e / d q_j (q, qd, qdd independent), interned.
+  GiNaC::ex partial(const GiNaC::ex& e, int j);
+  // Total time derivative: q' = qd, qd' = qdd (or 0 when !with_qdd), interned.
+  GiNaC::ex dt(const GiNaC::ex& e, bool with_qdd);
+
+  const Info* info(const GiNaC::ex& sym) const;
+  Deps deps(const GiNaC::ex& e) const;
+  int temp_count() const { return static_cast<int>(temps_.size()); }
+  const GiNaC::ex& def(int t) const { return temps_[t].def; }
+  const std::vector<GiNaC::ex>& def_symbols(int t) const { return temps_[t].symbols; }
+
+  // Numeric evaluation of every temporary, in creation order (a topological order).
+  std::vector<double> evaluate(const std::vector<double>& q, const std::vector<double>& qd,
+                               const std::vector<double>& qdd, const std::vector<double>& p) const;
+  // Evaluates an expression over atoms given the values of the temporaries.
+  double eval(const GiNaC::ex& e, const std::vector<double>& temps, const std::vector<double>& q,
+              const std::vector<double>& qd, const std::vector<double>& qdd, const std::vector<double>& p) const;
+
+  // Arithmetic operations in an expression over atoms (add, mul, div, function call).
+  static double ops(const GiNaC::ex& e);
+  // Operations of e with every temporary written out in full, without sharing:
+  // the size of the expression tree a derivation without CSE would print.
+  double tree_ops(const GiNaC::ex& e);
+  // The temporaries e needs, directly or not, in increasing (topological) order.
+  std::vector<int> reachable(const std::vector<GiNaC::ex>& outputs) const;
+  // The same temporaries in an order that depends only on the expressions'
+  // structure (depth-first from the outputs, operands by structural key), not on
+  // creation order or GiNaC's hash values, which vary from run to run (GiNaC
+  // seeds them with addresses). Emission uses it so output is byte-identical.
+  std::vector<int> emission_order(const std::vector<GiNaC::ex>& outputs) const;
+  // A structural hash of an expression over atoms, stable across runs.
+  std::uint64_t key(const GiNaC::ex& e) const;
+  // The operands of an add or mul in structural order.
+  std::vector<GiNaC::ex> sorted_operands(const GiNaC::ex& e) const;
+
+ private:
+  struct Temp {
+    GiNaC::symbol sym;
+    GiNaC::ex def;
+    Deps deps;
+    std::vector<GiNaC::ex> symbols;  // the symbols def refers to
+    std::uint64_t key = 0;
+  };
+  struct Hash {
+    std::size_t operator()(const GiNaC::ex& e) const { return e.gethash(); }
+  };
+  GiNaC::ex atomize(const GiNaC::ex& e);
+  GiNaC::ex derive(const GiNaC::ex& e, int which);  // which: j >= 0 partial, -1 dt(qdd), -2 dt(no qdd)
+  GiNaC::ex seed(const GiNaC::ex& sym, int which) const;
+
+  int nq_, np_;
+  std::vector<GiNaC::symbol> q_, qd_, qdd_, p_;
+  std::vector<Temp> temps_;
+  std::map<GiNaC::ex, Info, GiNaC::ex_is_less> info_;
+  std::unordered_map<GiNaC::ex, int, Hash, GiNaC::ex_is_equal> table_;
+  std::map<std::pair<int, int>, GiNaC::ex> memo_;  // (which, temp) -> derivative
+  std::vector<double> tree_ops_;
+};
+
+// All symbols in e, each once.
+std::vector<GiNaC::ex> symbols_of(const GiNaC::ex& e);
+// Whether e contains a symbol (false for numbers and constants such as Pi).
+bool has_symbol(const GiNaC::ex& e);
+
+}  // namespace hybridyn::gen

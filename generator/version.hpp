@@ -1,0 +1,2 @@
+#pragma once
+#define HYBRIDYN_GEN_VERSION "0.1.0"

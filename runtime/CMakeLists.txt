@@ -1,0 +1,15 @@
+# The runtime: Eigen on top of the generated functions; never GiNaC.
+add_library(hybridyn_runtime STATIC src/model.cpp src/generated_terms.cpp)
+target_include_directories(hybridyn_runtime PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/generated>)
+target_link_libraries(hybridyn_runtime PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+add_dependencies(hybridyn_runtime hybridyn_generate)
+
+# The shipped models, for the command line, tests and benchmarks.
+add_library(hybridyn_models STATIC src/models.cpp)
+target_link_libraries(hybridyn_models PUBLIC hybridyn_runtime
+  hybridyn_model_3prs_rrp hybridyn_model_fourbar)
+
+add_executable(hybridyn src/main.cpp)
+target_link_libraries(hybridyn PRIVATE hybridyn_models CLI11::CLI11)

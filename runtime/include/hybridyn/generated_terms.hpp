@@ -1,0 +1,60 @@
+// The generated functions of a model with Eigen types: the thin layer every
+// algorithm of the runtime stands on. Sizes are checked (std::invalid_argument
+// says what was expected and what came), inputs must be finite. The versions
+// that write into a caller's buffer do not allocate.
+//
+// Units: SI. q: coordinates (nq), qd: rates, qdd: accelerations, in the model's
+// coordinate order (Model::coordinate_index).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "model.hpp"
+
+namespace hybridyn {
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using VectorRef = Eigen::Ref<Eigen::VectorXd>;
+using ConstVectorRef = Eigen::Ref<const Eigen::VectorXd>;
+using RowMatrixRef = Eigen::Ref<RowMatrix>;
+
+// Gamma(q), nc: zero on the assembled mechanism.
+void constraints(const Model& m, ConstVectorRef q, VectorRef out);
+// J = dGamma/dq, nc x nq.
+void constraint_jacobian(const Model& m, ConstVectorRef q, RowMatrixRef out);
+// Jdot qd, nc: d2Gamma/dt2 = J qdd + bias.
+void constraint_bias(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out);
+// M(q), nq x nq, symmetric positive definite.
+void mass_matrix(const Model& m, ConstVectorRef q, RowMatrixRef out);
+// h(q, qd), nq: Coriolis and centrifugal terms.
+void velocity_product(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out);
+// g(q) = dU/dq, nq.
+void gravity(const Model& m, ConstVectorRef q, VectorRef out);
+// tau = M qdd + h + g, nq: the generalized forces the motion needs (before
+// constraint forces and actuator efforts are separated).
+void inverse_dynamics_residual(const Model& m, ConstVectorRef q, ConstVectorRef qd, ConstVectorRef qdd, VectorRef out);
+// K (J), U (J).
+double kinetic_energy(const Model& m, ConstVectorRef q, ConstVectorRef qd);
+double potential_energy(const Model& m, ConstVectorRef q);
+// Named points in world coordinates, npoints x 3 (m).
+void points(const Model& m, ConstVectorRef q, RowMatrixRef out);
+// Frame poses, nframes x 12: rotation row-major then origin (world).
+void frames(const Model& m, ConstVectorRef q, RowMatrixRef out);
+// Derived (passive joint) angles and their rates, nderived (rad, rad/s).
+void derived(const Model& m, ConstVectorRef q, VectorRef out);
+void derived_rates(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out);
+
+// Allocating conveniences.
+Eigen::VectorXd constraints(const Model& m, ConstVectorRef q);
+RowMatrix constraint_jacobian(const Model& m, ConstVectorRef q);
+Eigen::VectorXd constraint_bias(const Model& m, ConstVectorRef q, ConstVectorRef qd);
+RowMatrix mass_matrix(const Model& m, ConstVectorRef q);
+Eigen::VectorXd velocity_product(const Model& m, ConstVectorRef q, ConstVectorRef qd);
+Eigen::VectorXd gravity(const Model& m, ConstVectorRef q);
+Eigen::VectorXd inverse_dynamics_residual(const Model& m, ConstVectorRef q, ConstVectorRef qd, ConstVectorRef qdd);
+RowMatrix points(const Model& m, ConstVectorRef q);
+RowMatrix frames(const Model& m, ConstVectorRef q);
+Eigen::VectorXd derived(const Model& m, ConstVectorRef q);
+Eigen::VectorXd derived_rates(const Model& m, ConstVectorRef q, ConstVectorRef qd);
+
+}  // namespace hybridyn

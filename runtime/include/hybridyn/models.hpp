@@ -1,0 +1,13 @@
+// The models shipped with the project (generated/ from models/).
+#pragma once
+
+#include "hybridyn_generated_model.hpp"
+
+namespace hybridyn::models {
+
+// The 3PRS-RRP hybrid robot of the paper (models/3prs_rrp.yaml).
+const GeneratedModel& prs3_rrp();
+// A planar four-bar linkage (models/fourbar.yaml).
+const GeneratedModel& fourbar();
+
+}  // namespace hybridyn::models

@@ -1,0 +1,167 @@
+#include "hybridyn/generated_terms.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace hybridyn {
+
+namespace {
+
+void check_size(const char* fn, const char* what, Eigen::Index got, int expected) {
+  if (got != expected)
+    throw std::invalid_argument(std::string(fn) + ": " + what + " has " + std::to_string(got) + " entries, expected " +
+                                std::to_string(expected));
+}
+
+void check_input(const Model& m, const char* fn, const char* what, const ConstVectorRef& v) {
+  check_size(fn, what, v.size(), m.nq());
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw std::invalid_argument(std::string(fn) + ": " + what + "[" + std::to_string(i) + "] (" +
+                                  m.generated().coordinate_names[i] + ") is " + std::to_string(v[i]) +
+                                  ", expected a finite number");
+}
+
+void check_out(const char* fn, const RowMatrixRef& out, int rows, int cols) {
+  if (out.rows() != rows || out.cols() != cols)
+    throw std::invalid_argument(std::string(fn) + ": output is " + std::to_string(out.rows()) + " x " +
+                                std::to_string(out.cols()) + ", expected " + std::to_string(rows) + " x " +
+                                std::to_string(cols));
+  if (rows > 1 && out.outerStride() != cols)
+    throw std::invalid_argument(std::string(fn) + ": output must be contiguous row-major storage");
+}
+
+}  // namespace
+
+void constraints(const Model& m, ConstVectorRef q, VectorRef out) {
+  check_input(m, "constraints", "q", q);
+  check_size("constraints", "output", out.size(), m.nc());
+  m.generated().constraints(q.data(), nullptr, nullptr, m.parameters().data(), out.data());
+}
+void constraint_jacobian(const Model& m, ConstVectorRef q, RowMatrixRef out) {
+  check_input(m, "constraint_jacobian", "q", q);
+  check_out("constraint_jacobian", out, m.nc(), m.nq());
+  m.generated().constraint_jacobian(q.data(), nullptr, nullptr, m.parameters().data(), out.data());
+}
+void constraint_bias(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out) {
+  check_input(m, "constraint_bias", "q", q);
+  check_input(m, "constraint_bias", "qd", qd);
+  check_size("constraint_bias", "output", out.size(), m.nc());
+  m.generated().constraint_bias(q.data(), qd.data(), nullptr, m.parameters().data(), out.data());
+}
+void mass_matrix(const Model& m, ConstVectorRef q, RowMatrixRef out) {
+  check_input(m, "mass_matrix", "q", q);
+  check_out("mass_matrix", out, m.nq(), m.nq());
+  m.generated().mass_matrix(q.data(), nullptr, nullptr, m.parameters().data(), out.data());
+}
+void velocity_product(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out) {
+  check_input(m, "velocity_product", "q", q);
+  check_input(m, "velocity_product", "qd", qd);
+  check_size("velocity_product", "output", out.size(), m.nq());
+  m.generated().velocity_product(q.data(), qd.data(), nullptr, m.parameters().data(), out.data());
+}
+void gravity(const Model& m, ConstVectorRef q, VectorRef out) {
+  check_input(m, "gravity", "q", q);
+  check_size("gravity", "output", out.size(), m.nq());
+  m.generated().gravity(q.data(), nullptr, nullptr, m.parameters().data(), out.data());
+}
+void inverse_dynamics_residual(const Model& m, ConstVectorRef q, ConstVectorRef qd, ConstVectorRef qdd, VectorRef out) {
+  check_input(m, "inverse_dynamics_residual", "q", q);
+  check_input(m, "inverse_dynamics_residual", "qd", qd);
+  check_input(m, "inverse_dynamics_residual", "qdd", qdd);
+  check_size("inverse_dynamics_residual", "output", out.size(), m.nq());
+  m.generated().inverse_dynamics(q.data(), qd.data(), qdd.data(), m.parameters().data(), out.data());
+}
+double kinetic_energy(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
+  check_input(m, "kinetic_energy", "q", q);
+  check_input(m, "kinetic_energy", "qd", qd);
+  double k = 0;
+  m.generated().kinetic_energy(q.data(), qd.data(), nullptr, m.parameters().data(), &k);
+  return k;
+}
+double potential_energy(const Model& m, ConstVectorRef q) {
+  check_input(m, "potential_energy", "q", q);
+  double u = 0;
+  m.generated().potential_energy(q.data(), nullptr, nullptr, m.parameters().data(), &u);
+  return u;
+}
+void points(const Model& m, ConstVectorRef q, RowMatrixRef out) {
+  check_input(m, "points", "q", q);
+  check_out("points", out, m.generated().npoints, 3);
+  m.generated().points(q.data(), nullptr, nullptr, m.parameters().data(), out.data());
+}
+void frames(const Model& m, ConstVectorRef q, RowMatrixRef out) {
+  check_input(m, "frames", "q", q);
+  check_out("frames", out, m.generated().nframes, 12);
+  m.generated().frames(q.data(), nullptr, nullptr, m.parameters().data(), out.data());
+}
+void derived(const Model& m, ConstVectorRef q, VectorRef out) {
+  check_input(m, "derived", "q", q);
+  check_size("derived", "output", out.size(), m.generated().nderived);
+  m.generated().derived(q.data(), nullptr, nullptr, m.parameters().data(), out.data());
+}
+void derived_rates(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out) {
+  check_input(m, "derived_rates", "q", q);
+  check_input(m, "derived_rates", "qd", qd);
+  check_size("derived_rates", "output", out.size(), m.generated().nderived);
+  m.generated().derived_rates(q.data(), qd.data(), nullptr, m.parameters().data(), out.data());
+}
+
+Eigen::VectorXd constraints(const Model& m, ConstVectorRef q) {
+  Eigen::VectorXd r(m.nc());
+  constraints(m, q, r);
+  return r;
+}
+RowMatrix constraint_jacobian(const Model& m, ConstVectorRef q) {
+  RowMatrix r(m.nc(), m.nq());
+  constraint_jacobian(m, q, r);
+  return r;
+}
+Eigen::VectorXd constraint_bias(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
+  Eigen::VectorXd r(m.nc());
+  constraint_bias(m, q, qd, r);
+  return r;
+}
+RowMatrix mass_matrix(const Model& m, ConstVectorRef q) {
+  RowMatrix r(m.nq(), m.nq());
+  mass_matrix(m, q, r);
+  return r;
+}
+Eigen::VectorXd velocity_product(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
+  Eigen::VectorXd r(m.nq());
+  velocity_product(m, q, qd, r);
+  return r;
+}
+Eigen::VectorXd gravity(const Model& m, ConstVectorRef q) {
+  Eigen::VectorXd r(m.nq());
+  gravity(m, q, r);
+  return r;
+}
+Eigen::VectorXd inverse_dynamics_residual(const Model& m, ConstVectorRef q, ConstVectorRef qd, ConstVectorRef qdd) {
+  Eigen::VectorXd r(m.nq());
+  inverse_dynamics_residual(m, q, qd, qdd, r);
+  return r;
+}
+RowMatrix points(const Model& m, ConstVectorRef q) {
+  RowMatrix r(m.generated().npoints, 3);
+  points(m, q, r);
+  return r;
+}
+RowMatrix frames(const Model& m, ConstVectorRef q) {
+  RowMatrix r(m.generated().nframes, 12);
+  frames(m, q, r);
+  return r;
+}
+Eigen::VectorXd derived(const Model& m, ConstVectorRef q) {
+  Eigen::VectorXd r(m.generated().nderived);
+  derived(m, q, r);
+  return r;
+}
+Eigen::VectorXd derived_rates(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
+  Eigen::VectorXd r(m.generated().nderived);
+  derived_rates(m, q, qd, r);
+  return r;
+}
+
+}  // namespace hybridyn

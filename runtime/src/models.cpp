@@ -1,0 +1,9 @@
+#include "hybridyn/models.hpp"
+
+#include "3prs_rrp/model.hpp"
+#include "fourbar/model.hpp"
+
+namespace hybridyn::models {
+const GeneratedModel& prs3_rrp() { return hybridyn_3prs_rrp::model; }
+const GeneratedModel& fourbar() { return hybridyn_fourbar::model; }
+}  // namespace hybridyn::models

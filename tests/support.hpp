@@ -1,0 +1,70 @@
+// Test helpers: models under test, fixed (not random) states, finite
+// differences, and a matrix comparison that prints both sides.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <functional>
+#include <string>
+
+#include "hybridyn/generated_terms.hpp"
+#include "hybridyn/models.hpp"
+
+namespace hybridyn::test {
+
+struct ModelCase {
+  std::string name;
+  const GeneratedModel* generated;
+  std::string yaml;  // path of its model file
+};
+
+inline void PrintTo(const ModelCase& c, std::ostream* os) { *os << c.name; }
+
+inline std::vector<ModelCase> model_cases() {
+  return {{"prs3_rrp", &models::prs3_rrp(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/3prs_rrp.yaml"},
+          {"fourbar", &models::fourbar(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/fourbar.yaml"}};
+}
+
+inline Eigen::VectorXd reference(const Model& m) {
+  return Eigen::Map<const Eigen::VectorXd>(m.generated().reference_pose, m.nq());
+}
+
+// A deterministic state near the reference pose; `s` picks one of a family.
+inline Eigen::VectorXd wiggle(const Eigen::VectorXd& base, int s, double amp) {
+  Eigen::VectorXd q = base;
+  for (int i = 0; i < q.size(); ++i) q[i] += amp * std::sin(1.7 * i + 2.3 * s + 0.4);
+  return q;
+}
+
+// Brings q onto the constraints by Gauss-Newton with minimum-norm steps.
+inline Eigen::VectorXd assemble(const Model& m, Eigen::VectorXd q) {
+  for (int it = 0; it < 50; ++it) {
+    Eigen::VectorXd g = constraints(m, q);
+    if (g.norm() < 1e-15) break;
+    RowMatrix J = constraint_jacobian(m, q);
+    q -= J.completeOrthogonalDecomposition().solve(g);
+  }
+  return q;
+}
+
+// Central difference of f at x along direction v, fourth order.
+inline Eigen::VectorXd directional(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f,
+                                   const Eigen::VectorXd& x, const Eigen::VectorXd& v, double h) {
+  return (-f(x + 2 * h * v) + 8 * f(x + h * v) - 8 * f(x - h * v) + f(x - 2 * h * v)) / (12 * h);
+}
+
+// |a - b| <= tol * max(1, |b|_max) entrywise, printing both on failure.
+inline ::testing::AssertionResult near(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double tol) {
+  if (a.rows() != b.rows() || a.cols() != b.cols())
+    return ::testing::AssertionFailure() << "sizes differ: " << a.rows() << "x" << a.cols() << " vs " << b.rows()
+                                         << "x" << b.cols();
+  const double scale = std::max(1.0, b.cwiseAbs().maxCoeff());
+  const double err = (a - b).cwiseAbs().maxCoeff();
+  if (err <= tol * scale) return ::testing::AssertionSuccess();
+  Eigen::IOFormat f(8, 0, " ", "\n", "  [", "]");
+  return ::testing::AssertionFailure() << "max difference " << err << " > " << tol << " * " << scale << "\n got:\n"
+                                       << a.format(f) << "\n expected:\n" << b.format(f);
+}
+
+}  // namespace hybridyn::test

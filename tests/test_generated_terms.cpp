@@ -1,0 +1,210 @@
+// Every generated function of every shipped model against an independent
+// numeric computation: plain Eigen DH products from the model file's rows,
+// finite differences, and the Euler-Lagrange equations by differences.
+#include <cmath>
+#include <map>
+
+#include "derive.hpp"
+#include "model.hpp"
+#include "support.hpp"
+
+namespace hybridyn::test {
+namespace {
+
+class GeneratedTerms : public ::testing::TestWithParam<ModelCase> {
+ protected:
+  Model m{*GetParam().generated};
+  Eigen::VectorXd q0 = reference(m);
+  std::vector<Eigen::VectorXd> states() {
+    return {q0, wiggle(q0, 1, 0.05), wiggle(q0, 2, 0.1), assemble(m, wiggle(q0, 3, 0.08))};
+  }
+  Eigen::VectorXd rates(int s) { return wiggle(Eigen::VectorXd::Zero(m.nq()), s, 0.7); }
+};
+
+Eigen::Matrix4d elementary(gen::Transform::Kind k, double a) {
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  const double c = std::cos(a), s = std::sin(a);
+  using K = gen::Transform::Kind;
+  switch (k) {
+    case K::RotX: T.block<3, 3>(0, 0) << 1, 0, 0, 0, c, -s, 0, s, c; break;
+    case K::RotY: T.block<3, 3>(0, 0) << c, 0, s, 0, 1, 0, -s, 0, c; break;
+    case K::RotZ: T.block<3, 3>(0, 0) << c, -s, 0, s, c, 0, 0, 0, 1; break;
+    case K::TransX: T(0, 3) = a; break;
+    case K::TransY: T(1, 3) = a; break;
+    case K::TransZ: T(2, 3) = a; break;
+  }
+  return T;
+}
+
+// Craig's modified DH transform written out (paper eq. 4).
+Eigen::Matrix4d craig(double alpha, double a, double theta, double d) {
+  const double ct = std::cos(theta), st = std::sin(theta), ca = std::cos(alpha), sa = std::sin(alpha);
+  Eigen::Matrix4d T;
+  T << ct, -st, 0, a, st * ca, ct * ca, -sa, -d * sa, st * sa, ct * sa, ca, d * ca, 0, 0, 0, 1;
+  return T;
+}
+
+TEST_P(GeneratedTerms, FramesMatchPlainDhProducts) {
+  gen::Model file = gen::load_model(GetParam().yaml);
+  gen::Evaluator eval(file);
+  ASSERT_EQ(static_cast<int>(file.frames.size()), m.generated().nframes);
+  for (const auto& q : states()) {
+    std::vector<double> qv(q.data(), q.data() + q.size());
+    std::map<std::string, Eigen::Matrix4d> T;
+    T["world"] = Eigen::Matrix4d::Identity();
+    RowMatrix F = frames(m, q);
+    for (std::size_t k = 0; k < file.frames.size(); ++k) {
+      const auto& f = file.frames[k];
+      Eigen::Matrix4d local = Eigen::Matrix4d::Identity();
+      if (f.from_dh) {
+        local = craig(eval(f.dh_alpha, qv), eval(f.dh_a, qv), eval(f.dh_theta, qv), eval(f.dh_d, qv));
+      } else {
+        for (const auto& op : f.ops) local = local * elementary(op.kind, eval(op.amount, qv));
+      }
+      T[f.name] = T.at(f.parent) * local;
+      Eigen::Matrix4d got = Eigen::Matrix4d::Identity();
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) got(i, j) = F(k, 3 * i + j);
+        got(i, 3) = F(k, 9 + i);
+      }
+      EXPECT_TRUE(near(got, T[f.name], 1e-13)) << "frame " << f.name;
+    }
+    // Points: their frame's pose applied to their coordinates in it.
+    RowMatrix P = points(m, q);
+    for (std::size_t k = 0; k < file.points.size(); ++k) {
+      const auto& p = file.points[k];
+      Eigen::Vector4d at(eval(p.at[0], qv), eval(p.at[1], qv), eval(p.at[2], qv), 1.0);
+      Eigen::Vector3d want = (T.at(p.frame) * at).head<3>();
+      EXPECT_TRUE(near(P.row(k).transpose(), want, 1e-13)) << "point " << p.name;
+    }
+  }
+}
+
+TEST_P(GeneratedTerms, ConstraintJacobianMatchesCentralDifferences) {
+  for (const auto& q : states()) {
+    RowMatrix J = constraint_jacobian(m, q);
+    RowMatrix fd(m.nc(), m.nq());
+    for (int j = 0; j < m.nq(); ++j)
+      fd.col(j) = directional([&](const Eigen::VectorXd& x) { return constraints(m, x); }, q,
+                              Eigen::VectorXd::Unit(m.nq(), j), 1e-4);
+    EXPECT_TRUE(near(J, fd, 1e-9));
+  }
+}
+
+TEST_P(GeneratedTerms, ConstraintBiasMatchesDifferencesOfJacobianAlongRates) {
+  for (int s = 0; s < 3; ++s) {
+    Eigen::VectorXd q = states()[s], qd = rates(s);
+    Eigen::VectorXd bias = constraint_bias(m, q, qd);
+    Eigen::VectorXd fd = directional(
+        [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return constraint_jacobian(m, x) * qd; }, q, qd, 1e-4);
+    EXPECT_TRUE(near(bias, fd, 1e-8));
+  }
+}
+
+TEST_P(GeneratedTerms, MassMatrixIsSymmetricPositiveDefiniteHessianOfKineticEnergy) {
+  for (int s = 0; s < 3; ++s) {
+    Eigen::VectorXd q = states()[s], qd = rates(s);
+    RowMatrix M = mass_matrix(m, q);
+    EXPECT_TRUE(near(M, M.transpose(), 0.0));
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(M);
+    // At the 3PRS-RRP reference pose (theta14 = 0) every arm mass lies on the
+    // theta13 axis and the model gives them no axial inertia: M is only
+    // semi-definite there. Away from it, definite.
+    if (s == 0) EXPECT_GE(es.eigenvalues().minCoeff(), -1e-12 * es.eigenvalues().maxCoeff());
+    else EXPECT_GT(es.eigenvalues().minCoeff(), 1e-9 * es.eigenvalues().maxCoeff()) << "state " << s;
+    // K is quadratic in qd: a central second difference is exact up to rounding.
+    const double h = 1e-2;
+    RowMatrix H(m.nq(), m.nq());
+    auto K = [&](const Eigen::VectorXd& v) { return kinetic_energy(m, q, v); };
+    for (int i = 0; i < m.nq(); ++i)
+      for (int j = 0; j < m.nq(); ++j) {
+        Eigen::VectorXd ei = h * Eigen::VectorXd::Unit(m.nq(), i), ej = h * Eigen::VectorXd::Unit(m.nq(), j);
+        H(i, j) = (K(qd + ei + ej) - K(qd + ei - ej) - K(qd - ei + ej) + K(qd - ei - ej)) / (4 * h * h);
+      }
+    EXPECT_TRUE(near(M, H, 1e-9));
+    EXPECT_NEAR(K(qd), 0.5 * qd.dot(M * qd), 1e-12 * std::max(1.0, K(qd)));
+  }
+}
+
+TEST_P(GeneratedTerms, GravityIsGradientOfPotentialEnergy) {
+  for (const auto& q : states()) {
+    Eigen::VectorXd fd(m.nq());
+    for (int j = 0; j < m.nq(); ++j)
+      fd[j] = directional(
+          [&](const Eigen::VectorXd& x) { return Eigen::VectorXd::Constant(1, potential_energy(m, x)); }, q,
+          Eigen::VectorXd::Unit(m.nq(), j), 1e-4)[0];
+    EXPECT_TRUE(near(gravity(m, q), fd, 1e-9));
+  }
+}
+
+// tau = d/dt dK/dqd - dK/dq + dU/dq along a smooth path, every term by
+// differences of the generated energies only.
+TEST_P(GeneratedTerms, InverseDynamicsMatchesEulerLagrangeByDifferences) {
+  const int n = m.nq();
+  Eigen::VectorXd amp = wiggle(Eigen::VectorXd::Zero(n), 5, 0.2), w(n), ph(n);
+  for (int i = 0; i < n; ++i) {
+    w[i] = 0.8 + 0.3 * i;
+    ph[i] = 0.5 * i;
+  }
+  auto path = [&](double t, int order) {
+    Eigen::VectorXd r(n);
+    for (int i = 0; i < n; ++i) {
+      double a = w[i] * t + ph[i];
+      r[i] = order == 0 ? q0[i] + amp[i] * std::sin(a)
+             : order == 1 ? amp[i] * w[i] * std::cos(a)
+                          : -amp[i] * w[i] * w[i] * std::sin(a);
+    }
+    return r;
+  };
+  // dK/dqd: K is quadratic in qd, so a central difference is exact.
+  auto momentum = [&](double t) {
+    Eigen::VectorXd q = path(t, 0), qd = path(t, 1), p(n);
+    for (int j = 0; j < n; ++j) {
+      Eigen::VectorXd e = 1e-3 * Eigen::VectorXd::Unit(n, j);
+      p[j] = (kinetic_energy(m, q, qd + e) - kinetic_energy(m, q, qd - e)) / 2e-3;
+    }
+    return p;
+  };
+  for (double t : {0.0, 0.7, 1.9}) {
+    Eigen::VectorXd q = path(t, 0), qd = path(t, 1), qdd = path(t, 2);
+    const double h = 1e-3;
+    Eigen::VectorXd dp = (-momentum(t + 2 * h) + 8 * momentum(t + h) - 8 * momentum(t - h) + momentum(t - 2 * h)) / (12 * h);
+    Eigen::VectorXd dL(n);
+    for (int j = 0; j < n; ++j)
+      dL[j] = directional(
+          [&](const Eigen::VectorXd& x) {
+            return Eigen::VectorXd::Constant(1, kinetic_energy(m, x, qd) - potential_energy(m, x));
+          },
+          q, Eigen::VectorXd::Unit(n, j), 1e-4)[0];
+    Eigen::VectorXd tau_fd = dp - dL;
+    Eigen::VectorXd tau = inverse_dynamics_residual(m, q, qd, qdd);
+    EXPECT_TRUE(near(tau, tau_fd, 1e-7)) << "t = " << t;
+    // The separately generated pieces add up to the directly generated residual.
+    Eigen::VectorXd parts = mass_matrix(m, q) * qdd + velocity_product(m, q, qd) + gravity(m, q);
+    EXPECT_TRUE(near(tau, parts, 1e-12)) << "t = " << t;
+    // h is what tau needs besides M qdd and g: checked against differences too.
+    Eigen::VectorXd h_fd = tau_fd - mass_matrix(m, q) * qdd - gravity(m, q);
+    EXPECT_TRUE(near(velocity_product(m, q, qd), h_fd, 1e-7)) << "t = " << t;
+  }
+}
+
+TEST_P(GeneratedTerms, DerivedRatesMatchDifferencesOfDerivedAngles) {
+  if (m.generated().nderived == 0) GTEST_SKIP() << "model has no derived angles";
+  for (int s = 0; s < 3; ++s) {
+    Eigen::VectorXd q = states()[s], qd = rates(s);
+    Eigen::VectorXd fd = directional([&](const Eigen::VectorXd& x) { return derived(m, x); }, q, qd, 1e-5);
+    EXPECT_TRUE(near(derived_rates(m, q, qd), fd, 1e-8));
+  }
+}
+
+TEST_P(GeneratedTerms, ReferencePoseIsAssembledAndRegular) {
+  EXPECT_LT(constraints(m, q0).norm(), 1e-12);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(constraint_jacobian(m, q0));
+  EXPECT_GT(svd.singularValues().minCoeff(), 1e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedModels, GeneratedTerms, ::testing::ValuesIn(model_cases()),
+                         [](const auto& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace hybridyn::test

@@ -1,0 +1,114 @@
+// The generator itself: it refuses inconsistent models with a clear message,
+// it is deterministic, and CSE does what it says.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "derive.hpp"
+#include "emit.hpp"
+#include "model.hpp"
+
+namespace hybridyn::gen {
+namespace {
+
+std::string fourbar_text() {
+  std::ifstream in(std::string(HYBRIDYN_SOURCE_DIR) + "/models/fourbar.yaml");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string replace(std::string s, const std::string& a, const std::string& b) {
+  auto i = s.find(a);
+  EXPECT_NE(i, std::string::npos) << "test setup: '" << a << "' not in the model";
+  if (i != std::string::npos) s.replace(i, a.size(), b);
+  return s;
+}
+
+// Runs the whole pipeline and returns the error message ("" when none).
+std::string error_of(const std::string& text) {
+  try {
+    Model m = parse_model(text, "broken.yaml");
+    Derivation d = derive(m, Options{});
+    emit(d);
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Generator, RefusesAModelWhoseMobilityDisagreesWithGruebler) {
+  std::string e = error_of(replace(fourbar_text(), "components: [x, y]", "components: [x]"));
+  EXPECT_NE(e.find("mobility mismatch"), std::string::npos) << e;
+  EXPECT_NE(e.find("Gruebler"), std::string::npos) << e;
+}
+
+TEST(Generator, RefusesRedundantConstraints) {
+  std::ifstream in(std::string(HYBRIDYN_SOURCE_DIR) + "/models/3prs_rrp.yaml");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  std::string text = replace(ss.str(), "\nconstraints:\n", "\nconstraints:\n  - {name: again, distance: {between: [B1, C1], value: a6}}\n");
+  std::string e = error_of(text);
+  EXPECT_NE(e.find("not independent"), std::string::npos) << e;
+}
+
+TEST(Generator, ErrorsNameTheFileLineKeyAndWhatWasExpected) {
+  struct Case {
+    std::string from, to, expect;
+  };
+  const std::vector<Case> cases = {
+      {"mass: m2,", "mass: -m2,", "expected a mass >= 0 for body 'coupler_link'"},
+      {"mass: m2,", "mass: m2 + nosuch,", "cannot read the expression 'm2 + nosuch'"},
+      {"inertia: {diag: [0, m1*l1^2/12, m1*l1^2/12]}", "inertia: {matrix: [[1, 2, 0], [0, 1, 0], [0, 0, 1]]}",
+       "is not symmetric"},
+      {"inertia: {diag: [0, m1*l1^2/12, m1*l1^2/12]}", "inertia: {diag: [1, 1, -1]}", "not positive semi-definite"},
+      {"l0: {value: 0.3,", "l0: {value: .nan,", "expected a finite number"},
+      {"reference: 1.40}", "reference: 1.40, colour: red}", "unknown key 'colour'"},
+      {"frame: rocker, at:", "frame: rocket, at:", "unknown frame 'rocket'"},
+      {"joints: {R: 4}", "joints: {R: four}", "expected a number, got 'four'"},
+      {"mass: m3,", "mass: [m3],", "expected a scalar, got a list"},
+      {"l2: {value: 0.35,", "l2: {value: 0.35 0.4,", "expected a number"},
+  };
+  for (const auto& c : cases) {
+    std::string e = error_of(replace(fourbar_text(), c.from, c.to));
+    EXPECT_NE(e.find(c.expect), std::string::npos) << "for '" << c.to << "' got: " << e;
+    EXPECT_EQ(e.rfind("broken.yaml:", 0), 0u) << e;
+  }
+  EXPECT_NE(error_of("").find("empty file"), std::string::npos);
+  EXPECT_NE(error_of("format: [unclosed").find("YAML syntax error"), std::string::npos);
+  EXPECT_NE(error_of(std::string("\0\1\2binary", 9)).find("binary"), std::string::npos);
+  std::string e = error_of(replace(fourbar_text(), "mass: m2,", "mass: -m2,"));
+  EXPECT_NE(e.find("bodies[1].mass"), std::string::npos) << e;
+  EXPECT_NE(e.find("broken.yaml:29:"), std::string::npos) << e;
+}
+
+TEST(Generator, IsDeterministicAndSharesSubexpressions) {
+  Model m = load_model(std::string(HYBRIDYN_SOURCE_DIR) + "/models/3prs_rrp.yaml");
+  Derivation a = derive(m, Options{}), b = derive(m, Options{});
+  EXPECT_EQ(emit(a), emit(b));
+  for (const auto& f : a.functions) {
+    EXPECT_LE(f.ops_after_cse, f.ops_before_cse) << f.name;
+    if (f.name == "mass_matrix" || f.name == "inverse_dynamics") EXPECT_LT(f.ops_after_cse * 10, f.ops_before_cse) << f.name;
+  }
+}
+
+TEST(Generator, BakedParametersGiveTheSameNumbers) {
+  Model m = load_model(std::string(HYBRIDYN_SOURCE_DIR) + "/models/fourbar.yaml");
+  Options baked;
+  baked.bake_parameters = true;
+  Derivation a = derive(m, Options{}), b = derive(m, baked);
+  FileSet fb = emit(b);
+  EXPECT_EQ(fb.at("fourbar/mass_matrix.cpp").find("p["), std::string::npos);
+  std::vector<double> q = {1.2, -0.9, 1.5}, qd = {0.3, -0.2, 0.5}, qdd = {1, 2, 3}, p;
+  for (const auto& par : m.parameters) p.push_back(par.value);
+  auto ta = a.tape->evaluate(q, qd, qdd, p), tb = b.tape->evaluate(q, qd, qdd, p);
+  for (std::size_t f = 0; f < a.functions.size(); ++f)
+    for (std::size_t i = 0; i < a.functions[f].outputs.size(); ++i)
+      EXPECT_NEAR(a.tape->eval(a.functions[f].outputs[i], ta, q, qd, qdd, p),
+                  b.tape->eval(b.functions[f].outputs[i], tb, q, qd, qdd, p), 1e-12)
+          << a.functions[f].name << "[" << i << "]";
+}
+
+}  // namespace
+}  // namespace hybridyn::gen
