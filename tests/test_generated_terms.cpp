@@ -111,7 +111,12 @@ TEST_P(GeneratedTerms, MassMatrixIsSymmetricPositiveDefiniteHessianOfKineticEner
     // theta13 axis and the model gives them no axial inertia: M is only
     // semi-definite there. Away from it, definite.
     if (s == 0) EXPECT_GE(es.eigenvalues().minCoeff(), -1e-12 * es.eigenvalues().maxCoeff());
-    else EXPECT_GT(es.eigenvalues().minCoeff(), 1e-9 * es.eigenvalues().maxCoeff()) << "state " << s;
+    // (Definite but nearly singular for small theta14: the arm's point masses
+    // are then close to that axis, an inertia of order m5 (G5 theta14)^2.)
+    else {
+      EXPECT_GT(es.eigenvalues().minCoeff(), 0.0) << "state " << s;
+      EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(M).info(), Eigen::Success) << "state " << s;
+    }
     // K is quadratic in qd: a central second difference is exact up to rounding.
     const double h = 1e-2;
     RowMatrix H(m.nq(), m.nq());
