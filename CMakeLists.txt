@@ -26,7 +26,8 @@ add_compile_options(-Wall -Wextra)
 set(HYBRIDYN_MODELS 3prs_rrp fourbar)
 set(HYBRIDYN_GENERATED_FUNCTIONS
     constraints constraint_jacobian constraint_bias mass_matrix velocity_product gravity
-    inverse_dynamics kinetic_energy potential_energy points frames derived derived_rates)
+    inverse_dynamics kinetic_energy potential_energy points frames derived derived_rates
+    frame_jacobians frame_biases)
 
 set(HYBRIDYN_HAVE_GENERATOR OFF)
 if(GINAC_FOUND AND OpenSSL_FOUND)
@@ -50,7 +51,7 @@ function(hybridyn_model_library name)
     add_custom_command(
       OUTPUT ${stamp}
       BYPRODUCTS ${srcs} ${dir}/model.hpp ${CMAKE_CURRENT_SOURCE_DIR}/generated/hybridyn_generated_model.hpp
-      COMMAND hybridyn-gen ${CMAKE_CURRENT_SOURCE_DIR}/models/${name}.yaml --out ${CMAKE_CURRENT_SOURCE_DIR}/generated
+      COMMAND hybridyn-gen ${CMAKE_CURRENT_SOURCE_DIR}/models/${name}.yaml --out ${CMAKE_CURRENT_SOURCE_DIR}/generated --quiet
       COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
       DEPENDS hybridyn-gen ${CMAKE_CURRENT_SOURCE_DIR}/models/${name}.yaml
       COMMENT "hybridyn-gen: deriving models/${name}.yaml into generated/${name}"

@@ -12,7 +12,7 @@ struct GeneratedModel {
   const char* model_sha256;
   const char* generator_version;
   bool parameters_baked;
-  int nq, nc, np, nu, npoints, nframes, nderived;
+  int nq, nc, np, nu, npoints, nframes, nderived, njacobians;
   const char* const* coordinate_names;
   const char* const* coordinate_units;
   const int* actuated_coordinates;
@@ -25,6 +25,9 @@ struct GeneratedModel {
   const char* const* point_names;
   const char* const* frame_names;
   const char* const* derived_names;
+  const char* const* jacobian_frames;
+  const bool* loop_coordinates;
+  const bool* constraint_dependence;  // nc x nq
   GeneratedFunction constraints;
   GeneratedFunction constraint_jacobian;
   GeneratedFunction constraint_bias;
@@ -38,6 +41,8 @@ struct GeneratedModel {
   GeneratedFunction frames;
   GeneratedFunction derived;
   GeneratedFunction derived_rates;
+  GeneratedFunction frame_jacobians;
+  GeneratedFunction frame_biases;
 };
 
 }  // namespace hybridyn

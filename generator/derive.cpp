@@ -247,6 +247,42 @@ class Deriver {
       for (std::size_t i = 0; i < m_.derived.size(); ++i) f.outputs.push_back(tape_->dt(derived(static_cast<int>(i)), false));
     });
 
+    const int nj = static_cast<int>(m_.jacobian_frames.size());
+    timed(Function{"frame_jacobians", "World Jacobians of the model's Jacobian frames, (nj*6) x nq, row-major: rows 6k..6k+2 angular velocity, 6k+3..6k+5 velocity of the origin, of frame k, in world." + std::string(q_deps_only), 6 * nj, nq_}, [&](Function& f) {
+      for (const auto& name : m_.jacobian_frames) {
+        const FrameState& s = frame(name, m_.mobility.where);
+        std::vector<V3> w(nq_);
+        for (int j = 0; j < nq_; ++j)
+          for (int i = 0; i < 3; ++i)
+            w[j][i] = tape_->intern(s.R[i][0] * s.Jb[j][0] + s.R[i][1] * s.Jb[j][1] + s.R[i][2] * s.Jb[j][2]);
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < nq_; ++j) f.outputs.push_back(w[j][i]);
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < nq_; ++j) f.outputs.push_back(tape_->partial(s.p[i], j));
+      }
+    });
+    timed(Function{"frame_biases", "Acceleration biases Jdot qd of the Jacobian frames, nj x 6: angular then linear, world. Reads q, qd.", nj, 6}, [&](Function& f) {
+      for (const auto& name : m_.jacobian_frames) {
+        const FrameState& s = frame(name, m_.mobility.where);
+        for (int i = 0; i < 3; ++i) {
+          ex w = 0;
+          for (int j = 0; j < nq_; ++j)
+            w += tape_->intern(s.R[i][0] * s.Jb[j][0] + s.R[i][1] * s.Jb[j][1] + s.R[i][2] * s.Jb[j][2]) * tape_->qd(j);
+          f.outputs.push_back(tape_->dt(w, false));
+        }
+        for (int i = 0; i < 3; ++i) f.outputs.push_back(tape_->dt(tape_->dt(s.p[i], false), false));
+      }
+    });
+    {
+      Tape::Deps d;
+      for (const ex& g : gamma) {
+        Tape::Deps di = tape_->deps(g);
+        for (int j = 0; j < nq_; ++j) out.constraint_dependence.push_back(di.test(j));
+        d |= di;
+      }
+      for (int i = 0; i < nq_; ++i) out.loop_coordinates.push_back(d.test(i));
+    }
+
     for (auto& f : out.functions) {
       for (const auto& o : f.outputs) {
         f.ops_before_cse += tape_->tree_ops(o);

@@ -44,6 +44,8 @@ struct Derivation {
   std::vector<Function> functions;
   MobilityReport mobility;
   std::vector<std::string> frame_names, point_names, derived_names;
+  std::vector<bool> loop_coordinates;      // the constraints depend on q_i
+  std::vector<bool> constraint_dependence;  // nc x nq: Gamma_i depends on q_j
   double seconds = 0;
 };
 

@@ -237,7 +237,8 @@ std::string header(const Derivation& d) {
   os << "inline constexpr int nu = " << act.size() << ";  // actuated coordinates\n";
   os << "inline constexpr int npoints = " << d.point_names.size() << ";\n";
   os << "inline constexpr int nframes = " << d.frame_names.size() << ";\n";
-  os << "inline constexpr int nderived = " << d.derived_names.size() << ";\n\n";
+  os << "inline constexpr int nderived = " << d.derived_names.size() << ";\n";
+  os << "inline constexpr int njacobians = " << m.jacobian_frames.size() << ";  // frames with generated Jacobians\n\n";
   os << array("const char*", "coordinate_names", cn, q, "nullptr");
   os << array("const char*", "coordinate_units", cu, q, "nullptr");
   os << "// Indices into q of the actuated coordinates, and the effort acting on each.\n";
@@ -253,6 +254,13 @@ std::string header(const Derivation& d) {
   os << array("const char*", "point_names", d.point_names, q, "nullptr");
   os << array("const char*", "frame_names", d.frame_names, q, "nullptr");
   os << array("const char*", "derived_names", d.derived_names, q, "nullptr");
+  os << array("const char*", "jacobian_frames", m.jacobian_frames, q, "nullptr");
+  os << "// Whether the constraints depend on each coordinate (the closed loops' coordinates).\n";
+  std::vector<int> loop(d.loop_coordinates.begin(), d.loop_coordinates.end());
+  os << array("bool", "loop_coordinates", loop, [](int b) { return std::string(b ? "true" : "false"); }, "false");
+  os << "// Whether constraint i depends on coordinate j, nc x nq row-major.\n";
+  std::vector<int> dep(d.constraint_dependence.begin(), d.constraint_dependence.end());
+  os << array("bool", "constraint_dependence", dep, [](int b) { return std::string(b ? "true" : "false"); }, "false");
   os << "\n";
   for (const auto& f : d.functions) {
     os << "// " << f.doc << "\n// out: " << f.rows << " x " << f.cols << ".\n";
@@ -268,10 +276,10 @@ std::string descriptor(const Derivation& d) {
   os << stamp(d) << "#include \"model.hpp\"\n\nnamespace " << ns(d) << " {\n\n";
   os << "const hybridyn::GeneratedModel model = {\n"
      << "    model_name, model_file, model_sha256, " << quoted(HYBRIDYN_GEN_VERSION) << ", parameters_baked,\n"
-     << "    nq, nc, np, nu, npoints, nframes, nderived,\n"
+     << "    nq, nc, np, nu, npoints, nframes, nderived, njacobians,\n"
      << "    coordinate_names, coordinate_units, actuated_coordinates, effort_names,\n"
      << "    parameter_names, parameter_units, parameter_defaults, reference_pose,\n"
-     << "    constraint_names, point_names, frame_names, derived_names,\n   ";
+     << "    constraint_names, point_names, frame_names, derived_names, jacobian_frames, loop_coordinates,\n    constraint_dependence,\n   ";
   for (const auto& f : d.functions) os << " " << f.name << ",";
   os << "\n};\n\n}  // namespace " << ns(d) << "\n";
   return os.str();
@@ -287,13 +295,15 @@ std::string abi_header(const Derivation& d) {
      << "struct GeneratedModel {\n"
      << "  const char* name;\n  const char* model_file;\n  const char* model_sha256;\n  const char* generator_version;\n"
      << "  bool parameters_baked;\n"
-     << "  int nq, nc, np, nu, npoints, nframes, nderived;\n"
+     << "  int nq, nc, np, nu, npoints, nframes, nderived, njacobians;\n"
      << "  const char* const* coordinate_names;\n  const char* const* coordinate_units;\n"
      << "  const int* actuated_coordinates;\n  const char* const* effort_names;\n"
      << "  const char* const* parameter_names;\n  const char* const* parameter_units;\n"
      << "  const double* parameter_defaults;\n  const double* reference_pose;\n"
      << "  const char* const* constraint_names;\n  const char* const* point_names;\n"
-     << "  const char* const* frame_names;\n  const char* const* derived_names;\n";
+     << "  const char* const* frame_names;\n  const char* const* derived_names;\n"
+     << "  const char* const* jacobian_frames;\n  const bool* loop_coordinates;\n"
+     << "  const bool* constraint_dependence;  // nc x nq\n";
   for (const auto& f : d.functions) os << "  GeneratedFunction " << f.name << ";\n";
   os << "};\n\n}  // namespace hybridyn\n";
   return os.str();

@@ -311,7 +311,7 @@ Model parse_model(const std::string& text, const std::string& file) {
     throw ModelError(Location{file, -1, -1, ""}, "expected a model (a YAML mapping), got an empty file");
   require_map(root, c,
               {"format", "name", "title", "source", "parameters", "gravity", "coordinates", "frames", "points",
-               "derived", "bodies", "constraints", "mobility"},
+               "derived", "bodies", "constraints", "mobility", "outputs"},
               {"format", "name", "parameters", "coordinates", "frames", "bodies", "constraints", "mobility"});
   {
     std::string f = scalar(root["format"], child(c, "format"));
@@ -595,6 +595,21 @@ Model parse_model(const std::string& text, const std::string& file) {
       j.count = integer(kv.second, child(cj, j.type));
       if (j.count < 0) fail(kv.second, child(cj, j.type), "expected a count >= 0");
       m.mobility.joints.push_back(j);
+    }
+  }
+  if (root["outputs"]) {
+    const YAML::Node o = root["outputs"];
+    Ctx co = child(c, "outputs");
+    require_map(o, co, {"jacobians"}, {});
+    if (o["jacobians"]) {
+      const YAML::Node j = o["jacobians"];
+      Ctx cj = child(co, "jacobians");
+      if (!j.IsSequence()) fail(j, cj, "expected a list of frame names");
+      for (std::size_t i = 0; i < j.size(); ++i) {
+        std::string f = name_of(j[i], child(cj, i));
+        need_frame(f, j[i], child(cj, i));
+        m.jacobian_frames.push_back(f);
+      }
     }
   }
   if (m.constraint_count() >= static_cast<int>(m.coordinates.size()))

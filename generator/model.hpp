@@ -166,6 +166,9 @@ struct Model {
   std::vector<Body> bodies;
   std::vector<Constraint> constraints;
   Mobility mobility;
+  // Frames whose world Jacobian (angular, then linear velocity of the origin)
+  // and acceleration bias the runtime needs (a tool, the platform).
+  std::vector<std::string> jacobian_frames;
 
   int constraint_count() const;
   const Frame* find_frame(const std::string& n) const;

@@ -131,6 +131,10 @@ constraints:
     do:
       - {name: "leg_plane{k}", point_on_plane: {point: "C{k}", frame: "leg{k}_1", normal: y}, paper: "eqs. 15-17 (equivalent to Gamma_4-6, eqs. 59-61)"}
 
+# World Jacobians generated for the tool (inverse kinematics, tool twist) and the platform.
+outputs:
+  jacobians: [tool, platform]
+
 # Paper eq. 1 for the whole hybrid: base, 3 sliders, 3 rods, platform, 3 arm links.
 mobility:
   space: 6

@@ -1,15 +1,16 @@
-// Generated from 3prs_rrp.yaml (sha256 679b76250e807243a321d3cbd16e26a3f6168b9bd292c965b21d607ba0a0b3d8) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp.yaml (sha256 65c1d503c3cc31cb54752f4343f6a45b3754050b2335668a9f3fb726691e8dad) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 #include "model.hpp"
 
 namespace hybridyn_3prs_rrp {
 
 const hybridyn::GeneratedModel model = {
     model_name, model_file, model_sha256, "0.1.0", parameters_baked,
-    nq, nc, np, nu, npoints, nframes, nderived,
+    nq, nc, np, nu, npoints, nframes, nderived, njacobians,
     coordinate_names, coordinate_units, actuated_coordinates, effort_names,
     parameter_names, parameter_units, parameter_defaults, reference_pose,
-    constraint_names, point_names, frame_names, derived_names,
-    constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, kinetic_energy, potential_energy, points, frames, derived, derived_rates,
+    constraint_names, point_names, frame_names, derived_names, jacobian_frames, loop_coordinates,
+    constraint_dependence,
+    constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, kinetic_energy, potential_energy, points, frames, derived, derived_rates, frame_jacobians, frame_biases,
 };
 
 }  // namespace hybridyn_3prs_rrp

@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp.yaml (sha256 679b76250e807243a321d3cbd16e26a3f6168b9bd292c965b21d607ba0a0b3d8) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp.yaml (sha256 65c1d503c3cc31cb54752f4343f6a45b3754050b2335668a9f3fb726691e8dad) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model '3prs_rrp' (3PRS-RRP hybrid robot (3PRS parallel platform carrying an RRP arm)).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
@@ -13,7 +13,7 @@ namespace hybridyn_3prs_rrp {
 
 inline constexpr const char* model_name = "3prs_rrp";
 inline constexpr const char* model_file = "3prs_rrp.yaml";
-inline constexpr const char* model_sha256 = "679b76250e807243a321d3cbd16e26a3f6168b9bd292c965b21d607ba0a0b3d8";
+inline constexpr const char* model_sha256 = "65c1d503c3cc31cb54752f4343f6a45b3754050b2335668a9f3fb726691e8dad";
 inline constexpr bool parameters_baked = false;
 inline constexpr int nq = 12;  // generalized coordinates
 inline constexpr int nc = 6;  // holonomic constraint equations
@@ -22,6 +22,7 @@ inline constexpr int nu = 6;  // actuated coordinates
 inline constexpr int npoints = 8;
 inline constexpr int nframes = 53;
 inline constexpr int nderived = 12;
+inline constexpr int njacobians = 2;  // frames with generated Jacobians
 
 inline constexpr const char* coordinate_names[] = {"d15", "d25", "d35", "alpha", "beta", "gamma", "qx", "qy", "qz", "theta13", "theta14", "s15"};
 inline constexpr const char* coordinate_units[] = {"m", "m", "m", "rad", "rad", "rad", "m", "m", "m", "rad", "rad", "m"};
@@ -38,6 +39,11 @@ inline constexpr const char* constraint_names[] = {"rod_length1", "rod_length2",
 inline constexpr const char* point_names[] = {"B1", "C1", "B2", "C2", "B3", "C3", "q", "e"};
 inline constexpr const char* frame_names[] = {"leg1_1", "leg1_2", "leg1_3", "leg1_4", "leg1_5", "leg1_6z", "leg1_6", "leg1_7z", "leg1_7", "leg1_8z", "leg1_8", "leg1_9z", "leg1_9", "leg1_10", "leg1_11", "leg1_12", "leg2_1", "leg2_2", "leg2_3", "leg2_4", "leg2_5", "leg2_6z", "leg2_6", "leg2_7z", "leg2_7", "leg2_8z", "leg2_8", "leg2_9z", "leg2_9", "leg2_10", "leg2_11", "leg2_12", "leg3_1", "leg3_2", "leg3_3", "leg3_4", "leg3_5", "leg3_6z", "leg3_6", "leg3_7z", "leg3_7", "leg3_8z", "leg3_8", "leg3_9z", "leg3_9", "leg3_10", "leg3_11", "leg3_12", "platform", "arm_13", "arm_14", "arm_15", "tool"};
 inline constexpr const char* derived_names[] = {"theta16", "theta17", "theta18", "theta19", "theta26", "theta27", "theta28", "theta29", "theta36", "theta37", "theta38", "theta39"};
+inline constexpr const char* jacobian_frames[] = {"tool", "platform"};
+// Whether the constraints depend on each coordinate (the closed loops' coordinates).
+inline constexpr bool loop_coordinates[] = {true, true, true, true, true, true, true, true, true, false, false, false};
+// Whether constraint i depends on coordinate j, nc x nq row-major.
+inline constexpr bool constraint_dependence[] = {true, false, false, true, true, true, true, true, true, false, false, false, false, true, false, true, true, true, true, true, true, false, false, false, false, false, true, true, true, true, true, true, true, false, false, false, false, false, false, false, true, true, false, true, false, false, false, false, false, false, false, true, true, true, true, true, false, false, false, false, false, false, false, true, true, true, true, true, false, false, false, false};
 
 // Holonomic constraints Gamma(q), zero on the assembled mechanism. out[i], i in constraint order. Reads q only (qd, qdd may be null).
 // out: 6 x 1.
@@ -78,6 +84,12 @@ void derived(const double* q, const double* qd, const double* qdd, const double*
 // Time derivatives of the derived angles, rad/s. out[k]. Reads q, qd.
 // out: 12 x 1.
 void derived_rates(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// World Jacobians of the model's Jacobian frames, (nj*6) x nq, row-major: rows 6k..6k+2 angular velocity, 6k+3..6k+5 velocity of the origin, of frame k, in world. Reads q only (qd, qdd may be null).
+// out: 12 x 12.
+void frame_jacobians(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Acceleration biases Jdot qd of the Jacobian frames, nj x 6: angular then linear, world. Reads q, qd.
+// out: 2 x 6.
+void frame_biases(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 
 // Everything above, for the runtime.
 extern const hybridyn::GeneratedModel model;

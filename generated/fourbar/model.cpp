@@ -5,11 +5,12 @@ namespace hybridyn_fourbar {
 
 const hybridyn::GeneratedModel model = {
     model_name, model_file, model_sha256, "0.1.0", parameters_baked,
-    nq, nc, np, nu, npoints, nframes, nderived,
+    nq, nc, np, nu, npoints, nframes, nderived, njacobians,
     coordinate_names, coordinate_units, actuated_coordinates, effort_names,
     parameter_names, parameter_units, parameter_defaults, reference_pose,
-    constraint_names, point_names, frame_names, derived_names,
-    constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, kinetic_energy, potential_energy, points, frames, derived, derived_rates,
+    constraint_names, point_names, frame_names, derived_names, jacobian_frames, loop_coordinates,
+    constraint_dependence,
+    constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, kinetic_energy, potential_energy, points, frames, derived, derived_rates, frame_jacobians, frame_biases,
 };
 
 }  // namespace hybridyn_fourbar

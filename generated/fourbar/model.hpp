@@ -22,6 +22,7 @@ inline constexpr int nu = 1;  // actuated coordinates
 inline constexpr int npoints = 2;
 inline constexpr int nframes = 3;
 inline constexpr int nderived = 0;
+inline constexpr int njacobians = 0;  // frames with generated Jacobians
 
 inline constexpr const char* coordinate_names[] = {"theta1", "theta2", "theta3"};
 inline constexpr const char* coordinate_units[] = {"rad", "rad", "rad"};
@@ -38,6 +39,11 @@ inline constexpr const char* constraint_names[] = {"loop_x", "loop_y"};
 inline constexpr const char* point_names[] = {"coupler_end", "rocker_end"};
 inline constexpr const char* frame_names[] = {"crank", "coupler", "rocker"};
 inline constexpr const char* derived_names[] = {nullptr};
+inline constexpr const char* jacobian_frames[] = {nullptr};
+// Whether the constraints depend on each coordinate (the closed loops' coordinates).
+inline constexpr bool loop_coordinates[] = {true, true, true};
+// Whether constraint i depends on coordinate j, nc x nq row-major.
+inline constexpr bool constraint_dependence[] = {true, true, true, true, true, true};
 
 // Holonomic constraints Gamma(q), zero on the assembled mechanism. out[i], i in constraint order. Reads q only (qd, qdd may be null).
 // out: 2 x 1.
@@ -78,6 +84,12 @@ void derived(const double* q, const double* qd, const double* qdd, const double*
 // Time derivatives of the derived angles, rad/s. out[k]. Reads q, qd.
 // out: 0 x 1.
 void derived_rates(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// World Jacobians of the model's Jacobian frames, (nj*6) x nq, row-major: rows 6k..6k+2 angular velocity, 6k+3..6k+5 velocity of the origin, of frame k, in world. Reads q only (qd, qdd may be null).
+// out: 0 x 3.
+void frame_jacobians(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Acceleration biases Jdot qd of the Jacobian frames, nj x 6: angular then linear, world. Reads q, qd.
+// out: 0 x 6.
+void frame_biases(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 
 // Everything above, for the runtime.
 extern const hybridyn::GeneratedModel model;

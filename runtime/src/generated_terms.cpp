@@ -108,6 +108,28 @@ void derived_rates(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRe
   m.generated().derived_rates(q.data(), qd.data(), nullptr, m.parameters().data(), out.data());
 }
 
+void frame_jacobians(const Model& m, ConstVectorRef q, RowMatrixRef out) {
+  check_input(m, "frame_jacobians", "q", q);
+  check_out("frame_jacobians", out, 6 * m.generated().njacobians, m.nq());
+  m.generated().frame_jacobians(q.data(), nullptr, nullptr, m.parameters().data(), out.data());
+}
+void frame_biases(const Model& m, ConstVectorRef q, ConstVectorRef qd, RowMatrixRef out) {
+  check_input(m, "frame_biases", "q", q);
+  check_input(m, "frame_biases", "qd", qd);
+  check_out("frame_biases", out, m.generated().njacobians, 6);
+  m.generated().frame_biases(q.data(), qd.data(), nullptr, m.parameters().data(), out.data());
+}
+RowMatrix frame_jacobians(const Model& m, ConstVectorRef q) {
+  RowMatrix r(6 * m.generated().njacobians, m.nq());
+  frame_jacobians(m, q, r);
+  return r;
+}
+RowMatrix frame_biases(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
+  RowMatrix r(m.generated().njacobians, 6);
+  frame_biases(m, q, qd, r);
+  return r;
+}
+
 Eigen::VectorXd constraints(const Model& m, ConstVectorRef q) {
   Eigen::VectorXd r(m.nc());
   constraints(m, q, r);

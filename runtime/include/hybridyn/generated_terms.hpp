@@ -44,7 +44,15 @@ void frames(const Model& m, ConstVectorRef q, RowMatrixRef out);
 void derived(const Model& m, ConstVectorRef q, VectorRef out);
 void derived_rates(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out);
 
+// World Jacobians of the model's Jacobian frames, (6 njacobians) x nq: for
+// frame k rows 6k..6k+2 angular velocity, 6k+3..6k+5 velocity of its origin.
+void frame_jacobians(const Model& m, ConstVectorRef q, RowMatrixRef out);
+// Their acceleration biases Jdot qd, njacobians x 6 (angular, then linear).
+void frame_biases(const Model& m, ConstVectorRef q, ConstVectorRef qd, RowMatrixRef out);
+
 // Allocating conveniences.
+RowMatrix frame_jacobians(const Model& m, ConstVectorRef q);
+RowMatrix frame_biases(const Model& m, ConstVectorRef q, ConstVectorRef qd);
 Eigen::VectorXd constraints(const Model& m, ConstVectorRef q);
 RowMatrix constraint_jacobian(const Model& m, ConstVectorRef q);
 Eigen::VectorXd constraint_bias(const Model& m, ConstVectorRef q, ConstVectorRef qd);

@@ -1,0 +1,18 @@
+// Generated from fourbar.yaml (sha256 595d2852b125ce3cb6e2078928b068c024cb9c177c7e002922b2051b73c049f9) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// frame_biases: Acceleration biases Jdot qd of the Jacobian frames, nj x 6: angular then linear, world. Reads q, qd.
+// 0 operations after CSE (0 written out without sharing), 0 temporaries.
+#include "model.hpp"
+
+#include <cmath>
+
+namespace hybridyn_fourbar {
+
+void frame_biases(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  (void)p;
+  (void)out;
+}
+
+}  // namespace hybridyn_fourbar

@@ -1,0 +1,38 @@
+// The paper's two case studies (§8, §9) as read in shared/spec/MODEL.md: the
+// platform turns at 1 deg/s about v (alpha) or u (beta) at constant height,
+// with its parasitic motions, while the arm follows theta14 = the angle and
+// s15 = 1 mm/s t. Exact time derivatives (the printed eq. 65 drops the
+// alpha-dot^2 term of qx-ddot; this follows qx = r2/2 (cos alpha - 1)).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "hybrid_structure.hpp"
+
+namespace hybridyn {
+
+enum class CaseStudy { Alpha, Beta };
+
+CaseStudy case_study_from_name(const std::string& name);  // "alpha" or "beta"
+std::string case_study_name(CaseStudy c);
+
+struct CaseSample {
+  Eigen::VectorXd q, qd, qdd;  // complete (strokes from the leg quadratic and the kinematics)
+};
+
+// The prescribed coordinates at time t (s): platform pose and arm joints with
+// their first and second derivatives; the strokes are left at zero.
+void case_prescribed(const Model& m, const HybridStructure& s, CaseStudy c, double t, Eigen::VectorXd& q,
+                     Eigen::VectorXd& qd, Eigen::VectorXd& qdd);
+
+// The complete state at time t: strokes from the leg quadratic (smaller root),
+// stroke rates and accelerations from the constraint Jacobian and its bias.
+// Throws KinematicsError where a leg cannot reach or the strokes' block of J is singular.
+CaseSample case_sample(const Model& m, const HybridStructure& s, CaseStudy c, double t);
+
+constexpr double kCaseDuration = 90.0;   // s
+constexpr double kCaseRate = M_PI / 180; // rad/s (1 deg/s)
+constexpr double kCaseHeight = 0.5256;   // m, q_z in both case studies
+
+}  // namespace hybridyn

@@ -1,0 +1,39 @@
+// Forward kinematics (paper §5.1): actuated coordinates -> every coordinate,
+// the tool pose and the passive joint angles, by Newton-Raphson on the
+// constraints with the generated Jacobian.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "hybrid_structure.hpp"
+
+namespace hybridyn {
+
+struct ForwardKinematicsOptions {
+  double tolerance = 1e-13;  // on max |Gamma_i| (m)
+  int max_iterations = 50;
+};
+
+struct ForwardKinematicsResult {
+  Eigen::VectorXd q;               // all coordinates (nq), SI
+  Eigen::Matrix3d tool_rotation;   // R_WT
+  Eigen::Vector3d tool_position;   // p_WT, the tool point e (m)
+  Eigen::VectorXd passive_angles;  // the model's derived angles (rad)
+  int iterations = 0;
+  double residual = 0;             // max |Gamma_i| at the solution
+};
+
+// actuated: the actuated coordinates in effort order (nu; for 3PRS-RRP
+// d15 d25 d35 theta13 theta14 s15). seed: a full pose whose passive loop
+// coordinates start the iteration (the previous sample's solution, or the
+// reference pose). Throws KinematicsError when Newton does not converge or
+// meets a singular Jacobian; std::invalid_argument for wrong sizes or NaN.
+ForwardKinematicsResult forward_kinematics(const Model& m, const HybridStructure& s,
+                                           const Eigen::Ref<const Eigen::VectorXd>& actuated,
+                                           const Eigen::Ref<const Eigen::VectorXd>& seed,
+                                           const ForwardKinematicsOptions& options = {});
+
+// The tool pose and passive angles of a complete pose q.
+void complete_outputs(const Model& m, const HybridStructure& s, ForwardKinematicsResult& r);
+
+}  // namespace hybridyn

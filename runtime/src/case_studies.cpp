@@ -1,0 +1,70 @@
+#include "hybridyn/case_studies.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "hybridyn/generated_terms.hpp"
+#include "hybridyn/inverse_kinematics.hpp"
+
+namespace hybridyn {
+
+CaseStudy case_study_from_name(const std::string& name) {
+  if (name == "alpha") return CaseStudy::Alpha;
+  if (name == "beta") return CaseStudy::Beta;
+  throw std::invalid_argument("unknown case study '" + name + "' (expected alpha or beta)");
+}
+std::string case_study_name(CaseStudy c) { return c == CaseStudy::Alpha ? "alpha" : "beta"; }
+
+void case_prescribed(const Model& m, const HybridStructure& s, CaseStudy c, double t, Eigen::VectorXd& q,
+                     Eigen::VectorXd& qd, Eigen::VectorXd& qdd) {
+  if (!std::isfinite(t)) throw std::invalid_argument("case study: the time is not finite");
+  const int n = m.nq();
+  q = Eigen::VectorXd::Zero(n);
+  qd = Eigen::VectorXd::Zero(n);
+  qdd = Eigen::VectorXd::Zero(n);
+  const double r2 = m.parameter("r2"), w = kCaseRate, a = w * t;
+  const int angle = c == CaseStudy::Alpha ? s.alpha : s.beta;
+  q[angle] = a;
+  qd[angle] = w;
+  // alpha: qx = r2/2 (cos a - 1); beta: qx = r2/2 (1 - cos a)  (eqs. 63, 66)
+  const double sg = c == CaseStudy::Alpha ? 1.0 : -1.0;
+  q[s.qx] = sg * r2 / 2 * (std::cos(a) - 1);
+  qd[s.qx] = -sg * r2 / 2 * std::sin(a) * w;
+  qdd[s.qx] = -sg * r2 / 2 * std::cos(a) * w * w;
+  q[s.qz] = kCaseHeight;
+  const int t13 = m.coordinate_index("theta13"), t14 = m.coordinate_index("theta14"), s15 = m.coordinate_index("s15");
+  q[t13] = 0;
+  q[t14] = a;
+  qd[t14] = w;
+  q[s15] = 1e-3 * t;
+  qd[s15] = 1e-3;
+}
+
+CaseSample case_sample(const Model& m, const HybridStructure& s, CaseStudy c, double t) {
+  CaseSample r;
+  case_prescribed(m, s, c, t, r.q, r.qd, r.qdd);
+  r.q = strokes_from_platform(m, s, r.q);
+  // Stroke rates and accelerations: the rod-length rows of J qd = 0 and
+  // J qdd + bias = 0, solved for the strokes with the rest prescribed.
+  RowMatrix J = constraint_jacobian(m, r.q);
+  const int nl = static_cast<int>(s.legs.size());
+  Eigen::MatrixXd A(nl, nl);
+  Eigen::VectorXd b(nl), bb(nl);
+  Eigen::VectorXd bias = constraint_bias(m, r.q, r.qd);  // bias is quadratic in qd: strokes' rates enter below
+  for (int i = 0; i < nl; ++i)
+    for (int j = 0; j < nl; ++j) A(i, j) = J(s.legs[i].length_constraint, s.legs[j].stroke);
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
+  if (lu.rank() < nl)
+    throw KinematicsError("case study " + case_study_name(c) + " at t = " + std::to_string(t) +
+                          " s: a rod is perpendicular to its rail, the strokes' rates are undetermined");
+  for (int i = 0; i < nl; ++i) b[i] = -J.row(s.legs[i].length_constraint).dot(r.qd);
+  Eigen::VectorXd ds = lu.solve(b);
+  for (int j = 0; j < nl; ++j) r.qd[s.legs[j].stroke] = ds[j];
+  bias = constraint_bias(m, r.q, r.qd);
+  for (int i = 0; i < nl; ++i) bb[i] = -J.row(s.legs[i].length_constraint).dot(r.qdd) - bias[s.legs[i].length_constraint];
+  Eigen::VectorXd dds = lu.solve(bb);
+  for (int j = 0; j < nl; ++j) r.qdd[s.legs[j].stroke] = dds[j];
+  return r;
+}
+
+}  // namespace hybridyn

@@ -1,0 +1,111 @@
+#include "hybridyn/inverse_kinematics.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <sstream>
+
+#include "hybridyn/generated_terms.hpp"
+
+namespace hybridyn {
+
+Eigen::VectorXd strokes_from_platform(const Model& m, const HybridStructure& s,
+                                      const Eigen::Ref<const Eigen::VectorXd>& q_in) {
+  Eigen::VectorXd q = q_in;
+  for (std::size_t k = 0; k < s.legs.size(); ++k) {
+    const Leg& leg = s.legs[k];
+    // B_k moves on a line as its stroke changes: B(d) = B0 + d r.
+    Eigen::VectorXd qa = q;
+    qa[leg.stroke] = 0;
+    RowMatrix P0 = points(m, qa);
+    qa[leg.stroke] = 1;
+    RowMatrix P1 = points(m, qa);
+    Eigen::Vector3d B0 = P0.row(leg.base_point).transpose(), r = P1.row(leg.base_point).transpose() - B0;
+    Eigen::Vector3d C = P0.row(leg.end_point).transpose();
+    const double a = r.squaredNorm(), b = r.dot(B0 - C), c = (B0 - C).squaredNorm() - leg.rod_length * leg.rod_length;
+    const double disc = b * b - a * c;
+    if (!(disc >= 0)) {
+      Eigen::Vector3d w = C - B0;
+      const double off = (w - w.dot(r) / a * r).norm();
+      std::ostringstream os;
+      os << "leg " << k + 1 << " cannot reach its S joint: C" << k + 1 << " is " << off
+         << " m from the line of R joint centres of rail " << k + 1 << ", more than the rod length "
+         << leg.rod_length << " m";
+      throw KinematicsError(os.str());
+    }
+    q[leg.stroke] = (-b - std::sqrt(disc)) / a;  // the smaller root (MODEL.md)
+  }
+  return q;
+}
+
+namespace {
+Eigen::Vector3d rotation_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& target) {
+  Eigen::AngleAxisd aa(R * target.transpose());
+  return aa.angle() * aa.axis();
+}
+}  // namespace
+
+ForwardKinematicsResult inverse_kinematics(const Model& m, const HybridStructure& s, const Eigen::Matrix3d& Rt,
+                                           const Eigen::Vector3d& pt, const Eigen::Ref<const Eigen::VectorXd>& seed,
+                                           const InverseKinematicsOptions& o) {
+  if (!Rt.allFinite() || !pt.allFinite()) throw std::invalid_argument("inverse_kinematics: the tool pose is not finite");
+  if ((Rt.transpose() * Rt - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 || Rt.determinant() < 0)
+    throw std::invalid_argument("inverse_kinematics: the tool rotation is not a rotation matrix");
+  const GeneratedModel& g = m.generated();
+  // Unknowns: the platform pose and the arm joints. Equations: the constraints
+  // that do not involve the strokes (paper eq. 44), and the tool pose.
+  std::vector<int> unknowns = s.loop_passive, rows;
+  unknowns.insert(unknowns.end(), s.serial.begin(), s.serial.end());
+  for (int i = 0; i < g.nc; ++i) {
+    bool strokes = false;
+    for (int a : s.loop_actuated) strokes = strokes || g.constraint_dependence[i * g.nq + a];
+    if (!strokes) rows.push_back(i);
+  }
+  const int n = static_cast<int>(unknowns.size());
+  if (static_cast<int>(rows.size()) + 6 != n)
+    throw std::invalid_argument("inverse_kinematics: " + std::to_string(rows.size()) + " + 6 equations for " +
+                                std::to_string(n) + " unknowns");
+  ForwardKinematicsResult r;
+  r.q = seed;
+  Eigen::VectorXd e(n);
+  Eigen::MatrixXd A(n, n);
+  double err = 0;
+  for (r.iterations = 0; r.iterations <= o.max_iterations; ++r.iterations) {
+    Eigen::VectorXd G = constraints(m, r.q);
+    complete_outputs(m, s, r);
+    for (std::size_t i = 0; i < rows.size(); ++i) e[i] = G[rows[i]];
+    e.segment<3>(rows.size()) = rotation_error(r.tool_rotation, Rt);
+    e.segment<3>(rows.size() + 3) = r.tool_position - pt;
+    err = e.cwiseAbs().maxCoeff();
+    if (!std::isfinite(err)) break;
+    if (err <= o.tolerance) break;
+    if (r.iterations == o.max_iterations) break;
+    RowMatrix J = constraint_jacobian(m, r.q), T = frame_jacobians(m, r.q);
+    for (int j = 0; j < n; ++j) {
+      for (std::size_t i = 0; i < rows.size(); ++i) A(i, j) = J(rows[i], unknowns[j]);
+      for (int i = 0; i < 6; ++i) A(rows.size() + i, j) = T(6 * s.tool_jacobian + i, unknowns[j]);
+    }
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
+    if (lu.rank() < n)
+      throw KinematicsError("inverse kinematics: singular at iteration " + std::to_string(r.iterations) +
+                            " (theta14 = " + std::to_string(r.q[s.serial.size() > 1 ? s.serial[1] : 0]) +
+                            "): the platform and arm cannot move the tool in every direction there");
+    Eigen::VectorXd dq = lu.solve(e);
+    const double big = dq.cwiseAbs().maxCoeff();
+    if (big > 0.2) dq *= 0.2 / big;
+    for (int j = 0; j < n; ++j) r.q[unknowns[j]] -= dq[j];
+  }
+  if (!(err <= o.tolerance)) {
+    std::ostringstream os;
+    os << "inverse kinematics did not converge (tool pose error " << err << " after " << r.iterations
+       << " iterations): the pose is out of the platform's and arm's reach";
+    throw KinematicsError(os.str());
+  }
+  r.q = strokes_from_platform(m, s, r.q);
+  r.residual = constraints(m, r.q).cwiseAbs().maxCoeff();
+  if (r.residual > 1e-9) throw KinematicsError("inverse kinematics: the legs do not close (residual " +
+                                               std::to_string(r.residual) + ")");
+  complete_outputs(m, s, r);
+  return r;
+}
+
+}  // namespace hybridyn

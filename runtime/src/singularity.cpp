@@ -1,0 +1,147 @@
+#include "hybridyn/singularity.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "hybridyn/generated_terms.hpp"
+
+namespace hybridyn {
+
+namespace {
+
+BlockConditioning conditioning(const Eigen::MatrixXd& A) {
+  BlockConditioning b;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
+  const auto& s = svd.singularValues();
+  b.sigma_max = s[0];
+  b.sigma_min = s[s.size() - 1];
+  b.condition = b.sigma_min > 0 ? b.sigma_max / b.sigma_min : std::numeric_limits<double>::infinity();
+  return b;
+}
+
+Eigen::MatrixXd columns(const RowMatrix& J, const std::vector<int>& idx) {
+  Eigen::MatrixXd r(J.rows(), idx.size());
+  for (std::size_t k = 0; k < idx.size(); ++k) r.col(k) = J.col(idx[k]);
+  return r;
+}
+
+double wrap_deg(double rad) {
+  double d = std::remainder(rad * 180 / M_PI, 360.0);
+  return d;
+}
+
+// Quantities whose sign change marks a singular point: det J_p, then for each
+// leg the derivative of its rod-length constraint along its own stroke.
+std::vector<double> indicators(const Model& m, const HybridStructure& s, const Eigen::VectorXd& q) {
+  RowMatrix J = constraint_jacobian(m, q);
+  std::vector<double> v = {columns(J, s.loop_passive).determinant()};
+  for (const Leg& leg : s.legs) v.push_back(J(leg.length_constraint, leg.stroke));
+  return v;
+}
+
+}  // namespace
+
+std::string SingularityReport::describe() const {
+  std::ostringstream os;
+  os.precision(4);
+  os << "forward block J_p: sigma_min " << forward.sigma_min << ", condition " << forward.condition
+     << "; inverse block J_a: sigma_min " << inverse.sigma_min << ", condition " << inverse.condition
+     << "; nearest paper type on leg " << nearest_leg + 1 << ": ||theta_k6| - 90| = " << theta6_margin_deg
+     << " deg, |theta_k7| = " << theta7_margin_deg << " deg";
+  if (!paper_types.empty()) {
+    os << "; paper type";
+    for (int t : paper_types) os << " " << t;
+  }
+  return os.str();
+}
+
+SingularityReport analyze_singularity(const Model& m, const HybridStructure& s,
+                                      const Eigen::Ref<const Eigen::VectorXd>& q, double tol) {
+  SingularityReport r;
+  RowMatrix J = constraint_jacobian(m, q);
+  Eigen::MatrixXd Jp = columns(J, s.loop_passive), Ja = columns(J, s.loop_actuated);
+  r.forward = conditioning(Jp);
+  r.inverse = conditioning(Ja);
+  r.forward_determinant = Jp.determinant();
+  Eigen::VectorXd th = derived(m, q);
+  r.theta6_margin_deg = r.theta7_margin_deg = std::numeric_limits<double>::infinity();
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < s.legs.size(); ++k) {
+    const std::string ks = std::to_string(k + 1);
+    const double m6 = std::fabs(std::fabs(wrap_deg(th[m.derived_index("theta" + ks + "6")])) - 90.0);
+    const double m7 = std::fabs(wrap_deg(th[m.derived_index("theta" + ks + "7")]));
+    r.theta6_margin_deg = std::min(r.theta6_margin_deg, m6);
+    r.theta7_margin_deg = std::min(r.theta7_margin_deg, m7);
+    if (std::min(m6, m7) < best) {
+      best = std::min(m6, m7);
+      r.nearest_leg = static_cast<int>(k);
+    }
+  }
+  const bool t1 = r.theta6_margin_deg < tol, t2 = r.theta7_margin_deg < tol;
+  if (t1) r.paper_types.push_back(1);
+  if (t2) r.paper_types.push_back(2);
+  if (t1 && t2) r.paper_types.push_back(3);
+  RowMatrix F = frames(m, q);
+  if (F(s.platform_frame, 8) <= 0) r.paper_types.push_back(4);  // w_z <= 0: the platform turned over
+  return r;
+}
+
+std::vector<SingularPoint> locate_singularities(const Model& m, const HybridStructure& s,
+                                                const std::function<Eigen::VectorXd(double)>& path, double t0,
+                                                double t1, double dt, double ttol) {
+  std::vector<SingularPoint> out;
+  if (!(dt > 0)) throw std::invalid_argument("locate_singularities: the step must be > 0");
+  auto eval = [&](double t, Eigen::VectorXd& q, std::vector<double>& v) {
+    try {
+      q = path(t);
+      v = indicators(m, s, q);
+      return true;
+    } catch (const KinematicsError&) {
+      return false;
+    }
+  };
+  Eigen::VectorXd qa, qb;
+  std::vector<double> va, vb;
+  if (!eval(t0, qa, va)) return out;
+  const int steps = static_cast<int>(std::ceil((t1 - t0) / dt - 1e-9));
+  double ta = t0;
+  for (int i = 1; i <= steps; ++i) {
+    double tb = std::min(t1, t0 + i * dt);
+    if (!eval(tb, qb, vb)) break;
+    for (std::size_t c = 0; c < va.size(); ++c) {
+      if (!(va[c] * vb[c] < 0)) continue;
+      double lo = ta, hi = tb, flo = va[c];
+      Eigen::VectorXd qm;
+      std::vector<double> vm;
+      int it = 0;
+      while (hi - lo > ttol && it++ < 200) {
+        double mid = 0.5 * (lo + hi);
+        if (!eval(mid, qm, vm)) break;
+        if (flo * vm[c] <= 0) hi = mid;
+        else {
+          lo = mid;
+          flo = vm[c];
+        }
+      }
+      SingularPoint p;
+      p.t = 0.5 * (lo + hi);
+      std::vector<double> vp;
+      if (!eval(p.t, p.q, vp)) continue;
+      p.report = analyze_singularity(m, s, p.q);
+      p.kind = c == 0 ? "forward (type II): det J_p changes sign"
+                      : "inverse (type I): leg " + std::to_string(c) + "'s rod turns perpendicular to its rail";
+      std::ostringstream how;
+      how << "sign change between samples t = " << ta << " and " << tb << ", bisected to |dt| < " << (hi - lo);
+      p.how = how.str();
+      out.push_back(p);
+    }
+    ta = tb;
+    qa = qb;
+    va = vb;
+  }
+  return out;
+}
+
+}  // namespace hybridyn
