@@ -6,7 +6,7 @@ if(NOT HYBRIDYN_HAVE_GENERATOR)
   return()
 endif()
 
-add_executable(hybridyn_tests test_generated_terms.cpp test_3prs_rrp.cpp test_generator.cpp)
+add_executable(hybridyn_tests test_generated_terms.cpp test_3prs_rrp.cpp test_generator.cpp test_kinematics.cpp)
 target_link_libraries(hybridyn_tests PRIVATE hybridyn_models hybridyn_genlib GTest::gtest_main)
 target_compile_definitions(hybridyn_tests PRIVATE HYBRIDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hybridyn_tests DISCOVERY_TIMEOUT 60)
@@ -22,3 +22,16 @@ if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
   add_test(NAME generated_is_committed
            COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} diff --exit-code --stat -- generated)
 endif()
+
+# The command line: fk and ik on the shipped model, and a clear error for bad input.
+add_test(NAME cli.fk COMMAND hybridyn fk --strokes 0.064082,0.064082,0.064082 --arm 0,0.3,0.01)
+set_tests_properties(cli.fk PROPERTIES PASS_REGULAR_EXPRESSION "tool point e: \\(-?0\\.0[0-9]+, -?0\\.0+, 0\\.6[0-9]+\\) m")
+add_test(NAME cli.fk_modes COMMAND hybridyn fk --strokes 0.064082,0.064082,0.064082 --all-modes)
+set_tests_properties(cli.fk_modes PROPERTIES PASS_REGULAR_EXPRESSION "16 real assembly modes")
+add_test(NAME cli.ik COMMAND hybridyn ik --position 0.011628469,-0.001212596,0.610933354
+         --rotation 0.936419524,-0.198677877,0.289215451,0.201561949,0.979269550,0.020097997,-0.287212912,0.039474673,0.957053025)
+set_tests_properties(cli.ik PROPERTIES PASS_REGULAR_EXPRESSION "d15=0\\.0(599999|600000)[0-9]* d25=0\\.0(699999|700000)[0-9]* d35=0\\.0(499999|500000)")
+add_test(NAME cli.fk_bad COMMAND hybridyn fk --strokes 0.9,nan,0.1)
+set_tests_properties(cli.fk_bad PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.ik_unreachable COMMAND hybridyn ik --position 0.5,0,0.6)
+set_tests_properties(cli.ik_unreachable PROPERTIES PASS_REGULAR_EXPRESSION "error: .*reach")

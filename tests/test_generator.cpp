@@ -89,7 +89,9 @@ TEST(Generator, IsDeterministicAndSharesSubexpressions) {
   EXPECT_EQ(emit(a), emit(b));
   for (const auto& f : a.functions) {
     EXPECT_LE(f.ops_after_cse, f.ops_before_cse) << f.name;
-    if (f.name == "mass_matrix" || f.name == "inverse_dynamics") EXPECT_LT(f.ops_after_cse * 10, f.ops_before_cse) << f.name;
+    if (f.name == "mass_matrix" || f.name == "inverse_dynamics") {
+      EXPECT_LT(f.ops_after_cse * 10, f.ops_before_cse) << f.name;
+    }
   }
 }
 

@@ -44,12 +44,17 @@ Eigen::Vector3d rotation_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& 
 }
 }  // namespace
 
-ForwardKinematicsResult inverse_kinematics(const Model& m, const HybridStructure& s, const Eigen::Matrix3d& Rt,
+ForwardKinematicsResult inverse_kinematics(const Model& m, const HybridStructure& s, const Eigen::Matrix3d& Rt_in,
                                            const Eigen::Vector3d& pt, const Eigen::Ref<const Eigen::VectorXd>& seed,
                                            const InverseKinematicsOptions& o) {
-  if (!Rt.allFinite() || !pt.allFinite()) throw std::invalid_argument("inverse_kinematics: the tool pose is not finite");
-  if ((Rt.transpose() * Rt - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 || Rt.determinant() < 0)
-    throw std::invalid_argument("inverse_kinematics: the tool rotation is not a rotation matrix");
+  if (!Rt_in.allFinite() || !pt.allFinite()) throw std::invalid_argument("inverse_kinematics: the tool pose is not finite");
+  const double orth = (Rt_in.transpose() * Rt_in - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (orth > 1e-6 || Rt_in.determinant() < 0)
+    throw std::invalid_argument("inverse_kinematics: the tool rotation is not a rotation matrix (|R^T R - I| = " +
+                                std::to_string(orth) + ", det = " + std::to_string(Rt_in.determinant()) + ")");
+  // Rounded input (9 printed digits): the nearest rotation.
+  Eigen::JacobiSVD<Eigen::Matrix3d> polar(Rt_in, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Matrix3d Rt = polar.matrixU() * polar.matrixV().transpose();
   const GeneratedModel& g = m.generated();
   // Unknowns: the platform pose and the arm joints. Equations: the constraints
   // that do not involve the strokes (paper eq. 44), and the tool pose.
@@ -68,36 +73,68 @@ ForwardKinematicsResult inverse_kinematics(const Model& m, const HybridStructure
   r.q = seed;
   Eigen::VectorXd e(n);
   Eigen::MatrixXd A(n, n);
-  double err = 0;
-  for (r.iterations = 0; r.iterations <= o.max_iterations; ++r.iterations) {
-    Eigen::VectorXd G = constraints(m, r.q);
-    complete_outputs(m, s, r);
-    for (std::size_t i = 0; i < rows.size(); ++i) e[i] = G[rows[i]];
-    e.segment<3>(rows.size()) = rotation_error(r.tool_rotation, Rt);
-    e.segment<3>(rows.size() + 3) = r.tool_position - pt;
-    err = e.cwiseAbs().maxCoeff();
-    if (!std::isfinite(err)) break;
-    if (err <= o.tolerance) break;
-    if (r.iterations == o.max_iterations) break;
-    RowMatrix J = constraint_jacobian(m, r.q), T = frame_jacobians(m, r.q);
+  auto residual = [&](const Eigen::VectorXd& q, Eigen::VectorXd& out) {
+    ForwardKinematicsResult t;
+    t.q = q;
+    complete_outputs(m, s, t);
+    Eigen::VectorXd G = constraints(m, q);
+    for (std::size_t i = 0; i < rows.size(); ++i) out[i] = G[rows[i]];
+    out.segment<3>(rows.size()) = rotation_error(t.tool_rotation, Rt);
+    out.segment<3>(rows.size() + 3) = t.tool_position - pt;
+    return out.cwiseAbs().maxCoeff();
+  };
+  auto jacobian = [&](const Eigen::VectorXd& q) {
+    RowMatrix J = constraint_jacobian(m, q), T = frame_jacobians(m, q);
     for (int j = 0; j < n; ++j) {
       for (std::size_t i = 0; i < rows.size(); ++i) A(i, j) = J(rows[i], unknowns[j]);
       for (int i = 0; i < 6; ++i) A(rows.size() + i, j) = T(6 * s.tool_jacobian + i, unknowns[j]);
     }
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
-    if (lu.rank() < n)
-      throw KinematicsError("inverse kinematics: singular at iteration " + std::to_string(r.iterations) +
-                            " (theta14 = " + std::to_string(r.q[s.serial.size() > 1 ? s.serial[1] : 0]) +
-                            "): the platform and arm cannot move the tool in every direction there");
-    Eigen::VectorXd dq = lu.solve(e);
-    const double big = dq.cwiseAbs().maxCoeff();
-    if (big > 0.2) dq *= 0.2 / big;
-    for (int j = 0; j < n; ++j) r.q[unknowns[j]] -= dq[j];
+  };
+  // Levenberg-Marquardt: Gauss-Newton where the Jacobian is regular, damped
+  // where it is not (the home pose itself is singular for this mapping, see below).
+  double err = residual(r.q, e), mu = 1e-6;
+  Eigen::VectorXd trial(n);
+  // Iterate to rounding level (the coordinates are then as good as the
+  // conditioning allows); accept below the tolerance.
+  for (r.iterations = 0; r.iterations < o.max_iterations && std::isfinite(err) && err > 1e-15; ++r.iterations) {
+    jacobian(r.q);
+    Eigen::MatrixXd H = A.transpose() * A;
+    Eigen::VectorXd g = A.transpose() * e;
+    bool improved = false;
+    for (int k = 0; k < 30 && !improved; ++k) {
+      Eigen::VectorXd dq = (H + mu * Eigen::MatrixXd::Identity(n, n)).ldlt().solve(g);
+      const double big = dq.cwiseAbs().maxCoeff();
+      if (big > 0.2) dq *= 0.2 / big;
+      Eigen::VectorXd qn = r.q;
+      for (int j = 0; j < n; ++j) qn[unknowns[j]] -= dq[j];
+      double en = residual(qn, trial);
+      if (std::isfinite(en) && en < err) {
+        r.q = qn;
+        e = trial;
+        err = en;
+        mu = std::max(mu / 10, 1e-15);
+        improved = true;
+      } else {
+        mu *= 10;
+      }
+    }
+    if (!improved) break;
   }
   if (!(err <= o.tolerance)) {
     std::ostringstream os;
     os << "inverse kinematics did not converge (tool pose error " << err << " after " << r.iterations
        << " iterations): the pose is out of the platform's and arm's reach";
+    throw KinematicsError(os.str());
+  }
+  jacobian(r.q);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
+  const auto& sv = svd.singularValues();
+  if (sv[n - 1] < 1e-9 * sv[0]) {
+    std::ostringstream os;
+    os << "inverse kinematics: the tool pose is a singular configuration of the hybrid (condition number "
+       << sv[0] / sv[n - 1] << "): with theta14 = " << r.q[s.serial.size() > 1 ? s.serial[1] : 0]
+       << " the coordinates are not determined by the tool pose (at theta14 = 0 the tool axis is the platform "
+          "normal: q_z and s15, and gamma and theta13, move the tool alike)";
     throw KinematicsError(os.str());
   }
   r.q = strokes_from_platform(m, s, r.q);

@@ -9,7 +9,7 @@
 namespace hybridyn {
 
 struct InverseKinematicsOptions {
-  double tolerance = 1e-12;  // on the tool pose error (m, rad) and the constraints
+  double tolerance = 1e-11;  // accepted tool pose error (m, rad); iterates on to rounding level
   int max_iterations = 60;
 };
 
