@@ -9,11 +9,6 @@ namespace hybridyn {
 
 namespace {
 
-Eigen::MatrixXd columns(const RowMatrix& J, const std::vector<int>& idx) {
-  Eigen::MatrixXd r(J.rows(), idx.size());
-  for (std::size_t k = 0; k < idx.size(); ++k) r.col(k) = J.col(idx[k]);
-  return r;
-}
 
 Eigen::VectorXd solve(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const char* what) {
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
@@ -47,7 +42,7 @@ Eigen::VectorXd coordinate_rates(const Model& m, const HybridStructure& s, const
   Eigen::VectorXd qd = Eigen::VectorXd::Zero(m.nq());
   for (std::size_t i = 0; i < s.actuated.size(); ++i) qd[s.actuated[i]] = ua[i];
   RowMatrix J = constraint_jacobian(m, q);
-  Eigen::VectorXd qp = solve(columns(J, s.loop_passive), -(J * qd), "the platform block J_p of the constraint Jacobian");
+  Eigen::VectorXd qp = solve(select_columns(J, s.loop_passive), -(J * qd), "the platform block J_p of the constraint Jacobian");
   for (std::size_t k = 0; k < s.loop_passive.size(); ++k) qd[s.loop_passive[k]] = qp[k];
   return qd;
 }
@@ -75,7 +70,7 @@ Eigen::VectorXd coordinate_accelerations(const Model& m, const HybridStructure& 
   for (std::size_t i = 0; i < s.actuated.size(); ++i) qdd[s.actuated[i]] = ua[i];
   RowMatrix J = constraint_jacobian(m, q);
   Eigen::VectorXd rhs = -(J * qdd) - constraint_bias(m, q, qd);
-  Eigen::VectorXd qp = solve(columns(J, s.loop_passive), rhs, "the platform block J_p of the constraint Jacobian");
+  Eigen::VectorXd qp = solve(select_columns(J, s.loop_passive), rhs, "the platform block J_p of the constraint Jacobian");
   for (std::size_t k = 0; k < s.loop_passive.size(); ++k) qdd[s.loop_passive[k]] = qp[k];
   return qdd;
 }

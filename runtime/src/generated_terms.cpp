@@ -130,6 +130,12 @@ RowMatrix frame_biases(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
   return r;
 }
 
+Eigen::MatrixXd select_columns(const RowMatrix& J, const std::vector<int>& idx) {
+  Eigen::MatrixXd r(J.rows(), idx.size());
+  for (std::size_t k = 0; k < idx.size(); ++k) r.col(k) = J.col(idx[k]);
+  return r;
+}
+
 Eigen::VectorXd constraints(const Model& m, ConstVectorRef q) {
   Eigen::VectorXd r(m.nc());
   constraints(m, q, r);

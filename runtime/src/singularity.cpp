@@ -21,11 +21,6 @@ BlockConditioning conditioning(const Eigen::MatrixXd& A) {
   return b;
 }
 
-Eigen::MatrixXd columns(const RowMatrix& J, const std::vector<int>& idx) {
-  Eigen::MatrixXd r(J.rows(), idx.size());
-  for (std::size_t k = 0; k < idx.size(); ++k) r.col(k) = J.col(idx[k]);
-  return r;
-}
 
 double wrap_deg(double rad) {
   double d = std::remainder(rad * 180 / M_PI, 360.0);
@@ -36,7 +31,7 @@ double wrap_deg(double rad) {
 // leg the derivative of its rod-length constraint along its own stroke.
 std::vector<double> indicators(const Model& m, const HybridStructure& s, const Eigen::VectorXd& q) {
   RowMatrix J = constraint_jacobian(m, q);
-  std::vector<double> v = {columns(J, s.loop_passive).determinant()};
+  std::vector<double> v = {select_columns(J, s.loop_passive).determinant()};
   for (const Leg& leg : s.legs) v.push_back(J(leg.length_constraint, leg.stroke));
   return v;
 }
@@ -61,7 +56,7 @@ SingularityReport analyze_singularity(const Model& m, const HybridStructure& s,
                                       const Eigen::Ref<const Eigen::VectorXd>& q, double tol) {
   SingularityReport r;
   RowMatrix J = constraint_jacobian(m, q);
-  Eigen::MatrixXd Jp = columns(J, s.loop_passive), Ja = columns(J, s.loop_actuated);
+  Eigen::MatrixXd Jp = select_columns(J, s.loop_passive), Ja = select_columns(J, s.loop_actuated);
   r.forward = conditioning(Jp);
   r.inverse = conditioning(Ja);
   r.forward_determinant = Jp.determinant();

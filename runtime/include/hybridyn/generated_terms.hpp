@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "model.hpp"
 
@@ -49,6 +50,9 @@ void derived_rates(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRe
 void frame_jacobians(const Model& m, ConstVectorRef q, RowMatrixRef out);
 // Their acceleration biases Jdot qd, njacobians x 6 (angular, then linear).
 void frame_biases(const Model& m, ConstVectorRef q, ConstVectorRef qd, RowMatrixRef out);
+
+// The columns idx of a matrix (the block of J for some coordinates).
+Eigen::MatrixXd select_columns(const RowMatrix& J, const std::vector<int>& idx);
 
 // Allocating conveniences.
 RowMatrix frame_jacobians(const Model& m, ConstVectorRef q);
