@@ -43,6 +43,8 @@ struct GeneratedModel {
   GeneratedFunction derived_rates;
   GeneratedFunction frame_jacobians;
   GeneratedFunction frame_biases;
+  GeneratedFunction friction_forces;
+  GeneratedFunction dissipation_power;
 };
 
 }  // namespace hybridyn

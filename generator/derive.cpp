@@ -273,6 +273,44 @@ class Deriver {
         for (int i = 0; i < 3; ++i) f.outputs.push_back(tape_->dt(tape_->dt(s.p[i], false), false));
       }
     });
+    // Rayleigh dissipation F = 1/2 sum c_i rho_i^2 over joint rates rho_i
+    // (coordinate rates or derived-angle rates, linear in qd).
+    std::vector<std::pair<ex, std::vector<ex>>> fr;  // (c_i rho_i, d rho_i / d qd)
+    auto friction_terms = [&]() {
+      if (!fr.empty() || m_.friction.empty()) return;
+      for (const Friction& f : m_.friction) {
+        ex c = parse_constant(f.coefficient, "the friction coefficient on '" + f.rate_of + "'");
+        if (!(value(c) >= 0))
+          throw ModelError(f.coefficient.where, "expected a friction coefficient >= 0, got " + fmt(value(c)));
+        std::vector<ex> grad(nq_, 0);
+        for (int j = 0; j < nq_; ++j)
+          if (m_.coordinates[j].name == f.rate_of) grad[j] = 1;
+        for (std::size_t i = 0; i < m_.derived.size(); ++i)
+          if (m_.derived[i].name == f.rate_of)
+            for (int j = 0; j < nq_; ++j) grad[j] = tape_->partial(derived(static_cast<int>(i)), j);
+        ex rho = 0;
+        for (int j = 0; j < nq_; ++j) rho += grad[j] * tape_->qd(j);
+        fr.emplace_back(tape_->intern(c * tape_->intern(rho)), grad);
+      }
+    };
+    timed(Function{"friction_forces", "Generalized viscous friction forces Q_f = -dF/dqd of the Rayleigh function F (paper eqs. 55, 57). out[j]. Reads q, qd.", nq_, 1}, [&](Function& f) {
+      friction_terms();
+      std::vector<ex> Q(nq_, 0);
+      for (const auto& [crho, grad] : fr)
+        for (int j = 0; j < nq_; ++j)
+          if (!grad[j].is_zero()) Q[j] = tape_->intern(Q[j] - crho * grad[j]);
+      f.outputs = Q;
+    });
+    timed(Function{"dissipation_power", "Power dissipated by friction, 2 F = -Q_f . qd >= 0 (W). out[0]. Reads q, qd.", 1, 1}, [&](Function& f) {
+      friction_terms();
+      ex P = 0;
+      for (const auto& [crho, grad] : fr) {
+        ex rho = 0;
+        for (int j = 0; j < nq_; ++j) rho += grad[j] * tape_->qd(j);
+        P = tape_->intern(P + crho * tape_->intern(rho));
+      }
+      f.outputs = {P};
+    });
     {
       Tape::Deps d;
       for (const ex& g : gamma) {

@@ -311,7 +311,7 @@ Model parse_model(const std::string& text, const std::string& file) {
     throw ModelError(Location{file, -1, -1, ""}, "expected a model (a YAML mapping), got an empty file");
   require_map(root, c,
               {"format", "name", "title", "source", "parameters", "gravity", "coordinates", "frames", "points",
-               "derived", "bodies", "constraints", "mobility", "outputs"},
+               "derived", "bodies", "constraints", "mobility", "outputs", "friction"},
               {"format", "name", "parameters", "coordinates", "frames", "bodies", "constraints", "mobility"});
   {
     std::string f = scalar(root["format"], child(c, "format"));
@@ -611,6 +611,21 @@ Model parse_model(const std::string& text, const std::string& file) {
         m.jacobian_frames.push_back(f);
       }
     }
+  }
+  if (root["friction"]) {
+    each(root["friction"], child(c, "friction"), [&](const YAML::Node& n, const Ctx& cc) {
+      require_map(n, cc, {"rate_of", "coefficient", "note"}, {"rate_of", "coefficient"});
+      Friction f;
+      f.rate_of = name_of(n["rate_of"], child(cc, "rate_of"));
+      bool known = false;
+      for (const auto& q : m.coordinates) known = known || q.name == f.rate_of;
+      for (const auto& d : m.derived) known = known || d.name == f.rate_of;
+      if (!known)
+        fail(n["rate_of"], child(cc, "rate_of"), "unknown coordinate or derived angle '" + f.rate_of + "'");
+      f.coefficient = expr(n["coefficient"], child(cc, "coefficient"));
+      f.where = loc(n, cc);
+      m.friction.push_back(f);
+    });
   }
   if (m.constraint_count() >= static_cast<int>(m.coordinates.size()))
     fail(root["constraints"], child(c, "constraints"),

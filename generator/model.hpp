@@ -134,6 +134,14 @@ struct Constraint {
   int count() const { return kind == Kind::Coincident ? static_cast<int>(components.size()) : 1; }
 };
 
+// Viscous friction on the rate of a coordinate or derived angle: a term
+// 1/2 c rate^2 of the Rayleigh dissipation function (paper eqs. 55, 57).
+struct Friction {
+  std::string rate_of;
+  Expr coefficient;
+  Location where;
+};
+
 struct JointCount {
   std::string type;
   int count = 0;
@@ -169,6 +177,7 @@ struct Model {
   // Frames whose world Jacobian (angular, then linear velocity of the origin)
   // and acceleration bias the runtime needs (a tool, the platform).
   std::vector<std::string> jacobian_frames;
+  std::vector<Friction> friction;
 
   int constraint_count() const;
   const Frame* find_frame(const std::string& n) const;

@@ -27,6 +27,13 @@ parameters:
   m6:  {value: 0.01,  unit: kg, source: "paper §8: link 6 mass"}
   G6:  {value: 0.053, unit: m, source: "paper §8: G6 = 53 mm along z15"}
   g:   {value: 9.8,   unit: m/s^2, source: "paper eq. 54: g = (0, 0, 9.8), the robot hangs base up"}
+  # Viscous friction coefficients (paper eqs. 55-57 leave them open): zero by default.
+  c_P:  {value: 0, unit: N*s/m, source: "slider friction on the rails", assumption: "frictionless unless set"}
+  c_R:  {value: 0, unit: N*m*s, source: "R joints at B_k", assumption: "frictionless unless set"}
+  c_S:  {value: 0, unit: N*m*s, source: "S joints at C_k, on each of theta_k7..9", assumption: "frictionless unless set"}
+  c_13: {value: 0, unit: N*m*s, source: "arm joint theta13", assumption: "frictionless unless set"}
+  c_14: {value: 0, unit: N*m*s, source: "arm joint theta14", assumption: "frictionless unless set"}
+  c_15: {value: 0, unit: N*s/m, source: "arm joint s15", assumption: "frictionless unless set"}
 
 gravity: [0, 0, g]
 
@@ -130,6 +137,20 @@ constraints:
   - foreach: {k: [1, 2, 3]}
     do:
       - {name: "leg_plane{k}", point_on_plane: {point: "C{k}", frame: "leg{k}_1", normal: y}, paper: "eqs. 15-17 (equivalent to Gamma_4-6, eqs. 59-61)"}
+
+# Viscous friction in every joint: Rayleigh F = 1/2 sum c rate^2, with the
+# passive joints' rates through the 12 coordinates (derived-angle rates).
+friction:
+  - foreach: {k: [1, 2, 3]}
+    do:
+      - {rate_of: "d{k}5", coefficient: c_P}
+      - {rate_of: "theta{k}6", coefficient: c_R}
+      - {rate_of: "theta{k}7", coefficient: c_S}
+      - {rate_of: "theta{k}8", coefficient: c_S}
+      - {rate_of: "theta{k}9", coefficient: c_S}
+  - {rate_of: theta13, coefficient: c_13}
+  - {rate_of: theta14, coefficient: c_14}
+  - {rate_of: s15, coefficient: c_15}
 
 # World Jacobians generated for the tool (inverse kinematics, tool twist) and the platform.
 outputs:

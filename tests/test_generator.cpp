@@ -2,6 +2,7 @@
 // it is deterministic, and CSE does what it says.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -78,9 +79,13 @@ TEST(Generator, ErrorsNameTheFileLineKeyAndWhatWasExpected) {
   EXPECT_NE(error_of("").find("empty file"), std::string::npos);
   EXPECT_NE(error_of("format: [unclosed").find("YAML syntax error"), std::string::npos);
   EXPECT_NE(error_of(std::string("\0\1\2binary", 9)).find("binary"), std::string::npos);
-  std::string e = error_of(replace(fourbar_text(), "mass: m2,", "mass: -m2,"));
+  std::string text = fourbar_text();
+  std::string e = error_of(replace(text, "mass: m2,", "mass: -m2,"));
   EXPECT_NE(e.find("bodies[1].mass"), std::string::npos) << e;
-  EXPECT_NE(e.find("broken.yaml:29:"), std::string::npos) << e;
+  // The line the error names is the line of the mass in the file.
+  const auto at = text.find("mass: m2,");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  EXPECT_NE(e.find("broken.yaml:" + std::to_string(line) + ":"), std::string::npos) << e;
 }
 
 TEST(Generator, IsDeterministicAndSharesSubexpressions) {

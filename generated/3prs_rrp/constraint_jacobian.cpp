@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp.yaml (sha256 65c1d503c3cc31cb54752f4343f6a45b3754050b2335668a9f3fb726691e8dad) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp.yaml (sha256 9a82fe985bfabe780064ac32adb6731832ab28eaccfac99b5efcbb64ec7788dd) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 // constraint_jacobian: Constraint Jacobian J = dGamma/dq, nc x nq, row-major: out[i*nq + j] = dGamma_i/dq_j. Reads q only (qd, qdd may be null).
 // 308 operations after CSE (1854 written out without sharing), 188 temporaries.
 #include "model.hpp"

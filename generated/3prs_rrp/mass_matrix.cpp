@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp.yaml (sha256 65c1d503c3cc31cb54752f4343f6a45b3754050b2335668a9f3fb726691e8dad) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp.yaml (sha256 9a82fe985bfabe780064ac32adb6731832ab28eaccfac99b5efcbb64ec7788dd) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 // mass_matrix: Mass matrix M(q) = d2K/dqd2, nq x nq, symmetric, row-major: out[i*nq + j]. Reads q only (qd, qdd may be null).
 // 1127 operations after CSE (29105 written out without sharing), 922 temporaries.
 #include "model.hpp"

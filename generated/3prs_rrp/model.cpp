@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp.yaml (sha256 65c1d503c3cc31cb54752f4343f6a45b3754050b2335668a9f3fb726691e8dad) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp.yaml (sha256 9a82fe985bfabe780064ac32adb6731832ab28eaccfac99b5efcbb64ec7788dd) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 #include "model.hpp"
 
 namespace hybridyn_3prs_rrp {
@@ -10,7 +10,7 @@ const hybridyn::GeneratedModel model = {
     parameter_names, parameter_units, parameter_defaults, reference_pose,
     constraint_names, point_names, frame_names, derived_names, jacobian_frames, loop_coordinates,
     constraint_dependence,
-    constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, kinetic_energy, potential_energy, points, frames, derived, derived_rates, frame_jacobians, frame_biases,
+    constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, kinetic_energy, potential_energy, points, frames, derived, derived_rates, frame_jacobians, frame_biases, friction_forces, dissipation_power,
 };
 
 }  // namespace hybridyn_3prs_rrp

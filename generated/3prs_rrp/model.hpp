@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp.yaml (sha256 65c1d503c3cc31cb54752f4343f6a45b3754050b2335668a9f3fb726691e8dad) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp.yaml (sha256 9a82fe985bfabe780064ac32adb6731832ab28eaccfac99b5efcbb64ec7788dd) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model '3prs_rrp' (3PRS-RRP hybrid robot (3PRS parallel platform carrying an RRP arm)).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
@@ -13,11 +13,11 @@ namespace hybridyn_3prs_rrp {
 
 inline constexpr const char* model_name = "3prs_rrp";
 inline constexpr const char* model_file = "3prs_rrp.yaml";
-inline constexpr const char* model_sha256 = "65c1d503c3cc31cb54752f4343f6a45b3754050b2335668a9f3fb726691e8dad";
+inline constexpr const char* model_sha256 = "9a82fe985bfabe780064ac32adb6731832ab28eaccfac99b5efcbb64ec7788dd";
 inline constexpr bool parameters_baked = false;
 inline constexpr int nq = 12;  // generalized coordinates
 inline constexpr int nc = 6;  // holonomic constraint equations
-inline constexpr int np = 20;  // parameters
+inline constexpr int np = 26;  // parameters
 inline constexpr int nu = 6;  // actuated coordinates
 inline constexpr int npoints = 8;
 inline constexpr int nframes = 53;
@@ -29,10 +29,10 @@ inline constexpr const char* coordinate_units[] = {"m", "m", "m", "rad", "rad", 
 // Indices into q of the actuated coordinates, and the effort acting on each.
 inline constexpr int actuated_coordinates[] = {0, 1, 2, 9, 10, 11};
 inline constexpr const char* effort_names[] = {"F1", "F2", "F3", "T4", "T5", "F6"};
-inline constexpr const char* parameter_names[] = {"psi", "r1", "r2", "a5", "a6", "d13", "d14", "r3", "m1", "G1", "m2", "G2", "m3", "m4", "G4", "m5", "G5", "m6", "G6", "g"};
-inline constexpr const char* parameter_units[] = {"rad", "m", "m", "m", "m", "m", "m", "m", "kg", "m", "kg", "m", "kg", "kg", "m", "kg", "m", "kg", "m", "m/s^2"};
+inline constexpr const char* parameter_names[] = {"psi", "r1", "r2", "a5", "a6", "d13", "d14", "r3", "m1", "G1", "m2", "G2", "m3", "m4", "G4", "m5", "G5", "m6", "G6", "g", "c_P", "c_R", "c_S", "c_13", "c_14", "c_15"};
+inline constexpr const char* parameter_units[] = {"rad", "m", "m", "m", "m", "m", "m", "m", "kg", "m", "kg", "m", "kg", "kg", "m", "kg", "m", "kg", "m", "m/s^2", "N*s/m", "N*m*s", "N*m*s", "N*m*s", "N*m*s", "N*s/m"};
 // Values from the model file (SI), in parameter order.
-inline constexpr double parameter_defaults[] = {0.52359877559829882, 0.40000000000000002, 0.20000000000000001, 0.050000000000000003, 0.55000000000000004, 0.050000000000000003, 0.0, 0.029999999999999999, 1.1459999999999999, 0.034000000000000002, 1.034, 0.28999999999999998, 26.513999999999999, 1.464, 0.050000000000000003, 0.01, 0.012999999999999999, 0.01, 0.052999999999999999, 9.8000000000000007};
+inline constexpr double parameter_defaults[] = {0.52359877559829882, 0.40000000000000002, 0.20000000000000001, 0.050000000000000003, 0.55000000000000004, 0.050000000000000003, 0.0, 0.029999999999999999, 1.1459999999999999, 0.034000000000000002, 1.034, 0.28999999999999998, 26.513999999999999, 1.464, 0.050000000000000003, 0.01, 0.012999999999999999, 0.01, 0.052999999999999999, 9.8000000000000007, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 // The model's reference pose projected onto the constraints (Gauss-Newton), an assembled pose.
 inline constexpr double reference_pose[] = {0.064082000514838991, 0.064082000514838991, 0.064082000514838991, 1.6802106192483375e-25, 1.9387045606711586e-26, -4.1250673499707909e-26, 2.3105348729359488e-26, -1.8048041131240246e-26, 0.52559999777053412, 0.0, 0.0, 0.0};
 inline constexpr const char* constraint_names[] = {"rod_length1", "rod_length2", "rod_length3", "leg_plane1", "leg_plane2", "leg_plane3"};
@@ -90,6 +90,12 @@ void frame_jacobians(const double* q, const double* qd, const double* qdd, const
 // Acceleration biases Jdot qd of the Jacobian frames, nj x 6: angular then linear, world. Reads q, qd.
 // out: 2 x 6.
 void frame_biases(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Generalized viscous friction forces Q_f = -dF/dqd of the Rayleigh function F (paper eqs. 55, 57). out[j]. Reads q, qd.
+// out: 12 x 1.
+void friction_forces(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Power dissipated by friction, 2 F = -Q_f . qd >= 0 (W). out[0]. Reads q, qd.
+// out: 1 x 1.
+void dissipation_power(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 
 // Everything above, for the runtime.
 extern const hybridyn::GeneratedModel model;

@@ -1,4 +1,4 @@
-// Generated from fourbar.yaml (sha256 595d2852b125ce3cb6e2078928b068c024cb9c177c7e002922b2051b73c049f9) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from fourbar.yaml (sha256 5491ccc9f0bae48dd98c4015ad6e021d499875089886cf8c9487d864fdfacc38) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 #include "model.hpp"
 
 namespace hybridyn_fourbar {
@@ -10,7 +10,7 @@ const hybridyn::GeneratedModel model = {
     parameter_names, parameter_units, parameter_defaults, reference_pose,
     constraint_names, point_names, frame_names, derived_names, jacobian_frames, loop_coordinates,
     constraint_dependence,
-    constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, kinetic_energy, potential_energy, points, frames, derived, derived_rates, frame_jacobians, frame_biases,
+    constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, kinetic_energy, potential_energy, points, frames, derived, derived_rates, frame_jacobians, frame_biases, friction_forces, dissipation_power,
 };
 
 }  // namespace hybridyn_fourbar

@@ -1,4 +1,4 @@
-// Generated from fourbar.yaml (sha256 595d2852b125ce3cb6e2078928b068c024cb9c177c7e002922b2051b73c049f9) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from fourbar.yaml (sha256 5491ccc9f0bae48dd98c4015ad6e021d499875089886cf8c9487d864fdfacc38) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model 'fourbar' (planar four-bar linkage, crank actuated).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
@@ -13,15 +13,15 @@ namespace hybridyn_fourbar {
 
 inline constexpr const char* model_name = "fourbar";
 inline constexpr const char* model_file = "fourbar.yaml";
-inline constexpr const char* model_sha256 = "595d2852b125ce3cb6e2078928b068c024cb9c177c7e002922b2051b73c049f9";
+inline constexpr const char* model_sha256 = "5491ccc9f0bae48dd98c4015ad6e021d499875089886cf8c9487d864fdfacc38";
 inline constexpr bool parameters_baked = false;
 inline constexpr int nq = 3;  // generalized coordinates
 inline constexpr int nc = 2;  // holonomic constraint equations
-inline constexpr int np = 8;  // parameters
+inline constexpr int np = 9;  // parameters
 inline constexpr int nu = 1;  // actuated coordinates
 inline constexpr int npoints = 2;
 inline constexpr int nframes = 3;
-inline constexpr int nderived = 0;
+inline constexpr int nderived = 1;
 inline constexpr int njacobians = 0;  // frames with generated Jacobians
 
 inline constexpr const char* coordinate_names[] = {"theta1", "theta2", "theta3"};
@@ -29,16 +29,16 @@ inline constexpr const char* coordinate_units[] = {"rad", "rad", "rad"};
 // Indices into q of the actuated coordinates, and the effort acting on each.
 inline constexpr int actuated_coordinates[] = {0};
 inline constexpr const char* effort_names[] = {"T1"};
-inline constexpr const char* parameter_names[] = {"l0", "l1", "l2", "l3", "m1", "m2", "m3", "g"};
-inline constexpr const char* parameter_units[] = {"m", "m", "m", "m", "kg", "kg", "kg", "m/s^2"};
+inline constexpr const char* parameter_names[] = {"l0", "l1", "l2", "l3", "m1", "m2", "m3", "g", "c"};
+inline constexpr const char* parameter_units[] = {"m", "m", "m", "m", "kg", "kg", "kg", "m/s^2", "N*m*s"};
 // Values from the model file (SI), in parameter order.
-inline constexpr double parameter_defaults[] = {0.29999999999999999, 0.10000000000000001, 0.34999999999999998, 0.20000000000000001, 0.5, 1.0, 0.80000000000000004, 9.8100000000000005};
+inline constexpr double parameter_defaults[] = {0.29999999999999999, 0.10000000000000001, 0.34999999999999998, 0.20000000000000001, 0.5, 1.0, 0.80000000000000004, 9.8100000000000005, 0.0};
 // The model's reference pose projected onto the constraints (Gauss-Newton), an assembled pose.
 inline constexpr double reference_pose[] = {1.5646842925791393, -1.2852224891004762, 1.3845585424379894};
 inline constexpr const char* constraint_names[] = {"loop_x", "loop_y"};
 inline constexpr const char* point_names[] = {"coupler_end", "rocker_end"};
 inline constexpr const char* frame_names[] = {"crank", "coupler", "rocker"};
-inline constexpr const char* derived_names[] = {nullptr};
+inline constexpr const char* derived_names[] = {"theta4"};
 inline constexpr const char* jacobian_frames[] = {nullptr};
 // Whether the constraints depend on each coordinate (the closed loops' coordinates).
 inline constexpr bool loop_coordinates[] = {true, true, true};
@@ -79,10 +79,10 @@ void points(const double* q, const double* qd, const double* qdd, const double* 
 // out: 3 x 12.
 void frames(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // Derived angles (passive joint angles), rad. out[k], k in derived order. Reads q only (qd, qdd may be null).
-// out: 0 x 1.
+// out: 1 x 1.
 void derived(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // Time derivatives of the derived angles, rad/s. out[k]. Reads q, qd.
-// out: 0 x 1.
+// out: 1 x 1.
 void derived_rates(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // World Jacobians of the model's Jacobian frames, (nj*6) x nq, row-major: rows 6k..6k+2 angular velocity, 6k+3..6k+5 velocity of the origin, of frame k, in world. Reads q only (qd, qdd may be null).
 // out: 0 x 3.
@@ -90,6 +90,12 @@ void frame_jacobians(const double* q, const double* qd, const double* qdd, const
 // Acceleration biases Jdot qd of the Jacobian frames, nj x 6: angular then linear, world. Reads q, qd.
 // out: 0 x 6.
 void frame_biases(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Generalized viscous friction forces Q_f = -dF/dqd of the Rayleigh function F (paper eqs. 55, 57). out[j]. Reads q, qd.
+// out: 3 x 1.
+void friction_forces(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Power dissipated by friction, 2 F = -Q_f . qd >= 0 (W). out[0]. Reads q, qd.
+// out: 1 x 1.
+void dissipation_power(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 
 // Everything above, for the runtime.
 extern const hybridyn::GeneratedModel model;

@@ -130,6 +130,25 @@ RowMatrix frame_biases(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
   return r;
 }
 
+void friction_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out) {
+  check_input(m, "friction_forces", "q", q);
+  check_input(m, "friction_forces", "qd", qd);
+  check_size("friction_forces", "output", out.size(), m.nq());
+  m.generated().friction_forces(q.data(), qd.data(), nullptr, m.parameters().data(), out.data());
+}
+double dissipation_power(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
+  check_input(m, "dissipation_power", "q", q);
+  check_input(m, "dissipation_power", "qd", qd);
+  double p = 0;
+  m.generated().dissipation_power(q.data(), qd.data(), nullptr, m.parameters().data(), &p);
+  return p;
+}
+Eigen::VectorXd friction_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
+  Eigen::VectorXd r(m.nq());
+  friction_forces(m, q, qd, r);
+  return r;
+}
+
 Eigen::MatrixXd select_columns(const RowMatrix& J, const std::vector<int>& idx) {
   Eigen::MatrixXd r(J.rows(), idx.size());
   for (std::size_t k = 0; k < idx.size(); ++k) r.col(k) = J.col(idx[k]);

@@ -51,6 +51,11 @@ void frame_jacobians(const Model& m, ConstVectorRef q, RowMatrixRef out);
 // Their acceleration biases Jdot qd, njacobians x 6 (angular, then linear).
 void frame_biases(const Model& m, ConstVectorRef q, ConstVectorRef qd, RowMatrixRef out);
 
+// Viscous friction: generalized forces Q_f (nq) and dissipated power 2F >= 0 (W).
+void friction_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out);
+double dissipation_power(const Model& m, ConstVectorRef q, ConstVectorRef qd);
+Eigen::VectorXd friction_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd);
+
 // The columns idx of a matrix (the block of J for some coordinates).
 Eigen::MatrixXd select_columns(const RowMatrix& J, const std::vector<int>& idx);
 

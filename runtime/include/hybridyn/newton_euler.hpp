@@ -1,0 +1,33 @@
+// Inverse dynamics of the 3PRS-RRP robot by Newton-Euler: the free-body
+// equations of the 3 sliders, 3 rods, the platform and the 3 arm links with the
+// joint reactions as unknowns (60 equations, 60 unknowns), solved together.
+// Independent of the generated code: the body motions come from hand-written
+// kinematics of MODEL.md's geometry (Eigen only), the masses and inertias from
+// the model's parameter values. It gives the actuator efforts and the
+// reactions in the R and S joints.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+
+#include "model.hpp"
+
+namespace hybridyn {
+
+struct NewtonEulerResult {
+  Eigen::Matrix<double, 6, 1> efforts;         // F1 F2 F3 (N) T4 T5 (N m) F6 (N)
+  std::array<Eigen::Vector3d, 3> r_joint_force;   // on rod k from slider k at B_k (N, world)
+  std::array<Eigen::Vector3d, 3> r_joint_moment;  // on rod k from slider k (N m, world; none about the R axis)
+  std::array<Eigen::Vector3d, 3> s_joint_force;   // on the platform from rod k at C_k (N, world)
+  double condition = 0;  // estimated condition number of the 60 x 60 system
+};
+
+// q, qd, qdd: a consistent state of the 3PRS-RRP model (its coordinate order).
+// Throws SingularConfigurationError (inverse_dynamics.hpp) when the system is
+// singular beyond max_condition.
+NewtonEulerResult inverse_dynamics_newton_euler(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                                const Eigen::Ref<const Eigen::VectorXd>& qdd,
+                                                double max_condition = 1e10);
+
+}  // namespace hybridyn
