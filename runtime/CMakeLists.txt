@@ -2,7 +2,7 @@
 add_library(hybridyn_runtime STATIC
   src/model.cpp src/generated_terms.cpp src/hybrid_structure.cpp src/forward_kinematics.cpp
   src/assembly_modes.cpp src/inverse_kinematics.cpp src/differential_kinematics.cpp src/singularity.cpp
-  src/case_studies.cpp src/inverse_dynamics.cpp src/newton_euler.cpp)
+  src/case_studies.cpp src/inverse_dynamics.cpp src/newton_euler.cpp src/forward_dynamics.cpp)
 target_include_directories(hybridyn_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/generated>)

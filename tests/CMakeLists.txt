@@ -6,7 +6,8 @@ if(NOT HYBRIDYN_HAVE_GENERATOR)
   return()
 endif()
 
-add_executable(hybridyn_tests test_generated_terms.cpp test_3prs_rrp.cpp test_generator.cpp test_kinematics.cpp)
+add_executable(hybridyn_tests test_generated_terms.cpp test_3prs_rrp.cpp test_generator.cpp test_kinematics.cpp
+  test_dynamics.cpp)
 target_link_libraries(hybridyn_tests PRIVATE hybridyn_models hybridyn_genlib GTest::gtest_main)
 target_compile_definitions(hybridyn_tests PRIVATE HYBRIDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hybridyn_tests DISCOVERY_TIMEOUT 60)

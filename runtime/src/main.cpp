@@ -7,6 +7,9 @@
 #include <stdexcept>
 
 #include "hybridyn/assembly_modes.hpp"
+#include "hybridyn/forward_dynamics.hpp"
+#include "hybridyn/inverse_dynamics.hpp"
+#include "hybridyn/newton_euler.hpp"
 #include "hybridyn/case_studies.hpp"
 #include "hybridyn/generated_terms.hpp"
 #include "hybridyn/inverse_kinematics.hpp"
@@ -98,13 +101,28 @@ int main(int argc, char** argv) {
   auto* cmd_sing = app.add_subcommand("singular", "locate the singular points along a case study of MODEL.md");
   cmd_sing->add_option("--case", case_name, "alpha or beta")->capture_default_str();
   cmd_sing->add_option("--step", step, "sampling step (s) before bisection")->capture_default_str();
-  for (auto* c : {cmd_fk, cmd_ik, cmd_sing}) c->add_option("--model", model_name, "shipped model")->capture_default_str();
+  double time = 0, t_from = 10, t_to = 20;
+  std::vector<double> state;
+  auto* cmd_id = app.add_subcommand("id", "inverse dynamics: efforts and multipliers (Lagrange and Newton-Euler)");
+  cmd_id->add_option("--case", case_name, "case study giving the state: alpha or beta")->capture_default_str();
+  cmd_id->add_option("--time", time, "time on the case study (s)")->capture_default_str();
+  cmd_id->add_option("--state", state, "instead: q,qd,qdd (3 nq values), a consistent state")->delimiter(',');
+  bool passive = false;
+  std::string stab = "projection", csv;
+  auto* cmd_sim = app.add_subcommand("simulate", "forward dynamics from a case-study state, driven by its inverse-dynamics efforts or passive");
+  cmd_sim->add_option("--case", case_name, "alpha or beta")->capture_default_str();
+  cmd_sim->add_option("--from", t_from, "start time on the case study (s)")->capture_default_str();
+  cmd_sim->add_option("--to", t_to, "end time (s)")->capture_default_str();
+  cmd_sim->add_flag("--passive", passive, "zero efforts instead of the case's inverse dynamics");
+  cmd_sim->add_option("--stabilization", stab, "projection, baumgarte or none")->capture_default_str();
+  cmd_sim->add_option("--csv", csv, "write t, q, qd, energy and drift to this file");
+  for (auto* c : {cmd_fk, cmd_ik, cmd_sing, cmd_id, cmd_sim}) c->add_option("--model", model_name, "shipped model")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
     hybridyn::Model m(shipped(model_name));
     if (!params_file.empty()) m = m.with_parameters_from_file(params_file);
     if (*cmd_info) info(m);
-    if (*cmd_fk || *cmd_ik || *cmd_sing) {
+    if (*cmd_fk || *cmd_ik || *cmd_sing || *cmd_id || *cmd_sim) {
       hybridyn::HybridStructure s = hybridyn::prs3_rrp_structure(m);
       Eigen::VectorXd q0 = Eigen::Map<const Eigen::VectorXd>(m.generated().reference_pose, m.nq());
       if (!seed.empty()) q0 = vec(need(seed, m.nq(), "--seed"));
@@ -146,6 +164,85 @@ int main(int argc, char** argv) {
         for (const auto& p : pts)
           std::printf("  t = %.10f s (%s = %.8f deg): %s\n    %s\n    %s\n", p.t, case_name.c_str(), p.t,
                       p.kind.c_str(), p.report.describe().c_str(), p.how.c_str());
+      }
+      if (*cmd_id) {
+        Eigen::VectorXd q, qd, qdd;
+        if (!state.empty()) {
+          auto v = need(state, 3 * m.nq(), "--state");
+          q = vec(std::vector<double>(v.begin(), v.begin() + m.nq()));
+          qd = vec(std::vector<double>(v.begin() + m.nq(), v.begin() + 2 * m.nq()));
+          qdd = vec(std::vector<double>(v.begin() + 2 * m.nq(), v.end()));
+          if (hybridyn::constraints(m, q).cwiseAbs().maxCoeff() > 1e-9)
+            throw std::invalid_argument("--state: q does not satisfy the constraints (max |Gamma| = " +
+                                        std::to_string(hybridyn::constraints(m, q).cwiseAbs().maxCoeff()) + " m)");
+        } else {
+          if (!std::isfinite(time)) throw std::invalid_argument("--time: expected a finite number");
+          auto x = hybridyn::case_sample(m, s, hybridyn::case_study_from_name(case_name), time);
+          q = x.q;
+          qd = x.qd;
+          qdd = x.qdd;
+        }
+        auto L = hybridyn::inverse_dynamics(m, q, qd, qdd);
+        auto N = hybridyn::inverse_dynamics_newton_euler(m, q, qd, qdd);
+        std::printf("efforts (Lagrange)     :");
+        for (int i = 0; i < m.nu(); ++i) std::printf(" %s=%.9g", m.generated().effort_names[i], L.efforts[i]);
+        std::printf("\nefforts (Newton-Euler) :");
+        for (int i = 0; i < m.nu(); ++i) std::printf(" %s=%.9g", m.generated().effort_names[i], N.efforts[i]);
+        std::printf("\nmultipliers            :");
+        for (int i = 0; i < m.nc(); ++i) std::printf(" %s=%.9g", m.generated().constraint_names[i], L.multipliers[i]);
+        std::printf("\ncondition of [J^T B]: %.4g; largest difference Lagrange - Newton-Euler: %.3g\n", L.condition,
+                    (L.efforts - N.efforts).cwiseAbs().maxCoeff());
+        for (int k = 0; k < 3; ++k)
+          std::printf("S joint %d force on the platform: (%.6g, %.6g, %.6g) N; R joint %d force on the rod: (%.6g, %.6g, %.6g) N\n",
+                      k + 1, N.s_joint_force[k].x(), N.s_joint_force[k].y(), N.s_joint_force[k].z(), k + 1,
+                      N.r_joint_force[k].x(), N.r_joint_force[k].y(), N.r_joint_force[k].z());
+      }
+      if (*cmd_sim) {
+        hybridyn::CaseStudy c = hybridyn::case_study_from_name(case_name);
+        if (!(t_to >= t_from) || !std::isfinite(t_from) || !std::isfinite(t_to))
+          throw std::invalid_argument("--from/--to: expected finite times with from <= to");
+        hybridyn::ForwardDynamicsOptions o;
+        if (stab == "projection") o.stabilization = hybridyn::Stabilization::Projection;
+        else if (stab == "baumgarte") o.stabilization = hybridyn::Stabilization::Baumgarte;
+        else if (stab == "none") o.stabilization = hybridyn::Stabilization::None;
+        else throw std::invalid_argument("--stabilization: expected projection, baumgarte or none, got '" + stab + "'");
+        auto x0 = hybridyn::case_sample(m, s, c, t_from);
+        hybridyn::InverseDynamicsWorkspace ws(m);
+        hybridyn::InverseDynamicsResult idr;
+        auto efforts = [&](double t, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& u) {
+          if (passive) return u.setZero(), void();
+          auto x = hybridyn::case_sample(m, s, c, t_from + t);
+          hybridyn::inverse_dynamics(m, x.q, x.qd, x.qdd, hybridyn::friction_forces(m, x.q, x.qd), ws, idr);
+          u = idr.efforts;
+        };
+        auto r = hybridyn::simulate(m, x0.q, x0.qd, t_to - t_from, efforts, o);
+        double track = 0, drift = 0, E0 = r.samples.front().kinetic + r.samples.front().potential, balance = 0;
+        for (const auto& p : r.samples) {
+          if (!passive) track = std::max(track, (p.q - hybridyn::case_sample(m, s, c, t_from + p.t).q).cwiseAbs().maxCoeff());
+          drift = std::max(drift, p.position_drift);
+          balance = std::max(balance, std::fabs(p.kinetic + p.potential - E0 - p.input_work + p.dissipated_work));
+        }
+        std::printf("simulated %s case from %g s to %g s (%s, %s): %d steps accepted, %d rejected\n", case_name.c_str(),
+                    t_from, t_to, passive ? "passive" : "driven by inverse dynamics", stab.c_str(), r.accepted_steps,
+                    r.rejected_steps);
+        std::printf("  max constraint drift %.3g m; energy balance |K + U - E0 - W_in + W_friction| <= %.3g J (E0 = %.6g J)\n",
+                    drift, balance, E0);
+        if (!passive) std::printf("  largest difference from the case-study trajectory: %.3g (m or rad)\n", track);
+        if (!csv.empty()) {
+          std::FILE* f = std::fopen(csv.c_str(), "w");
+          if (!f) throw std::runtime_error("cannot write " + csv);
+          std::fprintf(f, "t");
+          for (int i = 0; i < m.nq(); ++i) std::fprintf(f, ",%s", m.generated().coordinate_names[i]);
+          for (int i = 0; i < m.nq(); ++i) std::fprintf(f, ",%s_dot", m.generated().coordinate_names[i]);
+          std::fprintf(f, ",K,U,W_in,W_friction,drift\n");
+          for (const auto& p : r.samples) {
+            std::fprintf(f, "%.17g", t_from + p.t);
+            for (int i = 0; i < m.nq(); ++i) std::fprintf(f, ",%.17g", p.q[i]);
+            for (int i = 0; i < m.nq(); ++i) std::fprintf(f, ",%.17g", p.qd[i]);
+            std::fprintf(f, ",%.17g,%.17g,%.17g,%.17g,%.3g\n", p.kinetic, p.potential, p.input_work, p.dissipated_work, p.position_drift);
+          }
+          std::fclose(f);
+        }
       }
     }
     return 0;

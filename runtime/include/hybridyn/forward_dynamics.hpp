@@ -1,0 +1,72 @@
+// Forward dynamics of the constrained system: the KKT system
+//   [ M  -J^T ] [ qdd    ]   [ B u + Q_f - h - g        ]
+//   [ J   0   ] [ lambda ] = [ -Jdot qd - stabilization ]
+// integrated by an adaptive, error-controlled Runge-Kutta (Cash-Karp 5(4),
+// Boost.Odeint), with constraint stabilisation by Baumgarte's method or by
+// projection onto the position and velocity constraint manifolds after each
+// step. Reports constraint drift, energy, input and dissipated work.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <functional>
+#include <vector>
+
+#include "model.hpp"
+
+namespace hybridyn {
+
+enum class Stabilization { None, Baumgarte, Projection };
+
+struct ForwardDynamicsOptions {
+  Stabilization stabilization = Stabilization::Projection;
+  // Baumgarte: Gamma'' + 2 omega Gamma' + omega^2 Gamma = 0 (critically damped).
+  double baumgarte_omega = 20.0;  // 1/s
+  double absolute_tolerance = 1e-10, relative_tolerance = 1e-10;  // integrator error control
+  double output_step = 0.01;      // s between recorded samples
+  double max_step = 0.01;         // s
+  double max_condition = 1e10;    // refuse the KKT solve beyond this (SingularConfigurationError)
+};
+
+// Actuator efforts u (nu, effort order) at time t and state (q, qd).
+using EffortFunction = std::function<void(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::VectorXd& u)>;
+
+struct SimulationSample {
+  double t = 0;
+  Eigen::VectorXd q, qd;
+  double kinetic = 0, potential = 0;  // J
+  double input_work = 0;              // integral of u . qd_actuated (J)
+  double dissipated_work = 0;         // integral of the friction power (J)
+  double position_drift = 0;          // max |Gamma_i| (m)
+  double velocity_drift = 0;          // max |(J qd)_i| (m/s)
+};
+
+struct SimulationResult {
+  std::vector<SimulationSample> samples;
+  int accepted_steps = 0, rejected_steps = 0;
+};
+
+// Buffers for one KKT solve; reused, so repeated calls allocate nothing.
+struct ForwardDynamicsWorkspace {
+  explicit ForwardDynamicsWorkspace(const Model& m);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M, J;
+  Eigen::VectorXd h, g, bias, gamma, friction, rhs, x;
+  Eigen::MatrixXd K;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+};
+
+// One right-hand side: accelerations qdd (nq) and multipliers lambda (nc).
+void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
+                      const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& u,
+                      ForwardDynamicsWorkspace& ws, Eigen::Ref<Eigen::VectorXd> qdd, Eigen::Ref<Eigen::VectorXd> lambda,
+                      const ForwardDynamicsOptions& options = {});
+
+// Projects (q, qd) onto Gamma = 0 and J qd = 0 (minimum-norm corrections).
+void project_onto_constraints(const Model& m, Eigen::VectorXd& q, Eigen::VectorXd& qd);
+
+// Integrates from a consistent state (q0, qd0) to t_end. Throws
+// SingularConfigurationError if the motion reaches a singular configuration.
+SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0, double t_end,
+                          const EffortFunction& efforts, const ForwardDynamicsOptions& options = {});
+
+}  // namespace hybridyn

@@ -1,0 +1,149 @@
+#include "hybridyn/forward_dynamics.hpp"
+
+#include <Eigen/Dense>
+#include <boost/numeric/odeint.hpp>
+#include <cmath>
+#include <sstream>
+
+#include "hybridyn/generated_terms.hpp"
+#include "hybridyn/inverse_dynamics.hpp"
+
+namespace hybridyn {
+
+ForwardDynamicsWorkspace::ForwardDynamicsWorkspace(const Model& m)
+    : M(m.nq(), m.nq()), J(m.nc(), m.nq()), h(m.nq()), g(m.nq()), bias(m.nc()), gamma(m.nc()), friction(m.nq()),
+      rhs(m.nq() + m.nc()), x(m.nq() + m.nc()), K(m.nq() + m.nc(), m.nq() + m.nc()), lu(m.nq() + m.nc()) {}
+
+void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
+                      const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& u,
+                      ForwardDynamicsWorkspace& ws, Eigen::Ref<Eigen::VectorXd> qdd, Eigen::Ref<Eigen::VectorXd> lambda,
+                      const ForwardDynamicsOptions& o) {
+  const int nq = m.nq(), nc = m.nc();
+  if (u.size() != m.nu())
+    throw std::invalid_argument("forward_dynamics: " + std::to_string(u.size()) + " efforts, expected " +
+                                std::to_string(m.nu()));
+  mass_matrix(m, q, ws.M);
+  constraint_jacobian(m, q, ws.J);
+  velocity_product(m, q, qd, ws.h);
+  gravity(m, q, ws.g);
+  constraint_bias(m, q, qd, ws.bias);
+  friction_forces(m, q, qd, ws.friction);
+  ws.rhs.head(nq) = ws.friction - ws.h - ws.g;
+  for (int i = 0; i < m.nu(); ++i) ws.rhs[m.generated().actuated_coordinates[i]] += u[i];
+  ws.rhs.tail(nc) = -ws.bias;
+  if (o.stabilization == Stabilization::Baumgarte) {
+    constraints(m, q, ws.gamma);
+    const double w = o.baumgarte_omega;
+    ws.rhs.tail(nc) -= 2 * w * (ws.J * qd) + w * w * ws.gamma;
+  }
+  ws.K.topLeftCorner(nq, nq) = ws.M;
+  ws.K.topRightCorner(nq, nc) = -ws.J.transpose();
+  ws.K.bottomLeftCorner(nc, nq) = ws.J;
+  ws.K.bottomRightCorner(nc, nc).setZero();
+  ws.lu.compute(ws.K);
+  const double rc = ws.lu.rcond();
+  const double cond = rc > 0 ? 1 / rc : std::numeric_limits<double>::infinity();
+  if (!(cond <= o.max_condition)) {
+    std::ostringstream os;
+    os << "forward dynamics: the KKT matrix is singular (condition number " << cond << ", limit " << o.max_condition
+       << "): a singular configuration, or a coordinate without inertia";
+    throw SingularConfigurationError(os.str(), cond);
+  }
+  ws.x = ws.lu.solve(ws.rhs);
+  qdd = ws.x.head(nq);
+  lambda = ws.x.tail(nc);
+}
+
+void project_onto_constraints(const Model& m, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
+  for (int it = 0; it < 5; ++it) {
+    Eigen::VectorXd G = constraints(m, q);
+    if (G.cwiseAbs().maxCoeff() < 1e-15) break;
+    q -= constraint_jacobian(m, q).completeOrthogonalDecomposition().solve(G);
+  }
+  RowMatrix J = constraint_jacobian(m, q);
+  qd -= J.completeOrthogonalDecomposition().solve(J * qd);
+}
+
+SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0, double t_end,
+                          const EffortFunction& efforts, const ForwardDynamicsOptions& o) {
+  namespace odeint = boost::numeric::odeint;
+  using State = std::vector<double>;
+  const int nq = m.nq(), nu = m.nu();
+  if (q0.size() != nq || qd0.size() != nq) throw std::invalid_argument("simulate: the state must have nq entries");
+  if (!q0.allFinite() || !qd0.allFinite()) throw std::invalid_argument("simulate: the initial state is not finite");
+  if (!(t_end >= 0) || !std::isfinite(t_end)) throw std::invalid_argument("simulate: t_end must be finite and >= 0");
+  if (!(o.output_step > 0) || !(o.max_step > 0)) throw std::invalid_argument("simulate: steps must be > 0");
+  ForwardDynamicsWorkspace ws(m);
+  Eigen::VectorXd q(nq), qd(nq), qdd(nq), lambda(m.nc()), u(nu);
+  // State: q, qd, input work, dissipated work.
+  auto system = [&](const State& x, State& dx, double t) {
+    q = Eigen::Map<const Eigen::VectorXd>(x.data(), nq);
+    qd = Eigen::Map<const Eigen::VectorXd>(x.data() + nq, nq);
+    u.setZero();
+    efforts(t, q, qd, u);
+    try {
+      forward_dynamics(m, q, qd, u, ws, qdd, lambda, o);
+    } catch (const SingularConfigurationError& e) {
+      std::ostringstream os;
+      os << e.what() << ", at t = " << t << " s";
+      throw SingularConfigurationError(os.str(), e.condition());
+    }
+    for (int i = 0; i < nq; ++i) {
+      dx[i] = qd[i];
+      dx[nq + i] = qdd[i];
+    }
+    double p_in = 0;
+    for (int i = 0; i < nu; ++i) p_in += u[i] * qd[m.generated().actuated_coordinates[i]];
+    dx[2 * nq] = p_in;
+    dx[2 * nq + 1] = dissipation_power(m, q, qd);
+  };
+  State x(2 * nq + 2, 0.0);
+  for (int i = 0; i < nq; ++i) {
+    x[i] = q0[i];
+    x[nq + i] = qd0[i];
+  }
+  SimulationResult r;
+  auto record = [&](double t) {
+    SimulationSample s;
+    s.t = t;
+    s.q = Eigen::Map<const Eigen::VectorXd>(x.data(), nq);
+    s.qd = Eigen::Map<const Eigen::VectorXd>(x.data() + nq, nq);
+    s.kinetic = kinetic_energy(m, s.q, s.qd);
+    s.potential = potential_energy(m, s.q);
+    s.input_work = x[2 * nq];
+    s.dissipated_work = x[2 * nq + 1];
+    s.position_drift = constraints(m, s.q).cwiseAbs().maxCoeff();
+    s.velocity_drift = (constraint_jacobian(m, s.q) * s.qd).cwiseAbs().maxCoeff();
+    r.samples.push_back(s);
+  };
+  auto stepper = odeint::make_controlled(o.absolute_tolerance, o.relative_tolerance, odeint::runge_kutta_cash_karp54<State>());
+  double t = 0, dt = std::min(o.max_step, 1e-3);
+  record(t);
+  int next = 1;
+  while (t < t_end - 1e-12) {
+    const double t_out = std::min(t_end, next * o.output_step);
+    dt = std::min({dt, o.max_step, t_out - t});
+    if (stepper.try_step(system, x, t, dt) == odeint::success) {
+      ++r.accepted_steps;
+      if (o.stabilization == Stabilization::Projection) {
+        q = Eigen::Map<const Eigen::VectorXd>(x.data(), nq);
+        qd = Eigen::Map<const Eigen::VectorXd>(x.data() + nq, nq);
+        project_onto_constraints(m, q, qd);
+        for (int i = 0; i < nq; ++i) {
+          x[i] = q[i];
+          x[nq + i] = qd[i];
+        }
+      }
+      if (t >= t_out - 1e-12) {
+        record(t);
+        ++next;
+      }
+    } else {
+      ++r.rejected_steps;
+      if (dt < 1e-12) throw SingularConfigurationError("simulate: the step size fell below 1e-12 s at t = " + std::to_string(t), 0);
+    }
+  }
+  return r;
+}
+
+}  // namespace hybridyn

@@ -1,0 +1,176 @@
+// Constrained dynamics: Newton-Euler against Lagrange, power and energy
+// balances, passive motion, inverse dynamics fed back through forward
+// dynamics, friction, and refusal at singular configurations.
+#include <cmath>
+
+#include "hybridyn/case_studies.hpp"
+#include "hybridyn/forward_dynamics.hpp"
+#include "hybridyn/inverse_dynamics.hpp"
+#include "hybridyn/newton_euler.hpp"
+#include "hybridyn/singularity.hpp"
+#include "support.hpp"
+
+namespace hybridyn::test {
+namespace {
+
+class Dynamics : public ::testing::Test {
+ protected:
+  Model m{models::prs3_rrp()};
+  HybridStructure s = prs3_rrp_structure(m);
+  Model with_friction() const {
+    return m.with_parameter("c_P", 20.0).with_parameter("c_R", 0.3).with_parameter("c_S", 0.1)
+        .with_parameter("c_13", 0.01).with_parameter("c_14", 0.02).with_parameter("c_15", 0.5);
+  }
+  double singular_time(CaseStudy c) {
+    auto path = [&](double t) { return case_sample(m, s, c, t).q; };
+    return locate_singularities(m, s, path, 0.0, kCaseDuration, 0.5).front().t;
+  }
+  static void zero(double, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& u) { u.setZero(); }
+};
+
+TEST_F(Dynamics, NewtonEulerAgreesWithLagrangeAlongBothCaseStudies) {
+  for (CaseStudy c : {CaseStudy::Alpha, CaseStudy::Beta}) {
+    const double ts = singular_time(c);
+    double worst = 0;
+    for (double t = 0; t < ts - 1.0; t += 0.5) {
+      CaseSample x = case_sample(m, s, c, t);
+      InverseDynamicsResult L = inverse_dynamics(m, x.q, x.qd, x.qdd);
+      NewtonEulerResult N = inverse_dynamics_newton_euler(m, x.q, x.qd, x.qdd);
+      const double scale = std::max(1.0, L.efforts.cwiseAbs().maxCoeff());
+      worst = std::max(worst, (L.efforts - N.efforts).cwiseAbs().maxCoeff() / scale);
+    }
+    EXPECT_LT(worst, 1e-10) << case_study_name(c);
+  }
+}
+
+TEST_F(Dynamics, InverseDynamicsRefusesAtTheSingularPointWithTheConditionNumber) {
+  for (CaseStudy c : {CaseStudy::Alpha, CaseStudy::Beta}) {
+    const double ts = singular_time(c);
+    CaseSample x = case_sample(m, s, c, ts);
+    try {
+      inverse_dynamics(m, x.q, x.qd, x.qdd);
+      ADD_FAILURE() << "efforts at a singular point were accepted";
+    } catch (const SingularConfigurationError& e) {
+      EXPECT_GT(e.condition(), 1e8);
+      EXPECT_NE(std::string(e.what()).find("condition number"), std::string::npos);
+    }
+    CaseSample y = case_sample(m, s, c, ts - 1.0);
+    EXPECT_NO_THROW(inverse_dynamics(m, y.q, y.qd, y.qdd));
+  }
+}
+
+// sum u . qd_actuated = d(K + U)/dt (+ dissipated power with friction).
+TEST_F(Dynamics, PowerBalanceAlongATrajectory) {
+  for (const Model& mm : {m, with_friction()}) {
+    for (CaseStudy c : {CaseStudy::Alpha, CaseStudy::Beta})
+      for (double t : {5.0, 25.0, 40.0}) {
+        CaseSample x = case_sample(mm, s, c, t);
+        InverseDynamicsWorkspace ws(mm);
+        InverseDynamicsResult r;
+        inverse_dynamics(mm, x.q, x.qd, x.qdd, friction_forces(mm, x.q, x.qd), ws, r);
+        double power = 0;
+        for (std::size_t i = 0; i < s.actuated.size(); ++i) power += r.efforts[i] * x.qd[s.actuated[i]];
+        auto E = [&](double tt) {
+          CaseSample y = case_sample(mm, s, c, tt);
+          return kinetic_energy(mm, y.q, y.qd) + potential_energy(mm, y.q);
+        };
+        const double h = 1e-3;
+        const double dE = (-E(t + 2 * h) + 8 * E(t + h) - 8 * E(t - h) + E(t - 2 * h)) / (12 * h);
+        EXPECT_NEAR(power, dE + dissipation_power(mm, x.q, x.qd), 1e-8 * std::max(1.0, std::fabs(power)))
+            << case_study_name(c) << " t = " << t;
+      }
+  }
+}
+
+TEST_F(Dynamics, FrictionForcesAreMinusTheGradientOfTheRayleighFunction) {
+  Model f = with_friction();
+  CaseSample x = case_sample(f, s, CaseStudy::Beta, 20.0);
+  Eigen::VectorXd Q = friction_forces(f, x.q, x.qd), fd(f.nq());
+  for (int j = 0; j < f.nq(); ++j) {
+    Eigen::VectorXd e = 1e-4 * Eigen::VectorXd::Unit(f.nq(), j);
+    // F = P / 2 is quadratic in qd: a central difference is exact.
+    fd[j] = -(dissipation_power(f, x.q, x.qd + e) - dissipation_power(f, x.q, x.qd - e)) / 2 / 2e-4;
+  }
+  EXPECT_TRUE(near(Q, fd, 1e-9));
+  EXPECT_GT(dissipation_power(f, x.q, x.qd), 0.0);
+  EXPECT_NEAR(dissipation_power(m, x.q, x.qd), 0.0, 1e-15);  // zero coefficients by default
+}
+
+TEST_F(Dynamics, PassiveMotionConservesEnergyWithBoundedDrift) {
+  // The four-bar under gravity, 10 s.
+  Model fb(models::fourbar());
+  Eigen::VectorXd q = reference(fb), qd = Eigen::VectorXd::Zero(fb.nq());
+  SimulationResult r = simulate(fb, q, qd, 10.0, zero);
+  const double E0 = r.samples.front().kinetic + r.samples.front().potential;
+  for (const auto& p : r.samples) {
+    EXPECT_NEAR(p.kinetic + p.potential, E0, 1e-8 * std::fabs(E0)) << "t = " << p.t;
+    EXPECT_LT(p.position_drift, 1e-12);
+    EXPECT_LT(p.velocity_drift, 1e-12);
+  }
+  // The 3PRS-RRP coasting without gravity for 10 s (under gravity, with no
+  // effort on the sliders, it collapses into a singular configuration within a second).
+  Model free = m.with_parameter("g", 0.0);
+  CaseSample x = case_sample(free, s, CaseStudy::Alpha, 20.0);
+  x.qd[m.coordinate_index("theta13")] = 0.2;
+  project_onto_constraints(free, x.q, x.qd);
+  for (Stabilization st : {Stabilization::Projection, Stabilization::Baumgarte}) {
+    ForwardDynamicsOptions o;
+    o.stabilization = st;
+    o.output_step = 0.1;
+    SimulationResult rr = simulate(free, x.q, x.qd, 10.0, zero, o);
+    const double K0 = rr.samples.front().kinetic;
+    for (const auto& p : rr.samples) {
+      EXPECT_NEAR(p.kinetic + p.potential, K0, 1e-7 * K0) << "t = " << p.t;
+      EXPECT_LT(p.position_drift, st == Stabilization::Projection ? 1e-12 : 1e-8) << "t = " << p.t;
+    }
+  }
+}
+
+TEST_F(Dynamics, FrictionDissipatesExactlyTheLostEnergy) {
+  Model fb = Model(models::fourbar()).with_parameter("c", 0.02);
+  Eigen::VectorXd q = reference(fb), qd = Eigen::VectorXd::Zero(fb.nq());
+  SimulationResult r = simulate(fb, q, qd, 5.0, zero);
+  const double E0 = r.samples.front().kinetic + r.samples.front().potential;
+  EXPECT_GT(r.samples.back().dissipated_work, 1e-3);  // friction did something
+  for (const auto& p : r.samples)
+    EXPECT_NEAR(p.kinetic + p.potential - E0, -p.dissipated_work, 1e-8 * std::fabs(E0)) << "t = " << p.t;
+}
+
+TEST_F(Dynamics, InverseDynamicsEffortsDriveForwardDynamicsAlongTheTrajectory) {
+  for (const Model& mm : {m, with_friction()})
+    for (CaseStudy c : {CaseStudy::Alpha, CaseStudy::Beta}) {
+      const double t0 = 10.0;
+      CaseSample x0 = case_sample(mm, s, c, t0);
+      InverseDynamicsWorkspace ws(mm);
+      InverseDynamicsResult idr;
+      auto efforts = [&](double t, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& u) {
+        CaseSample x = case_sample(mm, s, c, t0 + t);
+        inverse_dynamics(mm, x.q, x.qd, x.qdd, friction_forces(mm, x.q, x.qd), ws, idr);
+        u = idr.efforts;
+      };
+      ForwardDynamicsOptions o;
+      o.absolute_tolerance = o.relative_tolerance = 1e-12;
+      o.output_step = 0.05;
+      // Half a second: the arm's feed-forward motion is open-loop unstable
+      // (theta13 has almost no inertia), errors grow about tenfold every 0.15 s.
+      SimulationResult r = simulate(mm, x0.q, x0.qd, 0.5, efforts, o);
+      for (const auto& p : r.samples) {
+        CaseSample want = case_sample(mm, s, c, t0 + p.t);
+        EXPECT_TRUE(near(p.q, want.q, 1e-8)) << case_study_name(c) << " t = " << p.t;
+        EXPECT_TRUE(near(p.qd, want.qd, 1e-7)) << case_study_name(c) << " t = " << p.t;
+      }
+    }
+}
+
+TEST_F(Dynamics, KktAccelerationsSatisfyTheEquationsOfMotion) {
+  CaseSample x = case_sample(m, s, CaseStudy::Beta, 30.0);
+  InverseDynamicsResult idr = inverse_dynamics(m, x.q, x.qd, x.qdd);
+  ForwardDynamicsWorkspace ws(m);
+  Eigen::VectorXd qdd(m.nq()), lambda(m.nc());
+  forward_dynamics(m, x.q, x.qd, idr.efforts, ws, qdd, lambda);
+  EXPECT_TRUE(near(qdd, x.qdd, 1e-8));
+  EXPECT_TRUE(near(lambda, idr.multipliers, 1e-8));
+}
+
+}  // namespace
+}  // namespace hybridyn::test
