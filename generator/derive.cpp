@@ -385,6 +385,19 @@ class Deriver {
           for (int c : k.components) g.push_back(tape_->intern(b[c] - a[c]));
           break;
         }
+        case Constraint::Kind::SameOrientation: {
+          // 1/2 sum_i a_i x b_i over the frames' axes: zero when aligned, the
+          // small rotation from A to B to first order (full rank 3).
+          const FrameState& A = frame(k.a, k.where);
+          const FrameState& B = frame(k.b, k.where);
+          for (int r = 0; r < 3; ++r) {
+            const int u = (r + 1) % 3, v = (r + 2) % 3;
+            ex e = 0;
+            for (int i = 0; i < 3; ++i) e += A.R[u][i] * B.R[v][i] - A.R[v][i] * B.R[u][i];
+            g.push_back(tape_->intern(e / 2));
+          }
+          break;
+        }
         case Constraint::Kind::Expression: g.push_back(parse(k.value)); break;
       }
     }

@@ -509,14 +509,16 @@ Model parse_model(const std::string& text, const std::string& file) {
   });
 
   each(root["constraints"], child(c, "constraints"), [&](const YAML::Node& n, const Ctx& cc) {
-    require_map(n, cc, {"name", "distance", "point_on_plane", "coincident", "expression", "paper"}, {"name"});
+    require_map(n, cc, {"name", "distance", "point_on_plane", "coincident", "same_orientation", "expression", "paper"},
+                {"name"});
     Constraint k;
     k.name = name_of(n["name"], child(cc, "name"));
     claim(k.name, n["name"], child(cc, "name"));
     if (n["paper"]) k.paper = scalar(n["paper"], child(cc, "paper"));
     k.where = loc(n, cc);
-    int kinds = !!n["distance"] + !!n["point_on_plane"] + !!n["coincident"] + !!n["expression"];
-    if (kinds != 1) fail(n, cc, "expected exactly one of distance, point_on_plane, coincident, expression");
+    int kinds = !!n["distance"] + !!n["point_on_plane"] + !!n["coincident"] + !!n["same_orientation"] + !!n["expression"];
+    if (kinds != 1)
+      fail(n, cc, "expected exactly one of distance, point_on_plane, coincident, same_orientation, expression");
     if (n["distance"]) {
       const YAML::Node d = n["distance"];
       Ctx cd = child(cc, "distance");
@@ -565,6 +567,17 @@ Model parse_model(const std::string& text, const std::string& file) {
       } else {
         k.components = {0, 1, 2};
       }
+    } else if (n["same_orientation"]) {
+      const YAML::Node d = n["same_orientation"];
+      Ctx cd = child(cc, "same_orientation");
+      require_map(d, cd, {"frames"}, {"frames"});
+      if (!d["frames"].IsSequence() || d["frames"].size() != 2)
+        fail(d["frames"], child(cd, "frames"), "expected two frame names [A, B]");
+      k.kind = Constraint::Kind::SameOrientation;
+      k.a = name_of(d["frames"][0], child(cd, "frames"));
+      k.b = name_of(d["frames"][1], child(cd, "frames"));
+      need_frame(k.a, d["frames"], child(cd, "frames"));
+      need_frame(k.b, d["frames"], child(cd, "frames"));
     } else {
       k.kind = Constraint::Kind::Expression;
       k.value = expr(n["expression"], child(cc, "expression"));

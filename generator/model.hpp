@@ -122,16 +122,19 @@ struct Body {
 };
 
 struct Constraint {
-  enum class Kind { Distance, PointOnPlane, Coincident, Expression };
+  enum class Kind { Distance, PointOnPlane, Coincident, SameOrientation, Expression };
   std::string name;
   Kind kind = Kind::Distance;
-  std::string a, b;     // points (Distance, Coincident), point and frame (PointOnPlane)
+  std::string a, b;     // points (Distance, Coincident), point and frame (PointOnPlane), frames (SameOrientation)
   Expr value;           // Distance: the length; Expression: the expression
   int normal = 2;       // PointOnPlane: axis of `b` normal to the plane through its origin
   std::vector<int> components;  // Coincident: world components used (0 x, 1 y, 2 z)
   std::string paper;    // where the constraint is in the source, for traceability
   Location where;
-  int count() const { return kind == Kind::Coincident ? static_cast<int>(components.size()) : 1; }
+  int count() const {
+    if (kind == Kind::Coincident) return static_cast<int>(components.size());
+    return kind == Kind::SameOrientation ? 3 : 1;
+  }
 };
 
 // Viscous friction on the rate of a coordinate or derived angle: a term

@@ -12,7 +12,7 @@ add_dependencies(hybridyn_runtime hybridyn_generate)
 # The shipped models, for the command line, tests and benchmarks.
 add_library(hybridyn_models STATIC src/models.cpp)
 target_link_libraries(hybridyn_models PUBLIC hybridyn_runtime
-  hybridyn_model_3prs_rrp hybridyn_model_fourbar)
+  hybridyn_model_3prs_rrp hybridyn_model_3prs_rrp_extended hybridyn_model_fourbar)
 
 add_executable(hybridyn src/main.cpp)
 target_link_libraries(hybridyn PRIVATE hybridyn_models CLI11::CLI11)

@@ -23,6 +23,8 @@ inline void PrintTo(const ModelCase& c, std::ostream* os) { *os << c.name; }
 
 inline std::vector<ModelCase> model_cases() {
   return {{"prs3_rrp", &models::prs3_rrp(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/3prs_rrp.yaml"},
+          {"prs3_rrp_extended", &models::prs3_rrp_extended(),
+           std::string(HYBRIDYN_SOURCE_DIR) + "/models/3prs_rrp_extended.yaml"},
           {"fourbar", &models::fourbar(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/fourbar.yaml"}};
 }
 

@@ -162,6 +162,34 @@ TEST_F(Dynamics, InverseDynamicsEffortsDriveForwardDynamicsAlongTheTrajectory) {
     }
 }
 
+// The paper's extended formulation (passive angles as coordinates, eq. 62)
+// and the reduced one (12 coordinates) are one mechanism: same efforts.
+TEST_F(Dynamics, ExtendedAndReducedFormulationsGiveTheSameEfforts) {
+  Model ext(models::prs3_rrp_extended());
+  ASSERT_EQ(ext.nq(), 24);
+  ASSERT_EQ(ext.nc(), 18);
+  for (CaseStudy c : {CaseStudy::Alpha, CaseStudy::Beta})
+    for (double t : {0.0, 15.0, 35.0, 50.0}) {
+      CaseSample x = case_sample(m, s, c, t);
+      Eigen::VectorXd q(24), qd(24), qdd(24);
+      q << x.q, derived(m, x.q);
+      qd << x.qd, derived_rates(m, x.q, x.qd);
+      ASSERT_LT(constraints(ext, q).cwiseAbs().maxCoeff(), 1e-12);
+      ASSERT_LT((constraint_jacobian(ext, q) * qd).cwiseAbs().maxCoeff(), 1e-12);
+      // The passive angles' accelerations from the extended constraints.
+      RowMatrix J = constraint_jacobian(ext, q);
+      qdd << x.qdd, Eigen::VectorXd::Zero(12);
+      Eigen::VectorXd rhs = -(J.leftCols(12) * x.qdd) - constraint_bias(ext, q, qd);
+      qdd.tail(12) = J.rightCols(12).colPivHouseholderQr().solve(rhs);
+      ASSERT_LT((J * qdd + constraint_bias(ext, q, qd)).cwiseAbs().maxCoeff(), 1e-10);
+      InverseDynamicsResult reduced = inverse_dynamics(m, x.q, x.qd, x.qdd);
+      InverseDynamicsResult extended = inverse_dynamics(ext, q, qd, qdd);
+      EXPECT_TRUE(near(extended.efforts, reduced.efforts, 1e-9)) << case_study_name(c) << " t = " << t;
+      EXPECT_NEAR(kinetic_energy(ext, q, qd), kinetic_energy(m, x.q, x.qd), 1e-12);
+      EXPECT_NEAR(potential_energy(ext, q), potential_energy(m, x.q), 1e-12);
+    }
+}
+
 TEST_F(Dynamics, KktAccelerationsSatisfyTheEquationsOfMotion) {
   CaseSample x = case_sample(m, s, CaseStudy::Beta, 30.0);
   InverseDynamicsResult idr = inverse_dynamics(m, x.q, x.qd, x.qdd);

@@ -106,17 +106,19 @@ TEST_P(GeneratedTerms, MassMatrixIsSymmetricPositiveDefiniteHessianOfKineticEner
     Eigen::VectorXd q = states()[s], qd = rates(s);
     RowMatrix M = mass_matrix(m, q);
     EXPECT_TRUE(near(M, M.transpose(), 0.0));
+    // M is positive semi-definite; on the motions the constraints allow
+    // (N spans the null space of J) it is definite. Coordinates without
+    // inertia of their own (the S joint angles of the extended formulation)
+    // make M itself singular. At the 3PRS-RRP reference pose (theta14 = 0)
+    // every arm mass lies on the theta13 axis with no axial inertia, so even
+    // the constrained inertia is only semi-definite there; away from it it
+    // is definite (nearly singular for small theta14, an inertia of order
+    // m5 (G5 theta14)^2).
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(M);
-    // At the 3PRS-RRP reference pose (theta14 = 0) every arm mass lies on the
-    // theta13 axis and the model gives them no axial inertia: M is only
-    // semi-definite there. Away from it, definite.
-    if (s == 0) EXPECT_GE(es.eigenvalues().minCoeff(), -1e-12 * es.eigenvalues().maxCoeff());
-    // (Definite but nearly singular for small theta14: the arm's point masses
-    // are then close to that axis, an inertia of order m5 (G5 theta14)^2.)
-    else {
-      EXPECT_GT(es.eigenvalues().minCoeff(), 0.0) << "state " << s;
-      EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(M).info(), Eigen::Success) << "state " << s;
-    }
+    EXPECT_GE(es.eigenvalues().minCoeff(), -1e-12 * es.eigenvalues().maxCoeff());
+    Eigen::MatrixXd N = Eigen::FullPivLU<Eigen::MatrixXd>(constraint_jacobian(m, q)).kernel();
+    Eigen::MatrixXd Mc = N.transpose() * M * N;
+    if (s > 0) EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(Mc).info(), Eigen::Success) << "state " << s;
     // K is quadratic in qd: a central second difference is exact up to rounding.
     const double h = 1e-2;
     RowMatrix H(m.nq(), m.nq());

@@ -20,8 +20,9 @@ namespace {
 
 const hybridyn::GeneratedModel& shipped(const std::string& name) {
   if (name == "3prs_rrp") return hybridyn::models::prs3_rrp();
+  if (name == "3prs_rrp_extended") return hybridyn::models::prs3_rrp_extended();
   if (name == "fourbar") return hybridyn::models::fourbar();
-  throw std::invalid_argument("unknown model '" + name + "' (shipped: 3prs_rrp, fourbar)");
+  throw std::invalid_argument("unknown model '" + name + "' (shipped: 3prs_rrp, 3prs_rrp_extended, fourbar)");
 }
 
 // Sizes, names, parameters, and the generated terms at the reference pose.

@@ -1,9 +1,11 @@
 #include "hybridyn/models.hpp"
 
 #include "3prs_rrp/model.hpp"
+#include "3prs_rrp_extended/model.hpp"
 #include "fourbar/model.hpp"
 
 namespace hybridyn::models {
 const GeneratedModel& prs3_rrp() { return hybridyn_3prs_rrp::model; }
+const GeneratedModel& prs3_rrp_extended() { return hybridyn_3prs_rrp_extended::model; }
 const GeneratedModel& fourbar() { return hybridyn_fourbar::model; }
 }  // namespace hybridyn::models

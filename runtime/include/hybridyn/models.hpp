@@ -7,6 +7,9 @@ namespace hybridyn::models {
 
 // The 3PRS-RRP hybrid robot of the paper (models/3prs_rrp.yaml).
 const GeneratedModel& prs3_rrp();
+// The same robot in the paper's extended formulation (eq. 62): the passive
+// joint angles as 12 more coordinates, 18 constraints (models/3prs_rrp_extended.yaml).
+const GeneratedModel& prs3_rrp_extended();
 // A planar four-bar linkage (models/fourbar.yaml).
 const GeneratedModel& fourbar();
 

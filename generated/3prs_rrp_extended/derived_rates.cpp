@@ -1,0 +1,18 @@
+// Generated from 3prs_rrp_extended.yaml (sha256 802c9d82330e10ce969b0854bc5503271f9ebbc3ada5e9fb312bedb53c059951) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// derived_rates: Time derivatives of the derived angles, rad/s. out[k]. Reads q, qd.
+// 0 operations after CSE (0 written out without sharing), 0 temporaries.
+#include "model.hpp"
+
+#include <cmath>
+
+namespace hybridyn_3prs_rrp_extended {
+
+void derived_rates(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  (void)p;
+  (void)out;
+}
+
+}  // namespace hybridyn_3prs_rrp_extended

@@ -1,0 +1,16 @@
+// Generated from 3prs_rrp_extended.yaml (sha256 802c9d82330e10ce969b0854bc5503271f9ebbc3ada5e9fb312bedb53c059951) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+#include "model.hpp"
+
+namespace hybridyn_3prs_rrp_extended {
+
+const hybridyn::GeneratedModel model = {
+    model_name, model_file, model_sha256, "0.1.0", parameters_baked,
+    nq, nc, np, nu, npoints, nframes, nderived, njacobians,
+    coordinate_names, coordinate_units, actuated_coordinates, effort_names,
+    parameter_names, parameter_units, parameter_defaults, reference_pose,
+    constraint_names, point_names, frame_names, derived_names, jacobian_frames, loop_coordinates,
+    constraint_dependence,
+    constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, kinetic_energy, potential_energy, points, frames, derived, derived_rates, frame_jacobians, frame_biases, friction_forces, dissipation_power,
+};
+
+}  // namespace hybridyn_3prs_rrp_extended

@@ -1,0 +1,103 @@
+// Generated from 3prs_rrp_extended.yaml (sha256 802c9d82330e10ce969b0854bc5503271f9ebbc3ada5e9fb312bedb53c059951) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Sizes, names and parameter order of model '3prs_rrp_extended' (3PRS-RRP hybrid robot, extended formulation with the passive joint angles as coordinates).
+// Every function has the one signature
+//   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// q, qd, qdd: coordinates, rates, accelerations (nq each, SI units, coordinate order below);
+// p: parameters (np, parameter order below);
+// out: caller-owned, filled completely. Matrices are row-major. No allocation, no exceptions.
+#pragma once
+
+#include "../hybridyn_generated_model.hpp"
+
+namespace hybridyn_3prs_rrp_extended {
+
+inline constexpr const char* model_name = "3prs_rrp_extended";
+inline constexpr const char* model_file = "3prs_rrp_extended.yaml";
+inline constexpr const char* model_sha256 = "802c9d82330e10ce969b0854bc5503271f9ebbc3ada5e9fb312bedb53c059951";
+inline constexpr bool parameters_baked = false;
+inline constexpr int nq = 24;  // generalized coordinates
+inline constexpr int nc = 18;  // holonomic constraint equations
+inline constexpr int np = 20;  // parameters
+inline constexpr int nu = 6;  // actuated coordinates
+inline constexpr int npoints = 11;
+inline constexpr int nframes = 53;
+inline constexpr int nderived = 0;
+inline constexpr int njacobians = 2;  // frames with generated Jacobians
+
+inline constexpr const char* coordinate_names[] = {"d15", "d25", "d35", "alpha", "beta", "gamma", "qx", "qy", "qz", "theta13", "theta14", "s15", "theta16", "theta17", "theta18", "theta19", "theta26", "theta27", "theta28", "theta29", "theta36", "theta37", "theta38", "theta39"};
+inline constexpr const char* coordinate_units[] = {"m", "m", "m", "rad", "rad", "rad", "m", "m", "m", "rad", "rad", "m", "rad", "rad", "rad", "rad", "rad", "rad", "rad", "rad", "rad", "rad", "rad", "rad"};
+// Indices into q of the actuated coordinates, and the effort acting on each.
+inline constexpr int actuated_coordinates[] = {0, 1, 2, 9, 10, 11};
+inline constexpr const char* effort_names[] = {"F1", "F2", "F3", "T4", "T5", "F6"};
+inline constexpr const char* parameter_names[] = {"psi", "r1", "r2", "a5", "a6", "d13", "d14", "r3", "m1", "G1", "m2", "G2", "m3", "m4", "G4", "m5", "G5", "m6", "G6", "g"};
+inline constexpr const char* parameter_units[] = {"rad", "m", "m", "m", "m", "m", "m", "m", "kg", "m", "kg", "m", "kg", "kg", "m", "kg", "m", "kg", "m", "m/s^2"};
+// Values from the model file (SI), in parameter order.
+inline constexpr double parameter_defaults[] = {0.52359877559829882, 0.40000000000000002, 0.20000000000000001, 0.050000000000000003, 0.55000000000000004, 0.050000000000000003, 0.0, 0.029999999999999999, 1.1459999999999999, 0.034000000000000002, 1.034, 0.28999999999999998, 26.513999999999999, 1.464, 0.050000000000000003, 0.01, 0.012999999999999999, 0.01, 0.052999999999999999, 9.8000000000000007};
+// The model's reference pose projected onto the constraints (Gauss-Newton), an assembled pose.
+inline constexpr double reference_pose[] = {0.064081441465393893, 0.064081441465393948, 0.064081441465393948, 2.9670741914461305e-17, 1.0313051377911562e-23, -2.2916856758952173e-22, 2.0726703169467425e-17, 4.5833721041926349e-23, 0.52559961047513071, 0.0, 0.0, 0.0, -0.82817081320310104, 1.3517695888013996, 2.291685250904761e-22, -1.0313014588819487e-23, -0.82817081320310104, 1.3517695888013996, -2.7754370796059659e-17, -1.646600082750254e-17, -0.82817081320310104, 1.3517695888013996, 2.7756729604891845e-17, 1.6466011140555345e-17};
+inline constexpr const char* constraint_names[] = {"closure1_x", "closure1_y", "closure1_z", "alignment1_x", "alignment1_y", "alignment1_z", "closure2_x", "closure2_y", "closure2_z", "alignment2_x", "alignment2_y", "alignment2_z", "closure3_x", "closure3_y", "closure3_z", "alignment3_x", "alignment3_y", "alignment3_z"};
+inline constexpr const char* point_names[] = {"B1", "C1", "B2", "C2", "B3", "C3", "q", "e", "C1_leg", "C2_leg", "C3_leg"};
+inline constexpr const char* frame_names[] = {"leg1_1", "leg1_2", "leg1_3", "leg1_4", "leg1_5", "leg1_6z", "leg1_6", "leg1_7z", "leg1_7", "leg1_8z", "leg1_8", "leg1_9z", "leg1_9", "leg1_10", "leg1_11", "leg1_12", "leg2_1", "leg2_2", "leg2_3", "leg2_4", "leg2_5", "leg2_6z", "leg2_6", "leg2_7z", "leg2_7", "leg2_8z", "leg2_8", "leg2_9z", "leg2_9", "leg2_10", "leg2_11", "leg2_12", "leg3_1", "leg3_2", "leg3_3", "leg3_4", "leg3_5", "leg3_6z", "leg3_6", "leg3_7z", "leg3_7", "leg3_8z", "leg3_8", "leg3_9z", "leg3_9", "leg3_10", "leg3_11", "leg3_12", "platform", "arm_13", "arm_14", "arm_15", "tool"};
+inline constexpr const char* derived_names[] = {nullptr};
+inline constexpr const char* jacobian_frames[] = {"tool", "platform"};
+// Whether the constraints depend on each coordinate (the closed loops' coordinates).
+inline constexpr bool loop_coordinates[] = {true, true, true, true, true, true, true, true, true, false, false, false, true, true, true, true, true, true, true, true, true, true, true, true};
+// Whether constraint i depends on coordinate j, nc x nq row-major.
+inline constexpr bool constraint_dependence[] = {true, false, false, true, true, true, true, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, true, true, true, false, false, true, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, true, true, false, false, false, false, false, false, true, true, true, true, false, false, false, false, false, false, false, false, false, false, false, true, true, true, false, false, false, false, false, false, true, true, true, true, false, false, false, false, false, false, false, false, false, false, false, true, true, true, false, false, false, false, false, false, true, true, true, true, false, false, false, false, false, false, false, false, false, true, false, true, true, true, true, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, true, false, false, true, true, false, true, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, true, false, true, true, true, false, false, true, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, true, true, true, false, false, false, false, false, false, false, false, false, false, true, true, true, true, false, false, false, false, false, false, false, true, true, true, false, false, false, false, false, false, false, false, false, false, true, true, true, true, false, false, false, false, false, false, false, true, true, true, false, false, false, false, false, false, false, false, false, false, true, true, true, true, false, false, false, false, false, false, true, true, true, true, true, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, true, false, true, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, true, true, true, true, false, false, true, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, true, true, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, true, true, true, false, false, false, true, true, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, true, true, true, false, false, false, true, true, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, true, true, true};
+
+// Holonomic constraints Gamma(q), zero on the assembled mechanism. out[i], i in constraint order. Reads q only (qd, qdd may be null).
+// out: 18 x 1.
+void constraints(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Constraint Jacobian J = dGamma/dq, nc x nq, row-major: out[i*nq + j] = dGamma_i/dq_j. Reads q only (qd, qdd may be null).
+// out: 18 x 24.
+void constraint_jacobian(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Constraint bias Jdot(q, qd) * qd, so that d2Gamma/dt2 = J qdd + bias. out[i]. Reads q, qd.
+// out: 18 x 1.
+void constraint_bias(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Mass matrix M(q) = d2K/dqd2, nq x nq, symmetric, row-major: out[i*nq + j]. Reads q only (qd, qdd may be null).
+// out: 24 x 24.
+void mass_matrix(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Coriolis and centrifugal vector h(q, qd) (the part of tau quadratic in qd). out[j]. Reads q, qd.
+// out: 24 x 1.
+void velocity_product(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Gravity vector g(q) = dU/dq. out[j]. Reads q only (qd, qdd may be null).
+// out: 24 x 1.
+void gravity(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Inverse-dynamics residual tau(q, qd, qdd) = M qdd + h + g (d/dt dK/dqd - dK/dq + dU/dq), generated directly. out[j]. Reads q, qd, qdd.
+// out: 24 x 1.
+void inverse_dynamics(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Kinetic energy K(q, qd) (paper eq. 52), J. out[0]. Reads q, qd.
+// out: 1 x 1.
+void kinetic_energy(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Potential energy U(q) = -sum m g . r_G (paper eqs. 53-54), J. out[0]. Reads q only (qd, qdd may be null).
+// out: 1 x 1.
+void potential_energy(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Named points in world coordinates, npoints x 3, row-major: out[3*k + i], k in point order. Reads q only (qd, qdd may be null).
+// out: 11 x 3.
+void points(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Frame poses in world, nframes x 12: out[12*k + 3*i + j] = R_ij (i, j < 3, row-major), out[12*k + 9 + i] = origin_i. Reads q only (qd, qdd may be null).
+// out: 53 x 12.
+void frames(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Derived angles (passive joint angles), rad. out[k], k in derived order. Reads q only (qd, qdd may be null).
+// out: 0 x 1.
+void derived(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Time derivatives of the derived angles, rad/s. out[k]. Reads q, qd.
+// out: 0 x 1.
+void derived_rates(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// World Jacobians of the model's Jacobian frames, (nj*6) x nq, row-major: rows 6k..6k+2 angular velocity, 6k+3..6k+5 velocity of the origin, of frame k, in world. Reads q only (qd, qdd may be null).
+// out: 12 x 24.
+void frame_jacobians(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Acceleration biases Jdot qd of the Jacobian frames, nj x 6: angular then linear, world. Reads q, qd.
+// out: 2 x 6.
+void frame_biases(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Generalized viscous friction forces Q_f = -dF/dqd of the Rayleigh function F (paper eqs. 55, 57). out[j]. Reads q, qd.
+// out: 24 x 1.
+void friction_forces(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Power dissipated by friction, 2 F = -Q_f . qd >= 0 (W). out[0]. Reads q, qd.
+// out: 1 x 1.
+void dissipation_power(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+
+// Everything above, for the runtime.
+extern const hybridyn::GeneratedModel model;
+
+}  // namespace hybridyn_3prs_rrp_extended

@@ -1,0 +1,122 @@
+// Generated from 3prs_rrp_extended.yaml (sha256 802c9d82330e10ce969b0854bc5503271f9ebbc3ada5e9fb312bedb53c059951) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// potential_energy: Potential energy U(q) = -sum m g . r_G (paper eqs. 53-54), J. out[0]. Reads q only (qd, qdd may be null).
+// 104 operations after CSE (274 written out without sharing), 104 temporaries.
+#include "model.hpp"
+
+#include <cmath>
+
+namespace hybridyn_3prs_rrp_extended {
+
+void potential_energy(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  (void)p;
+  const double t0 = std::cos(q[9]);
+  const double t1 = std::cos(q[5]);
+  const double t2 = std::sin(q[3]);
+  const double t3 = t1*t2;
+  const double t4 = std::sin(q[5]);
+  const double t5 = std::sin(q[4]);
+  const double t6 = std::cos(q[3]);
+  const double t7 = t5*t6;
+  const double t8 = t4*t7;
+  const double t9 = t3 - t8;
+  const double t10 = t0*t9;
+  const double t11 = t4*t2;
+  const double t12 = t1*t7;
+  const double t13 = t11 + t12;
+  const double t14 = std::sin(q[9]);
+  const double t15 = t13*t14;
+  const double t16 = t10 - t15;
+  const double t17 = std::sin(q[10]);
+  const double t18 = t16*t17;
+  const double t19 = std::cos(q[10]);
+  const double t20 = std::cos(q[4]);
+  const double t21 = t20*t6;
+  const double t22 = t19*t21;
+  const double t23 = t18 - t22;
+  const double t24 = t23*q[11];
+  const double t25 = p[5]*t21;
+  const double t26 = q[8] + t25;
+  const double t27 = t14*t9;
+  const double t28 = t0*t13;
+  const double t29 = t27 + t28;
+  const double t30 = p[6]*t29;
+  const double t31 = t26 + t30;
+  const double t32 = t24 - t31;
+  const double t33 = p[18]*t23;
+  const double t34 = t32 + t33;
+  const double t35 = p[19]*t34;
+  const double t36 = p[17]*t35;
+  const double t37 = -p[0] + 1.5707963267948966;
+  const double t38 = std::cos(t37);
+  const double t39 = t38*q[2];
+  const double t40 = std::sin(t37);
+  const double t41 = p[9]*t40;
+  const double t42 = t39 - t41;
+  const double t43 = p[19]*t42;
+  const double t44 = t43*p[8];
+  const double t45 = std::sin(q[12]);
+  const double t46 = t40*t45;
+  const double t47 = std::cos(q[12]);
+  const double t48 = t47*t38;
+  const double t49 = t46 - t48;
+  const double t50 = p[11]*t49;
+  const double t51 = t38*q[0];
+  const double t52 = p[3]*t40;
+  const double t53 = t51 - t52;
+  const double t54 = t50 - t53;
+  const double t55 = p[19]*t54;
+  const double t56 = p[10]*t55;
+  const double t57 = t51 - t41;
+  const double t58 = p[19]*t57;
+  const double t59 = p[8]*t58;
+  const double t60 = t56 - t59;
+  const double t61 = t38*q[1];
+  const double t62 = t61 - t41;
+  const double t63 = p[19]*t62;
+  const double t64 = p[8]*t63;
+  const double t65 = t60 - t64;
+  const double t66 = std::cos(q[16]);
+  const double t67 = t66*t38;
+  const double t68 = std::sin(q[16]);
+  const double t69 = t40*t68;
+  const double t70 = t67 - t69;
+  const double t71 = p[11]*t70;
+  const double t72 = t61 - t52;
+  const double t73 = t71 + t72;
+  const double t74 = p[19]*t73;
+  const double t75 = p[10]*t74;
+  const double t76 = t65 - t75;
+  const double t77 = -t76 + t44;
+  const double t78 = t39 - t52;
+  const double t79 = std::sin(q[20]);
+  const double t80 = t40*t79;
+  const double t81 = std::cos(q[20]);
+  const double t82 = t81*t38;
+  const double t83 = t80 - t82;
+  const double t84 = t83*p[11];
+  const double t85 = t78 - t84;
+  const double t86 = p[19]*t85;
+  const double t87 = p[10]*t86;
+  const double t88 = t77 + t87;
+  const double t89 = p[19]*q[8];
+  const double t90 = p[12]*t89;
+  const double t91 = t88 + t90;
+  const double t92 = p[14] - p[5];
+  const double t93 = t92*t21;
+  const double t94 = t26 + t93;
+  const double t95 = p[19]*t94;
+  const double t96 = p[13]*t95;
+  const double t97 = t91 + t96;
+  const double t98 = p[16]*t23;
+  const double t99 = -t31 + t98;
+  const double t100 = t99*p[19];
+  const double t101 = t100*p[15];
+  const double t102 = t97 - t101;
+  const double t103 = t36 - t102;
+  out[0] = t103;
+}
+
+}  // namespace hybridyn_3prs_rrp_extended
