@@ -14,5 +14,10 @@ add_library(hybridyn_models STATIC src/models.cpp)
 target_link_libraries(hybridyn_models PUBLIC hybridyn_runtime
   hybridyn_model_3prs_rrp hybridyn_model_3prs_rrp_extended hybridyn_model_fourbar)
 
+# The case studies with their data files, figures and report (the main job).
+find_package(nlohmann_json 3 REQUIRED)
+add_library(hybridyn_cases STATIC src/case_report.cpp)
+target_link_libraries(hybridyn_cases PUBLIC hybridyn_models PRIVATE nlohmann_json::nlohmann_json)
+
 add_executable(hybridyn src/main.cpp)
-target_link_libraries(hybridyn PRIVATE hybridyn_models CLI11::CLI11)
+target_link_libraries(hybridyn PRIVATE hybridyn_cases hybridyn_models CLI11::CLI11)

@@ -7,8 +7,10 @@ if(NOT HYBRIDYN_HAVE_GENERATOR)
 endif()
 
 add_executable(hybridyn_tests test_generated_terms.cpp test_3prs_rrp.cpp test_generator.cpp test_kinematics.cpp
-  test_dynamics.cpp)
-target_link_libraries(hybridyn_tests PRIVATE hybridyn_models hybridyn_genlib GTest::gtest_main)
+  test_dynamics.cpp test_cases.cpp)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(hybridyn_tests PRIVATE hybridyn_cases hybridyn_models hybridyn_genlib nlohmann_json::nlohmann_json
+  GTest::gtest_main)
 target_compile_definitions(hybridyn_tests PRIVATE HYBRIDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hybridyn_tests DISCOVERY_TIMEOUT 60)
 
@@ -36,3 +38,5 @@ add_test(NAME cli.fk_bad COMMAND hybridyn fk --strokes 0.9,nan,0.1)
 set_tests_properties(cli.fk_bad PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.ik_unreachable COMMAND hybridyn ik --position 0.5,0,0.6)
 set_tests_properties(cli.ik_unreachable PROPERTIES PASS_REGULAR_EXPRESSION "error: .*reach")
+add_test(NAME cli.cases_bad_step COMMAND hybridyn cases --step -1 --out ${CMAKE_CURRENT_BINARY_DIR}/cases-bad)
+set_tests_properties(cli.cases_bad_step PROPERTIES PASS_REGULAR_EXPRESSION "error: case studies: the step must be")

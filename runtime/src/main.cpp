@@ -3,10 +3,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include "hybridyn/assembly_modes.hpp"
+#include "hybridyn/case_report.hpp"
 #include "hybridyn/forward_dynamics.hpp"
 #include "hybridyn/inverse_dynamics.hpp"
 #include "hybridyn/newton_euler.hpp"
@@ -117,12 +121,45 @@ int main(int argc, char** argv) {
   cmd_sim->add_flag("--passive", passive, "zero efforts instead of the case's inverse dynamics");
   cmd_sim->add_option("--stabilization", stab, "projection, baumgarte or none")->capture_default_str();
   cmd_sim->add_option("--csv", csv, "write t, q, qd, energy and drift to this file");
-  for (auto* c : {cmd_fk, cmd_ik, cmd_sing, cmd_id, cmd_sim}) c->add_option("--model", model_name, "shipped model")->capture_default_str();
+  std::string out_dir = "out";
+  double case_step = 0.1;
+  bool quiet = false;
+  auto* cmd_cases = app.add_subcommand("cases", "the paper's two case studies: CSV data, summary.json, figures, report.md");
+  cmd_cases->add_option("--out", out_dir, "output folder")->capture_default_str();
+  cmd_cases->add_option("--step", case_step, "sample step (s; 1 deg/s)")->capture_default_str();
+  cmd_cases->add_flag("--quiet", quiet, "no progress on the terminal");
+  for (auto* c : {cmd_fk, cmd_ik, cmd_sing, cmd_id, cmd_sim, cmd_cases})
+    c->add_option("--model", model_name, "shipped model")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
     hybridyn::Model m(shipped(model_name));
     if (!params_file.empty()) m = m.with_parameters_from_file(params_file);
     if (*cmd_info) info(m);
+    if (*cmd_cases) {
+      hybridyn::CaseReportOptions o;
+      o.out_dir = out_dir;
+      o.step = case_step;
+      const bool tty = !quiet && isatty(fileno(stderr));
+      if (tty)
+        o.progress = [](const std::string& name, double at, double end) {
+          std::fprintf(stderr, "\r  %-5s %6.1f of %6.1f deg", name.c_str(), at, end);
+          std::fflush(stderr);
+        };
+      auto figs = hybridyn::write_case_studies(m, o);
+      if (tty) std::fprintf(stderr, "\r%40s\r", "");
+      if (!quiet) {
+        std::printf("wrote %s/alpha.csv, beta.csv, summary.json, report.md and %zu figures\n", out_dir.c_str(), figs.size());
+        std::FILE* f = std::fopen((out_dir + "/summary.json").c_str(), "r");
+        if (f) {
+          char line[512];
+          while (std::fgets(line, sizeof line, f))
+            if (std::strstr(line, "singular_at_deg") || std::strstr(line, "max_newton_lagrange_difference\"") ||
+                std::strstr(line, "stopped_because"))
+              std::fputs(line, stdout);
+          std::fclose(f);
+        }
+      }
+    }
     if (*cmd_fk || *cmd_ik || *cmd_sing || *cmd_id || *cmd_sim) {
       hybridyn::HybridStructure s = hybridyn::prs3_rrp_structure(m);
       Eigen::VectorXd q0 = Eigen::Map<const Eigen::VectorXd>(m.generated().reference_pose, m.nq());

@@ -1,0 +1,146 @@
+// The main job: hybridyn cases' files, checked for what a user relies on.
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "hybridyn/case_report.hpp"
+#include "hybridyn/hybrid_structure.hpp"
+#include "support.hpp"
+
+namespace hybridyn::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    std::string c;
+    while (std::getline(ls, c, ',')) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+class Cases : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("hybridyn-cases-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    CaseReportOptions o;
+    o.out_dir = (dir_ / "a").string();
+    o.step = 0.5;
+    figures_ = write_case_studies(Model(models::prs3_rrp()), o);
+    o.out_dir = (dir_ / "b").string();
+    write_case_studies(Model(models::prs3_rrp()), o);
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static fs::path dir_;
+  static std::vector<std::string> figures_;
+  Model m{models::prs3_rrp()};
+};
+fs::path Cases::dir_;
+std::vector<std::string> Cases::figures_;
+
+TEST_F(Cases, CsvHeaderAndUnitsAreAsDocumented) {
+  const std::vector<std::string> first = {"t",  "alpha", "beta", "gamma", "qx",      "qy",      "qz",
+                                          "d1", "d2",    "d3",   "theta13", "theta14", "s15", "F1",
+                                          "F2", "F3",    "T4",   "T5",    "F6"};
+  nlohmann::json summary = nlohmann::json::parse(read(dir_ / "a" / "summary.json"));
+  const std::map<std::string, std::string> units = {{"t", "s"},   {"alpha", "rad"}, {"qx", "m"}, {"d1", "m"},
+                                                    {"theta14", "rad"}, {"s15", "m"}, {"F1", "N"}, {"T4", "N*m"},
+                                                    {"F6", "N"}};
+  for (const char* name : {"alpha.csv", "beta.csv"}) {
+    auto rows = parse_csv(read(dir_ / "a" / name));
+    ASSERT_GT(rows.size(), 2u);
+    for (std::size_t i = 0; i < first.size(); ++i) EXPECT_EQ(rows[0][i], first[i]) << name;
+    ASSERT_EQ(rows[0].size(), summary["columns"].size());
+    for (std::size_t i = 0; i < rows[0].size(); ++i) {
+      EXPECT_EQ(summary["columns"][i]["name"], rows[0][i]);
+      auto u = units.find(rows[0][i]);
+      if (u != units.end()) EXPECT_EQ(summary["columns"][i]["unit"], u->second) << rows[0][i];
+    }
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+      ASSERT_EQ(rows[r].size(), rows[0].size()) << name << " row " << r;
+      for (const auto& c : rows[r]) EXPECT_TRUE(std::isfinite(std::stod(c))) << name << " row " << r << ": " << c;
+    }
+  }
+}
+
+TEST_F(Cases, RowCountsFollowTheStepAndTheStopMargin) {
+  nlohmann::json summary = nlohmann::json::parse(read(dir_ / "a" / "summary.json"));
+  for (const char* c : {"alpha", "beta"}) {
+    const double singular = summary["cases"][c]["singular_at_deg"];  // 1 deg/s: degrees are seconds
+    const double step = summary["step_s"], margin = summary["stop_margin_deg"];
+    const std::size_t expected = static_cast<std::size_t>(std::floor((singular - margin) / step + 1e-9)) + 1;
+    auto rows = parse_csv(read(dir_ / "a" / (std::string(c) + ".csv")));
+    EXPECT_EQ(rows.size() - 1, expected) << c;
+    EXPECT_EQ(summary["cases"][c]["rows"], expected) << c;
+    EXPECT_NEAR(std::stod(rows.back()[0]), (expected - 1) * step, 1e-12);
+  }
+}
+
+TEST_F(Cases, ConstraintsHoldOnEveryRow) {
+  for (const char* name : {"alpha.csv", "beta.csv"}) {
+    auto rows = parse_csv(read(dir_ / "a" / name));
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+      auto v = [&](int i) { return std::stod(rows[r][i]); };
+      Eigen::VectorXd q(12);
+      q << v(7), v(8), v(9), v(1), v(2), v(3), v(4), v(5), v(6), v(10), v(11), v(12);
+      EXPECT_LT(constraints(m, q).cwiseAbs().maxCoeff(), 1e-12) << name << " row " << r;
+    }
+  }
+}
+
+TEST_F(Cases, SummarySingularPointsHaveARankDeficientJacobian) {
+  nlohmann::json summary = nlohmann::json::parse(read(dir_ / "a" / "summary.json"));
+  HybridStructure s = prs3_rrp_structure(m);
+  for (const char* c : {"alpha", "beta"}) {
+    std::vector<double> qv = summary["cases"][c]["q_at_singular"];
+    Eigen::VectorXd q = Eigen::Map<Eigen::VectorXd>(qv.data(), qv.size());
+    Eigen::MatrixXd Jp = select_columns(constraint_jacobian(m, q), s.loop_passive);
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jp);
+    EXPECT_LT(svd.singularValues().minCoeff(), 1e-10 * svd.singularValues().maxCoeff()) << c;
+    EXPECT_LT(constraints(m, q).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT(summary["cases"][c]["max_newton_lagrange_difference_relative"].get<double>(), 1e-10) << c;
+  }
+  EXPECT_NEAR(summary["cases"]["alpha"]["singular_at_deg"].get<double>(), 52.39, 0.01);
+}
+
+TEST_F(Cases, SameInputsSameBytesAndNoHalfWrittenFiles) {
+  for (const auto& e : fs::directory_iterator(dir_ / "a")) {
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+    EXPECT_EQ(read(e.path()), read(dir_ / "b" / e.path().filename())) << e.path().filename();
+  }
+  EXPECT_EQ(figures_.size(), 12u) << "gnuplot is needed for the figures";
+  for (const auto& f : figures_) EXPECT_GT(fs::file_size(dir_ / "a" / f), 10000u) << f;
+  const std::string report = read(dir_ / "a" / "report.md");
+  EXPECT_NE(report.find("63.1 deg"), std::string::npos);
+  EXPECT_NE(report.find("fig06_alpha_slider_forces_newton.png"), std::string::npos);
+}
+
+TEST_F(Cases, BadStepIsRefused) {
+  CaseReportOptions o;
+  o.out_dir = (dir_ / "bad").string();
+  o.step = 0;
+  EXPECT_THROW(write_case_studies(m, o), std::invalid_argument);
+  o.step = std::nan("");
+  EXPECT_THROW(write_case_studies(m, o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hybridyn::test
