@@ -74,6 +74,11 @@ foreach(m IN LISTS HYBRIDYN_MODELS)
 endforeach()
 
 add_subdirectory(runtime)
+option(HYBRIDYN_BUILD_BENCH "Build the benchmarks" ON)
+if(HYBRIDYN_BUILD_BENCH)
+  find_package(Threads REQUIRED)
+  add_subdirectory(bench)
+endif()
 
 if(HYBRIDYN_BUILD_TESTS)
   enable_testing()

@@ -27,7 +27,8 @@ void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
   velocity_product(m, q, qd, ws.h);
   gravity(m, q, ws.g);
   constraint_bias(m, q, qd, ws.bias);
-  friction_forces(m, q, qd, ws.friction);
+  if (m.has_friction()) friction_forces(m, q, qd, ws.friction);
+  else ws.friction.setZero();
   ws.rhs.head(nq) = ws.friction - ws.h - ws.g;
   for (int i = 0; i < m.nu(); ++i) ws.rhs[m.generated().actuated_coordinates[i]] += u[i];
   ws.rhs.tail(nc) = -ws.bias;
@@ -41,11 +42,10 @@ void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
   ws.K.bottomLeftCorner(nc, nq) = ws.J;
   ws.K.bottomRightCorner(nc, nc).setZero();
   ws.lu.compute(ws.K);
-  const double rc = ws.lu.rcond();
-  const double cond = rc > 0 ? 1 / rc : std::numeric_limits<double>::infinity();
+  const double cond = pivot_ratio(ws.lu);
   if (!(cond <= o.max_condition)) {
     std::ostringstream os;
-    os << "forward dynamics: the KKT matrix is singular (condition number " << cond << ", limit " << o.max_condition
+    os << "forward dynamics: the KKT matrix is singular (condition number, pivot ratio, " << cond << ", limit " << o.max_condition
        << "): a singular configuration, or a coordinate without inertia";
     throw SingularConfigurationError(os.str(), cond);
   }
@@ -95,7 +95,7 @@ SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen
     double p_in = 0;
     for (int i = 0; i < nu; ++i) p_in += u[i] * qd[m.generated().actuated_coordinates[i]];
     dx[2 * nq] = p_in;
-    dx[2 * nq + 1] = dissipation_power(m, q, qd);
+    dx[2 * nq + 1] = m.has_friction() ? dissipation_power(m, q, qd) : 0.0;
   };
   State x(2 * nq + 2, 0.0);
   for (int i = 0; i < nq; ++i) {

@@ -19,7 +19,18 @@ int find(const char* const* names, int n, std::string_view name, const char* wha
 }  // namespace
 
 Model::Model(const GeneratedModel& generated)
-    : g_(&generated), p_(generated.parameter_defaults, generated.parameter_defaults + generated.np) {}
+    : g_(&generated), p_(generated.parameter_defaults, generated.parameter_defaults + generated.np) {
+  update();
+}
+
+void Model::update() {
+  // The friction forces are linear in the coefficients and the rates: with
+  // every rate 1 at the reference pose they vanish only if every coefficient does.
+  std::vector<double> qd(g_->nq, 1.0), out(g_->nq, 0.0);
+  g_->friction_forces(g_->reference_pose, qd.data(), nullptr, p_.data(), out.data());
+  has_friction_ = false;
+  for (double v : out) has_friction_ = has_friction_ || v != 0.0;
+}
 
 Model Model::with_parameter(std::string_view name, double value) const {
   int i = parameter_index(name);
@@ -32,6 +43,7 @@ Model Model::with_parameter(std::string_view name, double value) const {
                                 "'");
   Model m = *this;
   m.p_[i] = value;
+  m.update();
   return m;
 }
 

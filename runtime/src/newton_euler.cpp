@@ -185,8 +185,7 @@ NewtonEulerResult inverse_dynamics_newton_euler(const Model& m, const Eigen::Ref
   }
   Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
   NewtonEulerResult r;
-  const double rc = lu.rcond();
-  r.condition = rc > 0 ? 1 / rc : std::numeric_limits<double>::infinity();
+  r.condition = pivot_ratio(lu);
   if (!(r.condition <= max_condition)) {
     std::ostringstream os;
     os << "Newton-Euler: singular configuration, condition number " << r.condition << " (limit " << max_condition << ")";

@@ -25,7 +25,7 @@ struct ForwardDynamicsOptions {
   double absolute_tolerance = 1e-10, relative_tolerance = 1e-10;  // integrator error control
   double output_step = 0.01;      // s between recorded samples
   double max_step = 0.01;         // s
-  double max_condition = 1e10;    // refuse the KKT solve beyond this (SingularConfigurationError)
+  double max_condition = 1e12;    // refuse the KKT solve beyond this pivot ratio (SingularConfigurationError)
 };
 
 // Actuator efforts u (nu, effort order) at time t and state (q, qd).
@@ -52,7 +52,7 @@ struct ForwardDynamicsWorkspace {
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M, J;
   Eigen::VectorXd h, g, bias, gamma, friction, rhs, x;
   Eigen::MatrixXd K;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // sized once: compute() on the same size reuses its storage
 };
 
 // One right-hand side: accelerations qdd (nq) and multipliers lambda (nc).

@@ -3,12 +3,17 @@
 // actuator efforts on the actuated coordinates plus the constraint forces,
 //   tau(q, qd, qdd) - Q_friction = J^T lambda + B u,
 // solved for the multipliers lambda (nc) and the efforts u (nu). Needs
-// nc + nu = nq (the actuators are not redundant).
+// nc + nu = nq (the actuators are not redundant). B has no entries on the
+// passive rows, so lambda = J_p^-T tau_p and u = tau_a - J_a^T lambda: one
+// nc x nc factorization of J_p, the block whose singularity is the forward
+// (type II) singularity, is all [J^T B] needs.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "model.hpp"
 
@@ -26,25 +31,44 @@ class SingularConfigurationError : public std::runtime_error {
   double condition_;
 };
 
+// Conditioning of an LU factorization: the ratio of its largest to its
+// smallest pivot. A cheap lower bound of the condition number (no extra
+// solves, no allocation) that grows without bound exactly where the matrix
+// becomes singular.
+template <class LU>
+double pivot_ratio(const LU& lu) {
+  const auto d = lu.matrixLU().diagonal().cwiseAbs();
+  const double lo = d.minCoeff(), hi = d.maxCoeff();
+  return lo > 0 ? hi / lo : std::numeric_limits<double>::infinity();
+}
+
 struct InverseDynamicsOptions {
-  // Refuse above this estimated condition number of [J^T B] (1-norm). At 1e8
-  // efforts keep about 8 significant digits of the 16 in the state.
+  // Refuse above this conditioning of J_p (pivot_ratio of its LU factors). At
+  // 1e8 the efforts keep about 8 significant digits of the state's 16.
   double max_condition = 1e8;
 };
 
 struct InverseDynamicsResult {
   Eigen::VectorXd efforts;      // nu, in effort order (N or N m)
   Eigen::VectorXd multipliers;  // nc (N for the length constraints, in the constraints' units)
-  double condition = 0;         // estimated condition number of [J^T B]
+  double condition = 0;         // conditioning of J_p (pivot_ratio)
 };
+
+// Small dense blocks live on the stack (at most this many constraints), so
+// the per-sample call allocates nothing.
+constexpr int kMaxConstraints = 32;
+using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxConstraints, kMaxConstraints>;
+using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxConstraints, 1>;
 
 // Buffers for inverse_dynamics: reused, so a call with the same model allocates nothing.
 struct InverseDynamicsWorkspace {
   explicit InverseDynamicsWorkspace(const Model& m);
-  Eigen::VectorXd tau, rhs, x;
+  std::vector<int> passive, actuated;  // coordinate indices
+  Eigen::VectorXd tau, friction_none;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J;
-  Eigen::MatrixXd A;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  SmallMatrix Jp;
+  SmallVector rp, lambda;
+  Eigen::PartialPivLU<SmallMatrix> lu;
 };
 
 // q, qd, qdd: a consistent state (constraints, their rates and accelerations

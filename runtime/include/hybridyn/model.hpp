@@ -31,6 +31,9 @@ class Model {
   int nu() const { return g_->nu; }  // actuated coordinates
   int np() const { return g_->np; }  // parameters
   const std::vector<double>& parameters() const { return p_; }
+  // Whether any friction coefficient is non-zero (then friction forces are
+  // evaluated; otherwise they are known to vanish and skipped).
+  bool has_friction() const { return has_friction_; }
   double parameter(std::string_view name) const;
 
   // Index lookups; each throws std::invalid_argument listing the known names.
@@ -41,8 +44,10 @@ class Model {
   int derived_index(std::string_view name) const;
 
  private:
+  void update();
   const GeneratedModel* g_;
   std::vector<double> p_;
+  bool has_friction_ = true;
 };
 
 }  // namespace hybridyn

@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+if(NOT HYBRIDYN_HAVE_GENERATOR)
+  return()
+endif()
+add_executable(hybridyn_bench bench_hybridyn.cpp)
+target_link_libraries(hybridyn_bench PRIVATE hybridyn_models hybridyn_genlib benchmark::benchmark Threads::Threads)
+target_compile_definitions(hybridyn_bench PRIVATE HYBRIDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

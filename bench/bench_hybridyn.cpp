@@ -1,0 +1,215 @@
+// hybridyn benchmarks (Google Benchmark). Run: build/bin/hybridyn_bench
+// Each per-sample benchmark runs on a fixed state of the alpha case study;
+// baselines are in the same run (Newton-Euler, inverse dynamics from M, h, g).
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Dense>
+#include <boost/numeric/odeint.hpp>
+#include <chrono>
+#include <thread>
+
+#include "derive.hpp"
+#include "emit.hpp"
+#include "hybridyn/case_studies.hpp"
+#include "hybridyn/forward_dynamics.hpp"
+#include "hybridyn/forward_kinematics.hpp"
+#include "hybridyn/generated_terms.hpp"
+#include "hybridyn/inverse_dynamics.hpp"
+#include "hybridyn/models.hpp"
+#include "hybridyn/newton_euler.hpp"
+
+namespace {
+
+using namespace hybridyn;
+
+struct Fixture {
+  Model m{models::prs3_rrp()};
+  HybridStructure s = prs3_rrp_structure(m);
+  CaseSample x = case_sample(m, s, CaseStudy::Alpha, 30.0);
+  static Fixture& get() {
+    static Fixture f;
+    return f;
+  }
+};
+
+// Every generated function, one call.
+void GeneratedCall(benchmark::State& st, hybridyn::GeneratedFunction fn, int outputs) {
+  Fixture& f = Fixture::get();
+  std::vector<double> out(std::max(outputs, 1));
+  const double* p = f.m.parameters().data();
+  for (auto _ : st) {
+    fn(f.x.q.data(), f.x.qd.data(), f.x.qdd.data(), p, out.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+void InverseDynamics(benchmark::State& st) {
+  Fixture& f = Fixture::get();
+  InverseDynamicsWorkspace ws(f.m);
+  InverseDynamicsResult r;
+  Eigen::VectorXd none;
+  for (auto _ : st) {
+    inverse_dynamics(f.m, f.x.q, f.x.qd, f.x.qdd, none, ws, r);
+    benchmark::DoNotOptimize(r.efforts.data());
+  }
+}
+BENCHMARK(InverseDynamics);
+
+void InverseDynamicsNewtonEuler(benchmark::State& st) {
+  Fixture& f = Fixture::get();
+  for (auto _ : st) {
+    NewtonEulerResult r = inverse_dynamics_newton_euler(f.m, f.x.q, f.x.qd, f.x.qdd);
+    benchmark::DoNotOptimize(r.efforts.data());
+  }
+}
+BENCHMARK(InverseDynamicsNewtonEuler);
+
+// Baseline: tau assembled from the separately generated M, h and g, then the
+// same solve for efforts and multipliers.
+void InverseDynamicsFromMassMatrix(benchmark::State& st) {
+  Fixture& f = Fixture::get();
+  InverseDynamicsWorkspace ws(f.m);
+  InverseDynamicsResult r;
+  RowMatrix M(12, 12);
+  Eigen::VectorXd h(12), g(12), tau(12), zero = Eigen::VectorXd::Zero(12);
+  for (auto _ : st) {
+    mass_matrix(f.m, f.x.q, M);
+    velocity_product(f.m, f.x.q, f.x.qd, h);
+    gravity(f.m, f.x.q, g);
+    tau.noalias() = M * f.x.qdd;
+    tau += h + g;
+    // inverse_dynamics with qdd = qd = 0 and "friction" -tau + g solves the
+    // same system for this tau.
+    inverse_dynamics(f.m, f.x.q, zero, zero, g - tau, ws, r);
+    benchmark::DoNotOptimize(r.efforts.data());
+  }
+}
+BENCHMARK(InverseDynamicsFromMassMatrix);
+
+void ForwardDynamicsRhs(benchmark::State& st) {
+  Fixture& f = Fixture::get();
+  ForwardDynamicsWorkspace ws(f.m);
+  Eigen::VectorXd u = inverse_dynamics(f.m, f.x.q, f.x.qd, f.x.qdd).efforts, qdd(12), lambda(6);
+  for (auto _ : st) {
+    forward_dynamics(f.m, f.x.q, f.x.qd, u, ws, qdd, lambda);
+    benchmark::DoNotOptimize(qdd.data());
+  }
+}
+BENCHMARK(ForwardDynamicsRhs);
+
+void IntegratorStep(benchmark::State& st) {
+  namespace odeint = boost::numeric::odeint;
+  Fixture& f = Fixture::get();
+  ForwardDynamicsWorkspace ws(f.m);
+  Eigen::VectorXd u = inverse_dynamics(f.m, f.x.q, f.x.qd, f.x.qdd).efforts, q(12), qd(12), qdd(12), lambda(6);
+  using State = std::vector<double>;
+  auto sys = [&](const State& x, State& dx, double) {
+    q = Eigen::Map<const Eigen::VectorXd>(x.data(), 12);
+    qd = Eigen::Map<const Eigen::VectorXd>(x.data() + 12, 12);
+    forward_dynamics(f.m, q, qd, u, ws, qdd, lambda);
+    for (int i = 0; i < 12; ++i) {
+      dx[i] = qd[i];
+      dx[12 + i] = qdd[i];
+    }
+  };
+  odeint::runge_kutta_cash_karp54<State> stepper;
+  State x0(24);
+  for (int i = 0; i < 12; ++i) {
+    x0[i] = f.x.q[i];
+    x0[12 + i] = f.x.qd[i];
+  }
+  State x = x0;
+  for (auto _ : st) {
+    x = x0;
+    stepper.do_step(sys, x, 0.0, 1e-3);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+BENCHMARK(IntegratorStep);
+
+// From the previous sample's solution (0.1 s earlier on the sweep).
+void ForwardKinematics(benchmark::State& st) {
+  Fixture& f = Fixture::get();
+  CaseSample prev = case_sample(f.m, f.s, CaseStudy::Alpha, 29.9);
+  Eigen::VectorXd a(6);
+  for (int i = 0; i < 6; ++i) a[i] = f.x.q[f.s.actuated[i]];
+  for (auto _ : st) {
+    ForwardKinematicsResult r = forward_kinematics(f.m, f.s, a, prev.q);
+    benchmark::DoNotOptimize(r.q.data());
+  }
+}
+BENCHMARK(ForwardKinematics);
+
+// A whole alpha sweep (0.1 s step up to 51.8 deg): kinematics and inverse dynamics per sample.
+void sweep(const Model& m, const HybridStructure& s, int from, int to, int stride, double& sink) {
+  InverseDynamicsWorkspace ws(m);
+  InverseDynamicsResult r;
+  Eigen::VectorXd none;
+  for (int k = from; k < to; k += stride) {
+    CaseSample x = case_sample(m, s, CaseStudy::Alpha, 0.1 * k);
+    inverse_dynamics(m, x.q, x.qd, x.qdd, none, ws, r);
+    sink += r.efforts[0];
+  }
+}
+void CaseSweepOneCore(benchmark::State& st) {
+  Fixture& f = Fixture::get();
+  double sink = 0;
+  for (auto _ : st) sweep(f.m, f.s, 0, 519, 1, sink);
+  benchmark::DoNotOptimize(sink);
+  st.SetItemsProcessed(st.iterations() * 519);
+}
+BENCHMARK(CaseSweepOneCore)->Unit(benchmark::kMillisecond);
+void CaseSweepAllCores(benchmark::State& st) {
+  Fixture& f = Fixture::get();
+  const int n = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<double> sinks(n);
+  for (auto _ : st) {
+    std::vector<std::thread> th;
+    for (int i = 0; i < n; ++i) th.emplace_back([&, i] { sweep(f.m, f.s, i, 519, n, sinks[i]); });
+    for (auto& t : th) t.join();
+  }
+  benchmark::DoNotOptimize(sinks.data());
+  st.SetItemsProcessed(st.iterations() * 519);
+  st.counters["threads"] = n;
+}
+BENCHMARK(CaseSweepAllCores)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void Generation(benchmark::State& st) {
+  gen::Model model = gen::load_model(std::string(HYBRIDYN_SOURCE_DIR) + "/models/3prs_rrp.yaml");
+  for (auto _ : st) {
+    gen::Derivation d = gen::derive(model, gen::Options{});
+    gen::FileSet files = gen::emit(d);
+    benchmark::DoNotOptimize(files.size());
+  }
+}
+BENCHMARK(Generation)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const GeneratedModel& g = models::prs3_rrp();
+  const struct {
+    const char* name;
+    hybridyn::GeneratedFunction fn;
+    int out;
+  } fns[] = {{"Generated/inverse_dynamics", g.inverse_dynamics, g.nq},
+             {"Generated/mass_matrix", g.mass_matrix, g.nq * g.nq},
+             {"Generated/velocity_product", g.velocity_product, g.nq},
+             {"Generated/gravity", g.gravity, g.nq},
+             {"Generated/constraint_jacobian", g.constraint_jacobian, g.nc * g.nq},
+             {"Generated/constraint_bias", g.constraint_bias, g.nc},
+             {"Generated/constraints", g.constraints, g.nc},
+             {"Generated/points", g.points, 3 * g.npoints},
+             {"Generated/frames", g.frames, 12 * g.nframes},
+             {"Generated/derived", g.derived, g.nderived},
+             {"Generated/frame_jacobians", g.frame_jacobians, 6 * g.njacobians * g.nq},
+             {"Generated/friction_forces", g.friction_forces, g.nq}};
+  for (const auto& f : fns) benchmark::RegisterBenchmark(f.name, GeneratedCall, f.fn, f.out);
+  benchmark::AddCustomContext("model", std::string(g.name) + " (" + g.model_file + ", sha256 " + std::string(g.model_sha256).substr(0, 16) + ")");
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

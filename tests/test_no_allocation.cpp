@@ -1,0 +1,92 @@
+// Proves that the per-sample calls allocate nothing: malloc, calloc, realloc
+// and operator new are counted (glibc lets a program interpose malloc) while
+// the calls run, after one warm-up call. Its own program, so that no test
+// framework allocates inside the measured region.
+#include <cstdio>
+#include <cstdlib>
+#include <new>
+
+#include "hybridyn/case_studies.hpp"
+#include "hybridyn/forward_dynamics.hpp"
+#include "hybridyn/generated_terms.hpp"
+#include "hybridyn/inverse_dynamics.hpp"
+#include "hybridyn/models.hpp"
+
+extern "C" void* __libc_malloc(std::size_t);
+extern "C" void* __libc_calloc(std::size_t, std::size_t);
+extern "C" void* __libc_realloc(void*, std::size_t);
+
+static long g_allocations = 0;
+static bool g_counting = false;
+
+extern "C" void* malloc(std::size_t n) {
+  if (g_counting) ++g_allocations;
+  return __libc_malloc(n);
+}
+extern "C" void* calloc(std::size_t a, std::size_t b) {
+  if (g_counting) ++g_allocations;
+  return __libc_calloc(a, b);
+}
+extern "C" void* realloc(void* p, std::size_t n) {
+  if (g_counting) ++g_allocations;
+  return __libc_realloc(p, n);
+}
+
+namespace {
+template <class Fn>
+bool no_allocation(const char* what, Fn fn) {
+  fn();  // warm up
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < 100; ++i) fn();
+  g_counting = false;
+  std::printf("%-40s %ld heap allocations in 100 calls\n", what, g_allocations);
+  return g_allocations == 0;
+}
+}  // namespace
+
+int main() {
+  using namespace hybridyn;
+  Model m(models::prs3_rrp());
+  HybridStructure s = prs3_rrp_structure(m);
+  CaseSample x = case_sample(m, s, CaseStudy::Alpha, 30.0);
+  // The counter must see an allocation, or the proof below proves nothing.
+  if (no_allocation("self-check: allocating Eigen vectors", [&] {
+        Eigen::VectorXd v = Eigen::VectorXd::Constant(100, 1.0);
+        std::printf("%s", v.sum() > 0 ? "" : "?");
+      })) {
+    std::printf("the allocation counter does not work\n");
+    return 1;
+  }
+  bool ok = true;
+  {
+    InverseDynamicsWorkspace ws(m);
+    InverseDynamicsResult r;
+    Eigen::VectorXd none;
+    ok &= no_allocation("inverse_dynamics (workspace)", [&] { inverse_dynamics(m, x.q, x.qd, x.qdd, none, ws, r); });
+    Model f = m.with_parameter("c_P", 3.0);
+    Eigen::VectorXd Q(m.nq());
+    ok &= no_allocation("inverse_dynamics with friction", [&] {
+      friction_forces(f, x.q, x.qd, Q);
+      inverse_dynamics(f, x.q, x.qd, x.qdd, Q, ws, r);
+    });
+  }
+  {
+    ForwardDynamicsWorkspace ws(m);
+    Eigen::VectorXd u = inverse_dynamics(m, x.q, x.qd, x.qdd).efforts, qdd(m.nq()), lambda(m.nc());
+    ok &= no_allocation("forward_dynamics right-hand side", [&] { forward_dynamics(m, x.q, x.qd, u, ws, qdd, lambda); });
+  }
+  {
+    RowMatrix M(m.nq(), m.nq()), J(m.nc(), m.nq());
+    Eigen::VectorXd h(m.nq()), g(m.nq()), b(m.nc());
+    ok &= no_allocation("generated terms through the Eigen layer", [&] {
+      mass_matrix(m, x.q, M);
+      velocity_product(m, x.q, x.qd, h);
+      gravity(m, x.q, g);
+      constraint_jacobian(m, x.q, J);
+      constraint_bias(m, x.q, x.qd, b);
+    });
+  }
+  std::printf("%s\n", ok ? "no allocations" : "ALLOCATIONS FOUND");
+  return ok ? 0 : 1;
+}
