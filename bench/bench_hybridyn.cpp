@@ -6,6 +6,8 @@
 #include <Eigen/Dense>
 #include <boost/numeric/odeint.hpp>
 #include <chrono>
+#include <cmath>
+#include <map>
 #include <thread>
 
 #include "derive.hpp"
@@ -72,16 +74,15 @@ void InverseDynamicsFromMassMatrix(benchmark::State& st) {
   InverseDynamicsWorkspace ws(f.m);
   InverseDynamicsResult r;
   RowMatrix M(12, 12);
-  Eigen::VectorXd h(12), g(12), tau(12), zero = Eigen::VectorXd::Zero(12);
+  Eigen::VectorXd h(12), g(12);
   for (auto _ : st) {
     mass_matrix(f.m, f.x.q, M);
     velocity_product(f.m, f.x.q, f.x.qd, h);
     gravity(f.m, f.x.q, g);
-    tau.noalias() = M * f.x.qdd;
-    tau += h + g;
-    // inverse_dynamics with qdd = qd = 0 and "friction" -tau + g solves the
-    // same system for this tau.
-    inverse_dynamics(f.m, f.x.q, zero, zero, g - tau, ws, r);
+    ws.tau.noalias() = M * f.x.qdd;
+    ws.tau += h + g;
+    constraint_jacobian(f.m, f.x.q, ws.J);
+    solve_efforts(f.m, ws, r);
     benchmark::DoNotOptimize(r.efforts.data());
   }
 }
@@ -185,6 +186,49 @@ void Generation(benchmark::State& st) {
 }
 BENCHMARK(Generation)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// Console output as usual, and at the end a table of medians with the ratios
+// to the baselines of the same run.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& r : runs) {
+      const std::string name = r.benchmark_name();
+      const bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
+      const bool single = r.run_type == Run::RT_Iteration && r.repetitions <= 1;
+      if (median || single) {
+        std::string base = r.run_name.function_name;
+        medians_[base] = r.GetAdjustedRealTime() * to_ns(r.time_unit);
+        order_.push_back(base);
+      }
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    auto get = [&](const std::string& n) { return medians_.count(n) ? medians_[n] : NAN; };
+    std::printf("\nmedians (ns) and ratios, same run:\n");
+    for (const auto& n : order_) std::printf("  %-44s %14.1f\n", n.c_str(), get(n));
+    const double id = get("InverseDynamics");
+    std::printf("  Newton-Euler / generated inverse dynamics:            %.1fx\n", get("InverseDynamicsNewtonEuler") / id);
+    std::printf("  from M, h, g / generated tau inverse dynamics:        %.2fx\n", get("InverseDynamicsFromMassMatrix") / id);
+    std::printf("  generated M + h + g + J + Jdot qd (sum of calls):     %.1f ns\n",
+                get("Generated/mass_matrix") + get("Generated/velocity_product") + get("Generated/gravity") +
+                    get("Generated/constraint_jacobian") + get("Generated/constraint_bias"));
+  }
+
+ private:
+  static double to_ns(benchmark::TimeUnit u) {
+    switch (u) {
+      case benchmark::kNanosecond: return 1;
+      case benchmark::kMicrosecond: return 1e3;
+      case benchmark::kMillisecond: return 1e6;
+      default: return 1e9;
+    }
+  }
+  std::map<std::string, double> medians_;
+  std::vector<std::string> order_;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -209,7 +253,8 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("model", std::string(g.name) + " (" + g.model_file + ", sha256 " + std::string(g.model_sha256).substr(0, 16) + ")");
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;
 }

@@ -38,6 +38,12 @@ void inverse_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
                                   " entries, expected " + std::to_string(nq));
     ws.tau -= friction;
   }
+  solve_efforts(m, ws, out, o);
+}
+
+void solve_efforts(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamicsResult& out,
+                   const InverseDynamicsOptions& o) {
+  const int nc = m.nc(), nu = m.nu();
   for (int k = 0; k < nc; ++k) {
     ws.rp[k] = ws.tau[ws.passive[k]];
     for (int i = 0; i < nc; ++i) ws.Jp(k, i) = ws.J(i, ws.passive[k]);  // J_p^T

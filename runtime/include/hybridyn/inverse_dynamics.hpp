@@ -85,4 +85,9 @@ InverseDynamicsResult inverse_dynamics(const Model& m, const Eigen::Ref<const Ei
                                        const Eigen::Ref<const Eigen::VectorXd>& qdd,
                                        const InverseDynamicsOptions& options = {});
 
+// The solve alone: efforts and multipliers from a residual ws.tau (the
+// generalized forces the motion needs, friction removed) and ws.J.
+void solve_efforts(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamicsResult& out,
+                   const InverseDynamicsOptions& options = {});
+
 }  // namespace hybridyn
