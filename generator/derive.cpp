@@ -75,7 +75,39 @@ class Deriver {
   int nq() const { return nq_; }
   const std::vector<double>& pvals() const { return pvals_; }
 
+  // Exponents must be small whole numbers: GiNaC evaluates numeric powers
+  // exactly, and 9^9^9 would not finish.
+  static void check_exponents(const Expr& src) {
+    const std::string& t = src.text;
+    if (t.size() > 2000)
+      throw ModelError(src.where, "expression longer than 2000 characters (" + std::to_string(t.size()) + ")");
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] != '^') continue;
+      std::size_t j = i + 1;
+      while (j < t.size() && (t[j] == ' ' || t[j] == '(')) ++j;
+      if (j < t.size() && (t[j] == '-' || t[j] == '+')) ++j;
+      std::size_t k = j;
+      while (k < t.size() && std::isdigit(static_cast<unsigned char>(t[k]))) ++k;
+      bool ok = k > j && k - j <= 2 && std::stoi(t.substr(j, k - j)) <= 64;
+      std::size_t r = k;
+      while (r < t.size() && (t[r] == ' ' || t[r] == ')')) ++r;
+      if (ok && r < t.size() && (t[r] == '^' || t[r] == '.' || t[r] == 'e' || t[r] == 'E')) ok = false;
+      if (!ok)
+        throw ModelError(src.where, "in '" + t + "': an exponent must be a whole number from -64 to 64 "
+                                    "(write sqrt(x) for a square root)");
+    }
+  }
+  static void check_numbers(const ex& e, const Expr& src) {
+    if (is_a<numeric>(e)) {
+      const numeric& n = ex_to<numeric>(e);
+      const double v = n.is_real() ? n.to_double() : NAN;
+      if (!std::isfinite(v)) throw ModelError(src.where, "in '" + src.text + "': a number out of range");
+    }
+    for (std::size_t i = 0; i < e.nops(); ++i) check_numbers(e.op(i), src);
+  }
+
   ex parse(const Expr& src) {
+    check_exponents(src);
     ex e;
     try {
       parser reader(syms_, true);
@@ -87,6 +119,7 @@ class Deriver {
       throw ModelError(src.where, "cannot read the expression '" + src.text + "': " + err.what());
     }
     check_functions(e, src);
+    check_numbers(e, src);
     for (std::size_t i = 0; i < placeholders_.size(); ++i)
       if (e.has(placeholders_[i])) e = e.subs(placeholders_[i] == derived(static_cast<int>(i)));
     try {

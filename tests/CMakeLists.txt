@@ -41,7 +41,10 @@ set_tests_properties(cli.ik_unreachable PROPERTIES PASS_REGULAR_EXPRESSION "erro
 add_test(NAME cli.cases_bad_step COMMAND hybridyn cases --step -1 --out ${CMAKE_CURRENT_BINARY_DIR}/cases-bad)
 set_tests_properties(cli.cases_bad_step PROPERTIES PASS_REGULAR_EXPRESSION "error: case studies: the step must be")
 
-# Zero heap allocations in the per-sample calls (its own program: malloc is interposed).
-add_executable(hybridyn_alloc_test test_no_allocation.cpp)
-target_link_libraries(hybridyn_alloc_test PRIVATE hybridyn_models)
-add_test(NAME no_allocation_per_sample COMMAND hybridyn_alloc_test)
+# Zero heap allocations in the per-sample calls (its own program: malloc is
+# interposed, which the sanitizers' own allocator does not allow).
+if(NOT HYBRIDYN_SANITIZE)
+  add_executable(hybridyn_alloc_test test_no_allocation.cpp)
+  target_link_libraries(hybridyn_alloc_test PRIVATE hybridyn_models)
+  add_test(NAME no_allocation_per_sample COMMAND hybridyn_alloc_test)
+endif()

@@ -1,0 +1,37 @@
+#!/bin/sh
+# Builds the libFuzzer targets with clang (in build-fuzz/) and runs each for a
+# bounded time (first argument, seconds; default 30) from the seed corpus.
+# A crash leaves its input in build-fuzz/crashes/: copy it into
+# fuzz/regressions/<target>/ so that the normal test suite replays it.
+set -eu
+cd "$(dirname "$0")/.."
+seconds="${1:-30}"
+if ! command -v clang++ > /dev/null || ! dpkg-query -W -f='${Status}' libclang-rt-14-dev 2>/dev/null | grep -q "ok installed"; then
+  sudo=""
+  if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends clang libclang-rt-14-dev
+fi
+jobs="$(nproc 2>/dev/null || echo 2)"
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYBRIDYN_FUZZ=ON \
+  -DHYBRIDYN_BUILD_TESTS=OFF -DHYBRIDYN_BUILD_BENCH=OFF -DHYBRIDYN_REGENERATE=OFF > /dev/null
+cmake --build build-fuzz -j"$jobs" --target fuzz_model_loader fuzz_numeric_inputs
+mkdir -p build-fuzz/crashes
+status=0
+for t in model_loader:model numeric_inputs:numbers; do
+  name="${t%%:*}"
+  corpus="${t##*:}"
+  work="build-fuzz/corpus-$name"
+  mkdir -p "$work"
+  echo "fuzzing $name for $seconds s"
+  if ! ASAN_OPTIONS=detect_leaks=0 build-fuzz/bin/fuzz_$name "$work" "fuzz/corpus/$corpus" "fuzz/regressions/$corpus" \
+      -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -artifact_prefix=build-fuzz/crashes/$name- \
+      -print_final_stats=1 > "build-fuzz/$name.log" 2>&1; then
+    echo "fuzz_$name found a crash: see build-fuzz/$name.log and build-fuzz/crashes/"
+    tail -40 "build-fuzz/$name.log"
+    status=1
+  else
+    grep -E "stat::number_of_executed_units|cov:" "build-fuzz/$name.log" | tail -2
+  fi
+done
+exit $status

@@ -1,0 +1,11 @@
+#!/bin/sh
+# The test suite built with AddressSanitizer and UndefinedBehaviorSanitizer
+# (in build-sanitize/), then run. Any report fails the run.
+set -eu
+cd "$(dirname "$0")/.."
+jobs="$(nproc 2>/dev/null || echo 2)"
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DHYBRIDYN_SANITIZE=ON -DHYBRIDYN_BUILD_BENCH=OFF \
+  -DHYBRIDYN_REGENERATE=OFF -DCMAKE_CXX_FLAGS="-O1"
+cmake --build build-sanitize -j"$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
