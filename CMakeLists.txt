@@ -30,6 +30,7 @@ pkg_check_modules(GINAC IMPORTED_TARGET ginac)
 find_package(OpenSSL COMPONENTS Crypto)
 
 add_compile_options(-Wall -Wextra)
+include(GNUInstallDirs)
 
 # Models shipped with the project; each has models/<name>.yaml and generated/<name>/.
 set(HYBRIDYN_MODELS 3prs_rrp 3prs_rrp_extended fourbar)
@@ -96,3 +97,33 @@ endif()
 if(HYBRIDYN_HAVE_GENERATOR)
   add_subdirectory(fuzz)
 endif()
+
+# Installation: libraries, headers, the generated code, both programs, the
+# model files, an exported CMake package with hybridyn_generate(), pkg-config.
+include(CMakePackageConfigHelpers)
+set(HYBRIDYN_INSTALL_TARGETS hybridyn_runtime hybridyn_models hybridyn_cases hybridyn)
+set(HYBRIDYN_PC_MODEL_LIBS "")
+foreach(m IN LISTS HYBRIDYN_MODELS)
+  list(APPEND HYBRIDYN_INSTALL_TARGETS hybridyn_model_${m})
+  string(APPEND HYBRIDYN_PC_MODEL_LIBS " -lhybridyn_model_${m}")
+endforeach()
+if(HYBRIDYN_HAVE_GENERATOR)
+  list(APPEND HYBRIDYN_INSTALL_TARGETS hybridyn-gen)
+endif()
+install(TARGETS ${HYBRIDYN_INSTALL_TARGETS} EXPORT hybridynTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY runtime/include/hybridyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES generated/hybridyn_generated_model.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY generated/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hybridyn/generated FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hybridyn/models FILES_MATCHING PATTERN "*.yaml" PATTERN "*.md")
+install(EXPORT hybridynTargets NAMESPACE hybridyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hybridyn)
+configure_package_config_file(cmake/hybridynConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/hybridynConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hybridyn)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hybridynConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hybridynConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/hybridynConfigVersion.cmake
+              cmake/HybridynGenerate.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hybridyn)
+configure_file(cmake/hybridyn.pc.in ${CMAKE_CURRENT_BINARY_DIR}/hybridyn.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hybridyn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

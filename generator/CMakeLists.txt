@@ -6,3 +6,4 @@ target_link_libraries(hybridyn_genlib PUBLIC PkgConfig::GINAC yaml-cpp Eigen3::E
 
 add_executable(hybridyn-gen main.cpp)
 target_link_libraries(hybridyn-gen PRIVATE hybridyn_genlib CLI11::CLI11)
+set_target_properties(hybridyn-gen PROPERTIES EXPORT_NAME gen)

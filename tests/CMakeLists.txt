@@ -48,3 +48,36 @@ if(NOT HYBRIDYN_SANITIZE)
   target_link_libraries(hybridyn_alloc_test PRIVATE hybridyn_models)
   add_test(NAME no_allocation_per_sample COMMAND hybridyn_alloc_test)
 endif()
+
+# Bad input on the command line: a clear error, a non-zero exit, never a crash.
+function(hybridyn_cli_error name regex)
+  add_test(NAME cli_error.${name} COMMAND ${ARGN})
+  set_tests_properties(cli_error.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+hybridyn_cli_error(unknown_subcommand "subcommand is required|could not be matched|not expected|Extras" hybridyn fly)
+hybridyn_cli_error(unknown_flag "could not be matched|not expected|Extras|unexpected" hybridyn fk --strokes 0,0,0 --colour red)
+hybridyn_cli_error(missing_value "required FLOAT missing|requires|Expected" hybridyn fk --strokes)
+hybridyn_cli_error(nan_strokes "error: .*(finite|not finite|NaN|nan)" hybridyn fk --strokes nan,0.06,0.06)
+hybridyn_cli_error(inf_position "error: .*(finite|reach)" hybridyn ik --position inf,0,0.6)
+hybridyn_cli_error(wrong_count "Expected|expected|3" hybridyn fk --strokes 0.06,0.06)
+hybridyn_cli_error(out_of_reach "error: forward kinematics did not converge" hybridyn fk --strokes 3,3,3)
+hybridyn_cli_error(singular_id "error: inverse dynamics: singular configuration" hybridyn id --case alpha --time 52.3912012175)
+hybridyn_cli_error(bad_case "error: unknown case study 'gamma'" hybridyn id --case gamma)
+hybridyn_cli_error(nan_time "error: --time: expected a finite number" hybridyn id --time nan)
+hybridyn_cli_error(bad_state "error: --state: q does not satisfy the constraints" hybridyn id --state 0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0)
+hybridyn_cli_error(bad_stabilization "error: --stabilization: expected projection" hybridyn simulate --stabilization magic)
+hybridyn_cli_error(bad_model "error: unknown model" hybridyn info --model robot9)
+hybridyn_cli_error(bad_parameters_file "error: .*cannot read the model file" hybridyn info --parameters /nonexistent.yaml)
+# The generator: a broken model gets one message and leaves no file behind.
+hybridyn_cli_error(gen_missing_file "hybridyn-gen: error: .*cannot open the model file" hybridyn-gen /nonexistent.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/gen-none)
+add_test(NAME gen_no_partial_output
+         COMMAND ${CMAKE_COMMAND} -DGEN=$<TARGET_FILE:hybridyn-gen> -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gen-partial
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/gen_no_partial_output.cmake)
+
+# Install into a temporary prefix, then build and run the example and the README sample against it.
+if(NOT HYBRIDYN_SANITIZE)
+  add_test(NAME install_and_consume
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-test -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
+  set_tests_properties(install_and_consume PROPERTIES TIMEOUT 900)
+endif()

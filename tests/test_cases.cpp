@@ -72,7 +72,9 @@ TEST_F(Cases, CsvHeaderAndUnitsAreAsDocumented) {
     for (std::size_t i = 0; i < rows[0].size(); ++i) {
       EXPECT_EQ(summary["columns"][i]["name"], rows[0][i]);
       auto u = units.find(rows[0][i]);
-      if (u != units.end()) EXPECT_EQ(summary["columns"][i]["unit"], u->second) << rows[0][i];
+      if (u != units.end()) {
+        EXPECT_EQ(summary["columns"][i]["unit"], u->second) << rows[0][i];
+      }
     }
     for (std::size_t r = 1; r < rows.size(); ++r) {
       ASSERT_EQ(rows[r].size(), rows[0].size()) << name << " row " << r;

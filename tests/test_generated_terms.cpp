@@ -118,7 +118,9 @@ TEST_P(GeneratedTerms, MassMatrixIsSymmetricPositiveDefiniteHessianOfKineticEner
     EXPECT_GE(es.eigenvalues().minCoeff(), -1e-12 * es.eigenvalues().maxCoeff());
     Eigen::MatrixXd N = Eigen::FullPivLU<Eigen::MatrixXd>(constraint_jacobian(m, q)).kernel();
     Eigen::MatrixXd Mc = N.transpose() * M * N;
-    if (s > 0) EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(Mc).info(), Eigen::Success) << "state " << s;
+    if (s > 0) {
+      EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(Mc).info(), Eigen::Success) << "state " << s;
+    }
     // K is quadratic in qd: a central second difference is exact up to rounding.
     const double h = 1e-2;
     RowMatrix H(m.nq(), m.nq());

@@ -70,6 +70,19 @@ TEST(Generator, ErrorsNameTheFileLineKeyAndWhatWasExpected) {
       {"joints: {R: 4}", "joints: {R: four}", "expected a number, got 'four'"},
       {"mass: m3,", "mass: [m3],", "expected a scalar, got a list"},
       {"l2: {value: 0.35,", "l2: {value: 0.35 0.4,", "expected a number"},
+      {"dh: {alpha: 0, a: l1, theta: theta2, d: 0}", "dh: {alpha: 0, a: l1, theta: theta2}", "missing required key 'd'"},
+      {"mass: m2,", "mass: m2 + theta1,", "must not depend on the coordinates"},
+      {"mass: m2,", "mass: sinh(m2),", "uses the function 'sinh', which the generator does not emit"},
+      {"mass: m2,", "mass: m2^m2,", "an exponent must be a whole number"},
+      {"mass: m2,", "mass: 9^9^9,", "an exponent must be a whole number"},
+      {"mass: m2,", "mass: 1e999999,", "out of range"},
+      {"joints: {R: 4}", "joints: {R: 4, Q: 1}", "unknown joint type 'Q'"},
+      {"space: 3", "space: 4", "expected 3 (planar) or 6 (spatial)"},
+      {"format: hybridyn-model 1", "format: hybridyn-model 2", "expected 'hybridyn-model 1'"},
+      {"parent: crank,", "parent: rocker,", "unknown parent frame 'rocker'"},
+      {"{name: theta3, unit: rad, reference: 1.40}", "{name: theta1, unit: rad, reference: 1.40}", "used twice"},
+      {"components: [x, y]", "components: [x, x]", "component listed twice"},
+      {"reference: 1.40}", "reference: 1.40}\n  - {name: theta5, reference: 0}", "Gruebler"},
   };
   for (const auto& c : cases) {
     std::string e = error_of(replace(fourbar_text(), c.from, c.to));

@@ -29,7 +29,7 @@ void inverse_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
                       const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& qdd,
                       const Eigen::Ref<const Eigen::VectorXd>& friction, InverseDynamicsWorkspace& ws,
                       InverseDynamicsResult& out, const InverseDynamicsOptions& o) {
-  const int nq = m.nq(), nc = m.nc(), nu = m.nu();
+  const int nq = m.nq();
   inverse_dynamics_residual(m, q, qd, qdd, ws.tau);
   constraint_jacobian(m, q, ws.J);
   if (friction.size() != 0) {

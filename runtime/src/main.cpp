@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <stdexcept>
@@ -128,12 +129,24 @@ int main(int argc, char** argv) {
   cmd_cases->add_option("--out", out_dir, "output folder")->capture_default_str();
   cmd_cases->add_option("--step", case_step, "sample step (s; 1 deg/s)")->capture_default_str();
   cmd_cases->add_flag("--quiet", quiet, "no progress on the terminal");
-  for (auto* c : {cmd_fk, cmd_ik, cmd_sing, cmd_id, cmd_sim, cmd_cases})
-    c->add_option("--model", model_name, "shipped model")->capture_default_str();
+  std::vector<std::string> sets;
+  for (auto* c : {cmd_fk, cmd_ik, cmd_sing, cmd_id, cmd_sim, cmd_cases, cmd_info}) {
+    if (c != cmd_info) c->add_option("--model", model_name, "shipped model")->capture_default_str();
+    c->add_option("--set", sets, "change a parameter, name=value (SI), no regeneration; repeatable");
+  }
   CLI11_PARSE(app, argc, argv);
   try {
     hybridyn::Model m(shipped(model_name));
     if (!params_file.empty()) m = m.with_parameters_from_file(params_file);
+    for (const auto& kv : sets) {
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos) throw std::invalid_argument("--set: expected name=value, got '" + kv + "'");
+      char* end = nullptr;
+      const std::string v = kv.substr(eq + 1);
+      const double x = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0') throw std::invalid_argument("--set " + kv + ": the value is not a number");
+      m = m.with_parameter(kv.substr(0, eq), x);
+    }
     if (*cmd_info) info(m);
     if (*cmd_cases) {
       hybridyn::CaseReportOptions o;

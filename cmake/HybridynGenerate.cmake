@@ -1,0 +1,62 @@
+# hybridyn_generate(TARGET <name> MODEL <file.yaml> [BAKE_PARAMETERS])
+#
+# Runs hybridyn-gen on a model file at build time and makes <name> a static
+# library of the generated code, linked with hybridyn::runtime. The code is
+# regenerated whenever the model file (or the generator) changes; nothing else
+# needs doing. Include "<model name>/model.hpp" and use hybridyn_<model name>::model:
+#
+#   hybridyn::Model robot(hybridyn_my_robot::model);
+#
+# The model name is read from the file's `name:` line; CMake re-reads it when
+# the file changes.
+function(hybridyn_generate)
+  cmake_parse_arguments(HG "BAKE_PARAMETERS" "TARGET;MODEL" "" ${ARGN})
+  if(NOT HG_TARGET OR NOT HG_MODEL)
+    message(FATAL_ERROR "hybridyn_generate: usage: hybridyn_generate(TARGET name MODEL file.yaml [BAKE_PARAMETERS])")
+  endif()
+  get_filename_component(model "${HG_MODEL}" ABSOLUTE)
+  if(NOT EXISTS "${model}")
+    message(FATAL_ERROR "hybridyn_generate: model file ${model} does not exist")
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${model}")
+  file(STRINGS "${model}" name_line REGEX "^name:[ ]*[A-Za-z0-9_]+")
+  if(NOT name_line)
+    message(FATAL_ERROR "hybridyn_generate: ${model} has no 'name:' line")
+  endif()
+  list(GET name_line 0 name_line)
+  string(REGEX REPLACE "^name:[ ]*([A-Za-z0-9_]+).*" "\\1" name "${name_line}")
+  if(TARGET hybridyn::gen)
+    set(gen hybridyn::gen)
+  else()
+    set(gen hybridyn-gen)
+  endif()
+  set(out "${CMAKE_CURRENT_BINARY_DIR}/hybridyn_generated_${HG_TARGET}")
+  set(functions constraints constraint_jacobian constraint_bias mass_matrix velocity_product gravity
+      inverse_dynamics kinetic_energy potential_energy points frames derived derived_rates
+      frame_jacobians frame_biases friction_forces dissipation_power)
+  set(srcs "${out}/${name}/model.cpp")
+  foreach(f IN LISTS functions)
+    list(APPEND srcs "${out}/${name}/${f}.cpp")
+  endforeach()
+  set(flags)
+  if(HG_BAKE_PARAMETERS)
+    set(flags --bake-parameters)
+  endif()
+  add_custom_command(
+    OUTPUT ${srcs} "${out}/${name}/model.hpp" "${out}/hybridyn_generated_model.hpp"
+    COMMAND ${gen} "${model}" --out "${out}" --quiet ${flags}
+    # Touch every output: the generator leaves unchanged files alone.
+    COMMAND ${CMAKE_COMMAND} -E touch ${srcs} "${out}/${name}/model.hpp"
+    DEPENDS "${model}" ${gen}
+    COMMENT "hybridyn-gen: ${HG_MODEL} -> ${out}/${name}"
+    VERBATIM)
+  add_library(${HG_TARGET} STATIC ${srcs})
+  target_include_directories(${HG_TARGET} PUBLIC "${out}")
+  target_compile_features(${HG_TARGET} PUBLIC cxx_std_17)
+  target_compile_options(${HG_TARGET} PRIVATE -O2)
+  if(TARGET hybridyn::runtime)
+    target_link_libraries(${HG_TARGET} PUBLIC hybridyn::runtime)
+  elseif(TARGET hybridyn_runtime)
+    target_link_libraries(${HG_TARGET} PUBLIC hybridyn_runtime)
+  endif()
+endfunction()

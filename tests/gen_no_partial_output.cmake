@@ -1,0 +1,18 @@
+# Runs hybridyn-gen on a model whose last body has a negative mass: it must fail
+# with a message naming the key, and write nothing into a fresh output folder.
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+file(READ ${SRC}/models/fourbar.yaml text)
+string(REPLACE "mass: m3," "mass: -m3," text "${text}")
+file(WRITE ${OUT}/../broken-fourbar.yaml "${text}")
+execute_process(COMMAND ${GEN} ${OUT}/../broken-fourbar.yaml --out ${OUT} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "hybridyn-gen accepted a negative mass")
+endif()
+if(NOT err MATCHES "broken-fourbar.yaml:[0-9]+:[0-9]+: bodies\\[2\\]\\.mass: expected a mass >= 0")
+  message(FATAL_ERROR "unclear message: ${err}")
+endif()
+file(GLOB_RECURSE left ${OUT}/*)
+if(left)
+  message(FATAL_ERROR "partial output left behind: ${left}")
+endif()

@@ -1,0 +1,62 @@
+# Installs hybridyn into a temporary prefix, builds and runs the example
+# controller against it (only the installed package), checks that a change to
+# the example's model file regenerates its code on the next build, and
+# compiles and runs the README's code sample.
+#   cmake -DBUILD=<build dir> -DSRC=<source dir> -DWORK=<scratch dir> -P install_and_consume.cmake
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE ${WORK})
+set(prefix ${WORK}/prefix)
+run(${CMAKE_COMMAND} --install ${BUILD} --prefix ${prefix})
+foreach(f bin/hybridyn bin/hybridyn-gen lib/cmake/hybridyn/hybridynConfig.cmake lib/pkgconfig/hybridyn.pc
+          include/hybridyn/inverse_dynamics.hpp include/hybridyn_generated_model.hpp)
+  if(NOT EXISTS ${prefix}/${f})
+    message(FATAL_ERROR "not installed: ${f}")
+  endif()
+endforeach()
+
+# The example, copied so that its model file can be changed.
+file(COPY ${SRC}/examples/controller DESTINATION ${WORK})
+set(ex ${WORK}/controller)
+run(${CMAKE_COMMAND} -S ${ex} -B ${ex}/build -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${ex}/build)
+run(${ex}/build/controller)
+message(STATUS "${out}")
+if(NOT out MATCHES "tracking error: initial 1.000e-03, largest after the first second")
+  message(FATAL_ERROR "the example printed no tracking error:\n${out}")
+endif()
+
+# A longer rod still: the next build regenerates the code, nothing else needed.
+set(header ${ex}/build/hybridyn_generated_long_rod_model/3prs_rrp_long_rod/model.hpp)
+file(READ ${header} before)
+file(READ ${ex}/models/3prs_rrp_long_rod.yaml yaml)
+string(REPLACE "a6:  {value: 0.6," "a6:  {value: 0.61," yaml "${yaml}")
+file(WRITE ${ex}/models/3prs_rrp_long_rod.yaml "${yaml}")
+run(${CMAKE_COMMAND} --build ${ex}/build)
+file(READ ${header} after)
+if(before STREQUAL after)
+  message(FATAL_ERROR "changing the model file did not regenerate the example's code")
+endif()
+if(NOT after MATCHES "0.60999999999999999")
+  message(FATAL_ERROR "the regenerated code does not carry the new rod length")
+endif()
+run(${ex}/build/controller)
+
+# The README's code sample, as a user would build it.
+file(READ ${SRC}/README.md readme)
+string(REGEX MATCH "<!-- sample: compiled by the install test -->[^`]*```c\\+\\+\n([^`]*)```" m "${readme}")
+if(NOT CMAKE_MATCH_1)
+  message(FATAL_ERROR "no code sample in README.md")
+endif()
+file(WRITE ${WORK}/sample/main.cpp "${CMAKE_MATCH_1}")
+file(WRITE ${WORK}/sample/CMakeLists.txt "cmake_minimum_required(VERSION 3.18)\nproject(sample LANGUAGES CXX)\nfind_package(hybridyn REQUIRED)\nadd_executable(sample main.cpp)\ntarget_link_libraries(sample PRIVATE hybridyn::models)\n")
+run(${CMAKE_COMMAND} -S ${WORK}/sample -B ${WORK}/sample/build -DCMAKE_PREFIX_PATH=${prefix})
+run(${CMAKE_COMMAND} --build ${WORK}/sample/build)
+run(${WORK}/sample/build/sample)
+message(STATUS "README sample: ${out}")
