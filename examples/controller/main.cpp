@@ -54,7 +54,7 @@ int main() {
   for (const auto& p : run.samples) {
     const double e = (actuated(p.q) - actuated(case_sample(robot, s, CaseStudy::Alpha, t0 + p.t).q)).cwiseAbs().maxCoeff();
     if (p.t >= 1.0) worst_after_1s = std::max(worst_after_1s, e);
-    if (std::fmod(p.t + 1e-9, 2.0) < 1e-6) std::printf("%8.1f %16.3e %16.3e\n", t0 + p.t, e, p.position_drift);
+    if (std::lround(p.t * 2) % 4 == 0) std::printf("%8.1f %16.3e %16.3e\n", t0 + p.t, e, p.position_drift);
   }
   std::printf("tracking error: initial 1.000e-03, largest after the first second %.3e (m or rad)\n", worst_after_1s);
   return worst_after_1s < 1e-6 ? 0 : 1;
