@@ -109,9 +109,12 @@ TEST_F(Dynamics, PassiveMotionConservesEnergyWithBoundedDrift) {
   }
   // The 3PRS-RRP coasting without gravity for 10 s (under gravity, with no
   // effort on the sliders, it collapses into a singular configuration within a second).
+  // Backward along the alpha sweep at 3 deg/s from 40 deg, the arm spinning:
+  // far from the singular point and from theta14 = 0 for the whole run.
   Model free = m.with_parameter("g", 0.0);
-  CaseSample x = case_sample(free, s, CaseStudy::Alpha, 20.0);
-  x.qd[m.coordinate_index("theta13")] = 0.2;
+  CaseSample x = case_sample(free, s, CaseStudy::Alpha, 40.0);
+  x.qd *= -3.0;
+  x.qd[m.coordinate_index("theta13")] = 0.5;
   project_onto_constraints(free, x.q, x.qd);
   for (Stabilization st : {Stabilization::Projection, Stabilization::Baumgarte}) {
     ForwardDynamicsOptions o;
