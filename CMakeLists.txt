@@ -37,7 +37,7 @@ set(HYBRIDYN_MODELS 3prs_rrp 3prs_rrp_extended fourbar)
 set(HYBRIDYN_GENERATED_FUNCTIONS
     constraints constraint_jacobian constraint_bias mass_matrix velocity_product gravity
     inverse_dynamics kinetic_energy potential_energy points frames derived derived_rates
-    frame_jacobians frame_biases friction_forces dissipation_power)
+    frame_jacobians frame_biases friction_forces)
 
 set(HYBRIDYN_HAVE_GENERATOR OFF)
 if(GINAC_FOUND AND OpenSSL_FOUND)

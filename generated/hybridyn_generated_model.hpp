@@ -45,7 +45,6 @@ struct GeneratedModel {
   GeneratedFunction frame_jacobians;
   GeneratedFunction frame_biases;
   GeneratedFunction friction_forces;
-  GeneratedFunction dissipation_power;
 };
 
 }  // namespace hybridyn

@@ -334,16 +334,6 @@ class Deriver {
           if (!grad[j].is_zero()) Q[j] = tape_->intern(Q[j] - crho * grad[j]);
       f.outputs = Q;
     });
-    timed(Function{"dissipation_power", "Power dissipated by friction, 2 F = -Q_f . qd >= 0 (W). out[0]. Reads q, qd.", 1, 1}, [&](Function& f) {
-      friction_terms();
-      ex P = 0;
-      for (const auto& [crho, grad] : fr) {
-        ex rho = 0;
-        for (int j = 0; j < nq_; ++j) rho += grad[j] * tape_->qd(j);
-        P = tape_->intern(P + crho * tape_->intern(rho));
-      }
-      f.outputs = {P};
-    });
     {
       Tape::Deps d;
       for (const ex& g : gamma) {

@@ -103,6 +103,16 @@ int main(int argc, char** argv) {
           ++stale;
         }
       }
+      // A file the generator no longer writes is stale too.
+      const fs::path dir = fs::path(out_dir) / d.model.name;
+      if (fs::is_directory(dir))
+        for (const auto& e : fs::directory_iterator(dir)) {
+          const std::string rel = d.model.name + "/" + e.path().filename().string();
+          if (!files.count(rel)) {
+            std::cerr << "hybridyn-gen: stale: " << e.path().string() << " is no longer generated\n";
+            ++stale;
+          }
+        }
       if (stale) {
         std::cerr << "hybridyn-gen: " << stale << " of " << files.size() << " generated files are stale; regenerate with "
                   << "'hybridyn-gen " << model_path << " --out " << out_dir << "'\n";
@@ -118,6 +128,13 @@ int main(int argc, char** argv) {
       if (read_file(p, &ok) == text && ok) continue;  // unchanged: keep the timestamp, no recompile
       write_atomically(p, text);
       ++written;
+    }
+    // Remove what an earlier generator version wrote and this one does not.
+    const fs::path dir = fs::path(out_dir) / d.model.name;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string rel = d.model.name + "/" + e.path().filename().string();
+      const auto ext = e.path().extension();
+      if (!files.count(rel) && (ext == ".cpp" || ext == ".hpp")) fs::remove(e.path());
     }
     if (!quiet) std::cout << "  wrote " << written << " of " << files.size() << " files to " << out_dir << "\n";
     return 0;

@@ -82,18 +82,37 @@ TEST_F(Dynamics, PowerBalanceAlongATrajectory) {
   }
 }
 
+// The Rayleigh function written out from the joint rates (coordinate rates and
+// the separately generated passive-angle rates); its gradient by differences
+// must be minus the generated friction forces.
 TEST_F(Dynamics, FrictionForcesAreMinusTheGradientOfTheRayleighFunction) {
   Model f = with_friction();
   CaseSample x = case_sample(f, s, CaseStudy::Beta, 20.0);
+  auto F = [&](const Eigen::VectorXd& qd) {
+    Eigen::VectorXd th = derived_rates(f, x.q, qd);
+    double sum = 0;
+    for (int k = 1; k <= 3; ++k) {
+      const std::string ks = std::to_string(k);
+      sum += f.parameter("c_P") * std::pow(qd[f.coordinate_index("d" + ks + "5")], 2);
+      sum += f.parameter("c_R") * std::pow(th[f.derived_index("theta" + ks + "6")], 2);
+      for (const char* j : {"7", "8", "9"}) sum += f.parameter("c_S") * std::pow(th[f.derived_index("theta" + ks + j)], 2);
+    }
+    sum += f.parameter("c_13") * std::pow(qd[f.coordinate_index("theta13")], 2);
+    sum += f.parameter("c_14") * std::pow(qd[f.coordinate_index("theta14")], 2);
+    sum += f.parameter("c_15") * std::pow(qd[f.coordinate_index("s15")], 2);
+    return sum / 2;
+  };
   Eigen::VectorXd Q = friction_forces(f, x.q, x.qd), fd(f.nq());
   for (int j = 0; j < f.nq(); ++j) {
     Eigen::VectorXd e = 1e-4 * Eigen::VectorXd::Unit(f.nq(), j);
-    // F = P / 2 is quadratic in qd: a central difference is exact.
-    fd[j] = -(dissipation_power(f, x.q, x.qd + e) - dissipation_power(f, x.q, x.qd - e)) / 2 / 2e-4;
+    fd[j] = -(F(x.qd + e) - F(x.qd - e)) / 2e-4;  // F is quadratic in qd: exact
   }
   EXPECT_TRUE(near(Q, fd, 1e-9));
-  EXPECT_GT(dissipation_power(f, x.q, x.qd), 0.0);
+  EXPECT_NEAR(dissipation_power(f, x.q, x.qd), 2 * F(x.qd), 1e-10 * F(x.qd));
+  EXPECT_GT(F(x.qd), 0.0);
   EXPECT_NEAR(dissipation_power(m, x.q, x.qd), 0.0, 1e-15);  // zero coefficients by default
+  EXPECT_FALSE(m.has_friction());
+  EXPECT_TRUE(f.has_friction());
 }
 
 TEST_F(Dynamics, PassiveMotionConservesEnergyWithBoundedDrift) {

@@ -93,9 +93,6 @@ void frame_biases(const double* q, const double* qd, const double* qdd, const do
 // Generalized viscous friction forces Q_f = -dF/dqd of the Rayleigh function F (paper eqs. 55, 57). out[j]. Reads q, qd.
 // out: 12 x 1.
 void friction_forces(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
-// Power dissipated by friction, 2 F = -Q_f . qd >= 0 (W). out[0]. Reads q, qd.
-// out: 1 x 1.
-void dissipation_power(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 
 // Everything above, for the runtime.
 extern const hybridyn::GeneratedModel model;

@@ -10,7 +10,7 @@ const hybridyn::GeneratedModel model = {
     parameter_names, parameter_units, parameter_defaults, reference_pose,
     constraint_names, point_names, frame_names, derived_names, jacobian_frames, loop_coordinates,
     constraint_dependence,
-    constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, kinetic_energy, potential_energy, points, frames, derived, derived_rates, frame_jacobians, frame_biases, friction_forces, dissipation_power,
+    constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, kinetic_energy, potential_energy, points, frames, derived, derived_rates, frame_jacobians, frame_biases, friction_forces,
 };
 
 }  // namespace hybridyn_3prs_rrp_extended

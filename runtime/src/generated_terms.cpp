@@ -137,11 +137,10 @@ void friction_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, Vector
   m.generated().friction_forces(q.data(), qd.data(), nullptr, m.parameters().data(), out.data());
 }
 double dissipation_power(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
-  check_input(m, "dissipation_power", "q", q);
-  check_input(m, "dissipation_power", "qd", qd);
-  double p = 0;
-  m.generated().dissipation_power(q.data(), qd.data(), nullptr, m.parameters().data(), &p);
-  return p;
+  // 2F = -Q_f . qd for a Rayleigh function F quadratic in qd.
+  Eigen::VectorXd Q(m.nq());
+  friction_forces(m, q, qd, Q);
+  return -Q.dot(qd);
 }
 Eigen::VectorXd friction_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
   Eigen::VectorXd r(m.nq());
