@@ -220,48 +220,56 @@ class Deriver {
       out.functions.push_back(std::move(f));
     };
     auto q_deps_only = " Reads q only (qd, qdd may be null).";
+    auto function = [](const std::string& name, const std::string& doc, int rows, int cols) {
+      Function f;
+      f.name = name;
+      f.doc = doc;
+      f.rows = rows;
+      f.cols = cols;
+      return f;
+    };
 
     std::vector<ex> gamma;
-    timed(Function{"constraints", "Holonomic constraints Gamma(q), zero on the assembled mechanism. out[i], i in constraint order." + std::string(q_deps_only), nc, 1}, [&](Function& f) {
+    timed(function("constraints", "Holonomic constraints Gamma(q), zero on the assembled mechanism. out[i], i in constraint order." + std::string(q_deps_only), nc, 1), [&](Function& f) {
       gamma = constraints();
       f.outputs = gamma;
     });
-    timed(Function{"constraint_jacobian", "Constraint Jacobian J = dGamma/dq, nc x nq, row-major: out[i*nq + j] = dGamma_i/dq_j." + std::string(q_deps_only), nc, nq_}, [&](Function& f) {
+    timed(function("constraint_jacobian", "Constraint Jacobian J = dGamma/dq, nc x nq, row-major: out[i*nq + j] = dGamma_i/dq_j." + std::string(q_deps_only), nc, nq_), [&](Function& f) {
       for (int i = 0; i < nc; ++i)
         for (int j = 0; j < nq_; ++j) f.outputs.push_back(tape_->partial(gamma[i], j));
     });
     // Refuse a model whose mobility disagrees before spending time on dynamics.
     out.mobility = check_mobility(gamma, out.functions.back().outputs);
-    timed(Function{"constraint_bias", "Constraint bias Jdot(q, qd) * qd, so that d2Gamma/dt2 = J qdd + bias. out[i]. Reads q, qd.", nc, 1}, [&](Function& f) {
+    timed(function("constraint_bias", "Constraint bias Jdot(q, qd) * qd, so that d2Gamma/dt2 = J qdd + bias. out[i]. Reads q, qd.", nc, 1), [&](Function& f) {
       for (int i = 0; i < nc; ++i) f.outputs.push_back(tape_->dt(tape_->dt(gamma[i], false), false));
     });
     prepare_bodies();
-    timed(Function{"mass_matrix", "Mass matrix M(q) = d2K/dqd2, nq x nq, symmetric, row-major: out[i*nq + j]." + std::string(q_deps_only), nq_, nq_}, [&](Function& f) {
+    timed(function("mass_matrix", "Mass matrix M(q) = d2K/dqd2, nq x nq, symmetric, row-major: out[i*nq + j]." + std::string(q_deps_only), nq_, nq_), [&](Function& f) {
       f.outputs = mass_matrix();
     });
-    timed(Function{"velocity_product", "Coriolis and centrifugal vector h(q, qd) (the part of tau quadratic in qd). out[j]. Reads q, qd.", nq_, 1}, [&](Function& f) {
+    timed(function("velocity_product", "Coriolis and centrifugal vector h(q, qd) (the part of tau quadratic in qd). out[j]. Reads q, qd.", nq_, 1), [&](Function& f) {
       f.outputs = residual(false, false);
     });
-    timed(Function{"gravity", "Gravity vector g(q) = dU/dq. out[j]." + std::string(q_deps_only), nq_, 1}, [&](Function& f) {
+    timed(function("gravity", "Gravity vector g(q) = dU/dq. out[j]." + std::string(q_deps_only), nq_, 1), [&](Function& f) {
       f.outputs = gravity_vector();
     });
-    timed(Function{"inverse_dynamics", "Inverse-dynamics residual tau(q, qd, qdd) = M qdd + h + g (d/dt dK/dqd - dK/dq + dU/dq), generated directly. out[j]. Reads q, qd, qdd.", nq_, 1}, [&](Function& f) {
+    timed(function("inverse_dynamics", "Inverse-dynamics residual tau(q, qd, qdd) = M qdd + h + g (d/dt dK/dqd - dK/dq + dU/dq), generated directly. out[j]. Reads q, qd, qdd.", nq_, 1), [&](Function& f) {
       f.outputs = residual(true, true);
     });
-    timed(Function{"kinetic_energy", "Kinetic energy K(q, qd) (paper eq. 52), J. out[0]. Reads q, qd.", 1, 1}, [&](Function& f) {
+    timed(function("kinetic_energy", "Kinetic energy K(q, qd) (paper eq. 52), J. out[0]. Reads q, qd.", 1, 1), [&](Function& f) {
       f.outputs = {kinetic_energy()};
     });
-    timed(Function{"potential_energy", "Potential energy U(q) = -sum m g . r_G (paper eqs. 53-54), J. out[0]." + std::string(q_deps_only), 1, 1}, [&](Function& f) {
+    timed(function("potential_energy", "Potential energy U(q) = -sum m g . r_G (paper eqs. 53-54), J. out[0]." + std::string(q_deps_only), 1, 1), [&](Function& f) {
       f.outputs = {potential_energy()};
     });
-    timed(Function{"points", "Named points in world coordinates, npoints x 3, row-major: out[3*k + i], k in point order." + std::string(q_deps_only), static_cast<int>(m_.points.size()), 3}, [&](Function& f) {
+    timed(function("points", "Named points in world coordinates, npoints x 3, row-major: out[3*k + i], k in point order." + std::string(q_deps_only), static_cast<int>(m_.points.size()), 3), [&](Function& f) {
       for (const auto& p : m_.points) {
         out.point_names.push_back(p.name);
         V3 r = point(p.name, p.where);
         f.outputs.insert(f.outputs.end(), r.begin(), r.end());
       }
     });
-    timed(Function{"frames", "Frame poses in world, nframes x 12: out[12*k + 3*i + j] = R_ij (i, j < 3, row-major), out[12*k + 9 + i] = origin_i." + std::string(q_deps_only), static_cast<int>(m_.frames.size()), 12}, [&](Function& f) {
+    timed(function("frames", "Frame poses in world, nframes x 12: out[12*k + 3*i + j] = R_ij (i, j < 3, row-major), out[12*k + 9 + i] = origin_i." + std::string(q_deps_only), static_cast<int>(m_.frames.size()), 12), [&](Function& f) {
       for (const auto& fr : m_.frames) {
         out.frame_names.push_back(fr.name);
         const FrameState& s = frame(fr.name, fr.where);
@@ -270,18 +278,18 @@ class Deriver {
         for (int i = 0; i < 3; ++i) f.outputs.push_back(s.p[i]);
       }
     });
-    timed(Function{"derived", "Derived angles (passive joint angles), rad. out[k], k in derived order." + std::string(q_deps_only), static_cast<int>(m_.derived.size()), 1}, [&](Function& f) {
+    timed(function("derived", "Derived angles (passive joint angles), rad. out[k], k in derived order." + std::string(q_deps_only), static_cast<int>(m_.derived.size()), 1), [&](Function& f) {
       for (std::size_t i = 0; i < m_.derived.size(); ++i) {
         out.derived_names.push_back(m_.derived[i].name);
         f.outputs.push_back(derived(static_cast<int>(i)));
       }
     });
-    timed(Function{"derived_rates", "Time derivatives of the derived angles, rad/s. out[k]. Reads q, qd.", static_cast<int>(m_.derived.size()), 1}, [&](Function& f) {
+    timed(function("derived_rates", "Time derivatives of the derived angles, rad/s. out[k]. Reads q, qd.", static_cast<int>(m_.derived.size()), 1), [&](Function& f) {
       for (std::size_t i = 0; i < m_.derived.size(); ++i) f.outputs.push_back(tape_->dt(derived(static_cast<int>(i)), false));
     });
 
     const int nj = static_cast<int>(m_.jacobian_frames.size());
-    timed(Function{"frame_jacobians", "World Jacobians of the model's Jacobian frames, (nj*6) x nq, row-major: rows 6k..6k+2 angular velocity, 6k+3..6k+5 velocity of the origin, of frame k, in world." + std::string(q_deps_only), 6 * nj, nq_}, [&](Function& f) {
+    timed(function("frame_jacobians", "World Jacobians of the model's Jacobian frames, (nj*6) x nq, row-major: rows 6k..6k+2 angular velocity, 6k+3..6k+5 velocity of the origin, of frame k, in world." + std::string(q_deps_only), 6 * nj, nq_), [&](Function& f) {
       for (const auto& name : m_.jacobian_frames) {
         const FrameState& s = frame(name, m_.mobility.where);
         std::vector<V3> w(nq_);
@@ -294,7 +302,7 @@ class Deriver {
           for (int j = 0; j < nq_; ++j) f.outputs.push_back(tape_->partial(s.p[i], j));
       }
     });
-    timed(Function{"frame_biases", "Acceleration biases Jdot qd of the Jacobian frames, nj x 6: angular then linear, world. Reads q, qd.", nj, 6}, [&](Function& f) {
+    timed(function("frame_biases", "Acceleration biases Jdot qd of the Jacobian frames, nj x 6: angular then linear, world. Reads q, qd.", nj, 6), [&](Function& f) {
       for (const auto& name : m_.jacobian_frames) {
         const FrameState& s = frame(name, m_.mobility.where);
         for (int i = 0; i < 3; ++i) {
@@ -326,7 +334,7 @@ class Deriver {
         fr.emplace_back(tape_->intern(c * tape_->intern(rho)), grad);
       }
     };
-    timed(Function{"friction_forces", "Generalized viscous friction forces Q_f = -dF/dqd of the Rayleigh function F (paper eqs. 55, 57). out[j]. Reads q, qd.", nq_, 1}, [&](Function& f) {
+    timed(function("friction_forces", "Generalized viscous friction forces Q_f = -dF/dqd of the Rayleigh function F (paper eqs. 55, 57). out[j]. Reads q, qd.", nq_, 1), [&](Function& f) {
       friction_terms();
       std::vector<ex> Q(nq_, 0);
       for (const auto& [crho, grad] : fr)
