@@ -50,6 +50,8 @@ void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
     throw SingularConfigurationError(os.str(), cond);
   }
   ws.x = ws.lu.solve(ws.rhs);
+  if (!ws.x.allFinite())
+    throw std::domain_error("forward dynamics: the accelerations overflowed; the state's or efforts' values are too large");
   qdd = ws.x.head(nq);
   lambda = ws.x.tail(nc);
 }

@@ -38,7 +38,12 @@ void inverse_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
                                   " entries, expected " + std::to_string(nq));
     ws.tau -= friction;
   }
+  // Finite but huge inputs (1e308) can overflow: say so rather than return inf.
+  if (!ws.tau.allFinite())
+    throw std::domain_error("inverse dynamics: the generalized forces overflowed; the state's values are too large");
   solve_efforts(m, ws, out, o);
+  if (!out.efforts.allFinite() || !out.multipliers.allFinite())
+    throw std::domain_error("inverse dynamics: the efforts overflowed; the state's values are too large");
 }
 
 void solve_efforts(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamicsResult& out,
