@@ -85,12 +85,11 @@ CaseRun run_case(const Model& m, const HybridStructure& s, CaseStudy c, const Ca
   r.name = case_study_name(c);
   auto path = [&](double t) { return case_sample(m, s, c, t).q; };
   auto pts = locate_singularities(m, s, path, 0.0, kCaseDuration, 0.5);
-  for (const auto& p : pts)
-    if (p.kind.rfind("forward", 0) == 0 || !r.singular_found) {
-      r.singular = p;
-      r.singular_found = true;
-      break;
-    }
+  // The first point met stops the sweep, whatever its kind.
+  if (!pts.empty()) {
+    r.singular = pts.front();
+    r.singular_found = true;
+  }
   const double t_end = r.singular_found ? r.singular.t - o.stop_margin : kCaseDuration;
   r.stopped = r.singular_found ? "the sweep stops " + fixed(o.stop_margin, 2) + " deg before the located singular point"
                                : "no singular point before 90 deg: the sweep ran to its end";

@@ -97,7 +97,8 @@ SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen
     double p_in = 0;
     for (int i = 0; i < nu; ++i) p_in += u[i] * qd[m.generated().actuated_coordinates[i]];
     dx[2 * nq] = p_in;
-    dx[2 * nq + 1] = m.has_friction() ? dissipation_power(m, q, qd) : 0.0;
+    // Dissipated power 2F = -Q_f . qd, from the friction forces forward_dynamics just evaluated.
+    dx[2 * nq + 1] = -ws.friction.dot(qd);
   };
   State x(2 * nq + 2, 0.0);
   for (int i = 0; i < nq; ++i) {
