@@ -117,7 +117,7 @@ add_subdirectory(fuzz)
 # Installation: libraries, headers, the generated code, both programs, the
 # model files, an exported CMake package with hybridyn_generate(), pkg-config.
 include(CMakePackageConfigHelpers)
-set(HYBRIDYN_INSTALL_TARGETS hybridyn_runtime hybridyn_prs3 hybridyn_models hybridyn_cases hybridyn)
+set(HYBRIDYN_INSTALL_TARGETS hybridyn_runtime hybridyn_parameter_files hybridyn_prs3 hybridyn_models hybridyn_cases hybridyn)
 set(HYBRIDYN_PC_MODEL_LIBS "")
 foreach(m IN LISTS HYBRIDYN_MODELS)
   list(APPEND HYBRIDYN_INSTALL_TARGETS hybridyn_model_${m})

@@ -1,7 +1,8 @@
 # The runtime: Eigen on top of the generated functions; never GiNaC.
 add_library(hybridyn_runtime STATIC
   src/model.cpp src/generated_terms.cpp src/inverse_dynamics.cpp src/forward_dynamics.cpp
-  src/assembly.cpp src/tool_kinematics.cpp src/singularity_analysis.cpp src/model_files.cpp src/trajectory.cpp)
+  src/assembly.cpp src/tool_kinematics.cpp src/singularity_analysis.cpp src/model_files.cpp src/trajectory.cpp
+  src/process.cpp)
 target_compile_definitions(hybridyn_runtime PRIVATE HYBRIDYN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hybridyn_runtime PRIVATE ${CMAKE_DL_LIBS})
 target_include_directories(hybridyn_runtime PUBLIC
@@ -9,10 +10,15 @@ target_include_directories(hybridyn_runtime PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(hybridyn_runtime PUBLIC cxx_std_17)
-target_link_libraries(hybridyn_runtime PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:yaml-cpp>)
-target_link_libraries(hybridyn_runtime INTERFACE $<INSTALL_INTERFACE:yaml-cpp>)
+target_link_libraries(hybridyn_runtime PUBLIC Eigen3::Eigen)
 set_target_properties(hybridyn_runtime PROPERTIES EXPORT_NAME runtime)
 add_dependencies(hybridyn_runtime hybridyn_generate)
+
+# Parameter values read from YAML files: apart, so that the runtime alone
+# needs no YAML parser (its consumers then need no yaml-cpp either).
+add_library(hybridyn_parameter_files STATIC src/parameter_files.cpp)
+target_link_libraries(hybridyn_parameter_files PUBLIC hybridyn_runtime yaml-cpp)
+set_target_properties(hybridyn_parameter_files PROPERTIES EXPORT_NAME parameter_files)
 
 # The shipped models, for the command line, tests and benchmarks.
 add_library(hybridyn_models STATIC src/models.cpp)
@@ -38,9 +44,13 @@ set_target_properties(hybridyn_prs3 PROPERTIES EXPORT_NAME prs3)
 # The case studies with their data files, figures and report (the main job).
 find_package(nlohmann_json 3 REQUIRED)
 add_library(hybridyn_cases STATIC prs3/src/case_report.cpp)
-target_link_libraries(hybridyn_cases PUBLIC hybridyn_prs3 PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+target_link_libraries(hybridyn_cases PUBLIC hybridyn_prs3)
+# nlohmann_json is header-only and used inside the library only: its headers,
+# not a link dependency, so the exported target carries nothing for it.
+target_include_directories(hybridyn_cases PRIVATE
+  $<BUILD_INTERFACE:$<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>>)
 set_target_properties(hybridyn_cases PROPERTIES EXPORT_NAME cases)
 
 add_executable(hybridyn src/main.cpp src/cli_general.cpp)
-target_link_libraries(hybridyn PRIVATE hybridyn_cases hybridyn_models CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(hybridyn PRIVATE hybridyn_cases hybridyn_models hybridyn_parameter_files CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(hybridyn PROPERTIES EXPORT_NAME cli)

@@ -7,7 +7,7 @@ include(GoogleTest)
 # The general runtime's, on every shipped model, without the 3PRS module:
 add_executable(hybridyn_tests test_generated_terms.cpp test_conditioning.cpp test_parameters.cpp
   test_general_runtime.cpp test_serial_arms.cpp test_parallel_robots.cpp test_stewart.cpp)
-target_link_libraries(hybridyn_tests PRIVATE hybridyn_models GTest::gtest_main)
+target_link_libraries(hybridyn_tests PRIVATE hybridyn_models hybridyn_parameter_files GTest::gtest_main)
 target_compile_definitions(hybridyn_tests PRIVATE HYBRIDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hybridyn_tests DISCOVERY_TIMEOUT 60)
 if(TARGET hybridyn_prs3)
@@ -19,7 +19,7 @@ endif()
 # The 3PRS-RRP module's: its kinematics, the paper's case studies, Newton-Euler.
 add_executable(hybridyn_prs3_tests test_3prs_rrp.cpp test_kinematics.cpp test_dynamics.cpp test_cases.cpp
   test_independent_checks.cpp)
-target_link_libraries(hybridyn_prs3_tests PRIVATE hybridyn_cases hybridyn_models nlohmann_json::nlohmann_json
+target_link_libraries(hybridyn_prs3_tests PRIVATE hybridyn_cases hybridyn_models hybridyn_parameter_files nlohmann_json::nlohmann_json
   GTest::gtest_main)
 target_compile_definitions(hybridyn_prs3_tests PRIVATE HYBRIDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hybridyn_prs3_tests DISCOVERY_TIMEOUT 60)
@@ -120,6 +120,13 @@ hybridyn_cli_test(OUTPUT fivebar_id_trajectory
   "wrote [^ ]*fivebar_efforts.csv: efforts and multipliers at 21 samples from t = 0 to 1 s"
   hybridyn id --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_trajectory.csv
   --out ${CMAKE_CURRENT_BINARY_DIR}/fivebar_efforts.csv)
+hybridyn_cli_test(OUTPUT fivebar_id_trajectory_smoothed
+  "smoothing spline, lambda = 0\\.001 s\\^3: largest departure from the samples [0-9.e-]+\nwrote [^ ]*fivebar_smoothed.csv: efforts and multipliers at 21 samples"
+  hybridyn id --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_trajectory.csv --smoothing 0.001
+  --out ${CMAKE_CURRENT_BINARY_DIR}/fivebar_smoothed.csv)
+hybridyn_cli_test(ERROR id_trajectory_negative_smoothing "hybridyn: error: trajectory smoothing: expected a finite lambda >= 0, got -1"
+  hybridyn id --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_trajectory.csv --smoothing -1
+  --out ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
 hybridyn_cli_test(ERROR id_trajectory_missing_column "hybridyn: error: .*fivebar_trajectory.csv:1: no column for the actuated coordinate 'd15'"
   hybridyn id --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_trajectory.csv --out ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
 hybridyn_cli_test(OUTPUT fourbar_simulate "simulated fourbar from 0 s to 0\\.5 s: .*energy balance"
@@ -156,7 +163,7 @@ hybridyn_cli_test(ERROR nan_strokes "hybridyn: error: --strokes: values must be 
 hybridyn_cli_test(ERROR nan_middle_stroke "hybridyn: error: --strokes: values must be finite" hybridyn fk --strokes 0.9,nan,0.1)
 hybridyn_cli_test(ERROR inf_position "hybridyn: error: --position: values must be finite" hybridyn ik --position inf,0,0.6)
 hybridyn_cli_test(ERROR wrong_count "--strokes: At least 3 required but received 2" hybridyn fk --strokes 0.06,0.06)
-hybridyn_cli_test(ERROR out_of_reach "hybridyn: error: forward kinematics did not converge in 50 iterations \\(max \\|Gamma\\| = [0-9.]+ m\\) for d15 = 3"
+hybridyn_cli_test(ERROR out_of_reach "hybridyn: error: forward kinematics did not converge in 50 iterations \\(max \\|Gamma\\| = [0-9.e+-]+\\) for d15 = 3"
   hybridyn fk --strokes 3,3,3)
 hybridyn_cli_test(ERROR ik_unreachable "hybridyn: error: inverse kinematics did not converge .*the pose is out of the platform's and arm's reach"
   hybridyn ik --position 0.5,0,0.6)
@@ -184,7 +191,7 @@ hybridyn_cli_test(ERROR bad_stabilization "hybridyn: error: --stabilization: exp
   hybridyn simulate --stabilization magic)
 hybridyn_cli_test(ERROR bad_model "hybridyn: error: unknown model 'robot9' \\(shipped: 3prs_rrp, 3prs_rrp_extended, fourbar.*; or the path of a model file\\)"
   hybridyn info --model robot9)
-hybridyn_cli_test(ERROR bad_parameters_file "hybridyn: error: /nonexistent.yaml: cannot read the model file"
+hybridyn_cli_test(ERROR bad_parameters_file "hybridyn: error: /nonexistent.yaml: cannot read the parameter file"
   hybridyn info --parameters /nonexistent.yaml)
 hybridyn_cli_test(ERROR cases_negative_mass
   "error: parameter m3 = -5: body 'platform_disc' needs a mass >= 0 \\(got -5\\)"

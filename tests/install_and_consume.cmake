@@ -21,6 +21,20 @@ foreach(f bin/hybridyn bin/hybridyn-gen lib/cmake/hybridyn/hybridynConfig.cmake 
   endif()
 endforeach()
 
+# The exported link interface: the runtime needs no YAML parser (only
+# hybridyn::parameter_files does), and no entry is an empty generator expression.
+file(READ ${prefix}/lib/cmake/hybridyn/hybridynTargets.cmake targets)
+string(REGEX MATCH "set_target_properties\\(hybridyn::runtime PROPERTIES[^)]*\\)" runtime_props "${targets}")
+if(NOT runtime_props OR runtime_props MATCHES "yaml-cpp")
+  message(FATAL_ERROR "hybridyn::runtime's exported interface names yaml-cpp (or is missing):\n${runtime_props}")
+endif()
+if(targets MATCHES "LINK_ONLY:>")
+  message(FATAL_ERROR "the exported targets carry an empty $<LINK_ONLY:> entry")
+endif()
+if(NOT targets MATCHES "hybridyn::parameter_files")
+  message(FATAL_ERROR "hybridyn::parameter_files is not exported")
+endif()
+
 # The example, copied so that its model file can be changed.
 file(COPY ${SRC}/examples/controller DESTINATION ${WORK})
 set(ex ${WORK}/controller)

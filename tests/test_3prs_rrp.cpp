@@ -3,6 +3,7 @@
 // angles, and the parasitic motions implied by the leg-plane constraints.
 #include <cmath>
 
+#include "hybridyn/parameter_files.hpp"
 #include "support.hpp"
 
 namespace hybridyn::test {
@@ -134,7 +135,7 @@ TEST_F(Prs3Rrp, ParametersAreRuntimeValues) {
   Eigen::VectorXd q = reference(m);
   Model longer = m.with_parameter("a6", 0.6);
   EXPECT_NEAR(constraints(longer, q)[0], (std::pow(0.55, 2) - std::pow(0.6, 2)) / (2 * 0.6), 1e-12);
-  Model fromfile = m.with_parameters_from_file(std::string(HYBRIDYN_SOURCE_DIR) + "/models/3prs_rrp.yaml");
+  Model fromfile = with_parameters_from_file(m, std::string(HYBRIDYN_SOURCE_DIR) + "/models/3prs_rrp.yaml");
   EXPECT_EQ(fromfile.parameters(), m.parameters());
   EXPECT_THROW(m.with_parameter("a7", 1.0), std::invalid_argument);
   EXPECT_THROW(m.with_parameter("a6", std::nan("")), std::invalid_argument);

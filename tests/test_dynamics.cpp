@@ -53,6 +53,30 @@ TEST_F(Dynamics, NewtonEulerAgreesWithLagrangeAlongBothCaseStudies) {
     }
 }
 
+// A case sample with its efforts carries those of its own motion, with the
+// model's friction, and they are the free-body equations' efforts too.
+TEST_F(Dynamics, CaseSampleCarriesTheEffortsOfItsMotion) {
+  const Model f = with_friction();
+  for (CaseStudy c : {CaseStudy::Alpha, CaseStudy::Beta}) {
+    const CaseSample x = case_sample_with_efforts(f, s, c, 25.0);
+    const CaseSample plain = case_sample(f, s, c, 25.0);
+    EXPECT_EQ(plain.efforts.size(), 0);  // the motion only
+    EXPECT_EQ(x.q, plain.q);
+    ASSERT_EQ(x.efforts.size(), f.nu());
+    ASSERT_EQ(x.multipliers.size(), f.nc());
+    const NewtonEulerResult N = inverse_dynamics_newton_euler(f, x.q, x.qd, x.qdd);
+    EXPECT_LT((x.efforts - N.efforts).cwiseAbs().maxCoeff(), 1e-10 * std::max(1.0, N.efforts.cwiseAbs().maxCoeff()))
+        << case_study_name(c);
+    InverseDynamicsOptions off;
+    off.friction = false;
+    EXPECT_GT((x.efforts - inverse_dynamics(f, x.q, x.qd, x.qdd, off).efforts).cwiseAbs().maxCoeff(), 1e-3);
+  }
+  // Where the dynamics is singular the motion is still given, the efforts refused.
+  const double ts = singular_time(CaseStudy::Alpha);
+  EXPECT_NO_THROW(case_sample(m, s, CaseStudy::Alpha, ts));
+  EXPECT_THROW(case_sample_with_efforts(m, s, CaseStudy::Alpha, ts), SingularConfigurationError);
+}
+
 // The convenience call and the workspace call apply the model's own friction
 // unless told not to; the change is the generalized friction force mapped
 // through the same multipliers (checked here on the actuated sliders' own

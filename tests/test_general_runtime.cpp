@@ -12,6 +12,7 @@
 #include "hybridyn/trajectory.hpp"
 
 #include <fstream>
+#include <random>
 #include "support.hpp"
 
 namespace hybridyn::test {
@@ -126,7 +127,6 @@ TEST(GeneralRuntime, PathSingularityOfAFourbarIsTheCouplerRockerAlignment) {
     EXPECT_LT(std::fabs(std::sin(c - k)), 1e-8) << "t = " << p.t;
   }
 }
-
 }  // namespace
 }  // namespace hybridyn::test
 
@@ -187,7 +187,6 @@ TEST(GeneralRuntime, SerialArmDynamicsWithoutConstraints) {
   const double E0 = r.samples.front().kinetic + r.samples.front().potential;
   for (const auto& s : r.samples) EXPECT_NEAR(s.kinetic + s.potential, E0, 1e-7 * std::max(1.0, std::fabs(E0)));
 }
-
 }  // namespace
 }  // namespace hybridyn::test
 
@@ -239,5 +238,77 @@ TEST(GeneralRuntime, TrajectorySplineAndGivenDerivatives) {
   EXPECT_NE(message("t,theta1,theta2\n0,1,2\n").find("at least two rows"), std::string::npos);
 }
 
+// The smoothing spline: noise filtered out of the derivatives, the
+// interpolating spline at lambda = 0, and the least-squares line (computed
+// here by the normal equations) as lambda grows without bound.
+TEST(GeneralRuntime, TrajectorySmoothingSpline) {
+  Model fb(models::fivebar());
+  const std::string path = ::testing::TempDir() + "/noisy.csv";
+  std::vector<double> ts, ys;
+  {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> noise(-1e-4, 1e-4);
+    std::ofstream f(path);
+    f.precision(17);
+    f << "t,theta1,theta2\n";
+    for (int k = 0; k <= 200; ++k) {
+      const double t = 0.015 * k, y = std::sin(t) + noise(rng);
+      ts.push_back(t);
+      ys.push_back(y);
+      f << t << "," << y << "," << 0.3 * t << "\n";
+    }
+  }
+  // lambda chosen as a user would: the curve departs from the samples by
+  // about the noise amplitude (most of it at the natural end t = 3, where
+  // sin'' is not zero).
+  const ActuatorTrajectory raw(fb, path), smooth(fb, path, 1e-4);
+  EXPECT_EQ(raw.smoothing_residual(), 0.0);
+  EXPECT_GT(smooth.smoothing_residual(), 0.0);
+  EXPECT_LT(smooth.smoothing_residual(), 3e-4);
+  double raw_rate = 0, raw_acc = 0, rate = 0, acc = 0;
+  Eigen::VectorXd a, ad, add;
+  for (double t = 0.5; t <= 2.5; t += 0.0037) {  // away from the natural ends (f'' = 0 there)
+    raw.sample(t, a, ad, add);
+    raw_rate = std::max(raw_rate, std::abs(ad[0] - std::cos(t)));
+    raw_acc = std::max(raw_acc, std::abs(add[0] + std::sin(t)));
+    smooth.sample(t, a, ad, add);
+    rate = std::max(rate, std::abs(ad[0] - std::cos(t)));
+    acc = std::max(acc, std::abs(add[0] + std::sin(t)));
+    EXPECT_NEAR(ad[1], 0.3, 1e-9);  // a straight line is left alone
+  }
+  EXPECT_LT(rate, raw_rate / 5) << "rate error: smoothed " << rate << ", interpolated " << raw_rate;
+  EXPECT_LT(acc, raw_acc / 20) << "acceleration error: smoothed " << acc << ", interpolated " << raw_acc;
+  EXPECT_LT(acc, 0.05);
+  // lambda = 0 is the interpolating spline itself.
+  const ActuatorTrajectory zero(fb, path, 0.0);
+  Eigen::VectorXd b, bd, bdd;
+  raw.sample(1.2345, a, ad, add);
+  zero.sample(1.2345, b, bd, bdd);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(add, bdd);
+  // lambda -> inf: the least-squares line y = c0 + c1 t.
+  Eigen::Matrix2d N = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d r = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    const Eigen::Vector2d row(1.0, ts[i]);
+    N += row * row.transpose();
+    r += row * ys[i];
+  }
+  const Eigen::Vector2d c = N.ldlt().solve(r);
+  const ActuatorTrajectory line(fb, path, 1e12);
+  for (double t : {0.0, 0.77, 3.0}) {
+    line.sample(t, a, ad, add);
+    EXPECT_NEAR(a[0], c[0] + c[1] * t, 1e-6) << t;
+    EXPECT_NEAR(ad[0], c[1], 1e-6) << t;
+  }
+  try {
+    ActuatorTrajectory bad(fb, path, -1.0);
+    ADD_FAILURE() << "a negative smoothing was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("expected a finite lambda >= 0, got -1"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace hybridyn::test
+

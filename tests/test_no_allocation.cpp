@@ -88,6 +88,9 @@ int main() {
     CaseSample out;
     double t = 10.0;
     ok &= no_allocation("case_sample", [&] { case_sample(m, s, CaseStudy::Beta, t += 0.1, cw, out); });
+    case_sample_with_efforts(m, s, CaseStudy::Beta, t, cw, out);  // sizes out's efforts once
+    ok &= no_allocation("case_sample_with_efforts",
+                        [&] { case_sample_with_efforts(m, s, CaseStudy::Beta, t += 0.1, cw, out); });
   }
   {
     RowMatrix M(m.nq(), m.nq()), J(m.nc(), m.nq());

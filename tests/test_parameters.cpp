@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "hybridyn/parameter_files.hpp"
 #include "support.hpp"
 
 namespace hybridyn::test {
@@ -69,10 +70,10 @@ TEST(Parameters, DeclaredRangesAreEnforced) {
   // From a file too, naming the file.
   const std::string path = write_parameters("negative_r2.yaml", "parameters:\n  r2: -0.2\n");
   try {
-    m.with_parameters_from_file(path);
+    with_parameters_from_file(m, path);
     ADD_FAILURE() << "a parameter file with r2 = -0.2 was accepted";
   } catch (const std::exception& e) {
-    expect_contains(e.what(), {path, "parameters.r2", "outside its range (0, inf)"});
+    expect_contains(e.what(), {path + ": parameter r2 = -0.2: outside its range (0, inf)"});
   }
   // The descriptor carries the ranges as the model file writes them.
   const GeneratedModel& g = m.generated();
@@ -106,13 +107,13 @@ TEST(Parameters, ValidChangesAssembleTheReferencePose) {
 TEST(Parameters, FromFileAppliesTheRulesToTheNewValues) {
   const Model m(models::prs3_rrp());
   const std::string good = write_parameters("good.yaml", "parameters:\n  a6: {value: 0.6, unit: m}\n  m3: 30\n");
-  const Model g = m.with_parameters_from_file(good);
+  const Model g = with_parameters_from_file(m, good);
   EXPECT_EQ(g.parameter("a6"), 0.6);
   EXPECT_EQ(g.parameter("m3"), 30.0);
   EXPECT_LT(constraints(g, g.reference_pose()).norm(), 1e-12);
 
   const std::string bad = write_parameters("bad.yaml", "parameters:\n  a6: 0.6\n  m3: -5\n");
-  expect_contains(refusal([&] { m.with_parameters_from_file(bad); }),
+  expect_contains(refusal([&] { with_parameters_from_file(m, bad); }),
                   {bad + ": parameter m3 = -5: body 'platform_disc' needs a mass >= 0 (got -5)"});
 }
 
@@ -129,11 +130,11 @@ TEST(Parameters, FourbarRulesAndAssembly) {
   EXPECT_GT(constraints(longer, reference(m)).norm(), 1e-3);
   EXPECT_LT(constraints(longer, longer.reference_pose()).norm(), 1e-12);
   const std::string file = write_parameters("fourbar.yaml", "parameters:\n  l2: 0.37\n  m2: 2\n");
-  const Model f = m.with_parameters_from_file(file);
+  const Model f = with_parameters_from_file(m, file);
   EXPECT_EQ(f.reference_pose(), longer.reference_pose());
   EXPECT_EQ(f.parameter("m2"), 2.0);
   const std::string apart = write_parameters("fourbar-apart.yaml", "parameters:\n  l0: 0.3\n  l2: 1.0\n");
-  expect_contains(refusal([&] { m.with_parameters_from_file(apart); }),
+  expect_contains(refusal([&] { with_parameters_from_file(m, apart); }),
                   {apart + ": parameter l2 = 1: the mechanism does not assemble"});
 }
 

@@ -23,15 +23,17 @@ CoordinateRoles coordinate_roles(const Model& m) {
   return r;
 }
 
-Eigen::VectorXd wrap_angles(const Model& m, Eigen::VectorXd q) {
+void wrap_angles_in_place(const Model& m, Eigen::Ref<Eigen::VectorXd> q) {
   for (int i = 0; i < m.nq(); ++i)
     if (m.generated().coordinate_is_angle[i]) q[i] = std::remainder(q[i], 2 * M_PI);
+}
+
+Eigen::VectorXd wrap_angles(const Model& m, Eigen::VectorXd q) {
+  wrap_angles_in_place(m, q);
   return q;
 }
 
-namespace {
-
-std::string listing(const Model& m, const std::vector<int>& idx, const Eigen::VectorXd& q) {
+std::string coordinate_listing(const Model& m, const std::vector<int>& idx, const Eigen::VectorXd& q) {
   std::ostringstream os;
   os.precision(9);
   for (std::size_t i = 0; i < idx.size(); ++i)
@@ -39,9 +41,11 @@ std::string listing(const Model& m, const std::vector<int>& idx, const Eigen::Ve
   return os.str();
 }
 
+namespace {
+
 // Solves J_p x = b for the loop-passive entries (least squares, minimum norm
 // when J_p is not square or not regular).
-Eigen::VectorXd solve_passive(const Model& m, const CoordinateRoles& roles, const RowMatrix& J, const Eigen::VectorXd& b,
+Eigen::VectorXd solve_passive(const CoordinateRoles& roles, const RowMatrix& J, const Eigen::VectorXd& b,
                               const char* what) {
   const Eigen::MatrixXd Jp = select_columns(J, roles.loop_passive);
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(Jp);
@@ -50,70 +54,90 @@ Eigen::VectorXd solve_passive(const Model& m, const CoordinateRoles& roles, cons
                           "rank " + std::to_string(cod.rank()) + " of " +
                           std::to_string(std::min<Eigen::Index>(Jp.rows(), Jp.cols())) +
                           ": a singular configuration (forward, type II)");
-  (void)m;
   return cod.solve(b);
 }
 
 }  // namespace
 
-AssemblyResult assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
-                        const Eigen::Ref<const Eigen::VectorXd>& seed, const AssemblyOptions& o) {
-  const CoordinateRoles roles = coordinate_roles(m);
+AssemblyWorkspace::AssemblyWorkspace(const Model& m)
+    : roles(coordinate_roles(m)),
+      square(static_cast<int>(roles.loop_passive.size()) == m.nc()),
+      G(m.nc()),
+      J(m.nc(), m.nq()) {
+  if (square && m.nc() <= kMaxConstraints) {
+    Jp.resize(m.nc(), m.nc());
+    dq.resize(m.nc());
+    lu = Eigen::PartialPivLU<SmallMatrix>(m.nc());
+  }
+}
+
+void assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
+              const Eigen::Ref<const Eigen::VectorXd>& seed, AssemblyWorkspace& ws, AssemblyResult& r,
+              const AssemblyOptions& o) {
+  const CoordinateRoles& roles = ws.roles;
+  const char* name = o.name;
   if (actuated.size() != m.nu())
-    throw std::invalid_argument("assemble: " + std::to_string(actuated.size()) + " actuated values, expected " +
-                                std::to_string(m.nu()));
+    throw std::invalid_argument(std::string(name) + ": " + std::to_string(actuated.size()) +
+                                " actuated values, expected " + std::to_string(m.nu()));
   if (seed.size() != m.nq())
-    throw std::invalid_argument("assemble: the seed has " + std::to_string(seed.size()) + " entries, expected " +
-                                std::to_string(m.nq()));
+    throw std::invalid_argument(std::string(name) + ": the seed has " + std::to_string(seed.size()) +
+                                " entries, expected " + std::to_string(m.nq()));
   for (int i = 0; i < m.nu(); ++i)
     if (!std::isfinite(actuated[i]))
-      throw std::invalid_argument(std::string("assemble: ") + m.generated().effort_names[i] + "'s coordinate " +
+      throw std::invalid_argument(std::string(name) + ": " + m.generated().effort_names[i] + "'s coordinate " +
                                   m.generated().coordinate_names[roles.actuated[i]] + " is not finite");
-  if (!seed.allFinite()) throw std::invalid_argument("assemble: the seed is not finite");
-  AssemblyResult r;
+  if (!seed.allFinite()) throw std::invalid_argument(std::string(name) + ": the seed is not finite");
   r.q = seed;
   for (int i = 0; i < m.nu(); ++i) r.q[roles.actuated[i]] = actuated[i];
-  if (m.nc() == 0) return r.q = wrap_angles(m, r.q), r;
+  r.iterations = 0;
+  r.residual = 0;
+  if (m.nc() == 0) return wrap_angles_in_place(m, r.q);
   const int n = static_cast<int>(roles.loop_passive.size());
-  const bool square = n == m.nc();
-  Eigen::VectorXd G(m.nc());
-  RowMatrix J(m.nc(), m.nq());
+  const bool small = ws.square && m.nc() <= kMaxConstraints;
+  Eigen::VectorXd step;  // the least-squares path only
   for (r.iterations = 0;; ++r.iterations) {
-    constraints(m, r.q, G);
-    r.residual = G.cwiseAbs().maxCoeff();
+    constraints(m, r.q, ws.G);
+    r.residual = ws.G.cwiseAbs().maxCoeff();
     if (!std::isfinite(r.residual)) break;
-    if (r.residual <= o.tolerance) {
-      r.q = wrap_angles(m, r.q);
-      return r;
-    }
+    if (r.residual <= o.tolerance) return wrap_angles_in_place(m, r.q);
     if (r.iterations == o.max_iterations) break;
-    constraint_jacobian(m, r.q, J);
-    Eigen::VectorXd dq;
-    if (square) {
-      const Eigen::MatrixXd Jp = select_columns(J, roles.loop_passive);
-      Eigen::PartialPivLU<Eigen::MatrixXd> lu(Jp);
-      Eigen::VectorXd x, y, z;
-      const double cond = condition_estimate(lu, Jp, x, y, z);
+    constraint_jacobian(m, r.q, ws.J);
+    double* dq = nullptr;
+    if (small) {
+      for (int k = 0; k < n; ++k) ws.Jp.col(k) = ws.J.col(roles.loop_passive[k]);
+      ws.lu.compute(ws.Jp);
+      const double cond = condition_estimate(ws.lu, ws.Jp, ws.x, ws.y, ws.z);
       if (!(cond <= o.max_condition)) {
         std::ostringstream os;
-        os << "assembly: the constraint Jacobian's block of the passive loop coordinates is singular (condition "
+        os << name << ": the constraint Jacobian's block of the passive loop coordinates is singular (condition "
               "number " << cond << ", limit " << o.max_condition << ") at iteration " << r.iterations << " ("
-           << listing(m, roles.loop_passive, r.q) << "): a forward (type II) singularity";
+           << coordinate_listing(m, roles.loop_passive, r.q) << "): a forward (type II) singularity";
         throw KinematicsError(os.str());
       }
-      dq = lu.solve(G);
+      ws.dq = ws.lu.solve(ws.G);
+      dq = ws.dq.data();
     } else {
-      dq = solve_passive(m, roles, J, G, "assembly");
+      step = solve_passive(roles, ws.J, ws.G, name);
+      dq = step.data();
     }
-    const double big = dq.cwiseAbs().maxCoeff();
-    if (big > o.max_step) dq *= o.max_step / big;  // far from a solution a full step can jump branches
-    for (int k = 0; k < n; ++k) r.q[roles.loop_passive[k]] -= dq[k];
+    double big = 0;
+    for (int k = 0; k < n; ++k) big = std::max(big, std::abs(dq[k]));
+    const double scale = big > o.max_step ? o.max_step / big : 1.0;  // far from a solution a full step can jump branches
+    for (int k = 0; k < n; ++k) r.q[roles.loop_passive[k]] -= scale * dq[k];
   }
   std::ostringstream os;
-  os << "assembly did not converge in " << o.max_iterations << " iterations (max |Gamma| = " << r.residual << ") for "
-     << listing(m, roles.actuated, r.q)
+  os << name << " did not converge in " << o.max_iterations << " iterations (max |Gamma| = " << r.residual << ") for "
+     << coordinate_listing(m, roles.actuated, r.q)
      << ": the actuated values may be out of reach, or the seed far from an assembly mode";
   throw KinematicsError(os.str());
+}
+
+AssemblyResult assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
+                        const Eigen::Ref<const Eigen::VectorXd>& seed, const AssemblyOptions& o) {
+  AssemblyWorkspace ws(m);
+  AssemblyResult r;
+  assemble(m, actuated, seed, ws, r, o);
+  return r;
 }
 
 Eigen::VectorXd consistent_rates(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -123,7 +147,7 @@ Eigen::VectorXd consistent_rates(const Model& m, const Eigen::Ref<const Eigen::V
   const CoordinateRoles roles = coordinate_roles(m);
   const RowMatrix J = constraint_jacobian(m, q);
   for (int i : roles.loop_passive) qd[i] = 0;
-  const Eigen::VectorXd x = solve_passive(m, roles, J, -(J * qd), "consistent rates");
+  const Eigen::VectorXd x = solve_passive(roles, J, -(J * qd), "consistent rates");
   for (std::size_t k = 0; k < roles.loop_passive.size(); ++k) qd[roles.loop_passive[k]] = x[k];
   return qd;
 }
@@ -137,7 +161,7 @@ Eigen::VectorXd consistent_accelerations(const Model& m, const Eigen::Ref<const 
   const RowMatrix J = constraint_jacobian(m, q);
   for (int i : roles.loop_passive) qdd[i] = 0;
   const Eigen::VectorXd x =
-      solve_passive(m, roles, J, -(J * qdd) - constraint_bias(m, q, qd), "consistent accelerations");
+      solve_passive(roles, J, -(J * qdd) - constraint_bias(m, q, qd), "consistent accelerations");
   for (std::size_t k = 0; k < roles.loop_passive.size(); ++k) qdd[roles.loop_passive[k]] = x[k];
   return qdd;
 }

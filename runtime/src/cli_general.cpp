@@ -37,12 +37,7 @@ void print_named(const char* title, const char* const* names, const Eigen::Vecto
 
 int mobility(const Model& m, const Eigen::VectorXd& q) {
   if (m.nc() == 0) return m.nq();
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(constraint_jacobian(m, q));
-  const auto& s = svd.singularValues();
-  int rank = 0;
-  for (int i = 0; i < s.size(); ++i)
-    if (s[i] > 1e-9 * std::max(1.0, s[0])) ++rank;
-  return m.nq() - rank;
+  return m.nq() - numerical_rank(constraint_jacobian(m, q));
 }
 
 ordered_json tool_json(const Model& m, const Eigen::VectorXd& q) {
@@ -189,9 +184,10 @@ void inverse_dynamics(const Model& m, const Eigen::VectorXd& q, const Eigen::Vec
   std::printf("condition number: %.4g\n", r.condition);
 }
 
-void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, const std::string& out) {
+void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, const std::string& out,
+                                       double smoothing) {
   if (out.empty()) throw std::invalid_argument("--trajectory: give --out FILE.csv for the efforts");
-  const ActuatorTrajectory traj(m, csv);
+  const ActuatorTrajectory traj(m, csv, smoothing);
   const GeneratedModel& g = m.generated();
   const CoordinateRoles roles = coordinate_roles(m);
   std::ofstream f(out);
@@ -230,6 +226,9 @@ void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, c
     f << "\n";
   }
   if (!f.flush()) throw std::runtime_error("cannot write " + out);
+  if (smoothing > 0)
+    std::printf("smoothing spline, lambda = %g s^3: largest departure from the samples %.3g\n", smoothing,
+                traj.smoothing_residual());
   std::printf("wrote %s: efforts and multipliers at %zu samples from t = %g to %g s (largest condition number %.3g)\n",
               out.c_str(), traj.times().size(), traj.start(), traj.end(), worst_condition);
 }
@@ -274,64 +273,16 @@ void simulate(const Model& m, const SimulateRequest& rq) {
   if (!f.flush()) throw std::runtime_error("cannot write " + rq.csv);
 }
 
-void singular_along_trajectory(const Model& m, const std::string& csv, double step) {
-  std::ifstream in(csv);
-  if (!in) throw std::runtime_error(csv + ": cannot open the trajectory");
-  const GeneratedModel& g = m.generated();
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(csv + ": empty trajectory file");
-  std::vector<std::string> header;
-  {
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) header.push_back(c);
-  }
-  if (header.empty() || header[0] != "t") throw std::runtime_error(csv + ": the first column must be 't'");
-  std::vector<int> column(g.nu, -1);
-  for (int a = 0; a < g.nu; ++a)
-    for (std::size_t k = 1; k < header.size(); ++k)
-      if (header[k] == g.coordinate_names[g.actuated_coordinates[a]]) column[a] = static_cast<int>(k);
-  for (int a = 0; a < g.nu; ++a)
-    if (column[a] < 0)
-      throw std::runtime_error(csv + ": no column for the actuated coordinate '" +
-                               std::string(g.coordinate_names[g.actuated_coordinates[a]]) + "'");
-  std::vector<double> ts;
-  std::vector<Eigen::VectorXd> values;
-  for (int row = 2; std::getline(in, line); ++row) {
-    if (line.empty()) continue;
-    std::vector<double> cells;
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) {
-      char* end = nullptr;
-      const double v = std::strtod(c.c_str(), &end);
-      if (c.empty() || *end != '\0' || !std::isfinite(v))
-        throw std::runtime_error(csv + ":" + std::to_string(row) + ": '" + c + "' is not a finite number");
-      cells.push_back(v);
-    }
-    if (cells.size() != header.size())
-      throw std::runtime_error(csv + ":" + std::to_string(row) + ": " + std::to_string(cells.size()) + " values, expected " +
-                               std::to_string(header.size()));
-    if (!ts.empty() && !(cells[0] > ts.back()))
-      throw std::runtime_error(csv + ":" + std::to_string(row) + ": t must increase");
-    ts.push_back(cells[0]);
-    Eigen::VectorXd a(g.nu);
-    for (int k = 0; k < g.nu; ++k) a[k] = cells[column[k]];
-    values.push_back(a);
-  }
-  if (ts.size() < 2) throw std::runtime_error(csv + ": at least two rows are needed");
+void singular_along_trajectory(const Model& m, const std::string& csv, double step, double smoothing) {
+  const ActuatorTrajectory traj(m, csv, smoothing);
   Eigen::VectorXd last = m.reference_pose();
   auto path = [&](double t) {
-    std::size_t k = 1;
-    while (k + 1 < ts.size() && ts[k] < t) ++k;
-    const double w = (t - ts[k - 1]) / (ts[k] - ts[k - 1]);
-    const Eigen::VectorXd a = (1 - w) * values[k - 1] + w * values[k];  // linear between rows
-    last = assemble(m, a, last).q;  // the previous solution seeds the next: the same assembly mode
+    last = assemble(m, traj.value(t), last).q;  // the previous solution seeds the next: the same assembly mode
     return last;
   };
-  if (!(step > 0)) step = (ts.back() - ts.front()) / 200;
-  const auto pts = locate_path_singularities(m, path, ts.front(), ts.back(), step);
-  std::printf("%zu singular points along %s (t from %g to %g)\n", pts.size(), csv.c_str(), ts.front(), ts.back());
+  if (!(step > 0)) step = (traj.end() - traj.start()) / 200;
+  const auto pts = locate_path_singularities(m, path, traj.start(), traj.end(), step);
+  std::printf("%zu singular points along %s (t from %g to %g)\n", pts.size(), csv.c_str(), traj.start(), traj.end());
   for (const auto& p : pts)
     std::printf("  t = %.10g: %s; sigma_min/sigma_max of J_p %.3g, of J_a %.3g\n", p.t, p.kind.c_str(),
                 p.measures.forward.ratio(), p.measures.inverse.ratio());

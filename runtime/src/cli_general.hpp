@@ -20,7 +20,8 @@ void inverse_dynamics(const Model& m, const Eigen::VectorXd& q, const Eigen::Vec
                       bool json, const std::string& note);
 // Efforts and multipliers at every row of a trajectory CSV (trajectory.hpp),
 // written to out as t, the efforts, the multipliers (by name).
-void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, const std::string& out);
+void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, const std::string& out,
+                                       double smoothing);
 struct SimulateRequest {
   Eigen::VectorXd q0, qd0, efforts;  // q0 assembled already; efforts constant (nu)
   double from = 0, to = 1;
@@ -29,6 +30,6 @@ struct SimulateRequest {
 };
 void simulate(const Model& m, const SimulateRequest& r);
 // A CSV with t and a column per actuated coordinate (named as in the model).
-void singular_along_trajectory(const Model& m, const std::string& csv, double step);
+void singular_along_trajectory(const Model& m, const std::string& csv, double step, double smoothing);
 
 }  // namespace hybridyn::cli

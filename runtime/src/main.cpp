@@ -24,6 +24,7 @@
 #include "hybridyn/models.hpp"
 #include "hybridyn/prs3/singularity.hpp"
 #include "hybridyn/model_files.hpp"
+#include "hybridyn/parameter_files.hpp"
 #include "cli_general.hpp"
 
 namespace {
@@ -160,6 +161,10 @@ int main(int argc, char** argv) {
   cmd_sing->add_option("--step", step, "sampling step (s) before bisection")->capture_default_str();
   std::string trajectory;
   cmd_sing->add_option("--trajectory", trajectory, "any model: a CSV with t and a column per actuated coordinate");
+  double smoothing = 0;
+  const char* smoothing_help =
+      "with --trajectory: lambda >= 0 (s^3) of the smoothing spline through the samples; 0 interpolates";
+  cmd_sing->add_option("--smoothing", smoothing, smoothing_help)->capture_default_str();
   double time = 0, t_from = 10, t_to = 20;
   std::vector<double> state;
   auto* cmd_id = app.add_subcommand("id", "inverse dynamics: efforts and multipliers (Lagrange and Newton-Euler)");
@@ -170,6 +175,7 @@ int main(int argc, char** argv) {
   cmd_id->add_option("--trajectory", id_trajectory,
                      "any model: a CSV with t and the actuated coordinates (optionally <name>_dot, <name>_ddot)");
   cmd_id->add_option("--out", id_out, "with --trajectory: the CSV to write (t, efforts, multipliers)");
+  cmd_id->add_option("--smoothing", smoothing, smoothing_help)->capture_default_str();
   bool allow_inconsistent = false;
   cmd_id->add_flag("--allow-inconsistent", allow_inconsistent,
                    "with --state: compute the efforts even if qd or qdd violate the constraints, and say so");
@@ -210,7 +216,7 @@ int main(int argc, char** argv) {
   const bool sing_step_set = cmd_sing->count("--step") > 0;
   try {
     hybridyn::Model m(resolve_model(model_name, verbose));
-    if (!params_file.empty()) m = m.with_parameters_from_file(params_file);
+    if (!params_file.empty()) m = with_parameters_from_file(m, params_file);
     for (const auto& kv : sets) {
       const auto eq = kv.find('=');
       if (eq == std::string::npos) throw std::invalid_argument("--set: expected name=value, got '" + kv + "'");
@@ -256,7 +262,7 @@ int main(int argc, char** argv) {
       done = true;
     }
     if (*cmd_id && !id_trajectory.empty()) {
-      hybridyn::cli::inverse_dynamics_along_trajectory(m, id_trajectory, id_out);
+      hybridyn::cli::inverse_dynamics_along_trajectory(m, id_trajectory, id_out, smoothing);
       done = true;
     }
     if (*cmd_id && !done && !state.empty() && (!prs3 || json)) {
@@ -292,7 +298,7 @@ int main(int argc, char** argv) {
       done = true;
     }
     if (*cmd_sing && !trajectory.empty()) {
-      hybridyn::cli::singular_along_trajectory(m, trajectory, sing_step_set ? step : 0.0);
+      hybridyn::cli::singular_along_trajectory(m, trajectory, sing_step_set ? step : 0.0, smoothing);
       done = true;
     }
     if (*cmd_sing && trajectory.empty() && !prs3) throw std::invalid_argument("singular: give --trajectory FILE.csv");

@@ -1,6 +1,7 @@
 #include "hybridyn/model.hpp"
 
-#include <yaml-cpp/yaml.h>
+#include "hybridyn/conditioning.hpp"
+
 
 #include <Eigen/Dense>
 
@@ -179,11 +180,7 @@ void Model::update(const std::vector<int>& changed, const std::string& context) 
     if (!(residual <= 1e-9))
       throw std::invalid_argument(who + "the mechanism does not assemble: Gauss-Newton from the model file's "
                                         "reference pose ends at |Gamma| = " + num(residual) + " (expected < 1e-09)");
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
-    const auto sv = svd.singularValues();
-    int rank = 0;
-    for (int i = 0; i < sv.size(); ++i)
-      if (sv[i] > 1e-9 * std::max(1.0, sv[0])) ++rank;
+    const int rank = numerical_rank(J);
     if (rank < g.nc)
       throw std::invalid_argument(who + "the " + std::to_string(g.nc) + " constraint equations are not independent "
                                   "at the assembled pose (rank of the constraint Jacobian " + std::to_string(rank) +
@@ -217,37 +214,20 @@ Model Model::with_parameter(std::string_view name, double value) const {
   return m;
 }
 
-Model Model::with_parameters_from_file(const std::string& path) const {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": cannot read the model file: " + e.what());
-  }
-  const YAML::Node ps = root["parameters"];
-  if (!ps || !ps.IsMap()) throw std::runtime_error(path + ": expected a 'parameters:' mapping");
+Model Model::with_parameters(const std::vector<std::pair<std::string, double>>& values,
+                             const std::string& context) const {
   Model m = *this;
-  for (const auto& kv : ps) {
-    const std::string name = kv.first.as<std::string>();
-    const YAML::Node v = kv.second.IsMap() ? kv.second["value"] : kv.second;
-    double x = 0;
+  for (const auto& [name, value] : values) {
     try {
-      x = v.as<double>();
-    } catch (const YAML::Exception&) {
-      throw std::runtime_error(path + ": parameters." + name + ": expected a number");
-    }
-    try {
-      m.set(name, x);
+      m.set(name, value);
     } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(path + ": parameters." + name + ": " + e.what());
+      throw std::invalid_argument(context + e.what());
     }
   }
-  // The rules apply to the new values together (one at a time, a valid set
-  // could pass through an invalid combination).
   std::vector<int> changed;
   for (int i = 0; i < np(); ++i)
     if (m.p_[i] != p_[i]) changed.push_back(i);
-  m.update(changed, path + ": ");
+  m.update(changed, context);
   return m;
 }
 

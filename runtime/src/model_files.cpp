@@ -1,9 +1,7 @@
 #include "hybridyn/model_files.hpp"
+#include "hybridyn/process.hpp"
 
 #include <dlfcn.h>
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -92,24 +90,11 @@ std::string compiler_program(const ModelFileOptions& o) {
   return p;
 }
 
-// Runs argv, output to log; returns the exit status (127: could not start).
+// Runs argv, output appended to log; the exit status (127: could not start).
 int run(const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<char*> argv;
-  std::vector<std::string> store = args;
-  for (auto& a : store) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) return 127;
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return 127;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  const ProcessResult r = run_process(args, log.string());
+  if (r.spawn_error != 0) return 127;
+  return r.exit_status < 0 ? 128 : r.exit_status;
 }
 
 std::string tail_of(const fs::path& log) {

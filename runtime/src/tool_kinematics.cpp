@@ -14,12 +14,12 @@ void need_tool(const Model& m, const char* fn) {
     throw std::invalid_argument(std::string(fn) + ": model '" + m.name() +
                                 "' has no tool frame (add outputs: {tool: FRAME} to its model file)");
 }
-// Rotation error as an angle-axis vector, in world coordinates.
-Eigen::Vector3d rotation_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& target) {
+}  // namespace
+
+Eigen::Vector3d orientation_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& target) {
   Eigen::AngleAxisd aa(R * target.transpose());
   return aa.angle() * aa.axis();
 }
-}  // namespace
 
 ToolPose tool_pose(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q) {
   need_tool(m, "tool_pose");
@@ -58,7 +58,7 @@ ToolInverseKinematicsResult tool_inverse_kinematics(const Model& m, const std::o
   auto residual = [&](const Eigen::VectorXd& q, Eigen::VectorXd& out) {
     if (nc) out.head(nc) = constraints(m, q);
     const ToolPose p = tool_pose(m, q);
-    if (rotation) out.segment<3>(nc) = rotation_error(p.rotation, *rotation);
+    if (rotation) out.segment<3>(nc) = orientation_error(p.rotation, *rotation);
     out.tail<3>() = p.position - position;
     return out.cwiseAbs().maxCoeff();
   };
@@ -100,12 +100,7 @@ ToolInverseKinematicsResult tool_inverse_kinematics(const Model& m, const std::o
     throw KinematicsError(os.str());
   }
   jacobian(r.q);
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
-  const auto& sv = svd.singularValues();
-  int rank = 0;
-  for (int i = 0; i < sv.size(); ++i)
-    if (sv[i] > 1e-9 * std::max(1.0, sv[0])) ++rank;
-  r.undetermined = nq - rank;
+  r.undetermined = nq - numerical_rank(A);
   r.q = wrap_angles(m, r.q);
   return r;
 }

@@ -1,5 +1,8 @@
 #include "hybridyn/trajectory.hpp"
 
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -22,7 +25,9 @@ std::vector<std::string> split(const std::string& line) {
 }
 }  // namespace
 
-ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path) {
+ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, double smoothing) {
+  if (!(smoothing >= 0) || !std::isfinite(smoothing))
+    throw std::invalid_argument("trajectory smoothing: expected a finite lambda >= 0, got " + std::to_string(smoothing));
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the trajectory file");
   std::string line;
@@ -82,30 +87,49 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path) 
       if (given_rates_) rate_(i, a) = rows[i][dcol[a]];
       if (given_accelerations_) acceleration_(i, a) = rows[i][ddcol[a]];
     }
-  // Natural cubic spline: tridiagonal system for the second derivatives (Thomas algorithm).
+  // Natural cubic (smoothing) spline, Reinsch's form: with h_i = t_{i+1} - t_i,
+  // Q (n x n-2) the second differences, R (n-2 x n-2) tridiagonal,
+  //   (R + lambda Q^T Q) gamma = Q^T y,   f = y - lambda Q gamma,
+  // gamma the second derivatives at the interior samples (zero at the ends).
+  // lambda = 0 is the interpolating spline. The matrix is symmetric positive
+  // definite and banded (5 diagonals): a sparse LDL^T costs O(n).
   curvature_.setZero(n, g.nu);
   if (n > 2) {
+    const int k = n - 2;
     std::vector<double> h(n - 1);
     for (int i = 0; i + 1 < n; ++i) h[i] = t_[i + 1] - t_[i];
-    for (int a = 0; a < g.nu; ++a) {
-      std::vector<double> diag(n, 1.0), upper(n, 0.0), rhs(n, 0.0);
-      for (int i = 1; i + 1 < n; ++i) {
-        diag[i] = 2 * (h[i - 1] + h[i]);
-        upper[i] = h[i];
-        rhs[i] = 6 * ((value_(i + 1, a) - value_(i, a)) / h[i] - (value_(i, a) - value_(i - 1, a)) / h[i - 1]);
+    Eigen::SparseMatrix<double> Q(n, k), R(k, k);
+    std::vector<Eigen::Triplet<double>> tq, tr;
+    for (int j = 0; j < k; ++j) {  // column j belongs to the interior sample i = j + 1
+      const int i = j + 1;
+      tq.emplace_back(i - 1, j, 1 / h[i - 1]);
+      tq.emplace_back(i, j, -1 / h[i - 1] - 1 / h[i]);
+      tq.emplace_back(i + 1, j, 1 / h[i]);
+      tr.emplace_back(j, j, (h[i - 1] + h[i]) / 3);
+      if (j + 1 < k) {
+        tr.emplace_back(j, j + 1, h[i] / 6);
+        tr.emplace_back(j + 1, j, h[i] / 6);
       }
-      std::vector<double> lower(n, 0.0);
-      for (int i = 1; i + 1 < n; ++i) lower[i] = h[i - 1];
-      for (int i = 1; i < n; ++i) {  // forward elimination (row 0 and n-1 are M = 0)
-        const double w = lower[i] / diag[i - 1];
-        diag[i] -= w * upper[i - 1];
-        rhs[i] -= w * rhs[i - 1];
-      }
-      curvature_(n - 1, a) = 0;
-      for (int i = n - 2; i >= 1; --i) curvature_(i, a) = (rhs[i] - upper[i] * curvature_(i + 1, a)) / diag[i];
-      curvature_(0, a) = 0;
     }
+    Q.setFromTriplets(tq.begin(), tq.end());
+    R.setFromTriplets(tr.begin(), tr.end());
+    const Eigen::SparseMatrix<double> A = R + smoothing * Eigen::SparseMatrix<double>(Q.transpose() * Q);
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+    if (ldlt.info() != Eigen::Success) throw std::runtime_error(path + ": the spline system could not be factorized");
+    const Eigen::MatrixXd gamma = ldlt.solve(Eigen::MatrixXd(Q.transpose() * value_));
+    if (smoothing > 0) {
+      const Eigen::MatrixXd f = value_ - smoothing * (Q * gamma);
+      smoothing_residual_ = (f - value_).cwiseAbs().maxCoeff();
+      value_ = f;
+    }
+    curvature_.middleRows(1, k) = gamma;
   }
+}
+
+Eigen::VectorXd ActuatorTrajectory::value(double t) const {
+  Eigen::VectorXd a, ad, add;
+  sample(t, a, ad, add);
+  return a;
 }
 
 void ActuatorTrajectory::sample(double t, Eigen::VectorXd& a, Eigen::VectorXd& ad, Eigen::VectorXd& add) const {

@@ -6,10 +6,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "conditioning.hpp"
+#include "generated_terms.hpp"
 #include "model.hpp"
 
 namespace hybridyn {
@@ -35,6 +38,9 @@ struct AssemblyOptions {
   int max_iterations = 50;
   double max_step = 0.5;     // largest change of one coordinate per iteration (damping far from a solution)
   double max_condition = kMaxCondition;  // refuse a square Newton step beyond this kappa_1 of J_p
+  // What the caller calls this solve, first in error messages (a robot's
+  // module may say "forward kinematics").
+  const char* name = "assembly";
 };
 
 struct AssemblyResult {
@@ -53,6 +59,24 @@ struct AssemblyResult {
 AssemblyResult assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
                         const Eigen::Ref<const Eigen::VectorXd>& seed, const AssemblyOptions& options = {});
 
+// Buffers for assemble: reused, so a call allocates nothing when J_p is
+// square with at most kMaxConstraints rows (every model whose motors match
+// its mobility); the least-squares path allocates its factorization.
+struct AssemblyWorkspace {
+  explicit AssemblyWorkspace(const Model& m);
+  CoordinateRoles roles;
+  bool square;  // as many loop-passive coordinates as constraints
+  Eigen::VectorXd G;
+  RowMatrix J;
+  SmallMatrix Jp;
+  SmallVector dq, x, y, z;  // x, y, z: scratch of the condition estimate
+  Eigen::PartialPivLU<SmallMatrix> lu;
+};
+// The same into out (out.q resized to nq once).
+void assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
+              const Eigen::Ref<const Eigen::VectorXd>& seed, AssemblyWorkspace& ws, AssemblyResult& out,
+              const AssemblyOptions& options = {});
+
 // Rates that keep the loops closed: the entries of qd that are not
 // loop-passive are taken as given, the loop-passive ones solve J qd = 0.
 Eigen::VectorXd consistent_rates(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -64,5 +88,10 @@ Eigen::VectorXd consistent_accelerations(const Model& m, const Eigen::Ref<const 
 
 // q with every angle coordinate (unit rad) wrapped into (-pi, pi].
 Eigen::VectorXd wrap_angles(const Model& m, Eigen::VectorXd q);
+// The same in place (no allocation).
+void wrap_angles_in_place(const Model& m, Eigen::Ref<Eigen::VectorXd> q);
+
+// "name = value, ..." of the coordinates idx of q, for error messages.
+std::string coordinate_listing(const Model& m, const std::vector<int>& idx, const Eigen::VectorXd& q);
 
 }  // namespace hybridyn

@@ -21,6 +21,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/SVD>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -31,6 +32,12 @@
 namespace hybridyn {
 
 constexpr double kMaxCondition = 1e10;
+
+// Small dense blocks of the solves live on the stack (at most this many
+// constraints), so that per-sample calls allocate nothing.
+constexpr int kMaxConstraints = 32;
+using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxConstraints, kMaxConstraints>;
+using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxConstraints, 1>;
 
 // A configuration where a matrix to be solved is too ill-conditioned for
 // meaningful results (a singular configuration). condition() is the kappa_1
@@ -44,6 +51,22 @@ class SingularConfigurationError : public std::runtime_error {
  private:
   double condition_;
 };
+
+// The numerical rank of A: its singular values above margin * max(1, sigma_max).
+// The one rank rule of the runtime (mobility counts, independence of the
+// constraints, undetermined directions of inverse kinematics); the generator
+// uses the same margin.
+constexpr double kRankMargin = 1e-9;
+template <class Matrix>
+int numerical_rank(const Matrix& A, double margin = kRankMargin) {
+  if (A.size() == 0) return 0;
+  const Eigen::MatrixXd dense = A;
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(dense).singularValues();
+  int rank = 0;
+  for (Eigen::Index i = 0; i < sv.size(); ++i)
+    if (sv[i] > margin * std::max(1.0, sv[0])) ++rank;
+  return rank;
+}
 
 // |A|_1: the largest column sum of absolute values.
 template <class Matrix>

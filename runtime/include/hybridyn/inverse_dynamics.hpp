@@ -43,12 +43,6 @@ struct InverseDynamicsResult {
   double condition = 0;         // kappa_1 estimate of J_p (conditioning.hpp); NaN when not estimated
 };
 
-// Small dense blocks live on the stack (at most this many constraints), so
-// the per-sample call allocates nothing.
-constexpr int kMaxConstraints = 32;
-using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxConstraints, kMaxConstraints>;
-using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxConstraints, 1>;
-
 // The requested motion needs generalized forces that neither the actuators
 // nor the constraints can supply (fewer motors than the mechanism's
 // mobility, and the motion is not one its passive modes make by themselves).

@@ -7,6 +7,7 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "hybridyn_generated_model.hpp"
@@ -26,12 +27,14 @@ class Model {
   // a geometry that does not assemble (see reference_pose()); the message
   // names the parameter, the body, rod, constraint or friction entry, and the rule.
   Model with_parameter(std::string_view name, double value) const;
-  // A copy with the parameter values of a model file (the `parameters:` section),
-  // so a changed number needs no regeneration. Throws std::runtime_error naming
-  // the file and the parameter when a name is unknown or a value is not a number,
-  // std::invalid_argument naming the file when the new values together break a
-  // rule or do not assemble (the rules are applied once, to all new values).
-  Model with_parameters_from_file(const std::string& path) const;
+  // A copy with several parameters changed together: the rules and the
+  // assembly are applied once, to all new values (one at a time, a valid set
+  // could pass through an invalid combination). Throws std::invalid_argument
+  // as with_parameter, the message starting with `context` (for example the
+  // file the values came from). Reading them from a parameter file:
+  // with_parameters_from_file() in parameter_files.hpp.
+  Model with_parameters(const std::vector<std::pair<std::string, double>>& values,
+                        const std::string& context = "") const;
 
   // An assembled pose (|Gamma| < 1e-9, constraint Jacobian of full rank nc) for
   // the parameter values in use: the generated reference pose while every

@@ -15,6 +15,12 @@ struct ToolPose {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // R_WT
   Eigen::Vector3d position = Eigen::Vector3d::Zero();      // p_WT (m)
 };
+// The orientation error of R from target as a rotation vector (axis times
+// angle, rad, in world axes): R = exp([e]x) target. Its derivative along a
+// motion is the angular velocity to first order, so it pairs with the
+// angular rows of the frame Jacobians.
+Eigen::Vector3d orientation_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& target);
+
 // The tool frame's pose at q. Throws std::invalid_argument when the model has no tool.
 ToolPose tool_pose(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q);
 

@@ -1,4 +1,5 @@
 #include "hybridyn/prs3/case_report.hpp"
+#include "hybridyn/process.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -11,10 +12,7 @@
 #include <fstream>
 #include <sstream>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>  // environ
+#include <unistd.h>
 
 #include "hybridyn/prs3/case_studies.hpp"
 #include "hybridyn/generated_terms.hpp"
@@ -46,23 +44,12 @@ void write_atomically(const fs::path& p, const std::string& text) {
 // parsed as a command), its output in dir/gnuplot.log. Returns "" on success,
 // otherwise what went wrong.
 std::string run_gnuplot(const fs::path& dir, const std::string& script) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
-  posix_spawn_file_actions_addopen(&fa, 1, "gnuplot.log", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  std::string prog = "gnuplot", arg = script;
-  char* argv[] = {prog.data(), arg.data(), nullptr};
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, "gnuplot", &fa, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) return std::string("gnuplot could not be started (") + std::strerror(rc) + "; install gnuplot-nox)";
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return std::string("waiting for gnuplot failed: ") + std::strerror(errno);
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) return "gnuplot is missing (install gnuplot-nox)";
-  return WIFEXITED(status) ? "gnuplot failed with exit status " + std::to_string(WEXITSTATUS(status)) + " (see gnuplot.log)"
+  const ProcessResult r = run_process({"gnuplot", script}, (dir / "gnuplot.log").string(), dir.string(), false);
+  if (r.spawn_error != 0)
+    return std::string("gnuplot could not be started (") + std::strerror(r.spawn_error) + "; install gnuplot-nox)";
+  if (r.exit_status == 0) return "";
+  if (r.exit_status == 127) return "gnuplot is missing (install gnuplot-nox)";
+  return r.exit_status > 0 ? "gnuplot failed with exit status " + std::to_string(r.exit_status) + " (see gnuplot.log)"
                            : std::string("gnuplot was killed by a signal (see gnuplot.log)");
 }
 
@@ -124,9 +111,8 @@ CaseRun run_case(const Model& m, const HybridStructure& s, CaseStudy c, const Ca
   const double t_end = r.singular_found ? r.singular.t - o.stop_margin : kCaseDuration;
   r.stopped = r.singular_found ? "the sweep stops " + fixed(o.stop_margin, 2) + " deg before the located singular point"
                                : "no singular point before 90 deg: the sweep ran to its end";
-  InverseDynamicsWorkspace ws(m);
-  InverseDynamicsResult idr;
-  InverseDynamicsOptions io;
+  CaseSampleWorkspace ws(m, s);
+  const InverseDynamicsResult& idr = ws.efforts;  // the condition estimate with the efforts
   const int n = static_cast<int>(std::floor(t_end / o.step + 1e-9));
   for (int k = 0; k <= n; ++k) {
     const double t = k * o.step;
@@ -134,8 +120,7 @@ CaseRun run_case(const Model& m, const HybridStructure& s, CaseStudy c, const Ca
     CaseSample x;
     NewtonEulerResult ne;
     try {
-      x = case_sample(m, s, c, t);
-      inverse_dynamics(m, x.q, x.qd, x.qdd, ws, idr, io);
+      case_sample_with_efforts(m, s, c, t, ws, x);
       ne = inverse_dynamics_newton_euler(m, x.q, x.qd, x.qdd);
     } catch (const std::exception& e) {
       r.stopped = std::string("stopped at t = ") + num(t) + " s: " + e.what();

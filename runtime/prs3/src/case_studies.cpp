@@ -44,7 +44,7 @@ void case_prescribed(const Model& m, const HybridStructure& s, CaseStudy c, doub
 CaseSampleWorkspace::CaseSampleWorkspace(const Model& m, const HybridStructure& s)
     : J(m.nc(), m.nq()), P0(m.generated().npoints, 3), P1(m.generated().npoints, 3), bias(m.nc()), qa(m.nq()),
       A(s.legs.size(), s.legs.size()), b(s.legs.size()), d(s.legs.size()), x(s.legs.size()), y(s.legs.size()),
-      z(s.legs.size()), lu(s.legs.size()) {
+      z(s.legs.size()), lu(s.legs.size()), dynamics(m) {
   if (static_cast<int>(s.legs.size()) > kMaxConstraints)
     throw std::invalid_argument("case_sample: at most " + std::to_string(kMaxConstraints) + " legs");
 }
@@ -77,10 +77,25 @@ void case_sample(const Model& m, const HybridStructure& s, CaseStudy c, double t
   for (int j = 0; j < nl; ++j) r.qdd[s.legs[j].stroke] = ws.d[j];
 }
 
+void case_sample_with_efforts(const Model& m, const HybridStructure& s, CaseStudy c, double t,
+                              CaseSampleWorkspace& ws, CaseSample& r) {
+  case_sample(m, s, c, t, ws, r);
+  inverse_dynamics(m, r.q, r.qd, r.qdd, ws.dynamics, ws.efforts);
+  r.efforts = ws.efforts.efforts;  // no allocation once sized
+  r.multipliers = ws.efforts.multipliers;
+}
+
 CaseSample case_sample(const Model& m, const HybridStructure& s, CaseStudy c, double t) {
   CaseSampleWorkspace ws(m, s);
   CaseSample r;
   case_sample(m, s, c, t, ws, r);
+  return r;
+}
+
+CaseSample case_sample_with_efforts(const Model& m, const HybridStructure& s, CaseStudy c, double t) {
+  CaseSampleWorkspace ws(m, s);
+  CaseSample r;
+  case_sample_with_efforts(m, s, c, t, ws, r);
   return r;
 }
 

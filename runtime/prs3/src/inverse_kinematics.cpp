@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "hybridyn/generated_terms.hpp"
+#include "hybridyn/tool_kinematics.hpp"
 
 namespace hybridyn {
 
@@ -43,13 +44,6 @@ Eigen::VectorXd strokes_from_platform(const Model& m, const HybridStructure& s,
   return q;
 }
 
-namespace {
-Eigen::Vector3d rotation_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& target) {
-  Eigen::AngleAxisd aa(R * target.transpose());
-  return aa.angle() * aa.axis();
-}
-}  // namespace
-
 ForwardKinematicsResult inverse_kinematics(const Model& m, const HybridStructure& s, const Eigen::Matrix3d& Rt_in,
                                            const Eigen::Vector3d& pt, const Eigen::Ref<const Eigen::VectorXd>& seed,
                                            const InverseKinematicsOptions& o) {
@@ -85,7 +79,7 @@ ForwardKinematicsResult inverse_kinematics(const Model& m, const HybridStructure
     complete_outputs(m, s, t);
     Eigen::VectorXd G = constraints(m, q);
     for (std::size_t i = 0; i < rows.size(); ++i) out[i] = G[rows[i]];
-    out.segment<3>(rows.size()) = rotation_error(t.tool_rotation, Rt);
+    out.segment<3>(rows.size()) = orientation_error(t.tool_rotation, Rt);
     out.segment<3>(rows.size() + 3) = t.tool_position - pt;
     return out.cwiseAbs().maxCoeff();
   };

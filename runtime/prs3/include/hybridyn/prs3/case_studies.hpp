@@ -21,6 +21,11 @@ std::string case_study_name(CaseStudy c);
 
 struct CaseSample {
   Eigen::VectorXd q, qd, qdd;  // complete (strokes from the leg quadratic and the kinematics)
+  // The actuator efforts (nu, N or N m, effort order) and multipliers (nc)
+  // that produce this motion, with the model's friction: filled by
+  // case_sample_with_efforts only (empty from case_sample, which also works
+  // where the dynamics is singular).
+  Eigen::VectorXd efforts, multipliers;
 };
 
 // The prescribed coordinates at time t (s): platform pose and arm joints with
@@ -34,6 +39,11 @@ void case_prescribed(const Model& m, const HybridStructure& s, CaseStudy c, doub
 // singular (kappa_1 estimate above kMaxCondition, conditioning.hpp).
 CaseSample case_sample(const Model& m, const HybridStructure& s, CaseStudy c, double t);
 
+// The same with the efforts and multipliers of inverse_dynamics (the model's
+// friction included). Also throws SingularConfigurationError where J_p is
+// singular (a forward, type II, singularity).
+CaseSample case_sample_with_efforts(const Model& m, const HybridStructure& s, CaseStudy c, double t);
+
 // Buffers for case_sample; reused, so a call allocates nothing.
 struct CaseSampleWorkspace {
   CaseSampleWorkspace(const Model& m, const HybridStructure& s);
@@ -42,10 +52,14 @@ struct CaseSampleWorkspace {
   SmallMatrix A;
   SmallVector b, d, x, y, z;
   Eigen::PartialPivLU<SmallMatrix> lu;
+  InverseDynamicsWorkspace dynamics;
+  InverseDynamicsResult efforts;
 };
 // The same into out (whose vectors are resized to nq once).
 void case_sample(const Model& m, const HybridStructure& s, CaseStudy c, double t, CaseSampleWorkspace& ws,
                  CaseSample& out);
+void case_sample_with_efforts(const Model& m, const HybridStructure& s, CaseStudy c, double t,
+                              CaseSampleWorkspace& ws, CaseSample& out);
 
 constexpr double kCaseDuration = 90.0;   // s
 constexpr double kCaseRate = M_PI / 180; // rad/s (1 deg/s)

@@ -1,13 +1,14 @@
 // Forward kinematics (paper §5.1): actuated coordinates -> every coordinate,
-// the tool pose and the passive joint angles, by Newton-Raphson on the
-// constraints with the generated Jacobian.
+// the tool pose and the passive joint angles. The solve is the general
+// assembly (assembly.hpp: damped Newton on the constraints with the generated
+// Jacobian); this adds the 3PRS-RRP's outputs and its step limit.
 #pragma once
 
 #include <Eigen/Core>
 
+#include "hybridyn/assembly.hpp"
 #include "hybridyn/generated_terms.hpp"
 #include "hybridyn/prs3/hybrid_structure.hpp"
-#include "hybridyn/inverse_dynamics.hpp"  // SmallMatrix, conditioning
 
 namespace hybridyn {
 
@@ -16,6 +17,9 @@ struct ForwardKinematicsOptions {
   int max_iterations = 50;
   // Refuse a Newton step when the kappa_1 estimate of J_p exceeds this (conditioning.hpp).
   double max_condition = kMaxCondition;
+  // Largest change of one platform coordinate per iteration (m or rad): small
+  // enough that a seed from the previous sample stays in its assembly mode.
+  double max_step = 0.2;
 };
 
 struct ForwardKinematicsResult {
@@ -40,11 +44,9 @@ ForwardKinematicsResult forward_kinematics(const Model& m, const HybridStructure
 // Buffers for forward_kinematics; reused, so a call from a seed allocates nothing.
 struct ForwardKinematicsWorkspace {
   ForwardKinematicsWorkspace(const Model& m, const HybridStructure& s);
-  Eigen::VectorXd G;
-  RowMatrix J, F;  // constraint Jacobian, frames
-  SmallMatrix Jp;
-  SmallVector dq, x, y, z;
-  Eigen::PartialPivLU<SmallMatrix> lu;
+  AssemblyWorkspace assembly;
+  AssemblyResult solution;
+  RowMatrix F;  // frames
 };
 // The same into out (its vectors resized once).
 void forward_kinematics(const Model& m, const HybridStructure& s, const Eigen::Ref<const Eigen::VectorXd>& actuated,
