@@ -8,6 +8,7 @@
 #include "hybridyn/prs3/differential_kinematics.hpp"
 #include "hybridyn/prs3/inverse_kinematics.hpp"
 #include "hybridyn/prs3/singularity.hpp"
+#include "hybridyn/tool_kinematics.hpp"
 #include "support.hpp"
 
 namespace hybridyn::test {
@@ -67,6 +68,26 @@ TEST_F(Kinematics, InverseOfForwardAndForwardOfInverseRoundTrip) {
     ForwardKinematicsResult back = forward_kinematics(m, s, actuated(ik.q), q0);
     EXPECT_TRUE(near(back.tool_position, fk.tool_position, 1e-10));  // FK o IK = identity on tool poses
     EXPECT_TRUE(near(back.tool_rotation, fk.tool_rotation, 1e-10));
+  }
+}
+
+// The module's forward kinematics is the general assembly with the 3PRS
+// outputs, and its inverse kinematics (the paper's eqs. 41-46: platform and
+// arm by Newton on the stroke-free equations, then the leg quadratic) lands
+// on the pose the general tool inverse kinematics finds for any model.
+TEST_F(Kinematics, ThePapersMethodsAgreeWithTheGeneralAlgorithms) {
+  for (const auto& a : grid()) {
+    const ForwardKinematicsResult fk = forward_kinematics(m, s, a, q0);
+    AssemblyOptions o;
+    o.max_step = 0.2;
+    const AssemblyResult general = assemble(m, a, q0, o);
+    EXPECT_EQ(general.q, fk.q);
+    const Eigen::VectorXd seed = wiggle(fk.q, 3, 0.005);
+    const ForwardKinematicsResult ik = inverse_kinematics(m, s, fk.tool_rotation, fk.tool_position, seed);
+    const ToolInverseKinematicsResult tik =
+        tool_inverse_kinematics(m, Eigen::Matrix3d(fk.tool_rotation), fk.tool_position, seed);
+    EXPECT_EQ(tik.undetermined, 0);
+    EXPECT_TRUE(near(tik.q, ik.q, 1e-9));
   }
 }
 
