@@ -83,4 +83,50 @@ inline ::testing::AssertionResult near(const Eigen::MatrixXd& a, const Eigen::Ma
                                        << a.format(f) << "\n expected:\n" << b.format(f);
 }
 
+// The constrained forward dynamics solved independently of the runtime: the
+// KKT system [M -J^T; J 0] [qdd; lambda] = [B u + Q_f - h - g; -Jdot qd]
+// assembled from the generated terms and solved in extended precision (long
+// double, 64-bit mantissa) with full pivoting. relative_residual(x) is
+// |K x - rhs| / (|K| |x| + |rhs|) of a double solution x (infinity norms).
+struct KktReference {
+  Eigen::VectorXd qdd, lambda;
+  Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic> K;
+  Eigen::Matrix<long double, Eigen::Dynamic, 1> rhs;
+  double relative_residual(const Eigen::VectorXd& qdd_, const Eigen::VectorXd& lambda_) const {
+    Eigen::Matrix<long double, Eigen::Dynamic, 1> x(K.cols());
+    for (Eigen::Index i = 0; i < qdd_.size(); ++i) x[i] = qdd_[i];
+    for (Eigen::Index i = 0; i < lambda_.size(); ++i) x[qdd_.size() + i] = lambda_[i];
+    const long double r = (K * x - rhs).cwiseAbs().maxCoeff();
+    const long double k = K.cwiseAbs().rowwise().sum().maxCoeff();
+    return static_cast<double>(r / (k * x.cwiseAbs().maxCoeff() + rhs.cwiseAbs().maxCoeff()));
+  }
+};
+inline KktReference kkt_reference(const Model& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                  const Eigen::VectorXd& u) {
+  using LVector = Eigen::Matrix<long double, Eigen::Dynamic, 1>;
+  const int nq = m.nq(), nc = m.nc();
+  const RowMatrix M = mass_matrix(m, q), J = constraint_jacobian(m, q);
+  Eigen::VectorXd f = friction_forces(m, q, qd) - velocity_product(m, q, qd) - gravity(m, q);
+  for (int i = 0; i < m.nu(); ++i) f[m.generated().actuated_coordinates[i]] += u[i];
+  const Eigen::VectorXd b = -constraint_bias(m, q, qd);
+  KktReference r;
+  r.K = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>::Zero(nq + nc, nq + nc);
+  r.rhs = LVector(nq + nc);
+  for (int i = 0; i < nq; ++i) {
+    r.rhs[i] = f[i];
+    for (int j = 0; j < nq; ++j) r.K(i, j) = M(i, j);
+  }
+  for (int i = 0; i < nc; ++i) {
+    r.rhs[nq + i] = b[i];
+    for (int j = 0; j < nq; ++j) {
+      r.K(nq + i, j) = J(i, j);
+      r.K(j, nq + i) = -J(i, j);
+    }
+  }
+  const LVector x = Eigen::FullPivLU<Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>>(r.K).solve(r.rhs);
+  r.qdd = x.head(nq).cast<double>();
+  r.lambda = x.tail(nc).cast<double>();
+  return r;
+}
+
 }  // namespace hybridyn::test

@@ -2,6 +2,7 @@
 // balances, passive motion, inverse dynamics fed back through forward
 // dynamics, friction, and refusal at singular configurations.
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 
@@ -50,6 +51,53 @@ TEST_F(Dynamics, NewtonEulerAgreesWithLagrangeAlongBothCaseStudies) {
       if (mm.has_friction()) {
         EXPECT_GT(friction_effect, 1e-3) << case_study_name(c);
       }
+    }
+}
+
+// Forward dynamics as accurate as the problem allows, against the KKT system
+// solved in extended precision: at the case-study states, and with inertias
+// spread over many orders of magnitude (a featherweight arm, a heavy platform).
+// Then fed its own inverse-dynamics efforts, it gives the exact case
+// accelerations back to the accuracy of the efforts.
+TEST_F(Dynamics, ForwardDynamicsIsAccurateAgainstAnExtendedPrecisionSolve) {
+  const Model spread = m.with_parameter("m4", 1e-4).with_parameter("m3", 1e3).with_parameter("m6", 1e-3);
+  for (const Model& mm : {m, with_friction(), spread})
+    for (CaseStudy c : {CaseStudy::Alpha, CaseStudy::Beta}) {
+      const double ts = singular_time(c);
+      double worst = 0, worst_residual = 0, worst_back = 0, worst_id = 0;
+      for (double t = 2.5; t < ts - 2.0; t += 2.5) {  // at t = 0 theta14 = 0 leaves theta13 without inertia
+        const CaseSample x = case_sample_with_efforts(mm, s, c, t);
+        const ForwardDynamicsResult fd = forward_dynamics(mm, x.q, x.qd, x.efforts);
+        const KktReference ref = kkt_reference(mm, x.q, x.qd, x.efforts);
+        worst = std::max(worst, (fd.qdd - ref.qdd).norm() / std::max(ref.qdd.norm(), 1e-300));
+        worst_residual = std::max(worst_residual, ref.relative_residual(fd.qdd, fd.multipliers));
+        worst_back = std::max(worst_back, (fd.qdd - x.qdd).norm() / x.qdd.norm());
+        // Inverse dynamics likewise: [J^T B] [lambda; u] = tau - Q_f in extended precision.
+        using LMatrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+        const RowMatrix J = constraint_jacobian(mm, x.q);
+        const Eigen::VectorXd tau = inverse_dynamics_residual(mm, x.q, x.qd, x.qdd) - friction_forces(mm, x.q, x.qd);
+        LMatrix A = LMatrix::Zero(mm.nq(), mm.nq());
+        for (int i = 0; i < mm.nq(); ++i)
+          for (int k = 0; k < mm.nc(); ++k) A(i, k) = J(k, i);
+        for (int a = 0; a < mm.nu(); ++a) A(mm.generated().actuated_coordinates[a], mm.nc() + a) = 1;
+        const Eigen::Matrix<long double, Eigen::Dynamic, 1> sol =
+            Eigen::FullPivLU<LMatrix>(A).solve(tau.cast<long double>());
+        const Eigen::VectorXd u_ref = sol.tail(mm.nu()).cast<double>(), lambda_ref = sol.head(mm.nc()).cast<double>();
+        worst_id = std::max(worst_id, (x.efforts - u_ref).norm() / u_ref.norm());
+        worst_id = std::max(worst_id, (x.multipliers - lambda_ref).norm() / lambda_ref.norm());
+      }
+      EXPECT_LT(worst, 1e-10) << case_study_name(c);
+      EXPECT_LT(worst_residual, 1e-15) << case_study_name(c);
+      EXPECT_LT(worst_id, 1e-13) << case_study_name(c);
+      // Back to the exact case accelerations: the efforts and the generated
+      // terms are rounded to double, and the map from them to the
+      // accelerations amplifies that by the conditioning of the
+      // configuration (the engine of issue 14 reached 7e-9 here).
+      EXPECT_LT(worst_back, 3e-8) << case_study_name(c);
+      std::printf("[ kkt ] %s, %s: accelerations vs extended precision %.2e, KKT residual %.2e; efforts and "
+                  "multipliers vs extended precision %.2e; accelerations vs the exact case accelerations %.2e\n",
+                  mm.parameter("m3") > 100 ? "spread inertias" : mm.has_friction() ? "friction" : "paper values",
+                  case_study_name(c).c_str(), worst, worst_residual, worst_id, worst_back);
     }
 }
 

@@ -13,7 +13,8 @@ namespace hybridyn {
 ForwardDynamicsWorkspace::ForwardDynamicsWorkspace(const Model& m)
     : M(m.nq(), m.nq()), J(m.nc(), m.nq()), h(m.nq()), g(m.nq()), bias(m.nc()), gamma(m.nc()), Jqd(m.nc()),
       friction(m.nq()), rhs(m.nq() + m.nc()), x(m.nq() + m.nc()), cx(m.nq() + m.nc()), cy(m.nq() + m.nc()),
-      cz(m.nq() + m.nc()), K(m.nq() + m.nc(), m.nq() + m.nc()), lu(m.nq() + m.nc()) {}
+      cz(m.nq() + m.nc()), scale(m.nq() + m.nc()), residual(m.nq() + m.nc()), K(m.nq() + m.nc(), m.nq() + m.nc()),
+      lu(m.nq() + m.nc()) {}
 
 void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                       const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& u,
@@ -39,20 +40,47 @@ void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
     ws.Jqd.noalias() = ws.J * qd;
     ws.rhs.tail(nc) -= 2 * w * ws.Jqd + w * w * ws.gamma;
   }
-  ws.K.topLeftCorner(nq, nq) = ws.M;
-  ws.K.topRightCorner(nq, nc) = -ws.J.transpose();
-  ws.K.bottomLeftCorner(nc, nq) = ws.J;
+  // Equilibrate before factorizing: inertias of one robot span many orders
+  // of magnitude (1e-6 kg m^2 for a light arm link, 26 kg for a platform),
+  // and an unscaled partial-pivot LU then loses up to 1e-5 of the light
+  // coordinates' accelerations. Coordinates are scaled symmetrically by
+  // 1/sqrt(M_ii) (unit diagonal of the scaled M; a coordinate without inertia
+  // keeps scale 1), constraint rows by 1/|row of J D| (each rounded to a power of two):
+  //   [D M D  -(S J D)^T] [D^-1 qdd  ]   [D f]
+  //   [S J D   0        ] [S^-1 lambda] = [S b]
+  // The condition estimate is then of the scaled matrix (a property of the
+  // configuration, not of the units).
+  for (int i = 0; i < nq; ++i) ws.scale[i] = inverse_power_of_two(std::sqrt(std::max(ws.M(i, i), 0.0)));
+  for (int r = 0; r < nc; ++r) {
+    double norm2 = 0;
+    for (int j = 0; j < nq; ++j) norm2 += ws.J(r, j) * ws.J(r, j) * ws.scale[j] * ws.scale[j];
+    ws.scale[nq + r] = inverse_power_of_two(std::sqrt(norm2));
+  }
+  for (int j = 0; j < nq; ++j) {
+    for (int i = 0; i < nq; ++i) ws.K(i, j) = ws.scale[i] * ws.M(i, j) * ws.scale[j];
+    for (int r = 0; r < nc; ++r) {
+      const double v = ws.scale[nq + r] * ws.J(r, j) * ws.scale[j];
+      ws.K(nq + r, j) = v;
+      ws.K(j, nq + r) = -v;
+    }
+  }
   ws.K.bottomRightCorner(nc, nc).setZero();
+  ws.rhs.array() *= ws.scale.array();
   ws.lu.compute(ws.K);
   // An infinite limit skips the estimate (about 1 us of the 18 x 18 solve's time).
   const double cond = std::isinf(o.max_condition) ? 0.0 : condition_estimate(ws.lu, ws.K, ws.cx, ws.cy, ws.cz);
   if (!(cond <= o.max_condition)) {
     std::ostringstream os;
-    os << "forward dynamics: the KKT matrix is singular (condition number, kappa_1 estimate, " << cond << ", limit "
-       << o.max_condition << "): a singular configuration, or a coordinate without inertia";
+    os << "forward dynamics: the KKT matrix is singular (condition number of the equilibrated matrix, kappa_1 "
+          "estimate, " << cond << ", limit " << o.max_condition << "): a singular configuration, or a coordinate "
+          "without inertia";
     throw SingularConfigurationError(os.str(), cond);
   }
   ws.x = ws.lu.solve(ws.rhs);
+  extended_residual(ws.K, ws.x, ws.rhs, ws.residual);  // one step of mixed-precision refinement
+  ws.cx = ws.lu.solve(ws.residual);  // into a workspace vector: no temporary
+  ws.x += ws.cx;
+  ws.x.array() *= ws.scale.array();
   if (!ws.x.allFinite())
     throw std::domain_error(std::string("forward dynamics: the accelerations ") +
                             (ws.x.hasNaN() ? "are not numbers (NaN)" : "overflowed") +

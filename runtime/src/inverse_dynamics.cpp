@@ -13,7 +13,8 @@ namespace hybridyn {
 InverseDynamicsWorkspace::InverseDynamicsWorkspace(const Model& m)
     : tau(m.nq()), friction(m.nq()), J(m.nc(), m.nq()), square(m.nc() + m.nu() == m.nq() && m.nc() <= kMaxConstraints),
       Jp(square ? m.nc() : 0, square ? m.nc() : 0), rp(square ? m.nc() : 0), lambda(square ? m.nc() : 0),
-      x(square ? m.nc() : 0), y(square ? m.nc() : 0), z(square ? m.nc() : 0), lu(square ? m.nc() : 0) {
+      x(square ? m.nc() : 0), y(square ? m.nc() : 0), z(square ? m.nc() : 0), row_scale(square ? m.nc() : 0),
+      column_scale(square ? m.nc() : 0), residual(square ? m.nc() : 0), lu(square ? m.nc() : 0) {
   std::vector<bool> act(m.nq(), false);
   for (int i = 0; i < m.nu(); ++i) {
     act[m.generated().actuated_coordinates[i]] = true;
@@ -117,9 +118,22 @@ void solve_efforts(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamics
                    const InverseDynamicsOptions& o) {
   if (!ws.square) return solve_efforts_general(m, ws, out, o);
   const int nc = m.nc(), nu = m.nu();
+  // J_p^T lambda = tau_p, equilibrated by exact powers of two (rows: the
+  // passive coordinates, m or rad; columns: the constraints, in their
+  // units), solved by LU with one step of mixed-precision refinement.
   for (int k = 0; k < nc; ++k) {
-    ws.rp[k] = ws.tau[ws.passive[k]];
-    for (int i = 0; i < nc; ++i) ws.Jp(k, i) = ws.J(i, ws.passive[k]);  // J_p^T
+    double big = 0;
+    for (int i = 0; i < nc; ++i) big = std::max(big, std::fabs(ws.J(i, ws.passive[k])));
+    ws.row_scale[k] = inverse_power_of_two(big);
+  }
+  for (int i = 0; i < nc; ++i) {
+    double big = 0;
+    for (int k = 0; k < nc; ++k) big = std::max(big, std::fabs(ws.row_scale[k] * ws.J(i, ws.passive[k])));
+    ws.column_scale[i] = inverse_power_of_two(big);
+  }
+  for (int k = 0; k < nc; ++k) {
+    ws.rp[k] = ws.row_scale[k] * ws.tau[ws.passive[k]];
+    for (int i = 0; i < nc; ++i) ws.Jp(k, i) = ws.row_scale[k] * ws.J(i, ws.passive[k]) * ws.column_scale[i];  // J_p^T
   }
   ws.lu.compute(ws.Jp);
   // An infinite limit skips the estimate (about 0.3 us of a 6 x 6 solve's
@@ -129,11 +143,14 @@ void solve_efforts(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamics
   if (!std::isinf(o.max_condition) && !(out.condition <= o.max_condition)) {
     std::ostringstream os;
     os << "inverse dynamics: singular configuration, the condition number (kappa_1 estimate) of the block J_p of "
-          "the constraint Jacobian for the passive coordinates is "
+          "the constraint Jacobian for the passive coordinates (equilibrated) is "
        << out.condition << " (limit " << o.max_condition << "); the efforts would be meaningless";
     throw SingularConfigurationError(os.str(), out.condition);
   }
   ws.lambda = ws.lu.solve(ws.rp);
+  extended_residual(ws.Jp, ws.lambda, ws.rp, ws.residual);
+  ws.lambda += ws.lu.solve(ws.residual);
+  ws.lambda.array() *= ws.column_scale.array();
   if (out.multipliers.size() != nc) out.multipliers.resize(nc);
   if (out.efforts.size() != nu) out.efforts.resize(nu);
   out.multipliers = ws.lambda;

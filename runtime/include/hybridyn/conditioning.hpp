@@ -68,6 +68,27 @@ int numerical_rank(const Matrix& A, double margin = kRankMargin) {
   return rank;
 }
 
+// Equilibration and refinement, for the solves whose matrices mix units
+// (m and rad, kg and kg m^2): the power of two nearest 1/v (1 for v = 0 or
+// not finite), so that scaling by it is exact and the scaled system has the
+// same solution; and the residual b - A x with its sums in long double, for
+// one step of mixed-precision iterative refinement (the error then falls from
+// about kappa * 1e-16 towards rounding level).
+inline double inverse_power_of_two(double v) {
+  if (!(v > 0) || !std::isfinite(v)) return 1.0;
+  int e = 0;
+  std::frexp(v, &e);  // v = f 2^e, 0.5 <= f < 1
+  return std::ldexp(1.0, 1 - e);
+}
+template <class Matrix, class X, class B, class R>
+void extended_residual(const Matrix& A, const X& x, const B& b, R& r) {
+  for (Eigen::Index i = 0; i < A.rows(); ++i) {
+    long double acc = b[i];
+    for (Eigen::Index j = 0; j < A.cols(); ++j) acc -= static_cast<long double>(A(i, j)) * x[j];
+    r[i] = static_cast<double>(acc);
+  }
+}
+
 // |A|_1: the largest column sum of absolute values.
 template <class Matrix>
 double norm_1(const Matrix& A) {

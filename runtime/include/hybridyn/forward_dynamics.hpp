@@ -1,6 +1,11 @@
 // Forward dynamics of the constrained system: the KKT system
 //   [ M  -J^T ] [ qdd    ]   [ B u + Q_f - h - g        ]
 //   [ J   0   ] [ lambda ] = [ -Jdot qd - stabilization ]
+// equilibrated (coordinates by 1/sqrt(M_ii), constraint rows by their norms),
+// solved by partial-pivot LU with one step of iterative refinement: the
+// accelerations are as accurate as the configuration allows even when the
+// inertias span many orders of magnitude (see the test
+// Dynamics.ForwardDynamicsIsAccurateAgainstAnExtendedPrecisionSolve); then
 // integrated by an adaptive, error-controlled Runge-Kutta (Cash-Karp 5(4),
 // Boost.Odeint), with constraint stabilisation by Baumgarte's method or by
 // projection onto the position and velocity constraint manifolds after each
@@ -66,7 +71,8 @@ struct ForwardDynamicsWorkspace {
   explicit ForwardDynamicsWorkspace(const Model& m);
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M, J;
   Eigen::VectorXd h, g, bias, gamma, Jqd, friction, rhs, x, cx, cy, cz;  // cx, cy, cz: scratch of the condition estimate
-  Eigen::MatrixXd K;
+  Eigen::VectorXd scale, residual;  // equilibration of the KKT system, its refinement residual
+  Eigen::MatrixXd K;                // the equilibrated KKT matrix
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // sized once: compute() on the same size reuses its storage
 };
 

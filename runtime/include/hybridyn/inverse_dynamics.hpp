@@ -68,6 +68,7 @@ struct InverseDynamicsWorkspace {
   bool square;  // nc + nu = nq: lambda from J_p alone (one nc x nc LU)
   SmallMatrix Jp;
   SmallVector rp, lambda, x, y, z;  // x, y, z: scratch of the condition estimate
+  SmallVector row_scale, column_scale, residual;  // equilibration and refinement of the J_p solve
   Eigen::PartialPivLU<SmallMatrix> lu;
 };
 
