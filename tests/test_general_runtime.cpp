@@ -3,6 +3,7 @@
 // differences, singular points along a path, the tool's inverse kinematics,
 // and inverse dynamics through forward dynamics. No 3PRS-RRP code is used.
 #include <cmath>
+#include <cstdio>
 
 #include "hybridyn/assembly.hpp"
 #include "hybridyn/forward_dynamics.hpp"
@@ -306,6 +307,29 @@ TEST(GeneralRuntime, TrajectorySmoothingSpline) {
     ADD_FAILURE() << "a negative smoothing was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("expected a finite lambda >= 0, got -1"), std::string::npos) << e.what();
+  }
+}
+
+// Every shipped model: forward dynamics at a state near the reference pose,
+// with efforts of order one, against the KKT system solved in extended
+// precision (support.hpp), and its residual at rounding level.
+TEST(GeneralRuntime, ForwardDynamicsOfEveryModelAgreesWithAnExtendedPrecisionSolve) {
+  for (const ModelCase& c : model_cases()) {
+    const Model m(*c.generated);
+    double worst = 0, worst_residual = 0;
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::VectorXd q = test::assemble(m, wiggle(reference(m), k, 0.02));
+      const Eigen::VectorXd qd = consistent_rates(m, q, wiggle(Eigen::VectorXd::Zero(m.nq()), k + 7, 0.3));
+      const Eigen::VectorXd u = wiggle(Eigen::VectorXd::Zero(m.nu()), k + 3, 1.0);
+      const ForwardDynamicsResult fd = forward_dynamics(m, q, qd, u);
+      const KktReference ref = kkt_reference(m, q, qd, u);
+      worst = std::max(worst, (fd.qdd - ref.qdd).norm() / std::max(ref.qdd.norm(), 1e-300));
+      worst_residual = std::max(worst_residual, ref.relative_residual(fd.qdd, fd.multipliers));
+    }
+    EXPECT_LT(worst, 1e-10) << c.name;
+    EXPECT_LT(worst_residual, 1e-15) << c.name;
+    std::printf("[ kkt ] %-18s accelerations vs extended precision %.2e, KKT residual %.2e\n", c.name.c_str(), worst,
+                worst_residual);
   }
 }
 
