@@ -184,10 +184,14 @@ void Generation(benchmark::State& st) {
 }
 BENCHMARK(Generation)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// Console output as usual, and at the end a table of medians with the ratios
-// to the baselines of the same run.
-class RatioReporter : public benchmark::ConsoleReporter {
+// The library's own display reporter (so --benchmark_format=json|csv|console
+// and the other standard flags behave as documented), and in addition, on
+// standard error after the run, a table of medians with the ratios to the
+// baselines of the same run.
+class RatioReporter : public benchmark::BenchmarkReporter {
  public:
+  explicit RatioReporter(benchmark::BenchmarkReporter* display) : display_(display) {}
+  bool ReportContext(const Context& context) override { return display_->ReportContext(context); }
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& r : runs) {
       const std::string name = r.benchmark_name();
@@ -199,17 +203,19 @@ class RatioReporter : public benchmark::ConsoleReporter {
         order_.push_back(base);
       }
     }
-    ConsoleReporter::ReportRuns(runs);
+    display_->ReportRuns(runs);
   }
   void Finalize() override {
-    ConsoleReporter::Finalize();
+    display_->Finalize();
     auto get = [&](const std::string& n) { return medians_.count(n) ? medians_[n] : NAN; };
-    std::printf("\nmedians (ns) and ratios, same run:\n");
-    for (const auto& n : order_) std::printf("  %-44s %14.1f\n", n.c_str(), get(n));
+    std::fprintf(stderr, "\nmedians (ns) and ratios, same run:\n");
+    for (const auto& n : order_) std::fprintf(stderr, "  %-44s %14.1f\n", n.c_str(), get(n));
     const double id = get("InverseDynamics");
-    std::printf("  Newton-Euler / generated inverse dynamics:            %.1fx\n", get("InverseDynamicsNewtonEuler") / id);
-    std::printf("  from M, h, g / generated tau inverse dynamics:        %.2fx\n", get("InverseDynamicsFromMassMatrix") / id);
-    std::printf("  generated M + h + g + J + Jdot qd (sum of calls):     %.1f ns\n",
+    std::fprintf(stderr, "  Newton-Euler / generated inverse dynamics:            %.1fx\n",
+                 get("InverseDynamicsNewtonEuler") / id);
+    std::fprintf(stderr, "  from M, h, g / generated tau inverse dynamics:        %.2fx\n",
+                 get("InverseDynamicsFromMassMatrix") / id);
+    std::fprintf(stderr, "  generated M + h + g + J + Jdot qd (sum of calls):     %.1f ns\n",
                 get("Generated/mass_matrix") + get("Generated/velocity_product") + get("Generated/gravity") +
                     get("Generated/constraint_jacobian") + get("Generated/constraint_bias"));
   }
@@ -223,6 +229,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
       default: return 1e9;
     }
   }
+  benchmark::BenchmarkReporter* display_;  // the library's (static, not owned)
   std::map<std::string, double> medians_;
   std::vector<std::string> order_;
 };
@@ -251,7 +258,7 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("model", std::string(g.name) + " (" + g.model_file + ", sha256 " + std::string(g.model_sha256).substr(0, 16) + ")");
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  RatioReporter reporter;
+  RatioReporter reporter(benchmark::CreateDefaultDisplayReporter());  // after Initialize: it reads the flags
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;

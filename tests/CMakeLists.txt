@@ -218,3 +218,9 @@ if(NOT HYBRIDYN_SANITIZE AND HYBRIDYN_HAVE_GENERATOR)  # the example project gen
   set_tests_properties(install_and_consume PROPERTIES TIMEOUT 900)
 endif()
 
+
+# The benchmark program's standard flags (no timing is asserted).
+if(TARGET hybridyn_bench)
+  add_test(NAME bench_json_format COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:hybridyn_bench>
+                                          -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_json.cmake)
+endif()
