@@ -171,6 +171,12 @@ hybridyn_cli_test(ERROR ik_unreachable "hybridyn: error: inverse kinematics did 
 hybridyn_cli_test(ERROR ik_singular
   "hybridyn: error: inverse kinematics: the tool pose is a singular configuration .*these move together without moving the tool: alpha \\(-?0\\.7[0-9]*\\).*theta14 \\(-?0\\.7"
   hybridyn ik --position 0.013853375,0,0.602209845 --rotation 0.886994923,0,0.461779176,0,1,0,-0.461779176,0,0.886994923)
+# A relative output folder (as the Quick start gives it): gnuplot runs inside
+# it and its log is opened where the caller means, so all 12 figures are drawn.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/cases-relative)
+hybridyn_cli_test(OUTPUT cases_relative_out "wrote out/alpha.csv, beta.csv, summary.json, report.md and 12 figures"
+  hybridyn cases --step 1 --out out)
+set_tests_properties(cli.cases_relative_out PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/cases-relative)
 hybridyn_cli_test(ERROR cases_bad_step "hybridyn: error: case studies: the step must be in \\(0, 10\\] s, got -1"
   hybridyn cases --step -1 --out ${CMAKE_CURRENT_BINARY_DIR}/cases-bad)
 # At the located singular point, found by hybridyn singular in the same test (no literal time).

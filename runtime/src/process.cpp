@@ -22,9 +22,11 @@ ProcessResult run_process(const std::vector<std::string>& args, const std::strin
   argv.push_back(nullptr);
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
-  if (!directory.empty()) posix_spawn_file_actions_addchdir_np(&fa, directory.c_str());
+  // The log first, then the folder: a relative log path means the same file
+  // as it does to the caller.
   posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | (append ? O_APPEND : O_TRUNC), 0644);
   posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  if (!directory.empty()) posix_spawn_file_actions_addchdir_np(&fa, directory.c_str());
   pid_t pid = 0;
   r.spawn_error = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);

@@ -16,8 +16,8 @@ struct ProcessResult {
 
 // Runs argv[0] with the arguments argv (argv[0] searched on PATH when it has
 // no '/'), in the folder `directory` (empty: the current one), its standard
-// output and error into the file `log` (appended to, or truncated first), and
-// waits for it.
+// output and error into the file `log` (appended to, or truncated first; a
+// relative path is the caller's, not `directory`'s), and waits for it.
 ProcessResult run_process(const std::vector<std::string>& argv, const std::string& log,
                           const std::string& directory = "", bool append_to_log = true);
 
