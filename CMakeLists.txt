@@ -39,6 +39,8 @@ set(HYBRIDYN_GENERATED_FUNCTIONS
     constraints constraint_jacobian constraint_bias mass_matrix velocity_product gravity
     inverse_dynamics kinetic_energy potential_energy points frames derived derived_rates
     frame_jacobians frame_biases friction_forces parameter_checks)
+# A model with force elements (a top-level `forces:` section) has these too.
+set(HYBRIDYN_FORCE_FUNCTIONS applied_forces spring_energy damping_power)
 
 set(HYBRIDYN_HAVE_GENERATOR OFF)
 if(HYBRIDYN_GENERATOR AND GINAC_FOUND AND OpenSSL_FOUND)
@@ -57,7 +59,14 @@ endif()
 function(hybridyn_model_library name)
   set(dir ${CMAKE_CURRENT_SOURCE_DIR}/generated/${name})
   set(srcs ${dir}/model.cpp)
-  foreach(f IN LISTS HYBRIDYN_GENERATED_FUNCTIONS)
+  set(functions ${HYBRIDYN_GENERATED_FUNCTIONS})
+  set(yaml ${CMAKE_CURRENT_SOURCE_DIR}/models/${name}.yaml)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${yaml})
+  file(STRINGS ${yaml} forces_line REGEX "^forces:")
+  if(forces_line)
+    list(APPEND functions ${HYBRIDYN_FORCE_FUNCTIONS})
+  endif()
+  foreach(f IN LISTS functions)
     list(APPEND srcs ${dir}/${f}.cpp)
   endforeach()
   if(HYBRIDYN_HAVE_GENERATOR AND HYBRIDYN_REGENERATE)

@@ -6,6 +6,8 @@ namespace hybridyn {
 
 // q, qd, qdd: coordinates, rates, accelerations; p: parameters; out: caller-owned result.
 using GeneratedFunction = void (*)(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// The force elements' functions: t, the time (s), in place of qdd.
+using GeneratedForceFunction = void (*)(const double* q, const double* qd, double t, const double* p, double* out) noexcept;
 
 // A rule of the model file on parameter values, applied by the runtime to the values in use:
 // Mass >= 0 (1 value), Inertia symmetric, positive semi-definite, triangle inequality of the principal
@@ -73,6 +75,14 @@ struct GeneratedModel {
   GeneratedFunction frame_biases;
   GeneratedFunction friction_forces;
   GeneratedFunction parameter_checks;
+  // Force elements (the model file's forces:): their count and names; the generalized forces Q(q, qd, t)
+  // of all of them (nq), the springs' potential energy (1, J) and the dampers' dissipated power (1, W).
+  // A model without force elements has nforces = 0 and null pointers.
+  int nforces;
+  const char* const* force_names;
+  GeneratedForceFunction applied_forces;
+  GeneratedForceFunction spring_energy;
+  GeneratedForceFunction damping_power;
 };
 
 }  // namespace hybridyn

@@ -62,6 +62,10 @@ class Deriver {
     }
     syms_["pi"] = Pi;
     syms_["Pi"] = Pi;
+    // Force expressions also see the rates <coordinate>_dot and the time t.
+    force_syms_ = syms_;
+    for (int i = 0; i < nq_; ++i) force_syms_[m.coordinates[i].name + "_dot"] = tape_->qd(i);
+    force_syms_["t"] = tape_->time();
     derived_.resize(m.derived.size());
     derived_state_.resize(m.derived.size(), 0);
     V3 zero = {ex(0), ex(0), ex(0)};
@@ -106,15 +110,19 @@ class Deriver {
     for (std::size_t i = 0; i < e.nops(); ++i) check_numbers(e.op(i), src);
   }
 
-  ex parse(const Expr& src) {
+  // force: an expression of a force element, which may also use the rates
+  // <coordinate>_dot and the time t.
+  ex parse(const Expr& src, bool force = false) {
     check_exponents(src);
     ex e;
     try {
-      parser reader(syms_, true);
+      parser reader(force ? force_syms_ : syms_, true);
       e = reader(src.text);
     } catch (const parse_error& err) {
       throw ModelError(src.where, "cannot read the expression '" + src.text + "': " + err.what() +
-                                      " (expected arithmetic over parameters, coordinates, derived angles and pi)");
+                                      (force ? " (expected arithmetic over parameters, coordinates, derived angles, "
+                                               "rates <coordinate>_dot, the time t and pi)"
+                                             : " (expected arithmetic over parameters, coordinates, derived angles and pi)"));
     } catch (const std::exception& err) {
       throw ModelError(src.where, "cannot read the expression '" + src.text + "': " + err.what());
     }
@@ -343,6 +351,25 @@ class Deriver {
           if (!grad[j].is_zero()) Q[j] = tape_->intern(Q[j] - crho * grad[j]);
       f.outputs = Q;
     });
+    // Force elements: only a model with a forces: section has these functions,
+    // so every other model generates what it did before them.
+    if (!m_.forces.empty()) {
+      ForceTerms ft = force_terms();
+      auto force_function = [&](const std::string& name, const std::string& doc, int rows) {
+        Function f = function(name, doc, rows, 1);
+        f.force_signature = true;
+        return f;
+      };
+      timed(force_function("applied_forces", "Generalized forces Q(q, qd, t) of all force elements together (springs -dU/dq - c ldot dl/dq, generalized forces, point forces (dp/dq)^T F, body torques J_w^T tau). out[j]. Reads q, qd, t.", nq_), [&](Function& f) {
+        f.outputs = ft.Q;
+      });
+      timed(force_function("spring_energy", "Potential energy of the springs, sum 1/2 k (l - l0)^2, J. out[0]. Reads q only (qd may be null).", 1), [&](Function& f) {
+        f.outputs = {ft.U};
+      });
+      timed(force_function("damping_power", "Power dissipated by the springs' dampers, sum c ldot^2 >= 0, W. out[0]. Reads q, qd.", 1), [&](Function& f) {
+        f.outputs = {ft.P};
+      });
+    }
     // The values the model-file checks above were applied to, so that the
     // runtime can apply them to the parameter values in use.
     friction_terms();
@@ -405,6 +432,83 @@ class Deriver {
   void translate(FrameState& s, int a, const ex& d) {
     if (d.is_zero()) return;
     for (int i = 0; i < 3; ++i) s.p[i] = tape_->intern(s.p[i] + d * s.R[i][a]);
+  }
+
+  struct ForceTerms {
+    std::vector<ex> Q;  // nq
+    ex U = 0, P = 0;    // spring energy, damping power
+  };
+  ForceTerms force_terms() {
+    ForceTerms r;
+    r.Q.assign(nq_, 0);
+    auto add = [&](int j, const ex& v) {
+      if (!v.is_zero()) r.Q[j] = tape_->intern(r.Q[j] + v);
+    };
+    auto nonnegative = [&](const Expr& src, const std::string& what) {
+      ex v = parse_constant(src, what);
+      if (!(value(v) >= 0)) throw ModelError(src.where, "expected " + what + " >= 0, got " + fmt(value(v)));
+      return v;
+    };
+    // R_WF v: a vector given in frame F, in world.
+    auto to_world = [&](const std::string& in, const V3& v, const Location& where) {
+      if (in == "world") return v;
+      const FrameState& s = frame(in, where);
+      V3 w;
+      for (int i = 0; i < 3; ++i) w[i] = tape_->intern(s.R[i][0] * v[0] + s.R[i][1] * v[1] + s.R[i][2] * v[2]);
+      return w;
+    };
+    for (const ForceElement& e : m_.forces) {
+      switch (e.kind) {
+        case ForceElement::Kind::Spring: {
+          ex k = nonnegative(e.stiffness, "the stiffness of spring '" + e.name + "'");
+          ex l0 = nonnegative(e.rest_length, "the rest length of spring '" + e.name + "'");
+          ex c = nonnegative(e.damping, "the damping of spring '" + e.name + "'");
+          V3 a = point(e.a, e.where), b = point(e.b, e.where);
+          ex s = 0;
+          for (int i = 0; i < 3; ++i) s += pow(tape_->intern(b[i] - a[i]), 2);
+          ex l = tape_->intern(sqrt(tape_->intern(s)));
+          ex stretch = tape_->intern(l - l0);
+          ex ldot = tape_->dt(l, false);
+          r.U = tape_->intern(r.U + k * stretch * stretch / 2);
+          if (!c.is_zero()) r.P = tape_->intern(r.P + c * ldot * ldot);
+          // The tension k (l - l0) + c ldot pulls A and B together along dl/dq.
+          ex tension = tape_->intern(k * stretch + c * ldot);
+          for (int j = 0; j < nq_; ++j) add(j, -tension * tape_->partial(l, j));
+          break;
+        }
+        case ForceElement::Kind::Generalized: {
+          ex v = parse(e.value[0], true);
+          for (int j = 0; j < nq_; ++j)
+            if (m_.coordinates[j].name == e.coordinate) add(j, v);
+          break;
+        }
+        case ForceElement::Kind::PointForce: {
+          V3 F;
+          for (int i = 0; i < 3; ++i) F[i] = parse(e.value[i], true);
+          F = to_world(e.in, F, e.where);
+          V3 p = point(e.a, e.where);
+          for (int j = 0; j < nq_; ++j)
+            add(j, tape_->intern(tape_->partial(p[0], j) * F[0] + tape_->partial(p[1], j) * F[1] +
+                                 tape_->partial(p[2], j) * F[2]));
+          break;
+        }
+        case ForceElement::Kind::BodyTorque: {
+          V3 T;
+          for (int i = 0; i < 3; ++i) T[i] = parse(e.value[i], true);
+          const FrameState& f = frame(e.a, e.where);
+          // Jb holds the angular velocity's Jacobian columns in the body's own
+          // frame, so the torque there is R_WF^T tau_W.
+          V3 Tb = T;
+          if (e.in != e.a) {
+            V3 w = to_world(e.in, T, e.where);
+            for (int i = 0; i < 3; ++i) Tb[i] = tape_->intern(f.R[0][i] * w[0] + f.R[1][i] * w[1] + f.R[2][i] * w[2]);
+          }
+          for (int j = 0; j < nq_; ++j) add(j, dot(f.Jb[j], Tb));
+          break;
+        }
+      }
+    }
+    return r;
   }
 
   std::vector<ex> constraints() {
@@ -729,7 +833,7 @@ class Deriver {
   std::shared_ptr<Tape> tape_;
   int nq_ = 0;
   std::vector<double> pvals_;
-  symtab syms_;
+  symtab syms_, force_syms_;
   std::vector<symbol> placeholders_;
   std::vector<ex> derived_;
   std::vector<int> derived_state_;

@@ -20,6 +20,9 @@ struct Function {
   std::string name;   // C++ name, e.g. "mass_matrix"
   std::string doc;    // one paragraph: what, size, storage order, inputs used
   int rows = 0, cols = 1;  // out has rows*cols entries, row-major
+  // The force elements' functions take the time instead of qdd:
+  // (q, qd, t, p, out) (GeneratedForceFunction).
+  bool force_signature = false;
   std::vector<GiNaC::ex> outputs;
   double ops_before_cse = 0;  // expression tree written out without sharing
   double ops_after_cse = 0;   // the emitted single assignments

@@ -139,6 +139,7 @@ class Printer {
         if (d_.options.bake_parameters) return literal(d_.model.parameters[in->index].value);
         return "p[" + std::to_string(in->index) + "]";
       case Tape::Kind::Temp: return "t" + std::to_string(renumber_.at(in->index));
+      case Tape::Kind::T: return "t";
     }
     return "";
   }
@@ -155,6 +156,9 @@ std::string stamp(const Derivation& d) {
 std::string ns(const Derivation& d) { return "hybridyn_" + d.model.name; }
 
 const char* kSignature = "(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept";
+// The force elements' functions: the time t (s) in place of qdd.
+const char* kForceSignature = "(const double* q, const double* qd, double t, const double* p, double* out) noexcept";
+const char* signature(const Function& f) { return f.force_signature ? kForceSignature : kSignature; }
 
 std::string function_file(const Derivation& d, const Function& f) {
   const Tape& tape = *d.tape;
@@ -169,8 +173,8 @@ std::string function_file(const Derivation& d, const Function& f) {
      << static_cast<long long>(f.ops_before_cse) << " written out without sharing), " << temps.size()
      << " temporaries.\n";
   os << "#include \"model.hpp\"\n\n#include <cmath>\n\nnamespace " << ns(d) << " {\n\n";
-  os << "void " << f.name << kSignature << " {\n";
-  os << "  (void)q;\n  (void)qd;\n  (void)qdd;\n  (void)p;\n";
+  os << "void " << f.name << signature(f) << " {\n";
+  os << "  (void)q;\n  (void)qd;\n  " << (f.force_signature ? "(void)t" : "(void)qdd") << ";\n  (void)p;\n";
   for (int t : temps) os << "  const double t" << renumber[t] << " = " << print(tape.def(t)) << ";\n";
   for (std::size_t i = 0; i < f.outputs.size(); ++i) os << "  out[" << i << "] = " << print(f.outputs[i]) << ";\n";
   if (f.outputs.empty()) os << "  (void)out;\n";
@@ -279,6 +283,13 @@ std::string header(const Derivation& d) {
   os << array("const char*", "frame_names", d.frame_names, q, "nullptr");
   os << array("const char*", "derived_names", d.derived_names, q, "nullptr");
   os << array("const char*", "jacobian_frames", m.jacobian_frames, q, "nullptr");
+  if (!m.forces.empty()) {
+    std::vector<std::string> fn;
+    for (const auto& f : m.forces) fn.push_back(f.name);
+    os << "// The force elements (forces:), whose generalized forces applied_forces sums.\n";
+    os << "inline constexpr int nforces = " << fn.size() << ";\n";
+    os << array("const char*", "force_names", fn, q, "nullptr");
+  }
   {
     int tool = -1, tool_jacobian = -1;
     for (std::size_t i = 0; i < d.frame_names.size(); ++i)
@@ -332,7 +343,7 @@ std::string header(const Derivation& d) {
   os << "\n";
   for (const auto& f : d.functions) {
     os << "// " << f.doc << "\n// out: " << f.rows << " x " << f.cols << ".\n";
-    os << "void " << f.name << kSignature << ";\n";
+    os << "void " << f.name << signature(f) << ";\n";
   }
   os << "\n// Everything above, for the runtime.\nextern const hybridyn::GeneratedModel model;\n\n}  // namespace " << ns(d)
      << "\n";
@@ -352,7 +363,15 @@ std::string descriptor(const Derivation& d) {
      << "    parameter_check_table, parameter_check_parameters,\n"
      << "    parameter_lower, parameter_upper, parameter_lower_open, parameter_upper_open, parameter_ranges,\n"
      << "    tool_frame, tool_jacobian, coordinate_is_angle,\n   ";
-  for (const auto& f : d.functions) os << " " << f.name << ",";
+  for (const auto& f : d.functions)
+    if (!f.force_signature) os << " " << f.name << ",";
+  if (d.model.forces.empty()) {
+    os << "\n    0, nullptr, nullptr, nullptr, nullptr,  // no force elements";
+  } else {
+    os << "\n    nforces, force_names,";
+    for (const auto& f : d.functions)
+      if (f.force_signature) os << " " << f.name << ",";
+  }
   os << "\n};\n\n}  // namespace " << ns(d) << "\n";
   return os.str();
 }
@@ -365,7 +384,9 @@ std::string abi_header() {
   // copies (the installed one and one generated for its own model).
   os << "#ifndef HYBRIDYN_GENERATED_MODEL_HPP\n#define HYBRIDYN_GENERATED_MODEL_HPP\n\nnamespace hybridyn {\n\n"
      << "// q, qd, qdd: coordinates, rates, accelerations; p: parameters; out: caller-owned result.\n"
-     << "using GeneratedFunction = void (*)" << kSignature << ";\n\n"
+     << "using GeneratedFunction = void (*)" << kSignature << ";\n"
+     << "// The force elements' functions: t, the time (s), in place of qdd.\n"
+     << "using GeneratedForceFunction = void (*)" << kForceSignature << ";\n\n"
      << "// A rule of the model file on parameter values, applied by the runtime to the values in use:\n"
      << "// Mass >= 0 (1 value), Inertia symmetric, positive semi-definite, triangle inequality of the principal\n"
      << "// moments (9 values, row-major), Distance > 0 and RodLength > 0 (1), RodInertia >= 0 (1),\n"
@@ -402,6 +423,11 @@ std::string abi_header() {
      << "  int tool_frame, tool_jacobian;  // the tool frame among the frames and the Jacobian frames, -1 if none\n"
      << "  const bool* coordinate_is_angle;  // nq: angles wrap (2 pi apart is the same pose)\n";
   for (const auto& f : function_names()) os << "  GeneratedFunction " << f << ";\n";
+  os << "  // Force elements (the model file's forces:): their count and names; the generalized forces Q(q, qd, t)\n"
+     << "  // of all of them (nq), the springs' potential energy (1, J) and the dampers' dissipated power (1, W).\n"
+     << "  // A model without force elements has nforces = 0 and null pointers.\n"
+     << "  int nforces;\n  const char* const* force_names;\n";
+  for (const auto& f : force_function_names()) os << "  GeneratedForceFunction " << f << ";\n";
   os << "};\n\n}  // namespace hybridyn\n\n#endif  // HYBRIDYN_GENERATED_MODEL_HPP\n";
   return os.str();
 }
@@ -417,6 +443,11 @@ const std::vector<std::string>& function_names() {
   return names;
 }
 
+const std::vector<std::string>& force_function_names() {
+  static const std::vector<std::string> names = {"applied_forces", "spring_energy", "damping_power"};
+  return names;
+}
+
 FileSet emit_descriptor_header() {
   return {{"hybridyn_generated_model.hpp", abi_header()}};
 }
@@ -425,7 +456,12 @@ FileSet emit(const Derivation& d, Part part) {
   // The descriptor header lists function_names(); the model's descriptor lists d.functions in the same order.
   std::vector<std::string> have;
   for (const auto& f : d.functions) have.push_back(f.name);
-  if (have != function_names()) throw std::logic_error("emit: the derivation's functions differ from function_names()");
+  std::vector<std::string> want = function_names();
+  if (!d.model.forces.empty()) {
+    // The force functions come right before parameter_checks.
+    want.insert(want.end() - 1, force_function_names().begin(), force_function_names().end());
+  }
+  if (have != want) throw std::logic_error("emit: the derivation's functions differ from function_names()");
   FileSet files;
   if (part != Part::Model) files = emit_descriptor_header();
   if (part == Part::Header) return files;

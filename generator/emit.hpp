@@ -22,6 +22,9 @@ FileSet emit(const Derivation& d, Part part = Part::All);
 FileSet emit_descriptor_header();
 // The generated functions, in descriptor order.
 const std::vector<std::string>& function_names();
+// The force elements' functions (GeneratedForceFunction), present only for a
+// model with a forces: section, before parameter_checks in its derivation.
+const std::vector<std::string>& force_function_names();
 
 // Operations of the listed functions together, each temporary counted once.
 double shared_ops(const Derivation& d, const std::vector<std::string>& functions);

@@ -357,7 +357,7 @@ Model parse_model(const std::string& text, const std::string& file) {
     throw ModelError(Location{file, -1, -1, ""}, "expected a model (a YAML mapping), got an empty file");
   require_map(root, c,
               {"format", "name", "title", "source", "parameters", "gravity", "coordinates", "frames", "points",
-               "derived", "bodies", "constraints", "mobility", "outputs", "friction"},
+               "derived", "bodies", "constraints", "mobility", "outputs", "friction", "forces"},
               {"format", "name", "parameters", "coordinates", "frames", "bodies", "constraints", "mobility"});
   {
     std::string f = scalar(root["format"], child(c, "format"));
@@ -694,6 +694,79 @@ Model parse_model(const std::string& text, const std::string& file) {
       f.coefficient = expr(n["coefficient"], child(cc, "coefficient"));
       f.where = loc(n, cc);
       m.friction.push_back(f);
+    });
+  }
+  if (root["forces"]) {
+    // Names the force expressions see besides the parameters and coordinates.
+    std::set<std::string> rate_names = {"t"};
+    for (const auto& q : m.coordinates) rate_names.insert(q.name + "_dot");
+    for (const auto& n : rate_names)
+      if (names.count(n))
+        fail(root["forces"], child(c, "forces"),
+             "the name '" + n + "' is taken, but force expressions use it for " +
+                 (n == "t" ? std::string("the time") : "the rate of coordinate '" + n.substr(0, n.size() - 4) + "'") +
+                 "; rename the parameter, coordinate or element");
+    each(root["forces"], child(c, "forces"), [&](const YAML::Node& n, const Ctx& cc) {
+      require_map(n, cc, {"name", "spring", "generalized", "point_force", "body_torque", "note"}, {"name"});
+      ForceElement f;
+      f.name = name_of(n["name"], child(cc, "name"));
+      claim(f.name, n["name"], child(cc, "name"));
+      if (rate_names.count(f.name))
+        fail(n["name"], child(cc, "name"), "the name '" + f.name + "' is reserved in force expressions");
+      f.where = loc(n, cc);
+      const int kinds = !!n["spring"] + !!n["generalized"] + !!n["point_force"] + !!n["body_torque"];
+      if (kinds != 1)
+        fail(n, cc, "expected exactly one of spring, generalized, point_force, body_torque, got " + std::to_string(kinds));
+      auto frame_in = [&](const YAML::Node& d, const Ctx& cd) {
+        if (!d["in"]) fail(d, cd, "missing required key 'in' (world or a frame name)");
+        f.in = name_of(d["in"], child(cd, "in"));
+        need_frame(f.in, d["in"], child(cd, "in"));
+      };
+      if (n["spring"]) {
+        const YAML::Node d = n["spring"];
+        Ctx cd = child(cc, "spring");
+        require_map(d, cd, {"between", "stiffness", "rest_length", "damping"}, {"between", "stiffness", "rest_length"});
+        f.kind = ForceElement::Kind::Spring;
+        if (!d["between"].IsSequence() || d["between"].size() != 2)
+          fail(d["between"], child(cd, "between"),
+               "expected two point names [A, B], got " +
+                   (d["between"].IsSequence() ? "a list of " + std::to_string(d["between"].size()) : node_kind(d["between"])));
+        f.a = name_of(d["between"][0], child(child(cd, "between"), 0));
+        f.b = name_of(d["between"][1], child(child(cd, "between"), 1));
+        need_point(f.a, d["between"][0], child(child(cd, "between"), 0));
+        need_point(f.b, d["between"][1], child(child(cd, "between"), 1));
+        if (f.a == f.b) fail(d["between"], child(cd, "between"), "expected two different points, got '" + f.a + "' twice");
+        f.stiffness = expr(d["stiffness"], child(cd, "stiffness"));
+        f.rest_length = expr(d["rest_length"], child(cd, "rest_length"));
+        f.has_damping = !!d["damping"];
+        f.damping = f.has_damping ? expr(d["damping"], child(cd, "damping")) : Expr{"0", loc(d, cd)};
+      } else if (n["generalized"]) {
+        const YAML::Node d = n["generalized"];
+        Ctx cd = child(cc, "generalized");
+        require_map(d, cd, {"coordinate", "value"}, {"coordinate", "value"});
+        f.kind = ForceElement::Kind::Generalized;
+        f.coordinate = name_of(d["coordinate"], child(cd, "coordinate"));
+        bool known = false;
+        for (const auto& q : m.coordinates) known = known || q.name == f.coordinate;
+        if (!known) fail(d["coordinate"], child(cd, "coordinate"), "unknown coordinate '" + f.coordinate + "'");
+        f.value[0] = expr(d["value"], child(cd, "value"));
+      } else {
+        const bool point = !!n["point_force"];
+        const YAML::Node d = point ? n["point_force"] : n["body_torque"];
+        Ctx cd = child(cc, point ? "point_force" : "body_torque");
+        const char* key = point ? "point" : "frame";
+        require_map(d, cd, {key, "value", "in"}, {key, "value", "in"});
+        f.kind = point ? ForceElement::Kind::PointForce : ForceElement::Kind::BodyTorque;
+        f.a = name_of(d[key], child(cd, key));
+        if (point) need_point(f.a, d[key], child(cd, key));
+        else {
+          need_frame(f.a, d[key], child(cd, key));
+          if (f.a == "world") fail(d[key], child(cd, key), "expected a moving frame, got 'world' (a torque on the ground does no work)");
+        }
+        vec3(d["value"], child(cd, "value"), f.value);
+        frame_in(d, cd);
+      }
+      m.forces.push_back(f);
     });
   }
   if (m.constraint_count() >= static_cast<int>(m.coordinates.size()))

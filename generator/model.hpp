@@ -151,6 +151,22 @@ struct Friction {
   Location where;
 };
 
+// A force element (the forces: section). Its values are expressions of the
+// parameters, the coordinates, their rates (<coordinate>_dot) and the time t;
+// a spring's stiffness, rest length and damping of the parameters only.
+struct ForceElement {
+  enum class Kind { Spring, Generalized, PointForce, BodyTorque };
+  std::string name;
+  Kind kind = Kind::Spring;
+  std::string a, b;  // Spring: the points; PointForce: a is the point; BodyTorque: a is the frame
+  Expr stiffness, rest_length, damping;  // Spring (damping "0" when not given)
+  bool has_damping = false;
+  std::string coordinate;  // Generalized
+  Expr value[3];           // Generalized: value[0]; PointForce, BodyTorque: the vector
+  std::string in = "world";  // PointForce, BodyTorque: the frame the vector is expressed in
+  Location where;
+};
+
 struct JointCount {
   std::string type;
   int count = 0;
@@ -188,6 +204,7 @@ struct Model {
   std::vector<std::string> jacobian_frames;
   std::string tool_frame;  // outputs.tool: the frame inverse kinematics and tool twists refer to ("" = none)
   std::vector<Friction> friction;
+  std::vector<ForceElement> forces;
 
   int constraint_count() const;
   const Frame* find_frame(const std::string& n) const;

@@ -61,6 +61,7 @@ Tape::Tape(int nq, int np) : nq_(nq), np_(np) {
     p_.emplace_back("p" + std::to_string(i));
     info_[p_.back()] = {Kind::P, i};
   }
+  info_[t_] = {Kind::T, 0};
 }
 
 const Tape::Info* Tape::info(const ex& sym) const {
@@ -79,6 +80,7 @@ Tape::Deps Tape::deps(const ex& e) const {
       case Kind::QD: d.set(nq_ + in->index); break;
       case Kind::QDD: d.set(2 * nq_ + in->index); break;
       case Kind::P: break;
+      case Kind::T: d.set(kTimeBit); break;
       case Kind::Temp: d = temps_[in->index].deps; break;
     }
     return d;
@@ -163,6 +165,7 @@ ex Tape::seed(const ex& sym, int which) const {
     case Kind::Q: return qd_[in->index];
     case Kind::QD: return which == -1 ? ex(qdd_[in->index]) : ex(0);
     case Kind::QDD: throw std::logic_error("tape: time derivative of an acceleration");
+    case Kind::T: return 1;
     default: return 0;
   }
 }
@@ -208,7 +211,8 @@ ex Tape::partial(const ex& e, int j) { return derive(intern(e), j); }
 ex Tape::dt(const ex& e, bool with_qdd) { return derive(intern(e), with_qdd ? -1 : -2); }
 
 double Tape::eval(const ex& e, const std::vector<double>& tv, const std::vector<double>& q,
-                  const std::vector<double>& qd, const std::vector<double>& qdd, const std::vector<double>& p) const {
+                  const std::vector<double>& qd, const std::vector<double>& qdd, const std::vector<double>& p,
+                  double t) const {
   if (is_a<numeric>(e)) return ex_to<numeric>(e).to_double();
   if (!has_symbol(e)) return ex_to<numeric>(e.evalf()).to_double();
   if (is_a<symbol>(e)) {
@@ -219,10 +223,11 @@ double Tape::eval(const ex& e, const std::vector<double>& tv, const std::vector<
       case Kind::QD: return qd[in->index];
       case Kind::QDD: return qdd[in->index];
       case Kind::P: return p[in->index];
+      case Kind::T: return t;
       case Kind::Temp: return tv[in->index];
     }
   }
-  auto arg = [&](std::size_t i) { return eval(e.op(i), tv, q, qd, qdd, p); };
+  auto arg = [&](std::size_t i) { return eval(e.op(i), tv, q, qd, qdd, p, t); };
   if (is_a<add>(e)) {
     double s = 0;
     for (std::size_t i = 0; i < e.nops(); ++i) s += arg(i);
@@ -252,9 +257,9 @@ double Tape::eval(const ex& e, const std::vector<double>& tv, const std::vector<
 }
 
 std::vector<double> Tape::evaluate(const std::vector<double>& q, const std::vector<double>& qd,
-                                   const std::vector<double>& qdd, const std::vector<double>& p) const {
+                                   const std::vector<double>& qdd, const std::vector<double>& p, double t) const {
   std::vector<double> tv(temps_.size());
-  for (std::size_t i = 0; i < temps_.size(); ++i) tv[i] = eval(temps_[i].def, tv, q, qd, qdd, p);
+  for (std::size_t i = 0; i < temps_.size(); ++i) tv[i] = eval(temps_[i].def, tv, q, qd, qdd, p, t);
   return tv;
 }
 

@@ -19,9 +19,11 @@ namespace hybridyn::gen {
 class Tape {
  public:
   static constexpr int kMaxCoordinates = 128;
-  // Bits [0, nq): q, [nq, 2nq): qd, [2nq, 3nq): qdd.
-  using Deps = std::bitset<3 * kMaxCoordinates>;
-  enum class Kind { Q, QD, QDD, P, Temp };
+  // Bits [0, nq): q, [nq, 2nq): qd, [2nq, 3nq): qdd; bit kTimeBit: the time t
+  // (force elements only).
+  static constexpr int kTimeBit = 3 * kMaxCoordinates;
+  using Deps = std::bitset<3 * kMaxCoordinates + 1>;
+  enum class Kind { Q, QD, QDD, P, Temp, T };
   struct Info {
     Kind kind;
     int index;
@@ -33,6 +35,7 @@ class Tape {
   const GiNaC::symbol& qd(int i) const { return qd_[i]; }
   const GiNaC::symbol& qdd(int i) const { return qdd_[i]; }
   const GiNaC::symbol& p(int i) const { return p_[i]; }
+  const GiNaC::symbol& time() const { return t_; }  // dt(t) = 1
   int nq() const { return nq_; }
   int np() const { return np_; }
 
@@ -52,10 +55,11 @@ class Tape {
 
   // Numeric evaluation of every temporary, in creation order (a topological order).
   std::vector<double> evaluate(const std::vector<double>& q, const std::vector<double>& qd,
-                               const std::vector<double>& qdd, const std::vector<double>& p) const;
+                               const std::vector<double>& qdd, const std::vector<double>& p, double t = 0) const;
   // Evaluates an expression over atoms given the values of the temporaries.
   double eval(const GiNaC::ex& e, const std::vector<double>& temps, const std::vector<double>& q,
-              const std::vector<double>& qd, const std::vector<double>& qdd, const std::vector<double>& p) const;
+              const std::vector<double>& qd, const std::vector<double>& qdd, const std::vector<double>& p,
+              double t = 0) const;
 
   // Arithmetic operations in an expression over atoms (add, mul, div, function call).
   static double ops(const GiNaC::ex& e);
@@ -91,6 +95,7 @@ class Tape {
 
   int nq_, np_;
   std::vector<GiNaC::symbol> q_, qd_, qdd_, p_;
+  GiNaC::symbol t_{"time"};
   std::vector<Temp> temps_;
   std::map<GiNaC::ex, Info, GiNaC::ex_is_less> info_;
   std::unordered_map<GiNaC::ex, int, Hash, GiNaC::ex_is_equal> table_;

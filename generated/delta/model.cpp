@@ -15,6 +15,7 @@ const hybridyn::GeneratedModel model = {
     parameter_lower, parameter_upper, parameter_lower_open, parameter_upper_open, parameter_ranges,
     tool_frame, tool_jacobian, coordinate_is_angle,
     constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, kinetic_energy, potential_energy, points, frames, derived, derived_rates, frame_jacobians, frame_biases, friction_forces, parameter_checks,
+    0, nullptr, nullptr, nullptr, nullptr,  // no force elements
 };
 
 }  // namespace hybridyn_delta

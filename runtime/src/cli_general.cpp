@@ -178,12 +178,14 @@ void inverse_dynamics(const Model& m, const Eigen::VectorXd& q, const Eigen::Vec
     j["multipliers"] = named(g.constraint_names, r.multipliers);
     j["condition"] = std::isnan(r.condition) ? ordered_json(nullptr) : ordered_json(r.condition);
     j["friction"] = m.has_friction();
+    if (m.has_forces()) j["force_elements"] = true;
     if (!note.empty()) j["note"] = note;
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
   if (!note.empty()) std::printf("%s\n", note.c_str());
   if (m.has_friction()) std::printf("viscous friction of the model included\n");
+  if (m.has_forces()) std::printf("the model's %d force elements included (at t = 0)\n", g.nforces);
   print_named("efforts    ", g.effort_names, r.efforts);
   print_named("multipliers", g.constraint_names, r.multipliers);
   std::printf("condition number: %.4g\n", r.condition);
@@ -250,11 +252,13 @@ void simulate(const Model& m, const SimulateRequest& rq) {
   const double E0 = r.samples.front().kinetic + r.samples.front().potential;
   for (const auto& p : r.samples) {
     drift = std::max(drift, p.position_drift);
-    balance = std::max(balance, std::fabs(p.kinetic + p.potential - E0 - p.input_work + p.dissipated_work));
+    // W_forces: the force elements' work (springs, dampers, applied loads), zero without them.
+    balance = std::max(balance, std::fabs(p.kinetic + p.potential - E0 - p.input_work + p.dissipated_work - p.force_work));
   }
   std::printf("simulated %s from %g s to %g s: %d steps accepted, %d rejected; max constraint drift %.3g; energy "
-              "balance |K + U - E0 - W_in + W_friction| <= %.3g J (E0 = %.6g J)\n",
-              m.name().c_str(), rq.from, rq.to, r.accepted_steps, r.rejected_steps, drift, balance, E0);
+              "balance |K + U - E0 - W_in + W_friction%s| <= %.3g J (E0 = %.6g J)\n",
+              m.name().c_str(), rq.from, rq.to, r.accepted_steps, r.rejected_steps, drift,
+              m.has_forces() ? " - W_forces" : "", balance, E0);
   if (rq.csv.empty()) return;
   std::ofstream f(rq.csv);
   if (!f) throw std::runtime_error("cannot write " + rq.csv);

@@ -12,7 +12,7 @@ namespace hybridyn {
 
 ForwardDynamicsWorkspace::ForwardDynamicsWorkspace(const Model& m)
     : M(m.nq(), m.nq()), J(m.nc(), m.nq()), h(m.nq()), g(m.nq()), bias(m.nc()), gamma(m.nc()), Jqd(m.nc()),
-      friction(m.nq()), rhs(m.nq() + m.nc()), x(m.nq() + m.nc()), cx(m.nq() + m.nc()), cy(m.nq() + m.nc()),
+      friction(m.nq()), applied(m.nq()), rhs(m.nq() + m.nc()), x(m.nq() + m.nc()), cx(m.nq() + m.nc()), cy(m.nq() + m.nc()),
       cz(m.nq() + m.nc()), K(m.nq() + m.nc(), m.nq() + m.nc()), lu(m.nq() + m.nc()) {}
 
 void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -30,7 +30,9 @@ void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
   constraint_bias(m, q, qd, ws.bias);
   if (m.has_friction()) friction_forces(m, q, qd, ws.friction);
   else ws.friction.setZero();
-  ws.rhs.head(nq) = ws.friction - ws.h - ws.g;
+  if (m.has_forces()) applied_forces(m, q, qd, o.time, ws.applied);
+  else ws.applied.setZero();
+  ws.rhs.head(nq) = ws.friction + ws.applied - ws.h - ws.g;
   for (int i = 0; i < m.nu(); ++i) ws.rhs[m.generated().actuated_coordinates[i]] += u[i];
   ws.rhs.tail(nc) = -ws.bias;
   if (o.stabilization == Stabilization::Baumgarte) {
@@ -105,13 +107,15 @@ SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen
   // State: q, qd, input work, dissipated work.
   const double t0 = o.start_time;
   if (!std::isfinite(t0)) throw std::invalid_argument("simulate: the start time must be finite");
+  ForwardDynamicsOptions at = o;  // at.time: the simulation's time
   auto system = [&](const State& x, State& dx, double t) {
     q = Eigen::Map<const Eigen::VectorXd>(x.data(), nq);
     qd = Eigen::Map<const Eigen::VectorXd>(x.data() + nq, nq);
     u.setZero();
     efforts(t0 + t, q, qd, u);
     try {
-      forward_dynamics(m, q, qd, u, ws, qdd, lambda, o);
+      at.time = t0 + t;
+      forward_dynamics(m, q, qd, u, ws, qdd, lambda, at);
     } catch (const SingularConfigurationError& e) {
       std::ostringstream os;
       os << e.what() << ", at t = " << t0 + t << " s";
@@ -126,8 +130,11 @@ SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen
     dx[2 * nq] = p_in;
     // Dissipated power 2F = -Q_f . qd, from the friction forces forward_dynamics just evaluated.
     dx[2 * nq + 1] = -ws.friction.dot(qd);
+    // The force elements' work and their dampers' part of it.
+    dx[2 * nq + 2] = ws.applied.dot(qd);
+    dx[2 * nq + 3] = m.has_forces() ? damping_power(m, q, qd) : 0.0;
   };
-  State x(2 * nq + 2, 0.0);
+  State x(2 * nq + 4, 0.0);
   for (int i = 0; i < nq; ++i) {
     x[i] = q0[i];
     x[nq + i] = qd0[i];
@@ -142,6 +149,9 @@ SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen
     s.potential = potential_energy(m, s.q);
     s.input_work = x[2 * nq];
     s.dissipated_work = x[2 * nq + 1];
+    s.spring_energy = spring_energy(m, s.q);
+    s.force_work = x[2 * nq + 2];
+    s.damping_work = x[2 * nq + 3];
     if (m.nc() > 0) {  // no constraints, no drift
       s.position_drift = constraints(m, s.q).cwiseAbs().maxCoeff();
       s.velocity_drift = (constraint_jacobian(m, s.q) * s.qd).cwiseAbs().maxCoeff();

@@ -148,6 +148,37 @@ Eigen::VectorXd friction_forces(const Model& m, ConstVectorRef q, ConstVectorRef
   return r;
 }
 
+void applied_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, double t, VectorRef out) {
+  check_input(m, "applied_forces", "q", q);
+  check_input(m, "applied_forces", "qd", qd);
+  check_size("applied_forces", "output", out.size(), m.nq());
+  if (!std::isfinite(t))
+    throw std::invalid_argument("applied_forces: the time t is " + std::to_string(t) + ", expected a finite number");
+  if (!m.has_forces()) {
+    out.setZero();
+    return;
+  }
+  m.generated().applied_forces(q.data(), qd.data(), t, m.parameters().data(), out.data());
+}
+Eigen::VectorXd applied_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, double t) {
+  Eigen::VectorXd r(m.nq());
+  applied_forces(m, q, qd, t, r);
+  return r;
+}
+double spring_energy(const Model& m, ConstVectorRef q) {
+  check_input(m, "spring_energy", "q", q);
+  double u = 0;
+  if (m.has_forces()) m.generated().spring_energy(q.data(), nullptr, 0.0, m.parameters().data(), &u);
+  return u;
+}
+double damping_power(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
+  check_input(m, "damping_power", "q", q);
+  check_input(m, "damping_power", "qd", qd);
+  double w = 0;
+  if (m.has_forces()) m.generated().damping_power(q.data(), qd.data(), 0.0, m.parameters().data(), &w);
+  return w;
+}
+
 Eigen::MatrixXd select_columns(const RowMatrix& J, const std::vector<int>& idx) {
   Eigen::MatrixXd r(J.rows(), idx.size());
   for (std::size_t k = 0; k < idx.size(); ++k) r.col(k) = J.col(idx[k]);

@@ -11,7 +11,7 @@
 namespace hybridyn {
 
 InverseDynamicsWorkspace::InverseDynamicsWorkspace(const Model& m)
-    : tau(m.nq()), friction(m.nq()), J(m.nc(), m.nq()), square(m.nc() + m.nu() == m.nq() && m.nc() <= kMaxConstraints),
+    : tau(m.nq()), friction(m.nq()), applied(m.nq()), J(m.nc(), m.nq()), square(m.nc() + m.nu() == m.nq() && m.nc() <= kMaxConstraints),
       Jp(square ? m.nc() : 0, square ? m.nc() : 0), rp(square ? m.nc() : 0), lambda(square ? m.nc() : 0),
       x(square ? m.nc() : 0), y(square ? m.nc() : 0), z(square ? m.nc() : 0), lu(square ? m.nc() : 0) {
   std::vector<bool> act(m.nq(), false);
@@ -41,6 +41,10 @@ void inverse_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
   if (o.friction && m.has_friction()) {
     friction_forces(m, q, qd, ws.friction);
     ws.tau -= ws.friction;
+  }
+  if (o.forces && m.has_forces()) {
+    applied_forces(m, q, qd, o.time, ws.applied);
+    ws.tau -= ws.applied;
   }
   // Finite but huge inputs (1e308) can overflow: say so rather than return inf.
   check_finite(ws.tau, "the generalized forces", "the state's values are too large for double precision");

@@ -1,10 +1,12 @@
 // Forward dynamics of the constrained system: the KKT system
-//   [ M  -J^T ] [ qdd    ]   [ B u + Q_f - h - g        ]
+//   [ M  -J^T ] [ qdd    ]   [ B u + Q_f + Q_e - h - g  ]
 //   [ J   0   ] [ lambda ] = [ -Jdot qd - stabilization ]
 // integrated by an adaptive, error-controlled Runge-Kutta (Cash-Karp 5(4),
 // Boost.Odeint), with constraint stabilisation by Baumgarte's method or by
 // projection onto the position and velocity constraint manifolds after each
-// step. Reports constraint drift, energy, input and dissipated work.
+// step. Q_f: viscous friction; Q_e(q, qd, t): the model's force elements
+// (forces: in the model file). Reports constraint drift, energy, input and
+// dissipated work.
 // Coordinates, rates and efforts are the model's own (for Euler-angle
 // coordinates, the rates are Euler-angle rates: the angular velocity of a frame
 // is its generated frame Jacobian times qd, frame_jacobians in
@@ -34,6 +36,9 @@ struct ForwardDynamicsOptions {
   // SingularConfigurationError); infinity skips the estimate.
   double max_condition = kMaxCondition;
   double start_time = 0;          // s: the time of the initial state; efforts, samples and errors see t from here
+  // s: the time t the force elements see in one forward_dynamics call;
+  // simulate sets it to the simulation's time (start_time + elapsed).
+  double time = 0;
 };
 
 // The integration cannot go on (the step size fell below 1e-12 s, or the state
@@ -52,6 +57,9 @@ struct SimulationSample {
   double kinetic = 0, potential = 0;  // J
   double input_work = 0;              // integral of u . qd_actuated (J)
   double dissipated_work = 0;         // integral of the friction power (J)
+  double spring_energy = 0;           // the force elements' springs, 1/2 k (l - l0)^2 (J)
+  double force_work = 0;              // integral of Q_e . qd, the work of all force elements (J)
+  double damping_work = 0;            // integral of the springs' damping power (J), part of -force_work
   double position_drift = 0;          // max |Gamma_i| (m)
   double velocity_drift = 0;          // max |(J qd)_i| (m/s)
 };
@@ -65,7 +73,7 @@ struct SimulationResult {
 struct ForwardDynamicsWorkspace {
   explicit ForwardDynamicsWorkspace(const Model& m);
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M, J;
-  Eigen::VectorXd h, g, bias, gamma, Jqd, friction, rhs, x, cx, cy, cz;  // cx, cy, cz: scratch of the condition estimate
+  Eigen::VectorXd h, g, bias, gamma, Jqd, friction, applied, rhs, x, cx, cy, cz;  // cx, cy, cz: scratch of the condition estimate
   Eigen::MatrixXd K;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // sized once: compute() on the same size reuses its storage
 };

@@ -56,6 +56,15 @@ void friction_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, Vector
 double dissipation_power(const Model& m, ConstVectorRef q, ConstVectorRef qd);
 Eigen::VectorXd friction_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd);
 
+// Force elements (the model file's forces:; zero for a model without them).
+// t is the time (s) the elements' expressions see. Generalized forces Q (nq) of
+// all elements together; the springs' potential energy (J); the power their
+// dampers dissipate (W, >= 0).
+void applied_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, double t, VectorRef out);
+Eigen::VectorXd applied_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, double t);
+double spring_energy(const Model& m, ConstVectorRef q);
+double damping_power(const Model& m, ConstVectorRef q, ConstVectorRef qd);
+
 // The columns idx of a matrix (the block of J for some coordinates).
 Eigen::MatrixXd select_columns(const RowMatrix& J, const std::vector<int>& idx);
 

@@ -1,7 +1,8 @@
 // Inverse dynamics by Lagrange's equations with multipliers (paper §7, eq. 55
 // and its appendix): the generated residual tau = M qdd + h + g must equal the
 // actuator efforts on the actuated coordinates plus the constraint forces,
-//   tau(q, qd, qdd) - Q_friction = J^T lambda + B u,
+//   tau(q, qd, qdd) - Q_friction - Q_forces = J^T lambda + B u,
+// (Q_forces: the model's force elements, forces: in the model file, at the time options.time),
 // solved for the multipliers lambda (nc) and the efforts u (nu), for any model:
 // - nc + nu = nq (every closed-loop robot with as many motors as mobility, and
 //   a fully actuated serial arm with nc = 0): B has no entries on the passive
@@ -35,6 +36,10 @@ struct InverseDynamicsOptions {
   // The model's own viscous friction (its friction: section) acts on the
   // motion unless this is switched off: the efforts then overcome it.
   bool friction = true;
+  // The model's force elements (forces:) act likewise unless switched off;
+  // time (s) is the t their expressions see.
+  bool forces = true;
+  double time = 0;
 };
 
 struct InverseDynamicsResult {
@@ -69,7 +74,7 @@ class InconsistentMotionError : public std::domain_error {
 struct InverseDynamicsWorkspace {
   explicit InverseDynamicsWorkspace(const Model& m);
   std::vector<int> passive, actuated;  // coordinate indices
-  Eigen::VectorXd tau, friction;
+  Eigen::VectorXd tau, friction, applied;  // applied: the force elements' Q
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J;
   bool square;  // nc + nu = nq: lambda from J_p alone (one nc x nc LU)
   SmallMatrix Jp;

@@ -51,6 +51,9 @@ class Model {
   // Whether any friction coefficient is non-zero (then friction forces are
   // evaluated; otherwise they are known to vanish and skipped).
   bool has_friction() const { return has_friction_; }
+  // Whether the model file has force elements (forces:); without them their
+  // generalized forces, energy and power are zero and not evaluated.
+  bool has_forces() const { return g_->nforces > 0 && g_->applied_forces != nullptr; }
   double parameter(std::string_view name) const;
 
   // Index lookups; each throws std::invalid_argument listing the known names.
