@@ -6,7 +6,7 @@ include(GoogleTest)
 # and run without GiNaC (HYBRIDYN_GENERATOR=OFF, scripts/no_generator.sh).
 # The general runtime's, on every shipped model, without the 3PRS module:
 add_executable(hybridyn_tests test_generated_terms.cpp test_conditioning.cpp test_parameters.cpp
-  test_general_runtime.cpp test_serial_arms.cpp test_parallel_robots.cpp test_stewart.cpp)
+  test_general_runtime.cpp test_serial_arms.cpp test_parallel_robots.cpp test_stewart.cpp test_force_elements.cpp)
 target_link_libraries(hybridyn_tests PRIVATE hybridyn_models GTest::gtest_main)
 target_compile_definitions(hybridyn_tests PRIVATE HYBRIDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hybridyn_tests DISCOVERY_TIMEOUT 60)
@@ -124,7 +124,7 @@ hybridyn_cli_test(ERROR id_trajectory_missing_column "hybridyn: error: .*fivebar
   hybridyn id --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_trajectory.csv --out ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
 hybridyn_cli_test(OUTPUT fourbar_simulate "simulated fourbar from 0 s to 0\\.5 s: .*energy balance"
   hybridyn simulate --model fourbar --to 0.5 --csv ${CMAKE_CURRENT_BINARY_DIR}/fourbar_sim.csv)
-foreach(m fourbar fivebar delta stewart_ups puma560 pendulum)
+foreach(m fourbar fivebar delta stewart_ups puma560 pendulum fourbar_spring)
   add_test(NAME cli.any_model.${m}
            COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DMODEL=${m} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/any-${m}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_any_model.cmake)

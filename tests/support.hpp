@@ -30,7 +30,9 @@ inline std::vector<ModelCase> model_cases() {
           {"pendulum", &models::pendulum(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/pendulum.yaml"},
           {"fivebar", &models::fivebar(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/fivebar.yaml"},
           {"delta", &models::delta(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/delta.yaml"},
-          {"stewart_ups", &models::stewart_ups(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/stewart_ups.yaml"}};
+          {"stewart_ups", &models::stewart_ups(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/stewart_ups.yaml"},
+          {"fourbar_spring", &models::fourbar_spring(),
+           std::string(HYBRIDYN_SOURCE_DIR) + "/models/fourbar_spring.yaml"}};
 }
 
 inline Eigen::VectorXd reference(const Model& m) {

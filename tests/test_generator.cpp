@@ -134,5 +134,86 @@ TEST(Generator, BakedParametersGiveTheSameNumbers) {
           << a.functions[f].name << "[" << i << "]";
 }
 
+std::string spring_text() {
+  std::ifstream in(std::string(HYBRIDYN_SOURCE_DIR) + "/models/fourbar_spring.yaml");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Every force-element error names the file, the line of the element, the key
+// path, what was expected and what came.
+TEST(Generator, ForceElementErrorsNameTheFileLineAndWhatWasExpected) {
+  struct Case {
+    std::string from, to, expect, path;
+  };
+  const std::vector<Case> cases = {
+      {"between: [anchor, coupler_mid]", "between: [anchor, nowhere]", "unknown point 'nowhere'",
+       "forces[0].spring.between[1]"},
+      {"between: [anchor, coupler_mid]", "between: [anchor]", "expected two point names [A, B], got a list of 1",
+       "forces[0].spring.between"},
+      {"value: [Fx, Fy, 0], in: coupler", "value: [Fx, Fy], in: coupler",
+       "expected a list of 3 expressions [x, y, z], got a list of 2", "forces[2].point_force.value"},
+      {"value: [0, 0, Tr], in: world", "value: [0, 0, Tr, 1], in: world",
+       "expected a list of 3 expressions [x, y, z], got a list of 4", "forces[3].body_torque.value"},
+      {"value: T0 + Ta*sin(w*t)", "value: T0 + Ta*sin(w*time)", "cannot read the expression 'T0 + Ta*sin(w*time)'",
+       "forces[1].generalized.value"},
+      {"value: T0 + Ta*sin(w*t)", "value: T0 + theta9_dot", "cannot read the expression 'T0 + theta9_dot'",
+       "forces[1].generalized.value"},
+      {"stiffness: ks", "stiffness: -ks", "expected the stiffness of spring 'spring' >= 0, got -200",
+       "forces[0].spring.stiffness"},
+      {"stiffness: ks", "stiffness: ks*theta1", "must not depend on the coordinates", "forces[0].spring.stiffness"},
+      {"damping: cs", "damping: cs*theta1_dot", "cannot read the expression 'cs*theta1_dot'", "forces[0].spring.damping"},
+      {"coordinate: theta1", "coordinate: theta9", "unknown coordinate 'theta9'", "forces[1].generalized.coordinate"},
+      {"in: coupler", "in: nowhere", "unknown frame 'nowhere'", "forces[2].point_force.in"},
+      {"in: coupler", "inn: coupler", "unknown key 'inn'", "forces[2].point_force.inn"},
+      {"{frame: rocker, value: [0, 0, Tr]", "{frame: world, value: [0, 0, Tr]", "expected a moving frame, got 'world'",
+       "forces[3].body_torque.frame"},
+      {"generalized: {coordinate", "spring: {between: [anchor, rocker_end], stiffness: 1, rest_length: 0}, generalized: {coordinate",
+       "expected exactly one of spring, generalized, point_force, body_torque, got 2", "forces[1]"},
+  };
+  for (const auto& c : cases) {
+    const std::string text = replace(spring_text(), c.from, c.to);
+    const std::string e = error_of(text);
+    const auto at = text.find(c.to);
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+    EXPECT_EQ(e.rfind("broken.yaml:" + std::to_string(line) + ":", 0), 0u) << "for '" << c.to << "' (line " << line << ") got: " << e;
+    EXPECT_NE(e.find(": " + c.path + ": "), std::string::npos) << "for '" << c.to << "' got: " << e;
+    EXPECT_NE(e.find(c.expect), std::string::npos) << "for '" << c.to << "' got: " << e;
+  }
+  // A parameter named like the time or a rate is refused where force expressions would see it.
+  const std::string e = error_of(replace(spring_text(), "  w:  {value: 2,", "  t:  {value: 2,"));
+  EXPECT_NE(e.find("the name 't' is taken, but force expressions use it for the time"), std::string::npos) << e;
+}
+
+// Rates and time in a force expression: a generalized force
+// -b theta1_dot + a t + theta2 on the four-bar, evaluated on the tape, against
+// the same formula by hand; and the model without forces has no force functions.
+TEST(Generator, ForceExpressionsSeeRatesAndTime) {
+  const std::string text = fourbar_text() + "forces:\n  - {name: push, generalized: {coordinate: theta2, value: -0.3*theta1_dot + 2*t + theta2}}\n";
+  const Model m = parse_model(text, "push.yaml");
+  const Derivation d = derive(m, Options{});
+  const Function* Q = nullptr;
+  for (const auto& f : d.functions)
+    if (f.name == "applied_forces") Q = &f;
+  ASSERT_NE(Q, nullptr);
+  EXPECT_TRUE(Q->force_signature);
+  std::vector<double> q = {1.2, -0.9, 1.5}, qd = {0.4, -0.2, 0.5}, qdd = {0, 0, 0}, p;
+  for (const auto& par : m.parameters) p.push_back(par.value);
+  const double t = 0.75;
+  const auto tv = d.tape->evaluate(q, qd, qdd, p, t);
+  ASSERT_EQ(Q->outputs.size(), 3u);
+  EXPECT_EQ(d.tape->eval(Q->outputs[0], tv, q, qd, qdd, p, t), 0.0);
+  EXPECT_NEAR(d.tape->eval(Q->outputs[1], tv, q, qd, qdd, p, t), -0.3 * 0.4 + 2 * t - 0.9, 1e-15);
+  EXPECT_EQ(d.tape->eval(Q->outputs[2], tv, q, qd, qdd, p, t), 0.0);
+  const FileSet files = emit(d);
+  EXPECT_NE(files.at("fourbar/applied_forces.cpp").find("double t, const double* p, double* out) noexcept"),
+            std::string::npos);
+  const FileSet plain = emit(derive(load_model(std::string(HYBRIDYN_SOURCE_DIR) + "/models/fourbar.yaml"), Options{}));
+  EXPECT_EQ(plain.count("fourbar/applied_forces.cpp"), 0u);
+  EXPECT_NE(plain.at("fourbar/model.cpp").find("0, nullptr, nullptr, nullptr, nullptr,  // no force elements"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace hybridyn::gen

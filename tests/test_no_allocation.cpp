@@ -100,6 +100,25 @@ int main() {
       constraint_bias(m, x.q, x.qd, b);
     });
   }
+  {
+    // Force elements (the spring-loaded four-bar, every element on) at a time t.
+    Model f = Model(models::fourbar_spring()).with_parameter("Ta", 0.3).with_parameter("Fx", 1.0).with_parameter("Tr", 0.2);
+    const Eigen::VectorXd q = f.reference_pose(), qd = Eigen::VectorXd::Zero(f.nq());
+    Eigen::VectorXd qdd(f.nq()), lambda(f.nc()), u = Eigen::VectorXd::Constant(f.nu(), 0.1), Q(f.nq());
+    ForwardDynamicsWorkspace fws(f);
+    ForwardDynamicsOptions fo;
+    fo.time = 0.7;
+    ok &= no_allocation("forward_dynamics with force elements", [&] { forward_dynamics(f, q, qd, u, fws, qdd, lambda, fo); });
+    InverseDynamicsWorkspace iws(f);
+    InverseDynamicsResult r;
+    InverseDynamicsOptions io;
+    io.time = 0.7;
+    ok &= no_allocation("inverse_dynamics with force elements", [&] { inverse_dynamics(f, q, qd, qdd, iws, r, io); });
+    ok &= no_allocation("applied_forces, spring_energy, damping_power", [&] {
+      applied_forces(f, q, qd, 0.7, Q);
+      std::printf("%s", spring_energy(f, q) + damping_power(f, q, qd) >= 0 ? "" : "?");
+    });
+  }
   std::printf("%s\n", ok ? "no allocations" : "ALLOCATIONS FOUND");
   return ok ? 0 : 1;
 }

@@ -42,6 +42,7 @@ const std::vector<Shipped>& shipped_models() {
       {"stewart_ups", hybridyn::models::stewart_ups},
       {"puma560", hybridyn::models::puma560},
       {"pendulum", hybridyn::models::pendulum},
+      {"fourbar_spring", hybridyn::models::fourbar_spring},
   };
   return all;
 }

@@ -5,6 +5,7 @@
 #include "delta/model.hpp"
 #include "fivebar/model.hpp"
 #include "fourbar/model.hpp"
+#include "fourbar_spring/model.hpp"
 #include "pendulum/model.hpp"
 #include "puma560/model.hpp"
 #include "stewart_ups/model.hpp"
@@ -18,4 +19,5 @@ const GeneratedModel& pendulum() { return hybridyn_pendulum::model; }
 const GeneratedModel& fivebar() { return hybridyn_fivebar::model; }
 const GeneratedModel& delta() { return hybridyn_delta::model; }
 const GeneratedModel& stewart_ups() { return hybridyn_stewart_ups::model; }
+const GeneratedModel& fourbar_spring() { return hybridyn_fourbar_spring::model; }
 }  // namespace hybridyn::models

@@ -1,0 +1,18 @@
+// Generated from fourbar_spring.yaml (sha256 8604ec9cc877f123ce1b7c03812d9d67d94624f2149778f25bdac7b2ca383962) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// frame_biases: Acceleration biases Jdot qd of the Jacobian frames, nj x 6: angular then linear, world. Reads q, qd.
+// 0 operations after CSE (0 written out without sharing), 0 temporaries.
+#include "model.hpp"
+
+#include <cmath>
+
+namespace hybridyn_fourbar_spring {
+
+void frame_biases(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  (void)p;
+  (void)out;
+}
+
+}  // namespace hybridyn_fourbar_spring

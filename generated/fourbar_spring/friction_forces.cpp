@@ -1,0 +1,20 @@
+// Generated from fourbar_spring.yaml (sha256 8604ec9cc877f123ce1b7c03812d9d67d94624f2149778f25bdac7b2ca383962) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// friction_forces: Generalized viscous friction forces Q_f = -dF/dqd of the Rayleigh function F (paper eqs. 55, 57). out[j]. Reads q, qd.
+// 0 operations after CSE (0 written out without sharing), 0 temporaries.
+#include "model.hpp"
+
+#include <cmath>
+
+namespace hybridyn_fourbar_spring {
+
+void friction_forces(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  (void)p;
+  out[0] = 0.0;
+  out[1] = 0.0;
+  out[2] = 0.0;
+}
+
+}  // namespace hybridyn_fourbar_spring

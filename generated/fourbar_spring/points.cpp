@@ -1,0 +1,52 @@
+// Generated from fourbar_spring.yaml (sha256 8604ec9cc877f123ce1b7c03812d9d67d94624f2149778f25bdac7b2ca383962) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// points: Named points in world coordinates, npoints x 3, row-major: out[3*k + i], k in point order. Reads q only (qd, qdd may be null).
+// 25 operations after CSE (51 written out without sharing), 23 temporaries.
+#include "model.hpp"
+
+#include <cmath>
+
+namespace hybridyn_fourbar_spring {
+
+void points(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  (void)p;
+  const double t0 = std::sin(q[1]);
+  const double t1 = std::sin(q[0]);
+  const double t2 = t0*t1;
+  const double t3 = std::cos(q[0]);
+  const double t4 = std::cos(q[1]);
+  const double t5 = t3*t4;
+  const double t6 = -t5 + t2;
+  const double t7 = p[2]*t6;
+  const double t8 = t3*p[1];
+  const double t9 = t7 - t8;
+  const double t10 = t4*t1;
+  const double t11 = t0*t3;
+  const double t12 = t10 + t11;
+  const double t13 = p[2]*t12;
+  const double t14 = p[1]*t1;
+  const double t15 = t13 + t14;
+  const double t16 = std::cos(q[2]);
+  const double t17 = t16*p[3];
+  const double t18 = p[0] + t17;
+  const double t19 = std::sin(q[2]);
+  const double t20 = p[3]*t19;
+  const double t21 = 0.5*t7 - t8;
+  const double t22 = t13*0.5 + t14;
+  out[0] = -t9;
+  out[1] = t15;
+  out[2] = 0.0;
+  out[3] = t18;
+  out[4] = t20;
+  out[5] = 0.0;
+  out[6] = -t21;
+  out[7] = t22;
+  out[8] = 0.0;
+  out[9] = p[8];
+  out[10] = p[9];
+  out[11] = 0.0;
+}
+
+}  // namespace hybridyn_fourbar_spring
