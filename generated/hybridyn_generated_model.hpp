@@ -12,8 +12,10 @@ using GeneratedForceFunction = void (*)(const double* q, const double* qd, doubl
 // A rule of the model file on parameter values, applied by the runtime to the values in use:
 // Mass >= 0 (1 value), Inertia symmetric, positive semi-definite, triangle inequality of the principal
 // moments (9 values, row-major), Distance > 0 and RodLength > 0 (1), RodInertia >= 0 (1),
-// FrictionCoefficient >= 0 (1).
-enum class ParameterCheckKind : int { Mass, Inertia, Distance, RodLength, RodInertia, FrictionCoefficient };
+// FrictionCoefficient >= 0 (1), SpringCoefficients: a spring's stiffness, rest length and damping, each >= 0 (3).
+enum class ParameterCheckKind : int {
+  Mass, Inertia, Distance, RodLength, RodInertia, FrictionCoefficient, SpringCoefficients
+};
 
 struct ParameterCheck {
   ParameterCheckKind kind;

@@ -463,6 +463,7 @@ class Deriver {
           ex k = nonnegative(e.stiffness, "the stiffness of spring '" + e.name + "'");
           ex l0 = nonnegative(e.rest_length, "the rest length of spring '" + e.name + "'");
           ex c = nonnegative(e.damping, "the damping of spring '" + e.name + "'");
+          add_check(ParameterCheck::Kind::SpringCoefficients, e.name, {k, l0, c});
           V3 a = point(e.a, e.where), b = point(e.b, e.where);
           ex s = 0;
           for (int i = 0; i < 3; ++i) s += pow(tape_->intern(b[i] - a[i]), 2);

@@ -43,9 +43,9 @@ struct MobilityReport {
 // One rule of the model-file checks that must also hold for the parameter
 // values used at run time (the runtime evaluates it on parameter_checks' out).
 struct ParameterCheck {
-  enum class Kind { Mass, Inertia, Distance, RodLength, RodInertia, FrictionCoefficient };
+  enum class Kind { Mass, Inertia, Distance, RodLength, RodInertia, FrictionCoefficient, SpringCoefficients };
   Kind kind;
-  std::string subject;          // body, rod or constraint name; the rate of a friction entry
+  std::string subject;          // body, rod or constraint name; the rate of a friction entry; a spring element
   int offset = 0, size = 0;     // into parameter_checks' out
   std::vector<int> parameters;  // indices into p of the parameters the values depend on
 };

@@ -326,7 +326,8 @@ std::string header(const Derivation& d) {
   std::vector<std::string> rows;
   int nvalues = 0;
   for (const auto& c : d.parameter_checks) {
-    static const char* kinds[] = {"Mass", "Inertia", "Distance", "RodLength", "RodInertia", "FrictionCoefficient"};
+    static const char* kinds[] = {"Mass",       "Inertia",           "Distance",          "RodLength",
+                                  "RodInertia", "FrictionCoefficient", "SpringCoefficients"};
     rows.push_back("{hybridyn::ParameterCheckKind::" + std::string(kinds[static_cast<int>(c.kind)]) + ", " +
                    quoted(c.subject) + ", " + std::to_string(c.offset) + ", " + std::to_string(c.size) + ", " +
                    std::to_string(cp.size()) + ", " + std::to_string(c.parameters.size()) + "}");
@@ -390,8 +391,9 @@ std::string abi_header() {
      << "// A rule of the model file on parameter values, applied by the runtime to the values in use:\n"
      << "// Mass >= 0 (1 value), Inertia symmetric, positive semi-definite, triangle inequality of the principal\n"
      << "// moments (9 values, row-major), Distance > 0 and RodLength > 0 (1), RodInertia >= 0 (1),\n"
-     << "// FrictionCoefficient >= 0 (1).\n"
-     << "enum class ParameterCheckKind : int { Mass, Inertia, Distance, RodLength, RodInertia, FrictionCoefficient };\n\n"
+     << "// FrictionCoefficient >= 0 (1), SpringCoefficients: a spring's stiffness, rest length and damping, each >= 0 (3).\n"
+     << "enum class ParameterCheckKind : int {\n"
+     << "  Mass, Inertia, Distance, RodLength, RodInertia, FrictionCoefficient, SpringCoefficients\n};\n\n"
      << "struct ParameterCheck {\n"
      << "  ParameterCheckKind kind;\n"
      << "  const char* subject;  // the body, rod or constraint; for friction, the coordinate or derived angle\n"

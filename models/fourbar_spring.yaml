@@ -22,9 +22,9 @@ parameters:
   g:  {value: 9.81, unit: m/s^2, source: "standard gravity"}
   xa: {value: 0.15, unit: m, source: "spring anchor on the ground, x", assumption: "illustrative value"}
   ya: {value: 0.35, unit: m, source: "spring anchor on the ground, y", assumption: "illustrative value"}
-  ks: {value: 200, range: "[0, inf)", unit: N/m, source: "spring stiffness", assumption: "illustrative value"}
-  ls: {value: 0.15, range: "[0, inf)", unit: m, source: "spring rest length", assumption: "illustrative value"}
-  cs: {value: 2, range: "[0, inf)", unit: N*s/m, source: "spring damping", assumption: "illustrative value"}
+  ks: {value: 200, unit: N/m, source: "spring stiffness", assumption: "illustrative value"}
+  ls: {value: 0.15, unit: m, source: "spring rest length", assumption: "illustrative value"}
+  cs: {value: 2, unit: N*s/m, source: "spring damping", assumption: "illustrative value"}
   T0: {value: 0.5, unit: N*m, source: "constant driving torque on the crank", assumption: "illustrative value"}
   Ta: {value: 0, unit: N*m, source: "amplitude of a harmonic crank torque Ta sin(w t)", assumption: "none unless set"}
   w:  {value: 2, unit: rad/s, source: "frequency of the harmonic crank torque", assumption: "illustrative value"}

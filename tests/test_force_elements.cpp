@@ -139,6 +139,23 @@ TEST(ForceElements, BodyTorqueDoesTheVirtualPowerOfTheAngularVelocity) {
   std::printf("body torque Q . v vs tau . w (differenced rotation): largest difference %.3g W\n", worst);
 }
 
+// The file's rule on a spring's coefficients holds for the values set at run time.
+TEST(ForceElements, SpringCoefficientsMustStayNonNegativeAtRunTime) {
+  const Model m(models::fourbar_spring());
+  for (const auto& [name, what] : {std::pair<const char*, const char*>{"ks", "a stiffness"}, {"ls", "a rest length"},
+                                   {"cs", "a damping"}}) {
+    try {
+      (void)m.with_parameter(name, -1.0);
+      ADD_FAILURE() << name << " = -1 was accepted";
+    } catch (const std::invalid_argument& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find("parameter " + std::string(name) + " = -1"), std::string::npos) << msg;
+      EXPECT_NE(msg.find("spring 'spring' needs " + std::string(what) + " >= 0 (got -1)"), std::string::npos) << msg;
+    }
+  }
+  EXPECT_NO_THROW((void)m.with_parameter("cs", 0.0));
+}
+
 // The drive T0 + Ta sin(w t) on theta1 alone, at the time given.
 TEST(ForceElements, GeneralizedForceIsAFunctionOfTime) {
   const Model m = only({{"T0", 0.5}, {"Ta", 0.2}});

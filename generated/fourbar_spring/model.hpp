@@ -1,4 +1,4 @@
-// Generated from fourbar_spring.yaml (sha256 8604ec9cc877f123ce1b7c03812d9d67d94624f2149778f25bdac7b2ca383962) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from fourbar_spring.yaml (sha256 9ae50f91707e0f851466c42825dd91122c26fe549a0a2c6386e52bd5c628f22b) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model 'fourbar_spring' (planar four-bar with a spring-damper to the ground and a crank torque).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
@@ -15,7 +15,7 @@ namespace hybridyn_fourbar_spring {
 
 inline constexpr const char* model_name = "fourbar_spring";
 inline constexpr const char* model_file = "fourbar_spring.yaml";
-inline constexpr const char* model_sha256 = "8604ec9cc877f123ce1b7c03812d9d67d94624f2149778f25bdac7b2ca383962";
+inline constexpr const char* model_sha256 = "9ae50f91707e0f851466c42825dd91122c26fe549a0a2c6386e52bd5c628f22b";
 inline constexpr bool parameters_baked = false;
 inline constexpr int nq = 3;  // generalized coordinates
 inline constexpr int nc = 2;  // holonomic constraint equations
@@ -37,11 +37,11 @@ inline constexpr const char* parameter_units[] = {"m", "m", "m", "m", "kg", "kg"
 inline constexpr double parameter_defaults[] = {0.29999999999999999, 0.10000000000000001, 0.34999999999999998, 0.20000000000000001, 0.5, 1.0, 0.80000000000000004, 9.8100000000000005, 0.14999999999999999, 0.34999999999999998, 200.0, 0.14999999999999999, 2.0, 0.5, 0.0, 2.0, 0.0, 0.0, 0.0};
 // The values each parameter may take (the model file's range; infinite bounds where none is given),
 // and whether each bound is excluded.
-inline constexpr double parameter_lower[] = {0.0, 0.0, 0.0, 0.0, -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 0.0, 0.0, 0.0, -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+inline constexpr double parameter_lower[] = {0.0, 0.0, 0.0, 0.0, -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
 inline constexpr double parameter_upper[] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-inline constexpr bool parameter_lower_open[] = {true, true, true, true, true, true, true, true, true, true, false, false, false, true, true, true, true, true, true};
+inline constexpr bool parameter_lower_open[] = {true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true};
 inline constexpr bool parameter_upper_open[] = {true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true};
-inline constexpr const char* parameter_ranges[] = {"(0, inf)", "(0, inf)", "(0, inf)", "(0, inf)", "", "", "", "", "", "", "[0, inf)", "[0, inf)", "[0, inf)", "", "", "", "", "", ""};
+inline constexpr const char* parameter_ranges[] = {"(0, inf)", "(0, inf)", "(0, inf)", "(0, inf)", "", "", "", "", "", "", "", "", "", "", "", "", "", "", ""};
 // The model's reference pose projected onto the constraints (Gauss-Newton), an assembled pose.
 inline constexpr double reference_pose[] = {1.5646842925791393, -1.2852224891004762, 1.3845585424379894};
 inline constexpr const char* constraint_names[] = {"loop_x", "loop_y"};
@@ -69,16 +69,17 @@ inline constexpr bool constraint_parameters[] = {true, true, true, true, false, 
 // The model file's rules on parameter values (as hybridyn-gen applies them), for the runtime to apply to
 // the values in use: kind, subject, offset and size into parameter_checks' out, then the first entry and
 // the count in parameter_check_parameters of the parameters those values depend on.
-inline constexpr int nparameter_checks = 6;
-inline constexpr int nparameter_check_values = 30;  // parameter_checks' out
-inline constexpr int parameter_check_parameters[] = {4, 1, 4, 5, 2, 5, 6, 3, 6};
+inline constexpr int nparameter_checks = 7;
+inline constexpr int nparameter_check_values = 33;  // parameter_checks' out
+inline constexpr int parameter_check_parameters[] = {4, 1, 4, 5, 2, 5, 6, 3, 6, 10, 11, 12};
 inline constexpr hybridyn::ParameterCheck parameter_check_table[] = {
     {hybridyn::ParameterCheckKind::Mass, "crank_link", 0, 1, 0, 1},
     {hybridyn::ParameterCheckKind::Inertia, "crank_link", 1, 9, 1, 2},
     {hybridyn::ParameterCheckKind::Mass, "coupler_link", 10, 1, 3, 1},
     {hybridyn::ParameterCheckKind::Inertia, "coupler_link", 11, 9, 4, 2},
     {hybridyn::ParameterCheckKind::Mass, "rocker_link", 20, 1, 6, 1},
-    {hybridyn::ParameterCheckKind::Inertia, "rocker_link", 21, 9, 7, 2}};
+    {hybridyn::ParameterCheckKind::Inertia, "rocker_link", 21, 9, 7, 2},
+    {hybridyn::ParameterCheckKind::SpringCoefficients, "spring", 30, 3, 9, 3}};
 
 // Holonomic constraints Gamma(q), zero on the assembled mechanism. out[i], i in constraint order. Reads q only (qd, qdd may be null).
 // out: 2 x 1.
@@ -138,7 +139,7 @@ void spring_energy(const double* q, const double* qd, double t, const double* p,
 // out: 1 x 1.
 void damping_power(const double* q, const double* qd, double t, const double* p, double* out) noexcept;
 // Parameter-only values the model's rules apply to (masses >= 0; inertia tensors, 9 entries row-major, symmetric, positive semi-definite, triangle inequality; distances and rod lengths > 0; rod inertias and friction coefficients >= 0), in the order of the descriptor's parameter_check_table. Reads p only (q, qd, qdd may be null).
-// out: 30 x 1.
+// out: 33 x 1.
 void parameter_checks(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 
 // Everything above, for the runtime.

@@ -44,6 +44,7 @@ std::string subject(const ParameterCheck& c) {
     case ParameterCheckKind::RodLength:
     case ParameterCheckKind::RodInertia: return "rod '" + std::string(c.subject) + "'";
     case ParameterCheckKind::FrictionCoefficient: return "the friction on '" + std::string(c.subject) + "'";
+    case ParameterCheckKind::SpringCoefficients: return "spring '" + std::string(c.subject) + "'";
   }
   return c.subject;
 }
@@ -57,6 +58,7 @@ std::string quantity(const ParameterCheck& c) {
     case ParameterCheckKind::RodLength: return "the length of " + subject(c);
     case ParameterCheckKind::RodInertia: return "the perpendicular inertia of " + subject(c);
     case ParameterCheckKind::FrictionCoefficient: return "the coefficient of " + subject(c);
+    case ParameterCheckKind::SpringCoefficients: return "the stiffness, rest length or damping of " + subject(c);
   }
   return subject(c);
 }
@@ -77,6 +79,14 @@ std::string violation(const ParameterCheck& c, const double* v) {
     case ParameterCheckKind::RodLength: return scalar("a length", true);
     case ParameterCheckKind::RodInertia: return scalar("an inertia about its perpendicular axes", false);
     case ParameterCheckKind::FrictionCoefficient: return scalar("a coefficient", false);
+    case ParameterCheckKind::SpringCoefficients: {
+      static const char* what[] = {"a stiffness", "a rest length", "a damping"};
+      for (int i = 0; i < 3; ++i) {
+        if (!std::isfinite(v[i])) return "needs a finite " + std::string(what[i] + 2) + " (got " + num(v[i]) + ")";
+        if (!(v[i] >= 0)) return "needs " + std::string(what[i]) + " >= 0 (got " + num(v[i]) + ")";
+      }
+      return "";
+    }
     case ParameterCheckKind::Inertia: {
       const Eigen::Matrix3d I = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(v);
       if (!I.allFinite()) return "needs a finite inertia tensor";

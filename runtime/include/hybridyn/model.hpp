@@ -22,7 +22,8 @@ class Model {
   // for an unknown name or a non-finite value, and for a value that breaks one
   // of the model file's rules (a mass or rod inertia < 0; an inertia tensor
   // not symmetric, not positive semi-definite or against the triangle
-  // inequality; a distance or rod length <= 0; a friction coefficient < 0) or
+  // inequality; a distance or rod length <= 0; a friction coefficient, or a
+  // spring's stiffness, rest length or damping, < 0) or
   // a geometry that does not assemble (see reference_pose()); the message
   // names the parameter, the body, rod, constraint or friction entry, and the rule.
   Model with_parameter(std::string_view name, double value) const;
