@@ -124,6 +124,10 @@ hybridyn_cli_test(ERROR id_trajectory_missing_column "hybridyn: error: .*fivebar
   hybridyn id --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_trajectory.csv --out ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
 hybridyn_cli_test(OUTPUT fourbar_simulate "simulated fourbar from 0 s to 0\\.5 s: .*energy balance"
   hybridyn simulate --model fourbar --to 0.5 --csv ${CMAKE_CURRENT_BINARY_DIR}/fourbar_sim.csv)
+# With force elements: their work is in the balance, which must close to below 1e-7 J.
+hybridyn_cli_test(OUTPUT fourbar_spring_simulate
+  "simulated fourbar_spring from 0 s to 0\\.5 s: .*energy balance \\|K \\+ U - E0 - W_in \\+ W_friction - W_forces\\| <= [0-9.]+e-(0[89]|1[0-9]) J"
+  hybridyn simulate --model fourbar_spring --to 0.5 --csv ${CMAKE_CURRENT_BINARY_DIR}/fourbar_spring_sim.csv)
 foreach(m fourbar fivebar delta stewart_ups puma560 pendulum fourbar_spring)
   add_test(NAME cli.any_model.${m}
            COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DMODEL=${m} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/any-${m}
@@ -131,12 +135,17 @@ foreach(m fourbar fivebar delta stewart_ups puma560 pendulum fourbar_spring)
 endforeach()
 if(HYBRIDYN_HAVE_GENERATOR)
   file(COPY ${PROJECT_SOURCE_DIR}/models/fourbar.yaml ${PROJECT_SOURCE_DIR}/models/fivebar.yaml
-       DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/outside)
+       ${PROJECT_SOURCE_DIR}/models/fourbar_spring.yaml DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/outside)
   # A model file outside the repository, through the same subcommands (compiled on first use).
   add_test(NAME cli.any_model.file
            COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DMODEL=${CMAKE_CURRENT_BINARY_DIR}/outside/fivebar.yaml
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/any-file -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_any_model.cmake)
   set_tests_properties(cli.any_model.file PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/any-file-cache")
+  # The same for a model file with force elements (their functions compiled into the cached library).
+  add_test(NAME cli.any_model.file_forces
+           COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DMODEL=${CMAKE_CURRENT_BINARY_DIR}/outside/fourbar_spring.yaml
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/any-file-forces -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_any_model.cmake)
+  set_tests_properties(cli.any_model.file_forces PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/any-file-forces-cache")
   add_test(NAME cli.model_file_cache
            COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DMODEL=${CMAKE_CURRENT_BINARY_DIR}/outside/fourbar.yaml
                    -DCACHE=${CMAKE_CURRENT_BINARY_DIR}/model-cache -P ${CMAKE_CURRENT_SOURCE_DIR}/model_file_cache.cmake)
