@@ -60,3 +60,27 @@ run(${CMAKE_COMMAND} -S ${WORK}/sample -B ${WORK}/sample/build -DCMAKE_PREFIX_PA
 run(${CMAKE_COMMAND} --build ${WORK}/sample/build)
 run(${WORK}/sample/build/sample)
 message(STATUS "README sample: ${out}")
+
+# A downstream model with force elements through hybridyn_generate(): the
+# three force functions are generated and compiled into its library, and
+# the runtime sees them (the spring's Q at rest is non-zero, its power zero).
+file(MAKE_DIRECTORY ${WORK}/forces)
+file(COPY ${SRC}/models/fourbar_spring.yaml DESTINATION ${WORK}/forces)
+file(WRITE ${WORK}/forces/main.cpp [=[
+#include <cstdio>
+#include "fourbar_spring/model.hpp"
+#include "hybridyn/generated_terms.hpp"
+int main() {
+  hybridyn::Model m(hybridyn_fourbar_spring::model);
+  const Eigen::VectorXd q = m.reference_pose(), qd = Eigen::VectorXd::Zero(m.nq());
+  const Eigen::VectorXd Q = hybridyn::applied_forces(m, q, qd, 0.0);
+  std::printf("force elements %d, |Q| %.6g, damping power %.3g\n", m.generated().nforces, Q.norm(),
+              hybridyn::damping_power(m, q, qd));
+  return m.has_forces() && Q.norm() > 0 && hybridyn::damping_power(m, q, qd) == 0 ? 0 : 1;
+}
+]=])
+file(WRITE ${WORK}/forces/CMakeLists.txt "cmake_minimum_required(VERSION 3.18)\nproject(forces LANGUAGES CXX)\nfind_package(hybridyn REQUIRED)\nhybridyn_generate(TARGET spring_model MODEL fourbar_spring.yaml)\nadd_executable(forces main.cpp)\ntarget_link_libraries(forces PRIVATE spring_model)\n")
+run(${CMAKE_COMMAND} -S ${WORK}/forces -B ${WORK}/forces/build -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${WORK}/forces/build)
+run(${WORK}/forces/build/forces)
+message(STATUS "model with force elements: ${out}")
