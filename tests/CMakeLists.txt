@@ -124,6 +124,8 @@ hybridyn_cli_test(ERROR id_trajectory_missing_column "hybridyn: error: .*fivebar
   hybridyn id --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_trajectory.csv --out ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
 hybridyn_cli_test(OUTPUT fourbar_simulate "simulated fourbar from 0 s to 0\\.5 s: .*energy balance"
   hybridyn simulate --model fourbar --to 0.5 --csv ${CMAKE_CURRENT_BINARY_DIR}/fourbar_sim.csv)
+hybridyn_cli_test(OUTPUT fourbar_spring_info_json "\"force_elements\": \\[\n *\"spring\",\n *\"drive\",\n *\"tip_load\",\n *\"rocker_torque\"\n *\\]"
+  hybridyn info --model fourbar_spring --json)
 # With force elements: their work is in the balance, which must close to below 1e-7 J.
 hybridyn_cli_test(OUTPUT fourbar_spring_simulate
   "simulated fourbar_spring from 0 s to 0\\.5 s: .*energy balance \\|K \\+ U - E0 - W_in \\+ W_friction - W_forces\\| <= [0-9.]+e-(0[89]|1[0-9]) J"

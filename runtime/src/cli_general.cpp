@@ -95,6 +95,10 @@ void info(const Model& m, bool json) {
     j["reference_residual"] = residual;
     j["tool"] = tool_json(m, q);
     j["potential_energy"] = potential_energy(m, q);
+    if (m.has_forces()) {
+      j["force_elements"] = std::vector<std::string>(g.force_names, g.force_names + g.nforces);
+      j["spring_energy"] = spring_energy(m, q);
+    }
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
@@ -115,6 +119,11 @@ void info(const Model& m, bool json) {
   for (int i = 0; i < g.nq; ++i) std::printf(" %s=%.9g", g.coordinate_names[i], q[i]);
   std::printf("\n  there: |Gamma| = %.3g, K = %.6g J, U = %.6g J\n", residual, kinetic_energy(m, q, zero),
               potential_energy(m, q));
+  if (m.has_forces()) {
+    std::printf("  force elements:");
+    for (int k = 0; k < g.nforces; ++k) std::printf(" %s", g.force_names[k]);
+    std::printf(" (springs' energy there %.6g J)\n", spring_energy(m, q));
+  }
   auto pts = points(m, q);
   for (int k = 0; k < g.npoints; ++k)
     std::printf("  point %-12s (%10.3f, %10.3f, %10.3f) mm\n", g.point_names[k], 1e3 * pts(k, 0), 1e3 * pts(k, 1),
