@@ -20,6 +20,9 @@ struct Function {
   std::string name;   // C++ name, e.g. "mass_matrix"
   std::string doc;    // one paragraph: what, size, storage order, inputs used
   int rows = 0, cols = 1;  // out has rows*cols entries, row-major
+  // The force elements' functions take the time instead of qdd:
+  // (q, qd, t, p, out) (GeneratedForceFunction).
+  bool force_signature = false;
   std::vector<GiNaC::ex> outputs;
   double ops_before_cse = 0;  // expression tree written out without sharing
   double ops_after_cse = 0;   // the emitted single assignments
@@ -40,9 +43,9 @@ struct MobilityReport {
 // One rule of the model-file checks that must also hold for the parameter
 // values used at run time (the runtime evaluates it on parameter_checks' out).
 struct ParameterCheck {
-  enum class Kind { Mass, Inertia, Distance, RodLength, RodInertia, FrictionCoefficient };
+  enum class Kind { Mass, Inertia, Distance, RodLength, RodInertia, FrictionCoefficient, SpringCoefficients };
   Kind kind;
-  std::string subject;          // body, rod or constraint name; the rate of a friction entry
+  std::string subject;          // body, rod or constraint name; the rate of a friction entry; a spring element
   int offset = 0, size = 0;     // into parameter_checks' out
   std::vector<int> parameters;  // indices into p of the parameters the values depend on
 };

@@ -30,7 +30,9 @@ inline std::vector<ModelCase> model_cases() {
           {"pendulum", &models::pendulum(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/pendulum.yaml"},
           {"fivebar", &models::fivebar(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/fivebar.yaml"},
           {"delta", &models::delta(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/delta.yaml"},
-          {"stewart_ups", &models::stewart_ups(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/stewart_ups.yaml"}};
+          {"stewart_ups", &models::stewart_ups(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/stewart_ups.yaml"},
+          {"fourbar_spring", &models::fourbar_spring(),
+           std::string(HYBRIDYN_SOURCE_DIR) + "/models/fourbar_spring.yaml"}};
 }
 
 inline Eigen::VectorXd reference(const Model& m) {
@@ -84,7 +86,7 @@ inline ::testing::AssertionResult near(const Eigen::MatrixXd& a, const Eigen::Ma
 }
 
 // The constrained forward dynamics solved independently of the runtime: the
-// KKT system [M -J^T; J 0] [qdd; lambda] = [B u + Q_f - h - g; -Jdot qd]
+// KKT system [M -J^T; J 0] [qdd; lambda] = [B u + Q_f + Q_e(t) - h - g; -Jdot qd]
 // assembled from the generated terms and solved in extended precision (long
 // double, 64-bit mantissa) with full pivoting. relative_residual(x) is
 // |K x - rhs| / (|K| |x| + |rhs|) of a double solution x (infinity norms).
@@ -102,11 +104,12 @@ struct KktReference {
   }
 };
 inline KktReference kkt_reference(const Model& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                  const Eigen::VectorXd& u) {
+                                  const Eigen::VectorXd& u, double t = 0) {
   using LVector = Eigen::Matrix<long double, Eigen::Dynamic, 1>;
   const int nq = m.nq(), nc = m.nc();
   const RowMatrix M = mass_matrix(m, q), J = constraint_jacobian(m, q);
   Eigen::VectorXd f = friction_forces(m, q, qd) - velocity_product(m, q, qd) - gravity(m, q);
+  if (m.has_forces()) f += applied_forces(m, q, qd, t);
   for (int i = 0; i < m.nu(); ++i) f[m.generated().actuated_coordinates[i]] += u[i];
   const Eigen::VectorXd b = -constraint_bias(m, q, qd);
   KktReference r;

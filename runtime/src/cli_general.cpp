@@ -90,6 +90,10 @@ void info(const Model& m, bool json) {
     j["reference_residual"] = residual;
     j["tool"] = tool_json(m, q);
     j["potential_energy"] = potential_energy(m, q);
+    if (m.has_forces()) {
+      j["force_elements"] = std::vector<std::string>(g.force_names, g.force_names + g.nforces);
+      j["spring_energy"] = spring_energy(m, q);
+    }
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
@@ -110,6 +114,11 @@ void info(const Model& m, bool json) {
   for (int i = 0; i < g.nq; ++i) std::printf(" %s=%.9g", g.coordinate_names[i], q[i]);
   std::printf("\n  there: |Gamma| = %.3g, K = %.6g J, U = %.6g J\n", residual, kinetic_energy(m, q, zero),
               potential_energy(m, q));
+  if (m.has_forces()) {
+    std::printf("  force elements:");
+    for (int k = 0; k < g.nforces; ++k) std::printf(" %s", g.force_names[k]);
+    std::printf(" (springs' energy there %.6g J)\n", spring_energy(m, q));
+  }
   auto pts = points(m, q);
   for (int k = 0; k < g.npoints; ++k)
     std::printf("  point %-12s (%10.3f, %10.3f, %10.3f) mm\n", g.point_names[k], 1e3 * pts(k, 0), 1e3 * pts(k, 1),
@@ -173,12 +182,14 @@ void inverse_dynamics(const Model& m, const Eigen::VectorXd& q, const Eigen::Vec
     j["multipliers"] = named(g.constraint_names, r.multipliers);
     j["condition"] = std::isnan(r.condition) ? ordered_json(nullptr) : ordered_json(r.condition);
     j["friction"] = m.has_friction();
+    if (m.has_forces()) j["force_elements"] = true;
     if (!note.empty()) j["note"] = note;
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
   if (!note.empty()) std::printf("%s\n", note.c_str());
   if (m.has_friction()) std::printf("viscous friction of the model included\n");
+  if (m.has_forces()) std::printf("the model's %d force elements included (at t = 0)\n", g.nforces);
   print_named("efforts    ", g.effort_names, r.efforts);
   print_named("multipliers", g.constraint_names, r.multipliers);
   std::printf("condition number: %.4g\n", r.condition);
@@ -249,11 +260,13 @@ void simulate(const Model& m, const SimulateRequest& rq) {
   const double E0 = r.samples.front().kinetic + r.samples.front().potential;
   for (const auto& p : r.samples) {
     drift = std::max(drift, p.position_drift);
-    balance = std::max(balance, std::fabs(p.kinetic + p.potential - E0 - p.input_work + p.dissipated_work));
+    // W_forces: the force elements' work (springs, dampers, applied loads), zero without them.
+    balance = std::max(balance, std::fabs(p.kinetic + p.potential - E0 - p.input_work + p.dissipated_work - p.force_work));
   }
   std::printf("simulated %s from %g s to %g s: %d steps accepted, %d rejected; max constraint drift %.3g; energy "
-              "balance |K + U - E0 - W_in + W_friction| <= %.3g J (E0 = %.6g J)\n",
-              m.name().c_str(), rq.from, rq.to, r.accepted_steps, r.rejected_steps, drift, balance, E0);
+              "balance |K + U - E0 - W_in + W_friction%s| <= %.3g J (E0 = %.6g J)\n",
+              m.name().c_str(), rq.from, rq.to, r.accepted_steps, r.rejected_steps, drift,
+              m.has_forces() ? " - W_forces" : "", balance, E0);
   if (rq.csv.empty()) return;
   std::ofstream f(rq.csv);
   if (!f) throw std::runtime_error("cannot write " + rq.csv);

@@ -23,7 +23,8 @@ class Model {
   // for an unknown name or a non-finite value, and for a value that breaks one
   // of the model file's rules (a mass or rod inertia < 0; an inertia tensor
   // not symmetric, not positive semi-definite or against the triangle
-  // inequality; a distance or rod length <= 0; a friction coefficient < 0) or
+  // inequality; a distance or rod length <= 0; a friction coefficient, or a
+  // spring's stiffness, rest length or damping, < 0) or
   // a geometry that does not assemble (see reference_pose()); the message
   // names the parameter, the body, rod, constraint or friction entry, and the rule.
   Model with_parameter(std::string_view name, double value) const;
@@ -54,6 +55,9 @@ class Model {
   // Whether any friction coefficient is non-zero (then friction forces are
   // evaluated; otherwise they are known to vanish and skipped).
   bool has_friction() const { return has_friction_; }
+  // Whether the model file has force elements (forces:); without them their
+  // generalized forces, energy and power are zero and not evaluated.
+  bool has_forces() const { return g_->nforces > 0 && g_->applied_forces != nullptr; }
   double parameter(std::string_view name) const;
 
   // Index lookups; each throws std::invalid_argument listing the known names.
