@@ -130,7 +130,7 @@ hybridyn_cli_test(OUTPUT fourbar_spring_info_json "\"force_elements\": \\[\n *\"
 hybridyn_cli_test(OUTPUT fourbar_spring_simulate
   "simulated fourbar_spring from 0 s to 0\\.5 s: .*energy balance \\|K \\+ U - E0 - W_in \\+ W_friction - W_forces\\| <= [0-9.]+e-(0[89]|1[0-9]) J"
   hybridyn simulate --model fourbar_spring --to 0.5 --csv ${CMAKE_CURRENT_BINARY_DIR}/fourbar_spring_sim.csv)
-foreach(m fourbar fivebar delta stewart_ups puma560 pendulum fourbar_spring)
+foreach(m fourbar fivebar delta stewart_ups puma560 pendulum fourbar_spring spring_mass)
   add_test(NAME cli.any_model.${m}
            COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DMODEL=${m} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/any-${m}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_any_model.cmake)

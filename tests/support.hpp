@@ -32,7 +32,8 @@ inline std::vector<ModelCase> model_cases() {
           {"delta", &models::delta(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/delta.yaml"},
           {"stewart_ups", &models::stewart_ups(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/stewart_ups.yaml"},
           {"fourbar_spring", &models::fourbar_spring(),
-           std::string(HYBRIDYN_SOURCE_DIR) + "/models/fourbar_spring.yaml"}};
+           std::string(HYBRIDYN_SOURCE_DIR) + "/models/fourbar_spring.yaml"},
+          {"spring_mass", &models::spring_mass(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/spring_mass.yaml"}};
 }
 
 inline Eigen::VectorXd reference(const Model& m) {

@@ -46,7 +46,7 @@ Eigen::Matrix3d rotation(const Model& m, const Eigen::VectorXd& q, const char* f
 TEST(ForceElements, ModelsWithoutForceElementsHaveNone) {
   for (const auto& c : model_cases()) {
     const Model m(*c.generated);
-    if (c.name == "fourbar_spring") continue;
+    if (c.name == "fourbar_spring" || c.name == "spring_mass") continue;
     EXPECT_FALSE(m.has_forces()) << c.name;
     EXPECT_EQ(m.generated().nforces, 0) << c.name;
     EXPECT_EQ(m.generated().applied_forces, nullptr) << c.name;
@@ -253,6 +253,31 @@ TEST(ForceElements, InverseDynamicsThroughForwardDynamicsGivesBackTheAcceleratio
   off.forces = false;
   EXPECT_GT(std::fabs(inverse_dynamics(m, q, qd, fd.qdd, off).efforts[0] - u0[0]), 0.1);
   std::printf("inverse -> forward dynamics with force elements: largest qdd difference %.3g rad/s^2\n", worst);
+}
+
+// The damped harmonic oscillator (models/spring_mass.yaml): m x'' + c x' +
+// k (x - l0) = 0 from x(0) = l0 + a, x'(0) = 0, against its closed form
+// x - l0 = a e^(-zeta w0 t) (cos wd t + zeta w0 / wd sin wd t).
+TEST(ForceElements, MassOnASpringDamperFollowsTheClosedFormDampedOscillation) {
+  const Model m(models::spring_mass());
+  const double mass = m.parameter("m"), k = m.parameter("k"), l0 = m.parameter("l0"), c = m.parameter("c");
+  const double w0 = std::sqrt(k / mass), zeta = c / (2 * mass * w0), wd = w0 * std::sqrt(1 - zeta * zeta);
+  const double a = 0.1;
+  ForwardDynamicsOptions o;
+  o.absolute_tolerance = o.relative_tolerance = 1e-12;
+  o.output_step = 0.05;
+  const SimulationResult r = simulate(m, Eigen::VectorXd::Constant(1, l0 + a), Eigen::VectorXd::Zero(1), 3.0, no_effort, o);
+  double worst = 0;
+  for (const auto& s : r.samples) {
+    const double decay = a * std::exp(-zeta * w0 * s.t);
+    const double x = l0 + decay * (std::cos(wd * s.t) + zeta * w0 / wd * std::sin(wd * s.t));
+    const double v = -decay * (w0 * w0 / wd) * std::sin(wd * s.t);
+    EXPECT_NEAR(s.q[0], x, 1e-9) << "t = " << s.t;
+    EXPECT_NEAR(s.qd[0], v, 1e-8) << "t = " << s.t;
+    worst = std::max(worst, std::fabs(s.q[0] - x));
+  }
+  EXPECT_NEAR(r.samples.back().t, 3.0, 1e-12);
+  std::printf("mass on a spring-damper, 3 s (zeta = %.3f): largest |x - closed form| %.3g m\n", zeta, worst);
 }
 
 }  // namespace

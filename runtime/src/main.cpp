@@ -43,6 +43,7 @@ const std::vector<Shipped>& shipped_models() {
       {"puma560", hybridyn::models::puma560},
       {"pendulum", hybridyn::models::pendulum},
       {"fourbar_spring", hybridyn::models::fourbar_spring},
+      {"spring_mass", hybridyn::models::spring_mass},
   };
   return all;
 }

@@ -6,6 +6,7 @@
 #include "fivebar/model.hpp"
 #include "fourbar/model.hpp"
 #include "fourbar_spring/model.hpp"
+#include "spring_mass/model.hpp"
 #include "pendulum/model.hpp"
 #include "puma560/model.hpp"
 #include "stewart_ups/model.hpp"
@@ -20,4 +21,5 @@ const GeneratedModel& fivebar() { return hybridyn_fivebar::model; }
 const GeneratedModel& delta() { return hybridyn_delta::model; }
 const GeneratedModel& stewart_ups() { return hybridyn_stewart_ups::model; }
 const GeneratedModel& fourbar_spring() { return hybridyn_fourbar_spring::model; }
+const GeneratedModel& spring_mass() { return hybridyn_spring_mass::model; }
 }  // namespace hybridyn::models

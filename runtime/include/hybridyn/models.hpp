@@ -25,5 +25,7 @@ const GeneratedModel& stewart_ups();
 // A planar four-bar with a spring-damper to the ground, a crank torque, a coupler
 // force and a rocker torque as force elements (models/fourbar_spring.yaml).
 const GeneratedModel& fourbar_spring();
+// A mass on a linear spring-damper, the damped harmonic oscillator (models/spring_mass.yaml).
+const GeneratedModel& spring_mass();
 
 }  // namespace hybridyn::models

@@ -1,0 +1,29 @@
+// Generated from spring_mass.yaml (sha256 9a4bb1c502c3d2234723688d641c69792d0ebb19fa3b2840668eac16d1b8f51f) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// frames: Frame poses in world, nframes x 12: out[12*k + 3*i + j] = R_ij (i, j < 3, row-major), out[12*k + 9 + i] = origin_i. Reads q only (qd, qdd may be null).
+// 0 operations after CSE (0 written out without sharing), 0 temporaries.
+#include "model.hpp"
+
+#include <cmath>
+
+namespace hybridyn_spring_mass {
+
+void frames(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  (void)p;
+  out[0] = 1.0;
+  out[1] = 0.0;
+  out[2] = 0.0;
+  out[3] = 0.0;
+  out[4] = 1.0;
+  out[5] = 0.0;
+  out[6] = 0.0;
+  out[7] = 0.0;
+  out[8] = 1.0;
+  out[9] = q[0];
+  out[10] = 0.0;
+  out[11] = 0.0;
+}
+
+}  // namespace hybridyn_spring_mass
