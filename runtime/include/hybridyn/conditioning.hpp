@@ -23,6 +23,8 @@
 #include <Eigen/Core>
 #include <Eigen/SVD>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -75,10 +77,18 @@ int numerical_rank(const Matrix& A, double margin = kRankMargin) {
 // one step of mixed-precision iterative refinement (the error then falls from
 // about kappa * 1e-16 towards rounding level).
 inline double inverse_power_of_two(double v) {
+  // From the bits (IEEE 754 binary64), not frexp/ldexp: this runs a dozen
+  // times per sample. v = 1.f 2^(E - 1023) -> 2^(1023 - E) for normal v.
   if (!(v > 0) || !std::isfinite(v)) return 1.0;
-  int e = 0;
-  std::frexp(v, &e);  // v = f 2^e, 0.5 <= f < 1
-  return std::ldexp(1.0, 1 - e);
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  const int biased = static_cast<int>((bits >> 52) & 0x7ff);
+  const int e = 2046 - biased;  // biased exponent of 2^(1023 - E)
+  if (biased == 0 || e <= 0 || e >= 2047) return 1.0;  // subnormal or out of range: leave unscaled
+  const std::uint64_t out = static_cast<std::uint64_t>(e) << 52;
+  double r = 0;
+  std::memcpy(&r, &out, sizeof r);
+  return r;
 }
 template <class Matrix, class X, class B, class R>
 void extended_residual(const Matrix& A, const X& x, const B& b, R& r) {
