@@ -34,7 +34,7 @@ add_compile_options(-Wall -Wextra)
 include(GNUInstallDirs)
 
 # Models shipped with the project; each has models/<name>.yaml and generated/<name>/.
-set(HYBRIDYN_MODELS 3prs_rrp 3prs_rrp_extended fourbar puma560 pendulum fivebar delta stewart_ups fourbar_spring spring_mass)
+set(HYBRIDYN_MODELS 3prs_rrp 3prs_rrp_extended fourbar puma560 pendulum fivebar delta stewart_ups stewart_distances fourbar_spring spring_mass)
 set(HYBRIDYN_GENERATED_FUNCTIONS
     constraints constraint_jacobian constraint_bias mass_matrix velocity_product gravity
     inverse_dynamics kinetic_energy potential_energy points frames derived derived_rates

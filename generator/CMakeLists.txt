@@ -1,6 +1,6 @@
 # The generator: GiNaC (computer algebra), yaml-cpp (model files), Eigen (the
 # numeric mobility check), OpenSSL (the model hash in every generated file).
-add_library(hybridyn_genlib STATIC model.cpp tape.cpp derive.cpp emit.cpp)
+add_library(hybridyn_genlib STATIC model.cpp expression.cpp tape.cpp derive.cpp emit.cpp)
 target_include_directories(hybridyn_genlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hybridyn_genlib PUBLIC PkgConfig::GINAC yaml-cpp Eigen3::Eigen OpenSSL::Crypto)
 

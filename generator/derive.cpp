@@ -1,4 +1,5 @@
 #include "derive.hpp"
+#include "expression.hpp"
 
 #include <Eigen/Dense>
 
@@ -21,22 +22,6 @@ struct FrameState {
   V3 p;                   // origin in world
   std::vector<V3> Jb;     // angular-velocity Jacobian columns, expressed in this frame
 };
-
-const std::set<std::string>& supported_functions() {
-  static const std::set<std::string> s = {"sin", "cos", "tan", "atan2", "atan", "asin", "acos", "exp", "log", "abs"};
-  return s;
-}
-
-void check_functions(const ex& e, const Expr& src) {
-  if (is_a<function>(e)) {
-    const std::string n = ex_to<function>(e).get_name();
-    if (!supported_functions().count(n))
-      throw ModelError(src.where, "expression '" + src.text + "' uses the function '" + n +
-                                      "', which the generator does not emit (use sin, cos, tan, atan2, atan, asin, "
-                                      "acos, exp, log, abs, sqrt)");
-  }
-  for (std::size_t i = 0; i < e.nops(); ++i) check_functions(e.op(i), src);
-}
 
 std::string fmt(double v) {
   std::ostringstream os;
@@ -79,53 +64,14 @@ class Deriver {
   int nq() const { return nq_; }
   const std::vector<double>& pvals() const { return pvals_; }
 
-  // Exponents must be small whole numbers: GiNaC evaluates numeric powers
-  // exactly, and 9^9^9 would not finish.
-  static void check_exponents(const Expr& src) {
-    const std::string& t = src.text;
-    if (t.size() > 2000)
-      throw ModelError(src.where, "expression longer than 2000 characters (" + std::to_string(t.size()) + ")");
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      if (t[i] != '^') continue;
-      std::size_t j = i + 1;
-      while (j < t.size() && (t[j] == ' ' || t[j] == '(')) ++j;
-      if (j < t.size() && (t[j] == '-' || t[j] == '+')) ++j;
-      std::size_t k = j;
-      while (k < t.size() && std::isdigit(static_cast<unsigned char>(t[k]))) ++k;
-      bool ok = k > j && k - j <= 2 && std::stoi(t.substr(j, k - j)) <= 64;
-      std::size_t r = k;
-      while (r < t.size() && (t[r] == ' ' || t[r] == ')')) ++r;
-      if (ok && r < t.size() && (t[r] == '^' || t[r] == '.' || t[r] == 'e' || t[r] == 'E')) ok = false;
-      if (!ok)
-        throw ModelError(src.where, "in '" + t + "': an exponent must be a whole number from -64 to 64 "
-                                    "(write sqrt(x) for a square root)");
-    }
-  }
-  static void check_numbers(const ex& e, const Expr& src) {
-    if (is_a<numeric>(e)) {
-      const numeric& n = ex_to<numeric>(e);
-      const double v = n.is_real() ? n.to_double() : NAN;
-      if (!std::isfinite(v)) throw ModelError(src.where, "in '" + src.text + "': a number out of range");
-    }
-    for (std::size_t i = 0; i < e.nops(); ++i) check_numbers(e.op(i), src);
-  }
-
   // force: an expression of a force element, which may also use the rates
   // <coordinate>_dot and the time t.
   ex parse(const Expr& src, bool force = false) {
-    check_exponents(src);
-    ex e;
-    try {
-      parser reader(force ? force_syms_ : syms_, true);
-      e = reader(src.text);
-    } catch (const parse_error& err) {
-      throw ModelError(src.where, "cannot read the expression '" + src.text + "': " + err.what() +
-                                      (force ? " (expected arithmetic over parameters, coordinates, derived angles, "
-                                               "rates <coordinate>_dot, the time t and pi)"
-                                             : " (expected arithmetic over parameters, coordinates, derived angles and pi)"));
-    } catch (const std::exception& err) {
-      throw ModelError(src.where, "cannot read the expression '" + src.text + "': " + err.what());
-    }
+    check_expression_text(src);
+    ex e = read_expression(force ? force_syms_ : syms_, src,
+                           force ? " (expected arithmetic over parameters, coordinates, derived angles, "
+                                   "rates <coordinate>_dot, the time t and pi)"
+                                 : " (expected arithmetic over parameters, coordinates, derived angles and pi)");
     check_functions(e, src);
     check_numbers(e, src);
     for (std::size_t i = 0; i < placeholders_.size(); ++i)
@@ -518,9 +464,15 @@ class Deriver {
       switch (k.kind) {
         case Constraint::Kind::Distance: {
           V3 a = point(k.a, k.where), b = point(k.b, k.where);
-          ex L = parse_constant(k.value, "the distance of constraint '" + k.name + "'");
-          if (!(value(L) > 0)) throw ModelError(k.value.where, "expected a positive distance, got " + fmt(value(L)));
-          add_check(ParameterCheck::Kind::Distance, k.name, {L});
+          ex L = parse(k.value);
+          if (tape_->deps(L).any()) {
+            // A variable length (a prismatic leg between two joints): positive
+            // at the reference pose, checked with the mobility.
+            variable_distances_.push_back({static_cast<int>(g.size()), L, k.name, k.value.where});
+          } else {
+            if (!(value(L) > 0)) throw ModelError(k.value.where, "expected a positive distance, got " + fmt(value(L)));
+            add_check(ParameterCheck::Kind::Distance, k.name, {L});
+          }
           ex s = 0;
           for (int i = 0; i < 3; ++i) s += pow(tape_->intern(b[i] - a[i]), 2);
           // (|AB|^2 - L^2) / (2 L): no square root, and J rows are unit directions.
@@ -603,6 +555,13 @@ class Deriver {
       throw ModelError(m_.mobility.where, "the reference pose cannot be brought onto the constraints (|Gamma| = " +
                                               fmt(r.residual) + " after Gauss-Newton, reached " + pose.str() +
                                               "); give reference values near an assembled pose");
+    for (const VariableDistance& v : variable_distances_) {
+      auto tv = tape_->evaluate(q, z, z, pvals_);
+      const double L = tape_->eval(v.length, tv, q, z, z, pvals_);
+      if (!(L > 0))
+        throw ModelError(v.where, "the length of distance constraint '" + v.name + "' is " + fmt(L) +
+                                      " at the reference pose (" + pose.str() + "); expected a positive length");
+    }
     if (r.jacobian_rank != nc)
       throw ModelError(m_.mobility.where,
                        "the " + std::to_string(nc) + " constraint equations are not independent at the reference pose "
@@ -832,6 +791,14 @@ class Deriver {
   const Model& m_;
   Options o_;
   std::shared_ptr<Tape> tape_;
+  // Distance constraints whose length depends on the coordinates.
+  struct VariableDistance {
+    int row;
+    ex length;
+    std::string name;
+    Location where;
+  };
+  std::vector<VariableDistance> variable_distances_;
   int nq_ = 0;
   std::vector<double> pvals_;
   symtab syms_, force_syms_;

@@ -1,4 +1,5 @@
 #include "model.hpp"
+#include "expression.hpp"
 
 #include <openssl/evp.h>
 #include <yaml-cpp/yaml.h>
@@ -229,6 +230,26 @@ Expr expr(const YAML::Node& n, const Ctx& c) {
   return e;
 }
 
+// A number, or an expression of numbers, pi and the names in `known`
+// (-15*pi/180, 2*r1), evaluated now: parameter values and reference values.
+double constant(const YAML::Node& n, const Ctx& c, const std::map<std::string, double>& known,
+                const std::string& what) {
+  const std::string s = scalar(n, c);
+  bool plain = false;
+  try {
+    std::size_t used = 0;
+    (void)std::stod(s, &used);
+    plain = used == s.size();
+  } catch (const std::exception&) {
+  }
+  std::string lower;
+  for (char ch : s) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  for (const char* bad : {".nan", ".inf", "-.inf", "+.inf"})
+    if (lower == bad) plain = true;
+  if (plain) return number(n, c);  // its messages for nan and inf
+  return evaluate_constant(expr(n, c), known, what);
+}
+
 void vec3(const YAML::Node& n, const Ctx& c, Expr out[3]) {
   if (!n.IsSequence() || n.size() != 3)
     fail(n, c, "expected a list of 3 expressions [x, y, z], got " +
@@ -380,16 +401,18 @@ Model parse_model(const std::string& text, const std::string& file) {
     const YAML::Node ps = root["parameters"];
     Ctx cp = child(c, "parameters");
     if (!ps.IsMap()) fail(ps, cp, "expected a mapping of parameter names, got " + node_kind(ps));
+    // Values may be expressions of the parameters above them.
+    std::map<std::string, double> known;
     for (const auto& kv : ps) {
       Parameter p;
       p.name = name_of(kv.first, cp);
       Ctx ck = child(cp, p.name);
       claim(p.name, kv.first, ck);
       if (kv.second.IsScalar()) {
-        p.value = number(kv.second, ck);
+        p.value = constant(kv.second, ck, known, "a parameter value");
       } else {
         require_map(kv.second, ck, {"value", "unit", "source", "assumption", "range"}, {"value"});
-        p.value = number(kv.second["value"], child(ck, "value"));
+        p.value = constant(kv.second["value"], child(ck, "value"), known, "a parameter value");
         if (kv.second["range"]) read_range(kv.second["range"], child(ck, "range"), p);
         if (kv.second["unit"]) p.unit = scalar(kv.second["unit"], child(ck, "unit"));
         if (kv.second["source"]) p.source = scalar(kv.second["source"], child(ck, "source"));
@@ -398,18 +421,21 @@ Model parse_model(const std::string& text, const std::string& file) {
       p.where = loc(kv.first, ck);
       if (!p.range.empty() && !in_range(p, p.value))
         fail(kv.second, ck, "the value " + fmt_number(p.value) + " is outside the parameter's range " + p.range);
+      known[p.name] = p.value;
       m.parameters.push_back(p);
     }
   }
 
-  // coordinates
+  // coordinates; reference values may be expressions of the parameters
+  std::map<std::string, double> parameter_values;
+  for (const Parameter& p : m.parameters) parameter_values[p.name] = p.value;
   each(root["coordinates"], child(c, "coordinates"), [&](const YAML::Node& n, const Ctx& cc) {
     require_map(n, cc, {"name", "unit", "reference", "actuated", "note"}, {"name", "reference"});
     Coordinate q;
     q.name = name_of(n["name"], child(cc, "name"));
     claim(q.name, n["name"], child(cc, "name"));
     if (n["unit"]) q.unit = scalar(n["unit"], child(cc, "unit"));
-    q.reference = number(n["reference"], child(cc, "reference"));
+    q.reference = constant(n["reference"], child(cc, "reference"), parameter_values, "a reference value");
     if (n["actuated"]) {
       const YAML::Node a = n["actuated"];
       Ctx ca = child(cc, "actuated");

@@ -228,14 +228,15 @@ double Tape::eval(const ex& e, const std::vector<double>& tv, const std::vector<
     }
   }
   auto arg = [&](std::size_t i) { return eval(e.op(i), tv, q, qd, qdd, p, t); };
-  if (is_a<add>(e)) {
-    double s = 0;
-    for (std::size_t i = 0; i < e.nops(); ++i) s += arg(i);
-    return s;
-  }
-  if (is_a<mul>(e)) {
-    double s = 1;
-    for (std::size_t i = 0; i < e.nops(); ++i) s *= arg(i);
+  if (is_a<add>(e) || is_a<mul>(e)) {
+    // GiNaC's order of the terms varies from run to run; summing (multiplying)
+    // the values in sorted order makes the result, and so the reference pose
+    // written into model.hpp, the same in every run.
+    std::vector<double> v(e.nops());
+    for (std::size_t i = 0; i < e.nops(); ++i) v[i] = arg(i);
+    std::sort(v.begin(), v.end());
+    double s = is_a<add>(e) ? 0.0 : 1.0;
+    for (double x : v) s = is_a<add>(e) ? s + x : s * x;
     return s;
   }
   if (is_a<power>(e)) return std::pow(arg(0), arg(1));

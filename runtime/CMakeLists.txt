@@ -27,7 +27,7 @@ target_link_libraries(hybridyn_models PUBLIC hybridyn_runtime
   hybridyn_model_3prs_rrp hybridyn_model_3prs_rrp_extended hybridyn_model_fourbar
   hybridyn_model_puma560 hybridyn_model_pendulum hybridyn_model_fivebar hybridyn_model_delta
   hybridyn_model_stewart_ups hybridyn_model_fourbar_spring
-  hybridyn_model_spring_mass)
+  hybridyn_model_spring_mass hybridyn_model_stewart_distances)
 
 # What only the paper's 3PRS-RRP family needs, built on the general runtime:
 # its leg structure, the degree-16 resultant of all assembly modes, the leg

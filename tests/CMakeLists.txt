@@ -137,7 +137,12 @@ hybridyn_cli_test(OUTPUT fourbar_spring_info_json "\"force_elements\": \\[\n *\"
 hybridyn_cli_test(OUTPUT fourbar_spring_simulate
   "simulated fourbar_spring from 0 s to 0\\.5 s: .*energy balance \\|K \\+ U - E0 - W_in \\+ W_friction - W_forces\\| <= [0-9.]+e-(0[89]|1[0-9]) J"
   hybridyn simulate --model fourbar_spring --to 0.5 --csv ${CMAKE_CURRENT_BINARY_DIR}/fourbar_spring_sim.csv)
-foreach(m fourbar fivebar delta stewart_ups puma560 pendulum fourbar_spring spring_mass)
+# --time with --state: the t the force elements see (the drive Ta sin(w t)).
+hybridyn_cli_test(OUTPUT fourbar_spring_id_time
+  "the model's 4 force elements included \\(at t = 0\\.3 s\\)"
+  hybridyn id --model fourbar_spring --set Ta=0.3 --time 0.3
+  --state 1.5646842925791393,-1.2852224891004762,1.3845585424379894,0,0,0,0,0,0)
+foreach(m fourbar fivebar delta stewart_ups stewart_distances puma560 pendulum fourbar_spring spring_mass)
   add_test(NAME cli.any_model.${m}
            COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DMODEL=${m} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/any-${m}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_any_model.cmake)
@@ -222,6 +227,9 @@ hybridyn_cli_test(ERROR semicolon_argument "unknown parameter 'a;b'" hybridyn in
 if(HYBRIDYN_HAVE_GENERATOR)
   hybridyn_cli_test(ERROR gen_missing_file "hybridyn-gen: error: /nonexistent.yaml: cannot open the model file for reading"
     hybridyn-gen /nonexistent.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/gen-none)
+  add_test(NAME gen_check_stale_force_files
+           COMMAND ${CMAKE_COMMAND} -DGEN=$<TARGET_FILE:hybridyn-gen> -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gen-stale
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/gen_check_stale.cmake)
   add_test(NAME gen_no_partial_output
            COMMAND ${CMAKE_COMMAND} -DGEN=$<TARGET_FILE:hybridyn-gen> -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gen-partial
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/gen_no_partial_output.cmake)

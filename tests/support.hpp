@@ -31,6 +31,8 @@ inline std::vector<ModelCase> model_cases() {
           {"fivebar", &models::fivebar(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/fivebar.yaml"},
           {"delta", &models::delta(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/delta.yaml"},
           {"stewart_ups", &models::stewart_ups(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/stewart_ups.yaml"},
+          {"stewart_distances", &models::stewart_distances(),
+           std::string(HYBRIDYN_SOURCE_DIR) + "/models/stewart_distances.yaml"},
           {"fourbar_spring", &models::fourbar_spring(),
            std::string(HYBRIDYN_SOURCE_DIR) + "/models/fourbar_spring.yaml"},
           {"spring_mass", &models::spring_mass(), std::string(HYBRIDYN_SOURCE_DIR) + "/models/spring_mass.yaml"}};

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "hybridyn/assembly.hpp"
 #include "hybridyn/forward_dynamics.hpp"
 #include "hybridyn/inverse_dynamics.hpp"
 #include "support.hpp"
@@ -164,6 +165,25 @@ TEST(ForceElements, GeneralizedForceIsAFunctionOfTime) {
     Eigen::VectorXd expected = Eigen::VectorXd::Zero(m.nq());
     expected[m.coordinate_index("theta1")] = 0.5 + 0.2 * std::sin(2.0 * t);
     EXPECT_TRUE(near(applied_forces(m, q, qd, t), expected, 1e-15)) << "t = " << t;
+  }
+}
+
+// Inverse dynamics sees the time too: the drive acts on the actuated theta1
+// itself, so the motor's effort changes by exactly -(Ta sin(w t) - Ta sin(0))
+// and the multipliers not at all.
+TEST(ForceElements, InverseDynamicsSeesTheTimeOfTheForceElements) {
+  const Model m = Model(models::fourbar_spring()).with_parameter("Ta", 0.3);
+  const Eigen::VectorXd q = m.reference_pose(), qd = consistent_rates(m, q, rates(m, 2));
+  const Eigen::VectorXd qdd = consistent_accelerations(m, q, qd, Eigen::VectorXd::Zero(m.nq()));
+  InverseDynamicsOptions o;
+  const InverseDynamicsResult r0 = inverse_dynamics(m, q, qd, qdd, o);
+  const double Ta = m.parameter("Ta"), w = m.parameter("w");
+  for (double t : {0.4, 1.3}) {
+    o.time = t;
+    const InverseDynamicsResult r = inverse_dynamics(m, q, qd, qdd, o);
+    EXPECT_NEAR(r.efforts[0] - r0.efforts[0], -Ta * std::sin(w * t), 1e-12 * (1 + std::abs(r0.efforts[0])))
+        << "t = " << t;
+    EXPECT_TRUE(near(r.multipliers, r0.multipliers, 1e-12)) << "t = " << t;
   }
 }
 

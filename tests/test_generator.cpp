@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -45,6 +46,27 @@ TEST(Generator, RefusesAModelWhoseMobilityDisagreesWithGruebler) {
   EXPECT_NE(e.find("Gruebler"), std::string::npos) << e;
 }
 
+// Parameter and reference values may be expressions, evaluated when the file is
+// read; the file's other values are unchanged by it.
+TEST(Generator, ParameterAndReferenceValuesMayBeExpressions) {
+  std::string text = replace(fourbar_text(), "l3: {value: 0.2,", "l3: {value: \"2*l1\",");
+  text = replace(text, "m2: {value: 1.0, ", "m2: {value: \"-15*pi/180 + 15*pi/180 + m1*2\", ");
+  text = replace(text, "reference: 1.5708,", "reference: \"pi/2\",");
+  text = replace(text, "  c:  {value: 0,", "  c:  {value: \"sqrt(l0^2 + l1^2)\",");
+  const Model m = parse_model(text, "expressions.yaml");
+  const Model original = parse_model(fourbar_text(), "fourbar.yaml");
+  ASSERT_EQ(m.parameters.size(), original.parameters.size());
+  for (std::size_t i = 0; i < m.parameters.size(); ++i) {
+    const std::string& n = m.parameters[i].name;
+    const double want = n == "c" ? std::hypot(0.3, 0.1) : original.parameters[i].value;
+    EXPECT_NEAR(m.parameters[i].value, want, 1e-16 * std::abs(want)) << n;
+  }
+  EXPECT_NEAR(m.coordinates[0].reference, M_PI / 2, 1e-16);
+  // The whole pipeline accepts it.
+  Derivation d = derive(m, Options{});
+  EXPECT_FALSE(emit(d).empty());
+}
+
 TEST(Generator, RefusesRedundantConstraints) {
   std::ifstream in(std::string(HYBRIDYN_SOURCE_DIR) + "/models/3prs_rrp.yaml");
   std::ostringstream ss;
@@ -69,7 +91,7 @@ TEST(Generator, ErrorsNameTheFileLineKeyAndWhatWasExpected) {
       {"frame: rocker, at:", "frame: rocket, at:", "unknown frame 'rocket'"},
       {"joints: {R: 4}", "joints: {R: four}", "expected a number, got 'four'"},
       {"mass: m3,", "mass: [m3],", "expected a scalar, got a list"},
-      {"l2: {value: 0.35,", "l2: {value: 0.35 0.4,", "expected a number"},
+      {"l2: {value: 0.35,", "l2: {value: 0.35 0.4,", "expected a number, or an expression"},
       {"dh: {alpha: 0, a: l1, theta: theta2, d: 0}", "dh: {alpha: 0, a: l1, theta: theta2}", "missing required key 'd'"},
       {"mass: m2,", "mass: m2 + theta1,", "must not depend on the coordinates"},
       {"mass: m2,", "mass: sinh(m2),", "uses the function 'sinh', which the generator does not emit"},
@@ -87,6 +109,19 @@ TEST(Generator, ErrorsNameTheFileLineKeyAndWhatWasExpected) {
       {"l1: {value: 0.1, range: \"(0, inf)\"", "l1: {value: 0.1, range: \"0 to 1\"", "expected an interval"},
       {"l3: {value: 0.2, range: \"(0, inf)\"", "l3: {value: 0.2, range: \"(1, 0)\"", "the range '(1, 0)' is empty"},
       {"l3: {value: 0.2, range: \"(0, inf)\"", "l3: {value: 0.2, range: \"(0, x)\"", "expected a number, -inf or inf as a bound"},
+      // Parameter values as expressions of numbers, pi and earlier parameters.
+      {"l1: {value: 0.1,", "l1: {value: \"2*nosuch\",", "cannot read the expression '2*nosuch'"},
+      {"l1: {value: 0.1,", "l1: {value: \"2*l3\",", "the parameters above it"},
+      {"l1: {value: 0.1,", "l1: {value: \"sinh(1)\",", "uses the function 'sinh', which the generator does not emit"},
+      {"l1: {value: 0.1,", "l1: {value: \"log(-1)\",", "'log(-1)' is not a finite real number"},
+      {"l1: {value: 0.1,", "l1: {value: \"1/0\",", "cannot read the expression '1/0'"},
+      {"l1: {value: 0.1,", "l1: {value: \"9^9^9\",", "an exponent must be a whole number"},
+      {"l1: {value: 0.1,", "l1: {value: \"pi/50 - 1\",", "outside the parameter's range (0, inf)"},
+      {"reference: 1.40}", "reference: \"l1 + theta1\"}", "cannot read the expression 'l1 + theta1'"},
+      // A distance whose value depends on the coordinates must be positive at the reference pose.
+      {"{name: loop, coincident: {points: [coupler_end, rocker_end], components: [x, y]}}",
+       "{name: loop, distance: {between: [coupler_end, rocker_end], value: \"theta1 - 10\"}}",
+       "the length of distance constraint 'loop' is -"},
   };
   for (const auto& c : cases) {
     std::string e = error_of(replace(fourbar_text(), c.from, c.to));

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "hybridyn/inverse_dynamics.hpp"
+#include "hybridyn/models.hpp"
 #include "support.hpp"
 
 namespace hybridyn::test {
@@ -302,6 +303,52 @@ TEST_F(Stewart6Ups, ReferencePoseIsTheHomePose) {
   home << 0, 0, 2.0, 0, 0, 0;
   EXPECT_TRUE(near(q0, ik(s, home), 1e-10));
   for (int k = 1; k < 6; ++k) EXPECT_NEAR(q0[8 + 3 * k], q0[8], 1e-12);
+}
+
+// models/stewart_distances.yaml is the same machine with massless legs, each
+// leg one distance constraint |A_k P_k| = l_k on the platform pose: 12
+// coordinates and 6 constraints instead of 24 and 18. At the same platform
+// motion it must need the same forces as the explicit U-P chains with
+// m_cyl = m_pis = 0, and both the forces by virtual power.
+TEST_F(Stewart6Ups, VariableLengthDistancesGiveTheForcesOfTheExplicitChains) {
+  const Model chains = full.with_parameter("m_cyl", 0).with_parameter("m_pis", 0);
+  const Model legs{models::stewart_distances()};
+  ASSERT_EQ(legs.nq(), 12);
+  ASSERT_EQ(legs.nc(), 6);
+  ASSERT_EQ(legs.nu(), 6);
+  // Its parameters are written as expressions (10*pi/180, pi r_t^2 t_top rho);
+  // they evaluate to the numbers stewart_ups.yaml gives.
+  for (const char* p : {"r_b", "r_t", "alpha_b", "alpha_t", "t_top", "m_top", "g"})
+    EXPECT_NEAR(legs.parameter(p), full.parameter(p), 1e-14 * std::abs(full.parameter(p))) << p;
+  const Stewart s(chains);
+  double worst = 0, worst_vp = 0;
+  for (double t : {0.0, 0.9, 2.3, 4.1}) {
+    const State st = state(s, path, t);
+    Eigen::VectorXd q(12), qd(12), qdd(12);
+    q.head<6>() = st.q.head<6>();
+    qd.head<6>() = st.qd.head<6>();
+    qdd.head<6>() = st.qdd.head<6>();
+    for (int k = 0; k < 6; ++k) {
+      ASSERT_EQ(legs.coordinate_index("l" + std::to_string(k + 1)), 6 + k);
+      q[6 + k] = st.q[8 + 3 * k];
+      qd[6 + k] = st.qd[8 + 3 * k];
+      qdd[6 + k] = st.qdd[8 + 3 * k];
+    }
+    EXPECT_LT(constraints(legs, q).cwiseAbs().maxCoeff(), 1e-14) << "t = " << t;
+    const Eigen::VectorXd got = inverse_dynamics(legs, q, qd, qdd).efforts;
+    const Eigen::VectorXd want = inverse_dynamics(chains, st.q, st.qd, st.qdd).efforts;
+    const Eigen::VectorXd vp = forces_by_virtual_power(s, path, t, st);
+    worst = std::max(worst, relative(got, want));
+    worst_vp = std::max(worst_vp, relative(got, vp));
+    // Both models are exact for the same state; only rounding separates them.
+    EXPECT_LT(relative(got, want), 1e-12) << "t = " << t << "\n distances: " << got.transpose()
+                                          << "\n U-P chains: " << want.transpose();
+    EXPECT_LT(relative(got, vp), 1e-8) << "t = " << t;
+  }
+  RecordProperty("distances_vs_chains_max_relative_difference", std::to_string(worst));
+  std::printf("[ stewart ] distances vs U-P chains: largest relative difference in F1..F6 = %.3e "
+              "(vs virtual power %.3e)\n",
+              worst, worst_vp);
 }
 
 }  // namespace

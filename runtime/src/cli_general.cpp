@@ -173,8 +173,10 @@ void inverse_kinematics(const Model& m, const Eigen::Vector3d& position, const s
 }
 
 void inverse_dynamics(const Model& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                      bool json, const std::string& note) {
-  const InverseDynamicsResult r = hybridyn::inverse_dynamics(m, q, qd, qdd);
+                      double time, bool json, const std::string& note) {
+  InverseDynamicsOptions o;
+  o.time = time;
+  const InverseDynamicsResult r = hybridyn::inverse_dynamics(m, q, qd, qdd, o);
   const GeneratedModel& g = m.generated();
   if (json) {
     ordered_json j;
@@ -182,14 +184,17 @@ void inverse_dynamics(const Model& m, const Eigen::VectorXd& q, const Eigen::Vec
     j["multipliers"] = named(g.constraint_names, r.multipliers);
     j["condition"] = std::isnan(r.condition) ? ordered_json(nullptr) : ordered_json(r.condition);
     j["friction"] = m.has_friction();
-    if (m.has_forces()) j["force_elements"] = true;
+    if (m.has_forces()) {
+      j["force_elements"] = true;
+      j["time"] = time;
+    }
     if (!note.empty()) j["note"] = note;
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
   if (!note.empty()) std::printf("%s\n", note.c_str());
   if (m.has_friction()) std::printf("viscous friction of the model included\n");
-  if (m.has_forces()) std::printf("the model's %d force elements included (at t = 0)\n", g.nforces);
+  if (m.has_forces()) std::printf("the model's %d force elements included (at t = %.9g s)\n", g.nforces, time);
   print_named("efforts    ", g.effort_names, r.efforts);
   print_named("multipliers", g.constraint_names, r.multipliers);
   std::printf("condition number: %.4g\n", r.condition);
@@ -223,7 +228,9 @@ void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, c
       }
       qd = consistent_rates(m, q, qd);
       qdd = consistent_accelerations(m, q, qd, qdd);
-      hybridyn::inverse_dynamics(m, q, qd, qdd, ws, r);
+      InverseDynamicsOptions o;
+      o.time = t;  // the time the force elements see is the row's
+      hybridyn::inverse_dynamics(m, q, qd, qdd, ws, r, o);
     } catch (const std::exception& e) {
       std::snprintf(b, sizeof b, "%.10g", t);
       throw std::runtime_error(csv + ": at t = " + b + " s: " + e.what());

@@ -15,9 +15,10 @@ void info(const Model& m, bool json);
 void forward_kinematics(const Model& m, const Eigen::VectorXd& actuated, const Eigen::VectorXd& seed, bool json);
 void inverse_kinematics(const Model& m, const Eigen::Vector3d& position, const std::optional<Eigen::Matrix3d>& rotation,
                         const Eigen::VectorXd& seed, bool json);
-// note: printed first (or as "note" in JSON) when not empty.
+// time (s): the t the force elements see. note: printed first (or as "note"
+// in JSON) when not empty.
 void inverse_dynamics(const Model& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                      bool json, const std::string& note);
+                      double time, bool json, const std::string& note);
 // Efforts and multipliers at every row of a trajectory CSV (trajectory.hpp),
 // written to out as t, the efforts, the multipliers (by name).
 void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, const std::string& out,

@@ -41,6 +41,7 @@ const std::vector<Shipped>& shipped_models() {
       {"fivebar", hybridyn::models::fivebar},
       {"delta", hybridyn::models::delta},
       {"stewart_ups", hybridyn::models::stewart_ups},
+      {"stewart_distances", hybridyn::models::stewart_distances},
       {"puma560", hybridyn::models::puma560},
       {"pendulum", hybridyn::models::pendulum},
       {"fourbar_spring", hybridyn::models::fourbar_spring},
@@ -171,7 +172,9 @@ int main(int argc, char** argv) {
   std::vector<double> state;
   auto* cmd_id = app.add_subcommand("id", "inverse dynamics: efforts and multipliers (Lagrange and Newton-Euler)");
   cmd_id->add_option("--case", case_name, "case study giving the state: alpha or beta")->capture_default_str();
-  cmd_id->add_option("--time", time, "time on the case study (s)")->capture_default_str();
+  cmd_id->add_option("--time", time,
+                     "time on the case study (s); with --state, the time t the model's force elements see")
+      ->capture_default_str();
   cmd_id->add_option("--state", state, "instead: q,qd,qdd (3 nq values), a consistent state")->delimiter(',');
   std::string id_trajectory, id_out;
   cmd_id->add_option("--trajectory", id_trajectory,
@@ -271,7 +274,8 @@ int main(int argc, char** argv) {
       Eigen::VectorXd q, qd, qdd;
       read_state(q, qd, qdd);
       check_state(q, qd, qdd);
-      hybridyn::cli::inverse_dynamics(m, q, qd, qdd, json, inconsistent_note);
+      if (!std::isfinite(time)) throw std::invalid_argument("--time: expected a finite number");
+      hybridyn::cli::inverse_dynamics(m, q, qd, qdd, time, json, inconsistent_note);
       done = true;
     }
     if (*cmd_id && !done && state.empty() && !prs3) throw std::invalid_argument("id: give --state q,qd,qdd (" + std::to_string(3 * m.nq()) + " values)");

@@ -10,6 +10,7 @@
 #include "pendulum/model.hpp"
 #include "puma560/model.hpp"
 #include "stewart_ups/model.hpp"
+#include "stewart_distances/model.hpp"
 
 namespace hybridyn::models {
 const GeneratedModel& prs3_rrp() { return hybridyn_3prs_rrp::model; }
@@ -22,4 +23,5 @@ const GeneratedModel& delta() { return hybridyn_delta::model; }
 const GeneratedModel& stewart_ups() { return hybridyn_stewart_ups::model; }
 const GeneratedModel& fourbar_spring() { return hybridyn_fourbar_spring::model; }
 const GeneratedModel& spring_mass() { return hybridyn_spring_mass::model; }
+const GeneratedModel& stewart_distances() { return hybridyn_stewart_distances::model; }
 }  // namespace hybridyn::models

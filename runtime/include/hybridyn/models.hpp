@@ -22,6 +22,9 @@ const GeneratedModel& fivebar();
 const GeneratedModel& delta();
 // A Gough-Stewart 6-UPS platform, legs as U-P chains closed by S joints (models/stewart_ups.yaml).
 const GeneratedModel& stewart_ups();
+// The same platform with massless legs, each a variable-length distance
+// constraint |A_k P_k| = l_k (models/stewart_distances.yaml).
+const GeneratedModel& stewart_distances();
 // A planar four-bar with a spring-damper to the ground, a crank torque, a coupler
 // force and a rocker torque as force elements (models/fourbar_spring.yaml).
 const GeneratedModel& fourbar_spring();

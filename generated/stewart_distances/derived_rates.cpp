@@ -1,0 +1,18 @@
+// Generated from stewart_distances.yaml (sha256 0321f1ffaffacc4861c5404db5d818016388daa2a146ab9e34ca4d88788ccb1b) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// derived_rates: Time derivatives of the derived angles, rad/s. out[k]. Reads q, qd.
+// 0 operations after CSE (0 written out without sharing), 0 temporaries.
+#include "model.hpp"
+
+#include <cmath>
+
+namespace hybridyn_stewart_distances {
+
+void derived_rates(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  (void)p;
+  (void)out;
+}
+
+}  // namespace hybridyn_stewart_distances

@@ -1,0 +1,21 @@
+// Generated from stewart_distances.yaml (sha256 0321f1ffaffacc4861c5404db5d818016388daa2a146ab9e34ca4d88788ccb1b) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+#include "model.hpp"
+
+namespace hybridyn_stewart_distances {
+
+const hybridyn::GeneratedModel model = {
+    model_name, model_file, model_sha256, "0.1.0", parameters_baked,
+    nq, nc, np, nu, npoints, nframes, nderived, njacobians,
+    coordinate_names, coordinate_units, actuated_coordinates, effort_names,
+    parameter_names, parameter_units, parameter_defaults, reference_pose,
+    constraint_names, point_names, frame_names, derived_names, jacobian_frames, loop_coordinates,
+    constraint_dependence,
+    coordinate_references, constraint_parameters, nparameter_checks, nparameter_check_values,
+    parameter_check_table, parameter_check_parameters,
+    parameter_lower, parameter_upper, parameter_lower_open, parameter_upper_open, parameter_ranges,
+    tool_frame, tool_jacobian, coordinate_is_angle,
+    constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, kinetic_energy, potential_energy, points, frames, derived, derived_rates, frame_jacobians, frame_biases, friction_forces, parameter_checks,
+    0, nullptr, nullptr, nullptr, nullptr,  // no force elements
+};
+
+}  // namespace hybridyn_stewart_distances

@@ -1,0 +1,131 @@
+// Generated from stewart_distances.yaml (sha256 0321f1ffaffacc4861c5404db5d818016388daa2a146ab9e34ca4d88788ccb1b) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Sizes, names and parameter order of model 'stewart_distances' (Gough-Stewart 6-UPS platform (6-6), SimMechanics demo geometry, massless legs as variable-length distances).
+// Every function has the one signature
+//   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// q, qd, qdd: coordinates, rates, accelerations (nq each, SI units, coordinate order below);
+// p: parameters (np, parameter order below);
+// out: caller-owned, filled completely. Matrices are row-major. No allocation, no exceptions.
+#pragma once
+
+#include <limits>
+
+#include "../hybridyn_generated_model.hpp"
+
+namespace hybridyn_stewart_distances {
+
+inline constexpr const char* model_name = "stewart_distances";
+inline constexpr const char* model_file = "stewart_distances.yaml";
+inline constexpr const char* model_sha256 = "0321f1ffaffacc4861c5404db5d818016388daa2a146ab9e34ca4d88788ccb1b";
+inline constexpr bool parameters_baked = false;
+inline constexpr int nq = 12;  // generalized coordinates
+inline constexpr int nc = 6;  // holonomic constraint equations
+inline constexpr int np = 8;  // parameters
+inline constexpr int nu = 6;  // actuated coordinates
+inline constexpr int npoints = 12;
+inline constexpr int nframes = 1;
+inline constexpr int nderived = 0;
+inline constexpr int njacobians = 1;  // frames with generated Jacobians
+
+inline constexpr const char* coordinate_names[] = {"qx", "qy", "qz", "alpha", "beta", "gamma", "l1", "l2", "l3", "l4", "l5", "l6"};
+inline constexpr const char* coordinate_units[] = {"m", "m", "m", "rad", "rad", "rad", "m", "m", "m", "m", "m", "m"};
+// Indices into q of the actuated coordinates, and the effort acting on each.
+inline constexpr int actuated_coordinates[] = {6, 7, 8, 9, 10, 11};
+inline constexpr const char* effort_names[] = {"F1", "F2", "F3", "F4", "F5", "F6"};
+inline constexpr const char* parameter_names[] = {"r_b", "r_t", "alpha_b", "alpha_t", "t_top", "rho", "m_top", "g"};
+inline constexpr const char* parameter_units[] = {"m", "m", "rad", "rad", "m", "kg/m^3", "kg", "m/s^2"};
+// Values from the model file (SI), in parameter order.
+inline constexpr double parameter_defaults[] = {3.0, 1.0, 0.043633231299858237, 0.17453292519943295, 0.050000000000000003, 7747.196738022426, 1216.9268179043033, 9.8100000000000005};
+// The values each parameter may take (the model file's range; infinite bounds where none is given),
+// and whether each bound is excluded.
+inline constexpr double parameter_lower[] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -std::numeric_limits<double>::infinity()};
+inline constexpr double parameter_upper[] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), 1.0471975511965976, 1.0471975511965976, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+inline constexpr bool parameter_lower_open[] = {true, true, false, false, false, false, false, true};
+inline constexpr bool parameter_upper_open[] = {true, true, true, true, true, true, true, true};
+inline constexpr const char* parameter_ranges[] = {"(0, inf)", "(0, inf)", "[0, 1.0471975511965976)", "[0, 1.0471975511965976)", "[0, inf)", "[0, inf)", "[0, inf)", ""};
+// The model's reference pose projected onto the constraints (Gauss-Newton), an assembled pose.
+inline constexpr double reference_pose[] = {5.7670193492988708e-17, -1.9108996683959422e-16, 1.9957608648661778, -2.8328843895600304e-16, -8.7763779924447283e-17, 3.4967638108130609e-16, 3.1511141179013866, 3.1511141179013866, 3.1511141179013866, 3.1511141179013866, 3.1511141179013866, 3.1511141179013862};
+inline constexpr const char* constraint_names[] = {"leg1", "leg2", "leg3", "leg4", "leg5", "leg6"};
+inline constexpr const char* point_names[] = {"A1", "P1", "A3", "P3", "A5", "P5", "A2", "P2", "A4", "P4", "A6", "P6"};
+inline constexpr const char* frame_names[] = {"platform"};
+inline constexpr const char* derived_names[] = {nullptr};
+inline constexpr const char* jacobian_frames[] = {"platform"};
+// The tool frame (outputs.tool): its index among the frames and among the Jacobian frames, -1 if none.
+inline constexpr int tool_frame = 0;
+inline constexpr int tool_jacobian = 0;
+// Whether each coordinate is an angle (unit rad): it wraps, 2 pi apart is the same pose.
+inline constexpr bool coordinate_is_angle[] = {false, false, false, true, true, true, false, false, false, false, false, false};
+// Whether the constraints depend on each coordinate (the closed loops' coordinates).
+inline constexpr bool loop_coordinates[] = {true, true, true, true, true, true, true, true, true, true, true, true};
+// Whether constraint i depends on coordinate j, nc x nq row-major.
+inline constexpr bool constraint_dependence[] = {true, true, true, true, true, true, true, false, false, false, false, false, true, true, true, true, true, true, false, true, false, false, false, false, true, true, true, true, true, true, false, false, true, false, false, false, true, true, true, true, true, true, false, false, false, true, false, false, true, true, true, true, true, true, false, false, false, false, true, false, true, true, true, true, true, true, false, false, false, false, false, true};
+// The coordinates' reference values in the model file, before the projection onto the constraints
+// (the runtime projects them again when a parameter the constraints depend on changes).
+inline constexpr double coordinate_references[] = {0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 3.1499999999999999, 3.1499999999999999, 3.1499999999999999, 3.1499999999999999, 3.1499999999999999, 3.1499999999999999};
+// Whether the constraints depend on each parameter, in parameter order.
+inline constexpr bool constraint_parameters[] = {true, true, true, true, false, false, false, false};
+// The model file's rules on parameter values (as hybridyn-gen applies them), for the runtime to apply to
+// the values in use: kind, subject, offset and size into parameter_checks' out, then the first entry and
+// the count in parameter_check_parameters of the parameters those values depend on.
+inline constexpr int nparameter_checks = 2;
+inline constexpr int nparameter_check_values = 10;  // parameter_checks' out
+inline constexpr int parameter_check_parameters[] = {6, 1, 4, 6};
+inline constexpr hybridyn::ParameterCheck parameter_check_table[] = {
+    {hybridyn::ParameterCheckKind::Mass, "top_plate", 0, 1, 0, 1},
+    {hybridyn::ParameterCheckKind::Inertia, "top_plate", 1, 9, 1, 3}};
+
+// Holonomic constraints Gamma(q), zero on the assembled mechanism. out[i], i in constraint order. Reads q only (qd, qdd may be null).
+// out: 6 x 1.
+void constraints(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Constraint Jacobian J = dGamma/dq, nc x nq, row-major: out[i*nq + j] = dGamma_i/dq_j. Reads q only (qd, qdd may be null).
+// out: 6 x 12.
+void constraint_jacobian(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Constraint bias Jdot(q, qd) * qd, so that d2Gamma/dt2 = J qdd + bias. out[i]. Reads q, qd.
+// out: 6 x 1.
+void constraint_bias(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Mass matrix M(q) = d2K/dqd2, nq x nq, symmetric, row-major: out[i*nq + j]. Reads q only (qd, qdd may be null).
+// out: 12 x 12.
+void mass_matrix(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Coriolis and centrifugal vector h(q, qd) (the part of tau quadratic in qd). out[j]. Reads q, qd.
+// out: 12 x 1.
+void velocity_product(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Gravity vector g(q) = dU/dq. out[j]. Reads q only (qd, qdd may be null).
+// out: 12 x 1.
+void gravity(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Inverse-dynamics residual tau(q, qd, qdd) = M qdd + h + g (d/dt dK/dqd - dK/dq + dU/dq), generated directly. out[j]. Reads q, qd, qdd.
+// out: 12 x 1.
+void inverse_dynamics(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Kinetic energy K(q, qd) (paper eq. 52), J. out[0]. Reads q, qd.
+// out: 1 x 1.
+void kinetic_energy(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Potential energy U(q) = -sum m g . r_G (paper eqs. 53-54), J. out[0]. Reads q only (qd, qdd may be null).
+// out: 1 x 1.
+void potential_energy(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Named points in world coordinates, npoints x 3, row-major: out[3*k + i], k in point order. Reads q only (qd, qdd may be null).
+// out: 12 x 3.
+void points(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Frame poses in world, nframes x 12: out[12*k + 3*i + j] = R_ij (i, j < 3, row-major), out[12*k + 9 + i] = origin_i. Reads q only (qd, qdd may be null).
+// out: 1 x 12.
+void frames(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Derived angles (passive joint angles), rad. out[k], k in derived order. Reads q only (qd, qdd may be null).
+// out: 0 x 1.
+void derived(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Time derivatives of the derived angles, rad/s. out[k]. Reads q, qd.
+// out: 0 x 1.
+void derived_rates(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// World Jacobians of the model's Jacobian frames, (nj*6) x nq, row-major: rows 6k..6k+2 angular velocity, 6k+3..6k+5 velocity of the origin, of frame k, in world. Reads q only (qd, qdd may be null).
+// out: 6 x 12.
+void frame_jacobians(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Acceleration biases Jdot qd of the Jacobian frames, nj x 6: angular then linear, world. Reads q, qd.
+// out: 1 x 6.
+void frame_biases(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Generalized viscous friction forces Q_f = -dF/dqd of the Rayleigh function F (paper eqs. 55, 57). out[j]. Reads q, qd.
+// out: 12 x 1.
+void friction_forces(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Parameter-only values the model's rules apply to (masses >= 0; inertia tensors, 9 entries row-major, symmetric, positive semi-definite, triangle inequality; distances and rod lengths > 0; rod inertias and friction coefficients >= 0), in the order of the descriptor's parameter_check_table. Reads p only (q, qd, qdd may be null).
+// out: 10 x 1.
+void parameter_checks(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+
+// Everything above, for the runtime.
+extern const hybridyn::GeneratedModel model;
+
+}  // namespace hybridyn_stewart_distances
