@@ -82,6 +82,10 @@ ex read_expression(const symtab& symbols, const Expr& src, const std::string& ex
                                       "', which the generator does not emit (use sin, cos, tan, atan2, atan, asin, "
                                       "acos, exp, log, abs, sqrt, with their number of arguments)");
     }
+    const std::string unknown = "symbol \"";
+    const auto u = why.find(unknown);
+    if (u != std::string::npos && why.find("not found", u) != std::string::npos)
+      why = "unknown name '" + why.substr(u + unknown.size(), why.find('"', u + unknown.size()) - u - unknown.size()) + "'";
     throw ModelError(src.where, "cannot read the expression '" + src.text + "': " + why + expected);
   }
 }
@@ -92,8 +96,9 @@ double evaluate_constant(const Expr& src, const std::map<std::string, double>& k
   for (const auto& [name, v] : known) syms[name] = numeric(v);
   syms["pi"] = Pi;
   syms["Pi"] = Pi;
-  const std::string expected = " (expected a number, or an expression of numbers, pi" +
-                               (known.empty() ? std::string() : " and the parameters above it") + ", for " + what + ")";
+  const std::string expected = " (expected a number, or an expression of numbers" +
+                               std::string(known.empty() ? " and pi" : ", pi and the parameters above it") + ", for " +
+                               what + ")";
   const ex e = read_expression(syms, src, expected);
   check_functions(e, src);
   double v = NAN;

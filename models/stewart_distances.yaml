@@ -23,7 +23,8 @@ parameters:
 gravity: [0, 0, -g]
 
 # Platform pose (R = Ry(alpha) Rx(beta) Rz(gamma), as in stewart_ups.yaml),
-# then the six leg lengths. Reference: the demo's home pose, 2 m up, level.
+# then the six leg lengths. Reference: the demo's home pose, 2 m up, level,
+# all six legs 3.1538 m long.
 coordinates:
   - {name: qx, unit: m, reference: 0}
   - {name: qy, unit: m, reference: 0}
@@ -31,12 +32,12 @@ coordinates:
   - {name: alpha, unit: rad, reference: 0}
   - {name: beta, unit: rad, reference: 0}
   - {name: gamma, unit: rad, reference: 0}
-  - {name: l1, unit: m, reference: 3.15, actuated: {effort: F1, unit: N}}
-  - {name: l2, unit: m, reference: 3.15, actuated: {effort: F2, unit: N}}
-  - {name: l3, unit: m, reference: 3.15, actuated: {effort: F3, unit: N}}
-  - {name: l4, unit: m, reference: 3.15, actuated: {effort: F4, unit: N}}
-  - {name: l5, unit: m, reference: 3.15, actuated: {effort: F5, unit: N}}
-  - {name: l6, unit: m, reference: 3.15, actuated: {effort: F6, unit: N}}
+  - {name: l1, unit: m, reference: 3.153800683985283, actuated: {effort: F1, unit: N}}
+  - {name: l2, unit: m, reference: 3.153800683985283, actuated: {effort: F2, unit: N}}
+  - {name: l3, unit: m, reference: 3.153800683985283, actuated: {effort: F3, unit: N}}
+  - {name: l4, unit: m, reference: 3.153800683985283, actuated: {effort: F4, unit: N}}
+  - {name: l5, unit: m, reference: 3.153800683985283, actuated: {effort: F5, unit: N}}
+  - {name: l6, unit: m, reference: 3.153800683985283, actuated: {effort: F6, unit: N}}
 
 # Joint positions as in stewart_ups.yaml (the demo's numbering).
 frames:

@@ -1,4 +1,4 @@
-// Generated from stewart_distances.yaml (sha256 0321f1ffaffacc4861c5404db5d818016388daa2a146ab9e34ca4d88788ccb1b) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from stewart_distances.yaml (sha256 c1c40540097370a08485685dfc9b533152d5480ee863de812a51b23a62884504) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model 'stewart_distances' (Gough-Stewart 6-UPS platform (6-6), SimMechanics demo geometry, massless legs as variable-length distances).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
@@ -15,7 +15,7 @@ namespace hybridyn_stewart_distances {
 
 inline constexpr const char* model_name = "stewart_distances";
 inline constexpr const char* model_file = "stewart_distances.yaml";
-inline constexpr const char* model_sha256 = "0321f1ffaffacc4861c5404db5d818016388daa2a146ab9e34ca4d88788ccb1b";
+inline constexpr const char* model_sha256 = "c1c40540097370a08485685dfc9b533152d5480ee863de812a51b23a62884504";
 inline constexpr bool parameters_baked = false;
 inline constexpr int nq = 12;  // generalized coordinates
 inline constexpr int nc = 6;  // holonomic constraint equations
@@ -43,7 +43,7 @@ inline constexpr bool parameter_lower_open[] = {true, true, false, false, false,
 inline constexpr bool parameter_upper_open[] = {true, true, true, true, true, true, true, true};
 inline constexpr const char* parameter_ranges[] = {"(0, inf)", "(0, inf)", "[0, 1.0471975511965976)", "[0, 1.0471975511965976)", "[0, inf)", "[0, inf)", "[0, inf)", ""};
 // The model's reference pose projected onto the constraints (Gauss-Newton), an assembled pose.
-inline constexpr double reference_pose[] = {5.7670193492988708e-17, -1.9108996683959422e-16, 1.9957608648661778, -2.8328843895600304e-16, -8.7763779924447283e-17, 3.4967638108130609e-16, 3.1511141179013866, 3.1511141179013866, 3.1511141179013866, 3.1511141179013866, 3.1511141179013866, 3.1511141179013862};
+inline constexpr double reference_pose[] = {0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 3.153800683985283, 3.153800683985283, 3.153800683985283, 3.153800683985283, 3.153800683985283, 3.153800683985283};
 inline constexpr const char* constraint_names[] = {"leg1", "leg2", "leg3", "leg4", "leg5", "leg6"};
 inline constexpr const char* point_names[] = {"A1", "P1", "A3", "P3", "A5", "P5", "A2", "P2", "A4", "P4", "A6", "P6"};
 inline constexpr const char* frame_names[] = {"platform"};
@@ -60,7 +60,7 @@ inline constexpr bool loop_coordinates[] = {true, true, true, true, true, true, 
 inline constexpr bool constraint_dependence[] = {true, true, true, true, true, true, true, false, false, false, false, false, true, true, true, true, true, true, false, true, false, false, false, false, true, true, true, true, true, true, false, false, true, false, false, false, true, true, true, true, true, true, false, false, false, true, false, false, true, true, true, true, true, true, false, false, false, false, true, false, true, true, true, true, true, true, false, false, false, false, false, true};
 // The coordinates' reference values in the model file, before the projection onto the constraints
 // (the runtime projects them again when a parameter the constraints depend on changes).
-inline constexpr double coordinate_references[] = {0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 3.1499999999999999, 3.1499999999999999, 3.1499999999999999, 3.1499999999999999, 3.1499999999999999, 3.1499999999999999};
+inline constexpr double coordinate_references[] = {0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 3.153800683985283, 3.153800683985283, 3.153800683985283, 3.153800683985283, 3.153800683985283, 3.153800683985283};
 // Whether the constraints depend on each parameter, in parameter order.
 inline constexpr bool constraint_parameters[] = {true, true, true, true, false, false, false, false};
 // The model file's rules on parameter values (as hybridyn-gen applies them), for the runtime to apply to
