@@ -9,6 +9,14 @@
 #
 # The model name is read from the file's `name:` line; CMake re-reads it when
 # the file changes.
+#
+# hybridyn_add_verification_test(TARGET <name> [SAMPLES <n>] [SEED <s>])
+#
+# Adds a CTest test, hybridyn_verify.<name>, that runs hybridyn's checks
+# (hybridyn/verification.hpp: J against differences of Gamma, M against the
+# Hessian of K, tau against Euler-Lagrange by differences, ...) on the code of
+# <name>, a target made by hybridyn_generate: the compiled library you link,
+# not a fresh generation. It fails, naming the check, when one does not hold.
 function(hybridyn_generate)
   cmake_parse_arguments(HG "BAKE_PARAMETERS" "TARGET;MODEL" "" ${ARGN})
   if(NOT HG_TARGET OR NOT HG_MODEL)
@@ -56,6 +64,7 @@ function(hybridyn_generate)
     COMMENT "hybridyn-gen: ${HG_MODEL} -> ${out}/${name}"
     VERBATIM)
   add_library(${HG_TARGET} STATIC ${srcs})
+  set_target_properties(${HG_TARGET} PROPERTIES HYBRIDYN_MODEL_NAME "${name}")
   target_include_directories(${HG_TARGET} PUBLIC "${out}")
   target_compile_features(${HG_TARGET} PUBLIC cxx_std_17)
   target_compile_options(${HG_TARGET} PRIVATE -O2)
@@ -64,4 +73,40 @@ function(hybridyn_generate)
   elseif(TARGET hybridyn_runtime)
     target_link_libraries(${HG_TARGET} PUBLIC hybridyn_runtime)
   endif()
+endfunction()
+
+# A program that runs hybridyn::verification_main on the model of LIBRARY
+# (whose generated header is "<model name>/model.hpp"). For hybridyn's own
+# tests as well as for hybridyn_add_verification_test.
+function(hybridyn_verification_program EXE LIBRARY MODEL_NAME)
+  set(src "${CMAKE_CURRENT_BINARY_DIR}/${EXE}.cpp")
+  file(CONFIGURE OUTPUT "${src}" CONTENT
+"// Written by hybridyn_verification_program: the checks of hybridyn/verification.hpp on model '@MODEL_NAME@'.
+#include \"@MODEL_NAME@/model.hpp\"
+#include \"hybridyn/verification.hpp\"
+int main(int argc, char** argv) { return hybridyn::verification_main(hybridyn_@MODEL_NAME@::model, argc, argv); }
+" @ONLY)
+  add_executable(${EXE} "${src}")
+  target_link_libraries(${EXE} PRIVATE ${LIBRARY})
+endfunction()
+
+function(hybridyn_add_verification_test)
+  cmake_parse_arguments(HV "" "TARGET;SAMPLES;SEED" "" ${ARGN})
+  if(NOT HV_TARGET OR NOT TARGET ${HV_TARGET})
+    message(FATAL_ERROR "hybridyn_add_verification_test: usage: hybridyn_add_verification_test(TARGET name [SAMPLES n] [SEED s]) "
+                        "with a target made by hybridyn_generate (got '${HV_TARGET}')")
+  endif()
+  get_target_property(name ${HV_TARGET} HYBRIDYN_MODEL_NAME)
+  if(NOT name)
+    message(FATAL_ERROR "hybridyn_add_verification_test: '${HV_TARGET}' was not made by hybridyn_generate")
+  endif()
+  if(NOT HV_SAMPLES)
+    set(HV_SAMPLES 4)
+  endif()
+  if(NOT HV_SEED)
+    set(HV_SEED 1)
+  endif()
+  hybridyn_verification_program(hybridyn_verify_${HV_TARGET} ${HV_TARGET} ${name})
+  add_test(NAME hybridyn_verify.${HV_TARGET}
+           COMMAND hybridyn_verify_${HV_TARGET} --samples ${HV_SAMPLES} --seed ${HV_SEED})
 endfunction()

@@ -2,7 +2,7 @@
 add_library(hybridyn_runtime STATIC
   src/model.cpp src/generated_terms.cpp src/inverse_dynamics.cpp src/forward_dynamics.cpp
   src/assembly.cpp src/tool_kinematics.cpp src/singularity_analysis.cpp src/model_files.cpp src/trajectory.cpp
-  src/process.cpp)
+  src/process.cpp src/verification.cpp)
 target_compile_definitions(hybridyn_runtime PRIVATE HYBRIDYN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hybridyn_runtime PRIVATE ${CMAKE_DL_LIBS})
 target_include_directories(hybridyn_runtime PUBLIC
@@ -42,12 +42,16 @@ target_include_directories(hybridyn_prs3 PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
 target_link_libraries(hybridyn_prs3 PUBLIC hybridyn_runtime)
 set_target_properties(hybridyn_prs3 PROPERTIES EXPORT_NAME prs3)
 
-# The case studies with their data files, figures and report (the main job).
+# nlohmann_json is header-only and used inside the libraries only (the
+# verification report, the case report): its headers, not a link dependency,
+# so the exported targets carry nothing for it.
 find_package(nlohmann_json 3 REQUIRED)
+target_include_directories(hybridyn_runtime PRIVATE
+  $<BUILD_INTERFACE:$<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>>)
+
+# The case studies with their data files, figures and report (the main job).
 add_library(hybridyn_cases STATIC prs3/src/case_report.cpp)
 target_link_libraries(hybridyn_cases PUBLIC hybridyn_prs3)
-# nlohmann_json is header-only and used inside the library only: its headers,
-# not a link dependency, so the exported target carries nothing for it.
 target_include_directories(hybridyn_cases PRIVATE
   $<BUILD_INTERFACE:$<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>>)
 set_target_properties(hybridyn_cases PROPERTIES EXPORT_NAME cases)

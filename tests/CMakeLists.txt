@@ -142,6 +142,45 @@ hybridyn_cli_test(OUTPUT fourbar_spring_id_time
   "the model's 4 force elements included \\(at t = 0\\.3 s\\)"
   hybridyn id --model fourbar_spring --set Ta=0.3 --time 0.3
   --state 1.5646842925791393,-1.2852224891004762,1.3845585424379894,0,0,0,0,0,0)
+# hybridyn verify on every shipped model through the command line, and as JSON.
+hybridyn_cli_test(OUTPUT verify_fourbar "verify fourbar: 14 checks.*mass_matrix_hessian +4 .* pass.*all 14 checks passed"
+  hybridyn verify --model fourbar)
+hybridyn_cli_test(OUTPUT verify_json "\"name\": \"constraint_jacobian\".*\"passed\": true\n}"
+  hybridyn verify --model stewart_distances --samples 2 --json)
+add_test(NAME readme_verify_sample
+         COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DSRC=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_verify.cmake)
+hybridyn_cli_test(ERROR verify_zero_samples "--samples: Value 0 not in range"
+  hybridyn verify --model fourbar --samples 0)
+# verify fails, naming exactly the check, when the compiled code is wrong: a
+# copy of generated/fourbar with one mass-matrix coefficient 1 % off, and one
+# with the sign of a constraint-Jacobian entry flipped (inject_fault.cmake).
+include(${PROJECT_SOURCE_DIR}/cmake/HybridynGenerate.cmake)
+set(fourbar_functions ${HYBRIDYN_GENERATED_FUNCTIONS})
+foreach(fault mass_matrix constraint_jacobian)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/fault_${fault}/fourbar)
+  set(srcs ${dir}/model.cpp)
+  foreach(f IN LISTS fourbar_functions)
+    list(APPEND srcs ${dir}/${f}.cpp)
+  endforeach()
+  add_custom_command(
+    OUTPUT ${srcs}
+    COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/generated/fourbar -DOUT=${dir} -DFAULT=${fault}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/inject_fault.cmake
+    DEPENDS ${PROJECT_SOURCE_DIR}/generated/fourbar/${fault}.cpp ${CMAKE_CURRENT_SOURCE_DIR}/inject_fault.cmake
+            hybridyn_generate
+    COMMENT "a copy of generated/fourbar with a fault in ${fault}.cpp"
+    VERBATIM)
+  add_library(fault_${fault} STATIC ${srcs})
+  target_include_directories(fault_${fault} PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/fault_${fault})
+  target_compile_options(fault_${fault} PRIVATE -Wno-unused-variable)
+  target_link_libraries(fault_${fault} PUBLIC hybridyn_runtime)
+  hybridyn_verification_program(verify_fault_${fault} fault_${fault} fourbar)
+endforeach()
+hybridyn_cli_test(ERROR verify_finds_the_mass_matrix_fault "mass_matrix_hessian .*FAIL.*1 of 14 checks FAILED: mass_matrix_hessian\n"
+  verify_fault_mass_matrix --samples 4)
+hybridyn_cli_test(ERROR verify_finds_the_jacobian_fault "constraint_jacobian .*FAIL.*1 of 14 checks FAILED: constraint_jacobian\n"
+  verify_fault_constraint_jacobian --samples 4)
 foreach(m fourbar fivebar delta stewart_ups stewart_distances puma560 pendulum fourbar_spring spring_mass)
   add_test(NAME cli.any_model.${m}
            COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DMODEL=${m} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/any-${m}

@@ -115,3 +115,14 @@ if(NOT singular MATCHES "singular points along")
   message(FATAL_ERROR "${MODEL}: singular printed:\n${singular}")
 endif()
 message(STATUS "${MODEL}: info, fk, id, simulate, singular ok")
+
+# verify: every check passes on the model's compiled code, and its mobility
+# count is the one info reports.
+hy(ver verify --model ${MODEL} --samples 3 --json)
+must(ver "verify --json")
+string(JSON passed GET "${ver}" passed)
+string(JSON ver_mobility GET "${ver}" mobility)
+string(JSON nchecks LENGTH "${ver}" checks)
+if(NOT passed STREQUAL "ON" OR NOT ver_mobility EQUAL mobility OR nchecks LESS 8)
+  message(FATAL_ERROR "${MODEL}: verify passed=${passed}, mobility ${ver_mobility} (info: ${mobility}), ${nchecks} checks:\n${ver}")
+endif()

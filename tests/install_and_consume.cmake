@@ -61,6 +61,11 @@ if(NOT after MATCHES "0.60999999999999999")
   message(FATAL_ERROR "the regenerated code does not carry the new rod length")
 endif()
 run(${ex}/build/controller)
+# Its hybridyn_add_verification_test: ctest runs the checks on the compiled library.
+run(${CMAKE_CTEST_COMMAND} --test-dir ${ex}/build --output-on-failure)
+if(NOT out MATCHES "hybridyn_verify\\.long_rod_model[^\n]*Passed" OR NOT out MATCHES "100% tests passed")
+  message(FATAL_ERROR "the example's verification test did not run and pass:\n${out}")
+endif()
 
 # The README's code sample, as a user would build it.
 file(READ ${SRC}/README.md readme)

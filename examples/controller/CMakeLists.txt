@@ -12,3 +12,7 @@ hybridyn_generate(TARGET long_rod_model MODEL models/3prs_rrp_long_rod.yaml)
 
 add_executable(controller main.cpp)
 target_link_libraries(controller PRIVATE long_rod_model hybridyn::prs3)
+
+# The checks of hybridyn verify on the compiled long_rod_model: `ctest` runs them.
+enable_testing()
+hybridyn_add_verification_test(TARGET long_rod_model SAMPLES 4)

@@ -25,6 +25,7 @@
 #include "hybridyn/prs3/singularity.hpp"
 #include "hybridyn/model_files.hpp"
 #include "hybridyn/parameter_files.hpp"
+#include "hybridyn/verification.hpp"
 #include "cli_general.hpp"
 
 namespace {
@@ -207,14 +208,23 @@ int main(int argc, char** argv) {
   cmd_cases->add_option("--out", out_dir, "output folder")->capture_default_str();
   cmd_cases->add_option("--step", case_step, "sample step (s; 1 deg/s)")->capture_default_str();
   cmd_cases->add_flag("--quiet", quiet, "no progress on the terminal");
+  int verify_samples = 4;
+  unsigned verify_seed = 1;
+  auto* cmd_verify = app.add_subcommand(
+      "verify", "check the model's compiled code against independent numeric computations (exit 1 if a check fails)");
+  cmd_verify->add_option("--samples", verify_samples, "random states near the reference pose")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd_verify->add_option("--seed", verify_seed, "seed of the random states")->capture_default_str();
   std::vector<std::string> sets;
   bool json = false, verbose = false;
-  for (auto* c : {cmd_fk, cmd_ik, cmd_sing, cmd_id, cmd_sim, cmd_cases, cmd_info}) {
+  for (auto* c : {cmd_fk, cmd_ik, cmd_sing, cmd_id, cmd_sim, cmd_cases, cmd_info, cmd_verify}) {
     if (c != cmd_info)
       c->add_option("--model", model_name, "a shipped model's name or the path of a model file")->capture_default_str();
     c->add_option("--set", sets, "change a parameter, name=value (SI), no regeneration; repeatable");
     c->add_flag("--verbose", verbose, "say how the model was loaded (cached, or generated and compiled now)");
-    if (c == cmd_info || c == cmd_fk || c == cmd_ik || c == cmd_id) c->add_flag("--json", json, "print one JSON object");
+    if (c == cmd_info || c == cmd_fk || c == cmd_ik || c == cmd_id || c == cmd_verify)
+      c->add_flag("--json", json, "print one JSON object");
   }
   CLI11_PARSE(app, argc, argv);
   const bool sim_from_set = cmd_sim->count("--from") > 0, sim_to_set = cmd_sim->count("--to") > 0;
@@ -246,6 +256,14 @@ int main(int argc, char** argv) {
     };
     // The subcommands for any model; what is left goes to the 3PRS-RRP ones below.
     bool done = false;
+    if (*cmd_verify) {
+      hybridyn::VerificationOptions vo;
+      vo.samples = verify_samples;
+      vo.seed = verify_seed;
+      const hybridyn::VerificationReport r = hybridyn::verify(m, vo);
+      std::fputs((json ? hybridyn::format_report_json(r) : hybridyn::format_report(r)).c_str(), stdout);
+      return r.passed() ? 0 : 1;
+    }
     if (*cmd_info) {
       hybridyn::cli::info(m, json);
       done = true;

@@ -1,0 +1,579 @@
+#include "hybridyn/verification.hpp"
+
+#include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "hybridyn/generated_terms.hpp"
+
+namespace hybridyn {
+
+bool VerificationReport::passed() const {
+  return std::all_of(checks.begin(), checks.end(), [](const VerificationCheck& c) { return c.passed; });
+}
+
+std::vector<std::string> VerificationReport::failed() const {
+  std::vector<std::string> out;
+  for (const auto& c : checks)
+    if (!c.passed) out.push_back(c.name);
+  return out;
+}
+
+namespace {
+
+using Vec = Eigen::VectorXd;
+using Mat = Eigen::MatrixXd;
+using VecFn = std::function<Vec(const Vec&)>;
+
+// Largest absolute entry (0 for an empty matrix).
+double amax(const Mat& a) { return a.size() ? a.cwiseAbs().maxCoeff() : 0.0; }
+
+// One check accumulated over the samples: the largest difference and the
+// largest magnitude of what it is compared with, the error their ratio.
+struct Accumulator {
+  VerificationCheck c;
+  double diff = 0, scale = 0;
+  Accumulator(std::string name, std::string against, double tolerance) {
+    c.name = std::move(name);
+    c.against = std::move(against);
+    c.tolerance = tolerance;
+  }
+  void add(const Mat& got, const Mat& want, double extra_scale = 0) {
+    ++c.samples;
+    if (got.size() == 0) return;
+    diff = std::max(diff, (got.size() == want.size()) ? amax(got - want) : INFINITY);
+    scale = std::max({scale, amax(want), amax(got), extra_scale});
+  }
+  // An error that is already relative (a residual of an identity).
+  void add_relative(double e) {
+    ++c.samples;
+    diff = std::max(diff, e);
+    scale = std::max(scale, 1.0);
+  }
+  VerificationCheck done() {
+    c.max_error = scale > 0 ? diff / scale : (diff > 0 ? INFINITY : 0.0);
+    if (!std::isfinite(diff)) c.max_error = INFINITY;
+    c.passed = c.max_error <= c.tolerance;
+    return c;
+  }
+};
+
+// Fourth-order central differences of f along v at x, step h: the first and
+// the second derivative of e -> f(x + e v) at e = 0.
+Vec directional(const VecFn& f, const Vec& x, const Vec& v, double h) {
+  return (-f(x + 2 * h * v) + 8 * f(x + h * v) - 8 * f(x - h * v) + f(x - 2 * h * v)) / (12 * h);
+}
+Vec second(const VecFn& f, const Vec& x, const Vec& v, double h) {
+  return (-f(x + 2 * h * v) + 16 * f(x + h * v) - 30 * f(x) + 16 * f(x - h * v) - f(x - 2 * h * v)) / (12 * h * h);
+}
+
+class Verifier {
+ public:
+  Verifier(const Model& m, const VerificationOptions& o) : m_(m), o_(o), n_(m.nq()), rng_(o.seed) {}
+
+  VerificationReport run() {
+    const auto start = std::chrono::steady_clock::now();
+    if (o_.samples < 1) throw std::invalid_argument("verify: expected at least 1 sample, got " + std::to_string(o_.samples));
+    const GeneratedModel& g = m_.generated();
+    r_.model = g.name;
+    r_.motors = g.nu;
+    scales();
+    states();
+    reference_pose();
+    jacobian();
+    bias();
+    independence();
+    mass_matrix_checks();
+    gravity_check();
+    euler_lagrange();
+    derived_check();
+    frame_checks();
+    friction_check();
+    forces_check();
+    r_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return r_;
+  }
+
+ private:
+  // s_j: 1 for an angle, L for a length; the coordinates are compared as q_j / s_j.
+  void scales() {
+    const GeneratedModel& g = m_.generated();
+    const Vec q0 = m_.reference_pose();
+    double L = 0;
+    if (g.npoints > 0) {
+      const RowMatrix P = points(m_, q0);
+      for (int i = 0; i < P.rows(); ++i) L = std::max(L, P.row(i).norm());
+    }
+    if (g.nframes > 0) {
+      const RowMatrix F = frames(m_, q0);
+      for (int i = 0; i < F.rows(); ++i) L = std::max(L, F.row(i).tail<3>().norm());
+    }
+    for (int j = 0; j < n_; ++j)
+      if (!g.coordinate_is_angle[j]) L = std::max(L, std::fabs(q0[j]));
+    if (!(L > 1e-9) || !std::isfinite(L)) L = 1.0;
+    r_.length_scale = L;
+    s_ = Vec::Ones(n_);
+    for (int j = 0; j < n_; ++j)
+      if (!g.coordinate_is_angle[j]) s_[j] = L;
+  }
+
+  // Random assembled states near the reference pose, random rates and accelerations.
+  void states() {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const Vec q0 = m_.reference_pose();
+    for (int k = 0; k < o_.samples; ++k) {
+      Vec q;
+      bool ok = false;
+      for (double amp = 0.1; amp > 1e-4 && !ok; amp /= 2) {
+        q = q0;
+        for (int j = 0; j < n_; ++j) q[j] += amp * s_[j] * u(rng_);
+        ok = assemble(q);
+      }
+      if (!ok)
+        throw std::runtime_error("verify: no assembled state found near the reference pose of model '" + m_.name() + "'");
+      Vec qd(n_), qdd(n_);
+      for (int j = 0; j < n_; ++j) {
+        qd[j] = s_[j] * u(rng_);
+        qdd[j] = s_[j] * u(rng_);
+      }
+      q_.push_back(q);
+      qd_.push_back(qd);
+      qdd_.push_back(qdd);
+    }
+  }
+  bool assemble(Vec& q) const {
+    if (m_.nc() == 0) return true;
+    for (int it = 0; it < 60; ++it) {
+      const Vec G = constraints(m_, q);
+      if (!G.allFinite()) return false;
+      if (G.cwiseAbs().maxCoeff() < 1e-13 * r_.length_scale) return true;
+      // J by differences of Gamma: the states must not depend on the
+      // generated J, one of the things under test.
+      const Mat J = jacobian_by_differences([&](const Vec& x) { return constraints(m_, x); }, q, m_.nc(), 1e-4);
+      q -= J.completeOrthogonalDecomposition().solve(G);
+    }
+    return false;
+  }
+
+  // Differences in normalized coordinates: the step h is relative to s_j.
+  Vec along(const VecFn& f, const Vec& q, const Vec& v, double h) const { return directional(f, q, v, h); }
+  Mat jacobian_by_differences(const VecFn& f, const Vec& q, int rows, double h) const {
+    Mat D(rows, n_);
+    for (int j = 0; j < n_; ++j) D.col(j) = directional(f, q, s_[j] * Vec::Unit(n_, j), h) / s_[j];
+    return D;
+  }
+  Mat normalize_columns(Mat A) const {
+    for (int j = 0; j < n_; ++j) A.col(j) *= s_[j];
+    return A;
+  }
+  Vec normalize(const Vec& v) const { return v.cwiseProduct(s_); }  // generalized forces: tau_j s_j
+
+  void reference_pose() {
+    Accumulator a("reference_pose", "the constraints vanish at Model::reference_pose() (|Gamma| / L)", 1e-9);
+    if (m_.nc() > 0) a.add_relative(amax(constraints(m_, m_.reference_pose())) / r_.length_scale);
+    else a.add_relative(0);
+    r_.checks.push_back(a.done());
+  }
+
+  void jacobian() {
+    if (m_.nc() == 0) return;
+    Accumulator a("constraint_jacobian", "central differences of the constraints Gamma", 1e-7);
+    for (const Vec& q : q_) {
+      const Mat fd = jacobian_by_differences([&](const Vec& x) { return constraints(m_, x); }, q, m_.nc(), 1e-3);
+      a.add(normalize_columns(constraint_jacobian(m_, q)), normalize_columns(fd));
+    }
+    r_.checks.push_back(a.done());
+  }
+
+  void bias() {
+    if (m_.nc() == 0) return;
+    Accumulator a("constraint_bias", "second differences of the constraints along qd (d2/de2 Gamma(q + e qd))", 1e-7);
+    for (std::size_t k = 0; k < q_.size(); ++k) {
+      const Vec& qd = qd_[k];
+      const Vec fd = second([&](const Vec& x) { return constraints(m_, x); }, q_[k], qd, 1e-3);
+      // Its terms are of the size |J| |qd|^2 (normalized), though it can vanish.
+      const double terms = amax(normalize_columns(constraint_jacobian(m_, q_[k]))) * std::pow(amax(qd.cwiseQuotient(s_)), 2);
+      a.add(constraint_bias(m_, q_[k], qd), fd, terms);
+    }
+    r_.checks.push_back(a.done());
+  }
+
+  void independence() {
+    Accumulator a("constraints_independent",
+                  "rank of J = nc at every sample (sigma_min / sigma_max of the normalized J above 1e-9)", 0);
+    int mobility = -1;
+    bool same = true;
+    for (const Vec& q : q_) {
+      int rank = 0;
+      if (m_.nc() > 0) {
+        const Eigen::VectorXd sv = Eigen::JacobiSVD<Mat>(normalize_columns(constraint_jacobian(m_, q))).singularValues();
+        for (int i = 0; i < sv.size(); ++i)
+          if (sv[i] > 1e-9 * std::max(1e-300, sv[0])) ++rank;
+      }
+      if (mobility >= 0 && mobility != n_ - rank) same = false;
+      mobility = n_ - rank;
+      a.add_relative(rank == m_.nc() ? 0.0 : 1.0);
+    }
+    r_.mobility = mobility;
+    VerificationCheck c = a.done();
+    if (!same) c.passed = false;
+    r_.checks.push_back(c);
+  }
+
+  void mass_matrix_checks() {
+    Accumulator sym("mass_matrix_symmetric", "its transpose", 1e-14);
+    Accumulator psd("mass_matrix_positive", "positive semi-definite: -lambda_min / lambda_max of the normalized M", 1e-12);
+    Accumulator hes("mass_matrix_hessian", "the Hessian of the kinetic energy K in qd (second differences)", 1e-8);
+    Accumulator ke("kinetic_energy_quadratic", "a form homogeneous of degree 2 in qd: K(q, 0) = 0, K(q, -qd) = K(q, qd), K(q, 2 qd) = 4 K(q, qd)", 1e-12);
+    const double h = 1e-2;  // K is quadratic in qd: the second difference is exact up to rounding
+    for (std::size_t k = 0; k < q_.size(); ++k) {
+      const Vec& q = q_[k];
+      const Vec& qd = qd_[k];
+      const RowMatrix M = mass_matrix(m_, q);
+      const Mat S = s_.asDiagonal();
+      const Mat Mn = S * M * S;
+      sym.add(Mn, Mn.transpose());
+      Eigen::SelfAdjointEigenSolver<Mat> es(0.5 * (Mn + Mn.transpose()), Eigen::EigenvaluesOnly);
+      const double top = std::max(1e-300, es.eigenvalues().cwiseAbs().maxCoeff());
+      psd.add_relative(std::max(0.0, -es.eigenvalues().minCoeff() / top));
+      Mat H(n_, n_);
+      auto K = [&](const Vec& v) { return kinetic_energy(m_, q, v); };
+      for (int i = 0; i < n_; ++i)
+        for (int j = 0; j < n_; ++j) {
+          const Vec ei = h * s_[i] * Vec::Unit(n_, i), ej = h * s_[j] * Vec::Unit(n_, j);
+          H(i, j) = (K(qd + ei + ej) - K(qd + ei - ej) - K(qd - ei + ej) + K(qd - ei - ej)) / (4 * h * h);
+        }
+      hes.add(Mn, H);
+      const double K1 = kinetic_energy(m_, q, qd);
+      Eigen::Vector3d got, want;
+      got << kinetic_energy(m_, q, Vec::Zero(n_)), kinetic_energy(m_, q, -qd), kinetic_energy(m_, q, 2 * qd) / 4;
+      want << 0, K1, K1;
+      ke.add(got, want);
+    }
+    r_.checks.push_back(sym.done());
+    r_.checks.push_back(psd.done());
+    r_.checks.push_back(hes.done());
+    r_.checks.push_back(ke.done());
+  }
+
+  // A generalized-force scale of the model at a state: |M qdd| + |g| (normalized).
+  double force_scale(const Vec& q, const Vec& qdd) const {
+    const RowMatrix M = mass_matrix(m_, q);
+    return amax(normalize(M * qdd)) + amax(normalize(gravity(m_, q)));
+  }
+
+  void gravity_check() {
+    Accumulator a("gravity", "the gradient of the potential energy U by differences", 1e-8);
+    for (std::size_t k = 0; k < q_.size(); ++k) {
+      const Vec& q = q_[k];
+      const Mat fd = jacobian_by_differences(
+          [&](const Vec& x) { return Vec::Constant(1, potential_energy(m_, x)); }, q, 1, 1e-3);
+      a.add(normalize(gravity(m_, q)), normalize(fd.row(0).transpose()), force_scale(q, qdd_[k]));
+    }
+    r_.checks.push_back(a.done());
+  }
+
+  // d/dt dK/dqd - dK/dq along q(t) = q0 + v t + a t^2 / 2 (rates v and
+  // accelerations a at t = 0), by differences of the generated K only.
+  Vec lagrange_by_differences(const Vec& q0, const Vec& v, const Vec& a) const {
+    auto momentum = [&](double t) {
+      const Vec q = q0 + v * t + 0.5 * a * t * t, qd = v + a * t;
+      Vec p(n_);
+      for (int j = 0; j < n_; ++j) {
+        const Vec e = 1e-2 * s_[j] * Vec::Unit(n_, j);  // exact: K is quadratic in qd
+        p[j] = (kinetic_energy(m_, q, qd + e) - kinetic_energy(m_, q, qd - e)) / (2e-2 * s_[j]);
+      }
+      return p;
+    };
+    const double h = 1e-3;
+    const Vec dp = (-momentum(2 * h) + 8 * momentum(h) - 8 * momentum(-h) + momentum(-2 * h)) / (12 * h);
+    const Mat dK = jacobian_by_differences([&](const Vec& x) { return Vec::Constant(1, kinetic_energy(m_, x, v)); }, q0, 1, 1e-3);
+    return dp - dK.row(0).transpose();
+  }
+
+  // tau = d/dt dK/dqd - dK/dq + dU/dq, and h = the same with qdd = 0 and
+  // without dU/dq: each generated function against the energies alone.
+  void euler_lagrange() {
+    Accumulator el("inverse_dynamics", "the Euler-Lagrange equations by differences of K and U along a path", 1e-7);
+    Accumulator hv("velocity_product", "the Euler-Lagrange equations with qdd = 0, without gravity, by differences of K", 1e-7);
+    for (std::size_t k = 0; k < q_.size(); ++k) {
+      const Vec q0 = q_[k], v = qd_[k], a = qdd_[k];
+      const Mat dU = jacobian_by_differences([&](const Vec& x) { return Vec::Constant(1, potential_energy(m_, x)); }, q0, 1, 1e-3);
+      const Vec tau_fd = lagrange_by_differences(q0, v, a) + dU.row(0).transpose();
+      const Vec h_fd = lagrange_by_differences(q0, v, Vec::Zero(n_));
+      const Vec h = velocity_product(m_, q0, v);
+      const double scale = force_scale(q0, a) + amax(normalize(h));
+      el.add(normalize(inverse_dynamics_residual(m_, q0, v, a)), normalize(tau_fd), scale);
+      hv.add(normalize(h), normalize(h_fd), scale);
+    }
+    r_.checks.push_back(el.done());
+    r_.checks.push_back(hv.done());
+  }
+
+  void derived_check() {
+    if (m_.generated().nderived == 0) return;
+    Accumulator a("derived_rates", "differences of the derived angles along qd", 1e-8);
+    for (std::size_t k = 0; k < q_.size(); ++k) {
+      const Vec fd = along([&](const Vec& x) { return derived(m_, x); }, q_[k], qd_[k], 1e-3);
+      a.add(derived_rates(m_, q_[k], qd_[k]), fd, amax(qd_[k].cwiseQuotient(s_)));
+    }
+    r_.checks.push_back(a.done());
+  }
+
+  // Frames: rotations orthonormal and proper; the Jacobian frames' J qd and
+  // their biases against first and second differences of their poses.
+  void frame_checks() {
+    const GeneratedModel& g = m_.generated();
+    if (g.nframes > 0) {
+      Accumulator a("frame_rotations", "orthonormal with determinant +1 (|R^T R - I|, |det R - 1|)", 1e-12);
+      for (const Vec& q : q_) {
+        const RowMatrix F = frames(m_, q);
+        double worst = 0;
+        for (int i = 0; i < F.rows(); ++i) {
+          Eigen::Matrix3d R;
+          for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) R(r, c) = F(i, 3 * r + c);
+          worst = std::max({worst, amax(R.transpose() * R - Eigen::Matrix3d::Identity()), std::fabs(R.determinant() - 1)});
+        }
+        a.add_relative(worst);
+      }
+      r_.checks.push_back(a.done());
+    }
+    if (g.njacobians == 0) return;
+    std::vector<int> frame_of(g.njacobians, -1);
+    for (int k = 0; k < g.njacobians; ++k)
+      for (int i = 0; i < g.nframes; ++i)
+        if (std::strcmp(g.jacobian_frames[k], g.frame_names[i]) == 0) frame_of[k] = i;
+    Accumulator jac("frame_jacobians", "differences of the frames' poses along qd (angular velocity from dR R^T)", 1e-7);
+    Accumulator bia("frame_biases", "second differences of the frames' poses along qd (their accelerations at qdd = 0)", 1e-7);
+    for (std::size_t s = 0; s < q_.size(); ++s) {
+      const Vec& q = q_[s];
+      const Vec& qd = qd_[s];
+      const RowMatrix J = frame_jacobians(m_, q);
+      const Vec Jqd = J * qd;
+      auto pose = [&](const Vec& x) {
+        const RowMatrix F = frames(m_, x);
+        Vec out(12 * g.njacobians);
+        for (int k = 0; k < g.njacobians; ++k) out.segment<12>(12 * k) = F.row(frame_of[k]).transpose();
+        return out;
+      };
+      const Vec dpose = along(pose, q, qd, 1e-3), p0 = pose(q);
+      Vec fd(6 * g.njacobians);
+      for (int k = 0; k < g.njacobians; ++k) {
+        Eigen::Matrix3d R, dR;
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) {
+            R(r, c) = p0[12 * k + 3 * r + c];
+            dR(r, c) = dpose[12 * k + 3 * r + c];
+          }
+        const Eigen::Matrix3d W = dR * R.transpose();  // [omega]x
+        fd.segment<3>(6 * k) << 0.5 * (W(2, 1) - W(1, 2)), 0.5 * (W(0, 2) - W(2, 0)), 0.5 * (W(1, 0) - W(0, 1));
+        fd.segment<3>(6 * k + 3) = dpose.segment<3>(12 * k + 9);
+      }
+      // Angular rows in rad/s, linear rows in L/s.
+      Vec w(6 * g.njacobians);
+      for (int k = 0; k < g.njacobians; ++k) w.segment<6>(6 * k) << 1, 1, 1, 1 / r_.length_scale, 1 / r_.length_scale, 1 / r_.length_scale;
+      jac.add(Jqd.cwiseProduct(w), fd.cwiseProduct(w));
+      // Along q + e qd (no acceleration) the bias is the frames' acceleration:
+      // p'' for the origin; alpha from R'' = ([alpha] + [omega]^2) R.
+      const Vec ddpose = second(pose, q, qd, 1e-3);
+      Vec bfd(6 * g.njacobians);
+      for (int k = 0; k < g.njacobians; ++k) {
+        Eigen::Matrix3d R, dR, ddR;
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) {
+            R(r, c) = p0[12 * k + 3 * r + c];
+            dR(r, c) = dpose[12 * k + 3 * r + c];
+            ddR(r, c) = ddpose[12 * k + 3 * r + c];
+          }
+        const Eigen::Matrix3d W = dR * R.transpose();
+        const Eigen::Matrix3d A = ddR * R.transpose() - W * W;  // [alpha]x
+        bfd.segment<3>(6 * k) << 0.5 * (A(2, 1) - A(1, 2)), 0.5 * (A(0, 2) - A(2, 0)), 0.5 * (A(1, 0) - A(0, 1));
+        bfd.segment<3>(6 * k + 3) = ddpose.segment<3>(12 * k + 9);
+      }
+      const RowMatrix B = frame_biases(m_, q, qd);
+      Vec b(6 * g.njacobians);
+      for (int k = 0; k < g.njacobians; ++k) b.segment<6>(6 * k) = B.row(k).transpose();
+      const double terms = amax(normalize_columns(J).cwiseProduct(w.replicate(1, n_))) * std::pow(amax(qd.cwiseQuotient(s_)), 2);
+      bia.add(b.cwiseProduct(w), bfd.cwiseProduct(w), terms);
+    }
+    r_.checks.push_back(jac.done());
+    r_.checks.push_back(bia.done());
+  }
+
+  // Q_f = -dF/dqd with F the Rayleigh function (half the dissipated power). The
+  // model's friction coefficients are set to distinct positive values first,
+  // so that the check sees every friction term even where the file has zeros.
+  void friction_check() {
+    const GeneratedModel& g = m_.generated();
+    std::vector<std::pair<std::string, double>> values;
+    for (int c = 0; c < g.nparameter_checks; ++c) {
+      const ParameterCheck& pc = g.parameter_check_table[c];
+      if (pc.kind != ParameterCheckKind::FrictionCoefficient) continue;
+      for (int i = 0; i < pc.nparameters; ++i) {
+        const int p = g.parameter_check_parameters[pc.first_parameter + i];
+        values.emplace_back(g.parameter_names[p], 0.5 + 0.1 * static_cast<double>(values.size()));
+      }
+    }
+    if (values.empty()) return;
+    const Model f = m_.with_parameters(values, "verify (friction coefficients)");
+    Accumulator a("friction_forces", "minus the qd-gradient of the Rayleigh function (half the dissipated power)", 1e-9);
+    for (std::size_t k = 0; k < q_.size(); ++k) {
+      const Vec& q = q_[k];
+      Vec grad(n_);
+      for (int j = 0; j < n_; ++j) {
+        const Vec e = 1e-2 * s_[j] * Vec::Unit(n_, j);  // exact: the power is quadratic in qd
+        grad[j] = (dissipation_power(f, q, qd_[k] + e) - dissipation_power(f, q, qd_[k] - e)) / (2 * 2e-2 * s_[j]);
+      }
+      a.add(normalize(friction_forces(f, q, qd_[k])), normalize(-grad));
+    }
+    r_.checks.push_back(a.done());
+  }
+
+  // The force elements' springs and dampers: their part of the applied
+  // forces Q (found as Q minus Q with every spring's coefficients set to zero)
+  // against -dU_s/dq - dR/dqd, U_s the springs' energy and R half the dampers'
+  // power, by differences. The other elements (generalized forces, point
+  // forces, torques) are what remains; their expressions are the file's own.
+  void forces_check() {
+    if (!m_.has_forces()) return;
+    const GeneratedModel& g = m_.generated();
+    std::vector<std::pair<std::string, double>> zero;
+    for (int c = 0; c < g.nparameter_checks; ++c) {
+      const ParameterCheck& pc = g.parameter_check_table[c];
+      if (pc.kind != ParameterCheckKind::SpringCoefficients) continue;
+      for (int i = 0; i < pc.nparameters; ++i)
+        zero.emplace_back(g.parameter_names[g.parameter_check_parameters[pc.first_parameter + i]], 0.0);
+    }
+    if (zero.empty()) return;
+    const Model others = m_.with_parameters(zero, "verify (springs switched off)");
+    Accumulator a("spring_forces",
+                  "minus the q-gradient of the springs' energy and the qd-gradient of half the dampers' power", 1e-7);
+    for (std::size_t k = 0; k < q_.size(); ++k) {
+      const Vec& q = q_[k];
+      const Vec& qd = qd_[k];
+      const double t = 0.1 * static_cast<double>(k);
+      const Vec Qs = applied_forces(m_, q, qd, t) - applied_forces(others, q, qd, t);
+      const Mat dU = jacobian_by_differences([&](const Vec& x) { return Vec::Constant(1, spring_energy(m_, x)); }, q, 1, 1e-3);
+      Vec dR(n_);
+      for (int j = 0; j < n_; ++j) {
+        const Vec e = 1e-2 * s_[j] * Vec::Unit(n_, j);  // exact: the power is quadratic in qd
+        dR[j] = (damping_power(m_, q, qd + e) - damping_power(m_, q, qd - e)) / (2 * 2e-2 * s_[j]);
+      }
+      a.add(normalize(Qs), normalize(Vec(-dU.row(0).transpose() - dR)));
+    }
+    r_.checks.push_back(a.done());
+  }
+
+  const Model& m_;
+  VerificationOptions o_;
+  int n_;
+  std::mt19937 rng_;
+  Vec s_;
+  std::vector<Vec> q_, qd_, qdd_;
+  VerificationReport r_;
+};
+
+}  // namespace
+
+VerificationReport verify(const Model& m, const VerificationOptions& options) { return Verifier(m, options).run(); }
+
+std::string format_report(const VerificationReport& r) {
+  std::ostringstream os;
+  char line[512];
+  std::snprintf(line, sizeof line, "verify %s: %d checks at random states near the reference pose (length scale L = %.4g m)\n",
+                r.model.c_str(), static_cast<int>(r.checks.size()), r.length_scale);
+  os << line;
+  std::snprintf(line, sizeof line, "  %-26s %7s %12s %10s  %s\n", "check", "samples", "max error", "tolerance", "result");
+  os << line;
+  for (const auto& c : r.checks) {
+    std::snprintf(line, sizeof line, "  %-26s %7d %12.3e %10.1e  %s  (against %s)\n", c.name.c_str(), c.samples,
+                  c.max_error, c.tolerance, c.passed ? "pass" : "FAIL", c.against.c_str());
+    os << line;
+  }
+  std::snprintf(line, sizeof line, "mobility %d (coordinates minus the rank of J), %d motors; %.3f s\n", r.mobility,
+                r.motors, r.seconds);
+  os << line;
+  const auto failed = r.failed();
+  if (failed.empty()) {
+    os << "all " << r.checks.size() << " checks passed\n";
+  } else {
+    os << failed.size() << " of " << r.checks.size() << " checks FAILED:";
+    for (const auto& f : failed) os << " " << f;
+    os << "\n";
+  }
+  return os.str();
+}
+
+std::string format_report_json(const VerificationReport& r) {
+  nlohmann::ordered_json j;
+  j["model"] = r.model;
+  j["checks"] = nlohmann::ordered_json::array();
+  for (const auto& c : r.checks) {
+    nlohmann::ordered_json e;
+    e["name"] = c.name;
+    e["against"] = c.against;
+    e["samples"] = c.samples;
+    e["max_error"] = std::isfinite(c.max_error) ? nlohmann::ordered_json(c.max_error) : nlohmann::ordered_json(nullptr);
+    e["tolerance"] = c.tolerance;
+    e["passed"] = c.passed;
+    j["checks"].push_back(e);
+  }
+  j["mobility"] = r.mobility;
+  j["motors"] = r.motors;
+  j["length_scale"] = r.length_scale;
+  j["seconds"] = r.seconds;
+  j["passed"] = r.passed();
+  return j.dump(2) + "\n";
+}
+
+int verification_main(const GeneratedModel& generated, int argc, char** argv) {
+  VerificationOptions o;
+  bool json = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto number = [&](const char* what) -> long {
+      if (i + 1 >= argc) throw std::invalid_argument(std::string(what) + ": expected a value");
+      const std::string v = argv[++i];
+      std::size_t used = 0;
+      long n = 0;
+      try {
+        n = std::stol(v, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != v.size() || n < (std::strcmp(what, "--seed") == 0 ? 0 : 1))
+        throw std::invalid_argument(std::string(what) + ": expected a whole number" +
+                                    (std::strcmp(what, "--seed") == 0 ? " >= 0" : " >= 1") + ", got '" + v + "'");
+      return n;
+    };
+    try {
+      if (a == "--samples") o.samples = static_cast<int>(number("--samples"));
+      else if (a == "--seed") o.seed = static_cast<unsigned>(number("--seed"));
+      else if (a == "--json") json = true;
+      else throw std::invalid_argument("unknown argument '" + a + "' (expected --samples N, --seed S, --json)");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: error: %s\n", argv[0], e.what());
+      return 2;
+    }
+  }
+  try {
+    const VerificationReport r = verify(Model(generated), o);
+    std::fputs((json ? format_report_json(r) : format_report(r)).c_str(), stdout);
+    return r.passed() ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: %s\n", argv[0], e.what());
+    return 1;
+  }
+}
+
+}  // namespace hybridyn

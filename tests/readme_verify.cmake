@@ -1,0 +1,22 @@
+# The README's `hybridyn verify` sample is what the program prints: every line
+# of the sample (but "...") appears in a fresh run's output.
+#   cmake -DHYBRIDYN=<program> -DSRC=<source dir> -P readme_verify.cmake
+file(READ ${SRC}/README.md readme)
+string(REGEX MATCH "\\$ hybridyn verify --model 3prs_rrp\n([^`]*)```" m "${readme}")
+if(NOT CMAKE_MATCH_1)
+  message(FATAL_ERROR "no hybridyn verify sample in README.md")
+endif()
+string(REPLACE "\n" ";" lines "${CMAKE_MATCH_1}")
+execute_process(COMMAND ${HYBRIDYN} verify --model 3prs_rrp RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "hybridyn verify --model 3prs_rrp exited ${rc}:\n${out}")
+endif()
+foreach(line IN LISTS lines)
+  if(line STREQUAL "" OR line STREQUAL "  ...")
+    continue()
+  endif()
+  string(FIND "${out}" "${line}\n" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "README.md's verify sample has a line the program does not print:\n${line}\nIt prints:\n${out}")
+  endif()
+endforeach()
