@@ -60,6 +60,14 @@ struct GeneratedModel {
   const char* const* parameter_ranges;
   int tool_frame, tool_jacobian;  // the tool frame among the frames and the Jacobian frames, -1 if none
   const bool* coordinate_is_angle;  // nq: angles wrap (2 pi apart is the same pose)
+  // The frame tree as the model file gives it: each frame's parent (-1: world), the offsets of its
+  // elementary transforms in transform_amounts (nframes + 1), their kinds (0 rot_x, 1 rot_y, 2 rot_z,
+  // 3 trans_x, 4 trans_y, 5 trans_z; T = T_parent T_1 T_2 ...), and each point's frame (-1: world).
+  int ntransforms;
+  const int* frame_parents;
+  const int* frame_transform_offsets;
+  const int* transform_kinds;
+  const int* point_frames;
   GeneratedFunction constraints;
   GeneratedFunction constraint_jacobian;
   GeneratedFunction constraint_bias;
@@ -75,6 +83,8 @@ struct GeneratedModel {
   GeneratedFunction derived_rates;
   GeneratedFunction frame_jacobians;
   GeneratedFunction frame_biases;
+  GeneratedFunction transform_amounts;
+  GeneratedFunction point_offsets;
   GeneratedFunction friction_forces;
   GeneratedFunction parameter_checks;
   // Force elements (the model file's forces:): their count and names; the generalized forces Q(q, qd, t)

@@ -268,6 +268,19 @@ class Deriver {
         for (int i = 0; i < 3; ++i) f.outputs.push_back(tape_->dt(tape_->dt(s.p[i], false), false));
       }
     });
+    // The model's own description of its frames and points, for a numeric
+    // product that checks the composed frames (hybridyn verify): each frame's
+    // elementary transforms' amounts, and each point's coordinates in its frame.
+    int ntransforms = 0;
+    for (const auto& fr : m_.frames) ntransforms += static_cast<int>(fr.ops.size());
+    timed(function("transform_amounts", "The amount of every elementary transform of every frame (rad or m), frames in frame order, each frame's transforms in the model file's order (a DH row as rot_x(alpha) trans_x(a) rot_z(theta) trans_z(d)): out[descriptor frame_transform_offsets[k] + i]. Reads q only (qd, qdd may be null).", ntransforms, 1), [&](Function& f) {
+      for (const auto& fr : m_.frames)
+        for (const Transform& op : fr.ops) f.outputs.push_back(parse(op.amount));
+    });
+    timed(function("point_offsets", "Each named point's coordinates in its frame (descriptor point_frames), npoints x 3: out[3*k + i]. Reads q only (qd, qdd may be null).", static_cast<int>(m_.points.size()), 3), [&](Function& f) {
+      for (const auto& p : m_.points)
+        for (int i = 0; i < 3; ++i) f.outputs.push_back(parse(p.at[i]));
+    });
     // Rayleigh dissipation F = 1/2 sum c_i rho_i^2 over joint rates rho_i
     // (coordinate rates or derived-angle rates, linear in qd).
     std::vector<std::pair<ex, std::vector<ex>>> fr;  // (c_i rho_i, d rho_i / d qd)

@@ -304,6 +304,30 @@ std::string header(const Derivation& d) {
     os << "// Whether each coordinate is an angle (unit rad): it wraps, 2 pi apart is the same pose.\n";
     os << array("bool", "coordinate_is_angle", angle, [](int b) { return std::string(b ? "true" : "false"); }, "false");
   }
+  {
+    // The frames' tree and elementary transforms, and the points' frames, as
+    // the model file gives them (transform_amounts and point_offsets hold the amounts).
+    std::vector<int> parents, offsets = {0}, kinds, point_frames;
+    auto index_of = [&](const std::string& name) {
+      for (std::size_t i = 0; i < m.frames.size(); ++i)
+        if (m.frames[i].name == name) return static_cast<int>(i);
+      return -1;  // world
+    };
+    for (const auto& fr : m.frames) {
+      parents.push_back(index_of(fr.parent));
+      for (const Transform& op : fr.ops) kinds.push_back(static_cast<int>(op.kind));
+      offsets.push_back(static_cast<int>(kinds.size()));
+    }
+    for (const auto& p : m.points) point_frames.push_back(index_of(p.frame));
+    os << "// The frame tree: each frame's parent among the frames (-1: world), where its elementary transforms\n"
+       << "// start in transform_amounts (nframes + 1 offsets), and their kinds: 0 rot_x, 1 rot_y, 2 rot_z,\n"
+       << "// 3 trans_x, 4 trans_y, 5 trans_z, applied left to right (T = T_parent T_1 T_2 ...); each point's frame.\n";
+    os << "inline constexpr int ntransforms = " << kinds.size() << ";\n";
+    os << array("int", "frame_parents", parents, integer, "-1");
+    os << array("int", "frame_transform_offsets", offsets, integer, "0");
+    os << array("int", "transform_kinds", kinds, integer, "0");
+    os << array("int", "point_frames", point_frames, integer, "-1");
+  }
   os << "// Whether the constraints depend on each coordinate (the closed loops' coordinates).\n";
   std::vector<int> loop(d.loop_coordinates.begin(), d.loop_coordinates.end());
   os << array("bool", "loop_coordinates", loop, [](int b) { return std::string(b ? "true" : "false"); }, "false");
@@ -363,7 +387,8 @@ std::string descriptor(const Derivation& d) {
      << "    coordinate_references, constraint_parameters, nparameter_checks, nparameter_check_values,\n"
      << "    parameter_check_table, parameter_check_parameters,\n"
      << "    parameter_lower, parameter_upper, parameter_lower_open, parameter_upper_open, parameter_ranges,\n"
-     << "    tool_frame, tool_jacobian, coordinate_is_angle,\n   ";
+     << "    tool_frame, tool_jacobian, coordinate_is_angle,\n"
+     << "    ntransforms, frame_parents, frame_transform_offsets, transform_kinds, point_frames,\n   ";
   for (const auto& f : d.functions)
     if (!f.force_signature) os << " " << f.name << ",";
   if (d.model.forces.empty()) {
@@ -423,7 +448,12 @@ std::string abi_header() {
      << "  const bool* parameter_lower_open;\n  const bool* parameter_upper_open;\n"
      << "  const char* const* parameter_ranges;\n"
      << "  int tool_frame, tool_jacobian;  // the tool frame among the frames and the Jacobian frames, -1 if none\n"
-     << "  const bool* coordinate_is_angle;  // nq: angles wrap (2 pi apart is the same pose)\n";
+     << "  const bool* coordinate_is_angle;  // nq: angles wrap (2 pi apart is the same pose)\n"
+     << "  // The frame tree as the model file gives it: each frame's parent (-1: world), the offsets of its\n"
+     << "  // elementary transforms in transform_amounts (nframes + 1), their kinds (0 rot_x, 1 rot_y, 2 rot_z,\n"
+     << "  // 3 trans_x, 4 trans_y, 5 trans_z; T = T_parent T_1 T_2 ...), and each point's frame (-1: world).\n"
+     << "  int ntransforms;\n  const int* frame_parents;\n  const int* frame_transform_offsets;\n"
+     << "  const int* transform_kinds;\n  const int* point_frames;\n";
   for (const auto& f : function_names()) os << "  GeneratedFunction " << f << ";\n";
   os << "  // Force elements (the model file's forces:): their count and names; the generalized forces Q(q, qd, t)\n"
      << "  // of all of them (nq), the springs' potential energy (1, J) and the dampers' dissipated power (1, W).\n"
@@ -441,7 +471,7 @@ const std::vector<std::string>& function_names() {
       "constraints",     "constraint_jacobian", "constraint_bias",  "mass_matrix",      "velocity_product",
       "gravity",         "inverse_dynamics",    "kinetic_energy",   "potential_energy", "points",
       "frames",          "derived",             "derived_rates",    "frame_jacobians",  "frame_biases",
-      "friction_forces", "parameter_checks"};
+      "transform_amounts", "point_offsets",     "friction_forces",  "parameter_checks"};
   return names;
 }
 

@@ -36,6 +36,8 @@ TEST_P(GeneratedTerms, EveryVerificationCheckPasses) {
   const GeneratedModel& g = m.generated();
   if (m.nc() > 0) expected.insert(expected.end(), {"constraint_jacobian", "constraint_bias"});
   if (g.nderived > 0) expected.push_back("derived_rates");
+  if (g.nframes > 0) expected.push_back("frames");
+  if (g.npoints > 0) expected.push_back("points");
   if (g.njacobians > 0) expected.insert(expected.end(), {"frame_jacobians", "frame_biases"});
   for (int c = 0; c < g.nparameter_checks; ++c) {
     if (g.parameter_check_table[c].kind == ParameterCheckKind::FrictionCoefficient) expected.push_back("friction_forces");

@@ -57,6 +57,14 @@ inline constexpr int tool_frame = -1;
 inline constexpr int tool_jacobian = -1;
 // Whether each coordinate is an angle (unit rad): it wraps, 2 pi apart is the same pose.
 inline constexpr bool coordinate_is_angle[] = {true, true, true};
+// The frame tree: each frame's parent among the frames (-1: world), where its elementary transforms
+// start in transform_amounts (nframes + 1 offsets), and their kinds: 0 rot_x, 1 rot_y, 2 rot_z,
+// 3 trans_x, 4 trans_y, 5 trans_z, applied left to right (T = T_parent T_1 T_2 ...); each point's frame.
+inline constexpr int ntransforms = 9;
+inline constexpr int frame_parents[] = {-1, 0, -1};
+inline constexpr int frame_transform_offsets[] = {0, 1, 5, 9};
+inline constexpr int transform_kinds[] = {2, 0, 3, 2, 5, 0, 3, 2, 5};
+inline constexpr int point_frames[] = {1, 2, 1, -1};
 // Whether the constraints depend on each coordinate (the closed loops' coordinates).
 inline constexpr bool loop_coordinates[] = {true, true, true};
 // Whether constraint i depends on coordinate j, nc x nq row-major.
@@ -126,6 +134,12 @@ void frame_jacobians(const double* q, const double* qd, const double* qdd, const
 // Acceleration biases Jdot qd of the Jacobian frames, nj x 6: angular then linear, world. Reads q, qd.
 // out: 0 x 6.
 void frame_biases(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// The amount of every elementary transform of every frame (rad or m), frames in frame order, each frame's transforms in the model file's order (a DH row as rot_x(alpha) trans_x(a) rot_z(theta) trans_z(d)): out[descriptor frame_transform_offsets[k] + i]. Reads q only (qd, qdd may be null).
+// out: 9 x 1.
+void transform_amounts(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Each named point's coordinates in its frame (descriptor point_frames), npoints x 3: out[3*k + i]. Reads q only (qd, qdd may be null).
+// out: 4 x 3.
+void point_offsets(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // Generalized viscous friction forces Q_f = -dF/dqd of the Rayleigh function F (paper eqs. 55, 57). out[j]. Reads q, qd.
 // out: 3 x 1.
 void friction_forces(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;

@@ -1,6 +1,7 @@
 #include "hybridyn/verification.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -348,6 +349,7 @@ class Verifier {
       }
       r_.checks.push_back(a.done());
     }
+    frames_by_products();
     if (g.njacobians == 0) return;
     std::vector<int> frame_of(g.njacobians, -1);
     for (int k = 0; k < g.njacobians; ++k)
@@ -408,6 +410,65 @@ class Verifier {
     }
     r_.checks.push_back(jac.done());
     r_.checks.push_back(bia.done());
+  }
+
+  // The frames against the product of their own elementary transforms
+  // (descriptor frame_parents, transform_kinds; amounts from
+  // transform_amounts), multiplied out here in plain numbers, and the points
+  // against R_F a + o_F from their frames and coordinates (point_offsets).
+  void frames_by_products() {
+    const GeneratedModel& g = m_.generated();
+    if (g.nframes == 0 || g.transform_amounts == nullptr) return;
+    Accumulator fa("frames", "the product of each frame's elementary transforms (the model file's tree)", 1e-12);
+    Accumulator pa("points", "R a + o of their frames, a their coordinates in the frame", 1e-12);
+    const std::vector<double>& p = m_.parameters();
+    for (const Vec& q : q_) {
+      Vec amounts(std::max(1, g.ntransforms));
+      g.transform_amounts(q.data(), nullptr, nullptr, p.data(), amounts.data());
+      std::vector<Eigen::Isometry3d> T(g.nframes);
+      std::vector<int> state(g.nframes, 0);  // 0 to do, 1 in progress, 2 done
+      std::function<const Eigen::Isometry3d&(int)> pose = [&](int k) -> const Eigen::Isometry3d& {
+        if (state[k] == 2) return T[k];
+        if (state[k] == 1) throw std::runtime_error("verify: the frame tree has a cycle at '" + std::string(g.frame_names[k]) + "'");
+        state[k] = 1;
+        Eigen::Isometry3d t = g.frame_parents[k] < 0 ? Eigen::Isometry3d::Identity() : pose(g.frame_parents[k]);
+        for (int i = g.frame_transform_offsets[k]; i < g.frame_transform_offsets[k + 1]; ++i) {
+          const double a = amounts[i];
+          const int kind = g.transform_kinds[i];
+          if (kind < 3) t.rotate(Eigen::AngleAxisd(a, Eigen::Vector3d::Unit(kind)));
+          else t.translate(a * Eigen::Vector3d::Unit(kind - 3));
+        }
+        T[k] = t;
+        state[k] = 2;
+        return T[k];
+      };
+      const RowMatrix F = frames(m_, q);
+      Mat got(g.nframes, 12), want(g.nframes, 12);
+      for (int k = 0; k < g.nframes; ++k) {
+        const Eigen::Isometry3d& t = pose(k);
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) want(k, 3 * r + c) = t.linear()(r, c);
+        want.block<1, 3>(k, 9) = t.translation().transpose() / r_.length_scale;
+        got.row(k) = F.row(k);
+        got.block<1, 3>(k, 9) /= r_.length_scale;
+      }
+      fa.add(got, want, 1.0);
+      if (g.npoints > 0) {
+        Mat offsets(g.npoints, 3);
+        Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> o(g.npoints, 3);
+        g.point_offsets(q.data(), nullptr, nullptr, p.data(), o.data());
+        const RowMatrix P = points(m_, q);
+        Mat pw(g.npoints, 3);
+        for (int i = 0; i < g.npoints; ++i) {
+          const int f = g.point_frames[i];
+          const Eigen::Vector3d a = o.row(i).transpose();
+          pw.row(i) = (f < 0 ? a : Eigen::Vector3d(pose(f) * a)).transpose();
+        }
+        pa.add(Mat(P) / r_.length_scale, pw / r_.length_scale, 1.0);
+      }
+    }
+    r_.checks.push_back(fa.done());
+    if (g.npoints > 0) r_.checks.push_back(pa.done());
   }
 
   // Q_f = -dF/dqd with F the Rayleigh function (half the dissipated power). The

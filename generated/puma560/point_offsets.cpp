@@ -1,0 +1,18 @@
+// Generated from puma560.yaml (sha256 f673d2525ee22602f6983d52f9bede481705b69ee40add1b1597e611adb2187f) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// point_offsets: Each named point's coordinates in its frame (descriptor point_frames), npoints x 3: out[3*k + i]. Reads q only (qd, qdd may be null).
+// 0 operations after CSE (0 written out without sharing), 0 temporaries.
+#include "model.hpp"
+
+#include <cmath>
+
+namespace hybridyn_puma560 {
+
+void point_offsets(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  (void)p;
+  (void)out;
+}
+
+}  // namespace hybridyn_puma560
