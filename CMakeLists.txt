@@ -111,6 +111,34 @@ foreach(m IN LISTS HYBRIDYN_MODELS)
 endforeach()
 
 add_subdirectory(runtime)
+
+# The Python module (python/): where pybind11, Python's headers and NumPy are
+# found; the rest of the build does not need them. Debian's interpreter first:
+# NumPy and pytest from Debian's packages are only on its path.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)  # uses the Python3 found here
+endif()
+set(hybridyn_python_default OFF)
+if(Python3_FOUND AND pybind11_FOUND)
+  set(hybridyn_python_default ON)
+endif()
+option(HYBRIDYN_PYTHON "Build the Python module hybridyn (pybind11, NumPy; default ON where found)" ${hybridyn_python_default})
+if(HYBRIDYN_PYTHON)
+  if(NOT (Python3_FOUND AND pybind11_FOUND))
+    message(FATAL_ERROR "HYBRIDYN_PYTHON is ON but Python 3 with NumPy or pybind11 was not found "
+                        "(apt-get install python3-dev python3-numpy pybind11-dev)")
+  endif()
+  set(HYBRIDYN_PYTHON_INSTALL_DIR "lib/python3.${Python3_VERSION_MINOR}/dist-packages" CACHE STRING
+      "Where cmake --install puts the Python module, relative to the prefix")
+  message(STATUS "hybridyn: the Python module for ${Python3_EXECUTABLE} ${Python3_VERSION}, installed into "
+                 "<prefix>/${HYBRIDYN_PYTHON_INSTALL_DIR}")
+else()
+  message(STATUS "hybridyn: no Python module (HYBRIDYN_PYTHON=OFF, or pybind11/Python/NumPy not found)")
+endif()
 option(HYBRIDYN_BUILD_BENCH "Build the benchmarks" ON)
 if(HYBRIDYN_BUILD_BENCH)
   find_package(Threads REQUIRED)
@@ -120,6 +148,9 @@ endif()
 if(HYBRIDYN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(HYBRIDYN_PYTHON)
+  add_subdirectory(python)
 endif()
 add_subdirectory(fuzz)
 

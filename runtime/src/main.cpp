@@ -29,41 +29,11 @@
 
 namespace {
 
-struct Shipped {
-  const char* name;
-  const hybridyn::GeneratedModel& (*get)();
-};
-const std::vector<Shipped>& shipped_models() {
-  static const std::vector<Shipped> all = {
-      {"3prs_rrp", hybridyn::models::prs3_rrp},
-      {"3prs_rrp_extended", hybridyn::models::prs3_rrp_extended},
-      {"fourbar", hybridyn::models::fourbar},
-      {"fivebar", hybridyn::models::fivebar},
-      {"delta", hybridyn::models::delta},
-      {"stewart_ups", hybridyn::models::stewart_ups},
-      {"puma560", hybridyn::models::puma560},
-      {"pendulum", hybridyn::models::pendulum},
-      {"fourbar_spring", hybridyn::models::fourbar_spring},
-      {"spring_mass", hybridyn::models::spring_mass},
-  };
-  return all;
-}
-
 // A shipped model's name, or the path of a model file (generated, compiled and cached on first use).
 const hybridyn::GeneratedModel& resolve_model(const std::string& name, bool verbose) {
-  for (const auto& s : shipped_models())
-    if (name == s.name) return s.get();
-  const bool looks_like_file =
-      name.find('/') != std::string::npos ||
-      (name.size() > 5 && (name.substr(name.size() - 5) == ".yaml" || name.substr(name.size() - 4) == ".yml"));
-  if (looks_like_file || access(name.c_str(), F_OK) == 0) {
-    hybridyn::ModelFileOptions o;
-    o.verbose = verbose;
-    return *hybridyn::load_model_file(name, o).model;
-  }
-  std::string known;
-  for (const auto& s : shipped_models()) known += (known.empty() ? "" : ", ") + std::string(s.name);
-  throw std::invalid_argument("unknown model '" + name + "' (shipped: " + known + "; or the path of a model file)");
+  hybridyn::ModelFileOptions o;
+  o.verbose = verbose;
+  return *hybridyn::models::resolve(name, o).model;
 }
 
 bool is_prs3(const hybridyn::Model& m) {

@@ -1,6 +1,11 @@
 // The models shipped with the project (generated/ from models/).
 #pragma once
 
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hybridyn/model_files.hpp"
 #include "hybridyn_generated_model.hpp"
 
 namespace hybridyn::models {
@@ -27,5 +32,29 @@ const GeneratedModel& stewart_ups();
 const GeneratedModel& fourbar_spring();
 // A mass on a linear spring-damper, the damped harmonic oscillator (models/spring_mass.yaml).
 const GeneratedModel& spring_mass();
+
+// Every shipped model by the name the command line and the Python module
+// know it by (the model file's stem under models/).
+struct ShippedModel {
+  const char* name;
+  const GeneratedModel& (*get)();
+};
+const std::vector<ShippedModel>& shipped();
+// The shipped model of that name, or nullptr.
+const GeneratedModel* find_shipped(std::string_view name);
+// "3prs_rrp, 3prs_rrp_extended, ...": for messages.
+std::string shipped_names();
+
+// What a NAME_OR_FILE argument names: a shipped model, else a model file
+// (a path with '/', a name ending in .yaml or .yml, or an existing file),
+// generated, compiled and cached on first use (load_model_file, model_files.hpp).
+struct ResolvedModel {
+  const GeneratedModel* model = nullptr;  // valid for the rest of the process
+  std::string file;                       // the model file; "" for a shipped model
+  bool from_cache = false;                // a file: its library was cached already
+};
+// Throws std::invalid_argument for a name that is neither (listing the
+// shipped names), std::runtime_error from load_model_file for a file.
+ResolvedModel resolve(const std::string& name_or_file, const ModelFileOptions& options = {});
 
 }  // namespace hybridyn::models

@@ -1,0 +1,920 @@
+// The Python module hybridyn: the runtime's Model and algorithms for NumPy.
+// Python passes arrays, the generated C++ does the work. Arrays are float64,
+// C order (others are converted); vectors 1-D, matrices 2-D, SI units. Every
+// input is checked here, at the boundary: a wrong shape or a non-finite value
+// raises ValueError saying what was expected and what came, before C++ sees it.
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hybridyn/assembly.hpp"
+#include "hybridyn/forward_dynamics.hpp"
+#include "hybridyn/generated_terms.hpp"
+#include "hybridyn/inverse_dynamics.hpp"
+#include "hybridyn/model.hpp"
+#include "hybridyn/model_files.hpp"
+#include "hybridyn/models.hpp"
+#include "hybridyn/prs3/case_studies.hpp"
+#include "hybridyn/prs3/hybrid_structure.hpp"
+#include "hybridyn/singularity_analysis.hpp"
+#include "hybridyn/tool_kinematics.hpp"
+
+namespace py = pybind11;
+namespace fs = std::filesystem;
+using namespace pybind11::literals;
+
+namespace {
+
+using CArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using hybridyn::RowMatrix;
+using ConstMap = Eigen::Map<const Eigen::VectorXd>;
+using ConstRowMap = Eigen::Map<const RowMatrix>;
+
+// ---- the boundary: conversion and checks -------------------------------------------------------
+
+std::string shape_of(const py::array& a) {
+  std::string s = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
+  return s + (a.ndim() == 1 ? ",)" : ")");
+}
+
+std::string number(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
+
+CArray to_array(const py::handle& obj, const std::string& name) {
+  if (obj.is_none()) throw py::type_error(name + ": expected an array of float64, got None");
+  CArray a = CArray::ensure(obj);
+  if (!a)
+    throw py::type_error(name + ": expected an array of float64 (or numbers convertible to it), got " +
+                         std::string(py::str(py::type::handle_of(obj).attr("__name__"))));
+  return a;
+}
+
+// The first non-finite entry, as an error naming it (names: one per entry, or null).
+void check_finite(const double* data, py::ssize_t n, const std::string& name, const char* const* names = nullptr,
+                  py::ssize_t row_length = 0) {
+  for (py::ssize_t i = 0; i < n; ++i)
+    if (!std::isfinite(data[i])) {
+      std::string where;
+      if (row_length > 0)
+        where = "[" + std::to_string(i / row_length) + ", " + std::to_string(i % row_length) + "]";
+      else
+        where = "[" + std::to_string(i) + "]";
+      const py::ssize_t k = row_length > 0 ? i % row_length : i;
+      throw py::value_error(name + ": expected finite values, got " + number(data[i]) + " at " + name + where +
+                            (names ? std::string(" (") + names[k] + ")" : std::string()));
+    }
+}
+
+// A vector argument of n entries (what: what n is, "nq"); the map points into the array it keeps.
+struct VectorArg {
+  CArray array;
+  ConstMap v{nullptr, 0};
+};
+VectorArg vector_arg(const py::handle& obj, const std::string& name, py::ssize_t n, const char* what,
+                     const char* const* names = nullptr) {
+  VectorArg r{to_array(obj, name)};
+  if (r.array.ndim() != 1 || r.array.shape(0) != n)
+    throw py::value_error(name + ": expected a 1-D array of " + std::to_string(n) + " values (" + what +
+                          "), got an array of shape " + shape_of(r.array));
+  check_finite(r.array.data(), n, name, names);
+  new (&r.v) ConstMap(r.array.data(), n);
+  return r;
+}
+
+// An (N, n) matrix argument; N = -1 takes any number of rows.
+CArray rows_arg(const py::handle& obj, const std::string& name, py::ssize_t N, py::ssize_t n, const char* what,
+                const char* const* names = nullptr) {
+  CArray a = to_array(obj, name);
+  if (a.ndim() != 2 || a.shape(1) != n || (N >= 0 && a.shape(0) != N))
+    throw py::value_error(name + ": expected a 2-D array of shape (" + (N >= 0 ? std::to_string(N) : "N") + ", " +
+                          std::to_string(n) + ") (" + what + " per row), got an array of shape " + shape_of(a));
+  check_finite(a.data(), a.size(), name, names, n);
+  return a;
+}
+
+double finite_scalar(double x, const char* name) {
+  if (!std::isfinite(x)) throw py::value_error(std::string(name) + ": expected a finite number, got " + number(x));
+  return x;
+}
+
+py::array_t<double> vector_out(const Eigen::Ref<const Eigen::VectorXd>& v) {
+  py::array_t<double> a(v.size());
+  std::copy(v.data(), v.data() + v.size(), a.mutable_data());
+  return a;
+}
+py::array_t<double> matrix_out(const RowMatrix& M) {
+  py::array_t<double> a({M.rows(), M.cols()});
+  std::copy(M.data(), M.data() + M.size(), a.mutable_data());
+  return a;
+}
+py::array_t<double> matrix_out(const Eigen::Matrix3d& M) {
+  py::array_t<double> a({3, 3});
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) a.mutable_at(i, k) = M(i, k);
+  return a;
+}
+
+std::vector<std::string> names(const char* const* n, int count) { return std::vector<std::string>(n, n + count); }
+
+// ---- where hybridyn-gen is, for Model.from_file ----------------------------------------------------
+
+// The folder of this extension module (dladdr of one of its functions).
+fs::path module_folder() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&module_folder), &info) && info.dli_fname)
+    return fs::absolute(fs::path(info.dli_fname)).parent_path();
+  return {};
+}
+
+// $HYBRIDYN_GEN, else beside the module in the build tree (build/python ->
+// build/bin) or the installed prefix (lib/python3.X/dist-packages -> bin),
+// else "" (load_model_file then looks on PATH and names the package to install).
+std::string default_generator() {
+  if (const char* env = std::getenv("HYBRIDYN_GEN"); env && *env) return env;
+  const fs::path here = module_folder();
+  if (here.empty()) return "";
+  for (const char* rel : {HYBRIDYN_PY_BUILD_GEN, HYBRIDYN_PY_INSTALL_GEN}) {
+    const fs::path p = (here / rel).lexically_normal();
+    if (access(p.c_str(), X_OK) == 0) return p.string();
+  }
+  return "";
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open the model file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// ---- the Model -------------------------------------------------------------------------------------
+
+// An immutable hybridyn::Model with where it came from (for pickling) and the
+// workspace of the scalar calls (used with the GIL held only).
+struct PyModel {
+  hybridyn::Model model;
+  std::string shipped;  // the shipped name, or ""
+  std::string file;     // the model file (absolute), or ""
+  std::string text;     // its content when it was loaded (pickles carry it)
+  std::shared_ptr<hybridyn::InverseDynamicsWorkspace> id_ws;
+  std::shared_ptr<hybridyn::ForwardDynamicsWorkspace> fd_ws;
+  std::shared_ptr<hybridyn::InverseDynamicsResult> id_out;
+
+  PyModel(hybridyn::Model m, std::string shipped_name, std::string file_path, std::string file_text)
+      : model(std::move(m)), shipped(std::move(shipped_name)), file(std::move(file_path)), text(std::move(file_text)),
+        id_ws(std::make_shared<hybridyn::InverseDynamicsWorkspace>(model)),
+        fd_ws(std::make_shared<hybridyn::ForwardDynamicsWorkspace>(model)),
+        id_out(std::make_shared<hybridyn::InverseDynamicsResult>()) {}
+  PyModel with(hybridyn::Model m) const { return PyModel(std::move(m), shipped, file, text); }
+
+  int nq() const { return model.nq(); }
+  int nc() const { return model.nc(); }
+  int nu() const { return model.nu(); }
+  const hybridyn::GeneratedModel& g() const { return model.generated(); }
+
+  VectorArg q(const py::handle& o, const char* name = "q") const {
+    return vector_arg(o, name, nq(), "nq", g().coordinate_names);
+  }
+};
+
+hybridyn::ModelFileOptions file_options(std::optional<std::string> generator, std::optional<std::string> compiler,
+                                        std::optional<std::string> cache_dir, bool verbose) {
+  hybridyn::ModelFileOptions o;
+  o.generator = generator ? *generator : default_generator();
+  if (compiler) o.compiler = *compiler;
+  if (cache_dir) o.cache_dir = *cache_dir;
+  o.verbose = verbose;
+  return o;
+}
+
+PyModel model_from_file(const std::string& path, const hybridyn::ModelFileOptions& o) {
+  const std::string abs = fs::absolute(path).lexically_normal().string();
+  const hybridyn::GeneratedModel* g = nullptr;
+  std::string text;
+  {
+    py::gil_scoped_release release;  // generation and compilation take seconds
+    const hybridyn::LoadedModel loaded = hybridyn::load_model_file(abs, o);
+    g = loaded.model;
+    text = read_text(abs);
+  }
+  return PyModel(hybridyn::Model(*g), "", abs, std::move(text));
+}
+
+PyModel model_from_name(const std::string& name_or_file, const hybridyn::ModelFileOptions& o) {
+  if (const hybridyn::GeneratedModel* g = hybridyn::models::find_shipped(name_or_file))
+    return PyModel(hybridyn::Model(*g), name_or_file, "", "");
+  // Not shipped: the command line's rule decides whether it is a file (and the message if neither).
+  const hybridyn::ResolvedModel r = [&] {
+    py::gil_scoped_release release;
+    return hybridyn::models::resolve(name_or_file, o);
+  }();
+  const std::string abs = fs::absolute(r.file).lexically_normal().string();
+  return PyModel(hybridyn::Model(*r.model), "", abs, read_text(abs));
+}
+
+std::vector<std::pair<std::string, double>> changed_parameters(const hybridyn::Model& m) {
+  std::vector<std::pair<std::string, double>> out;
+  const auto& g = m.generated();
+  for (int i = 0; i < g.np; ++i)
+    if (m.parameters()[i] != g.parameter_defaults[i] ||
+        std::signbit(m.parameters()[i]) != std::signbit(g.parameter_defaults[i]))
+      out.emplace_back(g.parameter_names[i], m.parameters()[i]);
+  return out;
+}
+
+// A pickle: (version, shipped name, file, file text, changed parameters).
+py::tuple model_getstate(const PyModel& m) {
+  py::list params;
+  for (const auto& [name, value] : changed_parameters(m.model)) params.append(py::make_tuple(name, value));
+  return py::make_tuple(1, m.shipped, m.file, py::bytes(m.text), params);
+}
+
+PyModel model_setstate(const py::tuple& t) {
+  if (t.size() != 5 || t[0].cast<int>() != 1)
+    throw py::value_error("hybridyn.Model pickle: expected version 1 with 5 fields, got another layout");
+  const auto shipped = t[1].cast<std::string>();
+  const auto file = t[2].cast<std::string>();
+  const auto text = t[3].cast<std::string>();
+  const auto params = t[4].cast<std::vector<std::pair<std::string, double>>>();
+  const hybridyn::ModelFileOptions o = file_options({}, {}, {}, false);
+  std::optional<PyModel> m;
+  if (!shipped.empty()) {
+    m.emplace(model_from_name(shipped, o));
+  } else {
+    // The file as it was pickled: the same path where it still holds that
+    // text (another process on this machine), else the text written anew
+    // (another machine); either way the cache key is the text.
+    std::error_code ec;
+    if (fs::exists(file, ec) && read_text(file) == text) {
+      m.emplace(model_from_file(file, o));
+    } else {
+      char tmpl[] = "/tmp/hybridyn-pickle.XXXXXX";
+      const char* dir = mkdtemp(tmpl);
+      if (!dir) throw std::runtime_error("hybridyn.Model pickle: cannot make a temporary folder for " + file);
+      const fs::path copy = fs::path(dir) / fs::path(file).filename();
+      std::ofstream(copy, std::ios::binary) << text;
+      try {
+        PyModel loaded = model_from_file(copy.string(), o);
+        m.emplace(PyModel(loaded.model, "", file, text));
+      } catch (...) {
+        fs::remove_all(dir, ec);
+        throw;
+      }
+      fs::remove_all(dir, ec);
+    }
+  }
+  if (params.empty()) return std::move(*m);
+  return m->with(m->model.with_parameters(params, "hybridyn.Model pickle"));
+}
+
+// ---- results ---------------------------------------------------------------------------------------
+
+struct PyInverseDynamics {
+  py::array_t<double> efforts, multipliers;
+  py::object condition;  // float (one state) or array (a batch)
+};
+struct PyForwardDynamics {
+  py::array_t<double> qdd, multipliers;
+};
+struct PyTrajectory {
+  py::array_t<double> t, q, qd, kinetic, potential, input_work, dissipated_work, spring_energy, force_work,
+      damping_work, position_drift, velocity_drift;
+  int accepted_steps = 0, rejected_steps = 0;
+};
+struct PyToolIK {
+  py::array_t<double> q;
+  double error = 0;
+  int iterations = 0, undetermined = 0;
+};
+
+hybridyn::InverseDynamicsOptions id_options(bool friction, bool forces, double time, double max_condition) {
+  hybridyn::InverseDynamicsOptions o;
+  o.friction = friction;
+  o.forces = forces;
+  o.time = finite_scalar(time, "time");
+  if (!(max_condition > 0)) throw py::value_error("max_condition: expected a number > 0, got " + number(max_condition));
+  o.max_condition = max_condition;
+  return o;
+}
+
+hybridyn::Stabilization stabilization_of(const std::string& s) {
+  if (s == "projection") return hybridyn::Stabilization::Projection;
+  if (s == "baumgarte") return hybridyn::Stabilization::Baumgarte;
+  if (s == "none") return hybridyn::Stabilization::None;
+  throw py::value_error("stabilization: expected 'projection', 'baumgarte' or 'none', got '" + s + "'");
+}
+
+// The same exception with "row i: " in front (the batch says where it failed).
+[[noreturn]] void rethrow_at_row(py::ssize_t i) {
+  const std::string at = "row " + std::to_string(i) + ": ";
+  try {
+    throw;
+  } catch (const hybridyn::SingularConfigurationError& e) {
+    throw hybridyn::SingularConfigurationError(at + e.what(), e.condition());
+  } catch (const hybridyn::InconsistentMotionError& e) {
+    throw hybridyn::InconsistentMotionError(at + e.what(), e.residual());
+  } catch (const hybridyn::KinematicsError& e) {
+    throw hybridyn::KinematicsError(at + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(at + e.what());
+  } catch (const std::domain_error& e) {
+    throw std::domain_error(at + e.what());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(at + e.what());
+  }
+}
+
+const char* const kStateDoc =
+    "q: coordinates (nq,) in the model's units (m, rad); qd: their rates (nq,) (m/s, rad/s)";
+
+}  // namespace
+
+PYBIND11_MODULE(hybridyn, mod) {
+  mod.doc() =
+      "hybridyn: kinematics and dynamics of closed-loop and hybrid robots from generated C++.\n\n"
+      "Model(name) is a shipped model (hybridyn.shipped_models()); Model.from_file(path) any model file,\n"
+      "generated, compiled and cached on first use. Arrays are NumPy float64 (1-D vectors, 2-D matrices),\n"
+      "SI units: coordinates q in m and rad (Model.coordinate_units), efforts in N and N m.\n"
+      "Errors: ValueError for wrong shapes and non-finite input, SingularConfigurationError and\n"
+      "KinematicsError (subclasses of RuntimeError) with the C++ runtime's message.";
+  mod.attr("__version__") = HYBRIDYN_PY_VERSION;
+
+  static py::exception<hybridyn::SingularConfigurationError> singular_exc(mod, "SingularConfigurationError",
+                                                                          PyExc_RuntimeError);
+  singular_exc.doc() =
+      "A matrix to be solved is too ill-conditioned for meaningful results (a singular configuration).\n"
+      "args[0] is the C++ message; .condition the kappa_1 estimate (inf when exactly singular).";
+  static py::exception<hybridyn::KinematicsError> kinematics_exc(mod, "KinematicsError", PyExc_RuntimeError);
+  kinematics_exc.doc() = "A kinematic failure: no convergence, an unreachable pose. args[0] is the C++ message.";
+  static py::exception<hybridyn::SimulationError> simulation_exc(mod, "SimulationError", PyExc_RuntimeError);
+  simulation_exc.doc() = "The integration cannot go on (step size underflow, the state cannot be projected back).";
+  static py::exception<hybridyn::InconsistentMotionError> inconsistent_exc(mod, "InconsistentMotionError",
+                                                                           PyExc_ValueError);
+  inconsistent_exc.doc() =
+      "The motion needs forces neither the actuators nor the constraints can supply (fewer motors than\n"
+      "mobility). A ValueError; .residual is the largest unmatched generalized force.";
+  // Most derived first: KinematicsError and SingularConfigurationError are runtime_errors.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const hybridyn::SingularConfigurationError& e) {
+      py::object exc = singular_exc(e.what());
+      exc.attr("condition") = e.condition();
+      PyErr_SetObject(singular_exc.ptr(), exc.ptr());
+    } catch (const hybridyn::InconsistentMotionError& e) {
+      py::object exc = inconsistent_exc(e.what());
+      exc.attr("residual") = e.residual();
+      PyErr_SetObject(inconsistent_exc.ptr(), exc.ptr());
+    } catch (const hybridyn::KinematicsError& e) {
+      PyErr_SetString(kinematics_exc.ptr(), e.what());
+    } catch (const hybridyn::SimulationError& e) {
+      PyErr_SetString(simulation_exc.ptr(), e.what());
+    }
+  });
+
+  mod.def(
+      "shipped_models", [] {
+        std::vector<std::string> out;
+        for (const auto& s : hybridyn::models::shipped()) out.push_back(s.name);
+        return out;
+      },
+      "The names of the models shipped with hybridyn (list of str), each a valid Model(name).");
+
+  py::class_<PyInverseDynamics>(mod, "InverseDynamicsResult",
+                                "Efforts and constraint multipliers of inverse dynamics.")
+      .def_readonly("efforts", &PyInverseDynamics::efforts,
+                    "Actuator efforts (nu,) in effort order (Model.effort_names), N or N m; (N, nu) for a batch.")
+      .def_readonly("multipliers", &PyInverseDynamics::multipliers,
+                    "Constraint multipliers lambda (nc,) in constraint order (Model.constraint_names), in the "
+                    "constraints' force units (N for length constraints); (N, nc) for a batch.")
+      .def_readonly("condition", &PyInverseDynamics::condition,
+                    "kappa_1 estimate of J_p (float; (N,) array for a batch); NaN when not estimated.")
+      .def("__repr__", [](const PyInverseDynamics& r) {
+        return "InverseDynamicsResult(efforts=" + std::string(py::repr(r.efforts)) +
+               ", multipliers=" + std::string(py::repr(r.multipliers)) + ")";
+      });
+  py::class_<PyForwardDynamics>(mod, "ForwardDynamicsResult", "Accelerations and multipliers of forward dynamics.")
+      .def_readonly("qdd", &PyForwardDynamics::qdd, "Accelerations (nq,), m/s^2 and rad/s^2.")
+      .def_readonly("multipliers", &PyForwardDynamics::multipliers,
+                    "Constraint multipliers lambda (nc,), as in InverseDynamicsResult.")
+      .def("__repr__", [](const PyForwardDynamics& r) {
+        return "ForwardDynamicsResult(qdd=" + std::string(py::repr(r.qdd)) +
+               ", multipliers=" + std::string(py::repr(r.multipliers)) + ")";
+      });
+  py::class_<PyTrajectory>(mod, "Trajectory", "A simulated motion: one row per recorded sample (N samples).")
+      .def_readonly("t", &PyTrajectory::t, "Times (N,), s (absolute: start_time + elapsed).")
+      .def_readonly("q", &PyTrajectory::q, "Coordinates (N, nq).")
+      .def_readonly("qd", &PyTrajectory::qd, "Rates (N, nq).")
+      .def_readonly("kinetic", &PyTrajectory::kinetic, "Kinetic energy K (N,), J.")
+      .def_readonly("potential", &PyTrajectory::potential, "Potential energy U of gravity (N,), J.")
+      .def_readonly("input_work", &PyTrajectory::input_work, "Work of the efforts since the start (N,), J.")
+      .def_readonly("dissipated_work", &PyTrajectory::dissipated_work, "Work dissipated by friction (N,), J.")
+      .def_readonly("spring_energy", &PyTrajectory::spring_energy, "Energy in the force elements' springs (N,), J.")
+      .def_readonly("force_work", &PyTrajectory::force_work, "Work of all force elements (N,), J.")
+      .def_readonly("damping_work", &PyTrajectory::damping_work, "Work dissipated by the springs' dampers (N,), J.")
+      .def_readonly("position_drift", &PyTrajectory::position_drift, "max |Gamma_i| per sample (N,), m.")
+      .def_readonly("velocity_drift", &PyTrajectory::velocity_drift, "max |(J qd)_i| per sample (N,), m/s.")
+      .def_readonly("accepted_steps", &PyTrajectory::accepted_steps, "Integrator steps accepted.")
+      .def_readonly("rejected_steps", &PyTrajectory::rejected_steps, "Integrator steps rejected.");
+  py::class_<hybridyn::BlockConditioning>(mod, "BlockConditioning",
+                                          "Singular values of a block of the constraint Jacobian.")
+      .def_readonly("sigma_min", &hybridyn::BlockConditioning::sigma_min, "Smallest singular value.")
+      .def_readonly("sigma_max", &hybridyn::BlockConditioning::sigma_max, "Largest singular value.")
+      .def_readonly("condition", &hybridyn::BlockConditioning::condition, "sigma_max / sigma_min (inf when singular).")
+      .def_property_readonly("ratio", &hybridyn::BlockConditioning::ratio, "sigma_min / sigma_max (0 when singular).")
+      .def("__repr__", [](const hybridyn::BlockConditioning& b) {
+        return "BlockConditioning(sigma_min=" + number(b.sigma_min) + ", sigma_max=" + number(b.sigma_max) + ")";
+      });
+  py::class_<hybridyn::SingularityMeasures>(mod, "SingularityMeasures",
+                                            "Closeness to the forward (type II) and inverse (type I) singularities.")
+      .def_readonly("forward", &hybridyn::SingularityMeasures::forward,
+                    "J_p, the block of the passive loop coordinates: rank loss = forward (type II) singularity.")
+      .def_readonly("inverse", &hybridyn::SingularityMeasures::inverse,
+                    "J_a, the block of the actuated loop coordinates: rank loss = inverse (type I) singularity.")
+      .def_readonly("forward_determinant", &hybridyn::SingularityMeasures::forward_determinant,
+                    "det J_p when square (NaN otherwise); changes sign through a forward singularity.")
+      .def_readonly("inverse_determinant", &hybridyn::SingularityMeasures::inverse_determinant,
+                    "det J_a when square (NaN otherwise).");
+  py::class_<PyToolIK>(mod, "ToolInverseKinematicsResult", "Inverse kinematics of the tool frame.")
+      .def_readonly("q", &PyToolIK::q, "Every coordinate (nq,), angles wrapped into (-pi, pi].")
+      .def_readonly("error", &PyToolIK::error, "Largest remaining error (m, rad).")
+      .def_readonly("iterations", &PyToolIK::iterations, "Levenberg-Marquardt iterations.")
+      .def_readonly("undetermined", &PyToolIK::undetermined,
+                    "Directions of q that move neither tool nor loops (0: a determined pose; otherwise the solution "
+                    "is the one reached from the seed).");
+  py::class_<hybridyn::PathSingularity>(mod, "PathSingularity", "A singular point located along a path q(t).")
+      .def_readonly("t", &hybridyn::PathSingularity::t, "The path parameter there.")
+      .def_property_readonly("q", [](const hybridyn::PathSingularity& p) { return vector_out(p.q); },
+                             "The pose there (nq,).")
+      .def_readonly("kind", &hybridyn::PathSingularity::kind, "'forward (type II)' or 'inverse (type I)'.")
+      .def_readonly("measures", &hybridyn::PathSingularity::measures, "SingularityMeasures there.");
+
+  py::class_<PyModel> model(mod, "Model",
+                            "An immutable robot model: the generated functions of one model file with parameter\n"
+                            "values. Copy-on-change (with_parameter); two calls with the same inputs give the same\n"
+                            "results. Picklable (by shipped name or model file text, and the changed parameters).");
+  model
+      .def(py::init([](const std::string& name) { return model_from_name(name, file_options({}, {}, {}, false)); }),
+           "name"_a,
+           "Model(name): a shipped model (hybridyn.shipped_models()), or, as on the command line's --model,\n"
+           "the path of a model file (then as Model.from_file). ValueError for an unknown name, listing the\n"
+           "shipped ones.")
+      .def_static(
+          "from_file",
+          [](const std::string& path, std::optional<std::string> generator, std::optional<std::string> compiler,
+             std::optional<std::string> cache_dir, bool verbose) {
+            return model_from_file(path, file_options(generator, compiler, cache_dir, verbose));
+          },
+          "path"_a, "generator"_a = py::none(), "compiler"_a = py::none(), "cache_dir"_a = py::none(),
+          "verbose"_a = false,
+          "Model.from_file(path): any model file (YAML), as the command line's --model FILE: generated by\n"
+          "hybridyn-gen, compiled by the system's C++ compiler into a shared library, cached under\n"
+          "$XDG_CACHE_HOME/hybridyn (else ~/.cache/hybridyn) by the file's content, and loaded; the next\n"
+          "call with the same content loads the cached library (milliseconds instead of seconds).\n"
+          "generator: hybridyn-gen to run (default $HYBRIDYN_GEN, else the one of this build or install,\n"
+          "else PATH); compiler: default $CXX, else c++; cache_dir: default as above; verbose: say on stderr\n"
+          "what happens. RuntimeError naming what is missing (hybridyn-gen, a compiler) or what failed\n"
+          "(the generator's message for a malformed file, the compiler's output).")
+      .def(py::pickle(&model_getstate, &model_setstate))
+      .def_property_readonly("name", [](const PyModel& m) { return m.model.name(); }, "The model's name (str).")
+      .def_property_readonly("file", [](const PyModel& m) { return m.file.empty() ? py::object(py::none()) : py::str(m.file); },
+                             "The model file (absolute path) for Model.from_file, None for a shipped model.")
+      .def_property_readonly("nq", &PyModel::nq, "Number of generalized coordinates.")
+      .def_property_readonly("nc", &PyModel::nc, "Number of constraint equations.")
+      .def_property_readonly("nu", &PyModel::nu, "Number of actuated coordinates (efforts).")
+      .def_property_readonly("np", [](const PyModel& m) { return m.model.np(); }, "Number of parameters.")
+      .def_property_readonly("coordinate_names", [](const PyModel& m) { return names(m.g().coordinate_names, m.nq()); },
+                             "Names of the coordinates q (list of nq str).")
+      .def_property_readonly("coordinate_units", [](const PyModel& m) { return names(m.g().coordinate_units, m.nq()); },
+                             "Units of the coordinates ('m', 'rad'; list of nq str).")
+      .def_property_readonly("effort_names", [](const PyModel& m) { return names(m.g().effort_names, m.nu()); },
+                             "Names of the efforts (list of nu str), in effort order.")
+      .def_property_readonly("actuated_coordinates",
+                             [](const PyModel& m) {
+                               return std::vector<int>(m.g().actuated_coordinates, m.g().actuated_coordinates + m.nu());
+                             },
+                             "Index into q of each effort's coordinate (list of nu int).")
+      .def_property_readonly("constraint_names", [](const PyModel& m) { return names(m.g().constraint_names, m.nc()); },
+                             "Names of the constraint equations (list of nc str).")
+      .def_property_readonly("parameter_names", [](const PyModel& m) { return names(m.g().parameter_names, m.model.np()); },
+                             "Names of the parameters (list of np str).")
+      .def_property_readonly("parameter_units", [](const PyModel& m) { return names(m.g().parameter_units, m.model.np()); },
+                             "Units of the parameters (list of np str).")
+      .def_property_readonly("point_names", [](const PyModel& m) { return names(m.g().point_names, m.g().npoints); },
+                             "Names of the model's points (rows of points()).")
+      .def_property_readonly("frame_names", [](const PyModel& m) { return names(m.g().frame_names, m.g().nframes); },
+                             "Names of the model's frames (rows of frames()).")
+      .def_property_readonly("jacobian_frames", [](const PyModel& m) { return names(m.g().jacobian_frames, m.g().njacobians); },
+                             "Frames with generated Jacobians (blocks of frame_jacobians()).")
+      .def_property_readonly("derived_names", [](const PyModel& m) { return names(m.g().derived_names, m.g().nderived); },
+                             "Names of the derived (passive joint) angles.")
+      .def_property_readonly("force_names",
+                             [](const PyModel& m) { return names(m.g().force_names, m.model.has_forces() ? m.g().nforces : 0); },
+                             "Names of the force elements (forces: in the model file; empty without).")
+      .def_property_readonly("parameters",
+                             [](const PyModel& m) {
+                               py::dict d;
+                               for (int i = 0; i < m.model.np(); ++i) d[m.g().parameter_names[i]] = m.model.parameters()[i];
+                               return d;
+                             },
+                             "The parameter values in use, {name: value} in SI units (a new dict each time).")
+      .def("parameter", [](const PyModel& m, const std::string& n) { return m.model.parameter(n); }, "name"_a,
+           "The value of one parameter (SI). ValueError for an unknown name, listing the known ones.")
+      .def_property_readonly("reference_pose", [](const PyModel& m) { return vector_out(m.model.reference_pose()); },
+                             "An assembled pose (nq,) for the parameter values in use.")
+      .def_property_readonly("has_friction", [](const PyModel& m) { return m.model.has_friction(); },
+                             "Whether any friction coefficient is non-zero.")
+      .def_property_readonly("has_forces", [](const PyModel& m) { return m.model.has_forces(); },
+                             "Whether the model file has force elements.")
+      .def(
+          "with_parameter",
+          [](const PyModel& m, const std::string& n, double v) { return m.with(m.model.with_parameter(n, v)); },
+          "name"_a, "value"_a,
+          "A copy with one parameter changed (SI units); the original is unchanged. ValueError for an unknown\n"
+          "name, a non-finite value, a value against the model file's rules (a mass < 0, a length <= 0, ...)\n"
+          "or a geometry that does not assemble; the message names the parameter and the rule.")
+      .def(
+          "with_parameters",
+          [](const PyModel& m, const std::map<std::string, double>& values) {
+            return m.with(m.model.with_parameters({values.begin(), values.end()}));
+          },
+          "values"_a,
+          "A copy with several parameters changed together ({name: value}, SI): rules and assembly are\n"
+          "applied once to all new values. Errors as with_parameter.")
+      .def("coordinate_index", [](const PyModel& m, const std::string& n) { return m.model.coordinate_index(n); },
+           "name"_a, "Index of a coordinate in q. ValueError for an unknown name.")
+      .def("parameter_index", [](const PyModel& m, const std::string& n) { return m.model.parameter_index(n); },
+           "name"_a, "Index of a parameter. ValueError for an unknown name.")
+      .def("__repr__", [](const PyModel& m) {
+        return "hybridyn.Model(" + std::string(py::repr(py::str(m.shipped.empty() ? m.file : m.shipped))) + ", nq=" +
+               std::to_string(m.nq()) + ", nc=" + std::to_string(m.nc()) + ", nu=" + std::to_string(m.nu()) +
+               (changed_parameters(m.model).empty() ? "" : ", parameters changed") + ")";
+      });
+
+  // ---- dynamics
+  model.def(
+      "inverse_dynamics",
+      [](PyModel& m, const py::handle& q, const py::handle& qd, const py::handle& qdd, bool friction, bool forces,
+         double time, double max_condition) {
+        const auto o = id_options(friction, forces, time, max_condition);
+        const VectorArg Q = m.q(q), QD = m.q(qd, "qd"), QDD = m.q(qdd, "qdd");
+        hybridyn::inverse_dynamics(m.model, Q.v, QD.v, QDD.v, *m.id_ws, *m.id_out, o);
+        return PyInverseDynamics{vector_out(m.id_out->efforts), vector_out(m.id_out->multipliers),
+                                 py::float_(m.id_out->condition)};
+      },
+      "q"_a, "qd"_a, "qdd"_a, py::kw_only(), "friction"_a = true, "forces"_a = true, "time"_a = 0.0,
+      "max_condition"_a = hybridyn::kMaxCondition,
+      "Inverse dynamics (Lagrange's equations with multipliers): the efforts u and multipliers lambda with\n"
+      "M qdd + h + g - Q_friction - Q_forces = J^T lambda + B u.\n\n"
+      "q (nq,): coordinates, m and rad; qd (nq,): rates, m/s and rad/s; qdd (nq,): accelerations, m/s^2 and\n"
+      "rad/s^2: a consistent state (constraints, their rates and accelerations zero).\n"
+      "friction / forces: include the model's viscous friction / force elements (at `time`, s).\n"
+      "max_condition: refuse beyond this kappa_1 estimate of J_p (default 1e10).\n"
+      "Returns InverseDynamicsResult: efforts (nu,) N or N m, multipliers (nc,), condition (float).\n"
+      "Raises ValueError (wrong shape, non-finite input), SingularConfigurationError (J_p too\n"
+      "ill-conditioned), InconsistentMotionError (fewer motors than mobility and an impossible motion).");
+  model.def(
+      "inverse_dynamics_batch",
+      [](const PyModel& m, const py::handle& Q, const py::handle& QD, const py::handle& QDD, bool friction,
+         bool forces, double time, double max_condition) {
+        const auto o = id_options(friction, forces, time, max_condition);
+        const CArray q = rows_arg(Q, "Q", -1, m.nq(), "nq", m.g().coordinate_names);
+        const py::ssize_t N = q.shape(0);
+        const CArray qd = rows_arg(QD, "QD", N, m.nq(), "nq", m.g().coordinate_names);
+        const CArray qdd = rows_arg(QDD, "QDD", N, m.nq(), "nq", m.g().coordinate_names);
+        py::array_t<double> U({N, static_cast<py::ssize_t>(m.nu())}), L({N, static_cast<py::ssize_t>(m.nc())});
+        py::array_t<double> C(N);
+        const double *pq = q.data(), *pqd = qd.data(), *pqdd = qdd.data();
+        double *pu = U.mutable_data(), *pl = L.mutable_data(), *pc = C.mutable_data();
+        const int nq = m.nq(), nu = m.nu(), nc = m.nc();
+        {
+          py::gil_scoped_release release;  // the arrays are ours; other Python threads may run
+          hybridyn::InverseDynamicsWorkspace ws(m.model);
+          hybridyn::InverseDynamicsResult r;
+          for (py::ssize_t i = 0; i < N; ++i) {
+            try {
+              hybridyn::inverse_dynamics(m.model, ConstMap(pq + i * nq, nq), ConstMap(pqd + i * nq, nq),
+                                         ConstMap(pqdd + i * nq, nq), ws, r, o);
+            } catch (...) {
+              rethrow_at_row(i);
+            }
+            std::copy(r.efforts.data(), r.efforts.data() + nu, pu + i * nu);
+            std::copy(r.multipliers.data(), r.multipliers.data() + nc, pl + i * nc);
+            pc[i] = r.condition;
+          }
+        }
+        return PyInverseDynamics{U, L, C};
+      },
+      "Q"_a, "QD"_a, "QDD"_a, py::kw_only(), "friction"_a = true, "forces"_a = true, "time"_a = 0.0,
+      "max_condition"_a = hybridyn::kMaxCondition,
+      "Inverse dynamics at N states in one call, looping in C++ without the GIL.\n\n"
+      "Q, QD, QDD: (N, nq) arrays, one state per row (units as inverse_dynamics).\n"
+      "Returns InverseDynamicsResult with efforts (N, nu), multipliers (N, nc), condition (N,).\n"
+      "An error at a row raises the same exception type as inverse_dynamics, its message starting 'row i: '.");
+  model.def(
+      "forward_dynamics",
+      [](PyModel& m, const py::handle& q, const py::handle& qd, const py::handle& u, double time,
+         double max_condition) {
+        hybridyn::ForwardDynamicsOptions o;
+        o.time = finite_scalar(time, "time");
+        if (!(max_condition > 0)) throw py::value_error("max_condition: expected a number > 0, got " + number(max_condition));
+        o.max_condition = max_condition;
+        o.stabilization = hybridyn::Stabilization::None;
+        const VectorArg Q = m.q(q), QD = m.q(qd, "qd");
+        const VectorArg U = vector_arg(u, "efforts", m.nu(), "nu", m.g().effort_names);
+        py::array_t<double> qdd(m.nq()), lambda(m.nc());
+        Eigen::Map<Eigen::VectorXd> a(qdd.mutable_data(), m.nq()), l(lambda.mutable_data(), m.nc());
+        hybridyn::forward_dynamics(m.model, Q.v, QD.v, U.v, *m.fd_ws, a, l, o);
+        return PyForwardDynamics{qdd, lambda};
+      },
+      "q"_a, "qd"_a, "efforts"_a, py::kw_only(), "time"_a = 0.0, "max_condition"_a = hybridyn::kMaxCondition,
+      "Forward dynamics: the accelerations qdd and multipliers lambda of the constrained system\n"
+      "[M -J^T; J 0] [qdd; lambda] = [B u + Q_friction + Q_forces - h - g; -Jdot qd] (no stabilization term).\n\n"
+      "q, qd (nq,): a consistent state (m, rad; m/s, rad/s); efforts (nu,): N or N m in effort order;\n"
+      "time (s): what the force elements see. Returns ForwardDynamicsResult: qdd (nq,), multipliers (nc,).\n"
+      "Raises ValueError (shapes, NaN), SingularConfigurationError (KKT matrix too ill-conditioned).");
+  model.def(
+      "simulate",
+      [](PyModel& m, const py::handle& q0, const py::handle& qd0, double t_end, const py::object& efforts,
+         double rtol, double atol, const std::string& stabilization, double output_step, double max_step,
+         double start_time, double baumgarte_omega) {
+        hybridyn::ForwardDynamicsOptions o;
+        o.relative_tolerance = rtol;
+        o.absolute_tolerance = atol;
+        if (!(rtol > 0) || !(atol > 0) || !std::isfinite(rtol) || !std::isfinite(atol))
+          throw py::value_error("rtol, atol: expected finite numbers > 0, got " + number(rtol) + ", " + number(atol));
+        finite_scalar(t_end, "t_end");
+        if (t_end < 0) throw py::value_error("t_end: expected a duration >= 0 s, got " + number(t_end));
+        if (!(output_step > 0) || !(max_step > 0) || !std::isfinite(output_step) || !std::isfinite(max_step))
+          throw py::value_error("output_step, max_step: expected finite numbers > 0 s, got " + number(output_step) +
+                                ", " + number(max_step));
+        o.stabilization = stabilization_of(stabilization);
+        o.output_step = output_step;
+        o.max_step = max_step;
+        o.start_time = finite_scalar(start_time, "start_time");
+        o.baumgarte_omega = finite_scalar(baumgarte_omega, "baumgarte_omega");
+        const VectorArg Q = m.q(q0, "q0"), QD = m.q(qd0, "qd0");
+        const Eigen::VectorXd q = Q.v, qd = QD.v;
+        hybridyn::SimulationResult r;
+        const int nu = m.nu();
+        if (efforts.is_none() || !PyCallable_Check(efforts.ptr())) {
+          const Eigen::VectorXd u0 = efforts.is_none() ? Eigen::VectorXd::Zero(nu)
+                                                       : Eigen::VectorXd(vector_arg(efforts, "efforts", nu, "nu",
+                                                                                    m.g().effort_names).v);
+          py::gil_scoped_release release;
+          r = hybridyn::simulate(m.model, q, qd, t_end, [&](double, const Eigen::VectorXd&, const Eigen::VectorXd&,
+                                                            Eigen::VectorXd& u) { u = u0; }, o);
+        } else {
+          // A Python function of (t, q, qd): called with the GIL held, its result checked like any input.
+          auto f = [&](double t, const Eigen::VectorXd& qq, const Eigen::VectorXd& qqd, Eigen::VectorXd& u) {
+            py::object out = efforts(t, vector_out(qq), vector_out(qqd));
+            const VectorArg U = vector_arg(out, "efforts(t, q, qd) at t = " + number(t), nu, "nu", m.g().effort_names);
+            u = U.v;
+          };
+          r = hybridyn::simulate(m.model, q, qd, t_end, f, o);
+        }
+        const py::ssize_t N = static_cast<py::ssize_t>(r.samples.size()), nq = m.nq();
+        PyTrajectory out;
+        out.q = py::array_t<double>({N, nq});
+        out.qd = py::array_t<double>({N, nq});
+        py::array_t<double>* columns[] = {&out.t, &out.kinetic, &out.potential, &out.input_work, &out.dissipated_work,
+                                          &out.spring_energy, &out.force_work, &out.damping_work, &out.position_drift,
+                                          &out.velocity_drift};
+        for (auto* c : columns) *c = py::array_t<double>(N);
+        for (py::ssize_t i = 0; i < N; ++i) {
+          const auto& s = r.samples[i];
+          const double values[] = {s.t, s.kinetic, s.potential, s.input_work, s.dissipated_work, s.spring_energy,
+                                   s.force_work, s.damping_work, s.position_drift, s.velocity_drift};
+          for (int k = 0; k < 10; ++k) columns[k]->mutable_data()[i] = values[k];
+          std::copy(s.q.data(), s.q.data() + nq, out.q.mutable_data() + i * nq);
+          std::copy(s.qd.data(), s.qd.data() + nq, out.qd.mutable_data() + i * nq);
+        }
+        out.accepted_steps = r.accepted_steps;
+        out.rejected_steps = r.rejected_steps;
+        return out;
+      },
+      "q0"_a, "qd0"_a, "t_end"_a, "efforts"_a = py::none(), py::kw_only(), "rtol"_a = 1e-10, "atol"_a = 1e-10,
+      "stabilization"_a = "projection", "output_step"_a = 0.01, "max_step"_a = 0.01, "start_time"_a = 0.0,
+      "baumgarte_omega"_a = 20.0,
+      "Integrates the forward dynamics from a consistent state (q0, qd0) (nq,) each, for t_end seconds\n"
+      "(adaptive Cash-Karp 5(4), error control rtol/atol, constraint stabilization 'projection',\n"
+      "'baumgarte' (omega baumgarte_omega 1/s) or 'none').\n\n"
+      "efforts: None (zero), a constant (nu,) array (N, N m), or a function efforts(t, q, qd) -> (nu,)\n"
+      "called by the integrator (t absolute, s). Samples every output_step s, steps at most max_step s.\n"
+      "Returns Trajectory: t (N,), q (N, nq), qd (N, nq), energies and work (N,) in J, drift.\n"
+      "A consistent start: q0 from forward_kinematics, qd0 from consistent_rates.\n"
+      "Raises ValueError, SingularConfigurationError, SimulationError (with the time).");
+
+  // ---- the terms of the equations of motion
+  model.def("mass_matrix", [](const PyModel& m, const py::handle& q) { return matrix_out(hybridyn::mass_matrix(m.model, m.q(q).v)); },
+            "q"_a, "The mass matrix M(q) (nq, nq), symmetric positive definite; kg, kg m, kg m^2 by coordinate units.");
+  model.def(
+      "velocity_product",
+      [](const PyModel& m, const py::handle& q, const py::handle& qd) {
+        return vector_out(hybridyn::velocity_product(m.model, m.q(q).v, m.q(qd, "qd").v));
+      },
+      "q"_a, "qd"_a, "h(q, qd) (nq,): the Coriolis and centrifugal generalized forces, N or N m.");
+  model.def("gravity", [](const PyModel& m, const py::handle& q) { return vector_out(hybridyn::gravity(m.model, m.q(q).v)); },
+            "q"_a, "g(q) = dU/dq (nq,): the generalized gravity forces, N or N m.");
+  model.def(
+      "inverse_dynamics_residual",
+      [](const PyModel& m, const py::handle& q, const py::handle& qd, const py::handle& qdd) {
+        return vector_out(hybridyn::inverse_dynamics_residual(m.model, m.q(q).v, m.q(qd, "qd").v, m.q(qdd, "qdd").v));
+      },
+      "q"_a, "qd"_a, "qdd"_a,
+      "tau = M qdd + h + g (nq,): the generalized forces the motion needs, N or N m, before the constraint\n"
+      "forces and efforts are separated (friction and force elements not included).");
+  model.def("constraints", [](const PyModel& m, const py::handle& q) { return vector_out(hybridyn::constraints(m.model, m.q(q).v)); },
+            "q"_a, "Gamma(q) (nc,): zero on the assembled mechanism, in the constraints' units (m for lengths).");
+  model.def(
+      "constraint_jacobian",
+      [](const PyModel& m, const py::handle& q) { return matrix_out(hybridyn::constraint_jacobian(m.model, m.q(q).v)); },
+      "q"_a, "J = dGamma/dq (nc, nq).");
+  model.def(
+      "constraint_bias",
+      [](const PyModel& m, const py::handle& q, const py::handle& qd) {
+        return vector_out(hybridyn::constraint_bias(m.model, m.q(q).v, m.q(qd, "qd").v));
+      },
+      "q"_a, "qd"_a, "Jdot qd (nc,): d^2 Gamma/dt^2 = J qdd + Jdot qd.");
+  model.def(
+      "kinetic_energy",
+      [](const PyModel& m, const py::handle& q, const py::handle& qd) {
+        return hybridyn::kinetic_energy(m.model, m.q(q).v, m.q(qd, "qd").v);
+      },
+      "q"_a, "qd"_a, "Kinetic energy K(q, qd), J.");
+  model.def("potential_energy", [](const PyModel& m, const py::handle& q) { return hybridyn::potential_energy(m.model, m.q(q).v); },
+            "q"_a, "Potential energy of gravity U(q), J.");
+  model.def(
+      "friction_forces",
+      [](const PyModel& m, const py::handle& q, const py::handle& qd) {
+        return vector_out(hybridyn::friction_forces(m.model, m.q(q).v, m.q(qd, "qd").v));
+      },
+      "q"_a, "qd"_a, "Viscous friction generalized forces Q_f (nq,), N or N m.");
+  model.def(
+      "applied_forces",
+      [](const PyModel& m, const py::handle& q, const py::handle& qd, double t) {
+        return vector_out(hybridyn::applied_forces(m.model, m.q(q).v, m.q(qd, "qd").v, finite_scalar(t, "t")));
+      },
+      "q"_a, "qd"_a, "t"_a = 0.0, "The force elements' generalized forces Q_e(q, qd, t) (nq,), N or N m (zero without).");
+  model.def("spring_energy", [](const PyModel& m, const py::handle& q) { return hybridyn::spring_energy(m.model, m.q(q).v); },
+            "q"_a, "Potential energy of the force elements' springs, J.");
+  model.def(
+      "points", [](const PyModel& m, const py::handle& q) { return matrix_out(hybridyn::points(m.model, m.q(q).v)); },
+      "q"_a, "The model's named points in world coordinates (npoints, 3), m (rows: point_names).");
+  model.def(
+      "frames", [](const PyModel& m, const py::handle& q) { return matrix_out(hybridyn::frames(m.model, m.q(q).v)); },
+      "q"_a, "Frame poses (nframes, 12): rotation R_WF row-major (9) then origin (3, m) (rows: frame_names).");
+  model.def(
+      "frame_jacobians",
+      [](const PyModel& m, const py::handle& q) { return matrix_out(hybridyn::frame_jacobians(m.model, m.q(q).v)); },
+      "q"_a,
+      "World Jacobians of the Jacobian frames (6 njacobians, nq): for frame k rows 6k..6k+2 angular velocity\n"
+      "(rad/s per rate), 6k+3..6k+5 velocity of its origin (m/s per rate).");
+  model.def(
+      "frame_biases",
+      [](const PyModel& m, const py::handle& q, const py::handle& qd) {
+        return matrix_out(hybridyn::frame_biases(m.model, m.q(q).v, m.q(qd, "qd").v));
+      },
+      "q"_a, "qd"_a, "The Jacobian frames' acceleration biases Jdot qd (njacobians, 6): angular then linear.");
+  model.def("derived", [](const PyModel& m, const py::handle& q) { return vector_out(hybridyn::derived(m.model, m.q(q).v)); },
+            "q"_a, "The derived (passive joint) angles (nderived,), rad.");
+
+  // ---- kinematics of the general runtime
+  model.def(
+      "forward_kinematics",
+      [](const PyModel& m, const py::handle& actuated, const py::handle& seed) {
+        const VectorArg a = vector_arg(actuated, "actuated", m.nu(), "nu", m.g().effort_names);
+        if (seed.is_none()) return vector_out(hybridyn::assemble(m.model, a.v, m.model.reference_pose()).q);
+        const VectorArg s = m.q(seed, "seed");
+        return vector_out(hybridyn::assemble(m.model, a.v, s.v).q);
+      },
+      "actuated"_a, "seed"_a = py::none(),
+      "Forward kinematics (assembly): every coordinate q (nq,) with the actuated coordinates set to\n"
+      "`actuated` (nu,), in effort order, m and rad, and the constraints solved (|Gamma| <= 1e-13) by damped\n"
+      "Newton from seed (nq,; default the reference pose): the seed picks the assembly mode.\n"
+      "Raises KinematicsError when it does not converge or J_p is singular, ValueError for shapes/NaN.");
+  model.def(
+      "consistent_rates",
+      [](const PyModel& m, const py::handle& q, const py::handle& qd) {
+        return vector_out(hybridyn::consistent_rates(m.model, m.q(q).v, m.q(qd, "qd").v));
+      },
+      "q"_a, "qd"_a,
+      "Rates (nq,) that keep the loops closed: the entries of qd that are not loop-passive as given, the\n"
+      "loop-passive ones solving J qd = 0.");
+  model.def(
+      "consistent_accelerations",
+      [](const PyModel& m, const py::handle& q, const py::handle& qd, const py::handle& qdd) {
+        return vector_out(hybridyn::consistent_accelerations(m.model, m.q(q).v, m.q(qd, "qd").v, m.q(qdd, "qdd").v));
+      },
+      "q"_a, "qd"_a, "qdd"_a, "Accelerations (nq,) likewise from J qdd + Jdot qd = 0 (qd consistent).");
+  model.def(
+      "coordinate_roles",
+      [](const PyModel& m) {
+        const auto r = hybridyn::coordinate_roles(m.model);
+        return py::dict("actuated"_a = r.actuated, "loop_passive"_a = r.loop_passive,
+                        "loop_actuated"_a = r.loop_actuated, "free_passive"_a = r.free_passive);
+      },
+      "The coordinates by role, {role: [index into q]}: actuated (effort order), loop_passive (solved by\n"
+      "assembly), loop_actuated, free_passive (outside the loops, not actuated).");
+  model.def(
+      "tool_pose",
+      [](const PyModel& m, const py::handle& q) {
+        const auto p = hybridyn::tool_pose(m.model, m.q(q).v);
+        return py::make_tuple(matrix_out(p.rotation), vector_out(p.position));
+      },
+      "q"_a, "The tool frame's pose at q: (R_WT (3, 3), p_WT (3,) in m). ValueError for a model without a tool.");
+  model.def(
+      "tool_inverse_kinematics",
+      [](const PyModel& m, const py::handle& position, const py::handle& rotation, const py::handle& seed,
+         double tolerance, int max_iterations) {
+        const VectorArg p = vector_arg(position, "position", 3, "x, y, z in m");
+        std::optional<Eigen::Matrix3d> R;
+        if (!rotation.is_none()) {
+          const CArray r = rows_arg(rotation, "rotation", 3, 3, "3");
+          R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r.data());
+        }
+        hybridyn::ToolInverseKinematicsOptions o;
+        if (!(tolerance > 0)) throw py::value_error("tolerance: expected a number > 0, got " + number(tolerance));
+        if (max_iterations < 1) throw py::value_error("max_iterations: expected >= 1, got " + std::to_string(max_iterations));
+        o.tolerance = tolerance;
+        o.max_iterations = max_iterations;
+        const Eigen::VectorXd s = seed.is_none() ? m.model.reference_pose() : Eigen::VectorXd(m.q(seed, "seed").v);
+        const auto r = hybridyn::tool_inverse_kinematics(m.model, R, p.v, s, o);
+        return PyToolIK{vector_out(r.q), r.error, r.iterations, r.undetermined};
+      },
+      "position"_a, "rotation"_a = py::none(), "seed"_a = py::none(), py::kw_only(), "tolerance"_a = 1e-11,
+      "max_iterations"_a = 100,
+      "Inverse kinematics of the tool frame: every coordinate such that the loops close and the tool\n"
+      "reaches position (3,), m, and rotation R_WT (3, 3) (None: position only), from seed (nq,; default\n"
+      "the reference pose). Returns ToolInverseKinematicsResult (q, error, iterations, undetermined).\n"
+      "Raises KinematicsError when out of reach, ValueError for a model without a tool, bad shapes, NaN\n"
+      "or a matrix that is not a rotation.");
+
+  // ---- singularities
+  model.def(
+      "singularity_measures",
+      [](const PyModel& m, const py::handle& q) { return hybridyn::singularity_measures(m.model, m.q(q).v); }, "q"_a,
+      "Closeness to a singularity at q (nq,): sigma_min, sigma_max of J_p (forward, type II) and J_a\n"
+      "(inverse, type I) from their SVD, and their determinants when square. Never refuses.");
+  model.def(
+      "locate_path_singularities",
+      [](const PyModel& m, const py::function& path, double t0, double t1, double dt, double t_tolerance) {
+        finite_scalar(t0, "t0");
+        finite_scalar(t1, "t1");
+        if (!(dt > 0) || !std::isfinite(dt)) throw py::value_error("dt: expected a finite step > 0, got " + number(dt));
+        if (!(t_tolerance > 0)) throw py::value_error("t_tolerance: expected a number > 0, got " + number(t_tolerance));
+        auto f = [&](double t) -> Eigen::VectorXd {
+          py::object q;
+          try {
+            q = path(t);
+          } catch (py::error_already_set& e) {
+            // A KinematicsError of the path (it left the workspace) ends the walk, as in C++.
+            if (e.matches(kinematics_exc)) throw hybridyn::KinematicsError(py::str(e.value()));
+            throw;
+          }
+          return m.q(q, ("path(" + number(t) + ")").c_str()).v;
+        };
+        return hybridyn::locate_path_singularities(m.model, f, t0, t1, dt, t_tolerance);
+      },
+      "path"_a, "t0"_a, "t1"_a, "dt"_a, "t_tolerance"_a = 1e-10,
+      "Walks path(t) -> q (nq,) from t0 to t1 in steps dt and bisects each sign change of det J_p and det J_a\n"
+      "to t_tolerance. Returns a list of PathSingularity (t, q, kind, measures). The walk stops where path\n"
+      "raises KinematicsError (the path left the workspace).");
+
+  // ---- the paper's case studies (3PRS-RRP family)
+  mod.def(
+      "case_sample",
+      [](const PyModel& m, const std::string& study, double t) {
+        const hybridyn::CaseStudy c = hybridyn::case_study_from_name(study);
+        finite_scalar(t, "t");
+        const hybridyn::HybridStructure s = hybridyn::prs3_rrp_structure(m.model);
+        const hybridyn::CaseSample x = hybridyn::case_sample(m.model, s, c, t);
+        return py::make_tuple(vector_out(x.q), vector_out(x.qd), vector_out(x.qdd));
+      },
+      "model"_a, "study"_a, "t"_a,
+      "The paper's case studies on a 3PRS-RRP model: the complete state (q, qd, qdd), each (nq,), at time t\n"
+      "(s; the angle in deg, 1 deg/s) of study 'alpha' (platform turning about v) or 'beta' (about u).\n"
+      "ValueError for another model or study; KinematicsError where a leg cannot reach.");
+}

@@ -1,0 +1,22 @@
+# cmake -DPYTHON=python3 -DSRC=<source> -DOUT=<folder> -P run_examples.cmake
+# Runs the Python examples into a fresh folder; each must exit 0 and leave its PNG.
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+foreach(pair "alpha_sweep.py:alpha_slider_forces.png" "design_study.py:design_a6.png")
+  string(REPLACE ":" ";" pair "${pair}")
+  list(GET pair 0 script)
+  list(GET pair 1 png)
+  execute_process(COMMAND ${PYTHON} ${SRC}/examples/python/${script} --out ${OUT}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${script} failed (${rc}):\n${out}${err}")
+  endif()
+  if(NOT EXISTS ${OUT}/${png})
+    message(FATAL_ERROR "${script} exited 0 but wrote no ${OUT}/${png}:\n${out}${err}")
+  endif()
+  file(READ ${OUT}/${png} magic LIMIT 8 HEX)
+  if(NOT magic STREQUAL "89504e470d0a1a0a")
+    message(FATAL_ERROR "${OUT}/${png} is not a PNG file (starts ${magic})")
+  endif()
+  message(STATUS "${script}: ${out}")
+endforeach()

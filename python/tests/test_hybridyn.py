@@ -1,0 +1,392 @@
+"""The Python module against the C++ library through another path (the
+command-line program of the same build), finite differences and round trips."""
+import math
+import multiprocessing
+import pathlib
+import pickle
+import re
+import shutil
+
+import numpy as np
+import pytest
+
+import hybridyn
+from conftest import (SOURCE_DIR, cli_error_message, cli_json, have_generator, run_cli, state_argument)
+
+CASE_STATES = [("alpha", 10.0), ("alpha", 30.0), ("alpha", 60.0), ("beta", 20.0), ("beta", 45.0)]
+
+
+def named_values(d, names):
+    """The values of a {name: value} JSON object in the order of names."""
+    assert list(d) == list(names)
+    return np.array([d[n] for n in names])
+
+
+# ---- names and sizes ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("name", hybridyn.shipped_models())
+def test_names_and_sizes_match_the_command_line(name):
+    m = hybridyn.Model(name)
+    info = cli_json("info", "--model", name)
+    assert (m.nq, m.nc, m.nu, m.np) == (info["nq"], info["nc"], info["nu"], info["np"])
+    assert m.coordinate_names == [c["name"] for c in info["coordinates"]]
+    assert m.coordinate_units == [c["unit"] for c in info["coordinates"]]
+    assert [info["coordinates"][i]["effort"] for i in m.actuated_coordinates] == m.effort_names
+    assert m.constraint_names == info["constraints"]
+    assert m.parameter_names == list(info["parameters"])
+    assert m.parameters == info["parameters"]
+    np.testing.assert_array_equal(m.reference_pose, named_values(info["reference_pose"], m.coordinate_names))
+    for names in (m.coordinate_names, m.effort_names, m.parameter_names, m.constraint_names):
+        assert all(isinstance(s, str) for s in names)
+
+
+def test_unknown_model_lists_the_shipped_ones():
+    with pytest.raises(ValueError, match=r"unknown model 'robot9' \(shipped: 3prs_rrp, 3prs_rrp_extended, fourbar"):
+        hybridyn.Model("robot9")
+
+
+# ---- dynamics against the C++ results ----------------------------------------------------------
+
+@pytest.mark.parametrize("study,t", CASE_STATES)
+def test_efforts_match_the_command_line_at_the_case_study_states(prs3, study, t):
+    q, qd, qdd = hybridyn.case_sample(prs3, study, t)
+    r = prs3.inverse_dynamics(q, qd, qdd)
+    assert r.efforts.dtype == np.float64 and r.efforts.shape == (prs3.nu,)
+    assert r.multipliers.shape == (prs3.nc,)
+    out = cli_json("id", "--state", state_argument(q, qd, qdd))
+    np.testing.assert_allclose(r.efforts, named_values(out["efforts"], prs3.effort_names), rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(r.multipliers, named_values(out["multipliers"], prs3.constraint_names),
+                               rtol=1e-12, atol=1e-12)
+    assert r.condition == pytest.approx(out["condition"], rel=1e-12)
+
+
+@pytest.mark.parametrize("study,t", CASE_STATES)
+def test_case_sample_matches_the_command_lines_case_study(prs3, study, t):
+    """The state of case_sample, through inverse dynamics, against `hybridyn id --case` (its own sample)."""
+    q, qd, qdd = hybridyn.case_sample(prs3, study, t)
+    text = run_cli("id", "--case", study, "--time", repr(t))[0]
+    line = re.search(r"efforts \(Lagrange\)\s*:(.*)", text).group(1)
+    cli = dict((k, float(v)) for k, v in re.findall(r"(\w+)=(\S+)", line))
+    r = prs3.inverse_dynamics(q, qd, qdd)
+    # printed with 9 significant digits
+    np.testing.assert_allclose(r.efforts, [cli[n] for n in prs3.effort_names], rtol=2e-9, atol=1e-9)
+
+
+@pytest.mark.parametrize("name", ["3prs_rrp", "fourbar", "fivebar", "delta", "stewart_ups", "puma560"])
+def test_forward_inverse_dynamics_round_trip(name):
+    m = hybridyn.Model(name)
+    rng = np.random.default_rng(7)
+    roles = m.coordinate_roles()
+    q0 = m.reference_pose
+    a = q0[roles["actuated"]] + 0.01 * rng.standard_normal(m.nu)
+    q = m.forward_kinematics(a, seed=q0)
+    qd = m.consistent_rates(q, 0.1 * rng.standard_normal(m.nq))
+    qdd = m.consistent_accelerations(q, qd, 0.2 * rng.standard_normal(m.nq))
+    r = m.inverse_dynamics(q, qd, qdd)
+    f = m.forward_dynamics(q, qd, r.efforts)
+    np.testing.assert_allclose(f.qdd, qdd, rtol=1e-8, atol=1e-8)
+    np.testing.assert_allclose(f.multipliers, r.multipliers, rtol=1e-7, atol=1e-7 * max(1, np.abs(r.multipliers).max(initial=0)))
+
+
+def test_forward_kinematics_matches_the_command_line(prs3):
+    a = [0.06, 0.07, 0.05, 0.1, 0.3, 0.02]
+    q = prs3.forward_kinematics(a)
+    out = cli_json("fk", "--actuated", ",".join(map(repr, a)))
+    np.testing.assert_allclose(q, named_values(out["q"], prs3.coordinate_names), rtol=0, atol=1e-13)
+    assert np.abs(prs3.constraints(q)).max() < 1e-12
+    roles = prs3.coordinate_roles()
+    np.testing.assert_array_equal(q[roles["actuated"]], a)
+
+
+def test_batch_matches_the_scalar_call(prs3):
+    states = [hybridyn.case_sample(prs3, "alpha", t) for t in np.linspace(1, 40, 25)]
+    Q, QD, QDD = (np.array([s[k] for s in states]) for k in range(3))
+    R = prs3.inverse_dynamics_batch(Q, QD, QDD)
+    assert R.efforts.shape == (25, prs3.nu) and R.multipliers.shape == (25, prs3.nc) and R.condition.shape == (25,)
+    for i, (q, qd, qdd) in enumerate(states):
+        r = prs3.inverse_dynamics(q, qd, qdd)
+        np.testing.assert_array_equal(R.efforts[i], r.efforts)
+        np.testing.assert_array_equal(R.multipliers[i], r.multipliers)
+        assert R.condition[i] == r.condition
+    # Lists and Fortran order are converted; the result does not change.
+    R2 = prs3.inverse_dynamics_batch(np.asfortranarray(Q), QD.tolist(), QDD)
+    np.testing.assert_array_equal(R2.efforts, R.efforts)
+    empty = prs3.inverse_dynamics_batch(np.zeros((0, prs3.nq)), np.zeros((0, prs3.nq)), np.zeros((0, prs3.nq)))
+    assert empty.efforts.shape == (0, prs3.nu)
+
+
+# ---- the terms against finite differences and identities ---------------------------------------
+
+def test_terms_against_finite_differences_and_identities(prs3):
+    q, qd, qdd = hybridyn.case_sample(prs3, "alpha", 25.0)
+    n, eps = prs3.nq, 1e-6
+    J = prs3.constraint_jacobian(q)
+    assert J.shape == (prs3.nc, n)
+    M = prs3.mass_matrix(q)
+    assert M.shape == (n, n)
+    np.testing.assert_allclose(M, M.T, atol=1e-14)
+    assert np.linalg.eigvalsh(M).min() > 0
+    E = np.eye(n)
+    J_fd = np.column_stack([(prs3.constraints(q + eps * E[i]) - prs3.constraints(q - eps * E[i])) / (2 * eps)
+                            for i in range(n)])
+    np.testing.assert_allclose(J, J_fd, atol=1e-7)
+    g_fd = np.array([(prs3.potential_energy(q + eps * E[i]) - prs3.potential_energy(q - eps * E[i])) / (2 * eps)
+                     for i in range(n)])
+    np.testing.assert_allclose(prs3.gravity(q), g_fd, rtol=1e-6, atol=1e-6)
+    assert prs3.kinetic_energy(q, qd) == pytest.approx(0.5 * qd @ M @ qd, rel=1e-12)
+    # Jdot qd = d/ds [J(q + s qd)] qd at s = 0
+    Jdot_fd = (prs3.constraint_jacobian(q + eps * qd) - prs3.constraint_jacobian(q - eps * qd)) / (2 * eps)
+    np.testing.assert_allclose(prs3.constraint_bias(q, qd), Jdot_fd @ qd, atol=1e-8)
+    tau = prs3.inverse_dynamics_residual(q, qd, qdd)
+    np.testing.assert_allclose(tau, M @ qdd + prs3.velocity_product(q, qd) + prs3.gravity(q), rtol=1e-12, atol=1e-10)
+    # The efforts and multipliers solve tau = J^T lambda + B u (the shipped model is frictionless).
+    r = prs3.inverse_dynamics(q, qd, qdd)
+    B = np.zeros((n, prs3.nu))
+    B[prs3.actuated_coordinates, range(prs3.nu)] = 1
+    np.testing.assert_allclose(J.T @ r.multipliers + B @ r.efforts, tau, rtol=1e-9, atol=1e-9)
+    assert prs3.points(q).shape == (len(prs3.point_names), 3)
+    assert prs3.frames(q).shape == (len(prs3.frame_names), 12)
+    Jf = prs3.frame_jacobians(q)
+    assert Jf.shape == (6 * len(prs3.jacobian_frames), n)
+    # The velocity rows of a frame Jacobian: the rate of its origin (frames' last 3 columns).
+    k = prs3.jacobian_frames[0]
+    row = prs3.frame_names.index(k)
+    v_fd = (prs3.frames(q + eps * qd)[row, 9:] - prs3.frames(q - eps * qd)[row, 9:]) / (2 * eps)
+    np.testing.assert_allclose(Jf[3:6] @ qd, v_fd, atol=1e-8)
+
+
+def test_singularity_measures_against_numpys_svd(prs3):
+    q, _, _ = hybridyn.case_sample(prs3, "alpha", 20.0)
+    s = prs3.singularity_measures(q)
+    J = prs3.constraint_jacobian(q)
+    roles = prs3.coordinate_roles()
+    for block, cols in ((s.forward, roles["loop_passive"]), (s.inverse, roles["loop_actuated"])):
+        sv = np.linalg.svd(J[:, cols], compute_uv=False)
+        assert block.sigma_max == pytest.approx(sv.max(), rel=1e-10)
+        assert block.sigma_min == pytest.approx(sv.min(), rel=1e-8)
+        assert block.ratio == pytest.approx(sv.min() / sv.max(), rel=1e-8)
+    assert s.forward_determinant == pytest.approx(np.linalg.det(J[:, roles["loop_passive"]]), rel=1e-9)
+
+
+def test_tool_inverse_kinematics_round_trip(prs3):
+    q = prs3.forward_kinematics([0.06, 0.07, 0.05, 0.1, 0.3, 0.02])
+    R, p = prs3.tool_pose(q)
+    assert R.shape == (3, 3) and p.shape == (3,)
+    np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-12)
+    ik = prs3.tool_inverse_kinematics(p, R)
+    assert ik.error < 1e-10 and ik.undetermined == 0
+    R2, p2 = prs3.tool_pose(ik.q)
+    np.testing.assert_allclose(p2, p, atol=1e-10)
+    np.testing.assert_allclose(R2, R, atol=1e-10)
+
+
+# ---- simulation ---------------------------------------------------------------------------------
+
+def test_simulate_matches_the_command_line(fourbar, tmp_path):
+    """`hybridyn simulate --model fourbar --to 0.5` (reference pose, at rest, no efforts) and the same here."""
+    csv = tmp_path / "sim.csv"
+    run_cli("simulate", "--model", "fourbar", "--to", "0.5", "--csv", csv)
+    data = np.loadtxt(csv, delimiter=",", skiprows=1)
+    m = fourbar
+    roles = m.coordinate_roles()
+    q0 = m.forward_kinematics(m.reference_pose[roles["actuated"]], seed=m.reference_pose)
+    qd0 = m.consistent_rates(q0, np.zeros(m.nq))
+    traj = m.simulate(q0, qd0, 0.5)
+    assert traj.q.shape == (len(traj.t), m.nq) and traj.qd.shape == traj.q.shape
+    np.testing.assert_allclose(traj.t, data[:, 0], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(traj.q, data[:, 1:1 + m.nq], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(traj.qd, data[:, 1 + m.nq:1 + 2 * m.nq], rtol=0, atol=1e-11)
+    # Energy conserved (frictionless, no efforts).
+    E = traj.kinetic + traj.potential
+    assert np.abs(E - E[0]).max() < 1e-7
+    assert traj.position_drift.max() < 1e-9
+    # Constant efforts as an array and as a function give the same motion.
+    u = np.array([0.05])
+    a = m.simulate(q0, qd0, 0.2, u)
+    b = m.simulate(q0, qd0, 0.2, lambda t, q, qd: u)
+    np.testing.assert_array_equal(a.q, b.q)
+    assert a.input_work[-1] != 0
+
+
+# ---- errors at the boundary ---------------------------------------------------------------------
+
+def test_wrong_sizes_raise_value_error_saying_what_was_expected(prs3):
+    q, qd, qdd = hybridyn.case_sample(prs3, "alpha", 30.0)
+    with pytest.raises(ValueError) as e:
+        prs3.inverse_dynamics(q[:-1], qd, qdd)
+    assert str(e.value) == "q: expected a 1-D array of 12 values (nq), got an array of shape (11,)"
+    with pytest.raises(ValueError, match=r"^qdd: expected a 1-D array of 12 values \(nq\), got an array of shape \(2, 6\)$"):
+        prs3.inverse_dynamics(q, qd, qdd.reshape(2, 6))
+    with pytest.raises(ValueError, match=r"^efforts: expected a 1-D array of 6 values \(nu\), got an array of shape \(5,\)$"):
+        prs3.forward_dynamics(q, qd, np.zeros(5))
+    with pytest.raises(ValueError, match=r"^actuated: expected a 1-D array of 6 values \(nu\), got an array of shape \(3,\)$"):
+        prs3.forward_kinematics([0.06, 0.06, 0.06])
+    Q = np.tile(q, (4, 1))
+    with pytest.raises(ValueError, match=r"^QD: expected a 2-D array of shape \(4, 12\) \(nq per row\), got an array of shape \(3, 12\)$"):
+        prs3.inverse_dynamics_batch(Q, Q[:3], Q)
+    with pytest.raises(ValueError, match=r"^Q: expected a 2-D array of shape \(N, 12\) \(nq per row\), got an array of shape \(12,\)$"):
+        prs3.inverse_dynamics_batch(q, qd, qdd)
+    with pytest.raises(TypeError, match=r"^q: expected an array of float64"):
+        prs3.mass_matrix("twelve numbers")
+
+
+def test_nan_raises_value_error_naming_the_entry(prs3):
+    q, qd, qdd = hybridyn.case_sample(prs3, "alpha", 30.0)
+    bad = q.copy()
+    bad[4] = math.nan
+    with pytest.raises(ValueError) as e:
+        prs3.inverse_dynamics(bad, qd, qdd)
+    assert str(e.value) == f"q: expected finite values, got nan at q[4] ({prs3.coordinate_names[4]})"
+    bad = qd.copy()
+    bad[0] = math.inf
+    with pytest.raises(ValueError, match=r"^qd: expected finite values, got inf at qd\[0\]"):
+        prs3.velocity_product(q, bad)
+    QD = np.tile(qd, (5, 1))
+    QD[3, 7] = math.nan
+    with pytest.raises(ValueError, match=rf"^QD: expected finite values, got nan at QD\[3, 7\] \({prs3.coordinate_names[7]}\)$"):
+        prs3.inverse_dynamics_batch(np.tile(q, (5, 1)), QD, np.tile(qdd, (5, 1)))
+    with pytest.raises(ValueError, match=r"^t: expected a finite number, got nan$"):
+        hybridyn.case_sample(prs3, "alpha", math.nan)
+    with pytest.raises(ValueError, match=r"unknown case study 'gamma' \(expected alpha or beta\)"):
+        hybridyn.case_sample(prs3, "gamma", 1.0)
+
+
+def test_singular_configuration_error_carries_the_cpp_message(prs3):
+    path = lambda t: hybridyn.case_sample(prs3, "alpha", t)[0]
+    points = prs3.locate_path_singularities(path, 0.0, 90.0, 0.5)
+    forward = [p for p in points if p.kind.startswith("forward")]
+    assert forward, [p.kind for p in points]
+    t = forward[0].t
+    q, qd, qdd = hybridyn.case_sample(prs3, "alpha", t)
+    with pytest.raises(hybridyn.SingularConfigurationError) as e:
+        prs3.inverse_dynamics(q, qd, qdd)
+    assert isinstance(e.value, RuntimeError)
+    assert e.value.condition > 1e10
+    # The same refusal from the command line at the same time: the same message.
+    _, err = run_cli("id", "--case", "alpha", "--time", repr(t), expect_ok=False)
+    assert str(e.value) == cli_error_message(err)
+    # In a batch: the same type, the row named.
+    Q = np.array([hybridyn.case_sample(prs3, "alpha", s)[k] for k in range(3) for s in (t - 1, t)]).reshape(3, 2, -1)
+    with pytest.raises(hybridyn.SingularConfigurationError, match=r"^row 1: inverse dynamics: singular configuration"):
+        prs3.inverse_dynamics_batch(Q[0], Q[1], Q[2])
+
+
+def test_kinematics_error_carries_the_cpp_message(prs3):
+    a = [3.0, 3.0, 3.0, 0.0, 0.0, 0.0]
+    with pytest.raises(hybridyn.KinematicsError) as e:
+        prs3.forward_kinematics(a)
+    assert isinstance(e.value, RuntimeError)
+    _, err = run_cli("fk", "--actuated", ",".join(map(repr, a)), expect_ok=False)
+    assert str(e.value) == cli_error_message(err)
+    assert "did not converge" in str(e.value)
+
+
+# ---- parameters ---------------------------------------------------------------------------------
+
+def test_parameter_change_is_a_copy_and_matches_the_command_line(prs3):
+    a6 = prs3.parameter("a6")
+    m2 = prs3.with_parameter("a6", a6 * 1.05)
+    assert prs3.parameter("a6") == a6 and m2.parameter("a6") == a6 * 1.05
+    q, qd, qdd = hybridyn.case_sample(m2, "alpha", 30.0)
+    r2 = m2.inverse_dynamics(q, qd, qdd)
+    out = cli_json("id", "--set", f"a6={a6 * 1.05!r}", "--state", state_argument(q, qd, qdd))
+    np.testing.assert_allclose(r2.efforts, named_values(out["efforts"], m2.effort_names), rtol=1e-12, atol=1e-12)
+    r1 = prs3.inverse_dynamics(*hybridyn.case_sample(prs3, "alpha", 30.0))
+    assert np.abs(r2.efforts - r1.efforts).max() > 1e-3  # the longer rods change the forces
+    with pytest.raises(ValueError, match=r"parameter a6 = 0: constraint 'rod_length1' needs a distance > 0 \(got 0\)"):
+        prs3.with_parameter("a6", 0.0)
+    with pytest.raises(ValueError, match=r"unknown parameter 'a7'"):
+        prs3.with_parameter("a7", 1.0)
+    both = prs3.with_parameters({"a6": a6 * 1.05, "m3": prs3.parameter("m3") * 2})
+    assert both.parameter("m3") == prs3.parameter("m3") * 2
+
+
+# ---- a model file compiled at run time ----------------------------------------------------------
+
+@pytest.mark.skipif(not have_generator(), reason="no hybridyn-gen in this build (HYBRIDYN_GENERATOR=OFF)")
+def test_model_file_compiled_at_run_time(tmp_path):
+    text = (SOURCE_DIR / "models" / "fourbar.yaml").read_text()
+    changed = text.replace("l2: {value: 0.35,", "l2: {value: 0.36,").replace("m2: {value: 1.0,", "m2: {value: 1.2,")
+    assert changed.count("0.36") == 1 and changed != text
+    path = tmp_path / "my_fourbar.yaml"
+    path.write_text(changed)
+    m = hybridyn.Model.from_file(str(path))
+    assert m.file == str(path) and m.parameter("l2") == 0.36 and m.parameter("m2") == 1.2
+    # The same robot as the shipped model with those two parameters changed (no regeneration).
+    ref = hybridyn.Model("fourbar").with_parameters({"l2": 0.36, "m2": 1.2})
+    q = m.forward_kinematics([1.2], seed=ref.reference_pose)
+    q_ref = ref.forward_kinematics([1.2], seed=ref.reference_pose)
+    np.testing.assert_allclose(q, q_ref, atol=1e-12)
+    qd = m.consistent_rates(q, np.array([2.0, 0, 0]))
+    qdd = m.consistent_accelerations(q, qd, np.array([1.0, 0, 0]))
+    np.testing.assert_allclose(m.inverse_dynamics(q, qd, qdd).efforts, ref.inverse_dynamics(q, qd, qdd).efforts,
+                               rtol=1e-10, atol=1e-12)
+    # The command line loads the same file (the cache shared) and agrees.
+    out = cli_json("id", "--model", path, "--state", state_argument(q, qd, qdd))
+    np.testing.assert_allclose(m.inverse_dynamics(q, qd, qdd).efforts, named_values(out["efforts"], m.effort_names),
+                               rtol=1e-12, atol=1e-12)
+    # Model(path) resolves a file as the command line does.
+    assert hybridyn.Model(str(path)).parameter("l2") == 0.36
+    broken = tmp_path / "broken.yaml"
+    broken.write_text("format: hybridyn-model 1\nname: broken\nparameters: [1, 2]\n")
+    with pytest.raises(RuntimeError, match=r"broken.yaml:1:1: missing required key 'bodies'"):
+        hybridyn.Model.from_file(str(broken))
+    with pytest.raises(RuntimeError, match=r"/nonexistent/robot.yaml: no such model file"):
+        hybridyn.Model.from_file("/nonexistent/robot.yaml")
+
+
+# ---- pickling -----------------------------------------------------------------------------------
+
+def largest_slider_force(args):
+    """Largest |slider force| over part of the alpha sweep for one model (a worker of the pool)."""
+    m, times = args
+    Q, QD, QDD = (np.array(x) for x in zip(*(hybridyn.case_sample(m, "alpha", t) for t in times)))
+    return float(np.abs(m.inverse_dynamics_batch(Q, QD, QDD).efforts[:, :3]).max())
+
+
+def test_pickle_keeps_the_model_and_its_parameters(prs3):
+    m2 = prs3.with_parameter("a6", 0.57).with_parameter("m3", 3.0)
+    back = pickle.loads(pickle.dumps(m2))
+    assert back.parameters == m2.parameters and back.name == m2.name and back.file is None
+    np.testing.assert_array_equal(back.reference_pose, m2.reference_pose)
+    state = hybridyn.case_sample(m2, "alpha", 30.0)
+    np.testing.assert_array_equal(back.inverse_dynamics(*state).efforts, m2.inverse_dynamics(*state).efforts)
+    assert pickle.loads(pickle.dumps(prs3)).parameters == prs3.parameters
+
+
+@pytest.mark.skipif(not have_generator(), reason="no hybridyn-gen in this build (HYBRIDYN_GENERATOR=OFF)")
+def test_pickle_of_a_model_file_survives_the_files_removal(tmp_path):
+    path = tmp_path / "fivebar_copy.yaml"
+    shutil.copy(SOURCE_DIR / "models" / "fivebar.yaml", path)
+    m = hybridyn.Model.from_file(str(path)).with_parameter(hybridyn.Model("fivebar").parameter_names[0], 0.21)
+    data = pickle.dumps(m)
+    path.unlink()  # as on another machine: the pickle carries the file's text
+    back = pickle.loads(data)
+    assert back.parameters == m.parameters and back.file == str(path)
+    np.testing.assert_array_equal(back.reference_pose, m.reference_pose)
+
+
+def test_multiprocessing_map_over_models(prs3):
+    times = np.linspace(0, 40, 9)
+    jobs = [(prs3.with_parameter("a6", a6), times) for a6 in (0.53, 0.55, 0.57)]
+    serial = [largest_slider_force(j) for j in jobs]
+    with multiprocessing.get_context("fork").Pool(2) as pool:
+        parallel = pool.map(largest_slider_force, jobs)  # models pickled to the workers
+    assert parallel == serial
+    assert len(set(serial)) == 3
+
+
+# ---- documentation ------------------------------------------------------------------------------
+
+def test_docstrings_say_units_and_shapes():
+    doc = hybridyn.Model.inverse_dynamics.__doc__
+    for words in ("(nq,)", "(nu,)", "(nc,)", "N or N m", "m/s", "rad"):
+        assert words in doc, words
+    assert "(N, nq)" in hybridyn.Model.inverse_dynamics_batch.__doc__
+    for name in dir(hybridyn.Model):
+        if not name.startswith("_"):
+            assert getattr(hybridyn.Model, name).__doc__, name
+    for name in ("case_sample", "shipped_models"):
+        assert getattr(hybridyn, name).__doc__
+    assert issubclass(hybridyn.SingularConfigurationError, RuntimeError)
+    assert issubclass(hybridyn.KinematicsError, RuntimeError)
