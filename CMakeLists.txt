@@ -123,7 +123,8 @@ if(Python3_FOUND)
   find_package(pybind11 CONFIG QUIET)  # uses the Python3 found here
 endif()
 set(hybridyn_python_default OFF)
-if(Python3_FOUND AND pybind11_FOUND)
+# Not with the sanitizers: their runtime would have to be preloaded into python3.
+if(Python3_FOUND AND pybind11_FOUND AND NOT HYBRIDYN_SANITIZE AND NOT HYBRIDYN_FUZZ)
   set(hybridyn_python_default ON)
 endif()
 option(HYBRIDYN_PYTHON "Build the Python module hybridyn (pybind11, NumPy; default ON where found)" ${hybridyn_python_default})

@@ -5,6 +5,10 @@ pybind11_add_module(hybridyn_python MODULE hybridyn_module.cpp)
 set_target_properties(hybridyn_python PROPERTIES OUTPUT_NAME hybridyn
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(hybridyn_python PRIVATE hybridyn_prs3 hybridyn_models ${CMAKE_DL_LIBS})
+# Nothing of the static libraries is exported: the shipped models' inline
+# arrays would be STB_GNU_UNIQUE symbols, bound process-wide by name, and a
+# model file of the same name loaded later (Model.from_file) would get them.
+target_link_options(hybridyn_python PRIVATE "LINKER:--exclude-libs,ALL")
 # Where Model.from_file finds hybridyn-gen, relative to the module: in the
 # build tree (build/python -> build/bin) and in the installed prefix.
 file(RELATIVE_PATH install_gen ${CMAKE_INSTALL_PREFIX}/${HYBRIDYN_PYTHON_INSTALL_DIR}
@@ -43,4 +47,14 @@ if(HYBRIDYN_BUILD_TESTS)
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/python_overhead.py --quick ${bench_args})
   set_tests_properties(python.bench_overhead_runs PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
                        PASS_REGULAR_EXPRESSION "${bench_regex}")
+endif()
+
+if(HYBRIDYN_BUILD_TESTS)
+  # `import hybridyn` from an installed prefix, with Model.from_file using the installed hybridyn-gen.
+  add_test(NAME python.install_prefix
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPYTHON=${Python3_EXECUTABLE}
+                   -DPYDIR=${HYBRIDYN_PYTHON_INSTALL_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-check
+                   -DMODEL=${PROJECT_SOURCE_DIR}/models/fivebar.yaml -DGENERATOR=$<BOOL:${HYBRIDYN_HAVE_GENERATOR}>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
+  set_tests_properties(python.install_prefix PROPERTIES TIMEOUT 600)
 endif()

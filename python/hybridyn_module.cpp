@@ -226,7 +226,7 @@ PyModel model_from_name(const std::string& name_or_file, const hybridyn::ModelFi
   if (const hybridyn::GeneratedModel* g = hybridyn::models::find_shipped(name_or_file))
     return PyModel(hybridyn::Model(*g), name_or_file, "", "");
   // Not shipped: the command line's rule decides whether it is a file (and the message if neither).
-  const hybridyn::ResolvedModel r = [&] {
+  const hybridyn::models::ResolvedModel r = [&] {
     py::gil_scoped_release release;
     return hybridyn::models::resolve(name_or_file, o);
   }();
@@ -380,11 +380,11 @@ PYBIND11_MODULE(hybridyn, mod) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const hybridyn::SingularConfigurationError& e) {
-      py::object exc = singular_exc(e.what());
+      py::object exc = py::reinterpret_borrow<py::object>(singular_exc.ptr())(e.what());
       exc.attr("condition") = e.condition();
       PyErr_SetObject(singular_exc.ptr(), exc.ptr());
     } catch (const hybridyn::InconsistentMotionError& e) {
-      py::object exc = inconsistent_exc(e.what());
+      py::object exc = py::reinterpret_borrow<py::object>(inconsistent_exc.ptr())(e.what());
       exc.attr("residual") = e.residual();
       PyErr_SetObject(inconsistent_exc.ptr(), exc.ptr());
     } catch (const hybridyn::KinematicsError& e) {
@@ -499,7 +499,7 @@ PYBIND11_MODULE(hybridyn, mod) {
           "(the generator's message for a malformed file, the compiler's output).")
       .def(py::pickle(&model_getstate, &model_setstate))
       .def_property_readonly("name", [](const PyModel& m) { return m.model.name(); }, "The model's name (str).")
-      .def_property_readonly("file", [](const PyModel& m) { return m.file.empty() ? py::object(py::none()) : py::str(m.file); },
+      .def_property_readonly("file", [](const PyModel& m) { return m.file.empty() ? py::object(py::none()) : py::object(py::str(m.file)); },
                              "The model file (absolute path) for Model.from_file, None for a shipped model.")
       .def_property_readonly("nq", &PyModel::nq, "Number of generalized coordinates.")
       .def_property_readonly("nc", &PyModel::nc, "Number of constraint equations.")

@@ -15,7 +15,7 @@ if ! command -v clang++ > /dev/null || ! dpkg-query -W -f='${Status}' libclang-r
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends clang libclang-rt-14-dev
 fi
 jobs="$(nproc 2>/dev/null || echo 2)"
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYBRIDYN_FUZZ=ON \
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYBRIDYN_FUZZ=ON -DHYBRIDYN_PYTHON=OFF \
   -DHYBRIDYN_BUILD_TESTS=OFF -DHYBRIDYN_BUILD_BENCH=OFF -DHYBRIDYN_REGENERATE=OFF > /dev/null
 cmake --build build-fuzz -j"$jobs" --target fuzz_model_loader fuzz_numeric_inputs
 mkdir -p build-fuzz/crashes

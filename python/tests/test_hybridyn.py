@@ -68,8 +68,8 @@ def test_case_sample_matches_the_command_lines_case_study(prs3, study, t):
     line = re.search(r"efforts \(Lagrange\)\s*:(.*)", text).group(1)
     cli = dict((k, float(v)) for k, v in re.findall(r"(\w+)=(\S+)", line))
     r = prs3.inverse_dynamics(q, qd, qdd)
-    # printed with 9 significant digits
-    np.testing.assert_allclose(r.efforts, [cli[n] for n in prs3.effort_names], rtol=2e-9, atol=1e-9)
+    # printed with 9 significant digits: a relative rounding error of at most 5e-9
+    np.testing.assert_allclose(r.efforts, [cli[n] for n in prs3.effort_names], rtol=6e-9, atol=1e-12)
 
 
 @pytest.mark.parametrize("name", ["3prs_rrp", "fourbar", "fivebar", "delta", "stewart_ups", "puma560"])
@@ -325,6 +325,12 @@ def test_model_file_compiled_at_run_time(tmp_path):
     out = cli_json("id", "--model", path, "--state", state_argument(q, qd, qdd))
     np.testing.assert_allclose(m.inverse_dynamics(q, qd, qdd).efforts, named_values(out["efforts"], m.effort_names),
                                rtol=1e-12, atol=1e-12)
+    # A second file of the same model name in the same process keeps its own values
+    # (each cached library's symbols are its own).
+    other = tmp_path / "other_fourbar.yaml"
+    other.write_text(text.replace("l2: {value: 0.35,", "l2: {value: 0.37,"))
+    assert hybridyn.Model.from_file(str(other)).parameter("l2") == 0.37
+    assert m.parameter("l2") == 0.36 and hybridyn.Model("fourbar").parameter("l2") == 0.35
     # Model(path) resolves a file as the command line does.
     assert hybridyn.Model(str(path)).parameter("l2") == 0.36
     broken = tmp_path / "broken.yaml"

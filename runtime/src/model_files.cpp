@@ -153,7 +153,9 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
   if (!fs::exists(path)) throw std::runtime_error(path + ": no such model file");
   const std::string text = read_file(path);
   const std::string gen = generator_program(o);
-  const std::string key = fnv(text + '\0' + HYBRIDYN_VERSION + '\0' + std::to_string(sizeof(GeneratedModel)));
+  // "hidden": libraries built with hidden symbols (below); entries from before are rebuilt.
+  const std::string key =
+      fnv(text + '\0' + HYBRIDYN_VERSION + '\0' + std::to_string(sizeof(GeneratedModel)) + '\0' + "hidden");
   if (auto it = loaded.find(key); it != loaded.end()) return it->second;
   const fs::path root = cache_root(o);
   fs::create_directories(root);
@@ -202,13 +204,20 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
         break;
       }
   }
+  // Only these three are exported: every other symbol is hidden. The generated
+  // headers' inline arrays (names, parameter defaults) would otherwise be
+  // STB_GNU_UNIQUE, which the dynamic linker binds process-wide by name even
+  // under RTLD_LOCAL: a second model file of the same name, or a process that
+  // exports a shipped model of that name (a Python extension), would lend
+  // this library its arrays.
+  const char* exported = "extern \"C\" __attribute__((visibility(\"default\"))) ";
   std::ofstream(work / "export.cpp") << "#include \"" << model_dir.filename().string() << "/model.hpp\"\n"
-                                     << "extern \"C\" const hybridyn::GeneratedModel* hybridyn_model_descriptor() { return &"
+                                     << exported << "const hybridyn::GeneratedModel* hybridyn_model_descriptor() { return &"
                                      << ns << "::model; }\n"
-                                     << "extern \"C\" unsigned long hybridyn_model_layout() { return sizeof(hybridyn::GeneratedModel); }\n"
-                                     << "extern \"C\" const char* hybridyn_model_runtime_version() { return \"" << HYBRIDYN_VERSION << "\"; }\n";
+                                     << exported << "unsigned long hybridyn_model_layout() { return sizeof(hybridyn::GeneratedModel); }\n"
+                                     << exported << "const char* hybridyn_model_runtime_version() { return \"" << HYBRIDYN_VERSION << "\"; }\n";
   std::vector<std::string> cmd = {compiler_program(o), "-std=c++17", "-O2", "-fPIC", "-shared", "-w",
-                                  "-I" + (work / "gen").string()};
+                                  "-fvisibility=hidden", "-I" + (work / "gen").string()};
   for (const auto& e : fs::directory_iterator(model_dir))
     if (e.path().extension() == ".cpp") cmd.push_back(e.path().string());
   cmd.push_back((work / "export.cpp").string());
