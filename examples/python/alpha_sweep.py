@@ -24,8 +24,8 @@ def main():
     m = hybridyn.Model("3prs_rrp")
     t, U, t_singular = alpha_sweep(m, args.step)
     fig, ax = plt.subplots(figsize=(7, 4))
-    for k in range(3):  # the three slider strokes d15, d25, d35 come first in effort order
-        ax.plot(t, U[:, k], label=m.effort_names[k])
+    for k, style in zip(range(3), ("-", "-", "--")):  # the sliders first in effort order
+        ax.plot(t, U[:, k], style, label=m.effort_names[k])  # legs 2 and 3 mirror each other: F2 = F3
     if t_singular is not None:
         ax.axvline(t_singular, color="grey", ls="--", lw=0.8, label=f"type II singularity ({t_singular:.2f} deg)")
     ax.set_xlabel("alpha (deg)")

@@ -1,4 +1,5 @@
-"""A small design study: the largest slider force over the alpha sweep as a
+"""A small design study: the largest slider force over the alpha sweep from
+0 to 45 deg (before the forward singularity of every design here) as a
 function of the rod length a6, each design a copy of the model with one
 parameter changed, mapped over processes (models pickle by name and
 parameter values): python3 examples/python/design_study.py --out DIR
@@ -17,8 +18,13 @@ import hybridyn
 from sweep_common import alpha_sweep
 
 
+END_DEG = 45.0
+
+
 def largest_slider_force(model):
-    t, U, t_singular = alpha_sweep(model, step_deg=1.0)
+    t, U, t_singular = alpha_sweep(model, step_deg=0.5, end_deg=END_DEG)
+    if t[-1] < END_DEG:
+        raise RuntimeError(f"a6 = {model.parameter('a6')}: the sweep ends at {t[-1]} deg, before {END_DEG} deg")
     return float(np.abs(U[:, :3]).max()), float(t[-1]), t_singular
 
 
@@ -44,7 +50,7 @@ def main():
     ax.plot(lengths * 1e3, [r[0] for r in results], "o-")
     ax.axvline(a6_paper * 1e3, color="grey", ls="--", lw=0.8, label="paper's a6")
     ax.set_xlabel("rod length a6 (mm)")
-    ax.set_ylabel("largest |slider force| over the alpha sweep (N)")
+    ax.set_ylabel(f"largest |slider force|, alpha 0..{END_DEG:g} deg (N)")
     ax.set_title("3PRS-RRP design study")
     ax.grid(True, lw=0.3)
     ax.legend()

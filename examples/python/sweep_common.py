@@ -6,14 +6,17 @@ import numpy as np
 import hybridyn
 
 
-def alpha_sweep(model, step_deg=0.5, margin_deg=0.5):
-    """Times (s; the angle alpha in deg at 1 deg/s) and efforts (N, nu) of the
-    alpha sweep, from 0 to margin_deg before the first forward singularity
-    (or to the end, 90 deg, where the leg kinematics stop)."""
+def alpha_sweep(model, step_deg=0.5, margin_deg=0.5, end_deg=None):
+    """Times (s; the angle alpha in deg at 1 deg/s), efforts (N, nu) and the
+    first forward singularity (deg, or None) of the alpha sweep, from 0 to
+    end_deg, at most margin_deg before that singularity (or to 90 deg, or
+    where the leg kinematics stop)."""
     path = lambda t: hybridyn.case_sample(model, "alpha", t)[0]
     singular = [p.t for p in model.locate_path_singularities(path, 0.0, 90.0, step_deg)
                 if p.kind.startswith("forward")]
     end = singular[0] - margin_deg if singular else 90.0
+    if end_deg is not None:
+        end = min(end, end_deg + 0.5 * step_deg)
     times, states = [], []
     for t in np.arange(0.0, end, step_deg):
         try:
