@@ -396,3 +396,17 @@ def test_docstrings_say_units_and_shapes():
         assert getattr(hybridyn, name).__doc__
     assert issubclass(hybridyn.SingularConfigurationError, RuntimeError)
     assert issubclass(hybridyn.KinematicsError, RuntimeError)
+
+
+@pytest.mark.skipif(not have_generator(), reason="the sample loads a model file (needs hybridyn-gen)")
+def test_readme_sample(monkeypatch):
+    """The README's Python sample runs as printed (from the source folder), and says what it says."""
+    text = (SOURCE_DIR / "README.md").read_text()
+    sample = re.search(r"```python\n(.*?)```", text, re.S).group(1)
+    monkeypatch.chdir(SOURCE_DIR)
+    scope = {}
+    exec(compile(sample, "README.md", "exec"), scope)
+    np.testing.assert_allclose(scope["f"].qdd, scope["qdd"], rtol=1e-8, atol=1e-8)
+    assert scope["R"].efforts.shape == (1000, scope["m"].nu)
+    assert scope["traj"].q.shape == (len(scope["traj"].t), scope["my"].nq)
+    assert scope["m"].parameter("a6") != scope["longer"].parameter("a6")
