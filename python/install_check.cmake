@@ -9,18 +9,17 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/pre
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install failed (${rc}): ${err}")
 endif()
-set(code "import hybridyn, pathlib, sys\n"
-         "print(pathlib.Path(hybridyn.__file__).parent)\n"
-         "m = hybridyn.Model('3prs_rrp')\n"
-         "print('nq', m.nq)\n")
+set(code "import hybridyn, pathlib\nprint(pathlib.Path(hybridyn.__file__).parent)\n")
+string(APPEND code "m = hybridyn.Model('3prs_rrp')\nprint('nq', m.nq)\n")
 if(GENERATOR)
   file(COPY ${MODEL} DESTINATION ${WORK})
   get_filename_component(name ${MODEL} NAME)
   string(APPEND code "f = hybridyn.Model.from_file('${WORK}/${name}', cache_dir='${WORK}/cache', verbose=True)\n"
                      "print('from_file', f.name, f.nq)\n")
 endif()
+file(WRITE ${WORK}/check.py "${code}")
 execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=HYBRIDYN_GEN PYTHONPATH=${WORK}/prefix/${PYDIR}
-                        PATH=/usr/bin:/bin ${PYTHON} -c "${code}"
+                        PATH=/usr/bin:/bin ${PYTHON} ${WORK}/check.py
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "python3 -c 'import hybridyn' from the prefix failed (${rc}):\n${out}${err}")
