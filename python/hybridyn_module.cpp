@@ -576,7 +576,7 @@ PYBIND11_MODULE(hybridyn, mod) {
   // ---- dynamics
   model.def(
       "inverse_dynamics",
-      [](PyModel& m, const py::handle& q, const py::handle& qd, const py::handle& qdd, bool friction, bool forces,
+      [](PyModel& m, const py::object& q, const py::object& qd, const py::object& qdd, bool friction, bool forces,
          double time, double max_condition) {
         const auto o = id_options(friction, forces, time, max_condition);
         const VectorArg Q = m.q(q), QD = m.q(qd, "qd"), QDD = m.q(qdd, "qdd");
@@ -597,7 +597,7 @@ PYBIND11_MODULE(hybridyn, mod) {
       "ill-conditioned), InconsistentMotionError (fewer motors than mobility and an impossible motion).");
   model.def(
       "inverse_dynamics_batch",
-      [](const PyModel& m, const py::handle& Q, const py::handle& QD, const py::handle& QDD, bool friction,
+      [](const PyModel& m, const py::object& Q, const py::object& QD, const py::object& QDD, bool friction,
          bool forces, double time, double max_condition) {
         const auto o = id_options(friction, forces, time, max_condition);
         const CArray q = rows_arg(Q, "Q", -1, m.nq(), "nq", m.g().coordinate_names);
@@ -635,7 +635,7 @@ PYBIND11_MODULE(hybridyn, mod) {
       "An error at a row raises the same exception type as inverse_dynamics, its message starting 'row i: '.");
   model.def(
       "forward_dynamics",
-      [](PyModel& m, const py::handle& q, const py::handle& qd, const py::handle& u, double time,
+      [](PyModel& m, const py::object& q, const py::object& qd, const py::object& u, double time,
          double max_condition) {
         hybridyn::ForwardDynamicsOptions o;
         o.time = finite_scalar(time, "time");
@@ -657,7 +657,7 @@ PYBIND11_MODULE(hybridyn, mod) {
       "Raises ValueError (shapes, NaN), SingularConfigurationError (KKT matrix too ill-conditioned).");
   model.def(
       "simulate",
-      [](PyModel& m, const py::handle& q0, const py::handle& qd0, double t_end, const py::object& efforts,
+      [](PyModel& m, const py::object& q0, const py::object& qd0, double t_end, const py::object& efforts,
          double rtol, double atol, const std::string& stabilization, double output_step, double max_step,
          double start_time, double baumgarte_omega) {
         hybridyn::ForwardDynamicsOptions o;
@@ -728,83 +728,83 @@ PYBIND11_MODULE(hybridyn, mod) {
       "Raises ValueError, SingularConfigurationError, SimulationError (with the time).");
 
   // ---- the terms of the equations of motion
-  model.def("mass_matrix", [](const PyModel& m, const py::handle& q) { return matrix_out(hybridyn::mass_matrix(m.model, m.q(q).v)); },
+  model.def("mass_matrix", [](const PyModel& m, const py::object& q) { return matrix_out(hybridyn::mass_matrix(m.model, m.q(q).v)); },
             "q"_a, "The mass matrix M(q) (nq, nq), symmetric positive definite; kg, kg m, kg m^2 by coordinate units.");
   model.def(
       "velocity_product",
-      [](const PyModel& m, const py::handle& q, const py::handle& qd) {
+      [](const PyModel& m, const py::object& q, const py::object& qd) {
         return vector_out(hybridyn::velocity_product(m.model, m.q(q).v, m.q(qd, "qd").v));
       },
       "q"_a, "qd"_a, "h(q, qd) (nq,): the Coriolis and centrifugal generalized forces, N or N m.");
-  model.def("gravity", [](const PyModel& m, const py::handle& q) { return vector_out(hybridyn::gravity(m.model, m.q(q).v)); },
+  model.def("gravity", [](const PyModel& m, const py::object& q) { return vector_out(hybridyn::gravity(m.model, m.q(q).v)); },
             "q"_a, "g(q) = dU/dq (nq,): the generalized gravity forces, N or N m.");
   model.def(
       "inverse_dynamics_residual",
-      [](const PyModel& m, const py::handle& q, const py::handle& qd, const py::handle& qdd) {
+      [](const PyModel& m, const py::object& q, const py::object& qd, const py::object& qdd) {
         return vector_out(hybridyn::inverse_dynamics_residual(m.model, m.q(q).v, m.q(qd, "qd").v, m.q(qdd, "qdd").v));
       },
       "q"_a, "qd"_a, "qdd"_a,
       "tau = M qdd + h + g (nq,): the generalized forces the motion needs, N or N m, before the constraint\n"
       "forces and efforts are separated (friction and force elements not included).");
-  model.def("constraints", [](const PyModel& m, const py::handle& q) { return vector_out(hybridyn::constraints(m.model, m.q(q).v)); },
+  model.def("constraints", [](const PyModel& m, const py::object& q) { return vector_out(hybridyn::constraints(m.model, m.q(q).v)); },
             "q"_a, "Gamma(q) (nc,): zero on the assembled mechanism, in the constraints' units (m for lengths).");
   model.def(
       "constraint_jacobian",
-      [](const PyModel& m, const py::handle& q) { return matrix_out(hybridyn::constraint_jacobian(m.model, m.q(q).v)); },
+      [](const PyModel& m, const py::object& q) { return matrix_out(hybridyn::constraint_jacobian(m.model, m.q(q).v)); },
       "q"_a, "J = dGamma/dq (nc, nq).");
   model.def(
       "constraint_bias",
-      [](const PyModel& m, const py::handle& q, const py::handle& qd) {
+      [](const PyModel& m, const py::object& q, const py::object& qd) {
         return vector_out(hybridyn::constraint_bias(m.model, m.q(q).v, m.q(qd, "qd").v));
       },
       "q"_a, "qd"_a, "Jdot qd (nc,): d^2 Gamma/dt^2 = J qdd + Jdot qd.");
   model.def(
       "kinetic_energy",
-      [](const PyModel& m, const py::handle& q, const py::handle& qd) {
+      [](const PyModel& m, const py::object& q, const py::object& qd) {
         return hybridyn::kinetic_energy(m.model, m.q(q).v, m.q(qd, "qd").v);
       },
       "q"_a, "qd"_a, "Kinetic energy K(q, qd), J.");
-  model.def("potential_energy", [](const PyModel& m, const py::handle& q) { return hybridyn::potential_energy(m.model, m.q(q).v); },
+  model.def("potential_energy", [](const PyModel& m, const py::object& q) { return hybridyn::potential_energy(m.model, m.q(q).v); },
             "q"_a, "Potential energy of gravity U(q), J.");
   model.def(
       "friction_forces",
-      [](const PyModel& m, const py::handle& q, const py::handle& qd) {
+      [](const PyModel& m, const py::object& q, const py::object& qd) {
         return vector_out(hybridyn::friction_forces(m.model, m.q(q).v, m.q(qd, "qd").v));
       },
       "q"_a, "qd"_a, "Viscous friction generalized forces Q_f (nq,), N or N m.");
   model.def(
       "applied_forces",
-      [](const PyModel& m, const py::handle& q, const py::handle& qd, double t) {
+      [](const PyModel& m, const py::object& q, const py::object& qd, double t) {
         return vector_out(hybridyn::applied_forces(m.model, m.q(q).v, m.q(qd, "qd").v, finite_scalar(t, "t")));
       },
       "q"_a, "qd"_a, "t"_a = 0.0, "The force elements' generalized forces Q_e(q, qd, t) (nq,), N or N m (zero without).");
-  model.def("spring_energy", [](const PyModel& m, const py::handle& q) { return hybridyn::spring_energy(m.model, m.q(q).v); },
+  model.def("spring_energy", [](const PyModel& m, const py::object& q) { return hybridyn::spring_energy(m.model, m.q(q).v); },
             "q"_a, "Potential energy of the force elements' springs, J.");
   model.def(
-      "points", [](const PyModel& m, const py::handle& q) { return matrix_out(hybridyn::points(m.model, m.q(q).v)); },
+      "points", [](const PyModel& m, const py::object& q) { return matrix_out(hybridyn::points(m.model, m.q(q).v)); },
       "q"_a, "The model's named points in world coordinates (npoints, 3), m (rows: point_names).");
   model.def(
-      "frames", [](const PyModel& m, const py::handle& q) { return matrix_out(hybridyn::frames(m.model, m.q(q).v)); },
+      "frames", [](const PyModel& m, const py::object& q) { return matrix_out(hybridyn::frames(m.model, m.q(q).v)); },
       "q"_a, "Frame poses (nframes, 12): rotation R_WF row-major (9) then origin (3, m) (rows: frame_names).");
   model.def(
       "frame_jacobians",
-      [](const PyModel& m, const py::handle& q) { return matrix_out(hybridyn::frame_jacobians(m.model, m.q(q).v)); },
+      [](const PyModel& m, const py::object& q) { return matrix_out(hybridyn::frame_jacobians(m.model, m.q(q).v)); },
       "q"_a,
       "World Jacobians of the Jacobian frames (6 njacobians, nq): for frame k rows 6k..6k+2 angular velocity\n"
       "(rad/s per rate), 6k+3..6k+5 velocity of its origin (m/s per rate).");
   model.def(
       "frame_biases",
-      [](const PyModel& m, const py::handle& q, const py::handle& qd) {
+      [](const PyModel& m, const py::object& q, const py::object& qd) {
         return matrix_out(hybridyn::frame_biases(m.model, m.q(q).v, m.q(qd, "qd").v));
       },
       "q"_a, "qd"_a, "The Jacobian frames' acceleration biases Jdot qd (njacobians, 6): angular then linear.");
-  model.def("derived", [](const PyModel& m, const py::handle& q) { return vector_out(hybridyn::derived(m.model, m.q(q).v)); },
+  model.def("derived", [](const PyModel& m, const py::object& q) { return vector_out(hybridyn::derived(m.model, m.q(q).v)); },
             "q"_a, "The derived (passive joint) angles (nderived,), rad.");
 
   // ---- kinematics of the general runtime
   model.def(
       "forward_kinematics",
-      [](const PyModel& m, const py::handle& actuated, const py::handle& seed) {
+      [](const PyModel& m, const py::object& actuated, const py::object& seed) {
         const VectorArg a = vector_arg(actuated, "actuated", m.nu(), "nu", m.g().effort_names);
         if (seed.is_none()) return vector_out(hybridyn::assemble(m.model, a.v, m.model.reference_pose()).q);
         const VectorArg s = m.q(seed, "seed");
@@ -817,7 +817,7 @@ PYBIND11_MODULE(hybridyn, mod) {
       "Raises KinematicsError when it does not converge or J_p is singular, ValueError for shapes/NaN.");
   model.def(
       "consistent_rates",
-      [](const PyModel& m, const py::handle& q, const py::handle& qd) {
+      [](const PyModel& m, const py::object& q, const py::object& qd) {
         return vector_out(hybridyn::consistent_rates(m.model, m.q(q).v, m.q(qd, "qd").v));
       },
       "q"_a, "qd"_a,
@@ -825,7 +825,7 @@ PYBIND11_MODULE(hybridyn, mod) {
       "loop-passive ones solving J qd = 0.");
   model.def(
       "consistent_accelerations",
-      [](const PyModel& m, const py::handle& q, const py::handle& qd, const py::handle& qdd) {
+      [](const PyModel& m, const py::object& q, const py::object& qd, const py::object& qdd) {
         return vector_out(hybridyn::consistent_accelerations(m.model, m.q(q).v, m.q(qd, "qd").v, m.q(qdd, "qdd").v));
       },
       "q"_a, "qd"_a, "qdd"_a, "Accelerations (nq,) likewise from J qdd + Jdot qd = 0 (qd consistent).");
@@ -840,14 +840,14 @@ PYBIND11_MODULE(hybridyn, mod) {
       "assembly), loop_actuated, free_passive (outside the loops, not actuated).");
   model.def(
       "tool_pose",
-      [](const PyModel& m, const py::handle& q) {
+      [](const PyModel& m, const py::object& q) {
         const auto p = hybridyn::tool_pose(m.model, m.q(q).v);
         return py::make_tuple(matrix_out(p.rotation), vector_out(p.position));
       },
       "q"_a, "The tool frame's pose at q: (R_WT (3, 3), p_WT (3,) in m). ValueError for a model without a tool.");
   model.def(
       "tool_inverse_kinematics",
-      [](const PyModel& m, const py::handle& position, const py::handle& rotation, const py::handle& seed,
+      [](const PyModel& m, const py::object& position, const py::object& rotation, const py::object& seed,
          double tolerance, int max_iterations) {
         const VectorArg p = vector_arg(position, "position", 3, "x, y, z in m");
         std::optional<Eigen::Matrix3d> R;
@@ -875,7 +875,7 @@ PYBIND11_MODULE(hybridyn, mod) {
   // ---- singularities
   model.def(
       "singularity_measures",
-      [](const PyModel& m, const py::handle& q) { return hybridyn::singularity_measures(m.model, m.q(q).v); }, "q"_a,
+      [](const PyModel& m, const py::object& q) { return hybridyn::singularity_measures(m.model, m.q(q).v); }, "q"_a,
       "Closeness to a singularity at q (nq,): sigma_min, sigma_max of J_p (forward, type II) and J_a\n"
       "(inverse, type I) from their SVD, and their determinants when square. Never refuses.");
   model.def(

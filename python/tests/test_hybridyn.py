@@ -410,3 +410,15 @@ def test_readme_sample(monkeypatch):
     assert scope["R"].efforts.shape == (1000, scope["m"].nu)
     assert scope["traj"].q.shape == (len(scope["traj"].t), scope["my"].nq)
     assert scope["m"].parameter("a6") != scope["longer"].parameter("a6")
+
+
+@pytest.mark.skipif(have_generator(), reason="this build has hybridyn-gen")
+def test_from_file_without_a_generator_says_what_is_missing(monkeypatch):
+    """A build without the generator (scripts/no_generator.sh): shipped models work, a model file cannot be compiled."""
+    if shutil.which("hybridyn-gen", path="/usr/bin:/bin"):
+        pytest.skip("a hybridyn-gen is installed in /usr/bin")
+    monkeypatch.setenv("PATH", "/usr/bin:/bin")
+    monkeypatch.delenv("HYBRIDYN_GEN", raising=False)
+    with pytest.raises(RuntimeError, match=r"^hybridyn-gen is not installed \(it needs GiNaC: apt-get install libginac-dev"):
+        hybridyn.Model.from_file(str(SOURCE_DIR / "models" / "fivebar.yaml"))
+    assert hybridyn.Model("fivebar").nq > 0
