@@ -112,33 +112,47 @@ endforeach()
 
 add_subdirectory(runtime)
 
-# The Python module (python/): where pybind11, Python's headers and NumPy are
-# found; the rest of the build does not need them. Debian's interpreter first:
-# NumPy and pytest from Debian's packages are only on its path.
-if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(Python3_EXECUTABLE /usr/bin/python3)
-endif()
-find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
-if(Python3_FOUND)
-  find_package(pybind11 CONFIG QUIET)  # uses the Python3 found here
-endif()
-set(hybridyn_python_default OFF)
-# Not with the sanitizers: their runtime would have to be preloaded into python3.
-if(Python3_FOUND AND pybind11_FOUND AND NOT HYBRIDYN_SANITIZE AND NOT HYBRIDYN_FUZZ)
-  set(hybridyn_python_default ON)
-endif()
-option(HYBRIDYN_PYTHON "Build the Python module hybridyn (pybind11, NumPy; default ON where found)" ${hybridyn_python_default})
-if(HYBRIDYN_PYTHON)
-  if(NOT (Python3_FOUND AND pybind11_FOUND))
-    message(FATAL_ERROR "HYBRIDYN_PYTHON is ON but Python 3 with NumPy or pybind11 was not found "
-                        "(apt-get install python3-dev python3-numpy pybind11-dev)")
+# The Python module (python/): ON, OFF, or AUTO (the default: where pybind11,
+# Python's headers and NumPy are found, and not with the sanitizers, whose
+# runtime would have to be preloaded into python3). AUTO is decided anew at
+# each configure, so installing the packages later is enough. Debian's
+# interpreter first: NumPy and pytest from Debian's packages are only on its path.
+set(HYBRIDYN_PYTHON AUTO CACHE STRING "Build the Python module hybridyn: AUTO (where pybind11 and NumPy are found), ON or OFF")
+set_property(CACHE HYBRIDYN_PYTHON PROPERTY STRINGS AUTO ON OFF)
+set(HYBRIDYN_BUILD_PYTHON OFF)
+if(NOT HYBRIDYN_PYTHON STREQUAL "AUTO" AND NOT HYBRIDYN_PYTHON)
+  message(STATUS "hybridyn: no Python module (HYBRIDYN_PYTHON=${HYBRIDYN_PYTHON})")
+else()
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
   endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)  # uses the Python3 found here
+  endif()
+  set(found OFF)
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(found ON)
+  endif()
+  if(HYBRIDYN_PYTHON STREQUAL "AUTO")
+    if(found AND NOT HYBRIDYN_SANITIZE AND NOT HYBRIDYN_FUZZ)
+      set(HYBRIDYN_BUILD_PYTHON ON)
+    else()
+      message(STATUS "hybridyn: no Python module (AUTO: pybind11, Python's headers or NumPy not found, or a sanitizer build; "
+                     "apt-get install python3-dev python3-numpy pybind11-dev)")
+    endif()
+  elseif(NOT found)
+    message(FATAL_ERROR "HYBRIDYN_PYTHON is ON but Python 3 with its headers and NumPy, or pybind11, was not found "
+                        "(apt-get install python3-dev python3-numpy pybind11-dev)")
+  else()
+    set(HYBRIDYN_BUILD_PYTHON ON)
+  endif()
+endif()
+if(HYBRIDYN_BUILD_PYTHON)
   set(HYBRIDYN_PYTHON_INSTALL_DIR "lib/python3.${Python3_VERSION_MINOR}/dist-packages" CACHE STRING
       "Where cmake --install puts the Python module, relative to the prefix")
   message(STATUS "hybridyn: the Python module for ${Python3_EXECUTABLE} ${Python3_VERSION}, installed into "
                  "<prefix>/${HYBRIDYN_PYTHON_INSTALL_DIR}")
-else()
-  message(STATUS "hybridyn: no Python module (HYBRIDYN_PYTHON=OFF, or pybind11/Python/NumPy not found)")
 endif()
 option(HYBRIDYN_BUILD_BENCH "Build the benchmarks" ON)
 if(HYBRIDYN_BUILD_BENCH)
@@ -150,7 +164,7 @@ if(HYBRIDYN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(HYBRIDYN_PYTHON)
+if(HYBRIDYN_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
 add_subdirectory(fuzz)
