@@ -14,6 +14,7 @@
 #include "pendulum/model.hpp"
 #include "puma560/model.hpp"
 #include "stewart_ups/model.hpp"
+#include "stewart_distances/model.hpp"
 
 namespace hybridyn::models {
 const GeneratedModel& prs3_rrp() { return hybridyn_3prs_rrp::model; }
@@ -26,12 +27,14 @@ const GeneratedModel& delta() { return hybridyn_delta::model; }
 const GeneratedModel& stewart_ups() { return hybridyn_stewart_ups::model; }
 const GeneratedModel& fourbar_spring() { return hybridyn_fourbar_spring::model; }
 const GeneratedModel& spring_mass() { return hybridyn_spring_mass::model; }
+const GeneratedModel& stewart_distances() { return hybridyn_stewart_distances::model; }
 
 const std::vector<ShippedModel>& shipped() {
   static const std::vector<ShippedModel> all = {
       {"3prs_rrp", prs3_rrp},       {"3prs_rrp_extended", prs3_rrp_extended},
       {"fourbar", fourbar},         {"fivebar", fivebar},
       {"delta", delta},             {"stewart_ups", stewart_ups},
+      {"stewart_distances", stewart_distances},
       {"puma560", puma560},         {"pendulum", pendulum},
       {"fourbar_spring", fourbar_spring}, {"spring_mass", spring_mass},
   };

@@ -1,0 +1,29 @@
+// Generated from stewart_distances.yaml (sha256 c1c40540097370a08485685dfc9b533152d5480ee863de812a51b23a62884504) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// friction_forces: Generalized viscous friction forces Q_f = -dF/dqd of the Rayleigh function F (paper eqs. 55, 57). out[j]. Reads q, qd.
+// 0 operations after CSE (0 written out without sharing), 0 temporaries.
+#include "model.hpp"
+
+#include <cmath>
+
+namespace hybridyn_stewart_distances {
+
+void friction_forces(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  (void)p;
+  out[0] = 0.0;
+  out[1] = 0.0;
+  out[2] = 0.0;
+  out[3] = 0.0;
+  out[4] = 0.0;
+  out[5] = 0.0;
+  out[6] = 0.0;
+  out[7] = 0.0;
+  out[8] = 0.0;
+  out[9] = 0.0;
+  out[10] = 0.0;
+  out[11] = 0.0;
+}
+
+}  // namespace hybridyn_stewart_distances

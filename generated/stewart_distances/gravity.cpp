@@ -1,0 +1,30 @@
+// Generated from stewart_distances.yaml (sha256 c1c40540097370a08485685dfc9b533152d5480ee863de812a51b23a62884504) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// gravity: Gravity vector g(q) = dU/dq. out[j]. Reads q only (qd, qdd may be null).
+// 1 operations after CSE (1 written out without sharing), 1 temporaries.
+#include "model.hpp"
+
+#include <cmath>
+
+namespace hybridyn_stewart_distances {
+
+void gravity(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  (void)p;
+  const double t0 = p[6]*p[7];
+  out[0] = 0.0;
+  out[1] = 0.0;
+  out[2] = t0;
+  out[3] = 0.0;
+  out[4] = 0.0;
+  out[5] = 0.0;
+  out[6] = 0.0;
+  out[7] = 0.0;
+  out[8] = 0.0;
+  out[9] = 0.0;
+  out[10] = 0.0;
+  out[11] = 0.0;
+}
+
+}  // namespace hybridyn_stewart_distances
