@@ -166,7 +166,6 @@ class Verifier {
   }
 
   // Differences in normalized coordinates: the step h is relative to s_j.
-  Vec along(const VecFn& f, const Vec& q, const Vec& v, double h) const { return directional(f, q, v, h); }
   Mat jacobian_by_differences(const VecFn& f, const Vec& q, int rows, double h) const {
     Mat D(rows, n_);
     for (int j = 0; j < n_; ++j) D.col(j) = directional(f, q, s_[j] * Vec::Unit(n_, j), h) / s_[j];
@@ -177,6 +176,16 @@ class Verifier {
     return A;
   }
   Vec normalize(const Vec& v) const { return v.cwiseProduct(s_); }  // generalized forces: tau_j s_j
+  // d f / d qd at qd by central differences of step 1e-2 s_j: exact up to
+  // rounding for the quadratic forms it is used on (K, the dissipated powers).
+  Vec rate_gradient(const std::function<double(const Vec&)>& f, const Vec& qd) const {
+    Vec grad(n_);
+    for (int j = 0; j < n_; ++j) {
+      const Vec e = 1e-2 * s_[j] * Vec::Unit(n_, j);
+      grad[j] = (f(qd + e) - f(qd - e)) / (2e-2 * s_[j]);
+    }
+    return grad;
+  }
 
   void reference_pose() {
     Accumulator a("reference_pose", "the constraints vanish at Model::reference_pose() (|Gamma| / L)", 1e-9);
@@ -288,12 +297,7 @@ class Verifier {
   Vec lagrange_by_differences(const Vec& q0, const Vec& v, const Vec& a) const {
     auto momentum = [&](double t) {
       const Vec q = q0 + v * t + 0.5 * a * t * t, qd = v + a * t;
-      Vec p(n_);
-      for (int j = 0; j < n_; ++j) {
-        const Vec e = 1e-2 * s_[j] * Vec::Unit(n_, j);  // exact: K is quadratic in qd
-        p[j] = (kinetic_energy(m_, q, qd + e) - kinetic_energy(m_, q, qd - e)) / (2e-2 * s_[j]);
-      }
-      return p;
+      return rate_gradient([&](const Vec& x) { return kinetic_energy(m_, q, x); }, qd);
     };
     const double h = 1e-3;
     const Vec dp = (-momentum(2 * h) + 8 * momentum(h) - 8 * momentum(-h) + momentum(-2 * h)) / (12 * h);
@@ -324,7 +328,7 @@ class Verifier {
     if (m_.generated().nderived == 0) return;
     Accumulator a("derived_rates", "differences of the derived angles along qd", 1e-8);
     for (std::size_t k = 0; k < q_.size(); ++k) {
-      const Vec fd = along([&](const Vec& x) { return derived(m_, x); }, q_[k], qd_[k], 1e-3);
+      const Vec fd = directional([&](const Vec& x) { return derived(m_, x); }, q_[k], qd_[k], 1e-3);
       a.add(derived_rates(m_, q_[k], qd_[k]), fd, amax(qd_[k].cwiseQuotient(s_)));
     }
     r_.checks.push_back(a.done());
@@ -368,27 +372,14 @@ class Verifier {
         for (int k = 0; k < g.njacobians; ++k) out.segment<12>(12 * k) = F.row(frame_of[k]).transpose();
         return out;
       };
-      const Vec dpose = along(pose, q, qd, 1e-3), p0 = pose(q);
-      Vec fd(6 * g.njacobians);
-      for (int k = 0; k < g.njacobians; ++k) {
-        Eigen::Matrix3d R, dR;
-        for (int r = 0; r < 3; ++r)
-          for (int c = 0; c < 3; ++c) {
-            R(r, c) = p0[12 * k + 3 * r + c];
-            dR(r, c) = dpose[12 * k + 3 * r + c];
-          }
-        const Eigen::Matrix3d W = dR * R.transpose();  // [omega]x
-        fd.segment<3>(6 * k) << 0.5 * (W(2, 1) - W(1, 2)), 0.5 * (W(0, 2) - W(2, 0)), 0.5 * (W(1, 0) - W(0, 1));
-        fd.segment<3>(6 * k + 3) = dpose.segment<3>(12 * k + 9);
-      }
-      // Angular rows in rad/s, linear rows in L/s.
-      Vec w(6 * g.njacobians);
-      for (int k = 0; k < g.njacobians; ++k) w.segment<6>(6 * k) << 1, 1, 1, 1 / r_.length_scale, 1 / r_.length_scale, 1 / r_.length_scale;
-      jac.add(Jqd.cwiseProduct(w), fd.cwiseProduct(w));
-      // Along q + e qd (no acceleration) the bias is the frames' acceleration:
-      // p'' for the origin; alpha from R'' = ([alpha] + [omega]^2) R.
-      const Vec ddpose = second(pose, q, qd, 1e-3);
-      Vec bfd(6 * g.njacobians);
+      // Along q + e qd (no acceleration): the velocity from the first
+      // differences, omega from R' = [omega] R; the bias is the acceleration,
+      // p'' for the origin and alpha from R'' = ([alpha] + [omega]^2) R.
+      const Vec p0 = pose(q), dpose = directional(pose, q, qd, 1e-3), ddpose = second(pose, q, qd, 1e-3);
+      auto vee = [](const Eigen::Matrix3d& S) {  // the vector of the skew part of S
+        return Eigen::Vector3d(0.5 * (S(2, 1) - S(1, 2)), 0.5 * (S(0, 2) - S(2, 0)), 0.5 * (S(1, 0) - S(0, 1)));
+      };
+      Vec fd(6 * g.njacobians), bfd(6 * g.njacobians);
       for (int k = 0; k < g.njacobians; ++k) {
         Eigen::Matrix3d R, dR, ddR;
         for (int r = 0; r < 3; ++r)
@@ -397,11 +388,16 @@ class Verifier {
             dR(r, c) = dpose[12 * k + 3 * r + c];
             ddR(r, c) = ddpose[12 * k + 3 * r + c];
           }
-        const Eigen::Matrix3d W = dR * R.transpose();
-        const Eigen::Matrix3d A = ddR * R.transpose() - W * W;  // [alpha]x
-        bfd.segment<3>(6 * k) << 0.5 * (A(2, 1) - A(1, 2)), 0.5 * (A(0, 2) - A(2, 0)), 0.5 * (A(1, 0) - A(0, 1));
+        const Eigen::Matrix3d W = dR * R.transpose();  // [omega]x
+        fd.segment<3>(6 * k) = vee(W);
+        fd.segment<3>(6 * k + 3) = dpose.segment<3>(12 * k + 9);
+        bfd.segment<3>(6 * k) = vee(ddR * R.transpose() - W * W);  // [alpha]x
         bfd.segment<3>(6 * k + 3) = ddpose.segment<3>(12 * k + 9);
       }
+      // Angular rows in rad/s, linear rows in L/s.
+      Vec w(6 * g.njacobians);
+      for (int k = 0; k < g.njacobians; ++k) w.segment<6>(6 * k) << 1, 1, 1, 1 / r_.length_scale, 1 / r_.length_scale, 1 / r_.length_scale;
+      jac.add(Jqd.cwiseProduct(w), fd.cwiseProduct(w));
       const RowMatrix B = frame_biases(m_, q, qd);
       Vec b(6 * g.njacobians);
       for (int k = 0; k < g.njacobians; ++k) b.segment<6>(6 * k) = B.row(k).transpose();
@@ -454,7 +450,6 @@ class Verifier {
       }
       fa.add(got, want, 1.0);
       if (g.npoints > 0) {
-        Mat offsets(g.npoints, 3);
         Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> o(g.npoints, 3);
         g.point_offsets(q.data(), nullptr, nullptr, p.data(), o.data());
         const RowMatrix P = points(m_, q);
@@ -490,11 +485,8 @@ class Verifier {
     Accumulator a("friction_forces", "minus the qd-gradient of the Rayleigh function (half the dissipated power)", 1e-9);
     for (std::size_t k = 0; k < q_.size(); ++k) {
       const Vec& q = q_[k];
-      Vec grad(n_);
-      for (int j = 0; j < n_; ++j) {
-        const Vec e = 1e-2 * s_[j] * Vec::Unit(n_, j);  // exact: the power is quadratic in qd
-        grad[j] = (dissipation_power(f, q, qd_[k] + e) - dissipation_power(f, q, qd_[k] - e)) / (2 * 2e-2 * s_[j]);
-      }
+      // F is half the dissipated power, quadratic in qd.
+      const Vec grad = 0.5 * rate_gradient([&](const Vec& x) { return dissipation_power(f, q, x); }, qd_[k]);
       a.add(normalize(friction_forces(f, q, qd_[k])), normalize(-grad));
     }
     r_.checks.push_back(a.done());
@@ -525,11 +517,8 @@ class Verifier {
       const double t = 0.1 * static_cast<double>(k);
       const Vec Qs = applied_forces(m_, q, qd, t) - applied_forces(others, q, qd, t);
       const Mat dU = jacobian_by_differences([&](const Vec& x) { return Vec::Constant(1, spring_energy(m_, x)); }, q, 1, 1e-3);
-      Vec dR(n_);
-      for (int j = 0; j < n_; ++j) {
-        const Vec e = 1e-2 * s_[j] * Vec::Unit(n_, j);  // exact: the power is quadratic in qd
-        dR[j] = (damping_power(m_, q, qd + e) - damping_power(m_, q, qd - e)) / (2 * 2e-2 * s_[j]);
-      }
+      // R is half the dampers' power, quadratic in qd.
+      const Vec dR = 0.5 * rate_gradient([&](const Vec& x) { return damping_power(m_, q, x); }, qd);
       a.add(normalize(Qs), normalize(Vec(-dU.row(0).transpose() - dR)));
     }
     r_.checks.push_back(a.done());
