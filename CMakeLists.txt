@@ -16,7 +16,9 @@ option(HYBRIDYN_GENERATOR "Build the generator where GiNaC is found (OFF: the ru
 option(HYBRIDYN_FUZZ "Build libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 option(HYBRIDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 if(HYBRIDYN_SANITIZE OR HYBRIDYN_FUZZ)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  # -g1: line tables are all a sanitizer's stack trace needs, and full debug
+  # information of the Eigen-heavy sources costs CI minutes.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(HYBRIDYN_FUZZ)
