@@ -156,6 +156,13 @@ class Deriver {
     // Angle of the frame's own axis in its xy plane: x 0, y pi/2, -x pi, -y -pi/2.
     ex axis_angle = d.axis == 0 ? (d.sign > 0 ? ex(0) : ex(Pi)) : (d.sign > 0 ? Pi / 2 : -Pi / 2);
     derived_[i] = tape_->intern(atan2(y, x) - axis_angle);
+    // The frames turn by this angle: their cos and sin are x/r and y/r (turned
+    // by the axis angle), not calls on the atan2.
+    const ex r = tape_->intern(sqrt(x * x + y * y));
+    const ex c = tape_->intern(x / r), sn = tape_->intern(y / r);
+    const ex cos_d = tape_->intern(c * cos(axis_angle) + sn * sin(axis_angle));
+    const ex sin_d = tape_->intern(sn * cos(axis_angle) - c * sin(axis_angle));
+    tape_->set_trigonometry(derived_[i], cos_d, sin_d);
     derived_state_[i] = 2;
     return derived_[i];
   }

@@ -103,7 +103,72 @@ ex Tape::intern(const ex& e) {
     ex operator()(const ex& x) override { return t->intern(x); }
   } fn;
   fn.t = this;
-  return atomize(e.map(fn));
+  const ex mapped = e.map(fn);
+  ex known;
+  if (known_trigonometry(mapped, known)) return intern(known);
+  return atomize(mapped);
+}
+
+void Tape::set_trigonometry(const ex& angle, const ex& c, const ex& s) {
+  // An atom is a temporary T or a number times T.
+  auto split = [&](const ex& atom, ex& factor) -> const Info* {
+    ex t = atom;
+    factor = 1;
+    if (is_a<mul>(atom) && atom.nops() == 2) {
+      for (int k = 0; k < 2; ++k)
+        if (is_a<numeric>(atom.op(k))) factor = atom.op(k), t = atom.op(1 - k);
+    }
+    const Info* in = is_a<symbol>(t) ? info(t) : nullptr;
+    return in && in->kind == Kind::Temp ? in : nullptr;
+  };
+  ex sign;
+  const Info* a = split(angle, sign);
+  if (!a || !(sign.is_equal(1) || sign.is_equal(-1)))
+    throw std::logic_error("tape: trigonometry declared for a non-temporary angle");
+  // cos(-x) = cos x, sin(-x) = -sin x: declare them for the temporary itself.
+  trigonometry_[a->index] = {c, sign * s};
+  ex fc, fs;
+  const Info* tc = split(c, fc);
+  const Info* ts = split(s, fs);
+  if (tc && !rotation_rates_.count(tc->index)) rotation_rates_[tc->index] = {angle, -s / fc};
+  if (ts && !rotation_rates_.count(ts->index)) rotation_rates_[ts->index] = {angle, c / fs};
+}
+
+bool Tape::known_trigonometry(const ex& call, ex& out) {
+  if (trigonometry_.empty() || !is_a<function>(call)) return false;
+  const bool is_cos = is_ex_the_function(call, cos);
+  if (!is_cos && !is_ex_the_function(call, sin)) return false;
+  // The argument as sign * angle + offset, offset free of symbols.
+  const ex arg = call.op(0);
+  ex angle, offset = 0;
+  bool found = false;
+  int sign = 1;
+  auto as_angle = [&](const ex& term) {
+    ex a = term;
+    int sg = 1;
+    if (is_a<mul>(term) && term.nops() == 2 && is_a<numeric>(term.op(1)) && term.op(1).is_equal(-1)) a = term.op(0), sg = -1;
+    if (is_a<mul>(term) && term.nops() == 2 && is_a<numeric>(term.op(0)) && term.op(0).is_equal(-1)) a = term.op(1), sg = -1;
+    const Info* in = is_a<symbol>(a) ? info(a) : nullptr;
+    if (!in || in->kind != Kind::Temp || !trigonometry_.count(in->index)) return false;
+    angle = a;
+    sign = sg;
+    found = true;
+    return true;
+  };
+  if (is_a<add>(arg)) {
+    for (std::size_t i = 0; i < arg.nops(); ++i) {
+      if (!has_symbol(arg.op(i))) offset += arg.op(i);
+      else if (found || !as_angle(arg.op(i))) return false;
+    }
+    if (!found) return false;
+  } else if (!as_angle(arg)) {
+    return false;
+  }
+  const auto& cs = trigonometry_.at(info(angle)->index);
+  const ex c = cs.first, s = sign * cs.second;  // cos and sin of sign * angle
+  // Exact for the offsets that occur (multiples of pi/2): cos(-pi/2) is 0.
+  out = is_cos ? c * cos(offset) - s * sin(offset) : s * cos(offset) + c * sin(offset);
+  return true;
 }
 
 ex Tape::atomize(const ex& e) {
@@ -188,6 +253,14 @@ ex Tape::derive(const ex& e, int which) {
     auto it = memo_.find({key, in->index});
     if (it != memo_.end()) return it->second;
     ex r = 0;
+    auto rate = rotation_rates_.find(in->index);
+    if (rate != rotation_rates_.end()) {
+      // Copy: derive() may grow the maps.
+      const ex angle = rate->second.first, g = rate->second.second;
+      r = intern(g * derive(angle, key));
+      memo_[{key, in->index}] = r;
+      return r;
+    }
     // Copy: derive() may grow temps_ and invalidate references.
     const ex def = temps_[in->index].def;
     const std::vector<ex> syms = temps_[in->index].symbols;

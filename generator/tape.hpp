@@ -42,6 +42,14 @@ class Tape {
   // Returns an atom (number, symbol, or number * symbol) equal to e, creating
   // temporaries for e and its subexpressions where they are not known yet.
   GiNaC::ex intern(const GiNaC::ex& e);
+  // Declares the atoms c and s to be cos(angle) and sin(angle) of an interned
+  // angle (a temporary or its negative). Interning cos or sin of
+  // +-angle + constant then gives an expression in c and s instead of a call,
+  // and c and s are differentiated as a rotation (dc = -s d angle,
+  // ds = c d angle) rather than through their own definitions. For an angle
+  // atan2(y, x), c = x/r and s = y/r cost a square root and two divisions
+  // where sin and cos of the atan2 cost three calls.
+  void set_trigonometry(const GiNaC::ex& angle, const GiNaC::ex& c, const GiNaC::ex& s);
   // d e / d q_j (q, qd, qdd independent), interned.
   GiNaC::ex partial(const GiNaC::ex& e, int j);
   // Total time derivative: q' = qd, qd' = qdd (or 0 when !with_qdd), interned.
@@ -90,6 +98,9 @@ class Tape {
     std::size_t operator()(const GiNaC::ex& e) const { return e.gethash(); }
   };
   GiNaC::ex atomize(const GiNaC::ex& e);
+  // cos or sin of an argument +-angle + constant with declared trigonometry,
+  // in terms of the angle's c and s (false: not such a call).
+  bool known_trigonometry(const GiNaC::ex& call, GiNaC::ex& out);
   GiNaC::ex derive(const GiNaC::ex& e, int which);  // which: j >= 0 partial, -1 dt(qdd), -2 dt(no qdd)
   GiNaC::ex seed(const GiNaC::ex& sym, int which) const;
 
@@ -100,6 +111,9 @@ class Tape {
   std::map<GiNaC::ex, Info, GiNaC::ex_is_less> info_;
   std::unordered_map<GiNaC::ex, int, Hash, GiNaC::ex_is_equal> table_;
   std::map<std::pair<int, int>, GiNaC::ex> memo_;  // (which, temp) -> derivative
+  std::map<int, std::pair<GiNaC::ex, GiNaC::ex>> trigonometry_;  // angle temp -> (cos, sin)
+  // temp T -> (angle, g): dT = g * d angle (T is the temp of a declared cos or sin).
+  std::map<int, std::pair<GiNaC::ex, GiNaC::ex>> rotation_rates_;
   std::vector<double> tree_ops_;
 };
 

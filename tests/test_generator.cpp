@@ -152,6 +152,33 @@ TEST(Generator, IsDeterministicAndSharesSubexpressions) {
   }
 }
 
+// A frame turned by a derived angle atan2(y, x) gets cos = x/r and sin = y/r,
+// and their derivatives as a rotation's: no function that needs only the
+// frames, their rates or the friction of derived joints calls atan2, sin or
+// cos on it. (That the numbers are right is verify's frames, derived_rates and
+// friction_forces checks, run on every shipped model by the generated-terms
+// tests, against the numeric product of the elementary transforms and
+// differences.)
+TEST(Generator, DerivedAnglesTurnFramesWithoutTrigonometricCalls) {
+  Model m = load_model(std::string(HYBRIDYN_SOURCE_DIR) + "/models/3prs_rrp.yaml");
+  ASSERT_FALSE(m.derived.empty());
+  FileSet files = emit(derive(m, Options{}));
+  auto count = [](const std::string& text, const std::string& what) {
+    int n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  for (const char* f : {"frames.cpp", "derived_rates.cpp", "friction_forces.cpp"}) {
+    const std::string& text = files.at(std::string("3prs_rrp/") + f);
+    EXPECT_EQ(count(text, "std::atan2("), 0) << f;
+    // The calls left are sin and cos of coordinates (the platform's angles),
+    // fewer than two per derived angle.
+    EXPECT_LT(count(text, "std::sin(") + count(text, "std::cos("), 2 * static_cast<int>(m.derived.size())) << f;
+  }
+  // The derived angles themselves are still atan2 (derived.cpp).
+  EXPECT_EQ(count(files.at("3prs_rrp/derived.cpp"), "std::atan2("), static_cast<int>(m.derived.size()));
+}
+
 TEST(Generator, BakedParametersGiveTheSameNumbers) {
   Model m = load_model(std::string(HYBRIDYN_SOURCE_DIR) + "/models/fourbar.yaml");
   Options baked;
