@@ -118,9 +118,21 @@ void solve_efforts_general(const Model& m, InverseDynamicsWorkspace& ws, Inverse
 
 }  // namespace
 
-void solve_efforts(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamicsResult& out,
-                   const InverseDynamicsOptions& o) {
-  if (!ws.square) return solve_efforts_general(m, ws, out, o);
+namespace {
+
+// The square solve on matrices of type Mat and vectors of type Vec: the
+// workspace's (size known at run time, at most kMaxConstraints) or ones of a
+// size fixed at compile time, which the compiler unrolls (solve_square_fixed).
+template <class Mat, class Vec, class LU>
+struct SquareSolve {
+  Mat Jp;
+  Vec rp, lambda, x, y, z, row_scale, column_scale, residual;
+  LU lu;
+};
+
+template <class S>
+void solve_square(const Model& m, InverseDynamicsWorkspace& ws, S& s, InverseDynamicsResult& out,
+                  const InverseDynamicsOptions& o) {
   const int nc = m.nc(), nu = m.nu();
   // J_p^T lambda = tau_p, equilibrated by exact powers of two (rows: the
   // passive coordinates, m or rad; columns: the constraints, in their
@@ -128,22 +140,22 @@ void solve_efforts(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamics
   for (int k = 0; k < nc; ++k) {
     double big = 0;
     for (int i = 0; i < nc; ++i) big = std::max(big, std::fabs(ws.J(i, ws.passive[k])));
-    ws.row_scale[k] = inverse_power_of_two(big);
+    s.row_scale[k] = inverse_power_of_two(big);
   }
   for (int i = 0; i < nc; ++i) {
     double big = 0;
-    for (int k = 0; k < nc; ++k) big = std::max(big, std::fabs(ws.row_scale[k] * ws.J(i, ws.passive[k])));
-    ws.column_scale[i] = inverse_power_of_two(big);
+    for (int k = 0; k < nc; ++k) big = std::max(big, std::fabs(s.row_scale[k] * ws.J(i, ws.passive[k])));
+    s.column_scale[i] = inverse_power_of_two(big);
   }
   for (int k = 0; k < nc; ++k) {
-    ws.rp[k] = ws.row_scale[k] * ws.tau[ws.passive[k]];
-    for (int i = 0; i < nc; ++i) ws.Jp(k, i) = ws.row_scale[k] * ws.J(i, ws.passive[k]) * ws.column_scale[i];  // J_p^T
+    s.rp[k] = s.row_scale[k] * ws.tau[ws.passive[k]];
+    for (int i = 0; i < nc; ++i) s.Jp(k, i) = s.row_scale[k] * ws.J(i, ws.passive[k]) * s.column_scale[i];  // J_p^T
   }
-  ws.lu.compute(ws.Jp);
+  s.lu.compute(s.Jp);
   // An infinite limit skips the estimate (about 0.3 us of a 6 x 6 solve's
   // time): for callers that know their motion stays regular.
   out.condition = std::isinf(o.max_condition) ? std::numeric_limits<double>::quiet_NaN()
-                                               : condition_estimate(ws.lu, ws.Jp, ws.x, ws.y, ws.z);
+                                               : condition_estimate(s.lu, s.Jp, s.x, s.y, s.z);
   if (!std::isinf(o.max_condition) && !(out.condition <= o.max_condition)) {
     std::ostringstream os;
     os << "inverse dynamics: singular configuration, the condition number (kappa_1 estimate) of the block J_p of "
@@ -151,19 +163,55 @@ void solve_efforts(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamics
        << out.condition << " (limit " << o.max_condition << "); the efforts would be meaningless";
     throw SingularConfigurationError(os.str(), out.condition);
   }
-  ws.lambda = ws.lu.solve(ws.rp);
-  extended_residual(ws.Jp, ws.lambda, ws.rp, ws.residual);
-  ws.lambda += ws.lu.solve(ws.residual);
-  ws.lambda.array() *= ws.column_scale.array();
+  s.lambda = s.lu.solve(s.rp);
+  extended_residual(s.Jp, s.lambda, s.rp, s.residual);
+  s.lambda += s.lu.solve(s.residual);
+  s.lambda.array() *= s.column_scale.array();
   if (out.multipliers.size() != nc) out.multipliers.resize(nc);
   if (out.efforts.size() != nu) out.efforts.resize(nu);
-  out.multipliers = ws.lambda;
+  out.multipliers = s.lambda;
   for (int a = 0; a < nu; ++a) {
     const int c = ws.actuated[a];
-    double s = ws.tau[c];
-    for (int i = 0; i < nc; ++i) s -= ws.J(i, c) * ws.lambda[i];
-    out.efforts[a] = s;
+    double e = ws.tau[c];
+    for (int i = 0; i < nc; ++i) e -= ws.J(i, c) * s.lambda[i];
+    out.efforts[a] = e;
   }
+}
+
+template <int N>
+void solve_square_fixed(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamicsResult& out,
+                        const InverseDynamicsOptions& o) {
+  using Mat = Eigen::Matrix<double, N, N>;
+  using Vec = Eigen::Matrix<double, N, 1>;
+  SquareSolve<Mat, Vec, Eigen::PartialPivLU<Mat>> s;  // on the stack: nothing allocated
+  solve_square(m, ws, s, out, o);
+}
+
+// The workspace's buffers seen as a SquareSolve (references, no copies).
+struct WorkspaceSolve {
+  SmallMatrix& Jp;
+  SmallVector &rp, &lambda, &x, &y, &z, &row_scale, &column_scale, &residual;
+  Eigen::PartialPivLU<SmallMatrix>& lu;
+};
+
+}  // namespace
+
+void solve_efforts(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamicsResult& out,
+                   const InverseDynamicsOptions& o) {
+  if (!ws.square) return solve_efforts_general(m, ws, out, o);
+  // Fixed sizes for the small loops robots have (the 3PRS-RRP's J_p is 6 x 6):
+  // the same algorithm, unrolled by the compiler.
+  switch (m.nc()) {
+    case 1: return solve_square_fixed<1>(m, ws, out, o);
+    case 2: return solve_square_fixed<2>(m, ws, out, o);
+    case 3: return solve_square_fixed<3>(m, ws, out, o);
+    case 4: return solve_square_fixed<4>(m, ws, out, o);
+    case 5: return solve_square_fixed<5>(m, ws, out, o);
+    case 6: return solve_square_fixed<6>(m, ws, out, o);
+    default: break;
+  }
+  WorkspaceSolve s{ws.Jp, ws.rp, ws.lambda, ws.x, ws.y, ws.z, ws.row_scale, ws.column_scale, ws.residual, ws.lu};
+  solve_square(m, ws, s, out, o);
 }
 
 InverseDynamicsResult inverse_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
