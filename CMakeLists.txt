@@ -26,6 +26,8 @@ if(HYBRIDYN_FUZZ)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# The runtime's WorkerPool (batches, sweeps on all cores).
+find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -158,7 +160,6 @@ if(HYBRIDYN_BUILD_PYTHON)
 endif()
 option(HYBRIDYN_BUILD_BENCH "Build the benchmarks" ON)
 if(HYBRIDYN_BUILD_BENCH)
-  find_package(Threads REQUIRED)
   add_subdirectory(bench)
 endif()
 

@@ -13,6 +13,7 @@
 #include "derive.hpp"
 #include "emit.hpp"
 #include "hybridyn/prs3/case_studies.hpp"
+#include "hybridyn/batch_dynamics.hpp"
 #include "hybridyn/forward_dynamics.hpp"
 #include "hybridyn/prs3/forward_kinematics.hpp"
 #include "hybridyn/generated_terms.hpp"
@@ -161,18 +162,75 @@ void CaseSweepOneCore(benchmark::State& st) {
 BENCHMARK(CaseSweepOneCore)->Unit(benchmark::kMillisecond);
 void CaseSweepAllCores(benchmark::State& st) {
   Fixture& f = Fixture::get();
-  const int n = std::max(1u, std::thread::hardware_concurrency());
+  static WorkerPool pool;  // threads started once, outside the timed loop
+  const int n = pool.size();
   std::vector<double> sinks(n);
-  for (auto _ : st) {
-    std::vector<std::thread> th;
-    for (int i = 0; i < n; ++i) th.emplace_back([&, i] { sweep(f.m, f.s, i, 519, n, sinks[i]); });
-    for (auto& t : th) t.join();
-  }
+  auto work = [&](int, int i) { sweep(f.m, f.s, i, 519, n, sinks[i]); };
+  for (auto _ : st) pool.run(n, work);
   benchmark::DoNotOptimize(sinks.data());
   st.SetItemsProcessed(st.iterations() * 519);
   st.counters["threads"] = n;
 }
 BENCHMARK(CaseSweepAllCores)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Batches of 518 states of the alpha sweep (one row each, t = 0.05 s, 0.15 s,
+// ...: between the sweep's samples, so not at the home pose, where a
+// coordinate has no inertia and forward dynamics refuses): throughput in
+// samples per second (items_per_second), on the calling thread and on a
+// worker pool started once.
+constexpr int kBatch = 518;
+struct BatchStates {
+  RowMatrix q, qd, qdd, u;
+  static BatchStates& get() {
+    static BatchStates b = [] {
+      Fixture& f = Fixture::get();
+      BatchStates s{RowMatrix(kBatch, 12), RowMatrix(kBatch, 12), RowMatrix(kBatch, 12), RowMatrix(kBatch, 6)};
+      for (int k = 0; k < kBatch; ++k) {
+        CaseSample x = case_sample(f.m, f.s, CaseStudy::Alpha, 0.05 + 0.1 * k);
+        s.q.row(k) = x.q.transpose();
+        s.qd.row(k) = x.qd.transpose();
+        s.qdd.row(k) = x.qdd.transpose();
+        s.u.row(k) = inverse_dynamics(f.m, x.q, x.qd, x.qdd).efforts.transpose();
+      }
+      return s;
+    }();
+    return b;
+  }
+};
+void inverse_dynamics_batch_bench(benchmark::State& st, WorkerPool* pool) {
+  Fixture& f = Fixture::get();
+  BatchStates& b = BatchStates::get();
+  InverseDynamicsBatchWorkspace ws(f.m, pool);
+  RowMatrix efforts(kBatch, 6), lambda(kBatch, 6);
+  for (auto _ : st) {
+    inverse_dynamics_batch(f.m, b.q, b.qd, b.qdd, ws, efforts, lambda, {}, pool);
+    benchmark::DoNotOptimize(efforts.data());
+  }
+  st.SetItemsProcessed(st.iterations() * kBatch);
+}
+void forward_dynamics_batch_bench(benchmark::State& st, WorkerPool* pool) {
+  Fixture& f = Fixture::get();
+  BatchStates& b = BatchStates::get();
+  ForwardDynamicsBatchWorkspace ws(f.m, pool);
+  RowMatrix qdd(kBatch, 12), lambda(kBatch, 6);
+  for (auto _ : st) {
+    forward_dynamics_batch(f.m, b.q, b.qd, b.u, ws, qdd, lambda, {}, pool);
+    benchmark::DoNotOptimize(qdd.data());
+  }
+  st.SetItemsProcessed(st.iterations() * kBatch);
+}
+WorkerPool& bench_pool() {
+  static WorkerPool pool;
+  return pool;
+}
+void InverseDynamicsBatch(benchmark::State& st) { inverse_dynamics_batch_bench(st, nullptr); }
+void InverseDynamicsBatchAllCores(benchmark::State& st) { inverse_dynamics_batch_bench(st, &bench_pool()); }
+void ForwardDynamicsRhsBatch(benchmark::State& st) { forward_dynamics_batch_bench(st, nullptr); }
+void ForwardDynamicsRhsBatchAllCores(benchmark::State& st) { forward_dynamics_batch_bench(st, &bench_pool()); }
+BENCHMARK(InverseDynamicsBatch)->Unit(benchmark::kMicrosecond);
+BENCHMARK(InverseDynamicsBatchAllCores)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(ForwardDynamicsRhsBatch)->Unit(benchmark::kMicrosecond);
+BENCHMARK(ForwardDynamicsRhsBatchAllCores)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 void Generation(benchmark::State& st) {
   gen::Model model = gen::load_model(std::string(HYBRIDYN_SOURCE_DIR) + "/models/3prs_rrp.yaml");

@@ -2,7 +2,7 @@
 add_library(hybridyn_runtime STATIC
   src/model.cpp src/generated_terms.cpp src/inverse_dynamics.cpp src/forward_dynamics.cpp
   src/assembly.cpp src/tool_kinematics.cpp src/singularity_analysis.cpp src/model_files.cpp src/trajectory.cpp
-  src/process.cpp src/verification.cpp)
+  src/process.cpp src/verification.cpp src/worker_pool.cpp src/batch_dynamics.cpp)
 target_compile_definitions(hybridyn_runtime PRIVATE HYBRIDYN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hybridyn_runtime PRIVATE ${CMAKE_DL_LIBS})
 target_include_directories(hybridyn_runtime PUBLIC
@@ -10,7 +10,7 @@ target_include_directories(hybridyn_runtime PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(hybridyn_runtime PUBLIC cxx_std_17)
-target_link_libraries(hybridyn_runtime PUBLIC Eigen3::Eigen)
+target_link_libraries(hybridyn_runtime PUBLIC Eigen3::Eigen Threads::Threads)
 set_target_properties(hybridyn_runtime PROPERTIES EXPORT_NAME runtime)
 add_dependencies(hybridyn_runtime hybridyn_generate)
 

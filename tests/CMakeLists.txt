@@ -6,7 +6,8 @@ include(GoogleTest)
 # and run without GiNaC (HYBRIDYN_GENERATOR=OFF, scripts/no_generator.sh).
 # The general runtime's, on every shipped model, without the 3PRS module:
 add_executable(hybridyn_tests test_generated_terms.cpp test_conditioning.cpp test_parameters.cpp
-  test_general_runtime.cpp test_serial_arms.cpp test_parallel_robots.cpp test_stewart.cpp test_force_elements.cpp)
+  test_general_runtime.cpp test_serial_arms.cpp test_parallel_robots.cpp test_stewart.cpp test_force_elements.cpp
+  test_batch_dynamics.cpp)
 target_link_libraries(hybridyn_tests PRIVATE hybridyn_models hybridyn_parameter_files GTest::gtest_main)
 target_compile_definitions(hybridyn_tests PRIVATE HYBRIDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hybridyn_tests DISCOVERY_TIMEOUT 60)

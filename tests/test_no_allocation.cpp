@@ -7,6 +7,7 @@
 #include <new>
 
 #include "hybridyn/prs3/case_studies.hpp"
+#include "hybridyn/batch_dynamics.hpp"
 #include "hybridyn/forward_dynamics.hpp"
 #include "hybridyn/prs3/forward_kinematics.hpp"
 #include "hybridyn/generated_terms.hpp"
@@ -91,6 +92,27 @@ int main() {
     case_sample_with_efforts(m, s, CaseStudy::Beta, t, cw, out);  // sizes out's efforts once
     ok &= no_allocation("case_sample_with_efforts",
                         [&] { case_sample_with_efforts(m, s, CaseStudy::Beta, t += 0.1, cw, out); });
+  }
+  {
+    // Batches of 64 rows, on the calling thread and on a pool of 2 threads.
+    const int n = 64;
+    RowMatrix q(n, m.nq()), qd(n, m.nq()), qdd(n, m.nq()), u(n, m.nu()), e(n, m.nu()), l(n, m.nc()), a(n, m.nq());
+    for (int k = 0; k < n; ++k) {
+      CaseSample y = case_sample(m, s, CaseStudy::Alpha, 0.05 + 0.5 * k);
+      q.row(k) = y.q.transpose();
+      qd.row(k) = y.qd.transpose();
+      qdd.row(k) = y.qdd.transpose();
+      u.row(k) = inverse_dynamics(m, y.q, y.qd, y.qdd).efforts.transpose();
+    }
+    WorkerPool pool(2);
+    for (WorkerPool* p : {static_cast<WorkerPool*>(nullptr), &pool}) {
+      InverseDynamicsBatchWorkspace iws(m, p);
+      ForwardDynamicsBatchWorkspace fws(m, p);
+      ok &= no_allocation(p ? "inverse_dynamics_batch, 2 threads" : "inverse_dynamics_batch",
+                          [&] { inverse_dynamics_batch(m, q, qd, qdd, iws, e, l, {}, p); });
+      ok &= no_allocation(p ? "forward_dynamics_batch, 2 threads" : "forward_dynamics_batch",
+                          [&] { forward_dynamics_batch(m, q, qd, u, fws, a, l, {}, p); });
+    }
   }
   {
     RowMatrix M(m.nq(), m.nq()), J(m.nc(), m.nq());

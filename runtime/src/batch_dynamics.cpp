@@ -1,0 +1,135 @@
+#include "hybridyn/batch_dynamics.hpp"
+
+#include <algorithm>
+
+namespace hybridyn {
+
+namespace {
+
+int worker_count(const WorkerPool* pool) { return pool ? pool->size() : 1; }
+
+void check_rows(const char* fn, const char* what, Eigen::Index rows, Eigen::Index cols, Eigen::Index n,
+                Eigen::Index expected_cols) {
+  if (rows != n || cols != expected_cols)
+    throw std::invalid_argument(std::string(fn) + ": " + what + " is " + std::to_string(rows) + " x " +
+                                std::to_string(cols) + ", expected " + std::to_string(n) + " x " +
+                                std::to_string(expected_cols) + " (one row per sample)");
+}
+
+// Runs sample(worker, row) for every row, in contiguous blocks (a few per
+// thread, so that an uneven block does not leave a thread idle), records the
+// lowest failing row per worker, and throws the lowest overall.
+template <class Sample>
+void for_each_row(const char* fn, int n, WorkerPool* pool, std::vector<int>& first_failure,
+                  std::vector<std::exception_ptr>& failure, Sample& sample) {
+  std::fill(first_failure.begin(), first_failure.end(), -1);
+  auto block = [&](int worker, int begin, int end) {
+    for (int row = begin; row < end; ++row) {
+      try {
+        sample(worker, row);
+      } catch (...) {
+        if (first_failure[worker] < 0 || row < first_failure[worker]) {
+          first_failure[worker] = row;
+          failure[worker] = std::current_exception();
+        }
+      }
+    }
+  };
+  if (!pool || n < 2 * pool->size()) {
+    block(0, 0, n);
+  } else {
+    const int blocks = std::min(n, 4 * pool->size());
+    auto work = [&](int worker, int b) {
+      block(worker, static_cast<int>(static_cast<long>(n) * b / blocks),
+            static_cast<int>(static_cast<long>(n) * (b + 1) / blocks));
+    };
+    pool->run(blocks, work);
+  }
+  int worst = -1;
+  for (std::size_t w = 0; w < first_failure.size(); ++w)
+    if (first_failure[w] >= 0 && (worst < 0 || first_failure[w] < first_failure[worst])) worst = static_cast<int>(w);
+  if (worst < 0) return;
+  std::exception_ptr cause = failure[worst];
+  std::string message;
+  try {
+    std::rethrow_exception(cause);
+  } catch (const std::exception& e) {
+    message = e.what();
+  } catch (...) {
+    message = "unknown error";
+  }
+  for (auto& f : failure) f = nullptr;
+  throw BatchSampleError(std::string(fn) + ": sample " + std::to_string(first_failure[worst]) + " of " +
+                             std::to_string(n) + ": " + message,
+                         first_failure[worst], cause);
+}
+
+}  // namespace
+
+InverseDynamicsBatchWorkspace::InverseDynamicsBatchWorkspace(const Model& m, const WorkerPool* pool)
+    : workspaces(worker_count(pool), InverseDynamicsWorkspace(m)), results(worker_count(pool)),
+      first_failure(worker_count(pool), -1), failure(worker_count(pool)) {
+  for (auto& r : results) {
+    r.efforts.resize(m.nu());
+    r.multipliers.resize(m.nc());
+  }
+}
+
+ForwardDynamicsBatchWorkspace::ForwardDynamicsBatchWorkspace(const Model& m, const WorkerPool* pool)
+    : workspaces(worker_count(pool), ForwardDynamicsWorkspace(m)), first_failure(worker_count(pool), -1),
+      failure(worker_count(pool)) {}
+
+void inverse_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q, const Eigen::Ref<const RowMatrix>& qd,
+                            const Eigen::Ref<const RowMatrix>& qdd, InverseDynamicsBatchWorkspace& ws,
+                            Eigen::Ref<RowMatrix> efforts, Eigen::Ref<RowMatrix> multipliers,
+                            const InverseDynamicsOptions& o, WorkerPool* pool, double* condition) {
+  const char* fn = "inverse_dynamics_batch";
+  const Eigen::Index n = q.rows();
+  check_rows(fn, "q", q.rows(), q.cols(), n, m.nq());
+  check_rows(fn, "qd", qd.rows(), qd.cols(), n, m.nq());
+  check_rows(fn, "qdd", qdd.rows(), qdd.cols(), n, m.nq());
+  check_rows(fn, "efforts", efforts.rows(), efforts.cols(), n, m.nu());
+  check_rows(fn, "multipliers", multipliers.rows(), multipliers.cols(), n, m.nc());
+  if (static_cast<int>(ws.workspaces.size()) < worker_count(pool))
+    throw std::invalid_argument(std::string(fn) + ": the workspace has " + std::to_string(ws.workspaces.size()) +
+                                " thread workspaces, the pool " + std::to_string(worker_count(pool)) +
+                                " threads (make the workspace with the same pool)");
+  const int nq = m.nq();
+  auto sample = [&](int worker, int row) {
+    InverseDynamicsResult& r = ws.results[worker];
+    inverse_dynamics(m, Eigen::Map<const Eigen::VectorXd>(q.row(row).data(), nq),
+                     Eigen::Map<const Eigen::VectorXd>(qd.row(row).data(), nq),
+                     Eigen::Map<const Eigen::VectorXd>(qdd.row(row).data(), nq), ws.workspaces[worker], r, o);
+    efforts.row(row) = r.efforts.transpose();
+    multipliers.row(row) = r.multipliers.transpose();
+    if (condition) condition[row] = r.condition;
+  };
+  for_each_row(fn, static_cast<int>(n), pool, ws.first_failure, ws.failure, sample);
+}
+
+void forward_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q, const Eigen::Ref<const RowMatrix>& qd,
+                            const Eigen::Ref<const RowMatrix>& u, ForwardDynamicsBatchWorkspace& ws,
+                            Eigen::Ref<RowMatrix> qdd, Eigen::Ref<RowMatrix> lambda, const ForwardDynamicsOptions& o,
+                            WorkerPool* pool) {
+  const char* fn = "forward_dynamics_batch";
+  const Eigen::Index n = q.rows();
+  check_rows(fn, "q", q.rows(), q.cols(), n, m.nq());
+  check_rows(fn, "qd", qd.rows(), qd.cols(), n, m.nq());
+  check_rows(fn, "u", u.rows(), u.cols(), n, m.nu());
+  check_rows(fn, "qdd", qdd.rows(), qdd.cols(), n, m.nq());
+  check_rows(fn, "lambda", lambda.rows(), lambda.cols(), n, m.nc());
+  if (static_cast<int>(ws.workspaces.size()) < worker_count(pool))
+    throw std::invalid_argument(std::string(fn) + ": the workspace has " + std::to_string(ws.workspaces.size()) +
+                                " thread workspaces, the pool " + std::to_string(worker_count(pool)) +
+                                " threads (make the workspace with the same pool)");
+  const int nq = m.nq(), nu = m.nu(), nc = m.nc();
+  auto sample = [&](int worker, int row) {
+    Eigen::Map<Eigen::VectorXd> a(qdd.row(row).data(), nq), l(lambda.row(row).data(), nc);
+    forward_dynamics(m, Eigen::Map<const Eigen::VectorXd>(q.row(row).data(), nq),
+                     Eigen::Map<const Eigen::VectorXd>(qd.row(row).data(), nq),
+                     Eigen::Map<const Eigen::VectorXd>(u.row(row).data(), nu), ws.workspaces[worker], a, l, o);
+  };
+  for_each_row(fn, static_cast<int>(n), pool, ws.first_failure, ws.failure, sample);
+}
+
+}  // namespace hybridyn
