@@ -8,6 +8,7 @@
 #include <exception>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace hybridyn {
@@ -27,8 +28,11 @@ class WorkerPool {
   // is rethrown here after the others finished. Work is any callable; it is
   // called through a plain function pointer, so nothing is allocated.
   template <class Work>
-  void run(int count, Work& work) {
-    dispatch(count, [](void* w, int worker, int item) { (*static_cast<Work*>(w))(worker, item); }, &work);
+  void run(int count, Work&& work) {
+    using W = std::remove_reference_t<Work>;
+    // run() blocks until every item is done, so a temporary lives long enough.
+    dispatch(count, [](void* w, int worker, int item) { (*static_cast<W*>(w))(worker, item); },
+             const_cast<void*>(static_cast<const void*>(&work)));
   }
 
  private:
