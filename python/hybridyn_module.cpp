@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -25,6 +26,7 @@
 #include <vector>
 
 #include "hybridyn/assembly.hpp"
+#include "hybridyn/batch_dynamics.hpp"
 #include "hybridyn/forward_dynamics.hpp"
 #include "hybridyn/generated_terms.hpp"
 #include "hybridyn/inverse_dynamics.hpp"
@@ -346,6 +348,23 @@ hybridyn::Stabilization stabilization_of(const std::string& s) {
   }
 }
 
+// One worker pool per thread count, started on first use and kept for the
+// life of the process (never destroyed: its threads only wait between
+// calls). A pool runs one batch at a time, so a call holds its lock.
+struct SharedPool {
+  std::mutex busy;
+  hybridyn::WorkerPool pool;
+  explicit SharedPool(int threads) : pool(threads) {}
+};
+SharedPool& shared_pool(int threads) {
+  static std::mutex mutex;
+  static auto* pools = new std::map<int, SharedPool*>;
+  std::lock_guard<std::mutex> lock(mutex);
+  SharedPool*& p = (*pools)[threads];
+  if (!p) p = new SharedPool(threads);
+  return *p;
+}
+
 const char* const kStateDoc =
     "q: coordinates (nq,) in the model's units (m, rad); qd: their rates (nq,) (m/s, rad/s)";
 
@@ -598,7 +617,7 @@ PYBIND11_MODULE(hybridyn, mod) {
   model.def(
       "inverse_dynamics_batch",
       [](const PyModel& m, const py::object& Q, const py::object& QD, const py::object& QDD, bool friction,
-         bool forces, double time, double max_condition) {
+         bool forces, double time, double max_condition, int threads) {
         const auto o = id_options(friction, forces, time, max_condition);
         const CArray q = rows_arg(Q, "Q", -1, m.nq(), "nq", m.g().coordinate_names);
         const py::ssize_t N = q.shape(0);
@@ -606,33 +625,44 @@ PYBIND11_MODULE(hybridyn, mod) {
         const CArray qdd = rows_arg(QDD, "QDD", N, m.nq(), "nq", m.g().coordinate_names);
         py::array_t<double> U({N, static_cast<py::ssize_t>(m.nu())}), L({N, static_cast<py::ssize_t>(m.nc())});
         py::array_t<double> C(N);
+        if (threads < 0)
+          throw py::value_error("threads: expected 0 (all cores) or a positive number of threads, got " +
+                                std::to_string(threads));
         const double *pq = q.data(), *pqd = qd.data(), *pqdd = qdd.data();
         double *pu = U.mutable_data(), *pl = L.mutable_data(), *pc = C.mutable_data();
         const int nq = m.nq(), nu = m.nu(), nc = m.nc();
         {
           py::gil_scoped_release release;  // the arrays are ours; other Python threads may run
-          hybridyn::InverseDynamicsWorkspace ws(m.model);
-          hybridyn::InverseDynamicsResult r;
-          for (py::ssize_t i = 0; i < N; ++i) {
+          using In = Eigen::Map<const hybridyn::RowMatrix>;
+          using Out = Eigen::Map<hybridyn::RowMatrix>;
+          SharedPool* shared = threads == 1 ? nullptr : &shared_pool(threads);
+          std::unique_lock<std::mutex> lock;
+          if (shared) lock = std::unique_lock<std::mutex>(shared->busy);
+          hybridyn::WorkerPool* pool = shared ? &shared->pool : nullptr;
+          hybridyn::InverseDynamicsBatchWorkspace ws(m.model, pool);
+          try {
+            hybridyn::inverse_dynamics_batch(m.model, In(pq, N, nq), In(pqd, N, nq), In(pqdd, N, nq), ws,
+                                             Out(pu, N, nu), Out(pl, N, nc), o, pool, pc);
+          } catch (const hybridyn::BatchSampleError& e) {
+            // The lowest failing row, as the same exception type as inverse_dynamics.
             try {
-              hybridyn::inverse_dynamics(m.model, ConstMap(pq + i * nq, nq), ConstMap(pqd + i * nq, nq),
-                                         ConstMap(pqdd + i * nq, nq), ws, r, o);
+              std::rethrow_exception(e.cause());
             } catch (...) {
-              rethrow_at_row(i);
+              rethrow_at_row(e.sample());
             }
-            std::copy(r.efforts.data(), r.efforts.data() + nu, pu + i * nu);
-            std::copy(r.multipliers.data(), r.multipliers.data() + nc, pl + i * nc);
-            pc[i] = r.condition;
           }
         }
         return PyInverseDynamics{U, L, C};
       },
       "Q"_a, "QD"_a, "QDD"_a, py::kw_only(), "friction"_a = true, "forces"_a = true, "time"_a = 0.0,
-      "max_condition"_a = hybridyn::kMaxCondition,
+      "max_condition"_a = hybridyn::kMaxCondition, "threads"_a = 1,
       "Inverse dynamics at N states in one call, looping in C++ without the GIL.\n\n"
       "Q, QD, QDD: (N, nq) arrays, one state per row (units as inverse_dynamics).\n"
+      "threads: 1 (this thread), 0 (all cores) or a number of worker threads, started once per count\n"
+      "and reused; every row is the same as inverse_dynamics's, whatever the count.\n"
       "Returns InverseDynamicsResult with efforts (N, nu), multipliers (N, nc), condition (N,).\n"
-      "An error at a row raises the same exception type as inverse_dynamics, its message starting 'row i: '.");
+      "An error raises, for the lowest failing row, the same exception type as inverse_dynamics, its\n"
+      "message starting 'row i: ' (the other rows are computed).");
   model.def(
       "forward_dynamics",
       [](PyModel& m, const py::object& q, const py::object& qd, const py::object& u, double time,

@@ -115,6 +115,27 @@ def test_batch_matches_the_scalar_call(prs3):
     assert empty.efforts.shape == (0, prs3.nu)
 
 
+def test_batch_on_worker_threads_is_the_same(prs3):
+    states = [hybridyn.case_sample(prs3, "alpha", t) for t in np.linspace(0.5, 45, 60)]
+    Q, QD, QDD = (np.array([s[k] for s in states]) for k in range(3))
+    R1 = prs3.inverse_dynamics_batch(Q, QD, QDD)
+    for threads in (0, 2, 3):
+        R = prs3.inverse_dynamics_batch(Q, QD, QDD, threads=threads)
+        np.testing.assert_array_equal(R.efforts, R1.efforts)
+        np.testing.assert_array_equal(R.multipliers, R1.multipliers)
+        np.testing.assert_array_equal(R.condition, R1.condition)
+    # The lowest failing row, with the single call's exception type and message.
+    QDD[41, 2] = 1e308
+    QDD[17, 2] = 1e308
+    with pytest.raises(Exception) as single:
+        prs3.inverse_dynamics(Q[17], QD[17], QDD[17])
+    with pytest.raises(type(single.value)) as e:
+        prs3.inverse_dynamics_batch(Q, QD, QDD, threads=2)
+    assert str(e.value) == "row 17: " + str(single.value)
+    with pytest.raises(ValueError, match=r"^threads: expected 0 \(all cores\) or a positive number of threads, got -1$"):
+        prs3.inverse_dynamics_batch(Q, QD, QDD, threads=-1)
+
+
 # ---- the terms against finite differences and identities ---------------------------------------
 
 def test_terms_against_finite_differences_and_identities(prs3):
