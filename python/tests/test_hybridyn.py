@@ -429,6 +429,7 @@ def test_readme_sample(monkeypatch):
     exec(compile(sample, "README.md", "exec"), scope)
     np.testing.assert_allclose(scope["f"].qdd, scope["qdd"], rtol=1e-8, atol=1e-8)
     assert scope["R"].efforts.shape == (1000, scope["m"].nu)
+    np.testing.assert_array_equal(scope["R0"].efforts, scope["R"].efforts)
     assert scope["traj"].q.shape == (len(scope["traj"].t), scope["my"].nq)
     assert scope["m"].parameter("a6") != scope["longer"].parameter("a6")
 
