@@ -276,6 +276,13 @@ class RatioReporter : public benchmark::BenchmarkReporter {
     std::fprintf(stderr, "  generated M + h + g + J + Jdot qd (sum of calls):     %.1f ns\n",
                 get("Generated/mass_matrix") + get("Generated/velocity_product") + get("Generated/gravity") +
                     get("Generated/constraint_jacobian") + get("Generated/constraint_bias"));
+    // Throughput of the batches against one call per sample (same run):
+    // above 1 the batch (or its threads) pays.
+    std::fprintf(stderr, "  inverse dynamics batch / single calls (throughput):  %.2fx (1 thread), %.2fx (all cores)\n",
+                 id * kBatch / get("InverseDynamicsBatch"), id * kBatch / get("InverseDynamicsBatchAllCores"));
+    const double fd = get("ForwardDynamicsRhs");
+    std::fprintf(stderr, "  forward dynamics batch / single calls (throughput):  %.2fx (1 thread), %.2fx (all cores)\n",
+                 fd * kBatch / get("ForwardDynamicsRhsBatch"), fd * kBatch / get("ForwardDynamicsRhsBatchAllCores"));
   }
 
  private:
