@@ -4,7 +4,9 @@
 #include <Eigen/Dense>
 
 #include <chrono>
+#include <cstdint>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -370,6 +372,123 @@ class Deriver {
     return out;
   }
 
+  // A URDF import: assemble the reference pose on the closures (Gauss-Newton
+  // with minimum-norm, clipped steps; deterministic restarts when the zero
+  // pose is stuck at a singular or far configuration, as CAD exports are),
+  // wrap the angles, then keep an independent subset of the closure
+  // equations: column-pivoted QR of J^T with every row scaled to unit norm,
+  // and a clear gap between the kept and the dropped pivots. Returns the
+  // model with that subset and the assembled pose as its reference.
+  Model select_independent(MobilityReport& r) {
+    Model out = m_;
+    std::vector<ex> gamma = constraints();
+    const int nc = static_cast<int>(gamma.size());
+    r.imported = true;
+    r.equations_before = nc;
+    std::vector<ex> jac;
+    for (int i = 0; i < nc; ++i)
+      for (int j = 0; j < nq_; ++j) jac.push_back(tape_->partial(gamma[i], j));
+    std::vector<double> q(nq_), z(nq_, 0.0), ref(nq_);
+    for (int i = 0; i < nq_; ++i) ref[i] = m_.coordinates[i].reference;
+    Eigen::MatrixXd J(nc, nq_);
+    Eigen::VectorXd G(nc);
+    auto eval = [&]() {
+      auto tv = tape_->evaluate(q, z, z, pvals_);
+      for (int i = 0; i < nc; ++i) {
+        G[i] = tape_->eval(gamma[i], tv, q, z, z, pvals_);
+        for (int j = 0; j < nq_; ++j) J(i, j) = tape_->eval(jac[i * nq_ + j], tv, q, z, z, pvals_);
+      }
+    };
+    auto is_angle = [&](int i) { return m_.coordinates[i].unit == "rad"; };
+    std::uint64_t state = 0x9e3779b97f4a7c15ull;  // fixed seed: the same pose on every run
+    auto uniform = [&]() {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      return static_cast<double>(state >> 11) / 9007199254740992.0 * 2 - 1;
+    };
+    double best = std::numeric_limits<double>::infinity();
+    bool assembled = false;
+    const int attempts = nc == 0 ? 1 : 64;
+    for (int attempt = 0; attempt < attempts && !assembled; ++attempt) {
+      r.assembly_attempts = attempt + 1;
+      for (int i = 0; i < nq_; ++i)
+        q[i] = ref[i] + (attempt == 0 ? 0.0 : is_angle(i) ? M_PI * uniform() : 0.1 * uniform());
+      for (int it = 0; it < 200; ++it) {
+        eval();
+        if (!G.allFinite() || !J.allFinite()) break;
+        if (G.norm() < 1e-14) break;
+        Eigen::VectorXd dq = J.completeOrthogonalDecomposition().solve(G);
+        if (dq.norm() > 0.5) dq *= 0.5 / dq.norm();  // far from the closures: stay in the linear region
+        for (int i = 0; i < nq_; ++i) q[i] -= dq[i];
+      }
+      eval();
+      if (G.allFinite()) best = std::min(best, G.norm());
+      assembled = G.allFinite() && G.norm() < 1e-12;
+    }
+    if (!assembled) {
+      // Name the closure that stays open the most at the best attempt's end.
+      std::string worst;
+      double gap = -1;
+      int row = 0;
+      for (const auto& k : m_.constraints) {
+        double s2 = 0;
+        for (int c = 0; c < k.count(); ++c, ++row) s2 += G[row] * G[row];
+        if (std::sqrt(s2) > gap) { gap = std::sqrt(s2); worst = k.name; }
+      }
+      throw ModelError(m_.mobility.where, "the closures cannot be assembled: from the reference pose and " +
+                                              std::to_string(attempts - 1) + " other starts, Gauss-Newton leaves |Gamma| >= " +
+                                              fmt(best) + "; closure '" + worst + "' stays open (check its frames and the geometry)");
+    }
+    for (int i = 0; i < nq_; ++i)
+      if (is_angle(i)) q[i] = std::remainder(q[i], 2 * M_PI);  // into [-pi, pi]: the same pose
+    eval();
+    // Rows scaled to unit norm (metres and radians mixed); zero rows are dropped outright.
+    std::vector<int> rows;
+    for (int i = 0; i < nc; ++i)
+      if (J.row(i).norm() > 1e-12 * std::max(1.0, J.norm())) rows.push_back(i);
+    std::vector<bool> keep(nc, false);
+    r.kept_pivot = std::numeric_limits<double>::infinity();
+    r.dropped_pivot = 0;
+    if (!rows.empty()) {
+      Eigen::MatrixXd At(nq_, rows.size());
+      for (std::size_t c = 0; c < rows.size(); ++c) At.col(c) = J.row(rows[c]).transpose() / J.row(rows[c]).norm();
+      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(At);
+      const Eigen::MatrixXd R = qr.matrixR().template triangularView<Eigen::Upper>();
+      const int n = static_cast<int>(std::min<std::size_t>(nq_, rows.size()));
+      int rank = 0;
+      for (int k = 0; k < n; ++k)
+        if (std::fabs(R(k, k)) > 1e-8) ++rank;
+      r.kept_pivot = rank > 0 ? std::fabs(R(rank - 1, rank - 1)) : 0;
+      r.dropped_pivot = rank < n ? std::fabs(R(rank, rank)) : 0;
+      // A pivot between 1e-10 and 1e-6 is neither clearly independent nor clearly dependent.
+      if ((rank > 0 && r.kept_pivot < 1e-6) || r.dropped_pivot > 1e-10)
+        throw ModelError(m_.mobility.where,
+                         "the rank of the closure equations is unclear at the assembled pose (QR pivots " +
+                             fmt(r.kept_pivot) + " kept, " + fmt(r.dropped_pivot) +
+                             " dropped): the pose is near a singularity; give reference values away from it");
+      for (int k = 0; k < rank; ++k) keep[rows[qr.colsPermutation().indices()[k]]] = true;
+    }
+    out.constraints.clear();
+    int row = 0;
+    for (const auto& k : m_.constraints) {
+      Constraint kk = k;
+      const bool per_component = k.kind == Constraint::Kind::Coincident || k.kind == Constraint::Kind::SameOrientation;
+      kk.components.clear();
+      bool any = false;
+      for (int c = 0; c < k.count(); ++c, ++row) {
+        const std::string eq = per_component ? k.name + "_" + "xyz"[k.components[c]] : k.name;
+        if (keep[row]) {
+          any = true;
+          if (per_component) kk.components.push_back(k.components[c]);
+        } else {
+          r.dropped.push_back(eq);
+        }
+      }
+      if (any) out.constraints.push_back(kk);
+    }
+    for (int i = 0; i < nq_; ++i) out.coordinates[i].reference = q[i];
+    return out;
+  }
+
  private:
   void rotate(FrameState& s, int a, const ex& theta) {
     if (theta.is_zero()) return;
@@ -510,7 +629,7 @@ class Deriver {
           // small rotation from A to B to first order (full rank 3).
           const FrameState& A = frame(k.a, k.where);
           const FrameState& B = frame(k.b, k.where);
-          for (int r = 0; r < 3; ++r) {
+          for (int r : k.components) {
             const int u = (r + 1) % 3, v = (r + 2) % 3;
             ex e = 0;
             for (int i = 0; i < 3; ++i) e += A.R[u][i] * B.R[v][i] - A.R[v][i] * B.R[u][i];
@@ -527,7 +646,8 @@ class Deriver {
   MobilityReport check_mobility(const std::vector<ex>& gamma, const std::vector<ex>& jac) {
     MobilityReport r;
     const int nc = static_cast<int>(gamma.size());
-    r.gruebler = m_.mobility.gruebler();
+    // An import has no Gruebler data: its mobility is what the rank gives.
+    r.gruebler = m_.imported ? -1 : m_.mobility.gruebler();
     r.coordinates = nq_;
     r.constraint_equations = nc;
     std::vector<double> q(nq_), z(nq_, 0.0);
@@ -580,6 +700,7 @@ class Deriver {
                        "the " + std::to_string(nc) + " constraint equations are not independent at the reference pose "
                        "(rank of the constraint Jacobian is " + std::to_string(r.jacobian_rank) +
                        "); remove redundant constraints or choose a regular reference pose");
+    if (m_.imported) r.gruebler = nq_ - r.jacobian_rank;
     if (nq_ - r.jacobian_rank != r.gruebler)
       throw ModelError(m_.mobility.where,
                        "mobility mismatch: Gruebler's formula (paper eq. 1) gives " + std::to_string(r.gruebler) +
@@ -829,8 +950,21 @@ class Deriver {
 }  // namespace
 
 Derivation derive(const Model& model, const Options& options) {
-  Deriver d(model, options);
-  return d.run();
+  if (!model.imported) {
+    Deriver d(model, options);
+    return d.run();
+  }
+  MobilityReport selection;
+  const Model reduced = Deriver(model, options).select_independent(selection);
+  Deriver d(reduced, options);
+  Derivation out = d.run();
+  out.mobility.imported = true;
+  out.mobility.equations_before = selection.equations_before;
+  out.mobility.dropped = selection.dropped;
+  out.mobility.kept_pivot = selection.kept_pivot;
+  out.mobility.dropped_pivot = selection.dropped_pivot;
+  out.mobility.assembly_attempts = selection.assembly_attempts;
+  return out;
 }
 
 struct Evaluator::Impl {

@@ -38,6 +38,15 @@ struct MobilityReport {
   double residual = 0;  // |Gamma| at the projected reference pose
   double sigma_min = 0, sigma_max = 0;
   std::vector<double> pose;  // the reference pose projected onto the constraints
+  // A URDF import (Model::imported): the closure equations dropped as
+  // dependent at the assembled pose, and the rank decision's margin (the
+  // smallest kept over the largest dropped pivot of the QR of J^T, rows scaled
+  // to unit norm; infinite when every dropped row is exactly zero).
+  bool imported = false;
+  int equations_before = 0;
+  std::vector<std::string> dropped;
+  double kept_pivot = 0, dropped_pivot = 0;
+  int assembly_attempts = 0;
 };
 
 // One rule of the model-file checks that must also hold for the parameter

@@ -215,7 +215,7 @@ std::string header(const Derivation& d) {
     if (c.kind == Constraint::Kind::Coincident) {
       for (int k : c.components) kn.push_back(c.name + "_" + "xyz"[k]);
     } else if (c.kind == Constraint::Kind::SameOrientation) {
-      for (int k = 0; k < 3; ++k) kn.push_back(c.name + "_" + "xyz"[k]);
+      for (int k : c.components) kn.push_back(c.name + "_" + "xyz"[k]);
     } else {
       kn.push_back(c.name);
     }

@@ -357,8 +357,10 @@ std::string sha256_hex(const std::string& bytes) {
 
 }  // namespace
 
-Model parse_model(const std::string& text, const std::string& file) {
+namespace {
+Model parse(const std::string& text, const std::string& file, bool imported) {
   Model m;
+  m.imported = imported;
   m.file = file;
   auto slash = file.find_last_of('/');
   m.file_basename = slash == std::string::npos ? file : file.substr(slash + 1);
@@ -379,7 +381,10 @@ Model parse_model(const std::string& text, const std::string& file) {
   require_map(root, c,
               {"format", "name", "title", "source", "parameters", "gravity", "coordinates", "frames", "points",
                "derived", "bodies", "constraints", "mobility", "outputs", "friction", "forces"},
-              {"format", "name", "parameters", "coordinates", "frames", "bodies", "constraints", "mobility"});
+              imported ? std::set<std::string>{"format", "name", "parameters", "coordinates", "frames", "bodies", "constraints"}
+                       : std::set<std::string>{"format", "name", "parameters", "coordinates", "frames", "bodies", "constraints", "mobility"});
+  if (imported && root["mobility"])
+    fail(root["mobility"], child(c, "mobility"), "a URDF import takes its mobility from the rank of the closures, not from a mobility section");
   {
     std::string f = scalar(root["format"], child(c, "format"));
     if (f != "hybridyn-model 1")
@@ -645,10 +650,24 @@ Model parse_model(const std::string& text, const std::string& file) {
     } else if (n["same_orientation"]) {
       const YAML::Node d = n["same_orientation"];
       Ctx cd = child(cc, "same_orientation");
-      require_map(d, cd, {"frames"}, {"frames"});
+      require_map(d, cd, {"frames", "components"}, {"frames"});
       if (!d["frames"].IsSequence() || d["frames"].size() != 2)
         fail(d["frames"], child(cd, "frames"), "expected two frame names [A, B]");
       k.kind = Constraint::Kind::SameOrientation;
+      k.components = {0, 1, 2};
+      if (d["components"]) {
+        const YAML::Node comp = d["components"];
+        Ctx ck = child(cd, "components");
+        if (!comp.IsSequence() || comp.size() == 0 || comp.size() > 3) fail(comp, ck, "expected a list of x, y, z");
+        k.components.clear();
+        for (std::size_t i = 0; i < comp.size(); ++i) {
+          int s = 1;
+          int a = axis_index(comp[i], child(ck, i), &s, true);
+          for (int prev : k.components)
+            if (prev == a) fail(comp[i], child(ck, i), "component listed twice");
+          k.components.push_back(a);
+        }
+      }
       k.a = name_of(d["frames"][0], child(cd, "frames"));
       k.b = name_of(d["frames"][1], child(cd, "frames"));
       need_frame(k.a, d["frames"], child(cd, "frames"));
@@ -660,7 +679,9 @@ Model parse_model(const std::string& text, const std::string& file) {
     m.constraints.push_back(k);
   });
 
-  {
+  if (imported) {
+    m.mobility.where = Location{file, -1, -1, ""};
+  } else {
     const YAML::Node mo = root["mobility"];
     Ctx cm = child(c, "mobility");
     require_map(mo, cm, {"space", "links", "joints", "note"}, {"space", "links", "joints"});
@@ -795,12 +816,17 @@ Model parse_model(const std::string& text, const std::string& file) {
       m.forces.push_back(f);
     });
   }
-  if (m.constraint_count() >= static_cast<int>(m.coordinates.size()))
+  // An import's redundant closure equations are reduced to an independent subset first (derive.cpp).
+  if (!imported && m.constraint_count() >= static_cast<int>(m.coordinates.size()))
     fail(root["constraints"], child(c, "constraints"),
          "expected fewer constraint equations than coordinates (" + std::to_string(m.coordinates.size()) + "), got " +
              std::to_string(m.constraint_count()));
   return m;
 }
+}  // namespace
+
+Model parse_model(const std::string& text, const std::string& file) { return parse(text, file, false); }
+Model parse_imported_model(const std::string& text, const std::string& file) { return parse(text, file, true); }
 
 Model load_model(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

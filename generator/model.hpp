@@ -134,12 +134,12 @@ struct Constraint {
   std::string a, b;     // points (Distance, Coincident), point and frame (PointOnPlane), frames (SameOrientation)
   Expr value;           // Distance: the length; Expression: the expression
   int normal = 2;       // PointOnPlane: axis of `b` normal to the plane through its origin
-  std::vector<int> components;  // Coincident: world components used (0 x, 1 y, 2 z)
+  std::vector<int> components;  // Coincident, SameOrientation: world components used (0 x, 1 y, 2 z)
   std::string paper;    // where the constraint is in the source, for traceability
   Location where;
   int count() const {
-    if (kind == Kind::Coincident) return static_cast<int>(components.size());
-    return kind == Kind::SameOrientation ? 3 : 1;
+    if (kind == Kind::Coincident || kind == Kind::SameOrientation) return static_cast<int>(components.size());
+    return 1;
   }
 };
 
@@ -205,6 +205,11 @@ struct Model {
   std::string tool_frame;  // outputs.tool: the frame inverse kinematics and tool twists refer to ("" = none)
   std::vector<Friction> friction;
   std::vector<ForceElement> forces;
+  // Imported from a URDF (urdf.hpp): there is no mobility section, the
+  // mobility is nq - rank J, and redundant closure equations are expected:
+  // the generator keeps an independent subset of them at the assembled pose.
+  bool imported = false;
+  std::vector<std::string> inputs;  // the files read besides the model file (URDF, closures)
 
   int constraint_count() const;
   const Frame* find_frame(const std::string& n) const;
@@ -215,5 +220,7 @@ struct Model {
 Model load_model(const std::string& path);
 // Same, from text (for tests and fuzzing); `name` is used in messages.
 Model parse_model(const std::string& text, const std::string& name);
+// The same for the native translation of a URDF (urdf.cpp): no mobility section.
+Model parse_imported_model(const std::string& text, const std::string& name);
 
 }  // namespace hybridyn::gen
