@@ -13,6 +13,7 @@
 #include "derive.hpp"
 #include "emit.hpp"
 #include "model.hpp"
+#include "urdf.hpp"
 #include "version.hpp"
 
 namespace fs = std::filesystem;
@@ -47,6 +48,27 @@ void report(const Derivation& d, std::ostream& os) {
   os << "hybridyn-gen " << HYBRIDYN_GEN_VERSION << ": model '" << d.model.name << "' from " << d.model.file
      << " (sha256 " << d.model.sha256.substr(0, 16) << "...)\n";
   const auto& mo = d.mobility;
+  if (mo.imported) {
+    int motors = 0;
+    for (const auto& q : d.model.coordinates) motors += q.actuated;
+    os << "  imported from";
+    for (const auto& f : d.model.inputs) os << " " << f;
+    os << "\n  closures: " << mo.equations_before << " equations, " << mo.jacobian_rank
+       << " independent at the assembled reference pose (assembly start " << mo.assembly_attempts
+       << "; QR of J^T, smallest kept pivot " << mo.kept_pivot << ", largest dropped " << mo.dropped_pivot << ")";
+    if (!mo.dropped.empty()) {
+      os << "; dropped as dependent:";
+      for (const auto& n : mo.dropped) os << " " << n;
+    }
+    os << "\n  mobility: " << mo.coordinates - mo.jacobian_rank << " = " << mo.coordinates << " coordinates - rank "
+       << mo.jacobian_rank << " of J (|Gamma| = " << mo.residual;
+    if (mo.constraint_equations > 0) os << ", sigma_min/sigma_max = " << mo.sigma_min / mo.sigma_max;
+    os << "); " << motors << " motors"
+       << (motors == mo.coordinates - mo.jacobian_rank ? " (fully actuated)"
+           : motors < mo.coordinates - mo.jacobian_rank ? " (under-actuated: fewer motors than the mobility)"
+                                                         : " (over-actuated: more motors than the mobility)")
+       << "\n";
+  } else {
   os << "  mobility: Gruebler (eq. 1) " << mo.gruebler << " = " << mo.coordinates << " coordinates - rank "
      << mo.jacobian_rank << " of J (" << mo.constraint_equations << " constraint equations) at the reference pose"
      << " (|Gamma| = " << mo.residual;
@@ -54,6 +76,7 @@ void report(const Derivation& d, std::ostream& os) {
   if (mo.constraint_equations > 0)
     os << ", sigma_min/sigma_max = " << mo.sigma_min / mo.sigma_max;
   os << ")\n";
+  }
   std::snprintf(line, sizeof line, "  %-20s %8s %16s %12s %10s\n", "function", "outputs", "ops before CSE",
                 "ops after", "time ms");
   os << line;
@@ -84,16 +107,35 @@ int main(int argc, char** argv) {
   std::string model_path, out_dir, only;
   bool bake = false, check = false, quiet = false;
   app.add_option("model", model_path, "model file (YAML, see models/README.md); not needed with --only header");
-  app.add_option("--out", out_dir, "output folder; code goes to OUT/<model name>/")->required();
+  auto* out_option = app.add_option("--out", out_dir, "output folder; code goes to OUT/<model name>/");
   app.add_flag("--bake-parameters", bake, "print parameter values as constants (regenerate to change a number)");
   app.add_flag("--check", check, "write nothing; exit 1 if the files in OUT differ from a fresh generation");
   app.add_flag("--quiet", quiet, "print nothing but errors");
+  std::string closures;
+  bool print_model = false;
+  app.add_option("--closures", closures,
+                 "with a URDF file (ROBOT.urdf): the closure file (closed_loop, type, name_mot; models/README.md)");
+  app.add_flag("--print-model", print_model,
+               "print the model in the native format (a URDF's translation) and exit; writes nothing");
   app.add_option("--only", only,
                  "write (or --check) only 'model' (OUT/<model name>/) or only 'header' (OUT/hybridyn_generated_model.hpp)")
       ->check(CLI::IsMember({"model", "header"}));
   app.set_version_flag("--version", HYBRIDYN_GEN_VERSION);
   CLI11_PARSE(app, argc, argv);
 
+  if (!print_model && out_option->count() == 0) {
+    std::cerr << "hybridyn-gen: error: --out is required\n";
+    return 2;
+  }
+  if (print_model) {
+    try {
+      std::cout << native_text(model_path, closures);
+      return 0;
+    } catch (const std::exception& e) {
+      std::cerr << "hybridyn-gen: error: " << e.what() << "\n";
+      return 2;
+    }
+  }
   const Part part = only == "model" ? Part::Model : only == "header" ? Part::Header : Part::All;
   if (model_path.empty() && part != Part::Header) {
     std::cerr << "hybridyn-gen: error: expected a model file (only --only header needs none)\n";
@@ -105,7 +147,7 @@ int main(int argc, char** argv) {
     if (model_path.empty()) {
       files = emit_descriptor_header();
     } else {
-      Model m = load_model(model_path);
+      Model m = load_any_model(model_path, closures);
       Options o;
       o.bake_parameters = bake;
       Derivation d = derive(m, o);
