@@ -31,9 +31,10 @@
 namespace {
 
 // A shipped model's name, or the path of a model file (generated, compiled and cached on first use).
-const hybridyn::GeneratedModel& resolve_model(const std::string& name, bool verbose) {
+const hybridyn::GeneratedModel& resolve_model(const std::string& name, const std::string& closures, bool verbose) {
   hybridyn::ModelFileOptions o;
   o.verbose = verbose;
+  o.closures = closures;
   return *hybridyn::models::resolve(name, o).model;
 }
 
@@ -186,11 +187,13 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   cmd_verify->add_option("--seed", verify_seed, "seed of the random states")->capture_default_str();
   std::vector<std::string> sets;
+  std::string closures;
   bool json = false, verbose = false;
   for (auto* c : {cmd_fk, cmd_ik, cmd_sing, cmd_id, cmd_sim, cmd_cases, cmd_info, cmd_verify}) {
     if (c != cmd_info)
       c->add_option("--model", model_name, "a shipped model's name or the path of a model file")->capture_default_str();
     c->add_option("--set", sets, "change a parameter, name=value (SI), no regeneration; repeatable");
+    c->add_option("--closures", closures, "with --model ROBOT.urdf: its closure file (closed_loop, type, name_mot)");
     c->add_flag("--verbose", verbose, "say how the model was loaded (cached, or generated and compiled now)");
     if (c == cmd_info || c == cmd_fk || c == cmd_ik || c == cmd_id || c == cmd_verify)
       c->add_flag("--json", json, "print one JSON object");
@@ -199,7 +202,7 @@ int main(int argc, char** argv) {
   const bool sim_from_set = cmd_sim->count("--from") > 0, sim_to_set = cmd_sim->count("--to") > 0;
   const bool sing_step_set = cmd_sing->count("--step") > 0;
   try {
-    hybridyn::Model m(resolve_model(model_name, verbose));
+    hybridyn::Model m(resolve_model(model_name, closures, verbose));
     if (!params_file.empty()) m = with_parameters_from_file(m, params_file);
     for (const auto& kv : sets) {
       const auto eq = kv.find('=');

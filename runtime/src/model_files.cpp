@@ -151,8 +151,40 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
   static std::map<std::string, LoadedModel> loaded;
   std::lock_guard<std::mutex> lock(mutex);
   if (!fs::exists(path)) throw std::runtime_error(path + ": no such model file");
-  const std::string text = read_file(path);
+  const auto ends_with = [&](const std::string& s) {
+    return path.size() > s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
+  };
+  const bool urdf = ends_with(".urdf") || ends_with(".URDF");
+  if (urdf && o.closures.empty())
+    throw std::runtime_error(path + ": a URDF needs its closure file (--closures CLOSURES.yaml; an open tree: an empty file)");
+  if (!urdf && !o.closures.empty())
+    throw std::runtime_error(path + ": --closures goes with a URDF file (ROBOT.urdf), not with a model file");
+  std::string text = read_file(path);
   const std::string gen = generator_program(o);
+  // An import reads other files: its key is the translation, which holds all they say.
+  const bool imported = urdf || text.find("urdf") != std::string::npos;
+  std::vector<std::string> gen_args = {gen, path};
+  if (urdf) gen_args.insert(gen_args.end(), {"--closures", o.closures});
+  if (imported) {
+    const fs::path log = fs::temp_directory_path() / ("hybridyn-translation." + std::to_string(getpid()));
+    std::vector<std::string> print = gen_args;
+    print.push_back("--print-model");
+    const ProcessResult pr = run_process(print, log.string());
+    std::string translation;
+    try {
+      translation = read_file(log);
+    } catch (...) {
+    }
+    fs::remove(log);
+    if (pr.spawn_error != 0 || pr.exit_status != 0) {
+      const std::string prefix = "hybridyn-gen: error: ";
+      std::string msg = translation;
+      if (msg.rfind(prefix, 0) == 0) msg = msg.substr(prefix.size());
+      while (!msg.empty() && msg.back() == '\n') msg.pop_back();
+      throw std::runtime_error(msg.empty() ? path + ": hybridyn-gen --print-model failed" : msg);
+    }
+    text += '\0' + translation;
+  }
   // "hidden": libraries built with hidden symbols (below); entries from before are rebuilt.
   const std::string key =
       fnv(text + '\0' + HYBRIDYN_VERSION + '\0' + std::to_string(sizeof(GeneratedModel)) + '\0' + "hidden");
@@ -181,7 +213,10 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
   // The model file is copied in: its content is what the key names.
   const fs::path copy = work / fs::path(path).filename();
   std::ofstream(copy, std::ios::binary) << text;
-  if (run({gen, copy.string(), "--out", (work / "gen").string(), "--quiet"}, log) != 0) {
+  // An import is generated from its own files (their paths are relative to the model file).
+  std::vector<std::string> args = imported ? gen_args : std::vector<std::string>{gen, copy.string()};
+  args.insert(args.end(), {"--out", (work / "gen").string(), "--quiet"});
+  if (run(args, log) != 0) {
     // The generator's message, about the user's file rather than the copy.
     std::string msg = tail_of(log);
     for (std::size_t at; (at = msg.find(copy.string())) != std::string::npos;) msg.replace(at, copy.string().size(), path);

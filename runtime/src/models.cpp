@@ -60,7 +60,8 @@ ResolvedModel resolve(const std::string& name, const ModelFileOptions& options) 
     const std::string_view s(suffix);
     return name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0;
   };
-  const bool looks_like_file = name.find('/') != std::string::npos || ends_with(".yaml") || ends_with(".yml");
+  const bool looks_like_file = name.find('/') != std::string::npos || ends_with(".yaml") || ends_with(".yml") ||
+                               ends_with(".urdf");
   if (!looks_like_file && access(name.c_str(), F_OK) != 0)
     throw std::invalid_argument("unknown model '" + name + "' (shipped: " + shipped_names() +
                                 "; or the path of a model file)");

@@ -3,6 +3,9 @@
 // under the user's cache folder ($XDG_CACHE_HOME/hybridyn, else
 // ~/.cache/hybridyn) keyed by the file's content and the generator's version,
 // and load it. The next call with the same file loads the cached library.
+// A URDF (ROBOT.urdf with options.closures) or a model file with a `urdf:`
+// section is keyed by its native translation (hybridyn-gen --print-model),
+// which holds everything the URDF and closure files say.
 //
 // Safe under concurrent use: each process builds in a folder of its own and
 // renames the finished library into place (atomic), so several processes
@@ -22,6 +25,7 @@ struct ModelFileOptions {
   std::string compiler;    // C++ compiler; "" = $CXX, else c++ on PATH
   std::string cache_dir;   // "" = $XDG_CACHE_HOME/hybridyn, else $HOME/.cache/hybridyn
   bool verbose = false;    // say on stderr what happens (cache hit, generation and compile times)
+  std::string closures;    // with a URDF file (path ending in .urdf): its closure file (hybridyn-gen --closures)
 };
 
 struct LoadedModel {
