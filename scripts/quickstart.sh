@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 
 # Build and test dependencies (README.md says why each is there).
 pkgs="g++ make cmake ninja-build pkg-config libginac-dev libcln-dev libssl-dev libeigen3-dev libyaml-cpp-dev
-      libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libboost-dev gnuplot-nox fonts-dejavu-core
+      liburdfdom-dev libtinyxml-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libboost-dev gnuplot-nox fonts-dejavu-core
       python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib"
 missing=""
 for p in $pkgs; do
