@@ -37,6 +37,15 @@ if(HYBRIDYN_HAVE_GENERATOR)
     add_test(NAME generated_is_fresh.${m}
              COMMAND hybridyn-gen ${PROJECT_SOURCE_DIR}/models/${m}.yaml --out ${PROJECT_SOURCE_DIR}/generated --check --quiet)
   endforeach()
+  if(HYBRIDYN_HAVE_URDF)
+    # URDF imports against the native models of the same robots (compiled at run time, cached here).
+    add_executable(hybridyn_urdf_tests test_urdf.cpp)
+    target_link_libraries(hybridyn_urdf_tests PRIVATE hybridyn_models GTest::gtest_main)
+    add_dependencies(hybridyn_urdf_tests hybridyn-gen)
+    target_compile_definitions(hybridyn_urdf_tests PRIVATE HYBRIDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      HYBRIDYN_GEN="$<TARGET_FILE:hybridyn-gen>" HYBRIDYN_URDF_CACHE="${CMAKE_CURRENT_BINARY_DIR}/urdf-cache")
+    gtest_discover_tests(hybridyn_urdf_tests DISCOVERY_TIMEOUT 60)
+  endif()
   find_package(Git QUIET)
   if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
     add_test(NAME generated_is_committed
@@ -199,6 +208,45 @@ if(HYBRIDYN_HAVE_GENERATOR)
            COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DMODEL=${CMAKE_CURRENT_BINARY_DIR}/outside/fourbar_spring.yaml
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/any-file-forces -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_any_model.cmake)
   set_tests_properties(cli.any_model.file_forces PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/any-file-forces-cache")
+  if(HYBRIDYN_HAVE_URDF)
+    # URDF import: the generation report (closures reduced, mobility against the motors), the
+    # command line on an imported robot, and the file-and-reason refusals of bad input.
+    set(urdf ${PROJECT_SOURCE_DIR}/tests/data/urdf)
+    set(urdf_out ${CMAKE_CURRENT_BINARY_DIR}/urdf-gen)
+    hybridyn_cli_test(OUTPUT urdf_report_6d
+      "closures: 6 equations, 3 independent .*dropped as dependent: loop_tip1_tip2_z loop_tip1_tip2_rot_x loop_tip1_tip2_rot_y\n  mobility: 2 = 5 coordinates - rank 3 of J.*; 2 motors \\(fully actuated\\)"
+      hybridyn-gen ${urdf}/fivebar_pin.urdf --closures ${urdf}/fivebar_6d.yaml --out ${urdf_out})
+    hybridyn_cli_test(OUTPUT urdf_print_model "name: fivebar\n.*- \\{name: theta1, unit: rad, reference: 0, actuated: \\{effort: tau_theta1, unit: N\\*m\\}"
+      hybridyn-gen ${urdf}/fivebar.urdf --closures ${urdf}/fivebar_3d.yaml --print-model)
+    hybridyn_cli_test(OUTPUT urdf_info "4 coordinates, 2 constraint equations, 2 actuated, 1 parameters; mobility 2"
+      hybridyn info --model ${urdf}/fivebar.urdf --closures ${urdf}/fivebar_3d.yaml)
+    hybridyn_cli_test(OUTPUT urdf_verify "all [0-9]+ checks passed"
+      hybridyn verify --model ${urdf}/fivebar_6d_model.yaml --samples 4)
+    hybridyn_cli_test(OUTPUT urdf_verify_tilted "all [0-9]+ checks passed"
+      hybridyn verify --model ${urdf}/fourbar_tilted_model.yaml --samples 4)
+    hybridyn_cli_test(OUTPUT urdf_simulate "."
+      hybridyn simulate --model ${urdf}/fivebar.urdf --closures ${urdf}/fivebar_3d.yaml --from 0 --to 0.2 --csv ${urdf_out}/sim.csv)
+    hybridyn_cli_test(ERROR urdf_needs_closures "fivebar.urdf: a URDF needs its closure file"
+      hybridyn info --model ${urdf}/fivebar.urdf)
+    hybridyn_cli_test(ERROR urdf_malformed "bad_malformed.urdf: not a valid URDF \\(urdfdom: "
+      hybridyn-gen ${urdf}/bad_malformed.urdf --closures ${urdf}/fivebar_3d.yaml --out ${urdf_out})
+    hybridyn_cli_test(ERROR urdf_unknown_frame "bad_unknown_frame.yaml: closed_loop\\[0\\]: unknown frame 'tip3' \\(neither a link nor a joint of "
+      hybridyn-gen ${urdf}/fivebar.urdf --closures ${urdf}/bad_unknown_frame.yaml --out ${urdf_out})
+    hybridyn_cli_test(ERROR urdf_motor_fixed "bad_motor_fixed.yaml: name_mot\\[1\\]: 'tip2_frame' is a fixed joint, not a movable one"
+      hybridyn-gen ${urdf}/fivebar.urdf --closures ${urdf}/bad_motor_fixed.yaml --out ${urdf_out})
+    hybridyn_cli_test(ERROR urdf_inertia "bad_inertia.urdf: link 'distal1': the inertia tensor violates the triangle inequality"
+      hybridyn-gen ${urdf}/bad_inertia.urdf --closures ${urdf}/fivebar_3d.yaml --out ${urdf_out})
+    hybridyn_cli_test(ERROR urdf_mimic "bad_mimic.urdf: joint 'theta2' is a mimic joint \\(of 'theta1'\\): not supported"
+      hybridyn-gen ${urdf}/bad_mimic.urdf --closures ${urdf}/fivebar_3d.yaml --out ${urdf_out})
+    hybridyn_cli_test(ERROR urdf_not_assembled "bad_far.urdf: the closures cannot be assembled: .*closure 'loop_tip1_tip2' stays open"
+      hybridyn-gen ${urdf}/bad_far.urdf --closures ${urdf}/fivebar_3d.yaml --out ${urdf_out})
+    hybridyn_cli_test(ERROR urdf_error_through_cli "bad_inertia.urdf: link 'distal1': the inertia tensor violates"
+      hybridyn info --model ${urdf}/bad_inertia.urdf --closures ${urdf}/fivebar_3d.yaml)
+    add_test(NAME cli.any_model.urdf
+             COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DMODEL=${urdf}/fivebar_3d_model.yaml
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/any-urdf -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_any_model.cmake)
+    set_tests_properties(cli.any_model.urdf PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/any-urdf-cache")
+  endif()
   add_test(NAME cli.model_file_cache
            COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DMODEL=${CMAKE_CURRENT_BINARY_DIR}/outside/fourbar.yaml
                    -DCACHE=${CMAKE_CURRENT_BINARY_DIR}/model-cache -P ${CMAKE_CURRENT_SOURCE_DIR}/model_file_cache.cmake)

@@ -1,0 +1,154 @@
+// URDF import (hybridyn-gen ROBOT.urdf --closures C.yaml, or a model file with
+// a urdf: section) against the shipped native models of the same robots
+// (tests/data/urdf/make_urdf.py writes the URDFs from the native files'
+// numbers): the same efforts at the same consistent states, the closure
+// equations reduced to an independent subset, mobility nq - rank J.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "hybridyn/generated_terms.hpp"
+#include "hybridyn/inverse_dynamics.hpp"
+#include "hybridyn/model_files.hpp"
+#include "hybridyn/models.hpp"
+#include "support.hpp"
+
+namespace hybridyn::test {
+namespace {
+
+// Both sides evaluate the same mechanics by different routes (other frames,
+// other elementary transforms, other constraint rows); 1e-10 would be a
+// modelling difference, not round-off.
+constexpr double kRelTol = 1e-10;
+
+const GeneratedModel& imported(const std::string& file, const std::string& closures = "") {
+  ModelFileOptions o;
+  o.generator = HYBRIDYN_GEN;
+  o.cache_dir = HYBRIDYN_URDF_CACHE;
+  o.closures = closures.empty() ? "" : std::string(HYBRIDYN_SOURCE_DIR) + "/tests/data/urdf/" + closures;
+  return *load_model_file(std::string(HYBRIDYN_SOURCE_DIR) + "/tests/data/urdf/" + file, o).model;
+}
+
+double relative_difference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
+}
+
+int rank(const RowMatrix& J) {
+  if (J.rows() == 0) return 0;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+  const auto s = svd.singularValues();
+  int r = 0;
+  for (int i = 0; i < s.size(); ++i) r += s[i] > 1e-9 * s[0];
+  return r;
+}
+
+struct State {
+  Eigen::VectorXd q, qd, qdd;
+};
+
+// A consistent state of the native model near its reference pose: q on the
+// constraints, qd in the null space of J, J qdd = -Jdot qd.
+State native_state(const Model& m, int s) {
+  State st;
+  st.q = assemble(m, wiggle(m.reference_pose(), s, 0.05));
+  const RowMatrix J = constraint_jacobian(m, st.q);
+  const Eigen::MatrixXd N = null_space(J);
+  Eigen::VectorXd c(N.cols()), d(N.cols());
+  for (int i = 0; i < N.cols(); ++i) {
+    c[i] = 0.7 * std::cos(1.3 * i + s);
+    d[i] = 2.1 * std::sin(0.9 * i + 2 * s);
+  }
+  st.qd = N * c;
+  st.qdd = N * d - J.completeOrthogonalDecomposition().solve(constraint_bias(m, st.q, st.qd));
+  return st;
+}
+
+double motion_residual(const Model& m, const State& s) {
+  const RowMatrix J = constraint_jacobian(m, s.q);
+  double r = constraints(m, s.q).cwiseAbs().maxCoeff();
+  if (J.rows()) {
+    r = std::max(r, (J * s.qd).cwiseAbs().maxCoeff());
+    r = std::max(r, (J * s.qdd + constraint_bias(m, s.q, s.qd)).cwiseAbs().maxCoeff());
+  }
+  return r;
+}
+
+void expect_same_efforts(const char* what, const Model& native, const Model& urdf,
+                         State (*to_urdf)(const State&)) {
+  double worst = 0;
+  for (int s = 0; s < 6; ++s) {
+    const State n = native_state(native, s);
+    const State u = to_urdf(n);
+    EXPECT_LT(motion_residual(urdf, u), 1e-12) << what << ": the state is not consistent on the import";
+    const Eigen::VectorXd a = inverse_dynamics(native, n.q, n.qd, n.qdd).efforts;
+    const Eigen::VectorXd b = inverse_dynamics(urdf, u.q, u.qd, u.qdd).efforts;
+    const double rel = relative_difference(b, a);
+    worst = std::max(worst, rel);
+    EXPECT_LT(rel, kRelTol) << what << " state " << s << "\n native: " << a.transpose() << "\n URDF: " << b.transpose();
+  }
+  std::printf("%s: largest relative effort difference URDF import - native %.3g\n", what, worst);
+}
+
+State same(const State& s) { return s; }
+
+// The pin model's fifth coordinate: the end pivot, distal 2 relative to distal 1.
+State with_pivot(const State& s) {
+  State r;
+  auto add = [](const Eigen::VectorXd& v) {
+    Eigen::VectorXd w(5);
+    w << v, v[1] + v[3] - v[0] - v[2];
+    return w;
+  };
+  r.q = add(s.q);
+  r.qd = add(s.qd);
+  r.qdd = add(s.qdd);
+  return r;
+}
+
+TEST(Urdf, FiveBarClosed3dHasTheNativeEfforts) {
+  const Model native(models::fivebar());
+  const Model urdf(imported("fivebar_3d_model.yaml"));
+  ASSERT_EQ(urdf.nq(), 4);
+  EXPECT_EQ(urdf.nc(), 2);  // x, y: the z equation is dropped as dependent
+  EXPECT_EQ(urdf.nu(), 2);
+  EXPECT_EQ(urdf.nq() - rank(constraint_jacobian(urdf, urdf.reference_pose())), 2);
+  expect_same_efforts("five-bar, URDF closed '3d'", native, urdf, same);
+}
+
+TEST(Urdf, FiveBarClosed6dThroughThePivotJointHasTheNativeEfforts) {
+  const Model native(models::fivebar());
+  const Model urdf(imported("fivebar_6d_model.yaml"));
+  ASSERT_EQ(urdf.nq(), 5);
+  EXPECT_EQ(urdf.nc(), 3);  // of 6 equations: x, y and the rotation about z
+  EXPECT_EQ(urdf.nq() - rank(constraint_jacobian(urdf, urdf.reference_pose())), 2);
+  expect_same_efforts("five-bar, URDF closed '6d' (redundant)", native, urdf, with_pivot);
+}
+
+TEST(Urdf, FiveBar6dAgrees3d) {
+  const Model a(imported("fivebar_3d_model.yaml")), b(imported("fivebar_6d_model.yaml"));
+  expect_same_efforts("five-bar, '6d' import - '3d' import", a, b, with_pivot);
+}
+
+TEST(Urdf, TiltedFourBarWithOffAxisJointsHasTheNativeEfforts) {
+  const Model native(models::fourbar());
+  const Model urdf(imported("fourbar_tilted_model.yaml"));
+  ASSERT_EQ(urdf.nq(), 3);
+  EXPECT_EQ(urdf.nc(), 2);
+  EXPECT_EQ(urdf.nq() - rank(constraint_jacobian(urdf, urdf.reference_pose())), 1);
+  expect_same_efforts("four-bar in a tilted plane, axes off the coordinate axes", native, urdf, same);
+}
+
+TEST(Urdf, ZeroPoseIsAssembledOntoTheClosures) {
+  // No reference values: the URDF's zero pose (all links along x, the loop
+  // open by 0.2 m) is brought onto the closure.
+  const Model urdf(imported("fivebar.urdf", "fivebar_3d.yaml"));
+  EXPECT_LT(constraints(urdf, urdf.reference_pose()).norm(), 1e-12);
+  EXPECT_EQ(urdf.nq() - rank(constraint_jacobian(urdf, urdf.reference_pose())), 2);
+  for (int i = 0; i < urdf.nq(); ++i) EXPECT_LE(std::fabs(urdf.reference_pose()[i]), M_PI + 1e-12);  // wrapped
+}
+
+}  // namespace
+}  // namespace hybridyn::test
