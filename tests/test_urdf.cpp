@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <string>
 
+#include "hybridyn/forward_dynamics.hpp"
 #include "hybridyn/generated_terms.hpp"
 #include "hybridyn/inverse_dynamics.hpp"
 #include "hybridyn/model_files.hpp"
@@ -148,6 +149,50 @@ TEST(Urdf, ZeroPoseIsAssembledOntoTheClosures) {
   EXPECT_LT(constraints(urdf, urdf.reference_pose()).norm(), 1e-12);
   EXPECT_EQ(urdf.nq() - rank(constraint_jacobian(urdf, urdf.reference_pose())), 2);
   for (int i = 0; i < urdf.nq(); ++i) EXPECT_LE(std::fabs(urdf.reference_pose()[i]), M_PI + 1e-12);  // wrapped
+}
+
+// The pin import's pivot link has no mass: its row of M is zero, so the tree's
+// M is singular although the closed system is regular (the KKT solve must not
+// factor M alone). Forward dynamics of the efforts inverse dynamics gives must
+// return the accelerations asked for.
+TEST(Urdf, PinImportRoundTripsForwardAndInverseDynamics) {
+  const Model native(models::fivebar());
+  const Model urdf(imported("fivebar_6d_model.yaml"));
+  EXPECT_LT(std::fabs(mass_matrix(urdf, urdf.reference_pose())(4, 4)), 1e-300);
+  double worst = 0;
+  for (int s = 0; s < 4; ++s) {
+    const State st = with_pivot(native_state(native, s));
+    const Eigen::VectorXd u = inverse_dynamics(urdf, st.q, st.qd, st.qdd).efforts;
+    const Eigen::VectorXd qdd = forward_dynamics(urdf, st.q, st.qd, u).qdd;
+    const double err = (qdd - st.qdd).cwiseAbs().maxCoeff() / st.qdd.cwiseAbs().maxCoeff();
+    worst = std::max(worst, err);
+    EXPECT_LT(err, 1e-9) << "state " << s << "\n asked " << st.qdd.transpose() << "\n got " << qdd.transpose();
+  }
+  std::printf("five-bar '6d' import: forward(inverse(qdd)) - qdd, largest relative %.3g\n", worst);
+}
+
+// Passive under gravity: K + U conserved to the integrator's tolerance, the
+// closures kept at rounding level. 0.15 s: falling from rest, the linkage
+// reaches a singular pose (distal links in line) after about 0.2 s.
+TEST(Urdf, PassiveSimulationOfAnImportConservesEnergyOnTheClosures) {
+  const Model urdf(imported("fivebar_6d_model.yaml"));
+  ForwardDynamicsOptions o;
+  o.relative_tolerance = o.absolute_tolerance = 1e-11;
+  const auto none = [](double, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& u) { u.setZero(); };
+  const SimulationResult r = simulate(urdf, urdf.reference_pose(), Eigen::VectorXd::Zero(urdf.nq()), 0.15, none, o);
+  ASSERT_GT(r.samples.size(), 10u);
+  const double e0 = r.samples.front().kinetic + r.samples.front().potential;
+  double drift = 0, gap = 0, kmax = 0;
+  for (const auto& x : r.samples) {
+    drift = std::max(drift, std::fabs(x.kinetic + x.potential - e0));
+    gap = std::max(gap, constraints(urdf, x.q).cwiseAbs().maxCoeff());
+    kmax = std::max(kmax, x.kinetic);
+  }
+  EXPECT_GT(kmax, 1e-3);  // it does move
+  EXPECT_LT(drift, 1e-7 * kmax);
+  EXPECT_LT(gap, 1e-12);
+  std::printf("five-bar '6d' import, 0.15 s passive: energy drift %.3g J (largest K %.3g J), largest |Gamma| %.3g\n", drift,
+              kmax, gap);
 }
 
 }  // namespace
