@@ -195,5 +195,33 @@ TEST(Urdf, PassiveSimulationOfAnImportConservesEnergyOnTheClosures) {
               kmax, gap);
 }
 
+// Closed '3d' only, the pin five-bar's massless pivot link turns freely: a
+// passive internal mode, fewer motors (2) than the mobility (3). Its motion
+// needs no force, so inverse dynamics (least squares on [J^T B]) must give
+// the native efforts whatever the pivot does.
+TEST(Urdf, UnderActuatedImportWithAFreePivotHasTheNativeEfforts) {
+  const Model native(models::fivebar());
+  const Model urdf(imported("fivebar_pin_3d_model.yaml"));
+  ASSERT_EQ(urdf.nq(), 5);
+  EXPECT_EQ(urdf.nc(), 2);
+  EXPECT_EQ(urdf.nu(), 2);
+  EXPECT_EQ(urdf.nq() - rank(constraint_jacobian(urdf, urdf.reference_pose())), 3);
+  double worst = 0;
+  for (int s = 0; s < 4; ++s) {
+    const State n = native_state(native, s);
+    State u = with_pivot(n);
+    u.q[4] += 0.4 * std::sin(s + 1.0);  // any pivot angle, rate and acceleration
+    u.qd[4] = 1.3 * std::cos(2.0 * s);
+    u.qdd[4] = -2.2 + s;
+    EXPECT_LT(motion_residual(urdf, u), 1e-12);
+    const Eigen::VectorXd a = inverse_dynamics(native, n.q, n.qd, n.qdd).efforts;
+    const Eigen::VectorXd b = inverse_dynamics(urdf, u.q, u.qd, u.qdd).efforts;
+    const double rel = relative_difference(b, a);
+    worst = std::max(worst, rel);
+    EXPECT_LT(rel, kRelTol) << "state " << s << "\n native: " << a.transpose() << "\n URDF: " << b.transpose();
+  }
+  std::printf("five-bar with a free pivot (under-actuated import): largest relative effort difference %.3g\n", worst);
+}
+
 }  // namespace
 }  // namespace hybridyn::test
