@@ -2,7 +2,7 @@
 add_library(hybridyn_runtime STATIC
   src/model.cpp src/generated_terms.cpp src/inverse_dynamics.cpp src/forward_dynamics.cpp
   src/assembly.cpp src/tool_kinematics.cpp src/singularity_analysis.cpp src/model_files.cpp src/trajectory.cpp
-  src/process.cpp src/verification.cpp)
+  src/process.cpp src/verification.cpp src/grid_continuation.cpp)
 target_compile_definitions(hybridyn_runtime PRIVATE HYBRIDYN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hybridyn_runtime PRIVATE ${CMAKE_DL_LIBS})
 target_include_directories(hybridyn_runtime PUBLIC
@@ -36,7 +36,7 @@ target_link_libraries(hybridyn_models PUBLIC hybridyn_runtime
 add_library(hybridyn_prs3 STATIC
   prs3/src/hybrid_structure.cpp prs3/src/forward_kinematics.cpp prs3/src/assembly_modes.cpp
   prs3/src/inverse_kinematics.cpp prs3/src/differential_kinematics.cpp prs3/src/singularity.cpp
-  prs3/src/case_studies.cpp prs3/src/newton_euler.cpp)
+  prs3/src/case_studies.cpp prs3/src/newton_euler.cpp prs3/src/singular_locus.cpp)
 target_include_directories(hybridyn_prs3 PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/prs3/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(hybridyn_prs3 PUBLIC hybridyn_runtime)
@@ -56,6 +56,6 @@ target_include_directories(hybridyn_cases PRIVATE
   $<BUILD_INTERFACE:$<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>>)
 set_target_properties(hybridyn_cases PROPERTIES EXPORT_NAME cases)
 
-add_executable(hybridyn src/main.cpp src/cli_general.cpp)
+add_executable(hybridyn src/main.cpp src/cli_general.cpp src/cli_workspace.cpp)
 target_link_libraries(hybridyn PRIVATE hybridyn_cases hybridyn_models hybridyn_parameter_files CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(hybridyn PROPERTIES EXPORT_NAME cli)

@@ -17,7 +17,7 @@ if(TARGET hybridyn_prs3)
   endif()
 endif()
 # The 3PRS-RRP module's: its kinematics, the paper's case studies, Newton-Euler.
-add_executable(hybridyn_prs3_tests test_3prs_rrp.cpp test_kinematics.cpp test_dynamics.cpp test_cases.cpp
+add_executable(hybridyn_prs3_tests test_3prs_rrp.cpp test_kinematics.cpp test_dynamics.cpp test_cases.cpp test_workspace.cpp
   test_independent_checks.cpp)
 target_link_libraries(hybridyn_prs3_tests PRIVATE hybridyn_cases hybridyn_models hybridyn_parameter_files nlohmann_json::nlohmann_json
   GTest::gtest_main)
@@ -109,6 +109,31 @@ hybridyn_cli_test(OUTPUT id_inconsistent_allowed
 hybridyn_cli_test(OUTPUT id_friction
   "viscous friction of the model included in both methods.*largest difference Lagrange - Newton-Euler: [0-9.]+e-(09|1[0-9])"
   hybridyn id --case alpha --time 30 --set c_P=10 --set c_15=3 --set c_S=0.1)
+
+# Workspace maps (hybridyn workspace): coarse steps, so that the tests stay short.
+hybridyn_cli_test(OUTPUT workspace
+  "wrote [^ ]*/workspace.csv: 29 x 29 samples of \\(alpha, beta\\), [0-9]+ reachable; singular_locus.csv: [0-9]+ points on 72 rays; workspace.png; force_map.png\n.*alpha case study: forward singular point at 52\\.3912[0-9]* deg\nbeta case study: forward singular point at 59\\.8040[0-9]* deg"
+  hybridyn workspace --qz 0.5256 --step-deg 5 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_cli)
+hybridyn_cli_test(OUTPUT workspace_any_model "wrote [^ ]*/workspace.csv: 11 x 11 samples of \\(theta1, theta2\\), 121 reachable; workspace.png; force_map.png"
+  hybridyn workspace --model fivebar --axes theta1,theta2 --range-deg 20 --step-deg 4 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_fivebar)
+add_test(NAME cli.workspace_images COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn>
+         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/workspace_images -P ${CMAKE_CURRENT_SOURCE_DIR}/workspace_images.cmake)
+hybridyn_cli_test(ERROR workspace_bad_axis
+  "hybridyn: error: --axes: no coordinate 'alfa' in model 3prs_rrp \\(expected one of d15, d25, d35, alpha, beta, gamma, qx, qy, qz, theta13, theta14, s15\\)"
+  hybridyn workspace --axes alfa,beta --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_none)
+hybridyn_cli_test(ERROR workspace_length_axis "hybridyn: error: --axes: expected angle coordinates \\(rad\\), got 'd15' \\(m\\)"
+  hybridyn workspace --axes d15,beta --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_none)
+hybridyn_cli_test(ERROR workspace_negative_step "hybridyn: error: --step-deg: expected a positive number of degrees, got -1"
+  hybridyn workspace --step-deg -1 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_none)
+hybridyn_cli_test(ERROR workspace_uneven_step
+  "hybridyn: error: --step-deg: expected a step dividing 2 x --range-deg = 140 deg into a whole number of steps, got 3"
+  hybridyn workspace --step-deg 3 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_none)
+hybridyn_cli_test(ERROR workspace_unreachable
+  "hybridyn: error: workspace: out of reach: sample_grid: the start pose does not assemble with the fixed coordinates' values \\(qz = 0\\.9\\)"
+  hybridyn workspace --qz 0.9 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_none)
+hybridyn_cli_test(ERROR workspace_not_square
+  "hybridyn: error: prescribed pose: the constraints \\(2\\) must determine the loop coordinates left free, expected 2 of them, got 1 \\(theta2\\)"
+  hybridyn workspace --model fivebar --axes phi1,phi2 --fix theta1=2.4 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_none)
 
 # Any model, by name or as a file outside the repository (generated, compiled and cached on first use).
 hybridyn_cli_test(OUTPUT fourbar_info_json "\"mobility\": 1,.*\"motors\": 1" hybridyn info --model fourbar --json)

@@ -10,6 +10,7 @@
 #include "hybridyn/forward_dynamics.hpp"
 #include "hybridyn/prs3/forward_kinematics.hpp"
 #include "hybridyn/generated_terms.hpp"
+#include "hybridyn/grid_continuation.hpp"
 #include "hybridyn/inverse_dynamics.hpp"
 #include "hybridyn/models.hpp"
 
@@ -91,6 +92,20 @@ int main() {
     case_sample_with_efforts(m, s, CaseStudy::Beta, t, cw, out);  // sizes out's efforts once
     ok &= no_allocation("case_sample_with_efforts",
                         [&] { case_sample_with_efforts(m, s, CaseStudy::Beta, t += 0.1, cw, out); });
+  }
+  {
+    // One workspace-map sample: the prescribed-pose solve from a neighbour,
+    // both blocks' SVD, the static efforts.
+    const PrescribedPose p = prescribed_pose(m, {s.alpha, s.beta, s.qz});
+    GridSampleWorkspace ws(m);
+    GridSamplingOptions o;
+    Eigen::VectorXd q = x.q, seed = x.q, efforts(m.nu());
+    double fr = 0, ir = 0, res = 0, beta = 0;
+    ok &= no_allocation("workspace map sample", [&] {
+      q = seed;
+      q[s.beta] = beta += 1e-3;
+      evaluate_grid_sample(m, p, q, ws, o, fr, ir, res, efforts);
+    });
   }
   {
     RowMatrix M(m.nq(), m.nq()), J(m.nc(), m.nq());

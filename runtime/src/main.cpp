@@ -27,6 +27,7 @@
 #include "hybridyn/parameter_files.hpp"
 #include "hybridyn/verification.hpp"
 #include "cli_general.hpp"
+#include "cli_workspace.hpp"
 
 namespace {
 
@@ -185,9 +186,25 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd_verify->add_option("--seed", verify_seed, "seed of the random states")->capture_default_str();
+  hybridyn::cli::WorkspaceRequest ws_req;
+  std::string ws_axes;
+  bool ws_quiet = false;
+  auto* cmd_ws = app.add_subcommand(
+      "workspace", "maps over two angle coordinates: reachability, forward/inverse conditioning, static efforts; "
+                   "3PRS-RRP: the platform orientations (alpha, beta) at a height, with the singular loci");
+  cmd_ws->add_option("--qz", ws_req.qz, "3PRS-RRP: the platform height q_z (m)")->capture_default_str();
+  cmd_ws->add_option("--range-deg", ws_req.range_deg, "each axis from -range to +range about the start pose (deg)")
+      ->capture_default_str();
+  cmd_ws->add_option("--step-deg", ws_req.step_deg, "grid step (deg); must divide 2 x range")->capture_default_str();
+  cmd_ws->add_option("--axes", ws_axes, "any model: two angle coordinates, name1,name2 (3PRS-RRP default alpha,beta)");
+  cmd_ws->add_option("--fix", ws_req.fixed,
+                     "name=value: hold a coordinate at this value (SI); the other loop coordinates are solved; repeatable");
+  cmd_ws->add_option("--threads", ws_req.threads, "worker threads (0: every core)")->capture_default_str();
+  cmd_ws->add_option("--out", ws_req.out_dir, "output folder")->capture_default_str();
+  cmd_ws->add_flag("--quiet", ws_quiet, "no progress bar");
   std::vector<std::string> sets;
   bool json = false, verbose = false;
-  for (auto* c : {cmd_fk, cmd_ik, cmd_sing, cmd_id, cmd_sim, cmd_cases, cmd_info, cmd_verify}) {
+  for (auto* c : {cmd_fk, cmd_ik, cmd_sing, cmd_id, cmd_sim, cmd_cases, cmd_info, cmd_verify, cmd_ws}) {
     if (c != cmd_info)
       c->add_option("--model", model_name, "a shipped model's name or the path of a model file")->capture_default_str();
     c->add_option("--set", sets, "change a parameter, name=value (SI), no regeneration; repeatable");
@@ -232,6 +249,19 @@ int main(int argc, char** argv) {
       const hybridyn::VerificationReport r = hybridyn::verify(m, vo);
       std::fputs((json ? hybridyn::format_report_json(r) : hybridyn::format_report(r)).c_str(), stdout);
       return r.passed() ? 0 : 1;
+    }
+    if (*cmd_ws) {
+      ws_req.qz_given = cmd_ws->count("--qz") > 0;
+      if (!ws_axes.empty()) {
+        ws_req.axes.clear();
+        std::string rest = ws_axes;
+        for (std::size_t at; (at = rest.find(',')) != std::string::npos; rest = rest.substr(at + 1))
+          ws_req.axes.push_back(rest.substr(0, at));
+        ws_req.axes.push_back(rest);
+      }
+      ws_req.progress = !ws_quiet && isatty(fileno(stderr));
+      hybridyn::cli::workspace(m, prs3, ws_req);
+      return 0;
     }
     if (*cmd_info) {
       hybridyn::cli::info(m, json);

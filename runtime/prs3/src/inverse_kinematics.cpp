@@ -9,8 +9,8 @@
 
 namespace hybridyn {
 
-void strokes_from_platform(const Model& m, const HybridStructure& s, Eigen::Ref<Eigen::VectorXd> q, RowMatrix& P0,
-                           RowMatrix& P1, Eigen::VectorXd& qa) {
+int strokes_within_reach(const Model& m, const HybridStructure& s, Eigen::Ref<Eigen::VectorXd> q, RowMatrix& P0,
+                         RowMatrix& P1, Eigen::VectorXd& qa) {
   for (std::size_t k = 0; k < s.legs.size(); ++k) {
     const Leg& leg = s.legs[k];
     // B_k moves on a line as its stroke changes: B(d) = B0 + d r.
@@ -23,16 +23,32 @@ void strokes_from_platform(const Model& m, const HybridStructure& s, Eigen::Ref<
     const Eigen::Vector3d C = P0.row(leg.end_point).transpose();
     const double a = r.squaredNorm(), b = r.dot(B0 - C), c = (B0 - C).squaredNorm() - leg.rod_length * leg.rod_length;
     const double disc = b * b - a * c;
-    if (!(disc >= 0)) {
-      Eigen::Vector3d w = C - B0;
-      const double off = (w - w.dot(r) / a * r).norm();
-      std::ostringstream os;
-      os << "leg " << k + 1 << " cannot reach its S joint: C" << k + 1 << " is " << off
-         << " m from the line of R joint centres of rail " << k + 1 << ", more than the rod length "
-         << leg.rod_length << " m";
-      throw KinematicsError(os.str());
-    }
+    if (!(disc >= 0)) return static_cast<int>(k);
     q[leg.stroke] = (-b - std::sqrt(disc)) / a;  // the smaller root (MODEL.md)
+  }
+  return -1;
+}
+
+void strokes_from_platform(const Model& m, const HybridStructure& s, Eigen::Ref<Eigen::VectorXd> q, RowMatrix& P0,
+                           RowMatrix& P1, Eigen::VectorXd& qa) {
+  const int k = strokes_within_reach(m, s, q, P0, P1, qa);
+  if (k >= 0) {
+    const Leg& leg = s.legs[k];
+    qa = q;
+    qa[leg.stroke] = 0;
+    points(m, qa, P0);
+    qa[leg.stroke] = 1;
+    points(m, qa, P1);
+    const Eigen::Vector3d B0 = P0.row(leg.base_point).transpose(), r = P1.row(leg.base_point).transpose() - B0;
+    const Eigen::Vector3d C = P0.row(leg.end_point).transpose();
+    const double a = r.squaredNorm();
+    Eigen::Vector3d w = C - B0;
+    const double off = (w - w.dot(r) / a * r).norm();
+    std::ostringstream os;
+    os << "leg " << k + 1 << " cannot reach its S joint: C" << k + 1 << " is " << off
+       << " m from the line of R joint centres of rail " << k + 1 << ", more than the rod length "
+       << leg.rod_length << " m";
+    throw KinematicsError(os.str());
   }
 }
 

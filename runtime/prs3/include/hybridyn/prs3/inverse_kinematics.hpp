@@ -22,6 +22,10 @@ Eigen::VectorXd strokes_from_platform(const Model& m, const HybridStructure& s,
 // The same in place, with caller-owned buffers (npoints x 3 each, nq): no allocation.
 void strokes_from_platform(const Model& m, const HybridStructure& s, Eigen::Ref<Eigen::VectorXd> q, RowMatrix& P0,
                            RowMatrix& P1, Eigen::VectorXd& qa);
+// The same without throwing: returns -1, or the first leg that cannot reach
+// (its stroke and the later legs' are then left as they were).
+int strokes_within_reach(const Model& m, const HybridStructure& s, Eigen::Ref<Eigen::VectorXd> q, RowMatrix& P0,
+                         RowMatrix& P1, Eigen::VectorXd& qa);
 
 // Tool pose (R_WT, p_WT) -> a complete pose. seed: a full pose to start from
 // (the reference pose or the previous sample). Throws KinematicsError when the

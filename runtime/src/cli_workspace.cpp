@@ -1,0 +1,319 @@
+#include "cli_workspace.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "hybridyn/grid_continuation.hpp"
+#include "hybridyn/process.hpp"
+#include "hybridyn/prs3/case_studies.hpp"
+#include "hybridyn/prs3/singular_locus.hpp"
+#include "hybridyn/prs3/singularity.hpp"
+
+namespace hybridyn::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+std::string num(double v, const char* fmt = "%.10g") {
+  if (!std::isfinite(v)) return "";
+  char b[40];
+  std::snprintf(b, sizeof b, fmt, v);
+  return b;
+}
+
+void write_file(const fs::path& p, const std::string& text) {
+  fs::path tmp = p;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << text;
+    if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, p);
+}
+
+int coordinate(const Model& m, const std::string& name, const char* what) {
+  for (int i = 0; i < m.nq(); ++i)
+    if (name == m.generated().coordinate_names[i]) return i;
+  std::string all;
+  for (int i = 0; i < m.nq(); ++i) all += (i ? ", " : "") + std::string(m.generated().coordinate_names[i]);
+  throw std::invalid_argument(std::string(what) + ": no coordinate '" + name + "' in model " + m.name() +
+                              " (expected one of " + all + ")");
+}
+
+// Values center +- range (deg) every step: a whole number of steps, so the
+// grid is symmetric about the start pose.
+GridAxis axis(int coord, double center, double range_deg, double step_deg) {
+  const double n = 2 * range_deg / step_deg;
+  if (std::fabs(n - std::round(n)) > 1e-9 * std::max(1.0, n))
+    throw std::invalid_argument("--step-deg: expected a step dividing 2 x --range-deg = " + num(2 * range_deg) +
+                                " deg into a whole number of steps, got " + num(step_deg));
+  if (std::round(n) > 4000)
+    throw std::invalid_argument("--step-deg: at most 4000 steps per axis, got " + num(std::round(n)));
+  GridAxis a;
+  a.coordinate = coord;
+  a.count = static_cast<int>(std::round(n)) + 1;
+  a.first = center - range_deg / kDeg;
+  a.last = center + range_deg / kDeg;
+  return a;
+}
+
+struct Mark {
+  std::string title;
+  double x_end = 0, y_end = 0;  // the path from (0, 0) to here (deg)
+  bool singular = false;        // the end is a located singular point
+};
+
+// One colour map with the loci and marks; z: gnuplot expression of the value.
+std::string map_script(const std::string& png, const std::string& title, const std::string& cblabel,
+                       const std::string& xlabel, const std::string& ylabel, const std::string& z, double xlo,
+                       double xhi, double ylo, double yhi, const std::vector<LocusPoint>* loci, double ray_step,
+                       const std::vector<Mark>& marks, bool log_colour = false) {
+  std::ostringstream os;
+  os << "reset session\nset terminal pngcairo size 1000,900 font 'DejaVu Sans,11'\nset output '" << png << ".tmp'\n"
+     << "set datafile separator ','\nset title \"" << title << "\"\nset xlabel \"" << xlabel << "\"\nset ylabel \""
+     << ylabel << "\"\nset cblabel \"" << cblabel << "\"\nset size ratio -1\n"
+     << "set xrange [" << xlo << ":" << xhi << "]\nset yrange [" << ylo << ":" << yhi << "]\n"
+     << "set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', 0.75 '#5ec962', 1 '#fde725')\n"
+     // Unreachable samples are NaN: not drawn, so the grey background shows.
+     << "set object 1 rectangle from graph 0,0 to graph 1,1 behind fillcolor rgb '#bdbdbd' fillstyle solid noborder\n"
+     << (log_colour ? "set logscale cb\nset format cb '10^{%L}'\n" : "")
+     << "set key outside below horizontal maxcols 2\nset grid front lc rgb '#808080' lw 0.5\n";
+  for (std::size_t i = 0; i < marks.size(); ++i)
+    os << "$path" << i << " << EOD\n0,0\n" << num(marks[i].x_end) << "," << num(marks[i].y_end) << "\nEOD\n";
+  // The loci, a blank line (a break in the curve) between rays that are not neighbours.
+  for (const char* type : {"forward", "inverse"}) {
+    if (!loci) break;
+    os << "$" << type << " << EOD\n";
+    double last = NAN;
+    for (const LocusPoint& p : *loci) {
+      if ((p.type == "forward") != (std::string(type) == "forward")) continue;
+      if (std::isfinite(last) && std::fabs(p.direction_deg - last - ray_step) > 1e-9) os << "\n";
+      os << num(p.alpha_deg) << "," << num(p.beta_deg) << "\n";
+      last = p.direction_deg;
+    }
+    os << "EOD\n";
+  }
+  os << "plot 'workspace.csv' every ::1 using 1:2:(column(3) > 0 ? " << z
+     << " : NaN) with image notitle, keyentry with boxes fc rgb '#bdbdbd' fs solid title 'out of reach'";
+  if (loci)
+    os << ", $forward using 1:2 with linespoints lw 2 pt 7 ps 0.5 lc rgb 'red' title 'forward (type II) locus'"
+       << ", $inverse using 1:2 with linespoints lw 2 pt 5 ps 0.5 lc rgb 'black' title 'inverse (type I) locus: edge of reach'";
+  const char* colours[] = {"#ff7f0e", "#e377c2"};
+  for (std::size_t i = 0; i < marks.size(); ++i) {
+    os << ", $path" << i << " using 1:2 with lines lw 2.5 dt 2 lc rgb '" << colours[i % 2] << "' title \""
+       << marks[i].title << "\"";
+    if (marks[i].singular)
+      os << ", $path" << i << " every ::1::1 using 1:2 with points pt 3 ps 2.5 lw 2.5 lc rgb '" << colours[i % 2]
+         << "' title \"" << marks[i].title << ": singular point " << num(std::hypot(marks[i].x_end, marks[i].y_end), "%.2f")
+         << " deg\"";
+  }
+  os << "\nunset output\n";
+  return os.str();
+}
+
+}  // namespace
+
+void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
+  const auto t_start = std::chrono::steady_clock::now();
+  if (!(r.step_deg > 0) || !std::isfinite(r.step_deg))
+    throw std::invalid_argument("--step-deg: expected a positive number of degrees, got " + num(r.step_deg));
+  if (!(r.range_deg > 0) || !std::isfinite(r.range_deg) || r.range_deg > 180)
+    throw std::invalid_argument("--range-deg: expected a number of degrees in (0, 180], got " + num(r.range_deg));
+  if (!r.axes.empty() && r.axes.size() != 2)
+    throw std::invalid_argument("--axes: expected two coordinate names, got " + std::to_string(r.axes.size()));
+  const bool orientation_map = prs3 && (r.axes.empty() || (r.axes[0] == "alpha" && r.axes[1] == "beta"));
+  if (!prs3 && r.axes.empty())
+    throw std::invalid_argument("workspace: give --axes name1,name2 (two angle coordinates of model " + m.name() + ")");
+  if (r.qz_given && !prs3) throw std::invalid_argument("--qz: only for the 3PRS-RRP; use --fix name=value");
+  const std::string n1 = r.axes.empty() ? "alpha" : r.axes[0], n2 = r.axes.empty() ? "beta" : r.axes[1];
+  const int c1 = coordinate(m, n1, "--axes"), c2 = coordinate(m, n2, "--axes");
+  if (c1 == c2) throw std::invalid_argument("--axes: expected two different coordinates, got '" + n1 + "' twice");
+  for (int c : {c1, c2})
+    if (!m.generated().coordinate_is_angle[c])
+      throw std::invalid_argument(std::string("--axes: expected angle coordinates (rad), got '") +
+                                  m.generated().coordinate_names[c] + "' (" + m.generated().coordinate_units[c] + ")");
+  Eigen::VectorXd start = m.reference_pose();
+  std::vector<int> fixed;
+  if (prs3) {
+    const HybridStructure s = prs3_rrp_structure(m);
+    if (!std::isfinite(r.qz)) throw std::invalid_argument("--qz: expected a finite height (m)");
+    start[s.qz] = r.qz;
+    fixed.push_back(s.qz);
+  }
+  for (const std::string& kv : r.fixed) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw std::invalid_argument("--fix: expected name=value, got '" + kv + "'");
+    const int c = coordinate(m, kv.substr(0, eq), "--fix");
+    char* end = nullptr;
+    const std::string v = kv.substr(eq + 1);
+    const double x = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end != '\0' || !std::isfinite(x))
+      throw std::invalid_argument("--fix " + kv + ": expected a finite number after '='");
+    if (c == c1 || c == c2) throw std::invalid_argument("--fix " + kv + ": '" + kv.substr(0, eq) + "' is an axis");
+    if (std::find(fixed.begin(), fixed.end(), c) != fixed.end())
+      throw std::invalid_argument("--fix " + kv + ": '" + kv.substr(0, eq) + "' is fixed twice");
+    start[c] = x;
+    fixed.push_back(c);
+  }
+  const GridAxis a1 = axis(c1, start[c1], r.range_deg, r.step_deg), a2 = axis(c2, start[c2], r.range_deg, r.step_deg);
+  fs::create_directories(r.out_dir);
+  const fs::path dir(r.out_dir);
+
+  WorkerPool pool(r.threads);
+  GridSamplingOptions go;
+  if (r.progress)
+    go.progress = [](int done, int total) {
+      const int w = 40, k = done * w / total;
+      std::fprintf(stderr, "\r  workspace [%.*s%*s] %3d%%", k, "########################################", w - k, "",
+                   done * 100 / total);
+      std::fflush(stderr);
+    };
+  std::vector<OrientationPoseWorkspace> branch;
+  std::unique_ptr<HybridStructure> structure;
+  if (orientation_map) {
+    structure = std::make_unique<HybridStructure>(prs3_rrp_structure(m));
+    for (int w = 0; w < pool.size(); ++w) branch.emplace_back(m);
+    go.complete = [&](Eigen::Ref<Eigen::VectorXd> q, int worker) {
+      return strokes_on_branch(m, *structure, q, branch[worker]);
+    };
+  }
+  GridSamples g;
+  try {
+    g = sample_grid(m, start, a1, a2, fixed, pool, go);
+  } catch (const KinematicsError& e) {
+    throw KinematicsError(std::string("workspace: out of reach: ") + e.what());
+  }
+  if (r.progress) std::fprintf(stderr, "\r%60s\r", "");
+
+  // Trailing columns: the loop actuators' values and the largest static effort among them.
+  const CoordinateRoles roles = coordinate_roles(m);
+  std::vector<int> act_cols, act_efforts;
+  std::vector<std::string> act_names;
+  for (int c : roles.loop_actuated) {
+    act_cols.push_back(c);
+    act_efforts.push_back(static_cast<int>(std::find(roles.actuated.begin(), roles.actuated.end(), c) - roles.actuated.begin()));
+    act_names.push_back(m.generated().coordinate_names[c]);
+  }
+  std::string effort_column = "max_loop_effort";
+  if (orientation_map) {
+    const HybridStructure s = prs3_rrp_structure(m);
+    act_cols.clear();
+    act_efforts.clear();
+    act_names.clear();
+    for (std::size_t k = 0; k < s.legs.size(); ++k) {
+      act_cols.push_back(s.legs[k].stroke);
+      act_efforts.push_back(static_cast<int>(std::find(s.actuated.begin(), s.actuated.end(), s.legs[k].stroke) - s.actuated.begin()));
+      act_names.push_back("stroke_" + std::to_string(k + 1));
+    }
+    effort_column = "max_slider_force_N";
+  }
+  std::ostringstream csv;
+  csv << n1 << "_deg," << n2 << "_deg,reachable,forward_sigma_ratio,inverse_sigma_ratio";
+  for (const auto& n : act_names) csv << "," << n;
+  csv << "," << effort_column << "\n";
+  int reachable = 0;
+  for (int i = 0; i < a1.count; ++i)
+    for (int j = 0; j < a2.count; ++j) {
+      const int k = g.index(i, j);
+      const bool ok = g.reachable[k];
+      reachable += ok;
+      csv << num(a1.value(i) * kDeg, "%.6f") << "," << num(a2.value(j) * kDeg, "%.6f") << "," << (ok ? 1 : 0) << ","
+          << (ok ? num(g.forward_ratio[k]) : "") << "," << (ok ? num(g.inverse_ratio[k]) : "");
+      for (int c : act_cols) csv << "," << (ok ? num(g.q(c, k)) : "");
+      double big = ok ? 0.0 : NAN;
+      for (int e : act_efforts) big = std::max(big, std::fabs(g.efforts(e, k)));  // NaN stays NaN
+      for (int e : act_efforts) if (std::isnan(g.efforts(e, k))) big = NAN;
+      csv << "," << (ok ? num(big) : "") << "\n";
+    }
+  write_file(dir / "workspace.csv", csv.str());
+
+  std::vector<LocusPoint> locus;
+  std::vector<Mark> marks;
+  if (orientation_map) {
+    const HybridStructure s = prs3_rrp_structure(m);
+    SingularLocusOptions lo;
+    lo.range_deg = r.range_deg;
+    lo.step_deg = std::min(r.step_deg, 1.0);
+    Eigen::VectorXd home = start;
+    home[s.alpha] = home[s.beta] = 0;
+    OrientationPoseWorkspace ws(m);
+    if (!platform_orientation_pose(m, platform_orientation_problem(m, s), s, 0, 0, home, ws))
+      throw KinematicsError("workspace: out of reach: the home orientation does not assemble at qz = " + num(r.qz));
+    locus = singular_locus(m, s, home, pool, lo);
+    std::ostringstream lc;
+    lc << "direction_deg,alpha_deg,beta_deg,type\n";
+    for (const LocusPoint& p : locus)
+      lc << num(p.direction_deg, "%.1f") << "," << num(p.alpha_deg, "%.9f") << "," << num(p.beta_deg, "%.9f") << ","
+         << p.type << "\n";
+    write_file(dir / "singular_locus.csv", lc.str());
+    // The case studies run at their own height (MODEL.md): marked only there.
+    if (std::fabs(r.qz - kCaseHeight) < 1e-12)
+      for (CaseStudy c : {CaseStudy::Alpha, CaseStudy::Beta}) {
+        auto path = [&](double t) { return case_sample(m, s, c, t).q; };
+        const auto pts = locate_singularities(m, s, path, 0.0, kCaseDuration, 0.1);
+        Mark mk;
+        mk.title = case_study_name(c) + " case study";
+        double end = kCaseDuration;
+        for (const auto& p : pts)
+          if (p.kind.rfind("forward", 0) == 0) {
+            end = p.t * kCaseRate * kDeg;
+            mk.singular = true;
+            break;
+          }
+        if (end > r.range_deg) {  // beyond the map: the path to its edge, no mark
+          end = r.range_deg;
+          mk.singular = false;
+        }
+        (c == CaseStudy::Alpha ? mk.x_end : mk.y_end) = end;
+        marks.push_back(mk);
+      }
+  }
+  std::vector<std::string> pngs;
+  if (r.figures) {
+    const double x0 = a1.first * kDeg, x1 = a1.last * kDeg, y0 = a2.first * kDeg, y1 = a2.last * kDeg;
+    const std::string xl = n1 + " (deg)", yl = n2 + " (deg)";
+    const std::string where = orientation_map ? " at q_z = " + num(r.qz, "%.4f") + " m" : "";
+    std::string script = map_script("workspace.png", "forward conditioning" + where, "σ_{min} / σ_{max} of J_p",
+                                    xl, yl, "column(4)", x0, x1, y0, y1, orientation_map ? &locus : nullptr, 5.0, marks);
+    const std::string what = orientation_map ? "largest slider force holding the platform (static, gravity)"
+                                             : "largest loop actuator effort holding the mechanism (static, gravity)";
+    script += map_script("force_map.png", what + where, orientation_map ? "max_k |F_k| (N), log scale: unbounded at the forward locus" : "max |effort| (log scale)", xl, yl,
+                         "column(" + std::to_string(6 + act_cols.size()) + ")", x0, x1, y0, y1,
+                         orientation_map ? &locus : nullptr, 5.0, marks, true);
+    write_file(dir / "maps.gp", script);
+    const ProcessResult pr = run_process({"gnuplot", "maps.gp"}, (dir / "gnuplot.log").string(), dir.string(), false);
+    if (!pr.succeeded())
+      throw std::runtime_error(pr.spawn_error ? "gnuplot could not be started (install gnuplot-nox)"
+                                              : "gnuplot failed (see " + (dir / "gnuplot.log").string() + ")");
+    for (const char* f : {"workspace.png", "force_map.png"}) {
+      fs::rename(dir / (std::string(f) + ".tmp"), dir / f);
+      pngs.push_back(f);
+    }
+    fs::remove(dir / "gnuplot.log");
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  std::printf("wrote %s/workspace.csv: %d x %d samples of (%s, %s), %d reachable", r.out_dir.c_str(), a1.count,
+              a2.count, n1.c_str(), n2.c_str(), reachable);
+  if (orientation_map) std::printf("; singular_locus.csv: %zu points on %d rays", locus.size(), 72);
+  for (const auto& p : pngs) std::printf("; %s", p.c_str());
+  std::printf("\n%.2f s on %d threads\n", secs, pool.size());
+  for (const Mark& mk : marks)
+    if (mk.singular)
+      std::printf("%s: forward singular point at %.6f deg\n", mk.title.c_str(), std::hypot(mk.x_end, mk.y_end));
+}
+
+}  // namespace hybridyn::cli
