@@ -56,6 +56,6 @@ target_include_directories(hybridyn_cases PRIVATE
   $<BUILD_INTERFACE:$<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>>)
 set_target_properties(hybridyn_cases PROPERTIES EXPORT_NAME cases)
 
-add_executable(hybridyn src/main.cpp src/cli_general.cpp src/cli_workspace.cpp)
+add_executable(hybridyn src/main.cpp src/cli_general.cpp src/cli_workspace.cpp src/cli_draw.cpp)
 target_link_libraries(hybridyn PRIVATE hybridyn_cases hybridyn_models hybridyn_parameter_files CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(hybridyn PROPERTIES EXPORT_NAME cli)

@@ -135,6 +135,19 @@ hybridyn_cli_test(ERROR workspace_not_square
   "hybridyn: error: prescribed pose: the constraints \\(2\\) must determine the loop coordinates left free, expected 2 of them, got 1 \\(theta2\\)"
   hybridyn workspace --model fivebar --axes phi1,phi2 --fix theta1=2.4 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_none)
 
+# hybridyn draw: a 3D line drawing at a pose.
+hybridyn_cli_test(OUTPUT draw "wrote [^ ]*/robot.png: 53 frames, 8 points, the platform, the base, the tool frame"
+  hybridyn draw --case beta --time 20 --out ${CMAKE_CURRENT_BINARY_DIR}/draw_cli/robot.png)
+add_test(NAME cli.draw_images COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn>
+         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/draw_images -P ${CMAKE_CURRENT_SOURCE_DIR}/draw_images.cmake)
+hybridyn_cli_test(ERROR draw_unassembled
+  "hybridyn: error: draw: the pose does not satisfy the constraints \\(max \\|Gamma\\| = [0-9.e-]+, tolerance 1e-9\\); assemble it first"
+  hybridyn draw --model fourbar --q 1,1,1 --out ${CMAKE_CURRENT_BINARY_DIR}/draw_none.png)
+hybridyn_cli_test(ERROR draw_case_other_model "hybridyn: error: draw: --case needs a 3PRS-RRP model; give --q for fourbar"
+  hybridyn draw --model fourbar --case alpha --out ${CMAKE_CURRENT_BINARY_DIR}/draw_none.png)
+hybridyn_cli_test(ERROR draw_q_size "hybridyn: error: --q: expected 12 values, got 2"
+  hybridyn draw --q 1,2 --out ${CMAKE_CURRENT_BINARY_DIR}/draw_none.png)
+
 # Any model, by name or as a file outside the repository (generated, compiled and cached on first use).
 hybridyn_cli_test(OUTPUT fourbar_info_json "\"mobility\": 1,.*\"motors\": 1" hybridyn info --model fourbar --json)
 hybridyn_cli_test(OUTPUT fourbar_fk "coordinates: theta1=1\\.2 theta2=.*max \\|Gamma\\| = [0-9.e-]+, [0-9]+ Newton iterations"

@@ -28,6 +28,7 @@
 #include "hybridyn/verification.hpp"
 #include "cli_general.hpp"
 #include "cli_workspace.hpp"
+#include "cli_draw.hpp"
 
 namespace {
 
@@ -202,9 +203,19 @@ int main(int argc, char** argv) {
   cmd_ws->add_option("--threads", ws_req.threads, "worker threads (0: every core)")->capture_default_str();
   cmd_ws->add_option("--out", ws_req.out_dir, "output folder")->capture_default_str();
   cmd_ws->add_flag("--quiet", ws_quiet, "no progress bar");
+  hybridyn::cli::DrawRequest draw_req;
+  std::vector<double> draw_q, draw_view;
+  double draw_time = 0;
+  auto* cmd_draw = app.add_subcommand("draw", "a 3D line drawing of the model at a pose (PNG, gnuplot)");
+  cmd_draw->add_option("--q", draw_q, "an assembled pose, nq values (default the reference pose)")->delimiter(',');
+  cmd_draw->add_option("--case", case_name, "3PRS-RRP: the pose of a case study, alpha or beta (with --time)");
+  cmd_draw->add_option("--time", draw_time, "time on the case study (s)")->capture_default_str();
+  cmd_draw->add_option("--view", draw_view, "azimuth,elevation (deg)")->delimiter(',')->expected(2);
+  cmd_draw->add_flag("--labels", draw_req.labels, "the named points' names");
+  cmd_draw->add_option("--out", draw_req.out, "the PNG to write")->capture_default_str();
   std::vector<std::string> sets;
   bool json = false, verbose = false;
-  for (auto* c : {cmd_fk, cmd_ik, cmd_sing, cmd_id, cmd_sim, cmd_cases, cmd_info, cmd_verify, cmd_ws}) {
+  for (auto* c : {cmd_fk, cmd_ik, cmd_sing, cmd_id, cmd_sim, cmd_cases, cmd_info, cmd_verify, cmd_ws, cmd_draw}) {
     if (c != cmd_info)
       c->add_option("--model", model_name, "a shipped model's name or the path of a model file")->capture_default_str();
     c->add_option("--set", sets, "change a parameter, name=value (SI), no regeneration; repeatable");
@@ -249,6 +260,30 @@ int main(int argc, char** argv) {
       const hybridyn::VerificationReport r = hybridyn::verify(m, vo);
       std::fputs((json ? hybridyn::format_report_json(r) : hybridyn::format_report(r)).c_str(), stdout);
       return r.passed() ? 0 : 1;
+    }
+    if (*cmd_draw) {
+      const bool by_case = cmd_draw->count("--case") > 0 || cmd_draw->count("--time") > 0;
+      if (by_case && !draw_q.empty()) throw std::invalid_argument("draw: give --q or --case/--time, not both");
+      if (!draw_view.empty()) {
+        draw_req.azimuth = draw_view[0];
+        draw_req.elevation = draw_view[1];
+      }
+      if (by_case) {
+        if (!prs3) throw std::invalid_argument("draw: --case needs a 3PRS-RRP model; give --q for " + m.name());
+        if (!std::isfinite(draw_time)) throw std::invalid_argument("--time: expected a finite number");
+        const hybridyn::HybridStructure s = hybridyn::prs3_rrp_structure(m);
+        const hybridyn::CaseStudy c = hybridyn::case_study_from_name(case_name);
+        draw_req.q = hybridyn::case_sample(m, s, c, draw_time).q;
+        char t[128];
+        std::snprintf(t, sizeof t, "model %s, %s case study at t = %g s (%s = %g deg)", m.name().c_str(), case_name.c_str(),
+                      draw_time, case_name.c_str(), draw_time * hybridyn::kCaseRate * 180 / M_PI);
+        draw_req.title = t;
+      } else {
+        draw_req.q = draw_q.empty() ? m.reference_pose() : vec(need(draw_q, m.nq(), "--q"));
+        draw_req.title = "model " + m.name() + (draw_q.empty() ? ", reference pose" : "");
+      }
+      hybridyn::cli::draw(m, draw_req);
+      return 0;
     }
     if (*cmd_ws) {
       ws_req.qz_given = cmd_ws->count("--qz") > 0;

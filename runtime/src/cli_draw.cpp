@@ -1,0 +1,175 @@
+#include "cli_draw.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "hybridyn/generated_terms.hpp"
+#include "hybridyn/process.hpp"
+
+namespace hybridyn::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string xyz(const Eigen::Vector3d& p) {
+  char b[96];
+  std::snprintf(b, sizeof b, "%.9g %.9g %.9g", p.x(), p.y(), p.z());
+  return b;
+}
+
+// A frame whose transforms from its parent translate along x, y and z is a
+// floating body (the platform's 6 pose coordinates): no link joins it to its parent.
+bool floating(const GeneratedModel& g, int f) {
+  bool t[3] = {false, false, false};
+  for (int k = g.frame_transform_offsets[f]; k < g.frame_transform_offsets[f + 1]; ++k)
+    if (g.transform_kinds[k] >= 3) t[g.transform_kinds[k] - 3] = true;
+  return t[0] && t[1] && t[2];
+}
+
+// Points around their centroid in the frame's own x-y plane: a convex outline.
+std::vector<Eigen::Vector3d> outline(std::vector<Eigen::Vector3d> pts, const Eigen::Matrix3d& R) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& p : pts) c += p;
+  c /= static_cast<double>(pts.size());
+  std::sort(pts.begin(), pts.end(), [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    const Eigen::Vector3d la = R.transpose() * (a - c), lb = R.transpose() * (b - c);
+    return std::atan2(la.y(), la.x()) < std::atan2(lb.y(), lb.x());
+  });
+  return pts;
+}
+
+}  // namespace
+
+void draw(const Model& m, const DrawRequest& r) {
+  const GeneratedModel& g = m.generated();
+  if (r.q.size() != m.nq())
+    throw std::invalid_argument("draw: expected a pose of " + std::to_string(m.nq()) + " values, got " +
+                                std::to_string(r.q.size()));
+  if (m.nc() > 0) {
+    const double res = constraints(m, r.q).cwiseAbs().maxCoeff();
+    if (!(res <= 1e-9))
+      throw std::invalid_argument("draw: the pose does not satisfy the constraints (max |Gamma| = " +
+                                  std::to_string(res) + ", tolerance 1e-9); assemble it first (hybridyn fk)");
+  }
+  if (!std::isfinite(r.azimuth) || !std::isfinite(r.elevation) || r.elevation < -90 || r.elevation > 90)
+    throw std::invalid_argument("--view: expected azimuth,elevation in deg with elevation in [-90, 90]");
+  const RowMatrix F = frames(m, r.q), P = points(m, r.q);
+  auto origin = [&](int f) { return Eigen::Vector3d(F(f, 9), F(f, 10), F(f, 11)); };
+  auto rotation = [&](int f) {
+    Eigen::Matrix3d R;
+    for (int i = 0; i < 9; ++i) R(i / 3, i % 3) = F(f, i);
+    return R;
+  };
+  auto point = [&](int k) { return Eigen::Vector3d(P(k, 0), P(k, 1), P(k, 2)); };
+  std::ostringstream links, joints, named, platform, base, tool;
+  // Links: each frame's origin to its parent's (world: the origin), each point to its frame's origin.
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
+  auto grow = [&](const Eigen::Vector3d& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  };
+  for (int f = 0; f < g.nframes; ++f) {
+    const Eigen::Vector3d o = origin(f), from = g.frame_parents[f] >= 0 ? origin(g.frame_parents[f]) : Eigen::Vector3d::Zero();
+    grow(o);
+    joints << xyz(o) << "\n";
+    if (!floating(g, f) && (o - from).norm() > 1e-12) links << xyz(from) << "\n" << xyz(o) << "\n\n";
+  }
+  for (int k = 0; k < g.npoints; ++k) {
+    const Eigen::Vector3d p = point(k), o = g.point_frames[k] >= 0 ? origin(g.point_frames[k]) : Eigen::Vector3d::Zero();
+    grow(p);
+    named << xyz(p) << " " << g.point_names[k] << "\n";
+    if ((p - o).norm() > 1e-12) links << xyz(o) << "\n" << xyz(p) << "\n\n";
+  }
+  const double size = std::max(1e-3, (hi - lo).maxCoeff());
+  // The platform: a frame named "platform" with three or more points away from its origin.
+  bool have_platform = false;
+  for (int f = 0; f < g.nframes; ++f) {
+    if (std::string(g.frame_names[f]) != "platform") continue;
+    std::vector<Eigen::Vector3d> pts;
+    for (int k = 0; k < g.npoints; ++k)
+      if (g.point_frames[k] == f && (point(k) - origin(f)).norm() > 1e-6 * size) pts.push_back(point(k));
+    if (pts.size() >= 3) {
+      for (const auto& p : outline(pts, rotation(f))) platform << xyz(p) << "\n";
+      have_platform = true;
+    }
+  }
+  // The base: the distinct origins of the fixed frames (those that stay put
+  // when every coordinate moves), when they span a polygon.
+  const Eigen::VectorXd moved = r.q + Eigen::VectorXd::Constant(m.nq(), 1e-2);
+  const RowMatrix F2 = frames(m, moved);
+  std::vector<Eigen::Vector3d> fixed;
+  for (int f = 0; f < g.nframes; ++f) {
+    const Eigen::Vector3d o = origin(f), o2(F2(f, 9), F2(f, 10), F2(f, 11));
+    // In the world's x-y plane: the base plate (a fixed rail's upper frames are not).
+    if ((o - o2).norm() > 1e-12 * size || o.norm() < 1e-6 * size || std::fabs(o.z()) > 1e-6 * size) continue;
+    bool seen = false;
+    for (const auto& p : fixed) seen = seen || (p - o).norm() < 1e-6 * size;
+    if (!seen) fixed.push_back(o);
+  }
+  const bool have_base = fixed.size() >= 3;
+  if (have_base)
+    for (const auto& p : outline(fixed, Eigen::Matrix3d::Identity())) base << xyz(p) << "\n";
+  const bool have_tool = g.tool_frame >= 0;
+  if (have_tool) {
+    const Eigen::Vector3d o = origin(g.tool_frame);
+    const Eigen::Matrix3d R = rotation(g.tool_frame);
+    for (int a = 0; a < 3; ++a) tool << xyz(o) << " " << a << "\n" << xyz(o + 0.15 * size * R.col(a)) << " " << a << "\n\n";
+  }
+  const fs::path out = fs::absolute(r.out);
+  const fs::path dir = out.parent_path();
+  if (!dir.empty()) fs::create_directories(dir);
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 900,900 font 'DejaVu Sans,11'\nset output '" << out.filename().string() << ".tmp'\n"
+     << "set title \"" << (r.title.empty() ? "model " + m.name() : r.title) << "\" noenhanced\n"
+     << "set view " << 90 - r.elevation << "," << std::fmod(std::fmod(r.azimuth, 360) + 360, 360) << "\nset view equal xyz\n"
+     << "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset zlabel 'z (m)' rotate parallel\nset ticslevel 0\n"
+     << "set key outside bottom center horizontal maxcols 3 samplen 2 Left reverse width 1\nset grid\n"
+     << "set linetype 11 lc rgb '#d62728'\nset linetype 12 lc rgb '#2ca02c'\nset linetype 13 lc rgb '#1f77b4'\n";
+  gp << "$links << EOD\n" << links.str() << "EOD\n$joints << EOD\n" << joints.str() << "EOD\n$points << EOD\n"
+     << named.str() << "EOD\n";
+  if (have_platform) gp << "$platform << EOD\n" << platform.str() << "EOD\n";
+  if (have_base) gp << "$base << EOD\n" << base.str() << "EOD\n";
+  if (have_tool) gp << "$tool << EOD\n" << tool.str() << "EOD\n";
+  gp << "splot ";
+  if (have_base) gp << "$base with polygons fs transparent solid 0.35 fc rgb '#999999' notitle, "
+                   "keyentry with boxes fs solid 0.35 fc rgb '#999999' title 'base', ";
+  if (have_platform) gp << "$platform with polygons fs transparent solid 0.5 fc rgb '#4477aa' notitle, "
+                       "keyentry with boxes fs solid 0.5 fc rgb '#4477aa' title 'platform', ";
+  gp << "$links with lines lw 2.5 lc rgb '#222222' title 'links', "
+     << "$joints with points pt 7 ps 0.7 lc rgb '#cc6600' title 'joints (frame origins)', "
+     << "$points using 1:2:3 with points pt 6 ps 1.3 lw 1.5 lc rgb '#aa0000' title 'named points'";
+  if (r.labels) gp << ", $points using 1:2:3:4 with labels offset 1,1 font ',9' noenhanced notitle";
+  if (have_tool)
+    gp << ", $tool using 1:2:3:($4 + 11) with lines lw 3 lc variable notitle"
+       << ", keyentry with lines lw 3 lt 11 title 'tool x', keyentry with lines lw 3 lt 12 title 'tool y'"
+       << ", keyentry with lines lw 3 lt 13 title 'tool z'";
+  gp << "\nunset output\n";
+  fs::path script = out;
+  script += ".gp";
+  {
+    std::ofstream f(script, std::ios::binary | std::ios::trunc);
+    if (!f || !(f << gp.str()).flush()) throw std::runtime_error("cannot write " + script.string());
+  }
+  fs::path log = out;
+  log += ".log";
+  const ProcessResult pr = run_process({"gnuplot", script.filename().string()}, log.string(), dir.string(), false);
+  if (!pr.succeeded())
+    throw std::runtime_error(pr.spawn_error ? "gnuplot could not be started (install gnuplot-nox)"
+                                            : "gnuplot failed (see " + log.string() + ")");
+  fs::path tmp = out;
+  tmp += ".tmp";
+  fs::rename(tmp, out);
+  fs::remove(script);
+  fs::remove(log);
+  std::printf("wrote %s: %d frames, %d points%s%s%s\n", r.out.c_str(), g.nframes, g.npoints,
+              have_platform ? ", the platform" : "", have_base ? ", the base" : "", have_tool ? ", the tool frame" : "");
+}
+
+}  // namespace hybridyn::cli
