@@ -148,6 +148,9 @@ hybridyn_cli_test(ERROR draw_case_other_model "hybridyn: error: draw: --case nee
 hybridyn_cli_test(ERROR draw_q_size "hybridyn: error: --q: expected 12 values, got 2"
   hybridyn draw --q 1,2 --out ${CMAKE_CURRENT_BINARY_DIR}/draw_none.png)
 
+add_test(NAME cli.case_animations COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn>
+         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/case_animations -P ${CMAKE_CURRENT_SOURCE_DIR}/case_animations.cmake)
+
 # Any model, by name or as a file outside the repository (generated, compiled and cached on first use).
 hybridyn_cli_test(OUTPUT fourbar_info_json "\"mobility\": 1,.*\"motors\": 1" hybridyn info --model fourbar --json)
 hybridyn_cli_test(OUTPUT fourbar_fk "coordinates: theta1=1\\.2 theta2=.*max \\|Gamma\\| = [0-9.e-]+, [0-9]+ Newton iterations"

@@ -45,22 +45,18 @@ std::vector<Eigen::Vector3d> outline(std::vector<Eigen::Vector3d> pts, const Eig
   return pts;
 }
 
-}  // namespace
+// The datablocks and the splot command of the model at q (no terminal,
+// output or title). size_hint: the drawing's extent for the tool axes' length
+// (0: from this pose).
+struct Scene {
+  std::string script;
+  Eigen::Vector3d lo, hi;  // bounds of the frame origins and points
+  bool platform = false, base = false, tool = false;
+};
 
-void draw(const Model& m, const DrawRequest& r) {
+Scene scene(const Model& m, const Eigen::VectorXd& q, bool labels, double size_hint) {
   const GeneratedModel& g = m.generated();
-  if (r.q.size() != m.nq())
-    throw std::invalid_argument("draw: expected a pose of " + std::to_string(m.nq()) + " values, got " +
-                                std::to_string(r.q.size()));
-  if (m.nc() > 0) {
-    const double res = constraints(m, r.q).cwiseAbs().maxCoeff();
-    if (!(res <= 1e-9))
-      throw std::invalid_argument("draw: the pose does not satisfy the constraints (max |Gamma| = " +
-                                  std::to_string(res) + ", tolerance 1e-9); assemble it first (hybridyn fk)");
-  }
-  if (!std::isfinite(r.azimuth) || !std::isfinite(r.elevation) || r.elevation < -90 || r.elevation > 90)
-    throw std::invalid_argument("--view: expected azimuth,elevation in deg with elevation in [-90, 90]");
-  const RowMatrix F = frames(m, r.q), P = points(m, r.q);
+  const RowMatrix F = frames(m, q), P = points(m, q);
   auto origin = [&](int f) { return Eigen::Vector3d(F(f, 9), F(f, 10), F(f, 11)); };
   auto rotation = [&](int f) {
     Eigen::Matrix3d R;
@@ -87,7 +83,7 @@ void draw(const Model& m, const DrawRequest& r) {
     named << xyz(p) << " " << g.point_names[k] << "\n";
     if ((p - o).norm() > 1e-12) links << xyz(o) << "\n" << xyz(p) << "\n\n";
   }
-  const double size = std::max(1e-3, (hi - lo).maxCoeff());
+  const double size = size_hint > 0 ? size_hint : std::max(1e-3, (hi - lo).maxCoeff());
   // The platform: a frame named "platform" with three or more points away from its origin.
   bool have_platform = false;
   for (int f = 0; f < g.nframes; ++f) {
@@ -102,7 +98,7 @@ void draw(const Model& m, const DrawRequest& r) {
   }
   // The base: the distinct origins of the fixed frames (those that stay put
   // when every coordinate moves), when they span a polygon.
-  const Eigen::VectorXd moved = r.q + Eigen::VectorXd::Constant(m.nq(), 1e-2);
+  const Eigen::VectorXd moved = q + Eigen::VectorXd::Constant(m.nq(), 1e-2);
   const RowMatrix F2 = frames(m, moved);
   std::vector<Eigen::Vector3d> fixed;
   for (int f = 0; f < g.nframes; ++f) {
@@ -122,16 +118,7 @@ void draw(const Model& m, const DrawRequest& r) {
     const Eigen::Matrix3d R = rotation(g.tool_frame);
     for (int a = 0; a < 3; ++a) tool << xyz(o) << " " << a << "\n" << xyz(o + 0.15 * size * R.col(a)) << " " << a << "\n\n";
   }
-  const fs::path out = fs::absolute(r.out);
-  const fs::path dir = out.parent_path();
-  if (!dir.empty()) fs::create_directories(dir);
   std::ostringstream gp;
-  gp << "set terminal pngcairo size 900,900 font 'DejaVu Sans,11'\nset output '" << out.filename().string() << ".tmp'\n"
-     << "set title \"" << (r.title.empty() ? "model " + m.name() : r.title) << "\" noenhanced\n"
-     << "set view " << 90 - r.elevation << "," << std::fmod(std::fmod(r.azimuth, 360) + 360, 360) << "\nset view equal xyz\n"
-     << "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset zlabel 'z (m)' rotate parallel\nset ticslevel 0\n"
-     << "set key outside bottom center horizontal maxcols 3 samplen 2 Left reverse width 1\nset grid\n"
-     << "set linetype 11 lc rgb '#d62728'\nset linetype 12 lc rgb '#2ca02c'\nset linetype 13 lc rgb '#1f77b4'\n";
   gp << "$links << EOD\n" << links.str() << "EOD\n$joints << EOD\n" << joints.str() << "EOD\n$points << EOD\n"
      << named.str() << "EOD\n";
   if (have_platform) gp << "$platform << EOD\n" << platform.str() << "EOD\n";
@@ -145,17 +132,38 @@ void draw(const Model& m, const DrawRequest& r) {
   gp << "$links with lines lw 2.5 lc rgb '#222222' title 'links', "
      << "$joints with points pt 7 ps 0.7 lc rgb '#cc6600' title 'joints (frame origins)', "
      << "$points using 1:2:3 with points pt 6 ps 1.3 lw 1.5 lc rgb '#aa0000' title 'named points'";
-  if (r.labels) gp << ", $points using 1:2:3:4 with labels offset 1,1 font ',9' noenhanced notitle";
+  if (labels) gp << ", $points using 1:2:3:4 with labels offset 1,1 font ',9' noenhanced notitle";
   if (have_tool)
     gp << ", $tool using 1:2:3:($4 + 11) with lines lw 3 lc variable notitle"
        << ", keyentry with lines lw 3 lt 11 title 'tool x', keyentry with lines lw 3 lt 12 title 'tool y'"
        << ", keyentry with lines lw 3 lt 13 title 'tool z'";
-  gp << "\nunset output\n";
+  gp << "\n";
+  Scene sc;
+  sc.script = gp.str();
+  sc.lo = lo;
+  sc.hi = hi;
+  sc.platform = have_platform;
+  sc.base = have_base;
+  sc.tool = have_tool;
+  return sc;
+}
+
+std::string header(double azimuth, double elevation) {
+  std::ostringstream gp;
+  gp << "set view " << 90 - elevation << "," << std::fmod(std::fmod(azimuth, 360) + 360, 360) << "\nset view equal xyz\n"
+     << "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset zlabel 'z (m)' rotate parallel\nset ticslevel 0\n"
+     << "set key outside bottom center horizontal maxcols 3 samplen 2 Left reverse width 1\nset grid\n"
+     << "set linetype 11 lc rgb '#d62728'\nset linetype 12 lc rgb '#2ca02c'\nset linetype 13 lc rgb '#1f77b4'\n";
+  return gp.str();
+}
+
+void run_script(const fs::path& out, const std::string& text) {
+  const fs::path dir = out.parent_path();
   fs::path script = out;
   script += ".gp";
   {
     std::ofstream f(script, std::ios::binary | std::ios::trunc);
-    if (!f || !(f << gp.str()).flush()) throw std::runtime_error("cannot write " + script.string());
+    if (!f || !(f << text).flush()) throw std::runtime_error("cannot write " + script.string());
   }
   fs::path log = out;
   log += ".log";
@@ -168,8 +176,57 @@ void draw(const Model& m, const DrawRequest& r) {
   fs::rename(tmp, out);
   fs::remove(script);
   fs::remove(log);
-  std::printf("wrote %s: %d frames, %d points%s%s%s\n", r.out.c_str(), g.nframes, g.npoints,
-              have_platform ? ", the platform" : "", have_base ? ", the base" : "", have_tool ? ", the tool frame" : "");
+}
+
+}  // namespace
+
+void draw(const Model& m, const DrawRequest& r) {
+  const GeneratedModel& g = m.generated();
+  if (r.q.size() != m.nq())
+    throw std::invalid_argument("draw: expected a pose of " + std::to_string(m.nq()) + " values, got " +
+                                std::to_string(r.q.size()));
+  if (m.nc() > 0) {
+    const double res = constraints(m, r.q).cwiseAbs().maxCoeff();
+    if (!(res <= 1e-9))
+      throw std::invalid_argument("draw: the pose does not satisfy the constraints (max |Gamma| = " +
+                                  std::to_string(res) + ", tolerance 1e-9); assemble it first (hybridyn fk)");
+  }
+  if (!std::isfinite(r.azimuth) || !std::isfinite(r.elevation) || r.elevation < -90 || r.elevation > 90)
+    throw std::invalid_argument("--view: expected azimuth,elevation in deg with elevation in [-90, 90]");
+  const Scene sc = scene(m, r.q, r.labels, 0);
+  const fs::path out = fs::absolute(r.out);
+  if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 900,900 font 'DejaVu Sans,11'\nset output '" << out.filename().string() << ".tmp'\n"
+     << "set title \"" << (r.title.empty() ? "model " + m.name() : r.title) << "\" noenhanced\n"
+     << header(r.azimuth, r.elevation) << sc.script << "unset output\n";
+  run_script(out, gp.str());
+  if (!r.quiet) std::printf("wrote %s: %d frames, %d points%s%s%s\n", r.out.c_str(), g.nframes, g.npoints,
+              sc.platform ? ", the platform" : "", sc.base ? ", the base" : "", sc.tool ? ", the tool frame" : "");
+}
+
+void animate(const Model& m, const std::vector<Eigen::VectorXd>& poses, const std::vector<std::string>& titles,
+             const std::string& gif, double azimuth, double elevation, int delay_cs) {
+  if (poses.empty() || poses.size() != titles.size()) throw std::invalid_argument("animate: one title per pose expected");
+  // Fixed axes over the whole motion, so that the robot moves and the frame does not.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+  for (const auto& q : poses) {
+    const Scene sc = scene(m, q, false, 1);
+    lo = lo.cwiseMin(sc.lo);
+    hi = hi.cwiseMax(sc.hi);
+  }
+  const double size = std::max(1e-3, (hi - lo).maxCoeff()), pad = 0.05 * size;
+  const fs::path out = fs::absolute(gif);
+  if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
+  std::ostringstream gp;
+  gp << "set terminal gif animate delay " << delay_cs << " size 640,640 font 'DejaVu Sans,10'\nset output '"
+     << out.filename().string() << ".tmp'\n" << header(azimuth, elevation);
+  gp << "set xrange [" << lo.x() - pad << ":" << hi.x() + pad << "]\nset yrange [" << lo.y() - pad << ":" << hi.y() + pad
+     << "]\nset zrange [" << lo.z() - pad << ":" << hi.z() + pad << "]\n";
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    gp << "set title \"" << titles[i] << "\" noenhanced\n" << scene(m, poses[i], false, size).script;
+  gp << "unset output\n";
+  run_script(out, gp.str());
 }
 
 }  // namespace hybridyn::cli

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "hybridyn/model.hpp"
 
@@ -14,8 +15,14 @@ struct DrawRequest {
   bool labels = false;         // the named points' names
   std::string title;
   std::string out = "robot.png";
+  bool quiet = false;          // no "wrote ..." line
 };
 
 void draw(const Model& m, const DrawRequest& r);
+
+// An animated GIF of the poses (one frame each, delay_cs hundredths of a
+// second apart), axes fixed over the motion, each frame with its title.
+void animate(const Model& m, const std::vector<Eigen::VectorXd>& poses, const std::vector<std::string>& titles,
+             const std::string& gif, double azimuth = 30, double elevation = 25, int delay_cs = 10);
 
 }  // namespace hybridyn::cli

@@ -371,9 +371,59 @@ int main(int argc, char** argv) {
           std::fflush(stderr);
         };
       auto figs = hybridyn::write_case_studies(m, o);
+      // The robot moving: each sweep up to where it stops (0.5 deg before its
+      // forward singular point), 50 frames 0.1 s apart, and stills of its
+      // start and of its last pose, linked from the report.
+      {
+        const hybridyn::HybridStructure s = hybridyn::prs3_rrp_structure(m);
+        std::string section = "\n## The robot moving\n\n";
+        for (hybridyn::CaseStudy c : {hybridyn::CaseStudy::Alpha, hybridyn::CaseStudy::Beta}) {
+          const std::string name = hybridyn::case_study_name(c);
+          auto path = [&](double t) { return hybridyn::case_sample(m, s, c, t).q; };
+          double end = hybridyn::kCaseDuration;
+          for (const auto& p : hybridyn::locate_singularities(m, s, path, 0.0, hybridyn::kCaseDuration, 0.1))
+            if (p.kind.rfind("forward", 0) == 0) {
+              end = p.t - o.stop_margin;
+              break;
+            }
+          std::vector<Eigen::VectorXd> poses;
+          std::vector<std::string> titles;
+          const int frames = 50;
+          for (int i = 0; i < frames; ++i) {
+            const double t = end * i / (frames - 1);
+            poses.push_back(path(t));
+            char b[128];
+            std::snprintf(b, sizeof b, "%s case study: t = %5.1f s, %s = %5.1f deg", name.c_str(), t, name.c_str(),
+                          t * hybridyn::kCaseRate * 180 / M_PI);
+            titles.push_back(b);
+          }
+          hybridyn::cli::animate(m, poses, titles, out_dir + "/" + name + ".gif");
+          for (int k : {0, frames - 1}) {
+            hybridyn::cli::DrawRequest d;
+            d.q = poses[k];
+            d.title = titles[k];
+            d.out = out_dir + "/" + name + (k ? "_last.png" : "_start.png");
+            d.quiet = true;
+            hybridyn::cli::draw(m, d);
+          }
+          char b[512];
+          std::snprintf(b, sizeof b,
+                        "The %s sweep from 0 to %.1f deg, where it stops (%.1f deg before its forward singular "
+                        "point): [%s.gif](%s.gif) (%d frames, %.0f s).\n\n| start | last pose |\n|---|---|\n"
+                        "| ![%s start](%s_start.png) | ![%s last pose](%s_last.png) |\n\n",
+                        name.c_str(), end * hybridyn::kCaseRate * 180 / M_PI, o.stop_margin, name.c_str(), name.c_str(),
+                        frames, frames * 0.1, name.c_str(), name.c_str(), name.c_str(), name.c_str());
+          section += b;
+        }
+        std::FILE* f = std::fopen((out_dir + "/report.md").c_str(), "a");
+        if (!f || std::fputs(section.c_str(), f) < 0 || std::fclose(f) != 0)
+          throw std::runtime_error("cannot write " + out_dir + "/report.md");
+      }
       if (tty) std::fprintf(stderr, "\r%40s\r", "");
       if (!quiet) {
         std::printf("wrote %s/alpha.csv, beta.csv, summary.json, report.md and %zu figures\n", out_dir.c_str(), figs.size());
+        std::printf("wrote %s/alpha.gif, beta.gif and the stills alpha_start.png, alpha_last.png, beta_start.png, "
+                    "beta_last.png (linked from report.md)\n", out_dir.c_str());
         std::FILE* f = std::fopen((out_dir + "/summary.json").c_str(), "r");
         if (f) {
           char line[512];
