@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cerrno>
@@ -183,13 +184,16 @@ struct Figure {
   double mark = NAN;                // x of the singular point
 };
 
-std::string gnuplot_script(const std::vector<Figure>& figs) {
+// every_n: the check points (Newton-Euler beside Lagrange) are drawn at every
+// n-th sample only, so that the lines they confirm stay visible.
+std::string gnuplot_script(const std::vector<Figure>& figs, int every_n) {
   std::ostringstream os;
   os << "set datafile separator ','\nset terminal pngcairo size 900,600 font 'DejaVu Sans,11'\nset grid\n"
      << "set key outside right top\n";
   for (const Figure& f : figs) {
-    os << "reset session\nset datafile separator ','\nset terminal pngcairo size 900,600 font 'DejaVu Sans,11'\n"
-       << "set grid\nset key top left\nset offsets graph 0, graph 0.06, graph 0.02, graph 0.02\n";
+    // The legend beside the plot, never over the curves.
+    os << "reset session\nset datafile separator ','\nset terminal pngcairo size 1100,600 font 'DejaVu Sans,11'\n"
+       << "set grid\nset key outside right top\nset offsets graph 0, graph 0.06, graph 0.02, graph 0.02\n";
     os << "set output '" << f.file << ".tmp'\n";
     os << "set title \"" << f.title << "\"\nset xlabel \"" << f.xlabel << "\"\nset ylabel \"" << f.ylabel << "\"\n";
     if (!f.lines2.empty()) os << "set y2label \"" << f.y2label << "\"\nset y2tics\nset ytics nomirror\n";
@@ -201,13 +205,14 @@ std::string gnuplot_script(const std::vector<Figure>& figs) {
     bool first = true;
     for (std::size_t i = 0; i < f.lines.size(); ++i) {
       const std::string st = i < f.styles.size() ? f.styles[i] : "";
-      os << (first ? "" : ", ") << "'" << f.csv << "' every ::1 using (" << f.x << "):(" << f.lines[i].first
-         << ") with " << (st == "points" ? "points pt 6 ps 0.6" : st == "dash" ? "lines dt 2 lw 2" : "lines lw 2")
-         << " title \"" << f.lines[i].second << "\"";
+      const std::string title = f.lines[i].second.empty() ? " notitle" : " title \"" + f.lines[i].second + "\"";
+      os << (first ? "" : ", ") << "'" << f.csv << "' every " << (st == "points" ? std::to_string(every_n) : "")
+         << "::1 using (" << f.x << "):(" << f.lines[i].first << ") with "
+         << (st == "points" ? "points pt 6 ps 0.9 lw 1" : st == "dash" ? "lines dt 2 lw 2" : "lines lw 2") << title;
       first = false;
     }
     for (const auto& l : f.lines2) {
-      os << ", '" << f.csv << "' every ::1 using (" << f.x << "):(" << l.first << ") axes x1y2 with lines dt 3 lw 2 title \""
+      os << ", '" << f.csv << "' every ::1 using (" << f.x << "):(" << l.first << ") axes x1y2 with lines dt (10,5) lw 2.5 title \""
          << l.second << "\"";
     }
     os << "\nunset output\n";
@@ -233,6 +238,31 @@ std::vector<Figure> figures(const std::vector<Column>& c, const CaseRun& a, cons
       for (const char* F : {"F1", "F2", "F3"}) {
         g.lines.push_back({C(std::string(F) + "_newton"), std::string(F) + " Newton-Euler"});
         g.styles.push_back("points");
+      }
+    // Curves that coincide over the whole sweep (F2 = F3 on the alpha sweep,
+    // by symmetry) are labelled once, and the second is drawn dashed on top.
+    const CaseRun& run = csv == "alpha.csv" ? a : b;
+    const char* names[] = {"F1", "F2", "F3"};
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j) {
+        if (run.rows.empty() || g.lines[j].second.empty()) continue;
+        const std::string ni = newton ? std::string(names[i]) + "_newton" : names[i];
+        const std::string nj = newton ? std::string(names[j]) + "_newton" : names[j];
+        const int ci = col(c, ni) - 2, cj = col(c, nj) - 2;  // values: the columns after t
+        double diff = 0, big = 1;
+        for (const Row& row : run.rows) {
+          diff = std::max(diff, std::fabs(row.values[ci] - row.values[cj]));
+          big = std::max(big, std::fabs(row.values[ci]));
+        }
+        if (diff > 1e-9 * big) continue;
+        const std::string method = newton ? " Newton-Euler" : " Lagrange";
+        g.lines[i].second = std::string(names[i]) + " = " + names[j] + method;
+        g.lines[j].second = "";
+        g.styles[j] = "dash";
+        if (!newton) {  // their check points likewise
+          g.lines[3 + i].second = std::string(names[i]) + " = " + names[j] + " Newton-Euler";
+          g.lines[3 + j].second = "";
+        }
       }
     return g;
   };
@@ -397,7 +427,8 @@ std::vector<std::string> write_case_studies(const Model& m, const CaseReportOpti
   bool figures_ok = false;
   std::string figure_note;
   if (o.figures) {
-    write_atomically(dir / "figures.gp", gnuplot_script(figs));
+    const std::size_t rows = std::max(a.rows.size(), b.rows.size());
+    write_atomically(dir / "figures.gp", gnuplot_script(figs, std::max<int>(1, static_cast<int>(rows / 25))));
     const std::string failure = run_gnuplot(dir, "figures.gp");
     figures_ok = failure.empty();
     for (const Figure& f : figs) {
