@@ -211,8 +211,12 @@ std::string gnuplot_script(const std::vector<Figure>& figs, int every_n) {
          << (st == "points" ? "points pt 6 ps 0.9 lw 1" : st == "dash" ? "lines dt 2 lw 2" : "lines lw 2") << title;
       first = false;
     }
-    for (const auto& l : f.lines2) {
-      os << ", '" << f.csv << "' every ::1 using (" << f.x << "):(" << l.first << ") axes x1y2 with lines dt (10,5) lw 2.5 title \""
+    // Dark colours for the right axis' dashed curves, legible in print.
+    const char* dark[] = {"#8c2d04", "#08306b", "#3f007d"};
+    for (std::size_t i = 0; i < f.lines2.size(); ++i) {
+      const auto& l = f.lines2[i];
+      os << ", '" << f.csv << "' every ::1 using (" << f.x << "):(" << l.first << ") axes x1y2 with lines dt (10,5) lw 2.5 lc rgb '"
+         << dark[i % 3] << "' title \""
          << l.second << "\"";
     }
     os << "\nunset output\n";
@@ -220,7 +224,40 @@ std::string gnuplot_script(const std::vector<Figure>& figs, int every_n) {
   return os.str();
 }
 
+// Curves that coincide over the whole sweep (F2 = F3 and d25 = d35 on the
+// alpha sweep, by symmetry) are labelled once, the second drawn dashed on
+// top. names: the columns of g.lines[0..], suffix: of their CSV columns;
+// with_points: g.lines[names.size() + k] are their check points.
+void label_coinciding(Figure& g, const CaseRun& run, const std::vector<Column>& c, const std::vector<std::string>& names,
+                      const std::string& suffix, const std::string& method, bool with_points) {
+  const std::size_t n = names.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (run.rows.empty() || g.lines[j].second.empty() || g.lines[i].second.empty()) continue;
+      const int ci = col(c, names[i] + suffix) - 2, cj = col(c, names[j] + suffix) - 2;  // values: the columns after t
+      double diff = 0, big = 1e-300;
+      for (const Row& row : run.rows) {
+        diff = std::max(diff, std::fabs(row.values[ci] - row.values[cj]));
+        big = std::max(big, std::fabs(row.values[ci]));
+      }
+      if (diff > 1e-9 * big) continue;
+      const std::string label = g.lines[i].second.substr(0, g.lines[i].second.size() - method.size());
+      const std::string other = g.lines[j].second.substr(0, g.lines[j].second.size() - method.size());
+      g.lines[i].second = label + " = " + other + method;
+      g.lines[j].second = "";
+      g.styles[j] = "dash";
+      if (with_points) {
+        g.lines[n + i].second = label + " = " + other + " Newton-Euler";
+        g.lines[n + j].second = "";
+      }
+    }
+}
+
 std::vector<Figure> figures(const std::vector<Column>& c, const CaseRun& a, const CaseRun& b) {
+  auto label_coinciding = [&](Figure& g, const CaseRun& run, const std::vector<std::string>& names,
+                              const std::string& suffix, const std::string& method, bool with_points) {
+    ::hybridyn::label_coinciding(g, run, c, names, suffix, method, with_points);
+  };
   auto C = [&](const std::string& n) { return "column(" + std::to_string(col(c, n)) + ")"; };
   auto deg = [&](const std::string& n) { return C(n) + "*180/pi"; };
   auto mm = [&](const std::string& n) { return C(n) + "*1000"; };
@@ -239,31 +276,8 @@ std::vector<Figure> figures(const std::vector<Column>& c, const CaseRun& a, cons
         g.lines.push_back({C(std::string(F) + "_newton"), std::string(F) + " Newton-Euler"});
         g.styles.push_back("points");
       }
-    // Curves that coincide over the whole sweep (F2 = F3 on the alpha sweep,
-    // by symmetry) are labelled once, and the second is drawn dashed on top.
-    const CaseRun& run = csv == "alpha.csv" ? a : b;
-    const char* names[] = {"F1", "F2", "F3"};
-    for (int i = 0; i < 3; ++i)
-      for (int j = i + 1; j < 3; ++j) {
-        if (run.rows.empty() || g.lines[j].second.empty()) continue;
-        const std::string ni = newton ? std::string(names[i]) + "_newton" : names[i];
-        const std::string nj = newton ? std::string(names[j]) + "_newton" : names[j];
-        const int ci = col(c, ni) - 2, cj = col(c, nj) - 2;  // values: the columns after t
-        double diff = 0, big = 1;
-        for (const Row& row : run.rows) {
-          diff = std::max(diff, std::fabs(row.values[ci] - row.values[cj]));
-          big = std::max(big, std::fabs(row.values[ci]));
-        }
-        if (diff > 1e-9 * big) continue;
-        const std::string method = newton ? " Newton-Euler" : " Lagrange";
-        g.lines[i].second = std::string(names[i]) + " = " + names[j] + method;
-        g.lines[j].second = "";
-        g.styles[j] = "dash";
-        if (!newton) {  // their check points likewise
-          g.lines[3 + i].second = std::string(names[i]) + " = " + names[j] + " Newton-Euler";
-          g.lines[3 + j].second = "";
-        }
-      }
+    label_coinciding(g, csv == "alpha.csv" ? a : b, {"F1", "F2", "F3"}, newton ? "_newton" : "",
+                     newton ? " Newton-Euler" : " Lagrange", !newton);
     return g;
   };
   f.push_back(forces("fig06_alpha_slider_forces_newton.png", "Fig. 6: slider forces vs alpha, Newton-Euler", "alpha.csv", "alpha", true, ma));
@@ -272,9 +286,13 @@ std::vector<Figure> figures(const std::vector<Column>& c, const CaseRun& a, cons
                      "angle (deg)", "q (mm)", deg("alpha"),
                      {{deg("theta16"), "theta16"}, {deg("theta17"), "theta17"}, {deg("theta26"), "theta26 = theta36"}, {deg("theta27"), "theta27 = theta37"}},
                      {{mm("qx"), "q_x"}, {mm("qz"), "q_z"}}, {}, ma});
-  f.push_back(Figure{"fig09_alpha_strokes_and_q.png", "Fig. 9: slider strokes and q vs alpha", "alpha.csv", "alpha (deg)",
+  {
+    Figure g{"fig09_alpha_strokes_and_q.png", "Fig. 9: slider strokes and q vs alpha", "alpha.csv", "alpha (deg)",
                      "stroke (mm)", "q (mm)", deg("alpha"), {{mm("d1"), "d15"}, {mm("d2"), "d25"}, {mm("d3"), "d35"}},
-                     {{mm("qx"), "q_x"}, {mm("qz"), "q_z"}}, {}, ma});
+                     {{mm("qx"), "q_x"}, {mm("qz"), "q_z"}}, {"", "", ""}, ma};
+    label_coinciding(g, a, {"d1", "d2", "d3"}, "", "", false);
+    f.push_back(g);
+  }
   f.push_back(Figure{"fig10_alpha_serial_torques.png", "Fig. 10: serial-arm torques vs theta14 (alpha case)", "alpha.csv",
                      "theta14 (deg)", "torque (N m)", "", deg("theta14"),
                      {{C("T4"), "T4 Lagrange"}, {C("T5"), "T5 Lagrange"}, {C("T4_newton"), "T4 Newton-Euler"}, {C("T5_newton"), "T5 Newton-Euler"}},
@@ -284,9 +302,13 @@ std::vector<Figure> figures(const std::vector<Column>& c, const CaseRun& a, cons
                      {}, {"", "points"}, a.singular_found ? a.singular.q[11] * 1000 : NAN});
   f.push_back(forces("fig12_beta_slider_forces_newton.png", "Fig. 12: slider forces vs beta, Newton-Euler", "beta.csv", "beta", true, mb));
   f.push_back(forces("fig13_beta_slider_forces_lagrange.png", "Fig. 13: slider forces vs beta, Lagrange (Newton-Euler as points)", "beta.csv", "beta", false, mb));
-  f.push_back(Figure{"fig14_beta_strokes_and_q.png", "Fig. 14: slider strokes and q vs beta", "beta.csv", "beta (deg)",
+  {
+    Figure g{"fig14_beta_strokes_and_q.png", "Fig. 14: slider strokes and q vs beta", "beta.csv", "beta (deg)",
                      "stroke (mm)", "q (mm)", deg("beta"), {{mm("d1"), "d15"}, {mm("d2"), "d25"}, {mm("d3"), "d35"}},
-                     {{mm("qx"), "q_x"}, {mm("qz"), "q_z"}}, {}, mb});
+                     {{mm("qx"), "q_x"}, {mm("qz"), "q_z"}}, {"", "", ""}, mb};
+    label_coinciding(g, b, {"d1", "d2", "d3"}, "", "", false);
+    f.push_back(g);
+  }
   f.push_back(Figure{"fig15_beta_theta_k6.png", "Fig. 15: theta_k6 vs beta", "beta.csv", "beta (deg)", "theta_k6 (deg)", "",
                      deg("beta"), {{deg("theta16"), "theta16"}, {deg("theta26"), "theta26"}, {deg("theta36"), "theta36"}}, {}, {}, mb});
   f.push_back(Figure{"fig16_beta_serial_torques.png", "Fig. 16: serial-arm torques vs theta14 (beta case)", "beta.csv",
