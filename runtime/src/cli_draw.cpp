@@ -54,7 +54,8 @@ struct Scene {
   bool platform = false, base = false, tool = false;
 };
 
-Scene scene(const Model& m, const Eigen::VectorXd& q, bool labels, double size_hint) {
+Scene scene(const Model& m, const Eigen::VectorXd& q, bool labels, double size_hint, int highlight_from = -1,
+            int highlight_to = -1, const std::string& highlight_title = "") {
   const GeneratedModel& g = m.generated();
   const RowMatrix F = frames(m, q), P = points(m, q);
   auto origin = [&](int f) { return Eigen::Vector3d(F(f, 9), F(f, 10), F(f, 11)); };
@@ -124,15 +125,19 @@ Scene scene(const Model& m, const Eigen::VectorXd& q, bool labels, double size_h
   if (have_platform) gp << "$platform << EOD\n" << platform.str() << "EOD\n";
   if (have_base) gp << "$base << EOD\n" << base.str() << "EOD\n";
   if (have_tool) gp << "$tool << EOD\n" << tool.str() << "EOD\n";
+  if (highlight_from >= 0 && highlight_to >= 0 && highlight_from < g.npoints && highlight_to < g.npoints)
+    gp << "$highlight << EOD\n" << xyz(point(highlight_from)) << "\n" << xyz(point(highlight_to)) << "\nEOD\n";
   gp << "splot ";
   if (have_base) gp << "$base with polygons fs transparent solid 0.35 fc rgb '#999999' notitle, "
-                   "keyentry with boxes fs solid 0.35 fc rgb '#999999' title 'base', ";
+                   "keyentry with boxes fs solid 0.35 fc rgb '#999999' lc rgb '#999999' title 'base', ";
   if (have_platform) gp << "$platform with polygons fs transparent solid 0.5 fc rgb '#4477aa' notitle, "
-                       "keyentry with boxes fs solid 0.5 fc rgb '#4477aa' title 'platform', ";
+                       "keyentry with boxes fs solid 0.5 fc rgb '#4477aa' lc rgb '#4477aa' title 'platform', ";
   gp << "$links with lines lw 2.5 lc rgb '#222222' title 'links', "
      << "$joints with points pt 7 ps 0.7 lc rgb '#cc6600' title 'joints (frame origins)', "
      << "$points using 1:2:3 with points pt 6 ps 1.3 lw 1.5 lc rgb '#aa0000' title 'named points'";
   if (labels) gp << ", $points using 1:2:3:4 with labels offset 1,1 font ',9' noenhanced notitle";
+  if (highlight_from >= 0 && highlight_to >= 0 && highlight_from < g.npoints && highlight_to < g.npoints)
+    gp << ", $highlight with lines lw 6 lc rgb '#e31a1c' title \"" << highlight_title << "\" noenhanced";
   if (have_tool)
     gp << ", $tool using 1:2:3:($4 + 11) with lines lw 3 lc variable notitle"
        << ", keyentry with lines lw 3 lt 11 title 'tool x', keyentry with lines lw 3 lt 12 title 'tool y'"
@@ -193,7 +198,7 @@ void draw(const Model& m, const DrawRequest& r) {
   }
   if (!std::isfinite(r.azimuth) || !std::isfinite(r.elevation) || r.elevation < -90 || r.elevation > 90)
     throw std::invalid_argument("--view: expected azimuth,elevation in deg with elevation in [-90, 90]");
-  const Scene sc = scene(m, r.q, r.labels, 0);
+  const Scene sc = scene(m, r.q, r.labels, 0, r.highlight_from, r.highlight_to, r.highlight_title);
   const fs::path out = fs::absolute(r.out);
   if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
   std::ostringstream gp;

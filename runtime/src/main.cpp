@@ -1,6 +1,7 @@
 // hybridyn: the command-line program. Subcommands grow with the runtime.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -381,9 +382,20 @@ int main(int argc, char** argv) {
           const std::string name = hybridyn::case_study_name(c);
           auto path = [&](double t) { return hybridyn::case_sample(m, s, c, t).q; };
           double end = hybridyn::kCaseDuration;
+          int rod = -1;  // the rod the singular point's paper type names
+          std::string rod_title;
           for (const auto& p : hybridyn::locate_singularities(m, s, path, 0.0, hybridyn::kCaseDuration, 0.1))
             if (p.kind.rfind("forward", 0) == 0) {
               end = p.t - o.stop_margin;
+              const auto& types = p.report.paper_types;
+              const std::string k = std::to_string(p.report.nearest_leg + 1);
+              if (std::find(types.begin(), types.end(), 2) != types.end()) {
+                rod = p.report.nearest_leg;
+                rod_title = "rod " + k + ": in line with the platform radius at the singular point (paper type 2)";
+              } else if (std::find(types.begin(), types.end(), 1) != types.end()) {
+                rod = p.report.nearest_leg;
+                rod_title = "rod " + k + ": perpendicular to its rail at the singular point (paper type 1)";
+              }
               break;
             }
           std::vector<Eigen::VectorXd> poses;
@@ -404,6 +416,11 @@ int main(int argc, char** argv) {
             d.title = titles[k];
             d.out = out_dir + "/" + name + (k ? "_last.png" : "_start.png");
             d.quiet = true;
+            if (k && rod >= 0) {
+              d.highlight_from = s.legs[rod].base_point;
+              d.highlight_to = s.legs[rod].end_point;
+              d.highlight_title = rod_title;
+            }
             hybridyn::cli::draw(m, d);
           }
           char b[512];
@@ -414,6 +431,7 @@ int main(int argc, char** argv) {
                         name.c_str(), end * hybridyn::kCaseRate * 180 / M_PI, o.stop_margin, name.c_str(), name.c_str(),
                         frames, frames * 0.1, name.c_str(), name.c_str(), name.c_str(), name.c_str());
           section += b;
+          if (rod >= 0) section += "In the last pose the red link is " + rod_title + ".\n\n";
         }
         std::FILE* f = std::fopen((out_dir + "/report.md").c_str(), "a");
         if (!f || std::fputs(section.c_str(), f) < 0 || std::fclose(f) != 0)
