@@ -11,6 +11,7 @@
 #include "hybridyn/forward_dynamics.hpp"
 #include "hybridyn/prs3/forward_kinematics.hpp"
 #include "hybridyn/generated_terms.hpp"
+#include "hybridyn/grid_continuation.hpp"
 #include "hybridyn/inverse_dynamics.hpp"
 #include "hybridyn/models.hpp"
 
@@ -113,6 +114,20 @@ int main() {
       ok &= no_allocation(p ? "forward_dynamics_batch, 2 threads" : "forward_dynamics_batch",
                           [&] { forward_dynamics_batch(m, q, qd, u, fws, a, l, {}, p); });
     }
+  }
+  {
+    // One workspace-map sample: the prescribed-pose solve from a neighbour,
+    // both blocks' SVD, the static efforts.
+    const PrescribedPose p = prescribed_pose(m, {s.alpha, s.beta, s.qz});
+    GridSampleWorkspace ws(m);
+    GridSamplingOptions o;
+    Eigen::VectorXd q = x.q, seed = x.q, efforts(m.nu());
+    double fr = 0, ir = 0, res = 0, beta = 0;
+    ok &= no_allocation("workspace map sample", [&] {
+      q = seed;
+      q[s.beta] = beta += 1e-3;
+      evaluate_grid_sample(m, p, q, ws, o, fr, ir, res, efforts);
+    });
   }
   {
     RowMatrix M(m.nq(), m.nq()), J(m.nc(), m.nq());

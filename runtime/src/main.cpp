@@ -1,6 +1,7 @@
 // hybridyn: the command-line program. Subcommands grow with the runtime.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +28,8 @@
 #include "hybridyn/parameter_files.hpp"
 #include "hybridyn/verification.hpp"
 #include "cli_general.hpp"
+#include "cli_workspace.hpp"
+#include "cli_draw.hpp"
 
 namespace {
 
@@ -186,10 +189,36 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd_verify->add_option("--seed", verify_seed, "seed of the random states")->capture_default_str();
+  hybridyn::cli::WorkspaceRequest ws_req;
+  std::string ws_axes;
+  bool ws_quiet = false;
+  auto* cmd_ws = app.add_subcommand(
+      "workspace", "maps over two angle coordinates: reachability, forward/inverse conditioning, static efforts; "
+                   "3PRS-RRP: the platform orientations (alpha, beta) at a height, with the singular loci");
+  cmd_ws->add_option("--qz", ws_req.qz, "3PRS-RRP: the platform height q_z (m)")->capture_default_str();
+  cmd_ws->add_option("--range-deg", ws_req.range_deg, "each axis from -range to +range about the start pose (deg)")
+      ->capture_default_str();
+  cmd_ws->add_option("--step-deg", ws_req.step_deg, "grid step (deg); must divide 2 x range")->capture_default_str();
+  cmd_ws->add_option("--axes", ws_axes, "any model: two angle coordinates, name1,name2 (3PRS-RRP default alpha,beta)");
+  cmd_ws->add_option("--fix", ws_req.fixed,
+                     "name=value: hold a coordinate at this value (SI); the other loop coordinates are solved; repeatable");
+  cmd_ws->add_option("--threads", ws_req.threads, "worker threads (0: every core)")->capture_default_str();
+  cmd_ws->add_option("--out", ws_req.out_dir, "output folder")->capture_default_str();
+  cmd_ws->add_flag("--quiet", ws_quiet, "no progress bar");
+  hybridyn::cli::DrawRequest draw_req;
+  std::vector<double> draw_q, draw_view;
+  double draw_time = 0;
+  auto* cmd_draw = app.add_subcommand("draw", "a 3D line drawing of the model at a pose (PNG, gnuplot)");
+  cmd_draw->add_option("--q", draw_q, "an assembled pose, nq values (default the reference pose)")->delimiter(',');
+  cmd_draw->add_option("--case", case_name, "3PRS-RRP: the pose of a case study, alpha or beta (with --time)");
+  cmd_draw->add_option("--time", draw_time, "time on the case study (s)")->capture_default_str();
+  cmd_draw->add_option("--view", draw_view, "azimuth,elevation (deg)")->delimiter(',')->expected(2);
+  cmd_draw->add_flag("--labels", draw_req.labels, "the named points' names");
+  cmd_draw->add_option("--out", draw_req.out, "the PNG to write")->capture_default_str();
   std::vector<std::string> sets;
   std::string closures;
   bool json = false, verbose = false;
-  for (auto* c : {cmd_fk, cmd_ik, cmd_sing, cmd_id, cmd_sim, cmd_cases, cmd_info, cmd_verify}) {
+  for (auto* c : {cmd_fk, cmd_ik, cmd_sing, cmd_id, cmd_sim, cmd_cases, cmd_info, cmd_verify, cmd_ws, cmd_draw}) {
     if (c != cmd_info)
       c->add_option("--model", model_name, "a shipped model's name or the path of a model file")->capture_default_str();
     c->add_option("--set", sets, "change a parameter, name=value (SI), no regeneration; repeatable");
@@ -235,6 +264,43 @@ int main(int argc, char** argv) {
       const hybridyn::VerificationReport r = hybridyn::verify(m, vo);
       std::fputs((json ? hybridyn::format_report_json(r) : hybridyn::format_report(r)).c_str(), stdout);
       return r.passed() ? 0 : 1;
+    }
+    if (*cmd_draw) {
+      const bool by_case = cmd_draw->count("--case") > 0 || cmd_draw->count("--time") > 0;
+      if (by_case && !draw_q.empty()) throw std::invalid_argument("draw: give --q or --case/--time, not both");
+      if (!draw_view.empty()) {
+        draw_req.azimuth = draw_view[0];
+        draw_req.elevation = draw_view[1];
+      }
+      if (by_case) {
+        if (!prs3) throw std::invalid_argument("draw: --case needs a 3PRS-RRP model; give --q for " + m.name());
+        if (!std::isfinite(draw_time)) throw std::invalid_argument("--time: expected a finite number");
+        const hybridyn::HybridStructure s = hybridyn::prs3_rrp_structure(m);
+        const hybridyn::CaseStudy c = hybridyn::case_study_from_name(case_name);
+        draw_req.q = hybridyn::case_sample(m, s, c, draw_time).q;
+        char t[128];
+        std::snprintf(t, sizeof t, "model %s, %s case study at t = %g s (%s = %g deg)", m.name().c_str(), case_name.c_str(),
+                      draw_time, case_name.c_str(), draw_time * hybridyn::kCaseRate * 180 / M_PI);
+        draw_req.title = t;
+      } else {
+        draw_req.q = draw_q.empty() ? m.reference_pose() : vec(need(draw_q, m.nq(), "--q"));
+        draw_req.title = "model " + m.name() + (draw_q.empty() ? ", reference pose" : "");
+      }
+      hybridyn::cli::draw(m, draw_req);
+      return 0;
+    }
+    if (*cmd_ws) {
+      ws_req.qz_given = cmd_ws->count("--qz") > 0;
+      if (!ws_axes.empty()) {
+        ws_req.axes.clear();
+        std::string rest = ws_axes;
+        for (std::size_t at; (at = rest.find(',')) != std::string::npos; rest = rest.substr(at + 1))
+          ws_req.axes.push_back(rest.substr(0, at));
+        ws_req.axes.push_back(rest);
+      }
+      ws_req.progress = !ws_quiet && isatty(fileno(stderr));
+      hybridyn::cli::workspace(m, prs3, ws_req);
+      return 0;
     }
     if (*cmd_info) {
       hybridyn::cli::info(m, json);
@@ -309,9 +375,76 @@ int main(int argc, char** argv) {
           std::fflush(stderr);
         };
       auto figs = hybridyn::write_case_studies(m, o);
+      // The robot moving: each sweep up to where it stops (0.5 deg before its
+      // forward singular point), 50 frames 0.1 s apart, and stills of its
+      // start and of its last pose, linked from the report.
+      {
+        const hybridyn::HybridStructure s = hybridyn::prs3_rrp_structure(m);
+        std::string section = "\n## The robot moving\n\n";
+        for (hybridyn::CaseStudy c : {hybridyn::CaseStudy::Alpha, hybridyn::CaseStudy::Beta}) {
+          const std::string name = hybridyn::case_study_name(c);
+          auto path = [&](double t) { return hybridyn::case_sample(m, s, c, t).q; };
+          double end = hybridyn::kCaseDuration;
+          int rod = -1;  // the rod the singular point's paper type names
+          std::string rod_title;
+          for (const auto& p : hybridyn::locate_singularities(m, s, path, 0.0, hybridyn::kCaseDuration, 0.1))
+            if (p.kind.rfind("forward", 0) == 0) {
+              end = p.t - o.stop_margin;
+              const auto& types = p.report.paper_types;
+              const std::string k = std::to_string(p.report.nearest_leg + 1);
+              if (std::find(types.begin(), types.end(), 2) != types.end()) {
+                rod = p.report.nearest_leg;
+                rod_title = "rod " + k + ": in line with the platform radius at the singular point (paper type 2)";
+              } else if (std::find(types.begin(), types.end(), 1) != types.end()) {
+                rod = p.report.nearest_leg;
+                rod_title = "rod " + k + ": perpendicular to its rail at the singular point (paper type 1)";
+              }
+              break;
+            }
+          std::vector<Eigen::VectorXd> poses;
+          std::vector<std::string> titles;
+          const int frames = 50;
+          for (int i = 0; i < frames; ++i) {
+            const double t = end * i / (frames - 1);
+            poses.push_back(path(t));
+            char b[128];
+            std::snprintf(b, sizeof b, "%s case study: t = %5.1f s, %s = %5.1f deg", name.c_str(), t, name.c_str(),
+                          t * hybridyn::kCaseRate * 180 / M_PI);
+            titles.push_back(b);
+          }
+          hybridyn::cli::animate(m, poses, titles, out_dir + "/" + name + ".gif");
+          for (int k : {0, frames - 1}) {
+            hybridyn::cli::DrawRequest d;
+            d.q = poses[k];
+            d.title = titles[k];
+            d.out = out_dir + "/" + name + (k ? "_last.png" : "_start.png");
+            d.quiet = true;
+            if (k && rod >= 0) {
+              d.highlight_from = s.legs[rod].base_point;
+              d.highlight_to = s.legs[rod].end_point;
+              d.highlight_title = rod_title;
+            }
+            hybridyn::cli::draw(m, d);
+          }
+          char b[512];
+          std::snprintf(b, sizeof b,
+                        "The %s sweep from 0 to %.1f deg, where it stops (%.1f deg before its forward singular "
+                        "point): [%s.gif](%s.gif) (%d frames, %.0f s).\n\n| start | last pose |\n|---|---|\n"
+                        "| ![%s start](%s_start.png) | ![%s last pose](%s_last.png) |\n\n",
+                        name.c_str(), end * hybridyn::kCaseRate * 180 / M_PI, o.stop_margin, name.c_str(), name.c_str(),
+                        frames, frames * 0.1, name.c_str(), name.c_str(), name.c_str(), name.c_str());
+          section += b;
+          if (rod >= 0) section += "In the last pose the red link is " + rod_title + ".\n\n";
+        }
+        std::FILE* f = std::fopen((out_dir + "/report.md").c_str(), "a");
+        if (!f || std::fputs(section.c_str(), f) < 0 || std::fclose(f) != 0)
+          throw std::runtime_error("cannot write " + out_dir + "/report.md");
+      }
       if (tty) std::fprintf(stderr, "\r%40s\r", "");
       if (!quiet) {
         std::printf("wrote %s/alpha.csv, beta.csv, summary.json, report.md and %zu figures\n", out_dir.c_str(), figs.size());
+        std::printf("wrote %s/alpha.gif, beta.gif and the stills alpha_start.png, alpha_last.png, beta_start.png, "
+                    "beta_last.png (linked from report.md)\n", out_dir.c_str());
         std::FILE* f = std::fopen((out_dir + "/summary.json").c_str(), "r");
         if (f) {
           char line[512];

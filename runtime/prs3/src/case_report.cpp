@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cerrno>
@@ -183,13 +184,16 @@ struct Figure {
   double mark = NAN;                // x of the singular point
 };
 
-std::string gnuplot_script(const std::vector<Figure>& figs) {
+// every_n: the check points (Newton-Euler beside Lagrange) are drawn at every
+// n-th sample only, so that the lines they confirm stay visible.
+std::string gnuplot_script(const std::vector<Figure>& figs, int every_n) {
   std::ostringstream os;
   os << "set datafile separator ','\nset terminal pngcairo size 900,600 font 'DejaVu Sans,11'\nset grid\n"
      << "set key outside right top\n";
   for (const Figure& f : figs) {
-    os << "reset session\nset datafile separator ','\nset terminal pngcairo size 900,600 font 'DejaVu Sans,11'\n"
-       << "set grid\nset key top left\nset offsets graph 0, graph 0.06, graph 0.02, graph 0.02\n";
+    // The legend beside the plot, never over the curves.
+    os << "reset session\nset datafile separator ','\nset terminal pngcairo size 1100,600 font 'DejaVu Sans,11'\n"
+       << "set grid\nset key outside right top\nset offsets graph 0, graph 0.06, graph 0.02, graph 0.02\n";
     os << "set output '" << f.file << ".tmp'\n";
     os << "set title \"" << f.title << "\"\nset xlabel \"" << f.xlabel << "\"\nset ylabel \"" << f.ylabel << "\"\n";
     if (!f.lines2.empty()) os << "set y2label \"" << f.y2label << "\"\nset y2tics\nset ytics nomirror\n";
@@ -201,13 +205,18 @@ std::string gnuplot_script(const std::vector<Figure>& figs) {
     bool first = true;
     for (std::size_t i = 0; i < f.lines.size(); ++i) {
       const std::string st = i < f.styles.size() ? f.styles[i] : "";
-      os << (first ? "" : ", ") << "'" << f.csv << "' every ::1 using (" << f.x << "):(" << f.lines[i].first
-         << ") with " << (st == "points" ? "points pt 6 ps 0.6" : st == "dash" ? "lines dt 2 lw 2" : "lines lw 2")
-         << " title \"" << f.lines[i].second << "\"";
+      const std::string title = f.lines[i].second.empty() ? " notitle" : " title \"" + f.lines[i].second + "\"";
+      os << (first ? "" : ", ") << "'" << f.csv << "' every " << (st == "points" ? std::to_string(every_n) : "")
+         << "::1 using (" << f.x << "):(" << f.lines[i].first << ") with "
+         << (st == "points" ? "points pt 6 ps 0.9 lw 1" : st == "dash" ? "lines dt 2 lw 2" : "lines lw 2") << title;
       first = false;
     }
-    for (const auto& l : f.lines2) {
-      os << ", '" << f.csv << "' every ::1 using (" << f.x << "):(" << l.first << ") axes x1y2 with lines dt 3 lw 2 title \""
+    // Dark colours for the right axis' dashed curves, legible in print.
+    const char* dark[] = {"#8c2d04", "#08306b", "#3f007d"};
+    for (std::size_t i = 0; i < f.lines2.size(); ++i) {
+      const auto& l = f.lines2[i];
+      os << ", '" << f.csv << "' every ::1 using (" << f.x << "):(" << l.first << ") axes x1y2 with lines dt (10,5) lw 2.5 lc rgb '"
+         << dark[i % 3] << "' title \""
          << l.second << "\"";
     }
     os << "\nunset output\n";
@@ -215,7 +224,40 @@ std::string gnuplot_script(const std::vector<Figure>& figs) {
   return os.str();
 }
 
+// Curves that coincide over the whole sweep (F2 = F3 and d25 = d35 on the
+// alpha sweep, by symmetry) are labelled once, the second drawn dashed on
+// top. names: the columns of g.lines[0..], suffix: of their CSV columns;
+// with_points: g.lines[names.size() + k] are their check points.
+void label_coinciding(Figure& g, const CaseRun& run, const std::vector<Column>& c, const std::vector<std::string>& names,
+                      const std::string& suffix, const std::string& method, bool with_points) {
+  const std::size_t n = names.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (run.rows.empty() || g.lines[j].second.empty() || g.lines[i].second.empty()) continue;
+      const int ci = col(c, names[i] + suffix) - 2, cj = col(c, names[j] + suffix) - 2;  // values: the columns after t
+      double diff = 0, big = 1e-300;
+      for (const Row& row : run.rows) {
+        diff = std::max(diff, std::fabs(row.values[ci] - row.values[cj]));
+        big = std::max(big, std::fabs(row.values[ci]));
+      }
+      if (diff > 1e-9 * big) continue;
+      const std::string label = g.lines[i].second.substr(0, g.lines[i].second.size() - method.size());
+      const std::string other = g.lines[j].second.substr(0, g.lines[j].second.size() - method.size());
+      g.lines[i].second = label + " = " + other + method;
+      g.lines[j].second = "";
+      g.styles[j] = "dash";
+      if (with_points) {
+        g.lines[n + i].second = label + " = " + other + " Newton-Euler";
+        g.lines[n + j].second = "";
+      }
+    }
+}
+
 std::vector<Figure> figures(const std::vector<Column>& c, const CaseRun& a, const CaseRun& b) {
+  auto label_coinciding = [&](Figure& g, const CaseRun& run, const std::vector<std::string>& names,
+                              const std::string& suffix, const std::string& method, bool with_points) {
+    ::hybridyn::label_coinciding(g, run, c, names, suffix, method, with_points);
+  };
   auto C = [&](const std::string& n) { return "column(" + std::to_string(col(c, n)) + ")"; };
   auto deg = [&](const std::string& n) { return C(n) + "*180/pi"; };
   auto mm = [&](const std::string& n) { return C(n) + "*1000"; };
@@ -234,6 +276,8 @@ std::vector<Figure> figures(const std::vector<Column>& c, const CaseRun& a, cons
         g.lines.push_back({C(std::string(F) + "_newton"), std::string(F) + " Newton-Euler"});
         g.styles.push_back("points");
       }
+    label_coinciding(g, csv == "alpha.csv" ? a : b, {"F1", "F2", "F3"}, newton ? "_newton" : "",
+                     newton ? " Newton-Euler" : " Lagrange", !newton);
     return g;
   };
   f.push_back(forces("fig06_alpha_slider_forces_newton.png", "Fig. 6: slider forces vs alpha, Newton-Euler", "alpha.csv", "alpha", true, ma));
@@ -242,9 +286,13 @@ std::vector<Figure> figures(const std::vector<Column>& c, const CaseRun& a, cons
                      "angle (deg)", "q (mm)", deg("alpha"),
                      {{deg("theta16"), "theta16"}, {deg("theta17"), "theta17"}, {deg("theta26"), "theta26 = theta36"}, {deg("theta27"), "theta27 = theta37"}},
                      {{mm("qx"), "q_x"}, {mm("qz"), "q_z"}}, {}, ma});
-  f.push_back(Figure{"fig09_alpha_strokes_and_q.png", "Fig. 9: slider strokes and q vs alpha", "alpha.csv", "alpha (deg)",
+  {
+    Figure g{"fig09_alpha_strokes_and_q.png", "Fig. 9: slider strokes and q vs alpha", "alpha.csv", "alpha (deg)",
                      "stroke (mm)", "q (mm)", deg("alpha"), {{mm("d1"), "d15"}, {mm("d2"), "d25"}, {mm("d3"), "d35"}},
-                     {{mm("qx"), "q_x"}, {mm("qz"), "q_z"}}, {}, ma});
+                     {{mm("qx"), "q_x"}, {mm("qz"), "q_z"}}, {"", "", ""}, ma};
+    label_coinciding(g, a, {"d1", "d2", "d3"}, "", "", false);
+    f.push_back(g);
+  }
   f.push_back(Figure{"fig10_alpha_serial_torques.png", "Fig. 10: serial-arm torques vs theta14 (alpha case)", "alpha.csv",
                      "theta14 (deg)", "torque (N m)", "", deg("theta14"),
                      {{C("T4"), "T4 Lagrange"}, {C("T5"), "T5 Lagrange"}, {C("T4_newton"), "T4 Newton-Euler"}, {C("T5_newton"), "T5 Newton-Euler"}},
@@ -254,9 +302,13 @@ std::vector<Figure> figures(const std::vector<Column>& c, const CaseRun& a, cons
                      {}, {"", "points"}, a.singular_found ? a.singular.q[11] * 1000 : NAN});
   f.push_back(forces("fig12_beta_slider_forces_newton.png", "Fig. 12: slider forces vs beta, Newton-Euler", "beta.csv", "beta", true, mb));
   f.push_back(forces("fig13_beta_slider_forces_lagrange.png", "Fig. 13: slider forces vs beta, Lagrange (Newton-Euler as points)", "beta.csv", "beta", false, mb));
-  f.push_back(Figure{"fig14_beta_strokes_and_q.png", "Fig. 14: slider strokes and q vs beta", "beta.csv", "beta (deg)",
+  {
+    Figure g{"fig14_beta_strokes_and_q.png", "Fig. 14: slider strokes and q vs beta", "beta.csv", "beta (deg)",
                      "stroke (mm)", "q (mm)", deg("beta"), {{mm("d1"), "d15"}, {mm("d2"), "d25"}, {mm("d3"), "d35"}},
-                     {{mm("qx"), "q_x"}, {mm("qz"), "q_z"}}, {}, mb});
+                     {{mm("qx"), "q_x"}, {mm("qz"), "q_z"}}, {"", "", ""}, mb};
+    label_coinciding(g, b, {"d1", "d2", "d3"}, "", "", false);
+    f.push_back(g);
+  }
   f.push_back(Figure{"fig15_beta_theta_k6.png", "Fig. 15: theta_k6 vs beta", "beta.csv", "beta (deg)", "theta_k6 (deg)", "",
                      deg("beta"), {{deg("theta16"), "theta16"}, {deg("theta26"), "theta26"}, {deg("theta36"), "theta36"}}, {}, {}, mb});
   f.push_back(Figure{"fig16_beta_serial_torques.png", "Fig. 16: serial-arm torques vs theta14 (beta case)", "beta.csv",
@@ -397,7 +449,8 @@ std::vector<std::string> write_case_studies(const Model& m, const CaseReportOpti
   bool figures_ok = false;
   std::string figure_note;
   if (o.figures) {
-    write_atomically(dir / "figures.gp", gnuplot_script(figs));
+    const std::size_t rows = std::max(a.rows.size(), b.rows.size());
+    write_atomically(dir / "figures.gp", gnuplot_script(figs, std::max<int>(1, static_cast<int>(rows / 25))));
     const std::string failure = run_gnuplot(dir, "figures.gp");
     figures_ok = failure.empty();
     for (const Figure& f : figs) {
