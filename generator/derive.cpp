@@ -399,13 +399,7 @@ class Deriver {
     for (int i = 0; i < nq_; ++i) ref[i] = m_.coordinates[i].reference;
     Eigen::MatrixXd J(nc, nq_);
     Eigen::VectorXd G(nc);
-    auto eval = [&]() {
-      auto tv = tape_->evaluate(q, z, z, pvals_);
-      for (int i = 0; i < nc; ++i) {
-        G[i] = tape_->eval(gamma[i], tv, q, z, z, pvals_);
-        for (int j = 0; j < nq_; ++j) J(i, j) = tape_->eval(jac[i * nq_ + j], tv, q, z, z, pvals_);
-      }
-    };
+    auto eval = [&]() { evaluate_constraints(gamma, jac, q, G, J); };
     auto is_angle = [&](int i) { return m_.coordinates[i].unit == "rad"; };
     std::uint64_t state = 0x9e3779b97f4a7c15ull;  // fixed seed: the same pose on every run
     auto uniform = [&]() {
@@ -650,6 +644,17 @@ class Deriver {
     return g;
   }
 
+  // Gamma and J (row-major jac, nc x nq) at rest at q, numerically on the tape.
+  void evaluate_constraints(const std::vector<ex>& gamma, const std::vector<ex>& jac, const std::vector<double>& q,
+                            Eigen::VectorXd& G, Eigen::MatrixXd& J) const {
+    const std::vector<double> z(nq_, 0.0);
+    auto tv = tape_->evaluate(q, z, z, pvals_);
+    for (std::size_t i = 0; i < gamma.size(); ++i) {
+      G[i] = tape_->eval(gamma[i], tv, q, z, z, pvals_);
+      for (int j = 0; j < nq_; ++j) J(i, j) = tape_->eval(jac[i * nq_ + j], tv, q, z, z, pvals_);
+    }
+  }
+
   MobilityReport check_mobility(const std::vector<ex>& gamma, const std::vector<ex>& jac) {
     MobilityReport r;
     const int nc = static_cast<int>(gamma.size());
@@ -661,13 +666,7 @@ class Deriver {
     for (int i = 0; i < nq_; ++i) q[i] = m_.coordinates[i].reference;
     Eigen::MatrixXd J(nc, nq_);
     Eigen::VectorXd G(nc);
-    auto eval = [&]() {
-      auto tv = tape_->evaluate(q, z, z, pvals_);
-      for (int i = 0; i < nc; ++i) {
-        G[i] = tape_->eval(gamma[i], tv, q, z, z, pvals_);
-        for (int j = 0; j < nq_; ++j) J(i, j) = tape_->eval(jac[i * nq_ + j], tv, q, z, z, pvals_);
-      }
-    };
+    auto eval = [&]() { evaluate_constraints(gamma, jac, q, G, J); };
     // Gauss-Newton with minimum-norm steps: the nearest assembled pose.
     for (int it = 0; it < 50; ++it) {
       eval();

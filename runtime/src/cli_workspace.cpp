@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hybridyn/output_files.hpp"
 #include "hybridyn/grid_continuation.hpp"
 #include "hybridyn/process.hpp"
 #include "hybridyn/prs3/case_studies.hpp"
@@ -31,18 +32,6 @@ std::string num(double v, const char* fmt = "%.10g") {
   char b[40];
   std::snprintf(b, sizeof b, fmt, v);
   return b;
-}
-
-void write_file(const fs::path& p, const std::string& text) {
-  fs::path tmp = p;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, p);
 }
 
 int coordinate(const Model& m, const std::string& name, const char* what) {
@@ -239,7 +228,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
       for (int e : act_efforts) if (std::isnan(g.efforts(e, k))) big = NAN;
       csv << "," << (ok ? num(big) : "") << "\n";
     }
-  write_file(dir / "workspace.csv", csv.str());
+  write_file_atomically(dir / "workspace.csv", csv.str());
 
   std::vector<LocusPoint> locus;
   std::vector<Mark> marks;
@@ -259,7 +248,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     for (const LocusPoint& p : locus)
       lc << num(p.direction_deg, "%.1f") << "," << num(p.alpha_deg, "%.9f") << "," << num(p.beta_deg, "%.9f") << ","
          << p.type << "\n";
-    write_file(dir / "singular_locus.csv", lc.str());
+    write_file_atomically(dir / "singular_locus.csv", lc.str());
     // The case studies run at their own height (MODEL.md): marked only there.
     if (std::fabs(r.qz - kCaseHeight) < 1e-12)
       for (CaseStudy c : {CaseStudy::Alpha, CaseStudy::Beta}) {
@@ -294,7 +283,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     script += map_script("force_map.png", what + where, orientation_map ? "max_k |F_k| (N), log scale: unbounded at the forward locus" : "max |effort| (log scale)", xl, yl,
                          "column(" + std::to_string(6 + act_cols.size()) + ")", x0, x1, y0, y1,
                          orientation_map ? &locus : nullptr, 5.0, marks, true);
-    write_file(dir / "maps.gp", script);
+    write_file_atomically(dir / "maps.gp", script);
     const ProcessResult pr = run_process({"gnuplot", "maps.gp"}, (dir / "gnuplot.log").string(), dir.string(), false);
     if (!pr.succeeded())
       throw std::runtime_error(pr.spawn_error ? "gnuplot could not be started (install gnuplot-nox)"

@@ -1,3 +1,4 @@
+#include "hybridyn/output_files.hpp"
 #include "hybridyn/prs3/case_report.hpp"
 #include "hybridyn/process.hpp"
 
@@ -28,18 +29,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
-
-void write_atomically(const fs::path& p, const std::string& text) {
-  fs::path tmp = p;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, p);
-}
 
 // Runs gnuplot on script in dir without a shell (the folder's name is never
 // parsed as a command), its output in dir/gnuplot.log. Returns "" on success,
@@ -406,8 +395,8 @@ std::vector<std::string> write_case_studies(const Model& m, const CaseReportOpti
   const fs::path dir(o.out_dir);
   const std::vector<Column> cols = case_columns(m);
   CaseRun a = run_case(m, s, CaseStudy::Alpha, o), b = run_case(m, s, CaseStudy::Beta, o);
-  write_atomically(dir / "alpha.csv", csv(cols, a));
-  write_atomically(dir / "beta.csv", csv(cols, b));
+  write_file_atomically(dir / "alpha.csv", csv(cols, a));
+  write_file_atomically(dir / "beta.csv", csv(cols, b));
 
   using nlohmann::ordered_json;
   ordered_json j;
@@ -442,7 +431,7 @@ std::vector<std::string> write_case_studies(const Model& m, const CaseReportOpti
       c["paper"] = {{"beta_max_deg", 57.0}, {"note", "both of the paper's methods place the jump near 57 deg"}};
     j["cases"][r->name] = c;
   }
-  write_atomically(dir / "summary.json", j.dump(2) + "\n");
+  write_file_atomically(dir / "summary.json", j.dump(2) + "\n");
 
   std::vector<std::string> written;
   std::vector<Figure> figs = figures(cols, a, b);
@@ -450,7 +439,7 @@ std::vector<std::string> write_case_studies(const Model& m, const CaseReportOpti
   std::string figure_note;
   if (o.figures) {
     const std::size_t rows = std::max(a.rows.size(), b.rows.size());
-    write_atomically(dir / "figures.gp", gnuplot_script(figs, std::max<int>(1, static_cast<int>(rows / 25))));
+    write_file_atomically(dir / "figures.gp", gnuplot_script(figs, std::max<int>(1, static_cast<int>(rows / 25))));
     const std::string failure = run_gnuplot(dir, "figures.gp");
     figures_ok = failure.empty();
     for (const Figure& f : figs) {
@@ -508,7 +497,7 @@ std::vector<std::string> write_case_studies(const Model& m, const CaseReportOpti
   if (!figure_note.empty()) md << figure_note << "\n\n";
   for (const Figure& f : figs)
     if (figures_ok) md << "### " << f.title << "\n\n![" << f.title << "](" << f.file << ")\n\n";
-  write_atomically(dir / "report.md", md.str());
+  write_file_atomically(dir / "report.md", md.str());
   return written;
 }
 

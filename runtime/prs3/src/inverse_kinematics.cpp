@@ -9,18 +9,29 @@
 
 namespace hybridyn {
 
+namespace {
+// B_k moves on a line as its stroke changes: B(d) = B0 + d r; C_k is where
+// the rod ends on the platform (the stroke does not move it).
+struct LegLine {
+  Eigen::Vector3d B0, r, C;
+};
+LegLine leg_line(const Model& m, const Leg& leg, const Eigen::Ref<const Eigen::VectorXd>& q, RowMatrix& P0,
+                 RowMatrix& P1, Eigen::VectorXd& qa) {
+  qa = q;
+  qa[leg.stroke] = 0;
+  points(m, qa, P0);
+  qa[leg.stroke] = 1;
+  points(m, qa, P1);
+  const Eigen::Vector3d B0 = P0.row(leg.base_point).transpose();
+  return {B0, P1.row(leg.base_point).transpose() - B0, P0.row(leg.end_point).transpose()};
+}
+}  // namespace
+
 int strokes_within_reach(const Model& m, const HybridStructure& s, Eigen::Ref<Eigen::VectorXd> q, RowMatrix& P0,
                          RowMatrix& P1, Eigen::VectorXd& qa) {
   for (std::size_t k = 0; k < s.legs.size(); ++k) {
     const Leg& leg = s.legs[k];
-    // B_k moves on a line as its stroke changes: B(d) = B0 + d r.
-    qa = q;
-    qa[leg.stroke] = 0;
-    points(m, qa, P0);
-    qa[leg.stroke] = 1;
-    points(m, qa, P1);
-    const Eigen::Vector3d B0 = P0.row(leg.base_point).transpose(), r = P1.row(leg.base_point).transpose() - B0;
-    const Eigen::Vector3d C = P0.row(leg.end_point).transpose();
+    const auto [B0, r, C] = leg_line(m, leg, q, P0, P1, qa);
     const double a = r.squaredNorm(), b = r.dot(B0 - C), c = (B0 - C).squaredNorm() - leg.rod_length * leg.rod_length;
     const double disc = b * b - a * c;
     if (!(disc >= 0)) return static_cast<int>(k);
@@ -34,15 +45,9 @@ void strokes_from_platform(const Model& m, const HybridStructure& s, Eigen::Ref<
   const int k = strokes_within_reach(m, s, q, P0, P1, qa);
   if (k >= 0) {
     const Leg& leg = s.legs[k];
-    qa = q;
-    qa[leg.stroke] = 0;
-    points(m, qa, P0);
-    qa[leg.stroke] = 1;
-    points(m, qa, P1);
-    const Eigen::Vector3d B0 = P0.row(leg.base_point).transpose(), r = P1.row(leg.base_point).transpose() - B0;
-    const Eigen::Vector3d C = P0.row(leg.end_point).transpose();
+    const auto [B0, r, C] = leg_line(m, leg, q, P0, P1, qa);
     const double a = r.squaredNorm();
-    Eigen::Vector3d w = C - B0;
+    const Eigen::Vector3d w = C - B0;
     const double off = (w - w.dot(r) / a * r).norm();
     std::ostringstream os;
     os << "leg " << k + 1 << " cannot reach its S joint: C" << k + 1 << " is " << off
