@@ -3,6 +3,7 @@
 # hybridyn cases twice (coarse step): alpha.gif and beta.gif are animated GIFs
 # of 50 frames' worth of size, the stills PNGs, the report links them, and
 # the two runs give identical bytes.
+include("${CMAKE_CURRENT_LIST_DIR}/image_checks.cmake")
 foreach(run a b)
   file(REMOVE_RECURSE "${OUT}/${run}")
   execute_process(COMMAND "${HYBRIDYN}" cases --step 1 --quiet --out "${OUT}/${run}"
@@ -37,10 +38,7 @@ foreach(name alpha beta)
     endif()
   endforeach()
   foreach(f ${name}_start.png ${name}_last.png)
-    file(READ "${OUT}/a/${f}" sig LIMIT 8 HEX)
-    if(NOT sig STREQUAL "89504e470d0a1a0a")
-      message(FATAL_ERROR "${f} is not a PNG")
-    endif()
+    check_png("${OUT}/a/${f}" 0 0 0)
   endforeach()
 endforeach()
 file(READ "${OUT}/a/report.md" report)

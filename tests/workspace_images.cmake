@@ -2,6 +2,7 @@
 #
 # hybridyn workspace twice (coarse steps) into two folders: every file must be
 # there, the images PNGs of a sensible size, and the two runs byte-identical.
+include("${CMAKE_CURRENT_LIST_DIR}/image_checks.cmake")
 foreach(run a b)
   file(REMOVE_RECURSE "${OUT}/${run}")
   execute_process(COMMAND "${HYBRIDYN}" workspace --step-deg 5 --quiet --out "${OUT}/${run}"
@@ -21,20 +22,7 @@ foreach(f workspace.csv singular_locus.csv workspace.png force_map.png)
   endif()
 endforeach()
 foreach(f workspace.png force_map.png)
-  file(READ "${OUT}/a/${f}" sig LIMIT 8 HEX)
-  if(NOT sig STREQUAL "89504e470d0a1a0a")
-    message(FATAL_ERROR "${f} is not a PNG (starts with ${sig})")
-  endif()
-  # The IHDR chunk: width and height, big-endian, at bytes 16..23.
-  file(READ "${OUT}/a/${f}" ihdr OFFSET 16 LIMIT 8 HEX)
-  string(SUBSTRING "${ihdr}" 0 8 w)
-  string(SUBSTRING "${ihdr}" 8 8 h)
-  math(EXPR w "0x${w}")
-  math(EXPR h "0x${h}")
-  file(SIZE "${OUT}/a/${f}" size)
-  if(NOT w EQUAL 1000 OR NOT h EQUAL 900 OR size LESS 20000)
-    message(FATAL_ERROR "${f}: expected a 1000 x 900 PNG of at least 20 kB, got ${w} x ${h}, ${size} bytes")
-  endif()
+  check_png("${OUT}/a/${f}" 1000 900 20000)
 endforeach()
 file(STRINGS "${OUT}/a/singular_locus.csv" rows)
 list(LENGTH rows n)
