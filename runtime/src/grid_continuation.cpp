@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "hybridyn/singularity_analysis.hpp"
+
 namespace hybridyn {
 
 PrescribedPose prescribed_pose(const Model& m, const std::vector<int>& prescribed) {
@@ -75,9 +77,7 @@ double block_sigma_ratio(const RowMatrix& J, const std::vector<int>& cols, GridS
   ws.block.resize(r, c);
   for (int i = 0; i < r; ++i)
     for (int j = 0; j < c; ++j) ws.block(i, j) = J(i, cols[j]);
-  ws.svd.compute(ws.block);
-  const auto& s = ws.svd.singularValues();
-  return s[0] > 0 ? s[s.size() - 1] / s[0] : 0.0;
+  return block_conditioning(ws.block, ws.svd).ratio();
 }
 
 bool evaluate_grid_sample(const Model& m, const PrescribedPose& p, Eigen::Ref<Eigen::VectorXd> q,

@@ -10,17 +10,8 @@
 namespace hybridyn {
 
 BlockConditioning block_conditioning(const Eigen::MatrixXd& A) {
-  BlockConditioning b;
-  if (A.size() == 0) {
-    b.sigma_min = b.sigma_max = b.condition = 1;
-    return b;
-  }
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
-  const auto& s = svd.singularValues();
-  b.sigma_max = s[0];
-  b.sigma_min = s[s.size() - 1];
-  b.condition = b.sigma_min > 0 ? b.sigma_max / b.sigma_min : std::numeric_limits<double>::infinity();
-  return b;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd;
+  return block_conditioning(A, svd);
 }
 
 SingularityMeasures singularity_measures(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q) {

@@ -9,7 +9,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/SVD>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -22,7 +24,22 @@ struct BlockConditioning {
   double condition = 0;  // sigma_max / sigma_min (inf when singular)
   double ratio() const { return sigma_max > 0 ? sigma_min / sigma_max : 0; }
 };
-// sigma_min, sigma_max of A (empty: 1, 1).
+// sigma_min, sigma_max of A (empty: 1, 1), with the caller's SVD: a
+// fixed-capacity Matrix type and an SVD sized once make it allocation-free.
+template <class Matrix>
+BlockConditioning block_conditioning(const Matrix& A, Eigen::JacobiSVD<Matrix>& svd) {
+  BlockConditioning b;
+  if (A.size() == 0) {
+    b.sigma_min = b.sigma_max = b.condition = 1;
+    return b;
+  }
+  svd.compute(A);
+  const auto& s = svd.singularValues();
+  b.sigma_max = s[0];
+  b.sigma_min = s[s.size() - 1];
+  b.condition = b.sigma_min > 0 ? b.sigma_max / b.sigma_min : std::numeric_limits<double>::infinity();
+  return b;
+}
 BlockConditioning block_conditioning(const Eigen::MatrixXd& A);
 
 struct SingularityMeasures {
