@@ -18,10 +18,16 @@ void check_rows(const char* fn, const char* what, Eigen::Index rows, Eigen::Inde
 
 // Runs sample(worker, row) for every row, in contiguous blocks (a few per
 // thread, so that an uneven block does not leave a thread idle), records the
-// lowest failing row per worker, and throws the lowest overall.
-template <class Sample>
-void for_each_row(const char* fn, int n, WorkerPool* pool, std::vector<int>& first_failure,
-                  std::vector<std::exception_ptr>& failure, Sample& sample) {
+// lowest failing row per worker, and throws the lowest overall. ws: a batch
+// workspace (one thread workspace per worker, first_failure, failure).
+template <class BatchWorkspace, class Sample>
+void for_each_row(const char* fn, int n, WorkerPool* pool, BatchWorkspace& ws, Sample& sample) {
+  if (static_cast<int>(ws.workspaces.size()) < worker_count(pool))
+    throw std::invalid_argument(std::string(fn) + ": the workspace has " + std::to_string(ws.workspaces.size()) +
+                                " thread workspaces, the pool " + std::to_string(worker_count(pool)) +
+                                " threads (make the workspace with the same pool)");
+  std::vector<int>& first_failure = ws.first_failure;
+  std::vector<std::exception_ptr>& failure = ws.failure;
   std::fill(first_failure.begin(), first_failure.end(), -1);
   auto block = [&](int worker, int begin, int end) {
     for (int row = begin; row < end; ++row) {
@@ -90,10 +96,6 @@ void inverse_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q
   check_rows(fn, "qdd", qdd.rows(), qdd.cols(), n, m.nq());
   check_rows(fn, "efforts", efforts.rows(), efforts.cols(), n, m.nu());
   check_rows(fn, "multipliers", multipliers.rows(), multipliers.cols(), n, m.nc());
-  if (static_cast<int>(ws.workspaces.size()) < worker_count(pool))
-    throw std::invalid_argument(std::string(fn) + ": the workspace has " + std::to_string(ws.workspaces.size()) +
-                                " thread workspaces, the pool " + std::to_string(worker_count(pool)) +
-                                " threads (make the workspace with the same pool)");
   const int nq = m.nq();
   auto sample = [&](int worker, int row) {
     InverseDynamicsResult& r = ws.results[worker];
@@ -104,7 +106,7 @@ void inverse_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q
     multipliers.row(row) = r.multipliers.transpose();
     if (condition) condition[row] = r.condition;
   };
-  for_each_row(fn, static_cast<int>(n), pool, ws.first_failure, ws.failure, sample);
+  for_each_row(fn, static_cast<int>(n), pool, ws, sample);
 }
 
 void forward_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q, const Eigen::Ref<const RowMatrix>& qd,
@@ -118,10 +120,6 @@ void forward_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q
   check_rows(fn, "u", u.rows(), u.cols(), n, m.nu());
   check_rows(fn, "qdd", qdd.rows(), qdd.cols(), n, m.nq());
   check_rows(fn, "lambda", lambda.rows(), lambda.cols(), n, m.nc());
-  if (static_cast<int>(ws.workspaces.size()) < worker_count(pool))
-    throw std::invalid_argument(std::string(fn) + ": the workspace has " + std::to_string(ws.workspaces.size()) +
-                                " thread workspaces, the pool " + std::to_string(worker_count(pool)) +
-                                " threads (make the workspace with the same pool)");
   const int nq = m.nq(), nu = m.nu(), nc = m.nc();
   auto sample = [&](int worker, int row) {
     Eigen::Map<Eigen::VectorXd> a(qdd.row(row).data(), nq), l(lambda.row(row).data(), nc);
@@ -129,7 +127,7 @@ void forward_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q
                      Eigen::Map<const Eigen::VectorXd>(qd.row(row).data(), nq),
                      Eigen::Map<const Eigen::VectorXd>(u.row(row).data(), nu), ws.workspaces[worker], a, l, o);
   };
-  for_each_row(fn, static_cast<int>(n), pool, ws.first_failure, ws.failure, sample);
+  for_each_row(fn, static_cast<int>(n), pool, ws, sample);
 }
 
 }  // namespace hybridyn
