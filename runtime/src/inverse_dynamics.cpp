@@ -10,11 +10,13 @@
 
 namespace hybridyn {
 
+// Loops up to this many constraints solve J_p on fixed-size stack matrices.
+constexpr int kLargestFixedSquareSolve = 6;
+
 InverseDynamicsWorkspace::InverseDynamicsWorkspace(const Model& m)
-    : tau(m.nq()), friction(m.nq()), applied(m.nq()), J(m.nc(), m.nq()), square(m.nc() + m.nu() == m.nq() && m.nc() <= kMaxConstraints),
-      Jp(square ? m.nc() : 0, square ? m.nc() : 0), rp(square ? m.nc() : 0), lambda(square ? m.nc() : 0),
-      x(square ? m.nc() : 0), y(square ? m.nc() : 0), z(square ? m.nc() : 0), row_scale(square ? m.nc() : 0),
-      column_scale(square ? m.nc() : 0), residual(square ? m.nc() : 0), lu(square ? m.nc() : 0) {
+    : tau(m.nq()), friction(m.nq()), applied(m.nq()), J(m.nc(), m.nq()),
+      square(m.nc() + m.nu() == m.nq() && m.nc() <= kMaxConstraints),
+      large_square(square && m.nc() > kLargestFixedSquareSolve ? m.nc() : 0) {
   std::vector<bool> act(m.nq(), false);
   for (int i = 0; i < m.nu(); ++i) {
     act[m.generated().actuated_coordinates[i]] = true;
@@ -120,16 +122,6 @@ void solve_efforts_general(const Model& m, InverseDynamicsWorkspace& ws, Inverse
 
 namespace {
 
-// The square solve on matrices of type Mat and vectors of type Vec: the
-// workspace's (size known at run time, at most kMaxConstraints) or ones of a
-// size fixed at compile time, which the compiler unrolls (solve_square_fixed).
-template <class Mat, class Vec, class LU>
-struct SquareSolve {
-  Mat Jp;
-  Vec rp, lambda, x, y, z, row_scale, column_scale, residual;
-  LU lu;
-};
-
 template <class S>
 void solve_square(const Model& m, InverseDynamicsWorkspace& ws, S& s, InverseDynamicsResult& out,
                   const InverseDynamicsOptions& o) {
@@ -181,18 +173,9 @@ void solve_square(const Model& m, InverseDynamicsWorkspace& ws, S& s, InverseDyn
 template <int N>
 void solve_square_fixed(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamicsResult& out,
                         const InverseDynamicsOptions& o) {
-  using Mat = Eigen::Matrix<double, N, N>;
-  using Vec = Eigen::Matrix<double, N, 1>;
-  SquareSolve<Mat, Vec, Eigen::PartialPivLU<Mat>> s;  // on the stack: nothing allocated
+  SquareSolveBuffers<Eigen::Matrix<double, N, N>, Eigen::Matrix<double, N, 1>> s;  // on the stack: nothing allocated
   solve_square(m, ws, s, out, o);
 }
-
-// The workspace's buffers seen as a SquareSolve (references, no copies).
-struct WorkspaceSolve {
-  SmallMatrix& Jp;
-  SmallVector &rp, &lambda, &x, &y, &z, &row_scale, &column_scale, &residual;
-  Eigen::PartialPivLU<SmallMatrix>& lu;
-};
 
 }  // namespace
 
@@ -210,8 +193,8 @@ void solve_efforts(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamics
     case 6: return solve_square_fixed<6>(m, ws, out, o);
     default: break;
   }
-  WorkspaceSolve s{ws.Jp, ws.rp, ws.lambda, ws.x, ws.y, ws.z, ws.row_scale, ws.column_scale, ws.residual, ws.lu};
-  solve_square(m, ws, s, out, o);
+  static_assert(kLargestFixedSquareSolve == 6, "one case per fixed size above");
+  solve_square(m, ws, ws.large_square, out, o);
 }
 
 InverseDynamicsResult inverse_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -61,6 +61,19 @@ class InconsistentMotionError : public std::domain_error {
   double residual_;
 };
 
+// The buffers of the square J_p^T lambda = tau_p solve, on matrices of type
+// Mat and vectors of type Vec: fixed-size ones on the stack for nc <= 6, the
+// workspace's (size known at run time) beyond.
+template <class Mat, class Vec>
+struct SquareSolveBuffers {
+  explicit SquareSolveBuffers(int n = Mat::RowsAtCompileTime)
+      : Jp(n, n), rp(n), lambda(n), x(n), y(n), z(n), row_scale(n), column_scale(n), residual(n), lu(n) {}
+  Mat Jp;
+  Vec rp, lambda, x, y, z;  // x, y, z: scratch of the condition estimate
+  Vec row_scale, column_scale, residual;  // equilibration and refinement
+  Eigen::PartialPivLU<Mat> lu;
+};
+
 // Buffers for inverse_dynamics: reused, so a call with the same model
 // allocates nothing on the square path (nc + nu = nq, at most
 // kMaxConstraints constraints); the general path (redundant or fewer
@@ -71,10 +84,7 @@ struct InverseDynamicsWorkspace {
   Eigen::VectorXd tau, friction, applied;  // applied: the force elements' Q
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J;
   bool square;  // nc + nu = nq: lambda from J_p alone (one nc x nc LU)
-  SmallMatrix Jp;
-  SmallVector rp, lambda, x, y, z;  // x, y, z: scratch of the condition estimate
-  SmallVector row_scale, column_scale, residual;  // equilibration and refinement of the J_p solve
-  Eigen::PartialPivLU<SmallMatrix> lu;
+  SquareSolveBuffers<SmallMatrix, SmallVector> large_square;  // sized for square models with nc > 6 only
 };
 
 // q, qd, qdd: a consistent state (constraints, their rates and accelerations
