@@ -197,27 +197,32 @@ struct BatchStates {
     return b;
   }
 };
-void inverse_dynamics_batch_bench(benchmark::State& st, WorkerPool* pool) {
+// One batch benchmark body: Workspace for the model and pool, an output of
+// out_cols per row beside the multipliers, and call(model, states, ws, out,
+// multipliers, pool) the batch function.
+template <class Workspace, class Call>
+void batch_bench(benchmark::State& st, WorkerPool* pool, int out_cols, Call call) {
   Fixture& f = Fixture::get();
   BatchStates& b = BatchStates::get();
-  InverseDynamicsBatchWorkspace ws(f.m, pool);
-  RowMatrix efforts(kBatch, 6), lambda(kBatch, 6);
+  Workspace ws(f.m, pool);
+  RowMatrix out(kBatch, out_cols), lambda(kBatch, 6);
   for (auto _ : st) {
-    inverse_dynamics_batch(f.m, b.q, b.qd, b.qdd, ws, efforts, lambda, {}, pool);
-    benchmark::DoNotOptimize(efforts.data());
+    call(f.m, b, ws, out, lambda, pool);
+    benchmark::DoNotOptimize(out.data());
   }
   st.SetItemsProcessed(st.iterations() * kBatch);
 }
+void inverse_dynamics_batch_bench(benchmark::State& st, WorkerPool* pool) {
+  batch_bench<InverseDynamicsBatchWorkspace>(
+      st, pool, 6, [](const Model& m, BatchStates& b, auto& ws, RowMatrix& efforts, RowMatrix& lambda, WorkerPool* p) {
+        inverse_dynamics_batch(m, b.q, b.qd, b.qdd, ws, efforts, lambda, {}, p);
+      });
+}
 void forward_dynamics_batch_bench(benchmark::State& st, WorkerPool* pool) {
-  Fixture& f = Fixture::get();
-  BatchStates& b = BatchStates::get();
-  ForwardDynamicsBatchWorkspace ws(f.m, pool);
-  RowMatrix qdd(kBatch, 12), lambda(kBatch, 6);
-  for (auto _ : st) {
-    forward_dynamics_batch(f.m, b.q, b.qd, b.u, ws, qdd, lambda, {}, pool);
-    benchmark::DoNotOptimize(qdd.data());
-  }
-  st.SetItemsProcessed(st.iterations() * kBatch);
+  batch_bench<ForwardDynamicsBatchWorkspace>(
+      st, pool, 12, [](const Model& m, BatchStates& b, auto& ws, RowMatrix& qdd, RowMatrix& lambda, WorkerPool* p) {
+        forward_dynamics_batch(m, b.q, b.qd, b.u, ws, qdd, lambda, {}, p);
+      });
 }
 WorkerPool& bench_pool() {
   static WorkerPool pool;
