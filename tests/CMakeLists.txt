@@ -131,8 +131,17 @@ add_test(NAME cli.workspace_images COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_
 hybridyn_cli_test(ERROR workspace_bad_axis
   "hybridyn: error: --axes: no coordinate 'alfa' in model 3prs_rrp \\(expected one of d15, d25, d35, alpha, beta, gamma, qx, qy, qz, theta13, theta14, s15\\)"
   hybridyn workspace --axes alfa,beta --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_none)
-hybridyn_cli_test(ERROR workspace_length_axis "hybridyn: error: --axes: expected angle coordinates \\(rad\\), got 'd15' \\(m\\)"
+hybridyn_cli_test(ERROR workspace_length_axis_without_grid
+  "hybridyn: error: --axes: 'd15' is a length \\(m\\): give its grid with --range and --step \\(m\\)"
   hybridyn workspace --axes d15,beta --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_none)
+hybridyn_cli_test(ERROR workspace_step_without_range
+  "hybridyn: error: workspace: --step given without --range \\(both set the grid of a length axis\\)"
+  hybridyn workspace --axes qz,alpha --fix beta=0 --step 0.01 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_none)
+# A length and an angle axis: the height q_z about --qz in metres, alpha in degrees.
+hybridyn_cli_test(OUTPUT workspace_length_axis
+  "wrote [^ ]*/workspace.csv: 11 x 7 samples of \\(qz, alpha\\), 77 reachable; workspace.png; force_map.png"
+  hybridyn workspace --axes qz,alpha --fix beta=0 --range 0.05 --step 0.01 --range-deg 30 --step-deg 10
+  --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_length)
 hybridyn_cli_test(ERROR workspace_negative_step "hybridyn: error: --step-deg: expected a positive number of degrees, got -1"
   hybridyn workspace --step-deg -1 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_none)
 hybridyn_cli_test(ERROR workspace_uneven_step

@@ -48,6 +48,31 @@ double first_forward_deg(const Prs3& r, CaseStudy c) {
   return NAN;
 }
 
+// Independently of the grid's Newton solve: gamma, q_x, q_y in closed form
+// from the parasitic relations (v_x = u_y, q_x = r2/2 (u_x - v_y), q_y =
+// -r2 u_y of R = Ry(alpha) Rx(beta) Rz(gamma)), then the strokes from the
+// leg quadratic. False where a leg cannot reach.
+bool closed_form_pose(const Prs3& r, double height, double al, double be, Eigen::VectorXd& q) {
+  const double r2 = r.m.parameter("r2");
+  q = r.home(height);
+  q[r.s.alpha] = al;
+  q[r.s.beta] = be;
+  q[r.s.gamma] = std::atan2(std::sin(al) * std::sin(be), std::cos(al) + std::cos(be));
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(al, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(be, Eigen::Vector3d::UnitX()) *
+                             Eigen::AngleAxisd(q[r.s.gamma], Eigen::Vector3d::UnitZ())).toRotationMatrix();
+  q[r.s.qx] = r2 / 2 * (R(0, 0) - R(1, 1));
+  q[r.s.qy] = -r2 * R(1, 0);
+  Eigen::VectorXd qa(r.m.nq());
+  RowMatrix P0(r.m.generated().npoints, 3), P1(r.m.generated().npoints, 3);
+  try {
+    strokes_from_platform(r.m, r.s, q, P0, P1, qa);
+  } catch (const KinematicsError&) {
+    return false;
+  }
+  return true;
+}
+
 TEST(Workspace, LocusAlongTheAxesIsTheCaseStudiesSingularPoints) {
   Prs3 r;
   const Eigen::VectorXd home = r.home();
@@ -68,29 +93,11 @@ TEST(Workspace, EveryReachableSampleAssemblesAndTheRestIsOutOfReach) {
   const double height = 0.6;
   const GridSamples g = r.grid(pool, 70, 29, height);
   int reachable = 0;
-  Eigen::VectorXd qa(r.m.nq());
-  RowMatrix P0(r.m.generated().npoints, 3), P1(r.m.generated().npoints, 3);
   for (int k = 0; k < g.samples(); ++k) {
     const int i = k / g.axis2.count, j = k % g.axis2.count;
-    // Independently: gamma, q_x, q_y in closed form from the parasitic
-    // relations (v_x = u_y, q_x = r2/2 (u_x - v_y), q_y = -r2 u_y of
-    // R = Ry(alpha) Rx(beta) Rz(gamma)), then the leg quadratic.
-    const double al = g.axis1.value(i), be = g.axis2.value(j), r2 = r.m.parameter("r2");
-    Eigen::VectorXd q2 = r.home(height);
-    q2[r.s.alpha] = al;
-    q2[r.s.beta] = be;
-    q2[r.s.gamma] = std::atan2(std::sin(al) * std::sin(be), std::cos(al) + std::cos(be));
-    const Eigen::Matrix3d R = (Eigen::AngleAxisd(al, Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(be, Eigen::Vector3d::UnitX()) *
-                               Eigen::AngleAxisd(q2[r.s.gamma], Eigen::Vector3d::UnitZ())).toRotationMatrix();
-    q2[r.s.qx] = r2 / 2 * (R(0, 0) - R(1, 1));
-    q2[r.s.qy] = -r2 * R(1, 0);
-    bool legs_reach = true;
-    try {
-      strokes_from_platform(r.m, r.s, q2, P0, P1, qa);
-    } catch (const KinematicsError&) {
-      legs_reach = false;
-    }
+    const double al = g.axis1.value(i), be = g.axis2.value(j);
+    Eigen::VectorXd q2;
+    const bool legs_reach = closed_form_pose(r, height, al, be, q2);
     EXPECT_EQ(legs_reach, g.reachable[k] != 0) << "alpha " << al * kDeg << " beta " << be * kDeg;
     if (!g.reachable[k] || !legs_reach) continue;
     EXPECT_LT((q2 - g.q.col(k)).cwiseAbs().maxCoeff(), 1e-12) << "sample " << k;
@@ -165,6 +172,27 @@ TEST(Workspace, TheSamplesDoNotDependOnTheNumberOfThreads) {
     EXPECT_EQ(a.q.col(k), b.q.col(k));
     EXPECT_EQ(a.forward_ratio[k], b.forward_ratio[k]);
   }
+}
+
+TEST(Workspace, ALengthAxisGivesTheClosedFormPoses) {
+  // Axes q_z (a length) and alpha, beta held at 0: the same poses as the
+  // closed form at each height, whatever the prescribed set.
+  Prs3 r;
+  WorkerPool pool(2);
+  const GridAxis z{r.s.qz, kCaseHeight - 0.05, kCaseHeight + 0.05, 11}, a{r.s.alpha, -30 / kDeg, 30 / kDeg, 7};
+  const GridSamples g = sample_grid(r.m, r.home(), z, a, {r.s.beta}, pool);
+  int reachable = 0;
+  for (int k = 0; k < g.samples(); ++k) {
+    const int i = k / g.axis2.count, j = k % g.axis2.count;
+    Eigen::VectorXd q2;
+    const bool legs_reach = closed_form_pose(r, g.axis1.value(i), g.axis2.value(j), 0.0, q2);
+    EXPECT_EQ(legs_reach, g.reachable[k] != 0) << "qz " << g.axis1.value(i) << " alpha " << g.axis2.value(j) * kDeg;
+    if (!g.reachable[k] || !legs_reach) continue;
+    ++reachable;
+    EXPECT_LT((q2 - g.q.col(k)).cwiseAbs().maxCoeff(), 1e-12) << "sample " << k;
+    EXPECT_EQ(g.q(r.s.qz, k), g.axis1.value(i));
+  }
+  EXPECT_EQ(reachable, g.samples());  // +-5 cm and +-30 deg about the case height stay in reach
 }
 
 TEST(Workspace, BadAxesAreRefusedNamingThem) {

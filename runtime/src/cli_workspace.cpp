@@ -43,20 +43,45 @@ int coordinate(const Model& m, const std::string& name, const char* what) {
                               " (expected one of " + all + ")");
 }
 
-// Values center +- range (deg) every step: a whole number of steps, so the
-// grid is symmetric about the start pose.
-GridAxis axis(int coord, double center, double range_deg, double step_deg) {
-  const double n = 2 * range_deg / step_deg;
+// How an axis is given: an angle in degrees (--range-deg, --step-deg), a
+// length in its own unit (--range, --step).
+struct AxisUnit {
+  double per_si = 1;        // the option's unit per SI unit (deg per rad, 1 for m)
+  std::string unit;         // "deg", "m"
+  const char* range_option;
+  const char* step_option;
+  double range = 0, step = 0;
+  const char* csv_format;   // microdegrees; lengths to 9 digits
+};
+
+AxisUnit axis_unit(const Model& m, int c, const WorkspaceRequest& r) {
+  const GeneratedModel& g = m.generated();
+  if (g.coordinate_is_angle[c]) return {kDeg, "deg", "--range-deg", "--step-deg", r.range_deg, r.step_deg, "%.6f"};
+  if (std::isnan(r.range) || std::isnan(r.step))
+    throw std::invalid_argument(std::string("--axes: '") + g.coordinate_names[c] + "' is a length (" +
+                                g.coordinate_units[c] + "): give its grid with --range and --step (" +
+                                g.coordinate_units[c] + ")");
+  return {1.0, g.coordinate_units[c], "--range", "--step", r.range, r.step, "%.9g"};
+}
+
+// Values center +- range every step (in the axis' unit): a whole number of
+// steps, so the grid is symmetric about the start pose.
+GridAxis axis(int coord, double center, const AxisUnit& u) {
+  if (!(u.step > 0) || !std::isfinite(u.step))
+    throw std::invalid_argument(std::string(u.step_option) + ": expected a positive step (" + u.unit + "), got " +
+                                num(u.step));
+  const double n = 2 * u.range / u.step;
   if (std::fabs(n - std::round(n)) > 1e-9 * std::max(1.0, n))
-    throw std::invalid_argument("--step-deg: expected a step dividing 2 x --range-deg = " + num(2 * range_deg) +
-                                " deg into a whole number of steps, got " + num(step_deg));
+    throw std::invalid_argument(std::string(u.step_option) + ": expected a step dividing 2 x " + u.range_option +
+                                " = " + num(2 * u.range) + " " + u.unit + " into a whole number of steps, got " +
+                                num(u.step));
   if (std::round(n) > 4000)
-    throw std::invalid_argument("--step-deg: at most 4000 steps per axis, got " + num(std::round(n)));
+    throw std::invalid_argument(std::string(u.step_option) + ": at most 4000 steps per axis, got " + num(std::round(n)));
   GridAxis a;
   a.coordinate = coord;
   a.count = static_cast<int>(std::round(n)) + 1;
-  a.first = center - range_deg / kDeg;
-  a.last = center + range_deg / kDeg;
+  a.first = center - u.range / u.per_si;
+  a.last = center + u.range / u.per_si;
   return a;
 }
 
@@ -122,6 +147,12 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     throw std::invalid_argument("--step-deg: expected a positive number of degrees, got " + num(r.step_deg));
   if (!(r.range_deg > 0) || !std::isfinite(r.range_deg) || r.range_deg > 180)
     throw std::invalid_argument("--range-deg: expected a number of degrees in (0, 180], got " + num(r.range_deg));
+  if (std::isnan(r.range) != std::isnan(r.step))
+    throw std::invalid_argument(std::string("workspace: ") + (std::isnan(r.range) ? "--step" : "--range") +
+                                " given without " + (std::isnan(r.range) ? "--range" : "--step") +
+                                " (both set the grid of a length axis)");
+  if (!std::isnan(r.range) && (!(r.range > 0) || !std::isfinite(r.range)))
+    throw std::invalid_argument("--range: expected a positive length, got " + num(r.range));
   if (!r.axes.empty() && r.axes.size() != 2)
     throw std::invalid_argument("--axes: expected two coordinate names, got " + std::to_string(r.axes.size()));
   const bool orientation_map = prs3 && (r.axes.empty() || (r.axes[0] == "alpha" && r.axes[1] == "beta"));
@@ -131,17 +162,18 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
   const std::string n1 = r.axes.empty() ? "alpha" : r.axes[0], n2 = r.axes.empty() ? "beta" : r.axes[1];
   const int c1 = coordinate(m, n1, "--axes"), c2 = coordinate(m, n2, "--axes");
   if (c1 == c2) throw std::invalid_argument("--axes: expected two different coordinates, got '" + n1 + "' twice");
-  for (int c : {c1, c2})
-    if (!m.generated().coordinate_is_angle[c])
-      throw std::invalid_argument(std::string("--axes: expected angle coordinates (rad), got '") +
-                                  m.generated().coordinate_names[c] + "' (" + m.generated().coordinate_units[c] + ")");
+  const AxisUnit u1 = axis_unit(m, c1, r), u2 = axis_unit(m, c2, r);
+  if (!std::isnan(r.range) && u1.per_si != 1.0 && u2.per_si != 1.0)
+    throw std::invalid_argument("--range, --step: for length axes, and '" + n1 + "' and '" + n2 +
+                                "' are angles (use --range-deg, --step-deg)");
   Eigen::VectorXd start = m.reference_pose();
   std::vector<int> fixed;
   if (prs3) {
     const HybridStructure s = prs3_rrp_structure(m);
     if (!std::isfinite(r.qz)) throw std::invalid_argument("--qz: expected a finite height (m)");
     start[s.qz] = r.qz;
-    fixed.push_back(s.qz);
+    // q_z is held at --qz, or is an axis about it.
+    if (c1 != s.qz && c2 != s.qz) fixed.push_back(s.qz);
   }
   for (const std::string& kv : r.fixed) {
     const auto eq = kv.find('=');
@@ -158,7 +190,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     start[c] = x;
     fixed.push_back(c);
   }
-  const GridAxis a1 = axis(c1, start[c1], r.range_deg, r.step_deg), a2 = axis(c2, start[c2], r.range_deg, r.step_deg);
+  const GridAxis a1 = axis(c1, start[c1], u1), a2 = axis(c2, start[c2], u2);
   fs::create_directories(r.out_dir);
   const fs::path dir(r.out_dir);
 
@@ -211,7 +243,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     effort_column = "max_slider_force_N";
   }
   std::ostringstream csv;
-  csv << n1 << "_deg," << n2 << "_deg,reachable,forward_sigma_ratio,inverse_sigma_ratio";
+  csv << n1 << "_" << u1.unit << "," << n2 << "_" << u2.unit << ",reachable,forward_sigma_ratio,inverse_sigma_ratio";
   for (const auto& n : act_names) csv << "," << n;
   csv << "," << effort_column << "\n";
   int reachable = 0;
@@ -220,7 +252,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
       const int k = g.index(i, j);
       const bool ok = g.reachable[k];
       reachable += ok;
-      csv << num(a1.value(i) * kDeg, "%.6f") << "," << num(a2.value(j) * kDeg, "%.6f") << "," << (ok ? 1 : 0) << ","
+      csv << num(a1.value(i) * u1.per_si, u1.csv_format) << "," << num(a2.value(j) * u2.per_si, u2.csv_format) << "," << (ok ? 1 : 0) << ","
           << (ok ? num(g.forward_ratio[k]) : "") << "," << (ok ? num(g.inverse_ratio[k]) : "");
       for (int c : act_cols) csv << "," << (ok ? num(g.q(c, k)) : "");
       double big = ok ? 0.0 : NAN;
@@ -273,8 +305,9 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
   }
   std::vector<std::string> pngs;
   if (r.figures) {
-    const double x0 = a1.first * kDeg, x1 = a1.last * kDeg, y0 = a2.first * kDeg, y1 = a2.last * kDeg;
-    const std::string xl = n1 + " (deg)", yl = n2 + " (deg)";
+    const double x0 = a1.first * u1.per_si, x1 = a1.last * u1.per_si, y0 = a2.first * u2.per_si,
+                 y1 = a2.last * u2.per_si;
+    const std::string xl = n1 + " (" + u1.unit + ")", yl = n2 + " (" + u2.unit + ")";
     const std::string where = orientation_map ? " at q_z = " + num(r.qz, "%.4f") + " m" : "";
     std::string script = map_script("workspace.png", "forward conditioning" + where, "σ_{min} / σ_{max} of J_p",
                                     xl, yl, "column(4)", x0, x1, y0, y1, orientation_map ? &locus : nullptr, 5.0, marks);

@@ -3,6 +3,7 @@
 // orientations (alpha, beta) with its singular loci and the case studies marked.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,8 @@ struct WorkspaceRequest {
   std::vector<std::string> fixed;       // name=value
   double qz = 0.5256;                   // 3PRS: the platform height
   bool qz_given = false;
-  double range_deg = 70, step_deg = 0.5;
+  double range_deg = 70, step_deg = 0.5;  // angle axes (deg)
+  double range = NAN, step = NAN;         // length axes, in the coordinate's unit (m)
   int threads = 0;
   bool progress = false;                // a progress bar on standard error
   bool figures = true;
