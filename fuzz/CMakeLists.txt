@@ -15,6 +15,11 @@ foreach(t IN LISTS HYBRIDYN_FUZZ_TARGETS)
     target_link_libraries(fuzz_${t} PRIVATE ${fuzz_libs_${t}})
     target_compile_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+    if(HYBRIDYN_BUILD_TESTS)  # libFuzzer's own replay: -runs=0 runs the corpus once, fuzzes nothing
+      add_test(NAME fuzz_replay.${t}
+               COMMAND fuzz_${t} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${fuzz_corpus_${t}}
+                       ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${fuzz_corpus_${t}})
+    endif()
   elseif(HYBRIDYN_BUILD_TESTS)
     add_executable(fuzz_replay_${t} fuzz_${t}.cpp replay_main.cpp)
     target_link_libraries(fuzz_replay_${t} PRIVATE ${fuzz_libs_${t}})

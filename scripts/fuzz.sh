@@ -1,5 +1,5 @@
 #!/bin/sh
-# Builds the libFuzzer targets with clang (in build-fuzz/) and runs each from
+# Builds the libFuzzer targets with clang (in build-sanitize/) and runs each from
 # the seed corpus with a fixed seed and a fixed number of inputs, so that a
 # run on a clean clone is repeatable; the first argument (seconds, default 30)
 # caps the time of each target.
@@ -8,16 +8,9 @@
 set -eu
 cd "$(dirname "$0")/.."
 seconds="${1:-30}"
-if ! command -v clang++ > /dev/null || ! dpkg-query -W -f='${Status}' libclang-rt-14-dev 2>/dev/null | grep -q "ok installed"; then
-  sudo=""
-  if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
-  $sudo apt-get update -q
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends clang libclang-rt-14-dev
-fi
-jobs="$(nproc 2>/dev/null || echo 2)"
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYBRIDYN_FUZZ=ON -DHYBRIDYN_PYTHON=OFF \
-  -DHYBRIDYN_BUILD_TESTS=OFF -DHYBRIDYN_BUILD_BENCH=OFF -DHYBRIDYN_REGENERATE=OFF > /dev/null
-cmake --build build-fuzz -j"$jobs" --target fuzz_model_loader fuzz_numeric_inputs
+# The clang build the sanitized tests use (nothing to build after scripts/sanitize.sh).
+targets="fuzz_model_loader fuzz_numeric_inputs"
+. scripts/sanitized_build.sh
 mkdir -p build-fuzz/crashes
 status=0
 for t in model_loader:model:2000 numeric_inputs:numbers:20000; do
@@ -28,7 +21,7 @@ for t in model_loader:model:2000 numeric_inputs:numbers:20000; do
   work="build-fuzz/corpus-$name"
   mkdir -p "$work"
   echo "fuzzing $name: $runs inputs (seed 1), at most $seconds s"
-  if ! ASAN_OPTIONS=detect_leaks=0 build-fuzz/bin/fuzz_$name "$work" "fuzz/corpus/$corpus" "fuzz/regressions/$corpus" \
+  if ! ASAN_OPTIONS=detect_leaks=0 build-sanitize/bin/fuzz_$name "$work" "fuzz/corpus/$corpus" "fuzz/regressions/$corpus" \
       -seed=1 -runs="$runs" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -artifact_prefix=build-fuzz/crashes/$name- \
       -print_final_stats=1 > "build-fuzz/$name.log" 2>&1; then
     echo "fuzz_$name found a crash: see build-fuzz/$name.log and build-fuzz/crashes/"
