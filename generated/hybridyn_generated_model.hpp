@@ -60,6 +60,12 @@ struct GeneratedModel {
   const char* const* parameter_ranges;
   int tool_frame, tool_jacobian;  // the tool frame among the frames and the Jacobian frames, -1 if none
   const bool* coordinate_is_angle;  // nq: angles wrap (2 pi apart is the same pose)
+  // nq each: the model file's limits (a URDF joint's <limit>), infinite where none is given: the lower and
+  // upper bound of the coordinate, the largest |rate| and the largest |effort| on it.
+  const double* coordinate_lower;
+  const double* coordinate_upper;
+  const double* velocity_limits;
+  const double* effort_limits;
   // The frame tree as the model file gives it: each frame's parent (-1: world), the offsets of its
   // elementary transforms in transform_amounts (nframes + 1), their kinds (0 rot_x, 1 rot_y, 2 rot_z,
   // 3 trans_x, 4 trans_y, 5 trans_z; T = T_parent T_1 T_2 ...), and each point's frame (-1: world).

@@ -303,6 +303,19 @@ std::string header(const Derivation& d) {
     for (const auto& c : m.coordinates) angle.push_back(c.unit == "rad");
     os << "// Whether each coordinate is an angle (unit rad): it wraps, 2 pi apart is the same pose.\n";
     os << array("bool", "coordinate_is_angle", angle, [](int b) { return std::string(b ? "true" : "false"); }, "false");
+    std::vector<double> lower, upper, velocity, effort;
+    for (const auto& c : m.coordinates) {
+      lower.push_back(c.lower);
+      upper.push_back(c.upper);
+      velocity.push_back(c.velocity_limit);
+      effort.push_back(c.effort_limit);
+    }
+    os << "// The model file's limits of each coordinate (limits:, a URDF joint's <limit>), infinite where none is\n"
+       << "// given: lower and upper bound, largest |rate|, largest |effort|.\n";
+    os << array("double", "coordinate_lower", lower, bound, "0.0");
+    os << array("double", "coordinate_upper", upper, bound, "0.0");
+    os << array("double", "velocity_limits", velocity, bound, "0.0");
+    os << array("double", "effort_limits", effort, bound, "0.0");
   }
   {
     // The frames' tree and elementary transforms, and the points' frames, as
@@ -388,6 +401,7 @@ std::string descriptor(const Derivation& d) {
      << "    parameter_check_table, parameter_check_parameters,\n"
      << "    parameter_lower, parameter_upper, parameter_lower_open, parameter_upper_open, parameter_ranges,\n"
      << "    tool_frame, tool_jacobian, coordinate_is_angle,\n"
+     << "    coordinate_lower, coordinate_upper, velocity_limits, effort_limits,\n"
      << "    ntransforms, frame_parents, frame_transform_offsets, transform_kinds, point_frames,\n   ";
   for (const auto& f : d.functions)
     if (!f.force_signature) os << " " << f.name << ",";
@@ -449,6 +463,10 @@ std::string abi_header() {
      << "  const char* const* parameter_ranges;\n"
      << "  int tool_frame, tool_jacobian;  // the tool frame among the frames and the Jacobian frames, -1 if none\n"
      << "  const bool* coordinate_is_angle;  // nq: angles wrap (2 pi apart is the same pose)\n"
+     << "  // nq each: the model file's limits (a URDF joint's <limit>), infinite where none is given: the lower and\n"
+     << "  // upper bound of the coordinate, the largest |rate| and the largest |effort| on it.\n"
+     << "  const double* coordinate_lower;\n  const double* coordinate_upper;\n"
+     << "  const double* velocity_limits;\n  const double* effort_limits;\n"
      << "  // The frame tree as the model file gives it: each frame's parent (-1: world), the offsets of its\n"
      << "  // elementary transforms in transform_amounts (nframes + 1), their kinds (0 rot_x, 1 rot_y, 2 rot_z,\n"
      << "  // 3 trans_x, 4 trans_y, 5 trans_z; T = T_parent T_1 T_2 ...), and each point's frame (-1: world).\n"

@@ -435,7 +435,7 @@ Model parse(const std::string& text, const std::string& file, bool imported) {
   std::map<std::string, double> parameter_values;
   for (const Parameter& p : m.parameters) parameter_values[p.name] = p.value;
   each(root["coordinates"], child(c, "coordinates"), [&](const YAML::Node& n, const Ctx& cc) {
-    require_map(n, cc, {"name", "unit", "reference", "actuated", "note"}, {"name", "reference"});
+    require_map(n, cc, {"name", "unit", "reference", "actuated", "limits", "note"}, {"name", "reference"});
     Coordinate q;
     q.name = name_of(n["name"], child(cc, "name"));
     claim(q.name, n["name"], child(cc, "name"));
@@ -448,6 +448,18 @@ Model parse(const std::string& text, const std::string& file, bool imported) {
       q.actuated = true;
       q.effort = name_of(a["effort"], child(ca, "effort"));
       if (a["unit"]) q.effort_unit = scalar(a["unit"], child(ca, "unit"));
+    }
+    if (const YAML::Node l = n["limits"]) {
+      Ctx cl = child(cc, "limits");
+      require_map(l, cl, {"lower", "upper", "velocity", "effort"}, {});
+      if (l["lower"]) q.lower = constant(l["lower"], child(cl, "lower"), parameter_values, "a lower limit");
+      if (l["upper"]) q.upper = constant(l["upper"], child(cl, "upper"), parameter_values, "an upper limit");
+      if (!(q.lower <= q.upper))
+        fail(l, cl, "expected lower <= upper, got " + fmt_number(q.lower) + " > " + fmt_number(q.upper));
+      if (l["velocity"]) q.velocity_limit = constant(l["velocity"], child(cl, "velocity"), parameter_values, "a velocity limit");
+      if (l["effort"]) q.effort_limit = constant(l["effort"], child(cl, "effort"), parameter_values, "an effort limit");
+      if (!(q.velocity_limit >= 0)) fail(l["velocity"], child(cl, "velocity"), "expected a velocity limit >= 0, got " + fmt_number(q.velocity_limit));
+      if (!(q.effort_limit >= 0)) fail(l["effort"], child(cl, "effort"), "expected an effort limit >= 0, got " + fmt_number(q.effort_limit));
     }
     q.where = loc(n, cc);
     m.coordinates.push_back(q);

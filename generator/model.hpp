@@ -58,6 +58,10 @@ struct Coordinate {
   bool actuated = false;
   std::string effort;       // name of the actuator effort on this coordinate
   std::string effort_unit;
+  // The model file's limits (a URDF joint's <limit>): position bounds in the
+  // coordinate's unit, the largest speed and effort; infinite where none is given.
+  double lower = -std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();
+  double velocity_limit = std::numeric_limits<double>::infinity(), effort_limit = std::numeric_limits<double>::infinity();
   Location where;
 };
 

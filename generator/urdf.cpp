@@ -294,12 +294,19 @@ std::string translate_urdf(const UrdfImport& in) {
       a["unit"] = prismatic ? "N" : "N*m";
       q["actuated"] = flow(a);
     }
-    std::string note = std::string("URDF ") + (prismatic ? "prismatic" : j->type == urdf::Joint::CONTINUOUS ? "continuous" : "revolute") +
-                       " joint '" + j->name + "'";
-    if (j->limits && j->type != urdf::Joint::CONTINUOUS)
-      note += ", limits [" + num(j->limits->lower) + ", " + num(j->limits->upper) + "], effort " +
-              num(j->limits->effort) + ", velocity " + num(j->limits->velocity);
-    q["note"] = note;
+    if (j->limits) {
+      // As the URDF writes them; a continuous joint has no position bounds.
+      YAML::Node l;
+      if (j->type != urdf::Joint::CONTINUOUS) {
+        l["lower"] = num(j->limits->lower);
+        l["upper"] = num(j->limits->upper);
+      }
+      l["velocity"] = num(j->limits->velocity);
+      l["effort"] = num(j->limits->effort);
+      q["limits"] = flow(l);
+    }
+    q["note"] = std::string("URDF ") + (prismatic ? "prismatic" : j->type == urdf::Joint::CONTINUOUS ? "continuous" : "revolute") +
+                " joint '" + j->name + "'";
     coords.push_back(flow(q));
   }
   if (coords.size() == 0) fail(file, "the robot has no revolute, continuous or prismatic joint");

@@ -67,6 +67,19 @@ TEST(Generator, ParameterAndReferenceValuesMayBeExpressions) {
   EXPECT_FALSE(emit(d).empty());
 }
 
+// Limits are read (numbers or expressions of the parameters) and infinite where not given.
+TEST(Generator, CoordinateLimitsAreReadAndInfiniteWhereNotGiven) {
+  const Model m = parse_model(replace(fourbar_text(), "reference: 1.40}", "reference: 1.40, limits: {lower: -pi/2, upper: \"10*l1\", effort: 3}}"),
+                              "limits.yaml");
+  const Coordinate& c = m.coordinates[2];
+  EXPECT_NEAR(c.lower, -M_PI / 2, 1e-15);
+  EXPECT_NEAR(c.upper, 1.0, 1e-15);
+  EXPECT_EQ(c.effort_limit, 3);
+  EXPECT_TRUE(std::isinf(c.velocity_limit) && c.velocity_limit > 0);
+  EXPECT_TRUE(std::isinf(m.coordinates[0].lower) && m.coordinates[0].lower < 0);
+  EXPECT_TRUE(std::isinf(m.coordinates[0].upper) && m.coordinates[0].upper > 0);
+}
+
 TEST(Generator, RefusesRedundantConstraints) {
   std::ifstream in(std::string(HYBRIDYN_SOURCE_DIR) + "/models/3prs_rrp.yaml");
   std::ostringstream ss;
@@ -118,6 +131,12 @@ TEST(Generator, ErrorsNameTheFileLineKeyAndWhatWasExpected) {
       {"l1: {value: 0.1,", "l1: {value: \"9^9^9\",", "an exponent must be a whole number"},
       {"l1: {value: 0.1,", "l1: {value: \"pi/50 - 1\",", "outside the parameter's range (0, inf)"},
       {"reference: 1.40}", "reference: \"l1 + theta1\"}", "cannot read the expression 'l1 + theta1'"},
+      // Coordinate limits: lower <= upper, speeds and efforts >= 0, known keys only.
+      {"reference: 1.40}", "reference: 1.40, limits: {lower: 1, upper: -1}}", "expected lower <= upper, got 1 > -1"},
+      {"reference: 1.40}", "reference: 1.40, limits: {velocity: -2}}", "expected a velocity limit >= 0, got -2"},
+      {"reference: 1.40}", "reference: 1.40, limits: {effort: -0.5}}", "expected an effort limit >= 0, got -0.5"},
+      {"reference: 1.40}", "reference: 1.40, limits: {torque: 3}}", "unknown key 'torque'"},
+      {"reference: 1.40}", "reference: 1.40, limits: {upper: .inf}}", "expected a finite number"},
       // A distance whose value depends on the coordinates must be positive at the reference pose.
       {"{name: loop, coincident: {points: [coupler_end, rocker_end], components: [x, y]}}",
        "{name: loop, distance: {between: [coupler_end, rocker_end], value: \"theta1 - 10\"}}",

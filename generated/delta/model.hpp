@@ -54,6 +54,12 @@ inline constexpr int tool_frame = 3;
 inline constexpr int tool_jacobian = 0;
 // Whether each coordinate is an angle (unit rad): it wraps, 2 pi apart is the same pose.
 inline constexpr bool coordinate_is_angle[] = {true, true, true, false, false, false};
+// The model file's limits of each coordinate (limits:, a URDF joint's <limit>), infinite where none is
+// given: lower and upper bound, largest |rate|, largest |effort|.
+inline constexpr double coordinate_lower[] = {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+inline constexpr double coordinate_upper[] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+inline constexpr double velocity_limits[] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+inline constexpr double effort_limits[] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
 // The frame tree: each frame's parent among the frames (-1: world), where its elementary transforms
 // start in transform_amounts (nframes + 1 offsets), and their kinds: 0 rot_x, 1 rot_y, 2 rot_z,
 // 3 trans_x, 4 trans_y, 5 trans_z, applied left to right (T = T_parent T_1 T_2 ...); each point's frame.
