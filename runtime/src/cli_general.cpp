@@ -53,6 +53,31 @@ ordered_json tool_json(const Model& m, const Eigen::VectorXd& q) {
   return j;
 }
 
+ordered_json modes_json(const Model& m, const Eigen::MatrixXd& modes) {
+  ordered_json j = ordered_json::array();
+  for (Eigen::Index k = 0; k < modes.cols(); ++k) {
+    ordered_json mode = ordered_json::object();
+    for (Eigen::Index i = 0; i < modes.rows(); ++i)
+      if (modes(i, k) != 0) mode[m.generated().coordinate_names[i]] = modes(i, k);
+    j.push_back(mode);
+  }
+  return j;
+}
+
+// Each coordinate's limits from the model file (a URDF joint's <limit>), null where none.
+ordered_json limits_json(const GeneratedModel& g, int i) {
+  const double v[4] = {g.coordinate_lower[i], g.coordinate_upper[i], g.velocity_limits[i], g.effort_limits[i]};
+  const char* k[4] = {"lower", "upper", "velocity", "effort"};
+  ordered_json j = ordered_json::object();
+  for (int n = 0; n < 4; ++n) j[k[n]] = std::isinf(v[n]) ? ordered_json(nullptr) : ordered_json(v[n]);
+  return j;
+}
+
+bool has_limits(const GeneratedModel& g, int i) {
+  return !std::isinf(g.coordinate_lower[i]) || !std::isinf(g.coordinate_upper[i]) || !std::isinf(g.velocity_limits[i]) ||
+         !std::isinf(g.effort_limits[i]);
+}
+
 }  // namespace
 
 void info(const Model& m, bool json) {
@@ -61,6 +86,7 @@ void info(const Model& m, bool json) {
   const CoordinateRoles roles = coordinate_roles(m);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.nq());
   const double residual = m.nc() ? constraints(m, q).cwiseAbs().maxCoeff() : 0.0;
+  const Eigen::MatrixXd modes = passive_modes(m, q);
   if (json) {
     ordered_json j;
     j["name"] = g.name;
@@ -76,6 +102,7 @@ void info(const Model& m, bool json) {
     for (int i = 0; i < g.nq; ++i) {
       ordered_json c = {{"name", g.coordinate_names[i]}, {"unit", g.coordinate_units[i]}, {"loop", g.loop_coordinates[i]}};
       c["effort"] = effort_of[i] >= 0 ? ordered_json(g.effort_names[effort_of[i]]) : ordered_json(nullptr);
+      c["limits"] = limits_json(g, i);
       cs.push_back(c);
     }
     j["coordinates"] = cs;
@@ -86,6 +113,7 @@ void info(const Model& m, bool json) {
     j["parameters"] = ps;
     j["mobility"] = mobility(m, q);
     j["motors"] = g.nu;
+    j["passive_modes"] = modes_json(m, modes);
     j["reference_pose"] = named(g.coordinate_names, q);
     j["reference_residual"] = residual;
     j["tool"] = tool_json(m, q);
@@ -109,6 +137,24 @@ void info(const Model& m, bool json) {
   if (!roles.free_passive.empty()) {
     std::printf("\n  passive coordinates outside the loops:");
     for (int i : roles.free_passive) std::printf(" %s", g.coordinate_names[i]);
+  }
+  if (modes.cols() > 0)
+    std::printf("\n  passive modes at the reference pose (motions with every motor still): %s",
+                describe_passive_modes(m, modes).c_str());
+  bool any_limits = false;
+  for (int i = 0; i < g.nq; ++i) any_limits = any_limits || has_limits(g, i);
+  if (any_limits) {
+    std::printf("\n  limits (the model file's; a URDF joint's <limit>):");
+    auto bound = [](double v) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.9g", v);
+      return std::isinf(v) ? std::string(v > 0 ? "inf" : "-inf") : std::string(b);
+    };
+    for (int i = 0; i < g.nq; ++i)
+      if (has_limits(g, i))
+        std::printf("\n    %s: position [%s, %s] %s, speed %s %s/s, effort %s", g.coordinate_names[i],
+                    bound(g.coordinate_lower[i]).c_str(), bound(g.coordinate_upper[i]).c_str(), g.coordinate_units[i],
+                    bound(g.velocity_limits[i]).c_str(), g.coordinate_units[i], bound(g.effort_limits[i]).c_str());
   }
   std::printf("\n  reference pose:");
   for (int i = 0; i < g.nq; ++i) std::printf(" %s=%.9g", g.coordinate_names[i], q[i]);
@@ -183,6 +229,7 @@ void inverse_dynamics(const Model& m, const Eigen::VectorXd& q, const Eigen::Vec
     j["efforts"] = named(g.effort_names, r.efforts);
     j["multipliers"] = named(g.constraint_names, r.multipliers);
     j["condition"] = std::isnan(r.condition) ? ordered_json(nullptr) : ordered_json(r.condition);
+    j["passive_modes"] = modes_json(m, r.passive_modes);
     j["friction"] = m.has_friction();
     if (m.has_forces()) {
       j["force_elements"] = true;
@@ -198,6 +245,9 @@ void inverse_dynamics(const Model& m, const Eigen::VectorXd& q, const Eigen::Vec
   print_named("efforts    ", g.effort_names, r.efforts);
   print_named("multipliers", g.constraint_names, r.multipliers);
   std::printf("condition number: %.4g\n", r.condition);
+  if (r.passive_modes.cols() > 0)
+    std::printf("passive modes (%d motors for mobility %d; the motion is consistent with these modes' own dynamics): %s\n",
+                g.nu, mobility(m, q), describe_passive_modes(m, r.passive_modes).c_str());
 }
 
 void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, const std::string& out,

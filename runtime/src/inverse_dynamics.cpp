@@ -68,22 +68,90 @@ MotionResiduals consistent_motion_residuals(const Model& m, const Eigen::Ref<con
 
 namespace {
 
+// A^T = [J; B^T] (nc + nu) x nq, the constraint rows and one unit row per motor.
+Eigen::MatrixXd constraints_and_motors(const Model& m, const RowMatrix& J) {
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m.nc() + m.nu(), m.nq());
+  A.topRows(m.nc()) = J;
+  for (int a = 0; a < m.nu(); ++a) A(m.nc() + a, m.generated().actuated_coordinates[a]) = 1.0;
+  return A;
+}
+
+// SVD rank of [J^T B]: the singular values above this share of the largest
+// (at least 1: J's rows and the motor columns are of order one).
+int svd_rank(const Eigen::VectorXd& sv) {
+  const double smax = sv.size() ? sv[0] : 0.0;
+  int rank = 0;
+  for (int i = 0; i < sv.size(); ++i)
+    if (sv[i] > 1e-12 * std::max(1.0, smax)) ++rank;
+  return rank;
+}
+
+// Reduced echelon form of the columns of a basis N (nq x k), with full
+// pivoting: the same modes whatever basis the SVD returned, each named by
+// its own coordinate.
+Eigen::MatrixXd echelon(Eigen::MatrixXd N) {
+  Eigen::MatrixXd T = N.transpose();  // one mode per row
+  const int k = static_cast<int>(T.rows()), n = static_cast<int>(T.cols());
+  std::vector<bool> used(n, false);
+  for (int r = 0; r < k; ++r) {
+    int pr = r, pc = -1;
+    double best = -1;
+    for (int i = r; i < k; ++i)
+      for (int c = 0; c < n; ++c)
+        if (!used[c] && std::fabs(T(i, c)) > best) best = std::fabs(T(i, c)), pr = i, pc = c;
+    T.row(r).swap(T.row(pr));
+    used[pc] = true;
+    T.row(r) /= T(r, pc);
+    for (int i = 0; i < k; ++i)
+      if (i != r) T.row(i) -= T(i, pc) * T.row(r);
+  }
+  const double big = k ? T.cwiseAbs().maxCoeff() : 0.0;
+  for (int i = 0; i < k; ++i)
+    for (int c = 0; c < n; ++c)
+      if (std::fabs(T(i, c)) < 1e-12 * big) T(i, c) = 0;
+  return T.transpose();
+}
+
+}  // namespace
+
+Eigen::MatrixXd passive_modes(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  const RowMatrix J = m.nc() ? constraint_jacobian(m, q) : RowMatrix(0, m.nq());
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(constraints_and_motors(m, J).transpose(), Eigen::ComputeFullU);
+  const int rank = svd_rank(svd.singularValues());
+  return echelon(svd.matrixU().rightCols(m.nq() - rank));
+}
+
+std::string describe_passive_modes(const Model& m, const Eigen::MatrixXd& modes) {
+  if (modes.cols() == 0) return "none";
+  std::ostringstream os;
+  os.precision(4);
+  for (Eigen::Index k = 0; k < modes.cols(); ++k) {
+    os << (k ? "; " : "") << "mode " << k + 1 << ":";
+    bool first = true;
+    for (Eigen::Index i = 0; i < modes.rows(); ++i)
+      if (modes(i, k) != 0) {
+        os << (first ? " " : ", ") << m.generated().coordinate_names[i] << " " << modes(i, k);
+        first = false;
+      }
+  }
+  return os.str();
+}
+
+namespace {
+
 // [J^T B] [lambda; u] = tau when the system is not square: least squares
 // (SVD), accepted when the residual is at rounding level; among the exact
 // solutions the one with the smallest efforts |u| (redundant actuation).
 void solve_efforts_general(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamicsResult& out,
                            const InverseDynamicsOptions& o) {
   const int nq = m.nq(), nc = m.nc(), nu = m.nu();
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(nq, nc + nu);
-  A.leftCols(nc) = ws.J.transpose();
-  for (int a = 0; a < nu; ++a) A(ws.actuated[a], nc + a) = 1.0;
+  const Eigen::MatrixXd A = constraints_and_motors(m, ws.J).transpose();
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const auto& sv = svd.singularValues();
-  const double smax = sv.size() ? sv[0] : 0.0;
-  int rank = 0;
-  for (int i = 0; i < sv.size(); ++i)
-    if (sv[i] > 1e-12 * std::max(1.0, smax)) ++rank;
-  out.condition = rank ? smax / sv[rank - 1] : 1.0;
+  const int rank = svd_rank(sv);
+  out.condition = rank ? sv[0] / sv[rank - 1] : 1.0;
+  // The left null space of [J^T B]: the motions no constraint force or effort acts on.
+  out.passive_modes = echelon(svd.matrixU().rightCols(nq - rank));
   Eigen::VectorXd xs = svd.solve(ws.tau);
   // Redundant actuation: move along the null space of A to the smallest |u|.
   if (rank < nc + nu && nu > 0) {
@@ -109,6 +177,7 @@ void solve_efforts_general(const Model& m, InverseDynamicsWorkspace& ws, Inverse
     for (int k = 0; k < std::min(nq, 3); ++k)
       if (std::fabs(residual[order[k]]) > 1e-9 * scale)
         os << (k ? ", " : " ") << m.generated().coordinate_names[order[k]] << " (" << residual[order[k]] << ")";
+    os << "; the passive modes (motions with every motor still): " << describe_passive_modes(m, out.passive_modes);
     throw InconsistentMotionError(os.str(), res);
   }
   (void)o;
@@ -169,6 +238,8 @@ void solve_square(const Model& m, InverseDynamicsWorkspace& ws, S& s, InverseDyn
   s.lambda.array() *= s.column_scale.array();
   if (out.multipliers.size() != nc) out.multipliers.resize(nc);
   if (out.efforts.size() != nu) out.efforts.resize(nu);
+  // J_p regular: no passive mode (nq x 0 holds no storage: nothing allocated).
+  if (out.passive_modes.rows() != m.nq() || out.passive_modes.cols() != 0) out.passive_modes.resize(m.nq(), 0);
   out.multipliers = s.lambda;
   for (int a = 0; a < nu; ++a) {
     const int c = ws.actuated[a];

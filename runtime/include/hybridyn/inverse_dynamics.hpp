@@ -22,6 +22,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <string>
 #include <vector>
 
 #include "conditioning.hpp"
@@ -46,6 +47,9 @@ struct InverseDynamicsResult {
   Eigen::VectorXd efforts;      // nu, in effort order (N or N m)
   Eigen::VectorXd multipliers;  // nc (N for the length constraints, in the constraints' units)
   double condition = 0;         // kappa_1 estimate of J_p (conditioning.hpp); NaN when not estimated
+  // With fewer motors than mobility: the passive modes at q (passive_modes below), nq x k; the
+  // efforts were determined because the motion is consistent with their dynamics. nq x 0 otherwise.
+  Eigen::MatrixXd passive_modes;
 };
 
 // The requested motion needs generalized forces that neither the actuators
@@ -101,6 +105,16 @@ struct MotionResiduals {
 MotionResiduals consistent_motion_residuals(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                                             const Eigen::Ref<const Eigen::VectorXd>& qd,
                                             const Eigen::Ref<const Eigen::VectorXd>& qdd);
+
+// The passive modes at q: the motions the closed mechanism can make with
+// every motor still (J v = 0, v_a = 0), one column each, in reduced echelon
+// form (each mode has a coordinate of its own with entry 1, where the other
+// modes are 0; entries below 1e-12 of the largest are 0). nq x 0 when the
+// motors drive every motion.
+Eigen::MatrixXd passive_modes(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+// "mode 1: ball1_x 1, ball1_y -0.23; mode 2: ..." (entries to 4 digits), or "none".
+std::string describe_passive_modes(const Model& m, const Eigen::MatrixXd& modes);
 
 // The solve alone: efforts and multipliers from a residual ws.tau (the
 // generalized forces the motion needs, friction removed) and ws.J.
