@@ -268,6 +268,23 @@ if(HYBRIDYN_HAVE_GENERATOR)
       hybridyn verify --model ${urdf}/fourbar_tilted_model.yaml --samples 4)
     hybridyn_cli_test(OUTPUT urdf_simulate "."
       hybridyn simulate --model ${urdf}/fivebar.urdf --closures ${urdf}/fivebar_3d.yaml --from 0 --to 0.2 --csv ${urdf_out}/sim.csv)
+    # The spatial RSSR: one motor for mobility 2, the rod's spin passive; the joints' <limit>s.
+    hybridyn_cli_test(OUTPUT urdf_info_rssr
+      "8 coordinates, 6 constraint equations, 1 actuated, 1 parameters; mobility 2 [^\n]*, 1 motors\n.*passive modes at the reference pose \\(motions with every motor still\\): mode 1: [a-z]+.*\n    theta1: position \\[-1.2, 1.5\\] rad, speed 6.5 rad/s, effort 12\n    theta3: position \\[-2.5, 0.5\\] rad, speed 4 rad/s, effort 0\n    ball2_x: position \\[-inf, inf\\] rad, speed 20 rad/s, effort 0\n"
+      hybridyn info --model ${urdf}/rssr_model.yaml)
+    hybridyn_cli_test(OUTPUT urdf_verify_rssr "all [0-9]+ checks passed"
+      hybridyn verify --model ${urdf}/rssr_model.yaml --samples 4)
+    # At rest at the design pose: gravity exerts nothing on the spin, so the holding torque is determined.
+    set(rssr_q "0.6,0.3,-0.4,0.5,-1.0,0.3,-0.4,0.5")
+    set(rssr_zero "0,0,0,0,0,0,0,0")
+    hybridyn_cli_test(OUTPUT urdf_id_passive_modes
+      "efforts    : tau_theta1=[-0-9.e]+\n.*passive modes \\(1 motors for mobility 2; the motion is consistent with these modes' own dynamics\\): mode 1: "
+      hybridyn id --model ${urdf}/rssr_model.yaml --state ${rssr_q},${rssr_zero},${rssr_zero})
+    # A spin acceleration (the passive mode at the design pose: J qdd = 0) that no torque gives.
+    set(rssr_spin "0,1.0,0.5031779143217724,0.3894183423086503,0,1.0,0.5031779143217724,0.3894183423086499")
+    hybridyn_cli_test(ERROR urdf_id_inconsistent_spin
+      "hybridyn: error: inverse dynamics: the motion is not consistent with the dynamics of the passive modes \\(7 constraint forces and efforts for 8 coordinates\\): residual [0-9.e-]+ \\(tolerance [0-9.e-]+\\); largest on .*; the passive modes \\(motions with every motor still\\): mode 1: "
+      hybridyn id --model ${urdf}/rssr_model.yaml --state ${rssr_q},${rssr_zero},${rssr_spin})
     hybridyn_cli_test(ERROR urdf_needs_closures "fivebar.urdf: a URDF needs its closure file"
       hybridyn info --model ${urdf}/fivebar.urdf)
     hybridyn_cli_test(ERROR urdf_malformed "bad_malformed.urdf: not a valid URDF \\(urdfdom: "

@@ -1,13 +1,16 @@
 // URDF import (hybridyn-gen ROBOT.urdf --closures C.yaml, or a model file with
-// a urdf: section) against the shipped native models of the same robots
+// a urdf: section) against native models of the same robots
 // (tests/data/urdf/make_urdf.py writes the URDFs from the native files'
 // numbers): the same efforts at the same consistent states, the closure
-// equations reduced to an independent subset, mobility nq - rank J.
+// equations reduced to an independent subset, mobility nq - rank J; a
+// spatial RSSR whose ball joints are revolutes through massless links and
+// whose rod spins between them (a passive mode).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "hybridyn/forward_dynamics.hpp"
@@ -221,6 +224,244 @@ TEST(Urdf, UnderActuatedImportWithAFreePivotHasTheNativeEfforts) {
     EXPECT_LT(rel, kRelTol) << "state " << s << "\n native: " << a.transpose() << "\n URDF: " << b.transpose();
   }
   std::printf("five-bar with a free pivot (under-actuated import): largest relative effort difference %.3g\n", worst);
+}
+
+// ---- the spatial RSSR (rssr.urdf, rssr_6d.yaml; natively rssr_native.yaml) ----
+// q = (theta1, ball1_x, ball1_y, ball1_z, theta3, ball2_x, ball2_y, ball2_z):
+// the crank, ball 1 (three revolutes through zero-mass links), the rocker,
+// ball 2 (likewise, its last link massless too, closed '6d' on the rod's end).
+constexpr int kCrank = 0, kRocker = 4;
+
+const Model& rssr() {
+  static const Model m(imported("rssr_model.yaml"));
+  return m;
+}
+const Model& rssr_native() {
+  static const Model m(imported("rssr_native.yaml"));
+  return m;
+}
+
+// A state of the import near its reference pose: assembled, qd on the
+// constraints (any spin rate); the native state is its crank and rocker.
+State rssr_state(int s) {
+  const Model& m = rssr();
+  State st;
+  st.q = assemble(m, wiggle(m.reference_pose(), s, 0.05));
+  const Eigen::MatrixXd N = null_space(constraint_jacobian(m, st.q));
+  st.qd = N * Eigen::Vector2d(0.8 * std::cos(1.1 * s + 0.3), 1.5 * std::sin(0.7 * s + 1.0));
+  st.qdd = Eigen::VectorXd::Zero(m.nq());
+  return st;
+}
+State crank_and_rocker(const State& u) {
+  State n;
+  n.q = Eigen::Vector2d(u.q[kCrank], u.q[kRocker]);
+  n.qd = Eigen::Vector2d(u.qd[kCrank], u.qd[kRocker]);
+  n.qdd = Eigen::Vector2d(u.qdd[kCrank], u.qdd[kRocker]);
+  return n;
+}
+
+// Sizes: 8 coordinates, 6 closure equations all independent, mobility 2
+// (the crank's motion and the rod's spin) with one motor; the tree's M has
+// zero rows for ball 2 (only massless links move with it): singular.
+TEST(Urdf, SpatialRssrHasAPassiveSpinAndASingularTreeMassMatrix) {
+  const Model& m = rssr();
+  ASSERT_EQ(m.nq(), 8);
+  EXPECT_EQ(m.nc(), 6);
+  EXPECT_EQ(m.nu(), 1);
+  const Eigen::VectorXd q = m.reference_pose();
+  EXPECT_EQ(m.nq() - rank(constraint_jacobian(m, q)), 2);
+  const RowMatrix M = mass_matrix(m, q);
+  for (int i = 5; i < 8; ++i) EXPECT_EQ(M.row(i).cwiseAbs().maxCoeff(), 0.0) << "row " << i;
+  // The passive mode: on the constraints, the crank still, and it is the spin:
+  // it moves no point of the rod (the ball centres and the rod's end stay).
+  const Eigen::MatrixXd v = passive_modes(m, q);
+  ASSERT_EQ(v.rows(), 8);
+  ASSERT_EQ(v.cols(), 1);
+  EXPECT_LT((constraint_jacobian(m, q) * v).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_EQ(v(kCrank, 0), 0.0);
+  EXPECT_LT(std::fabs(v(kRocker, 0)), 1e-12);
+  const int rod = m.frame_index("rod");
+  const auto pose = [&](const Eigen::VectorXd& x) {
+    const RowMatrix F = frames(m, x);
+    return Eigen::VectorXd(F.row(rod).transpose());
+  };
+  const Eigen::VectorXd dF = directional(pose, q, v.col(0), 1e-4);
+  // Row-major rotation (0..8), then the origin (9..11): the origin stays, the axis x (column 0) stays.
+  EXPECT_LT(dF.tail(3).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT(std::max({std::fabs(dF[0]), std::fabs(dF[3]), std::fabs(dF[6])}), 1e-9);
+  EXPECT_GT(dF.head(9).cwiseAbs().maxCoeff(), 0.1);  // and the rod turns
+  std::printf("RSSR import: nq %d, closure equations 6, independent %d, mobility %d, motors %d; passive %s\n",
+              m.nq(), m.nc(), m.nq() - rank(constraint_jacobian(m, q)), m.nu(), describe_passive_modes(m, v).c_str());
+}
+
+// Forward dynamics (the KKT system, M alone is singular) against the native
+// RSSR, whose rod has no spin: the crank and rocker accelerate alike for any
+// effort and any spin rate (the spin's momentum is conserved by itself and
+// exerts nothing on the crank). Inverse dynamics at the state forward
+// dynamics gives (a motion consistent with the spin's own dynamics) returns
+// the effort: the round trip, by least squares on [J^T B].
+TEST(Urdf, SpatialRssrForwardDynamicsAgreesWithTheNativeAndRoundTrips) {
+  const Model& m = rssr();
+  const Model& native = rssr_native();
+  double worst_fd = 0, worst_trip = 0, worst_lambda = 0;
+  for (int s = 0; s < 6; ++s) {
+    State u = rssr_state(s);
+    const Eigen::VectorXd tau = Eigen::VectorXd::Constant(1, 0.4 * std::sin(1.9 * s) - 0.1);
+    const ForwardDynamicsResult f = forward_dynamics(m, u.q, u.qd, tau);
+    u.qdd = f.qdd;
+    EXPECT_LT(motion_residual(m, u), 1e-12) << "state " << s;
+    const State n = crank_and_rocker(u);
+    EXPECT_LT(std::max(constraints(native, n.q).cwiseAbs().maxCoeff(),
+                       (constraint_jacobian(native, n.q) * n.qd).cwiseAbs().maxCoeff()),
+              1e-13);
+    const Eigen::VectorXd qdd_native = forward_dynamics(native, n.q, n.qd, tau).qdd;
+    const double fd = relative_difference(n.qdd, qdd_native);
+    worst_fd = std::max(worst_fd, fd);
+    EXPECT_LT(fd, kRelTol) << "state " << s << "\n native: " << qdd_native.transpose() << "\n URDF: " << n.qdd.transpose();
+    const InverseDynamicsResult r = inverse_dynamics(m, u.q, u.qd, u.qdd);
+    const double trip = std::fabs(r.efforts[0] - tau[0]) / std::fabs(tau[0]);
+    worst_trip = std::max(worst_trip, trip);
+    EXPECT_LT(trip, kRelTol) << "state " << s << ": asked " << tau[0] << ", got " << r.efforts[0];
+    EXPECT_EQ(r.passive_modes.cols(), 1);
+    // The multipliers are forward dynamics' too (the constraint forces are determined).
+    const double lam = relative_difference(r.multipliers, f.multipliers);
+    worst_lambda = std::max(worst_lambda, lam);
+    EXPECT_LT(lam, 1e-9) << "state " << s;
+  }
+  std::printf("RSSR import: forward dynamics - native, largest relative %.3g; inverse(forward(tau)) - tau, largest "
+              "relative %.3g; multipliers %.3g\n",
+              worst_fd, worst_trip, worst_lambda);
+}
+
+// Inverse dynamics at the native model's states: the import's crank effort is
+// the native one whatever the spin rate, once the spin's acceleration is the
+// one its dynamics gives (found here along the passive mode so that the
+// spin's equation holds: a motion that is otherwise the native's).
+TEST(Urdf, SpatialRssrInverseDynamicsHasTheNativeEffort) {
+  const Model& m = rssr();
+  const Model& native = rssr_native();
+  double worst = 0;
+  for (int s = 0; s < 6; ++s) {
+    State u = rssr_state(s);
+    // Any crank acceleration: the rest on the constraints, minimum norm.
+    const RowMatrix J = constraint_jacobian(m, u.q);
+    Eigen::MatrixXd A(7, 8);
+    A << J, Eigen::RowVectorXd::Unit(8, kCrank);
+    Eigen::VectorXd b(7);
+    b << -constraint_bias(m, u.q, u.qd), 1.7 * std::cos(s + 0.2);
+    u.qdd = A.completeOrthogonalDecomposition().solve(b);
+    // The spin's equation v^T (tau(q, qd, qdd + a v)) = 0 is affine in a.
+    const Eigen::VectorXd v = passive_modes(m, u.q).col(0);
+    const double r0 = v.dot(inverse_dynamics_residual(m, u.q, u.qd, u.qdd));
+    const double r1 = v.dot(inverse_dynamics_residual(m, u.q, u.qd, u.qdd + v));
+    u.qdd += (-r0 / (r1 - r0)) * v;
+    EXPECT_LT(motion_residual(m, u), 1e-12);
+    const State n = crank_and_rocker(u);
+    const Eigen::VectorXd a = inverse_dynamics(native, n.q, n.qd, n.qdd).efforts;
+    const Eigen::VectorXd e = inverse_dynamics(m, u.q, u.qd, u.qdd).efforts;
+    const double rel = relative_difference(e, a);
+    worst = std::max(worst, rel);
+    EXPECT_LT(rel, kRelTol) << "state " << s << "\n native: " << a.transpose() << "\n URDF: " << e.transpose();
+  }
+  std::printf("RSSR import: inverse dynamics - native, largest relative %.3g\n", worst);
+}
+
+// A motion the constraints allow but the spin's dynamics do not (a spin
+// acceleration no torque can give: no motor acts on it) is refused with the
+// residual, naming the passive mode.
+TEST(Urdf, SpatialRssrRefusesAMotionInconsistentWithTheSpin) {
+  const Model& m = rssr();
+  State u = rssr_state(2);
+  u.qdd = forward_dynamics(m, u.q, u.qd, Eigen::VectorXd::Constant(1, 0.2)).qdd;
+  const Eigen::VectorXd v = passive_modes(m, u.q).col(0);
+  u.qdd += 0.5 * v;  // J v = 0: still on the constraints, the crank's acceleration unchanged
+  EXPECT_LT(motion_residual(m, u), 1e-12);
+  try {
+    inverse_dynamics(m, u.q, u.qd, u.qdd);
+    FAIL() << "an inconsistent spin acceleration was accepted";
+  } catch (const InconsistentMotionError& e) {
+    // 0.5 rad/s^2 of spin on the rod's axial inertia 3e-5 kg m^2: about 1.5e-5 N m unmatched, far above rounding.
+    EXPECT_GT(e.residual(), 1e-6);
+    EXPECT_NE(std::string(e.what()).find("not consistent with the dynamics of the passive modes"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("mode 1: ball"), std::string::npos) << e.what();
+    std::printf("RSSR import, spin acceleration off by 0.5 rad/s^2: refused, residual %.3g N m\n", e.residual());
+  }
+}
+
+// Passive under gravity, the rod spinning: K + U conserved to the
+// integrator's tolerance, the closures at rounding level, and the rod's spin
+// rate (its angular velocity along its axis) conserved too: nothing exerts a
+// torque about the axis of a rod between two ball joints.
+TEST(Urdf, SpatialRssrPassiveSimulationConservesEnergyAndSpin) {
+  const Model& m = rssr();
+  const Eigen::VectorXd q0 = m.reference_pose();
+  const Eigen::VectorXd qd0 = 3.0 * passive_modes(m, q0).col(0);
+  ForwardDynamicsOptions o;
+  o.relative_tolerance = o.absolute_tolerance = 1e-11;
+  const auto none = [](double, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& u) { u.setZero(); };
+  const SimulationResult r = simulate(m, q0, qd0, 0.2, none, o);
+  ASSERT_GT(r.samples.size(), 10u);
+  const int rod = m.frame_index("rod");
+  // The spin rate: (R^T dR/dt)(2, 1), dR/dt by central differences along qd.
+  const auto spin = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+    const auto R = [&](const Eigen::VectorXd& x) {
+      const RowMatrix F = frames(m, x);
+      Eigen::Matrix3d Rm;
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) Rm(i, k) = F(rod, 3 * i + k);
+      return Rm;
+    };
+    const double h = 1e-6;
+    const Eigen::Matrix3d dR = (R(q + h * qd) - R(q - h * qd)) / (2 * h);
+    return (R(q).transpose() * dR)(2, 1);
+  };
+  const double e0 = r.samples.front().kinetic + r.samples.front().potential, w0 = spin(q0, qd0);
+  double drift = 0, gap = 0, kmax = 0, spin_drift = 0, crank = 0;
+  for (const auto& x : r.samples) {
+    drift = std::max(drift, std::fabs(x.kinetic + x.potential - e0));
+    gap = std::max(gap, constraints(m, x.q).cwiseAbs().maxCoeff());
+    kmax = std::max(kmax, x.kinetic);
+    spin_drift = std::max(spin_drift, std::fabs(spin(x.q, x.qd) - w0));
+    crank = std::max(crank, std::fabs(x.q[kCrank] - q0[kCrank]));
+  }
+  EXPECT_GT(crank, 0.01);  // the linkage falls, not only the spin
+  EXPECT_LT(drift, 1e-7 * kmax);
+  EXPECT_LT(gap, 1e-12);
+  EXPECT_LT(spin_drift, 1e-6 * std::fabs(w0));
+  std::printf("RSSR import, 0.2 s passive with spin %.3g rad/s: energy drift %.3g J (largest K %.3g J), largest |Gamma| "
+              "%.3g, spin rate drift %.3g rad/s, crank moved %.3g rad\n",
+              w0, drift, kmax, gap, spin_drift, crank);
+}
+
+// The URDF's <limit> of each joint in the descriptor: revolute joints'
+// bounds, speeds and efforts; continuous joints without bounds, with or
+// without a <limit>; infinite where the URDF gives nothing.
+TEST(Urdf, JointLimitsAreKeptInTheDescriptor) {
+  const GeneratedModel& g = rssr().generated();
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(g.coordinate_lower[kCrank], -1.2);
+  EXPECT_EQ(g.coordinate_upper[kCrank], 1.5);
+  EXPECT_EQ(g.velocity_limits[kCrank], 6.5);
+  EXPECT_EQ(g.effort_limits[kCrank], 12);
+  EXPECT_EQ(g.coordinate_lower[kRocker], -2.5);
+  EXPECT_EQ(g.coordinate_upper[kRocker], 0.5);
+  EXPECT_EQ(g.velocity_limits[kRocker], 4);
+  EXPECT_EQ(g.effort_limits[kRocker], 0);
+  for (int i : {1, 2, 3}) {  // ball 1: continuous, no <limit>
+    EXPECT_EQ(g.coordinate_lower[i], -inf);
+    EXPECT_EQ(g.coordinate_upper[i], inf);
+    EXPECT_EQ(g.velocity_limits[i], inf);
+    EXPECT_EQ(g.effort_limits[i], inf);
+  }
+  for (int i : {5, 6, 7}) {  // ball 2: continuous with <limit effort="0" velocity="20"/>
+    EXPECT_EQ(g.coordinate_lower[i], -inf);
+    EXPECT_EQ(g.coordinate_upper[i], inf);
+    EXPECT_EQ(g.velocity_limits[i], 20);
+    EXPECT_EQ(g.effort_limits[i], 0);
+  }
+  // A native model without limits: all infinite.
+  const GeneratedModel& n = rssr_native().generated();
+  for (int i = 0; i < n.nq; ++i) EXPECT_EQ(n.coordinate_upper[i], inf);
 }
 
 }  // namespace

@@ -10,6 +10,10 @@ fourbar_tilted.urdf  the four-bar in a plane tilted by the rotation R = rpy(0.3,
                   joint axes R e_z (not coordinate axes), link offsets, centres of mass
                   and inertial frames rotated by R; with gravity R (0, -g, 0) its
                   joint-space dynamics are those of the planar four-bar.
+rssr.urdf         a spatial RSSR four-bar (rssr_native.yaml natively, the rod as a distance):
+                  each ball joint three revolutes through links of zero mass and inertia,
+                  the rod a cylinder that spins about its own axis between them (a passive
+                  mode: mobility 2, one motor), closed '6d' (rssr_6d.yaml).
 Run from this folder: /usr/bin/python3 make_urdf.py"""
 import math
 
@@ -77,3 +81,78 @@ b += joint("rocker_tip", "fixed", "rocker", "rocker_end", mul(R, [l3, 0, 0]))
 open("fourbar_tilted.urdf", "w").write(robot("fourbar_tilted", b))
 g = mul(R, [0, -9.81, 0])
 print("fourbar_tilted gravity R (0, -9.81, 0):", [repr(x) for x in g])
+
+# RSSR: crank (motor) about z at the origin, length a; ball 1 at its end; a
+# rod of length L to ball 2 at the end of a rocker of length c turning about x
+# at P. Each ball is three revolutes (x, y, z) through zero-mass links, their
+# mount rotated so that the design pose has ball angles (0.3, -0.4, 0.5): no
+# axis along the rod, away from gimbal lock. The rod's axial inertia is the
+# cylinder's; the native model's distance rod has none, which changes no
+# motor effort while the spin keeps its own dynamics (d/dt of the spin rate 0).
+a, c, P = 0.1, 0.15, [0.25, 0.05, 0.2]
+m1, m2, m3, r = 0.4, 0.6, 0.5, 0.01
+t1, t3 = 0.6, -1.0  # design pose
+ball = (0.3, -0.4, 0.5)
+
+def matmul(A, B):
+    return [[sum(A[i][k] * B[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+
+def transpose(A):
+    return [list(row) for row in zip(*A)]
+
+def rot(axis, t):
+    cs, sn = math.cos(t), math.sin(t)
+    if axis == 0: return [[1, 0, 0], [0, cs, -sn], [0, sn, cs]]
+    if axis == 1: return [[cs, 0, sn], [0, 1, 0], [-sn, 0, cs]]
+    return [[cs, -sn, 0], [sn, cs, 0], [0, 0, 1]]
+
+def rpy_of(R):
+    return (math.atan2(R[2][1], R[2][2]), -math.asin(R[2][0]), math.atan2(R[1][0], R[0][0]))
+
+crank_end = [a * math.cos(t1), a * math.sin(t1), 0]
+rocker_end = [P[0], P[1] + c * math.cos(t3), P[2] + c * math.sin(t3)]
+d = [rocker_end[i] - crank_end[i] for i in range(3)]
+L = math.sqrt(sum(x * x for x in d))
+e = [x / L for x in d]
+# The rod's axes at the design pose: x along it, y horizontal.
+yv = [-e[1], e[0], 0]
+ny = math.sqrt(yv[0] ** 2 + yv[1] ** 2)
+yv = [x / ny for x in yv]
+zv = [e[1] * yv[2] - e[2] * yv[1], e[2] * yv[0] - e[0] * yv[2], e[0] * yv[1] - e[1] * yv[0]]
+R_rod = transpose([e, yv, zv])
+B = matmul(matmul(rot(0, ball[0]), rot(1, ball[1])), rot(2, ball[2]))  # the balls' motion at the design pose
+mount1 = matmul(matmul(transpose(rot(2, t1)), R_rod), transpose(B))
+mount2 = matmul(matmul(transpose(rot(0, t3)), R_rod), transpose(B))
+I_axial, I_perp = m2 * r ** 2 / 2, m2 * L ** 2 / 12 + m2 * r ** 2 / 4
+
+def link(name, m, com, diag):
+    return (f'  <link name="{name}">\n    <inertial>\n      <origin xyz="{vec(com)}" rpy="0 0 0"/>\n'
+            f'      <mass value="{f(m)}"/>\n      <inertia ixx="{f(diag[0])}" ixy="0" ixz="0" iyy="{f(diag[1])}" iyz="0" izz="{f(diag[2])}"/>\n'
+            f'    </inertial>\n  </link>\n')
+
+def rjoint(name, kind, parent, child, xyz, rpy, axis, limit):
+    return (f'  <joint name="{name}" type="{kind}">\n    <parent link="{parent}"/>\n    <child link="{child}"/>\n'
+            f'    <origin xyz="{vec(xyz)}" rpy="{vec(rpy)}"/>\n    <axis xyz="{vec(axis)}"/>{limit}\n  </joint>\n')
+
+def spherical(k, parent, xyz, mount, last, limit):
+    """Three revolutes about x, y, z through two zero-mass links."""
+    names = [f"ball{k}_a", f"ball{k}_b", last]
+    s = "".join(link(n, 0, [0, 0, 0], [0, 0, 0]) for n in names[:2])
+    s += rjoint(f"ball{k}_x", "continuous", parent, names[0], xyz, rpy_of(mount), [1, 0, 0], limit)
+    s += rjoint(f"ball{k}_y", "continuous", names[0], names[1], [0, 0, 0], [0, 0, 0], [0, 1, 0], limit)
+    s += rjoint(f"ball{k}_z", "continuous", names[1], names[2], [0, 0, 0], [0, 0, 0], [0, 0, 1], limit)
+    return s
+
+b = link("crank", m1, [a / 2, 0, 0], [0, m1 * a ** 2 / 12, m1 * a ** 2 / 12])
+b += link("rod", m2, [L / 2, 0, 0], [I_axial, I_perp, I_perp])
+b += link("rocker", m3, [0, c / 2, 0], [m3 * c ** 2 / 12, 0, m3 * c ** 2 / 12])
+b += link("ball2_c", 0, [0, 0, 0], [0, 0, 0]) + '  <link name="rod_end"/>\n'
+b += rjoint("theta1", "revolute", "base", "crank", [0, 0, 0], [0, 0, 0], [0, 0, 1],
+            '\n    <limit lower="-1.2" upper="1.5" effort="12" velocity="6.5"/>')
+b += spherical(1, "crank", [a, 0, 0], mount1, "rod", "")
+b += joint("rod_tip", "fixed", "rod", "rod_end", [L, 0, 0])
+b += rjoint("theta3", "revolute", "base", "rocker", P, [0, 0, 0], [1, 0, 0],
+            '\n    <limit lower="-2.5" upper="0.5" effort="0" velocity="4"/>')
+b += spherical(2, "rocker", [0, c, 0], mount2, "ball2_c", '\n    <limit effort="0" velocity="20"/>')
+open("rssr.urdf", "w").write(robot("rssr", b))
+print("rssr: L =", repr(L), "I_perp =", repr(I_perp), "I_axial =", repr(I_axial))
