@@ -88,7 +88,10 @@ void expect_same_efforts(const char* what, const Model& native, const Model& urd
     const State u = to_urdf(n);
     EXPECT_LT(motion_residual(urdf, u), 1e-12) << what << ": the state is not consistent on the import";
     const Eigen::VectorXd a = inverse_dynamics(native, n.q, n.qd, n.qdd).efforts;
-    const Eigen::VectorXd b = inverse_dynamics(urdf, u.q, u.qd, u.qdd).efforts;
+    const InverseDynamicsResult r = inverse_dynamics(urdf, u.q, u.qd, u.qdd);
+    const Eigen::VectorXd& b = r.efforts;
+    EXPECT_EQ(r.passive_modes.rows(), urdf.nq());
+    EXPECT_EQ(r.passive_modes.cols(), 0) << what << ": as many motors as mobility, no passive mode";
     const double rel = relative_difference(b, a);
     worst = std::max(worst, rel);
     EXPECT_LT(rel, kRelTol) << what << " state " << s << "\n native: " << a.transpose() << "\n URDF: " << b.transpose();
@@ -218,10 +221,14 @@ TEST(Urdf, UnderActuatedImportWithAFreePivotHasTheNativeEfforts) {
     u.qdd[4] = -2.2 + s;
     EXPECT_LT(motion_residual(urdf, u), 1e-12);
     const Eigen::VectorXd a = inverse_dynamics(native, n.q, n.qd, n.qdd).efforts;
-    const Eigen::VectorXd b = inverse_dynamics(urdf, u.q, u.qd, u.qdd).efforts;
+    const InverseDynamicsResult r = inverse_dynamics(urdf, u.q, u.qd, u.qdd);
+    const Eigen::VectorXd& b = r.efforts;
     const double rel = relative_difference(b, a);
     worst = std::max(worst, rel);
     EXPECT_LT(rel, kRelTol) << "state " << s << "\n native: " << a.transpose() << "\n URDF: " << b.transpose();
+    // The one passive mode is the pivot's turning alone.
+    ASSERT_EQ(r.passive_modes.cols(), 1);
+    EXPECT_EQ(r.passive_modes.col(0), Eigen::VectorXd::Unit(5, 4)) << r.passive_modes.transpose();
   }
   std::printf("five-bar with a free pivot (under-actuated import): largest relative effort difference %.3g\n", worst);
 }
