@@ -23,7 +23,8 @@ if(HYBRIDYN_BUILD_TESTS)
   # build for the C++ results, and a model-file cache of its own.
   set(env "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "HYBRIDYN_CLI=$<TARGET_FILE:hybridyn>"
       "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/pytest-cache" "HYBRIDYN_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-      "HYBRIDYN_HAVE_GENERATOR=$<BOOL:${HYBRIDYN_HAVE_GENERATOR}>" "MPLBACKEND=Agg")
+      "HYBRIDYN_HAVE_GENERATOR=$<BOOL:${HYBRIDYN_HAVE_GENERATOR}>" "HYBRIDYN_HAVE_URDF=$<BOOL:${HYBRIDYN_HAVE_URDF}>"
+      "MPLBACKEND=Agg")
   add_test(NAME python.pytest
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${env}" TIMEOUT 900)

@@ -180,6 +180,7 @@ struct PyModel {
   std::string shipped;  // the shipped name, or ""
   std::string file;     // the model file (absolute), or ""
   std::string text;     // its content when it was loaded (pickles carry it)
+  std::string closures, closures_text;  // a bare URDF's closure file (absolute) and its content, or ""
   std::shared_ptr<hybridyn::InverseDynamicsWorkspace> id_ws;
   std::shared_ptr<hybridyn::ForwardDynamicsWorkspace> fd_ws;
   std::shared_ptr<hybridyn::InverseDynamicsResult> id_out;
@@ -189,7 +190,12 @@ struct PyModel {
         id_ws(std::make_shared<hybridyn::InverseDynamicsWorkspace>(model)),
         fd_ws(std::make_shared<hybridyn::ForwardDynamicsWorkspace>(model)),
         id_out(std::make_shared<hybridyn::InverseDynamicsResult>()) {}
-  PyModel with(hybridyn::Model m) const { return PyModel(std::move(m), shipped, file, text); }
+  PyModel with(hybridyn::Model m) const {
+    PyModel r(std::move(m), shipped, file, text);
+    r.closures = closures;
+    r.closures_text = closures_text;
+    return r;
+  }
 
   int nq() const { return model.nq(); }
   int nc() const { return model.nc(); }
@@ -211,17 +217,23 @@ hybridyn::ModelFileOptions file_options(std::optional<std::string> generator, st
   return o;
 }
 
-PyModel model_from_file(const std::string& path, const hybridyn::ModelFileOptions& o) {
+// o.closures: a bare URDF's closure file ("" otherwise), as --closures.
+PyModel model_from_file(const std::string& path, hybridyn::ModelFileOptions o) {
   const std::string abs = fs::absolute(path).lexically_normal().string();
+  if (!o.closures.empty()) o.closures = fs::absolute(o.closures).lexically_normal().string();
   const hybridyn::GeneratedModel* g = nullptr;
-  std::string text;
+  std::string text, closures_text;
   {
     py::gil_scoped_release release;  // generation and compilation take seconds
     const hybridyn::LoadedModel loaded = hybridyn::load_model_file(abs, o);
     g = loaded.model;
     text = read_text(abs);
+    if (!o.closures.empty()) closures_text = read_text(o.closures);
   }
-  return PyModel(hybridyn::Model(*g), "", abs, std::move(text));
+  PyModel m(hybridyn::Model(*g), "", abs, std::move(text));
+  m.closures = o.closures;
+  m.closures_text = std::move(closures_text);
+  return m;
 }
 
 PyModel model_from_name(const std::string& name_or_file, const hybridyn::ModelFileOptions& o) {
@@ -246,21 +258,25 @@ std::vector<std::pair<std::string, double>> changed_parameters(const hybridyn::M
   return out;
 }
 
-// A pickle: (version, shipped name, file, file text, changed parameters).
+// A pickle: (version, shipped name, file, file text, changed parameters,
+// closure file, closure file text); version 1 had the first five.
 py::tuple model_getstate(const PyModel& m) {
   py::list params;
   for (const auto& [name, value] : changed_parameters(m.model)) params.append(py::make_tuple(name, value));
-  return py::make_tuple(1, m.shipped, m.file, py::bytes(m.text), params);
+  return py::make_tuple(2, m.shipped, m.file, py::bytes(m.text), params, m.closures, py::bytes(m.closures_text));
 }
 
 PyModel model_setstate(const py::tuple& t) {
-  if (t.size() != 5 || t[0].cast<int>() != 1)
-    throw py::value_error("hybridyn.Model pickle: expected version 1 with 5 fields, got another layout");
+  const int version = t.size() ? t[0].cast<int>() : 0;
+  if (!((version == 1 && t.size() == 5) || (version == 2 && t.size() == 7)))
+    throw py::value_error("hybridyn.Model pickle: expected version 1 with 5 fields or 2 with 7, got another layout");
   const auto shipped = t[1].cast<std::string>();
   const auto file = t[2].cast<std::string>();
   const auto text = t[3].cast<std::string>();
   const auto params = t[4].cast<std::vector<std::pair<std::string, double>>>();
-  const hybridyn::ModelFileOptions o = file_options({}, {}, {}, false);
+  const std::string closures = version == 2 ? t[5].cast<std::string>() : "";
+  const std::string closures_text = version == 2 ? t[6].cast<std::string>() : "";
+  hybridyn::ModelFileOptions o = file_options({}, {}, {}, false);
   std::optional<PyModel> m;
   if (!shipped.empty()) {
     m.emplace(model_from_name(shipped, o));
@@ -269,7 +285,9 @@ PyModel model_setstate(const py::tuple& t) {
     // text (another process on this machine), else the text written anew
     // (another machine); either way the cache key is the text.
     std::error_code ec;
-    if (fs::exists(file, ec) && read_text(file) == text) {
+    const bool same_closures = closures.empty() || (fs::exists(closures, ec) && read_text(closures) == closures_text);
+    if (fs::exists(file, ec) && read_text(file) == text && same_closures) {
+      o.closures = closures;
       m.emplace(model_from_file(file, o));
     } else {
       char tmpl[] = "/tmp/hybridyn-pickle.XXXXXX";
@@ -277,9 +295,19 @@ PyModel model_setstate(const py::tuple& t) {
       if (!dir) throw std::runtime_error("hybridyn.Model pickle: cannot make a temporary folder for " + file);
       const fs::path copy = fs::path(dir) / fs::path(file).filename();
       std::ofstream(copy, std::ios::binary) << text;
+      if (!closures.empty()) {
+        // Beside the URDF under its own name (or another, should the two names be the same).
+        fs::path c = fs::path(dir) / fs::path(closures).filename();
+        if (c == copy) c += ".closures.yaml";
+        std::ofstream(c, std::ios::binary) << closures_text;
+        o.closures = c.string();
+      }
       try {
         PyModel loaded = model_from_file(copy.string(), o);
-        m.emplace(PyModel(loaded.model, "", file, text));
+        PyModel kept(loaded.model, "", file, text);
+        kept.closures = closures;
+        kept.closures_text = closures_text;
+        m.emplace(std::move(kept));
       } catch (...) {
         fs::remove_all(dir, ec);
         throw;
@@ -296,6 +324,7 @@ PyModel model_setstate(const py::tuple& t) {
 struct PyInverseDynamics {
   py::array_t<double> efforts, multipliers;
   py::object condition;  // float (one state) or array (a batch)
+  py::object passive_modes = py::none();  // (nq, k) for one state; None for a batch
 };
 struct PyForwardDynamics {
   py::array_t<double> qdd, multipliers;
@@ -430,6 +459,11 @@ PYBIND11_MODULE(hybridyn, mod) {
                     "constraints' force units (N for length constraints); (N, nc) for a batch.")
       .def_readonly("condition", &PyInverseDynamics::condition,
                     "kappa_1 estimate of J_p (float; (N,) array for a batch); NaN when not estimated.")
+      .def_readonly("passive_modes", &PyInverseDynamics::passive_modes,
+                    "The passive modes at q (nq, k): the motions with every motor still, one column each, in\n"
+                    "reduced echelon form (each has a coordinate of its own with entry 1); k = 0 when the motors\n"
+                    "drive every motion. With k > 0 the efforts are determined because the motion is consistent\n"
+                    "with these modes' own dynamics (else InconsistentMotionError). None for a batch.")
       .def("__repr__", [](const PyInverseDynamics& r) {
         return "InverseDynamicsResult(efforts=" + std::string(py::repr(r.efforts)) +
                ", multipliers=" + std::string(py::repr(r.multipliers)) + ")";
@@ -502,16 +536,21 @@ PYBIND11_MODULE(hybridyn, mod) {
            "shipped ones.")
       .def_static(
           "from_file",
-          [](const std::string& path, std::optional<std::string> generator, std::optional<std::string> compiler,
-             std::optional<std::string> cache_dir, bool verbose) {
-            return model_from_file(path, file_options(generator, compiler, cache_dir, verbose));
+          [](const std::string& path, std::optional<std::string> closures, std::optional<std::string> generator,
+             std::optional<std::string> compiler, std::optional<std::string> cache_dir, bool verbose) {
+            hybridyn::ModelFileOptions o = file_options(generator, compiler, cache_dir, verbose);
+            if (closures) o.closures = *closures;
+            return model_from_file(path, o);
           },
-          "path"_a, "generator"_a = py::none(), "compiler"_a = py::none(), "cache_dir"_a = py::none(),
-          "verbose"_a = false,
+          "path"_a, "closures"_a = py::none(), "generator"_a = py::none(), "compiler"_a = py::none(),
+          "cache_dir"_a = py::none(), "verbose"_a = false,
           "Model.from_file(path): any model file (YAML), as the command line's --model FILE: generated by\n"
           "hybridyn-gen, compiled by the system's C++ compiler into a shared library, cached under\n"
           "$XDG_CACHE_HOME/hybridyn (else ~/.cache/hybridyn) by the file's content, and loaded; the next\n"
           "call with the same content loads the cached library (milliseconds instead of seconds).\n"
+          "A URDF (path ending in .urdf) needs its closure file: closures='CLOSURES.yaml' (closed_loop, type,\n"
+          "name_mot; as the command line's --closures; an open tree: an empty file); a model file with a\n"
+          "urdf: section names its own, and closures is then refused.\n"
           "generator: hybridyn-gen to run (default $HYBRIDYN_GEN, else the one of this build or install,\n"
           "else PATH); compiler: default $CXX, else c++; cache_dir: default as above; verbose: say on stderr\n"
           "what happens. RuntimeError naming what is missing (hybridyn-gen, a compiler) or what failed\n"
@@ -526,6 +565,22 @@ PYBIND11_MODULE(hybridyn, mod) {
       .def_property_readonly("np", [](const PyModel& m) { return m.model.np(); }, "Number of parameters.")
       .def_property_readonly("coordinate_names", [](const PyModel& m) { return names(m.g().coordinate_names, m.nq()); },
                              "Names of the coordinates q (list of nq str).")
+      .def_property_readonly(
+          "coordinate_limits",
+          [](const PyModel& m) {
+            py::dict d;
+            for (int i = 0; i < m.nq(); ++i) {
+              py::dict l;
+              l["lower"] = m.g().coordinate_lower[i];
+              l["upper"] = m.g().coordinate_upper[i];
+              l["velocity"] = m.g().velocity_limits[i];
+              l["effort"] = m.g().effort_limits[i];
+              d[m.g().coordinate_names[i]] = l;
+            }
+            return d;
+          },
+          "Each coordinate's limits from the model file (a URDF joint's <limit>): {name: {'lower', 'upper',\n"
+          "'velocity', 'effort'}} (m or rad, m/s or rad/s, N or N m), inf (-inf for lower) where none is given.")
       .def_property_readonly("coordinate_units", [](const PyModel& m) { return names(m.g().coordinate_units, m.nq()); },
                              "Units of the coordinates ('m', 'rad'; list of nq str).")
       .def_property_readonly("effort_names", [](const PyModel& m) { return names(m.g().effort_names, m.nu()); },
@@ -600,8 +655,10 @@ PYBIND11_MODULE(hybridyn, mod) {
         const auto o = id_options(friction, forces, time, max_condition);
         const VectorArg Q = m.q(q), QD = m.q(qd, "qd"), QDD = m.q(qdd, "qdd");
         hybridyn::inverse_dynamics(m.model, Q.v, QD.v, QDD.v, *m.id_ws, *m.id_out, o);
-        return PyInverseDynamics{vector_out(m.id_out->efforts), vector_out(m.id_out->multipliers),
-                                 py::float_(m.id_out->condition)};
+        PyInverseDynamics r{vector_out(m.id_out->efforts), vector_out(m.id_out->multipliers),
+                            py::float_(m.id_out->condition)};
+        r.passive_modes = matrix_out(RowMatrix(m.id_out->passive_modes));
+        return r;
       },
       "q"_a, "qd"_a, "qdd"_a, py::kw_only(), "friction"_a = true, "forces"_a = true, "time"_a = 0.0,
       "max_condition"_a = hybridyn::kMaxCondition,

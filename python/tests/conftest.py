@@ -26,6 +26,11 @@ def have_generator():
     return (pathlib.Path(cli_path()).parent / "hybridyn-gen").exists()
 
 
+def have_urdf():
+    """Whether hybridyn-gen reads URDF (built with urdfdom)."""
+    return have_generator() and os.environ.get("HYBRIDYN_HAVE_URDF", "1") == "1"
+
+
 def run_cli(*args, expect_ok=True):
     """Runs the program with an argument vector (no shell); returns (stdout, stderr)."""
     r = subprocess.run([cli_path(), *map(str, args)], capture_output=True, text=True, timeout=600)

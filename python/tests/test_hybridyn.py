@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import hybridyn
-from conftest import (SOURCE_DIR, cli_error_message, cli_json, have_generator, run_cli, state_argument)
+from conftest import (SOURCE_DIR, cli_error_message, cli_json, have_generator, have_urdf, run_cli, state_argument)
 
 CASE_STATES = [("alpha", 10.0), ("alpha", 30.0), ("alpha", 60.0), ("beta", 20.0), ("beta", 45.0)]
 
@@ -360,6 +360,71 @@ def test_model_file_compiled_at_run_time(tmp_path):
         hybridyn.Model.from_file(str(broken))
     with pytest.raises(RuntimeError, match=r"/nonexistent/robot.yaml: no such model file"):
         hybridyn.Model.from_file("/nonexistent/robot.yaml")
+
+
+# ---- a URDF with its closure file ----------------------------------------------------------------
+
+URDF_DIR = SOURCE_DIR / "tests" / "data" / "urdf"
+
+
+@pytest.mark.skipif(not have_urdf(), reason="no URDF import in this build (hybridyn-gen without urdfdom)")
+def test_a_bare_urdf_from_file_with_its_closures():
+    m = hybridyn.Model.from_file(str(URDF_DIR / "fivebar.urdf"), closures=str(URDF_DIR / "fivebar_3d.yaml"))
+    assert (m.nq, m.nc, m.nu) == (4, 2, 2)
+    assert m.coordinate_names == ["theta1", "theta2", "phi1", "phi2"]
+    # Gravity along the URDF default -z, normal to the linkage's plane: the dynamics of the native
+    # five-bar without gravity, at the same consistent state.
+    native = hybridyn.Model("fivebar").with_parameter("g", 0.0)
+    q = m.reference_pose
+    assert np.max(np.abs(native.constraints(q))) < 1e-12
+    qd = m.consistent_rates(q, np.array([1.1, -0.6, 0, 0]))
+    qdd = m.consistent_accelerations(q, qd, np.array([0.4, 2.0, 0, 0]))
+    r = m.inverse_dynamics(q, qd, qdd)
+    np.testing.assert_allclose(r.efforts, native.inverse_dynamics(q, qd, qdd).efforts, rtol=1e-10, atol=1e-12)
+    assert r.passive_modes.shape == (4, 0)  # two motors for mobility two
+    # The command line on the same files agrees.
+    out = cli_json("id", "--model", URDF_DIR / "fivebar.urdf", "--closures", URDF_DIR / "fivebar_3d.yaml",
+                   "--state", state_argument(q, qd, qdd))
+    np.testing.assert_allclose(r.efforts, named_values(out["efforts"], m.effort_names), rtol=1e-12, atol=1e-12)
+    # The URDF's <limit>s: revolute joints bounded, continuous ones not.
+    lim = m.coordinate_limits
+    assert lim["theta1"] == {"lower": -3.14159, "upper": 3.14159, "velocity": 5.0, "effort": 10.0}
+    assert lim["phi1"] == {"lower": -math.inf, "upper": math.inf, "velocity": math.inf, "effort": math.inf}
+
+
+@pytest.mark.skipif(not have_urdf(), reason="no URDF import in this build (hybridyn-gen without urdfdom)")
+def test_urdf_closures_are_required_and_only_for_a_urdf():
+    with pytest.raises(RuntimeError, match=r"fivebar.urdf: a URDF needs its closure file"):
+        hybridyn.Model.from_file(str(URDF_DIR / "fivebar.urdf"))
+    with pytest.raises(RuntimeError, match=r"fivebar.yaml: --closures goes with a URDF file"):
+        hybridyn.Model.from_file(str(SOURCE_DIR / "models" / "fivebar.yaml"), closures=str(URDF_DIR / "fivebar_3d.yaml"))
+    with pytest.raises(RuntimeError, match=r"bad_unknown_frame.yaml: closed_loop\[0\]: unknown frame 'tip3'"):
+        hybridyn.Model.from_file(str(URDF_DIR / "fivebar.urdf"), closures=str(URDF_DIR / "bad_unknown_frame.yaml"))
+
+
+@pytest.mark.skipif(not have_urdf(), reason="no URDF import in this build (hybridyn-gen without urdfdom)")
+def test_pickle_of_a_bare_urdf_carries_its_closures(tmp_path):
+    urdf, closures = tmp_path / "five.urdf", tmp_path / "five_closures.yaml"
+    shutil.copy(URDF_DIR / "fivebar.urdf", urdf)
+    shutil.copy(URDF_DIR / "fivebar_3d.yaml", closures)
+    m = hybridyn.Model.from_file(str(urdf), closures=str(closures))
+    data = pickle.dumps(m)
+    urdf.unlink()  # as on another machine: the pickle carries both files' text
+    closures.unlink()
+    back = pickle.loads(data)
+    assert back.file == str(urdf) and (back.nq, back.nc, back.nu) == (4, 2, 2)
+    np.testing.assert_array_equal(back.reference_pose, m.reference_pose)
+
+
+@pytest.mark.skipif(not have_urdf(), reason="no URDF import in this build (hybridyn-gen without urdfdom)")
+def test_inverse_dynamics_names_the_passive_modes_of_an_under_actuated_import():
+    # The pin five-bar closed '3d': its massless end pivot phi3 turns freely, 2 motors for mobility 3.
+    m = hybridyn.Model.from_file(str(URDF_DIR / "fivebar_pin_3d_model.yaml"))
+    q = m.reference_pose
+    qd = m.consistent_rates(q, np.array([0.5, -0.3, 0, 0, 0]))
+    qdd = m.consistent_accelerations(q, qd, np.zeros(5))
+    r = m.inverse_dynamics(q, qd, qdd)
+    np.testing.assert_array_equal(r.passive_modes, np.array([[0.0], [0.0], [0.0], [0.0], [1.0]]))
 
 
 # ---- pickling -----------------------------------------------------------------------------------
