@@ -310,7 +310,7 @@ TEST(Urdf, SpatialRssrHasAPassiveSpinAndASingularTreeMassMatrix) {
 TEST(Urdf, SpatialRssrForwardDynamicsAgreesWithTheNativeAndRoundTrips) {
   const Model& m = rssr();
   const Model& native = rssr_native();
-  double worst_fd = 0, worst_trip = 0, worst_lambda = 0;
+  double worst_fd = 0, worst_trip = 0, worst_lambda = 0, worst_residual = 0;
   for (int s = 0; s < 6; ++s) {
     State u = rssr_state(s);
     const Eigen::VectorXd tau = Eigen::VectorXd::Constant(1, 0.4 * std::sin(1.9 * s) - 0.1);
@@ -330,14 +330,21 @@ TEST(Urdf, SpatialRssrForwardDynamicsAgreesWithTheNativeAndRoundTrips) {
     worst_trip = std::max(worst_trip, trip);
     EXPECT_LT(trip, kRelTol) << "state " << s << ": asked " << tau[0] << ", got " << r.efforts[0];
     EXPECT_EQ(r.passive_modes.cols(), 1);
+    // What the least squares left over, recomputed here: tau - J^T lambda - B u at rounding level.
+    const Eigen::VectorXd t = inverse_dynamics_residual(m, u.q, u.qd, u.qdd);
+    Eigen::VectorXd left = t - constraint_jacobian(m, u.q).transpose() * r.multipliers;
+    left[kCrank] -= r.efforts[0];
+    const double res = left.cwiseAbs().maxCoeff() / t.cwiseAbs().maxCoeff();
+    worst_residual = std::max(worst_residual, res);
+    EXPECT_LT(res, 1e-13) << "state " << s;
     // The multipliers are forward dynamics' too (the constraint forces are determined).
     const double lam = relative_difference(r.multipliers, f.multipliers);
     worst_lambda = std::max(worst_lambda, lam);
     EXPECT_LT(lam, 1e-9) << "state " << s;
   }
   std::printf("RSSR import: forward dynamics - native, largest relative %.3g; inverse(forward(tau)) - tau, largest "
-              "relative %.3g; multipliers %.3g\n",
-              worst_fd, worst_trip, worst_lambda);
+              "relative %.3g; multipliers %.3g; residual of [J^T B] relative to tau %.3g\n",
+              worst_fd, worst_trip, worst_lambda, worst_residual);
 }
 
 // Inverse dynamics at the native model's states: the import's crank effort is
