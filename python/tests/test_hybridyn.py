@@ -427,6 +427,28 @@ def test_inverse_dynamics_names_the_passive_modes_of_an_under_actuated_import():
     np.testing.assert_array_equal(r.passive_modes, np.array([[0.0], [0.0], [0.0], [0.0], [1.0]]))
 
 
+@pytest.mark.skipif(not have_urdf(), reason="no URDF import in this build (hybridyn-gen without urdfdom)")
+def test_a_spatial_urdf_with_a_passive_spin_holds_still_and_refuses_a_spin_no_torque_gives():
+    # The RSSR: balls as three revolutes through massless links, the rod spinning between them,
+    # its zero pose assembled onto the closure; one motor for mobility 2.
+    m = hybridyn.Model.from_file(str(URDF_DIR / "rssr.urdf"), closures=str(URDF_DIR / "rssr_6d.yaml"))
+    assert (m.nq, m.nc, m.nu) == (8, 6, 1)
+    q, zero = m.reference_pose, np.zeros(8)
+    r = m.inverse_dynamics(q, zero, zero)
+    assert r.passive_modes.shape == (8, 1) and r.passive_modes[0, 0] == 0.0
+    v = r.passive_modes[:, 0]
+    assert np.max(np.abs(m.constraint_jacobian(q) @ v)) < 1e-12
+    # The holding torque is the native RSSR's (the rod a distance, no spin) at the same crank and rocker.
+    native = hybridyn.Model.from_file(str(URDF_DIR / "rssr_native.yaml"))
+    qn = q[[0, 4]]
+    assert np.max(np.abs(native.constraints(qn))) < 1e-12
+    np.testing.assert_allclose(r.efforts, native.inverse_dynamics(qn, np.zeros(2), np.zeros(2)).efforts, rtol=1e-10)
+    # A spin acceleration at rest: on the constraints, but no torque gives it.
+    with pytest.raises(hybridyn.InconsistentMotionError, match=r"not consistent with the dynamics of the passive modes"
+                       r".*the passive modes \(motions with every motor still\): mode 1: "):
+        m.inverse_dynamics(q, zero, v)
+
+
 # ---- pickling -----------------------------------------------------------------------------------
 
 def largest_slider_force(args):
