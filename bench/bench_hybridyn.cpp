@@ -88,16 +88,23 @@ void InverseDynamicsFromMassMatrix(benchmark::State& st) {
 }
 BENCHMARK(InverseDynamicsFromMassMatrix);
 
-void ForwardDynamicsRhs(benchmark::State& st) {
+void forward_dynamics_rhs(benchmark::State& st, KktSolver solver) {
   Fixture& f = Fixture::get();
   ForwardDynamicsWorkspace ws(f.m);
   Eigen::VectorXd u = inverse_dynamics(f.m, f.x.q, f.x.qd, f.x.qdd).efforts, qdd(12), lambda(6);
+  ForwardDynamicsOptions o;
+  o.kkt_solver = solver;
   for (auto _ : st) {
-    forward_dynamics(f.m, f.x.q, f.x.qd, u, ws, qdd, lambda);
+    forward_dynamics(f.m, f.x.q, f.x.qd, u, ws, qdd, lambda, o);
     benchmark::DoNotOptimize(qdd.data());
   }
+  if (ws.solved_by != solver) st.SkipWithError("the KKT solve fell back to another factorization");
 }
+void ForwardDynamicsRhs(benchmark::State& st) { forward_dynamics_rhs(st, KktSolver::Structured); }
+// Baseline: the same right-hand side with the general partial-pivot LU of K.
+void ForwardDynamicsRhsLu(benchmark::State& st) { forward_dynamics_rhs(st, KktSolver::Lu); }
 BENCHMARK(ForwardDynamicsRhs);
+BENCHMARK(ForwardDynamicsRhsLu);
 
 void IntegratorStep(benchmark::State& st) {
   namespace odeint = boost::numeric::odeint;
@@ -281,6 +288,7 @@ class RatioReporter : public benchmark::BenchmarkReporter {
     std::fprintf(stderr, "  inverse dynamics batch / single calls (throughput):  %.2fx (1 thread), %.2fx (all cores)\n",
                  id * kBatch / get("InverseDynamicsBatch"), id * kBatch / get("InverseDynamicsBatchAllCores"));
     const double fd = get("ForwardDynamicsRhs");
+    std::fprintf(stderr, "  forward dynamics, LU of K / structured KKT solve:     %.2fx\n", get("ForwardDynamicsRhsLu") / fd);
     std::fprintf(stderr, "  forward dynamics batch / single calls (throughput):  %.2fx (1 thread), %.2fx (all cores)\n",
                  fd * kBatch / get("ForwardDynamicsRhsBatch"), fd * kBatch / get("ForwardDynamicsRhsBatchAllCores"));
   }

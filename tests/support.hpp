@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "hybridyn/forward_dynamics.hpp"
 #include "hybridyn/generated_terms.hpp"
 #include "hybridyn/models.hpp"
 
@@ -133,6 +134,53 @@ inline KktReference kkt_reference(const Model& m, const Eigen::VectorXd& q, cons
   r.qdd = x.head(nq).cast<double>();
   r.lambda = x.tail(nc).cast<double>();
   return r;
+}
+
+// Both factorizations of forward_dynamics' KKT solve at one state (default
+// options otherwise): their accelerations against kkt_reference (relative,
+// normwise) and their residuals; whether the default took the structured
+// factorization (no fallback); and the kappa_1 estimates of both (read from
+// the refusal under a limit below 1) beside the exact kappa_1 of the
+// equilibrated K, from its inverse in extended precision.
+struct KktSolveCheck {
+  bool structured = false;
+  double structured_error = 0, lu_error = 0, structured_residual = 0, lu_residual = 0;
+  double structured_kappa = 0, lu_kappa = 0, exact_kappa = 0;
+};
+inline KktSolveCheck check_kkt_solves(const Model& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                      const Eigen::VectorXd& u) {
+  using LMatrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+  const KktReference ref = kkt_reference(m, q, qd, u);
+  ForwardDynamicsWorkspace ws(m);
+  Eigen::VectorXd qdd(m.nq()), lambda(m.nc());
+  KktSolveCheck c;
+  ForwardDynamicsOptions o;
+  forward_dynamics(m, q, qd, u, ws, qdd, lambda, o);
+  c.structured = ws.solved_by == KktSolver::Structured;
+  c.structured_error = (qdd - ref.qdd).norm() / std::max(ref.qdd.norm(), 1e-300);
+  c.structured_residual = ref.relative_residual(qdd, lambda);
+  o.kkt_solver = KktSolver::Lu;
+  forward_dynamics(m, q, qd, u, ws, qdd, lambda, o);
+  c.lu_error = (qdd - ref.qdd).norm() / std::max(ref.qdd.norm(), 1e-300);
+  c.lu_residual = ref.relative_residual(qdd, lambda);
+  const LMatrix K = ws.K.cast<long double>();  // equilibrated, as the LU factorized it
+  const LMatrix Ki = Eigen::FullPivLU<LMatrix>(K).inverse();
+  auto norm1 = [](const LMatrix& A) { return static_cast<double>(A.cwiseAbs().colwise().sum().maxCoeff()); };
+  c.exact_kappa = norm1(K) * norm1(Ki);
+  auto estimate = [&](KktSolver s) {
+    ForwardDynamicsOptions t;
+    t.kkt_solver = s;
+    t.max_condition = 0.5;  // every kappa_1 is at least 1: always refused, with the estimate
+    try {
+      forward_dynamics(m, q, qd, u, ws, qdd, lambda, t);
+    } catch (const SingularConfigurationError& e) {
+      return e.condition();
+    }
+    return std::nan("");
+  };
+  c.structured_kappa = estimate(KktSolver::Structured);
+  c.lu_kappa = estimate(KktSolver::Lu);
+  return c;
 }
 
 }  // namespace hybridyn::test

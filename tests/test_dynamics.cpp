@@ -206,6 +206,43 @@ TEST_F(Dynamics, InverseDynamicsRefusesAtTheSingularPointWithTheConditionNumber)
   }
 }
 
+// Towards a singular KKT matrix: at t = 0 of the case studies theta14 = 0
+// leaves theta13 without inertia (M singular, and no constraint sees the
+// coordinate). Near it the inertia about theta13 vanishes, which the
+// equilibration absorbs (kappa_1 of the scaled K stays about 20); the
+// structured factorization stays in use (no fallback), as accurate as the
+// extended-precision solve, its condition estimate within a factor of 3 below
+// the exact kappa_1; at t = 0 both factorizations refuse. (A type II point
+// leaves K regular: J keeps full rank through the actuated columns.)
+TEST_F(Dynamics, StructuredKktSolveHoldsUpToASingularKktMatrix) {
+  for (CaseStudy c : {CaseStudy::Alpha, CaseStudy::Beta}) {
+    const Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(m.nu(), -20.0, 30.0);
+    for (double t : {1.0, 0.1, 0.01}) {
+      const CaseSample x = case_sample(m, s, c, t);
+      const KktSolveCheck r = check_kkt_solves(m, x.q, x.qd, u);
+      EXPECT_TRUE(r.structured) << case_study_name(c) << " t = " << t;
+      EXPECT_LT(r.structured_error, 1e-10) << case_study_name(c) << " t = " << t;
+      EXPECT_LT(r.structured_residual, 1e-15) << case_study_name(c) << " t = " << t;
+      EXPECT_LE(r.structured_kappa, r.exact_kappa * (1 + 1e-8)) << case_study_name(c) << " t = " << t;
+      EXPECT_GE(r.structured_kappa, r.exact_kappa / 3) << case_study_name(c) << " t = " << t;
+      std::printf("[ kkt ] %s, t = %g s: kappa_1 %.3g (estimate %.3g), structured vs extended precision %.2e (LU "
+                  "%.2e), residual %.2e\n", case_study_name(c).c_str(), t, r.exact_kappa, r.structured_kappa,
+                  r.structured_error, r.lu_error, r.structured_residual);
+    }
+    const CaseSample x = case_sample(m, s, c, 0.0);
+    for (KktSolver solver : {KktSolver::Structured, KktSolver::Lu}) {
+      ForwardDynamicsOptions o;
+      o.kkt_solver = solver;
+      try {
+        forward_dynamics(m, x.q, x.qd, u, o);
+        ADD_FAILURE() << "accelerations with a singular KKT matrix were accepted";
+      } catch (const SingularConfigurationError& e) {
+        EXPECT_GT(e.condition(), o.max_condition);
+      }
+    }
+  }
+}
+
 // sum u . qd_actuated = d(K + U)/dt (+ dissipated power with friction).
 TEST_F(Dynamics, PowerBalanceAlongATrajectory) {
   for (const Model& mm : {m, with_friction()}) {

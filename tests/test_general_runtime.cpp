@@ -333,6 +333,37 @@ TEST(GeneralRuntime, ForwardDynamicsOfEveryModelAgreesWithAnExtendedPrecisionSol
   }
 }
 
+// Every shipped model: the structured KKT factorization (the default) is the
+// one used, not its LU fallback, and it and the LU are each as accurate as
+// the extended-precision solve allows; both kappa_1 estimates are lower
+// bounds of the exact kappa_1 of the equilibrated K within a factor of 3.
+TEST(GeneralRuntime, StructuredKktSolveOfEveryModelAgreesWithTheLuAndBoundsTheCondition) {
+  for (const ModelCase& c : model_cases()) {
+    const Model m(*c.generated);
+    double worst = 0, worst_residual = 0, kappa = 0;
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::VectorXd q = test::assemble(m, wiggle(reference(m), k, 0.02));
+      const Eigen::VectorXd qd = consistent_rates(m, q, wiggle(Eigen::VectorXd::Zero(m.nq()), k + 7, 0.3));
+      const Eigen::VectorXd u = wiggle(Eigen::VectorXd::Zero(m.nu()), k + 3, 1.0);
+      const KktSolveCheck r = check_kkt_solves(m, q, qd, u);
+      EXPECT_TRUE(r.structured) << c.name << " state " << k << ": fell back to the LU";
+      EXPECT_LT(r.structured_error, 1e-10) << c.name;
+      EXPECT_LT(r.lu_error, 1e-10) << c.name;
+      EXPECT_LT(r.structured_residual, 1e-15) << c.name;
+      EXPECT_LT(r.lu_residual, 1e-15) << c.name;
+      for (double e : {r.structured_kappa, r.lu_kappa}) {
+        EXPECT_LE(e, r.exact_kappa * (1 + 1e-8)) << c.name << " state " << k;
+        EXPECT_GE(e, r.exact_kappa / 3) << c.name << " state " << k;
+      }
+      worst = std::max({worst, r.structured_error, r.lu_error});
+      worst_residual = std::max({worst_residual, r.structured_residual, r.lu_residual});
+      kappa = std::max(kappa, r.exact_kappa);
+    }
+    std::printf("[ kkt ] %-18s structured and LU vs extended precision %.2e, residual %.2e, kappa_1 up to %.2e\n",
+                c.name.c_str(), worst, worst_residual, kappa);
+  }
+}
+
 }  // namespace
 }  // namespace hybridyn::test
 

@@ -171,6 +171,28 @@ TEST(Urdf, PinImportRoundTripsForwardAndInverseDynamics) {
   std::printf("five-bar '6d' import: forward(inverse(qdd)) - qdd, largest relative %.3g\n", worst);
 }
 
+// The same singular M: the structured KKT factorization handles it itself
+// (M + B^T B is positive definite where the closed system is regular), as
+// accurately as the extended-precision solve, with the LU's condition.
+TEST(Urdf, SingularMassMatrixIsSolvedByTheStructuredFactorization) {
+  const Model native(models::fivebar());
+  const Model urdf(imported("fivebar_6d_model.yaml"));
+  for (int s = 0; s < 4; ++s) {
+    const State st = with_pivot(native_state(native, s));
+    const Eigen::VectorXd u = inverse_dynamics(urdf, st.q, st.qd, st.qdd).efforts;
+    const KktSolveCheck r = check_kkt_solves(urdf, st.q, st.qd, u);
+    EXPECT_TRUE(r.structured) << "state " << s << ": fell back to the LU";
+    EXPECT_LT(r.structured_error, 1e-10) << "state " << s;
+    EXPECT_LT(r.structured_residual, 1e-15) << "state " << s;
+    EXPECT_LT(r.lu_error, 1e-10) << "state " << s;
+    EXPECT_LE(r.structured_kappa, r.exact_kappa * (1 + 1e-8)) << "state " << s;
+    EXPECT_GE(r.structured_kappa, r.exact_kappa / 3) << "state " << s;
+    std::printf("five-bar '6d' import, state %d: structured vs extended precision %.2e (LU %.2e), residual %.2e, "
+                "kappa_1 %.3g (estimates %.3g, LU %.3g)\n", s, r.structured_error, r.lu_error, r.structured_residual,
+                r.exact_kappa, r.structured_kappa, r.lu_kappa);
+  }
+}
+
 // Passive under gravity: K + U conserved to the integrator's tolerance, the
 // closures kept at rounding level. 0.15 s: falling from rest, the linkage
 // reaches a singular pose (distal links in line) after about 0.2 s.

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "hybridyn/generated_terms.hpp"
@@ -11,10 +12,236 @@
 namespace hybridyn {
 
 ForwardDynamicsWorkspace::ForwardDynamicsWorkspace(const Model& m)
-    : M(m.nq(), m.nq()), J(m.nc(), m.nq()), h(m.nq()), g(m.nq()), bias(m.nc()), gamma(m.nc()), Jqd(m.nc()),
-      friction(m.nq()), applied(m.nq()), rhs(m.nq() + m.nc()), x(m.nq() + m.nc()), cx(m.nq() + m.nc()),
-      cy(m.nq() + m.nc()), cz(m.nq() + m.nc()), scale(m.nq() + m.nc()), residual(m.nq() + m.nc()),
-      K(m.nq() + m.nc(), m.nq() + m.nc()), lu(m.nq() + m.nc()) {}
+    : M(m.nq(), m.nq()), J(m.nc(), m.nq()), B(m.nc(), m.nq()), h(m.nq()), g(m.nq()), bias(m.nc()), gamma(m.nc()),
+      Jqd(m.nc()), friction(m.nq()), applied(m.nq()), rhs(m.nq() + m.nc()), x(m.nq() + m.nc()),
+      cx(m.nq() + m.nc()), cy(m.nq() + m.nc()), cz(m.nq() + m.nc()), scale(m.nq() + m.nc()),
+      residual(m.nq() + m.nc()), inverse_pivot(m.nq() + m.nc()), solve_scratch(3 * (m.nq() + m.nc())), A(m.nq(), m.nq()),
+      Q(m.nq() + m.nc(), m.nq() + m.nc()), Lt(m.nq() + m.nc(), m.nq() + m.nc()), K(m.nq() + m.nc(), m.nq() + m.nc()), lu(m.nq() + m.nc()) {}
+
+namespace {
+
+// Equilibrates the KKT system before it is factorized: inertias of one robot
+// span many orders of magnitude (1e-6 kg m^2 for a light arm link, 26 kg for a
+// platform), and an unscaled solve then loses up to 1e-5 of the light
+// coordinates' accelerations. Coordinates are scaled symmetrically by
+// 1/sqrt(M_ii) (unit diagonal of the scaled M; a coordinate without inertia
+// keeps scale 1), constraint rows by 1/|row of J D| (each rounded to a power
+// of two, so that the scaling is exact):
+//   K = [A  -B^T] [D^-1 qdd   ]   [D f]      A = D M D,  B = S J D.
+//       [B   0  ] [S^-1 lambda] = [S b],
+// The condition estimate is then of the scaled K (a property of the
+// configuration, not of the units).
+void equilibrate(int nq, int nc, ForwardDynamicsWorkspace& ws) {
+  for (int i = 0; i < nq; ++i) ws.scale[i] = inverse_power_of_two(std::sqrt(std::max(ws.M(i, i), 0.0)));
+  for (int r = 0; r < nc; ++r) {
+    double norm2 = 0;
+    for (int j = 0; j < nq; ++j) norm2 += ws.J(r, j) * ws.J(r, j) * ws.scale[j] * ws.scale[j];
+    ws.scale[nq + r] = inverse_power_of_two(std::sqrt(norm2));
+  }
+  for (int j = 0; j < nq; ++j)
+    for (int i = 0; i < nq; ++i) ws.A(i, j) = ws.scale[i] * ws.M(j, i) * ws.scale[j];  // M symmetric: its rows
+  for (int r = 0; r < nc; ++r)
+    for (int j = 0; j < nq; ++j) ws.B(r, j) = ws.scale[nq + r] * ws.J(r, j) * ws.scale[j];
+  ws.rhs.array() *= ws.scale.array();
+}
+
+// The structured factorization of K. Adding B^T times the constraint rows to
+// the coordinate rows (B y = S b) leaves the solution unchanged and makes the
+// leading block A + B^T B, positive definite whenever K is regular: M is
+// positive semidefinite (a kinetic energy), and a direction it does not see
+// (a link without mass) is one the constraints see, or K is singular. M alone
+// is never factored; it may be singular (URDF links without mass, an arm whose
+// inertia about an axis vanishes in a pose). The symmetric quasi-definite
+//   Q = [A + B^T B   B^T]  = L diag(I, -I) L^T
+//       [B           0  ]
+// then has a Cholesky-like factorization without pivoting (its Schur
+// complement -B (A + B^T B)^-1 B^T is negative definite when B has full
+// rank). About a quarter of the flops of a partial-pivot LU of K, no row
+// exchanges. Lower triangle of Q in place (column-major); false on a pivot
+// that is not positive and finite, and then the LU of K decides.
+bool factor_structured(int nq, int nc, ForwardDynamicsWorkspace& ws) {
+  const int n = nq + nc;
+  double* __restrict Q = ws.Q.data();
+  double* __restrict Lt = ws.Lt.data();  // column i: row i of L, for the backward substitution
+  const double* __restrict A = ws.A.data();
+  const double* __restrict B = ws.B.data();  // row-major: row r contiguous
+  double* __restrict inv = ws.inverse_pivot.data();
+  for (int j = 0; j < nq; ++j) {
+    double* col = Q + j * n;
+    const double* a = A + j * nq;
+    for (int i = j; i < nq; ++i) col[i] = a[i];
+    for (int r = 0; r < nc; ++r) {
+      const double* b = B + r * nq;
+      const double bj = b[j];
+      for (int i = j; i < nq; ++i) col[i] += b[i] * bj;
+      col[nq + r] = bj;
+    }
+  }
+  for (int j = nq; j < n; ++j)
+    for (int i = j; i < n; ++i) Q[i + j * n] = 0;
+  for (int j = 0; j < n; ++j) {
+    double* col = Q + j * n;
+    const double* row = Lt + j * n;  // L(j, k), k < j
+    for (int k = 0; k < j; ++k) {  // left-looking: column j less its projections on the earlier ones
+      const double* ck = Q + k * n;
+      const double v = k < nq ? row[k] : -row[k];
+      for (int i = j; i < n; ++i) col[i] -= ck[i] * v;
+    }
+    const double pivot = j < nq ? col[j] : -col[j];
+    if (!(pivot > 0) || !(pivot < std::numeric_limits<double>::infinity())) return false;
+    const double l = std::sqrt(pivot);
+    inv[j] = 1.0 / l;
+    const double s = j < nq ? inv[j] : -inv[j];
+    col[j] = l;
+    for (int i = j + 1; i < n; ++i) Lt[i * n + j] = col[i] *= s;
+  }
+  return true;
+}
+
+// x_r = K^-1 v_r for R right-hand sides at once (the R substitutions
+// interleaved, so that their independent chains share the pipeline), from
+// the structured factors; v_r may be x_r:
+//   K [y; mu] = v  <=>  Q [y; -mu] = [v_h + B^T v_t; v_t].
+// Both substitutions as column updates (no reduction chains).
+template <int R>
+void solve_structured(int nq, int nc, ForwardDynamicsWorkspace& ws, const double* const (&v)[R],
+                      double* const (&x)[R]) {
+  const int n = nq + nc;
+  const double* __restrict Q = ws.Q.data();
+  const double* __restrict Lt = ws.Lt.data();
+  const double* __restrict B = ws.B.data();
+  const double* __restrict inv = ws.inverse_pivot.data();
+  double* __restrict w = ws.solve_scratch.data();  // R columns of n
+  for (int c = 0; c < R; ++c) {
+    double* wc = w + c * n;
+    for (int i = 0; i < n; ++i) wc[i] = v[c][i];
+    for (int r = 0; r < nc; ++r) {
+      const double* b = B + r * nq;
+      const double vr = v[c][nq + r];
+      for (int j = 0; j < nq; ++j) wc[j] += b[j] * vr;
+    }
+  }
+  for (int j = 0; j < n; ++j) {  // L w' = w
+    const double* col = Q + j * n;
+    for (int c = 0; c < R; ++c) {
+      double* wc = w + c * n;
+      const double wj = wc[j] *= inv[j];
+      for (int i = j + 1; i < n; ++i) wc[i] -= col[i] * wj;
+    }
+  }
+  for (int c = 0; c < R; ++c)
+    for (int i = nq; i < n; ++i) w[c * n + i] = -w[c * n + i];  // diag(I, -I)^-1
+  for (int i = n - 1; i >= 0; --i) {  // L^T z = w'
+    const double* row = Lt + i * n;
+    for (int c = 0; c < R; ++c) {
+      double* wc = w + c * n;
+      const double zi = wc[i] *= inv[i];
+      for (int k = 0; k < i; ++k) wc[k] -= row[k] * zi;
+    }
+  }
+  for (int c = 0; c < R; ++c) {
+    const double* wc = w + c * n;
+    for (int i = 0; i < nq; ++i) x[c][i] = wc[i];
+    for (int i = nq; i < n; ++i) x[c][i] = -wc[i];  // mu = -z_t
+  }
+}
+
+// |K|_1 from its blocks.
+double kkt_norm_1(int nq, int nc, const ForwardDynamicsWorkspace& ws) {
+  double best = 0;
+  for (int j = 0; j < nq; ++j) {
+    double s = 0;
+    for (int i = 0; i < nq; ++i) s += std::fabs(ws.A(i, j));
+    for (int r = 0; r < nc; ++r) s += std::fabs(ws.B(r, j));
+    best = std::max(best, s);
+  }
+  for (int r = 0; r < nc; ++r) best = std::max(best, ws.B.row(r).cwiseAbs().sum());
+  return best;
+}
+
+// r = v - K x with its sums in long double, from the blocks (one step of
+// mixed-precision refinement: the error falls from about kappa 1e-16 towards
+// rounding level).
+void kkt_residual(int nq, int nc, const ForwardDynamicsWorkspace& ws, const Eigen::VectorXd& x,
+                  const Eigen::VectorXd& v, Eigen::VectorXd& r) {
+  for (int i = 0; i < nq; ++i) {
+    long double acc = v[i];
+    for (int j = 0; j < nq; ++j) acc -= static_cast<long double>(ws.A(j, i)) * x[j];  // A symmetric: its columns
+    for (int k = 0; k < nc; ++k) acc += static_cast<long double>(ws.B(k, i)) * x[nq + k];
+    r[i] = static_cast<double>(acc);
+  }
+  for (int k = 0; k < nc; ++k) {
+    long double acc = v[nq + k];
+    for (int j = 0; j < nq; ++j) acc -= static_cast<long double>(ws.B(k, j)) * x[j];
+    r[nq + k] = static_cast<double>(acc);
+  }
+}
+
+[[noreturn]] void refuse(double cond, double limit) {
+  std::ostringstream os;
+  os << "forward dynamics: the KKT matrix is singular (condition number of the equilibrated matrix, kappa_1 "
+        "estimate, " << cond << ", limit " << limit << "): a singular configuration, or a coordinate "
+        "without inertia";
+  throw SingularConfigurationError(os.str(), cond);
+}
+
+// The structured solve; false when its factorization breaks down. With the
+// condition estimate, its solves are batched by dependence: Hager's
+// estimate (conditioning.hpp, two steps and Higham's vector, as
+// inverse_norm_1_estimate) needs y1 = K^-1 (1/n), then z = K^-T sign(y1),
+// then y2 = K^-1 e_argmax|z|, and Higham's y3 = K^-1 x_alt; the refinement
+// needs K^-1 of the residual of the first solution. So: [solution, y1, y3],
+// then [correction, z] (K^-T = E K^-1 E, E = diag(I, -I)), then y2.
+bool solve_kkt_structured(int nq, int nc, ForwardDynamicsWorkspace& ws, const ForwardDynamicsOptions& o) {
+  if (!factor_structured(nq, nc, ws)) return false;
+  const int n = nq + nc;
+  if (std::isinf(o.max_condition)) {  // an infinite limit skips the estimate
+    solve_structured<1>(nq, nc, ws, {ws.rhs.data()}, {ws.x.data()});
+    kkt_residual(nq, nc, ws, ws.x, ws.rhs, ws.residual);
+    solve_structured<1>(nq, nc, ws, {ws.residual.data()}, {ws.cx.data()});
+    ws.x += ws.cx;
+    return true;
+  }
+  ws.cy.setConstant(1.0 / n);
+  higham_vector(ws.cz);
+  solve_structured<3>(nq, nc, ws, {ws.rhs.data(), ws.cy.data(), ws.cz.data()}, {ws.x.data(), ws.cy.data(), ws.cz.data()});
+  double est = ws.cy.cwiseAbs().sum();
+  const double alternating = ws.cz.cwiseAbs().sum();
+  kkt_residual(nq, nc, ws, ws.x, ws.rhs, ws.residual);
+  for (int i = 0; i < n; ++i) ws.cy[i] = (ws.cy[i] >= 0) == (i < nq) ? 1.0 : -1.0;  // E sign(y1)
+  solve_structured<2>(nq, nc, ws, {ws.residual.data(), ws.cy.data()}, {ws.cx.data(), ws.cy.data()});
+  ws.x += ws.cx;
+  ws.cy.tail(nc) = -ws.cy.tail(nc);
+  Eigen::Index j = 0;
+  ws.cy.cwiseAbs().maxCoeff(&j);
+  ws.cx.setZero();
+  ws.cx[j] = 1.0;
+  solve_structured<1>(nq, nc, ws, {ws.cx.data()}, {ws.cy.data()});
+  est = higham_bound(std::max(est, ws.cy.cwiseAbs().sum()), alternating, n);
+  double cond = kkt_norm_1(nq, nc, ws) * est;
+  if (!std::isfinite(cond)) cond = std::numeric_limits<double>::infinity();
+  if (!(cond <= o.max_condition)) refuse(cond, o.max_condition);
+  return true;
+}
+
+// The general solve: partial-pivot LU of K (any K; the reference the
+// structured solve is checked against, and its fallback).
+void solve_kkt_lu(int nq, int nc, ForwardDynamicsWorkspace& ws, const ForwardDynamicsOptions& o) {
+  ws.K.topLeftCorner(nq, nq) = ws.A;
+  ws.K.bottomLeftCorner(nc, nq) = ws.B;
+  ws.K.topRightCorner(nq, nc) = -ws.B.transpose();
+  ws.K.bottomRightCorner(nc, nc).setZero();
+  ws.lu.compute(ws.K);
+  // An infinite limit skips the estimate.
+  const double cond = std::isinf(o.max_condition) ? 0.0 : condition_estimate(ws.lu, ws.K, ws.cx, ws.cy, ws.cz);
+  if (!(cond <= o.max_condition)) refuse(cond, o.max_condition);
+  ws.x = ws.lu.solve(ws.rhs);
+  extended_residual(ws.K, ws.x, ws.rhs, ws.residual);  // one step of mixed-precision refinement
+  ws.cx = ws.lu.solve(ws.residual);  // into a workspace vector: no temporary
+  ws.x += ws.cx;
+}
+
+}  // namespace
 
 void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                       const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& u,
@@ -42,46 +269,12 @@ void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
     ws.Jqd.noalias() = ws.J * qd;
     ws.rhs.tail(nc) -= 2 * w * ws.Jqd + w * w * ws.gamma;
   }
-  // Equilibrate before factorizing: inertias of one robot span many orders
-  // of magnitude (1e-6 kg m^2 for a light arm link, 26 kg for a platform),
-  // and an unscaled partial-pivot LU then loses up to 1e-5 of the light
-  // coordinates' accelerations. Coordinates are scaled symmetrically by
-  // 1/sqrt(M_ii) (unit diagonal of the scaled M; a coordinate without inertia
-  // keeps scale 1), constraint rows by 1/|row of J D| (each rounded to a power of two):
-  //   [D M D  -(S J D)^T] [D^-1 qdd  ]   [D f]
-  //   [S J D   0        ] [S^-1 lambda] = [S b]
-  // The condition estimate is then of the scaled matrix (a property of the
-  // configuration, not of the units).
-  for (int i = 0; i < nq; ++i) ws.scale[i] = inverse_power_of_two(std::sqrt(std::max(ws.M(i, i), 0.0)));
-  for (int r = 0; r < nc; ++r) {
-    double norm2 = 0;
-    for (int j = 0; j < nq; ++j) norm2 += ws.J(r, j) * ws.J(r, j) * ws.scale[j] * ws.scale[j];
-    ws.scale[nq + r] = inverse_power_of_two(std::sqrt(norm2));
+  equilibrate(nq, nc, ws);
+  ws.solved_by = KktSolver::Structured;
+  if (!(o.kkt_solver == KktSolver::Structured && solve_kkt_structured(nq, nc, ws, o))) {
+    ws.solved_by = KktSolver::Lu;
+    solve_kkt_lu(nq, nc, ws, o);
   }
-  for (int j = 0; j < nq; ++j) {
-    for (int i = 0; i < nq; ++i) ws.K(i, j) = ws.scale[i] * ws.M(i, j) * ws.scale[j];
-    for (int r = 0; r < nc; ++r) {
-      const double v = ws.scale[nq + r] * ws.J(r, j) * ws.scale[j];
-      ws.K(nq + r, j) = v;
-      ws.K(j, nq + r) = -v;
-    }
-  }
-  ws.K.bottomRightCorner(nc, nc).setZero();
-  ws.rhs.array() *= ws.scale.array();
-  ws.lu.compute(ws.K);
-  // An infinite limit skips the estimate (about 1 us of the 18 x 18 solve's time).
-  const double cond = std::isinf(o.max_condition) ? 0.0 : condition_estimate(ws.lu, ws.K, ws.cx, ws.cy, ws.cz);
-  if (!(cond <= o.max_condition)) {
-    std::ostringstream os;
-    os << "forward dynamics: the KKT matrix is singular (condition number of the equilibrated matrix, kappa_1 "
-          "estimate, " << cond << ", limit " << o.max_condition << "): a singular configuration, or a coordinate "
-          "without inertia";
-    throw SingularConfigurationError(os.str(), cond);
-  }
-  ws.x = ws.lu.solve(ws.rhs);
-  extended_residual(ws.K, ws.x, ws.rhs, ws.residual);  // one step of mixed-precision refinement
-  ws.cx = ws.lu.solve(ws.residual);  // into a workspace vector: no temporary
-  ws.x += ws.cx;
   ws.x.array() *= ws.scale.array();
   if (!ws.x.allFinite())
     throw std::domain_error(std::string("forward dynamics: the accelerations ") +

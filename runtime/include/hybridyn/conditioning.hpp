@@ -107,6 +107,51 @@ double norm_1(const Matrix& A) {
   return best;
 }
 
+// Higham's alternating vector x, which guards Hager's estimator against its
+// blind spots, and the bound from |A^-1 x|_1 and Hager's estimate.
+template <class Vector>
+void higham_vector(Vector& x) {
+  const Eigen::Index n = x.size();
+  for (Eigen::Index i = 0; i < n; ++i)
+    x[i] = (i % 2 ? -1.0 : 1.0) * (1.0 + static_cast<double>(i) / static_cast<double>(std::max<Eigen::Index>(1, n - 1)));
+}
+inline double higham_bound(double hager, double alternating_norm, Eigen::Index n) {
+  return std::max(hager, 2.0 * alternating_norm / (3.0 * static_cast<double>(n)));
+}
+
+// Hager's lower bound of |A^-1|_1 with Higham's alternating vector (as
+// LAPACK's dlacn2), for an n x n matrix seen only through its solves:
+// solve() sets y = A^-1 x, solve_transposed() sets z = A^-T y (y may be
+// overwritten). x, y, z: sized n by the caller, reused, so that repeated calls
+// allocate nothing. Every factorization of the runtime (partial-pivot LU here,
+// the forward dynamics' structured KKT factorization) uses this one estimator.
+template <class Vector, class Solve, class SolveTransposed>
+double inverse_norm_1_estimate(Vector& x, Vector& y, Vector& z, Solve&& solve, SolveTransposed&& solve_transposed) {
+  const Eigen::Index n = x.size();
+  // Hager's iteration almost always settles in its second step (LAPACK
+  // allows five); Higham's extra vector below covers the cases it misses.
+  constexpr int kIterations = 2;
+  x.setConstant(1.0 / static_cast<double>(n));
+  double est = 0;
+  for (int it = 0; it < kIterations; ++it) {
+    solve();
+    const double ny = y.cwiseAbs().sum();
+    if (it > 0 && !(ny > est)) break;  // no better lower bound of |A^-1|_1
+    est = ny;
+    if (it + 1 == kIterations) break;
+    for (Eigen::Index i = 0; i < n; ++i) y[i] = y[i] >= 0 ? 1.0 : -1.0;
+    solve_transposed();
+    Eigen::Index j = 0;
+    const double zmax = z.cwiseAbs().maxCoeff(&j);
+    if (it > 0 && zmax <= z.dot(x)) break;  // x is already a local maximum
+    x.setZero();
+    x[j] = 1.0;
+  }
+  higham_vector(x);
+  solve();
+  return higham_bound(est, y.cwiseAbs().sum(), n);
+}
+
 // kappa_1 estimate of the matrix A whose factorization P A = L U is lu (an
 // Eigen::PartialPivLU). x, y, z: scratch vectors, resized to A's size once and
 // reused, so repeated calls allocate nothing. Infinite when a pivot is zero
@@ -169,31 +214,7 @@ double condition_estimate(const LU& lu, const Matrix& A, Vector& x, Vector& y, V
     }
     for (Eigen::Index i = 0; i < n; ++i) zv[i] = yv[perm[i]];
   };
-  // Hager's iteration almost always settles in its second step (LAPACK
-  // allows five); Higham's extra vector below covers the cases it misses.
-  constexpr int kIterations = 2;
-  x.setConstant(1.0 / static_cast<double>(n));
-  double est = 0;
-  for (int it = 0; it < kIterations; ++it) {
-    solve();
-    const double ny = y.cwiseAbs().sum();
-    if (it > 0 && !(ny > est)) break;  // no better lower bound of |A^-1|_1
-    est = ny;
-    if (it + 1 == kIterations) break;
-    for (Eigen::Index i = 0; i < n; ++i) y[i] = y[i] >= 0 ? 1.0 : -1.0;
-    solve_transposed();
-    Eigen::Index j = 0;
-    const double zmax = z.cwiseAbs().maxCoeff(&j);
-    if (it > 0 && zmax <= z.dot(x)) break;  // x is already a local maximum
-    x.setZero();
-    x[j] = 1.0;
-  }
-  // Higham's alternating vector guards against the estimator's blind spots.
-  for (Eigen::Index i = 0; i < n; ++i)
-    x[i] = (i % 2 ? -1.0 : 1.0) * (1.0 + static_cast<double>(i) / static_cast<double>(std::max<Eigen::Index>(1, n - 1)));
-  solve();
-  est = std::max(est, 2.0 * y.cwiseAbs().sum() / (3.0 * static_cast<double>(n)));
-  const double k = norm_1(A) * est;
+  const double k = norm_1(A) * inverse_norm_1_estimate(x, y, z, solve, solve_transposed);
   return std::isfinite(k) ? k : std::numeric_limits<double>::infinity();
 }
 

@@ -2,9 +2,13 @@
 //   [ M  -J^T ] [ qdd    ]   [ B u + Q_f + Q_e - h - g  ]
 //   [ J   0   ] [ lambda ] = [ -Jdot qd - stabilization ]
 // equilibrated (coordinates by 1/sqrt(M_ii), constraint rows by their norms),
-// solved by partial-pivot LU with one step of iterative refinement: the
-// accelerations are as accurate as the configuration allows even when the
-// inertias span many orders of magnitude (see the test
+// solved by a structured factorization (the constraint rows added to the
+// coordinate rows, which makes the leading block positive definite also where
+// M is singular, then a Cholesky-like factorization of the symmetric
+// quasi-definite matrix; forward_dynamics.cpp says why the solution is the
+// same) or, where that breaks down or when asked, by partial-pivot LU, either
+// with one step of mixed-precision iterative refinement: the accelerations are
+// as accurate as the configuration allows even when the inertias span many orders of magnitude (see the test
 // Dynamics.ForwardDynamicsIsAccurateAgainstAnExtendedPrecisionSolve); then
 // integrated by an adaptive, error-controlled Runge-Kutta (Cash-Karp 5(4),
 // Boost.Odeint), with constraint stabilisation by Baumgarte's method or by
@@ -30,6 +34,10 @@ namespace hybridyn {
 
 enum class Stabilization { None, Baumgarte, Projection };
 
+// How the KKT system is factorized. Structured (the default) falls back to Lu
+// on a breakdown; Lu is the general reference (tests and benchmarks compare).
+enum class KktSolver { Structured, Lu };
+
 struct ForwardDynamicsOptions {
   Stabilization stabilization = Stabilization::Projection;
   // Baumgarte: Gamma'' + 2 omega Gamma' + omega^2 Gamma = 0 (critically damped).
@@ -40,6 +48,7 @@ struct ForwardDynamicsOptions {
   // Refuse the KKT solve beyond this kappa_1 estimate (conditioning.hpp;
   // SingularConfigurationError); infinity skips the estimate.
   double max_condition = kMaxCondition;
+  KktSolver kkt_solver = KktSolver::Structured;
   double start_time = 0;          // s: the time of the initial state; efforts, samples and errors see t from here
   // s: the time t the force elements see in one forward_dynamics call;
   // simulate sets it to the simulation's time (start_time + elapsed).
@@ -77,11 +86,15 @@ struct SimulationResult {
 // Buffers for one KKT solve; reused, so repeated calls allocate nothing.
 struct ForwardDynamicsWorkspace {
   explicit ForwardDynamicsWorkspace(const Model& m);
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M, J;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M, J, B;  // B: J equilibrated
   Eigen::VectorXd h, g, bias, gamma, Jqd, friction, applied, rhs, x, cx, cy, cz;  // cx, cy, cz: scratch of the condition estimate
   Eigen::VectorXd scale, residual;  // equilibration of the KKT system, its refinement residual
-  Eigen::MatrixXd K;                // the equilibrated KKT matrix
+  Eigen::VectorXd inverse_pivot, solve_scratch;  // of the structured factorization
+  Eigen::MatrixXd A;                // M equilibrated
+  Eigen::MatrixXd Q, Lt;            // the structured factorization (lower triangle), its rows
+  Eigen::MatrixXd K;                // the equilibrated KKT matrix, for the LU
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // sized once: compute() on the same size reuses its storage
+  KktSolver solved_by = KktSolver::Structured;  // the factorization the last call used
 };
 
 // One right-hand side: accelerations qdd (nq) and multipliers lambda (nc).
