@@ -139,6 +139,26 @@ TEST(Urdf, FiveBar6dAgrees3d) {
   expect_same_efforts("five-bar, '6d' import - '3d' import", a, b, with_pivot);
 }
 
+TEST(Urdf, MassesOffByManyOrdersStillGiveTheNativeEffortsAndAccelerations) {
+  // 650 t proximal links and 0.4 g distal links (the inertias follow): the
+  // native file with those masses is the independent side.
+  const Model native = Model(models::fivebar()).with_parameters({{"m1", 6.5e5}, {"m2", 4e-4}});
+  const Model urdf(imported("fivebar_wild_masses_model.yaml"));
+  expect_same_efforts("five-bar, URDF with 650 t and 0.4 g links", native, urdf, same);
+  // Forward dynamics of the native efforts: the same accelerations, though
+  // M spans nine orders of magnitude.
+  double worst = 0;
+  for (int s = 0; s < 6; ++s) {
+    const State n = native_state(native, s);
+    const Eigen::VectorXd u = inverse_dynamics(native, n.q, n.qd, n.qdd).efforts;
+    const Eigen::VectorXd a = forward_dynamics(urdf, n.q, n.qd, u).qdd;
+    const double rel = relative_difference(a, n.qdd);
+    worst = std::max(worst, rel);
+    EXPECT_LT(rel, kRelTol) << "state " << s << "\n requested: " << n.qdd.transpose() << "\n URDF FD: " << a.transpose();
+  }
+  std::printf("wild masses: largest relative acceleration difference, URDF forward dynamics - native motion %.3g\n", worst);
+}
+
 TEST(Urdf, TiltedFourBarWithOffAxisJointsHasTheNativeEfforts) {
   const Model native(models::fourbar());
   const Model urdf(imported("fourbar_tilted_model.yaml"));

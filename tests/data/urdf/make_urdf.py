@@ -52,7 +52,7 @@ def robot(name, body):
 
 # Five-bar: d = 0.2, l1 = 0.2, l2 = 0.3, m1 = 0.3, m2 = 0.4 (models/fivebar.yaml).
 d, l1, l2, m1, m2 = 0.2, 0.2, 0.3, 0.3, 0.4
-def fivebar(pin):
+def fivebar(pin, m1=m1, m2=m2, name=None):
     b = bar("proximal1", m1, l1) + bar("distal1", m2, l2) + bar("proximal2", m1, l1) + bar("distal2", m2, l2)
     b += '  <link name="tip1"/>\n  <link name="tip2"/>\n'
     b += joint("theta1", "revolute", "base", "proximal1", [-d / 2, 0, 0])
@@ -61,10 +61,13 @@ def fivebar(pin):
     b += joint("phi2", "continuous", "proximal2", "distal2", [l1, 0, 0])
     b += joint("phi3" if pin else "tip1_frame", "continuous" if pin else "fixed", "distal1", "tip1", [l2, 0, 0])
     b += joint("tip2_frame", "fixed", "distal2", "tip2", [l2, 0, 0])
-    return robot("fivebar_pin" if pin else "fivebar", b)
+    return robot(name or ("fivebar_pin" if pin else "fivebar"), b)
 
 open("fivebar.urdf", "w").write(fivebar(False))
 open("fivebar_pin.urdf", "w").write(fivebar(True))
+# Masses as published models get them wrong: proximal links of 650 t, distal
+# links of 0.4 g (grams read as kilograms the other way round).
+open("fivebar_wild_masses.urdf", "w").write(fivebar(False, 6.5e5, 4e-4, "fivebar_wild_masses"))
 
 # Four-bar: l0 = 0.3, l1 = 0.1, l2 = 0.35, l3 = 0.2, m1 = 0.5, m2 = 1, m3 = 0.8 (models/fourbar.yaml).
 l0, l1, l2, l3, m1, m2, m3 = 0.3, 0.1, 0.35, 0.2, 0.5, 1.0, 0.8
