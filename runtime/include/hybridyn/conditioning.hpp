@@ -123,8 +123,10 @@ inline double higham_bound(double hager, double alternating_norm, Eigen::Index n
 // LAPACK's dlacn2), for an n x n matrix seen only through its solves:
 // solve() sets y = A^-1 x, solve_transposed() sets z = A^-T y (y may be
 // overwritten). x, y, z: sized n by the caller, reused, so that repeated calls
-// allocate nothing. Every factorization of the runtime (partial-pivot LU here,
-// the forward dynamics' structured KKT factorization) uses this one estimator.
+// allocate nothing. Used by condition_estimate (partial-pivot LU). The forward
+// dynamics' structured KKT solve runs the same two steps batched with its
+// other solves (forward_dynamics.cpp, solve_kkt_structured), sharing
+// higham_vector and higham_bound; a change here belongs there too.
 template <class Vector, class Solve, class SolveTransposed>
 double inverse_norm_1_estimate(Vector& x, Vector& y, Vector& z, Solve&& solve, SolveTransposed&& solve_transposed) {
   const Eigen::Index n = x.size();

@@ -8,7 +8,8 @@
 // quasi-definite matrix; forward_dynamics.cpp says why the solution is the
 // same) or, where that breaks down or when asked, by partial-pivot LU, either
 // with one step of mixed-precision iterative refinement: the accelerations are
-// as accurate as the configuration allows even when the inertias span many orders of magnitude (see the test
+// as accurate as the configuration allows even when the inertias span many
+// orders of magnitude (see the test
 // Dynamics.ForwardDynamicsIsAccurateAgainstAnExtendedPrecisionSolve); then
 // integrated by an adaptive, error-controlled Runge-Kutta (Cash-Karp 5(4),
 // Boost.Odeint), with constraint stabilisation by Baumgarte's method or by
