@@ -116,7 +116,7 @@ def main():
             sys.exit(f"chain_scaling: hybridyn-gen failed on n = {n}:\n{r.stderr}")
         rep = r.stdout + r.stderr
         ops = {m.group(1): int(m.group(2)) for m in
-               re.finditer(r"^\s+(\w+)\s+\d+\s+\d+\s+(\d+)\s+[\d.]+\s*$", rep, re.M)}
+               re.finditer(r"^\s+(\w+)\s+\d+\s+\S+\s+(\d+)\s+[\d.]+\s*$", rep, re.M)}
         derive_ms = float(re.search(r"derivation ([\d.]+) ms", rep).group(1))
         tau, mm = ops["inverse_dynamics"], ops["mass_matrix"]
         compile_s, eval_ns = "", ""

@@ -3,9 +3,11 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <set>
@@ -725,6 +727,11 @@ class Deriver {
     std::vector<V3> Jb;
     ex I[3][3];
     bool has_inertia = false;
+    V3 c;  // centre of mass in the body's frame
+    // Its terms are the d'Alembert projection Jv^T f + Jb^T n (a rod, a centre
+    // of mass that moves in its frame, or Dynamics::Projection) rather than
+    // part of the frame tree's recursion; only then are Jv (and JD) formed.
+    bool projected = true;
     // Rod: D = to - from, kinetic energy 1/2 k |dD/dt|^2 with k = I_perp / L^2.
     V3 D;
     std::vector<V3> JD;
@@ -748,10 +755,12 @@ class Deriver {
       add_check(ParameterCheck::Kind::Mass, b.name, {t.mass});
       if (b.kind == Body::Kind::Rigid) {
         const FrameState& f = frame(b.frame, b.where);
-        ex c[3];
+        V3& c = t.c;
         for (int i = 0; i < 3; ++i) c[i] = parse(b.com[i]);
         for (int i = 0; i < 3; ++i) t.rG[i] = tape_->intern(f.p[i] + f.R[i][0] * c[0] + f.R[i][1] * c[1] + f.R[i][2] * c[2]);
         t.Jb = f.Jb;
+        t.projected = o_.dynamics == Options::Dynamics::Projection ||
+                      (tape_->deps(c[0]) | tape_->deps(c[1]) | tape_->deps(c[2])).any();
         Eigen::Matrix3d In;
         for (int i = 0; i < 3; ++i)
           for (int j = 0; j < 3; ++j) {
@@ -793,7 +802,7 @@ class Deriver {
         t.k = tape_->intern(Ip / (L * L));
         t.JD = jacobian(t.D);
       }
-      t.Jv = jacobian(t.rG);
+      if (t.projected) t.Jv = jacobian(t.rG);
       bodies_.push_back(std::move(t));
     }
   }
@@ -845,8 +854,9 @@ class Deriver {
   }
 
   std::vector<ex> mass_matrix() {
-    std::vector<ex> M(nq_ * nq_, 0);
+    std::vector<ex> M = o_.dynamics == Options::Dynamics::Recursive ? composite_mass_matrix() : std::vector<ex>(nq_ * nq_, 0);
     for (const auto& t : bodies_) {
+      if (!t.projected) continue;
       std::vector<V3> IJ;
       if (t.has_inertia)
         for (int j = 0; j < nq_; ++j) IJ.push_back(mat(t.I, t.Jb[j]));
@@ -870,17 +880,26 @@ class Deriver {
   }
 
   std::vector<ex> gravity_vector() {
-    V3 g = gravity_field();
     std::vector<ex> out(nq_, 0);
-    for (const auto& t : bodies_)
-      for (int j = 0; j < nq_; ++j) out[j] = tape_->intern(out[j] - t.mass * dot(g, t.Jv[j]));
+    if (o_.dynamics == Options::Dynamics::Recursive) newton_euler(false, false, true, out);
+    projected_gravity(out);
     return out;
+  }
+  // -sum m g . Jv_j over the projected bodies, added to out.
+  void projected_gravity(std::vector<ex>& out) {
+    const V3 g = gravity_field();
+    for (const auto& t : bodies_)
+      if (t.projected)
+        for (int j = 0; j < nq_; ++j) out[j] = tape_->intern(out[j] - t.mass * dot(g, t.Jv[j]));
   }
 
   // d'Alembert: sum over bodies of Jv^T m a_G + Jb^T (I alpha + w x I w), + g.
   std::vector<ex> residual(bool with_qdd, bool with_gravity) {
-    std::vector<ex> out = with_gravity ? gravity_vector() : std::vector<ex>(nq_, 0);
+    std::vector<ex> out(nq_, 0);
+    if (o_.dynamics == Options::Dynamics::Recursive) newton_euler(true, with_qdd, with_gravity, out);
+    if (with_gravity) projected_gravity(out);
     for (const auto& t : bodies_) {
+      if (!t.projected) continue;
       V3 a = dt(dt(t.rG, false), with_qdd);
       V3 f = scale(t.mass, a);
       V3 n = {0, 0, 0};
@@ -903,9 +922,327 @@ class Deriver {
     return out;
   }
 
-  ex kinetic_energy() {
+
+  // ---- The frame tree: recursive Newton-Euler and composite rigid bodies ----
+  // Every elementary transform of a frame is a step of the tree. A step whose
+  // amount depends on the coordinates is a joint: its generalized force Q_k
+  // (the moment about, or the force along, its axis) goes onto the coordinates
+  // by the chain rule, tau_j += Q_k d amount_k / d q_j, so derived angles and
+  // coordinate expressions need nothing of their own. Vectors are in the
+  // running frame's own coordinates, so a step turns or shifts them about one
+  // axis: a few products instead of a 3 x 3 one, and no Jacobian of a body is
+  // ever formed (the d'Alembert sum touches every body's whole Jacobian).
+  struct Step {
+    bool rotation = true;
+    int a = 0, u = 1, v = 2;                // its axis and the two others, cyclic
+    ex amount, c, s;                        // c, s: cos and sin of a rotation
+    std::vector<std::pair<int, ex>> grad;   // (j, d amount / d q_j), the nonzero ones
+  };
+  struct TreeFrame {
+    int parent = -1;  // index into tree_, -1 for world
+    std::vector<Step> steps;
+    std::vector<const BodyTerms*> bodies;  // the rigid bodies on it that the recursion carries
+    bool carries = false;                   // a body on it or on a frame below it
+  };
+  struct Wrench {
+    V3 f, n;  // force, and moment about the running origin
+  };
+  struct SpatialInertia {
+    ex m = 0;
+    V3 h = {0, 0, 0};  // first moment m c about the running origin
+    ex I[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // inertia about the running origin
+  };
+
+  void prepare_tree() {
+    if (!tree_.empty() || m_.frames.empty()) return;
+    std::map<std::string, int> index;
+    for (std::size_t i = 0; i < m_.frames.size(); ++i) index[m_.frames[i].name] = static_cast<int>(i);
+    tree_.resize(m_.frames.size());
+    for (std::size_t i = 0; i < m_.frames.size(); ++i) {
+      const Frame& f = m_.frames[i];
+      frame(f.name, f.where);  // resolved (and checked) first, derived angles included
+      tree_[i].parent = f.parent == "world" ? -1 : index.at(f.parent);
+      for (const Transform& op : f.ops) {
+        const ex amount = parse(op.amount);
+        if (amount.is_zero()) continue;
+        Step st;
+        const int k = static_cast<int>(op.kind);
+        st.rotation = k < 3;
+        st.a = k % 3;
+        st.u = (st.a + 1) % 3;
+        st.v = (st.a + 2) % 3;
+        st.amount = amount;
+        if (st.rotation) {
+          st.c = tape_->intern(cos(amount));
+          st.s = tape_->intern(sin(amount));
+        }
+        const Tape::Deps d = tape_->deps(amount);
+        for (int j = 0; j < nq_; ++j)
+          if (d.test(j)) {
+            ex g = tape_->partial(amount, j);
+            if (!g.is_zero()) st.grad.emplace_back(j, g);
+          }
+        tree_[i].steps.push_back(std::move(st));
+      }
+    }
+    for (const BodyTerms& t : bodies_)
+      if (!t.projected && t.b->frame != "world") tree_[index.at(t.b->frame)].bodies.push_back(&t);
+    // Parents before children: by depth, frames of equal depth in file order.
+    std::vector<int> depth(tree_.size(), -1);
+    std::function<int(int)> depth_of = [&](int i) {
+      if (depth[i] < 0) depth[i] = tree_[i].parent < 0 ? 0 : depth_of(tree_[i].parent) + 1;
+      return depth[i];
+    };
+    for (std::size_t i = 0; i < tree_.size(); ++i) tree_order_.push_back(static_cast<int>(i));
+    std::stable_sort(tree_order_.begin(), tree_order_.end(), [&](int x, int y) { return depth_of(x) < depth_of(y); });
+    for (auto it = tree_order_.rbegin(); it != tree_order_.rend(); ++it) {
+      TreeFrame& f = tree_[*it];
+      f.carries = f.carries || !f.bodies.empty();
+      if (f.carries && f.parent >= 0) tree_[f.parent].carries = true;
+    }
+  }
+
+  ex in(const ex& e) { return tape_->intern(e); }
+  // A vector in the coordinates after a rotation step, from those before it, and back.
+  V3 turn_in(const V3& x, const Step& st) {
+    V3 r = x;
+    r[st.u] = in(st.c * x[st.u] + st.s * x[st.v]);
+    r[st.v] = in(st.c * x[st.v] - st.s * x[st.u]);
+    return r;
+  }
+  V3 turn_out(const V3& x, const Step& st) {
+    V3 r = x;
+    r[st.u] = in(st.c * x[st.u] - st.s * x[st.v]);
+    r[st.v] = in(st.s * x[st.u] + st.c * x[st.v]);
+    return r;
+  }
+  V3 cross(const V3& a, const V3& b) {
+    return {in(a[1] * b[2] - a[2] * b[1]), in(a[2] * b[0] - a[0] * b[2]), in(a[0] * b[1] - a[1] * b[0])};
+  }
+  V3 plus(const V3& a, const V3& b) { return {in(a[0] + b[0]), in(a[1] + b[1]), in(a[2] + b[2])}; }
+  // A wrench at the origin after a step, as the wrench at the origin before it
+  // in the coordinates before it; and the joint's share of it (Q_k).
+  Wrench step_back(const Wrench& w, const Step& st) {
+    if (st.rotation) return {turn_out(w.f, st), turn_out(w.n, st)};
+    Wrench r = w;  // n about the origin before the shift by amount e_a: n + amount e_a x f
+    r.n[st.u] = in(w.n[st.u] - st.amount * w.f[st.v]);
+    r.n[st.v] = in(w.n[st.v] + st.amount * w.f[st.u]);
+    return r;
+  }
+  ex joint_share(const Wrench& w, const Step& st) { return st.rotation ? w.n[st.a] : w.f[st.a]; }
+
+  // tau (or h, or g) of the bodies the tree carries, added to tau. Forward
+  // pass: angular velocity w, angular acceleration dw and the acceleration dv
+  // of each frame's origin; gravity enters as the base acceleration -g, the
+  // joints' rates as the amounts' time derivatives. Backward pass: each
+  // body's inertial wrench about its frame's origin, carried to the root.
+  // (velocities: w and the origin's velocity v instead, for the kinetic energy)
+  struct Motion {
+    V3 w = {0, 0, 0}, dw = {0, 0, 0}, dv = {0, 0, 0}, v = {0, 0, 0};
+  };
+  std::vector<Motion> tree_motion(bool with_qd, bool with_qdd, bool with_gravity, bool velocities) {
+    prepare_tree();
+    Motion base;
+    if (with_gravity) {
+      const V3 g = gravity_field();
+      base.dv = {in(-g[0]), in(-g[1]), in(-g[2])};
+    }
+    std::vector<Motion> motion(tree_.size());
+    for (int i : tree_order_) {
+      const TreeFrame& f = tree_[i];
+      if (!f.carries) continue;
+      Motion m = f.parent < 0 ? base : motion[f.parent];
+      for (const Step& st : f.steps) {
+        const ex rate = with_qd ? tape_->dt(st.amount, false) : ex(0);
+        const int a = st.a, u = st.u, v = st.v;
+        const ex& d = st.amount;
+        if (velocities) {
+          if (st.rotation) {
+            m.v = turn_in(m.v, st);
+            m.w = turn_in(m.w, st);
+            m.w[a] = in(m.w[a] + rate);
+          } else {  // v + w x (amount e_a) + rate e_a
+            m.v[u] = in(m.v[u] + d * m.w[v]);
+            m.v[v] = in(m.v[v] - d * m.w[u]);
+            m.v[a] = in(m.v[a] + rate);
+          }
+          continue;
+        }
+        const ex accel = with_qd ? tape_->dt(rate, with_qdd) : ex(0);
+        if (st.rotation) {
+          m.w = turn_in(m.w, st);
+          m.dw = turn_in(m.dw, st);
+          m.dv = turn_in(m.dv, st);
+          // d/dt (rate e_a) = accel e_a + rate w x e_a, e_a turning with the frame before the step.
+          m.dw[u] = in(m.dw[u] + rate * m.w[v]);
+          m.dw[v] = in(m.dw[v] - rate * m.w[u]);
+          m.dw[a] = in(m.dw[a] + accel);
+          m.w[a] = in(m.w[a] + rate);
+        } else {
+          // The origin moves by r = amount e_a: dv + dw x r + w x (w x r) + 2 w x (rate e_a) + accel e_a.
+          const V3 w = m.w, dw = m.dw;
+          m.dv[u] = in(m.dv[u] + d * in(dw[v] + w[a] * w[u]) + 2 * rate * w[v]);
+          m.dv[v] = in(m.dv[v] + d * in(w[a] * w[v] - dw[u]) - 2 * rate * w[u]);
+          m.dv[a] = in(m.dv[a] + accel - d * in(w[u] * w[u] + w[v] * w[v]));
+        }
+      }
+      motion[i] = m;
+    }
+    return motion;
+  }
+
+  void newton_euler(bool with_qd, bool with_qdd, bool with_gravity, std::vector<ex>& tau) {
+    const std::vector<Motion> motion = tree_motion(with_qd, with_qdd, with_gravity, false);
+    std::vector<Wrench> load(tree_.size(), Wrench{{0, 0, 0}, {0, 0, 0}});
+    for (auto it = tree_order_.rbegin(); it != tree_order_.rend(); ++it) {
+      const TreeFrame& f = tree_[*it];
+      if (!f.carries) continue;
+      const Motion& m = motion[*it];
+      Wrench w = load[*it];
+      for (const BodyTerms* t : f.bodies) {
+        // f = m (dv + dw x c + w x (w x c)), n = I dw + w x I w + c x f.
+        const V3 aG = plus(plus(m.dv, cross(m.dw, t->c)), cross(m.w, cross(m.w, t->c)));
+        const V3 force = scale(t->mass, aG);
+        V3 moment = cross(t->c, force);
+        if (t->has_inertia) moment = plus(moment, plus(mat(t->I, m.dw), cross(m.w, mat(t->I, m.w))));
+        w = {plus(w.f, force), plus(w.n, moment)};
+      }
+      for (auto st = f.steps.rbegin(); st != f.steps.rend(); ++st) {
+        if (!st->grad.empty()) {
+          const ex Q = joint_share(w, *st);
+          for (const auto& [j, g] : st->grad) tau[j] = in(tau[j] + g * Q);
+        }
+        w = step_back(w, *st);
+      }
+      if (f.parent >= 0) load[f.parent] = {plus(load[f.parent].f, w.f), plus(load[f.parent].n, w.n)};
+    }
+  }
+
+  // M of the bodies the tree carries (Featherstone's composite-rigid-body
+  // algorithm over the steps): the composite inertia beyond joint k times
+  // k's unit motion is the force F_k; carried back toward the root, its share
+  // at every joint l on the way is M_op(k, l), and M = A^T M_op A with
+  // A = d amounts / dq.
+  std::vector<ex> composite_mass_matrix() {
+    prepare_tree();
+    std::vector<ex> M(nq_ * nq_, 0);
+    auto couple = [&](const Step& k, const Step& l, const ex& Mkl) {
+      if (Mkl.is_zero()) return;
+      for (const auto& [i, gi] : k.grad)
+        for (const auto& [j, gj] : l.grad) {
+          if (&k == &l && i > j) continue;
+          // Upper triangle; a pair k != l adds to (i, j) and to (j, i).
+          const ex v = in(gi * Mkl * gj);
+          ex& e = M[std::min(i, j) * nq_ + std::max(i, j)];
+          e = in(e + (&k != &l && i == j ? 2 * v : v));
+        }
+    };
+    struct Pending {
+      const Step* joint;
+      Wrench F;
+    };
+    std::vector<SpatialInertia> composite(tree_.size());
+    std::vector<std::vector<Pending>> pending(tree_.size());
+    for (auto it = tree_order_.rbegin(); it != tree_order_.rend(); ++it) {
+      const TreeFrame& f = tree_[*it];
+      if (!f.carries) continue;
+      SpatialInertia I = composite[*it];
+      std::vector<Pending> P = std::move(pending[*it]);
+      for (const BodyTerms* t : f.bodies) {
+        // About the frame's origin: I_G + m (|c|^2 1 - c c^T), first moment m c.
+        const V3& c = t->c;
+        const ex cc = dot(c, c);
+        I.m = in(I.m + t->mass);
+        for (int r = 0; r < 3; ++r) {
+          I.h[r] = in(I.h[r] + t->mass * c[r]);
+          for (int s = r; s < 3; ++s) I.I[r][s] = in(I.I[r][s] + t->I[r][s] + t->mass * in((r == s ? cc : ex(0)) - c[r] * c[s]));
+        }
+        for (int r = 0; r < 3; ++r)
+          for (int s = 0; s < r; ++s) I.I[r][s] = I.I[s][r];
+      }
+      for (auto st = f.steps.rbegin(); st != f.steps.rend(); ++st) {
+        const int a = st->a, u = st->u, v = st->v;
+        if (!st->grad.empty()) {
+          for (const Pending& p : P) couple(*p.joint, *st, joint_share(p.F, *st));
+          Wrench F{{0, 0, 0}, {0, 0, 0}};
+          if (st->rotation) {  // unit rotation about e_a: f = e_a x h, n = I e_a
+            F.f[u] = in(-I.h[v]);
+            F.f[v] = I.h[u];
+            for (int r = 0; r < 3; ++r) F.n[r] = I.I[r][a];
+          } else {  // unit translation along e_a: f = m e_a, n = h x e_a
+            F.f[a] = I.m;
+            F.n[u] = I.h[v];
+            F.n[v] = in(-I.h[u]);
+          }
+          couple(*st, *st, joint_share(F, *st));
+          P.push_back({&*st, F});
+        }
+        for (Pending& p : P) p.F = step_back(p.F, *st);
+        I = inertia_back(I, *st);
+      }
+      if (f.parent >= 0) {
+        SpatialInertia& C = composite[f.parent];
+        C.m = in(C.m + I.m);
+        C.h = plus(C.h, I.h);
+        for (int r = 0; r < 3; ++r)
+          for (int s = 0; s < 3; ++s) C.I[r][s] = in(C.I[r][s] + I.I[r][s]);
+        std::vector<Pending>& up = pending[f.parent];
+        up.insert(up.end(), P.begin(), P.end());
+      }
+    }
+    for (int i = 0; i < nq_; ++i)
+      for (int j = 0; j < i; ++j) M[i * nq_ + j] = M[j * nq_ + i];
+    return M;
+  }
+
+  // A spatial inertia about the origin after a step, as the one about the
+  // origin before it in the coordinates before it.
+  SpatialInertia inertia_back(const SpatialInertia& I, const Step& st) {
+    const int a = st.a, u = st.u, v = st.v;
+    SpatialInertia r = I;
+    if (st.rotation) {  // R I R^T with R the turn about e_a
+      const ex &c = st.c, &s = st.s;
+      r.h = turn_out(I.h, st);
+      r.I[a][u] = r.I[u][a] = in(c * I.I[a][u] - s * I.I[a][v]);
+      r.I[a][v] = r.I[v][a] = in(s * I.I[a][u] + c * I.I[a][v]);
+      // (R B) for the 2 x 2 block B over (u, v), then (R B) R^T.
+      const ex Buu = in(c * I.I[u][u] - s * I.I[u][v]), Buv = in(c * I.I[u][v] - s * I.I[v][v]);
+      const ex Bvu = in(s * I.I[u][u] + c * I.I[u][v]), Bvv = in(s * I.I[u][v] + c * I.I[v][v]);
+      r.I[u][u] = in(c * Buu - s * Buv);
+      r.I[u][v] = r.I[v][u] = in(s * Buu + c * Buv);
+      r.I[v][v] = in(s * Bvu + c * Bvv);
+    } else {  // about the origin before the shift by d e_a (parallel axes)
+      const ex& d = st.amount;
+      const ex diag = in(d * in(2 * I.h[a] + I.m * d));
+      r.I[u][u] = in(I.I[u][u] + diag);
+      r.I[v][v] = in(I.I[v][v] + diag);
+      r.I[u][a] = r.I[a][u] = in(I.I[u][a] - d * I.h[u]);
+      r.I[v][a] = r.I[a][v] = in(I.I[v][a] - d * I.h[v]);
+      r.h[a] = in(I.h[a] + I.m * d);
+    }
+    return r;
+  }
+
+  // 1/2 (m |v + w x c|^2 + w . I w) of the bodies the tree carries, with the
+  // velocities of the frames' origins carried along the tree.
+  ex tree_kinetic_energy() {
+    const std::vector<Motion> motion = tree_motion(true, false, false, true);
     ex K = 0;
+    for (std::size_t i = 0; i < tree_.size(); ++i)
+      for (const BodyTerms* t : tree_[i].bodies) {
+        const Motion& m = motion[i];
+        const V3 vG = plus(m.v, cross(m.w, t->c));
+        K += t->mass * dot(vG, vG) / 2;
+        if (t->has_inertia) K += dot(m.w, mat(t->I, m.w)) / 2;
+        K = in(K);
+      }
+    return K;
+  }
+
+  ex kinetic_energy() {
+    ex K = o_.dynamics == Options::Dynamics::Recursive ? tree_kinetic_energy() : ex(0);
     for (const auto& t : bodies_) {
+      if (!t.projected) continue;
       V3 v = dt(t.rG, false);
       K += t.mass * dot(v, v) / 2;
       if (t.b->kind == Body::Kind::Rigid && t.has_inertia) {
@@ -950,6 +1287,8 @@ class Deriver {
   std::map<std::string, V3> points_;
   std::set<std::string> busy_;
   std::vector<BodyTerms> bodies_;
+  std::vector<TreeFrame> tree_;  // in model frame order
+  std::vector<int> tree_order_;  // parents before children
   std::vector<std::pair<ParameterCheck, std::vector<ex>>> checks_;  // in the order they were applied
 };
 

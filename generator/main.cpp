@@ -43,6 +43,14 @@ void write_atomically(const fs::path& p, const std::string& text) {
   fs::rename(tmp, p);
 }
 
+// An operation count: exact below 1e15, else in powers of ten (the tree of a
+// long chain written out without sharing has more operations than an integer holds).
+std::string count_text(double n) {
+  char b[32];
+  std::snprintf(b, sizeof b, n < 1e15 ? "%.0f" : "%.3g", n);
+  return b;
+}
+
 void report(const Derivation& d, std::ostream& os) {
   char line[256];
   os << "hybridyn-gen " << HYBRIDYN_GEN_VERSION << ": model '" << d.model.name << "' from " << d.model.file
@@ -81,8 +89,8 @@ void report(const Derivation& d, std::ostream& os) {
                 "ops after", "time ms");
   os << line;
   for (const auto& f : d.functions) {
-    std::snprintf(line, sizeof line, "  %-20s %8d %16.0f %12.0f %10.1f\n", f.name.c_str(), f.rows * f.cols,
-                  f.ops_before_cse, f.ops_after_cse, 1e3 * f.seconds);
+    std::snprintf(line, sizeof line, "  %-20s %8d %16s %12.0f %10.1f\n", f.name.c_str(), f.rows * f.cols,
+                  count_text(f.ops_before_cse).c_str(), f.ops_after_cse, 1e3 * f.seconds);
     os << line;
   }
   double before = 0, after = 0;
@@ -94,7 +102,7 @@ void report(const Derivation& d, std::ostream& os) {
         before += f.ops_before_cse;
         after += f.ops_after_cse;
       }
-  os << "  M, h, g, J, Jdot*qd: " << static_cast<long long>(before) << " ops before CSE, "
+  os << "  M, h, g, J, Jdot*qd: " << count_text(before) << " ops before CSE, "
      << static_cast<long long>(after) << " after (per function), " << static_cast<long long>(shared_ops(d, set))
      << " sharing temporaries across them\n";
   os << "  derivation " << 1e3 * d.seconds << " ms, " << d.tape->temp_count() << " temporaries on the tape\n";
@@ -111,6 +119,11 @@ int main(int argc, char** argv) {
   app.add_flag("--bake-parameters", bake, "print parameter values as constants (regenerate to change a number)");
   app.add_flag("--check", check, "write nothing; exit 1 if the files in OUT differ from a fresh generation");
   app.add_flag("--quiet", quiet, "print nothing but errors");
+  std::string dynamics = "recursive";
+  app.add_option("--dynamics", dynamics,
+                 "how tau, h, g and M are derived: 'recursive' (Newton-Euler and composite rigid bodies over the "
+                 "frame tree) or 'projection' (every body's Jacobian, the d'Alembert sum); the same numbers")
+      ->check(CLI::IsMember({"recursive", "projection"}));
   std::string closures;
   bool print_model = false;
   app.add_option("--closures", closures,
@@ -150,6 +163,7 @@ int main(int argc, char** argv) {
       Model m = load_any_model(model_path, closures);
       Options o;
       o.bake_parameters = bake;
+      o.dynamics = dynamics == "projection" ? Options::Dynamics::Projection : Options::Dynamics::Recursive;
       Derivation d = derive(m, o);
       files = emit(d, part);
       if (!quiet) report(d, std::cout);

@@ -4,12 +4,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <map>
 #include <fstream>
 #include <sstream>
 
 #include "derive.hpp"
 #include "emit.hpp"
 #include "model.hpp"
+#include "urdf.hpp"
 
 namespace hybridyn::gen {
 namespace {
@@ -213,6 +217,114 @@ TEST(Generator, BakedParametersGiveTheSameNumbers) {
       EXPECT_NEAR(a.tape->eval(a.functions[f].outputs[i], ta, q, qd, qdd, p),
                   b.tape->eval(b.functions[f].outputs[i], tb, q, qd, qdd, p), 1e-12)
           << a.functions[f].name << "[" << i << "]";
+}
+
+// A tree that exercises what the recursion must get right beyond a DH chain:
+// steps along and about every axis, constant steps between joints, amounts
+// that are expressions of several coordinates (the chain rule onto q), two
+// branches on one frame, a body whose centre of mass moves in its frame and a
+// rod (both projected, added to the recursion's sums), gravity off every axis.
+const char* kOddTree = R"(format: hybridyn-model 1
+name: oddtree
+title: a tree for the recursive dynamics test
+parameters:
+  g: {value: 9.81, unit: m/s^2}
+  m1: {value: 1.3, unit: kg}
+gravity: [0.7, -1.1, -g]
+coordinates:
+  - {name: q1, unit: rad, reference: 0.3}
+  - {name: q2, unit: rad, reference: -0.7}
+  - {name: s, unit: m, reference: 0.2}
+frames:
+  - {name: f1, parent: world, transforms: [{rot_x: 0.4}, {trans_y: 0.1}, {rot_z: q1}]}
+  - {name: f2, parent: f1, transforms: [{trans_x: 0.3}, {rot_y: "q1 + 2*q2"}, {trans_z: "2*s + 0.1"}, {rot_x: -0.2}]}
+  - {name: f3, parent: f1, transforms: [{rot_z: "-q2"}, {trans_x: s}, {rot_y: "s*q1"}]}
+points:
+  - {name: A, frame: f2, at: [0.1, 0, 0]}
+  - {name: B, frame: f3, at: [0, 0.2, 0]}
+bodies:
+  - {name: b1, frame: f1, mass: m1, com: [0.1, 0.02, -0.03], inertia: {matrix: [[0.02, 0.001, -0.002], [0.001, 0.03, 0.0015], [-0.002, 0.0015, 0.04]]}}
+  - {name: b2, frame: f2, mass: 0.8, com: [0.05, -0.01, 0.02], inertia: {diag: [0.01, 0.02, 0.015]}}
+  - {name: b3, frame: f3, mass: 0.5, com: ["0.1*s", 0, 0.01], inertia: {diag: [0.003, 0.004, 0.005]}}
+  - {name: b4, frame: f3, mass: 0.25, com: [0, 0, 0], inertia: zero}
+  - {name: rod, rod: {from: A, to: B, length: 0.3}, mass: 0.2, com_from_start: 0.1, inertia_perpendicular: 0.0015}
+constraints: []
+mobility:
+  space: 6
+  links: 4
+  joints: {R: 2, P: 1}
+)";
+
+// The recursive derivation of tau, h, g (Newton-Euler over the frame tree), M
+// (composite rigid bodies) and K (velocities carried along the tree) against
+// the d'Alembert projection of every body's Jacobian, derived separately on
+// another tape, on every shipped model, the URDF imports and the tree above,
+// at states away from the reference (assembled or not: both are identities in
+// q, qd, qdd).
+TEST(Generator, RecursiveDynamicsEqualTheProjectionOnEveryModel) {
+  std::vector<std::pair<std::string, Model>> models;
+  namespace fs = std::filesystem;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(std::string(HYBRIDYN_SOURCE_DIR) + "/models"))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  if (urdf_supported())
+    for (const auto& e : fs::directory_iterator(std::string(HYBRIDYN_SOURCE_DIR) + "/tests/data/urdf"))
+      if (e.path().filename().string().size() > 11 && e.path().string().find("_model.yaml") != std::string::npos)
+        files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) models.emplace_back(f.filename().string(), load_any_model(f.string(), ""));
+  models.emplace_back("oddtree", parse_model(kOddTree, "oddtree.yaml"));
+  ASSERT_GE(models.size(), 12u);
+  Options projection;
+  projection.dynamics = Options::Dynamics::Projection;
+  std::uint64_t state = 12345;
+  auto uniform = [&]() {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0 * 2 - 1;
+  };
+  for (const auto& [name, m] : models) {
+    SCOPED_TRACE(name);
+    Derivation r = derive(m, Options{}), d = derive(m, projection);
+    std::vector<double> p;
+    for (const auto& par : m.parameters) p.push_back(par.value);
+    const std::size_t nq = m.coordinates.size();
+    for (int sample = 0; sample < 3; ++sample) {
+      std::vector<double> q(nq), qd(nq), qdd(nq);
+      for (std::size_t i = 0; i < nq; ++i) {
+        q[i] = m.coordinates[i].reference + 0.3 * uniform();
+        qd[i] = 2 * uniform();
+        qdd[i] = 5 * uniform();
+      }
+      const auto tr = r.tape->evaluate(q, qd, qdd, p), td = d.tape->evaluate(q, qd, qdd, p);
+      // Rounding is relative to the size of the terms summed, not of the
+      // result (h of the 650 t five-bar is 2e-5 from terms of 1e3): the
+      // tolerance is relative to the largest entry of the five functions.
+      std::map<std::string, std::pair<double, double>> found;  // name -> (largest entry, largest difference)
+      for (std::size_t k = 0; k < r.functions.size(); ++k) {
+        const Function& fr = r.functions[k];
+        if (fr.name != "mass_matrix" && fr.name != "velocity_product" && fr.name != "gravity" &&
+            fr.name != "inverse_dynamics" && fr.name != "kinetic_energy")
+          continue;
+        const Function& fd = d.functions[k];
+        ASSERT_EQ(fr.name, fd.name);
+        ASSERT_EQ(fr.outputs.size(), fd.outputs.size());
+        auto& [scale, diff] = found[fr.name];
+        for (std::size_t i = 0; i < fr.outputs.size(); ++i) {
+          const double a = r.tape->eval(fr.outputs[i], tr, q, qd, qdd, p);
+          const double b = d.tape->eval(fd.outputs[i], td, q, qd, qdd, p);
+          ASSERT_TRUE(std::isfinite(a)) << fr.name << "[" << i << "]";
+          scale = std::max(scale, std::fabs(b));
+          diff = std::max(diff, std::fabs(a - b));
+        }
+      }
+      ASSERT_EQ(found.size(), 5u);
+      EXPECT_GT(found["mass_matrix"].first, 0);
+      double scale = 0;
+      for (const auto& [f, sd] : found) scale = std::max(scale, sd.first);
+      for (const auto& [f, sd] : found)
+        EXPECT_LE(sd.second, 1e-12 * scale) << f << " sample " << sample << ": largest entry " << sd.first;
+    }
+  }
 }
 
 std::string spring_text() {

@@ -125,8 +125,10 @@ def test_batch_on_worker_threads_is_the_same(prs3):
         np.testing.assert_array_equal(R.multipliers, R1.multipliers)
         np.testing.assert_array_equal(R.condition, R1.condition)
     # The lowest failing row, with the single call's exception type and message.
-    QDD[41, 2] = 1e308
-    QDD[17, 2] = 1e308
+    # Finite accelerations whose efforts overflow (26 kg of platform times 1e308 m/s^2).
+    z = prs3.coordinate_index("qz")
+    QDD[41, z] = 1e308
+    QDD[17, z] = 1e308
     with pytest.raises(Exception) as single:
         prs3.inverse_dynamics(Q[17], QD[17], QDD[17])
     with pytest.raises(type(single.value)) as e:
