@@ -23,8 +23,9 @@ What it measures, on the shipped model (models/3prs_rrp.yaml, read as
      two case studies, at random assembled states (on the constraints, rates
      and accelerations consistent with them) and at random unassembled ones
      (both sides are the unconstrained residual over all 12 coordinates, so
-     they must agree anywhere). Any difference above 1e-9, relative to the
-     largest entry of the output, fails the script with exit status 1.
+     they must agree anywhere). Any entry that differs by more than 1e-9 of
+     itself (of 1e-6 of the output's largest entry, for smaller ones) fails
+     the script with exit status 1, before any timing is printed.
   3. The same program then times both tau implementations in one process,
      over the same states, in interleaved runs (SymPy first in even runs, ours
      first in odd ones), and reports the median over the runs of ns per call.
@@ -32,7 +33,7 @@ What it measures, on the shipped model (models/3prs_rrp.yaml, read as
 Run (about a minute on two cores, most of it SymPy and g++):
 
   /usr/bin/python3 bench/sympy_compare.py [--gen build/bin/hybridyn-gen]
-      [--cxx g++] [--out /tmp/hybridyn-sympy] [--runs 9]
+      [--cxx g++] [--out /tmp/hybridyn-sympy] [--runs 15]
 
 Prints one Markdown table. Without --gen the columns of hybridyn-gen's own
 report (derivation time, operations of the set with shared temporaries) are
@@ -463,14 +464,18 @@ static void our_set(const double* q, const double* qd, const double* qdd, const 
 
 using Fn = void (*)(const double*, const double*, const double*, const double*, double*) noexcept;
 
-// Largest |a - b| relative to the largest |entry| of the two (floor 1e-12).
+// Largest |a_i - b_i| relative to the entry itself: a small term (link 6 weighs
+// 10 g, the platform 26.5 kg) must be right too. Entries below 1e-6 of the
+// largest are measured against that floor, where rounding alone could exceed
+// 1e-9 of the entry. NaN propagates (fmax would drop it).
 static double rel(const double* a, const double* b, int n) {
-  double d = 0, s = 0;
+  double s = 0, r = 0;
+  for (int i = 0; i < n; ++i) s = std::max({s, std::fabs(a[i]), std::fabs(b[i])});
   for (int i = 0; i < n; ++i) {
-    d = std::max(d, std::fabs(a[i] - b[i]));
-    s = std::max({s, std::fabs(a[i]), std::fabs(b[i])});
+    const double d = std::fabs(a[i] - b[i]) / std::max({std::fabs(a[i]), std::fabs(b[i]), 1e-6 * s, 1e-300});
+    if (!(d <= r) && r == r) r = d;
   }
-  return d / std::max(s, 1e-12);
+  return r;
 }
 
 // ns per call over all states, calls rounds.
@@ -485,7 +490,7 @@ static double time_one(Fn f, double* out, int rounds) {
 }
 
 int main(int argc, char** argv) {
-  const int runs = argc > 1 ? std::atoi(argv[1]) : 9;
+  const int runs = argc > 1 ? std::atoi(argv[1]) : 15;
   for (int i = 0; i < gen::np; ++i)
     if (P[i] != gen::parameter_defaults[i]) {
       std::printf("param %d %.17g %.17g\n", i, P[i], gen::parameter_defaults[i]);
@@ -503,11 +508,13 @@ int main(int argc, char** argv) {
     for (int k = 0; k < 5; ++k) std::printf(" %.3e", rel(a + offs[k], b + offs[k], offs[k + 1] - offs[k]));
     std::printf("\n");
   }
-  // Timing: the four functions take turns, SymPy first in even runs.
+  // Timing: the four functions take turns, SymPy first in even runs. Each run
+  // of each function lasts about 10 ms, so that a slow and a fast function
+  // are equally exposed to whatever else the machine runs.
   struct T { const char* name; Fn f; int rounds; std::vector<double> ns; };
-  T t[] = {{"sympy_tau", sympy_tau, 2000, {}}, {"our_tau", gen::inverse_dynamics, 2000, {}},
-           {"sympy_set", sympy_set, 1000, {}}, {"our_set", our_set, 1000, {}}};
-  for (auto& x : t) time_one(x.f, a, x.rounds / 10);  // warm up
+  T t[] = {{"sympy_tau", sympy_tau, 0, {}}, {"our_tau", gen::inverse_dynamics, 0, {}},
+           {"sympy_set", sympy_set, 0, {}}, {"our_set", our_set, 0, {}}};
+  for (auto& x : t) x.rounds = std::max(1, static_cast<int>(1e7 / (time_one(x.f, a, 100) * nstates)));
   for (int r = 0; r < runs; ++r)
     for (int k = 0; k < 4; ++k) {
       T& x = t[r % 2 ? k ^ 1 : k];
@@ -515,7 +522,7 @@ int main(int argc, char** argv) {
     }
   for (auto& x : t) {
     std::sort(x.ns.begin(), x.ns.end());
-    std::printf("time %s %.1f %.1f %.1f\n", x.name, x.ns[x.ns.size() / 2], x.ns.front(), x.ns.back());
+    std::printf("time %s %.1f %.1f %.1f %d\n", x.name, x.ns[x.ns.size() / 2], x.ns.front(), x.ns.back(), x.rounds);
   }
 }
 """
@@ -600,7 +607,7 @@ def main():
     ap.add_argument("--gen", help="a hybridyn-gen binary, for its report's figures (optional)")
     ap.add_argument("--cxx", default="g++")
     ap.add_argument("--out", default="/tmp/hybridyn-sympy")
-    ap.add_argument("--runs", type=int, default=9, help="timing runs (median reported), at least 7")
+    ap.add_argument("--runs", type=int, default=15, help="timing runs (median reported), at least 7")
     a = ap.parse_args()
     if a.runs < 7:
         sys.exit("sympy_compare: --runs must be at least 7")
@@ -632,9 +639,10 @@ def main():
     worst = {k: max(v, key=lambda x: x[0] if x[0] == x[0] else float("inf")) for k, v in diffs.items()}
     bad = [(k, v, s) for k in labels for v, s in diffs[k] if not v <= TOL]
     if bad or any(len(v) != len(sts) for v in diffs.values()):
-        fail("SymPy and the generated code disagree (tolerance %g, relative to the largest entry):\n" % TOL +
+        fail("SymPy and the generated code disagree (tolerance %g, relative to each entry):\n" % TOL +
              "\n".join(f"  {k} {v:.2e} at '{s}'" for k, v, s in bad))
-    times = {f[1]: float(f[2]) for f in (l.split() for l in stdout.splitlines()) if f[0] == "time"}
+    timing = {f[1]: [float(x) for x in f[2:5]] for f in (l.split() for l in stdout.splitlines()) if f[0] == "time"}
+    times = {k: v[0] for k, v in timing.items()}
     load = os.getloadavg()
 
     ours = our_report(a.gen, a.out) if a.gen else None
@@ -644,7 +652,7 @@ def main():
           f"{load[0]:.2f} {load[1]:.2f} {load[2]:.2f}; {os.cpu_count()} CPUs")
     print("SymPy stages (s): " + ", ".join(f"{k} {v:.2f}" for k, v in d.times.items()) +
           "; " + ", ".join(f"{k} {v:.2f}" for k, v in cg["times"].items()) + f"; g++ {compile_s:.1f}")
-    print("Largest relative difference SymPy vs generated (|a - b|max / |entry|max, over "
+    print("Largest relative difference SymPy vs generated (per entry, over "
           f"{len(sts)} states): " + ", ".join(f"{k} {worst[k][0]:.1e}" for k in labels))
     print()
 
@@ -681,7 +689,9 @@ def main():
     print("|---|---|---|---|")
     for r in rows:
         print("| " + " | ".join(str(x) for x in r) + " |")
-    print("\nSymPy operations: sympy.count_ops (in parentheses by hybridyn-gen's rule, which the ratios use).")
+    print(f"\nTimes: medians of {a.runs} interleaved runs of about 10 ms each; fastest and slowest run (ns): " +
+          ", ".join(f"{k} {v[1]:.0f} / {v[2]:.0f}" for k, v in timing.items()) + ".")
+    print("SymPy operations: sympy.count_ops (in parentheses by hybridyn-gen's rule, which the ratios use).")
     if not ours:
         print("(no --gen: hybridyn's operation counts from the generated files' headers, "
               "its derivation time and shared-set count not measured)")
