@@ -575,20 +575,24 @@ def our_ops_from_headers():
     return ops
 
 
-def our_report(gen, out_dir):
+def our_report(gen):
     """hybridyn-gen's own report: per-function operations, the set's with
-    shared temporaries, its derivation time."""
-    t0 = time.monotonic()
-    r = subprocess.run([gen, MODEL, "--out", os.path.join(out_dir, "gen")], capture_output=True, text=True)
-    wall = time.monotonic() - t0
-    if r.returncode != 0:
-        fail(f"hybridyn-gen failed:\n{r.stderr}")
+    shared temporaries, its derivation time. --check writes nothing and says
+    whether the checked-in code (the code timed here) is what it generates."""
+    r = subprocess.run([gen, MODEL, "--out", os.path.dirname(GENERATED), "--check"],
+                       capture_output=True, text=True)
     rep = r.stdout + r.stderr
+    if "derivation" not in rep:
+        fail(f"hybridyn-gen failed:\n{rep}")
+    if r.returncode != 0:
+        print("sympy_compare: WARNING: generated/3prs_rrp differs from what this hybridyn-gen generates: "
+              "the operation counts are the fresh generation's, the code checked and timed the checked-in one",
+              file=sys.stderr)
     ops = {m.group(1): int(m.group(2)) for m in
            re.finditer(r"^\s+(\w+)\s+\d+\s+\d+\s+(\d+)\s+[\d.]+\s*$", rep, re.M)}
     m = re.search(r"(\d+) after \(per function\), (\d+) sharing temporaries", rep)
     return {"ops": ops, "set per function": int(m.group(1)), "set shared": int(m.group(2)),
-            "derive_s": float(re.search(r"derivation ([\d.]+) ms", rep).group(1)) / 1000, "wall_s": wall}
+            "derive_s": float(re.search(r"derivation ([\d.]+) ms", rep).group(1)) / 1000}
 
 
 def check_home(d, pvals, reference):
@@ -645,7 +649,7 @@ def main():
     times = {k: v[0] for k, v in timing.items()}
     load = os.getloadavg()
 
-    ours = our_report(a.gen, a.out) if a.gen else None
+    ours = our_report(a.gen) if a.gen else None
     our_ops = ours["ops"] if ours else our_ops_from_headers()
 
     print(f"SymPy {sp.__version__}, {a.cxx} -O2; {len(sts)} states; load average "
@@ -691,6 +695,9 @@ def main():
         print("| " + " | ".join(str(x) for x in r) + " |")
     print(f"\nTimes: medians of {a.runs} interleaved runs of about 10 ms each; fastest and slowest run (ns): " +
           ", ".join(f"{k} {v[1]:.0f} / {v[2]:.0f}" for k, v in timing.items()) + ".")
+    names = dict(zip(["M", "g", "J", "h", "Jdot qd"], SET))
+    print("Operations per function, SymPy count_ops / hybridyn-gen's rule / hybridyn: " +
+          ", ".join(f"{k} {cg['ops'][k]} / {cg['gen_ops'][k]} / {cell(our_ops.get(f))}" for k, f in names.items()) + ".")
     print("SymPy operations: sympy.count_ops (in parentheses by hybridyn-gen's rule, which the ratios use).")
     if not ours:
         print("(no --gen: hybridyn's operation counts from the generated files' headers, "
