@@ -84,6 +84,7 @@ def read_model():
     with open(os.path.join(GENERATED, "model.hpp")) as f:
         hpp = f.read()
     coords = [c["name"] for c in y["coordinates"]]
+    units = [c["unit"] for c in y["coordinates"]]
     params = list(y["parameters"])
     # The SymPy code is called with our q and p arrays: the orders must be the
     # generated code's, not merely the same names.
@@ -93,7 +94,7 @@ def read_model():
         fail("parameter order of models/3prs_rrp.yaml differs from generated/3prs_rrp/model.hpp")
     values = [float(y["parameters"][n]["value"]) for n in params]
     reference = [float(v) for v in header_list(hpp, "reference_pose")]
-    return coords, params, values, reference
+    return coords, units, params, values, reference
 
 
 # ---------------------------------------------------------------------------
@@ -368,6 +369,8 @@ DEPENDENT = [0, 1, 2, 5, 6, 7]      # d15, d25, d35, gamma, qx, qy
 
 
 class Assembly:
+    """Newton on SymPy's own constraints: states of the assembled mechanism."""
+
     def __init__(self, d, pvals):
         subs = dict(zip(d.p, pvals))
         args = (list(d.q), list(d.qd))
@@ -382,7 +385,7 @@ class Assembly:
         z = np.zeros(12)
         for _ in range(50):
             G = np.array(self.G(q, z), dtype=float).ravel()
-            if np.max(np.abs(G)) < 1e-15:
+            if np.max(np.abs(G)) < 1e-14:  # m; the strokes and q are about 0.1 to 0.5 m
                 break
             J = np.array(self.J(q, z), dtype=float)
             q[DEPENDENT] -= np.linalg.solve(J[:, DEPENDENT], G)
@@ -396,7 +399,7 @@ class Assembly:
         return q, qd, qdd
 
 
-def states(d, pvals, reference, coords):
+def states(d, pvals, reference, units):
     """(label, q, qd, qdd) at which both codes are checked and timed."""
     a = Assembly(d, pvals)
     r2 = pvals[2]
@@ -423,8 +426,10 @@ def states(d, pvals, reference, coords):
         q[3], q[4] = rng.uniform(-0.35, 0.35), rng.uniform(-0.35, 0.35)
         q[8] += rng.uniform(-0.03, 0.03)
         q[9], q[10], q[11] = rng.uniform(-3, 3), rng.uniform(-1.5, 1.5), rng.uniform(0, 0.09)
-        qd = [rng.uniform(-1, 1) * (0.1 if coords[j].startswith(("q", "d", "s")) else 1) for j in range(12)]
-        qdd = [rng.uniform(-2, 2) * (0.1 if coords[j].startswith(("q", "d", "s")) else 1) for j in range(12)]
+        # Lengths move a tenth as fast as angles (m/s against rad/s).
+        scale = [0.1 if u == "m" else 1.0 for u in units]
+        qd = [rng.uniform(-1, 1) * scale[j] for j in range(12)]
+        qdd = [rng.uniform(-2, 2) * scale[j] for j in range(12)]
         out.append((f"random assembled {i + 1}", *a.state(q, qd, qdd)))
     for i in range(3):
         q = [x + rng.uniform(-0.1, 0.1) for x in reference]
@@ -619,13 +624,13 @@ def main():
         sys.exit(f"sympy_compare: no generator at {a.gen}")
     os.makedirs(a.out, exist_ok=True)
 
-    coords, params, pvals, reference = read_model()
+    coords, units, params, pvals, reference = read_model()
     t0 = time.perf_counter()
     d = Derivation(coords, params).run()
     derive_s = time.perf_counter() - t0
     check_home(d, pvals, reference)
     cg = codegen(d, a.out)
-    sts = states(d, pvals, reference, coords)
+    sts = states(d, pvals, reference, units)
     write_states(os.path.join(a.out, "states.hpp"), pvals, sts)
     with open(os.path.join(a.out, "harness.cpp"), "w") as f:
         f.write(HARNESS)
