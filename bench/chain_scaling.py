@@ -10,7 +10,7 @@ For each n it writes the model file, runs hybridyn-gen on it and reports
   - evaluation time of tau per call (median of 7 runs of a timing loop).
 
   /usr/bin/python3 bench/chain_scaling.py [--n 2 4 8 16] [--gen build/bin/hybridyn-gen]
-      [--no-compile] [--out /tmp/hybridyn-chain]
+      [--no-compile] [--dynamics recursive|projection] [--out /tmp/hybridyn-chain]
 
 Prints one table (Markdown). Nothing in the build or the tests runs it: the
 n = 32 chain takes minutes to compile on one core."""
@@ -98,6 +98,8 @@ def main():
     ap.add_argument("--cxx", default="g++")
     ap.add_argument("--out", default="/tmp/hybridyn-chain")
     ap.add_argument("--no-compile", action="store_true", help="skip the compile and evaluation columns")
+    ap.add_argument("--dynamics", choices=["recursive", "projection"], default="recursive",
+                    help="hybridyn-gen's derivation of tau, h, g, M (projection: the d'Alembert sum, for comparison)")
     a = ap.parse_args()
     if not os.access(a.gen, os.X_OK):
         sys.exit(f"chain_scaling: no generator at {a.gen} (build first, or give --gen)")
@@ -110,7 +112,7 @@ def main():
         with open(path, "w") as f:
             f.write(chain_model(n))
         t0 = time.monotonic()
-        r = subprocess.run([a.gen, path, "--out", a.out], capture_output=True, text=True)
+        r = subprocess.run([a.gen, path, "--out", a.out, "--dynamics", a.dynamics], capture_output=True, text=True)
         wall = time.monotonic() - t0
         if r.returncode != 0:
             sys.exit(f"chain_scaling: hybridyn-gen failed on n = {n}:\n{r.stderr}")
