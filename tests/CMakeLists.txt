@@ -279,7 +279,7 @@ if(HYBRIDYN_HAVE_GENERATOR)
       hybridyn simulate --model ${urdf}/fivebar.urdf --closures ${urdf}/fivebar_3d.yaml --from 0 --to 0.2 --csv ${urdf_out}/sim.csv)
     # The spatial RSSR: one motor for mobility 2, the rod's spin passive; the joints' <limit>s.
     hybridyn_cli_test(OUTPUT urdf_info_rssr
-      "8 coordinates, 6 constraint equations, 1 actuated, 1 parameters; mobility 2 [^\n]*, 1 motors\n.*passive modes at the reference pose \\(motions with every motor still\\): mode 1: [a-z]+.*\n    theta1: position \\[-1.2, 1.5\\] rad, speed 6.5 rad/s, effort 12\n    theta3: position \\[-2.5, 0.5\\] rad, speed 4 rad/s, effort 0\n    ball2_x: position \\[-inf, inf\\] rad, speed 20 rad/s, effort 0\n"
+      "8 coordinates, 6 constraint equations, 1 actuated, 1 parameters; mobility 2 [^\n]*, 1 motors\n.*passive modes at the reference pose \\(motions with every motor still\\): mode 1: [a-z]+.*\n    theta1: position \\[-1.2, 1.5\\] rad, speed 6.5 rad/s, effort 12 N m\n    theta3: position \\[-2.5, 0.5\\] rad, speed 4 rad/s, effort 0 N m\n    ball2_x: position \\[-inf, inf\\] rad, speed 20 rad/s, effort 0 N m\n"
       hybridyn info --model ${urdf}/rssr_model.yaml)
     hybridyn_cli_test(OUTPUT urdf_verify_rssr "all [0-9]+ checks passed"
       hybridyn verify --model ${urdf}/rssr_model.yaml --samples 4)

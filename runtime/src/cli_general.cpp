@@ -73,6 +73,12 @@ ordered_json limits_json(const GeneratedModel& g, int i) {
   return j;
 }
 
+// The unit of the generalized force on a coordinate: a torque on an angle, a
+// force on a length.
+const char* effort_unit(const std::string& coordinate_unit) {
+  return coordinate_unit == "rad" ? "N m" : coordinate_unit == "m" ? "N" : "(force times length per coordinate unit)";
+}
+
 bool has_limits(const GeneratedModel& g, int i) {
   return !std::isinf(g.coordinate_lower[i]) || !std::isinf(g.coordinate_upper[i]) || !std::isinf(g.velocity_limits[i]) ||
          !std::isinf(g.effort_limits[i]);
@@ -152,9 +158,10 @@ void info(const Model& m, bool json) {
     };
     for (int i = 0; i < g.nq; ++i)
       if (has_limits(g, i))
-        std::printf("\n    %s: position [%s, %s] %s, speed %s %s/s, effort %s", g.coordinate_names[i],
+        std::printf("\n    %s: position [%s, %s] %s, speed %s %s/s, effort %s %s", g.coordinate_names[i],
                     bound(g.coordinate_lower[i]).c_str(), bound(g.coordinate_upper[i]).c_str(), g.coordinate_units[i],
-                    bound(g.velocity_limits[i]).c_str(), g.coordinate_units[i], bound(g.effort_limits[i]).c_str());
+                    bound(g.velocity_limits[i]).c_str(), g.coordinate_units[i], bound(g.effort_limits[i]).c_str(),
+                    effort_unit(g.coordinate_units[i]));
   }
   std::printf("\n  reference pose:");
   for (int i = 0; i < g.nq; ++i) std::printf(" %s=%.9g", g.coordinate_names[i], q[i]);
