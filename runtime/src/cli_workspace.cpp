@@ -308,7 +308,16 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     const double x0 = a1.first * u1.per_si, x1 = a1.last * u1.per_si, y0 = a2.first * u2.per_si,
                  y1 = a2.last * u2.per_si;
     const std::string xl = n1 + " (" + u1.unit + ")", yl = n2 + " (" + u2.unit + ")";
-    const std::string where = orientation_map ? " at q_z = " + num(r.qz, "%.4f") + " m" : "";
+    // The title names what is held: q_z of the orientation map, else the held coordinates' values.
+    std::string where = orientation_map ? " at q_z = " + num(r.qz, "%.4f") + " m" : "";
+    if (!orientation_map)
+      for (std::size_t k = 0; k < fixed.size(); ++k) {
+        const int c = fixed[k];
+        const bool angle = std::string(m.generated().coordinate_units[c]) == "rad";
+        where += (k == 0 ? " at " : ", ") + std::string(m.generated().coordinate_names[c]) + " = " +
+                 (angle ? num(start[c] * 180 / M_PI, "%.4g") + " deg" : num(start[c], "%.4g") + " " +
+                                                                         m.generated().coordinate_units[c]);
+      }
     std::string script = map_script("workspace.png", "forward conditioning" + where, "σ_{min} / σ_{max} of J_p",
                                     xl, yl, "column(4)", x0, x1, y0, y1, orientation_map ? &locus : nullptr, 5.0, marks);
     const std::string what = orientation_map ? "largest slider force holding the platform (static, gravity)"
