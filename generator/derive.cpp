@@ -881,7 +881,7 @@ class Deriver {
 
   std::vector<ex> gravity_vector() {
     std::vector<ex> out(nq_, 0);
-    if (o_.dynamics == Options::Dynamics::Recursive) newton_euler(false, false, true, out);
+    if (o_.dynamics == Options::Dynamics::Recursive) tree_gravity(out);
     projected_gravity(out);
     return out;
   }
@@ -1089,6 +1089,56 @@ class Deriver {
       motion[i] = m;
     }
     return motion;
+  }
+
+  // g of the bodies the tree carries, added to tau: at each joint, the
+  // moment about (or force along) its axis of gravity on everything beyond
+  // it, -e_a . (h x g) for a rotation and -m g_a for a translation, from the
+  // composite mass m and first moment h of what lies beyond (carried back as
+  // in composite_mass_matrix) and gravity in the joint's coordinates. About
+  // half the operations of Newton-Euler without velocities: no wrench is
+  // turned back through the steps, only h.
+  void tree_gravity(std::vector<ex>& tau) {
+    prepare_tree();
+    const V3 g0 = gravity_field();
+    std::vector<std::vector<V3>> g_after(tree_.size());  // gravity in the coordinates after each step
+    std::vector<V3> g_end(tree_.size());
+    for (int i : tree_order_) {
+      const TreeFrame& f = tree_[i];
+      if (!f.carries) continue;
+      V3 g = f.parent < 0 ? g0 : g_end[f.parent];
+      for (const Step& st : f.steps) {
+        if (st.rotation) g = turn_in(g, st);
+        g_after[i].push_back(g);
+      }
+      g_end[i] = g;
+    }
+    std::vector<ex> mass(tree_.size(), 0);
+    std::vector<V3> moment(tree_.size(), V3{0, 0, 0});
+    for (auto it = tree_order_.rbegin(); it != tree_order_.rend(); ++it) {
+      const TreeFrame& f = tree_[*it];
+      if (!f.carries) continue;
+      ex m = mass[*it];
+      V3 h = moment[*it];
+      for (const BodyTerms* t : f.bodies) {
+        m = in(m + t->mass);
+        h = plus(h, scale(t->mass, t->c));
+      }
+      for (int k = static_cast<int>(f.steps.size()) - 1; k >= 0; --k) {
+        const Step& st = f.steps[k];
+        if (!st.grad.empty()) {
+          const V3& g = g_after[*it][k];
+          const ex Q = st.rotation ? in(h[st.v] * g[st.u] - h[st.u] * g[st.v]) : in(-m * g[st.a]);
+          for (const auto& [j, d] : st.grad) tau[j] = in(tau[j] + d * Q);
+        }
+        if (st.rotation) h = turn_out(h, st);
+        else h[st.a] = in(h[st.a] + m * st.amount);
+      }
+      if (f.parent >= 0) {
+        mass[f.parent] = in(mass[f.parent] + m);
+        moment[f.parent] = plus(moment[f.parent], h);
+      }
+    }
   }
 
   void newton_euler(bool with_qd, bool with_qdd, bool with_gravity, std::vector<ex>& tau) {
