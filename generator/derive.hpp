@@ -15,13 +15,14 @@ namespace hybridyn::gen {
 struct Options {
   bool bake_parameters = false;  // print parameter values as constants
   // How tau, h, g and M are formed.
-  //  Recursive (the default): Newton-Euler over the frame tree for tau, h and
-  //    g, composite rigid bodies for M; their cost grows with the number of
-  //    bodies (M: with the number of joint pairs) rather than with bodies times
+  //  Recursive (the default): Newton-Euler over the frame tree for tau and h,
+  //    composite rigid bodies for M, composite first moments for g, velocities
+  //    along the tree for K; their cost grows with the number of bodies (M:
+  //    with the number of joint pairs) rather than with bodies times
   //    coordinates.
   //  Projection: the d'Alembert sum of every body's Jacobian transposed times
-  //    its inertial and gravity forces, and M from the kinetic energy's
-  //    Jacobians; the tests keep it as the independent derivation.
+  //    its inertial and gravity forces, M and K from the bodies' Jacobians;
+  //    the tests keep it as the independent derivation.
   // Rods and bodies whose centre of mass moves in their frame are projected in
   // both.
   enum class Dynamics { Recursive, Projection };
