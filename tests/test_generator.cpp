@@ -271,10 +271,15 @@ TEST(Generator, RecursiveDynamicsEqualTheProjectionOnEveryModel) {
     for (const auto& e : fs::directory_iterator(std::string(HYBRIDYN_SOURCE_DIR) + "/tests/data/urdf"))
       if (e.path().filename().string().size() > 11 && e.path().string().find("_model.yaml") != std::string::npos)
         files.push_back(e.path());
+  // Trees and loops written for the review of the recursion: branches, ball
+  // joints as three revolutes, prismatic joints, derived angles turning
+  // bodies, zero and parameter steps, gravity along x, 40 coordinates.
+  for (const auto& e : fs::directory_iterator(std::string(HYBRIDYN_SOURCE_DIR) + "/tests/data/recursive"))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   for (const auto& f : files) models.emplace_back(f.filename().string(), load_any_model(f.string(), ""));
   models.emplace_back("oddtree", parse_model(kOddTree, "oddtree.yaml"));
-  ASSERT_GE(models.size(), 12u);
+  ASSERT_GE(models.size(), 15u);
   Options projection;
   projection.dynamics = Options::Dynamics::Projection;
   std::uint64_t state = 12345;

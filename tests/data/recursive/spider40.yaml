@@ -1,0 +1,132 @@
+# Review model: a 40-coordinate tree (a trunk of 4 joints, 4 legs of 9), written by make_spider.py 4 9.
+format: hybridyn-model 1
+name: spider4x9
+parameters:
+  g: 9.81
+  m: 1.5
+gravity: [0.3, -0.4, -g]
+coordinates:
+  - {name: t0, unit: rad, reference: 0.1}
+  - {name: t1, unit: rad, reference: 0.2}
+  - {name: t2, unit: m, reference: 0.30000000000000004}
+  - {name: t3, unit: rad, reference: 0.4}
+  - {name: l0_0, unit: rad, reference: 0.05}
+  - {name: l0_1, unit: rad, reference: 0.1}
+  - {name: l0_2, unit: rad, reference: 0.15000000000000002}
+  - {name: l0_3, unit: rad, reference: 0.2}
+  - {name: l0_4, unit: m, reference: 0.25}
+  - {name: l0_5, unit: rad, reference: 0.30000000000000004}
+  - {name: l0_6, unit: rad, reference: 0.35000000000000003}
+  - {name: l0_7, unit: rad, reference: 0.4}
+  - {name: l0_8, unit: rad, reference: 0.45}
+  - {name: l1_0, unit: rad, reference: -0.05}
+  - {name: l1_1, unit: rad, reference: 0.0}
+  - {name: l1_2, unit: rad, reference: 0.05000000000000002}
+  - {name: l1_3, unit: rad, reference: 0.1}
+  - {name: l1_4, unit: m, reference: 0.15}
+  - {name: l1_5, unit: rad, reference: 0.20000000000000004}
+  - {name: l1_6, unit: rad, reference: 0.25}
+  - {name: l1_7, unit: rad, reference: 0.30000000000000004}
+  - {name: l1_8, unit: rad, reference: 0.35}
+  - {name: l2_0, unit: rad, reference: -0.15000000000000002}
+  - {name: l2_1, unit: rad, reference: -0.1}
+  - {name: l2_2, unit: rad, reference: -0.04999999999999999}
+  - {name: l2_3, unit: rad, reference: 0.0}
+  - {name: l2_4, unit: m, reference: 0.04999999999999999}
+  - {name: l2_5, unit: rad, reference: 0.10000000000000003}
+  - {name: l2_6, unit: rad, reference: 0.15000000000000002}
+  - {name: l2_7, unit: rad, reference: 0.2}
+  - {name: l2_8, unit: rad, reference: 0.25}
+  - {name: l3_0, unit: rad, reference: -0.25000000000000006}
+  - {name: l3_1, unit: rad, reference: -0.20000000000000004}
+  - {name: l3_2, unit: rad, reference: -0.15000000000000002}
+  - {name: l3_3, unit: rad, reference: -0.10000000000000003}
+  - {name: l3_4, unit: m, reference: -0.050000000000000044}
+  - {name: l3_5, unit: rad, reference: 0.0}
+  - {name: l3_6, unit: rad, reference: 0.04999999999999999}
+  - {name: l3_7, unit: rad, reference: 0.09999999999999998}
+  - {name: l3_8, unit: rad, reference: 0.14999999999999997}
+frames:
+  - {name: T0, parent: world, transforms: [{trans_x: 0.05}, {rot_z: t0}]}
+  - {name: T1, parent: T0, transforms: [{trans_x: 0.05}, {rot_y: t1}]}
+  - {name: T2, parent: T1, transforms: [{trans_x: 0.05}, {trans_z: t2}]}
+  - {name: T3, parent: T2, transforms: [{trans_x: 0.05}, {rot_x: t3}]}
+  - {name: L0_0, parent: T3, transforms: [{rot_z: 0*pi/2}, {trans_x: 0.2}, {rot_z: l0_0}]}
+  - {name: L0_1, parent: L0_0, transforms: [{rot_x: l0_1}]}
+  - {name: L0_2, parent: L0_1, transforms: [{rot_y: l0_2}]}
+  - {name: L0_3, parent: L0_2, transforms: [{trans_z: -0.25}, {rot_y: l0_3}]}
+  - {name: L0_4, parent: L0_3, transforms: [{trans_x: l0_4}]}
+  - {name: L0_5, parent: L0_4, transforms: [{rot_y: l0_5}]}
+  - {name: L0_6, parent: L0_5, transforms: [{trans_z: -0.25}, {rot_x: l0_6}]}
+  - {name: L0_7, parent: L0_6, transforms: [{rot_z: l0_7}]}
+  - {name: L0_8, parent: L0_7, transforms: [{rot_y: l0_8}]}
+  - {name: L1_0, parent: T3, transforms: [{rot_z: 1*pi/2}, {trans_x: 0.2}, {rot_z: l1_0}]}
+  - {name: L1_1, parent: L1_0, transforms: [{rot_x: l1_1}]}
+  - {name: L1_2, parent: L1_1, transforms: [{rot_y: l1_2}]}
+  - {name: L1_3, parent: L1_2, transforms: [{trans_z: -0.25}, {rot_y: l1_3}]}
+  - {name: L1_4, parent: L1_3, transforms: [{trans_x: l1_4}]}
+  - {name: L1_5, parent: L1_4, transforms: [{rot_y: l1_5}]}
+  - {name: L1_6, parent: L1_5, transforms: [{trans_z: -0.25}, {rot_x: l1_6}]}
+  - {name: L1_7, parent: L1_6, transforms: [{rot_z: l1_7}]}
+  - {name: L1_8, parent: L1_7, transforms: [{rot_y: l1_8}]}
+  - {name: L2_0, parent: T3, transforms: [{rot_z: 2*pi/2}, {trans_x: 0.2}, {rot_z: l2_0}]}
+  - {name: L2_1, parent: L2_0, transforms: [{rot_x: l2_1}]}
+  - {name: L2_2, parent: L2_1, transforms: [{rot_y: l2_2}]}
+  - {name: L2_3, parent: L2_2, transforms: [{trans_z: -0.25}, {rot_y: l2_3}]}
+  - {name: L2_4, parent: L2_3, transforms: [{trans_x: l2_4}]}
+  - {name: L2_5, parent: L2_4, transforms: [{rot_y: l2_5}]}
+  - {name: L2_6, parent: L2_5, transforms: [{trans_z: -0.25}, {rot_x: l2_6}]}
+  - {name: L2_7, parent: L2_6, transforms: [{rot_z: l2_7}]}
+  - {name: L2_8, parent: L2_7, transforms: [{rot_y: l2_8}]}
+  - {name: L3_0, parent: T3, transforms: [{rot_z: 3*pi/2}, {trans_x: 0.2}, {rot_z: l3_0}]}
+  - {name: L3_1, parent: L3_0, transforms: [{rot_x: l3_1}]}
+  - {name: L3_2, parent: L3_1, transforms: [{rot_y: l3_2}]}
+  - {name: L3_3, parent: L3_2, transforms: [{trans_z: -0.25}, {rot_y: l3_3}]}
+  - {name: L3_4, parent: L3_3, transforms: [{trans_x: l3_4}]}
+  - {name: L3_5, parent: L3_4, transforms: [{rot_y: l3_5}]}
+  - {name: L3_6, parent: L3_5, transforms: [{trans_z: -0.25}, {rot_x: l3_6}]}
+  - {name: L3_7, parent: L3_6, transforms: [{rot_z: l3_7}]}
+  - {name: L3_8, parent: L3_7, transforms: [{rot_y: l3_8}]}
+bodies:
+  - {name: bT0, frame: T0, mass: m, com: [0.01, 0.02, 0.03], inertia: {diag: [0.01, 0.02, 0.025]}}
+  - {name: bT1, frame: T1, mass: m, com: [0.01, 0.02, 0.03], inertia: {diag: [0.01, 0.02, 0.025]}}
+  - {name: bT2, frame: T2, mass: m, com: [0.01, 0.02, 0.03], inertia: {diag: [0.01, 0.02, 0.025]}}
+  - {name: bT3, frame: T3, mass: m, com: [0.01, 0.02, 0.03], inertia: {diag: [0.01, 0.02, 0.025]}}
+  - {name: bL0_0, frame: L0_0, mass: 0.3, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL0_1, frame: L0_1, mass: 0.4, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL0_2, frame: L0_2, mass: 0.5, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL0_3, frame: L0_3, mass: 0.6000000000000001, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL0_4, frame: L0_4, mass: 0.7, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL0_5, frame: L0_5, mass: 0.8, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL0_6, frame: L0_6, mass: 0.9000000000000001, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL0_7, frame: L0_7, mass: 1.0, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL0_8, frame: L0_8, mass: 1.1, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL1_0, frame: L1_0, mass: 0.3, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL1_1, frame: L1_1, mass: 0.4, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL1_2, frame: L1_2, mass: 0.5, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL1_3, frame: L1_3, mass: 0.6000000000000001, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL1_4, frame: L1_4, mass: 0.7, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL1_5, frame: L1_5, mass: 0.8, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL1_6, frame: L1_6, mass: 0.9000000000000001, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL1_7, frame: L1_7, mass: 1.0, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL1_8, frame: L1_8, mass: 1.1, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL2_0, frame: L2_0, mass: 0.3, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL2_1, frame: L2_1, mass: 0.4, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL2_2, frame: L2_2, mass: 0.5, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL2_3, frame: L2_3, mass: 0.6000000000000001, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL2_4, frame: L2_4, mass: 0.7, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL2_5, frame: L2_5, mass: 0.8, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL2_6, frame: L2_6, mass: 0.9000000000000001, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL2_7, frame: L2_7, mass: 1.0, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL2_8, frame: L2_8, mass: 1.1, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL3_0, frame: L3_0, mass: 0.3, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL3_1, frame: L3_1, mass: 0.4, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL3_2, frame: L3_2, mass: 0.5, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL3_3, frame: L3_3, mass: 0.6000000000000001, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL3_4, frame: L3_4, mass: 0.7, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL3_5, frame: L3_5, mass: 0.8, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL3_6, frame: L3_6, mass: 0.9000000000000001, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL3_7, frame: L3_7, mass: 1.0, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+  - {name: bL3_8, frame: L3_8, mass: 1.1, com: [0.02, -0.01, -0.1], inertia: {diag: [0.003, 0.004, 0.002]}}
+constraints: []
+mobility: {space: 6, links: 41, joints: {R: 35, P: 5}}
