@@ -169,8 +169,13 @@ std::string function_file(const Derivation& d, const Function& f) {
   std::ostringstream os;
   os << stamp(d);
   os << "// " << f.name << ": " << f.doc << "\n";
+  // The count written out without sharing: exact below 1e15, else in powers of
+  // ten as the report prints it (a long chain's tree has more operations than
+  // a long long holds; the cast was undefined and printed LLONG_MIN on x86).
+  char before[32];
+  std::snprintf(before, sizeof before, f.ops_before_cse < 1e15 ? "%.0f" : "%.3g", f.ops_before_cse);
   os << "// " << static_cast<long long>(f.ops_after_cse) << " operations after CSE ("
-     << static_cast<long long>(f.ops_before_cse) << " written out without sharing), " << temps.size()
+     << before << " written out without sharing), " << temps.size()
      << " temporaries.\n";
   os << "#include \"model.hpp\"\n\n#include <cmath>\n\nnamespace " << ns(d) << " {\n\n";
   os << "void " << f.name << signature(f) << " {\n";

@@ -332,6 +332,32 @@ TEST(Generator, RecursiveDynamicsEqualTheProjectionOnEveryModel) {
   }
 }
 
+// A 40-joint chain's tau written out without sharing has about 1e20
+// operations, more than a long long holds: the generated files' comment must
+// print the count as the report does, not a cast that overflows.
+TEST(Generator, LongChainOperationCountsInTheFilesDoNotOverflow) {
+  std::ostringstream m;
+  m << "format: hybridyn-model 1\nname: chain40\nparameters:\n  g: 9.81\ngravity: [0, 0, -g]\ncoordinates:\n";
+  for (int k = 0; k < 40; ++k) m << "  - {name: q" << k << ", unit: rad, reference: 0.1}\n";
+  m << "frames:\n";
+  for (int k = 0; k < 40; ++k)
+    m << "  - {name: f" << k << ", parent: " << (k ? "f" + std::to_string(k - 1) : std::string("world"))
+      << ", transforms: [{trans_x: 0.1}, {rot_" << "zyx"[k % 3] << ": q" << k << "}]}\n";
+  std::string text = m.str();
+  std::ostringstream b;
+  b << "bodies:\n";
+  for (int k = 0; k < 40; ++k)
+    b << "  - {name: b" << k << ", frame: f" << k << ", mass: 1, com: [0.05, 0.01, 0], inertia: {diag: [0.001, 0.002, 0.002]}}\n";
+  text += b.str() + "constraints: []\nmobility: {space: 6, links: 41, joints: {R: 40}}\n";
+  const FileSet files = emit(derive(parse_model(text, "chain40.yaml"), Options{}));
+  for (const char* f : {"inverse_dynamics.cpp", "velocity_product.cpp", "mass_matrix.cpp"}) {
+    const std::string& code = files.at(std::string("chain40/") + f);
+    const std::string line = code.substr(0, code.find("#include"));
+    EXPECT_EQ(line.find("(-"), std::string::npos) << f << ": " << line;
+    EXPECT_NE(line.find("e+"), std::string::npos) << f << ": " << line;
+  }
+}
+
 std::string spring_text() {
   std::ifstream in(std::string(HYBRIDYN_SOURCE_DIR) + "/models/fourbar_spring.yaml");
   std::ostringstream ss;
