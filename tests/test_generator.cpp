@@ -271,10 +271,15 @@ TEST(Generator, RecursiveDynamicsEqualTheProjectionOnEveryModel) {
     for (const auto& e : fs::directory_iterator(std::string(HYBRIDYN_SOURCE_DIR) + "/tests/data/urdf"))
       if (e.path().filename().string().size() > 11 && e.path().string().find("_model.yaml") != std::string::npos)
         files.push_back(e.path());
+  // Trees and loops written for the review of the recursion: branches, ball
+  // joints as three revolutes, prismatic joints, derived angles turning
+  // bodies, zero and parameter steps, gravity along x, 40 coordinates.
+  for (const auto& e : fs::directory_iterator(std::string(HYBRIDYN_SOURCE_DIR) + "/tests/data/recursive"))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   for (const auto& f : files) models.emplace_back(f.filename().string(), load_any_model(f.string(), ""));
   models.emplace_back("oddtree", parse_model(kOddTree, "oddtree.yaml"));
-  ASSERT_GE(models.size(), 12u);
+  ASSERT_GE(models.size(), 15u);
   Options projection;
   projection.dynamics = Options::Dynamics::Projection;
   std::uint64_t state = 12345;
@@ -324,6 +329,32 @@ TEST(Generator, RecursiveDynamicsEqualTheProjectionOnEveryModel) {
       for (const auto& [f, sd] : found)
         EXPECT_LE(sd.second, 1e-12 * scale) << f << " sample " << sample << ": largest entry " << sd.first;
     }
+  }
+}
+
+// A 40-joint chain's tau written out without sharing has about 1e20
+// operations, more than a long long holds: the generated files' comment must
+// print the count as the report does, not a cast that overflows.
+TEST(Generator, LongChainOperationCountsInTheFilesDoNotOverflow) {
+  std::ostringstream m;
+  m << "format: hybridyn-model 1\nname: chain40\nparameters:\n  g: 9.81\ngravity: [0, 0, -g]\ncoordinates:\n";
+  for (int k = 0; k < 40; ++k) m << "  - {name: q" << k << ", unit: rad, reference: 0.1}\n";
+  m << "frames:\n";
+  for (int k = 0; k < 40; ++k)
+    m << "  - {name: f" << k << ", parent: " << (k ? "f" + std::to_string(k - 1) : std::string("world"))
+      << ", transforms: [{trans_x: 0.1}, {rot_" << "zyx"[k % 3] << ": q" << k << "}]}\n";
+  std::string text = m.str();
+  std::ostringstream b;
+  b << "bodies:\n";
+  for (int k = 0; k < 40; ++k)
+    b << "  - {name: b" << k << ", frame: f" << k << ", mass: 1, com: [0.05, 0.01, 0], inertia: {diag: [0.001, 0.002, 0.002]}}\n";
+  text += b.str() + "constraints: []\nmobility: {space: 6, links: 41, joints: {R: 40}}\n";
+  const FileSet files = emit(derive(parse_model(text, "chain40.yaml"), Options{}));
+  for (const char* f : {"inverse_dynamics.cpp", "velocity_product.cpp", "mass_matrix.cpp"}) {
+    const std::string& code = files.at(std::string("chain40/") + f);
+    const std::string line = code.substr(0, code.find("#include"));
+    EXPECT_EQ(line.find("(-"), std::string::npos) << f << ": " << line;
+    EXPECT_NE(line.find("e+"), std::string::npos) << f << ": " << line;
   }
 }
 
