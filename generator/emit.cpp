@@ -149,8 +149,10 @@ class Printer {
 };
 
 std::string stamp(const Derivation& d) {
+  // The default derivation says nothing, so that its files stay as they were.
+  const std::string how = d.options.dynamics == Options::Dynamics::Projection ? " --dynamics projection" : "";
   return "// Generated from " + d.model.file_basename + " (sha256 " + d.model.sha256 + ") by hybridyn-gen " +
-         HYBRIDYN_GEN_VERSION + ". Do not edit: change the model file or the generator and regenerate.\n";
+         HYBRIDYN_GEN_VERSION + how + ". Do not edit: change the model file or the generator and regenerate.\n";
 }
 
 std::string ns(const Derivation& d) { return "hybridyn_" + d.model.name; }
@@ -169,13 +171,8 @@ std::string function_file(const Derivation& d, const Function& f) {
   std::ostringstream os;
   os << stamp(d);
   os << "// " << f.name << ": " << f.doc << "\n";
-  // The count written out without sharing: exact below 1e15, else in powers of
-  // ten as the report prints it (a long chain's tree has more operations than
-  // a long long holds; the cast was undefined and printed LLONG_MIN on x86).
-  char before[32];
-  std::snprintf(before, sizeof before, f.ops_before_cse < 1e15 ? "%.0f" : "%.3g", f.ops_before_cse);
   os << "// " << static_cast<long long>(f.ops_after_cse) << " operations after CSE ("
-     << before << " written out without sharing), " << temps.size()
+     << count_text(f.ops_before_cse) << " written out without sharing), " << temps.size()
      << " temporaries.\n";
   os << "#include \"model.hpp\"\n\n#include <cmath>\n\nnamespace " << ns(d) << " {\n\n";
   os << "void " << f.name << signature(f) << " {\n";
@@ -525,6 +522,12 @@ FileSet emit(const Derivation& d, Part part) {
   files[dir + "model.cpp"] = descriptor(d);
   for (const auto& f : d.functions) files[dir + f.name + ".cpp"] = function_file(d, f);
   return files;
+}
+
+std::string count_text(double n) {
+  char b[32];
+  std::snprintf(b, sizeof b, n < 1e15 ? "%.0f" : "%.3g", n);
+  return b;
 }
 
 double shared_ops(const Derivation& d, const std::vector<std::string>& names) {

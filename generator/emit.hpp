@@ -26,6 +26,10 @@ const std::vector<std::string>& function_names();
 // model with a forces: section, before parameter_checks in its derivation.
 const std::vector<std::string>& force_function_names();
 
+// An operation count: exact below 1e15, else in powers of ten (a long chain's
+// tree written out without sharing has more operations than a long long holds).
+std::string count_text(double n);
+
 // Operations of the listed functions together, each temporary counted once.
 double shared_ops(const Derivation& d, const std::vector<std::string>& functions);
 

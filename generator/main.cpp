@@ -43,14 +43,6 @@ void write_atomically(const fs::path& p, const std::string& text) {
   fs::rename(tmp, p);
 }
 
-// An operation count: exact below 1e15, else in powers of ten (the tree of a
-// long chain written out without sharing has more operations than an integer holds).
-std::string count_text(double n) {
-  char b[32];
-  std::snprintf(b, sizeof b, n < 1e15 ? "%.0f" : "%.3g", n);
-  return b;
-}
-
 void report(const Derivation& d, std::ostream& os) {
   char line[256];
   os << "hybridyn-gen " << HYBRIDYN_GEN_VERSION << ": model '" << d.model.name << "' from " << d.model.file
@@ -193,7 +185,8 @@ int main(int argc, char** argv) {
       if (stale) {
         std::cerr << "hybridyn-gen: " << stale << " of " << files.size() << " generated files are stale; regenerate with "
                   << "'hybridyn-gen " << (model_path.empty() ? "" : model_path + " ") << "--out " << out_dir
-                  << (only.empty() ? "" : " --only " + only) << "'\n";
+                  << (only.empty() ? "" : " --only " + only) << (bake ? " --bake-parameters" : "")
+                  << (dynamics == "recursive" ? "" : " --dynamics " + dynamics) << "'\n";
         return 1;
       }
       if (!quiet) std::cout << "  " << files.size() << " files in " << out_dir << " match a fresh generation\n";
