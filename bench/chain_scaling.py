@@ -28,7 +28,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 def chain_model(n):
     """The model file of an n-link chain, modified DH per link i:
     alpha_i = 0.3 + 0.1 i, a_i = 0.2 + 0.01 i, d_i = 0.05 + 0.01 i (radians, m),
-    mass 2 - 0.03 i kg, centre of mass and a full inertia tensor per link."""
+    mass 2 - 0.03 (i mod 40) kg, centre of mass and a full inertia tensor per link."""
     lines = [f"format: hybridyn-model 1", f"name: chain{n}",
              f"title: serial chain of {n} revolute joints, general modified DH (bench/chain_scaling.py)",
              "parameters:", "  g: {value: 9.81, unit: m/s^2}"]
@@ -36,7 +36,7 @@ def chain_model(n):
         lines += [f"  alpha{i}: {{value: {0.3 + 0.1 * (i % 7):.3f}, unit: rad}}",
                   f"  a{i}: {{value: {0.2 + 0.01 * i:.3f}, unit: m}}",
                   f"  d{i}: {{value: {0.05 + 0.01 * i:.3f}, unit: m}}",
-                  f"  m{i}: {{value: {2.0 - 0.03 * i:.3f}, unit: kg}}",
+                  f"  m{i}: {{value: {2.0 - 0.03 * (i % 40):.3f}, unit: kg}}",
                   f"  cx{i}: {{value: {0.1 + 0.002 * i:.4f}, unit: m}}",
                   f"  cy{i}: {{value: {0.01 * (i % 3):.4f}, unit: m}}",
                   f"  cz{i}: {{value: {-0.02 + 0.001 * i:.4f}, unit: m}}",

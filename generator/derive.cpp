@@ -97,7 +97,7 @@ class Deriver {
   double value(const ex& e) {
     std::vector<double> z(nq_, 0.0);
     if (tape_->deps(e).any()) throw std::logic_error("value() of a coordinate-dependent expression");
-    auto tv = tape_->evaluate(z, z, z, pvals_);
+    auto tv = tape_->evaluate_for({e}, z, z, z, pvals_);
     return tape_->eval(e, tv, z, z, z, pvals_);
   }
 
@@ -650,7 +650,9 @@ class Deriver {
   void evaluate_constraints(const std::vector<ex>& gamma, const std::vector<ex>& jac, const std::vector<double>& q,
                             Eigen::VectorXd& G, Eigen::MatrixXd& J) const {
     const std::vector<double> z(nq_, 0.0);
-    auto tv = tape_->evaluate(q, z, z, pvals_);
+    std::vector<ex> all = gamma;
+    all.insert(all.end(), jac.begin(), jac.end());
+    auto tv = tape_->evaluate_for(all, q, z, z, pvals_);
     for (std::size_t i = 0; i < gamma.size(); ++i) {
       G[i] = tape_->eval(gamma[i], tv, q, z, z, pvals_);
       for (int j = 0; j < nq_; ++j) J(i, j) = tape_->eval(jac[i * nq_ + j], tv, q, z, z, pvals_);
@@ -697,7 +699,7 @@ class Deriver {
                                               fmt(r.residual) + " after Gauss-Newton, reached " + pose.str() +
                                               "); give reference values near an assembled pose");
     for (const VariableDistance& v : variable_distances_) {
-      auto tv = tape_->evaluate(q, z, z, pvals_);
+      auto tv = tape_->evaluate_for({v.length}, q, z, z, pvals_);
       const double L = tape_->eval(v.length, tv, q, z, z, pvals_);
       if (!(L > 0))
         throw ModelError(v.where, "the length of distance constraint '" + v.name + "' is " + fmt(L) +

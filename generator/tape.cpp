@@ -337,6 +337,14 @@ std::vector<double> Tape::evaluate(const std::vector<double>& q, const std::vect
   return tv;
 }
 
+std::vector<double> Tape::evaluate_for(const std::vector<ex>& outputs, const std::vector<double>& q,
+                                       const std::vector<double>& qd, const std::vector<double>& qdd,
+                                       const std::vector<double>& p, double t) const {
+  std::vector<double> tv(temps_.size(), 0.0);
+  for (int i : reachable(outputs)) tv[i] = eval(temps_[i].def, tv, q, qd, qdd, p, t);  // increasing: topological
+  return tv;
+}
+
 double Tape::ops(const ex& e) {
   if (is_a<numeric>(e) || is_a<symbol>(e) || !has_symbol(e)) return 0;
   double n = 0;

@@ -64,6 +64,12 @@ class Tape {
   // Numeric evaluation of every temporary, in creation order (a topological order).
   std::vector<double> evaluate(const std::vector<double>& q, const std::vector<double>& qd,
                                const std::vector<double>& qdd, const std::vector<double>& p, double t = 0) const;
+  // The same for only the temporaries the outputs need (the others are 0):
+  // what the derivation's checks use, so that their cost does not grow with
+  // the whole tape.
+  std::vector<double> evaluate_for(const std::vector<GiNaC::ex>& outputs, const std::vector<double>& q,
+                                   const std::vector<double>& qd, const std::vector<double>& qdd,
+                                   const std::vector<double>& p, double t = 0) const;
   // Evaluates an expression over atoms given the values of the temporaries.
   double eval(const GiNaC::ex& e, const std::vector<double>& temps, const std::vector<double>& q,
               const std::vector<double>& qd, const std::vector<double>& qdd, const std::vector<double>& p,
