@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cstdint>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <map>
 #include <set>
@@ -898,7 +897,7 @@ class Deriver {
   // d'Alembert: sum over bodies of Jv^T m a_G + Jb^T (I alpha + w x I w), + g.
   std::vector<ex> residual(bool with_qdd, bool with_gravity) {
     std::vector<ex> out(nq_, 0);
-    if (o_.dynamics == Options::Dynamics::Recursive) newton_euler(true, with_qdd, with_gravity, out);
+    if (o_.dynamics == Options::Dynamics::Recursive) newton_euler(with_qdd, with_gravity, out);
     if (with_gravity) projected_gravity(out);
     for (const auto& t : bodies_) {
       if (!t.projected) continue;
@@ -910,8 +909,7 @@ class Deriver {
         V3 w = omega(t);
         V3 al = dt(w, with_qdd);
         V3 Iw = mat(t.I, w), Ia = mat(t.I, al);
-        n = {tape_->intern(Ia[0] + w[1] * Iw[2] - w[2] * Iw[1]), tape_->intern(Ia[1] + w[2] * Iw[0] - w[0] * Iw[2]),
-             tape_->intern(Ia[2] + w[0] * Iw[1] - w[1] * Iw[0])};
+        n = plus(Ia, cross(w, Iw));
       }
       if (t.b->kind == Body::Kind::Rod) fD = scale(t.k, dt(dt(t.D, false), with_qdd));
       for (int j = 0; j < nq_; ++j) {
@@ -989,16 +987,11 @@ class Deriver {
     }
     for (const BodyTerms& t : bodies_)
       if (!t.projected && t.b->frame != "world") tree_[index.at(t.b->frame)].bodies.push_back(&t);
-    // Parents before children: by depth, frames of equal depth in file order.
-    std::vector<int> depth(tree_.size(), -1);
-    std::function<int(int)> depth_of = [&](int i) {
-      if (depth[i] < 0) depth[i] = tree_[i].parent < 0 ? 0 : depth_of(tree_[i].parent) + 1;
-      return depth[i];
-    };
-    for (std::size_t i = 0; i < tree_.size(); ++i) tree_order_.push_back(static_cast<int>(i));
-    std::stable_sort(tree_order_.begin(), tree_order_.end(), [&](int x, int y) { return depth_of(x) < depth_of(y); });
-    for (auto it = tree_order_.rbegin(); it != tree_order_.rend(); ++it) {
-      TreeFrame& f = tree_[*it];
+    // The reader lists every frame after its parent (model.cpp refuses a file
+    // that does not), so file order is parents first and its reverse children first.
+    for (int i = static_cast<int>(tree_.size()) - 1; i >= 0; --i) {
+      TreeFrame& f = tree_[i];
+      if (f.parent >= i) throw std::logic_error("prepare_tree: frame listed before its parent");
       f.carries = f.carries || !f.bodies.empty();
       if (f.carries && f.parent >= 0) tree_[f.parent].carries = true;
     }
@@ -1033,7 +1026,7 @@ class Deriver {
   }
   ex joint_share(const Wrench& w, const Step& st) { return st.rotation ? w.n[st.a] : w.f[st.a]; }
 
-  // tau (or h, or g) of the bodies the tree carries, added to tau. Forward
+  // tau (or h) of the bodies the tree carries, added to tau. Forward
   // pass: angular velocity w, angular acceleration dw and the acceleration dv
   // of each frame's origin; gravity enters as the base acceleration -g, the
   // joints' rates as the amounts' time derivatives. Backward pass: each
@@ -1042,7 +1035,7 @@ class Deriver {
   struct Motion {
     V3 w = {0, 0, 0}, dw = {0, 0, 0}, dv = {0, 0, 0}, v = {0, 0, 0};
   };
-  std::vector<Motion> tree_motion(bool with_qd, bool with_qdd, bool with_gravity, bool velocities) {
+  std::vector<Motion> tree_motion(bool with_qdd, bool with_gravity, bool velocities) {
     prepare_tree();
     Motion base;
     if (with_gravity) {
@@ -1050,12 +1043,12 @@ class Deriver {
       base.dv = {in(-g[0]), in(-g[1]), in(-g[2])};
     }
     std::vector<Motion> motion(tree_.size());
-    for (int i : tree_order_) {
+    for (int i = 0; i < static_cast<int>(tree_.size()); ++i) {
       const TreeFrame& f = tree_[i];
       if (!f.carries) continue;
       Motion m = f.parent < 0 ? base : motion[f.parent];
       for (const Step& st : f.steps) {
-        const ex rate = with_qd ? tape_->dt(st.amount, false) : ex(0);
+        const ex rate = tape_->dt(st.amount, false);
         const int a = st.a, u = st.u, v = st.v;
         const ex& d = st.amount;
         if (velocities) {
@@ -1070,7 +1063,7 @@ class Deriver {
           }
           continue;
         }
-        const ex accel = with_qd ? tape_->dt(rate, with_qdd) : ex(0);
+        const ex accel = tape_->dt(rate, with_qdd);
         if (st.rotation) {
           m.w = turn_in(m.w, st);
           m.dw = turn_in(m.dw, st);
@@ -1105,7 +1098,7 @@ class Deriver {
     const V3 g0 = gravity_field();
     std::vector<std::vector<V3>> g_after(tree_.size());  // gravity in the coordinates after each step
     std::vector<V3> g_end(tree_.size());
-    for (int i : tree_order_) {
+    for (int i = 0; i < static_cast<int>(tree_.size()); ++i) {
       const TreeFrame& f = tree_[i];
       if (!f.carries) continue;
       V3 g = f.parent < 0 ? g0 : g_end[f.parent];
@@ -1117,11 +1110,11 @@ class Deriver {
     }
     std::vector<ex> mass(tree_.size(), 0);
     std::vector<V3> moment(tree_.size(), V3{0, 0, 0});
-    for (auto it = tree_order_.rbegin(); it != tree_order_.rend(); ++it) {
-      const TreeFrame& f = tree_[*it];
+    for (int i = static_cast<int>(tree_.size()) - 1; i >= 0; --i) {
+      const TreeFrame& f = tree_[i];
       if (!f.carries) continue;
-      ex m = mass[*it];
-      V3 h = moment[*it];
+      ex m = mass[i];
+      V3 h = moment[i];
       for (const BodyTerms* t : f.bodies) {
         m = in(m + t->mass);
         h = plus(h, scale(t->mass, t->c));
@@ -1129,7 +1122,7 @@ class Deriver {
       for (int k = static_cast<int>(f.steps.size()) - 1; k >= 0; --k) {
         const Step& st = f.steps[k];
         if (!st.grad.empty()) {
-          const V3& g = g_after[*it][k];
+          const V3& g = g_after[i][k];
           const ex Q = st.rotation ? in(h[st.v] * g[st.u] - h[st.u] * g[st.v]) : in(-m * g[st.a]);
           for (const auto& [j, d] : st.grad) tau[j] = in(tau[j] + d * Q);
         }
@@ -1143,14 +1136,14 @@ class Deriver {
     }
   }
 
-  void newton_euler(bool with_qd, bool with_qdd, bool with_gravity, std::vector<ex>& tau) {
-    const std::vector<Motion> motion = tree_motion(with_qd, with_qdd, with_gravity, false);
+  void newton_euler(bool with_qdd, bool with_gravity, std::vector<ex>& tau) {
+    const std::vector<Motion> motion = tree_motion(with_qdd, with_gravity, false);
     std::vector<Wrench> load(tree_.size(), Wrench{{0, 0, 0}, {0, 0, 0}});
-    for (auto it = tree_order_.rbegin(); it != tree_order_.rend(); ++it) {
-      const TreeFrame& f = tree_[*it];
+    for (int i = static_cast<int>(tree_.size()) - 1; i >= 0; --i) {
+      const TreeFrame& f = tree_[i];
       if (!f.carries) continue;
-      const Motion& m = motion[*it];
-      Wrench w = load[*it];
+      const Motion& m = motion[i];
+      Wrench w = load[i];
       for (const BodyTerms* t : f.bodies) {
         // f = m (dv + dw x c + w x (w x c)), n = I dw + w x I w + c x f.
         const V3 aG = plus(plus(m.dv, cross(m.dw, t->c)), cross(m.w, cross(m.w, t->c)));
@@ -1195,11 +1188,11 @@ class Deriver {
     };
     std::vector<SpatialInertia> composite(tree_.size());
     std::vector<std::vector<Pending>> pending(tree_.size());
-    for (auto it = tree_order_.rbegin(); it != tree_order_.rend(); ++it) {
-      const TreeFrame& f = tree_[*it];
+    for (int i = static_cast<int>(tree_.size()) - 1; i >= 0; --i) {
+      const TreeFrame& f = tree_[i];
       if (!f.carries) continue;
-      SpatialInertia I = composite[*it];
-      std::vector<Pending> P = std::move(pending[*it]);
+      SpatialInertia I = composite[i];
+      std::vector<Pending> P = std::move(pending[i]);
       for (const BodyTerms* t : f.bodies) {
         // About the frame's origin: I_G + m (|c|^2 1 - c c^T), first moment m c.
         const V3& c = t->c;
@@ -1278,7 +1271,7 @@ class Deriver {
   // 1/2 (m |v + w x c|^2 + w . I w) of the bodies the tree carries, with the
   // velocities of the frames' origins carried along the tree.
   ex tree_kinetic_energy() {
-    const std::vector<Motion> motion = tree_motion(true, false, false, true);
+    const std::vector<Motion> motion = tree_motion(false, false, true);
     ex K = 0;
     for (std::size_t i = 0; i < tree_.size(); ++i)
       for (const BodyTerms* t : tree_[i].bodies) {
@@ -1339,8 +1332,7 @@ class Deriver {
   std::map<std::string, V3> points_;
   std::set<std::string> busy_;
   std::vector<BodyTerms> bodies_;
-  std::vector<TreeFrame> tree_;  // in model frame order
-  std::vector<int> tree_order_;  // parents before children
+  std::vector<TreeFrame> tree_;  // in model frame order: parents first
   std::vector<std::pair<ParameterCheck, std::vector<ex>>> checks_;  // in the order they were applied
 };
 
