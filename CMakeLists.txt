@@ -44,7 +44,7 @@ set(HYBRIDYN_GENERATED_FUNCTIONS
     inverse_dynamics kinetic_energy potential_energy points frames derived derived_rates
     frame_jacobians frame_biases transform_amounts point_offsets friction_forces parameter_checks)
 # A model with force elements (a top-level `forces:` section) has these too.
-set(HYBRIDYN_FORCE_FUNCTIONS applied_forces spring_energy damping_power)
+set(HYBRIDYN_FORCE_FUNCTIONS applied_forces spring_forces spring_energy damping_power)
 
 set(HYBRIDYN_HAVE_GENERATOR OFF)
 if(HYBRIDYN_GENERATOR AND GINAC_FOUND AND OpenSSL_FOUND)

@@ -42,10 +42,10 @@ function(hybridyn_generate)
   set(functions constraints constraint_jacobian constraint_bias mass_matrix velocity_product gravity
       inverse_dynamics kinetic_energy potential_energy points frames derived derived_rates
       frame_jacobians frame_biases transform_amounts point_offsets friction_forces parameter_checks)
-  # A model with force elements (a top-level `forces:` section) has three more.
+  # A model with force elements (a top-level `forces:` section) has four more.
   file(STRINGS "${model}" forces_line REGEX "^forces:")
   if(forces_line)
-    list(APPEND functions applied_forces spring_energy damping_power)
+    list(APPEND functions applied_forces spring_forces spring_energy damping_power)
   endif()
   set(srcs "${out}/${name}/model.cpp")
   foreach(f IN LISTS functions)

@@ -99,6 +99,7 @@ struct GeneratedModel {
   int nforces;
   const char* const* force_names;
   GeneratedForceFunction applied_forces;
+  GeneratedForceFunction spring_forces;
   GeneratedForceFunction spring_energy;
   GeneratedForceFunction damping_power;
 };

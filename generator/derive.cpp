@@ -332,6 +332,9 @@ class Deriver {
       timed(force_function("applied_forces", "Generalized forces Q(q, qd, t) of all force elements together (springs -dU/dq - c ldot dl/dq, generalized forces, point forces (dp/dq)^T F, body torques J_w^T tau). out[j]. Reads q, qd, t.", nq_), [&](Function& f) {
         f.outputs = ft.Q;
       });
+      timed(force_function("spring_forces", "The springs' and their dampers' part of applied_forces, -(k (l - l0) + c ldot) dl/dq, N or N m. out[j]. Reads q, qd (t unused).", nq_), [&](Function& f) {
+        f.outputs = ft.Qs;
+      });
       timed(force_function("spring_energy", "Potential energy of the springs, sum 1/2 k (l - l0)^2, J. out[0]. Reads q only (qd may be null).", 1), [&](Function& f) {
         f.outputs = {ft.U};
       });
@@ -515,12 +518,14 @@ class Deriver {
   }
 
   struct ForceTerms {
-    std::vector<ex> Q;  // nq
-    ex U = 0, P = 0;    // spring energy, damping power
+    std::vector<ex> Q;   // nq, every element
+    std::vector<ex> Qs;  // nq, the springs and their dampers alone
+    ex U = 0, P = 0;     // spring energy, damping power
   };
   ForceTerms force_terms() {
     ForceTerms r;
     r.Q.assign(nq_, 0);
+    r.Qs.assign(nq_, 0);
     auto add = [&](int j, const ex& v) {
       if (!v.is_zero()) r.Q[j] = tape_->intern(r.Q[j] + v);
     };
@@ -554,7 +559,11 @@ class Deriver {
           if (!c.is_zero()) r.P = tape_->intern(r.P + c * ldot * ldot);
           // The tension k (l - l0) + c ldot pulls A and B together along dl/dq.
           ex tension = tape_->intern(k * stretch + c * ldot);
-          for (int j = 0; j < nq_; ++j) add(j, -tension * tape_->partial(l, j));
+          for (int j = 0; j < nq_; ++j) {
+            const ex f = tape_->intern(-tension * tape_->partial(l, j));
+            add(j, f);
+            if (!f.is_zero()) r.Qs[j] = tape_->intern(r.Qs[j] + f);
+          }
           break;
         }
         case ForceElement::Kind::Generalized: {

@@ -408,7 +408,7 @@ std::string descriptor(const Derivation& d) {
   for (const auto& f : d.functions)
     if (!f.force_signature) os << " " << f.name << ",";
   if (d.model.forces.empty()) {
-    os << "\n    0, nullptr, nullptr, nullptr, nullptr,  // no force elements";
+    os << "\n    0, nullptr, nullptr, nullptr, nullptr, nullptr,  // no force elements";
   } else {
     os << "\n    nforces, force_names,";
     for (const auto& f : d.functions)
@@ -496,7 +496,7 @@ const std::vector<std::string>& function_names() {
 }
 
 const std::vector<std::string>& force_function_names() {
-  static const std::vector<std::string> names = {"applied_forces", "spring_energy", "damping_power"};
+  static const std::vector<std::string> names = {"applied_forces", "spring_forces", "spring_energy", "damping_power"};
   return names;
 }
 

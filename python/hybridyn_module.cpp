@@ -865,6 +865,12 @@ PYBIND11_MODULE(hybridyn, mod) {
         return vector_out(hybridyn::applied_forces(m.model, m.q(q).v, m.q(qd, "qd").v, finite_scalar(t, "t")));
       },
       "q"_a, "qd"_a, "t"_a = 0.0, "The force elements' generalized forces Q_e(q, qd, t) (nq,), N or N m (zero without).");
+  model.def(
+      "spring_forces",
+      [](const PyModel& m, const py::object& q, const py::object& qd) {
+        return vector_out(hybridyn::spring_forces(m.model, m.q(q).v, m.q(qd, "qd").v));
+      },
+      "q"_a, "qd"_a, "The springs' and their dampers' part of applied_forces (nq,), N or N m (zero without).");
   model.def("spring_energy", [](const PyModel& m, const py::object& q) { return hybridyn::spring_energy(m.model, m.q(q).v); },
             "q"_a, "Potential energy of the force elements' springs, J.");
   model.def(

@@ -259,6 +259,19 @@ if(HYBRIDYN_HAVE_GENERATOR)
            COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DMODEL=${CMAKE_CURRENT_BINARY_DIR}/outside/fourbar_spring.yaml
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/any-file-forces -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_any_model.cmake)
   set_tests_properties(cli.any_model.file_forces PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/any-file-forces-cache")
+  # verify's spring_forces check on a spring whose stiffness and damping are
+  # literals, not parameters (the shipped four-bar with its spring written so).
+  file(READ ${PROJECT_SOURCE_DIR}/models/fourbar_spring.yaml spring_model)
+  string(REPLACE "stiffness: ks, rest_length: ls, damping: cs" "stiffness: 200, rest_length: ls, damping: 2"
+         literal_spring "${spring_model}")
+  string(REPLACE "name: fourbar_spring" "name: fourbar_literal_spring" literal_spring "${literal_spring}")
+  if(literal_spring STREQUAL spring_model OR NOT literal_spring MATCHES "damping: 2}")
+    message(FATAL_ERROR "tests: models/fourbar_spring.yaml no longer has the spring line this test rewrites")
+  endif()
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/outside/fourbar_literal_spring.yaml "${literal_spring}")
+  hybridyn_cli_test(OUTPUT verify_literal_spring "spring_forces +[0-9]+ +[0-9.e+-]+ +1\\.0e-07  pass.*all [0-9]+ checks passed"
+    hybridyn verify --model ${CMAKE_CURRENT_BINARY_DIR}/outside/fourbar_literal_spring.yaml --samples 3)
+  set_tests_properties(cli.verify_literal_spring PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/literal-spring-cache")
   if(HYBRIDYN_HAVE_URDF)
     # URDF import: the generation report (closures reduced, mobility against the motors), the
     # command line on an imported robot, and the file-and-reason refusals of bad input.

@@ -55,6 +55,7 @@ TEST(ForceElements, ModelsWithoutForceElementsHaveNone) {
     EXPECT_EQ(applied_forces(m, q, qd, 1.0).cwiseAbs().maxCoeff(), 0.0) << c.name;
     EXPECT_EQ(spring_energy(m, q), 0.0) << c.name;
     EXPECT_EQ(damping_power(m, q, qd), 0.0) << c.name;
+    EXPECT_EQ(spring_forces(m, q, qd).cwiseAbs().maxCoeff(), 0.0) << c.name;
   }
   const Model m(models::fourbar_spring());
   ASSERT_TRUE(m.has_forces());
@@ -86,6 +87,10 @@ TEST(ForceElements, SpringForceIsMinusThePotentialGradientPlusDamping) {
     const double ldot = grad_l.dot(qd);
     const Eigen::VectorXd expected = -grad_U - c * ldot * grad_l;
     EXPECT_TRUE(near(Q, expected, 1e-8)) << "state " << s;
+    // spring_forces is the spring's part alone, with every other element on.
+    const Model all = Model(models::fourbar_spring()).with_parameter("ks", 250.0).with_parameter("cs", c);
+    EXPECT_TRUE(near(spring_forces(all, q, qd), expected, 1e-8)) << "state " << s;
+    EXPECT_TRUE(near(spring_forces(m, q, qd), Q, 1e-15)) << "state " << s;
     // The dampers' power c ldot^2, and the potential 1/2 k (l - l0)^2 from the length.
     EXPECT_NEAR(damping_power(m, q, qd), c * ldot * ldot, 1e-9 * std::max(1.0, c * ldot * ldot));
     const double l = L(q)[0];

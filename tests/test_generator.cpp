@@ -451,7 +451,12 @@ TEST(Generator, ForceExpressionsSeeRatesAndTime) {
             std::string::npos);
   const FileSet plain = emit(derive(load_model(std::string(HYBRIDYN_SOURCE_DIR) + "/models/fourbar.yaml"), Options{}));
   EXPECT_EQ(plain.count("fourbar/applied_forces.cpp"), 0u);
-  EXPECT_NE(plain.at("fourbar/model.cpp").find("0, nullptr, nullptr, nullptr, nullptr,  // no force elements"),
+  EXPECT_EQ(plain.count("fourbar/spring_forces.cpp"), 0u);
+  // No spring: the springs' part is zero.
+  for (const auto& f : d.functions)
+    if (f.name == "spring_forces")
+      for (const auto& o : f.outputs) EXPECT_TRUE(o.is_zero());
+  EXPECT_NE(plain.at("fourbar/model.cpp").find("0, nullptr, nullptr, nullptr, nullptr, nullptr,  // no force elements"),
             std::string::npos);
 }
 

@@ -154,8 +154,9 @@ int main() {
     InverseDynamicsOptions io;
     io.time = 0.7;
     ok &= no_allocation("inverse_dynamics with force elements", [&] { inverse_dynamics(f, q, qd, qdd, iws, r, io); });
-    ok &= no_allocation("applied_forces, spring_energy, damping_power", [&] {
+    ok &= no_allocation("applied_forces, spring_forces, spring_energy, damping_power", [&] {
       applied_forces(f, q, qd, 0.7, Q);
+      spring_forces(f, q, qd, Q);
       std::printf("%s", spring_energy(f, q) + damping_power(f, q, qd) >= 0 ? "" : "?");
     });
   }

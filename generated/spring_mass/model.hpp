@@ -148,6 +148,9 @@ void friction_forces(const double* q, const double* qd, const double* qdd, const
 // Generalized forces Q(q, qd, t) of all force elements together (springs -dU/dq - c ldot dl/dq, generalized forces, point forces (dp/dq)^T F, body torques J_w^T tau). out[j]. Reads q, qd, t.
 // out: 1 x 1.
 void applied_forces(const double* q, const double* qd, double t, const double* p, double* out) noexcept;
+// The springs' and their dampers' part of applied_forces, -(k (l - l0) + c ldot) dl/dq, N or N m. out[j]. Reads q, qd (t unused).
+// out: 1 x 1.
+void spring_forces(const double* q, const double* qd, double t, const double* p, double* out) noexcept;
 // Potential energy of the springs, sum 1/2 k (l - l0)^2, J. out[0]. Reads q only (qd may be null).
 // out: 1 x 1.
 void spring_energy(const double* q, const double* qd, double t, const double* p, double* out) noexcept;

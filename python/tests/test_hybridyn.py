@@ -178,6 +178,21 @@ def test_terms_against_finite_differences_and_identities(prs3):
     np.testing.assert_allclose(Jf[3:6] @ qd, v_fd, atol=1e-8)
 
 
+def test_spring_forces_are_the_spring_energys_gradient_and_part_of_the_applied_forces():
+    m = hybridyn.Model("fourbar_spring").with_parameters({"cs": 0.0})
+    q, eps = m.reference_pose, 1e-6
+    qd = np.zeros(m.nq)
+    E = np.eye(m.nq)
+    grad = np.array([(m.spring_energy(q + eps * E[i]) - m.spring_energy(q - eps * E[i])) / (2 * eps) for i in range(m.nq)])
+    Qs = m.spring_forces(q, qd)
+    np.testing.assert_allclose(Qs, -grad, atol=1e-7)
+    assert np.abs(Qs).max() > 1e-3
+    # With the spring off, what remains of Q is the other elements'.
+    off = m.with_parameters({"ks": 0.0})
+    np.testing.assert_allclose(m.applied_forces(q, qd, 0.3) - Qs, off.applied_forces(q, qd, 0.3), atol=1e-12)
+    assert np.abs(off.spring_forces(q, qd)).max() == 0.0
+
+
 def test_singularity_measures_against_numpys_svd(prs3):
     q, _, _ = hybridyn.case_sample(prs3, "alpha", 20.0)
     s = prs3.singularity_measures(q)

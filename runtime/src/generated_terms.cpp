@@ -165,6 +165,21 @@ Eigen::VectorXd applied_forces(const Model& m, ConstVectorRef q, ConstVectorRef 
   applied_forces(m, q, qd, t, r);
   return r;
 }
+void spring_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out) {
+  check_input(m, "spring_forces", "q", q);
+  check_input(m, "spring_forces", "qd", qd);
+  check_size("spring_forces", "output", out.size(), m.nq());
+  if (!m.has_forces()) {
+    out.setZero();
+    return;
+  }
+  m.generated().spring_forces(q.data(), qd.data(), 0.0, m.parameters().data(), out.data());
+}
+Eigen::VectorXd spring_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
+  Eigen::VectorXd r(m.nq());
+  spring_forces(m, q, qd, r);
+  return r;
+}
 double spring_energy(const Model& m, ConstVectorRef q) {
   check_input(m, "spring_energy", "q", q);
   double u = 0;

@@ -493,33 +493,27 @@ class Verifier {
   }
 
   // The force elements' springs and dampers: their part of the applied
-  // forces Q (found as Q minus Q with every spring's coefficients set to zero)
-  // against -dU_s/dq - dR/dqd, U_s the springs' energy and R half the dampers'
-  // power, by differences. The other elements (generalized forces, point
-  // forces, torques) are what remains; their expressions are the file's own.
+  // forces (the generated spring_forces, which holds them whatever their
+  // coefficients, literals included) against -dU_s/dq - dR/dqd, U_s the
+  // springs' energy and R half the dampers' power, by differences. The other
+  // elements (generalized forces, point forces, torques) are the file's own
+  // expressions; applied_forces minus spring_forces is theirs.
   void forces_check() {
     if (!m_.has_forces()) return;
     const GeneratedModel& g = m_.generated();
-    std::vector<std::pair<std::string, double>> zero;
-    for (int c = 0; c < g.nparameter_checks; ++c) {
-      const ParameterCheck& pc = g.parameter_check_table[c];
-      if (pc.kind != ParameterCheckKind::SpringCoefficients) continue;
-      for (int i = 0; i < pc.nparameters; ++i)
-        zero.emplace_back(g.parameter_names[g.parameter_check_parameters[pc.first_parameter + i]], 0.0);
-    }
-    if (zero.empty()) return;
-    const Model others = m_.with_parameters(zero, "verify (springs switched off)");
+    bool springs = false;
+    for (int c = 0; c < g.nparameter_checks; ++c)
+      springs |= g.parameter_check_table[c].kind == ParameterCheckKind::SpringCoefficients;
+    if (!springs) return;
     Accumulator a("spring_forces",
                   "minus the q-gradient of the springs' energy and the qd-gradient of half the dampers' power", 1e-7);
     for (std::size_t k = 0; k < q_.size(); ++k) {
       const Vec& q = q_[k];
       const Vec& qd = qd_[k];
-      const double t = 0.1 * static_cast<double>(k);
-      const Vec Qs = applied_forces(m_, q, qd, t) - applied_forces(others, q, qd, t);
       const Mat dU = jacobian_by_differences([&](const Vec& x) { return Vec::Constant(1, spring_energy(m_, x)); }, q, 1, 1e-3);
       // R is half the dampers' power, quadratic in qd.
       const Vec dR = 0.5 * rate_gradient([&](const Vec& x) { return damping_power(m_, q, x); }, qd);
-      a.add(normalize(Qs), normalize(Vec(-dU.row(0).transpose() - dR)));
+      a.add(normalize(spring_forces(m_, q, qd)), normalize(Vec(-dU.row(0).transpose() - dR)));
     }
     r_.checks.push_back(a.done());
   }

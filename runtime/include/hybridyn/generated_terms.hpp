@@ -58,10 +58,12 @@ Eigen::VectorXd friction_forces(const Model& m, ConstVectorRef q, ConstVectorRef
 
 // Force elements (the model file's forces:; zero for a model without them).
 // t is the time (s) the elements' expressions see. Generalized forces Q (nq) of
-// all elements together; the springs' potential energy (J); the power their
-// dampers dissipate (W, >= 0).
+// all elements together; the springs' and their dampers' part of them alone;
+// the springs' potential energy (J); the power their dampers dissipate (W, >= 0).
 void applied_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, double t, VectorRef out);
 Eigen::VectorXd applied_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, double t);
+void spring_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out);
+Eigen::VectorXd spring_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd);
 double spring_energy(const Model& m, ConstVectorRef q);
 double damping_power(const Model& m, ConstVectorRef q, ConstVectorRef qd);
 
