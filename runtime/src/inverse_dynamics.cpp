@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "hybridyn/generated_terms.hpp"
+#include "hybridyn/small_inverse.hpp"
 
 namespace hybridyn {
 
@@ -191,61 +192,104 @@ void solve_efforts_general(const Model& m, InverseDynamicsWorkspace& ws, Inverse
 
 namespace {
 
-template <class S>
-void solve_square(const Model& m, InverseDynamicsWorkspace& ws, S& s, InverseDynamicsResult& out,
-                  const InverseDynamicsOptions& o) {
-  const int nc = m.nc(), nu = m.nu();
-  // J_p^T lambda = tau_p, equilibrated by exact powers of two (rows: the
-  // passive coordinates, m or rad; columns: the constraints, in their
-  // units), solved by LU with one step of mixed-precision refinement.
+// J_p^T lambda = tau_p, equilibrated by exact powers of two (rows: the
+// passive coordinates, m or rad; columns: the constraints, in their units):
+// s.Jp and s.rp are the scaled system, s.column_scale brings lambda back.
+// N: nc where it is fixed at compile time (the loops unroll), else 0.
+template <int N, class S>
+void equilibrate_passive_block(const Model& m, const InverseDynamicsWorkspace& ws, S& s) {
+  const int nc = N > 0 ? N : m.nc();
   for (int k = 0; k < nc; ++k) {
+    const int c = ws.passive[k];
     double big = 0;
-    for (int i = 0; i < nc; ++i) big = std::max(big, std::fabs(ws.J(i, ws.passive[k])));
+    for (int i = 0; i < nc; ++i) {
+      s.Jp(k, i) = ws.J(i, c);  // J_p^T, unscaled
+      big = std::max(big, std::fabs(s.Jp(k, i)));
+    }
     s.row_scale[k] = inverse_power_of_two(big);
+    s.rp[k] = s.row_scale[k] * ws.tau[c];
   }
   for (int i = 0; i < nc; ++i) {
     double big = 0;
-    for (int k = 0; k < nc; ++k) big = std::max(big, std::fabs(s.row_scale[k] * ws.J(i, ws.passive[k])));
+    for (int k = 0; k < nc; ++k) big = std::max(big, std::fabs(s.row_scale[k] * s.Jp(k, i)));
     s.column_scale[i] = inverse_power_of_two(big);
   }
-  for (int k = 0; k < nc; ++k) {
-    s.rp[k] = s.row_scale[k] * ws.tau[ws.passive[k]];
-    for (int i = 0; i < nc; ++i) s.Jp(k, i) = s.row_scale[k] * ws.J(i, ws.passive[k]) * s.column_scale[i];  // J_p^T
-  }
-  s.lu.compute(s.Jp);
-  // An infinite limit skips the estimate (about 0.3 us of a 6 x 6 solve's
-  // time): for callers that know their motion stays regular.
-  out.condition = std::isinf(o.max_condition) ? std::numeric_limits<double>::quiet_NaN()
-                                               : condition_estimate(s.lu, s.Jp, s.x, s.y, s.z);
-  if (!std::isinf(o.max_condition) && !(out.condition <= o.max_condition)) {
-    std::ostringstream os;
-    os << "inverse dynamics: singular configuration, the condition number (kappa_1 estimate) of the block J_p of "
-          "the constraint Jacobian for the passive coordinates (equilibrated) is "
-       << out.condition << " (limit " << o.max_condition << "); the efforts would be meaningless";
-    throw SingularConfigurationError(os.str(), out.condition);
-  }
-  s.lambda = s.lu.solve(s.rp);
-  extended_residual(s.Jp, s.lambda, s.rp, s.residual);
-  s.lambda += s.lu.solve(s.residual);
-  s.lambda.array() *= s.column_scale.array();
+  for (int k = 0; k < nc; ++k)
+    for (int i = 0; i < nc; ++i) s.Jp(k, i) = s.row_scale[k] * s.Jp(k, i) * s.column_scale[i];
+}
+
+[[noreturn]] void refuse_singular(double condition, double limit, const char* measure) {
+  std::ostringstream os;
+  os << "inverse dynamics: singular configuration, the condition number (" << measure
+     << ") of the block J_p of the constraint Jacobian for the passive coordinates (equilibrated) is " << condition
+     << " (limit " << limit << "); the efforts would be meaningless";
+  throw SingularConfigurationError(os.str(), condition);
+}
+
+// lambda (scaled) to the result: the multipliers, and the efforts
+// u = tau_a - J_a^T lambda.
+template <class V>
+void store_multipliers_and_efforts(const Model& m, const InverseDynamicsWorkspace& ws, const V& lambda,
+                                   InverseDynamicsResult& out) {
+  const int nc = m.nc(), nu = m.nu();
   if (out.multipliers.size() != nc) out.multipliers.resize(nc);
   if (out.efforts.size() != nu) out.efforts.resize(nu);
   // J_p regular: no passive mode (nq x 0 holds no storage: nothing allocated).
   if (out.passive_modes.rows() != m.nq() || out.passive_modes.cols() != 0) out.passive_modes.resize(m.nq(), 0);
-  out.multipliers = s.lambda;
+  out.multipliers = lambda;
   for (int a = 0; a < nu; ++a) {
     const int c = ws.actuated[a];
     double e = ws.tau[c];
-    for (int i = 0; i < nc; ++i) e -= ws.J(i, c) * s.lambda[i];
+    for (int i = 0; i < nc; ++i) e -= ws.J(i, c) * lambda[i];
     out.efforts[a] = e;
   }
 }
 
+// Any size: LU with the kappa_1 estimate and one step of mixed-precision refinement.
+template <class S>
+void solve_square(const Model& m, InverseDynamicsWorkspace& ws, S& s, InverseDynamicsResult& out,
+                  const InverseDynamicsOptions& o) {
+  equilibrate_passive_block<0>(m, ws, s);
+  s.lu.compute(s.Jp);
+  // An infinite limit skips the estimate: for callers that know their motion stays regular.
+  out.condition = std::isinf(o.max_condition) ? std::numeric_limits<double>::quiet_NaN()
+                                               : condition_estimate(s.lu, s.Jp, s.x, s.y, s.z);
+  if (!std::isinf(o.max_condition) && !(out.condition <= o.max_condition))
+    refuse_singular(out.condition, o.max_condition, "kappa_1 estimate");
+  s.lambda = s.lu.solve(s.rp);
+  extended_residual(s.Jp, s.lambda, s.rp, s.residual);
+  s.lambda += s.lu.solve(s.residual);
+  s.lambda.array() *= s.column_scale.array();
+  store_multipliers_and_efforts(m, ws, s.lambda, out);
+}
+
+// Fixed size N <= 6, on the stack: the explicit inverse X of the equilibrated
+// J_p^T (small_inverse.hpp says why), the exact kappa_1 = |J_p|_1 |X|_1, then
+// lambda = X r_p and one step of mixed-precision refinement.
 template <int N>
 void solve_square_fixed(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamicsResult& out,
                         const InverseDynamicsOptions& o) {
-  SquareSolveBuffers<Eigen::Matrix<double, N, N>, Eigen::Matrix<double, N, 1>> s;  // on the stack: nothing allocated
-  solve_square(m, ws, s, out, o);
+  using Mat = Eigen::Matrix<double, N, N>;
+  using Vec = Eigen::Matrix<double, N, 1>;
+  struct {
+    Mat Jp, X;
+    Vec rp, lambda, row_scale, column_scale, residual;
+  } s;
+  equilibrate_passive_block<N>(m, ws, s);
+  const bool regular = small_inverse<N>(s.Jp, s.X);
+  if (std::isinf(o.max_condition)) {
+    out.condition = std::numeric_limits<double>::quiet_NaN();
+    if (!regular) s.X.setConstant(std::numeric_limits<double>::quiet_NaN());  // check_finite names it
+  } else {
+    out.condition = regular ? norm_1(s.Jp) * norm_1(s.X) : std::numeric_limits<double>::infinity();
+    if (!std::isfinite(out.condition)) out.condition = std::numeric_limits<double>::infinity();
+    if (!(out.condition <= o.max_condition)) refuse_singular(out.condition, o.max_condition, "kappa_1");
+  }
+  s.lambda.noalias() = s.X * s.rp;
+  extended_residual(s.Jp, s.lambda, s.rp, s.residual);
+  s.lambda.noalias() += s.X * s.residual;
+  s.lambda.array() *= s.column_scale.array();
+  store_multipliers_and_efforts(m, ws, s.lambda, out);
 }
 
 }  // namespace

@@ -188,7 +188,19 @@ double condition_estimate(const LU& lu, const Matrix& A, Vector& x, Vector& y, V
     inv = inv_heap.get();
   }
   for (Eigen::Index i = 0; i < n; ++i) inv[i] = 1.0 / F[i + i * ld];
+  // The size and stride as compile-time constants where the matrix has a
+  // fixed size: the lambdas below would otherwise read them through their
+  // captures, and loops of unknown length are not unrolled (a 6 x 6 estimate
+  // took 3 times as long).
+  constexpr Eigen::Index kFixed = std::decay_t<decltype(LUm)>::RowsAtCompileTime;
+  constexpr Eigen::Index kFixedStride = std::decay_t<decltype(LUm)>::InnerStrideAtCompileTime == 1 &&
+                                                std::decay_t<decltype(LUm)>::MaxRowsAtCompileTime == kFixed
+                                            ? kFixed
+                                            : Eigen::Dynamic;
+  const Eigen::Index n_any = n, ld_any = ld;
   auto solve = [&]() {  // y = A^-1 x = U^-1 L^-1 P x, column-oriented (no reduction chains)
+    const Eigen::Index n = kFixed > 0 ? kFixed : n_any;
+    const Eigen::Index ld = kFixedStride > 0 ? kFixedStride : ld_any;
     for (Eigen::Index i = 0; i < n; ++i) yv[perm[i]] = xv[i];
     for (Eigen::Index j = 0; j < n; ++j) {
       const double v = yv[j];
@@ -202,6 +214,8 @@ double condition_estimate(const LU& lu, const Matrix& A, Vector& x, Vector& y, V
     }
   };
   auto solve_transposed = [&]() {  // z = A^-T y = P^T L^-T U^-T y (y is overwritten); dots along columns
+    const Eigen::Index n = kFixed > 0 ? kFixed : n_any;
+    const Eigen::Index ld = kFixedStride > 0 ? kFixedStride : ld_any;
     for (Eigen::Index i = 0; i < n; ++i) {
       const double* col = F + i * ld;
       double v = yv[i];

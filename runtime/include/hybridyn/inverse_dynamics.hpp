@@ -31,8 +31,9 @@
 namespace hybridyn {
 
 struct InverseDynamicsOptions {
-  // Refuse when the kappa_1 estimate of J_p exceeds this (conditioning.hpp);
-  // infinity skips the estimate (condition is then NaN).
+  // Refuse when kappa_1 of J_p exceeds this (conditioning.hpp): exact for
+  // nc <= 6 (small_inverse.hpp), estimated beyond; infinity skips the check
+  // (condition is then NaN).
   double max_condition = kMaxCondition;
   // The model's own viscous friction (its friction: section) acts on the
   // motion unless this is switched off: the efforts then overcome it.
@@ -46,7 +47,7 @@ struct InverseDynamicsOptions {
 struct InverseDynamicsResult {
   Eigen::VectorXd efforts;      // nu, in effort order (N or N m)
   Eigen::VectorXd multipliers;  // nc (N for the length constraints, in the constraints' units)
-  double condition = 0;         // kappa_1 estimate of J_p (conditioning.hpp); NaN when not estimated
+  double condition = 0;         // kappa_1 of J_p, equilibrated (exact for nc <= 6, else estimated); NaN when not checked
   // With fewer motors than mobility: the passive modes at q (passive_modes below), nq x k; the
   // efforts were determined because the motion is consistent with their dynamics. nq x 0 otherwise.
   Eigen::MatrixXd passive_modes;
@@ -65,9 +66,9 @@ class InconsistentMotionError : public std::domain_error {
   double residual_;
 };
 
-// The buffers of the square J_p^T lambda = tau_p solve, on matrices of type
-// Mat and vectors of type Vec: fixed-size ones on the stack for nc <= 6, the
-// workspace's (size known at run time) beyond.
+// The buffers of the square J_p^T lambda = tau_p solve by LU beyond nc = 6, on
+// matrices of type Mat and vectors of type Vec (the workspace's, size known
+// at run time); nc <= 6 solves on fixed-size matrices on the stack.
 template <class Mat, class Vec>
 struct SquareSolveBuffers {
   explicit SquareSolveBuffers(int n = Mat::RowsAtCompileTime)
