@@ -279,7 +279,7 @@ void solve_square_fixed(const Model& m, InverseDynamicsWorkspace& ws, InverseDyn
   const bool regular = small_inverse<N>(s.Jp, s.X);
   if (std::isinf(o.max_condition)) {
     out.condition = std::numeric_limits<double>::quiet_NaN();
-    if (!regular) s.X.setConstant(std::numeric_limits<double>::quiet_NaN());  // check_finite names it
+    (void)regular;  // a singular J_p leaves X NaN: check_finite names it
   } else {
     out.condition = regular ? norm_1(s.Jp) * norm_1(s.X) : std::numeric_limits<double>::infinity();
     if (!std::isfinite(out.condition)) out.condition = std::numeric_limits<double>::infinity();

@@ -20,15 +20,19 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace hybridyn {
 
-// X = A^-1. False (X unspecified) when a pivot is zero or not finite: A is
+// X = A^-1. False (and X all NaN) when a pivot is zero or not finite: A is
 // singular to working precision, or holds a NaN or an infinity.
 template <int N>
 bool small_inverse(const Eigen::Matrix<double, N, N>& A, Eigen::Matrix<double, N, N>& X) {
   static_assert(N >= 1 && N <= 16, "small_inverse is for small fixed sizes");
+  // On [A | I] rather than in place: the in-place form (N^3 instead of 2 N^3
+  // multiply-adds) must permute the columns back at the end and measured
+  // twice as slow at N = 6.
   double a[N][2 * N];  // the rows of [A | I]
   for (int i = 0; i < N; ++i)
     for (int j = 0; j < N; ++j) {
@@ -40,20 +44,26 @@ bool small_inverse(const Eigen::Matrix<double, N, N>& A, Eigen::Matrix<double, N
     double best = std::fabs(a[k][k]);
     for (int i = k + 1; i < N; ++i)
       if (std::fabs(a[i][k]) > best) best = std::fabs(a[i][k]), p = i;
-    if (!(best > 0) || !std::isfinite(best)) return false;
+    if (!(best > 0) || !std::isfinite(best)) {
+      X.setConstant(std::numeric_limits<double>::quiet_NaN());
+      return false;
+    }
     if (p != k)
       for (int j = 0; j < 2 * N; ++j) std::swap(a[p][j], a[k][j]);
+    // Columns before k are unit columns already: row k is zero there.
     const double inv = 1.0 / a[k][k];
-    for (int j = 0; j < 2 * N; ++j) a[k][j] *= inv;
+    for (int j = k; j < 2 * N; ++j) a[k][j] *= inv;
     for (int i = 0; i < N; ++i) {
       if (i == k) continue;
       const double f = a[i][k];
-      for (int j = 0; j < 2 * N; ++j) a[i][j] -= f * a[k][j];
+      for (int j = k; j < 2 * N; ++j) a[i][j] -= f * a[k][j];
     }
   }
   for (int i = 0; i < N; ++i)
     for (int j = 0; j < N; ++j) X(i, j) = a[i][N + j];
-  return X.allFinite();
+  if (X.allFinite()) return true;
+  X.setConstant(std::numeric_limits<double>::quiet_NaN());
+  return false;
 }
 
 }  // namespace hybridyn
