@@ -285,9 +285,13 @@ class RatioReporter : public benchmark::BenchmarkReporter {
                  get("InverseDynamicsNewtonEuler") / id);
     std::fprintf(stderr, "  from M, h, g / generated tau inverse dynamics:        %.2fx\n",
                  get("InverseDynamicsFromMassMatrix") / id);
-    std::fprintf(stderr, "  generated M + h + g + J + Jdot qd (sum of calls):     %.1f ns\n",
-                get("Generated/mass_matrix") + get("Generated/velocity_product") + get("Generated/gravity") +
-                    get("Generated/constraint_jacobian") + get("Generated/constraint_bias"));
+    const double separate = get("Generated/mass_matrix") + get("Generated/velocity_product") + get("Generated/gravity") +
+                            get("Generated/constraint_jacobian") + get("Generated/constraint_bias");
+    std::fprintf(stderr, "  generated M + h + g + J + Jdot qd (sum of calls):     %.1f ns\n", separate);
+    std::fprintf(stderr, "  that sum / one dynamics_terms call:                   %.2fx\n", separate / get("Generated/dynamics_terms"));
+    std::fprintf(stderr, "  tau + J (two calls) / one inverse_dynamics_terms call: %.2fx\n",
+                 (get("Generated/inverse_dynamics") + get("Generated/constraint_jacobian")) /
+                     get("Generated/inverse_dynamics_terms"));
     // Throughput of the batches against one call per sample (same run):
     // above 1 the batch (or its threads) pays.
     std::fprintf(stderr, "  inverse dynamics batch / single calls (throughput):  %.2fx (1 thread), %.2fx (all cores)\n",
@@ -321,6 +325,8 @@ int main(int argc, char** argv) {
     hybridyn::GeneratedFunction fn;
     int out;
   } fns[] = {{"Generated/inverse_dynamics", g.inverse_dynamics, g.nq},
+             {"Generated/inverse_dynamics_terms", g.inverse_dynamics_terms, g.nq + g.nc * g.nq},
+             {"Generated/dynamics_terms", g.dynamics_terms, g.nq * g.nq + 2 * g.nq + g.nc * g.nq + g.nc},
              {"Generated/mass_matrix", g.mass_matrix, g.nq * g.nq},
              {"Generated/velocity_product", g.velocity_product, g.nq},
              {"Generated/gravity", g.gravity, g.nq},

@@ -81,6 +81,8 @@ struct GeneratedModel {
   GeneratedFunction velocity_product;
   GeneratedFunction gravity;
   GeneratedFunction inverse_dynamics;
+  GeneratedFunction inverse_dynamics_terms;
+  GeneratedFunction dynamics_terms;
   GeneratedFunction kinetic_energy;
   GeneratedFunction potential_energy;
   GeneratedFunction points;

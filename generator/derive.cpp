@@ -220,6 +220,26 @@ class Deriver {
     timed(function("inverse_dynamics", "Inverse-dynamics residual tau(q, qd, qdd) = M qdd + h + g (d/dt dK/dqd - dK/dq + dU/dq), generated directly. out[j]. Reads q, qd, qdd.", nq_, 1), [&](Function& f) {
       f.outputs = residual(true, true);
     });
+    // What one sample of inverse or forward dynamics needs together, in one
+    // function each: the temporaries the separate functions share (the
+    // trigonometry of the joints first) are evaluated once.
+    auto outputs_of = [&](const std::string& name) -> const std::vector<ex>& {
+      for (const auto& f : out.functions)
+        if (f.name == name) return f.outputs;
+      throw std::logic_error("derive: no function " + name + " before the fused ones");
+    };
+    auto concatenation = [&](Function& f, std::initializer_list<const char*> names) {
+      for (const char* n : names) {
+        const std::vector<ex>& o = outputs_of(n);
+        f.outputs.insert(f.outputs.end(), o.begin(), o.end());
+      }
+    };
+    timed(function("inverse_dynamics_terms", "inverse_dynamics then constraint_jacobian in one: out[j] = tau_j (nq), out[nq + i*nq + j] = J_ij (nc x nq, row-major). Reads q, qd, qdd.", nq_ + nc * nq_, 1), [&](Function& f) {
+      concatenation(f, {"inverse_dynamics", "constraint_jacobian"});
+    });
+    timed(function("dynamics_terms", "mass_matrix, velocity_product, gravity, constraint_jacobian and constraint_bias in one, one after the other: M at out[0] (nq x nq, row-major), h at out[nq*nq], g at out[nq*nq + nq], J at out[nq*nq + 2*nq] (nc x nq, row-major), Jdot qd at out[nq*nq + 2*nq + nc*nq] (nc). Reads q, qd.", nq_ * nq_ + 2 * nq_ + nc * nq_ + nc, 1), [&](Function& f) {
+      concatenation(f, {"mass_matrix", "velocity_product", "gravity", "constraint_jacobian", "constraint_bias"});
+    });
     timed(function("kinetic_energy", "Kinetic energy K(q, qd) (paper eq. 52), J. out[0]. Reads q, qd.", 1, 1), [&](Function& f) {
       f.outputs = {kinetic_energy()};
     });

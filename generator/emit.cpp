@@ -489,7 +489,8 @@ std::string abi_header() {
 const std::vector<std::string>& function_names() {
   static const std::vector<std::string> names = {
       "constraints",     "constraint_jacobian", "constraint_bias",  "mass_matrix",      "velocity_product",
-      "gravity",         "inverse_dynamics",    "kinetic_energy",   "potential_energy", "points",
+      "gravity",         "inverse_dynamics",    "inverse_dynamics_terms", "dynamics_terms",
+      "kinetic_energy",  "potential_energy",    "points",
       "frames",          "derived",             "derived_rates",    "frame_jacobians",  "frame_biases",
       "transform_amounts", "point_offsets",     "friction_forces",  "parameter_checks"};
   return names;

@@ -77,11 +77,11 @@ void report(const Derivation& d, std::ostream& os) {
     os << ", sigma_min/sigma_max = " << mo.sigma_min / mo.sigma_max;
   os << ")\n";
   }
-  std::snprintf(line, sizeof line, "  %-20s %8s %16s %12s %10s\n", "function", "outputs", "ops before CSE",
+  std::snprintf(line, sizeof line, "  %-22s %8s %16s %12s %10s\n", "function", "outputs", "ops before CSE",
                 "ops after", "time ms");
   os << line;
   for (const auto& f : d.functions) {
-    std::snprintf(line, sizeof line, "  %-20s %8d %16s %12.0f %10.1f\n", f.name.c_str(), f.rows * f.cols,
+    std::snprintf(line, sizeof line, "  %-22s %8d %16s %12.0f %10.1f\n", f.name.c_str(), f.rows * f.cols,
                   count_text(f.ops_before_cse).c_str(), f.ops_after_cse, 1e3 * f.seconds);
     os << line;
   }

@@ -86,6 +86,40 @@ TEST_P(GeneratedTerms, ReferencePoseIsAssembledAndRegular) {
   EXPECT_GT(svd.singularValues().minCoeff(), 1e-3);
 }
 
+// The fused functions (one call for what a sample of inverse or forward
+// dynamics needs) give the separate functions' values: the same expressions,
+// so the same numbers to the bit (no reassociation: the build has no
+// -ffast-math).
+TEST_P(GeneratedTerms, FusedFunctionsGiveTheSeparateFunctionsValues) {
+  const int nq = m.nq(), nc = m.nc();
+  for (int s = 0; s < 4; ++s) {
+    const Eigen::VectorXd q = states()[s], qd = wiggle(Eigen::VectorXd::Zero(nq), s + 1, 0.7),
+                          qdd = wiggle(Eigen::VectorXd::Zero(nq), s + 5, 1.3);
+    Eigen::VectorXd id(inverse_dynamics_terms_size(m)), all(dynamics_terms_size(m));
+    inverse_dynamics_terms(m, q, qd, qdd, id);
+    dynamics_terms(m, q, qd, all);
+    const RowMatrix J = constraint_jacobian(m, q), M = mass_matrix(m, q);
+    EXPECT_EQ(id.head(nq), inverse_dynamics_residual(m, q, qd, qdd)) << "state " << s;
+    EXPECT_EQ(RowMatrix(Eigen::Map<const RowMatrix>(id.data() + nq, nc, nq)), J) << "state " << s;
+    EXPECT_EQ(RowMatrix(Eigen::Map<const RowMatrix>(all.data(), nq, nq)), M) << "state " << s;
+    EXPECT_EQ(all.segment(nq * nq, nq), velocity_product(m, q, qd)) << "state " << s;
+    EXPECT_EQ(all.segment(nq * nq + nq, nq), gravity(m, q)) << "state " << s;
+    EXPECT_EQ(RowMatrix(Eigen::Map<const RowMatrix>(all.data() + nq * nq + 2 * nq, nc, nq)), J) << "state " << s;
+    EXPECT_EQ(all.tail(nc), constraint_bias(m, q, qd)) << "state " << s;
+  }
+  // Wrong sizes and non-finite input are refused like the separate functions'.
+  Eigen::VectorXd wrong(dynamics_terms_size(m) + 1);
+  EXPECT_THROW(dynamics_terms(m, q0, q0, wrong), std::invalid_argument);
+  Eigen::VectorXd bad = q0, id(inverse_dynamics_terms_size(m));
+  bad[0] = std::nan("");
+  try {
+    inverse_dynamics_terms(m, q0, bad, q0, id);
+    ADD_FAILURE() << "a NaN rate was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("inverse_dynamics_terms: qd[0]"), std::string::npos) << e.what();
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(ShippedModels, GeneratedTerms, ::testing::ValuesIn(model_cases()),
                          [](const auto& info) { return info.param.name; });
 

@@ -150,6 +150,12 @@ void gravity(const double* q, const double* qd, const double* qdd, const double*
 // Inverse-dynamics residual tau(q, qd, qdd) = M qdd + h + g (d/dt dK/dqd - dK/dq + dU/dq), generated directly. out[j]. Reads q, qd, qdd.
 // out: 12 x 1.
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// inverse_dynamics then constraint_jacobian in one: out[j] = tau_j (nq), out[nq + i*nq + j] = J_ij (nc x nq, row-major). Reads q, qd, qdd.
+// out: 84 x 1.
+void inverse_dynamics_terms(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// mass_matrix, velocity_product, gravity, constraint_jacobian and constraint_bias in one, one after the other: M at out[0] (nq x nq, row-major), h at out[nq*nq], g at out[nq*nq + nq], J at out[nq*nq + 2*nq] (nc x nq, row-major), Jdot qd at out[nq*nq + 2*nq + nc*nq] (nc). Reads q, qd.
+// out: 246 x 1.
+void dynamics_terms(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // Kinetic energy K(q, qd) (paper eq. 52), J. out[0]. Reads q, qd.
 // out: 1 x 1.
 void kinetic_energy(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;

@@ -16,7 +16,7 @@ const hybridyn::GeneratedModel model = {
     tool_frame, tool_jacobian, coordinate_is_angle,
     coordinate_lower, coordinate_upper, velocity_limits, effort_limits,
     ntransforms, frame_parents, frame_transform_offsets, transform_kinds, point_frames,
-    constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, kinetic_energy, potential_energy, points, frames, derived, derived_rates, frame_jacobians, frame_biases, transform_amounts, point_offsets, friction_forces, parameter_checks,
+    constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, inverse_dynamics_terms, dynamics_terms, kinetic_energy, potential_energy, points, frames, derived, derived_rates, frame_jacobians, frame_biases, transform_amounts, point_offsets, friction_forces, parameter_checks,
     nforces, force_names, applied_forces, spring_forces, spring_energy, damping_power,
 };
 

@@ -12,7 +12,7 @@
 namespace hybridyn {
 
 ForwardDynamicsWorkspace::ForwardDynamicsWorkspace(const Model& m)
-    : M(m.nq(), m.nq()), J(m.nc(), m.nq()), B(m.nc(), m.nq()), h(m.nq()), g(m.nq()), bias(m.nc()), gamma(m.nc()),
+    : terms(dynamics_terms_size(m)), M(m.nq(), m.nq()), J(m.nc(), m.nq()), B(m.nc(), m.nq()), h(m.nq()), g(m.nq()), bias(m.nc()), gamma(m.nc()),
       Jqd(m.nc()), friction(m.nq()), applied(m.nq()), rhs(m.nq() + m.nc()), x(m.nq() + m.nc()),
       cx(m.nq() + m.nc()), cy(m.nq() + m.nc()), cz(m.nq() + m.nc()), scale(m.nq() + m.nc()),
       residual(m.nq() + m.nc()), inverse_pivot(m.nq() + m.nc()), solve_scratch(3 * (m.nq() + m.nc())), A(m.nq(), m.nq()),
@@ -251,11 +251,16 @@ void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
   if (u.size() != m.nu())
     throw std::invalid_argument("forward_dynamics: " + std::to_string(u.size()) + " efforts, expected " +
                                 std::to_string(m.nu()));
-  mass_matrix(m, q, ws.M);
-  constraint_jacobian(m, q, ws.J);
-  velocity_product(m, q, qd, ws.h);
-  gravity(m, q, ws.g);
-  constraint_bias(m, q, qd, ws.bias);
+  // M, h, g, J and Jdot qd from one generated call (shared temporaries).
+  dynamics_terms(m, q, qd, ws.terms);
+  {
+    const double* t = ws.terms.data();
+    ws.M = Eigen::Map<const RowMatrix>(t, nq, nq);
+    ws.h = Eigen::Map<const Eigen::VectorXd>(t + nq * nq, nq);
+    ws.g = Eigen::Map<const Eigen::VectorXd>(t + nq * nq + nq, nq);
+    ws.J = Eigen::Map<const RowMatrix>(t + nq * nq + 2 * nq, nc, nq);
+    ws.bias = Eigen::Map<const Eigen::VectorXd>(t + nq * nq + 2 * nq + nc * nq, nc);
+  }
   if (m.has_friction()) friction_forces(m, q, qd, ws.friction);
   else ws.friction.setZero();
   if (m.has_forces()) applied_forces(m, q, qd, o.time, ws.applied);

@@ -79,6 +79,19 @@ void inverse_dynamics_residual(const Model& m, ConstVectorRef q, ConstVectorRef 
   check_size("inverse_dynamics_residual", "output", out.size(), m.nq());
   m.generated().inverse_dynamics(q.data(), qd.data(), qdd.data(), m.parameters().data(), out.data());
 }
+void inverse_dynamics_terms(const Model& m, ConstVectorRef q, ConstVectorRef qd, ConstVectorRef qdd, VectorRef out) {
+  check_input(m, "inverse_dynamics_terms", "q", q);
+  check_input(m, "inverse_dynamics_terms", "qd", qd);
+  check_input(m, "inverse_dynamics_terms", "qdd", qdd);
+  check_size("inverse_dynamics_terms", "output", out.size(), inverse_dynamics_terms_size(m));
+  m.generated().inverse_dynamics_terms(q.data(), qd.data(), qdd.data(), m.parameters().data(), out.data());
+}
+void dynamics_terms(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out) {
+  check_input(m, "dynamics_terms", "q", q);
+  check_input(m, "dynamics_terms", "qd", qd);
+  check_size("dynamics_terms", "output", out.size(), dynamics_terms_size(m));
+  m.generated().dynamics_terms(q.data(), qd.data(), nullptr, m.parameters().data(), out.data());
+}
 double kinetic_energy(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
   check_input(m, "kinetic_energy", "q", q);
   check_input(m, "kinetic_energy", "qd", qd);

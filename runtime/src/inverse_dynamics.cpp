@@ -15,7 +15,7 @@ namespace hybridyn {
 constexpr int kLargestFixedSquareSolve = 6;
 
 InverseDynamicsWorkspace::InverseDynamicsWorkspace(const Model& m)
-    : tau(m.nq()), friction(m.nq()), applied(m.nq()), J(m.nc(), m.nq()),
+    : tau(m.nq()), friction(m.nq()), applied(m.nq()), terms(inverse_dynamics_terms_size(m)), J(m.nc(), m.nq()),
       square(m.nc() + m.nu() == m.nq() && m.nc() <= kMaxConstraints),
       large_square(square && m.nc() > kLargestFixedSquareSolve ? m.nc() : 0) {
   std::vector<bool> act(m.nq(), false);
@@ -40,8 +40,10 @@ void check_finite(const Eigen::VectorXd& v, const char* what, const char* cause)
 void inverse_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                       const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& qdd,
                       InverseDynamicsWorkspace& ws, InverseDynamicsResult& out, const InverseDynamicsOptions& o) {
-  inverse_dynamics_residual(m, q, qd, qdd, ws.tau);
-  constraint_jacobian(m, q, ws.J);
+  // tau and J from one generated call (they share the joints' trigonometry).
+  inverse_dynamics_terms(m, q, qd, qdd, ws.terms);
+  ws.tau = ws.terms.head(m.nq());
+  ws.J = Eigen::Map<const RowMatrix>(ws.terms.data() + m.nq(), m.nc(), m.nq());
   if (o.friction && m.has_friction()) {
     friction_forces(m, q, qd, ws.friction);
     ws.tau -= ws.friction;

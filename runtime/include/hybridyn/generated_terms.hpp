@@ -34,6 +34,16 @@ void gravity(const Model& m, ConstVectorRef q, VectorRef out);
 // tau = M qdd + h + g, nq: the generalized forces the motion needs (before
 // constraint forces and actuator efforts are separated).
 void inverse_dynamics_residual(const Model& m, ConstVectorRef q, ConstVectorRef qd, ConstVectorRef qdd, VectorRef out);
+// What one sample of inverse or forward dynamics needs, from one generated
+// call each (the temporaries the separate functions share, the joints'
+// trigonometry first, evaluated once); out is one vector of the sizes below.
+// tau then J: out[0, nq) = tau, out[nq + i*nq + j] = J_ij.
+void inverse_dynamics_terms(const Model& m, ConstVectorRef q, ConstVectorRef qd, ConstVectorRef qdd, VectorRef out);
+inline int inverse_dynamics_terms_size(const Model& m) { return m.nq() + m.nc() * m.nq(); }
+// M (nq x nq, row-major), h (nq), g (nq), J (nc x nq, row-major), Jdot qd
+// (nc), one after the other.
+void dynamics_terms(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out);
+inline int dynamics_terms_size(const Model& m) { return m.nq() * m.nq() + 2 * m.nq() + m.nc() * m.nq() + m.nc(); }
 // K (J), U (J).
 double kinetic_energy(const Model& m, ConstVectorRef q, ConstVectorRef qd);
 double potential_energy(const Model& m, ConstVectorRef q);

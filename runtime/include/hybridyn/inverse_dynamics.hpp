@@ -87,6 +87,7 @@ struct InverseDynamicsWorkspace {
   explicit InverseDynamicsWorkspace(const Model& m);
   std::vector<int> passive, actuated;  // coordinate indices
   Eigen::VectorXd tau, friction, applied;  // applied: the force elements' Q
+  Eigen::VectorXd terms;                   // tau and J as inverse_dynamics_terms writes them
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J;
   bool square;  // nc + nu = nq: lambda from J_p alone (one nc x nc LU)
   SquareSolveBuffers<SmallMatrix, SmallVector> large_square;  // sized for square models with nc > 6 only
