@@ -458,7 +458,8 @@ PYBIND11_MODULE(hybridyn, mod) {
                     "Constraint multipliers lambda (nc,) in constraint order (Model.constraint_names), in the "
                     "constraints' force units (N for length constraints); (N, nc) for a batch.")
       .def_readonly("condition", &PyInverseDynamics::condition,
-                    "kappa_1 of J_p, equilibrated (exact for nc <= 6, else estimated; float; (N,) array for a batch); NaN when not checked.")
+                    "Square systems (nc + nu = nq): kappa_1 of J_p, equilibrated (exact for nc <= 6, else estimated), NaN when not\n"
+                    "checked; otherwise sigma_max / sigma_rank of [J^T B]. float; (N,) array for a batch.")
       .def_readonly("passive_modes", &PyInverseDynamics::passive_modes,
                     "The passive modes at q (nq, k): the motions with every motor still, one column each, in\n"
                     "reduced echelon form (each has a coordinate of its own with entry 1); k = 0 when the motors\n"
@@ -667,7 +668,7 @@ PYBIND11_MODULE(hybridyn, mod) {
       "q (nq,): coordinates, m and rad; qd (nq,): rates, m/s and rad/s; qdd (nq,): accelerations, m/s^2 and\n"
       "rad/s^2: a consistent state (constraints, their rates and accelerations zero).\n"
       "friction / forces: include the model's viscous friction / force elements (at `time`, s).\n"
-      "max_condition: refuse beyond this kappa_1 of J_p (default 1e10; exact for nc <= 6, else estimated).\n"
+      "max_condition: refuse beyond this kappa_1 of J_p (default 1e10; square systems; exact for nc <= 6).\n"
       "Returns InverseDynamicsResult: efforts (nu,) N or N m, multipliers (nc,), condition (float).\n"
       "Raises ValueError (wrong shape, non-finite input), SingularConfigurationError (J_p too\n"
       "ill-conditioned), InconsistentMotionError (fewer motors than mobility and an impossible motion).");

@@ -117,14 +117,19 @@ TEST(Conditioning, SmallInverseRefusesSingularAndNonFiniteMatrices) {
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), X;
   A(0, 0) = 1;
   EXPECT_FALSE(small_inverse<3>(A, X));
+  EXPECT_TRUE(X.array().isNaN().all());  // the refusal leaves no half-computed inverse
   Eigen::Matrix3d B;
   B << 1, 2, 3, 2, 4, 6, 0, 1, 1;  // rows 1 and 2 dependent
   EXPECT_FALSE(small_inverse<3>(B, X));  // elimination leaves an exact zero pivot
   Eigen::Matrix3d C = Eigen::Matrix3d::Identity();
   C(1, 1) = std::nan("");
   EXPECT_FALSE(small_inverse<3>(C, X));
+  EXPECT_TRUE(X.array().isNaN().all());
   C(1, 1) = std::numeric_limits<double>::infinity();
   EXPECT_FALSE(small_inverse<3>(C, X));
+  C(1, 1) = -std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(small_inverse<3>(C, X));
+  EXPECT_TRUE(X.array().isNaN().all());
 }
 
 }  // namespace

@@ -88,7 +88,9 @@ TEST(ForceElements, SpringForceIsMinusThePotentialGradientPlusDamping) {
     const Eigen::VectorXd expected = -grad_U - c * ldot * grad_l;
     EXPECT_TRUE(near(Q, expected, 1e-8)) << "state " << s;
     // spring_forces is the spring's part alone, with every other element on.
-    const Model all = Model(models::fourbar_spring()).with_parameter("ks", 250.0).with_parameter("cs", c);
+    const Model all = Model(models::fourbar_spring())
+                          .with_parameters({{"ks", 250.0}, {"cs", c}, {"Ta", 0.3}, {"Fx", 1.5}, {"Fy", -2.0}, {"Tr", 0.7}});
+    ASSERT_GT((applied_forces(all, q, qd, 0.4) - applied_forces(m, q, qd, 0.4)).cwiseAbs().maxCoeff(), 0.1);
     EXPECT_TRUE(near(spring_forces(all, q, qd), expected, 1e-8)) << "state " << s;
     EXPECT_TRUE(near(spring_forces(m, q, qd), Q, 1e-15)) << "state " << s;
     // The dampers' power c ldot^2, and the potential 1/2 k (l - l0)^2 from the length.

@@ -4,6 +4,8 @@
 // file are in test_frames_dh.cpp, which needs the generator's model reader.
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "hybridyn/verification.hpp"
 #include "support.hpp"
@@ -32,7 +34,8 @@ TEST_P(GeneratedTerms, EveryVerificationCheckPasses) {
   const VerificationReport r = verify(m, o);
   std::vector<std::string> expected = {"reference_pose", "constraints_independent", "mass_matrix_symmetric",
                                        "mass_matrix_positive", "mass_matrix_hessian", "kinetic_energy_quadratic",
-                                       "gravity", "inverse_dynamics", "velocity_product", "frame_rotations"};
+                                       "gravity", "inverse_dynamics", "velocity_product", "frame_rotations",
+                                       "fused_terms"};
   const GeneratedModel& g = m.generated();
   if (m.nc() > 0) expected.insert(expected.end(), {"constraint_jacobian", "constraint_bias"});
   if (g.nderived > 0) expected.push_back("derived_rates");
@@ -41,7 +44,10 @@ TEST_P(GeneratedTerms, EveryVerificationCheckPasses) {
   if (g.njacobians > 0) expected.insert(expected.end(), {"frame_jacobians", "frame_biases"});
   for (int c = 0; c < g.nparameter_checks; ++c) {
     if (g.parameter_check_table[c].kind == ParameterCheckKind::FrictionCoefficient) expected.push_back("friction_forces");
-    if (g.parameter_check_table[c].kind == ParameterCheckKind::SpringCoefficients) expected.push_back("spring_forces");
+    if (g.parameter_check_table[c].kind == ParameterCheckKind::SpringCoefficients) {
+      expected.push_back("spring_forces");
+      if (g.parameter_check_table[c].nparameters > 0) expected.push_back("applied_forces_springs");
+    }
   }
   std::sort(expected.begin(), expected.end());
   expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
@@ -108,15 +114,26 @@ TEST_P(GeneratedTerms, FusedFunctionsGiveTheSeparateFunctionsValues) {
     EXPECT_EQ(all.tail(nc), constraint_bias(m, q, qd)) << "state " << s;
   }
   // Wrong sizes and non-finite input are refused like the separate functions'.
-  Eigen::VectorXd wrong(dynamics_terms_size(m) + 1);
+  Eigen::VectorXd wrong(dynamics_terms_size(m) + 1), wrong_id(inverse_dynamics_terms_size(m) + 1);
   EXPECT_THROW(dynamics_terms(m, q0, q0, wrong), std::invalid_argument);
-  Eigen::VectorXd bad = q0, id(inverse_dynamics_terms_size(m));
-  bad[0] = std::nan("");
-  try {
-    inverse_dynamics_terms(m, q0, bad, q0, id);
-    ADD_FAILURE() << "a NaN rate was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("inverse_dynamics_terms: qd[0]"), std::string::npos) << e.what();
+  EXPECT_THROW(inverse_dynamics_terms(m, q0, q0, q0, wrong_id), std::invalid_argument);
+  Eigen::VectorXd id(inverse_dynamics_terms_size(m)), all(dynamics_terms_size(m));
+  for (double v : {std::nan(""), std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}) {
+    Eigen::VectorXd bad = q0;
+    bad[bad.size() - 1] = v;
+    const std::string entry = "qd[" + std::to_string(bad.size() - 1) + "]";
+    try {
+      inverse_dynamics_terms(m, q0, bad, q0, id);
+      ADD_FAILURE() << "a rate " << v << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("inverse_dynamics_terms: " + entry), std::string::npos) << e.what();
+    }
+    try {
+      dynamics_terms(m, q0, bad, all);
+      ADD_FAILURE() << "a rate " << v << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("dynamics_terms: " + entry), std::string::npos) << e.what();
+    }
   }
 }
 

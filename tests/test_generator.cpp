@@ -453,9 +453,12 @@ TEST(Generator, ForceExpressionsSeeRatesAndTime) {
   EXPECT_EQ(plain.count("fourbar/applied_forces.cpp"), 0u);
   EXPECT_EQ(plain.count("fourbar/spring_forces.cpp"), 0u);
   // No spring: the springs' part is zero.
+  const Function* S = nullptr;
   for (const auto& f : d.functions)
-    if (f.name == "spring_forces")
-      for (const auto& o : f.outputs) EXPECT_TRUE(o.is_zero());
+    if (f.name == "spring_forces") S = &f;
+  ASSERT_NE(S, nullptr);
+  ASSERT_EQ(S->outputs.size(), 3u);
+  for (const auto& o : S->outputs) EXPECT_TRUE(o.is_zero());
   EXPECT_NE(plain.at("fourbar/model.cpp").find("0, nullptr, nullptr, nullptr, nullptr, nullptr,  // no force elements"),
             std::string::npos);
 }

@@ -179,17 +179,22 @@ def test_terms_against_finite_differences_and_identities(prs3):
 
 
 def test_spring_forces_are_the_spring_energys_gradient_and_part_of_the_applied_forces():
-    m = hybridyn.Model("fourbar_spring").with_parameters({"cs": 0.0})
+    # Every element on: the crank drive, its harmonic part, the tip force, the rocker torque, a damper.
+    m = hybridyn.Model("fourbar_spring").with_parameters({"cs": 3.0, "Ta": 0.3, "Fx": 1.5, "Fy": -2.0, "Tr": 0.7})
     q, eps = m.reference_pose, 1e-6
-    qd = np.zeros(m.nq)
     E = np.eye(m.nq)
+    # At rest the damper is still: the springs' part is minus the gradient of their energy.
     grad = np.array([(m.spring_energy(q + eps * E[i]) - m.spring_energy(q - eps * E[i])) / (2 * eps) for i in range(m.nq)])
-    Qs = m.spring_forces(q, qd)
+    Qs = m.spring_forces(q, np.zeros(m.nq))
     np.testing.assert_allclose(Qs, -grad, atol=1e-7)
     assert np.abs(Qs).max() > 1e-3
-    # With the spring off, what remains of Q is the other elements'.
-    off = m.with_parameters({"ks": 0.0})
-    np.testing.assert_allclose(m.applied_forces(q, qd, 0.3) - Qs, off.applied_forces(q, qd, 0.3), atol=1e-12)
+    # Moving, with the damper: what remains of Q is the other elements' (spring and damper off).
+    qd = 0.7 * np.linspace(-1.0, 1.0, m.nq)
+    off = m.with_parameters({"ks": 0.0, "cs": 0.0})
+    np.testing.assert_allclose(m.applied_forces(q, qd, 0.3) - m.spring_forces(q, qd), off.applied_forces(q, qd, 0.3),
+                               atol=1e-12)
+    assert np.abs(m.spring_forces(q, qd) - Qs).max() > 1e-6  # the damper acts
+    assert np.abs(off.applied_forces(q, qd, 0.3)).max() > 0.1  # the other elements act
     assert np.abs(off.spring_forces(q, qd)).max() == 0.0
 
 

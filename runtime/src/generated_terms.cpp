@@ -16,12 +16,10 @@ void check_size(const char* fn, const char* what, Eigen::Index got, int expected
 
 void check_input(const Model& m, const char* fn, const char* what, const ConstVectorRef& v) {
   check_size(fn, what, v.size(), m.nq());
-  // x * 0 is 0 for every finite x and NaN for an infinity or a NaN: one
-  // branch-free pass (vectorized) on the path every sample takes, and the
-  // entry is looked for only when there is one.
-  double probe = 0;
-  for (Eigen::Index i = 0; i < v.size(); ++i) probe += v[i] * 0.0;
-  if (probe == 0) return;
+  // x * 0 is +-0 for every finite x and NaN for an infinity or a NaN (which
+  // every later sum keeps): one branch-free pass (Eigen vectorizes the sum)
+  // on the path every sample takes; the entry is looked for only when there is one.
+  if ((v.array() * 0.0).sum() == 0) return;
   for (Eigen::Index i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i]))
       throw std::invalid_argument(std::string(fn) + ": " + what + "[" + std::to_string(i) + "] (" +

@@ -281,7 +281,8 @@ void solve_square_fixed(const Model& m, InverseDynamicsWorkspace& ws, InverseDyn
   const bool regular = small_inverse<N>(s.Jp, s.X);
   if (std::isinf(o.max_condition)) {
     out.condition = std::numeric_limits<double>::quiet_NaN();
-    (void)regular;  // a singular J_p leaves X NaN: check_finite names it
+    // Not checked, but an exactly singular J_p (a zero pivot) has no solution to give.
+    if (!regular) refuse_singular(std::numeric_limits<double>::infinity(), o.max_condition, "kappa_1");
   } else {
     out.condition = regular ? norm_1(s.Jp) * norm_1(s.X) : std::numeric_limits<double>::infinity();
     if (!std::isfinite(out.condition)) out.condition = std::numeric_limits<double>::infinity();

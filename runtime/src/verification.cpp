@@ -100,6 +100,7 @@ class Verifier {
     frame_checks();
     friction_check();
     forces_check();
+    fused_check();
     r_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r_;
   }
@@ -514,6 +515,56 @@ class Verifier {
       // R is half the dampers' power, quadratic in qd.
       const Vec dR = 0.5 * rate_gradient([&](const Vec& x) { return damping_power(m_, q, x); }, qd);
       a.add(normalize(spring_forces(m_, q, qd)), normalize(Vec(-dU.row(0).transpose() - dR)));
+    }
+    r_.checks.push_back(a.done());
+    // applied_forces (what the dynamics use) holds the springs: where their
+    // coefficients are parameters, switching those off moves it as it moves
+    // spring_forces (springs with literal coefficients stay in both).
+    std::vector<std::pair<std::string, double>> zero;
+    for (int c = 0; c < g.nparameter_checks; ++c) {
+      const ParameterCheck& pc = g.parameter_check_table[c];
+      if (pc.kind != ParameterCheckKind::SpringCoefficients) continue;
+      for (int i = 0; i < pc.nparameters; ++i)
+        zero.emplace_back(g.parameter_names[g.parameter_check_parameters[pc.first_parameter + i]], 0.0);
+    }
+    if (zero.empty()) return;
+    const Model off = m_.with_parameters(zero, "verify (springs' coefficient parameters switched off)");
+    Accumulator b("applied_forces_springs", "spring_forces, each with the springs' coefficient parameters switched off", 1e-12);
+    for (std::size_t k = 0; k < q_.size(); ++k) {
+      const Vec& q = q_[k];
+      const Vec& qd = qd_[k];
+      const double t = 0.1 * static_cast<double>(k);
+      b.add(normalize(Vec(applied_forces(m_, q, qd, t) - applied_forces(off, q, qd, t))),
+            normalize(Vec(spring_forces(m_, q, qd) - spring_forces(off, q, qd))));
+    }
+    r_.checks.push_back(b.done());
+  }
+
+  // The fused functions the runtime's inverse and forward dynamics call
+  // (inverse_dynamics_terms, dynamics_terms) against the separate functions
+  // the checks above verified: the same expressions, so equal to rounding.
+  void fused_check() {
+    Accumulator a("fused_terms", "the separate functions (tau and J, and M, h, g, J and Jdot qd)", 1e-13);
+    const int nq = m_.nq(), nc = m_.nc();
+    Vec id(inverse_dynamics_terms_size(m_)), all(dynamics_terms_size(m_));
+    for (std::size_t k = 0; k < q_.size(); ++k) {
+      const Vec& q = q_[k];
+      const Vec& qd = qd_[k];
+      inverse_dynamics_terms(m_, q, qd, qdd_[k], id);
+      dynamics_terms(m_, q, qd, all);
+      Vec separate_id(id.size()), separate_all(all.size());
+      separate_id.head(nq) = inverse_dynamics_residual(m_, q, qd, qdd_[k]);
+      const RowMatrix J = constraint_jacobian(m_, q), M = mass_matrix(m_, q);
+      separate_id.tail(nc * nq) = Eigen::Map<const Vec>(J.data(), nc * nq);
+      separate_all.head(nq * nq) = Eigen::Map<const Vec>(M.data(), nq * nq);
+      separate_all.segment(nq * nq, nq) = velocity_product(m_, q, qd);
+      separate_all.segment(nq * nq + nq, nq) = gravity(m_, q);
+      separate_all.segment(nq * nq + 2 * nq, nc * nq) = Eigen::Map<const Vec>(J.data(), nc * nq);
+      separate_all.tail(nc) = constraint_bias(m_, q, qd);
+      Vec got(id.size() + all.size()), want(got.size());
+      got << id, all;
+      want << separate_id, separate_all;
+      a.add(got, want);
     }
     r_.checks.push_back(a.done());
   }

@@ -189,9 +189,10 @@ double condition_estimate(const LU& lu, const Matrix& A, Vector& x, Vector& y, V
   }
   for (Eigen::Index i = 0; i < n; ++i) inv[i] = 1.0 / F[i + i * ld];
   // The size and stride as compile-time constants where the matrix has a
-  // fixed size: the lambdas below would otherwise read them through their
-  // captures, and loops of unknown length are not unrolled (a 6 x 6 estimate
-  // took 3 times as long).
+  // fixed size (for fixed-size callers; the runtime's own solves are of
+  // run-time size, or use small_inverse.hpp): the lambdas below would
+  // otherwise read them through their captures, and loops of unknown length
+  // are not unrolled.
   constexpr Eigen::Index kFixed = std::decay_t<decltype(LUm)>::RowsAtCompileTime;
   constexpr Eigen::Index kFixedStride = std::decay_t<decltype(LUm)>::InnerStrideAtCompileTime == 1 &&
                                                 std::decay_t<decltype(LUm)>::MaxRowsAtCompileTime == kFixed

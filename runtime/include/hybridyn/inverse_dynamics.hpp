@@ -31,9 +31,11 @@
 namespace hybridyn {
 
 struct InverseDynamicsOptions {
-  // Refuse when kappa_1 of J_p exceeds this (conditioning.hpp): exact for
-  // nc <= 6 (small_inverse.hpp), estimated beyond; infinity skips the check
-  // (condition is then NaN).
+  // Square systems (nc + nu = nq): refuse when kappa_1 of the equilibrated
+  // J_p exceeds this (conditioning.hpp): exact for nc <= 6
+  // (small_inverse.hpp), estimated beyond; infinity skips the check
+  // (condition is then NaN). Other systems are solved by SVD and judged by
+  // their residual, not by this limit.
   double max_condition = kMaxCondition;
   // The model's own viscous friction (its friction: section) acts on the
   // motion unless this is switched off: the efforts then overcome it.
@@ -47,7 +49,10 @@ struct InverseDynamicsOptions {
 struct InverseDynamicsResult {
   Eigen::VectorXd efforts;      // nu, in effort order (N or N m)
   Eigen::VectorXd multipliers;  // nc (N for the length constraints, in the constraints' units)
-  double condition = 0;         // kappa_1 of J_p, equilibrated (exact for nc <= 6, else estimated); NaN when not checked
+  // Square systems: kappa_1 of J_p, equilibrated (exact for nc <= 6, else
+  // estimated), NaN when not checked; other systems: sigma_max / sigma_rank
+  // of [J^T B] (2-norm, from the SVD).
+  double condition = 0;
   // With fewer motors than mobility: the passive modes at q (passive_modes below), nq x k; the
   // efforts were determined because the motion is consistent with their dynamics. nq x 0 otherwise.
   Eigen::MatrixXd passive_modes;

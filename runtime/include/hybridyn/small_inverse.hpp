@@ -11,11 +11,14 @@
 // cost more than the whole elimination here. The loops have compile-time
 // bounds, so the compiler unrolls and vectorizes them across each row.
 //
-// Accuracy: the computed X satisfies |X A - I| <= c N u |X| |A| (Higham,
-// Accuracy and Stability of Numerical Algorithms, section 14.4), the same
-// order as solving with an LU; the caller's refinement step with an extended
-// precision residual takes the solution's error to rounding level for the
-// conditions it accepts (test InverseDynamics.SolveIsAccurateAgainstAnExtendedPrecisionSolve).
+// Accuracy: the computed X satisfies |X A - I| <= c N u |X| |L| |U| with L U
+// the factors partial pivoting would give (Higham, Accuracy and Stability of
+// Numerical Algorithms, section 14.4): the order of solving with that LU,
+// |A| up to the growth factor. The caller's refinement step with an
+// extended-precision residual takes the solution's error to rounding level
+// for the conditions it accepts (tests Conditioning.SmallInverse* and the
+// efforts against extended precision in
+// Dynamics.ForwardDynamicsIsAccurateAgainstAnExtendedPrecisionSolve).
 #pragma once
 
 #include <Eigen/Core>
