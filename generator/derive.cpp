@@ -228,10 +228,16 @@ class Deriver {
         if (f.name == name) return f.outputs;
       throw std::logic_error("derive: no function " + name + " before the fused ones");
     };
+    // Without constraints they share little (J and Jdot qd are empty; the
+    // n-joint chain's M, h and g share 4 % of their operations) and would
+    // double the code of the dynamics (the n = 32 chain's compile time), so
+    // there they are calls of the separate functions.
+    const bool fuse = nc > 0;
     auto concatenation = [&](Function& f, std::initializer_list<const char*> names) {
       for (const char* n : names) {
         const std::vector<ex>& o = outputs_of(n);
         f.outputs.insert(f.outputs.end(), o.begin(), o.end());
+        if (!fuse) f.calls.push_back(n);
       }
     };
     timed(function("inverse_dynamics_terms", "inverse_dynamics then constraint_jacobian in one: out[j] = tau_j (nq), out[nq + i*nq + j] = J_ij (nc x nq, row-major). Reads q, qd, qdd.", nq_ + nc * nq_, 1), [&](Function& f) {
@@ -390,6 +396,7 @@ class Deriver {
     }
 
     for (auto& f : out.functions) {
+      if (!f.calls.empty()) continue;  // no code of its own
       for (const auto& o : f.outputs) {
         f.ops_before_cse += tape_->tree_ops(o);
         f.ops_after_cse += Tape::ops(o);

@@ -37,6 +37,10 @@ struct Function {
   // (q, qd, t, p, out) (GeneratedForceFunction).
   bool force_signature = false;
   std::vector<GiNaC::ex> outputs;
+  // Non-empty: emitted as calls of these functions, their outputs one after
+  // the other in out (outputs is then their concatenation), not as code of
+  // its own.
+  std::vector<std::string> calls;
   double ops_before_cse = 0;  // expression tree written out without sharing
   double ops_after_cse = 0;   // the emitted single assignments
   int temporaries = 0;

@@ -162,7 +162,31 @@ const char* kSignature = "(const double* q, const double* qd, const double* qdd,
 const char* kForceSignature = "(const double* q, const double* qd, double t, const double* p, double* out) noexcept";
 const char* signature(const Function& f) { return f.force_signature ? kForceSignature : kSignature; }
 
+// A function made of calls of others (Function::calls), each writing its
+// outputs after the previous one's.
+std::string calls_file(const Derivation& d, const Function& f) {
+  std::ostringstream os;
+  os << stamp(d);
+  os << "// " << f.name << ": " << f.doc << "\n";
+  os << "// Calls of the separate functions: the model has no constraints, so they share little.\n";
+  os << "#include \"model.hpp\"\n\nnamespace " << ns(d) << " {\n\n";
+  os << "void " << f.name << signature(f) << " {\n";
+  long long offset = 0;
+  for (const std::string& c : f.calls) {
+    const Function* part = nullptr;
+    for (const auto& g : d.functions)
+      if (g.name == c) part = &g;
+    if (!part) throw std::logic_error("emit: " + f.name + " calls " + c + ", which is not generated");
+    if (part->outputs.empty()) continue;  // J and Jdot qd of a model without constraints
+    os << "  " << c << "(q, qd, qdd, p, out" << (offset ? " + " + std::to_string(offset) : std::string()) << ");\n";
+    offset += static_cast<long long>(part->outputs.size());
+  }
+  os << "}\n\n}  // namespace " << ns(d) << "\n";
+  return os.str();
+}
+
 std::string function_file(const Derivation& d, const Function& f) {
+  if (!f.calls.empty()) return calls_file(d, f);
   const Tape& tape = *d.tape;
   std::vector<int> temps = tape.emission_order(f.outputs);
   std::map<int, int> renumber;

@@ -463,5 +463,29 @@ TEST(Generator, ForceExpressionsSeeRatesAndTime) {
             std::string::npos);
 }
 
+// The fused functions: code of their own where the model has constraints
+// (the trigonometry shared with J), calls of the separate functions where it
+// has none (they would share little and double the code).
+TEST(Generator, FusedFunctionsAreCodeWithConstraintsAndCallsWithout) {
+  const FileSet loop = emit(derive(load_model(std::string(HYBRIDYN_SOURCE_DIR) + "/models/fourbar.yaml"), Options{}));
+  EXPECT_NE(loop.at("fourbar/dynamics_terms.cpp").find("  const double t0 = "), std::string::npos);
+  EXPECT_EQ(loop.at("fourbar/dynamics_terms.cpp").find("  mass_matrix(q, qd, qdd, p, out);"), std::string::npos);
+  const Derivation d = derive(load_model(std::string(HYBRIDYN_SOURCE_DIR) + "/models/puma560.yaml"), Options{});
+  const FileSet open = emit(d);
+  const std::string& all = open.at("puma560/dynamics_terms.cpp");
+  EXPECT_EQ(all.find("const double t0"), std::string::npos) << all;
+  const std::size_t M = all.find("  mass_matrix(q, qd, qdd, p, out);\n"), h = all.find("  velocity_product(q, qd, qdd, p, out + 36);\n"),
+                    g = all.find("  gravity(q, qd, qdd, p, out + 42);\n");
+  EXPECT_TRUE(M != std::string::npos && h != std::string::npos && g != std::string::npos && M < h && h < g) << all;
+  EXPECT_EQ(all.find("constraint_jacobian("), std::string::npos) << all;  // nothing to write
+  const std::string& id = open.at("puma560/inverse_dynamics_terms.cpp");
+  EXPECT_NE(id.find("  inverse_dynamics(q, qd, qdd, p, out);\n"), std::string::npos) << id;
+  for (const auto& f : d.functions)
+    if (f.name == "dynamics_terms") {
+      EXPECT_EQ(f.ops_after_cse, 0);  // no code of its own in the report
+      EXPECT_EQ(f.outputs.size(), 36u + 6u + 6u);
+    }
+}
+
 }  // namespace
 }  // namespace hybridyn::gen

@@ -1,19 +1,12 @@
 // Generated from spring_mass.yaml (sha256 9a4bb1c502c3d2234723688d641c69792d0ebb19fa3b2840668eac16d1b8f51f) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 // inverse_dynamics_terms: inverse_dynamics then constraint_jacobian in one: out[j] = tau_j (nq), out[nq + i*nq + j] = J_ij (nc x nq, row-major). Reads q, qd, qdd.
-// 1 operations after CSE (1 written out without sharing), 1 temporaries.
+// Calls of the separate functions: the model has no constraints, so they share little.
 #include "model.hpp"
-
-#include <cmath>
 
 namespace hybridyn_spring_mass {
 
 void inverse_dynamics_terms(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept {
-  (void)q;
-  (void)qd;
-  (void)qdd;
-  (void)p;
-  const double t0 = p[0]*qdd[0];
-  out[0] = t0;
+  inverse_dynamics(q, qd, qdd, p, out);
 }
 
 }  // namespace hybridyn_spring_mass
