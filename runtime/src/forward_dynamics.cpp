@@ -255,11 +255,12 @@ void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
   dynamics_terms(m, q, qd, ws.terms);
   {
     const double* t = ws.terms.data();
-    ws.M = Eigen::Map<const RowMatrix>(t, nq, nq);
-    ws.h = Eigen::Map<const Eigen::VectorXd>(t + nq * nq, nq);
-    ws.g = Eigen::Map<const Eigen::VectorXd>(t + nq * nq + nq, nq);
-    ws.J = Eigen::Map<const RowMatrix>(t + nq * nq + 2 * nq, nc, nq);
-    ws.bias = Eigen::Map<const Eigen::VectorXd>(t + nq * nq + 2 * nq + nc * nq, nc);
+    const DynamicsTermsLayout at = dynamics_terms_layout(m);
+    ws.M = Eigen::Map<const RowMatrix>(t + at.M, nq, nq);
+    ws.h = Eigen::Map<const Eigen::VectorXd>(t + at.h, nq);
+    ws.g = Eigen::Map<const Eigen::VectorXd>(t + at.g, nq);
+    ws.J = Eigen::Map<const RowMatrix>(t + at.J, nc, nq);
+    ws.bias = Eigen::Map<const Eigen::VectorXd>(t + at.bias, nc);
   }
   if (m.has_friction()) friction_forces(m, q, qd, ws.friction);
   else ws.friction.setZero();

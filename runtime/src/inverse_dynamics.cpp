@@ -284,8 +284,8 @@ void solve_square_fixed(const Model& m, InverseDynamicsWorkspace& ws, InverseDyn
     // Not checked, but an exactly singular J_p (a zero pivot) has no solution to give.
     if (!regular) refuse_singular(std::numeric_limits<double>::infinity(), o.max_condition, "kappa_1");
   } else {
+    // regular: J_p and X finite, so the product is finite or an overflow's inf.
     out.condition = regular ? norm_1(s.Jp) * norm_1(s.X) : std::numeric_limits<double>::infinity();
-    if (!std::isfinite(out.condition)) out.condition = std::numeric_limits<double>::infinity();
     if (!(out.condition <= o.max_condition)) refuse_singular(out.condition, o.max_condition, "kappa_1");
   }
   s.lambda.noalias() = s.X * s.rp;

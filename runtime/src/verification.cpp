@@ -502,9 +502,16 @@ class Verifier {
   void forces_check() {
     if (!m_.has_forces()) return;
     const GeneratedModel& g = m_.generated();
+    // The springs, and the parameters among their coefficients (for the second check below).
     bool springs = false;
-    for (int c = 0; c < g.nparameter_checks; ++c)
-      springs |= g.parameter_check_table[c].kind == ParameterCheckKind::SpringCoefficients;
+    std::vector<std::pair<std::string, double>> zero;
+    for (int c = 0; c < g.nparameter_checks; ++c) {
+      const ParameterCheck& pc = g.parameter_check_table[c];
+      if (pc.kind != ParameterCheckKind::SpringCoefficients) continue;
+      springs = true;
+      for (int i = 0; i < pc.nparameters; ++i)
+        zero.emplace_back(g.parameter_names[g.parameter_check_parameters[pc.first_parameter + i]], 0.0);
+    }
     if (!springs) return;
     Accumulator a("spring_forces",
                   "minus the q-gradient of the springs' energy and the qd-gradient of half the dampers' power", 1e-7);
@@ -520,13 +527,6 @@ class Verifier {
     // applied_forces (what the dynamics use) holds the springs: where their
     // coefficients are parameters, switching those off moves it as it moves
     // spring_forces (springs with literal coefficients stay in both).
-    std::vector<std::pair<std::string, double>> zero;
-    for (int c = 0; c < g.nparameter_checks; ++c) {
-      const ParameterCheck& pc = g.parameter_check_table[c];
-      if (pc.kind != ParameterCheckKind::SpringCoefficients) continue;
-      for (int i = 0; i < pc.nparameters; ++i)
-        zero.emplace_back(g.parameter_names[g.parameter_check_parameters[pc.first_parameter + i]], 0.0);
-    }
     if (zero.empty()) return;
     const Model off = m_.with_parameters(zero, "verify (springs' coefficient parameters switched off)");
     Accumulator b("applied_forces_springs", "spring_forces, each with the springs' coefficient parameters switched off", 1e-12);
@@ -556,11 +556,12 @@ class Verifier {
       separate_id.head(nq) = inverse_dynamics_residual(m_, q, qd, qdd_[k]);
       const RowMatrix J = constraint_jacobian(m_, q), M = mass_matrix(m_, q);
       separate_id.tail(nc * nq) = Eigen::Map<const Vec>(J.data(), nc * nq);
-      separate_all.head(nq * nq) = Eigen::Map<const Vec>(M.data(), nq * nq);
-      separate_all.segment(nq * nq, nq) = velocity_product(m_, q, qd);
-      separate_all.segment(nq * nq + nq, nq) = gravity(m_, q);
-      separate_all.segment(nq * nq + 2 * nq, nc * nq) = Eigen::Map<const Vec>(J.data(), nc * nq);
-      separate_all.tail(nc) = constraint_bias(m_, q, qd);
+      const DynamicsTermsLayout at = dynamics_terms_layout(m_);
+      separate_all.segment(at.M, nq * nq) = Eigen::Map<const Vec>(M.data(), nq * nq);
+      separate_all.segment(at.h, nq) = velocity_product(m_, q, qd);
+      separate_all.segment(at.g, nq) = gravity(m_, q);
+      separate_all.segment(at.J, nc * nq) = Eigen::Map<const Vec>(J.data(), nc * nq);
+      separate_all.segment(at.bias, nc) = constraint_bias(m_, q, qd);
       Vec got(id.size() + all.size()), want(got.size());
       got << id, all;
       want << separate_id, separate_all;

@@ -41,9 +41,16 @@ void inverse_dynamics_residual(const Model& m, ConstVectorRef q, ConstVectorRef 
 void inverse_dynamics_terms(const Model& m, ConstVectorRef q, ConstVectorRef qd, ConstVectorRef qdd, VectorRef out);
 inline int inverse_dynamics_terms_size(const Model& m) { return m.nq() + m.nc() * m.nq(); }
 // M (nq x nq, row-major), h (nq), g (nq), J (nc x nq, row-major), Jdot qd
-// (nc), one after the other.
+// (nc), one after the other, at these offsets.
 void dynamics_terms(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out);
-inline int dynamics_terms_size(const Model& m) { return m.nq() * m.nq() + 2 * m.nq() + m.nc() * m.nq() + m.nc(); }
+struct DynamicsTermsLayout {
+  int M, h, g, J, bias, size;
+};
+inline DynamicsTermsLayout dynamics_terms_layout(const Model& m) {
+  const int nq = m.nq(), nc = m.nc();
+  return {0, nq * nq, nq * nq + nq, nq * nq + 2 * nq, nq * nq + 2 * nq + nc * nq, nq * nq + 2 * nq + nc * nq + nc};
+}
+inline int dynamics_terms_size(const Model& m) { return dynamics_terms_layout(m).size; }
 // K (J), U (J).
 double kinetic_energy(const Model& m, ConstVectorRef q, ConstVectorRef qd);
 double potential_energy(const Model& m, ConstVectorRef q);
