@@ -42,7 +42,7 @@ set(HYBRIDYN_MODELS 3prs_rrp 3prs_rrp_extended fourbar puma560 pendulum fivebar 
 set(HYBRIDYN_GENERATED_FUNCTIONS
     constraints constraint_jacobian constraint_bias mass_matrix velocity_product gravity
     inverse_dynamics inverse_dynamics_terms dynamics_terms kinetic_energy potential_energy points frames derived derived_rates
-    frame_jacobians frame_biases transform_amounts point_offsets friction_forces parameter_checks)
+    frame_jacobians frame_biases transform_amounts point_offsets friction_forces parameter_checks parameter_terms)
 # A model with force elements (a top-level `forces:` section) has these too.
 set(HYBRIDYN_FORCE_FUNCTIONS applied_forces spring_forces spring_energy damping_power)
 

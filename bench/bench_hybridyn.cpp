@@ -39,7 +39,7 @@ struct Fixture {
 void GeneratedCall(benchmark::State& st, hybridyn::GeneratedFunction fn, int outputs) {
   Fixture& f = Fixture::get();
   std::vector<double> out(std::max(outputs, 1));
-  const double* p = f.m.parameters().data();
+  const double* p = f.m.evaluation_parameters().data();
   for (auto _ : st) {
     fn(f.x.q.data(), f.x.qd.data(), f.x.qdd.data(), p, out.data());
     benchmark::DoNotOptimize(out.data());

@@ -73,7 +73,9 @@ namespace g = hybridyn_chain@N@;
 int main() {
   std::vector<double> q(g::reference_pose, g::reference_pose + g::nq), qd(g::nq), qdd(g::nq), out(g::nq);
   for (int i = 0; i < g::nq; ++i) { qd[i] = 0.1 * (i % 4) - 0.15; qdd[i] = 0.2 - 0.05 * (i % 5); }
-  const double* p = g::parameter_defaults;
+  std::vector<double> pe(g::nevaluation_parameters + 1);  // the parameters and their parameter terms
+  g::evaluation_parameters(g::parameter_defaults, pe.data());
+  const double* p = pe.data();
   std::vector<double> runs;
   for (int r = 0; r < 7; ++r) {
     const int calls = 20000;

@@ -36,22 +36,26 @@ namespace r = hybridyn_@M@;
 namespace d = hybridyn_@M@_projection;
 using Fn = void (*)(const double*, const double*, const double*, const double*, double*) noexcept;
 static std::vector<double> q(r::nq), qd(r::nq), qdd(r::nq), out(r::nq * r::nq + 1), ref(r::nq * r::nq + 1);
+// Each derivation reads the parameters followed by its own parameter terms (main fills them).
+static std::vector<double> pr(r::nevaluation_parameters + 1), pd(d::nevaluation_parameters + 1);
 static unsigned long long state = 12345;
 static double uniform() {
   state = state * 6364136223846793005ull + 1442695040888963407ull;
   return static_cast<double>(state >> 11) / 9007199254740992.0 * 2 - 1;
 }
-static double ns(Fn f) {
+static double ns(Fn f, const double* p) {
   const int calls = 20000;
   auto t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < calls; ++k) {
     q[0] += 1e-13;  // a new input every call
-    f(q.data(), qd.data(), qdd.data(), r::parameter_defaults, out.data());
+    f(q.data(), qd.data(), qdd.data(), p, out.data());
     asm volatile("" : : "r"(out.data()) : "memory");
   }
   return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / calls;
 }
 int main() {
+  r::evaluation_parameters(r::parameter_defaults, pr.data());
+  d::evaluation_parameters(d::parameter_defaults, pd.data());
   struct F { const char* name; Fn a, b; int size; } fs[] = {
       {"inverse_dynamics", r::inverse_dynamics, d::inverse_dynamics, r::nq},
       {"mass_matrix", r::mass_matrix, d::mass_matrix, r::nq * r::nq},
@@ -66,8 +70,8 @@ int main() {
       qdd[i] = 5 * uniform();
     }
     for (const F& f : fs) {
-      f.a(q.data(), qd.data(), qdd.data(), r::parameter_defaults, out.data());
-      f.b(q.data(), qd.data(), qdd.data(), r::parameter_defaults, ref.data());
+      f.a(q.data(), qd.data(), qdd.data(), pr.data(), out.data());
+      f.b(q.data(), qd.data(), qdd.data(), pd.data(), ref.data());
       double scale = 0, diff = 0;
       for (int i = 0; i < f.size; ++i) {
         scale = std::max(scale, std::fabs(ref[i]));
@@ -81,10 +85,10 @@ int main() {
   for (int i = 0; i < r::nq; ++i) q[i] = r::reference_pose[i];
   for (const F& f : fs) {
     std::vector<double> a, b;
-    ns(f.a), ns(f.b);  // warm-up: caches, branch predictors, clock
+    ns(f.a, pr.data()), ns(f.b, pd.data());  // warm-up: caches, branch predictors, clock
     for (int k = 0; k < 11; ++k) {
-      a.push_back(ns(f.a));
-      b.push_back(ns(f.b));
+      a.push_back(ns(f.a, pr.data()));
+      b.push_back(ns(f.b, pd.data()));
     }
     std::sort(a.begin(), a.end());
     std::sort(b.begin(), b.end());

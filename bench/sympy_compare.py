@@ -468,6 +468,8 @@ static void our_set(const double* q, const double* qd, const double* qdd, const 
 }
 
 using Fn = void (*)(const double*, const double*, const double*, const double*, double*) noexcept;
+// Ours read the parameters followed by their parameter terms (computed once, below); SymPy's read P.
+static double PE[gen::nevaluation_parameters];
 
 // Largest |a_i - b_i| relative to the entry itself: a small term (link 6 weighs
 // 10 g, the platform 26.5 kg) must be right too. Entries below 1e-6 of the
@@ -484,11 +486,11 @@ static double rel(const double* a, const double* b, int n) {
 }
 
 // ns per call over all states, calls rounds.
-static double time_one(Fn f, double* out, int rounds) {
+static double time_one(Fn f, const double* p, double* out, int rounds) {
   auto t0 = std::chrono::steady_clock::now();
   for (int r = 0; r < rounds; ++r)
     for (int s = 0; s < nstates; ++s) {
-      f(Q[s], QD[s], QDD[s], P, out);
+      f(Q[s], QD[s], QDD[s], p, out);
       asm volatile("" : : "r"(out) : "memory");  // the result is used
     }
   return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / (rounds * nstates);
@@ -501,29 +503,30 @@ int main(int argc, char** argv) {
       std::printf("param %d %.17g %.17g\n", i, P[i], gen::parameter_defaults[i]);
       return 2;
     }
+  gen::evaluation_parameters(P, PE);
   // Agreement: one line per state, label order; parts of the set by offset.
   static const int offs[] = {0, 144, 156, 228, 240, 246};
   double a[246], b[246];
   for (int s = 0; s < nstates; ++s) {
     sympy_tau(Q[s], QD[s], QDD[s], P, a);
-    gen::inverse_dynamics(Q[s], QD[s], QDD[s], P, b);
+    gen::inverse_dynamics(Q[s], QD[s], QDD[s], PE, b);
     std::printf("agree %d tau %.3e", s, rel(a, b, 12));
     sympy_set(Q[s], QD[s], QDD[s], P, a);
-    our_set(Q[s], QD[s], QDD[s], P, b);
+    our_set(Q[s], QD[s], QDD[s], PE, b);
     for (int k = 0; k < 5; ++k) std::printf(" %.3e", rel(a + offs[k], b + offs[k], offs[k + 1] - offs[k]));
     std::printf("\n");
   }
   // Timing: the four functions take turns, SymPy first in even runs. Each run
   // of each function lasts about 10 ms, so that a slow and a fast function
   // are equally exposed to whatever else the machine runs.
-  struct T { const char* name; Fn f; int rounds; std::vector<double> ns; };
-  T t[] = {{"sympy_tau", sympy_tau, 0, {}}, {"our_tau", gen::inverse_dynamics, 0, {}},
-           {"sympy_set", sympy_set, 0, {}}, {"our_set", our_set, 0, {}}};
-  for (auto& x : t) x.rounds = std::max(1, static_cast<int>(1e7 / (time_one(x.f, a, 100) * nstates)));
+  struct T { const char* name; Fn f; const double* p; int rounds; std::vector<double> ns; };
+  T t[] = {{"sympy_tau", sympy_tau, P, 0, {}}, {"our_tau", gen::inverse_dynamics, PE, 0, {}},
+           {"sympy_set", sympy_set, P, 0, {}}, {"our_set", our_set, PE, 0, {}}};
+  for (auto& x : t) x.rounds = std::max(1, static_cast<int>(1e7 / (time_one(x.f, x.p, a, 100) * nstates)));
   for (int r = 0; r < runs; ++r)
     for (int k = 0; k < 4; ++k) {
       T& x = t[r % 2 ? k ^ 1 : k];
-      x.ns.push_back(time_one(x.f, a, x.rounds));
+      x.ns.push_back(time_one(x.f, x.p, a, x.rounds));
     }
   for (auto& x : t) {
     std::sort(x.ns.begin(), x.ns.end());

@@ -49,6 +49,8 @@ struct GeneratedModel {
   const double* coordinate_references;  // nq: the model file's reference values, not projected
   const bool* constraint_parameters;    // np: whether the constraints depend on p_i
   int nparameter_checks, nparameter_check_values;
+  // parameter_terms' out: every function but parameter_checks and parameter_terms reads p[0, np + nparameter_terms).
+  int nparameter_terms;
   const ParameterCheck* parameter_check_table;  // nparameter_checks
   const int* parameter_check_parameters;
   // np each: the values a parameter may take, lower and upper bound (infinite where none), whether
@@ -95,6 +97,7 @@ struct GeneratedModel {
   GeneratedFunction point_offsets;
   GeneratedFunction friction_forces;
   GeneratedFunction parameter_checks;
+  GeneratedFunction parameter_terms;
   // Force elements (the model file's forces:): their count and names; the generalized forces Q(q, qd, t)
   // of all of them (nq), the springs' potential energy (1, J) and the dampers' dissipated power (1, W).
   // A model without force elements has nforces = 0 and null pointers.

@@ -395,13 +395,45 @@ class Deriver {
       for (int i = 0; i < nq_; ++i) out.loop_coordinates.push_back(d.test(i));
     }
 
+    // The parameter terms: in each function with code of its own (but the
+    // checks, which the runtime applies before anything is evaluated), the
+    // parameter-only temporaries its other temporaries or its outputs read,
+    // in a structural order (so that the output is byte-identical run to run).
+    const std::vector<char> parameter_only = tape_->parameter_only();
+    {
+      std::vector<char> listed(parameter_only.size(), 0);
+      auto collect = [&](const ex& e) {
+        std::vector<std::pair<std::uint64_t, int>> found;
+        for (const ex& s : symbols_of(e)) {
+          const Tape::Info* in = tape_->info(s);
+          if (in && in->kind == Tape::Kind::Temp && parameter_only[in->index] && !listed[in->index])
+            found.emplace_back(tape_->key(s), in->index);
+        }
+        std::stable_sort(found.begin(), found.end());
+        for (const auto& [key, t] : found)
+          if (!listed[t]) {
+            listed[t] = 1;
+            out.parameter_terms.push_back(t);
+          }
+      };
+      for (auto& f : out.functions) {
+        if (o_.bake_parameters || !f.calls.empty() || f.name == "parameter_checks") continue;
+        f.reads_parameter_terms = true;
+        for (int t : tape_->emission_order(f.outputs, &parameter_only)) collect(tape_->def(t));
+        for (const ex& o : f.outputs) collect(o);
+      }
+      Function f = function("parameter_terms", "The parameter terms: values that depend on the parameters only and that the other functions (but parameter_checks) read as p[np + k] instead of computing them on every call; evaluate once per parameter set. Reads p only (q, qd, qdd may be null).", static_cast<int>(out.parameter_terms.size()), 1);
+      for (int t : out.parameter_terms) f.outputs.push_back(tape_->temp_symbol(t));
+      out.functions.push_back(std::move(f));
+    }
+
     for (auto& f : out.functions) {
       if (!f.calls.empty()) continue;  // no code of its own
       for (const auto& o : f.outputs) {
         f.ops_before_cse += tape_->tree_ops(o);
         f.ops_after_cse += Tape::ops(o);
       }
-      auto temps = tape_->reachable(f.outputs);
+      auto temps = tape_->reachable(f.outputs, f.reads_parameter_terms ? &parameter_only : nullptr);
       f.temporaries = static_cast<int>(temps.size());
       for (int t : temps) f.ops_after_cse += Tape::ops(tape_->def(t));
     }

@@ -41,6 +41,9 @@ struct Function {
   // the other in out (outputs is then their concatenation), not as code of
   // its own.
   std::vector<std::string> calls;
+  // Reads the parameter terms (Derivation::parameter_terms) from
+  // p[np + k] instead of computing them on every call.
+  bool reads_parameter_terms = false;
   double ops_before_cse = 0;  // expression tree written out without sharing
   double ops_after_cse = 0;   // the emitted single assignments
   int temporaries = 0;
@@ -87,6 +90,12 @@ struct Derivation {
   std::vector<bool> constraint_dependence;  // nc x nq: Gamma_i depends on q_j
   std::vector<bool> constraint_parameters;  // np: Gamma depends on p_i
   std::vector<ParameterCheck> parameter_checks;  // over the function parameter_checks
+  // The hoisted parameter terms: temporaries that depend on parameters only
+  // (cos(pi/2 - psi), 1/a6^2, m2 a6^2) and that the other functions need.
+  // The function parameter_terms computes them, in this order, once per
+  // parameter set; every function with reads_parameter_terms reads term k as
+  // p[np + k]. Empty with baked parameters (the compiler folds them there).
+  std::vector<int> parameter_terms;
   double seconds = 0;
 };
 

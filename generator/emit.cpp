@@ -35,8 +35,9 @@ std::string quoted(const std::string& s) {
 // Prints an expression over atoms as C++ (precedence: 0 sum, 1 product, 2 atom).
 class Printer {
  public:
-  Printer(const Tape& t, const std::map<int, int>& renumber, const Derivation& d)
-      : tape_(t), renumber_(renumber), d_(d) {}
+  // hoisted: temporary -> k, read as p[np + k] (the parameter terms).
+  Printer(const Tape& t, const std::map<int, int>& renumber, const std::map<int, int>& hoisted, const Derivation& d)
+      : tape_(t), renumber_(renumber), hoisted_(hoisted), d_(d) {}
 
   std::string operator()(const ex& e, int prec = 0) const {
     if (is_a<numeric>(e) || !has_symbol(e)) {
@@ -138,13 +139,18 @@ class Printer {
       case Tape::Kind::P:
         if (d_.options.bake_parameters) return literal(d_.model.parameters[in->index].value);
         return "p[" + std::to_string(in->index) + "]";
-      case Tape::Kind::Temp: return "t" + std::to_string(renumber_.at(in->index));
+      case Tape::Kind::Temp: {
+        const auto h = hoisted_.find(in->index);
+        if (h != hoisted_.end()) return "p[" + std::to_string(d_.model.parameters.size() + h->second) + "]";
+        return "t" + std::to_string(renumber_.at(in->index));
+      }
       case Tape::Kind::T: return "t";
     }
     return "";
   }
   const Tape& tape_;
   const std::map<int, int>& renumber_;
+  const std::map<int, int>& hoisted_;
   const Derivation& d_;
 };
 
@@ -188,16 +194,21 @@ std::string calls_file(const Derivation& d, const Function& f) {
 std::string function_file(const Derivation& d, const Function& f) {
   if (!f.calls.empty()) return calls_file(d, f);
   const Tape& tape = *d.tape;
-  std::vector<int> temps = tape.emission_order(f.outputs);
+  const std::vector<char> parameter_only = tape.parameter_only();
+  std::map<int, int> hoisted;
+  if (f.reads_parameter_terms)
+    for (std::size_t k = 0; k < d.parameter_terms.size(); ++k) hoisted[d.parameter_terms[k]] = static_cast<int>(k);
+  std::vector<int> temps = tape.emission_order(f.outputs, f.reads_parameter_terms ? &parameter_only : nullptr);
   std::map<int, int> renumber;
   for (std::size_t i = 0; i < temps.size(); ++i) renumber[temps[i]] = static_cast<int>(i);
-  Printer print(tape, renumber, d);
+  Printer print(tape, renumber, hoisted, d);
   std::ostringstream os;
   os << stamp(d);
   os << "// " << f.name << ": " << f.doc << "\n";
   os << "// " << static_cast<long long>(f.ops_after_cse) << " operations after CSE ("
      << count_text(f.ops_before_cse) << " written out without sharing), " << temps.size()
-     << " temporaries.\n";
+     << " temporaries" << (f.reads_parameter_terms && !d.parameter_terms.empty() ? "; reads the parameter terms p[np + k]" : "")
+     << ".\n";
   os << "#include \"model.hpp\"\n\n#include <cmath>\n\nnamespace " << ns(d) << " {\n\n";
   os << "void " << f.name << signature(f) << " {\n";
   os << "  (void)q;\n  (void)qd;\n  " << (f.force_signature ? "(void)t" : "(void)qdd") << ";\n  (void)p;\n";
@@ -257,6 +268,8 @@ std::string header(const Derivation& d) {
      << "// q, qd, qdd: coordinates, rates, accelerations (nq each, SI units, coordinate order below);\n"
      << "// p: parameters (np, parameter order below";
   if (d.options.bake_parameters) os << "; this build has them baked in as constants, p is ignored";
+  else os << ") followed by the nparameter_terms values parameter_terms computes from them\n"
+          << "// (evaluation_parameters() below; parameter_checks and parameter_terms read the np alone";
   os << ");\n// out: caller-owned, filled completely. Matrices are row-major. No allocation, no exceptions.\n";
   os << "#pragma once\n\n#include <limits>\n\n#include \"../hybridyn_generated_model.hpp\"\n\nnamespace " << ns(d) << " {\n\n";
   os << "inline constexpr const char* model_name = " << quoted(m.name) << ";\n";
@@ -399,6 +412,9 @@ std::string header(const Derivation& d) {
   }
   os << "inline constexpr int nparameter_checks = " << rows.size() << ";\n";
   os << "inline constexpr int nparameter_check_values = " << nvalues << ";  // parameter_checks' out\n";
+  os << "// Parameter-only values the functions read as p[np + k] (parameter_terms' out), computed once per parameter set.\n";
+  os << "inline constexpr int nparameter_terms = " << d.parameter_terms.size() << ";\n";
+  os << "inline constexpr int nevaluation_parameters = np + nparameter_terms;  // the p the functions read\n";
   os << array("int", "parameter_check_parameters", cp, integer, "-1");
   os << "inline constexpr hybridyn::ParameterCheck parameter_check_table[] = {";
   if (rows.empty()) os << "{hybridyn::ParameterCheckKind::Mass, nullptr, 0, 0, 0, 0}";
@@ -409,6 +425,11 @@ std::string header(const Derivation& d) {
     os << "// " << f.doc << "\n// out: " << f.rows << " x " << f.cols << ".\n";
     os << "void " << f.name << signature(f) << ";\n";
   }
+  os << "\n// The p the functions read (nevaluation_parameters): the np parameters, then their parameter terms.\n"
+     << "// Call it once per parameter set, not per sample.\n"
+     << "inline void evaluation_parameters(const double* parameters, double* p) noexcept {\n"
+     << "  for (int i = 0; i < np; ++i) p[i] = parameters[i];\n"
+     << "  parameter_terms(nullptr, nullptr, nullptr, parameters, p + np);\n}\n";
   os << "\n// Everything above, for the runtime.\nextern const hybridyn::GeneratedModel model;\n\n}  // namespace " << ns(d)
      << "\n";
   return os.str();
@@ -423,7 +444,7 @@ std::string descriptor(const Derivation& d) {
      << "    coordinate_names, coordinate_units, actuated_coordinates, effort_names,\n"
      << "    parameter_names, parameter_units, parameter_defaults, reference_pose,\n"
      << "    constraint_names, point_names, frame_names, derived_names, jacobian_frames, loop_coordinates,\n    constraint_dependence,\n"
-     << "    coordinate_references, constraint_parameters, nparameter_checks, nparameter_check_values,\n"
+     << "    coordinate_references, constraint_parameters, nparameter_checks, nparameter_check_values, nparameter_terms,\n"
      << "    parameter_check_table, parameter_check_parameters,\n"
      << "    parameter_lower, parameter_upper, parameter_lower_open, parameter_upper_open, parameter_ranges,\n"
      << "    tool_frame, tool_jacobian, coordinate_is_angle,\n"
@@ -480,6 +501,8 @@ std::string abi_header() {
      << "  const double* coordinate_references;  // nq: the model file's reference values, not projected\n"
      << "  const bool* constraint_parameters;    // np: whether the constraints depend on p_i\n"
      << "  int nparameter_checks, nparameter_check_values;\n"
+     << "  // parameter_terms' out: every function but parameter_checks and parameter_terms reads p[0, np + nparameter_terms).\n"
+     << "  int nparameter_terms;\n"
      << "  const ParameterCheck* parameter_check_table;  // nparameter_checks\n"
      << "  const int* parameter_check_parameters;\n"
      << "  // np each: the values a parameter may take, lower and upper bound (infinite where none), whether\n"
@@ -516,7 +539,7 @@ const std::vector<std::string>& function_names() {
       "gravity",         "inverse_dynamics",    "inverse_dynamics_terms", "dynamics_terms",
       "kinetic_energy",  "potential_energy",    "points",
       "frames",          "derived",             "derived_rates",    "frame_jacobians",  "frame_biases",
-      "transform_amounts", "point_offsets",     "friction_forces",  "parameter_checks"};
+      "transform_amounts", "point_offsets",     "friction_forces",  "parameter_checks", "parameter_terms"};
   return names;
 }
 
@@ -536,7 +559,7 @@ FileSet emit(const Derivation& d, Part part) {
   std::vector<std::string> want = function_names();
   if (!d.model.forces.empty()) {
     // The force functions come right before parameter_checks.
-    want.insert(want.end() - 1, force_function_names().begin(), force_function_names().end());
+    want.insert(want.end() - 2, force_function_names().begin(), force_function_names().end());
   }
   if (have != want) throw std::logic_error("emit: the derivation's functions differ from function_names()");
   FileSet files;
@@ -562,7 +585,9 @@ double shared_ops(const Derivation& d, const std::vector<std::string>& names) {
       if (f.name == n) outs.insert(outs.end(), f.outputs.begin(), f.outputs.end());
   double n = 0;
   for (const auto& o : outs) n += Tape::ops(o);
-  for (int t : d.tape->reachable(outs)) n += Tape::ops(d.tape->def(t));
+  const std::vector<char> parameter_only = d.tape->parameter_only();  // read, not computed, where hoisted
+  const bool hoisted = !d.options.bake_parameters;
+  for (int t : d.tape->reachable(outs, hoisted ? &parameter_only : nullptr)) n += Tape::ops(d.tape->def(t));
   return n;
 }
 

@@ -388,8 +388,15 @@ double Tape::tree_ops(const ex& e) {
   return n;
 }
 
-std::vector<int> Tape::reachable(const std::vector<ex>& outputs) const {
+std::vector<char> Tape::parameter_only() const {
+  std::vector<char> r(temps_.size(), 0);
+  for (std::size_t i = 0; i < temps_.size(); ++i) r[i] = temps_[i].deps.none();
+  return r;
+}
+
+std::vector<int> Tape::reachable(const std::vector<ex>& outputs, const std::vector<char>* stop) const {
   std::vector<char> mark(temps_.size(), 0);
+  if (stop) mark = *stop;  // flagged: as if visited
   std::vector<int> stack;
   auto push = [&](const ex& e) {
     for (const ex& s : symbols_of(e)) {
@@ -414,7 +421,7 @@ std::vector<int> Tape::reachable(const std::vector<ex>& outputs) const {
   }
   std::vector<int> out;
   for (std::size_t i = 0; i < mark.size(); ++i)
-    if (mark[i]) out.push_back(static_cast<int>(i));
+    if (mark[i] && !(stop && (*stop)[i])) out.push_back(static_cast<int>(i));
   return out;
 }
 
@@ -458,8 +465,9 @@ std::vector<ex> Tape::sorted_operands(const ex& e) const {
   return out;
 }
 
-std::vector<int> Tape::emission_order(const std::vector<ex>& outputs) const {
+std::vector<int> Tape::emission_order(const std::vector<ex>& outputs, const std::vector<char>* stop) const {
   std::vector<char> seen(temps_.size(), 0);
+  if (stop) seen = *stop;  // flagged: as if emitted
   std::vector<int> order;
   // Post-order depth-first walk; iterative, generated expressions can be deep.
   std::function<void(const ex&)> visit_expr;
@@ -497,7 +505,7 @@ std::vector<int> Tape::emission_order(const std::vector<ex>& outputs) const {
     std::vector<std::pair<std::uint64_t, int>> c;
     for (const ex& s : symbols_of(o)) {
       const Info* in = info(s);
-      if (in && in->kind == Kind::Temp) c.emplace_back(temps_[in->index].key, in->index);
+      if (in && in->kind == Kind::Temp && !seen[in->index]) c.emplace_back(temps_[in->index].key, in->index);
     }
     std::stable_sort(c.begin(), c.end());
     for (auto& x : c) visit_temp(x.second);

@@ -81,12 +81,20 @@ class Tape {
   // the size of the expression tree a derivation without CSE would print.
   double tree_ops(const GiNaC::ex& e);
   // The temporaries e needs, directly or not, in increasing (topological) order.
-  std::vector<int> reachable(const std::vector<GiNaC::ex>& outputs) const;
+  // With `stop` (one flag per temporary), flagged temporaries are neither
+  // listed nor descended into: they are read, not computed (the hoisted
+  // parameter terms).
+  std::vector<int> reachable(const std::vector<GiNaC::ex>& outputs, const std::vector<char>* stop = nullptr) const;
   // The same temporaries in an order that depends only on the expressions'
   // structure (depth-first from the outputs, operands by structural key), not on
   // creation order or GiNaC's hash values, which vary from run to run (GiNaC
   // seeds them with addresses). Emission uses it so output is byte-identical.
-  std::vector<int> emission_order(const std::vector<GiNaC::ex>& outputs) const;
+  std::vector<int> emission_order(const std::vector<GiNaC::ex>& outputs, const std::vector<char>* stop = nullptr) const;
+  // One flag per temporary: whether it depends on parameters and constants
+  // only (no q, qd, qdd or t), so that it can be evaluated once per
+  // parameter set instead of on every call.
+  std::vector<char> parameter_only() const;
+  const GiNaC::symbol& temp_symbol(int t) const { return temps_[t].sym; }
   // A structural hash of an expression over atoms, stable across runs.
   std::uint64_t key(const GiNaC::ex& e) const;
   // The operands of an add or mul in structural order.

@@ -1,8 +1,11 @@
 // The generated frames and points of every shipped model against plain Eigen
 // products of the model file's own rows (Craig's modified DH transform written
 // out, elementary transforms), read with the generator's model reader.
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "derive.hpp"
 #include "model.hpp"
@@ -77,6 +80,64 @@ TEST_P(GeneratedFrames, FramesMatchPlainDhProducts) {
       EXPECT_TRUE(near(P.row(k).transpose(), want, 1e-13)) << "point " << p.name;
     }
   }
+}
+
+// Every compiled generated function against the generator's own tape
+// evaluated numerically (every temporary computed from its definition, no
+// parameter terms), at parameter values other than the model file's: the
+// compiled code reads the parameter terms parameter_terms computed for those
+// values as p[np + k], so a term emitted wrong, or read at the wrong index,
+// shows here.
+TEST_P(GeneratedFrames, EveryFunctionEqualsItsTapeAtOtherParameterValues) {
+  const GeneratedModel& g = *GetParam().generated;
+  const gen::Derivation d = gen::derive(gen::load_model(GetParam().yaml), gen::Options{});
+  ASSERT_EQ(static_cast<int>(d.parameter_terms.size()), g.nparameter_terms);
+  std::vector<double> p(g.np), pe(g.np + g.nparameter_terms + 1);
+  for (int i = 0; i < g.np; ++i) pe[i] = p[i] = g.parameter_defaults[i] * (1 + 0.02 * std::sin(1.3 * i + 0.5));
+  g.parameter_terms(nullptr, nullptr, nullptr, p.data(), pe.data() + g.np);
+  const std::map<std::string, GeneratedFunction> plain = {
+      {"constraints", g.constraints}, {"constraint_jacobian", g.constraint_jacobian},
+      {"constraint_bias", g.constraint_bias}, {"mass_matrix", g.mass_matrix},
+      {"velocity_product", g.velocity_product}, {"gravity", g.gravity}, {"inverse_dynamics", g.inverse_dynamics},
+      {"inverse_dynamics_terms", g.inverse_dynamics_terms}, {"dynamics_terms", g.dynamics_terms},
+      {"kinetic_energy", g.kinetic_energy}, {"potential_energy", g.potential_energy}, {"points", g.points},
+      {"frames", g.frames}, {"derived", g.derived}, {"derived_rates", g.derived_rates},
+      {"frame_jacobians", g.frame_jacobians}, {"frame_biases", g.frame_biases},
+      {"transform_amounts", g.transform_amounts}, {"point_offsets", g.point_offsets},
+      {"friction_forces", g.friction_forces}, {"parameter_checks", g.parameter_checks},
+      {"parameter_terms", g.parameter_terms}};
+  const std::map<std::string, GeneratedForceFunction> forces = {{"applied_forces", g.applied_forces},
+                                                                {"spring_forces", g.spring_forces},
+                                                                {"spring_energy", g.spring_energy},
+                                                                {"damping_power", g.damping_power}};
+  const Eigen::VectorXd q = wiggle(q0, 4, 0.1), qd = wiggle(Eigen::VectorXd::Zero(m.nq()), 5, 0.7),
+                        qdd = wiggle(Eigen::VectorXd::Zero(m.nq()), 6, 1.1);
+  const std::vector<double> vq(q.data(), q.data() + q.size()), vqd(qd.data(), qd.data() + qd.size()),
+      vqdd(qdd.data(), qdd.data() + qdd.size());
+  const double t = 0.3;
+  const std::vector<double> temps = d.tape->evaluate(vq, vqd, vqdd, p, t);
+  int checked = 0;
+  for (const gen::Function& f : d.functions) {
+    const int n = static_cast<int>(f.outputs.size());
+    std::vector<double> got(n + 1, std::nan("")), want(n);
+    // The checks and the terms themselves read the parameters alone.
+    const double* pf = f.name == "parameter_checks" || f.name == "parameter_terms" ? p.data() : pe.data();
+    if (f.force_signature) {
+      ASSERT_TRUE(forces.count(f.name) && forces.at(f.name)) << f.name;
+      forces.at(f.name)(q.data(), qd.data(), t, pf, got.data());
+    } else {
+      ASSERT_TRUE(plain.count(f.name) && plain.at(f.name)) << f.name;
+      plain.at(f.name)(q.data(), qd.data(), qdd.data(), pf, got.data());
+    }
+    double scale = 1;
+    for (int i = 0; i < n; ++i) {
+      want[i] = d.tape->eval(f.outputs[i], temps, vq, vqd, vqdd, p, t);
+      scale = std::max(scale, std::fabs(want[i]));
+    }
+    for (int i = 0; i < n; ++i) EXPECT_NEAR(got[i], want[i], 1e-12 * scale) << f.name << "[" << i << "]";
+    ++checked;
+  }
+  EXPECT_EQ(checked, static_cast<int>(plain.size() + (g.nforces > 0 ? forces.size() : 0)));
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedModels, GeneratedFrames, ::testing::ValuesIn(model_cases()),

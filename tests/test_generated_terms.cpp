@@ -137,6 +137,49 @@ TEST_P(GeneratedTerms, FusedFunctionsGiveTheSeparateFunctionsValues) {
   }
 }
 
+// The parameter terms (parameter-only subexpressions the generated functions
+// read as p[np + k]) are the generated parameter_terms of the values in use,
+// behind the values themselves.
+TEST_P(GeneratedTerms, EvaluationParametersAreTheParametersAndTheirTerms) {
+  const GeneratedModel& g = m.generated();
+  const std::vector<double>& pe = m.evaluation_parameters();
+  ASSERT_EQ(static_cast<int>(pe.size()), g.np + g.nparameter_terms);
+  EXPECT_TRUE(std::equal(m.parameters().begin(), m.parameters().end(), pe.begin()));
+  std::vector<double> terms(std::max(1, g.nparameter_terms), std::nan(""));
+  g.parameter_terms(nullptr, nullptr, nullptr, m.parameters().data(), terms.data());
+  for (int k = 0; k < g.nparameter_terms; ++k) {
+    EXPECT_EQ(pe[g.np + k], terms[k]) << "term " << k;
+    EXPECT_TRUE(std::isfinite(pe[g.np + k])) << "term " << k;
+  }
+}
+
+// Changing parameters recomputes their terms: the rail angle psi and the rod
+// length a6 of the 3PRS-RRP (cos(pi/2 - psi) and m2 a6^2 are terms), and every
+// verify check (numeric DH products, differences of K and U, Euler-Lagrange)
+// still passes at the new values.
+TEST(ParameterTerms, FollowTheParameterValuesIntoEveryFunction) {
+  const Model m(models::prs3_rrp());
+  ASSERT_GT(m.generated().nparameter_terms, 0);
+  const Model changed = m.with_parameters({{"psi", 0.6}, {"a6", 1.1 * m.parameter("a6")}});
+  const int np = m.np(), nt = m.generated().nparameter_terms;
+  std::vector<double> terms(nt);
+  m.generated().parameter_terms(nullptr, nullptr, nullptr, changed.parameters().data(), terms.data());
+  int moved = 0;
+  for (int k = 0; k < nt; ++k) {
+    EXPECT_EQ(changed.evaluation_parameters()[np + k], terms[k]) << "term " << k;
+    moved += changed.evaluation_parameters()[np + k] != m.evaluation_parameters()[np + k];
+  }
+  EXPECT_GT(moved, 0);
+  VerificationOptions o;
+  o.samples = 4;
+  const VerificationReport r = verify(changed, o);
+  for (const auto& c : r.checks)
+    EXPECT_TRUE(c.passed) << c.name << ": error " << c.max_error << " (tolerance " << c.tolerance << ")";
+  EXPECT_TRUE(r.passed());
+  // The mass matrix moved with the parameters (a stale term would leave part of it behind).
+  EXPECT_GT((mass_matrix(changed, changed.reference_pose()) - mass_matrix(m, changed.reference_pose())).norm(), 1e-6);
+}
+
 INSTANTIATE_TEST_SUITE_P(ShippedModels, GeneratedTerms, ::testing::ValuesIn(model_cases()),
                          [](const auto& info) { return info.param.name; });
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -213,11 +214,75 @@ TEST(Generator, BakedParametersGiveTheSameNumbers) {
   std::vector<double> q = {1.2, -0.9, 1.5}, qd = {0.3, -0.2, 0.5}, qdd = {1, 2, 3}, p;
   for (const auto& par : m.parameters) p.push_back(par.value);
   auto ta = a.tape->evaluate(q, qd, qdd, p), tb = b.tape->evaluate(q, qd, qdd, p);
+  ASSERT_EQ(a.functions.size(), b.functions.size());
+  EXPECT_TRUE(b.parameter_terms.empty());  // nothing to hoist: the compiler folds the constants
+  EXPECT_NE(fb.at("fourbar/model.hpp").find("inline constexpr int nparameter_terms = 0;"), std::string::npos);
   for (std::size_t f = 0; f < a.functions.size(); ++f)
-    for (std::size_t i = 0; i < a.functions[f].outputs.size(); ++i)
+    for (std::size_t i = 0; i < b.functions[f].outputs.size(); ++i)
       EXPECT_NEAR(a.tape->eval(a.functions[f].outputs[i], ta, q, qd, qdd, p),
                   b.tape->eval(b.functions[f].outputs[i], tb, q, qd, qdd, p), 1e-12)
           << a.functions[f].name << "[" << i << "]";
+}
+
+// The parameter-only subexpressions (cos(pi/2 - psi), 1/a6^2, m2 a6^2) are
+// computed once, in parameter_terms, and read by the other functions: read
+// from the emitted text, no temporary of a function but parameter_checks and
+// parameter_terms depends on parameters alone, and each read term is one
+// parameter_terms writes.
+TEST(Generator, ParameterOnlyValuesAreComputedOnceInParameterTerms) {
+  for (const char* name : {"3prs_rrp", "delta", "fourbar_spring", "puma560"}) {
+    Model m = load_model(std::string(HYBRIDYN_SOURCE_DIR) + "/models/" + name + ".yaml");
+    const Derivation d = derive(m, Options{});
+    const FileSet files = emit(d);
+    const int np = static_cast<int>(m.parameters.size()), nt = static_cast<int>(d.parameter_terms.size());
+    if (std::string(name) == "3prs_rrp") {
+      EXPECT_GT(nt, 20);
+    }
+    EXPECT_NE(files.at(std::string(name) + "/model.hpp").find("nparameter_terms = " + std::to_string(nt) + ";"),
+              std::string::npos);
+    EXPECT_NE(files.at(std::string(name) + "/parameter_terms.cpp").find("out[" + std::to_string(nt - 1) + "] = "),
+              std::string::npos) << name;
+    int read = 0;
+    for (const Function& f : d.functions) {
+      if (f.name == "parameter_checks" || f.name == "parameter_terms" || !f.calls.empty()) continue;
+      std::istringstream in(files.at(std::string(name) + "/" + f.name + ".cpp"));
+      std::map<std::string, bool> varies;  // temporary -> depends on q, qd, qdd or t
+      for (std::string line; std::getline(in, line);) {
+        const auto eq = line.find(" = ");
+        if (line.rfind("  const double t", 0) != 0 && line.rfind("  out[", 0) != 0) continue;
+        const std::string rhs = line.substr(eq + 3);
+        bool v = false;  // any identifier q, qd, qdd, the time t, or a temporary that varies
+        for (std::size_t at = 0; at < rhs.size();) {
+          if (!std::isalpha(static_cast<unsigned char>(rhs[at])) && rhs[at] != '_') {
+            ++at;
+            continue;
+          }
+          std::size_t e = at;
+          while (e < rhs.size() && (std::isalnum(static_cast<unsigned char>(rhs[e])) || rhs[e] == '_')) ++e;
+          const std::string id = rhs.substr(at, e - at);
+          if (id == "q" || id == "qd" || id == "qdd" || (id == "t" && f.force_signature)) v = true;
+          if (id.size() > 1 && id[0] == 't' && std::isdigit(static_cast<unsigned char>(id[1]))) {
+            EXPECT_TRUE(varies.count(id)) << name << " " << f.name << ": " << id << " before its definition";
+            v = v || varies[id];
+          }
+          at = e;
+        }
+        for (std::size_t at = 0; (at = rhs.find("p[", at)) != std::string::npos; ++at) {
+          const int k = std::stoi(rhs.substr(at + 2));
+          EXPECT_LT(k, np + nt) << name << " " << f.name << ": " << line;
+          read += k >= np;
+        }
+        if (line.rfind("  const double t", 0) == 0) {
+          const std::string t = line.substr(15, line.find(' ', 15) - 15);
+          varies[t] = v;
+          EXPECT_TRUE(v) << name << " " << f.name << ": a temporary of parameters alone: " << line;
+        }
+      }
+    }
+    if (nt > 0) {
+      EXPECT_GT(read, 0) << name;
+    }
+  }
 }
 
 // A tree that exercises what the recursion must get right beyond a DH chain:

@@ -3,7 +3,8 @@
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // q, qd, qdd: coordinates, rates, accelerations (nq each, SI units, coordinate order below);
-// p: parameters (np, parameter order below);
+// p: parameters (np, parameter order below) followed by the nparameter_terms values parameter_terms computes from them
+// (evaluation_parameters() below; parameter_checks and parameter_terms read the np alone);
 // out: caller-owned, filled completely. Matrices are row-major. No allocation, no exceptions.
 #pragma once
 
@@ -82,6 +83,9 @@ inline constexpr bool constraint_parameters[] = {true, true, true, true, true, f
 // the count in parameter_check_parameters of the parameters those values depend on.
 inline constexpr int nparameter_checks = 44;
 inline constexpr int nparameter_check_values = 100;  // parameter_checks' out
+// Parameter-only values the functions read as p[np + k] (parameter_terms' out), computed once per parameter set.
+inline constexpr int nparameter_terms = 48;
+inline constexpr int nevaluation_parameters = np + nparameter_terms;  // the p the functions read
 inline constexpr int parameter_check_parameters[] = {4, 4, 4, 8, 10, 4, 4, 10, 8, 10, 4, 4, 10, 8, 10, 4, 4, 10, 12, 2, 12, 13, 5, 13, 15, 17, 20, 21, 22, 22, 22, 20, 21, 22, 22, 22, 20, 21, 22, 22, 22, 23, 24, 25};
 inline constexpr hybridyn::ParameterCheck parameter_check_table[] = {
     {hybridyn::ParameterCheckKind::Distance, "rod_length1", 0, 1, 0, 1},
@@ -192,6 +196,16 @@ void friction_forces(const double* q, const double* qd, const double* qdd, const
 // Parameter-only values the model's rules apply to (masses >= 0; inertia tensors, 9 entries row-major, symmetric, positive semi-definite, triangle inequality; distances and rod lengths > 0; rod inertias and friction coefficients >= 0), in the order of the descriptor's parameter_check_table. Reads p only (q, qd, qdd may be null).
 // out: 100 x 1.
 void parameter_checks(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// The parameter terms: values that depend on the parameters only and that the other functions (but parameter_checks) read as p[np + k] instead of computing them on every call; evaluate once per parameter set. Reads p only (q, qd, qdd may be null).
+// out: 48 x 1.
+void parameter_terms(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+
+// The p the functions read (nevaluation_parameters): the np parameters, then their parameter terms.
+// Call it once per parameter set, not per sample.
+inline void evaluation_parameters(const double* parameters, double* p) noexcept {
+  for (int i = 0; i < np; ++i) p[i] = parameters[i];
+  parameter_terms(nullptr, nullptr, nullptr, parameters, p + np);
+}
 
 // Everything above, for the runtime.
 extern const hybridyn::GeneratedModel model;

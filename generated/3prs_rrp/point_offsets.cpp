@@ -1,6 +1,6 @@
 // Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 // point_offsets: Each named point's coordinates in its frame (descriptor point_frames), npoints x 3: out[3*k + i]. Reads q only (qd, qdd may be null).
-// 5 operations after CSE (6 written out without sharing), 1 temporaries.
+// 4 operations after CSE (6 written out without sharing), 0 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
 
 #include <cmath>
@@ -12,7 +12,6 @@ void point_offsets(const double* q, const double* qd, const double* qdd, const d
   (void)qd;
   (void)qdd;
   (void)p;
-  const double t0 = p[2]*1.7320508075688772;
   out[0] = p[3];
   out[1] = 0.0;
   out[2] = 0.0;
@@ -23,13 +22,13 @@ void point_offsets(const double* q, const double* qd, const double* qdd, const d
   out[7] = 0.0;
   out[8] = 0.0;
   out[9] = -(p[2]*0.5);
-  out[10] = 0.5*t0;
+  out[10] = 0.5*p[32];
   out[11] = 0.0;
   out[12] = p[3];
   out[13] = 0.0;
   out[14] = 0.0;
   out[15] = -(p[2]*0.5);
-  out[16] = -(0.5*t0);
+  out[16] = -(0.5*p[32]);
   out[17] = 0.0;
   out[18] = 0.0;
   out[19] = 0.0;

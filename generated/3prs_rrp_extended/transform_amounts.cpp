@@ -1,6 +1,6 @@
 // Generated from 3prs_rrp_extended.yaml (sha256 bb407316c0201723b7050af9276ec3571095ffa9ddacef5a37e7530d8fb205d8) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 // transform_amounts: The amount of every elementary transform of every frame (rad or m), frames in frame order, each frame's transforms in the model file's order (a DH row as rot_x(alpha) trans_x(a) rot_z(theta) trans_z(d)): out[descriptor frame_transform_offsets[k] + i]. Reads q only (qd, qdd may be null).
-// 1 operations after CSE (3 written out without sharing), 1 temporaries.
+// 0 operations after CSE (3 written out without sharing), 0 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
 
 #include <cmath>
@@ -12,7 +12,6 @@ void transform_amounts(const double* q, const double* qd, const double* qdd, con
   (void)qd;
   (void)qdd;
   (void)p;
-  const double t0 = -p[0] + 1.5707963267948966;
   out[0] = 0.0;
   out[1] = 0.0;
   out[2] = 0.0;
@@ -25,7 +24,7 @@ void transform_amounts(const double* q, const double* qd, const double* qdd, con
   out[9] = 0.0;
   out[10] = -1.5707963267948966;
   out[11] = 0.0;
-  out[12] = t0;
+  out[12] = p[53];
   out[13] = 0.0;
   out[14] = 0.0;
   out[15] = 0.0;
@@ -77,7 +76,7 @@ void transform_amounts(const double* q, const double* qd, const double* qdd, con
   out[61] = 0.0;
   out[62] = -1.5707963267948966;
   out[63] = 0.0;
-  out[64] = t0;
+  out[64] = p[53];
   out[65] = 0.0;
   out[66] = 0.0;
   out[67] = 0.0;
@@ -129,7 +128,7 @@ void transform_amounts(const double* q, const double* qd, const double* qdd, con
   out[113] = 0.0;
   out[114] = -1.5707963267948966;
   out[115] = 0.0;
-  out[116] = t0;
+  out[116] = p[53];
   out[117] = 0.0;
   out[118] = 0.0;
   out[119] = 0.0;

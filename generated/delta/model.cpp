@@ -10,13 +10,13 @@ const hybridyn::GeneratedModel model = {
     parameter_names, parameter_units, parameter_defaults, reference_pose,
     constraint_names, point_names, frame_names, derived_names, jacobian_frames, loop_coordinates,
     constraint_dependence,
-    coordinate_references, constraint_parameters, nparameter_checks, nparameter_check_values,
+    coordinate_references, constraint_parameters, nparameter_checks, nparameter_check_values, nparameter_terms,
     parameter_check_table, parameter_check_parameters,
     parameter_lower, parameter_upper, parameter_lower_open, parameter_upper_open, parameter_ranges,
     tool_frame, tool_jacobian, coordinate_is_angle,
     coordinate_lower, coordinate_upper, velocity_limits, effort_limits,
     ntransforms, frame_parents, frame_transform_offsets, transform_kinds, point_frames,
-    constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, inverse_dynamics_terms, dynamics_terms, kinetic_energy, potential_energy, points, frames, derived, derived_rates, frame_jacobians, frame_biases, transform_amounts, point_offsets, friction_forces, parameter_checks,
+    constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, inverse_dynamics_terms, dynamics_terms, kinetic_energy, potential_energy, points, frames, derived, derived_rates, frame_jacobians, frame_biases, transform_amounts, point_offsets, friction_forces, parameter_checks, parameter_terms,
     0, nullptr, nullptr, nullptr, nullptr, nullptr,  // no force elements
 };
 

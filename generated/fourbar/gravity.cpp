@@ -1,6 +1,6 @@
 // Generated from fourbar.yaml (sha256 47c61190c739df32adf6acf21f3319a79ba48bb0113e2000b176a67076c3fc30) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 // gravity: Gravity vector g(q) = dU/dq. out[j]. Reads q only (qd, qdd may be null).
-// 29 operations after CSE (37 written out without sharing), 24 temporaries.
+// 25 operations after CSE (37 written out without sharing), 20 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
 
 #include <cmath>
@@ -12,33 +12,29 @@ void gravity(const double* q, const double* qd, const double* qdd, const double*
   (void)qd;
   (void)qdd;
   (void)p;
-  const double t0 = p[4]*p[1];
-  const double t1 = p[5]*p[1];
-  const double t2 = p[5]*p[2];
-  const double t3 = std::cos(q[1]);
-  const double t4 = t2*t3;
-  const double t5 = t1 + 0.5*t4;
-  const double t6 = t5 + t0*0.5;
-  const double t7 = std::cos(q[0]);
-  const double t8 = t7*p[7];
-  const double t9 = t6*t8;
-  const double t10 = std::sin(q[1]);
-  const double t11 = t10*t2;
-  const double t12 = std::sin(q[0]);
-  const double t13 = p[7]*t12;
-  const double t14 = t11*t13;
-  const double t15 = -0.5*t14 + t9;
-  const double t16 = t10*t13;
-  const double t17 = t3*t8;
-  const double t18 = t16 - t17;
-  const double t19 = t18*t2;
-  const double t20 = std::cos(q[2]);
-  const double t21 = t20*p[7];
-  const double t22 = p[3]*p[6];
-  const double t23 = t21*t22;
-  out[0] = t15;
-  out[1] = -(t19*0.5);
-  out[2] = t23*0.5;
+  const double t0 = std::cos(q[1]);
+  const double t1 = p[9]*t0;
+  const double t2 = p[10] + 0.5*t1;
+  const double t3 = t2 + p[14]*0.5;
+  const double t4 = std::cos(q[0]);
+  const double t5 = t4*p[7];
+  const double t6 = t3*t5;
+  const double t7 = std::sin(q[1]);
+  const double t8 = t7*p[9];
+  const double t9 = std::sin(q[0]);
+  const double t10 = p[7]*t9;
+  const double t11 = t8*t10;
+  const double t12 = -0.5*t11 + t6;
+  const double t13 = t7*t10;
+  const double t14 = t0*t5;
+  const double t15 = t13 - t14;
+  const double t16 = t15*p[9];
+  const double t17 = std::cos(q[2]);
+  const double t18 = t17*p[7];
+  const double t19 = t18*p[15];
+  out[0] = t12;
+  out[1] = -(t16*0.5);
+  out[2] = t19*0.5;
 }
 
 }  // namespace hybridyn_fourbar

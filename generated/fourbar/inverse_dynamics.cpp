@@ -1,6 +1,6 @@
 // Generated from fourbar.yaml (sha256 47c61190c739df32adf6acf21f3319a79ba48bb0113e2000b176a67076c3fc30) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 // inverse_dynamics: Inverse-dynamics residual tau(q, qd, qdd) = M qdd + h + g (d/dt dK/dqd - dK/dq + dU/dq), generated directly. out[j]. Reads q, qd, qdd.
-// 64 operations after CSE (128 written out without sharing), 54 temporaries.
+// 58 operations after CSE (128 written out without sharing), 48 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
 
 #include <cmath>
@@ -12,63 +12,57 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, cons
   (void)qd;
   (void)qdd;
   (void)p;
-  const double t0 = p[1]*p[1];
-  const double t1 = p[4]*t0;
-  const double t2 = t1*qdd[0];
-  const double t3 = p[1]*qdd[0];
-  const double t4 = std::cos(q[0]);
-  const double t5 = t4*p[7];
-  const double t6 = t3*0.5 + t5;
-  const double t7 = p[4]*t6;
-  const double t8 = t7*p[1];
-  const double t9 = 0.083333333333333329*t2 + t8*0.5;
-  const double t10 = qdd[1] + qdd[0];
-  const double t11 = p[2]*p[2];
-  const double t12 = t11*p[5];
-  const double t13 = t10*t12;
-  const double t14 = t10*p[2];
-  const double t15 = std::sin(q[1]);
-  const double t16 = qd[0]*qd[0];
-  const double t17 = t16*p[1];
-  const double t18 = std::sin(q[0]);
-  const double t19 = p[7]*t18;
-  const double t20 = -t19 + t17;
-  const double t21 = t15*t20;
-  const double t22 = t3 + t5;
-  const double t23 = std::cos(q[1]);
-  const double t24 = t22*t23;
-  const double t25 = t21 + t24;
-  const double t26 = t14*0.5 + t25;
-  const double t27 = p[5]*t26;
-  const double t28 = p[2]*t27;
-  const double t29 = t13*0.083333333333333329 + 0.5*t28;
-  const double t30 = qd[0] + qd[1];
-  const double t31 = p[2]*t30;
-  const double t32 = t30*t31;
-  const double t33 = t15*t22;
-  const double t34 = t20*t23;
-  const double t35 = t33 - t34;
-  const double t36 = t32*0.5 - t35;
-  const double t37 = p[5]*t36;
-  const double t38 = t15*t37;
-  const double t39 = t27*t23;
-  const double t40 = -t39 + t38;
-  const double t41 = p[1]*t40;
-  const double t42 = -t41 + t29;
-  const double t43 = t9 + t42;
-  const double t44 = p[3]*qdd[2];
-  const double t45 = std::cos(q[2]);
-  const double t46 = t45*p[7];
-  const double t47 = t44*0.5 + t46;
-  const double t48 = p[6]*t47;
-  const double t49 = p[3]*t48;
-  const double t50 = p[3]*p[3];
-  const double t51 = p[6]*t50;
-  const double t52 = qdd[2]*t51;
-  const double t53 = 0.083333333333333329*t52 + t49*0.5;
-  out[0] = t43;
-  out[1] = t29;
-  out[2] = t53;
+  const double t0 = p[12]*qdd[0];
+  const double t1 = p[1]*qdd[0];
+  const double t2 = std::cos(q[0]);
+  const double t3 = t2*p[7];
+  const double t4 = t1*0.5 + t3;
+  const double t5 = p[4]*t4;
+  const double t6 = t5*p[1];
+  const double t7 = 0.083333333333333329*t0 + t6*0.5;
+  const double t8 = qdd[1] + qdd[0];
+  const double t9 = t8*p[11];
+  const double t10 = t8*p[2];
+  const double t11 = std::sin(q[1]);
+  const double t12 = qd[0]*qd[0];
+  const double t13 = t12*p[1];
+  const double t14 = std::sin(q[0]);
+  const double t15 = p[7]*t14;
+  const double t16 = -t15 + t13;
+  const double t17 = t11*t16;
+  const double t18 = t1 + t3;
+  const double t19 = std::cos(q[1]);
+  const double t20 = t18*t19;
+  const double t21 = t17 + t20;
+  const double t22 = t10*0.5 + t21;
+  const double t23 = p[5]*t22;
+  const double t24 = p[2]*t23;
+  const double t25 = t9*0.083333333333333329 + 0.5*t24;
+  const double t26 = qd[0] + qd[1];
+  const double t27 = p[2]*t26;
+  const double t28 = t26*t27;
+  const double t29 = t11*t18;
+  const double t30 = t16*t19;
+  const double t31 = t29 - t30;
+  const double t32 = t28*0.5 - t31;
+  const double t33 = p[5]*t32;
+  const double t34 = t11*t33;
+  const double t35 = t23*t19;
+  const double t36 = -t35 + t34;
+  const double t37 = p[1]*t36;
+  const double t38 = -t37 + t25;
+  const double t39 = t7 + t38;
+  const double t40 = p[3]*qdd[2];
+  const double t41 = std::cos(q[2]);
+  const double t42 = t41*p[7];
+  const double t43 = t40*0.5 + t42;
+  const double t44 = p[6]*t43;
+  const double t45 = p[3]*t44;
+  const double t46 = qdd[2]*p[13];
+  const double t47 = 0.083333333333333329*t46 + t45*0.5;
+  out[0] = t39;
+  out[1] = t25;
+  out[2] = t47;
 }
 
 }  // namespace hybridyn_fourbar

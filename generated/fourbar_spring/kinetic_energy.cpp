@@ -1,6 +1,6 @@
 // Generated from fourbar_spring.yaml (sha256 9ae50f91707e0f851466c42825dd91122c26fe549a0a2c6386e52bd5c628f22b) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 // kinetic_energy: Kinetic energy K(q, qd) (paper eq. 52), J. out[0]. Reads q, qd.
-// 41 operations after CSE (45 written out without sharing), 32 temporaries.
+// 35 operations after CSE (45 written out without sharing), 26 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
 
 #include <cmath>
@@ -24,27 +24,21 @@ void kinetic_energy(const double* q, const double* qd, const double* qdd, const 
   const double t9 = t8*t8;
   const double t10 = t3 + t9;
   const double t11 = t10*p[5];
-  const double t12 = p[2]*p[2];
-  const double t13 = t12*p[5];
-  const double t14 = t13*t6;
-  const double t15 = t14*t6;
-  const double t16 = p[1]*p[1];
-  const double t17 = p[4]*t16;
-  const double t18 = t17*qd[0];
-  const double t19 = t18*qd[0];
-  const double t20 = t1*t1;
-  const double t21 = t20*p[4];
-  const double t22 = 0.041666666666666664*t19 + 0.125*t21;
-  const double t23 = 0.041666666666666664*t15 + t22 + 0.5*t11;
-  const double t24 = p[3]*p[3];
-  const double t25 = p[6]*t24;
-  const double t26 = qd[2]*t25;
-  const double t27 = t26*qd[2];
-  const double t28 = p[3]*qd[2];
-  const double t29 = t28*t28;
-  const double t30 = p[6]*t29;
-  const double t31 = t23 + 0.125*t30 + t27*0.041666666666666664;
-  out[0] = t31;
+  const double t12 = p[21]*t6;
+  const double t13 = t12*t6;
+  const double t14 = p[22]*qd[0];
+  const double t15 = t14*qd[0];
+  const double t16 = t1*t1;
+  const double t17 = t16*p[4];
+  const double t18 = 0.041666666666666664*t15 + 0.125*t17;
+  const double t19 = 0.041666666666666664*t13 + t18 + 0.5*t11;
+  const double t20 = qd[2]*p[23];
+  const double t21 = t20*qd[2];
+  const double t22 = p[3]*qd[2];
+  const double t23 = t22*t22;
+  const double t24 = p[6]*t23;
+  const double t25 = t19 + 0.125*t24 + t21*0.041666666666666664;
+  out[0] = t25;
 }
 
 }  // namespace hybridyn_fourbar_spring

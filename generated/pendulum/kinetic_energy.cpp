@@ -1,6 +1,6 @@
 // Generated from pendulum.yaml (sha256 6c255c67a3cd56b8731515a45238819623ba1fe18cedac8e76197d80716ac461) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 // kinetic_energy: Kinetic energy K(q, qd) (paper eq. 52), J. out[0]. Reads q, qd.
-// 30 operations after CSE (34 written out without sharing), 24 temporaries.
+// 26 operations after CSE (34 written out without sharing), 20 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
 
 #include <cmath>
@@ -24,19 +24,15 @@ void kinetic_energy(const double* q, const double* qd, const double* qdd, const 
   const double t9 = t8*t8;
   const double t10 = t3 + t9;
   const double t11 = p[3]*t10;
-  const double t12 = p[0]*p[0];
-  const double t13 = p[2]*t12;
-  const double t14 = t13*qd[0];
-  const double t15 = qd[0]*t14;
-  const double t16 = t1*t1;
-  const double t17 = t16*p[2];
-  const double t18 = 0.125*t17 + 0.041666666666666664*t15;
-  const double t19 = p[1]*p[1];
-  const double t20 = p[3]*t19;
-  const double t21 = t4*t20;
-  const double t22 = t21*t4;
-  const double t23 = t18 + t11*0.5 + 0.041666666666666664*t22;
-  out[0] = t23;
+  const double t12 = p[8]*qd[0];
+  const double t13 = qd[0]*t12;
+  const double t14 = t1*t1;
+  const double t15 = t14*p[2];
+  const double t16 = 0.125*t15 + 0.041666666666666664*t13;
+  const double t17 = t4*p[7];
+  const double t18 = t17*t4;
+  const double t19 = t16 + t11*0.5 + 0.041666666666666664*t18;
+  out[0] = t19;
 }
 
 }  // namespace hybridyn_pendulum

@@ -1,6 +1,6 @@
 // Generated from stewart_distances.yaml (sha256 c1c40540097370a08485685dfc9b533152d5480ee863de812a51b23a62884504) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 // gravity: Gravity vector g(q) = dU/dq. out[j]. Reads q only (qd, qdd may be null).
-// 1 operations after CSE (1 written out without sharing), 1 temporaries.
+// 0 operations after CSE (1 written out without sharing), 0 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
 
 #include <cmath>
@@ -12,10 +12,9 @@ void gravity(const double* q, const double* qd, const double* qdd, const double*
   (void)qd;
   (void)qdd;
   (void)p;
-  const double t0 = p[6]*p[7];
   out[0] = 0.0;
   out[1] = 0.0;
-  out[2] = t0;
+  out[2] = p[34];
   out[3] = 0.0;
   out[4] = 0.0;
   out[5] = 0.0;

@@ -1,6 +1,6 @@
 // Generated from stewart_distances.yaml (sha256 c1c40540097370a08485685dfc9b533152d5480ee863de812a51b23a62884504) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 // kinetic_energy: Kinetic energy K(q, qd) (paper eq. 52), J. out[0]. Reads q, qd.
-// 59 operations after CSE (116 written out without sharing), 51 temporaries.
+// 53 operations after CSE (116 written out without sharing), 46 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
 
 #include <cmath>
@@ -41,29 +41,24 @@ void kinetic_energy(const double* q, const double* qd, const double* qdd, const 
   const double t26 = t25*t25;
   const double t27 = t18 + t22 + t26;
   const double t28 = p[6]*t27;
-  const double t29 = p[1]*p[1];
-  const double t30 = p[4]*p[4];
-  const double t31 = t29*3.0 + t30;
-  const double t32 = p[6]*t31;
-  const double t33 = t12*qd[3];
-  const double t34 = t33*t15;
-  const double t35 = t0*qd[4];
-  const double t36 = t34 + t35;
-  const double t37 = t32*t36;
-  const double t38 = t37*t36;
-  const double t39 = t0*t33;
-  const double t40 = t15*qd[4];
-  const double t41 = t39 - t40;
-  const double t42 = t41*t32;
+  const double t29 = t12*qd[3];
+  const double t30 = t29*t15;
+  const double t31 = t0*qd[4];
+  const double t32 = t30 + t31;
+  const double t33 = p[32]*t32;
+  const double t34 = t33*t32;
+  const double t35 = t0*t29;
+  const double t36 = t15*qd[4];
+  const double t37 = t35 - t36;
+  const double t38 = t37*p[32];
+  const double t39 = t38*t37;
+  const double t40 = t10*qd[3];
+  const double t41 = -qd[5] + t40;
+  const double t42 = t41*p[33];
   const double t43 = t42*t41;
-  const double t44 = t10*qd[3];
-  const double t45 = -qd[5] + t44;
-  const double t46 = p[6]*t29;
-  const double t47 = t45*t46;
-  const double t48 = t47*t45;
-  const double t49 = 0.5*t48 + t38*0.083333333333333329 + 0.083333333333333329*t43;
-  const double t50 = t28*0.5 + t49*0.5;
-  out[0] = t50;
+  const double t44 = 0.5*t43 + t34*0.083333333333333329 + 0.083333333333333329*t39;
+  const double t45 = t28*0.5 + t44*0.5;
+  out[0] = t45;
 }
 
 }  // namespace hybridyn_stewart_distances

@@ -1,6 +1,6 @@
 // Generated from stewart_distances.yaml (sha256 c1c40540097370a08485685dfc9b533152d5480ee863de812a51b23a62884504) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
 // mass_matrix: Mass matrix M(q) = d2K/dqd2, nq x nq, symmetric, row-major: out[i*nq + j]. Reads q only (qd, qdd may be null).
-// 32 operations after CSE (113 written out without sharing), 23 temporaries.
+// 26 operations after CSE (113 written out without sharing), 18 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
 
 #include <cmath>
@@ -14,27 +14,22 @@ void mass_matrix(const double* q, const double* qd, const double* qdd, const dou
   (void)p;
   const double t0 = std::cos(q[4]);
   const double t1 = std::cos(q[5]);
-  const double t2 = p[1]*p[1];
-  const double t3 = p[4]*p[4];
-  const double t4 = t2*3.0 + t3;
-  const double t5 = p[6]*t4;
-  const double t6 = t1*t5;
-  const double t7 = t1*t6;
-  const double t8 = std::sin(q[5]);
-  const double t9 = t5*t8;
-  const double t10 = t8*t9;
-  const double t11 = 0.083333333333333329*t10 + t7*0.083333333333333329;
-  const double t12 = t0*t11;
-  const double t13 = t0*t12;
-  const double t14 = std::sin(q[4]);
-  const double t15 = p[6]*t2;
-  const double t16 = t14*t15;
-  const double t17 = t16*t14;
-  const double t18 = t13 + t17*0.5;
-  const double t19 = t1*t9;
-  const double t20 = t6*t8;
-  const double t21 = 0.083333333333333329*t19 - 0.083333333333333329*t20;
-  const double t22 = t0*t21;
+  const double t2 = t1*p[32];
+  const double t3 = t1*t2;
+  const double t4 = std::sin(q[5]);
+  const double t5 = p[32]*t4;
+  const double t6 = t4*t5;
+  const double t7 = 0.083333333333333329*t6 + t3*0.083333333333333329;
+  const double t8 = t0*t7;
+  const double t9 = t0*t8;
+  const double t10 = std::sin(q[4]);
+  const double t11 = t10*p[33];
+  const double t12 = t11*t10;
+  const double t13 = t9 + t12*0.5;
+  const double t14 = t1*t5;
+  const double t15 = t2*t4;
+  const double t16 = 0.083333333333333329*t14 - 0.083333333333333329*t15;
+  const double t17 = t0*t16;
   out[0] = p[6];
   out[1] = 0.0;
   out[2] = 0.0;
@@ -74,9 +69,9 @@ void mass_matrix(const double* q, const double* qd, const double* qdd, const dou
   out[36] = 0.0;
   out[37] = 0.0;
   out[38] = 0.0;
-  out[39] = t18;
-  out[40] = -t22;
-  out[41] = -(t16*0.5);
+  out[39] = t13;
+  out[40] = -t17;
+  out[41] = -(t11*0.5);
   out[42] = 0.0;
   out[43] = 0.0;
   out[44] = 0.0;
@@ -86,8 +81,8 @@ void mass_matrix(const double* q, const double* qd, const double* qdd, const dou
   out[48] = 0.0;
   out[49] = 0.0;
   out[50] = 0.0;
-  out[51] = -t22;
-  out[52] = t11;
+  out[51] = -t17;
+  out[52] = t7;
   out[53] = 0.0;
   out[54] = 0.0;
   out[55] = 0.0;
@@ -98,9 +93,9 @@ void mass_matrix(const double* q, const double* qd, const double* qdd, const dou
   out[60] = 0.0;
   out[61] = 0.0;
   out[62] = 0.0;
-  out[63] = -(t16*0.5);
+  out[63] = -(t11*0.5);
   out[64] = 0.0;
-  out[65] = 0.5*t15;
+  out[65] = 0.5*p[33];
   out[66] = 0.0;
   out[67] = 0.0;
   out[68] = 0.0;

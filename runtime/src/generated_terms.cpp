@@ -41,100 +41,100 @@ void check_out(const char* fn, const RowMatrixRef& out, int rows, int cols) {
 void constraints(const Model& m, ConstVectorRef q, VectorRef out) {
   check_input(m, "constraints", "q", q);
   check_size("constraints", "output", out.size(), m.nc());
-  m.generated().constraints(q.data(), nullptr, nullptr, m.parameters().data(), out.data());
+  m.generated().constraints(q.data(), nullptr, nullptr, m.evaluation_parameters().data(), out.data());
 }
 void constraint_jacobian(const Model& m, ConstVectorRef q, RowMatrixRef out) {
   check_input(m, "constraint_jacobian", "q", q);
   check_out("constraint_jacobian", out, m.nc(), m.nq());
-  m.generated().constraint_jacobian(q.data(), nullptr, nullptr, m.parameters().data(), out.data());
+  m.generated().constraint_jacobian(q.data(), nullptr, nullptr, m.evaluation_parameters().data(), out.data());
 }
 void constraint_bias(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out) {
   check_input(m, "constraint_bias", "q", q);
   check_input(m, "constraint_bias", "qd", qd);
   check_size("constraint_bias", "output", out.size(), m.nc());
-  m.generated().constraint_bias(q.data(), qd.data(), nullptr, m.parameters().data(), out.data());
+  m.generated().constraint_bias(q.data(), qd.data(), nullptr, m.evaluation_parameters().data(), out.data());
 }
 void mass_matrix(const Model& m, ConstVectorRef q, RowMatrixRef out) {
   check_input(m, "mass_matrix", "q", q);
   check_out("mass_matrix", out, m.nq(), m.nq());
-  m.generated().mass_matrix(q.data(), nullptr, nullptr, m.parameters().data(), out.data());
+  m.generated().mass_matrix(q.data(), nullptr, nullptr, m.evaluation_parameters().data(), out.data());
 }
 void velocity_product(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out) {
   check_input(m, "velocity_product", "q", q);
   check_input(m, "velocity_product", "qd", qd);
   check_size("velocity_product", "output", out.size(), m.nq());
-  m.generated().velocity_product(q.data(), qd.data(), nullptr, m.parameters().data(), out.data());
+  m.generated().velocity_product(q.data(), qd.data(), nullptr, m.evaluation_parameters().data(), out.data());
 }
 void gravity(const Model& m, ConstVectorRef q, VectorRef out) {
   check_input(m, "gravity", "q", q);
   check_size("gravity", "output", out.size(), m.nq());
-  m.generated().gravity(q.data(), nullptr, nullptr, m.parameters().data(), out.data());
+  m.generated().gravity(q.data(), nullptr, nullptr, m.evaluation_parameters().data(), out.data());
 }
 void inverse_dynamics_residual(const Model& m, ConstVectorRef q, ConstVectorRef qd, ConstVectorRef qdd, VectorRef out) {
   check_input(m, "inverse_dynamics_residual", "q", q);
   check_input(m, "inverse_dynamics_residual", "qd", qd);
   check_input(m, "inverse_dynamics_residual", "qdd", qdd);
   check_size("inverse_dynamics_residual", "output", out.size(), m.nq());
-  m.generated().inverse_dynamics(q.data(), qd.data(), qdd.data(), m.parameters().data(), out.data());
+  m.generated().inverse_dynamics(q.data(), qd.data(), qdd.data(), m.evaluation_parameters().data(), out.data());
 }
 void inverse_dynamics_terms(const Model& m, ConstVectorRef q, ConstVectorRef qd, ConstVectorRef qdd, VectorRef out) {
   check_input(m, "inverse_dynamics_terms", "q", q);
   check_input(m, "inverse_dynamics_terms", "qd", qd);
   check_input(m, "inverse_dynamics_terms", "qdd", qdd);
   check_size("inverse_dynamics_terms", "output", out.size(), inverse_dynamics_terms_size(m));
-  m.generated().inverse_dynamics_terms(q.data(), qd.data(), qdd.data(), m.parameters().data(), out.data());
+  m.generated().inverse_dynamics_terms(q.data(), qd.data(), qdd.data(), m.evaluation_parameters().data(), out.data());
 }
 void dynamics_terms(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out) {
   check_input(m, "dynamics_terms", "q", q);
   check_input(m, "dynamics_terms", "qd", qd);
   check_size("dynamics_terms", "output", out.size(), dynamics_terms_size(m));
-  m.generated().dynamics_terms(q.data(), qd.data(), nullptr, m.parameters().data(), out.data());
+  m.generated().dynamics_terms(q.data(), qd.data(), nullptr, m.evaluation_parameters().data(), out.data());
 }
 double kinetic_energy(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
   check_input(m, "kinetic_energy", "q", q);
   check_input(m, "kinetic_energy", "qd", qd);
   double k = 0;
-  m.generated().kinetic_energy(q.data(), qd.data(), nullptr, m.parameters().data(), &k);
+  m.generated().kinetic_energy(q.data(), qd.data(), nullptr, m.evaluation_parameters().data(), &k);
   return k;
 }
 double potential_energy(const Model& m, ConstVectorRef q) {
   check_input(m, "potential_energy", "q", q);
   double u = 0;
-  m.generated().potential_energy(q.data(), nullptr, nullptr, m.parameters().data(), &u);
+  m.generated().potential_energy(q.data(), nullptr, nullptr, m.evaluation_parameters().data(), &u);
   return u;
 }
 void points(const Model& m, ConstVectorRef q, RowMatrixRef out) {
   check_input(m, "points", "q", q);
   check_out("points", out, m.generated().npoints, 3);
-  m.generated().points(q.data(), nullptr, nullptr, m.parameters().data(), out.data());
+  m.generated().points(q.data(), nullptr, nullptr, m.evaluation_parameters().data(), out.data());
 }
 void frames(const Model& m, ConstVectorRef q, RowMatrixRef out) {
   check_input(m, "frames", "q", q);
   check_out("frames", out, m.generated().nframes, 12);
-  m.generated().frames(q.data(), nullptr, nullptr, m.parameters().data(), out.data());
+  m.generated().frames(q.data(), nullptr, nullptr, m.evaluation_parameters().data(), out.data());
 }
 void derived(const Model& m, ConstVectorRef q, VectorRef out) {
   check_input(m, "derived", "q", q);
   check_size("derived", "output", out.size(), m.generated().nderived);
-  m.generated().derived(q.data(), nullptr, nullptr, m.parameters().data(), out.data());
+  m.generated().derived(q.data(), nullptr, nullptr, m.evaluation_parameters().data(), out.data());
 }
 void derived_rates(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out) {
   check_input(m, "derived_rates", "q", q);
   check_input(m, "derived_rates", "qd", qd);
   check_size("derived_rates", "output", out.size(), m.generated().nderived);
-  m.generated().derived_rates(q.data(), qd.data(), nullptr, m.parameters().data(), out.data());
+  m.generated().derived_rates(q.data(), qd.data(), nullptr, m.evaluation_parameters().data(), out.data());
 }
 
 void frame_jacobians(const Model& m, ConstVectorRef q, RowMatrixRef out) {
   check_input(m, "frame_jacobians", "q", q);
   check_out("frame_jacobians", out, 6 * m.generated().njacobians, m.nq());
-  m.generated().frame_jacobians(q.data(), nullptr, nullptr, m.parameters().data(), out.data());
+  m.generated().frame_jacobians(q.data(), nullptr, nullptr, m.evaluation_parameters().data(), out.data());
 }
 void frame_biases(const Model& m, ConstVectorRef q, ConstVectorRef qd, RowMatrixRef out) {
   check_input(m, "frame_biases", "q", q);
   check_input(m, "frame_biases", "qd", qd);
   check_out("frame_biases", out, m.generated().njacobians, 6);
-  m.generated().frame_biases(q.data(), qd.data(), nullptr, m.parameters().data(), out.data());
+  m.generated().frame_biases(q.data(), qd.data(), nullptr, m.evaluation_parameters().data(), out.data());
 }
 RowMatrix frame_jacobians(const Model& m, ConstVectorRef q) {
   RowMatrix r(6 * m.generated().njacobians, m.nq());
@@ -151,7 +151,7 @@ void friction_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, Vector
   check_input(m, "friction_forces", "q", q);
   check_input(m, "friction_forces", "qd", qd);
   check_size("friction_forces", "output", out.size(), m.nq());
-  m.generated().friction_forces(q.data(), qd.data(), nullptr, m.parameters().data(), out.data());
+  m.generated().friction_forces(q.data(), qd.data(), nullptr, m.evaluation_parameters().data(), out.data());
 }
 double dissipation_power(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
   // 2F = -Q_f . qd for a Rayleigh function F quadratic in qd.
@@ -175,7 +175,7 @@ void applied_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, double 
     out.setZero();
     return;
   }
-  m.generated().applied_forces(q.data(), qd.data(), t, m.parameters().data(), out.data());
+  m.generated().applied_forces(q.data(), qd.data(), t, m.evaluation_parameters().data(), out.data());
 }
 Eigen::VectorXd applied_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, double t) {
   Eigen::VectorXd r(m.nq());
@@ -190,7 +190,7 @@ void spring_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRe
     out.setZero();
     return;
   }
-  m.generated().spring_forces(q.data(), qd.data(), 0.0, m.parameters().data(), out.data());
+  m.generated().spring_forces(q.data(), qd.data(), 0.0, m.evaluation_parameters().data(), out.data());
 }
 Eigen::VectorXd spring_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
   Eigen::VectorXd r(m.nq());
@@ -200,14 +200,14 @@ Eigen::VectorXd spring_forces(const Model& m, ConstVectorRef q, ConstVectorRef q
 double spring_energy(const Model& m, ConstVectorRef q) {
   check_input(m, "spring_energy", "q", q);
   double u = 0;
-  if (m.has_forces()) m.generated().spring_energy(q.data(), nullptr, 0.0, m.parameters().data(), &u);
+  if (m.has_forces()) m.generated().spring_energy(q.data(), nullptr, 0.0, m.evaluation_parameters().data(), &u);
   return u;
 }
 double damping_power(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
   check_input(m, "damping_power", "q", q);
   check_input(m, "damping_power", "qd", qd);
   double w = 0;
-  if (m.has_forces()) m.generated().damping_power(q.data(), qd.data(), 0.0, m.parameters().data(), &w);
+  if (m.has_forces()) m.generated().damping_power(q.data(), qd.data(), 0.0, m.evaluation_parameters().data(), &w);
   return w;
 }
 

@@ -149,6 +149,10 @@ void Model::update(const std::vector<int>& changed, const std::string& context) 
                               g.parameter_check_parameters + c.first_parameter + c.nparameters);
     throw std::invalid_argument(naming(involved) + rule + (also.empty() ? "" : " (also failing: " + also + ")"));
   }
+  // The parameter terms, for the values that passed the rules.
+  pe_.assign(p_.begin(), p_.end());
+  pe_.resize(g.np + g.nparameter_terms);
+  g.parameter_terms(nullptr, nullptr, nullptr, p_.data(), pe_.data() + g.np);
   // Friction forces are linear in the coefficients: they vanish for every
   // state exactly when every coefficient is zero.
   has_friction_ = false;
@@ -171,8 +175,8 @@ void Model::update(const std::vector<int>& changed, const std::string& context) 
   Eigen::VectorXd G(g.nc);
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J(g.nc, g.nq);
   auto eval = [&]() {
-    g.constraints(q.data(), nullptr, nullptr, p_.data(), G.data());
-    g.constraint_jacobian(q.data(), nullptr, nullptr, p_.data(), J.data());
+    g.constraints(q.data(), nullptr, nullptr, pe_.data(), G.data());
+    g.constraint_jacobian(q.data(), nullptr, nullptr, pe_.data(), J.data());
   };
   const std::string who = naming(geometry);
   // Gauss-Newton with minimum-norm steps: the nearest assembled pose (generator/derive.cpp, check_mobility).

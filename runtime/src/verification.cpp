@@ -418,7 +418,7 @@ class Verifier {
     if (g.nframes == 0 || g.transform_amounts == nullptr) return;
     Accumulator fa("frames", "the product of each frame's elementary transforms (the model file's tree)", 1e-12);
     Accumulator pa("points", "R a + o of their frames, a their coordinates in the frame", 1e-12);
-    const std::vector<double>& p = m_.parameters();
+    const std::vector<double>& p = m_.evaluation_parameters();
     for (const Vec& q : q_) {
       Vec amounts(std::max(1, g.ntransforms));
       g.transform_amounts(q.data(), nullptr, nullptr, p.data(), amounts.data());

@@ -52,6 +52,11 @@ class Model {
   int nu() const { return g_->nu; }  // actuated coordinates
   int np() const { return g_->np; }  // parameters
   const std::vector<double>& parameters() const { return p_; }
+  // The p every generated function reads (but parameter_checks and
+  // parameter_terms): the np parameters, then the generated parameter terms
+  // (np + generated().nparameter_terms values: parameter-only subexpressions
+  // such as cos(pi/2 - psi), evaluated once here instead of on every call).
+  const std::vector<double>& evaluation_parameters() const { return pe_; }
   // Whether any friction coefficient is non-zero (then friction forces are
   // evaluated; otherwise they are known to vanish and skipped).
   bool has_friction() const { return has_friction_; }
@@ -74,6 +79,7 @@ class Model {
   void set(std::string_view name, double value);
   const GeneratedModel* g_;
   std::vector<double> p_;
+  std::vector<double> pe_;  // p_, then its parameter terms
   Eigen::VectorXd reference_;
   bool has_friction_ = true;
 };

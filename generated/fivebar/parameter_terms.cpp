@@ -1,0 +1,29 @@
+// Generated from fivebar.yaml (sha256 c79e2cc712d1160b414657907e01370abbe345d80a6eac70d44b9de10e9abc50) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// parameter_terms: The parameter terms: values that depend on the parameters only and that the other functions (but parameter_checks) read as p[np + k] instead of computing them on every call; evaluate once per parameter set. Reads p only (q, qd, qdd may be null).
+// 7 operations after CSE (7 written out without sharing), 7 temporaries.
+#include "model.hpp"
+
+#include <cmath>
+
+namespace hybridyn_fivebar {
+
+void parameter_terms(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  (void)p;
+  const double t0 = p[4]*p[2];
+  const double t1 = p[4]*p[1];
+  const double t2 = p[2]*p[2];
+  const double t3 = t2*p[4];
+  const double t4 = p[1]*p[1];
+  const double t5 = p[3]*t4;
+  const double t6 = p[3]*p[1];
+  out[0] = t0;
+  out[1] = t1;
+  out[2] = t3;
+  out[3] = t5;
+  out[4] = t6;
+}
+
+}  // namespace hybridyn_fivebar
