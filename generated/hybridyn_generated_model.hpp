@@ -4,7 +4,7 @@
 
 namespace hybridyn {
 
-// q, qd, qdd: coordinates, rates, accelerations; p: parameters; out: caller-owned result.
+// q, qd, qdd: coordinates, rates, accelerations; p: parameters; out: caller-owned result, overlapping no input.
 using GeneratedFunction = void (*)(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // The force elements' functions: t, the time (s), in place of qdd.
 using GeneratedForceFunction = void (*)(const double* q, const double* qd, double t, const double* p, double* out) noexcept;

@@ -167,6 +167,15 @@ const char* kSignature = "(const double* q, const double* qd, const double* qdd,
 // The force elements' functions: the time t (s) in place of qdd.
 const char* kForceSignature = "(const double* q, const double* qd, double t, const double* p, double* out) noexcept";
 const char* signature(const Function& f) { return f.force_signature ? kForceSignature : kSignature; }
+// The definitions say that out overlaps no input (top-level qualifiers: the
+// function type is the declared one), so that the compiler may read p after
+// writing out without reloading.
+const char* definition_signature(const Function& f) {
+  return f.force_signature ? "(const double* __restrict q, const double* __restrict qd, double t, const double* __restrict p, "
+                             "double* __restrict out) noexcept"
+                           : "(const double* __restrict q, const double* __restrict qd, const double* __restrict qdd, "
+                             "const double* __restrict p, double* __restrict out) noexcept";
+}
 
 // A function made of calls of others (Function::calls), each writing its
 // outputs after the previous one's.
@@ -210,7 +219,7 @@ std::string function_file(const Derivation& d, const Function& f) {
      << " temporaries" << (f.reads_parameter_terms && !d.parameter_terms.empty() ? "; reads the parameter terms p[np + k]" : "")
      << ".\n";
   os << "#include \"model.hpp\"\n\n#include <cmath>\n\nnamespace " << ns(d) << " {\n\n";
-  os << "void " << f.name << signature(f) << " {\n";
+  os << "void " << f.name << definition_signature(f) << " {\n";
   os << "  (void)q;\n  (void)qd;\n  " << (f.force_signature ? "(void)t" : "(void)qdd") << ";\n  (void)p;\n";
   for (int t : temps) os << "  const double t" << renumber[t] << " = " << print(tape.def(t)) << ";\n";
   for (std::size_t i = 0; i < f.outputs.size(); ++i) os << "  out[" << i << "] = " << print(f.outputs[i]) << ";\n";
@@ -270,7 +279,7 @@ std::string header(const Derivation& d) {
   if (d.options.bake_parameters) os << "; this build has them baked in as constants, p is ignored";
   else os << ") followed by the nparameter_terms values parameter_terms computes from them\n"
           << "// (evaluation_parameters() below; parameter_checks and parameter_terms read the np alone";
-  os << ");\n// out: caller-owned, filled completely. Matrices are row-major. No allocation, no exceptions.\n";
+  os << ");\n// out: caller-owned, filled completely, overlapping no input. Matrices are row-major. No allocation, no exceptions.\n";
   os << "#pragma once\n\n#include <limits>\n\n#include \"../hybridyn_generated_model.hpp\"\n\nnamespace " << ns(d) << " {\n\n";
   os << "inline constexpr const char* model_name = " << quoted(m.name) << ";\n";
   os << "inline constexpr const char* model_file = " << quoted(m.file_basename) << ";\n";
@@ -470,7 +479,7 @@ std::string abi_header() {
   // An include guard, not #pragma once: a program may see two identical
   // copies (the installed one and one generated for its own model).
   os << "#ifndef HYBRIDYN_GENERATED_MODEL_HPP\n#define HYBRIDYN_GENERATED_MODEL_HPP\n\nnamespace hybridyn {\n\n"
-     << "// q, qd, qdd: coordinates, rates, accelerations; p: parameters; out: caller-owned result.\n"
+     << "// q, qd, qdd: coordinates, rates, accelerations; p: parameters; out: caller-owned result, overlapping no input.\n"
      << "using GeneratedFunction = void (*)" << kSignature << ";\n"
      << "// The force elements' functions: t, the time (s), in place of qdd.\n"
      << "using GeneratedForceFunction = void (*)" << kForceSignature << ";\n\n"

@@ -512,7 +512,7 @@ TEST(Generator, ForceExpressionsSeeRatesAndTime) {
   EXPECT_NEAR(d.tape->eval(Q->outputs[1], tv, q, qd, qdd, p, t), -0.3 * 0.4 + 2 * t - 0.9, 1e-15);
   EXPECT_EQ(d.tape->eval(Q->outputs[2], tv, q, qd, qdd, p, t), 0.0);
   const FileSet files = emit(d);
-  EXPECT_NE(files.at("fourbar/applied_forces.cpp").find("double t, const double* p, double* out) noexcept"),
+  EXPECT_NE(files.at("fourbar/applied_forces.cpp").find("double t, const double* __restrict p, double* __restrict out) noexcept"),
             std::string::npos);
   const FileSet plain = emit(derive(load_model(std::string(HYBRIDYN_SOURCE_DIR) + "/models/fourbar.yaml"), Options{}));
   EXPECT_EQ(plain.count("fourbar/applied_forces.cpp"), 0u);

@@ -7,7 +7,7 @@
 
 namespace hybridyn_fourbar_spring {
 
-void spring_energy(const double* q, const double* qd, double t, const double* p, double* out) noexcept {
+void spring_energy(const double* __restrict q, const double* __restrict qd, double t, const double* __restrict p, double* __restrict out) noexcept {
   (void)q;
   (void)qd;
   (void)t;

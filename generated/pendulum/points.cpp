@@ -7,7 +7,7 @@
 
 namespace hybridyn_pendulum {
 
-void points(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept {
+void points(const double* __restrict q, const double* __restrict qd, const double* __restrict qdd, const double* __restrict p, double* __restrict out) noexcept {
   (void)q;
   (void)qd;
   (void)qdd;

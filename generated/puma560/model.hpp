@@ -5,7 +5,7 @@
 // q, qd, qdd: coordinates, rates, accelerations (nq each, SI units, coordinate order below);
 // p: parameters (np, parameter order below) followed by the nparameter_terms values parameter_terms computes from them
 // (evaluation_parameters() below; parameter_checks and parameter_terms read the np alone);
-// out: caller-owned, filled completely. Matrices are row-major. No allocation, no exceptions.
+// out: caller-owned, filled completely, overlapping no input. Matrices are row-major. No allocation, no exceptions.
 #pragma once
 
 #include <limits>

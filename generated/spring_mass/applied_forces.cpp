@@ -7,7 +7,7 @@
 
 namespace hybridyn_spring_mass {
 
-void applied_forces(const double* q, const double* qd, double t, const double* p, double* out) noexcept {
+void applied_forces(const double* __restrict q, const double* __restrict qd, double t, const double* __restrict p, double* __restrict out) noexcept {
   (void)q;
   (void)qd;
   (void)t;

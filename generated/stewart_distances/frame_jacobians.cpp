@@ -7,7 +7,7 @@
 
 namespace hybridyn_stewart_distances {
 
-void frame_jacobians(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept {
+void frame_jacobians(const double* __restrict q, const double* __restrict qd, const double* __restrict qdd, const double* __restrict p, double* __restrict out) noexcept {
   (void)q;
   (void)qd;
   (void)qdd;
