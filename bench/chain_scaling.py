@@ -140,7 +140,7 @@ def main():
                 f.write(HARNESS.replace("@N@", str(n)))
             exe = os.path.join(d, "harness")
             subprocess.run([a.cxx, "-O2", "-std=c++17", h, "-I", d, "-I", a.out, "-o", exe] +
-                           [o for o in objs if o.endswith("inverse_dynamics.o")], check=True)
+                           [o for o in objs if o.endswith(("inverse_dynamics.o", "parameter_terms.o"))], check=True)
             eval_ns = subprocess.run([exe], capture_output=True, text=True, check=True).stdout.strip()
         print(f"| {n} | {derive_ms:.0f} | {wall:.2f} | {tau} | {tau / n:.0f} | {mm} | {mm / n ** 2:.0f} | "
               f"{compile_s} | {eval_ns} |", flush=True)

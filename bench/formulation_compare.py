@@ -132,7 +132,7 @@ def main():
             fh.write(re.sub(rf"\bhybridyn_{name}\b", f"hybridyn_{name}_projection", text))
     objs = []
     for how in ("recursive", "projection"):
-        for f in FUNCTIONS:
+        for f in FUNCTIONS + ["parameter_terms"]:  # the terms: the harness fills each one's p with them
             obj = os.path.join(a.out, f"{how}_{f}.o")
             run([a.cxx, "-O2", "-std=c++17", "-c", os.path.join(a.out, how, name, f + ".cpp"), "-o", obj])
             objs.append(obj)

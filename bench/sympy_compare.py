@@ -555,7 +555,7 @@ def compile_and_run(cxx, out_dir, runs):
     # One file at a time (one core), each its own translation unit as in the
     # library build: neither side is inlined into the timing loop.
     sources = [os.path.join(out_dir, "sympy_3prs_rrp.cpp")] + \
-              [os.path.join(GENERATED, f + ".cpp") for f in ["inverse_dynamics"] + SET] + \
+              [os.path.join(GENERATED, f + ".cpp") for f in ["inverse_dynamics", "parameter_terms"] + SET] + \
               [os.path.join(out_dir, "harness.cpp")]
     for src in sources:
         obj = os.path.join(out_dir, os.path.basename(src)[:-4] + ".o")

@@ -32,6 +32,20 @@ if(HYBRIDYN_HAVE_GENERATOR)
   target_compile_definitions(hybridyn_generator_tests PRIVATE HYBRIDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(hybridyn_generator_tests DISCOVERY_TIMEOUT 60)
 
+  # The benchmark scripts that compile generated code themselves still build and
+  # agree with their own checks on a small case (the numbers are not asserted:
+  # timings are for the README, not for tests).
+  find_program(HYBRIDYN_PYTHON3 python3)
+  if(HYBRIDYN_PYTHON3)
+    add_test(NAME bench.chain_scaling_runs
+             COMMAND ${HYBRIDYN_PYTHON3} ${PROJECT_SOURCE_DIR}/bench/chain_scaling.py --n 2
+                     --gen $<TARGET_FILE:hybridyn-gen> --out ${CMAKE_CURRENT_BINARY_DIR}/chain_scaling)
+    set_tests_properties(bench.chain_scaling_runs PROPERTIES PASS_REGULAR_EXPRESSION "\\| 2 \\| [0-9]+ \\|.*\\| [0-9.]+ \\| [0-9.]+ \\|")
+    add_test(NAME bench.formulation_compare_runs
+             COMMAND ${HYBRIDYN_PYTHON3} ${PROJECT_SOURCE_DIR}/bench/formulation_compare.py ${PROJECT_SOURCE_DIR}/models/fourbar.yaml
+                     --gen $<TARGET_FILE:hybridyn-gen> --out ${CMAKE_CURRENT_BINARY_DIR}/formulation_compare)
+  endif()
+
   # The checked-in generated/ must equal a fresh generation, and the build (which
   # regenerates in place) must not have had to change what git holds.
   foreach(m IN LISTS HYBRIDYN_MODELS)
