@@ -479,7 +479,9 @@ std::string abi_header() {
   // An include guard, not #pragma once: a program may see two identical
   // copies (the installed one and one generated for its own model).
   os << "#ifndef HYBRIDYN_GENERATED_MODEL_HPP\n#define HYBRIDYN_GENERATED_MODEL_HPP\n\nnamespace hybridyn {\n\n"
-     << "// q, qd, qdd: coordinates, rates, accelerations; p: parameters; out: caller-owned result, overlapping no input.\n"
+     << "// q, qd, qdd: coordinates, rates, accelerations; p: the parameters, then their parameter terms (np +\n"
+     << "// nparameter_terms; parameter_checks and parameter_terms read the np alone); out: caller-owned result,\n"
+     << "// overlapping no input.\n"
      << "using GeneratedFunction = void (*)" << kSignature << ";\n"
      << "// The force elements' functions: t, the time (s), in place of qdd.\n"
      << "using GeneratedForceFunction = void (*)" << kForceSignature << ";\n\n"

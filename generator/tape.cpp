@@ -106,7 +106,118 @@ ex Tape::intern(const ex& e) {
   const ex mapped = e.map(fn);
   ex known;
   if (known_trigonometry(mapped, known)) return intern(known);
+  if (combine_parameter_monomials(mapped, known)) return known;
+  if (is_a<add>(mapped)) {
+    // The terms of parameters alone (and constants) become one sum of their
+    // own, so that it is a parameter term rather than part of every call:
+    // m + t + I/12 is (m + I/12) + t.
+    ex fixed = 0, varying = 0;
+    int nfixed = 0, nsymbolic = 0;
+    for (std::size_t i = 0; i < mapped.nops(); ++i) {
+      const ex& term = mapped.op(i);
+      if (deps(term).none()) {
+        fixed += term;
+        ++nfixed;
+        nsymbolic += has_symbol(term);
+      } else {
+        varying += term;
+      }
+    }
+    if (nfixed >= 2 && nsymbolic >= 1 && !varying.is_zero()) return atomize(atomize(fixed) + varying);
+  }
+  if (is_a<mul>(mapped)) {
+    // The same for the factors: m l^2 qdd is (m l^2) qdd.
+    ex fixed = 1, varying = 1;
+    int nfixed = 0;
+    bool varies = false;
+    for (std::size_t i = 0; i < mapped.nops(); ++i) {
+      const ex& f = mapped.op(i);
+      if (has_symbol(f) && deps(f).none()) {
+        fixed *= f;
+        ++nfixed;
+      } else {
+        varying *= f;
+        varies = varies || has_symbol(f);
+      }
+    }
+    if (nfixed >= 2 && varies) return atomize(atomize(fixed) * varying);
+  }
   return atomize(mapped);
+}
+
+bool Tape::monomial_factor(const ex& f, ex& m, bool& from_temp) const {
+  from_temp = false;
+  if (is_a<numeric>(f)) {
+    m = f;
+    return true;
+  }
+  auto of_atom = [&](const ex& a, ex& out) {
+    if (!is_a<symbol>(a)) return false;
+    const Info* in = info(a);
+    if (!in) return false;
+    if (in->kind == Kind::P) {
+      out = a;
+      return true;
+    }
+    if (in->kind != Kind::Temp) return false;
+    const auto it = monomials_.find(in->index);
+    if (it == monomials_.end()) return false;
+    out = it->second;
+    from_temp = true;
+    return true;
+  };
+  if (is_a<power>(f)) {
+    if (!is_a<numeric>(f.op(1)) || !ex_to<numeric>(f.op(1)).is_integer()) return false;
+    ex base;
+    if (!of_atom(f.op(0), base)) return false;
+    m = pow(base, f.op(1));
+    return true;
+  }
+  return of_atom(f, m);
+}
+
+// m: a number, a parameter, or a product of integer powers of parameters.
+ex Tape::monomial_atom(const ex& m) {
+  if (is_a<numeric>(m) || is_a<symbol>(m)) return m;
+  if (is_a<power>(m)) return atomize(m);
+  ex c = 1, atoms = 1;
+  int count = 0;
+  for (std::size_t i = 0; i < m.nops(); ++i) {
+    const ex& f = m.op(i);
+    if (is_a<numeric>(f)) {
+      c *= f;
+    } else {
+      atoms *= is_a<power>(f) ? atomize(f) : f;
+      ++count;
+    }
+  }
+  return count > 1 ? c * atomize(atoms) : c * atoms;
+}
+
+bool Tape::combine_parameter_monomials(const ex& mapped, ex& out) {
+  if (monomials_.empty() || !(is_a<mul>(mapped) || is_a<power>(mapped))) return false;
+  ex combined = 1, rest = 1;
+  int factors = 0, from_temps = 0;
+  auto take = [&](const ex& f) {
+    ex m;
+    bool temp = false;
+    if (monomial_factor(f, m, temp)) {
+      combined *= m;
+      factors += !is_a<numeric>(f);
+      from_temps += temp;
+    } else {
+      rest *= f;
+    }
+  };
+  if (is_a<mul>(mapped)) {
+    for (std::size_t i = 0; i < mapped.nops(); ++i) take(mapped.op(i));
+  } else {
+    take(mapped);
+  }
+  if (from_temps == 0 || !(factors >= 2 || (is_a<power>(mapped) && factors == 1))) return false;
+  const ex atom = monomial_atom(combined);
+  out = rest.is_equal(1) ? atom : atomize(atom * rest);
+  return true;
 }
 
 void Tape::set_trigonometry(const ex& angle, const ex& c, const ex& s) {
@@ -219,6 +330,19 @@ ex Tape::atomize(const ex& e) {
   info_[t.sym] = {Kind::Temp, idx};
   table_.emplace(e, idx);
   temps_.push_back(t);
+  if (t.deps.none() && (is_a<mul>(e) || is_a<power>(e))) {  // a product of powers of parameters?
+    ex m = 1, f;
+    bool all = true, temp = false;
+    if (is_a<mul>(e)) {
+      for (std::size_t i = 0; i < e.nops() && all; ++i) {
+        all = monomial_factor(e.op(i), f, temp);
+        if (all) m *= f;
+      }
+    } else {
+      all = monomial_factor(e, m, temp);
+    }
+    if (all) monomials_[idx] = m;
+  }
   return temps_.back().sym;
 }
 

@@ -112,6 +112,14 @@ class Tape {
     std::size_t operator()(const GiNaC::ex& e) const { return e.gethash(); }
   };
   GiNaC::ex atomize(const GiNaC::ex& e);
+  // Products and powers of parameters are combined before they are interned,
+  // so that what cancels does (1/a6^2 times m2 a6^2 is m2): a temporary that
+  // is a product of integer powers of parameters keeps that product
+  // (monomials_), and a product with two or more such factors, or a power of
+  // one, is formed from the combined product. False: nothing to combine.
+  bool combine_parameter_monomials(const GiNaC::ex& mapped, GiNaC::ex& out);
+  bool monomial_factor(const GiNaC::ex& f, GiNaC::ex& m, bool& from_temp) const;
+  GiNaC::ex monomial_atom(const GiNaC::ex& m);
   // cos or sin of an argument +-angle + constant with declared trigonometry,
   // in terms of the angle's c and s (false: not such a call).
   bool known_trigonometry(const GiNaC::ex& call, GiNaC::ex& out);
@@ -129,6 +137,7 @@ class Tape {
   // temp T -> (angle, g): dT = g * d angle (T is the temp of a declared cos or sin).
   std::map<int, std::pair<GiNaC::ex, GiNaC::ex>> rotation_rates_;
   std::vector<double> tree_ops_;
+  std::unordered_map<int, GiNaC::ex> monomials_;  // temp -> product of integer powers of parameters (and a number)
 };
 
 // All symbols in e, each once.

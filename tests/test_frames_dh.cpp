@@ -84,7 +84,7 @@ TEST_P(GeneratedFrames, FramesMatchPlainDhProducts) {
 
 // Every compiled generated function against the generator's own tape
 // evaluated numerically (every temporary computed from its definition, no
-// parameter terms), at parameter values other than the model file's: the
+// parameter terms), at parameter values other than the model file's (zero ones included): the
 // compiled code reads the parameter terms parameter_terms computed for those
 // values as p[np + k], so a term emitted wrong, or read at the wrong index,
 // shows here.
@@ -93,7 +93,9 @@ TEST_P(GeneratedFrames, EveryFunctionEqualsItsTapeAtOtherParameterValues) {
   const gen::Derivation d = gen::derive(gen::load_model(GetParam().yaml), gen::Options{});
   ASSERT_EQ(static_cast<int>(d.parameter_terms.size()), g.nparameter_terms);
   std::vector<double> p(g.np), pe(g.np + g.nparameter_terms + 1);
-  for (int i = 0; i < g.np; ++i) pe[i] = p[i] = g.parameter_defaults[i] * (1 + 0.02 * std::sin(1.3 * i + 0.5));
+  // Relative and absolute steps: parameters that are zero in the model file (offsets, friction) move too.
+  for (int i = 0; i < g.np; ++i)
+    pe[i] = p[i] = g.parameter_defaults[i] * (1 + 0.02 * std::sin(1.3 * i + 0.5)) + 0.01 * std::sin(0.7 * i + 0.2);
   g.parameter_terms(nullptr, nullptr, nullptr, p.data(), pe.data() + g.np);
   const std::map<std::string, GeneratedFunction> plain = {
       {"constraints", g.constraints}, {"constraint_jacobian", g.constraint_jacobian},

@@ -137,9 +137,26 @@ TEST_P(GeneratedTerms, FusedFunctionsGiveTheSeparateFunctionsValues) {
   }
 }
 
-// The parameter terms (parameter-only subexpressions the generated functions
-// read as p[np + k]) are the generated parameter_terms of the values in use,
-// behind the values themselves.
+// The generated code assumes that its output shares no storage with its
+// inputs (__restrict): the wrappers refuse such a call with a message.
+TEST_P(GeneratedTerms, AnOutputSharingStorageWithAnInputIsRefused) {
+  const int nq = m.nq();
+  Eigen::VectorXd buf(2 * nq);
+  buf.head(nq) = q0;
+  Eigen::Map<Eigen::VectorXd> q(buf.data(), nq), overlapping(buf.data() + nq - 1, nq), apart(buf.data() + nq, nq);
+  try {
+    gravity(m, q, overlapping);
+    ADD_FAILURE() << "an output overlapping q was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("gravity: the output shares storage with an input"), std::string::npos)
+        << e.what();
+  }
+  gravity(m, q, apart);
+  EXPECT_EQ(Eigen::VectorXd(apart), gravity(m, q0));
+}
+
+// The layout the generated functions read (the parameters, then
+// nparameter_terms finite terms, as the descriptor says) on every shipped model.
 TEST_P(GeneratedTerms, EvaluationParametersAreTheParametersAndTheirTerms) {
   const GeneratedModel& g = m.generated();
   const std::vector<double>& pe = m.evaluation_parameters();
@@ -153,10 +170,11 @@ TEST_P(GeneratedTerms, EvaluationParametersAreTheParametersAndTheirTerms) {
   }
 }
 
-// Changing parameters recomputes their terms: the rail angle psi and the rod
-// length a6 of the 3PRS-RRP (cos(pi/2 - psi) and m2 a6^2 are terms), and every
-// verify check (numeric DH products, differences of K and U, Euler-Lagrange)
-// still passes at the new values.
+// Changing parameters recomputes their terms (a stale term would fail the
+// comparison with parameter_terms of the new values): the rail angle psi and
+// the rod length a6 of the 3PRS-RRP (cos(pi/2 - psi) and m2 a6^2 are terms);
+// and every verify check passes at the new values. Against a computation that
+// does not read the terms at all: GeneratedFrames.EveryFunctionEqualsItsTapeAtOtherParameterValues.
 TEST(ParameterTerms, FollowTheParameterValuesIntoEveryFunction) {
   const Model m(models::prs3_rrp());
   ASSERT_GT(m.generated().nparameter_terms, 0);
@@ -176,8 +194,6 @@ TEST(ParameterTerms, FollowTheParameterValuesIntoEveryFunction) {
   for (const auto& c : r.checks)
     EXPECT_TRUE(c.passed) << c.name << ": error " << c.max_error << " (tolerance " << c.tolerance << ")";
   EXPECT_TRUE(r.passed());
-  // The mass matrix moved with the parameters (a stale term would leave part of it behind).
-  EXPECT_GT((mass_matrix(changed, changed.reference_pose()) - mass_matrix(m, changed.reference_pose())).norm(), 1e-6);
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedModels, GeneratedTerms, ::testing::ValuesIn(model_cases()),

@@ -285,6 +285,28 @@ TEST(Generator, ParameterOnlyValuesAreComputedOnceInParameterTerms) {
   }
 }
 
+// Products and powers of parameters cancel before they are interned (online
+// CSE alone would keep 1/a^2, a^2, m a^2 and their product, which is m).
+TEST(Generator, ProductsOfParametersCancelOnTheTape) {
+  using GiNaC::ex;
+  Tape t(1, 3);
+  const ex a2 = t.intern(GiNaC::pow(t.p(0), 2)), inv_a2 = t.intern(GiNaC::pow(t.p(0), -2));
+  const ex m_a2 = t.intern(t.p(1) * a2);
+  EXPECT_TRUE(t.intern(inv_a2 * m_a2).is_equal(t.p(1)));
+  EXPECT_TRUE(t.intern(a2 * inv_a2).is_equal(ex(1)));
+  EXPECT_TRUE(t.intern(GiNaC::pow(m_a2, 2) * GiNaC::pow(inv_a2, 2)).is_equal(t.intern(GiNaC::pow(t.p(1), 2))));
+  EXPECT_TRUE(t.intern(3 * inv_a2 * m_a2 * t.p(2)).is_equal(3 * t.intern(t.p(1) * t.p(2))));
+  // With a coordinate the parameters' part is combined, the coordinate kept.
+  const ex mixed = t.intern(inv_a2 * m_a2 * t.q(0));
+  const Tape::Info* in = t.info(mixed);
+  ASSERT_TRUE(in && in->kind == Tape::Kind::Temp);
+  EXPECT_TRUE(t.def(in->index).is_equal(t.p(1) * t.q(0))) << t.def(in->index);
+  // Numerically the same as the uncombined product.
+  const std::vector<double> q = {0.4}, p = {0.37, 2.5, -1.25};
+  const std::vector<double> temps = t.evaluate(q, {0.0}, {0.0}, p);
+  EXPECT_NEAR(t.eval(mixed, temps, q, {0.0}, {0.0}, p), 2.5 * 0.4, 1e-15);
+}
+
 // A tree that exercises what the recursion must get right beyond a DH chain:
 // steps along and about every axis, constant steps between joints, amounts
 // that are expressions of several coordinates (the chain rule onto q), two

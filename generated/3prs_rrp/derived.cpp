@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // derived: Derived angles (passive joint angles), rad. out[k], k in derived order. Reads q only (qd, qdd may be null).
 // 407 operations after CSE (931014 written out without sharing), 330 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
@@ -134,7 +134,7 @@ void derived(const double* __restrict q, const double* __restrict qd, const doub
   const double t119 = p[34]*0.5 - t118*0.5;
   const double t120 = p[35]*0.5 - t119;
   const double t121 = t117 + t120;
-  const double t122 = t121*p[69];
+  const double t122 = t121*p[68];
   const double t123 = t114 + t105*0.5 + 0.5*t122;
   const double t124 = t121*p[33];
   const double t125 = p[28]*t104;
@@ -155,7 +155,7 @@ void derived(const double* __restrict q, const double* __restrict qd, const doub
   const double t140 = t138*t139;
   const double t141 = t117 - q[7];
   const double t142 = p[33]*t136;
-  const double t143 = p[69]*t134;
+  const double t143 = p[68]*t134;
   const double t144 = t142*0.5 - t143*0.5;
   const double t145 = t141*t144;
   const double t146 = p[28]*t134;
@@ -167,7 +167,7 @@ void derived(const double* __restrict q, const double* __restrict qd, const doub
   const double t152 = t146*0.5 + 0.5*t147;
   const double t153 = t152*t139;
   const double t154 = p[33]*t134;
-  const double t155 = p[69]*t136;
+  const double t155 = p[68]*t136;
   const double t156 = t154*0.5 + 0.5*t155;
   const double t157 = t141*t156;
   const double t158 = t135 - t137;
@@ -248,7 +248,7 @@ void derived(const double* __restrict q, const double* __restrict qd, const doub
   const double t233 = t230 + t232;
   const double t234 = t233*p[26];
   const double t235 = t223*0.5 - t229*0.5 - t234;
-  const double t236 = t228*p[69];
+  const double t236 = t228*p[68];
   const double t237 = t222*p[26];
   const double t238 = t233*p[28];
   const double t239 = -t238 - t237*0.5 + t236*0.5;
@@ -271,12 +271,12 @@ void derived(const double* __restrict q, const double* __restrict qd, const doub
   const double t256 = t254 + t255;
   const double t257 = t253*t256;
   const double t258 = t224 + q[7];
-  const double t259 = p[69]*t246;
+  const double t259 = p[68]*t246;
   const double t260 = t248*p[33];
   const double t261 = -t260*0.5 + t259*0.5;
   const double t262 = t258*t261;
   const double t263 = t252 - t257 + t262;
-  const double t264 = t248*p[69];
+  const double t264 = t248*p[68];
   const double t265 = p[33]*t246;
   const double t266 = 0.5*t265 + t264*0.5;
   const double t267 = t266*t258;

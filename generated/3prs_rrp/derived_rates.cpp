@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // derived_rates: Time derivatives of the derived angles, rad/s. out[k]. Reads q, qd.
 // 975 operations after CSE (11913143 written out without sharing), 805 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
@@ -309,7 +309,7 @@ void derived_rates(const double* __restrict q, const double* __restrict qd, cons
   const double t294 = t293*t293;
   const double t295 = t282*p[26];
   const double t296 = t291*p[28];
-  const double t297 = t272*p[69];
+  const double t297 = t272*p[68];
   const double t298 = t296 + t295*0.5 + 0.5*t297;
   const double t299 = t298*t298;
   const double t300 = t294 + t299;
@@ -317,7 +317,7 @@ void derived_rates(const double* __restrict q, const double* __restrict qd, cons
   const double t302 = t265*t301*t298;
   const double t303 = p[28]*t263;
   const double t304 = p[26]*t243;
-  const double t305 = t251*p[69];
+  const double t305 = t251*p[68];
   const double t306 = t303 + t304*0.5 - 0.5*t305;
   const double t307 = t301*t293*t306;
   const double t308 = -t307 + t302;
@@ -332,7 +332,7 @@ void derived_rates(const double* __restrict q, const double* __restrict qd, cons
   const double t317 = t315*t316;
   const double t318 = t268 - q[7];
   const double t319 = p[33]*t311;
-  const double t320 = p[69]*t313;
+  const double t320 = p[68]*t313;
   const double t321 = t319*0.5 + 0.5*t320;
   const double t322 = t318*t321;
   const double t323 = t311*p[26];
@@ -361,11 +361,11 @@ void derived_rates(const double* __restrict q, const double* __restrict qd, cons
   const double t346 = -t345 + t341;
   const double t347 = t249 - qd[7];
   const double t348 = p[33]*t313;
-  const double t349 = p[69]*t311;
+  const double t349 = p[68]*t311;
   const double t350 = t348*0.5 - t349*0.5;
   const double t351 = t347*t350;
   const double t352 = p[33]*t332;
-  const double t353 = p[69]*t334;
+  const double t353 = p[68]*t334;
   const double t354 = t352*0.5 + 0.5*t353;
   const double t355 = t318*t354;
   const double t356 = t351 + t355;
@@ -388,7 +388,7 @@ void derived_rates(const double* __restrict q, const double* __restrict qd, cons
   const double t373 = t372*t316;
   const double t374 = -t373 + t371;
   const double t375 = p[33]*t334;
-  const double t376 = p[69]*t332;
+  const double t376 = p[68]*t332;
   const double t377 = t375*0.5 - t376*0.5;
   const double t378 = t377*t318;
   const double t379 = t347*t321;
@@ -578,7 +578,7 @@ void derived_rates(const double* __restrict q, const double* __restrict qd, cons
   const double t563 = t562*p[26];
   const double t564 = t552*0.5 - t558*0.5 - t563;
   const double t565 = t564*t564;
-  const double t566 = t557*p[69];
+  const double t566 = t557*p[68];
   const double t567 = t551*p[26];
   const double t568 = t562*p[28];
   const double t569 = -t568 - t567*0.5 + t566*0.5;
@@ -588,7 +588,7 @@ void derived_rates(const double* __restrict q, const double* __restrict qd, cons
   const double t573 = t546*t572*t569;
   const double t574 = t536*p[26];
   const double t575 = t544*p[28];
-  const double t576 = t540*p[69];
+  const double t576 = t540*p[68];
   const double t577 = t574*0.5 + t575 - 0.5*t576;
   const double t578 = t572*t564*t577;
   const double t579 = t573 + t578;
@@ -607,13 +607,13 @@ void derived_rates(const double* __restrict q, const double* __restrict qd, cons
   const double t592 = t590 + t591;
   const double t593 = t589*t592;
   const double t594 = t553 + q[7];
-  const double t595 = p[69]*t582;
+  const double t595 = p[68]*t582;
   const double t596 = t584*p[33];
   const double t597 = -t596*0.5 + t595*0.5;
   const double t598 = t594*t597;
   const double t599 = t588 - t593 + t598;
   const double t600 = t599*t599;
-  const double t601 = t584*p[69];
+  const double t601 = t584*p[68];
   const double t602 = p[33]*t582;
   const double t603 = 0.5*t602 + t601*0.5;
   const double t604 = t603*t594;
@@ -644,7 +644,7 @@ void derived_rates(const double* __restrict q, const double* __restrict qd, cons
   const double t629 = t538 - qd[7];
   const double t630 = t629*t597;
   const double t631 = p[33]*t617;
-  const double t632 = p[69]*t615;
+  const double t632 = p[68]*t615;
   const double t633 = t631*0.5 + t632*0.5;
   const double t634 = t594*t633;
   const double t635 = -t634 + t630;
@@ -656,7 +656,7 @@ void derived_rates(const double* __restrict q, const double* __restrict qd, cons
   const double t641 = t639 + t640;
   const double t642 = t603*t629;
   const double t643 = p[33]*t615;
-  const double t644 = t617*p[69];
+  const double t644 = t617*p[68];
   const double t645 = -0.5*t644 + t643*0.5;
   const double t646 = t645*t594;
   const double t647 = t642 - t646;

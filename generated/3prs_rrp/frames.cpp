@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // frames: Frame poses in world, nframes x 12: out[12*k + 3*i + j] = R_ij (i, j < 3, row-major), out[12*k + 9 + i] = origin_i. Reads q only (qd, qdd may be null).
 // 659 operations after CSE (83495375 written out without sharing), 518 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
@@ -165,7 +165,7 @@ void frames(const double* __restrict q, const double* __restrict qd, const doubl
   const double t150 = t149*t149;
   const double t151 = t140*p[26];
   const double t152 = t147*p[28];
-  const double t153 = t133*p[69];
+  const double t153 = t133*p[68];
   const double t154 = t152 + t151*0.5 + 0.5*t153;
   const double t155 = t154*t154;
   const double t156 = t150 + t155;
@@ -180,10 +180,10 @@ void frames(const double* __restrict q, const double* __restrict qd, const doubl
   const double t165 = p[28]*t161;
   const double t166 = t164*0.5 - t165*0.5;
   const double t167 = p[33]*t159;
-  const double t168 = p[69]*t161;
+  const double t168 = p[68]*t161;
   const double t169 = t167*0.5 + 0.5*t168;
   const double t170 = p[33]*t161;
-  const double t171 = p[69]*t159;
+  const double t171 = p[68]*t159;
   const double t172 = t170*0.5 - t171*0.5;
   const double t173 = t164 - t165;
   const double t174 = t160 + t162;
@@ -324,7 +324,7 @@ void frames(const double* __restrict q, const double* __restrict qd, const doubl
   const double t309 = t308*p[26];
   const double t310 = t303*0.5 - t306*0.5 - t309;
   const double t311 = t310*t310;
-  const double t312 = t305*p[69];
+  const double t312 = t305*p[68];
   const double t313 = t302*p[26];
   const double t314 = t308*p[28];
   const double t315 = -t314 - t313*0.5 + t312*0.5;
@@ -340,10 +340,10 @@ void frames(const double* __restrict q, const double* __restrict qd, const doubl
   const double t325 = t322*p[26];
   const double t326 = p[28]*t320;
   const double t327 = t325*0.5 + 0.5*t326;
-  const double t328 = p[69]*t320;
+  const double t328 = p[68]*t320;
   const double t329 = t322*p[33];
   const double t330 = -t329*0.5 + t328*0.5;
-  const double t331 = t322*p[69];
+  const double t331 = t322*p[68];
   const double t332 = p[33]*t320;
   const double t333 = 0.5*t332 + t331*0.5;
   const double t334 = t325 + t326;
@@ -762,7 +762,7 @@ void frames(const double* __restrict q, const double* __restrict qd, const doubl
   out[229] = -(0.5*p[26]);
   out[230] = p[28]*0.5;
   out[231] = 0.5;
-  out[232] = p[69]*0.5;
+  out[232] = p[68]*0.5;
   out[233] = -(p[33]*0.5);
   out[234] = 0.0;
   out[235] = p[28];
@@ -773,7 +773,7 @@ void frames(const double* __restrict q, const double* __restrict qd, const doubl
   out[240] = 0.5*p[26];
   out[241] = 0.8660254037844386;
   out[242] = p[28]*0.5;
-  out[243] = -(p[69]*0.5);
+  out[243] = -(p[68]*0.5);
   out[244] = 0.5;
   out[245] = -(p[33]*0.5);
   out[246] = -p[28];
@@ -786,7 +786,7 @@ void frames(const double* __restrict q, const double* __restrict qd, const doubl
   out[253] = 0.5*p[26];
   out[254] = 0.8660254037844386;
   out[255] = -(p[33]*0.5);
-  out[256] = -(p[69]*0.5);
+  out[256] = -(p[68]*0.5);
   out[257] = 0.5;
   out[258] = p[26];
   out[259] = -p[28];
@@ -954,7 +954,7 @@ void frames(const double* __restrict q, const double* __restrict qd, const doubl
   out[421] = -(0.5*p[26]);
   out[422] = p[28]*0.5;
   out[423] = 0.5;
-  out[424] = -(p[69]*0.5);
+  out[424] = -(p[68]*0.5);
   out[425] = p[33]*0.5;
   out[426] = 0.0;
   out[427] = p[28];
@@ -965,7 +965,7 @@ void frames(const double* __restrict q, const double* __restrict qd, const doubl
   out[432] = 0.5*p[26];
   out[433] = -0.8660254037844386;
   out[434] = p[28]*0.5;
-  out[435] = p[69]*0.5;
+  out[435] = p[68]*0.5;
   out[436] = 0.5;
   out[437] = p[33]*0.5;
   out[438] = -p[28];
@@ -978,7 +978,7 @@ void frames(const double* __restrict q, const double* __restrict qd, const doubl
   out[445] = 0.5*p[26];
   out[446] = -0.8660254037844386;
   out[447] = p[33]*0.5;
-  out[448] = p[69]*0.5;
+  out[448] = p[68]*0.5;
   out[449] = 0.5;
   out[450] = p[26];
   out[451] = -p[28];

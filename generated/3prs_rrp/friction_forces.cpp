@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // friction_forces: Generalized viscous friction forces Q_f = -dF/dqd of the Rayleigh function F (paper eqs. 55, 57). out[j]. Reads q, qd.
 // 3285 operations after CSE (526515365 written out without sharing), 2711 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
@@ -68,7 +68,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t53 = t48 + t52;
   const double t54 = 1.0/t53;
   const double t55 = 1.0/t32;
-  const double t56 = t55*p[71]*t30;
+  const double t56 = t55*p[70]*t30;
   const double t57 = t37*t56;
   const double t58 = p[26]*t57;
   const double t59 = t35*t56;
@@ -612,7 +612,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t597 = t596*t596;
   const double t598 = t588*p[26];
   const double t599 = t594*p[28];
-  const double t600 = t581*p[69];
+  const double t600 = t581*p[68];
   const double t601 = t599 + t598*0.5 + 0.5*t600;
   const double t602 = t601*t601;
   const double t603 = t597 + t602;
@@ -628,7 +628,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t613 = t611*t612;
   const double t614 = t577 - q[7];
   const double t615 = p[33]*t606;
-  const double t616 = p[69]*t608;
+  const double t616 = p[68]*t608;
   const double t617 = t615*0.5 + 0.5*t616;
   const double t618 = t614*t617;
   const double t619 = t606*p[26];
@@ -641,7 +641,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t626 = t619*0.5 - t620*0.5;
   const double t627 = t626*t612;
   const double t628 = p[33]*t608;
-  const double t629 = p[69]*t606;
+  const double t629 = p[68]*t606;
   const double t630 = t628*0.5 - t629*0.5;
   const double t631 = t614*t630;
   const double t632 = t610*t622;
@@ -677,7 +677,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t662 = 0.5*t661 + t655*0.5 + t658;
   const double t663 = 1.0/t603;
   const double t664 = t662*t663*t601;
-  const double t665 = t660*p[69];
+  const double t665 = t660*p[68];
   const double t666 = t654*p[26];
   const double t667 = p[28]*t657;
   const double t668 = -t667 + 0.5*t666 + t665*0.5;
@@ -693,7 +693,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t678 = t621*t657;
   const double t679 = t675*t622;
   const double t680 = t678 - t679;
-  const double t681 = p[69]*t673;
+  const double t681 = p[68]*t673;
   const double t682 = p[33]*t671;
   const double t683 = t681*0.5 - 0.5*t682;
   const double t684 = t683*t614;
@@ -707,7 +707,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t692 = -t691 + t690;
   const double t693 = t680 - t692 - t686;
   const double t694 = t633*t677*t693;
-  const double t695 = p[69]*t671;
+  const double t695 = p[68]*t671;
   const double t696 = p[33]*t673;
   const double t697 = 0.5*t696 + t695*0.5;
   const double t698 = t614*t697;
@@ -854,7 +854,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t839 = p[26]*t838;
   const double t840 = -t839 + t837;
   const double t841 = t840*t640;
-  const double t842 = p[69]*t838;
+  const double t842 = p[68]*t838;
   const double t843 = t836*p[33];
   const double t844 = -0.5*t843 + t842*0.5;
   const double t845 = t844*t614;
@@ -867,7 +867,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t852 = -t847 + t845 + t851;
   const double t853 = t633*t677*t852;
   const double t854 = p[33]*t838;
-  const double t855 = t836*p[69];
+  const double t855 = t836*p[68];
   const double t856 = t855*0.5 + t854*0.5;
   const double t857 = t614*t856;
   const double t858 = t840*t622;
@@ -959,7 +959,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t944 = p[28]*t943;
   const double t945 = t944*0.5 + t942*0.5;
   const double t946 = t945*t640;
-  const double t947 = p[69]*t941;
+  const double t947 = p[68]*t941;
   const double t948 = p[33]*t943;
   const double t949 = t947*0.5 + 0.5*t948;
   const double t950 = t949*t614;
@@ -972,7 +972,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t957 = t956*t624*t677;
   const double t958 = t952*0.5 - 0.5*t953;
   const double t959 = t958*t612;
-  const double t960 = p[69]*t943;
+  const double t960 = p[68]*t943;
   const double t961 = p[33]*t941;
   const double t962 = -t961*0.5 + t960*0.5;
   const double t963 = t962*t614;
@@ -1055,8 +1055,8 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1040 = t1039*t800*t803;
   const double t1041 = t1014 + t1040;
   const double t1042 = t1041*qd[6];
-  const double t1043 = t663*t596*p[72];
-  const double t1044 = t663*t601*p[73];
+  const double t1043 = t663*t596*p[71];
+  const double t1044 = t663*t601*p[72];
   const double t1045 = -t1044 + t1043;
   const double t1046 = t608*t1045;
   const double t1047 = p[28]*t1046;
@@ -1064,7 +1064,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1049 = t1048*p[26];
   const double t1050 = -t1049 + t1047;
   const double t1051 = t1050*t622;
-  const double t1052 = p[69]*t1046;
+  const double t1052 = p[68]*t1046;
   const double t1053 = t1048*p[33];
   const double t1054 = t1052*0.5 + t1053*0.5;
   const double t1055 = t614*t1054;
@@ -1075,7 +1075,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1060 = t1051 + t1055 + t1059;
   const double t1061 = t624*t677*t1060;
   const double t1062 = p[33]*t1046;
-  const double t1063 = t1048*p[69];
+  const double t1063 = t1048*p[68];
   const double t1064 = t1062*0.5 - 0.5*t1063;
   const double t1065 = t614*t1064;
   const double t1066 = t1056 + t1057;
@@ -1160,7 +1160,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1145 = t652*t1144*t803;
   const double t1146 = t1100 - t1145;
   const double t1147 = qd[1]*t1146;
-  const double t1148 = p[69]*t663*t596;
+  const double t1148 = p[68]*t663*t596;
   const double t1149 = p[33]*t663*t601;
   const double t1150 = -0.5*t1149 + 0.5*t1148;
   const double t1151 = t1150*t608;
@@ -1169,7 +1169,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1154 = t1153*p[28];
   const double t1155 = t1152 + t1154;
   const double t1156 = t1155*t622;
-  const double t1157 = t1153*p[69];
+  const double t1157 = t1153*p[68];
   const double t1158 = p[33]*t1151;
   const double t1159 = -0.5*t1158 + t1157*0.5;
   const double t1160 = t1159*t614;
@@ -1181,7 +1181,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1166 = t633*t677*t1165;
   const double t1167 = -t1162 + t1161;
   const double t1168 = t1167*t622;
-  const double t1169 = p[69]*t1151;
+  const double t1169 = p[68]*t1151;
   const double t1170 = t1153*p[33];
   const double t1171 = t1170*0.5 + t1169*0.5;
   const double t1172 = t614*t1171;
@@ -1277,7 +1277,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1262 = t1261*t663*t596;
   const double t1263 = t1258 + t1262;
   const double t1264 = t1263*t606;
-  const double t1265 = p[69]*t1264;
+  const double t1265 = p[68]*t1264;
   const double t1266 = t1263*t608;
   const double t1267 = p[33]*t1266;
   const double t1268 = t1265*0.5 - t1267*0.5;
@@ -1305,7 +1305,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1290 = t1289*t622;
   const double t1291 = t1288 + t1290;
   const double t1292 = p[33]*t1264;
-  const double t1293 = p[69]*t1266;
+  const double t1293 = p[68]*t1266;
   const double t1294 = t1292*0.5 + 0.5*t1293;
   const double t1295 = t614*t1294;
   const double t1296 = t1287 + t1295 - t1291;
@@ -1415,7 +1415,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1400 = t1399*p[33];
   const double t1401 = -t1396*0.5 + 0.5*t1400 + t1392;
   const double t1402 = t1401*t663*t601;
-  const double t1403 = t1399*p[69];
+  const double t1403 = t1399*p[68];
   const double t1404 = t1391*p[28];
   const double t1405 = t1395*p[26];
   const double t1406 = t1403*0.5 - t1404 - 0.5*t1405;
@@ -1435,7 +1435,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1420 = t1415 - t1419;
   const double t1421 = t1399*t630;
   const double t1422 = t1409*p[33];
-  const double t1423 = t1411*p[69];
+  const double t1423 = t1411*p[68];
   const double t1424 = t1422*0.5 + 0.5*t1423;
   const double t1425 = t1424*t614;
   const double t1426 = -t1425 + t1421;
@@ -1445,7 +1445,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1430 = t1420 + t1426 + t1429;
   const double t1431 = t624*t677*t1430;
   const double t1432 = p[33]*t1411;
-  const double t1433 = t1409*p[69];
+  const double t1433 = t1409*p[68];
   const double t1434 = 0.5*t1432 - 0.5*t1433;
   const double t1435 = t1434*t614;
   const double t1436 = t1399*t617;
@@ -1614,7 +1614,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1599 = t1598*p[26];
   const double t1600 = t1588*0.5 - t1594*0.5 - t1599;
   const double t1601 = t1600*t1600;
-  const double t1602 = t1593*p[69];
+  const double t1602 = t1593*p[68];
   const double t1603 = t1587*p[26];
   const double t1604 = t1598*p[28];
   const double t1605 = -t1604 - t1603*0.5 + t1602*0.5;
@@ -1635,13 +1635,13 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1620 = t1618 + t1619;
   const double t1621 = t1617*t1620;
   const double t1622 = t1589 + q[7];
-  const double t1623 = p[69]*t1610;
+  const double t1623 = p[68]*t1610;
   const double t1624 = t1612*p[33];
   const double t1625 = -t1624*0.5 + t1623*0.5;
   const double t1626 = t1622*t1625;
   const double t1627 = t1616 - t1621 + t1626;
   const double t1628 = t1627*t1627;
-  const double t1629 = t1612*p[69];
+  const double t1629 = t1612*p[68];
   const double t1630 = p[33]*t1610;
   const double t1631 = 0.5*t1630 + t1629*0.5;
   const double t1632 = t1631*t1622;
@@ -1707,8 +1707,8 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1692 = 1.0/t1691;
   const double t1693 = 1.0/t1639;
   const double t1694 = 1.0/t1607;
-  const double t1695 = t1694*t1600*p[72];
-  const double t1696 = t1694*p[73]*t1605;
+  const double t1695 = t1694*t1600*p[71];
+  const double t1696 = t1694*p[72]*t1605;
   const double t1697 = t1695 + t1696;
   const double t1698 = t1612*t1697;
   const double t1699 = p[28]*t1698;
@@ -1716,7 +1716,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1701 = t1700*p[26];
   const double t1702 = -t1701*0.5 + t1699*0.5;
   const double t1703 = t1615*t1702;
-  const double t1704 = t1700*p[69];
+  const double t1704 = t1700*p[68];
   const double t1705 = p[33]*t1698;
   const double t1706 = -0.5*t1705 + t1704*0.5;
   const double t1707 = t1622*t1706;
@@ -1726,7 +1726,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1711 = t1710*t1617;
   const double t1712 = t1703 + t1711 - t1707;
   const double t1713 = t1627*t1693*t1712;
-  const double t1714 = p[69]*t1698;
+  const double t1714 = p[68]*t1698;
   const double t1715 = t1700*p[33];
   const double t1716 = t1714*0.5 + 0.5*t1715;
   const double t1717 = t1716*t1622;
@@ -1813,7 +1813,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1798 = t1692*t1797*t1656;
   const double t1799 = t1752 - t1798;
   const double t1800 = p[33]*t1694*t1605;
-  const double t1801 = t1694*p[69]*t1600;
+  const double t1801 = t1694*p[68]*t1600;
   const double t1802 = t1800*0.5 + 0.5*t1801;
   const double t1803 = t1802*t1610;
   const double t1804 = t1803*p[26];
@@ -1822,7 +1822,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1807 = t1804*0.5 - 0.5*t1806;
   const double t1808 = t1807*t1644;
   const double t1809 = p[33]*t1803;
-  const double t1810 = p[69]*t1805;
+  const double t1810 = p[68]*t1805;
   const double t1811 = t1809*0.5 + 0.5*t1810;
   const double t1812 = t1622*t1811;
   const double t1813 = t1803*p[28];
@@ -1836,7 +1836,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1821 = t1615*t1807;
   const double t1822 = t1813 + t1814;
   const double t1823 = t1617*t1822;
-  const double t1824 = t1803*p[69];
+  const double t1824 = t1803*p[68];
   const double t1825 = p[33]*t1805;
   const double t1826 = t1824*0.5 - t1825*0.5;
   const double t1827 = t1622*t1826;
@@ -1936,7 +1936,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1921 = t1918 + t1920;
   const double t1922 = t1921*t1644;
   const double t1923 = p[33]*t1917;
-  const double t1924 = t1919*p[69];
+  const double t1924 = t1919*p[68];
   const double t1925 = -0.5*t1924 + t1923*0.5;
   const double t1926 = t1622*t1925;
   const double t1927 = t1633*t1906;
@@ -1955,7 +1955,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t1940 = t1617*t1939;
   const double t1941 = t1938 - t1940;
   const double t1942 = p[33]*t1919;
-  const double t1943 = p[69]*t1917;
+  const double t1943 = p[68]*t1917;
   const double t1944 = t1943*0.5 + t1942*0.5;
   const double t1945 = t1944*t1622;
   const double t1946 = 0.5*t1920 + 0.5*t1918;
@@ -2059,7 +2059,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t2044 = t2043*t1610;
   const double t2045 = p[33]*t2044;
   const double t2046 = t1612*t2043;
-  const double t2047 = p[69]*t2046;
+  const double t2047 = p[68]*t2046;
   const double t2048 = 0.5*t2045 + 0.5*t2047;
   const double t2049 = t1622*t2048;
   const double t2050 = p[28]*t2044;
@@ -2075,7 +2075,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t2060 = t2050 + t2051;
   const double t2061 = t2060*t1617;
   const double t2062 = p[33]*t2046;
-  const double t2063 = p[69]*t2044;
+  const double t2063 = p[68]*t2044;
   const double t2064 = -t2063*0.5 + t2062*0.5;
   const double t2065 = t2064*t1622;
   const double t2066 = t2054*0.5 - t2055*0.5;
@@ -2170,7 +2170,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t2155 = -t2152*0.5 + t2151 + 0.5*t2154;
   const double t2156 = t1694*t1605*t2155;
   const double t2157 = p[28]*t2150;
-  const double t2158 = p[69]*t2148;
+  const double t2158 = p[68]*t2148;
   const double t2159 = t2153*p[26];
   const double t2160 = t2158*0.5 + t2157 - t2159*0.5;
   const double t2161 = t2160*t1694*t1600;
@@ -2178,7 +2178,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t2163 = t1612*t2162;
   const double t2164 = p[33]*t2163;
   const double t2165 = t2162*t1610;
-  const double t2166 = t2165*p[69];
+  const double t2166 = t2165*p[68];
   const double t2167 = 0.5*t2164 - 0.5*t2166;
   const double t2168 = t1622*t2167;
   const double t2169 = t2149 - t2168;
@@ -2197,7 +2197,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t2182 = t2169 - t2175 - t2181;
   const double t2183 = t2182*t1627*t1693;
   const double t2184 = p[33]*t2165;
-  const double t2185 = p[69]*t2163;
+  const double t2185 = p[68]*t2163;
   const double t2186 = t2184*0.5 + t2185*0.5;
   const double t2187 = t1622*t2186;
   const double t2188 = t2148*t1625;
@@ -2323,7 +2323,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t2308 = t2307*0.5 + t2306*0.5;
   const double t2309 = t1615*t2308;
   const double t2310 = p[33]*t2300;
-  const double t2311 = p[69]*t2302;
+  const double t2311 = p[68]*t2302;
   const double t2312 = t2310*0.5 + 0.5*t2311;
   const double t2313 = t2312*t1622;
   const double t2314 = t2305 + t2309 + t2313;
@@ -2333,7 +2333,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t2318 = -0.5*t2303 + t2301*0.5;
   const double t2319 = t1615*t2318;
   const double t2320 = p[33]*t2302;
-  const double t2321 = p[69]*t2300;
+  const double t2321 = p[68]*t2300;
   const double t2322 = t2320*0.5 - 0.5*t2321;
   const double t2323 = t1622*t2322;
   const double t2324 = t2317 - t2319 + t2323;
@@ -2420,7 +2420,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t2405 = t248*0.5 + t653*0.5;
   const double t2406 = t2405*p[26];
   const double t2407 = t310*0.5 - 0.5*t659;
-  const double t2408 = t2407*p[69];
+  const double t2408 = t2407*p[68];
   const double t2409 = t2402*p[28];
   const double t2410 = t2406*0.5 - t2408*0.5 + t2409;
   const double t2411 = t1694*t1600*t2410;
@@ -2445,7 +2445,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t2430 = t2425 + t2429;
   const double t2431 = t1631*t2407;
   const double t2432 = t2418*p[33];
-  const double t2433 = t2420*p[69];
+  const double t2433 = t2420*p[68];
   const double t2434 = -0.5*t2433 + t2432*0.5;
   const double t2435 = t2434*t1622;
   const double t2436 = t2431 - t2435;
@@ -2460,7 +2460,7 @@ void friction_forces(const double* __restrict q, const double* __restrict qd, co
   const double t2445 = t2444*t1615;
   const double t2446 = t2443 + t2445;
   const double t2447 = t2420*p[33];
-  const double t2448 = t2418*p[69];
+  const double t2448 = t2418*p[68];
   const double t2449 = t2447*0.5 + t2448*0.5;
   const double t2450 = t2449*t1622;
   const double t2451 = t2407*t1625;

@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // gravity: Gravity vector g(q) = dU/dq. out[j]. Reads q only (qd, qdd may be null).
 // 145 operations after CSE (620 written out without sharing), 133 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
@@ -27,21 +27,21 @@ void gravity(const double* __restrict q, const double* __restrict qd, const doub
   const double t12 = t10 - t11;
   const double t13 = t12*p[32];
   const double t14 = t13*0.5 + t9*0.5;
-  const double t15 = p[37]*t14;
+  const double t15 = p[36]*t14;
   const double t16 = t15*p[19];
   const double t17 = p[10]*t16;
   const double t18 = p[17]*q[11];
-  const double t19 = t18 + p[43];
-  const double t20 = t19 + p[47];
+  const double t19 = t18 + p[42];
+  const double t20 = t19 + p[46];
   const double t21 = std::sin(q[10]);
   const double t22 = t20*t21;
   const double t23 = std::sin(q[9]);
   const double t24 = t22*t23;
   const double t25 = std::cos(q[9]);
-  const double t26 = t25*p[53];
+  const double t26 = t25*p[51];
   const double t27 = t24 + t26;
   const double t28 = t3*t27;
-  const double t29 = t23*p[53];
+  const double t29 = t23*p[51];
   const double t30 = t25*t22;
   const double t31 = -t30 + t29;
   const double t32 = t5*t31;
@@ -51,8 +51,8 @@ void gravity(const double* __restrict q, const double* __restrict qd, const doub
   const double t36 = p[19]*t1;
   const double t37 = std::cos(q[10]);
   const double t38 = t20*t37;
-  const double t39 = p[49] + t38;
-  const double t40 = p[50] + t39;
+  const double t39 = p[48] + t38;
+  const double t40 = p[49] + t39;
   const double t41 = std::cos(q[4]);
   const double t42 = t40*t41;
   const double t43 = t31*t3;
@@ -62,13 +62,13 @@ void gravity(const double* __restrict q, const double* __restrict qd, const doub
   const double t47 = -t46 + t42;
   const double t48 = t36*t47;
   const double t49 = -t48 + t35;
-  const double t50 = p[37]*t9;
+  const double t50 = p[36]*t9;
   const double t51 = p[19]*t50;
   const double t52 = p[10]*t51;
   const double t53 = -t52 + t49;
   const double t54 = t17 + t53;
   const double t55 = -t13*0.5 + t9*0.5;
-  const double t56 = p[37]*t55;
+  const double t56 = p[36]*t55;
   const double t57 = p[19]*t56;
   const double t58 = t57*p[10];
   const double t59 = t54 + t58;
@@ -78,14 +78,14 @@ void gravity(const double* __restrict q, const double* __restrict qd, const doub
   const double t63 = t5*t60;
   const double t64 = p[32]*t63;
   const double t65 = t62*0.5 + t64*0.5;
-  const double t66 = p[37]*t65;
+  const double t66 = p[36]*t65;
   const double t67 = p[19]*t66;
   const double t68 = p[10]*t67;
   const double t69 = t62*0.5 - t64*0.5;
-  const double t70 = p[37]*t69;
+  const double t70 = p[36]*t69;
   const double t71 = p[19]*t70;
   const double t72 = p[10]*t71;
-  const double t73 = p[37]*t62;
+  const double t73 = p[36]*t62;
   const double t74 = p[19]*t73;
   const double t75 = p[10]*t74;
   const double t76 = t34*t0;
@@ -106,14 +106,14 @@ void gravity(const double* __restrict q, const double* __restrict qd, const doub
   const double t91 = t89 + t90;
   const double t92 = t91*p[2];
   const double t93 = t88*0.5 + t92*0.5;
-  const double t94 = p[37]*t93;
+  const double t94 = p[36]*t93;
   const double t95 = p[19]*t94;
   const double t96 = t95*p[10];
   const double t97 = t88*0.5 - t92*0.5;
-  const double t98 = p[37]*t97;
+  const double t98 = p[36]*t97;
   const double t99 = t98*p[19];
   const double t100 = p[10]*t99;
-  const double t101 = p[37]*t92;
+  const double t101 = p[36]*t92;
   const double t102 = p[19]*t101;
   const double t103 = p[10]*t102;
   const double t104 = t5*t76;
@@ -135,7 +135,7 @@ void gravity(const double* __restrict q, const double* __restrict qd, const doub
   const double t120 = t25*t110;
   const double t121 = t23*t106;
   const double t122 = t120 - t121;
-  const double t123 = t122*p[53];
+  const double t123 = t122*p[51];
   const double t124 = t119 + t123;
   const double t125 = t78*t21;
   const double t126 = t37*t122;
@@ -145,15 +145,15 @@ void gravity(const double* __restrict q, const double* __restrict qd, const doub
   const double t130 = t122*t21;
   const double t131 = -t130 + t129;
   const double t132 = p[17]*t131;
-  out[0] = -p[63];
-  out[1] = -p[63];
-  out[2] = -p[63];
+  out[0] = -p[62];
+  out[1] = -p[62];
+  out[2] = -p[62];
   out[3] = -t59;
   out[4] = t83;
   out[5] = t115;
   out[6] = 0.0;
   out[7] = 0.0;
-  out[8] = -p[64];
+  out[8] = -p[63];
   out[9] = -t124;
   out[10] = t128;
   out[11] = -t132;

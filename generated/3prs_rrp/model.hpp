@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model '3prs_rrp' (3PRS-RRP hybrid robot (3PRS parallel platform carrying an RRP arm)).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
@@ -84,7 +84,7 @@ inline constexpr bool constraint_parameters[] = {true, true, true, true, true, f
 inline constexpr int nparameter_checks = 44;
 inline constexpr int nparameter_check_values = 100;  // parameter_checks' out
 // Parameter-only values the functions read as p[np + k] (parameter_terms' out), computed once per parameter set.
-inline constexpr int nparameter_terms = 48;
+inline constexpr int nparameter_terms = 47;
 inline constexpr int nevaluation_parameters = np + nparameter_terms;  // the p the functions read
 inline constexpr int parameter_check_parameters[] = {4, 4, 4, 8, 10, 4, 4, 10, 8, 10, 4, 4, 10, 8, 10, 4, 4, 10, 12, 2, 12, 13, 5, 13, 15, 17, 20, 21, 22, 22, 22, 20, 21, 22, 22, 22, 20, 21, 22, 22, 22, 23, 24, 25};
 inline constexpr hybridyn::ParameterCheck parameter_check_table[] = {
@@ -197,7 +197,7 @@ void friction_forces(const double* q, const double* qd, const double* qdd, const
 // out: 100 x 1.
 void parameter_checks(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // The parameter terms: values that depend on the parameters only and that the other functions (but parameter_checks) read as p[np + k] instead of computing them on every call; evaluate once per parameter set. Reads p only (q, qd, qdd may be null).
-// out: 48 x 1.
+// out: 47 x 1.
 void parameter_terms(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 
 // The p the functions read (nevaluation_parameters): the np parameters, then their parameter terms.

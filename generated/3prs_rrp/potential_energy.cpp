@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // potential_energy: Potential energy U(q) = -sum m g . r_G (paper eqs. 53-54), J. out[0]. Reads q only (qd, qdd may be null).
 // 97 operations after CSE (338 written out without sharing), 91 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
@@ -47,12 +47,12 @@ void potential_energy(const double* __restrict q, const double* __restrict qd, c
   const double t32 = -t31 + t24;
   const double t33 = t32*p[19];
   const double t34 = t33*p[15];
-  const double t35 = p[62]*t21;
+  const double t35 = p[61]*t21;
   const double t36 = t26 + t35;
   const double t37 = p[19]*t36;
   const double t38 = p[13]*t37;
   const double t39 = p[26]*q[2];
-  const double t40 = t39 - p[68];
+  const double t40 = t39 - p[67];
   const double t41 = p[19]*t40;
   const double t42 = t41*p[8];
   const double t43 = t13*p[32];
@@ -61,7 +61,7 @@ void potential_energy(const double* __restrict q, const double* __restrict qd, c
   const double t46 = p[26]*q[1];
   const double t47 = t46 - p[27];
   const double t48 = -t47 + t45;
-  const double t49 = t48*p[37];
+  const double t49 = t48*p[36];
   const double t50 = t49 + t47;
   const double t51 = p[19]*t50;
   const double t52 = p[10]*t51;
@@ -69,15 +69,15 @@ void potential_energy(const double* __restrict q, const double* __restrict qd, c
   const double t54 = t53 - p[27];
   const double t55 = t44 - q[8];
   const double t56 = t54 + t55;
-  const double t57 = p[37]*t56;
+  const double t57 = p[36]*t56;
   const double t58 = -t57 + t54;
   const double t59 = p[19]*t58;
   const double t60 = p[10]*t59;
-  const double t61 = t53 - p[68];
+  const double t61 = t53 - p[67];
   const double t62 = p[19]*t61;
   const double t63 = p[8]*t62;
   const double t64 = t60 + t63;
-  const double t65 = t46 - p[68];
+  const double t65 = t46 - p[67];
   const double t66 = p[19]*t65;
   const double t67 = p[8]*t66;
   const double t68 = t64 + t67;
@@ -86,7 +86,7 @@ void potential_energy(const double* __restrict q, const double* __restrict qd, c
   const double t71 = t39 - p[27];
   const double t72 = 0.5*t43 - q[8] - 0.5*t44;
   const double t73 = t72 + t71;
-  const double t74 = p[37]*t73;
+  const double t74 = p[36]*t73;
   const double t75 = -t74 + t71;
   const double t76 = p[19]*t75;
   const double t77 = p[10]*t76;

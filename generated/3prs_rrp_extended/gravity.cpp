@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp_extended.yaml (sha256 bb407316c0201723b7050af9276ec3571095ffa9ddacef5a37e7530d8fb205d8) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp_extended.yaml (sha256 bb407316c0201723b7050af9276ec3571095ffa9ddacef5a37e7530d8fb205d8) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // gravity: Gravity vector g(q) = dU/dq. out[j]. Reads q only (qd, qdd may be null).
 // 86 operations after CSE (406 written out without sharing), 86 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
@@ -21,11 +21,11 @@ void gravity(const double* __restrict q, const double* __restrict qd, const doub
   const double t6 = std::sin(q[9]);
   const double t7 = t5*t6;
   const double t8 = std::cos(q[9]);
-  const double t9 = t8*p[41];
+  const double t9 = t8*p[40];
   const double t10 = t7 + t9;
   const double t11 = t0*t10;
   const double t12 = std::cos(q[5]);
-  const double t13 = t6*p[41];
+  const double t13 = t6*p[40];
   const double t14 = t8*t5;
   const double t15 = -t14 + t13;
   const double t16 = t12*t15;
@@ -70,7 +70,7 @@ void gravity(const double* __restrict q, const double* __restrict qd, const doub
   const double t55 = t8*t48;
   const double t56 = t6*t44;
   const double t57 = t55 - t56;
-  const double t58 = t57*p[41];
+  const double t58 = t57*p[40];
   const double t59 = t54 + t58;
   const double t60 = t39*t4;
   const double t61 = t23*t57;

@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp_extended.yaml (sha256 bb407316c0201723b7050af9276ec3571095ffa9ddacef5a37e7530d8fb205d8) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp_extended.yaml (sha256 bb407316c0201723b7050af9276ec3571095ffa9ddacef5a37e7530d8fb205d8) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // inverse_dynamics_terms: inverse_dynamics then constraint_jacobian in one: out[j] = tau_j (nq), out[nq + i*nq + j] = J_ij (nc x nq, row-major). Reads q, qd, qdd.
 // 1676 operations after CSE (118887 written out without sharing), 1087 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
@@ -102,12 +102,12 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t87 = std::sin(q[9]);
   const double t88 = t75*t87;
   const double t89 = t86 + t88;
-  const double t90 = p[40]*t89;
+  const double t90 = p[45]*t89;
   const double t91 = t75*t85;
   const double t92 = t87*t79;
   const double t93 = -t92 + t91;
   const double t94 = t90*t93;
-  const double t95 = t93*p[40];
+  const double t95 = t93*p[45];
   const double t96 = t95*t89;
   const double t97 = -0.083333333333333329*t96 + 0.083333333333333329*t94;
   const double t98 = t75*qd[5];
@@ -296,7 +296,7 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t281 = p[13]*t280;
   const double t282 = t275 - t281;
   const double t283 = t282*p[5];
-  const double t284 = p[40]*t116;
+  const double t284 = p[45]*t116;
   const double t285 = t90*t122;
   const double t286 = 0.083333333333333329*t285 + 0.083333333333333329*t284;
   const double t287 = p[46]*t281;
@@ -323,7 +323,7 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t308 = t306 + t307;
   const double t309 = p[46]*t302;
   const double t310 = t95*t122;
-  const double t311 = t132*p[40];
+  const double t311 = t132*p[45];
   const double t312 = 0.083333333333333329*t310 + 0.083333333333333329*t311;
   const double t313 = t309 + t312;
   const double t314 = -t313 + t308;

@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp_extended.yaml (sha256 bb407316c0201723b7050af9276ec3571095ffa9ddacef5a37e7530d8fb205d8) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp_extended.yaml (sha256 bb407316c0201723b7050af9276ec3571095ffa9ddacef5a37e7530d8fb205d8) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // kinetic_energy: Kinetic energy K(q, qd) (paper eq. 52), J. out[0]. Reads q, qd.
 // 200 operations after CSE (1208 written out without sharing), 170 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
@@ -160,9 +160,9 @@ void kinetic_energy(const double* __restrict q, const double* __restrict qd, con
   const double t145 = t144*t144;
   const double t146 = t88 + t142 + t145;
   const double t147 = t146*p[13];
-  const double t148 = p[40]*t15;
+  const double t148 = p[45]*t15;
   const double t149 = t148*t15;
-  const double t150 = t51*p[40];
+  const double t150 = t51*p[45];
   const double t151 = t51*t150;
   const double t152 = 0.083333333333333329*t151 + 0.083333333333333329*t149;
   const double t153 = t139 + t152*0.5 + t147*0.5;

@@ -1,6 +1,6 @@
-// Generated from 3prs_rrp_extended.yaml (sha256 bb407316c0201723b7050af9276ec3571095ffa9ddacef5a37e7530d8fb205d8) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp_extended.yaml (sha256 bb407316c0201723b7050af9276ec3571095ffa9ddacef5a37e7530d8fb205d8) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // parameter_terms: The parameter terms: values that depend on the parameters only and that the other functions (but parameter_checks) read as p[np + k] instead of computing them on every call; evaluate once per parameter set. Reads p only (q, qd, qdd may be null).
-// 45 operations after CSE (82 written out without sharing), 44 temporaries.
+// 47 operations after CSE (86 written out without sharing), 45 temporaries.
 #include "model.hpp"
 
 #include <cmath>
@@ -43,19 +43,20 @@ void parameter_terms(const double* __restrict q, const double* __restrict qd, co
   const double t28 = t27*p[13];
   const double t29 = p[5]*p[5];
   const double t30 = p[13]*t29;
-  const double t31 = p[17]*p[6];
-  const double t32 = p[10] + p[8];
-  const double t33 = p[12] + t25;
-  const double t34 = p[11]*p[11];
-  const double t35 = p[10]*t34;
-  const double t36 = p[4]*p[4];
-  const double t37 = p[10]*t36;
-  const double t38 = t35 + 0.083333333333333329*t37;
-  const double t39 = p[19]*t1;
-  const double t40 = p[19]*t2;
-  const double t41 = t40*t32;
-  const double t42 = p[19]*t33;
-  const double t43 = p[9]*t1;
+  const double t31 = t28 + 0.083333333333333329*t30;
+  const double t32 = p[17]*p[6];
+  const double t33 = p[10] + p[8];
+  const double t34 = p[12] + t25;
+  const double t35 = p[11]*p[11];
+  const double t36 = p[10]*t35;
+  const double t37 = p[4]*p[4];
+  const double t38 = p[10]*t37;
+  const double t39 = t36 + 0.083333333333333329*t38;
+  const double t40 = p[19]*t1;
+  const double t41 = p[19]*t2;
+  const double t42 = t41*t33;
+  const double t43 = p[19]*t34;
+  const double t44 = p[9]*t1;
   out[0] = t1;
   out[1] = t3;
   out[2] = t2;
@@ -75,20 +76,20 @@ void parameter_terms(const double* __restrict q, const double* __restrict qd, co
   out[16] = t22;
   out[17] = t24;
   out[18] = t26;
-  out[19] = t28;
-  out[20] = t30;
-  out[21] = t12;
-  out[22] = t31;
-  out[23] = t32;
-  out[24] = t33;
-  out[25] = t38;
+  out[19] = t31;
+  out[20] = t12;
+  out[21] = t32;
+  out[22] = t33;
+  out[23] = t34;
+  out[24] = t39;
+  out[25] = t30;
   out[26] = t23;
-  out[27] = t39;
-  out[28] = t40;
-  out[29] = t41;
-  out[30] = t42;
-  out[31] = t37;
-  out[32] = t43;
+  out[27] = t40;
+  out[28] = t41;
+  out[29] = t42;
+  out[30] = t43;
+  out[31] = t38;
+  out[32] = t44;
   out[33] = t0;
 }
 

@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp_extended.yaml (sha256 bb407316c0201723b7050af9276ec3571095ffa9ddacef5a37e7530d8fb205d8) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp_extended.yaml (sha256 bb407316c0201723b7050af9276ec3571095ffa9ddacef5a37e7530d8fb205d8) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // velocity_product: Coriolis and centrifugal vector h(q, qd) (the part of tau quadratic in qd). out[j]. Reads q, qd.
 // 301 operations after CSE (75726 written out without sharing), 282 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
@@ -42,12 +42,12 @@ void velocity_product(const double* __restrict q, const double* __restrict qd, c
   const double t27 = std::sin(q[9]);
   const double t28 = t26*t27;
   const double t29 = t23 + t28;
-  const double t30 = p[40]*t29;
+  const double t30 = p[45]*t29;
   const double t31 = t26*t15;
   const double t32 = t27*t22;
   const double t33 = -t32 + t31;
   const double t34 = t30*t33;
-  const double t35 = t33*p[40];
+  const double t35 = t33*p[45];
   const double t36 = t35*t29;
   const double t37 = -0.083333333333333329*t36 + 0.083333333333333329*t34;
   const double t38 = t33 + qd[10];
@@ -202,7 +202,7 @@ void velocity_product(const double* __restrict q, const double* __restrict qd, c
   const double t187 = t184 + t186;
   const double t188 = t187*p[13];
   const double t189 = p[46]*t188;
-  const double t190 = p[40]*t111;
+  const double t190 = p[45]*t111;
   const double t191 = t30*t45;
   const double t192 = 0.083333333333333329*t191 + t190*0.083333333333333329;
   const double t193 = t189 + t192;
@@ -217,7 +217,7 @@ void velocity_product(const double* __restrict q, const double* __restrict qd, c
   const double t202 = t165*t40;
   const double t203 = t46*t135;
   const double t204 = t202 + t203;
-  const double t205 = t68*p[40];
+  const double t205 = t68*p[45];
   const double t206 = t35*t45;
   const double t207 = t205*0.083333333333333329 - 0.083333333333333329*t206;
   const double t208 = p[46]*t33;

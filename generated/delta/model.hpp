@@ -1,4 +1,4 @@
-// Generated from delta.yaml (sha256 33de4c99dc59cc769dbcf73356800038c5d8b03fac011c101d20a5b574b98c22) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from delta.yaml (sha256 33de4c99dc59cc769dbcf73356800038c5d8b03fac011c101d20a5b574b98c22) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model 'delta' (Delta robot (Clavel), three actuated arms, translating platform).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
@@ -84,7 +84,7 @@ inline constexpr bool constraint_parameters[] = {true, true, true, true, false, 
 inline constexpr int nparameter_checks = 20;
 inline constexpr int nparameter_check_values = 52;  // parameter_checks' out
 // Parameter-only values the functions read as p[np + k] (parameter_terms' out), computed once per parameter set.
-inline constexpr int nparameter_terms = 11;
+inline constexpr int nparameter_terms = 10;
 inline constexpr int nevaluation_parameters = np + nparameter_terms;  // the p the functions read
 inline constexpr int parameter_check_parameters[] = {3, 3, 3, 4, 2, 4, 5, 3, 3, 5, 4, 2, 4, 5, 3, 3, 5, 4, 2, 4, 5, 3, 3, 5, 6};
 inline constexpr hybridyn::ParameterCheck parameter_check_table[] = {
@@ -173,7 +173,7 @@ void friction_forces(const double* q, const double* qd, const double* qdd, const
 // out: 52 x 1.
 void parameter_checks(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // The parameter terms: values that depend on the parameters only and that the other functions (but parameter_checks) read as p[np + k] instead of computing them on every call; evaluate once per parameter set. Reads p only (q, qd, qdd may be null).
-// out: 11 x 1.
+// out: 10 x 1.
 void parameter_terms(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 
 // The p the functions read (nevaluation_parameters): the np parameters, then their parameter terms.

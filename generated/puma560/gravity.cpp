@@ -1,4 +1,4 @@
-// Generated from puma560.yaml (sha256 f673d2525ee22602f6983d52f9bede481705b69ee40add1b1597e611adb2187f) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from puma560.yaml (sha256 f673d2525ee22602f6983d52f9bede481705b69ee40add1b1597e611adb2187f) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // gravity: Gravity vector g(q) = dU/dq. out[j]. Reads q only (qd, qdd may be null).
 // 45 operations after CSE (149 written out without sharing), 45 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
@@ -15,27 +15,27 @@ void gravity(const double* __restrict q, const double* __restrict qd, const doub
   const double t0 = std::sin(q[2]);
   const double t1 = std::cos(q[4]);
   const double t2 = t1*p[37];
-  const double t3 = t2 + p[39];
-  const double t4 = p[40] + t3;
-  const double t5 = p[41] - t4;
+  const double t3 = t2 + p[42];
+  const double t4 = p[43] + t3;
+  const double t5 = p[44] - t4;
   const double t6 = t0*t5;
   const double t7 = std::cos(q[2]);
   const double t8 = std::sin(q[4]);
   const double t9 = t8*p[37];
   const double t10 = std::cos(q[3]);
   const double t11 = t9*t10;
-  const double t12 = t11 + p[38];
+  const double t12 = t11 + p[45];
   const double t13 = t7*t12;
   const double t14 = -t13 + t6;
-  const double t15 = -t14 + p[53];
-  const double t16 = p[58] + t15;
+  const double t15 = -t14 + p[46];
+  const double t16 = p[59] + t15;
   const double t17 = std::cos(q[1]);
   const double t18 = p[36]*t17;
   const double t19 = t16*t18;
   const double t20 = t0*t12;
   const double t21 = t7*t5;
   const double t22 = t20 + t21;
-  const double t23 = p[59] + t22;
+  const double t23 = p[60] + t22;
   const double t24 = std::sin(q[1]);
   const double t25 = t24*p[36];
   const double t26 = t23*t25;

@@ -1,4 +1,4 @@
-// Generated from puma560.yaml (sha256 f673d2525ee22602f6983d52f9bede481705b69ee40add1b1597e611adb2187f) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from puma560.yaml (sha256 f673d2525ee22602f6983d52f9bede481705b69ee40add1b1597e611adb2187f) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model 'puma560' (PUMA 560 serial 6R arm (Armstrong, Khatib & Burdick 1986 link data)).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
@@ -84,7 +84,7 @@ inline constexpr bool constraint_parameters[] = {false, false, false, false, fal
 inline constexpr int nparameter_checks = 12;
 inline constexpr int nparameter_check_values = 60;  // parameter_checks' out
 // Parameter-only values the functions read as p[np + k] (parameter_terms' out), computed once per parameter set.
-inline constexpr int nparameter_terms = 26;
+inline constexpr int nparameter_terms = 27;
 inline constexpr int nevaluation_parameters = np + nparameter_terms;  // the p the functions read
 inline constexpr int parameter_check_parameters[] = {5, 18, 19, 20, 6, 21, 22, 23, 7, 24, 25, 26, 8, 27, 28, 29, 9, 30, 31, 32, 10, 33, 34, 35};
 inline constexpr hybridyn::ParameterCheck parameter_check_table[] = {
@@ -165,7 +165,7 @@ void friction_forces(const double* q, const double* qd, const double* qdd, const
 // out: 60 x 1.
 void parameter_checks(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // The parameter terms: values that depend on the parameters only and that the other functions (but parameter_checks) read as p[np + k] instead of computing them on every call; evaluate once per parameter set. Reads p only (q, qd, qdd may be null).
-// out: 26 x 1.
+// out: 27 x 1.
 void parameter_terms(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 
 // The p the functions read (nevaluation_parameters): the np parameters, then their parameter terms.

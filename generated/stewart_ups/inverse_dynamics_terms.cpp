@@ -1,4 +1,4 @@
-// Generated from stewart_ups.yaml (sha256 2438a516e803ba1b4c17dd3b1123d379b580fc7f55bfa04793323e6bf24bce3d) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from stewart_ups.yaml (sha256 2438a516e803ba1b4c17dd3b1123d379b580fc7f55bfa04793323e6bf24bce3d) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // inverse_dynamics_terms: inverse_dynamics then constraint_jacobian in one: out[j] = tau_j (nq), out[nq + i*nq + j] = J_ij (nc x nq, row-major). Reads q, qd, qdd.
 // 1110 operations after CSE (4305 written out without sharing), 963 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
@@ -141,12 +141,12 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t126 = t118 - t125;
   const double t127 = t117*q[8];
   const double t128 = t126 - t127;
-  const double t129 = p[42]*qd[7];
+  const double t129 = p[43]*qd[7];
   const double t130 = t129*t101;
   const double t131 = p[44]*t101;
   const double t132 = t131*qd[7];
   const double t133 = -0.5*t132 + t130*0.083333333333333329;
-  const double t134 = p[42]*t106;
+  const double t134 = p[43]*t106;
   const double t135 = t133 - 0.083333333333333329*t134;
   const double t136 = t110 - t114;
   const double t137 = t136 + t102;
@@ -160,7 +160,7 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t145 = t143 + t144;
   const double t146 = t145*p[44];
   const double t147 = t129*t111;
-  const double t148 = p[42]*t111;
+  const double t148 = p[43]*t111;
   const double t149 = qd[7]*t148;
   const double t150 = -0.083333333333333329*t149 + 0.083333333333333329*t147;
   const double t151 = t146*0.5 + t150;
@@ -199,7 +199,7 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t184 = t131*t111;
   const double t185 = t148*t101;
   const double t186 = -t185*0.083333333333333329 + t184*0.5;
-  const double t187 = qdd[7]*p[42];
+  const double t187 = qdd[7]*p[43];
   const double t188 = -0.083333333333333329*t187 + t186;
   const double t189 = -t169 + t163;
   const double t190 = t189 + t162;
@@ -231,9 +231,9 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t216 = t215*qd[10];
   const double t217 = -0.083333333333333329*t216 + 0.083333333333333329*t214;
   const double t218 = t212*0.5 + t217;
-  const double t219 = p[42]*qd[10];
+  const double t219 = p[43]*qd[10];
   const double t220 = t209*t219;
-  const double t221 = t209*p[42];
+  const double t221 = t209*p[43];
   const double t222 = qd[10]*t221;
   const double t223 = 0.083333333333333329*t220 - 0.083333333333333329*t222;
   const double t224 = t211*p[44];
@@ -257,7 +257,7 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t242 = t241*qd[10];
   const double t243 = t230*t219;
   const double t244 = t242*0.5 - 0.083333333333333329*t243;
-  const double t245 = t233*p[42];
+  const double t245 = t233*p[43];
   const double t246 = -0.083333333333333329*t245 + t244;
   const double t247 = t240 - t246;
   const double t248 = t209*qd[11];
@@ -290,7 +290,7 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t275 = t269 - t274;
   const double t276 = p[10]*t275;
   const double t277 = p[9]*t276;
-  const double t278 = qdd[10]*p[42];
+  const double t278 = qdd[10]*p[43];
   const double t279 = t230*t221;
   const double t280 = t209*t241;
   const double t281 = t279*0.083333333333333329 - 0.5*t280;
@@ -355,10 +355,10 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t340 = t332 + t339;
   const double t341 = t331*q[14];
   const double t342 = t340 - t341;
-  const double t343 = p[42]*t322;
+  const double t343 = p[43]*t322;
   const double t344 = t319*p[44];
   const double t345 = qd[13]*t344;
-  const double t346 = p[42]*qd[13];
+  const double t346 = p[43]*qd[13];
   const double t347 = t346*t319;
   const double t348 = t345*0.5 - 0.083333333333333329*t347;
   const double t349 = 0.083333333333333329*t343 - t348;
@@ -370,7 +370,7 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t355 = t342 + t354;
   const double t356 = t355*t313;
   const double t357 = t314*t346;
-  const double t358 = t314*p[42];
+  const double t358 = t314*p[43];
   const double t359 = t358*qd[13];
   const double t360 = 0.083333333333333329*t357 - 0.083333333333333329*t359;
   const double t361 = qdd[12]*t318;
@@ -400,7 +400,7 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t385 = t314*t344;
   const double t386 = t358*t319;
   const double t387 = t385*0.5 - 0.083333333333333329*t386;
-  const double t388 = qdd[13]*p[42];
+  const double t388 = qdd[13]*p[43];
   const double t389 = -0.083333333333333329*t388 + t387;
   const double t390 = t384 - t389;
   const double t391 = qd[13]*qd[14];
@@ -439,9 +439,9 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t424 = qd[16]*t423;
   const double t425 = t421 + t424;
   const double t426 = t425*p[44];
-  const double t427 = p[42]*t423;
+  const double t427 = p[43]*t423;
   const double t428 = t427*qd[16];
-  const double t429 = p[42]*qd[16];
+  const double t429 = p[43]*qd[16];
   const double t430 = t423*t429;
   const double t431 = 0.083333333333333329*t428 - 0.083333333333333329*t430;
   const double t432 = -t431 + t426*0.5;
@@ -488,7 +488,7 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t473 = t442*p[44];
   const double t474 = t473*qd[16];
   const double t475 = t472*0.083333333333333329 - 0.5*t474;
-  const double t476 = p[42]*t447;
+  const double t476 = p[43]*t447;
   const double t477 = t475 + 0.083333333333333329*t476;
   const double t478 = t471 + t477;
   const double t479 = t467 - t478;
@@ -497,7 +497,7 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t482 = t427*t442;
   const double t483 = t473*t423;
   const double t484 = 0.083333333333333329*t482 - 0.5*t483;
-  const double t485 = qdd[16]*p[42];
+  const double t485 = qdd[16]*p[43];
   const double t486 = 0.083333333333333329*t485 + t484;
   const double t487 = p[9]*t423;
   const double t488 = t487*t442;
@@ -573,12 +573,12 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t558 = t530 + t557;
   const double t559 = p[10]*t558;
   const double t560 = p[9]*t559;
-  const double t561 = p[42]*qd[19];
+  const double t561 = p[43]*qd[19];
   const double t562 = t529*t561;
   const double t563 = t529*p[44];
   const double t564 = t563*qd[19];
   const double t565 = 0.083333333333333329*t562 - t564*0.5;
-  const double t566 = p[42]*t534;
+  const double t566 = p[43]*t534;
   const double t567 = t565 + 0.083333333333333329*t566;
   const double t568 = t560 + t567;
   const double t569 = t556 - t568;
@@ -593,7 +593,7 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t578 = -0.083333333333333329*t577 + t575*0.083333333333333329;
   const double t579 = t578 + t574*0.5;
   const double t580 = t561*t538;
-  const double t581 = p[42]*t538;
+  const double t581 = p[43]*t538;
   const double t582 = t581*qd[19];
   const double t583 = 0.083333333333333329*t580 - 0.083333333333333329*t582;
   const double t584 = t573*p[44];
@@ -614,7 +614,7 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t599 = t563*t538;
   const double t600 = t581*t529;
   const double t601 = t599*0.5 - 0.083333333333333329*t600;
-  const double t602 = qdd[19]*p[42];
+  const double t602 = qdd[19]*p[43];
   const double t603 = -0.083333333333333329*t602 + t601;
   const double t604 = t598 + t603;
   const double t605 = t529*t538;
@@ -678,10 +678,10 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t663 = t653 - t662;
   const double t664 = t639*p[44];
   const double t665 = qd[22]*t664;
-  const double t666 = p[42]*qd[22];
+  const double t666 = p[43]*qd[22];
   const double t667 = t639*t666;
   const double t668 = -0.083333333333333329*t667 + t665*0.5;
-  const double t669 = t641*p[42];
+  const double t669 = t641*p[43];
   const double t670 = 0.083333333333333329*t669 + t668;
   const double t671 = -t645 + t647;
   const double t672 = t671 - t650;
@@ -700,7 +700,7 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t685 = -0.083333333333333329*t684 + t682*0.083333333333333329;
   const double t686 = t681*0.5 + t685;
   const double t687 = t680*p[44];
-  const double t688 = p[42]*t635;
+  const double t688 = p[43]*t635;
   const double t689 = qd[22]*t688;
   const double t690 = t635*t666;
   const double t691 = 0.083333333333333329*t689 - 0.083333333333333329*t690;
@@ -708,7 +708,7 @@ void inverse_dynamics_terms(const double* __restrict q, const double* __restrict
   const double t693 = t686 + t692;
   const double t694 = t693*t638;
   const double t695 = t677 + t694;
-  const double t696 = qdd[22]*p[42];
+  const double t696 = qdd[22]*p[43];
   const double t697 = t635*t664;
   const double t698 = t639*t688;
   const double t699 = t697*0.5 - 0.083333333333333329*t698;

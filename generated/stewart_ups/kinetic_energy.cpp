@@ -1,4 +1,4 @@
-// Generated from stewart_ups.yaml (sha256 2438a516e803ba1b4c17dd3b1123d379b580fc7f55bfa04793323e6bf24bce3d) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from stewart_ups.yaml (sha256 2438a516e803ba1b4c17dd3b1123d379b580fc7f55bfa04793323e6bf24bce3d) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // kinetic_energy: Kinetic energy K(q, qd) (paper eq. 52), J. out[0]. Reads q, qd.
 // 353 operations after CSE (728 written out without sharing), 256 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
@@ -76,9 +76,9 @@ void kinetic_energy(const double* __restrict q, const double* __restrict qd, con
   const double t61 = t60*p[46];
   const double t62 = t60*t61;
   const double t63 = t56*0.083333333333333329 + 0.5*t62 + 0.083333333333333329*t58;
-  const double t64 = p[42]*t48;
+  const double t64 = p[43]*t48;
   const double t65 = t64*t48;
-  const double t66 = p[42]*qd[19];
+  const double t66 = p[43]*qd[19];
   const double t67 = qd[19]*t66;
   const double t68 = t60*p[44];
   const double t69 = t68*t60;
@@ -149,16 +149,16 @@ void kinetic_energy(const double* __restrict q, const double* __restrict qd, con
   const double t134 = p[10]*t133;
   const double t135 = p[44]*t110;
   const double t136 = t135*t110;
-  const double t137 = p[42]*qd[7];
+  const double t137 = p[43]*qd[7];
   const double t138 = t137*qd[7];
-  const double t139 = p[42]*t116;
+  const double t139 = p[43]*t116;
   const double t140 = t116*t139;
   const double t141 = t136*0.5 + 0.083333333333333329*t138 + 0.083333333333333329*t140;
   const double t142 = t134*0.5 + t141*0.5;
   const double t143 = t130*0.5 + t119*0.5 + t142;
-  const double t144 = t95*p[42];
+  const double t144 = t95*p[43];
   const double t145 = t95*t144;
-  const double t146 = p[42]*qd[10];
+  const double t146 = p[43]*qd[10];
   const double t147 = qd[10]*t146;
   const double t148 = t99*p[44];
   const double t149 = t148*t99;
@@ -178,9 +178,9 @@ void kinetic_energy(const double* __restrict q, const double* __restrict qd, con
   const double t163 = qd[12]*t162;
   const double t164 = t163*p[44];
   const double t165 = t163*t164;
-  const double t166 = t76*p[42];
+  const double t166 = t76*p[43];
   const double t167 = t76*t166;
-  const double t168 = p[42]*qd[13];
+  const double t168 = p[43]*qd[13];
   const double t169 = t168*qd[13];
   const double t170 = 0.083333333333333329*t169 + t165*0.5 + t167*0.083333333333333329;
   const double t171 = t91*0.5 + t161 + t170*0.5;
@@ -198,9 +198,9 @@ void kinetic_energy(const double* __restrict q, const double* __restrict qd, con
   const double t183 = t181*t182;
   const double t184 = std::cos(q[16]);
   const double t185 = t184*qd[15];
-  const double t186 = p[42]*t185;
+  const double t186 = p[43]*t185;
   const double t187 = t186*t185;
-  const double t188 = p[42]*qd[16];
+  const double t188 = p[43]*qd[16];
   const double t189 = qd[16]*t188;
   const double t190 = t183*0.5 + 0.083333333333333329*t187 + 0.083333333333333329*t189;
   const double t191 = p[9]*qd[16];
@@ -233,9 +233,9 @@ void kinetic_energy(const double* __restrict q, const double* __restrict qd, con
   const double t218 = t32*t32;
   const double t219 = t217 + t218;
   const double t220 = p[10]*t219;
-  const double t221 = p[42]*qd[22];
+  const double t221 = p[43]*qd[22];
   const double t222 = qd[22]*t221;
-  const double t223 = p[42]*t21;
+  const double t223 = p[43]*t21;
   const double t224 = t223*t21;
   const double t225 = t25*p[44];
   const double t226 = t25*t225;

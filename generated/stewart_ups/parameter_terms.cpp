@@ -1,6 +1,6 @@
-// Generated from stewart_ups.yaml (sha256 2438a516e803ba1b4c17dd3b1123d379b580fc7f55bfa04793323e6bf24bce3d) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from stewart_ups.yaml (sha256 2438a516e803ba1b4c17dd3b1123d379b580fc7f55bfa04793323e6bf24bce3d) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // parameter_terms: The parameter terms: values that depend on the parameters only and that the other functions (but parameter_checks) read as p[np + k] instead of computing them on every call; evaluate once per parameter set. Reads p only (q, qd, qdd may be null).
-// 88 operations after CSE (117 written out without sharing), 80 temporaries.
+// 90 operations after CSE (127 written out without sharing), 81 temporaries.
 #include "model.hpp"
 
 #include <cmath>
@@ -90,8 +90,9 @@ void parameter_terms(const double* __restrict q, const double* __restrict qd, co
   const double t75 = t69 + t64*3.0 + t62*3.0;
   const double t76 = p[10]*t75;
   const double t77 = p[10]*t72;
-  const double t78 = p[10]*p[9];
-  const double t79 = p[12]*p[4];
+  const double t78 = t77 + 0.083333333333333329*t76;
+  const double t79 = p[10]*p[9];
+  const double t80 = p[12]*p[4];
   out[0] = t1;
   out[1] = t4;
   out[2] = t6;
@@ -121,13 +122,13 @@ void parameter_terms(const double* __restrict q, const double* __restrict qd, co
   out[26] = t67;
   out[27] = t68;
   out[28] = t74;
-  out[29] = t76;
-  out[30] = t77;
+  out[29] = t78;
+  out[30] = t76;
   out[31] = t66;
   out[32] = t71;
   out[33] = t63;
-  out[34] = t78;
-  out[35] = t79;
+  out[34] = t79;
+  out[35] = t80;
 }
 
 }  // namespace hybridyn_stewart_ups

@@ -1,4 +1,4 @@
-// Generated from stewart_ups.yaml (sha256 2438a516e803ba1b4c17dd3b1123d379b580fc7f55bfa04793323e6bf24bce3d) by hybridyn-gen 0.1.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from stewart_ups.yaml (sha256 2438a516e803ba1b4c17dd3b1123d379b580fc7f55bfa04793323e6bf24bce3d) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
 // velocity_product: Coriolis and centrifugal vector h(q, qd) (the part of tau quadratic in qd). out[j]. Reads q, qd.
 // 681 operations after CSE (2211 written out without sharing), 558 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"
@@ -63,8 +63,8 @@ void velocity_product(const double* __restrict q, const double* __restrict qd, c
   const double t48 = std::sin(q[7]);
   const double t49 = qd[6]*t48;
   const double t50 = qd[7]*t49;
-  const double t51 = p[42]*t50;
-  const double t52 = p[42]*qd[7];
+  const double t51 = p[43]*t50;
+  const double t52 = p[43]*qd[7];
   const double t53 = t52*t49;
   const double t54 = p[44]*t49;
   const double t55 = t54*qd[7];
@@ -99,7 +99,7 @@ void velocity_product(const double* __restrict q, const double* __restrict qd, c
   const double t84 = t64 + t83;
   const double t85 = t84*t65;
   const double t86 = t52*t66;
-  const double t87 = p[42]*t66;
+  const double t87 = p[43]*t66;
   const double t88 = qd[7]*t87;
   const double t89 = -0.083333333333333329*t88 + 0.083333333333333329*t86;
   const double t90 = t66*qd[7];
@@ -147,9 +147,9 @@ void velocity_product(const double* __restrict q, const double* __restrict qd, c
   const double t132 = p[11]*t131;
   const double t133 = std::cos(q[10]);
   const double t134 = qd[9]*t133;
-  const double t135 = p[42]*qd[10];
+  const double t135 = p[43]*qd[10];
   const double t136 = t134*t135;
-  const double t137 = t134*p[42];
+  const double t137 = t134*p[43];
   const double t138 = qd[10]*t137;
   const double t139 = 0.083333333333333329*t136 - 0.083333333333333329*t138;
   const double t140 = t134*qd[10];
@@ -173,7 +173,7 @@ void velocity_product(const double* __restrict q, const double* __restrict qd, c
   const double t158 = t155 + t157;
   const double t159 = p[10]*t158;
   const double t160 = p[9]*t159;
-  const double t161 = t156*p[42];
+  const double t161 = t156*p[43];
   const double t162 = t153*p[44];
   const double t163 = t162*qd[10];
   const double t164 = t153*t135;
@@ -234,10 +234,10 @@ void velocity_product(const double* __restrict q, const double* __restrict qd, c
   const double t219 = std::sin(q[13]);
   const double t220 = qd[12]*t219;
   const double t221 = t220*qd[13];
-  const double t222 = t221*p[42];
+  const double t222 = t221*p[43];
   const double t223 = t220*p[44];
   const double t224 = qd[13]*t223;
-  const double t225 = p[42]*qd[13];
+  const double t225 = p[43]*qd[13];
   const double t226 = t225*t220;
   const double t227 = t224*0.5 - 0.083333333333333329*t226;
   const double t228 = 0.083333333333333329*t222 - t227;
@@ -269,7 +269,7 @@ void velocity_product(const double* __restrict q, const double* __restrict qd, c
   const double t254 = t235 + t253;
   const double t255 = t218*t254;
   const double t256 = t236*t225;
-  const double t257 = t236*p[42];
+  const double t257 = t236*p[43];
   const double t258 = t257*qd[13];
   const double t259 = 0.083333333333333329*t256 - 0.083333333333333329*t258;
   const double t260 = t236*qd[13];
@@ -320,9 +320,9 @@ void velocity_product(const double* __restrict q, const double* __restrict qd, c
   const double t305 = t304*qd[15];
   const double t306 = qd[16]*t305;
   const double t307 = p[44]*t306;
-  const double t308 = p[42]*t305;
+  const double t308 = p[43]*t305;
   const double t309 = t308*qd[16];
-  const double t310 = p[42]*qd[16];
+  const double t310 = p[43]*qd[16];
   const double t311 = t305*t310;
   const double t312 = 0.083333333333333329*t309 - 0.083333333333333329*t311;
   const double t313 = -t312 + t307*0.5;
@@ -347,7 +347,7 @@ void velocity_product(const double* __restrict q, const double* __restrict qd, c
   const double t332 = t323*p[44];
   const double t333 = t332*qd[16];
   const double t334 = t331*0.083333333333333329 - 0.5*t333;
-  const double t335 = t324*p[42];
+  const double t335 = t324*p[43];
   const double t336 = t334 + 0.083333333333333329*t335;
   const double t337 = t330 + t336;
   const double t338 = t324*q[17];
@@ -400,11 +400,11 @@ void velocity_product(const double* __restrict q, const double* __restrict qd, c
   const double t385 = t383 + t384;
   const double t386 = t382 - t385;
   const double t387 = p[11]*t386;
-  const double t388 = p[42]*qd[19];
+  const double t388 = p[43]*qd[19];
   const double t389 = std::cos(q[19]);
   const double t390 = qd[18]*t389;
   const double t391 = t388*t390;
-  const double t392 = p[42]*t390;
+  const double t392 = p[43]*t390;
   const double t393 = t392*qd[19];
   const double t394 = 0.083333333333333329*t391 - 0.083333333333333329*t393;
   const double t395 = qd[19]*t390;
@@ -445,7 +445,7 @@ void velocity_product(const double* __restrict q, const double* __restrict qd, c
   const double t430 = t409*p[44];
   const double t431 = t430*qd[19];
   const double t432 = 0.083333333333333329*t429 - t431*0.5;
-  const double t433 = p[42]*t411;
+  const double t433 = p[43]*t411;
   const double t434 = t432 + 0.083333333333333329*t433;
   const double t435 = t410 + t412;
   const double t436 = p[10]*t435;
@@ -489,11 +489,11 @@ void velocity_product(const double* __restrict q, const double* __restrict qd, c
   const double t474 = t473*qd[21];
   const double t475 = t474*p[44];
   const double t476 = qd[22]*t475;
-  const double t477 = p[42]*qd[22];
+  const double t477 = p[43]*qd[22];
   const double t478 = t474*t477;
   const double t479 = -0.083333333333333329*t478 + t476*0.5;
   const double t480 = t474*qd[22];
-  const double t481 = p[42]*t480;
+  const double t481 = p[43]*t480;
   const double t482 = -0.083333333333333329*t481 + t479;
   const double t483 = p[9]*t480;
   const double t484 = p[9]*qd[22];
@@ -523,7 +523,7 @@ void velocity_product(const double* __restrict q, const double* __restrict qd, c
   const double t508 = t498 - t507;
   const double t509 = t489 + t508;
   const double t510 = t509*t490;
-  const double t511 = p[42]*t491;
+  const double t511 = p[43]*t491;
   const double t512 = qd[22]*t511;
   const double t513 = t491*t477;
   const double t514 = 0.083333333333333329*t512 - 0.083333333333333329*t513;

@@ -1,6 +1,9 @@
 #include "hybridyn/generated_terms.hpp"
 
 #include <cmath>
+#include <functional>
+#include <initializer_list>
+#include <utility>
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +30,16 @@ void check_input(const Model& m, const char* fn, const char* what, const ConstVe
                                   ", expected a finite number");
 }
 
+// The generated code declares its pointers __restrict (generator/emit.cpp):
+// an output that shares storage with an input is refused, not computed wrong.
+void check_apart(const char* fn, const double* out, Eigen::Index n,
+                 std::initializer_list<std::pair<const double*, Eigen::Index>> inputs) {
+  const std::less<const double*> before;
+  for (const auto& [in, k] : inputs)
+    if (k > 0 && n > 0 && before(out, in + k) && before(in, out + n))
+      throw std::invalid_argument(std::string(fn) + ": the output shares storage with an input (expected separate buffers)");
+}
+
 void check_out(const char* fn, const RowMatrixRef& out, int rows, int cols) {
   if (out.rows() != rows || out.cols() != cols)
     throw std::invalid_argument(std::string(fn) + ": output is " + std::to_string(out.rows()) + " x " +
@@ -41,33 +54,39 @@ void check_out(const char* fn, const RowMatrixRef& out, int rows, int cols) {
 void constraints(const Model& m, ConstVectorRef q, VectorRef out) {
   check_input(m, "constraints", "q", q);
   check_size("constraints", "output", out.size(), m.nc());
+  check_apart("constraints", out.data(), out.size(), {{q.data(), q.size()}});
   m.generated().constraints(q.data(), nullptr, nullptr, m.evaluation_parameters().data(), out.data());
 }
 void constraint_jacobian(const Model& m, ConstVectorRef q, RowMatrixRef out) {
   check_input(m, "constraint_jacobian", "q", q);
   check_out("constraint_jacobian", out, m.nc(), m.nq());
+  check_apart("constraint_jacobian", out.data(), out.size(), {{q.data(), q.size()}});
   m.generated().constraint_jacobian(q.data(), nullptr, nullptr, m.evaluation_parameters().data(), out.data());
 }
 void constraint_bias(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out) {
   check_input(m, "constraint_bias", "q", q);
   check_input(m, "constraint_bias", "qd", qd);
   check_size("constraint_bias", "output", out.size(), m.nc());
+  check_apart("constraint_bias", out.data(), out.size(), {{q.data(), q.size()}, {qd.data(), qd.size()}});
   m.generated().constraint_bias(q.data(), qd.data(), nullptr, m.evaluation_parameters().data(), out.data());
 }
 void mass_matrix(const Model& m, ConstVectorRef q, RowMatrixRef out) {
   check_input(m, "mass_matrix", "q", q);
   check_out("mass_matrix", out, m.nq(), m.nq());
+  check_apart("mass_matrix", out.data(), out.size(), {{q.data(), q.size()}});
   m.generated().mass_matrix(q.data(), nullptr, nullptr, m.evaluation_parameters().data(), out.data());
 }
 void velocity_product(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out) {
   check_input(m, "velocity_product", "q", q);
   check_input(m, "velocity_product", "qd", qd);
   check_size("velocity_product", "output", out.size(), m.nq());
+  check_apart("velocity_product", out.data(), out.size(), {{q.data(), q.size()}, {qd.data(), qd.size()}});
   m.generated().velocity_product(q.data(), qd.data(), nullptr, m.evaluation_parameters().data(), out.data());
 }
 void gravity(const Model& m, ConstVectorRef q, VectorRef out) {
   check_input(m, "gravity", "q", q);
   check_size("gravity", "output", out.size(), m.nq());
+  check_apart("gravity", out.data(), out.size(), {{q.data(), q.size()}});
   m.generated().gravity(q.data(), nullptr, nullptr, m.evaluation_parameters().data(), out.data());
 }
 void inverse_dynamics_residual(const Model& m, ConstVectorRef q, ConstVectorRef qd, ConstVectorRef qdd, VectorRef out) {
@@ -75,6 +94,7 @@ void inverse_dynamics_residual(const Model& m, ConstVectorRef q, ConstVectorRef 
   check_input(m, "inverse_dynamics_residual", "qd", qd);
   check_input(m, "inverse_dynamics_residual", "qdd", qdd);
   check_size("inverse_dynamics_residual", "output", out.size(), m.nq());
+  check_apart("inverse_dynamics", out.data(), out.size(), {{q.data(), q.size()}, {qd.data(), qd.size()}, {qdd.data(), qdd.size()}});
   m.generated().inverse_dynamics(q.data(), qd.data(), qdd.data(), m.evaluation_parameters().data(), out.data());
 }
 void inverse_dynamics_terms(const Model& m, ConstVectorRef q, ConstVectorRef qd, ConstVectorRef qdd, VectorRef out) {
@@ -82,12 +102,14 @@ void inverse_dynamics_terms(const Model& m, ConstVectorRef q, ConstVectorRef qd,
   check_input(m, "inverse_dynamics_terms", "qd", qd);
   check_input(m, "inverse_dynamics_terms", "qdd", qdd);
   check_size("inverse_dynamics_terms", "output", out.size(), inverse_dynamics_terms_size(m));
+  check_apart("inverse_dynamics_terms", out.data(), out.size(), {{q.data(), q.size()}, {qd.data(), qd.size()}, {qdd.data(), qdd.size()}});
   m.generated().inverse_dynamics_terms(q.data(), qd.data(), qdd.data(), m.evaluation_parameters().data(), out.data());
 }
 void dynamics_terms(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out) {
   check_input(m, "dynamics_terms", "q", q);
   check_input(m, "dynamics_terms", "qd", qd);
   check_size("dynamics_terms", "output", out.size(), dynamics_terms_size(m));
+  check_apart("dynamics_terms", out.data(), out.size(), {{q.data(), q.size()}, {qd.data(), qd.size()}});
   m.generated().dynamics_terms(q.data(), qd.data(), nullptr, m.evaluation_parameters().data(), out.data());
 }
 double kinetic_energy(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
@@ -106,34 +128,40 @@ double potential_energy(const Model& m, ConstVectorRef q) {
 void points(const Model& m, ConstVectorRef q, RowMatrixRef out) {
   check_input(m, "points", "q", q);
   check_out("points", out, m.generated().npoints, 3);
+  check_apart("points", out.data(), out.size(), {{q.data(), q.size()}});
   m.generated().points(q.data(), nullptr, nullptr, m.evaluation_parameters().data(), out.data());
 }
 void frames(const Model& m, ConstVectorRef q, RowMatrixRef out) {
   check_input(m, "frames", "q", q);
   check_out("frames", out, m.generated().nframes, 12);
+  check_apart("frames", out.data(), out.size(), {{q.data(), q.size()}});
   m.generated().frames(q.data(), nullptr, nullptr, m.evaluation_parameters().data(), out.data());
 }
 void derived(const Model& m, ConstVectorRef q, VectorRef out) {
   check_input(m, "derived", "q", q);
   check_size("derived", "output", out.size(), m.generated().nderived);
+  check_apart("derived", out.data(), out.size(), {{q.data(), q.size()}});
   m.generated().derived(q.data(), nullptr, nullptr, m.evaluation_parameters().data(), out.data());
 }
 void derived_rates(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out) {
   check_input(m, "derived_rates", "q", q);
   check_input(m, "derived_rates", "qd", qd);
   check_size("derived_rates", "output", out.size(), m.generated().nderived);
+  check_apart("derived_rates", out.data(), out.size(), {{q.data(), q.size()}, {qd.data(), qd.size()}});
   m.generated().derived_rates(q.data(), qd.data(), nullptr, m.evaluation_parameters().data(), out.data());
 }
 
 void frame_jacobians(const Model& m, ConstVectorRef q, RowMatrixRef out) {
   check_input(m, "frame_jacobians", "q", q);
   check_out("frame_jacobians", out, 6 * m.generated().njacobians, m.nq());
+  check_apart("frame_jacobians", out.data(), out.size(), {{q.data(), q.size()}});
   m.generated().frame_jacobians(q.data(), nullptr, nullptr, m.evaluation_parameters().data(), out.data());
 }
 void frame_biases(const Model& m, ConstVectorRef q, ConstVectorRef qd, RowMatrixRef out) {
   check_input(m, "frame_biases", "q", q);
   check_input(m, "frame_biases", "qd", qd);
   check_out("frame_biases", out, m.generated().njacobians, 6);
+  check_apart("frame_biases", out.data(), out.size(), {{q.data(), q.size()}, {qd.data(), qd.size()}});
   m.generated().frame_biases(q.data(), qd.data(), nullptr, m.evaluation_parameters().data(), out.data());
 }
 RowMatrix frame_jacobians(const Model& m, ConstVectorRef q) {
@@ -151,6 +179,7 @@ void friction_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, Vector
   check_input(m, "friction_forces", "q", q);
   check_input(m, "friction_forces", "qd", qd);
   check_size("friction_forces", "output", out.size(), m.nq());
+  check_apart("friction_forces", out.data(), out.size(), {{q.data(), q.size()}, {qd.data(), qd.size()}});
   m.generated().friction_forces(q.data(), qd.data(), nullptr, m.evaluation_parameters().data(), out.data());
 }
 double dissipation_power(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
@@ -175,6 +204,7 @@ void applied_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, double 
     out.setZero();
     return;
   }
+  check_apart("applied_forces", out.data(), out.size(), {{q.data(), q.size()}, {qd.data(), qd.size()}});
   m.generated().applied_forces(q.data(), qd.data(), t, m.evaluation_parameters().data(), out.data());
 }
 Eigen::VectorXd applied_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, double t) {
@@ -190,6 +220,7 @@ void spring_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRe
     out.setZero();
     return;
   }
+  check_apart("spring_forces", out.data(), out.size(), {{q.data(), q.size()}, {qd.data(), qd.size()}});
   m.generated().spring_forces(q.data(), qd.data(), 0.0, m.evaluation_parameters().data(), out.data());
 }
 Eigen::VectorXd spring_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd) {

@@ -152,7 +152,7 @@ void Model::update(const std::vector<int>& changed, const std::string& context) 
   // The parameter terms, for the values that passed the rules.
   pe_.assign(p_.begin(), p_.end());
   pe_.resize(g.np + g.nparameter_terms);
-  g.parameter_terms(nullptr, nullptr, nullptr, p_.data(), pe_.data() + g.np);
+  if (g.nparameter_terms > 0) g.parameter_terms(nullptr, nullptr, nullptr, p_.data(), pe_.data() + g.np);
   // Friction forces are linear in the coefficients: they vanish for every
   // state exactly when every coefficient is zero.
   has_friction_ = false;
