@@ -106,15 +106,19 @@ ex Tape::intern(const ex& e) {
   const ex mapped = e.map(fn);
   ex known;
   if (known_trigonometry(mapped, known)) return intern(known);
-  if (combine_parameter_monomials(mapped, known)) return known;
-  if (is_a<add>(mapped)) {
+  ex work = mapped;
+  if (combine_parameter_monomials(mapped, known)) {
+    if (!is_a<mul>(known)) return known;  // a number, a parameter or a temporary
+    work = known;  // a product: its other parameter-only factors may still split off
+  }
+  if (is_a<add>(work)) {
     // The terms of parameters alone (and constants) become one sum of their
     // own, so that it is a parameter term rather than part of every call:
     // m + t + I/12 is (m + I/12) + t.
     ex fixed = 0, varying = 0;
     int nfixed = 0, nsymbolic = 0;
-    for (std::size_t i = 0; i < mapped.nops(); ++i) {
-      const ex& term = mapped.op(i);
+    for (std::size_t i = 0; i < work.nops(); ++i) {
+      const ex& term = work.op(i);
       if (deps(term).none()) {
         fixed += term;
         ++nfixed;
@@ -125,13 +129,13 @@ ex Tape::intern(const ex& e) {
     }
     if (nfixed >= 2 && nsymbolic >= 1 && !varying.is_zero()) return atomize(atomize(fixed) + varying);
   }
-  if (is_a<mul>(mapped)) {
-    // The same for the factors: m l^2 qdd is (m l^2) qdd.
+  if (is_a<mul>(work)) {
+    // The same for the factors: m l^2 qdd is (m l^2) qdd, c^2 qdd is (c^2) qdd.
     ex fixed = 1, varying = 1;
     int nfixed = 0;
     bool varies = false;
-    for (std::size_t i = 0; i < mapped.nops(); ++i) {
-      const ex& f = mapped.op(i);
+    for (std::size_t i = 0; i < work.nops(); ++i) {
+      const ex& f = work.op(i);
       if (has_symbol(f) && deps(f).none()) {
         fixed *= f;
         ++nfixed;
@@ -140,9 +144,9 @@ ex Tape::intern(const ex& e) {
         varies = varies || has_symbol(f);
       }
     }
-    if (nfixed >= 2 && varies) return atomize(atomize(fixed) * varying);
+    if (varies && (nfixed >= 2 || (nfixed == 1 && !is_a<symbol>(fixed)))) return atomize(atomize(fixed) * varying);
   }
-  return atomize(mapped);
+  return atomize(work);
 }
 
 bool Tape::monomial_factor(const ex& f, ex& m, bool& from_temp) const {
@@ -197,7 +201,7 @@ ex Tape::monomial_atom(const ex& m) {
 bool Tape::combine_parameter_monomials(const ex& mapped, ex& out) {
   if (monomials_.empty() || !(is_a<mul>(mapped) || is_a<power>(mapped))) return false;
   ex combined = 1, rest = 1;
-  int factors = 0, from_temps = 0;
+  int factors = 0, from_temps = 0, powers_of_temps = 0;
   auto take = [&](const ex& f) {
     ex m;
     bool temp = false;
@@ -205,6 +209,7 @@ bool Tape::combine_parameter_monomials(const ex& mapped, ex& out) {
       combined *= m;
       factors += !is_a<numeric>(f);
       from_temps += temp;
+      powers_of_temps += temp && is_a<power>(f);  // 4 T^2 and -1/T too, not only a bare power
     } else {
       rest *= f;
     }
@@ -214,9 +219,9 @@ bool Tape::combine_parameter_monomials(const ex& mapped, ex& out) {
   } else {
     take(mapped);
   }
-  if (from_temps == 0 || !(factors >= 2 || (is_a<power>(mapped) && factors == 1))) return false;
+  if (from_temps == 0 || !(factors >= 2 || powers_of_temps >= 1)) return false;
   const ex atom = monomial_atom(combined);
-  out = rest.is_equal(1) ? atom : atomize(atom * rest);
+  out = rest.is_equal(1) ? atom : atom * rest;  // intern splits off what else rest holds of parameters alone
   return true;
 }
 

@@ -116,7 +116,11 @@ class Tape {
   // so that what cancels does (1/a6^2 times m2 a6^2 is m2): a temporary that
   // is a product of integer powers of parameters keeps that product
   // (monomials_), and a product with two or more such factors, or a power of
-  // one, is formed from the combined product. False: nothing to combine.
+  // one, is formed from the combined product (out: the combined atom times
+  // the other factors, not yet interned). False: nothing to combine.
+  // A parameter raised to a negative power is taken to be non-zero: at zero the
+  // combined form gives the limit (p^2 p^-2 is 1) where the uncombined
+  // product would give NaN.
   bool combine_parameter_monomials(const GiNaC::ex& mapped, GiNaC::ex& out);
   bool monomial_factor(const GiNaC::ex& f, GiNaC::ex& m, bool& from_temp) const;
   GiNaC::ex monomial_atom(const GiNaC::ex& m);

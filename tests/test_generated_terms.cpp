@@ -153,6 +153,21 @@ TEST_P(GeneratedTerms, AnOutputSharingStorageWithAnInputIsRefused) {
   }
   gravity(m, q, apart);
   EXPECT_EQ(Eigen::VectorXd(apart), gravity(m, q0));
+  // A matrix output (RowMatrixRef) over q's storage.
+  Eigen::VectorXd big(nq * nq + nq);
+  big.head(nq) = q0;
+  Eigen::Map<Eigen::VectorXd> qb(big.data(), nq);
+  Eigen::Map<RowMatrix> over(big.data() + nq - 1, nq, nq);
+  try {
+    mass_matrix(m, qb, over);
+    ADD_FAILURE() << "a mass matrix over q was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("mass_matrix: the output shares storage with an input"), std::string::npos)
+        << e.what();
+  }
+  // A model without force elements refuses the overlap too (it would zero q).
+  Eigen::Map<Eigen::VectorXd> forces_over(buf.data() + nq - 1, nq);
+  EXPECT_THROW(applied_forces(m, q, q, 0.0, forces_over), std::invalid_argument);
 }
 
 // The layout the generated functions read (the parameters, then

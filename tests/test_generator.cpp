@@ -301,10 +301,50 @@ TEST(Generator, ProductsOfParametersCancelOnTheTape) {
   const Tape::Info* in = t.info(mixed);
   ASSERT_TRUE(in && in->kind == Tape::Kind::Temp);
   EXPECT_TRUE(t.def(in->index).is_equal(t.p(1) * t.q(0))) << t.def(in->index);
-  // Numerically the same as the uncombined product.
+  // Numerically the same as the uncombined product of the three atoms.
   const std::vector<double> q = {0.4}, p = {0.37, 2.5, -1.25};
   const std::vector<double> temps = t.evaluate(q, {0.0}, {0.0}, p);
-  EXPECT_NEAR(t.eval(mixed, temps, q, {0.0}, {0.0}, p), 2.5 * 0.4, 1e-15);
+  auto value = [&](const ex& e) { return t.eval(e, temps, q, {0.0}, {0.0}, p); };
+  EXPECT_NEAR(value(mixed), value(inv_a2) * value(m_a2) * 0.4, 1e-15);
+  // The parameter-only part of a sum and of a product is a temporary of its own
+  // (a parameter term), the coordinate outside it.
+  for (ex e : {t.intern(t.p(0) + t.p(1) + t.q(0)), t.intern(t.p(0) * t.p(1) * t.q(0))}) {
+    if (GiNaC::is_a<GiNaC::mul>(e))  // an atom may be a number times a temporary (a canonical sign)
+      for (std::size_t i = 0; i < e.nops(); ++i)
+        if (GiNaC::is_a<GiNaC::symbol>(e.op(i))) e = e.op(i);
+    const Tape::Info* top = t.info(e);
+    ASSERT_TRUE(top && top->kind == Tape::Kind::Temp) << e;
+    int fixed = 0;
+    for (const ex& s : t.def_symbols(top->index)) {
+      const Tape::Info* in = t.info(s);
+      ASSERT_TRUE(in) << s;
+      EXPECT_NE(in->kind, Tape::Kind::P) << t.def(top->index) << ": a parameter outside the parameter-only temporary";
+      fixed += in->kind == Tape::Kind::Temp && t.parameter_only()[in->index];
+    }
+    EXPECT_EQ(fixed, 1) << t.def(top->index);
+  }
+  // A power with a number in front (GiNaC makes (2 T)^2 the product 4 T^2, 1/(-T)
+  // the product -T^-1) combines like the bare power: one temporary.
+  EXPECT_TRUE(t.intern(GiNaC::pow(-m_a2, -1)).is_equal(-t.intern(GiNaC::pow(m_a2, -1))));
+  EXPECT_TRUE(t.intern(GiNaC::pow(2 * m_a2, 2)).is_equal(4 * t.intern(GiNaC::pow(m_a2, 2))));
+  // A power of a parameter-only temporary that is not a product of parameters
+  // (cos p) also splits off a coordinate: (cos p)^2 q is (cos p)^2 times q.
+  {
+    ex e = t.intern(GiNaC::pow(t.intern(GiNaC::cos(t.p(2))), 2) * t.q(0));
+    const Tape::Info* top = t.info(e);
+    ASSERT_TRUE(top && top->kind == Tape::Kind::Temp) << e;
+    for (const ex& s : t.def_symbols(top->index)) {
+      const Tape::Info* in = t.info(s);
+      EXPECT_TRUE(in && (in->kind == Tape::Kind::Q || (in->kind == Tape::Kind::Temp && t.parameter_only()[in->index])))
+          << t.def(top->index);
+    }
+    EXPECT_FALSE(GiNaC::is_a<GiNaC::power>(t.def(top->index).op(0)) || GiNaC::is_a<GiNaC::power>(t.def(top->index).op(1)))
+        << t.def(top->index);
+  }
+  // Derivatives go through combined temporaries: d/dq (1/a^2 m a^2 q^2) = 2 m q.
+  const ex d = t.partial(t.intern(inv_a2 * m_a2 * t.q(0) * t.q(0)), 0);
+  const std::vector<double> temps2 = t.evaluate(q, {0.0}, {0.0}, p);
+  EXPECT_NEAR(t.eval(d, temps2, q, {0.0}, {0.0}, p), 2 * 2.5 * 0.4, 1e-15);
 }
 
 // A tree that exercises what the recursion must get right beyond a DH chain:

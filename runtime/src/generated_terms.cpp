@@ -94,7 +94,7 @@ void inverse_dynamics_residual(const Model& m, ConstVectorRef q, ConstVectorRef 
   check_input(m, "inverse_dynamics_residual", "qd", qd);
   check_input(m, "inverse_dynamics_residual", "qdd", qdd);
   check_size("inverse_dynamics_residual", "output", out.size(), m.nq());
-  check_apart("inverse_dynamics", out.data(), out.size(), {{q.data(), q.size()}, {qd.data(), qd.size()}, {qdd.data(), qdd.size()}});
+  check_apart("inverse_dynamics_residual", out.data(), out.size(), {{q.data(), q.size()}, {qd.data(), qd.size()}, {qdd.data(), qdd.size()}});
   m.generated().inverse_dynamics(q.data(), qd.data(), qdd.data(), m.evaluation_parameters().data(), out.data());
 }
 void inverse_dynamics_terms(const Model& m, ConstVectorRef q, ConstVectorRef qd, ConstVectorRef qdd, VectorRef out) {
@@ -198,13 +198,13 @@ void applied_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, double 
   check_input(m, "applied_forces", "q", q);
   check_input(m, "applied_forces", "qd", qd);
   check_size("applied_forces", "output", out.size(), m.nq());
+  check_apart("applied_forces", out.data(), out.size(), {{q.data(), q.size()}, {qd.data(), qd.size()}});
   if (!std::isfinite(t))
     throw std::invalid_argument("applied_forces: the time t is " + std::to_string(t) + ", expected a finite number");
   if (!m.has_forces()) {
     out.setZero();
     return;
   }
-  check_apart("applied_forces", out.data(), out.size(), {{q.data(), q.size()}, {qd.data(), qd.size()}});
   m.generated().applied_forces(q.data(), qd.data(), t, m.evaluation_parameters().data(), out.data());
 }
 Eigen::VectorXd applied_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, double t) {
@@ -216,11 +216,11 @@ void spring_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRe
   check_input(m, "spring_forces", "q", q);
   check_input(m, "spring_forces", "qd", qd);
   check_size("spring_forces", "output", out.size(), m.nq());
+  check_apart("spring_forces", out.data(), out.size(), {{q.data(), q.size()}, {qd.data(), qd.size()}});
   if (!m.has_forces()) {
     out.setZero();
     return;
   }
-  check_apart("spring_forces", out.data(), out.size(), {{q.data(), q.size()}, {qd.data(), qd.size()}});
   m.generated().spring_forces(q.data(), qd.data(), 0.0, m.evaluation_parameters().data(), out.data());
 }
 Eigen::VectorXd spring_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd) {
