@@ -177,6 +177,45 @@ TEST(Conditioning, SmallInverseIsAccurateAgainstExtendedPrecision) {
   expect_small_inverse_is_accurate<6>();
 }
 
+// The in-place elimination computes the numbers of the textbook form on
+// [A | I] (pivot row scaled, every other row reduced over all 2N columns),
+// written here plainly as the reference: equal to the last bit (== treats
+// the zeros' signs, the one thing the forms may differ in, as equal).
+template <int N>
+Eigen::Matrix<double, N, N> inverse_on_augmented_matrix(const Eigen::Matrix<double, N, N>& A) {
+  Eigen::Matrix<double, N, 2 * N> a;
+  a << A, Eigen::Matrix<double, N, N>::Identity();
+  for (int k = 0; k < N; ++k) {
+    int p = k;
+    for (int i = k + 1; i < N; ++i)
+      if (std::fabs(a(i, k)) > std::fabs(a(p, k))) p = i;
+    a.row(k).swap(a.row(p));
+    a.row(k) *= 1.0 / a(k, k);
+    for (int i = 0; i < N; ++i)
+      if (i != k) a.row(i) -= a(i, k) * a.row(k);
+  }
+  return a.template rightCols<N>();
+}
+template <int N>
+void expect_small_inverse_is_the_augmented_form() {
+  for (int trial = 0; trial < 200; ++trial) {
+    std::srand(100 * N + trial);
+    Eigen::Matrix<double, N, N> A = Eigen::Matrix<double, N, N>::Random(), X;
+    for (int i = 0; i < N; ++i) A.row(i) *= std::pow(10.0, (trial % 7) * (i % 3) - 4.0);
+    ASSERT_TRUE(small_inverse<N>(A, X));
+    const Eigen::Matrix<double, N, N> ref = inverse_on_augmented_matrix<N>(A);
+    ASSERT_TRUE((X.array() == ref.array()).all()) << "N = " << N << " trial " << trial << "\n" << X - ref;
+  }
+}
+TEST(Conditioning, SmallInverseInPlaceGivesTheNumbersOfTheAugmentedForm) {
+  expect_small_inverse_is_the_augmented_form<1>();
+  expect_small_inverse_is_the_augmented_form<2>();
+  expect_small_inverse_is_the_augmented_form<3>();
+  expect_small_inverse_is_the_augmented_form<4>();
+  expect_small_inverse_is_the_augmented_form<5>();
+  expect_small_inverse_is_the_augmented_form<6>();
+}
+
 TEST(Conditioning, SmallInverseRefusesSingularAndNonFiniteMatrices) {
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), X;
   A(0, 0) = 1;

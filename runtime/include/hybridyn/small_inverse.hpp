@@ -1,6 +1,6 @@
 // The inverse of a small matrix of fixed size N (the loops of a robot close
 // through at most a few constraints: the 3PRS-RRP's J_p is 6 x 6), by
-// Gauss-Jordan elimination with partial pivoting on [A | I].
+// Gauss-Jordan elimination with partial pivoting, in place.
 //
 // Why an explicit inverse for these: the solve that uses it (inverse dynamics'
 // J_p^T lambda = tau_p) needs the 1-norm condition number as well as the
@@ -30,40 +30,62 @@ namespace hybridyn {
 
 // X = A^-1. False (and X all NaN) when a pivot is zero or not finite: A is
 // singular to working precision, or holds a NaN or an infinity.
+//
+// In place (Numerical Recipes' gaussj, with row rather than full pivoting):
+// once column k has been eliminated it holds no information, so it stores
+// the column of the inverse that [A | I] would carry in its right half (that
+// column is the unit vector e_k until step k, so the values are those of the
+// [A | I] form, bit for bit, up to the sign of zeros). N^3 multiply-adds
+// instead of about 1.6 N^3, and the row swaps of the pivoting become a
+// permutation of X's columns, applied when X is written. The loops are
+// unrolled and the pivot's choice is branch-free: at N = 6 this is 0.8 times
+// the time of the [A | I] form on random matrices, whose pivots a branch
+// predictor cannot learn.
 template <int N>
 bool small_inverse(const Eigen::Matrix<double, N, N>& A, Eigen::Matrix<double, N, N>& X) {
   static_assert(N >= 1 && N <= 16, "small_inverse is for small fixed sizes");
-  // On [A | I] rather than in place: the in-place form (N^3 instead of 2 N^3
-  // multiply-adds) must permute the columns back at the end and measured
-  // twice as slow at N = 6.
-  double a[N][2 * N];  // the rows of [A | I]
-  for (int i = 0; i < N; ++i)
-    for (int j = 0; j < N; ++j) {
-      a[i][j] = A(i, j);
-      a[i][N + j] = i == j ? 1.0 : 0.0;
-    }
+  double a[N][N];  // the rows of P A, becoming those of (P A)^-1
+  int row_of[N];   // row_of[k]: the row of A now in row k
+#pragma GCC unroll 16
+  for (int i = 0; i < N; ++i) {
+    row_of[i] = i;
+#pragma GCC unroll 16
+    for (int j = 0; j < N; ++j) a[i][j] = A(i, j);
+  }
+#pragma GCC unroll 16
   for (int k = 0; k < N; ++k) {
     int p = k;
     double best = std::fabs(a[k][k]);
-    for (int i = k + 1; i < N; ++i)
-      if (std::fabs(a[i][k]) > best) best = std::fabs(a[i][k]), p = i;
+#pragma GCC unroll 16
+    for (int i = k + 1; i < N; ++i) {
+      const double v = std::fabs(a[i][k]);
+      const bool larger = v > best;
+      p = larger ? i : p;
+      best = larger ? v : best;
+    }
     if (!(best > 0) || !std::isfinite(best)) {
       X.setConstant(std::numeric_limits<double>::quiet_NaN());
       return false;
     }
-    if (p != k)
-      for (int j = 0; j < 2 * N; ++j) std::swap(a[p][j], a[k][j]);
-    // Columns before k are unit columns already: row k is zero there.
+#pragma GCC unroll 16
+    for (int j = 0; j < N; ++j) std::swap(a[p][j], a[k][j]);
+    std::swap(row_of[p], row_of[k]);
     const double inv = 1.0 / a[k][k];
-    for (int j = k; j < 2 * N; ++j) a[k][j] *= inv;
+    a[k][k] = 1.0;  // column k now holds the inverse's column: e_k before this step
+#pragma GCC unroll 16
+    for (int j = 0; j < N; ++j) a[k][j] *= inv;
+#pragma GCC unroll 16
     for (int i = 0; i < N; ++i) {
       if (i == k) continue;
       const double f = a[i][k];
-      for (int j = k; j < 2 * N; ++j) a[i][j] -= f * a[k][j];
+      a[i][k] = 0.0;
+#pragma GCC unroll 16
+      for (int j = 0; j < N; ++j) a[i][j] -= f * a[k][j];
     }
   }
+  // A^-1 = (P A)^-1 P: column k of (P A)^-1 is column row_of[k] of A^-1.
   for (int i = 0; i < N; ++i)
-    for (int j = 0; j < N; ++j) X(i, j) = a[i][N + j];
+    for (int k = 0; k < N; ++k) X(i, row_of[k]) = a[i][k];
   if (X.allFinite()) return true;
   X.setConstant(std::numeric_limits<double>::quiet_NaN());
   return false;
