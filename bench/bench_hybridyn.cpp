@@ -8,8 +8,10 @@
 #include <boost/numeric/odeint.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <thread>
+#include <vector>
 
 #include "derive.hpp"
 #include "emit.hpp"
@@ -21,6 +23,7 @@
 #include "hybridyn/inverse_dynamics.hpp"
 #include "hybridyn/models.hpp"
 #include "hybridyn/prs3/newton_euler.hpp"
+#include "hybridyn/small_inverse.hpp"
 
 namespace {
 
@@ -88,6 +91,23 @@ void InverseDynamicsFromMassMatrix(benchmark::State& st) {
   }
 }
 BENCHMARK(InverseDynamicsFromMassMatrix);
+
+// The 6 x 6 inverse of inverse dynamics (small_inverse.hpp) on 64 random
+// matrices in turn: the pivot rows change from call to call, as along a
+// sweep, where InverseDynamics's one state lets a branch predictor learn them.
+void SmallInverse6(benchmark::State& st) {
+  std::vector<Eigen::Matrix<double, 6, 6>> A(64);
+  std::srand(7);
+  for (auto& a : A) a.setRandom();
+  Eigen::Matrix<double, 6, 6> X;
+  std::size_t k = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(small_inverse<6>(A[k], X));
+    benchmark::ClobberMemory();
+    k = (k + 1) % A.size();
+  }
+}
+BENCHMARK(SmallInverse6);
 
 void forward_dynamics_rhs(benchmark::State& st, KktSolver solver) {
   Fixture& f = Fixture::get();

@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <array>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -179,33 +182,58 @@ TEST(Conditioning, SmallInverseIsAccurateAgainstExtendedPrecision) {
 
 // The in-place elimination computes the numbers of the textbook form on
 // [A | I] (pivot row scaled, every other row reduced over all 2N columns),
-// written here plainly as the reference: equal to the last bit (== treats
-// the zeros' signs, the one thing the forms may differ in, as equal).
+// written here plainly as the reference, and refuses where it does: equal
+// to the last bit, once zeros are given one sign (the forms may differ in
+// the sign of a zero, 0 - f / p against -0 - f / p where f / p is 0).
 template <int N>
-Eigen::Matrix<double, N, N> inverse_on_augmented_matrix(const Eigen::Matrix<double, N, N>& A) {
+bool inverse_on_augmented_matrix(const Eigen::Matrix<double, N, N>& A, Eigen::Matrix<double, N, N>& X) {
   Eigen::Matrix<double, N, 2 * N> a;
   a << A, Eigen::Matrix<double, N, N>::Identity();
   for (int k = 0; k < N; ++k) {
     int p = k;
     for (int i = k + 1; i < N; ++i)
       if (std::fabs(a(i, k)) > std::fabs(a(p, k))) p = i;
+    if (!(std::fabs(a(p, k)) > 0) || !std::isfinite(a(p, k))) return false;
     a.row(k).swap(a.row(p));
     a.row(k) *= 1.0 / a(k, k);
     for (int i = 0; i < N; ++i)
       if (i != k) a.row(i) -= a(i, k) * a.row(k);
   }
-  return a.template rightCols<N>();
+  X = a.template rightCols<N>();
+  return X.allFinite();
+}
+template <int N>
+std::array<std::uint64_t, N * N> bits_with_unsigned_zeros(const Eigen::Matrix<double, N, N>& X) {
+  std::array<std::uint64_t, N * N> b{};
+  for (int i = 0; i < N * N; ++i) {
+    const double v = X.data()[i] == 0 ? 0.0 : X.data()[i];
+    std::memcpy(&b[i], &v, sizeof v);
+  }
+  return b;
 }
 template <int N>
 void expect_small_inverse_is_the_augmented_form() {
-  for (int trial = 0; trial < 200; ++trial) {
+  int refused = 0;
+  for (int trial = 0; trial < 400; ++trial) {
     std::srand(100 * N + trial);
-    Eigen::Matrix<double, N, N> A = Eigen::Matrix<double, N, N>::Random(), X;
-    for (int i = 0; i < N; ++i) A.row(i) *= std::pow(10.0, (trial % 7) * (i % 3) - 4.0);
-    ASSERT_TRUE(small_inverse<N>(A, X));
-    const Eigen::Matrix<double, N, N> ref = inverse_on_augmented_matrix<N>(A);
-    ASSERT_TRUE((X.array() == ref.array()).all()) << "N = " << N << " trial " << trial << "\n" << X - ref;
+    Eigen::Matrix<double, N, N> A = Eigen::Matrix<double, N, N>::Random(), X, ref = Eigen::Matrix<double, N, N>::Zero();
+    if (trial % 2) {
+      // Small integers, about a quarter of them zero: exact zeros, ties
+      // between pivot candidates, singular matrices.
+      for (int i = 0; i < N * N; ++i) A.data()[i] = std::rand() % 4 == 0 ? 0.0 : std::rand() % 7 - 3;
+    } else {
+      for (int i = 0; i < N; ++i) A.row(i) *= std::pow(10.0, (trial % 7) * (i % 3) - 4.0);
+    }
+    const bool regular = small_inverse<N>(A, X);
+    ASSERT_EQ(regular, inverse_on_augmented_matrix<N>(A, ref)) << "N = " << N << " trial " << trial << "\n" << A;
+    if (!regular) {
+      ++refused;
+      continue;
+    }
+    ASSERT_TRUE(bits_with_unsigned_zeros<N>(X) == bits_with_unsigned_zeros<N>(ref))
+        << "N = " << N << " trial " << trial << "\n" << X - ref;
   }
+  EXPECT_GT(refused, 0) << "N = " << N << ": the integer matrices should include singular ones";
 }
 TEST(Conditioning, SmallInverseInPlaceGivesTheNumbersOfTheAugmentedForm) {
   expect_small_inverse_is_the_augmented_form<1>();

@@ -298,10 +298,13 @@ void kkt_residual(int nq, int nc, const ForwardDynamicsWorkspace& ws, const Eige
 // L and d: C u = e is u_j = t_j / sqrt|d_j| with t = e + |strict L| t, and
 // C^T v = e is v = 1/sqrt|d| + |strict L|^T v. The bound is an upper one
 // (of kappa_1 of the matrix the computed factors represent, which differs
-// from K's by about n u kappa_1 relative) and overestimates, typically 10 to 40 times at the 3PRS-RRP's case states,
-// where the equilibrated kappa_1 is 20 to 60: so far below any refusal limit
-// that the estimate is only needed where the bound fails to prove the matrix
-// regular.
+// from K's by about n u kappa_1 relative) and overestimates: 9 to 10 times
+// near the start of the 3PRS-RRP's case studies, where the equilibrated
+// kappa_1 is about 20 (printed by Dynamics.StructuredKktSolveHoldsUpToASingularKktMatrix),
+// 1 to 210 times on the shipped models (printed by
+// GeneralRuntime.StructuredKktSolveOfEveryModelAgreesWithTheLuAndBoundsTheCondition):
+// so far below any refusal limit that the estimate is only needed where the
+// bound fails to prove the matrix regular.
 double kkt_condition_bound(int nq, int nc, ForwardDynamicsWorkspace& ws, const KktNorms& norms) {
   const int n = nq + nc;
   const double* __restrict Q = ws.Q.data();
@@ -327,9 +330,9 @@ double kkt_condition_bound(int nq, int nc, ForwardDynamicsWorkspace& ws, const K
     for (int k = 0; k < r; ++k) v[k] += std::fabs(row[k] * inv[k]) * vr;
   }
   double u_max = 0, v_max = 0;  // entries positive
-  for (int i = 0; i < n; ++i) {
-    u_max = std::max(u_max, t[i] * root[i]);
-    v_max = std::max(v_max, v[i]);
+  for (int i = 0; i < n; ++i) {  // a NaN kept (std::max would drop it), though finite factors give none
+    if (!(t[i] * root[i] <= u_max)) u_max = t[i] * root[i];
+    if (!(v[i] <= v_max)) v_max = v[i];
   }
   const double bound = norms.k * u_max * v_max * norms.t;
   return std::isfinite(bound) ? bound : std::numeric_limits<double>::infinity();

@@ -107,7 +107,10 @@ void extended_residual(const Matrix& A, const X& x, const B& b, R& r) {
 template <class Matrix>
 double norm_1(const Matrix& A) {
   double best = 0;
-  for (Eigen::Index j = 0; j < A.cols(); ++j) best = std::max(best, A.col(j).cwiseAbs().sum());
+  for (Eigen::Index j = 0; j < A.cols(); ++j) {
+    const double sum = A.col(j).cwiseAbs().sum();
+    if (!(sum <= best)) best = sum;  // a NaN too (std::max would drop it)
+  }
   return best;
 }
 

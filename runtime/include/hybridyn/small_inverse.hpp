@@ -38,9 +38,9 @@ namespace hybridyn {
 // [A | I] form, bit for bit, up to the sign of zeros). N^3 multiply-adds
 // instead of about 1.6 N^3, and the row swaps of the pivoting become a
 // permutation of X's columns, applied when X is written. The loops are
-// unrolled and the pivot's choice is branch-free: at N = 6 this is 0.8 times
-// the time of the [A | I] form on random matrices, whose pivots a branch
-// predictor cannot learn.
+// unrolled and the pivot's choice is written without branches (g++ 12 still
+// compiles most of its comparisons to jumps). Benchmark SmallInverse6, on
+// random matrices whose pivots change from call to call, measures it.
 template <int N>
 bool small_inverse(const Eigen::Matrix<double, N, N>& A, Eigen::Matrix<double, N, N>& X) {
   static_assert(N >= 1 && N <= 16, "small_inverse is for small fixed sizes");
