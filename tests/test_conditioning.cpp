@@ -244,6 +244,23 @@ TEST(Conditioning, SmallInverseInPlaceGivesTheNumbersOfTheAugmentedForm) {
   expect_small_inverse_is_the_augmented_form<6>();
 }
 
+// A NaN anywhere makes the norm NaN, also when a larger finite column
+// follows it (a comparison against NaN is false either way round).
+TEST(Conditioning, NormAndMaximumKeepANan) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(max_keeping_nan(nan, 1.0)));
+  EXPECT_TRUE(std::isnan(max_keeping_nan(1.0, nan)));
+  EXPECT_EQ(max_keeping_nan(1.0, 2.0), 2.0);
+  EXPECT_EQ(max_keeping_nan(2.0, 1.0), 2.0);
+  for (int c = 0; c < 3; ++c) {
+    Eigen::Matrix3d A = Eigen::Matrix3d::Identity();
+    A(1, 2) = 5;  // the largest column is the last
+    A(0, c) = nan;
+    EXPECT_TRUE(std::isnan(norm_1(A))) << "NaN in column " << c;
+  }
+  EXPECT_EQ(norm_1(Eigen::Matrix2d::Identity()), 1.0);
+}
+
 TEST(Conditioning, SmallInverseRefusesSingularAndNonFiniteMatrices) {
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), X;
   A(0, 0) = 1;

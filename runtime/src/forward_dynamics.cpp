@@ -330,9 +330,9 @@ double kkt_condition_bound(int nq, int nc, ForwardDynamicsWorkspace& ws, const K
     for (int k = 0; k < r; ++k) v[k] += std::fabs(row[k] * inv[k]) * vr;
   }
   double u_max = 0, v_max = 0;  // entries positive
-  for (int i = 0; i < n; ++i) {  // a NaN kept (std::max would drop it), though finite factors give none
-    if (!(t[i] * root[i] <= u_max)) u_max = t[i] * root[i];
-    if (!(v[i] <= v_max)) v_max = v[i];
+  for (int i = 0; i < n; ++i) {  // a NaN kept, though finite factors give none
+    u_max = max_keeping_nan(u_max, t[i] * root[i]);
+    v_max = max_keeping_nan(v_max, v[i]);
   }
   const double bound = norms.k * u_max * v_max * norms.t;
   return std::isfinite(bound) ? bound : std::numeric_limits<double>::infinity();

@@ -103,14 +103,15 @@ void extended_residual(const Matrix& A, const X& x, const B& b, R& r) {
   }
 }
 
-// |A|_1: the largest column sum of absolute values.
+// max(a, b), NaN when either is: std::max(a, NaN) is a, and a NaN kept by
+// "if (!(b <= a)) a = b" is dropped again by the next number.
+inline double max_keeping_nan(double a, double b) { return std::isnan(a) || b <= a ? a : b; }
+
+// |A|_1: the largest column sum of absolute values (NaN when A holds one).
 template <class Matrix>
 double norm_1(const Matrix& A) {
   double best = 0;
-  for (Eigen::Index j = 0; j < A.cols(); ++j) {
-    const double sum = A.col(j).cwiseAbs().sum();
-    if (!(sum <= best)) best = sum;  // a NaN too (std::max would drop it)
-  }
+  for (Eigen::Index j = 0; j < A.cols(); ++j) best = max_keeping_nan(best, A.col(j).cwiseAbs().sum());
   return best;
 }
 
@@ -276,7 +277,7 @@ double condition_bound(const LU& lu, const Matrix& A, Vector& y) {
     double s = v[i];
     for (Eigen::Index k = i + 1; k < n; ++k) s += std::fabs(col[k]) * v[k];
     v[i] = s;
-    if (!(s <= best)) best = s;  // a NaN too (std::max would drop it)
+    best = max_keeping_nan(best, s);
   }
   const double k = norm_1(A) * best;
   return k >= 0 && std::isfinite(k) ? k : std::numeric_limits<double>::infinity();  // a NaN too
