@@ -15,6 +15,23 @@ option(HYBRIDYN_BUILD_TESTS "Build the tests" ON)
 option(HYBRIDYN_GENERATOR "Build the generator where GiNaC is found (OFF: the runtime from the checked-in generated/ only)" ON)
 option(HYBRIDYN_FUZZ "Build libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 option(HYBRIDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
+# The instruction set of the machines the code will run on, as -march=VALUE
+# (native, x86-64-v3, ...); empty: the compiler's portable default. It is a
+# PUBLIC option of the runtime, so every target and package consumer that
+# links it compiles with the same one: Eigen's vectorization and its
+# allocator's alignment depend on it, and must agree across translation units.
+# Models compiled on first use (--model FILE) get it too.
+set(HYBRIDYN_ARCH "" CACHE STRING "Compile for this instruction set (-march=VALUE: native, x86-64-v3, ...); empty: portable")
+if(HYBRIDYN_ARCH)
+  include(CheckCXXCompilerFlag)
+  string(MAKE_C_IDENTIFIER "HYBRIDYN_ARCH_ACCEPTED_${HYBRIDYN_ARCH}" arch_ok)
+  check_cxx_compiler_flag("-march=${HYBRIDYN_ARCH}" ${arch_ok})
+  if(NOT ${arch_ok})
+    message(FATAL_ERROR "HYBRIDYN_ARCH=${HYBRIDYN_ARCH}: the compiler (${CMAKE_CXX_COMPILER}) does not accept "
+                        "-march=${HYBRIDYN_ARCH}; expected an instruction set it knows, such as native or x86-64-v3, "
+                        "or empty for the portable default")
+  endif()
+endif()
 if(HYBRIDYN_SANITIZE OR HYBRIDYN_FUZZ)
   # -g1: line tables are all a sanitizer's stack trace needs, and full debug
   # information of the Eigen-heavy sources costs CI minutes.

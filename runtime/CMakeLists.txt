@@ -12,6 +12,10 @@ target_include_directories(hybridyn_runtime PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(hybridyn_runtime PUBLIC cxx_std_17)
 target_link_libraries(hybridyn_runtime PUBLIC Eigen3::Eigen Threads::Threads)
+if(HYBRIDYN_ARCH)  # the top-level CMakeLists.txt says why PUBLIC
+  target_compile_options(hybridyn_runtime PUBLIC -march=${HYBRIDYN_ARCH})
+  target_compile_definitions(hybridyn_runtime PRIVATE HYBRIDYN_ARCH="${HYBRIDYN_ARCH}")
+endif()
 set_target_properties(hybridyn_runtime PROPERTIES EXPORT_NAME runtime)
 add_dependencies(hybridyn_runtime hybridyn_generate)
 

@@ -224,7 +224,7 @@ hybridyn_cli_test(OUTPUT verify_json "\"name\": \"constraint_jacobian\".*\"passe
 add_test(NAME readme_verify_sample
          COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DSRC=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_verify.cmake)
-hybridyn_cli_test(ERROR verify_zero_samples "--samples: Value 0 not in range"
+hybridyn_cli_test(ERROR verify_zero_samples "hybridyn: error: --samples: Value 0 not in range 1 to 1000000"
   hybridyn verify --model fourbar --samples 0)
 # verify fails, naming exactly the check, when the compiled code is wrong: a
 # copy of generated/fourbar with one mass-matrix coefficient 1 % off, and one
@@ -391,6 +391,18 @@ hybridyn_cli_test(ERROR inconsistent_acceleration
 hybridyn_cli_test(ERROR inconsistent_velocity
   "hybridyn: error: --state: qd violates the velocity constraints \\(max \\|J qd\\| = [0-9.e+-]+, tolerance 1e-09\\)"
   hybridyn id --state 0.0640820005,0.0640820005,0.0640820005,0,0,0,0,0,0.525599998,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0)
+# A NaN, negative or useless tolerance is refused, by any model's path and the case study's alike.
+hybridyn_cli_test(ERROR simulate_nan_tolerance
+  "hybridyn: error: simulate: the error tolerances must be relative in \\(0, 1\\) and absolute finite and > 0, got relative nan, absolute 1e-10"
+  hybridyn simulate --model fivebar --to 0.1 --rtol=nan)
+hybridyn_cli_test(ERROR simulate_case_negative_tolerance
+  "hybridyn: error: simulate: the error tolerances must be relative in \\(0, 1\\) and absolute finite and > 0, got relative 1e-10, absolute -1"
+  hybridyn simulate --from 10 --to 10.1 --atol=-1)
+hybridyn_cli_test(ERROR simulate_relative_tolerance_one
+  "got relative 10, absolute 1e-10" hybridyn simulate --model fivebar --to 0.1 --rtol=10)
+# A value CLI11 cannot convert: the one-line format of every other error.
+hybridyn_cli_test(ERROR malformed_number "hybridyn: error: .*--state.*x"
+  hybridyn id --model fivebar --state=1,2,x)
 hybridyn_cli_test(ERROR bad_stabilization "hybridyn: error: --stabilization: expected projection, baumgarte or none, got 'magic'"
   hybridyn simulate --stabilization magic)
 hybridyn_cli_test(ERROR bad_model "hybridyn: error: unknown model 'robot9' \\(shipped: 3prs_rrp, 3prs_rrp_extended, fourbar.*; or the path of a model file\\)"
@@ -405,6 +417,11 @@ hybridyn_cli_test(ERROR info_zero_rod
   hybridyn info --set a6=0)
 # A semicolon inside one argument stays in that argument.
 hybridyn_cli_test(ERROR semicolon_argument "unknown parameter 'a;b'" hybridyn info "--set" "a;b=1")
+# An instruction set the compiler does not know is refused when the project is configured.
+hybridyn_cli_test(ERROR configure_unknown_arch
+  "HYBRIDYN_ARCH=no-such-cpu: the compiler [^;]*does not[^;]*accept[^;]*-march=no-such-cpu;"
+  ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/configure-unknown-arch -G ${CMAKE_GENERATOR}
+  -DHYBRIDYN_ARCH=no-such-cpu -DHYBRIDYN_BUILD_TESTS=OFF)
 # The generator: a broken model gets one message and leaves no file behind.
 if(HYBRIDYN_HAVE_GENERATOR)
   hybridyn_cli_test(ERROR gen_missing_file "hybridyn-gen: error: /nonexistent.yaml: cannot open the model file for reading"

@@ -388,12 +388,10 @@ void solve_kkt_lu(int nq, int nc, ForwardDynamicsWorkspace& ws, const ForwardDyn
   // An infinite limit skips the conditioning; the estimate runs where the
   // bound from the LU factors does not prove the limit.
   if (o.max_condition != std::numeric_limits<double>::infinity()) {
-    ws.condition_bound = condition_bound(ws.lu, ws.K, ws.cy);
-    ws.condition_estimated = !bound_proves_limit(ws.condition_bound, ws.K.rows(), o.max_condition);
-    if (ws.condition_estimated) {
-      const double cond = condition_estimate(ws.lu, ws.K, ws.cx, ws.cy, ws.cz);
-      if (!(cond <= o.max_condition)) refuse(cond, o.max_condition);
-    }
+    const LimitCondition c = condition_against_limit(ws.lu, ws.K, o.max_condition, ws.cx, ws.cy, ws.cz);
+    ws.condition_bound = c.bound;
+    ws.condition_estimated = c.estimated;
+    if (!(c.value <= o.max_condition)) refuse(c.value, o.max_condition);
   }
   ws.x = ws.lu.solve(ws.rhs);
   extended_residual(ws.K, ws.x, ws.rhs, ws.residual);  // one step of mixed-precision refinement
@@ -491,6 +489,15 @@ SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen
   if (!q0.allFinite() || !qd0.allFinite()) throw std::invalid_argument("simulate: the initial state is not finite");
   if (!(t_end >= 0) || !std::isfinite(t_end)) throw std::invalid_argument("simulate: t_end must be finite and >= 0");
   if (!(o.output_step > 0) || !(o.max_step > 0)) throw std::invalid_argument("simulate: steps must be > 0");
+  // A NaN or negative tolerance would make the controller accept any step (a
+  // wrong trajectory, silently); a relative one of 1 or more controls nothing.
+  if (!(o.relative_tolerance > 0 && o.relative_tolerance < 1) || !(o.absolute_tolerance > 0) ||
+      !std::isfinite(o.absolute_tolerance)) {
+    std::ostringstream os;
+    os << "simulate: the error tolerances must be relative in (0, 1) and absolute finite and > 0, got relative "
+       << o.relative_tolerance << ", absolute " << o.absolute_tolerance;
+    throw std::invalid_argument(os.str());
+  }
   ForwardDynamicsWorkspace ws(m);
   Eigen::VectorXd q(nq), qd(nq), qdd(nq), lambda(m.nc()), u(nu);
   // State: q, qd, input work, dissipated work.

@@ -120,20 +120,20 @@ int main(int argc, char** argv) {
 
   std::vector<double> strokes, arm = {0, 0, 0}, seed, position, rotation;
   bool all_modes = false;
-  auto* cmd_fk = app.add_subcommand("fk", "forward kinematics: slider strokes and arm joints -> platform and tool pose");
+  auto* cmd_fk = app.add_subcommand("fk", "forward kinematics: actuated coordinates -> the assembled pose (3PRS-RRP: slider strokes and arm joints -> platform and tool pose)");
   std::vector<double> actuated_values;
   cmd_fk->add_option("--actuated", actuated_values, "any model: the actuated coordinates' values in effort order")->delimiter(',');
   cmd_fk->add_option("--strokes", strokes, "3PRS-RRP: d15,d25,d35 (m)")->delimiter(',')->expected(3);
   cmd_fk->add_option("--arm", arm, "theta13,theta14,s15 (rad, rad, m)")->delimiter(',')->expected(3)->capture_default_str();
-  cmd_fk->add_option("--seed", seed, "a full pose (12 values) to start Newton from; default the reference pose")->delimiter(',');
+  cmd_fk->add_option("--seed", seed, "a full pose (nq values, coordinate order) to start Newton from; default the reference pose")->delimiter(',');
   cmd_fk->add_flag("--all-modes", all_modes, "every real assembly mode, not just the Newton solution");
   auto* cmd_ik = app.add_subcommand("ik", "inverse kinematics: tool pose -> arm joints, platform pose and strokes");
   cmd_ik->add_option("--position", position, "tool point e in world, x,y,z (m)")->required()->delimiter(',')->expected(3);
-  cmd_ik->add_option("--rotation", rotation, "R_WT row-major, 9 values; default the home tool orientation")->delimiter(',')->expected(9);
-  cmd_ik->add_option("--seed", seed, "a full pose (12 values) to start from; default the reference pose")->delimiter(',');
+  cmd_ik->add_option("--rotation", rotation, "R_WT row-major, 9 values; omitted: the position alone (3PRS-RRP without --json: the home tool orientation)")->delimiter(',')->expected(9);
+  cmd_ik->add_option("--seed", seed, "a full pose (nq values, coordinate order) to start from; default the reference pose")->delimiter(',');
   std::string case_name = "alpha";
   double step = 0.1;
-  auto* cmd_sing = app.add_subcommand("singular", "locate the singular points along a case study of MODEL.md");
+  auto* cmd_sing = app.add_subcommand("singular", "locate the singular points along a path of the actuated coordinates (--trajectory; 3PRS-RRP: a case study of MODEL.md)");
   cmd_sing->add_option("--case", case_name, "alpha or beta")->capture_default_str();
   cmd_sing->add_option("--step", step, "sampling step (s) before bisection")->capture_default_str();
   std::string trajectory;
@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
                    "with --state: compute the efforts even if qd or qdd violate the constraints, and say so");
   bool passive = false;
   std::string stab = "projection", csv;
-  auto* cmd_sim = app.add_subcommand("simulate", "forward dynamics from a case-study state, driven by its inverse-dynamics efforts or passive");
+  auto* cmd_sim = app.add_subcommand("simulate", "forward dynamics from --q0, --qd0 under constant --efforts (3PRS-RRP: from a case-study state, driven by its inverse-dynamics efforts or passive)");
   cmd_sim->add_option("--case", case_name, "alpha or beta")->capture_default_str();
   cmd_sim->add_option("--from", t_from, "start time on the case study (s)")->capture_default_str();
   cmd_sim->add_option("--to", t_to, "end time (s)")->capture_default_str();
@@ -187,7 +187,7 @@ int main(int argc, char** argv) {
       "verify", "check the model's compiled code against independent numeric computations (exit 1 if a check fails)");
   cmd_verify->add_option("--samples", verify_samples, "random states near the reference pose")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000000));
   cmd_verify->add_option("--seed", verify_seed, "seed of the random states")->capture_default_str();
   hybridyn::cli::WorkspaceRequest ws_req;
   std::string ws_axes;
@@ -229,7 +229,18 @@ int main(int argc, char** argv) {
     if (c == cmd_info || c == cmd_fk || c == cmd_ik || c == cmd_id || c == cmd_verify)
       c->add_flag("--json", json, "print one JSON object");
   }
-  CLI11_PARSE(app, argc, argv);
+  // A command line CLI11 refuses gets the same one line as every other
+  // error (CLI11_PARSE would print its own format, with its own exit codes).
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "hybridyn: error: " << e.what() << " (hybridyn --help, or hybridyn SUBCOMMAND --help)\n";
+    return 2;
+  }
   const bool sim_from_set = cmd_sim->count("--from") > 0, sim_to_set = cmd_sim->count("--to") > 0;
   const bool sing_step_set = cmd_sing->count("--step") > 0;
   try {
@@ -536,6 +547,8 @@ int main(int argc, char** argv) {
         if (!(t_to >= t_from) || !std::isfinite(t_from) || !std::isfinite(t_to))
           throw std::invalid_argument("--from/--to: expected finite times with from <= to");
         hybridyn::ForwardDynamicsOptions o;
+        o.relative_tolerance = rtol;
+        o.absolute_tolerance = atol;
         if (stab == "projection") o.stabilization = hybridyn::Stabilization::Projection;
         else if (stab == "baumgarte") o.stabilization = hybridyn::Stabilization::Baumgarte;
         else if (stab == "none") o.stabilization = hybridyn::Stabilization::None;

@@ -186,8 +186,11 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
     text += '\0' + translation;
   }
   // "hidden": libraries built with hidden symbols (below); entries from before are rebuilt.
-  const std::string key =
-      fnv(text + '\0' + HYBRIDYN_VERSION + '\0' + std::to_string(sizeof(GeneratedModel)) + '\0' + "hidden");
+  std::string build = std::string(HYBRIDYN_VERSION) + '\0' + std::to_string(sizeof(GeneratedModel)) + '\0' + "hidden";
+#ifdef HYBRIDYN_ARCH
+  build += std::string("\0-march=", 8) + HYBRIDYN_ARCH;  // a runtime built with HYBRIDYN_ARCH: its models too
+#endif
+  const std::string key = fnv(text + '\0' + build);
   if (auto it = loaded.find(key); it != loaded.end()) return it->second;
   const fs::path root = cache_root(o);
   fs::create_directories(root);
@@ -253,6 +256,9 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
                                      << exported << "const char* hybridyn_model_runtime_version() { return \"" << HYBRIDYN_VERSION << "\"; }\n";
   std::vector<std::string> cmd = {compiler_program(o), "-std=c++17", "-O2", "-fPIC", "-shared", "-w",
                                   "-fvisibility=hidden", "-I" + (work / "gen").string()};
+#ifdef HYBRIDYN_ARCH
+  cmd.push_back("-march=" HYBRIDYN_ARCH);
+#endif
   for (const auto& e : fs::directory_iterator(model_dir))
     if (e.path().extension() == ".cpp") cmd.push_back(e.path().string());
   cmd.push_back((work / "export.cpp").string());

@@ -297,12 +297,22 @@ inline bool bound_proves_limit(double bound, Eigen::Index n, double limit) {
 // (condition_estimate). Either is <= limit when the estimate is, so a solve
 // that refuses above the limit refuses the same; the value reported with a
 // refusal is the estimate. For solves that only refuse; those that report
-// kappa_1 call condition_estimate. x, y, z as there.
+// kappa_1 call condition_estimate. x, y, z as there. LimitCondition also
+// says which ran, for callers that record it (forward dynamics' workspace).
+struct LimitCondition {
+  double value;    // the bound where it proves the limit, else the estimate
+  double bound;    // condition_bound's value
+  bool estimated;  // whether the estimate ran
+};
+template <class LU, class Matrix, class Vector>
+LimitCondition condition_against_limit(const LU& lu, const Matrix& A, double limit, Vector& x, Vector& y, Vector& z) {
+  const double bound = condition_bound(lu, A, y);
+  if (bound_proves_limit(bound, A.rows(), limit)) return {bound, bound, false};
+  return {condition_estimate(lu, A, x, y, z), bound, true};
+}
 template <class LU, class Matrix, class Vector>
 double condition_for_limit(const LU& lu, const Matrix& A, double limit, Vector& x, Vector& y, Vector& z) {
-  const double bound = condition_bound(lu, A, y);
-  if (bound_proves_limit(bound, A.rows(), limit)) return bound;
-  return condition_estimate(lu, A, x, y, z);
+  return condition_against_limit(lu, A, limit, x, y, z).value;
 }
 
 }  // namespace hybridyn
