@@ -748,6 +748,27 @@ class Deriver {
       for (int i = 0; i < nq_; ++i) q[i] -= dq[i];
     }
     eval();
+    // Moves below rounding level are put back: a coordinate the constraints
+    // leave at its reference would otherwise carry 1e-25 of noise whose bits
+    // depend on the generator's compiler flags (FMA, vectorization), and
+    // generated/ would differ between builds. Kept only if the constraints
+    // stay as closed.
+    {
+      std::vector<double> snapped = q;
+      for (int i = 0; i < nq_; ++i) {
+        const double ref = m_.coordinates[i].reference;
+        if (std::fabs(q[i] - ref) <= 1e-13 * std::max(1.0, std::fabs(ref))) snapped[i] = ref;
+      }
+      if (snapped != q) {
+        const double before = G.norm();
+        std::swap(q, snapped);
+        eval();
+        if (!(G.norm() <= std::max(before, 1e-14))) {
+          std::swap(q, snapped);
+          eval();
+        }
+      }
+    }
     r.residual = G.norm();
     r.pose = q;
     if (nc > 0) {

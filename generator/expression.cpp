@@ -68,6 +68,17 @@ const prototype_table& supported_reader() {
 }
 
 ex read_expression(const symtab& symbols, const Expr& src, const std::string& expected) {
+  // YAML's spellings of NaN and infinity (.nan, .inf, -.Inf, ...) and C's:
+  // GiNaC would report an "illegal number syntax" of its own rewriting.
+  {
+    std::string t;
+    for (char c : src.text)
+      if (!std::isspace(static_cast<unsigned char>(c))) t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (!t.empty() && (t[0] == '+' || t[0] == '-')) t.erase(0, 1);
+    if (!t.empty() && t[0] == '.') t.erase(0, 1);
+    if (t == "nan" || t == "inf" || t == "infinity")
+      throw ModelError(src.where, "'" + src.text + "' is not a finite number (YAML's NaN or infinity)" + expected);
+  }
   try {
     parser reader(symbols, true, supported_reader());
     return reader(src.text);

@@ -184,12 +184,16 @@ struct PyModel {
   std::shared_ptr<hybridyn::InverseDynamicsWorkspace> id_ws;
   std::shared_ptr<hybridyn::ForwardDynamicsWorkspace> fd_ws;
   std::shared_ptr<hybridyn::InverseDynamicsResult> id_out;
+  std::vector<const char*> actuated_names;  // the actuated coordinates' names, in effort order
 
   PyModel(hybridyn::Model m, std::string shipped_name, std::string file_path, std::string file_text)
       : model(std::move(m)), shipped(std::move(shipped_name)), file(std::move(file_path)), text(std::move(file_text)),
         id_ws(std::make_shared<hybridyn::InverseDynamicsWorkspace>(model)),
         fd_ws(std::make_shared<hybridyn::ForwardDynamicsWorkspace>(model)),
-        id_out(std::make_shared<hybridyn::InverseDynamicsResult>()) {}
+        id_out(std::make_shared<hybridyn::InverseDynamicsResult>()) {
+    for (int i = 0; i < model.nu(); ++i)
+      actuated_names.push_back(model.generated().coordinate_names[model.generated().actuated_coordinates[i]]);
+  }
   PyModel with(hybridyn::Model m) const {
     PyModel r(std::move(m), shipped, file, text);
     r.closures = closures;
@@ -504,9 +508,12 @@ PYBIND11_MODULE(hybridyn, mod) {
   py::class_<hybridyn::SingularityMeasures>(mod, "SingularityMeasures",
                                             "Closeness to the forward (type II) and inverse (type I) singularities.")
       .def_readonly("forward", &hybridyn::SingularityMeasures::forward,
-                    "J_p, the block of the passive loop coordinates: rank loss = forward (type II) singularity.")
+                    "BlockConditioning (sigma_min, sigma_max) of J_p, the block of the passive loop coordinates:\n"
+                    "rank loss = forward (type II) singularity.")
       .def_readonly("inverse", &hybridyn::SingularityMeasures::inverse,
-                    "J_a, the block of the actuated loop coordinates: rank loss = inverse (type I) singularity.")
+                    "BlockConditioning (sigma_min, sigma_max) of J_a, the block of the actuated loop coordinates:\n"
+                    "rank loss = inverse (type I) singularity. The motors' columns only: where passive joints lie\n"
+                    "between a motor and the platform (a 3-RRR's elbows), a leg stretched straight is not seen here.")
       .def_readonly("forward_determinant", &hybridyn::SingularityMeasures::forward_determinant,
                     "det J_p when square (NaN otherwise); changes sign through a forward singularity.")
       .def_readonly("inverse_determinant", &hybridyn::SingularityMeasures::inverse_determinant,
@@ -778,8 +785,13 @@ PYBIND11_MODULE(hybridyn, mod) {
           // A Python function of (t, q, qd): called with the GIL held, its result checked like any input.
           auto f = [&](double t, const Eigen::VectorXd& qq, const Eigen::VectorXd& qqd, Eigen::VectorXd& u) {
             py::object out = efforts(t, vector_out(qq), vector_out(qqd));
-            const VectorArg U = vector_arg(out, "efforts(t, q, qd) at t = " + number(t), nu, "nu", m.g().effort_names);
-            u = U.v;
+            // "efforts[0] (T1)" names the entry; the time comes after, not inside the name.
+            try {
+              const VectorArg U = vector_arg(out, "efforts", nu, "nu", m.g().effort_names);
+              u = U.v;
+            } catch (const py::value_error& e) {
+              throw py::value_error(std::string(e.what()) + ", returned by efforts(t, q, qd) at t = " + number(t) + " s");
+            }
           };
           r = hybridyn::simulate(m.model, q, qd, t_end, f, o);
         }
@@ -899,7 +911,7 @@ PYBIND11_MODULE(hybridyn, mod) {
   model.def(
       "forward_kinematics",
       [](const PyModel& m, const py::object& actuated, const py::object& seed) {
-        const VectorArg a = vector_arg(actuated, "actuated", m.nu(), "nu", m.g().effort_names);
+        const VectorArg a = vector_arg(actuated, "actuated", m.nu(), "nu", m.actuated_names.data());
         if (seed.is_none()) return vector_out(hybridyn::assemble(m.model, a.v, m.model.reference_pose()).q);
         const VectorArg s = m.q(seed, "seed");
         return vector_out(hybridyn::assemble(m.model, a.v, s.v).q);

@@ -117,6 +117,8 @@ TEST(Generator, ErrorsNameTheFileLineKeyAndWhatWasExpected) {
       {"mass: m2,", "mass: m2^m2,", "an exponent must be a whole number"},
       {"mass: m2,", "mass: 9^9^9,", "an exponent must be a whole number"},
       {"mass: m2,", "mass: 1e999999,", "out of range"},
+      {"gravity: [0, -g, 0]", "gravity: [0, .nan, 0]", "gravity[1]: '.nan' is not a finite number (YAML's NaN or infinity)"},
+      {"mass: m2,", "mass: -.Inf,", "'-.Inf' is not a finite number (YAML's NaN or infinity)"},
       {"joints: {R: 4}", "joints: {R: 4, Q: 1}", "unknown joint type 'Q'"},
       {"space: 3", "space: 4", "expected 3 (planar) or 6 (spatial)"},
       {"format: hybridyn-model 1", "format: hybridyn-model 2", "expected 'hybridyn-model 1'"},

@@ -294,6 +294,24 @@ def test_nan_raises_value_error_naming_the_entry(prs3):
         hybridyn.case_sample(prs3, "gamma", 1.0)
 
 
+def test_bad_actuated_values_efforts_and_tolerances_are_named():
+    m = hybridyn.Model("fivebar")
+    name = m.coordinate_names[m.actuated_coordinates[1]]
+    # Actuated values are coordinates: named as such, not by their efforts.
+    with pytest.raises(ValueError) as e:
+        m.forward_kinematics([0.1, math.nan])
+    assert str(e.value) == f"actuated: expected finite values, got nan at actuated[1] ({name})"
+    q0, qd0 = m.reference_pose, np.zeros(m.nq)
+    with pytest.raises(ValueError) as e:
+        m.simulate(q0, qd0, 0.01, lambda t, q, qd: [0.0, math.nan])
+    assert str(e.value) == (f"efforts: expected finite values, got nan at efforts[1] ({m.effort_names[1]})"
+                            ", returned by efforts(t, q, qd) at t = 0 s")
+    # The library's rule for the integrator's tolerances (a relative one of 1 or more controls nothing).
+    with pytest.raises(ValueError, match=r"^simulate: the error tolerances must be relative in \(0, 1\) and absolute "
+                                         r"finite and > 0, got relative 10, absolute 1e-10$"):
+        m.simulate(q0, qd0, 0.01, rtol=10)
+
+
 def test_singular_configuration_error_carries_the_cpp_message(prs3):
     path = lambda t: hybridyn.case_sample(prs3, "alpha", t)[0]
     points = prs3.locate_path_singularities(path, 0.0, 90.0, 0.5)

@@ -6,6 +6,11 @@
 // direction of motion). Reports the exact sigma_min / sigma_max of each block
 // (SVD); locates singular points along a path by the sign change of det J_p
 // (square) or, for J_a, of det J_a, then bisection.
+// J_a's rank loss is a motion of the motors with every passive coordinate
+// still. Where a model keeps passive joints between a motor and the output as
+// coordinates (a 3-RRR's elbows), a leg stretched straight lets the motor move
+// with the output still but the elbow moving: J_a does not see it. Such a leg
+// written as a distance constraint (as the 3PRS-RRP's rods) is seen.
 #pragma once
 
 #include <Eigen/Core>
