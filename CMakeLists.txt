@@ -18,9 +18,11 @@ option(HYBRIDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 # The instruction set of the machines the code will run on, as -march=VALUE
 # (native, x86-64-v3, ...); empty: the compiler's portable default. It is a
 # PUBLIC option of the runtime, so every target and package consumer that
-# links it compiles with the same one: Eigen's vectorization and its
-# allocator's alignment depend on it, and must agree across translation units.
-# Models compiled on first use (--model FILE) get it too.
+# links it compiles with the same one, with Eigen's alignment held at the
+# portable build's (runtime/CMakeLists.txt). The generator is left portable:
+# its numeric steps (the reference pose's projection) would round otherwise,
+# and generated/ must not depend on the build. Models compiled on first use
+# (--model FILE) get the option too.
 set(HYBRIDYN_ARCH "" CACHE STRING "Compile for this instruction set (-march=VALUE: native, x86-64-v3, ...); empty: portable")
 if(HYBRIDYN_ARCH)
   include(CheckCXXCompilerFlag)

@@ -221,9 +221,13 @@ hybridyn_cli_test(OUTPUT verify_fourbar "verify fourbar: 17 checks.*mass_matrix_
   hybridyn verify --model fourbar)
 hybridyn_cli_test(OUTPUT verify_json "\"name\": \"constraint_jacobian\".*\"passed\": true\n}"
   hybridyn verify --model stewart_distances --samples 2 --json)
-add_test(NAME readme_verify_sample
-         COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DSRC=${PROJECT_SOURCE_DIR}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_verify.cmake)
+# The README's sample is the portable build's output, to the digit; another
+# instruction set (FMA) rounds the differences otherwise.
+if(NOT HYBRIDYN_ARCH)
+  add_test(NAME readme_verify_sample
+           COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DSRC=${PROJECT_SOURCE_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_verify.cmake)
+endif()
 hybridyn_cli_test(ERROR verify_zero_samples "hybridyn: error: --samples: Value 0 not in range 1 to 1000000"
   hybridyn verify --model fourbar --samples 0)
 # verify fails, naming exactly the check, when the compiled code is wrong: a

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -353,8 +354,17 @@ void simulate(const Model& m, const SimulateRequest& rq) {
 void singular_along_trajectory(const Model& m, const std::string& csv, double step, double smoothing) {
   const ActuatorTrajectory traj(m, csv, smoothing);
   Eigen::VectorXd last = m.reference_pose();
+  // The smallest ratios met at the poses the search visits: how near the path
+  // comes to a singularity when it crosses none (a path that folds back at
+  // one, say).
+  struct Closest {
+    double ratio = std::numeric_limits<double>::infinity(), t = 0;
+  } forward, inverse;
   auto path = [&](double t) {
     last = assemble(m, traj.value(t), last).q;  // the previous solution seeds the next: the same assembly mode
+    const SingularityMeasures s = singularity_measures(m, last);
+    if (s.forward.ratio() < forward.ratio) forward = {s.forward.ratio(), t};
+    if (s.inverse.ratio() < inverse.ratio) inverse = {s.inverse.ratio(), t};
     return last;
   };
   if (!(step > 0)) step = (traj.end() - traj.start()) / 200;
@@ -363,6 +373,8 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
   for (const auto& p : pts)
     std::printf("  t = %.10g: %s; sigma_min/sigma_max of J_p %.3g, of J_a %.3g\n", p.t, p.kind.c_str(),
                 p.measures.forward.ratio(), p.measures.inverse.ratio());
+  std::printf("smallest sigma_min/sigma_max met: of J_p %.3g at t = %.10g, of J_a %.3g at t = %.10g\n", forward.ratio,
+              forward.t, inverse.ratio, inverse.t);
 }
 
 }  // namespace hybridyn::cli
