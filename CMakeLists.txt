@@ -16,13 +16,15 @@ option(HYBRIDYN_GENERATOR "Build the generator where GiNaC is found (OFF: the ru
 option(HYBRIDYN_FUZZ "Build libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 option(HYBRIDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 # The instruction set of the machines the code will run on, as -march=VALUE
-# (native, x86-64-v3, ...); empty: the compiler's portable default. It is a
-# PUBLIC option of the runtime, so every target and package consumer that
-# links it compiles with the same one, with Eigen's alignment held at the
-# portable build's (runtime/CMakeLists.txt). The generator is left portable:
-# its numeric steps (the reference pose's projection) would round otherwise,
-# and generated/ must not depend on the build. Models compiled on first use
-# (--model FILE) get the option too.
+# (native, x86-64-v3, ...); empty: the compiler's portable default. Every
+# target of the project is compiled with it, the generator too (Eigen's
+# templates compiled with two instruction sets in one program are one
+# definition twice: the generator's tests, which link the generator's library
+# and the runtime, freed memory twice that way), and it is a PUBLIC option of
+# the runtime and in hybridyn.pc's Cflags, so that consumers compile with it
+# as well. Models compiled on first use (--model FILE) get it too. "native"
+# is resolved here to the build machine's CPU (g++), so that the installed
+# package and the model cache name what the code needs.
 set(HYBRIDYN_ARCH "" CACHE STRING "Compile for this instruction set (-march=VALUE: native, x86-64-v3, ...); empty: portable")
 if(HYBRIDYN_ARCH)
   include(CheckCXXCompilerFlag)
@@ -33,6 +35,17 @@ if(HYBRIDYN_ARCH)
                         "-march=${HYBRIDYN_ARCH}; expected an instruction set it knows, such as native or x86-64-v3, "
                         "or empty for the portable default")
   endif()
+  set(HYBRIDYN_MARCH "${HYBRIDYN_ARCH}")
+  if(HYBRIDYN_ARCH STREQUAL "native" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -march=native -Q --help=target
+                    OUTPUT_VARIABLE target_help ERROR_QUIET)
+    if(target_help MATCHES "\n[ \t]*-march=[ \t]+([^ \t\n]+)")
+      set(HYBRIDYN_MARCH "${CMAKE_MATCH_1}")
+    endif()
+  endif()
+  message(STATUS "hybridyn: compiling for -march=${HYBRIDYN_MARCH}")
+  add_compile_options(-march=${HYBRIDYN_MARCH})
+  set(HYBRIDYN_PC_CFLAGS "-march=${HYBRIDYN_MARCH}")
 endif()
 if(HYBRIDYN_SANITIZE OR HYBRIDYN_FUZZ)
   # -g1: line tables are all a sanitizer's stack trace needs, and full debug

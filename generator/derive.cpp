@@ -748,11 +748,12 @@ class Deriver {
       for (int i = 0; i < nq_; ++i) q[i] -= dq[i];
     }
     eval();
-    // Moves below rounding level are put back: a coordinate the constraints
+    // Moves below rounding level (1e-13, of the coordinate's unit or relative
+    // to a reference above 1) are put back: a coordinate the constraints
     // leave at its reference would otherwise carry 1e-25 of noise whose bits
-    // depend on the generator's compiler flags (FMA, vectorization), and
-    // generated/ would differ between builds. Kept only if the constraints
-    // stay as closed.
+    // depend on the generator's compiler flags (FMA, vectorization). The
+    // coordinates that move keep their last bits' dependence on them. Kept
+    // only if the constraints stay as closed.
     {
       std::vector<double> snapped = q;
       for (int i = 0; i < nq_; ++i) {

@@ -76,8 +76,9 @@ ex read_expression(const symtab& symbols, const Expr& src, const std::string& ex
       if (!std::isspace(static_cast<unsigned char>(c))) t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (!t.empty() && (t[0] == '+' || t[0] == '-')) t.erase(0, 1);
     if (!t.empty() && t[0] == '.') t.erase(0, 1);
-    if (t == "nan" || t == "inf" || t == "infinity")
-      throw ModelError(src.where, "'" + src.text + "' is not a finite number (YAML's NaN or infinity)" + expected);
+    const bool named = symbols.count(src.text) > 0;  // a parameter may be called nan
+    if (!named && (t == "nan" || t == "inf" || t == "infinity"))
+      throw ModelError(src.where, "expected a finite number, got '" + src.text + "' (YAML's NaN or infinity)" + expected);
   }
   try {
     parser reader(symbols, true, supported_reader());

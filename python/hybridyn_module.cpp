@@ -512,8 +512,9 @@ PYBIND11_MODULE(hybridyn, mod) {
                     "rank loss = forward (type II) singularity.")
       .def_readonly("inverse", &hybridyn::SingularityMeasures::inverse,
                     "BlockConditioning (sigma_min, sigma_max) of J_a, the block of the actuated loop coordinates:\n"
-                    "rank loss = inverse (type I) singularity. The motors' columns only: where passive joints lie\n"
-                    "between a motor and the platform (a 3-RRR's elbows), a leg stretched straight is not seen here.")
+                    "rank loss = inverse (type I) singularity where the passive coordinates are the output's; with passive\n"
+                    "joints between motor and output kept as coordinates (a 3-RRR's elbows, a five-bar's), it misses a\n"
+                    "stretched leg and flags poses that are not singular (singularity_analysis.hpp).")
       .def_readonly("forward_determinant", &hybridyn::SingularityMeasures::forward_determinant,
                     "det J_p when square (NaN otherwise); changes sign through a forward singularity.")
       .def_readonly("inverse_determinant", &hybridyn::SingularityMeasures::inverse_determinant,
@@ -758,8 +759,7 @@ PYBIND11_MODULE(hybridyn, mod) {
         hybridyn::ForwardDynamicsOptions o;
         o.relative_tolerance = rtol;
         o.absolute_tolerance = atol;
-        if (!(rtol > 0) || !(atol > 0) || !std::isfinite(rtol) || !std::isfinite(atol))
-          throw py::value_error("rtol, atol: expected finite numbers > 0, got " + number(rtol) + ", " + number(atol));
+        // rtol, atol: simulate() refuses what its error control cannot use (one rule for C++, the CLI and Python).
         finite_scalar(t_end, "t_end");
         if (t_end < 0) throw py::value_error("t_end: expected a duration >= 0 s, got " + number(t_end));
         if (!(output_step > 0) || !(max_step > 0) || !std::isfinite(output_step) || !std::isfinite(max_step))
@@ -791,6 +791,8 @@ PYBIND11_MODULE(hybridyn, mod) {
               u = U.v;
             } catch (const py::value_error& e) {
               throw py::value_error(std::string(e.what()) + ", returned by efforts(t, q, qd) at t = " + number(t) + " s");
+            } catch (const py::type_error& e) {
+              throw py::type_error(std::string(e.what()) + ", returned by efforts(t, q, qd) at t = " + number(t) + " s");
             }
           };
           r = hybridyn::simulate(m.model, q, qd, t_end, f, o);

@@ -13,12 +13,8 @@ target_include_directories(hybridyn_runtime PUBLIC
 target_compile_features(hybridyn_runtime PUBLIC cxx_std_17)
 target_link_libraries(hybridyn_runtime PUBLIC Eigen3::Eigen Threads::Threads)
 if(HYBRIDYN_ARCH)  # the top-level CMakeLists.txt says why PUBLIC
-  target_compile_options(hybridyn_runtime PUBLIC -march=${HYBRIDYN_ARCH})
-  # Eigen's alignment as in the portable build (Eigen's documented way to mix
-  # AVX and SSE code): Eigen objects then pass between this code and code
-  # built without the option (the generator's library in its tests, a
-  # consumer's own files) with one layout and one allocator.
-  target_compile_definitions(hybridyn_runtime PUBLIC EIGEN_MAX_ALIGN_BYTES=16 PRIVATE HYBRIDYN_ARCH="${HYBRIDYN_ARCH}")
+  target_compile_options(hybridyn_runtime PUBLIC -march=${HYBRIDYN_MARCH})
+  target_compile_definitions(hybridyn_runtime PRIVATE HYBRIDYN_ARCH="${HYBRIDYN_MARCH}")
 endif()
 set_target_properties(hybridyn_runtime PROPERTIES EXPORT_NAME runtime)
 add_dependencies(hybridyn_runtime hybridyn_generate)

@@ -397,13 +397,17 @@ hybridyn_cli_test(ERROR inconsistent_velocity
   hybridyn id --state 0.0640820005,0.0640820005,0.0640820005,0,0,0,0,0,0.525599998,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0)
 # A NaN, negative or useless tolerance is refused, by any model's path and the case study's alike.
 hybridyn_cli_test(ERROR simulate_nan_tolerance
-  "hybridyn: error: simulate: the error tolerances must be relative in \\(0, 1\\) and absolute finite and > 0, got relative nan, absolute 1e-10"
+  "hybridyn: error: simulate: the error tolerances must be relative in \\[0, 1\\) and absolute finite and >= 0, not both 0, got relative nan, absolute 1e-10"
   hybridyn simulate --model fivebar --to 0.1 --rtol=nan)
 hybridyn_cli_test(ERROR simulate_case_negative_tolerance
-  "hybridyn: error: simulate: the error tolerances must be relative in \\(0, 1\\) and absolute finite and > 0, got relative 1e-10, absolute -1"
+  "hybridyn: error: simulate: the error tolerances must be relative in \\[0, 1\\) and absolute finite and >= 0, not both 0, got relative 1e-10, absolute -1"
   hybridyn simulate --from 10 --to 10.1 --atol=-1)
 hybridyn_cli_test(ERROR simulate_relative_tolerance_one
-  "got relative 10, absolute 1e-10" hybridyn simulate --model fivebar --to 0.1 --rtol=10)
+  "got relative 1, absolute 1e-10" hybridyn simulate --model fivebar --to 0.1 --rtol=1)
+hybridyn_cli_test(ERROR simulate_both_tolerances_zero
+  "not both 0, got relative 0, absolute 0" hybridyn simulate --model fivebar --to 0.1 --rtol=0 --atol=0)
+# rtol = 0: pure absolute error control, accepted.
+hybridyn_cli_test(OUTPUT simulate_absolute_control_only "steps" hybridyn simulate --model fivebar --to 0.05 --rtol=0 --atol=1e-8)
 # A value CLI11 cannot convert: the one-line format of every other error.
 hybridyn_cli_test(ERROR malformed_number "hybridyn: error: .*--state.*x"
   hybridyn id --model fivebar --state=1,2,x)
@@ -425,6 +429,7 @@ hybridyn_cli_test(ERROR semicolon_argument "unknown parameter 'a;b'" hybridyn in
 hybridyn_cli_test(ERROR configure_unknown_arch
   "HYBRIDYN_ARCH=no-such-cpu: the compiler [^;]*does not[^;]*accept[^;]*-march=no-such-cpu;"
   ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/configure-unknown-arch -G ${CMAKE_GENERATOR}
+  -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} -DCMAKE_MAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
   -DHYBRIDYN_ARCH=no-such-cpu -DHYBRIDYN_BUILD_TESTS=OFF)
 # The generator: a broken model gets one message and leaves no file behind.
 if(HYBRIDYN_HAVE_GENERATOR)

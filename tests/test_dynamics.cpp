@@ -153,21 +153,21 @@ TEST_F(Dynamics, InverseDynamicsAppliesTheModelsFrictionUnlessSwitchedOff) {
 // says which way: an infinity overflowed, a NaN is not a number (inf - inf).
 TEST_F(Dynamics, UnrepresentableResultsSayWhatHappened) {
   const Eigen::VectorXd q = reference(m), zero = Eigen::VectorXd::Zero(m.nq());
-  auto message = [&](const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, const Model& on) {
+  auto message = [](const Model& on, const Eigen::VectorXd& at, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
     try {
-      inverse_dynamics(on, on.nq() == m.nq() ? q : reference(on), qd, qdd);
+      inverse_dynamics(on, at, qd, qdd);
     } catch (const std::domain_error& e) {
       return std::string(e.what());
     }
     return std::string("accepted");
   };
-  const std::string nan = message(Eigen::VectorXd::Constant(m.nq(), 1e200), zero, m);
+  const std::string nan = message(m, q, Eigen::VectorXd::Constant(m.nq(), 1e200), zero);
   EXPECT_NE(nan.find("are not numbers (NaN)"), std::string::npos) << nan;
   // One force that overflows alone: 2 kg of slider times 1e308 m/s^2 (on the
   // 3PRS-RRP the platform's overflowed weight meets zero lever arms at the
   // reference pose, and 0 inf is NaN).
   const Model slider(hybridyn::models::spring_mass());
-  const std::string inf = message(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, 1e308), slider);
+  const std::string inf = message(slider, reference(slider), Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, 1e308));
   EXPECT_NE(inf.find("overflowed"), std::string::npos) << inf;
   EXPECT_EQ(inf.find("NaN"), std::string::npos) << inf;
   // An infinite limit skips the condition estimate, nothing else.

@@ -307,9 +307,13 @@ def test_bad_actuated_values_efforts_and_tolerances_are_named():
     assert str(e.value) == (f"efforts: expected finite values, got nan at efforts[1] ({m.effort_names[1]})"
                             ", returned by efforts(t, q, qd) at t = 0 s")
     # The library's rule for the integrator's tolerances (a relative one of 1 or more controls nothing).
-    with pytest.raises(ValueError, match=r"^simulate: the error tolerances must be relative in \(0, 1\) and absolute "
-                                         r"finite and > 0, got relative 10, absolute 1e-10$"):
-        m.simulate(q0, qd0, 0.01, rtol=10)
+    with pytest.raises(ValueError, match=r"^simulate: the error tolerances must be relative in \[0, 1\) and absolute "
+                                         r"finite and >= 0, not both 0, got relative 1, absolute 1e-10$"):
+        m.simulate(q0, qd0, 0.01, rtol=1)
+    with pytest.raises(ValueError, match=r"not both 0, got relative nan, absolute 1e-10$"):
+        m.simulate(q0, qd0, 0.01, rtol=math.nan)
+    with pytest.raises(TypeError, match=r", returned by efforts\(t, q, qd\) at t = 0 s$"):
+        m.simulate(q0, qd0, 0.01, lambda t, q, qd: "two numbers")
 
 
 def test_singular_configuration_error_carries_the_cpp_message(prs3):

@@ -363,8 +363,9 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
   auto path = [&](double t) {
     last = assemble(m, traj.value(t), last).q;  // the previous solution seeds the next: the same assembly mode
     const SingularityMeasures s = singularity_measures(m, last);
-    if (s.forward.ratio() < forward.ratio) forward = {s.forward.ratio(), t};
-    if (s.inverse.ratio() < inverse.ratio) inverse = {s.inverse.ratio(), t};
+    // A NaN, once met, is what is printed.
+    if (!std::isnan(forward.ratio) && !(s.forward.ratio() >= forward.ratio)) forward = {s.forward.ratio(), t};
+    if (!std::isnan(inverse.ratio) && !(s.inverse.ratio() >= inverse.ratio)) inverse = {s.inverse.ratio(), t};
     return last;
   };
   if (!(step > 0)) step = (traj.end() - traj.start()) / 200;

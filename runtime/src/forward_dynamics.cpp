@@ -490,12 +490,14 @@ SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen
   if (!(t_end >= 0) || !std::isfinite(t_end)) throw std::invalid_argument("simulate: t_end must be finite and >= 0");
   if (!(o.output_step > 0) || !(o.max_step > 0)) throw std::invalid_argument("simulate: steps must be > 0");
   // A NaN or negative tolerance would make the controller accept any step (a
-  // wrong trajectory, silently); a relative one of 1 or more controls nothing.
-  if (!(o.relative_tolerance > 0 && o.relative_tolerance < 1) || !(o.absolute_tolerance > 0) ||
-      !std::isfinite(o.absolute_tolerance)) {
+  // wrong trajectory, silently); a relative one of 1 or more accepts errors
+  // as large as the state; both zero, no step. A zero one alone is pure
+  // absolute (or relative) control.
+  if (!(o.relative_tolerance >= 0 && o.relative_tolerance < 1) || !(o.absolute_tolerance >= 0) ||
+      !std::isfinite(o.absolute_tolerance) || !(o.relative_tolerance > 0 || o.absolute_tolerance > 0)) {
     std::ostringstream os;
-    os << "simulate: the error tolerances must be relative in (0, 1) and absolute finite and > 0, got relative "
-       << o.relative_tolerance << ", absolute " << o.absolute_tolerance;
+    os << "simulate: the error tolerances must be relative in [0, 1) and absolute finite and >= 0, not both 0, got "
+          "relative " << o.relative_tolerance << ", absolute " << o.absolute_tolerance;
     throw std::invalid_argument(os.str());
   }
   ForwardDynamicsWorkspace ws(m);

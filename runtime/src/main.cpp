@@ -127,8 +127,8 @@ int main(int argc, char** argv) {
   cmd_fk->add_option("--arm", arm, "theta13,theta14,s15 (rad, rad, m)")->delimiter(',')->expected(3)->capture_default_str();
   cmd_fk->add_option("--seed", seed, "a full pose (nq values, coordinate order) to start Newton from; default the reference pose")->delimiter(',');
   cmd_fk->add_flag("--all-modes", all_modes, "every real assembly mode, not just the Newton solution");
-  auto* cmd_ik = app.add_subcommand("ik", "inverse kinematics: tool pose -> arm joints, platform pose and strokes");
-  cmd_ik->add_option("--position", position, "tool point e in world, x,y,z (m)")->required()->delimiter(',')->expected(3);
+  auto* cmd_ik = app.add_subcommand("ik", "inverse kinematics: the tool's pose -> every coordinate (3PRS-RRP: arm joints, platform pose and strokes)");
+  cmd_ik->add_option("--position", position, "the tool point in world, x,y,z (m; 3PRS-RRP: e)")->required()->delimiter(',')->expected(3);
   cmd_ik->add_option("--rotation", rotation, "R_WT row-major, 9 values; omitted: the position alone (3PRS-RRP without --json: the home tool orientation)")->delimiter(',')->expected(9);
   cmd_ik->add_option("--seed", seed, "a full pose (nq values, coordinate order) to start from; default the reference pose")->delimiter(',');
   std::string case_name = "alpha";

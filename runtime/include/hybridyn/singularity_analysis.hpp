@@ -7,10 +7,15 @@
 // (SVD); locates singular points along a path by the sign change of det J_p
 // (square) or, for J_a, of det J_a, then bisection.
 // J_a's rank loss is a motion of the motors with every passive coordinate
-// still. Where a model keeps passive joints between a motor and the output as
-// coordinates (a 3-RRR's elbows), a leg stretched straight lets the motor move
-// with the output still but the elbow moving: J_a does not see it. Such a leg
-// written as a distance constraint (as the 3PRS-RRP's rods) is seen.
+// still. That is the inverse singularity where the passive coordinates are
+// the output's (a platform's pose, legs written as distance constraints, as
+// the 3PRS-RRP's rods). Where a model keeps passive joints between a motor
+// and the output as coordinates, it is not, either way: a 3-RRR's leg
+// stretched straight lets the motor move with the output still but the elbow
+// moving, which J_a does not see; and the five-bar's J_a loses rank when its
+// end point is on the line through the two motors, where the end point can
+// still be moved by them. A type I test for such models needs to know which
+// coordinates are the output; not done yet.
 #pragma once
 
 #include <Eigen/Core>
