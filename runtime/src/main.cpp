@@ -229,6 +229,20 @@ int main(int argc, char** argv) {
     if (c == cmd_info || c == cmd_fk || c == cmd_ik || c == cmd_id || c == cmd_verify)
       c->add_flag("--json", json, "print one JSON object");
   }
+  // A first word that is no subcommand is named (CLI11 would only say that
+  // a subcommand is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (auto* c : {cmd_info, cmd_fk, cmd_ik, cmd_sing, cmd_id, cmd_sim, cmd_cases, cmd_verify, cmd_ws, cmd_draw}) {
+      known = known || c->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + c->get_name();
+    }
+    if (!known) {
+      std::cerr << "hybridyn: error: unknown subcommand '" << argv[1] << "' (expected one of " << names << ")\n";
+      return 2;
+    }
+  }
   // A command line CLI11 refuses gets the same one line as every other
   // error (CLI11_PARSE would print its own format, with its own exit codes).
   try {
