@@ -44,7 +44,11 @@ if(HYBRIDYN_ARCH)
     endif()
   endif()
   message(STATUS "hybridyn: compiling for -march=${HYBRIDYN_MARCH}")
-  add_compile_options(-march=${HYBRIDYN_MARCH})
+  # -ffp-contract=off: g++ contracts a * b + c into FMAs in C++ by default,
+  # differently in the fused and the separate generated functions, whose
+  # values are then no longer the same to the bit (tests GeneratedTerms.*);
+  # the generated code stays plain IEEE arithmetic. Eigen's own FMAs remain.
+  add_compile_options(-march=${HYBRIDYN_MARCH} -ffp-contract=off)
   set(HYBRIDYN_PC_CFLAGS "-march=${HYBRIDYN_MARCH}")
 endif()
 if(HYBRIDYN_SANITIZE OR HYBRIDYN_FUZZ)

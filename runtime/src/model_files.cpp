@@ -258,6 +258,7 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
                                   "-fvisibility=hidden", "-I" + (work / "gen").string()};
 #ifdef HYBRIDYN_ARCH
   cmd.push_back("-march=" HYBRIDYN_ARCH);
+  cmd.push_back("-ffp-contract=off");  // as the project's own code (CMakeLists.txt says why)
 #endif
   for (const auto& e : fs::directory_iterator(model_dir))
     if (e.path().extension() == ".cpp") cmd.push_back(e.path().string());
