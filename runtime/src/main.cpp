@@ -234,7 +234,7 @@ int main(int argc, char** argv) {
   if (argc > 1 && argv[1][0] != '-') {
     std::string names;
     bool known = false;
-    for (auto* c : {cmd_info, cmd_fk, cmd_ik, cmd_sing, cmd_id, cmd_sim, cmd_cases, cmd_verify, cmd_ws, cmd_draw}) {
+    for (const CLI::App* c : app.get_subcommands([](CLI::App*) { return true; })) {  // every one, in order
       known = known || c->get_name() == argv[1];
       names += (names.empty() ? "" : ", ") + c->get_name();
     }
