@@ -532,6 +532,32 @@ PYBIND11_MODULE(hybridyn, mod) {
                              "The pose there (nq,).")
       .def_readonly("kind", &hybridyn::PathSingularity::kind, "'forward (type II)' or 'inverse (type I)'.")
       .def_readonly("measures", &hybridyn::PathSingularity::measures, "SingularityMeasures there.");
+  using hybridyn::PathSingularities;
+  py::class_<PathSingularities>(mod, "PathSingularities",
+                                "What locate_path_singularities found along a path: a sequence of PathSingularity\n"
+                                "(len, iteration, indexing), how far the walk went and how near it came.")
+      .def_readonly("points", &PathSingularities::points, "The singular points, a list of PathSingularity.")
+      .def_readonly("reached", &PathSingularities::reached,
+                    "The last t the walk evaluated: t1 when it went the whole way (NaN: no pose at t0).")
+      .def_readonly("stopped", &PathSingularities::stopped,
+                    "'' or why the walk stopped before t1: the message of the path's KinematicsError.")
+      .def_readonly("smallest_forward_ratio", &PathSingularities::smallest_forward_ratio,
+                    "The smallest sigma_min/sigma_max of J_p at the poses visited (NaN, once met, is kept).")
+      .def_readonly("smallest_forward_t", &PathSingularities::smallest_forward_t, "Its t (NaN: no pose visited).")
+      .def_readonly("smallest_inverse_ratio", &PathSingularities::smallest_inverse_ratio,
+                    "The smallest sigma_min/sigma_max of J_a at the poses visited.")
+      .def_readonly("smallest_inverse_t", &PathSingularities::smallest_inverse_t, "Its t.")
+      .def("__len__", [](const PathSingularities& r) { return r.points.size(); })
+      .def("__getitem__",
+           [](const PathSingularities& r, py::ssize_t i) {
+             const auto n = static_cast<py::ssize_t>(r.points.size());
+             if (i < 0) i += n;
+             if (i < 0 || i >= n) throw py::index_error("PathSingularities: index out of range");
+             return r.points[static_cast<size_t>(i)];
+           })
+      .def(
+          "__iter__", [](const PathSingularities& r) { return py::make_iterator(r.points.begin(), r.points.end()); },
+          py::keep_alive<0, 1>());
 
   py::class_<PyModel> model(mod, "Model",
                             "An immutable robot model: the generated functions of one model file with parameter\n"
@@ -826,7 +852,8 @@ PYBIND11_MODULE(hybridyn, mod) {
       "efforts: None (zero), a constant (nu,) array (N, N m), or a function efforts(t, q, qd) -> (nu,)\n"
       "called by the integrator (t absolute, s). Samples every output_step s, steps at most max_step s.\n"
       "Returns Trajectory: t (N,), q (N, nq), qd (N, nq), energies and work (N,) in J, drift.\n"
-      "A consistent start: q0 from forward_kinematics, qd0 from consistent_rates.\n"
+      "A consistent start: q0 from forward_kinematics, qd0 from consistent_rates; another is refused\n"
+      "(ValueError naming max |Gamma| or max |J qd| and its tolerance).\n"
       "Raises ValueError, SingularConfigurationError, SimulationError (with the time).");
 
   // ---- the terms of the equations of motion
@@ -1008,8 +1035,9 @@ PYBIND11_MODULE(hybridyn, mod) {
       },
       "path"_a, "t0"_a, "t1"_a, "dt"_a, "t_tolerance"_a = 1e-10,
       "Walks path(t) -> q (nq,) from t0 to t1 in steps dt and bisects each sign change of det J_p and det J_a\n"
-      "to t_tolerance. Returns a list of PathSingularity (t, q, kind, measures). The walk stops where path\n"
-      "raises KinematicsError (the path left the workspace).");
+      "to t_tolerance. Returns PathSingularities: the PathSingularity points (t, q, kind, measures) as a\n"
+      "sequence, and reached, stopped and the smallest sigma_min/sigma_max of J_p and J_a met. The walk\n"
+      "stops where path raises KinematicsError (the path left the workspace): stopped says so.");
 
   // ---- the paper's case studies (3PRS-RRP family)
   mod.def(

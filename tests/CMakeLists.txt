@@ -82,6 +82,14 @@ endif()
 # a program, then its arguments; arguments may hold commas and semicolons
 # (percent-encoded for expect_run.cmake).
 function(hybridyn_cli_test kind name regex command)
+  # The tools' refusals exit with status 2 (verify's failed checks with 1):
+  # the status is part of what is checked.
+  set(status "")
+  if(command STREQUAL "hybridyn" OR command STREQUAL "hybridyn-gen")
+    set(status -DSTATUS=2)
+  elseif(command MATCHES "^verify_fault_")
+    set(status -DSTATUS=1)
+  endif()
   if(TARGET ${command})
     set(command "$<TARGET_FILE:${command}>")
   endif()
@@ -103,7 +111,7 @@ function(hybridyn_cli_test kind name regex command)
   # ERROR: a refusal, a non-zero exit status and the message; OUTPUT: a result, exit status 0 and the output.
   if(kind STREQUAL "ERROR")
     add_test(NAME expect_error.${name}
-             COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" "-DREGEX=${regex}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+             COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" "-DREGEX=${regex}" ${status} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
     set(test expect_error.${name})
   elseif(kind STREQUAL "OUTPUT")
     add_test(NAME cli.${name}
@@ -373,6 +381,14 @@ hybridyn_cli_test(ERROR out_of_reach "hybridyn: error: forward kinematics did no
 hybridyn_cli_test(ERROR ik_unreachable "hybridyn: error: inverse kinematics did not converge .*the pose is out of the platform's and arm's reach"
   hybridyn ik --position 0.5,0,0.6)
 # A planar tool pose (beta = theta13 = 0, theta14 = 0.48 from fk --arm 0,0.48,0): alpha and theta14 move the tool alike.
+# The four-bar with l1 = 0.2 is no crank-rocker: the crank cannot go below
+# 0.4603 rad (|crank end - rocker pivot| = l2 - l3 there), which this sweep
+# from 1.5647 rad down passes after t = 1.41 s. What was searched is printed,
+# with the fold's small sigma_min/sigma_max of J_p at the last pose, then the
+# refusal to call the rest searched.
+hybridyn_cli_test(ERROR singular_trajectory_out_of_reach
+  "smallest sigma_min/sigma_max met: of J_p 0\\.0[0-9]+ at t = 1\\.41, .*hybridyn: error: .*fourbar_crank_out_of_reach.csv: the search stopped at t = 1\\.41 s, short of the trajectory's end 2 s: assembly did not converge"
+  hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_out_of_reach.csv)
 hybridyn_cli_test(ERROR ik_singular
   "hybridyn: error: inverse kinematics: the tool pose is a singular configuration .*these move together without moving the tool: alpha \\(-?0\\.7[0-9]*\\).*theta14 \\(-?0\\.7"
   hybridyn ik --position 0.013853375,0,0.602209845 --rotation 0.886994923,0,0.461779176,0,1,0,-0.461779176,0,0.886994923)
@@ -389,7 +405,7 @@ add_test(NAME expect_error.singular_id
          COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -P ${CMAKE_CURRENT_SOURCE_DIR}/singular_id.cmake)
 hybridyn_cli_test(ERROR bad_case "hybridyn: error: unknown case study 'gamma' \\(expected alpha or beta\\)" hybridyn id --case gamma)
 hybridyn_cli_test(ERROR nan_time "hybridyn: error: --time: expected a finite number" hybridyn id --time nan)
-hybridyn_cli_test(ERROR bad_state "hybridyn: error: --state: q does not satisfy the constraints \\(max \\|Gamma\\| = [0-9.e+-]+, tolerance 1e-9\\)"
+hybridyn_cli_test(ERROR bad_state "hybridyn: error: --state: q does not satisfy the constraints \\(max \\|Gamma\\| = [0-9.e+-]+, tolerance 1e-09\\)"
   hybridyn id --state 0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0)
 # The platform at rest while slider 1 accelerates, and a slider moving alone: no such motion exists.
 hybridyn_cli_test(ERROR inconsistent_acceleration

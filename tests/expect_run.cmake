@@ -1,6 +1,6 @@
-# cmake -DCMD=<command> -DREGEX=<regex> [-DSUCCESS=1] -P expect_run.cmake
+# cmake -DCMD=<command> -DREGEX=<regex> [-DSUCCESS=1 | -DSTATUS=<n>] -P expect_run.cmake
 #
-# Runs CMD and fails unless it exits non-zero (with SUCCESS: exits 0) AND its
+# Runs CMD and fails unless it exits non-zero (with SUCCESS: exits 0; with STATUS: exits n) AND its
 # stdout + stderr match REGEX: a refusal must say why, a result must be there. CMD is a list: the program, then its
 # arguments. An argument may contain ';' (and REGEX too): write it as %3B and a
 # literal '%' as %25 (hybridyn_expect_error and hybridyn_expect_output in CMakeLists.txt encode them).
@@ -33,6 +33,8 @@ if(SUCCESS AND NOT result EQUAL 0)
   message(FATAL_ERROR "expected exit status 0, got ${result} from:${shown}\noutput:\n${output}")
 elseif(NOT SUCCESS AND result EQUAL 0)
   message(FATAL_ERROR "expected a non-zero exit status, got 0 from:${shown}\noutput:\n${output}")
+elseif(DEFINED STATUS AND NOT result STREQUAL "${STATUS}")
+  message(FATAL_ERROR "expected exit status ${STATUS}, got ${result} from:${shown}\noutput:\n${output}")
 endif()
 if(NOT output MATCHES "${regex}")
   message(FATAL_ERROR "expected output matching '${regex}', got (exit status ${result}) from:${shown}\n${output}")

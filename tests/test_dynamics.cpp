@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "hybridyn/prs3/case_studies.hpp"
 #include "hybridyn/forward_dynamics.hpp"
@@ -418,6 +419,38 @@ TEST_F(Dynamics, SimulationTimesAndErrorsAreAbsolute) {
     EXPECT_NE(w.find("step size fell below"), std::string::npos) << w;
     EXPECT_NE(w.find("t = 10.2"), std::string::npos) << w;
   }
+}
+
+// A state that is no motion of the mechanism is refused before the first
+// step, naming the residual and its tolerance; the assembled state with
+// consistent rates is accepted.
+TEST_F(Dynamics, SimulationFromAStateThatIsNoMotionIsRefused) {
+  Model fb(models::fourbar());
+  const Eigen::VectorXd q = assemble(fb, reference(fb));
+  auto zero = [](double, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& u) { u.setZero(); };
+  auto message = [&](const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0) {
+    try {
+      simulate(fb, q0, qd0, 0.01, zero);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  Eigen::VectorXd bent = q;
+  bent[1] += 0.1;  // a passive angle moved: the loop opens
+  const double gap = constraints(fb, bent).cwiseAbs().maxCoeff();
+  ASSERT_GT(gap, 1e-3);
+  std::ostringstream expected;
+  expected.precision(3);
+  expected << "simulate: q0 does not satisfy the constraints (max |Gamma| = " << gap
+           << ", tolerance 1e-09); assemble it first (assemble from the actuated coordinates, seeded by q0)";
+  EXPECT_EQ(message(bent, Eigen::VectorXd::Zero(fb.nq())), expected.str());
+  Eigen::VectorXd qd = Eigen::VectorXd::Zero(fb.nq());
+  qd[1] = 1.0;  // a passive rate alone: the loop's length changes
+  const std::string w = message(q, qd);
+  EXPECT_EQ(w.rfind("simulate: qd0 violates the velocity constraints (max |J qd| = ", 0), 0u) << w;
+  EXPECT_NE(w.find("); consistent_rates gives the rates the mechanism can have"), std::string::npos) << w;
+  EXPECT_EQ(message(q, consistent_rates(fb, q, qd)), "accepted");
 }
 
 TEST_F(Dynamics, ProjectionThatCannotConvergeSaysSo) {

@@ -4,6 +4,7 @@
 // and inverse dynamics through forward dynamics. No 3PRS-RRP code is used.
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "hybridyn/assembly.hpp"
 #include "hybridyn/forward_dynamics.hpp"
@@ -119,14 +120,43 @@ TEST(GeneralRuntime, PathSingularityOfAFourbarIsTheCouplerRockerAlignment) {
   };
   // The hand-written path closes the loop.
   for (double t : {4.5, 5.3, 6.1}) EXPECT_LT(constraints(fb, path(t)).cwiseAbs().maxCoeff(), 1e-13);
-  const auto pts = locate_path_singularities(fb, path, 4.5, 6.2, 0.01);
-  ASSERT_FALSE(pts.empty()) << "no sign change of det J_p along the rocker sweep";
-  for (const auto& p : pts) {
+  const PathSingularities r = locate_path_singularities(fb, path, 4.5, 6.2, 0.01);
+  ASSERT_FALSE(r.points.empty()) << "no sign change of det J_p along the rocker sweep";
+  for (const auto& p : r.points) {
     EXPECT_EQ(p.kind, "forward (type II)");
     EXPECT_LT(p.measures.forward.ratio(), 1e-8);
     const double c = p.q[0] + p.q[1], k = p.q[2];  // coupler and rocker directions
     EXPECT_LT(std::fabs(std::sin(c - k)), 1e-8) << "t = " << p.t;
   }
+  EXPECT_EQ(r.reached, 6.2);
+  EXPECT_EQ(r.stopped, "");
+  // The smallest ratio met is one at a pose visited: at most the located
+  // point's and every step's, and the measure of its own t's pose.
+  double grid_smallest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= 170; ++i)
+    grid_smallest = std::min(grid_smallest, singularity_measures(fb, path(std::min(6.2, 4.5 + i * 0.01))).forward.ratio());
+  EXPECT_LE(r.smallest_forward_ratio, grid_smallest);
+  EXPECT_LE(r.smallest_forward_ratio, r.points[0].measures.forward.ratio());
+  EXPECT_EQ(singularity_measures(fb, path(r.smallest_forward_t)).forward.ratio(), r.smallest_forward_ratio);
+  EXPECT_EQ(singularity_measures(fb, path(r.smallest_inverse_t)).inverse.ratio(), r.smallest_inverse_ratio);
+
+  // A path that leaves the workspace after the singular point: the walk
+  // keeps what it found, stops at the last step with a pose and says why.
+  auto leaving = [&](double t) {
+    if (t > 6.0) throw KinematicsError("no pose beyond 6");
+    return path(t);
+  };
+  const PathSingularities cut = locate_path_singularities(fb, leaving, 4.5, 6.2, 0.01);
+  ASSERT_EQ(cut.points.size(), r.points.size());
+  EXPECT_EQ(cut.points[0].t, r.points[0].t);
+  EXPECT_NEAR(cut.reached, 6.0, 1e-12);
+  EXPECT_EQ(cut.stopped, "no pose beyond 6");
+  // None at t0: nothing walked.
+  const PathSingularities none = locate_path_singularities(fb, leaving, 6.1, 6.2, 0.01);
+  EXPECT_TRUE(none.points.empty());
+  EXPECT_TRUE(std::isnan(none.reached));
+  EXPECT_TRUE(std::isnan(none.smallest_forward_t));
+  EXPECT_EQ(none.stopped, "no pose beyond 6");
 }
 }  // namespace
 }  // namespace hybridyn::test

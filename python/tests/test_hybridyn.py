@@ -249,6 +249,14 @@ def test_simulate_matches_the_command_line(fourbar, tmp_path):
     b = m.simulate(q0, qd0, 0.2, lambda t, q, qd: u)
     np.testing.assert_array_equal(a.q, b.q)
     assert a.input_work[-1] != 0
+    # A state that is no motion of the four-bar is refused, not integrated.
+    bent = q0.copy()
+    bent[roles["loop_passive"][0]] += 0.1
+    with pytest.raises(ValueError, match=r"^simulate: q0 does not satisfy the constraints \(max \|Gamma\| = "
+                                         r"[0-9.e+-]+, tolerance 1e-09\); assemble it first"):
+        m.simulate(bent, qd0, 0.1)
+    with pytest.raises(ValueError, match=r"^simulate: qd0 violates the velocity constraints"):
+        m.simulate(q0, np.ones(m.nq), 0.1)
 
 
 # ---- errors at the boundary ---------------------------------------------------------------------
@@ -321,6 +329,20 @@ def test_singular_configuration_error_carries_the_cpp_message(prs3):
     points = prs3.locate_path_singularities(path, 0.0, 90.0, 0.5)
     forward = [p for p in points if p.kind.startswith("forward")]
     assert forward, [p.kind for p in points]
+    assert len(points) == len(points.points) and points[0].t == points.points[0].t
+    assert points.reached == 90.0 and points.stopped == ""
+    # The smallest ratio is the one of a pose the walk visited.
+    assert points.smallest_forward_ratio <= forward[0].measures.forward.ratio
+    assert prs3.singularity_measures(path(points.smallest_forward_t)).forward.ratio == points.smallest_forward_ratio
+
+    # A path leaving the workspace: what was found is kept, and why the walk stopped is said.
+    def leaving(s):
+        if s > 60.0:
+            raise hybridyn.KinematicsError("no pose beyond 60")
+        return path(s)
+    cut = prs3.locate_path_singularities(leaving, 0.0, 90.0, 0.5)
+    assert cut.reached == 60.0 and cut.stopped == "no pose beyond 60"
+    assert [p.t for p in cut] == [p.t for p in points if p.t <= 60.0]
     t = forward[0].t
     q, qd, qdd = hybridyn.case_sample(prs3, "alpha", t)
     with pytest.raises(hybridyn.SingularConfigurationError) as e:

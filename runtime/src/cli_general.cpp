@@ -354,28 +354,27 @@ void simulate(const Model& m, const SimulateRequest& rq) {
 void singular_along_trajectory(const Model& m, const std::string& csv, double step, double smoothing) {
   const ActuatorTrajectory traj(m, csv, smoothing);
   Eigen::VectorXd last = m.reference_pose();
-  // The smallest ratios met at the poses the search visits: how near the path
-  // comes to a singularity when it crosses none (a path that folds back at
-  // one, say).
-  struct Closest {
-    double ratio = std::numeric_limits<double>::infinity(), t = 0;
-  } forward, inverse;
   auto path = [&](double t) {
     last = assemble(m, traj.value(t), last).q;  // the previous solution seeds the next: the same assembly mode
-    const SingularityMeasures s = singularity_measures(m, last);
-    // A NaN, once met, is what is printed.
-    if (!std::isnan(forward.ratio) && !(s.forward.ratio() >= forward.ratio)) forward = {s.forward.ratio(), t};
-    if (!std::isnan(inverse.ratio) && !(s.inverse.ratio() >= inverse.ratio)) inverse = {s.inverse.ratio(), t};
     return last;
   };
   if (!(step > 0)) step = (traj.end() - traj.start()) / 200;
-  const auto pts = locate_path_singularities(m, path, traj.start(), traj.end(), step);
-  std::printf("%zu singular points along %s (t from %g to %g)\n", pts.size(), csv.c_str(), traj.start(), traj.end());
-  for (const auto& p : pts)
+  const PathSingularities r = locate_path_singularities(m, path, traj.start(), traj.end(), step);
+  std::printf("%zu singular points along %s (t from %g to %g)\n", r.points.size(), csv.c_str(), traj.start(),
+              traj.end());
+  for (const auto& p : r.points)
     std::printf("  t = %.10g: %s; sigma_min/sigma_max of J_p %.3g, of J_a %.3g\n", p.t, p.kind.c_str(),
                 p.measures.forward.ratio(), p.measures.inverse.ratio());
-  std::printf("smallest sigma_min/sigma_max met: of J_p %.3g at t = %.10g, of J_a %.3g at t = %.10g\n", forward.ratio,
-              forward.t, inverse.ratio, inverse.t);
+  if (!std::isnan(r.reached))  // a pose was visited
+    std::printf("smallest sigma_min/sigma_max met: of J_p %.3g at t = %.10g, of J_a %.3g at t = %.10g\n",
+                r.smallest_forward_ratio, r.smallest_forward_t, r.smallest_inverse_ratio, r.smallest_inverse_t);
+  // What was found is printed; that the rest of the trajectory was not searched is an error.
+  if (!r.stopped.empty()) {
+    char b[128];
+    std::snprintf(b, sizeof b, "the search stopped at t = %.10g s, short of the trajectory's end %g s: ", r.reached,
+                  traj.end());
+    throw std::runtime_error(csv + ": " + b + r.stopped);
+  }
 }
 
 }  // namespace hybridyn::cli

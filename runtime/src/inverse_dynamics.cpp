@@ -71,6 +71,18 @@ MotionResiduals consistent_motion_residuals(const Model& m, const Eigen::Ref<con
   return r;
 }
 
+MotionResiduals consistent_motion_tolerances(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                             const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                             const Eigen::Ref<const Eigen::VectorXd>& qdd) {
+  const double Jn = m.nc() ? constraint_jacobian(m, q).cwiseAbs().maxCoeff() : 0.0;
+  const double v = qd.size() ? qd.cwiseAbs().maxCoeff() : 0.0, a = qdd.size() ? qdd.cwiseAbs().maxCoeff() : 0.0;
+  MotionResiduals t;
+  t.position = 1e-9;
+  t.velocity = 1e-9 * std::max(1.0, Jn * v);
+  t.acceleration = 1e-9 * std::max(1.0, Jn * a + Jn * v * v);
+  return t;
+}
+
 namespace {
 
 // A^T = [J; B^T] (nc + nu) x nq, the constraint rows and one unit row per motor.

@@ -70,14 +70,12 @@ void print_pose(const hybridyn::Model& m, const hybridyn::ForwardKinematicsResul
 std::string state_problem(const hybridyn::Model& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                           const Eigen::VectorXd& qdd, bool allow) {
   const hybridyn::MotionResiduals r = hybridyn::consistent_motion_residuals(m, q, qd, qdd);
-  const double Jn = m.nc() ? hybridyn::constraint_jacobian(m, q).cwiseAbs().maxCoeff() : 0.0;
-  const double vel_tol = 1e-9 * std::max(1.0, Jn * qd.cwiseAbs().maxCoeff());
-  const double acc_tol =
-      1e-9 * std::max(1.0, Jn * qdd.cwiseAbs().maxCoeff() + Jn * qd.cwiseAbs().maxCoeff() * qd.cwiseAbs().maxCoeff());
+  const hybridyn::MotionResiduals tol = hybridyn::consistent_motion_tolerances(m, q, qd, qdd);
+  const double vel_tol = tol.velocity, acc_tol = tol.acceleration;
   char buf[256];
-  if (r.position > 1e-9) {
-    std::snprintf(buf, sizeof buf, "--state: q does not satisfy the constraints (max |Gamma| = %.3g, tolerance 1e-9)",
-                  r.position);
+  if (!(r.position <= tol.position)) {
+    std::snprintf(buf, sizeof buf, "--state: q does not satisfy the constraints (max |Gamma| = %.3g, tolerance %.3g)",
+                  r.position, tol.position);
     throw std::invalid_argument(buf);
   }
   std::string problem;

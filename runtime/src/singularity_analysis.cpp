@@ -3,6 +3,8 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "hybridyn/assembly.hpp"
 #include "hybridyn/generated_terms.hpp"
@@ -27,54 +29,70 @@ SingularityMeasures singularity_measures(const Model& m, const Eigen::Ref<const 
   return r;
 }
 
-std::vector<PathSingularity> locate_path_singularities(const Model& m,
-                                                       const std::function<Eigen::VectorXd(double)>& path, double t0,
-                                                       double t1, double dt, double ttol) {
+PathSingularities locate_path_singularities(const Model& m, const std::function<Eigen::VectorXd(double)>& path,
+                                            double t0, double t1, double dt, double ttol) {
   if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("locate_path_singularities: the step must be > 0");
   if (!std::isfinite(t0) || !std::isfinite(t1) || !(t1 >= t0))
     throw std::invalid_argument("locate_path_singularities: expected finite t0 <= t1");
-  std::vector<PathSingularity> out;
-  auto eval = [&](double t, Eigen::VectorXd& q, double v[2]) {
+  PathSingularities out;
+  out.reached = t0;
+  auto closest = [](double ratio, double t, double& smallest, double& at) {
+    if (!std::isnan(smallest) && !(ratio >= smallest)) smallest = ratio, at = t;
+  };
+  // The measures at path(t), or false where the path has no pose there.
+  auto eval = [&](double t, Eigen::VectorXd& q, SingularityMeasures& s, std::string* why = nullptr) {
     try {
       q = path(t);
-      const SingularityMeasures s = singularity_measures(m, q);
-      v[0] = s.forward_determinant;
-      v[1] = s.inverse_determinant;
-      return true;
-    } catch (const KinematicsError&) {
+    } catch (const KinematicsError& e) {
+      if (why) *why = e.what();
       return false;
     }
+    s = singularity_measures(m, q);
+    closest(s.forward.ratio(), t, out.smallest_forward_ratio, out.smallest_forward_t);
+    closest(s.inverse.ratio(), t, out.smallest_inverse_ratio, out.smallest_inverse_t);
+    return true;
+  };
+  auto determinant = [](const SingularityMeasures& s, int c) {
+    return c == 0 ? s.forward_determinant : s.inverse_determinant;
   };
   Eigen::VectorXd qa, qb, qm;
-  double va[2], vb[2], vm[2];
-  if (!eval(t0, qa, va)) return out;
+  SingularityMeasures sa, sb, sm;
+  if (!eval(t0, qa, sa, &out.stopped)) {
+    out.reached = std::numeric_limits<double>::quiet_NaN();
+    return out;
+  }
   const int steps = static_cast<int>(std::ceil((t1 - t0) / dt - 1e-9));
   double ta = t0;
   for (int i = 1; i <= steps; ++i) {
     const double tb = std::min(t1, t0 + i * dt);
-    if (!eval(tb, qb, vb)) break;
+    if (!eval(tb, qb, sb, &out.stopped)) break;
     for (int c = 0; c < 2; ++c) {
-      if (!(va[c] * vb[c] < 0)) continue;  // NaN (not square) never changes sign
-      double lo = ta, hi = tb, flo = va[c];
+      if (!(determinant(sa, c) * determinant(sb, c) < 0)) continue;  // NaN (not square) never changes sign
+      // lo is always a t with a pose: where a midpoint has none (the path
+      // leaves the workspace within the step), the point is reported at lo.
+      double lo = ta, hi = tb, flo = determinant(sa, c);
+      Eigen::VectorXd qlo = qa;
+      SingularityMeasures slo = sa;
       for (int it = 0; hi - lo > ttol && it < 200; ++it) {
         const double mid = 0.5 * (lo + hi);
-        if (!eval(mid, qm, vm)) break;
-        if (flo * vm[c] <= 0) hi = mid;
-        else {
-          lo = mid;
-          flo = vm[c];
+        if (!eval(mid, qm, sm)) break;
+        if (flo * determinant(sm, c) <= 0) {
+          hi = mid;
+        } else {
+          lo = mid, flo = determinant(sm, c);
+          qlo = qm, slo = sm;
         }
       }
       PathSingularity p;
       p.t = 0.5 * (lo + hi);
-      if (!eval(p.t, p.q, vm)) continue;
+      if (!eval(p.t, p.q, p.measures)) p.t = lo, p.q = qlo, p.measures = slo;
       p.kind = c == 0 ? "forward (type II)" : "inverse (type I)";
-      p.measures = singularity_measures(m, p.q);
-      out.push_back(p);
+      out.points.push_back(p);
     }
     ta = tb;
-    va[0] = vb[0];
-    va[1] = vb[1];
+    qa = qb;
+    sa = sb;
+    out.reached = tb;
   }
   return out;
 }

@@ -132,6 +132,8 @@ void project_onto_constraints(const Model& m, Eigen::VectorXd& q, Eigen::VectorX
 
 // Integrates from a consistent state (q0, qd0) at options.start_time for a
 // duration t_end (s); sample times are absolute (start_time + elapsed).
+// Refuses (std::invalid_argument, with the residual) a q0 or qd0 outside
+// consistent_motion_tolerances: assemble and consistent_rates give one.
 // Throws SingularConfigurationError if the motion reaches a singular
 // configuration and SimulationError when the integration cannot go on, both
 // with the time.

@@ -122,6 +122,13 @@ struct MotionResiduals {
 MotionResiduals consistent_motion_residuals(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                                             const Eigen::Ref<const Eigen::VectorXd>& qd,
                                             const Eigen::Ref<const Eigen::VectorXd>& qdd);
+// The largest residuals a possible motion may have, each relative to the
+// size of what enters it (max norms): position 1e-9, velocity
+// 1e-9 max(1, |J| |qd|), acceleration 1e-9 max(1, |J| (|qdd| + |qd|^2)).
+// The command line's --state and simulate's initial state are held to them.
+MotionResiduals consistent_motion_tolerances(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                             const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                             const Eigen::Ref<const Eigen::VectorXd>& qdd);
 
 // The passive modes at q: the motions the closed mechanism can make with
 // every motor still (J v = 0, v_a = 0), one column each, in reduced echelon

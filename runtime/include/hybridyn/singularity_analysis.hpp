@@ -67,11 +67,26 @@ struct PathSingularity {
   SingularityMeasures measures;
 };
 
+// What a walk along a path found: the singular points, how far it went, and
+// how near it came to a singularity where it crossed none (a path that folds
+// back at one, say).
+struct PathSingularities {
+  std::vector<PathSingularity> points;
+  double reached = 0;   // the last t the walk evaluated: t1 when it went the whole way, NaN if not t0
+  std::string stopped;  // "" or why it stopped before t1: the path's KinematicsError message
+  // The smallest sigma_min/sigma_max of J_p (forward) and of J_a (inverse) at
+  // the poses the walk and its bisections visited, and the t of each (NaN
+  // where none was visited). A NaN ratio, once met, is kept: it is the news.
+  double smallest_forward_ratio = std::numeric_limits<double>::infinity();
+  double smallest_forward_t = std::numeric_limits<double>::quiet_NaN();
+  double smallest_inverse_ratio = std::numeric_limits<double>::infinity();
+  double smallest_inverse_t = std::numeric_limits<double>::quiet_NaN();
+};
+
 // Walks path(t) from t0 to t1 in steps dt and bisects each sign change of
 // det J_p and det J_a to |dt| < t_tolerance. The walk stops where path throws
-// KinematicsError (the path left the workspace).
-std::vector<PathSingularity> locate_path_singularities(const Model& m,
-                                                       const std::function<Eigen::VectorXd(double)>& path, double t0,
-                                                       double t1, double dt, double t_tolerance = 1e-10);
+// KinematicsError (the path left the workspace), and says so in the result.
+PathSingularities locate_path_singularities(const Model& m, const std::function<Eigen::VectorXd(double)>& path,
+                                            double t0, double t1, double dt, double t_tolerance = 1e-10);
 
 }  // namespace hybridyn
