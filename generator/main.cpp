@@ -4,6 +4,9 @@
 // rule per output (the header is the same for every model and needs no model).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -76,6 +79,20 @@ void report(const Derivation& d, std::ostream& os) {
   if (mo.constraint_equations > 0)
     os << ", sigma_min/sigma_max = " << mo.sigma_min / mo.sigma_max;
   os << ")\n";
+  // The file's reference values were brought onto the constraints: a large
+  // change is a wrong value or another assembly mode, and should be seen.
+  int moved = -1;
+  double largest = 0;
+  for (size_t i = 0; i < mo.pose.size(); ++i) {
+    const double ref = d.model.coordinates[i].reference;
+    const double change = std::fabs(mo.pose[i] - ref) / std::max(1.0, std::fabs(ref));
+    if (change > largest) largest = change, moved = static_cast<int>(i);
+  }
+  if (moved >= 0 && largest > 1e-6) {
+    const auto& c = d.model.coordinates[moved];
+    std::snprintf(line, sizeof line, "%.9g to %.9g", c.reference, mo.pose[moved]);
+    os << "  reference pose: brought onto the constraints, the largest change " << c.name << " from " << line << "\n";
+  }
   }
   std::snprintf(line, sizeof line, "  %-22s %8s %16s %12s %10s\n", "function", "outputs", "ops before CSE",
                 "ops after", "time ms");

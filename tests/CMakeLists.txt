@@ -298,6 +298,11 @@ if(HYBRIDYN_HAVE_GENERATOR)
   hybridyn_cli_test(OUTPUT verify_literal_spring "spring_forces +[0-9]+ +[0-9.e+-]+ +1\\.0e-07  pass.*all [0-9]+ checks passed"
     hybridyn verify --model ${CMAKE_CURRENT_BINARY_DIR}/outside/fourbar_literal_spring.yaml --samples 3)
   set_tests_properties(cli.verify_literal_spring PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/literal-spring-cache")
+  # The four-bar's file gives theta2 = -1.27 rad, the loop closes near
+  # -1.285: the report says what the file's value became.
+  hybridyn_cli_test(OUTPUT gen_reference_moved
+    "reference pose: brought onto the constraints, the largest change theta2 from -1\\.27 to -1\\.28[0-9]+\n"
+    hybridyn-gen ${PROJECT_SOURCE_DIR}/models/fourbar.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/gen-reference-moved)
   if(HYBRIDYN_HAVE_URDF)
     # URDF import: the generation report (closures reduced, mobility against the motors), the
     # command line on an imported robot, and the file-and-reason refusals of bad input.
