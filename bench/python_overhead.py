@@ -1,7 +1,8 @@
 """The cost of one Python call of inverse dynamics against the C++ call, and
 the per-sample time of the batch call. Medians of repeated timings, on the
 alpha case study's state at t = 30 s (the state of hybridyn_bench's
-InverseDynamics benchmark):
+InverseDynamics benchmark), unchecked (allow_inconsistent=True, as the C++
+call) and checked (the default):
 
   PYTHONPATH=build/python python3 bench/python_overhead.py --bench build/bin/hybridyn_bench
 
@@ -49,11 +50,17 @@ def main():
 
     m = hybridyn.Model("3prs_rrp")
     q, qd, qdd = hybridyn.case_sample(m, "alpha", 30.0)
-    scalar = median_per_call(lambda: m.inverse_dynamics(q, qd, qdd), calls, repeats)
+    # allow_inconsistent=True: the C++ call checks nothing, so that the
+    # difference is the binding's; the check that the state is a possible
+    # motion (the default) is timed apart.
+    scalar = median_per_call(lambda: m.inverse_dynamics(q, qd, qdd, allow_inconsistent=True), calls, repeats)
+    checked = median_per_call(lambda: m.inverse_dynamics(q, qd, qdd), calls, repeats)
     Q, QD, QDD = (np.tile(v, (rows, 1)) for v in (q, qd, qdd))
-    batch = median_per_call(lambda: m.inverse_dynamics_batch(Q, QD, QDD), 1, repeats) / rows
+    batch = median_per_call(lambda: m.inverse_dynamics_batch(Q, QD, QDD, allow_inconsistent=True), 1, repeats) / rows
+    batch_checked = median_per_call(lambda: m.inverse_dynamics_batch(Q, QD, QDD), 1, repeats) / rows
     print(f"Python, one call of Model.inverse_dynamics:          {scalar * 1e6:8.3f} us (median of {repeats} x {calls} calls)")
     print(f"Python, inverse_dynamics_batch, per sample:          {batch * 1e6:8.3f} us (median of {repeats} calls of {rows} rows)")
+    print(f"the same with the state checked (the default):       {checked * 1e6:8.3f} us, {batch_checked * 1e6:.3f} us per row")
     if args.bench:
         cpp = cpp_inverse_dynamics(args.bench, 3 if args.quick else 9)
         print(f"C++, inverse_dynamics with a workspace (hybridyn_bench InverseDynamics, median): {cpp * 1e6:8.3f} us")

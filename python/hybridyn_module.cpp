@@ -361,6 +361,17 @@ hybridyn::Stabilization stabilization_of(const std::string& s) {
   throw py::value_error("stabilization: expected 'projection', 'baumgarte' or 'none', got '" + s + "'");
 }
 
+// A state that is no motion of the mechanism gives efforts or accelerations
+// that mean nothing: refused (ValueError) unless the caller asks for them.
+// qdd: nullptr where only q and qd enter.
+void check_motion(const hybridyn::Model& m, const std::string& who, const Eigen::Ref<const Eigen::VectorXd>& q,
+                  const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::VectorXd* qdd) {
+  const hybridyn::MotionInconsistency c = hybridyn::motion_inconsistency(m, q, qd, qdd);
+  if (c.what != hybridyn::MotionInconsistency::What::None)
+    throw py::value_error(who + ": " + c.message +
+                          "; no motion of the mechanism has this state (allow_inconsistent=True computes it anyway)");
+}
+
 // The same exception with "row i: " in front (the batch says where it failed).
 [[noreturn]] void rethrow_at_row(py::ssize_t i) {
   const std::string at = "row " + std::to_string(i) + ": ";
@@ -686,9 +697,13 @@ PYBIND11_MODULE(hybridyn, mod) {
   model.def(
       "inverse_dynamics",
       [](PyModel& m, const py::object& q, const py::object& qd, const py::object& qdd, bool friction, bool forces,
-         double time, double max_condition) {
+         double time, double max_condition, bool allow_inconsistent) {
         const auto o = id_options(friction, forces, time, max_condition);
         const VectorArg Q = m.q(q), QD = m.q(qd, "qd"), QDD = m.q(qdd, "qdd");
+        if (!allow_inconsistent) {
+          const Eigen::VectorXd a = QDD.v;
+          check_motion(m.model, "inverse_dynamics", Q.v, QD.v, &a);
+        }
         hybridyn::inverse_dynamics(m.model, Q.v, QD.v, QDD.v, *m.id_ws, *m.id_out, o);
         PyInverseDynamics r{vector_out(m.id_out->efforts), vector_out(m.id_out->multipliers),
                             py::float_(m.id_out->condition)};
@@ -696,11 +711,12 @@ PYBIND11_MODULE(hybridyn, mod) {
         return r;
       },
       "q"_a, "qd"_a, "qdd"_a, py::kw_only(), "friction"_a = true, "forces"_a = true, "time"_a = 0.0,
-      "max_condition"_a = hybridyn::kMaxCondition,
+      "max_condition"_a = hybridyn::kMaxCondition, "allow_inconsistent"_a = false,
       "Inverse dynamics (Lagrange's equations with multipliers): the efforts u and multipliers lambda with\n"
       "M qdd + h + g - Q_friction - Q_forces = J^T lambda + B u.\n\n"
       "q (nq,): coordinates, m and rad; qd (nq,): rates, m/s and rad/s; qdd (nq,): accelerations, m/s^2 and\n"
-      "rad/s^2: a consistent state (constraints, their rates and accelerations zero).\n"
+      "rad/s^2: a consistent state (constraints, their rates and accelerations zero to 1e-9 relative, as the\n"
+      "command line's --state); another raises ValueError naming the residual, unless allow_inconsistent.\n"
       "friction / forces: include the model's viscous friction / force elements (at `time`, s).\n"
       "max_condition: refuse beyond this kappa_1 of J_p (default 1e10; square systems; exact for nc <= 6).\n"
       "Returns InverseDynamicsResult: efforts (nu,) N or N m, multipliers (nc,), condition (float).\n"
@@ -709,7 +725,7 @@ PYBIND11_MODULE(hybridyn, mod) {
   model.def(
       "inverse_dynamics_batch",
       [](const PyModel& m, const py::object& Q, const py::object& QD, const py::object& QDD, bool friction,
-         bool forces, double time, double max_condition, int threads) {
+         bool forces, double time, double max_condition, int threads, bool allow_inconsistent) {
         const auto o = id_options(friction, forces, time, max_condition);
         const CArray q = rows_arg(Q, "Q", -1, m.nq(), "nq", m.g().coordinate_names);
         const py::ssize_t N = q.shape(0);
@@ -723,6 +739,14 @@ PYBIND11_MODULE(hybridyn, mod) {
         const double *pq = q.data(), *pqd = qd.data(), *pqdd = qdd.data();
         double *pu = U.mutable_data(), *pl = L.mutable_data(), *pc = C.mutable_data();
         const int nq = m.nq(), nu = m.nu(), nc = m.nc();
+        if (!allow_inconsistent) {
+          using Row = Eigen::Map<const Eigen::VectorXd>;
+          for (py::ssize_t i = 0; i < N; ++i) {
+            const Eigen::VectorXd a = Row(pqdd + i * nq, nq);
+            check_motion(m.model, "row " + std::to_string(i) + ": inverse_dynamics", Row(pq + i * nq, nq),
+                         Row(pqd + i * nq, nq), &a);
+          }
+        }
         {
           py::gil_scoped_release release;  // the arrays are ours; other Python threads may run
           using In = Eigen::Map<const hybridyn::RowMatrix>;
@@ -747,9 +771,10 @@ PYBIND11_MODULE(hybridyn, mod) {
         return PyInverseDynamics{U, L, C};
       },
       "Q"_a, "QD"_a, "QDD"_a, py::kw_only(), "friction"_a = true, "forces"_a = true, "time"_a = 0.0,
-      "max_condition"_a = hybridyn::kMaxCondition, "threads"_a = 1,
+      "max_condition"_a = hybridyn::kMaxCondition, "threads"_a = 1, "allow_inconsistent"_a = false,
       "Inverse dynamics at N states in one call, looping in C++ without the GIL.\n\n"
-      "Q, QD, QDD: (N, nq) arrays, one state per row (units as inverse_dynamics).\n"
+      "Q, QD, QDD: (N, nq) arrays, one state per row (units as inverse_dynamics), each a consistent state\n"
+      "(checked first, the lowest row that is not named; allow_inconsistent=True skips the check).\n"
       "threads: 1 (this thread), 0 (all cores) or a number of worker threads, started once per count\n"
       "and reused; every row is the same as inverse_dynamics's, whatever the count.\n"
       "Returns InverseDynamicsResult with efforts (N, nu), multipliers (N, nc), condition (N,).\n"
@@ -758,7 +783,7 @@ PYBIND11_MODULE(hybridyn, mod) {
   model.def(
       "forward_dynamics",
       [](PyModel& m, const py::object& q, const py::object& qd, const py::object& u, double time,
-         double max_condition) {
+         double max_condition, bool allow_inconsistent) {
         hybridyn::ForwardDynamicsOptions o;
         o.time = finite_scalar(time, "time");
         if (!(max_condition > 0)) throw py::value_error("max_condition: expected a number > 0, got " + number(max_condition));
@@ -766,15 +791,18 @@ PYBIND11_MODULE(hybridyn, mod) {
         o.stabilization = hybridyn::Stabilization::None;
         const VectorArg Q = m.q(q), QD = m.q(qd, "qd");
         const VectorArg U = vector_arg(u, "efforts", m.nu(), "nu", m.g().effort_names);
+        if (!allow_inconsistent) check_motion(m.model, "forward_dynamics", Q.v, QD.v, nullptr);
         py::array_t<double> qdd(m.nq()), lambda(m.nc());
         Eigen::Map<Eigen::VectorXd> a(qdd.mutable_data(), m.nq()), l(lambda.mutable_data(), m.nc());
         hybridyn::forward_dynamics(m.model, Q.v, QD.v, U.v, *m.fd_ws, a, l, o);
         return PyForwardDynamics{qdd, lambda};
       },
       "q"_a, "qd"_a, "efforts"_a, py::kw_only(), "time"_a = 0.0, "max_condition"_a = hybridyn::kMaxCondition,
+      "allow_inconsistent"_a = false,
       "Forward dynamics: the accelerations qdd and multipliers lambda of the constrained system\n"
       "[M -J^T; J 0] [qdd; lambda] = [B u + Q_friction + Q_forces - h - g; -Jdot qd] (no stabilization term).\n\n"
-      "q, qd (nq,): a consistent state (m, rad; m/s, rad/s); efforts (nu,): N or N m in effort order;\n"
+      "q, qd (nq,): a consistent state (m, rad; m/s, rad/s; checked as in inverse_dynamics, unless\n"
+      "allow_inconsistent); efforts (nu,): N or N m in effort order;\n"
       "time (s): what the force elements see. Returns ForwardDynamicsResult: qdd (nq,), multipliers (nc,).\n"
       "Raises ValueError (shapes, NaN), SingularConfigurationError (KKT matrix too ill-conditioned).");
   model.def(

@@ -442,13 +442,13 @@ TEST_F(Dynamics, SimulationFromAStateThatIsNoMotionIsRefused) {
   ASSERT_GT(gap, 1e-3);
   std::ostringstream expected;
   expected.precision(3);
-  expected << "simulate: q0 does not satisfy the constraints (max |Gamma| = " << gap
+  expected << "simulate: the initial state's q does not satisfy the constraints (max |Gamma| = " << gap
            << ", tolerance 1e-09); assemble it first (assemble from the actuated coordinates, seeded by q0)";
   EXPECT_EQ(message(bent, Eigen::VectorXd::Zero(fb.nq())), expected.str());
   Eigen::VectorXd qd = Eigen::VectorXd::Zero(fb.nq());
   qd[1] = 1.0;  // a passive rate alone: the loop's length changes
   const std::string w = message(q, qd);
-  EXPECT_EQ(w.rfind("simulate: qd0 violates the velocity constraints (max |J qd| = ", 0), 0u) << w;
+  EXPECT_EQ(w.rfind("simulate: the initial state's qd violates the velocity constraints (max |J qd| = ", 0), 0u) << w;
   EXPECT_NE(w.find("); consistent_rates gives the rates the mechanism can have"), std::string::npos) << w;
   EXPECT_EQ(message(q, consistent_rates(fb, q, qd)), "accepted");
 }

@@ -252,10 +252,10 @@ def test_simulate_matches_the_command_line(fourbar, tmp_path):
     # A state that is no motion of the four-bar is refused, not integrated.
     bent = q0.copy()
     bent[roles["loop_passive"][0]] += 0.1
-    with pytest.raises(ValueError, match=r"^simulate: q0 does not satisfy the constraints \(max \|Gamma\| = "
+    with pytest.raises(ValueError, match=r"^simulate: the initial state's q does not satisfy the constraints \(max \|Gamma\| = "
                                          r"[0-9.e+-]+, tolerance 1e-09\); assemble it first"):
         m.simulate(bent, qd0, 0.1)
-    with pytest.raises(ValueError, match=r"^simulate: qd0 violates the velocity constraints"):
+    with pytest.raises(ValueError, match=r"^simulate: the initial state's qd violates the velocity constraints"):
         m.simulate(q0, np.ones(m.nq), 0.1)
 
 
@@ -300,6 +300,43 @@ def test_nan_raises_value_error_naming_the_entry(prs3):
         hybridyn.case_sample(prs3, "alpha", math.nan)
     with pytest.raises(ValueError, match=r"unknown case study 'gamma' \(expected alpha or beta\)"):
         hybridyn.case_sample(prs3, "gamma", 1.0)
+
+
+def test_a_state_that_is_no_motion_is_refused_unless_allowed(prs3):
+    q, qd, qdd = hybridyn.case_sample(prs3, "alpha", 30.0)
+    k = prs3.coordinate_roles()["loop_passive"][0]
+    bad = qdd.copy()
+    bad[k] += 1.0  # one passive acceleration alone: the loops' second derivative is no longer zero
+    tail = r"; no motion of the mechanism has this state \(allow_inconsistent=True computes it anyway\)$"
+    with pytest.raises(ValueError, match=r"^inverse_dynamics: qdd violates the acceleration constraints "
+                                         r"\(max \|J qdd \+ Jdot qd\| = [0-9.e+-]+, tolerance [0-9.e+-]+\)" + tail):
+        prs3.inverse_dynamics(q, qd, bad)
+    # Allowed: the efforts and multipliers that balance tau at that state all the same.
+    r = prs3.inverse_dynamics(q, qd, bad, allow_inconsistent=True)
+    tau = prs3.inverse_dynamics_residual(q, qd, bad)
+    B = np.zeros((prs3.nq, prs3.nu))
+    B[prs3.actuated_coordinates, np.arange(prs3.nu)] = 1.0
+    balance = prs3.constraint_jacobian(q).T @ r.multipliers + B @ r.efforts
+    np.testing.assert_allclose(balance, tau, rtol=0, atol=1e-9 * np.abs(tau).max())
+    # Rows: the lowest inconsistent one is named; allowed, each row is the per-sample result.
+    Q, QD, QDD = np.tile(q, (4, 1)), np.tile(qd, (4, 1)), np.tile(qdd, (4, 1))
+    QDD[2] = bad
+    with pytest.raises(ValueError, match=r"^row 2: inverse_dynamics: qdd violates the acceleration constraints"):
+        prs3.inverse_dynamics_batch(Q, QD, QDD)
+    R = prs3.inverse_dynamics_batch(Q, QD, QDD, allow_inconsistent=True)
+    np.testing.assert_array_equal(R.efforts[2], r.efforts)
+    # Forward dynamics: q and qd.
+    fast = qd.copy()
+    fast[k] += 1.0
+    with pytest.raises(ValueError, match=r"^forward_dynamics: qd violates the velocity constraints "
+                                         r"\(max \|J qd\| = [0-9.e+-]+, tolerance [0-9.e+-]+\)" + tail):
+        prs3.forward_dynamics(q, fast, r.efforts)
+    moved = q.copy()
+    moved[k] += 0.01
+    with pytest.raises(ValueError, match=r"^forward_dynamics: q does not satisfy the constraints "
+                                         r"\(max \|Gamma\| = [0-9.e+-]+, tolerance 1e-09\)" + tail):
+        prs3.forward_dynamics(moved, qd, r.efforts)
+    assert np.isfinite(prs3.forward_dynamics(q, fast, r.efforts, allow_inconsistent=True).qdd).all()
 
 
 def test_bad_actuated_values_efforts_and_tolerances_are_named():

@@ -502,19 +502,13 @@ SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen
   }
   // From a state that is no motion of the mechanism, the trajectory, its
   // drift and its energy balance would mean nothing.
-  if (m.nc() > 0) {
-    const MotionResiduals r = consistent_motion_residuals(m, q0, qd0, Eigen::VectorXd::Zero(nq));
-    const MotionResiduals tol = consistent_motion_tolerances(m, q0, qd0, Eigen::VectorXd::Zero(nq));
-    std::ostringstream os;
-    os.precision(3);
-    if (!(r.position <= tol.position))
-      os << "simulate: q0 does not satisfy the constraints (max |Gamma| = " << r.position << ", tolerance "
-         << tol.position << "); assemble it first (assemble from the actuated coordinates, seeded by q0)";
-    else if (!(r.velocity <= tol.velocity))
-      os << "simulate: qd0 violates the velocity constraints (max |J qd| = " << r.velocity << ", tolerance "
-         << tol.velocity << "); consistent_rates gives the rates the mechanism can have";
-    if (!os.str().empty()) throw std::invalid_argument(os.str());
-  }
+  const MotionInconsistency c = motion_inconsistency(m, q0, qd0);
+  if (c.what == MotionInconsistency::What::Position)
+    throw std::invalid_argument("simulate: the initial state's " + c.message +
+                                "; assemble it first (assemble from the actuated coordinates, seeded by q0)");
+  if (c.what != MotionInconsistency::What::None)
+    throw std::invalid_argument("simulate: the initial state's " + c.message +
+                                "; consistent_rates gives the rates the mechanism can have");
   ForwardDynamicsWorkspace ws(m);
   Eigen::VectorXd q(nq), qd(nq), qdd(nq), lambda(m.nc()), u(nu);
   // State: q, qd, input work, dissipated work.

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -59,28 +60,67 @@ void inverse_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
   check_finite(out.multipliers, "the multipliers", "the state's values are too large for double precision");
 }
 
+namespace {
+// Of consistent_motion_residuals at J = J(q); the acceleration only with qdd.
+MotionResiduals residuals_with(const Model& m, const RowMatrix& J, const Eigen::Ref<const Eigen::VectorXd>& q,
+                               const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::VectorXd* qdd) {
+  MotionResiduals r;
+  r.position = constraints(m, q).cwiseAbs().maxCoeff();
+  r.velocity = (J * qd).cwiseAbs().maxCoeff();
+  if (qdd) r.acceleration = (J * *qdd + constraint_bias(m, q, qd)).cwiseAbs().maxCoeff();
+  return r;
+}
+// Of consistent_motion_tolerances: |J|, |qd|, |qdd| in max norms.
+MotionResiduals tolerances_with(double Jn, double v, double a) {
+  MotionResiduals t;
+  t.position = 1e-9;
+  t.velocity = 1e-9 * std::max(1.0, Jn * v);
+  t.acceleration = 1e-9 * std::max(1.0, Jn * a + Jn * v * v);
+  return t;
+}
+double max_abs(const Eigen::Ref<const Eigen::VectorXd>& x) { return x.size() ? x.cwiseAbs().maxCoeff() : 0.0; }
+}  // namespace
+
 MotionResiduals consistent_motion_residuals(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                                             const Eigen::Ref<const Eigen::VectorXd>& qd,
                                             const Eigen::Ref<const Eigen::VectorXd>& qdd) {
-  MotionResiduals r;
-  if (m.nc() == 0) return r;
-  const RowMatrix J = constraint_jacobian(m, q);
-  r.position = constraints(m, q).cwiseAbs().maxCoeff();
-  r.velocity = (J * qd).cwiseAbs().maxCoeff();
-  r.acceleration = (J * qdd + constraint_bias(m, q, qd)).cwiseAbs().maxCoeff();
-  return r;
+  if (m.nc() == 0) return {};
+  const Eigen::VectorXd a = qdd;
+  return residuals_with(m, constraint_jacobian(m, q), q, qd, &a);
 }
 
 MotionResiduals consistent_motion_tolerances(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                                              const Eigen::Ref<const Eigen::VectorXd>& qd,
                                              const Eigen::Ref<const Eigen::VectorXd>& qdd) {
   const double Jn = m.nc() ? constraint_jacobian(m, q).cwiseAbs().maxCoeff() : 0.0;
-  const double v = qd.size() ? qd.cwiseAbs().maxCoeff() : 0.0, a = qdd.size() ? qdd.cwiseAbs().maxCoeff() : 0.0;
-  MotionResiduals t;
-  t.position = 1e-9;
-  t.velocity = 1e-9 * std::max(1.0, Jn * v);
-  t.acceleration = 1e-9 * std::max(1.0, Jn * a + Jn * v * v);
-  return t;
+  return tolerances_with(Jn, max_abs(qd), max_abs(qdd));
+}
+
+MotionInconsistency motion_inconsistency(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                         const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::VectorXd* qdd) {
+  MotionInconsistency r;
+  if (m.nc() == 0) return r;
+  const RowMatrix J = constraint_jacobian(m, q);  // once, for the residuals and the tolerances
+  const MotionResiduals res = residuals_with(m, J, q, qd, qdd);
+  const MotionResiduals tol = tolerances_with(J.cwiseAbs().maxCoeff(), max_abs(qd), qdd ? max_abs(*qdd) : 0.0);
+  char b[160];
+  using W = MotionInconsistency::What;
+  if (!(res.position <= tol.position)) {
+    std::snprintf(b, sizeof b, "q does not satisfy the constraints (max |Gamma| = %.3g, tolerance %.3g)", res.position,
+                  tol.position);
+    r.what = W::Position;
+  } else if (!(res.velocity <= tol.velocity)) {
+    std::snprintf(b, sizeof b, "qd violates the velocity constraints (max |J qd| = %.3g, tolerance %.3g)", res.velocity,
+                  tol.velocity);
+    r.what = W::Velocity;
+  } else if (qdd && !(res.acceleration <= tol.acceleration)) {
+    std::snprintf(b, sizeof b,
+                  "qdd violates the acceleration constraints (max |J qdd + Jdot qd| = %.3g, tolerance %.3g)",
+                  res.acceleration, tol.acceleration);
+    r.what = W::Acceleration;
+  }
+  if (r.what != W::None) r.message = b;
+  return r;
 }
 
 namespace {

@@ -69,26 +69,9 @@ void print_pose(const hybridyn::Model& m, const hybridyn::ForwardKinematicsResul
 // "" or, with allow, the note to print; throws otherwise.
 std::string state_problem(const hybridyn::Model& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                           const Eigen::VectorXd& qdd, bool allow) {
-  const hybridyn::MotionResiduals r = hybridyn::consistent_motion_residuals(m, q, qd, qdd);
-  const hybridyn::MotionResiduals tol = hybridyn::consistent_motion_tolerances(m, q, qd, qdd);
-  const double vel_tol = tol.velocity, acc_tol = tol.acceleration;
-  char buf[256];
-  if (!(r.position <= tol.position)) {
-    std::snprintf(buf, sizeof buf, "--state: q does not satisfy the constraints (max |Gamma| = %.3g, tolerance %.3g)",
-                  r.position, tol.position);
-    throw std::invalid_argument(buf);
-  }
-  std::string problem;
-  if (r.velocity > vel_tol) {
-    std::snprintf(buf, sizeof buf, "qd violates the velocity constraints (max |J qd| = %.3g, tolerance %.3g)", r.velocity,
-                  vel_tol);
-    problem = buf;
-  } else if (r.acceleration > acc_tol) {
-    std::snprintf(buf, sizeof buf,
-                  "qdd violates the acceleration constraints (max |J qdd + Jdot qd| = %.3g, tolerance %.3g)",
-                  r.acceleration, acc_tol);
-    problem = buf;
-  }
+  const hybridyn::MotionInconsistency c = hybridyn::motion_inconsistency(m, q, qd, &qdd);
+  if (c.what == hybridyn::MotionInconsistency::What::Position) throw std::invalid_argument("--state: " + c.message);
+  const std::string& problem = c.message;
   if (problem.empty()) return "";
   if (!allow)
     throw std::invalid_argument("--state: " + problem +

@@ -78,12 +78,15 @@ std::string generator_program(const ModelFileOptions& o) {
   return g;
 }
 
+// The compiler asked for: the option, else $CXX, else c++.
+std::string compiler_name(const ModelFileOptions& o) {
+  if (!o.compiler.empty()) return o.compiler;
+  const char* env = std::getenv("CXX");
+  return env && *env ? env : "c++";
+}
+
 std::string compiler_program(const ModelFileOptions& o) {
-  std::string c = o.compiler;
-  if (c.empty()) {
-    const char* env = std::getenv("CXX");
-    c = env && *env ? env : "c++";
-  }
+  const std::string c = compiler_name(o);
   const std::string p = find_on_path(c);
   if (p.empty())
     throw std::runtime_error("no C++ compiler '" + c + "' to compile the model's generated code (apt-get install g++)");
@@ -190,6 +193,9 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
 #ifdef HYBRIDYN_ARCH
   build += std::string("\0-march=", 8) + HYBRIDYN_ARCH;  // a runtime built with HYBRIDYN_ARCH: its models too
 #endif
+  // Another compiler (CXX=clang++) builds another library. Its name, not its
+  // path: a cached library is found without a compiler installed.
+  build += '\0' + compiler_name(o);
   const std::string key = fnv(text + '\0' + build);
   if (auto it = loaded.find(key); it != loaded.end()) return it->second;
   const fs::path root = cache_root(o);
