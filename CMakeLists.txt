@@ -44,12 +44,17 @@ if(HYBRIDYN_ARCH)
     endif()
   endif()
   message(STATUS "hybridyn: compiling for -march=${HYBRIDYN_MARCH}")
-  # -ffp-contract=off: g++ contracts a * b + c into FMAs in C++ by default,
-  # differently in the fused and the separate generated functions, whose
-  # values are then no longer the same to the bit (tests GeneratedTerms.*);
-  # the generated code stays plain IEEE arithmetic. Eigen's own FMAs remain.
-  add_compile_options(-march=${HYBRIDYN_MARCH} -ffp-contract=off)
+  add_compile_options(-march=${HYBRIDYN_MARCH})
   set(HYBRIDYN_PC_CFLAGS "-march=${HYBRIDYN_MARCH}")
+endif()
+# -ffp-contract=off, always: g++ contracts a * b + c into FMAs in C++ by
+# default wherever the instruction set has them (HYBRIDYN_ARCH on x86-64, and
+# every aarch64), differently in the fused and the separate generated
+# functions, whose values are then no longer the same to the bit (tests
+# GeneratedTerms.*); the generated code stays plain IEEE arithmetic. Eigen's
+# own explicit FMAs remain. Models compiled on first use get it too.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-ffp-contract=off)
 endif()
 if(HYBRIDYN_SANITIZE OR HYBRIDYN_FUZZ)
   # -g1: line tables are all a sanitizer's stack trace needs, and full debug

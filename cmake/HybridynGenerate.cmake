@@ -68,6 +68,11 @@ function(hybridyn_generate)
   target_include_directories(${HG_TARGET} PUBLIC "${out}")
   target_compile_features(${HG_TARGET} PUBLIC cxx_std_17)
   target_compile_options(${HG_TARGET} PRIVATE -O2)
+  # As hybridyn's own generated code: no FMA contraction, so that the fused
+  # and the separate generated functions agree to the bit (CMakeLists.txt).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${HG_TARGET} PRIVATE -ffp-contract=off)
+  endif()
   if(TARGET hybridyn::runtime)
     target_link_libraries(${HG_TARGET} PUBLIC hybridyn::runtime)
   elseif(TARGET hybridyn_runtime)

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <type_traits>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -840,13 +841,18 @@ PYBIND11_MODULE(hybridyn, mod) {
           auto f = [&](double t, const Eigen::VectorXd& qq, const Eigen::VectorXd& qqd, Eigen::VectorXd& u) {
             py::object out = efforts(t, vector_out(qq), vector_out(qqd));
             // "efforts[0] (T1)" names the entry; the time comes after, not inside the name.
+            // The same exception type, with where the values came from.
+            auto returned = [&](const auto& e) {
+              return std::decay_t<decltype(e)>(std::string(e.what()) + ", returned by efforts(t, q, qd) at t = " +
+                                               number(t) + " s");
+            };
             try {
               const VectorArg U = vector_arg(out, "efforts", nu, "nu", m.g().effort_names);
               u = U.v;
             } catch (const py::value_error& e) {
-              throw py::value_error(std::string(e.what()) + ", returned by efforts(t, q, qd) at t = " + number(t) + " s");
+              throw returned(e);
             } catch (const py::type_error& e) {
-              throw py::type_error(std::string(e.what()) + ", returned by efforts(t, q, qd) at t = " + number(t) + " s");
+              throw returned(e);
             }
           };
           r = hybridyn::simulate(m.model, q, qd, t_end, f, o);

@@ -236,8 +236,12 @@ if(NOT HYBRIDYN_ARCH)
            COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DSRC=${PROJECT_SOURCE_DIR}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_verify.cmake)
 endif()
-hybridyn_cli_test(ERROR verify_zero_samples "hybridyn: error: --samples: Value 0 not in range 1 to 1000000"
+hybridyn_cli_test(ERROR verify_zero_samples "hybridyn: error: --samples: expected a whole number from 1 to 1000000, got '0'"
   hybridyn verify --model fourbar --samples 0)
+hybridyn_cli_test(ERROR verify_fractional_samples "hybridyn: error: --samples: expected a whole number from 1 to 1000000, got '2\\.5'"
+  hybridyn verify --model fourbar --samples 2.5)
+hybridyn_cli_test(ERROR verify_negative_seed "hybridyn: error: --seed: expected a whole number from 0 to 4294967295, got '-1'"
+  hybridyn verify --model fourbar --seed -1)
 # verify fails, naming exactly the check, when the compiled code is wrong: a
 # copy of generated/fourbar with one mass-matrix coefficient 1 % off, and one
 # with the sign of a constraint-Jacobian entry flipped (inject_fault.cmake).

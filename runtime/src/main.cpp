@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -32,6 +33,22 @@
 #include "cli_draw.hpp"
 
 namespace {
+
+// A whole number from lo to hi. CLI::Range alone calls "2.5" and "abc" out of
+// range; this says what was expected.
+CLI::Validator whole_number(long long lo, long long hi) {
+  const std::string range = std::to_string(lo) + " to " + std::to_string(hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& s) -> std::string {
+        char* end = nullptr;
+        errno = 0;
+        const long long v = std::strtoll(s.c_str(), &end, 10);
+        if (s.empty() || *end != '\0' || errno == ERANGE || v < lo || v > hi)
+          return "expected a whole number from " + range + ", got '" + s + "'";
+        return "";
+      },
+      "INT from " + range);
+}
 
 // A shipped model's name, or the path of a model file (generated, compiled and cached on first use).
 const hybridyn::GeneratedModel& resolve_model(const std::string& name, const std::string& closures, bool verbose) {
@@ -168,8 +185,10 @@ int main(int argc, char** argv) {
       "verify", "check the model's compiled code against independent numeric computations (exit 1 if a check fails)");
   cmd_verify->add_option("--samples", verify_samples, "random states near the reference pose")
       ->capture_default_str()
-      ->check(CLI::Range(1, 1000000));
-  cmd_verify->add_option("--seed", verify_seed, "seed of the random states")->capture_default_str();
+      ->check(whole_number(1, 1000000));
+  cmd_verify->add_option("--seed", verify_seed, "seed of the random states")
+      ->capture_default_str()
+      ->check(whole_number(0, 4294967295LL));
   hybridyn::cli::WorkspaceRequest ws_req;
   std::string ws_axes;
   bool ws_quiet = false;

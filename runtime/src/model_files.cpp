@@ -189,7 +189,9 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
     text += '\0' + translation;
   }
   // "hidden": libraries built with hidden symbols (below); entries from before are rebuilt.
-  std::string build = std::string(HYBRIDYN_VERSION) + '\0' + std::to_string(sizeof(GeneratedModel)) + '\0' + "hidden";
+  // "fp-contract=off": from before, libraries were compiled with contraction where the CPU has FMA.
+  std::string build = std::string(HYBRIDYN_VERSION) + '\0' + std::to_string(sizeof(GeneratedModel)) + '\0' + "hidden" +
+                      '\0' + "fp-contract=off";
 #ifdef HYBRIDYN_ARCH
   build += std::string("\0-march=", 8) + HYBRIDYN_ARCH;  // a runtime built with HYBRIDYN_ARCH: its models too
 #endif
@@ -262,9 +264,9 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
                                      << exported << "const char* hybridyn_model_runtime_version() { return \"" << HYBRIDYN_VERSION << "\"; }\n";
   std::vector<std::string> cmd = {compiler_program(o), "-std=c++17", "-O2", "-fPIC", "-shared", "-w",
                                   "-fvisibility=hidden", "-I" + (work / "gen").string()};
+  cmd.push_back("-ffp-contract=off");  // as the project's own code (CMakeLists.txt says why)
 #ifdef HYBRIDYN_ARCH
   cmd.push_back("-march=" HYBRIDYN_ARCH);
-  cmd.push_back("-ffp-contract=off");  // as the project's own code (CMakeLists.txt says why)
 #endif
   for (const auto& e : fs::directory_iterator(model_dir))
     if (e.path().extension() == ".cpp") cmd.push_back(e.path().string());
