@@ -398,6 +398,11 @@ hybridyn_cli_test(ERROR ik_unreachable "hybridyn: error: inverse kinematics did 
 hybridyn_cli_test(ERROR singular_trajectory_out_of_reach
   "smallest sigma_min/sigma_max met: of J_p 0\\.0[0-9]+ at t = 1\\.41, .*hybridyn: error: .*fourbar_crank_out_of_reach.csv: the search stopped at t = 1\\.41 s, short of the trajectory's end 2 s: assembly did not converge"
   hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_out_of_reach.csv)
+# A start that is no motion is assembled, and the run says so (theta2 = -1.27
+# is the four-bar file's unassembled value; the loop closes near -1.285).
+hybridyn_cli_test(OUTPUT simulate_assembles_q0
+  "NOTE: --q0 was assembled from its actuated values \\(the loops did not close\\): the largest change theta2 from -1\\.27 to -1\\.285[0-9]*\n.*NOTE: --qd0 was made consistent .*simulated fourbar"
+  hybridyn simulate --model fourbar --q0 1.56468429,-1.27,1.38455854 --qd0 0,1,0 --to 0.01)
 hybridyn_cli_test(ERROR ik_singular
   "hybridyn: error: inverse kinematics: the tool pose is a singular configuration .*these move together without moving the tool: alpha \\(-?0\\.7[0-9]*\\).*theta14 \\(-?0\\.7"
   hybridyn ik --position 0.013853375,0,0.602209845 --rotation 0.886994923,0,0.461779176,0,1,0,-0.461779176,0,0.886994923)

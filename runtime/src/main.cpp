@@ -167,8 +167,13 @@ int main(int argc, char** argv) {
   cmd_sim->add_option("--csv", csv, "write t, q, qd (and for a case study energy and drift) to this file");
   std::vector<double> q0_values, qd0_values, effort_values;
   double rtol = 1e-10, atol = 1e-10;
-  cmd_sim->add_option("--q0", q0_values, "any model: the initial coordinates (default the reference pose)")->delimiter(',');
-  cmd_sim->add_option("--qd0", qd0_values, "any model: the initial rates (default zero)")->delimiter(',');
+  cmd_sim->add_option("--q0", q0_values,
+                      "any model: the initial coordinates (default the reference pose); assembled from its actuated "
+                      "values, the others the seed")
+      ->delimiter(',');
+  cmd_sim->add_option("--qd0", qd0_values,
+                      "any model: the initial rates (default zero); the loop-passive ones are solved from J qd = 0")
+      ->delimiter(',');
   cmd_sim->add_option("--efforts", effort_values, "any model: constant efforts (default zero)")->delimiter(',');
   cmd_sim->add_option("--rtol", rtol, "relative error tolerance")->capture_default_str();
   cmd_sim->add_option("--atol", atol, "absolute error tolerance")->capture_default_str();
@@ -373,7 +378,21 @@ int main(int argc, char** argv) {
       Eigen::VectorXd a(m.nu());
       for (int i = 0; i < m.nu(); ++i) a[i] = q0[roles.actuated[i]];
       r.q0 = hybridyn::assemble(m, a, q0).q;
+      const Eigen::VectorXd qd_given = r.qd0;
       r.qd0 = hybridyn::consistent_rates(m, r.q0, r.qd0);
+      // The start is not the one given where the given one was no motion: say so.
+      auto note_change = [&](const char* option, const Eigen::VectorXd& given, const Eigen::VectorXd& used,
+                             const char* how) {
+        Eigen::Index k = 0;
+        const double change = (used - given).cwiseAbs().maxCoeff(&k);
+        if (change > 1e-9 * std::max(1.0, given.cwiseAbs().maxCoeff()))
+          std::printf("NOTE: %s %s: the largest change %s from %.9g to %.9g\n", option, how,
+                      m.generated().coordinate_names[k], given[k] + 0.0, used[k] + 0.0);  // + 0.0: no "-0"
+      };
+      if (!q0_values.empty())
+        note_change("--q0", q0, r.q0, "was assembled from its actuated values (the loops did not close)");
+      if (!qd0_values.empty())
+        note_change("--qd0", qd_given, r.qd0, "was made consistent (the loop-passive rates solve J qd = 0)");
       r.from = sim_from_set ? t_from : 0.0;
       r.to = sim_to_set ? t_to : r.from + 1.0;
       r.options.relative_tolerance = rtol;
