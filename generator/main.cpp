@@ -81,17 +81,21 @@ void report(const Derivation& d, std::ostream& os) {
   os << ")\n";
   // The file's reference values were brought onto the constraints: a large
   // change is a wrong value or another assembly mode, and should be seen.
-  int moved = -1;
-  double largest = 0;
+  // Every coordinate moved by more than 1e-6 (m or rad), the largest first.
+  std::vector<std::pair<double, size_t>> moved;
   for (size_t i = 0; i < mo.pose.size(); ++i) {
-    const double ref = d.model.coordinates[i].reference;
-    const double change = std::fabs(mo.pose[i] - ref) / std::max(1.0, std::fabs(ref));
-    if (change > largest) largest = change, moved = static_cast<int>(i);
+    const double change = std::fabs(mo.pose[i] - d.model.coordinates[i].reference);
+    if (change > 1e-6) moved.push_back({change, i});
   }
-  if (moved >= 0 && largest > 1e-6) {
-    const auto& c = d.model.coordinates[moved];
-    std::snprintf(line, sizeof line, "%.9g to %.9g", c.reference, mo.pose[moved]);
-    os << "  reference pose: brought onto the constraints, the largest change " << c.name << " from " << line << "\n";
+  std::stable_sort(moved.begin(), moved.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  if (!moved.empty()) {
+    os << "  reference pose: brought onto the constraints; moved by more than 1e-6:";
+    for (size_t k = 0; k < moved.size(); ++k) {
+      const auto& c = d.model.coordinates[moved[k].second];
+      std::snprintf(line, sizeof line, "%.9g to %.9g", c.reference, mo.pose[moved[k].second]);
+      os << (k ? ", " : " ") << c.name << " from " << line;
+    }
+    os << "\n";
   }
   }
   std::snprintf(line, sizeof line, "  %-22s %8s %16s %12s %10s\n", "function", "outputs", "ops before CSE",

@@ -364,10 +364,7 @@ hybridyn::Stabilization stabilization_of(const std::string& s) {
 
 // A state that is no motion of the mechanism gives efforts or accelerations
 // that mean nothing: refused (ValueError) unless the caller asks for them.
-// qdd: nullptr where only q and qd enter.
-void check_motion(const hybridyn::Model& m, const std::string& who, const Eigen::Ref<const Eigen::VectorXd>& q,
-                  const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::VectorXd* qdd) {
-  const hybridyn::MotionInconsistency c = hybridyn::motion_inconsistency(m, q, qd, qdd);
+void refuse_inconsistent(const std::string& who, const hybridyn::MotionInconsistency& c) {
   if (c.what != hybridyn::MotionInconsistency::What::None)
     throw py::value_error(who + ": " + c.message +
                           "; no motion of the mechanism has this state (allow_inconsistent=True computes it anyway)");
@@ -540,6 +537,10 @@ PYBIND11_MODULE(hybridyn, mod) {
                     "is the one reached from the seed).");
   py::class_<hybridyn::PathSingularity>(mod, "PathSingularity", "A singular point located along a path q(t).")
       .def_readonly("t", &hybridyn::PathSingularity::t, "The path parameter there.")
+      .def_readonly("t_low", &hybridyn::PathSingularity::t_low,
+                    "The bracket [t_low, t_high] that holds the sign change: narrower than t_tolerance, unless\n"
+                    "the path had no pose at a midpoint of the bisection (t is then t_low).")
+      .def_readonly("t_high", &hybridyn::PathSingularity::t_high, "See t_low.")
       .def_property_readonly("q", [](const hybridyn::PathSingularity& p) { return vector_out(p.q); },
                              "The pose there (nq,).")
       .def_readonly("kind", &hybridyn::PathSingularity::kind, "'forward (type II)' or 'inverse (type I)'.")
@@ -547,7 +548,8 @@ PYBIND11_MODULE(hybridyn, mod) {
   using hybridyn::PathSingularities;
   py::class_<PathSingularities>(mod, "PathSingularities",
                                 "What locate_path_singularities found along a path: a sequence of PathSingularity\n"
-                                "(len, iteration, indexing), how far the walk went and how near it came.")
+                                "(len, iteration, indexing and slicing; .points is the list), how far the walk went\n"
+                                "and how near it came.")
       .def_readonly("points", &PathSingularities::points, "The singular points, a list of PathSingularity.")
       .def_readonly("reached", &PathSingularities::reached,
                     "The last t the walk evaluated: t1 when it went the whole way (NaN: no pose at t0).")
@@ -566,6 +568,16 @@ PYBIND11_MODULE(hybridyn, mod) {
              if (i < 0) i += n;
              if (i < 0 || i >= n) throw py::index_error("PathSingularities: index out of range");
              return r.points[static_cast<size_t>(i)];
+           })
+      .def("__getitem__",
+           [](const PathSingularities& r, const py::slice& slice) {
+             return py::object(py::cast(r.points)[slice]);  // a list, as the points' list would give
+           })
+      .def("__repr__",
+           [](const PathSingularities& r) {
+             return "PathSingularities(" + std::to_string(r.points.size()) + " points, reached=" + number(r.reached) +
+                    (r.stopped.empty() ? std::string() : ", stopped=" + std::string(py::repr(py::str(r.stopped)))) +
+                    ")";
            })
       .def(
           "__iter__", [](const PathSingularities& r) { return py::make_iterator(r.points.begin(), r.points.end()); },
@@ -701,10 +713,8 @@ PYBIND11_MODULE(hybridyn, mod) {
          double time, double max_condition, bool allow_inconsistent) {
         const auto o = id_options(friction, forces, time, max_condition);
         const VectorArg Q = m.q(q), QD = m.q(qd, "qd"), QDD = m.q(qdd, "qdd");
-        if (!allow_inconsistent) {
-          const Eigen::VectorXd a = QDD.v;
-          check_motion(m.model, "inverse_dynamics", Q.v, QD.v, &a);
-        }
+        if (!allow_inconsistent)
+          refuse_inconsistent("inverse_dynamics", hybridyn::motion_inconsistency(m.model, Q.v, QD.v, QDD.v));
         hybridyn::inverse_dynamics(m.model, Q.v, QD.v, QDD.v, *m.id_ws, *m.id_out, o);
         PyInverseDynamics r{vector_out(m.id_out->efforts), vector_out(m.id_out->multipliers),
                             py::float_(m.id_out->condition)};
@@ -716,8 +726,9 @@ PYBIND11_MODULE(hybridyn, mod) {
       "Inverse dynamics (Lagrange's equations with multipliers): the efforts u and multipliers lambda with\n"
       "M qdd + h + g - Q_friction - Q_forces = J^T lambda + B u.\n\n"
       "q (nq,): coordinates, m and rad; qd (nq,): rates, m/s and rad/s; qdd (nq,): accelerations, m/s^2 and\n"
-      "rad/s^2: a consistent state (constraints, their rates and accelerations zero to 1e-9 relative, as the\n"
-      "command line's --state); another raises ValueError naming the residual, unless allow_inconsistent.\n"
+      "rad/s^2: a consistent state (as the command line's --state: max |Gamma| <= 1e-9, the rates' and the\n"
+      "accelerations' residuals within 1e-9 relative to |J| |qd| and |J| (|qdd| + |qd|^2)); another raises\n"
+      "ValueError naming the residual, unless allow_inconsistent.\n"
       "friction / forces: include the model's viscous friction / force elements (at `time`, s).\n"
       "max_condition: refuse beyond this kappa_1 of J_p (default 1e10; square systems; exact for nc <= 6).\n"
       "Returns InverseDynamicsResult: efforts (nu,) N or N m, multipliers (nc,), condition (float).\n"
@@ -742,11 +753,10 @@ PYBIND11_MODULE(hybridyn, mod) {
         const int nq = m.nq(), nu = m.nu(), nc = m.nc();
         if (!allow_inconsistent) {
           using Row = Eigen::Map<const Eigen::VectorXd>;
-          for (py::ssize_t i = 0; i < N; ++i) {
-            const Eigen::VectorXd a = Row(pqdd + i * nq, nq);
-            check_motion(m.model, "row " + std::to_string(i) + ": inverse_dynamics", Row(pq + i * nq, nq),
-                         Row(pqd + i * nq, nq), &a);
-          }
+          for (py::ssize_t i = 0; i < N; ++i)
+            refuse_inconsistent("row " + std::to_string(i) + ": inverse_dynamics",
+                                hybridyn::motion_inconsistency(m.model, Row(pq + i * nq, nq), Row(pqd + i * nq, nq),
+                                                               Row(pqdd + i * nq, nq)));
         }
         {
           py::gil_scoped_release release;  // the arrays are ours; other Python threads may run
@@ -792,7 +802,7 @@ PYBIND11_MODULE(hybridyn, mod) {
         o.stabilization = hybridyn::Stabilization::None;
         const VectorArg Q = m.q(q), QD = m.q(qd, "qd");
         const VectorArg U = vector_arg(u, "efforts", m.nu(), "nu", m.g().effort_names);
-        if (!allow_inconsistent) check_motion(m.model, "forward_dynamics", Q.v, QD.v, nullptr);
+        if (!allow_inconsistent) refuse_inconsistent("forward_dynamics", hybridyn::motion_inconsistency(m.model, Q.v, QD.v));
         py::array_t<double> qdd(m.nq()), lambda(m.nc());
         Eigen::Map<Eigen::VectorXd> a(qdd.mutable_data(), m.nq()), l(lambda.mutable_data(), m.nc());
         hybridyn::forward_dynamics(m.model, Q.v, QD.v, U.v, *m.fd_ws, a, l, o);
@@ -810,8 +820,9 @@ PYBIND11_MODULE(hybridyn, mod) {
       "simulate",
       [](PyModel& m, const py::object& q0, const py::object& qd0, double t_end, const py::object& efforts,
          double rtol, double atol, const std::string& stabilization, double output_step, double max_step,
-         double start_time, double baumgarte_omega) {
+         double start_time, double baumgarte_omega, bool allow_inconsistent) {
         hybridyn::ForwardDynamicsOptions o;
+        o.allow_inconsistent_start = allow_inconsistent;
         o.relative_tolerance = rtol;
         o.absolute_tolerance = atol;
         // rtol, atol: simulate() refuses what its error control cannot use (one rule for C++, the CLI and Python).
@@ -879,15 +890,17 @@ PYBIND11_MODULE(hybridyn, mod) {
       },
       "q0"_a, "qd0"_a, "t_end"_a, "efforts"_a = py::none(), py::kw_only(), "rtol"_a = 1e-10, "atol"_a = 1e-10,
       "stabilization"_a = "projection", "output_step"_a = 0.01, "max_step"_a = 0.01, "start_time"_a = 0.0,
-      "baumgarte_omega"_a = 20.0,
+      "baumgarte_omega"_a = 20.0, "allow_inconsistent"_a = false,
       "Integrates the forward dynamics from a consistent state (q0, qd0) (nq,) each, for t_end seconds\n"
       "(adaptive Cash-Karp 5(4), error control rtol/atol, constraint stabilization 'projection',\n"
       "'baumgarte' (omega baumgarte_omega 1/s) or 'none').\n\n"
       "efforts: None (zero), a constant (nu,) array (N, N m), or a function efforts(t, q, qd) -> (nu,)\n"
       "called by the integrator (t absolute, s). Samples every output_step s, steps at most max_step s.\n"
-      "Returns Trajectory: t (N,), q (N, nq), qd (N, nq), energies and work (N,) in J, drift.\n"
+      "Returns Trajectory: t (N,), q (N, nq), qd (N, nq), energies and work (N,) in J, position_drift\n"
+      "and velocity_drift (N,).\n"
       "A consistent start: q0 from forward_kinematics, qd0 from consistent_rates; another is refused\n"
-      "(ValueError naming max |Gamma| or max |J qd| and its tolerance).\n"
+      "(ValueError naming max |Gamma| or max |J qd| and its tolerance) unless allow_inconsistent (to go on\n"
+      "from the last sample of a run that drifted, say).\n"
       "Raises ValueError, SingularConfigurationError, SimulationError (with the time).");
 
   // ---- the terms of the equations of motion

@@ -302,10 +302,11 @@ if(HYBRIDYN_HAVE_GENERATOR)
   hybridyn_cli_test(OUTPUT verify_literal_spring "spring_forces +[0-9]+ +[0-9.e+-]+ +1\\.0e-07  pass.*all [0-9]+ checks passed"
     hybridyn verify --model ${CMAKE_CURRENT_BINARY_DIR}/outside/fourbar_literal_spring.yaml --samples 3)
   set_tests_properties(cli.verify_literal_spring PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/literal-spring-cache")
-  # The four-bar's file gives theta2 = -1.27 rad, the loop closes near
-  # -1.285: the report says what the file's value became.
+  # The four-bar's file gives theta1 = 1.5708, theta2 = -1.27, theta3 = 1.4
+  # rad; the loop closes near 1.5647, -1.2852, 1.3846 (the pose `hybridyn
+  # info` shows): the report lists each move, the largest first.
   hybridyn_cli_test(OUTPUT gen_reference_moved
-    "reference pose: brought onto the constraints, the largest change theta2 from -1\\.27 to -1\\.28[0-9]+\n"
+    "reference pose: brought onto the constraints; moved by more than 1e-6: theta3 from 1\\.4 to 1\\.3845[0-9]*, theta2 from -1\\.27 to -1\\.2852[0-9]*, theta1 from 1\\.5708 to 1\\.5646[0-9]*\n"
     hybridyn-gen ${PROJECT_SOURCE_DIR}/models/fourbar.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/gen-reference-moved)
   if(HYBRIDYN_HAVE_URDF)
     # URDF import: the generation report (closures reduced, mobility against the motors), the
@@ -403,6 +404,12 @@ hybridyn_cli_test(ERROR singular_trajectory_out_of_reach
 hybridyn_cli_test(OUTPUT simulate_assembles_q0
   "NOTE: --q0 was assembled from its actuated values \\(the loops did not close\\): the largest change theta2 from -1\\.27 to -1\\.285[0-9]*\n.*NOTE: --qd0 was made consistent .*simulated fourbar"
   hybridyn simulate --model fourbar --q0 1.56468429,-1.27,1.38455854 --qd0 0,1,0 --to 0.01)
+# The same four-bar from 0.3 rad, below the crank's limit: nothing searched.
+hybridyn_cli_test(ERROR singular_trajectory_out_of_reach_at_start
+  "hybridyn: error: .*fourbar_crank_out_of_reach_at_start.csv: no pose at the trajectory's start t = 0 s: assembly did not converge"
+  hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_out_of_reach_at_start.csv)
+hybridyn_cli_test(ERROR singular_trajectory_negative_step "hybridyn: error: --step: expected a positive number of seconds"
+  hybridyn singular --model fourbar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_out_of_reach.csv --step -1)
 hybridyn_cli_test(ERROR ik_singular
   "hybridyn: error: inverse kinematics: the tool pose is a singular configuration .*these move together without moving the tool: alpha \\(-?0\\.7[0-9]*\\).*theta14 \\(-?0\\.7"
   hybridyn ik --position 0.013853375,0,0.602209845 --rotation 0.886994923,0,0.461779176,0,1,0,-0.461779176,0,0.886994923)

@@ -443,7 +443,9 @@ TEST_F(Dynamics, SimulationFromAStateThatIsNoMotionIsRefused) {
   std::ostringstream expected;
   expected.precision(3);
   expected << "simulate: the initial state's q does not satisfy the constraints (max |Gamma| = " << gap
-           << ", tolerance 1e-09); assemble it first (assemble from the actuated coordinates, seeded by q0)";
+           << ", tolerance 1e-09); assemble it first from its actuated values, seeded by it (C++ assemble, Python "
+              "forward_kinematics) (or allow an inconsistent start: allow_inconsistent_start; Python "
+              "allow_inconsistent=True)";
   EXPECT_EQ(message(bent, Eigen::VectorXd::Zero(fb.nq())), expected.str());
   Eigen::VectorXd qd = Eigen::VectorXd::Zero(fb.nq());
   qd[1] = 1.0;  // a passive rate alone: the loop's length changes
@@ -451,6 +453,12 @@ TEST_F(Dynamics, SimulationFromAStateThatIsNoMotionIsRefused) {
   EXPECT_EQ(w.rfind("simulate: the initial state's qd violates the velocity constraints (max |J qd| = ", 0), 0u) << w;
   EXPECT_NE(w.find("); consistent_rates gives the rates the mechanism can have"), std::string::npos) << w;
   EXPECT_EQ(message(q, consistent_rates(fb, q, qd)), "accepted");
+  // Allowed: integrated from where it is (here with projection, which closes the loop at the first step).
+  ForwardDynamicsOptions o;
+  o.allow_inconsistent_start = true;
+  const SimulationResult r = simulate(fb, bent, Eigen::VectorXd::Zero(fb.nq()), 0.01, zero, o);
+  EXPECT_EQ(r.samples.front().position_drift, gap);
+  EXPECT_LT(r.samples.back().position_drift, 1e-10);
 }
 
 TEST_F(Dynamics, ProjectionThatCannotConvergeSaysSo) {

@@ -157,6 +157,36 @@ TEST(GeneralRuntime, PathSingularityOfAFourbarIsTheCouplerRockerAlignment) {
   EXPECT_TRUE(std::isnan(none.reached));
   EXPECT_TRUE(std::isnan(none.smallest_forward_t));
   EXPECT_EQ(none.stopped, "no pose beyond 6");
+
+  // No pose inside the step that holds the point (but at both its ends): the
+  // point is kept, only bracketed, and says so by its bracket.
+  const double t_star = r.points[0].t;
+  const double ta = 4.5 + std::floor((t_star - 4.5) / 0.01) * 0.01;
+  ASSERT_GT(t_star - ta, 0.0005);
+  ASSERT_LT(t_star - ta, 0.0095);
+  auto holed = [&](double t) {
+    if (t > ta + 0.0005 && t < ta + 0.0095) throw KinematicsError("a hole around the point");
+    return path(t);
+  };
+  const PathSingularities h = locate_path_singularities(fb, holed, 4.5, 6.2, 0.01);
+  ASSERT_EQ(h.points.size(), r.points.size());
+  EXPECT_EQ(h.stopped, "");
+  EXPECT_EQ(h.reached, 6.2);
+  EXPECT_GT(h.points[0].t_high - h.points[0].t_low, 1e-10);
+  EXPECT_LE(h.points[0].t_low, t_star);
+  EXPECT_GE(h.points[0].t_high, t_star);
+  EXPECT_EQ(h.points[0].t, h.points[0].t_low);
+  // Located: its bracket is within the tolerance.
+  EXPECT_LE(r.points[0].t_high - r.points[0].t_low, 1e-10);
+
+  // A step count beyond kMaxPathSteps is refused, not walked as zero steps.
+  try {
+    locate_path_singularities(fb, path, 4.5, 6.2, 1e-12);
+    ADD_FAILURE() << "1.7e12 steps were accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "locate_path_singularities: (t1 - t0) / dt = 1.7e+12 steps, more than 1e+07; expected a larger step");
+  }
 }
 }  // namespace
 }  // namespace hybridyn::test

@@ -257,6 +257,13 @@ def test_simulate_matches_the_command_line(fourbar, tmp_path):
         m.simulate(bent, qd0, 0.1)
     with pytest.raises(ValueError, match=r"^simulate: the initial state's qd violates the velocity constraints"):
         m.simulate(q0, np.ones(m.nq), 0.1)
+    # A run without stabilization drifts; going on from its last sample needs allow_inconsistent.
+    drifted = m.simulate(q0, qd0, 3.0, rtol=1e-6, atol=1e-6, stabilization="none")
+    assert drifted.position_drift[-1] > 1e-9
+    with pytest.raises(ValueError, match=r"allow_inconsistent=True\)$"):
+        m.simulate(drifted.q[-1], drifted.qd[-1], 0.1, stabilization="none")
+    on = m.simulate(drifted.q[-1], drifted.qd[-1], 0.1, stabilization="none", allow_inconsistent=True)
+    np.testing.assert_array_equal(on.q[0], drifted.q[-1])
 
 
 # ---- errors at the boundary ---------------------------------------------------------------------
@@ -367,6 +374,12 @@ def test_singular_configuration_error_carries_the_cpp_message(prs3):
     forward = [p for p in points if p.kind.startswith("forward")]
     assert forward, [p.kind for p in points]
     assert len(points) == len(points.points) and points[0].t == points.points[0].t
+    assert [p.t for p in points[-2:]] == [p.t for p in points.points[-2:]]
+    assert repr(points) == f"PathSingularities({len(points)} points, reached=90)"
+    assert all(p.t_low <= p.t <= p.t_high and p.t_high - p.t_low <= 1e-10 for p in points)
+    with pytest.raises(ValueError, match=r"^locate_path_singularities: \(t1 - t0\) / dt = 9e\+13 steps, more than "
+                                         r"1e\+07; expected a larger step$"):
+        prs3.locate_path_singularities(path, 0.0, 90.0, 1e-12)
     assert points.reached == 90.0 and points.stopped == ""
     # The smallest ratio is the one of a pose the walk visited.
     assert points.smallest_forward_ratio <= forward[0].measures.forward.ratio

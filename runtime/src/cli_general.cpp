@@ -165,7 +165,7 @@ void info(const Model& m, bool json) {
                     effort_unit(g.coordinate_units[i]));
   }
   std::printf("\n  reference pose:");
-  for (int i = 0; i < g.nq; ++i) std::printf(" %s=%.9g", g.coordinate_names[i], q[i]);
+  for (int i = 0; i < g.nq; ++i) std::printf(" %s=%.12g", g.coordinate_names[i], q[i]);
   std::printf("\n  there: |Gamma| = %.3g, K = %.6g J, U = %.6g J\n", residual, kinetic_energy(m, q, zero),
               potential_energy(m, q));
   if (m.has_forces()) {
@@ -359,20 +359,27 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
     return last;
   };
   if (!(step > 0)) step = (traj.end() - traj.start()) / 200;
-  const PathSingularities r = locate_path_singularities(m, path, traj.start(), traj.end(), step);
+  const PathSingularities r = locate_path_singularities(m, path, traj.start(), traj.end(), step, kPathTimeTolerance);
   std::printf("%zu singular points along %s (t from %g to %g)\n", r.points.size(), csv.c_str(), traj.start(),
               traj.end());
-  for (const auto& p : r.points)
+  for (const auto& p : r.points) {
     std::printf("  t = %.10g: %s; sigma_min/sigma_max of J_p %.3g, of J_a %.3g\n", p.t, p.kind.c_str(),
                 p.measures.forward.ratio(), p.measures.inverse.ratio());
+    if (p.t_high - p.t_low > kPathTimeTolerance)
+      std::printf("    only bracketed, to [%.10g, %.10g]: the trajectory has no pose at a midpoint of the bisection\n",
+                  p.t_low, p.t_high);
+  }
   if (!std::isnan(r.reached))  // a pose was visited
     std::printf("smallest sigma_min/sigma_max met: of J_p %.3g at t = %.10g, of J_a %.3g at t = %.10g\n",
                 r.smallest_forward_ratio, r.smallest_forward_t, r.smallest_inverse_ratio, r.smallest_inverse_t);
   // What was found is printed; that the rest of the trajectory was not searched is an error.
   if (!r.stopped.empty()) {
     char b[128];
-    std::snprintf(b, sizeof b, "the search stopped at t = %.10g s, short of the trajectory's end %g s: ", r.reached,
-                  traj.end());
+    if (std::isnan(r.reached))
+      std::snprintf(b, sizeof b, "no pose at the trajectory's start t = %g s: ", traj.start());
+    else
+      std::snprintf(b, sizeof b, "the search stopped at t = %.10g s, short of the trajectory's end %g s: ", r.reached,
+                    traj.end());
     throw std::runtime_error(csv + ": " + b + r.stopped);
   }
 }

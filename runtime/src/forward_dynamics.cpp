@@ -502,13 +502,16 @@ SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen
   }
   // From a state that is no motion of the mechanism, the trajectory, its
   // drift and its energy balance would mean nothing.
-  const MotionInconsistency c = motion_inconsistency(m, q0, qd0);
+  const MotionInconsistency c =
+      o.allow_inconsistent_start ? MotionInconsistency{} : motion_inconsistency(m, q0, qd0);
+  const char* allow = " (or allow an inconsistent start: allow_inconsistent_start; Python allow_inconsistent=True)";
   if (c.what == MotionInconsistency::What::Position)
     throw std::invalid_argument("simulate: the initial state's " + c.message +
-                                "; assemble it first (assemble from the actuated coordinates, seeded by q0)");
+                                "; assemble it first from its actuated values, seeded by it (C++ assemble, Python "
+                                "forward_kinematics)" + allow);
   if (c.what != MotionInconsistency::What::None)
     throw std::invalid_argument("simulate: the initial state's " + c.message +
-                                "; consistent_rates gives the rates the mechanism can have");
+                                "; consistent_rates gives the rates the mechanism can have" + allow);
   ForwardDynamicsWorkspace ws(m);
   Eigen::VectorXd q(nq), qd(nq), qdd(nq), lambda(m.nc()), u(nu);
   // State: q, qd, input work, dissipated work.

@@ -61,48 +61,28 @@ void inverse_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
 }
 
 namespace {
+using ConstRef = Eigen::Ref<const Eigen::VectorXd>;
 // Of consistent_motion_residuals at J = J(q); the acceleration only with qdd.
-MotionResiduals residuals_with(const Model& m, const RowMatrix& J, const Eigen::Ref<const Eigen::VectorXd>& q,
-                               const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::VectorXd* qdd) {
+MotionResiduals residuals_with(const Model& m, const RowMatrix& J, const ConstRef& q, const ConstRef& qd,
+                               const ConstRef* qdd) {
   MotionResiduals r;
   r.position = constraints(m, q).cwiseAbs().maxCoeff();
   r.velocity = (J * qd).cwiseAbs().maxCoeff();
   if (qdd) r.acceleration = (J * *qdd + constraint_bias(m, q, qd)).cwiseAbs().maxCoeff();
   return r;
 }
-// Of consistent_motion_tolerances: |J|, |qd|, |qdd| in max norms.
-MotionResiduals tolerances_with(double Jn, double v, double a) {
-  MotionResiduals t;
-  t.position = 1e-9;
-  t.velocity = 1e-9 * std::max(1.0, Jn * v);
-  t.acceleration = 1e-9 * std::max(1.0, Jn * a + Jn * v * v);
-  return t;
-}
-double max_abs(const Eigen::Ref<const Eigen::VectorXd>& x) { return x.size() ? x.cwiseAbs().maxCoeff() : 0.0; }
-}  // namespace
+double max_abs(const ConstRef& x) { return x.size() ? x.cwiseAbs().maxCoeff() : 0.0; }
 
-MotionResiduals consistent_motion_residuals(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                            const Eigen::Ref<const Eigen::VectorXd>& qd,
-                                            const Eigen::Ref<const Eigen::VectorXd>& qdd) {
-  if (m.nc() == 0) return {};
-  const Eigen::VectorXd a = qdd;
-  return residuals_with(m, constraint_jacobian(m, q), q, qd, &a);
-}
-
-MotionResiduals consistent_motion_tolerances(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                             const Eigen::Ref<const Eigen::VectorXd>& qd,
-                                             const Eigen::Ref<const Eigen::VectorXd>& qdd) {
-  const double Jn = m.nc() ? constraint_jacobian(m, q).cwiseAbs().maxCoeff() : 0.0;
-  return tolerances_with(Jn, max_abs(qd), max_abs(qdd));
-}
-
-MotionInconsistency motion_inconsistency(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                         const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::VectorXd* qdd) {
+MotionInconsistency inconsistency(const Model& m, const ConstRef& q, const ConstRef& qd, const ConstRef* qdd) {
   MotionInconsistency r;
   if (m.nc() == 0) return r;
   const RowMatrix J = constraint_jacobian(m, q);  // once, for the residuals and the tolerances
   const MotionResiduals res = residuals_with(m, J, q, qd, qdd);
-  const MotionResiduals tol = tolerances_with(J.cwiseAbs().maxCoeff(), max_abs(qd), qdd ? max_abs(*qdd) : 0.0);
+  const double Jn = J.cwiseAbs().maxCoeff(), v = max_abs(qd), a = qdd ? max_abs(*qdd) : 0.0;
+  MotionResiduals tol;
+  tol.position = 1e-9;
+  tol.velocity = 1e-9 * std::max(1.0, Jn * v);
+  tol.acceleration = 1e-9 * std::max(1.0, Jn * a + Jn * v * v);
   char b[160];
   using W = MotionInconsistency::What;
   if (!(res.position <= tol.position)) {
@@ -121,6 +101,21 @@ MotionInconsistency motion_inconsistency(const Model& m, const Eigen::Ref<const 
   }
   if (r.what != W::None) r.message = b;
   return r;
+}
+}  // namespace
+
+MotionResiduals consistent_motion_residuals(const Model& m, const ConstRef& q, const ConstRef& qd,
+                                            const ConstRef& qdd) {
+  if (m.nc() == 0) return {};
+  return residuals_with(m, constraint_jacobian(m, q), q, qd, &qdd);
+}
+
+MotionInconsistency motion_inconsistency(const Model& m, const ConstRef& q, const ConstRef& qd) {
+  return inconsistency(m, q, qd, nullptr);
+}
+
+MotionInconsistency motion_inconsistency(const Model& m, const ConstRef& q, const ConstRef& qd, const ConstRef& qdd) {
+  return inconsistency(m, q, qd, &qdd);
 }
 
 namespace {

@@ -86,7 +86,7 @@ void print_pose(const hybridyn::Model& m, const hybridyn::ForwardKinematicsResul
 // "" or, with allow, the note to print; throws otherwise.
 std::string state_problem(const hybridyn::Model& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                           const Eigen::VectorXd& qdd, bool allow) {
-  const hybridyn::MotionInconsistency c = hybridyn::motion_inconsistency(m, q, qd, &qdd);
+  const hybridyn::MotionInconsistency c = hybridyn::motion_inconsistency(m, q, qd, qdd);
   if (c.what == hybridyn::MotionInconsistency::What::Position) throw std::invalid_argument("--state: " + c.message);
   const std::string& problem = c.message;
   if (problem.empty()) return "";
@@ -209,7 +209,9 @@ int main(int argc, char** argv) {
   cmd_ws->add_option("--axes", ws_axes, "any model: two coordinates, name1,name2 (3PRS-RRP default alpha,beta)");
   cmd_ws->add_option("--fix", ws_req.fixed,
                      "name=value: hold a coordinate at this value (SI); the other loop coordinates are solved; repeatable");
-  cmd_ws->add_option("--threads", ws_req.threads, "worker threads (0: every core)")->capture_default_str();
+  cmd_ws->add_option("--threads", ws_req.threads, "worker threads (0: every core)")
+      ->capture_default_str()
+      ->check(whole_number(0, 4096));
   cmd_ws->add_option("--out", ws_req.out_dir, "output folder")->capture_default_str();
   cmd_ws->add_flag("--quiet", ws_quiet, "no progress bar");
   hybridyn::cli::DrawRequest draw_req;
@@ -406,6 +408,8 @@ int main(int argc, char** argv) {
       done = true;
     }
     if (*cmd_sing && !trajectory.empty()) {
+      if (sing_step_set && (!(step > 0) || !std::isfinite(step)))
+        throw std::invalid_argument("--step: expected a positive number of seconds");
       hybridyn::cli::singular_along_trajectory(m, trajectory, sing_step_set ? step : 0.0, smoothing);
       done = true;
     }

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -34,6 +35,15 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
   if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("locate_path_singularities: the step must be > 0");
   if (!std::isfinite(t0) || !std::isfinite(t1) || !(t1 >= t0))
     throw std::invalid_argument("locate_path_singularities: expected finite t0 <= t1");
+  if (!(ttol > 0)) throw std::invalid_argument("locate_path_singularities: the t tolerance must be > 0");
+  // A count that does not fit (or takes days) would end the walk before it began.
+  const double step_count = std::ceil((t1 - t0) / dt - 1e-9);
+  if (!(step_count <= kMaxPathSteps)) {
+    std::ostringstream os;
+    os << "locate_path_singularities: (t1 - t0) / dt = " << (t1 - t0) / dt << " steps, more than " << kMaxPathSteps
+       << "; expected a larger step";
+    throw std::invalid_argument(os.str());
+  }
   PathSingularities out;
   out.reached = t0;
   auto closest = [](double ratio, double t, double& smallest, double& at) {
@@ -61,7 +71,7 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
     out.reached = std::numeric_limits<double>::quiet_NaN();
     return out;
   }
-  const int steps = static_cast<int>(std::ceil((t1 - t0) / dt - 1e-9));
+  const int steps = static_cast<int>(step_count);
   double ta = t0;
   for (int i = 1; i <= steps; ++i) {
     const double tb = std::min(t1, t0 + i * dt);
@@ -84,6 +94,7 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
         }
       }
       PathSingularity p;
+      p.t_low = lo, p.t_high = hi;
       p.t = 0.5 * (lo + hi);
       if (!eval(p.t, p.q, p.measures)) p.t = lo, p.q = qlo, p.measures = slo;
       p.kind = c == 0 ? "forward (type II)" : "inverse (type I)";

@@ -57,6 +57,10 @@ struct ForwardDynamicsOptions {
   // s: the time t the force elements see in one forward_dynamics call;
   // simulate sets it to the simulation's time (start_time + elapsed).
   double time = 0;
+  // simulate: integrate from an initial state outside the tolerances of a
+  // possible motion (motion_inconsistency) instead of refusing it, e.g. to go
+  // on from the last sample of a run without stabilization, which has drifted.
+  bool allow_inconsistent_start = false;
 };
 
 // The integration cannot go on (the step size fell below 1e-12 s, or the state
@@ -132,8 +136,9 @@ void project_onto_constraints(const Model& m, Eigen::VectorXd& q, Eigen::VectorX
 
 // Integrates from a consistent state (q0, qd0) at options.start_time for a
 // duration t_end (s); sample times are absolute (start_time + elapsed).
-// Refuses (std::invalid_argument, with the residual) a q0 or qd0 outside
-// consistent_motion_tolerances: assemble and consistent_rates give one.
+// Refuses (std::invalid_argument, with the residual) a q0 or qd0 outside the
+// tolerances of motion_inconsistency, unless allow_inconsistent_start:
+// assemble and consistent_rates give a consistent one.
 // Throws SingularConfigurationError if the motion reaches a singular
 // configuration and SimulationError when the integration cannot go on, both
 // with the time.

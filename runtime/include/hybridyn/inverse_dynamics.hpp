@@ -122,26 +122,23 @@ struct MotionResiduals {
 MotionResiduals consistent_motion_residuals(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                                             const Eigen::Ref<const Eigen::VectorXd>& qd,
                                             const Eigen::Ref<const Eigen::VectorXd>& qdd);
-// The largest residuals a possible motion may have, each relative to the
-// size of what enters it (max norms): position 1e-9, velocity
-// 1e-9 max(1, |J| |qd|), acceleration 1e-9 max(1, |J| (|qdd| + |qd|^2)).
-// The command line's --state, simulate's initial state and Python's
-// per-sample calls are held to them.
-MotionResiduals consistent_motion_tolerances(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                             const Eigen::Ref<const Eigen::VectorXd>& qd,
-                                             const Eigen::Ref<const Eigen::VectorXd>& qdd);
-
-// The first residual of (q, qd, qdd) beyond its tolerance, said in words
-// ("q does not satisfy the constraints (max |Gamma| = 0.245, tolerance
-// 1e-09)"); what = None and "" for a possible motion. With qdd = nullptr only
-// q and qd are checked.
+// Whether (q, qd, qdd) is a possible motion, held to the tolerances of the
+// command line's --state (simulate's initial state and Python's per-sample
+// calls too), each relative to the size of what enters it (max norms):
+// max |Gamma| <= 1e-9, max |J qd| <= 1e-9 max(1, |J| |qd|),
+// max |J qdd + Jdot qd| <= 1e-9 max(1, |J| (|qdd| + |qd|^2)).
+// The first residual beyond its tolerance, said in words ("q does not
+// satisfy the constraints (max |Gamma| = 0.245, tolerance 1e-09)"), or
+// what = None and "". Without qdd only q and qd are checked.
 struct MotionInconsistency {
   enum class What { None, Position, Velocity, Acceleration } what = What::None;
   std::string message;
 };
 MotionInconsistency motion_inconsistency(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                         const Eigen::Ref<const Eigen::VectorXd>& qd);
+MotionInconsistency motion_inconsistency(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                                          const Eigen::Ref<const Eigen::VectorXd>& qd,
-                                         const Eigen::VectorXd* qdd = nullptr);
+                                         const Eigen::Ref<const Eigen::VectorXd>& qdd);
 
 // The passive modes at q: the motions the closed mechanism can make with
 // every motor still (J v = 0, v_a = 0), one column each, in reduced echelon

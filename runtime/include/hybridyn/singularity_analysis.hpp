@@ -62,6 +62,10 @@ SingularityMeasures singularity_measures(const Model& m, const Eigen::Ref<const 
 
 struct PathSingularity {
   double t = 0;
+  // The bracket that holds the determinant's sign change, t in it: narrower
+  // than t_tolerance, unless the path had no pose at a midpoint of the
+  // bisection (it leaves the workspace inside the step); t is then t_low.
+  double t_low = 0, t_high = 0;
   Eigen::VectorXd q;
   std::string kind;  // "forward (type II)" or "inverse (type I)"
   SingularityMeasures measures;
@@ -72,11 +76,14 @@ struct PathSingularity {
 // back at one, say).
 struct PathSingularities {
   std::vector<PathSingularity> points;
-  double reached = 0;   // the last t the walk evaluated: t1 when it went the whole way, NaN if not t0
+  double reached = 0;   // the last step with a pose: t1 when the walk went the whole way, NaN: none at t0
   std::string stopped;  // "" or why it stopped before t1: the path's KinematicsError message
   // The smallest sigma_min/sigma_max of J_p (forward) and of J_a (inverse) at
   // the poses the walk and its bisections visited, and the t of each (NaN
   // where none was visited). A NaN ratio, once met, is kept: it is the news.
+  // A ratio is blind to scale: a block that shrinks as a whole keeps ratio 1
+  // (the delta's J_a at its legs' stretched pose is 2e-11 I); the sign change
+  // of its determinant still locates that point.
   double smallest_forward_ratio = std::numeric_limits<double>::infinity();
   double smallest_forward_t = std::numeric_limits<double>::quiet_NaN();
   double smallest_inverse_ratio = std::numeric_limits<double>::infinity();
@@ -86,7 +93,10 @@ struct PathSingularities {
 // Walks path(t) from t0 to t1 in steps dt and bisects each sign change of
 // det J_p and det J_a to |dt| < t_tolerance. The walk stops where path throws
 // KinematicsError (the path left the workspace), and says so in the result.
+// Refuses (std::invalid_argument) more than kMaxPathSteps steps.
+constexpr double kMaxPathSteps = 1e7;
+constexpr double kPathTimeTolerance = 1e-10;  // the default t_tolerance
 PathSingularities locate_path_singularities(const Model& m, const std::function<Eigen::VectorXd(double)>& path,
-                                            double t0, double t1, double dt, double t_tolerance = 1e-10);
+                                            double t0, double t1, double dt, double t_tolerance = kPathTimeTolerance);
 
 }  // namespace hybridyn
