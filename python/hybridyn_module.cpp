@@ -545,12 +545,28 @@ PYBIND11_MODULE(hybridyn, mod) {
                              "The pose there (nq,).")
       .def_readonly("kind", &hybridyn::PathSingularity::kind, "'forward (type II)' or 'inverse (type I)'.")
       .def_readonly("measures", &hybridyn::PathSingularity::measures, "SingularityMeasures there.");
+  using hybridyn::PathDiscontinuity;
+  py::class_<PathDiscontinuity>(mod, "PathDiscontinuity",
+                                "A sign change of det J_p or det J_a across which the path jumps (another assembly\n"
+                                "mode) instead of passing through zero: no singular point.")
+      .def_readonly("t_low", &PathDiscontinuity::t_low, "The bracket [t_low, t_high] of the jump.")
+      .def_readonly("t_high", &PathDiscontinuity::t_high, "See t_low.")
+      .def_property_readonly("q_low", [](const PathDiscontinuity& d) { return vector_out(d.q_low); },
+                             "The pose at t_low (nq,).")
+      .def_property_readonly("q_high", [](const PathDiscontinuity& d) { return vector_out(d.q_high); },
+                             "The pose at t_high (nq,).")
+      .def_readonly("kind", &PathDiscontinuity::kind, "Whose determinant changed sign, as PathSingularity.kind.")
+      .def_readonly("coordinate", &PathDiscontinuity::coordinate,
+                    "The index of the coordinate that changed most (angles modulo 2 pi).")
+      .def_readonly("jump", &PathDiscontinuity::jump, "By how much it changed (m or rad).");
   using hybridyn::PathSingularities;
   py::class_<PathSingularities>(mod, "PathSingularities",
                                 "What locate_path_singularities found along a path: a sequence of PathSingularity\n"
                                 "(len, iteration, indexing and slicing; .points is the list), how far the walk went\n"
                                 "and how near it came.")
       .def_readonly("points", &PathSingularities::points, "The singular points, a list of PathSingularity.")
+      .def_readonly("discontinuities", &PathSingularities::discontinuities,
+                    "The sign changes across a jump of the path, a list of PathDiscontinuity (not singular points).")
       .def_readonly("reached", &PathSingularities::reached,
                     "The last t the walk evaluated: t1 when it went the whole way (NaN: no pose at t0).")
       .def_readonly("stopped", &PathSingularities::stopped,
@@ -575,7 +591,10 @@ PYBIND11_MODULE(hybridyn, mod) {
            })
       .def("__repr__",
            [](const PathSingularities& r) {
-             return "PathSingularities(" + std::to_string(r.points.size()) + " points, reached=" + number(r.reached) +
+             return "PathSingularities(" + std::to_string(r.points.size()) + " points, " +
+                    (r.discontinuities.empty() ? std::string()
+                                               : std::to_string(r.discontinuities.size()) + " discontinuities, ") +
+                    "reached=" + number(r.reached) +
                     (r.stopped.empty() ? std::string() : ", stopped=" + std::string(py::repr(py::str(r.stopped)))) +
                     ")";
            })
@@ -1083,8 +1102,10 @@ PYBIND11_MODULE(hybridyn, mod) {
       "path"_a, "t0"_a, "t1"_a, "dt"_a, "t_tolerance"_a = 1e-10,
       "Walks path(t) -> q (nq,) from t0 to t1 in steps dt and bisects each sign change of det J_p and det J_a\n"
       "to t_tolerance. Returns PathSingularities: the PathSingularity points (t, q, kind, measures) as a\n"
-      "sequence, and reached, stopped and the smallest sigma_min/sigma_max of J_p and J_a met. The walk\n"
-      "stops where path raises KinematicsError (the path left the workspace): stopped says so.");
+      "sequence, the discontinuities (sign changes across a jump of the pose, as a path assembled from a\n"
+      "fixed seed gives: seed each pose from the previous one to follow one assembly mode), and reached,\n"
+      "stopped and the smallest sigma_min/sigma_max of J_p and J_a met. The walk stops where path raises\n"
+      "KinematicsError (the path left the workspace): stopped says so.");
 
   // ---- the paper's case studies (3PRS-RRP family)
   mod.def(

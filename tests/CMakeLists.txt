@@ -408,8 +408,20 @@ hybridyn_cli_test(OUTPUT simulate_assembles_q0
 hybridyn_cli_test(ERROR singular_trajectory_out_of_reach_at_start
   "hybridyn: error: .*fourbar_crank_out_of_reach_at_start.csv: no pose at the trajectory's start t = 0 s: assembly did not converge"
   hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_out_of_reach_at_start.csv)
-hybridyn_cli_test(ERROR singular_trajectory_negative_step "hybridyn: error: --step: expected a positive number of seconds"
+# The five-bar's crank at pi rad/s for 2 s (a whole turn), the other motor
+# still. Steps of 0.25 s (pi/4 of crank) seeded each from the last pose land
+# in another working mode at t = 1.25; both determinants change sign across
+# that jump, which is no singular point (the default step finds none).
+hybridyn_cli_test(OUTPUT singular_trajectory_jump
+  "^0 singular points along .*fivebar_crank_turn.csv \\(t from 0 to 2\\)\n  t in \\[1\\.25, 1\\.25[0-9]*\\]: the pose jumps \\(phi1 by 2\\.49 rad\\) to another assembly mode, and det J_p and det J_a change sign across the jump, not through zero: no singular point"
+  hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv --step 0.25)
+hybridyn_cli_test(OUTPUT singular_trajectory_no_jump
+  "^0 singular points along .*fivebar_crank_turn.csv \\(t from 0 to 2\\)\nsmallest sigma_min/sigma_max met"
+  hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv)
+hybridyn_cli_test(ERROR singular_trajectory_negative_step "hybridyn: error: --step: expected a positive number of seconds, got '-1'"
   hybridyn singular --model fourbar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_out_of_reach.csv --step -1)
+hybridyn_cli_test(ERROR singular_case_nan_step "hybridyn: error: --step: expected a positive number of seconds, got 'nan'"
+  hybridyn singular --case alpha --step nan)
 hybridyn_cli_test(ERROR ik_singular
   "hybridyn: error: inverse kinematics: the tool pose is a singular configuration .*these move together without moving the tool: alpha \\(-?0\\.7[0-9]*\\).*theta14 \\(-?0\\.7"
   hybridyn ik --position 0.013853375,0,0.602209845 --rotation 0.886994923,0,0.461779176,0,1,0,-0.461779176,0,0.886994923)

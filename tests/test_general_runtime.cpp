@@ -179,6 +179,52 @@ TEST(GeneralRuntime, PathSingularityOfAFourbarIsTheCouplerRockerAlignment) {
   // Located: its bracket is within the tolerance.
   EXPECT_LE(r.points[0].t_high - r.points[0].t_low, 1e-10);
 
+  // A path that jumps to the other branch (the crank end mirrored across the
+  // line O-R) at t_switch, away from the point: det J_p changes sign across
+  // the jump (mirror poses have opposite orientation), but it is no singular
+  // point. The jump is reported as such, at t_switch, by the crank's change
+  // between the branches computed here; the singular point stays.
+  auto branch = [&](double theta3, double side) {
+    const Eigen::Vector2d R(l0 + l3 * std::cos(theta3), l3 * std::sin(theta3));
+    const double d = R.norm(), a = (l1 * l1 - l2 * l2 + d * d) / (2 * d), h = std::sqrt(std::max(0.0, l1 * l1 - a * a));
+    const Eigen::Vector2d e = R / d, n(-e.y(), e.x());
+    const Eigen::Vector2d C = a * e + side * h * n;
+    Eigen::VectorXd q(3);
+    q[0] = std::atan2(C.y(), C.x());
+    q[1] = std::atan2(R.y() - C.y(), R.x() - C.x()) - q[0];
+    q[2] = theta3;
+    return wrap_angles(fb, q);
+  };
+  ASSERT_LT((branch(5.0, 1) - path(5.0)).norm(), 1e-15);
+  // A switch where the branches' det J_p have opposite signs, 0.05 or more from t_star.
+  double t_switch = std::numeric_limits<double>::quiet_NaN();
+  for (int k = 0; k < 120 && std::isnan(t_switch); ++k) {
+    const double t = 4.5137 + 0.0137 * k;
+    if (std::fabs(t - t_star) > 0.05 && singularity_measures(fb, path(t)).forward_determinant *
+                                                singularity_measures(fb, branch(t, -1)).forward_determinant < 0)
+      t_switch = t;
+  }
+  ASSERT_FALSE(std::isnan(t_switch)) << "det J_p has the same sign on both branches";
+  auto jumping = [&](double t) { return t < t_switch ? path(t) : branch(t, -1); };
+  EXPECT_LT(constraints(fb, branch(t_switch, -1)).cwiseAbs().maxCoeff(), 1e-13);
+  const PathSingularities j = locate_path_singularities(fb, jumping, 4.5, 6.2, 0.01);
+  ASSERT_EQ(j.discontinuities.size(), 1u);
+  const PathDiscontinuity& d = j.discontinuities[0];
+  EXPECT_EQ(d.kind, "forward (type II)");
+  EXPECT_LE(d.t_low, t_switch);
+  EXPECT_GE(d.t_high, t_switch);
+  EXPECT_LE(d.t_high - d.t_low, 1e-10);
+  const Eigen::VectorXd jump_by_hand = wrap_angles(fb, branch(t_switch, -1) - path(t_switch));
+  Eigen::Index largest;
+  jump_by_hand.cwiseAbs().maxCoeff(&largest);
+  EXPECT_EQ(d.coordinate, largest);
+  EXPECT_NEAR(d.jump, std::fabs(jump_by_hand[largest]), 1e-8);
+  EXPECT_LT((d.q_low - path(d.t_low)).norm(), 1e-15);
+  EXPECT_LT((d.q_high - branch(d.t_high, -1)).norm(), 1e-15);
+  // The genuine point is on the branch the path is on at t_star.
+  for (const auto& p : j.points) EXPECT_LT(p.measures.forward.ratio(), 1e-8) << "t = " << p.t;
+  EXPECT_TRUE(r.discontinuities.empty());
+
   // A step count beyond kMaxPathSteps is refused, not walked as zero steps.
   try {
     locate_path_singularities(fb, path, 4.5, 6.2, 1e-12);
@@ -253,6 +299,47 @@ TEST(GeneralRuntime, SerialArmDynamicsWithoutConstraints) {
 
 namespace hybridyn::test {
 namespace {
+
+// A five-bar whose crank theta1 turns a whole revolution, each pose assembled
+// from the reference pose (a fixed seed): Newton lands in another working
+// mode where the seed's basin changes, and det J_p and det J_a change sign
+// across those jumps without passing through zero. None is a singular point:
+// J_p and J_a are far from singular on both sides, and following the same
+// motion by continuation (each pose seeded from the previous) crosses no
+// sign change at all.
+TEST(GeneralRuntime, JumpsOfAFixedSeedPathAreNoSingularPoints) {
+  Model fb(models::fivebar());
+  const Eigen::VectorXd q0 = fb.reference_pose();
+  auto actuated = [&](double t) { return Eigen::Vector2d(q0[0] + t, q0[1]); };
+  auto fixed_seed = [&](double t) { return assemble(fb, actuated(t), q0).q; };
+  const PathSingularities r = locate_path_singularities(fb, fixed_seed, 0.0, 6.28, 0.01);
+  EXPECT_TRUE(r.points.empty()) << r.points.size() << " points, the first at t = " << r.points[0].t;
+  EXPECT_EQ(r.stopped, "");
+  ASSERT_GE(r.discontinuities.size(), 2u);
+  for (const auto& d : r.discontinuities) {
+    EXPECT_GT(d.jump, 0.5) << "t = " << d.t_low;
+    EXPECT_LT(d.t_high - d.t_low, 1e-7);
+    EXPECT_GT(std::fabs(d.q_high[d.coordinate] - d.q_low[d.coordinate]) + 1e-12, 0.0);
+    // Far from singular on both sides: the sign change is the jump's.
+    for (const Eigen::VectorXd& q : {d.q_low, d.q_high}) {
+      const SingularityMeasures s = singularity_measures(fb, q);
+      EXPECT_GT(s.forward.ratio(), 0.1) << "t = " << d.t_low;
+      EXPECT_GT(s.inverse.ratio(), 0.1) << "t = " << d.t_low;
+    }
+  }
+  Eigen::VectorXd last = q0;
+  double t_last = 0;
+  auto continued = [&](double t) {
+    if (t < t_last) last = q0, t_last = 0;  // a walk evaluates forward; restart otherwise
+    for (double s = t_last; s < t; s = std::min(t, s + 0.005)) last = assemble(fb, actuated(std::min(t, s + 0.005)), last).q;
+    t_last = t;
+    return last;
+  };
+  const PathSingularities c = locate_path_singularities(fb, continued, 0.0, 6.28, 0.01);
+  EXPECT_TRUE(c.points.empty());
+  EXPECT_TRUE(c.discontinuities.empty());
+  EXPECT_GT(c.smallest_forward_ratio, 0.01);
+}
 
 // The trajectory reader: a natural cubic spline through samples of a smooth
 // motion has its derivatives (away from the ends, where the natural end

@@ -408,6 +408,29 @@ def test_singular_configuration_error_carries_the_cpp_message(prs3):
         prs3.inverse_dynamics_batch(Q[0], Q[1], Q[2])
 
 
+def test_a_fixed_seed_path_jumps_and_the_jumps_are_no_singular_points():
+    # The five-bar's crank turned a revolution, each pose assembled from the
+    # reference pose: where the seed's basin changes, the pose jumps to another
+    # working mode and det J_p, det J_a change sign across the jump.
+    fb = hybridyn.Model("fivebar")
+    q0 = fb.reference_pose
+    path = lambda t: fb.forward_kinematics([q0[0] + t, q0[1]])
+    r = fb.locate_path_singularities(path, 0.0, 6.28, 0.01)
+    assert len(r) == 0 and r.stopped == ""
+    assert len(r.discontinuities) >= 2
+    assert r.reached == 6.28
+    assert repr(r).startswith(f"PathSingularities(0 points, {len(r.discontinuities)} discontinuities, reached=6.28")
+    for d in r.discontinuities:
+        assert d.t_low <= d.t_high < d.t_low + 1e-7
+        assert d.kind in ("forward (type II)", "inverse (type I)")
+        change = np.remainder(d.q_high - d.q_low + np.pi, 2 * np.pi) - np.pi  # every fivebar coordinate is an angle
+        assert d.coordinate == int(np.argmax(np.abs(change))) and d.jump == pytest.approx(abs(change[d.coordinate]))
+        assert d.jump > 0.5
+        for q, t in ((d.q_low, d.t_low), (d.q_high, d.t_high)):
+            assert np.allclose(q, path(t), atol=1e-12)
+            assert fb.singularity_measures(q).forward.ratio > 0.1
+
+
 def test_kinematics_error_carries_the_cpp_message(prs3):
     a = [3.0, 3.0, 3.0, 0.0, 0.0, 0.0]
     with pytest.raises(hybridyn.KinematicsError) as e:

@@ -362,12 +362,25 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
   const PathSingularities r = locate_path_singularities(m, path, traj.start(), traj.end(), step, kPathTimeTolerance);
   std::printf("%zu singular points along %s (t from %g to %g)\n", r.points.size(), csv.c_str(), traj.start(),
               traj.end());
+  const GeneratedModel& g = m.generated();
   for (const auto& p : r.points) {
     std::printf("  t = %.10g: %s; sigma_min/sigma_max of J_p %.3g, of J_a %.3g\n", p.t, p.kind.c_str(),
                 p.measures.forward.ratio(), p.measures.inverse.ratio());
     if (p.t_high - p.t_low > kPathTimeTolerance)
       std::printf("    only bracketed, to [%.10g, %.10g]: the trajectory has no pose at a midpoint of the bisection\n",
                   p.t_low, p.t_high);
+  }
+  for (std::size_t i = 0; i < r.discontinuities.size(); ++i) {
+    const PathDiscontinuity& d = r.discontinuities[i];
+    // One jump where both determinants change sign across it: one line.
+    const bool both = i + 1 < r.discontinuities.size() && r.discontinuities[i + 1].t_low == d.t_low &&
+                      r.discontinuities[i + 1].t_high == d.t_high;
+    const char* which = both ? "det J_p and det J_a change" : d.kind.rfind("forward", 0) == 0 ? "det J_p changes" : "det J_a changes";
+    std::printf("  t in [%.12g, %.12g]: the pose jumps (%s by %.3g %s) to another assembly mode, and %s sign across "
+                "the jump, not through zero: no singular point (a smaller --step follows one mode)\n",
+                d.t_low, d.t_high, g.coordinate_names[d.coordinate], d.jump, g.coordinate_is_angle[d.coordinate] ? "rad" : "m",
+                which);
+    if (both) ++i;
   }
   if (!std::isnan(r.reached))  // a pose was visited
     std::printf("smallest sigma_min/sigma_max met: of J_p %.3g at t = %.10g, of J_a %.3g at t = %.10g\n",

@@ -50,6 +50,19 @@ CLI::Validator whole_number(long long lo, long long hi) {
       "INT from " + range);
 }
 
+// A finite number > 0 of seconds (a step); "nan", "-1", "0" say what was expected.
+CLI::Validator positive_seconds() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(s.c_str(), &end);
+        if (s.empty() || *end != '\0' || !(v > 0) || !std::isfinite(v))
+          return "expected a positive number of seconds, got '" + s + "'";
+        return "";
+      },
+      "SECONDS > 0");
+}
+
 // A shipped model's name, or the path of a model file (generated, compiled and cached on first use).
 const hybridyn::GeneratedModel& resolve_model(const std::string& name, const std::string& closures, bool verbose) {
   hybridyn::ModelFileOptions o;
@@ -133,7 +146,9 @@ int main(int argc, char** argv) {
   double step = 0.1;
   auto* cmd_sing = app.add_subcommand("singular", "locate the singular points along a path of the actuated coordinates (--trajectory; 3PRS-RRP: a case study of MODEL.md)");
   cmd_sing->add_option("--case", case_name, "alpha or beta")->capture_default_str();
-  cmd_sing->add_option("--step", step, "sampling step (s) before bisection")->capture_default_str();
+  cmd_sing->add_option("--step", step, "sampling step (s) before bisection")
+      ->capture_default_str()
+      ->check(positive_seconds());
   std::string trajectory;
   cmd_sing->add_option("--trajectory", trajectory, "any model: a CSV with t and a column per actuated coordinate");
   double smoothing = 0;
@@ -408,8 +423,6 @@ int main(int argc, char** argv) {
       done = true;
     }
     if (*cmd_sing && !trajectory.empty()) {
-      if (sing_step_set && (!(step > 0) || !std::isfinite(step)))
-        throw std::invalid_argument("--step: expected a positive number of seconds");
       hybridyn::cli::singular_along_trajectory(m, trajectory, sing_step_set ? step : 0.0, smoothing);
       done = true;
     }
@@ -541,7 +554,6 @@ int main(int argc, char** argv) {
         print_pose(m, hybridyn::inverse_kinematics(m, s, R, p, q0));
       }
       if (*cmd_sing) {
-        if (!(step > 0) || !std::isfinite(step)) throw std::invalid_argument("--step: expected a positive number of seconds");
         hybridyn::CaseStudy c = hybridyn::case_study_from_name(case_name);
         auto path = [&](double t) { return hybridyn::case_sample(m, s, c, t).q; };
         auto pts = hybridyn::locate_singularities(m, s, path, 0.0, hybridyn::kCaseDuration, step);

@@ -1,16 +1,23 @@
 #include "hybridyn/singularity_analysis.hpp"
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "hybridyn/assembly.hpp"
 #include "hybridyn/generated_terms.hpp"
 
 namespace hybridyn {
+
+namespace {
+constexpr int kMaxHalvings = 200;  // far beyond a double's bits: t stops changing first
+}  // namespace
 
 BlockConditioning block_conditioning(const Eigen::MatrixXd& A) {
   Eigen::JacobiSVD<Eigen::MatrixXd> svd;
@@ -62,6 +69,17 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
     closest(s.inverse.ratio(), t, out.smallest_inverse_ratio, out.smallest_inverse_t);
     return true;
   };
+  // The coordinate that changed most from a to b, and by how much (angles
+  // modulo 2 pi: a path that wraps at pi is continuous).
+  const bool* angle = m.generated().coordinate_is_angle;
+  auto largest_change = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    std::pair<int, double> r{-1, 0.0};
+    for (int i = 0; i < a.size(); ++i) {
+      const double d = angle[i] ? std::fabs(std::remainder(b[i] - a[i], 2 * M_PI)) : std::fabs(b[i] - a[i]);
+      if (r.first < 0 || d > r.second) r = {i, d};
+    }
+    return r;
+  };
   auto determinant = [](const SingularityMeasures& s, int c) {
     return c == 0 ? s.forward_determinant : s.inverse_determinant;
   };
@@ -80,24 +98,46 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
       if (!(determinant(sa, c) * determinant(sb, c) < 0)) continue;  // NaN (not square) never changes sign
       // lo is always a t with a pose: where a midpoint has none (the path
       // leaves the workspace within the step), the point is reported at lo.
+      // change[k]: the pose's change across the bracket after k halvings.
       double lo = ta, hi = tb, flo = determinant(sa, c);
-      Eigen::VectorXd qlo = qa;
+      Eigen::VectorXd qlo = qa, qhi = qb;
       SingularityMeasures slo = sa;
-      for (int it = 0; hi - lo > ttol && it < 200; ++it) {
+      std::array<double, kMaxHalvings + 1> change{};
+      change[0] = largest_change(qlo, qhi).second;
+      int halvings = 0;
+      while ((hi - lo > ttol || halvings < kContinuityHalvings) && halvings < kMaxHalvings) {
         const double mid = 0.5 * (lo + hi);
+        if (!(mid > lo && mid < hi)) break;  // the bracket is one ulp wide
         if (!eval(mid, qm, sm)) break;
         if (flo * determinant(sm, c) <= 0) {
-          hi = mid;
+          hi = mid, qhi = qm;
         } else {
           lo = mid, flo = determinant(sm, c);
           qlo = qm, slo = sm;
         }
+        change[++halvings] = largest_change(qlo, qhi).second;
+      }
+      const char* kind = c == 0 ? "forward (type II)" : "inverse (type I)";
+      // The determinant is continuous along a continuous path: a sign change
+      // across a change of pose that does not shrink is a jump of the path
+      // (with or without a hole: Newton from a fixed seed fails at the edge
+      // of its basin). Fewer than 10 halvings before a hole tell nothing.
+      const int back = std::min(halvings, 10);
+      const double scale = 1 + std::max(qlo.cwiseAbs().maxCoeff(), qhi.cwiseAbs().maxCoeff());
+      if (back >= 10 && change[halvings] > 0.5 * change[halvings - back] && change[halvings] > 1e-7 * scale) {
+        PathDiscontinuity d;
+        d.t_low = lo, d.t_high = hi;
+        d.q_low = qlo, d.q_high = qhi;
+        d.kind = kind;
+        std::tie(d.coordinate, d.jump) = largest_change(qlo, qhi);
+        out.discontinuities.push_back(d);
+        continue;
       }
       PathSingularity p;
       p.t_low = lo, p.t_high = hi;
       p.t = 0.5 * (lo + hi);
       if (!eval(p.t, p.q, p.measures)) p.t = lo, p.q = qlo, p.measures = slo;
-      p.kind = c == 0 ? "forward (type II)" : "inverse (type I)";
+      p.kind = kind;
       out.points.push_back(p);
     }
     ta = tb;

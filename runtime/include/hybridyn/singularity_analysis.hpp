@@ -71,11 +71,25 @@ struct PathSingularity {
   SingularityMeasures measures;
 };
 
+// A sign change of a determinant across which the path jumps instead of
+// passing through zero: the pose changes by as much however narrow the
+// bracket (another assembly mode or working mode, as a path assembled from
+// a fixed seed gives where the seed's basin changes). No singular point is
+// claimed there; the determinant did not go to zero along the path.
+struct PathDiscontinuity {
+  double t_low = 0, t_high = 0;   // the bracket, as narrow as the point's
+  Eigen::VectorXd q_low, q_high;  // the poses at its ends
+  std::string kind;               // whose determinant changed sign, as PathSingularity::kind
+  int coordinate = -1;            // the coordinate that changed most (angles modulo 2 pi)
+  double jump = 0;                // by how much (m or rad)
+};
+
 // What a walk along a path found: the singular points, how far it went, and
 // how near it came to a singularity where it crossed none (a path that folds
 // back at one, say).
 struct PathSingularities {
   std::vector<PathSingularity> points;
+  std::vector<PathDiscontinuity> discontinuities;  // sign changes across a jump of the path
   double reached = 0;   // the last step with a pose: t1 when the walk went the whole way, NaN: none at t0
   std::string stopped;  // "" or why it stopped before t1: the path's KinematicsError message
   // The smallest sigma_min/sigma_max of J_p (forward) and of J_a (inverse) at
@@ -91,10 +105,15 @@ struct PathSingularities {
 };
 
 // Walks path(t) from t0 to t1 in steps dt and bisects each sign change of
-// det J_p and det J_a to |dt| < t_tolerance. The walk stops where path throws
-// KinematicsError (the path left the workspace), and says so in the result.
+// det J_p and det J_a to |dt| < t_tolerance (and at least kContinuityHalvings
+// times). A sign change is a singular point where the pose's change across
+// the bracket shrank as the bracket did; where it stayed (more than half of
+// it 10 halvings before, and above 1e-7 (1 + |q|)), the path jumped there and
+// it is a discontinuity. The walk stops where path throws KinematicsError
+// (the path left the workspace), and says so in the result.
 // Refuses (std::invalid_argument) more than kMaxPathSteps steps.
 constexpr double kMaxPathSteps = 1e7;
+constexpr int kContinuityHalvings = 12;
 constexpr double kPathTimeTolerance = 1e-10;  // the default t_tolerance
 PathSingularities locate_path_singularities(const Model& m, const std::function<Eigen::VectorXd(double)>& path,
                                             double t0, double t1, double dt, double t_tolerance = kPathTimeTolerance);
