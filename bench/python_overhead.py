@@ -9,6 +9,7 @@ call) and checked (the default):
 --quick: a few repetitions only (a smoke test; no timing is asserted)."""
 import argparse
 import json
+import os
 import statistics
 import subprocess
 import time
@@ -58,9 +59,15 @@ def main():
     Q, QD, QDD = (np.tile(v, (rows, 1)) for v in (q, qd, qdd))
     batch = median_per_call(lambda: m.inverse_dynamics_batch(Q, QD, QDD, allow_inconsistent=True), 1, repeats) / rows
     batch_checked = median_per_call(lambda: m.inverse_dynamics_batch(Q, QD, QDD), 1, repeats) / rows
+    # Both on every core (threads=0): the check runs on the batch's threads too.
+    batch_all = median_per_call(lambda: m.inverse_dynamics_batch(Q, QD, QDD, allow_inconsistent=True, threads=0), 1,
+                                repeats) / rows
+    batch_all_checked = median_per_call(lambda: m.inverse_dynamics_batch(Q, QD, QDD, threads=0), 1, repeats) / rows
     print(f"Python, one call of Model.inverse_dynamics:          {scalar * 1e6:8.3f} us (median of {repeats} x {calls} calls)")
     print(f"Python, inverse_dynamics_batch, per sample:          {batch * 1e6:8.3f} us (median of {repeats} calls of {rows} rows)")
     print(f"the same with the state checked (the default):       {checked * 1e6:8.3f} us, {batch_checked * 1e6:.3f} us per row")
+    print(f"the batch on every core (threads=0, {os.cpu_count()} cores): {batch_all * 1e6:.3f} us per row, "
+          f"checked {batch_all_checked * 1e6:.3f} us per row")
     if args.bench:
         cpp = cpp_inverse_dynamics(args.bench, 3 if args.quick else 9)
         print(f"C++, inverse_dynamics with a workspace (hybridyn_bench InverseDynamics, median): {cpp * 1e6:8.3f} us")

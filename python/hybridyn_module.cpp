@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <atomic>
 #include <map>
 #include <mutex>
 #include <memory>
@@ -368,6 +369,35 @@ void refuse_inconsistent(const std::string& who, const hybridyn::MotionInconsist
   if (c.what != hybridyn::MotionInconsistency::What::None)
     throw py::value_error(who + ": " + c.message +
                           "; no motion of the mechanism has this state (allow_inconsistent=True computes it anyway)");
+}
+
+// The lowest row i < N of (Q, QD, QDD) (N x nq, row-major) that is no motion
+// of the mechanism (motion_inconsistency), or N: every row checked, in
+// contiguous blocks over the pool's threads (on this thread without one).
+py::ssize_t first_inconsistent_row(const hybridyn::Model& m, const double* q, const double* qd, const double* qdd,
+                                   py::ssize_t N, hybridyn::WorkerPool* pool) {
+  if (N == 0 || m.nc() == 0) return N;
+  const int nq = m.nq();
+  std::atomic<py::ssize_t> lowest{N};
+  const int blocks = static_cast<int>(std::min<py::ssize_t>(N, pool ? 8 * pool->size() : 1));
+  auto block = [&](int, int b) {
+    using Row = Eigen::Map<const Eigen::VectorXd>;
+    const py::ssize_t from = N * b / blocks, to = N * (b + 1) / blocks;
+    for (py::ssize_t i = from; i < to && i < lowest.load(std::memory_order_relaxed); ++i) {
+      if (hybridyn::motion_inconsistency(m, Row(q + i * nq, nq), Row(qd + i * nq, nq), Row(qdd + i * nq, nq)).what ==
+          hybridyn::MotionInconsistency::What::None)
+        continue;
+      py::ssize_t seen = lowest.load();
+      while (i < seen && !lowest.compare_exchange_weak(seen, i)) {
+      }
+      return;  // later rows of this block are higher
+    }
+  };
+  if (pool)
+    pool->run(blocks, block);
+  else
+    block(0, 0);
+  return lowest.load();
 }
 
 // The same exception with "row i: " in front (the batch says where it failed).
@@ -770,13 +800,6 @@ PYBIND11_MODULE(hybridyn, mod) {
         const double *pq = q.data(), *pqd = qd.data(), *pqdd = qdd.data();
         double *pu = U.mutable_data(), *pl = L.mutable_data(), *pc = C.mutable_data();
         const int nq = m.nq(), nu = m.nu(), nc = m.nc();
-        if (!allow_inconsistent) {
-          using Row = Eigen::Map<const Eigen::VectorXd>;
-          for (py::ssize_t i = 0; i < N; ++i)
-            refuse_inconsistent("row " + std::to_string(i) + ": inverse_dynamics",
-                                hybridyn::motion_inconsistency(m.model, Row(pq + i * nq, nq), Row(pqd + i * nq, nq),
-                                                               Row(pqdd + i * nq, nq)));
-        }
         {
           py::gil_scoped_release release;  // the arrays are ours; other Python threads may run
           using In = Eigen::Map<const hybridyn::RowMatrix>;
@@ -785,6 +808,15 @@ PYBIND11_MODULE(hybridyn, mod) {
           std::unique_lock<std::mutex> lock;
           if (shared) lock = std::unique_lock<std::mutex>(shared->busy);
           hybridyn::WorkerPool* pool = shared ? &shared->pool : nullptr;
+          if (!allow_inconsistent) {
+            const py::ssize_t bad = first_inconsistent_row(m.model, pq, pqd, pqdd, N, pool);
+            if (bad < N) {
+              using Row = Eigen::Map<const Eigen::VectorXd>;
+              refuse_inconsistent("row " + std::to_string(bad) + ": inverse_dynamics",
+                                  hybridyn::motion_inconsistency(m.model, Row(pq + bad * nq, nq),
+                                                                 Row(pqd + bad * nq, nq), Row(pqdd + bad * nq, nq)));
+            }
+          }
           hybridyn::InverseDynamicsBatchWorkspace ws(m.model, pool);
           try {
             hybridyn::inverse_dynamics_batch(m.model, In(pq, N, nq), In(pqd, N, nq), In(pqdd, N, nq), ws,
@@ -804,7 +836,8 @@ PYBIND11_MODULE(hybridyn, mod) {
       "max_condition"_a = hybridyn::kMaxCondition, "threads"_a = 1, "allow_inconsistent"_a = false,
       "Inverse dynamics at N states in one call, looping in C++ without the GIL.\n\n"
       "Q, QD, QDD: (N, nq) arrays, one state per row (units as inverse_dynamics), each a consistent state\n"
-      "(checked first, the lowest row that is not named; allow_inconsistent=True skips the check).\n"
+      "(checked first, on the same threads; the lowest row that is not is named; allow_inconsistent=True\n"
+      "skips the check).\n"
       "threads: 1 (this thread), 0 (all cores) or a number of worker threads, started once per count\n"
       "and reused; every row is the same as inverse_dynamics's, whatever the count.\n"
       "Returns InverseDynamicsResult with efforts (N, nu), multipliers (N, nc), condition (N,).\n"

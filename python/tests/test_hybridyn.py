@@ -136,6 +136,22 @@ def test_batch_on_worker_threads_is_the_same(prs3):
     assert str(e.value) == "row 17: " + str(single.value)
     with pytest.raises(ValueError, match=r"^threads: expected 0 \(all cores\) or a positive number of threads, got -1$"):
         prs3.inverse_dynamics_batch(Q, QD, QDD, threads=-1)
+    # States that are no motion (rows 23 and 51 off the constraints, row 40's
+    # rates): whatever the thread count, the lowest one is named, in the
+    # single call's words.
+    QDD[41, z] = QDD[17, z] = 0.0
+    Q[51, z] += 1e-3
+    Q[23, z] += 1e-3
+    QD[40, z] += 1.0
+    with pytest.raises(ValueError) as single:
+        prs3.inverse_dynamics(Q[23], QD[23], QDD[23])
+    for threads in (1, 0, 2, 3):
+        with pytest.raises(ValueError) as e:
+            prs3.inverse_dynamics_batch(Q, QD, QDD, threads=threads)
+        assert str(e.value) == "row 23: " + str(single.value), threads
+    Q[23, z] -= 1e-3
+    with pytest.raises(ValueError, match=r"^row 40: inverse_dynamics: qd violates the velocity constraints"):
+        prs3.inverse_dynamics_batch(Q, QD, QDD, threads=3)
 
 
 # ---- the terms against finite differences and identities ---------------------------------------
