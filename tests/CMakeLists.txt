@@ -420,6 +420,11 @@ hybridyn_cli_test(OUTPUT singular_trajectory_no_jump
   hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv)
 hybridyn_cli_test(ERROR singular_trajectory_negative_step "hybridyn: error: --step: expected a positive number of seconds, got '-1'"
   hybridyn singular --model fourbar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_out_of_reach.csv --step -1)
+# 9e13 steps overflowed the 3PRS-RRP walk's count, which then walked none and
+# reported "0 singular points" (it is now the general walk, which refuses it).
+hybridyn_cli_test(ERROR singular_case_tiny_step
+  "hybridyn: error: locate_singularities: \\(t1 - t0\\) / dt = 9e\\+13 steps, more than 1e\\+07; expected a larger step"
+  hybridyn singular --case alpha --step 1e-12)
 hybridyn_cli_test(ERROR singular_case_nan_step "hybridyn: error: --step: expected a positive number of seconds, got 'nan'"
   hybridyn singular --case alpha --step nan)
 hybridyn_cli_test(ERROR ik_singular

@@ -17,6 +17,18 @@ namespace hybridyn {
 
 namespace {
 constexpr int kMaxHalvings = 200;  // far beyond a double's bits: t stops changing first
+
+// The coordinate that changed most from a to b, and by how much (angles
+// modulo 2 pi: a path that wraps at pi is continuous).
+std::pair<int, double> largest_coordinate_change(const Model& m, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  const bool* angle = m.generated().coordinate_is_angle;
+  std::pair<int, double> r{-1, 0.0};
+  for (int i = 0; i < a.size(); ++i) {
+    const double d = angle[i] ? std::fabs(std::remainder(b[i] - a[i], 2 * M_PI)) : std::fabs(b[i] - a[i]);
+    if (r.first < 0 || d > r.second) r = {i, d};
+  }
+  return r;
+}
 }  // namespace
 
 BlockConditioning block_conditioning(const Eigen::MatrixXd& A) {
@@ -37,55 +49,37 @@ SingularityMeasures singularity_measures(const Model& m, const Eigen::Ref<const 
   return r;
 }
 
-PathSingularities locate_path_singularities(const Model& m, const std::function<Eigen::VectorXd(double)>& path,
-                                            double t0, double t1, double dt, double ttol) {
-  if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("locate_path_singularities: the step must be > 0");
+PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(double)>& path, int count,
+                           const PathIndicators& indicators, double t0, double t1, double dt, double ttol,
+                           const std::string& who) {
+  if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument(who + ": the step must be > 0");
   if (!std::isfinite(t0) || !std::isfinite(t1) || !(t1 >= t0))
-    throw std::invalid_argument("locate_path_singularities: expected finite t0 <= t1");
-  if (!(ttol > 0)) throw std::invalid_argument("locate_path_singularities: the t tolerance must be > 0");
+    throw std::invalid_argument(who + ": expected finite t0 <= t1");
+  if (!(ttol > 0)) throw std::invalid_argument(who + ": the t tolerance must be > 0");
   // A count that does not fit (or takes days) would end the walk before it began.
   const double step_count = std::ceil((t1 - t0) / dt - 1e-9);
   if (!(step_count <= kMaxPathSteps)) {
     std::ostringstream os;
-    os << "locate_path_singularities: (t1 - t0) / dt = " << (t1 - t0) / dt << " steps, more than " << kMaxPathSteps
+    os << who << ": (t1 - t0) / dt = " << (t1 - t0) / dt << " steps, more than " << kMaxPathSteps
        << "; expected a larger step";
     throw std::invalid_argument(os.str());
   }
-  PathSingularities out;
+  PathWalk out;
   out.reached = t0;
-  auto closest = [](double ratio, double t, double& smallest, double& at) {
-    if (!std::isnan(smallest) && !(ratio >= smallest)) smallest = ratio, at = t;
-  };
-  // The measures at path(t), or false where the path has no pose there.
-  auto eval = [&](double t, Eigen::VectorXd& q, SingularityMeasures& s, std::string* why = nullptr) {
+  // The indicators at path(t), or false where the path has no pose there.
+  auto eval = [&](double t, Eigen::VectorXd& q, double* v, std::string* why = nullptr) {
     try {
       q = path(t);
     } catch (const KinematicsError& e) {
       if (why) *why = e.what();
       return false;
     }
-    s = singularity_measures(m, q);
-    closest(s.forward.ratio(), t, out.smallest_forward_ratio, out.smallest_forward_t);
-    closest(s.inverse.ratio(), t, out.smallest_inverse_ratio, out.smallest_inverse_t);
+    indicators(t, q, v);
     return true;
   };
-  // The coordinate that changed most from a to b, and by how much (angles
-  // modulo 2 pi: a path that wraps at pi is continuous).
-  const bool* angle = m.generated().coordinate_is_angle;
-  auto largest_change = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-    std::pair<int, double> r{-1, 0.0};
-    for (int i = 0; i < a.size(); ++i) {
-      const double d = angle[i] ? std::fabs(std::remainder(b[i] - a[i], 2 * M_PI)) : std::fabs(b[i] - a[i]);
-      if (r.first < 0 || d > r.second) r = {i, d};
-    }
-    return r;
-  };
-  auto determinant = [](const SingularityMeasures& s, int c) {
-    return c == 0 ? s.forward_determinant : s.inverse_determinant;
-  };
   Eigen::VectorXd qa, qb, qm;
-  SingularityMeasures sa, sb, sm;
-  if (!eval(t0, qa, sa, &out.stopped)) {
+  std::vector<double> va(count), vb(count), vm(count);
+  if (!eval(t0, qa, va.data(), &out.stopped)) {
     out.reached = std::numeric_limits<double>::quiet_NaN();
     return out;
   }
@@ -93,57 +87,84 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
   double ta = t0;
   for (int i = 1; i <= steps; ++i) {
     const double tb = std::min(t1, t0 + i * dt);
-    if (!eval(tb, qb, sb, &out.stopped)) break;
-    for (int c = 0; c < 2; ++c) {
-      if (!(determinant(sa, c) * determinant(sb, c) < 0)) continue;  // NaN (not square) never changes sign
-      // lo is always a t with a pose: where a midpoint has none (the path
-      // leaves the workspace within the step), the point is reported at lo.
-      // change[k]: the pose's change across the bracket after k halvings.
-      double lo = ta, hi = tb, flo = determinant(sa, c);
-      Eigen::VectorXd qlo = qa, qhi = qb;
-      SingularityMeasures slo = sa;
+    if (!eval(tb, qb, vb.data(), &out.stopped)) break;
+    for (int c = 0; c < count; ++c) {
+      if (!(va[c] * vb[c] < 0)) continue;  // NaN never changes sign
+      // lo is always a t with a pose. change[k]: the pose's change across the
+      // bracket after k halvings.
+      SignChange sc;
+      sc.indicator = c;
+      sc.step_low = ta, sc.step_high = tb;
+      double lo = ta, hi = tb, flo = va[c];
+      sc.q_low = qa, sc.q_high = qb;
       std::array<double, kMaxHalvings + 1> change{};
-      change[0] = largest_change(qlo, qhi).second;
+      change[0] = largest_coordinate_change(m, sc.q_low, sc.q_high).second;
       int halvings = 0;
       while ((hi - lo > ttol || halvings < kContinuityHalvings) && halvings < kMaxHalvings) {
         const double mid = 0.5 * (lo + hi);
         if (!(mid > lo && mid < hi)) break;  // the bracket is one ulp wide
-        if (!eval(mid, qm, sm)) break;
-        if (flo * determinant(sm, c) <= 0) {
-          hi = mid, qhi = qm;
+        if (!eval(mid, qm, vm.data())) break;
+        if (flo * vm[c] <= 0) {
+          hi = mid, sc.q_high = qm;
         } else {
-          lo = mid, flo = determinant(sm, c);
-          qlo = qm, slo = sm;
+          lo = mid, flo = vm[c], sc.q_low = qm;
         }
-        change[++halvings] = largest_change(qlo, qhi).second;
+        change[++halvings] = largest_coordinate_change(m, sc.q_low, sc.q_high).second;
       }
-      const char* kind = c == 0 ? "forward (type II)" : "inverse (type I)";
-      // The determinant is continuous along a continuous path: a sign change
-      // across a change of pose that does not shrink is a jump of the path
-      // (with or without a hole: Newton from a fixed seed fails at the edge
-      // of its basin). Fewer than 10 halvings before a hole tell nothing.
+      sc.t_low = lo, sc.t_high = hi;
+      // Fewer than 10 halvings (a hole early in the bracket) tell nothing.
       const int back = std::min(halvings, 10);
-      const double scale = 1 + std::max(qlo.cwiseAbs().maxCoeff(), qhi.cwiseAbs().maxCoeff());
-      if (back >= 10 && change[halvings] > 0.5 * change[halvings - back] && change[halvings] > 1e-7 * scale) {
-        PathDiscontinuity d;
-        d.t_low = lo, d.t_high = hi;
-        d.q_low = qlo, d.q_high = qhi;
-        d.kind = kind;
-        std::tie(d.coordinate, d.jump) = largest_change(qlo, qhi);
-        out.discontinuities.push_back(d);
-        continue;
-      }
-      PathSingularity p;
-      p.t_low = lo, p.t_high = hi;
-      p.t = 0.5 * (lo + hi);
-      if (!eval(p.t, p.q, p.measures)) p.t = lo, p.q = qlo, p.measures = slo;
-      p.kind = kind;
-      out.points.push_back(p);
+      const double scale = 1 + std::max(sc.q_low.cwiseAbs().maxCoeff(), sc.q_high.cwiseAbs().maxCoeff());
+      sc.jump = back >= 10 && change[halvings] > 0.5 * change[halvings - back] && change[halvings] > 1e-7 * scale;
+      out.changes.push_back(std::move(sc));
     }
     ta = tb;
-    qa = qb;
-    sa = sb;
+    std::swap(qa, qb);
+    std::swap(va, vb);
     out.reached = tb;
+  }
+  return out;
+}
+
+PathSingularities locate_path_singularities(const Model& m, const std::function<Eigen::VectorXd(double)>& path,
+                                            double t0, double t1, double dt, double ttol) {
+  PathSingularities out;
+  auto closest = [](double ratio, double t, double& smallest, double& at) {
+    if (!std::isnan(smallest) && !(ratio >= smallest)) smallest = ratio, at = t;
+  };
+  auto indicators = [&](double t, const Eigen::VectorXd& q, double* v) {
+    const SingularityMeasures s = singularity_measures(m, q);
+    closest(s.forward.ratio(), t, out.smallest_forward_ratio, out.smallest_forward_t);
+    closest(s.inverse.ratio(), t, out.smallest_inverse_ratio, out.smallest_inverse_t);
+    v[0] = s.forward_determinant, v[1] = s.inverse_determinant;
+  };
+  PathWalk w = walk_sign_changes(m, path, 2, indicators, t0, t1, dt, ttol, "locate_path_singularities");
+  out.reached = w.reached;
+  out.stopped = std::move(w.stopped);
+  for (SignChange& c : w.changes) {
+    const char* kind = c.indicator == 0 ? "forward (type II)" : "inverse (type I)";
+    if (c.jump) {
+      PathDiscontinuity d;
+      d.t_low = c.t_low, d.t_high = c.t_high;
+      d.kind = kind;
+      std::tie(d.coordinate, d.jump) = largest_coordinate_change(m, c.q_low, c.q_high);
+      d.q_low = std::move(c.q_low), d.q_high = std::move(c.q_high);
+      out.discontinuities.push_back(std::move(d));
+      continue;
+    }
+    PathSingularity p;
+    p.t_low = c.t_low, p.t_high = c.t_high;
+    p.t = 0.5 * (c.t_low + c.t_high);
+    p.kind = kind;
+    try {
+      p.q = path(p.t);
+    } catch (const KinematicsError&) {
+      p.t = c.t_low, p.q = c.q_low;  // only bracketed: no pose inside it
+    }
+    double v[2];
+    indicators(p.t, p.q, v);  // a pose visited: the smallest ratios count it
+    p.measures = singularity_measures(m, p.q);
+    out.points.push_back(std::move(p));
   }
   return out;
 }

@@ -104,6 +104,36 @@ struct PathSingularities {
   double smallest_inverse_t = std::numeric_limits<double>::quiet_NaN();
 };
 
+// The walk under both searches (this one and a robot's own indicators, as
+// the 3PRS-RRP's per-leg one): path(t) from t0 to t1 in steps dt, and each
+// sign change of an indicator bisected to a bracket narrower than t_tolerance
+// (and at least kContinuityHalvings times). indicators(t, q, values) writes
+// the count values at the pose q = path(t); it is called at every pose the
+// walk visits, so a caller may record more there. A sign change across which
+// the pose's change did not shrink with the bracket (more than half of it 10
+// halvings before, and above 1e-7 (1 + |q|); angles modulo 2 pi) is a jump of
+// the path: the indicator is continuous along a continuous path. A midpoint
+// without a pose ends that bisection, its bracket wider (a jump all the same
+// after 10 halvings). The walk stops where path throws KinematicsError.
+// Refuses (std::invalid_argument, the message starting with who) a step that
+// is not > 0, more than kMaxPathSteps steps and a t tolerance not > 0.
+struct SignChange {
+  int indicator = 0;                   // which of the indicators changed sign
+  double step_low = 0, step_high = 0;  // the walk's samples it lay between
+  double t_low = 0, t_high = 0;        // the bisected bracket
+  Eigen::VectorXd q_low, q_high;       // the poses at its ends
+  bool jump = false;                   // a jump of the path, not a zero of the indicator
+};
+struct PathWalk {
+  std::vector<SignChange> changes;  // in the order of the walk, then of the indicators
+  double reached = 0;               // as PathSingularities::reached
+  std::string stopped;              // as PathSingularities::stopped
+};
+using PathIndicators = std::function<void(double t, const Eigen::VectorXd& q, double* values)>;
+PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(double)>& path, int count,
+                           const PathIndicators& indicators, double t0, double t1, double dt, double t_tolerance,
+                           const std::string& who);
+
 // Walks path(t) from t0 to t1 in steps dt and bisects each sign change of
 // det J_p and det J_a to |dt| < t_tolerance (and at least kContinuityHalvings
 // times). A sign change is a singular point where the pose's change across

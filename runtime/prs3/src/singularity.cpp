@@ -1,6 +1,7 @@
 #include "hybridyn/prs3/singularity.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -10,17 +11,6 @@
 namespace hybridyn {
 
 namespace {
-
-BlockConditioning conditioning(const Eigen::MatrixXd& A) {
-  BlockConditioning b;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
-  const auto& s = svd.singularValues();
-  b.sigma_max = s[0];
-  b.sigma_min = s[s.size() - 1];
-  b.condition = b.sigma_min > 0 ? b.sigma_max / b.sigma_min : std::numeric_limits<double>::infinity();
-  return b;
-}
-
 
 double wrap_deg(double rad) {
   double d = std::remainder(rad * 180 / M_PI, 360.0);
@@ -57,8 +47,8 @@ SingularityReport analyze_singularity(const Model& m, const HybridStructure& s,
   SingularityReport r;
   RowMatrix J = constraint_jacobian(m, q);
   Eigen::MatrixXd Jp = select_columns(J, s.loop_passive), Ja = select_columns(J, s.loop_actuated);
-  r.forward = conditioning(Jp);
-  r.inverse = conditioning(Ja);
+  r.forward = block_conditioning(Jp);
+  r.inverse = block_conditioning(Ja);
   r.forward_determinant = Jp.determinant();
   Eigen::VectorXd th = derived(m, q);
   r.theta6_margin_deg = r.theta7_margin_deg = std::numeric_limits<double>::infinity();
@@ -86,55 +76,32 @@ SingularityReport analyze_singularity(const Model& m, const HybridStructure& s,
 std::vector<SingularPoint> locate_singularities(const Model& m, const HybridStructure& s,
                                                 const std::function<Eigen::VectorXd(double)>& path, double t0,
                                                 double t1, double dt, double ttol) {
-  std::vector<SingularPoint> out;
-  if (!(dt > 0)) throw std::invalid_argument("locate_singularities: the step must be > 0");
-  auto eval = [&](double t, Eigen::VectorXd& q, std::vector<double>& v) {
-    try {
-      q = path(t);
-      v = indicators(m, s, q);
-      return true;
-    } catch (const KinematicsError&) {
-      return false;
-    }
+  const int count = 1 + static_cast<int>(s.legs.size());
+  auto values = [&](double, const Eigen::VectorXd& q, double* v) {
+    const std::vector<double> x = indicators(m, s, q);
+    std::copy(x.begin(), x.end(), v);
   };
-  Eigen::VectorXd qa, qb;
-  std::vector<double> va, vb;
-  if (!eval(t0, qa, va)) return out;
-  const int steps = static_cast<int>(std::ceil((t1 - t0) / dt - 1e-9));
-  double ta = t0;
-  for (int i = 1; i <= steps; ++i) {
-    double tb = std::min(t1, t0 + i * dt);
-    if (!eval(tb, qb, vb)) break;
-    for (std::size_t c = 0; c < va.size(); ++c) {
-      if (!(va[c] * vb[c] < 0)) continue;
-      double lo = ta, hi = tb, flo = va[c];
-      Eigen::VectorXd qm;
-      std::vector<double> vm;
-      int it = 0;
-      while (hi - lo > ttol && it++ < 200) {
-        double mid = 0.5 * (lo + hi);
-        if (!eval(mid, qm, vm)) break;
-        if (flo * vm[c] <= 0) hi = mid;
-        else {
-          lo = mid;
-          flo = vm[c];
-        }
-      }
-      SingularPoint p;
-      p.t = 0.5 * (lo + hi);
-      std::vector<double> vp;
-      if (!eval(p.t, p.q, vp)) continue;
-      p.report = analyze_singularity(m, s, p.q);
-      p.kind = c == 0 ? "forward (type II): det J_p changes sign"
-                      : "inverse (type I): leg " + std::to_string(c) + "'s rod turns perpendicular to its rail";
-      std::ostringstream how;
-      how << "sign change between samples t = " << ta << " and " << tb << ", bisected to |dt| < " << (hi - lo);
-      p.how = how.str();
-      out.push_back(p);
+  // The general walk; its jumps (another assembly mode) are no singular points.
+  const PathWalk w = walk_sign_changes(m, path, count, values, t0, t1, dt, ttol, "locate_singularities");
+  std::vector<SingularPoint> out;
+  for (const SignChange& c : w.changes) {
+    if (c.jump) continue;
+    SingularPoint p;
+    p.t = 0.5 * (c.t_low + c.t_high);
+    try {
+      p.q = path(p.t);
+    } catch (const KinematicsError&) {
+      p.t = c.t_low, p.q = c.q_low;  // no pose inside the bracket
     }
-    ta = tb;
-    qa = qb;
-    va = vb;
+    p.report = analyze_singularity(m, s, p.q);
+    p.kind = c.indicator == 0 ? "forward (type II): det J_p changes sign"
+                              : "inverse (type I): leg " + std::to_string(c.indicator) +
+                                    "'s rod turns perpendicular to its rail";
+    std::ostringstream how;
+    how << "sign change between samples t = " << c.step_low << " and " << c.step_high << ", bisected to |dt| < "
+        << (c.t_high - c.t_low);
+    p.how = how.str();
+    out.push_back(p);
   }
   return out;
 }
