@@ -574,13 +574,18 @@ PYBIND11_MODULE(hybridyn, mod) {
       .def_property_readonly("q", [](const hybridyn::PathSingularity& p) { return vector_out(p.q); },
                              "The pose there (nq,).")
       .def_readonly("kind", &hybridyn::PathSingularity::kind, "'forward (type II)' or 'inverse (type I)'.")
-      .def_readonly("measures", &hybridyn::PathSingularity::measures, "SingularityMeasures there.");
+      .def_readonly("measures", &hybridyn::PathSingularity::measures, "SingularityMeasures there.")
+      .def_readonly("jump", &hybridyn::PathSingularity::jump,
+                    "0, or the largest coordinate change across the bracket where the path hops between two\n"
+                    "branches that meet at the singular pose (m or rad).");
   using hybridyn::PathDiscontinuity;
   py::class_<PathDiscontinuity>(mod, "PathDiscontinuity",
                                 "A sign change of det J_p or det J_a across which the path jumps (another assembly\n"
-                                "mode) instead of passing through zero: no singular point.")
+                                "mode), far from singular on both sides (sigma_min/sigma_max >= 1e-2): no singular point.")
       .def_readonly("t_low", &PathDiscontinuity::t_low, "The bracket [t_low, t_high] of the jump.")
       .def_readonly("t_high", &PathDiscontinuity::t_high, "See t_low.")
+      .def_readonly("step_low", &PathDiscontinuity::step_low, "The walk's samples [step_low, step_high] it lay between.")
+      .def_readonly("step_high", &PathDiscontinuity::step_high, "See step_low.")
       .def_property_readonly("q_low", [](const PathDiscontinuity& d) { return vector_out(d.q_low); },
                              "The pose at t_low (nq,).")
       .def_property_readonly("q_high", [](const PathDiscontinuity& d) { return vector_out(d.q_high); },
@@ -588,7 +593,12 @@ PYBIND11_MODULE(hybridyn, mod) {
       .def_readonly("kind", &PathDiscontinuity::kind, "Whose determinant changed sign, as PathSingularity.kind.")
       .def_readonly("coordinate", &PathDiscontinuity::coordinate,
                     "The index of the coordinate that changed most (angles modulo 2 pi).")
-      .def_readonly("jump", &PathDiscontinuity::jump, "By how much it changed (m or rad).");
+      .def_readonly("jump", &PathDiscontinuity::jump, "By how much it changed (m or rad).")
+      .def("__repr__", [](const PathDiscontinuity& d) {
+        return "PathDiscontinuity(t_low=" + number(d.t_low) + ", t_high=" + number(d.t_high) + ", kind=" +
+               std::string(py::repr(py::str(d.kind))) + ", coordinate=" + std::to_string(d.coordinate) +
+               ", jump=" + number(d.jump) + ")";
+      });
   using hybridyn::PathSingularities;
   py::class_<PathSingularities>(mod, "PathSingularities",
                                 "What locate_path_singularities found along a path: a sequence of PathSingularity\n"
@@ -801,7 +811,10 @@ PYBIND11_MODULE(hybridyn, mod) {
         double *pu = U.mutable_data(), *pl = L.mutable_data(), *pc = C.mutable_data();
         const int nq = m.nq(), nu = m.nu(), nc = m.nc();
         {
-          py::gil_scoped_release release;  // the arrays are ours; other Python threads may run
+          // Other Python threads may run; the inputs are read without the GIL
+          // (a C-contiguous float64 array is not copied), so one that writes
+          // them meanwhile races, as with any numpy call that releases it.
+          py::gil_scoped_release release;
           using In = Eigen::Map<const hybridyn::RowMatrix>;
           using Out = Eigen::Map<hybridyn::RowMatrix>;
           SharedPool* shared = threads == 1 ? nullptr : &shared_pool(threads);
@@ -836,7 +849,7 @@ PYBIND11_MODULE(hybridyn, mod) {
       "max_condition"_a = hybridyn::kMaxCondition, "threads"_a = 1, "allow_inconsistent"_a = false,
       "Inverse dynamics at N states in one call, looping in C++ without the GIL.\n\n"
       "Q, QD, QDD: (N, nq) arrays, one state per row (units as inverse_dynamics), each a consistent state\n"
-      "(checked first, on the same threads; the lowest row that is not is named; allow_inconsistent=True\n"
+      "(checked first, on the same threads, naming the lowest row that is not; allow_inconsistent=True\n"
       "skips the check).\n"
       "threads: 1 (this thread), 0 (all cores) or a number of worker threads, started once per count\n"
       "and reused; every row is the same as inverse_dynamics's, whatever the count.\n"

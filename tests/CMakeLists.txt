@@ -409,12 +409,25 @@ hybridyn_cli_test(ERROR singular_trajectory_out_of_reach_at_start
   "hybridyn: error: .*fourbar_crank_out_of_reach_at_start.csv: no pose at the trajectory's start t = 0 s: assembly did not converge"
   hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_out_of_reach_at_start.csv)
 # The five-bar's crank at pi rad/s for 2 s (a whole turn), the other motor
-# still. Steps of 0.25 s (pi/4 of crank) seeded each from the last pose land
-# in another working mode at t = 1.25; both determinants change sign across
-# that jump, which is no singular point (the default step finds none).
+# still. With steps of 0.25 s (pi/4 of crank), the assembly of t = 1.5 from
+# the pose at 1.25 lands in another working mode (the default step, 0.01 s,
+# follows one mode); both determinants change sign across that jump, far
+# from singular on both sides: no singular point.
 hybridyn_cli_test(OUTPUT singular_trajectory_jump
-  "^0 singular points along .*fivebar_crank_turn.csv \\(t from 0 to 2\\)\n  t in \\[1\\.25, 1\\.25[0-9]*\\]: the pose jumps \\(phi1 by 2\\.49 rad\\) to another assembly mode, and det J_p and det J_a change sign across the jump, not through zero: no singular point"
+  "^0 singular points along .*fivebar_crank_turn.csv \\(t from 0 to 2\\)\n  t in \\[1\\.4999[0-9]*, 1\\.5\\] \\(the step from 1\\.25 to 1\\.5\\): the pose jumps \\(phi1 by 2\\.4 rad\\) to another assembly mode, far from singular on both sides, and det J_p and det J_a change sign across the jump, not through zero: no singular point"
   hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv --step 0.25)
+# theta1 = pi - s, theta2 = s, s = (t - 1.0123) / 2: at t = 1.0123 both
+# proximal links lie along the base line, the elbows 0.2 + 0.4 cos s = 0.6 m
+# = 2 l2 apart, the distal links in line (a forward singularity; the end
+# point, at the origin, is on the motors' line, where J_a loses rank too).
+# The assembly hops between the two branches that meet there; the point is
+# found all the same, within the square-root sensitivity of the fold.
+hybridyn_cli_test(OUTPUT singular_trajectory_distal_links_in_line
+  "^2 singular points along .*\n  t = 1\\.012(29|30)[0-9]*: forward \\(type II\\); sigma_min/sigma_max of J_p [0-9.]+e-(09|1[0-9])"
+  hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_distal_links_in_line.csv)
+# A touch without a crossing: the four-bar with a 0.2 m crank driven into
+# its fold and back is covered by singular_trajectory_out_of_reach; here a
+# trajectory that only nears one prints nothing of the kind.
 hybridyn_cli_test(OUTPUT singular_trajectory_no_jump
   "^0 singular points along .*fivebar_crank_turn.csv \\(t from 0 to 2\\)\nsmallest sigma_min/sigma_max met"
   hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv)
@@ -425,6 +438,9 @@ hybridyn_cli_test(ERROR singular_trajectory_negative_step "hybridyn: error: --st
 hybridyn_cli_test(ERROR singular_case_tiny_step
   "hybridyn: error: locate_singularities: \\(t1 - t0\\) / dt = 9e\\+13 steps, more than 1e\\+07; expected a larger step"
   hybridyn singular --case alpha --step 1e-12)
+hybridyn_cli_test(ERROR singular_trajectory_step_beyond_span
+  "hybridyn: error: --step: expected at most the trajectory's span 2 s, got 5"
+  hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv --step 5)
 hybridyn_cli_test(ERROR singular_case_nan_step "hybridyn: error: --step: expected a positive number of seconds, got 'nan'"
   hybridyn singular --case alpha --step nan)
 hybridyn_cli_test(ERROR ik_singular

@@ -221,9 +221,25 @@ TEST(GeneralRuntime, PathSingularityOfAFourbarIsTheCouplerRockerAlignment) {
   EXPECT_NEAR(d.jump, std::fabs(jump_by_hand[largest]), 1e-8);
   EXPECT_LT((d.q_low - path(d.t_low)).norm(), 1e-15);
   EXPECT_LT((d.q_high - branch(d.t_high, -1)).norm(), 1e-15);
-  // The genuine point is on the branch the path is on at t_star.
+  // The genuine point stays, on whichever branch the path is on there.
+  ASSERT_FALSE(j.points.empty());
   for (const auto& p : j.points) EXPECT_LT(p.measures.forward.ratio(), 1e-8) << "t = " << p.t;
   EXPECT_TRUE(r.discontinuities.empty());
+
+  // A path that depends on what it gave before (as one seeded from its last
+  // pose): once asked beyond 6.1, it gives the other branch below 6.0. The
+  // point's pose is the one of its own bisection, on the walked branch, not
+  // one asked for after the walk went on.
+  bool far = false;
+  auto sticky = [&](double t) {
+    if (t > 6.1) far = true;
+    return far && t < 6.0 ? branch(t, -1) : path(t);
+  };
+  const PathSingularities st = locate_path_singularities(fb, sticky, 4.5, 6.2, 0.01);
+  ASSERT_EQ(st.points.size(), r.points.size());
+  EXPECT_EQ(st.points[0].t, t_star);
+  EXPECT_LT((st.points[0].q - path(t_star)).norm(), 1e-15);
+  EXPECT_LT(st.points[0].measures.forward.ratio(), 1e-8);
 
   // A step count beyond kMaxPathSteps is refused, not walked as zero steps.
   try {
@@ -315,11 +331,16 @@ TEST(GeneralRuntime, JumpsOfAFixedSeedPathAreNoSingularPoints) {
   const PathSingularities r = locate_path_singularities(fb, fixed_seed, 0.0, 6.28, 0.01);
   EXPECT_TRUE(r.points.empty()) << r.points.size() << " points, the first at t = " << r.points[0].t;
   EXPECT_EQ(r.stopped, "");
-  ASSERT_GE(r.discontinuities.size(), 2u);
+  // Two jumps, each with both determinants changing sign across it.
+  ASSERT_EQ(r.discontinuities.size(), 4u);
+  for (std::size_t i = 0; i < 4; i += 2) {
+    EXPECT_EQ(r.discontinuities[i].kind, "forward (type II)");
+    EXPECT_EQ(r.discontinuities[i + 1].kind, "inverse (type I)");
+    EXPECT_NEAR(r.discontinuities[i].t_low, r.discontinuities[i + 1].t_low, 1e-7);
+  }
   for (const auto& d : r.discontinuities) {
     EXPECT_GT(d.jump, 0.5) << "t = " << d.t_low;
     EXPECT_LT(d.t_high - d.t_low, 1e-7);
-    EXPECT_GT(std::fabs(d.q_high[d.coordinate] - d.q_low[d.coordinate]) + 1e-12, 0.0);
     // Far from singular on both sides: the sign change is the jump's.
     for (const Eigen::VectorXd& q : {d.q_low, d.q_high}) {
       const SingularityMeasures s = singularity_measures(fb, q);
@@ -339,6 +360,23 @@ TEST(GeneralRuntime, JumpsOfAFixedSeedPathAreNoSingularPoints) {
   EXPECT_TRUE(c.points.empty());
   EXPECT_TRUE(c.discontinuities.empty());
   EXPECT_GT(c.smallest_forward_ratio, 0.01);
+  // The first jump is where the fixed seed leaves the mode the continuation
+  // follows from the reference pose: on its left both give the same pose.
+  const PathDiscontinuity& first = r.discontinuities[0];
+  EXPECT_LT(wrap_angles(fb, first.q_low - continued(first.t_low)).norm(), 1e-9);
+  EXPECT_GT(wrap_angles(fb, first.q_high - continued(first.t_high)).norm(), 0.5);
+
+  // A hole (no pose) within 3e-6 of each jump, as Newton from a fixed seed
+  // fails near the edge of its basin: the bisection walks round it and
+  // still tells the jumps, not singular points.
+  auto holed = [&](double t) {
+    for (const auto& d : r.discontinuities)
+      if (std::fabs(t - d.t_low) < 3e-6) throw KinematicsError("a hole at the jump");
+    return fixed_seed(t);
+  };
+  const PathSingularities h = locate_path_singularities(fb, holed, 0.0, 6.28, 0.01);
+  EXPECT_TRUE(h.points.empty()) << h.points.size() << " points, the first at t = " << h.points[0].t;
+  EXPECT_EQ(h.discontinuities.size(), 4u);
 }
 
 // The trajectory reader: a natural cubic spline through samples of a smooth
@@ -381,7 +419,11 @@ TEST(GeneralRuntime, TrajectorySplineAndGivenDerivatives) {
     return std::string("accepted");
   };
   EXPECT_NE(message("t,theta1\n0,1\n1,2\n").find(":1: no column for the actuated coordinate 'theta2'"), std::string::npos);
-  EXPECT_NE(message("t,theta1,theta2\n0,1,2\n0,1,2\n").find(":3: t must increase"), std::string::npos);
+  EXPECT_NE(message("t,theta1,theta2\n0,1,2\n0,1,2\n").find(":3: t must increase (0 after 0)"), std::string::npos);
+  // Both times as written (the earlier one was printed with six decimals).
+  EXPECT_NE(message("t,theta1,theta2\n0.1,1,2\n0.2,1,2\n0.20000000000000001,1,2\n")
+                .find(":4: t must increase (0.20000000000000001 after 0.2)"),
+            std::string::npos);
   EXPECT_NE(message("t,theta1,theta2\n0,1,nan\n1,1,2\n").find(":2: 'nan' is not a finite number"), std::string::npos);
   EXPECT_NE(message("t,theta1,theta2\n0,1,2\n").find("at least two rows"), std::string::npos);
 }

@@ -433,18 +433,30 @@ def test_a_fixed_seed_path_jumps_and_the_jumps_are_no_singular_points():
     path = lambda t: fb.forward_kinematics([q0[0] + t, q0[1]])
     r = fb.locate_path_singularities(path, 0.0, 6.28, 0.01)
     assert len(r) == 0 and r.stopped == ""
-    assert len(r.discontinuities) >= 2
+    assert len(r.discontinuities) == 4  # two jumps, both determinants changing sign across each
     assert r.reached == 6.28
     assert repr(r).startswith(f"PathSingularities(0 points, {len(r.discontinuities)} discontinuities, reached=6.28")
     for d in r.discontinuities:
-        assert d.t_low <= d.t_high < d.t_low + 1e-7
+        assert d.step_low <= d.t_low <= d.t_high < d.t_low + 1e-7 and d.t_high <= d.step_high <= d.step_low + 0.01 + 1e-12
+        m = re.fullmatch(r"PathDiscontinuity\(t_low=(\S+), t_high=(\S+), kind='(.+)', coordinate=(\d), jump=(\S+)\)", repr(d))
+        assert m and float(m[1]) == d.t_low and float(m[2]) == d.t_high and m[3] == d.kind
+        assert int(m[4]) == d.coordinate and float(m[5]) == d.jump
         assert d.kind in ("forward (type II)", "inverse (type I)")
         change = np.remainder(d.q_high - d.q_low + np.pi, 2 * np.pi) - np.pi  # every fivebar coordinate is an angle
         assert d.coordinate == int(np.argmax(np.abs(change))) and d.jump == pytest.approx(abs(change[d.coordinate]))
         assert d.jump > 0.5
         for q, t in ((d.q_low, d.t_low), (d.q_high, d.t_high)):
             assert np.allclose(q, path(t), atol=1e-12)
-            assert fb.singularity_measures(q).forward.ratio > 0.1
+            s = fb.singularity_measures(q)
+            assert s.forward.ratio > 0.1 and s.inverse.ratio > 0.1
+    # Seeded from the previous pose instead (continuation): the same crank
+    # motion crosses no sign change at all.
+    last = [q0]
+    def continued(t):
+        last[0] = fb.forward_kinematics([q0[0] + t, q0[1]], seed=last[0])
+        return last[0]
+    c = fb.locate_path_singularities(continued, 0.0, 6.28, 0.005)
+    assert len(c) == 0 and len(c.discontinuities) == 0
 
 
 def test_kinematics_error_carries_the_cpp_message(prs3):

@@ -4,6 +4,8 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <iterator>
+#include <map>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -351,40 +353,73 @@ void simulate(const Model& m, const SimulateRequest& rq) {
   if (!f.flush()) throw std::runtime_error("cannot write " + rq.csv);
 }
 
+// Below this sigma_min/sigma_max a pose counts as touching a singularity.
+constexpr double kNearSingularRatio = 1e-6;
+
 void singular_along_trajectory(const Model& m, const std::string& csv, double step, double smoothing) {
   const ActuatorTrajectory traj(m, csv, smoothing);
-  Eigen::VectorXd last = m.reference_pose();
+  // Each pose is seeded from the pose already found at the largest earlier t
+  // (the reference pose for the first): the walk and its bisections follow
+  // the assembly mode from the left, whatever order they ask in.
+  std::map<double, Eigen::VectorXd> found;
   auto path = [&](double t) {
-    last = assemble(m, traj.value(t), last).q;  // the previous solution seeds the next: the same assembly mode
-    return last;
+    auto after = found.upper_bound(t);
+    if (after != found.begin() && std::prev(after)->first == t) return std::prev(after)->second;
+    const Eigen::VectorXd& seed = after == found.begin() ? m.reference_pose() : std::prev(after)->second;
+    Eigen::VectorXd q = assemble(m, traj.value(t), seed).q;
+    found.emplace_hint(after, t, q);
+    return q;
   };
-  if (!(step > 0)) step = (traj.end() - traj.start()) / 200;
+  const double span = traj.end() - traj.start();
+  if (!(step > 0)) step = span / 200;
+  if (step > span) {
+    char b[160];
+    std::snprintf(b, sizeof b, "--step: expected at most the trajectory's span %g s, got %g", span, step);
+    throw std::invalid_argument(b);
+  }
   const PathSingularities r = locate_path_singularities(m, path, traj.start(), traj.end(), step, kPathTimeTolerance);
   std::printf("%zu singular points along %s (t from %g to %g)\n", r.points.size(), csv.c_str(), traj.start(),
               traj.end());
   const GeneratedModel& g = m.generated();
+  auto unit = [&](int i) { return g.coordinate_is_angle[i] ? "rad" : "m"; };
   for (const auto& p : r.points) {
     std::printf("  t = %.10g: %s; sigma_min/sigma_max of J_p %.3g, of J_a %.3g\n", p.t, p.kind.c_str(),
                 p.measures.forward.ratio(), p.measures.inverse.ratio());
     if (p.t_high - p.t_low > kPathTimeTolerance)
       std::printf("    only bracketed, to [%.10g, %.10g]: the trajectory has no pose at a midpoint of the bisection\n",
                   p.t_low, p.t_high);
+    if (p.jump > 0)
+      std::printf("    the assembly hops there by %.3g between two branches that meet at the singular pose\n", p.jump);
   }
   for (std::size_t i = 0; i < r.discontinuities.size(); ++i) {
     const PathDiscontinuity& d = r.discontinuities[i];
-    // One jump where both determinants change sign across it: one line.
-    const bool both = i + 1 < r.discontinuities.size() && r.discontinuities[i + 1].t_low == d.t_low &&
-                      r.discontinuities[i + 1].t_high == d.t_high;
+    // One jump where both determinants change sign across it (overlapping brackets): one line.
+    const PathDiscontinuity* next = i + 1 < r.discontinuities.size() ? &r.discontinuities[i + 1] : nullptr;
+    const bool both = next && next->t_low <= d.t_high && d.t_low <= next->t_high;
     const char* which = both ? "det J_p and det J_a change" : d.kind.rfind("forward", 0) == 0 ? "det J_p changes" : "det J_a changes";
-    std::printf("  t in [%.12g, %.12g]: the pose jumps (%s by %.3g %s) to another assembly mode, and %s sign across "
-                "the jump, not through zero: no singular point (a smaller --step follows one mode)\n",
-                d.t_low, d.t_high, g.coordinate_names[d.coordinate], d.jump, g.coordinate_is_angle[d.coordinate] ? "rad" : "m",
-                which);
+    std::printf("  t in [%.12g, %.12g] (the step from %.10g to %.10g): the pose jumps (%s by %.3g %s) to another "
+                "assembly mode, far from singular on both sides, and %s sign across the jump, not through zero: no "
+                "singular point (a smaller --step may follow one mode)\n",
+                d.t_low, d.t_high, d.step_low, d.step_high, g.coordinate_names[d.coordinate], d.jump,
+                unit(d.coordinate), which);
     if (both) ++i;
   }
   if (!std::isnan(r.reached))  // a pose was visited
     std::printf("smallest sigma_min/sigma_max met: of J_p %.3g at t = %.10g, of J_a %.3g at t = %.10g\n",
                 r.smallest_forward_ratio, r.smallest_forward_t, r.smallest_inverse_ratio, r.smallest_inverse_t);
+  // A near-singular pose with no sign change near it: the trajectory touches
+  // a singularity or folds back at it (a square-root fold keeps det's sign).
+  auto near_miss = [&](double ratio, double t, const char* block, const char* kind) {
+    if (!(ratio < kNearSingularRatio)) return;
+    for (const auto& p : r.points)
+      if (p.kind.rfind(kind, 0) == 0 && std::fabs(p.t - t) <= step) return;
+    std::printf("NOTE: %s came within sigma_min/sigma_max %.3g of singular at t = %.10g, where det %s does not "
+                "change sign: the trajectory touches a %s singularity there or folds back at it (or a smaller --step "
+                "finds a crossing)\n",
+                block, ratio, t, block, kind);
+  };
+  near_miss(r.smallest_forward_ratio, r.smallest_forward_t, "J_p", "forward");
+  near_miss(r.smallest_inverse_ratio, r.smallest_inverse_t, "J_a", "inverse");
   // What was found is printed; that the rest of the trajectory was not searched is an error.
   if (!r.stopped.empty()) {
     char b[128];

@@ -146,8 +146,10 @@ int main(int argc, char** argv) {
   double step = 0.1;
   auto* cmd_sing = app.add_subcommand("singular", "locate the singular points along a path of the actuated coordinates (--trajectory; 3PRS-RRP: a case study of MODEL.md)");
   cmd_sing->add_option("--case", case_name, "alpha or beta")->capture_default_str();
-  cmd_sing->add_option("--step", step, "sampling step (s) before bisection")
-      ->capture_default_str()
+  cmd_sing->add_option("--step", step,
+                       "sampling step (s) before bisection (default 0.1 on a 3PRS-RRP case, the trajectory's span / "
+                       "200 with --trajectory); a coarse step can step over a stretch with no pose or a point the "
+                       "trajectory only touches")
       ->check(positive_seconds());
   std::string trajectory;
   cmd_sing->add_option("--trajectory", trajectory, "any model: a CSV with t and a column per actuated coordinate");

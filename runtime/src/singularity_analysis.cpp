@@ -17,6 +17,7 @@ namespace hybridyn {
 
 namespace {
 constexpr int kMaxHalvings = 200;  // far beyond a double's bits: t stops changing first
+constexpr double kContinuityShrink = 256;
 
 // The coordinate that changed most from a to b, and by how much (angles
 // modulo 2 pi: a path that wraps at pi is continuous).
@@ -91,31 +92,52 @@ PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(d
     for (int c = 0; c < count; ++c) {
       if (!(va[c] * vb[c] < 0)) continue;  // NaN never changes sign
       // lo is always a t with a pose. change[k]: the pose's change across the
-      // bracket after k halvings.
+      // bracket after k splits.
       SignChange sc;
       sc.indicator = c;
       sc.step_low = ta, sc.step_high = tb;
       double lo = ta, hi = tb, flo = va[c];
       sc.q_low = qa, sc.q_high = qb;
-      std::array<double, kMaxHalvings + 1> change{};
+      std::array<double, kMaxHalvings + 1> change{}, width{};
       change[0] = largest_coordinate_change(m, sc.q_low, sc.q_high).second;
-      int halvings = 0;
-      while ((hi - lo > ttol || halvings < kContinuityHalvings) && halvings < kMaxHalvings) {
-        const double mid = 0.5 * (lo + hi);
-        if (!(mid > lo && mid < hi)) break;  // the bracket is one ulp wide
-        if (!eval(mid, qm, vm.data())) break;
+      width[0] = hi - lo;
+      int splits = 0;
+      while ((hi - lo > ttol || splits < kContinuityHalvings) && splits < kMaxHalvings) {
+        // The midpoint; where the path has no pose there, a quarter point
+        // (a hole narrower than the bracket is walked round).
+        double mid = 0;
+        bool have = false;
+        for (double f : {0.5, 0.25, 0.75}) {
+          mid = lo + f * (hi - lo);
+          if (mid > lo && mid < hi && eval(mid, qm, vm.data())) {
+            have = true;
+            break;
+          }
+        }
+        if (!have) break;  // a hole as wide as the bracket, or the bracket is a few ulps wide
         if (flo * vm[c] <= 0) {
           hi = mid, sc.q_high = qm;
         } else {
           lo = mid, flo = vm[c], sc.q_low = qm;
         }
-        change[++halvings] = largest_coordinate_change(m, sc.q_low, sc.q_high).second;
+        change[++splits] = largest_coordinate_change(m, sc.q_low, sc.q_high).second;
+        width[splits] = hi - lo;
       }
       sc.t_low = lo, sc.t_high = hi;
-      // Fewer than 10 halvings (a hole early in the bracket) tell nothing.
-      const int back = std::min(halvings, 10);
+      sc.change = change[splits];
+      // The pose's change did not shrink while the bracket shrank 256 times
+      // (a continuous path's would shrink by 256 where it is smooth, by 16 at
+      // a square-root fold); a bracket that did not shrink so far (a hole
+      // round the sign change) tells nothing.
+      int wide = splits;
+      while (wide > 0 && width[wide] < kContinuityShrink * width[splits]) --wide;
       const double scale = 1 + std::max(sc.q_low.cwiseAbs().maxCoeff(), sc.q_high.cwiseAbs().maxCoeff());
-      sc.jump = back >= 10 && change[halvings] > 0.5 * change[halvings - back] && change[halvings] > 1e-7 * scale;
+      sc.jump = width[wide] >= kContinuityShrink * width[splits] && change[splits] > 0.5 * change[wide] &&
+                change[splits] > 1e-7 * scale;
+      // The pose at the bracket's middle now, next to the bisection's own
+      // evaluations (a path that seeds each pose from the last one it gave).
+      sc.t = 0.5 * (lo + hi);
+      if (!eval(sc.t, sc.q, vm.data())) sc.t = lo, sc.q = sc.q_low;
       out.changes.push_back(std::move(sc));
     }
     ta = tb;
@@ -124,6 +146,15 @@ PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(d
     out.reached = tb;
   }
   return out;
+}
+
+bool is_path_discontinuity(const Model& m, const SignChange& c, bool forward) {
+  if (!c.jump) return false;
+  for (const Eigen::VectorXd* q : {&c.q_low, &c.q_high}) {
+    const SingularityMeasures s = singularity_measures(m, *q);
+    if (!((forward ? s.forward : s.inverse).ratio() >= kJumpClearRatio)) return false;
+  }
+  return true;
 }
 
 PathSingularities locate_path_singularities(const Model& m, const std::function<Eigen::VectorXd(double)>& path,
@@ -143,9 +174,10 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
   out.stopped = std::move(w.stopped);
   for (SignChange& c : w.changes) {
     const char* kind = c.indicator == 0 ? "forward (type II)" : "inverse (type I)";
-    if (c.jump) {
+    if (is_path_discontinuity(m, c, c.indicator == 0)) {
       PathDiscontinuity d;
       d.t_low = c.t_low, d.t_high = c.t_high;
+      d.step_low = c.step_low, d.step_high = c.step_high;
       d.kind = kind;
       std::tie(d.coordinate, d.jump) = largest_coordinate_change(m, c.q_low, c.q_high);
       d.q_low = std::move(c.q_low), d.q_high = std::move(c.q_high);
@@ -154,15 +186,10 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
     }
     PathSingularity p;
     p.t_low = c.t_low, p.t_high = c.t_high;
-    p.t = 0.5 * (c.t_low + c.t_high);
+    p.t = c.t;
+    p.q = std::move(c.q);
     p.kind = kind;
-    try {
-      p.q = path(p.t);
-    } catch (const KinematicsError&) {
-      p.t = c.t_low, p.q = c.q_low;  // only bracketed: no pose inside it
-    }
-    double v[2];
-    indicators(p.t, p.q, v);  // a pose visited: the smallest ratios count it
+    p.jump = c.jump ? c.change : 0.0;
     p.measures = singularity_measures(m, p.q);
     out.points.push_back(std::move(p));
   }

@@ -56,6 +56,7 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
   given_rates_ = with_rates == g.nu;
   given_accelerations_ = with_accelerations == g.nu;
   std::vector<std::vector<double>> rows;
+  std::string previous_t;
   for (int number = 2; std::getline(in, line); ++number) {
     if (line.empty() || line == "\r") continue;
     const std::vector<std::string> cells = split(line);
@@ -72,7 +73,8 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
     }
     if (!t_.empty() && !(v[0] > t_.back()))
       throw std::runtime_error(path + ":" + std::to_string(number) + ": t must increase (" + cells[0] + " after " +
-                               std::to_string(t_.back()) + ")");
+                               previous_t + ")");
+    previous_t = cells[0];  // as written, to quote it as written
     t_.push_back(v[0]);
     rows.push_back(v);
   }

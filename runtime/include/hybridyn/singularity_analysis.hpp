@@ -69,16 +69,22 @@ struct PathSingularity {
   Eigen::VectorXd q;
   std::string kind;  // "forward (type II)" or "inverse (type I)"
   SingularityMeasures measures;
+  // 0, or where the path hops across the bracket between branches that are
+  // close near a singular pose (its block's sigma_min/sigma_max below
+  // kJumpClearRatio at an end): the largest coordinate change (m or rad).
+  double jump = 0;
 };
 
-// A sign change of a determinant across which the path jumps instead of
-// passing through zero: the pose changes by as much however narrow the
-// bracket (another assembly mode or working mode, as a path assembled from
-// a fixed seed gives where the seed's basin changes). No singular point is
-// claimed there; the determinant did not go to zero along the path.
+// A sign change of a determinant across which the path jumps, far from
+// singular on both sides: the pose changes by as much however narrow the
+// bracket (another assembly or working mode, as a path assembled from a
+// fixed seed gives where the seed's basin changes, or one seeded from the
+// previous pose over too long a step), and the block's sigma_min/sigma_max
+// is kJumpClearRatio or more at both ends. No singular point is claimed.
 struct PathDiscontinuity {
-  double t_low = 0, t_high = 0;   // the bracket, as narrow as the point's
-  Eigen::VectorXd q_low, q_high;  // the poses at its ends
+  double t_low = 0, t_high = 0;        // the bracket (wider than t_tolerance where the path has a hole there)
+  double step_low = 0, step_high = 0;  // the walk's samples it lay between
+  Eigen::VectorXd q_low, q_high;       // the poses at its ends
   std::string kind;               // whose determinant changed sign, as PathSingularity::kind
   int coordinate = -1;            // the coordinate that changed most (angles modulo 2 pi)
   double jump = 0;                // by how much (m or rad)
@@ -104,17 +110,24 @@ struct PathSingularities {
   double smallest_inverse_t = std::numeric_limits<double>::quiet_NaN();
 };
 
+// The threshold of sigma_min/sigma_max at the ends of a jump below which it
+// is taken as a hop between branches near a singular pose (a point), not a
+// discontinuity.
+constexpr double kJumpClearRatio = 1e-2;
+
 // The walk under both searches (this one and a robot's own indicators, as
 // the 3PRS-RRP's per-leg one): path(t) from t0 to t1 in steps dt, and each
 // sign change of an indicator bisected to a bracket narrower than t_tolerance
 // (and at least kContinuityHalvings times). indicators(t, q, values) writes
 // the count values at the pose q = path(t); it is called at every pose the
-// walk visits, so a caller may record more there. A sign change across which
-// the pose's change did not shrink with the bracket (more than half of it 10
-// halvings before, and above 1e-7 (1 + |q|); angles modulo 2 pi) is a jump of
-// the path: the indicator is continuous along a continuous path. A midpoint
-// without a pose ends that bisection, its bracket wider (a jump all the same
-// after 10 halvings). The walk stops where path throws KinematicsError.
+// walk visits, so a caller may record more there. Where the midpoint has no
+// pose a quarter point splits the bracket; where neither has, the bisection
+// ends with a wider bracket. A sign change across which the pose's change did
+// not shrink with the bracket (more than half of what it was across a bracket
+// 256 times wider, and above 1e-7 (1 + |q|); angles modulo 2 pi) is a jump of
+// the path: the indicator is continuous along a continuous path; a bracket
+// that did not shrink 256 times tells nothing (jump false). The walk stops
+// where path throws KinematicsError.
 // Refuses (std::invalid_argument, the message starting with who) a step that
 // is not > 0, more than kMaxPathSteps steps and a t tolerance not > 0.
 struct SignChange {
@@ -122,7 +135,10 @@ struct SignChange {
   double step_low = 0, step_high = 0;  // the walk's samples it lay between
   double t_low = 0, t_high = 0;        // the bisected bracket
   Eigen::VectorXd q_low, q_high;       // the poses at its ends
-  bool jump = false;                   // a jump of the path, not a zero of the indicator
+  double t = 0;                        // its middle (t_low where the path has no pose there)
+  Eigen::VectorXd q;                   // the pose at t, evaluated right after the bisection
+  double change = 0;                   // the largest coordinate change across the bracket
+  bool jump = false;                   // the path jumps across the bracket
 };
 struct PathWalk {
   std::vector<SignChange> changes;  // in the order of the walk, then of the indicators
@@ -133,6 +149,11 @@ using PathIndicators = std::function<void(double t, const Eigen::VectorXd& q, do
 PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(double)>& path, int count,
                            const PathIndicators& indicators, double t0, double t1, double dt, double t_tolerance,
                            const std::string& who);
+// A jump of the path (c.jump) with the block (forward: J_p; inverse: J_a)
+// at sigma_min/sigma_max kJumpClearRatio or more at both ends: a
+// discontinuity. A jump next to a singular pose, where two branches are
+// close and a path hops between them, is a singular point.
+bool is_path_discontinuity(const Model& m, const SignChange& c, bool forward);
 
 // Walks path(t) from t0 to t1 in steps dt and bisects each sign change of
 // det J_p and det J_a to |dt| < t_tolerance (and at least kContinuityHalvings

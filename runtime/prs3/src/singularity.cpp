@@ -81,18 +81,15 @@ std::vector<SingularPoint> locate_singularities(const Model& m, const HybridStru
     const std::vector<double> x = indicators(m, s, q);
     std::copy(x.begin(), x.end(), v);
   };
-  // The general walk; its jumps (another assembly mode) are no singular points.
+  // The general walk; its discontinuities (another assembly mode, far from
+  // singular) are no singular points.
   const PathWalk w = walk_sign_changes(m, path, count, values, t0, t1, dt, ttol, "locate_singularities");
   std::vector<SingularPoint> out;
   for (const SignChange& c : w.changes) {
-    if (c.jump) continue;
+    if (is_path_discontinuity(m, c, c.indicator == 0)) continue;  // each leg's indicator is a column of J_a
     SingularPoint p;
-    p.t = 0.5 * (c.t_low + c.t_high);
-    try {
-      p.q = path(p.t);
-    } catch (const KinematicsError&) {
-      p.t = c.t_low, p.q = c.q_low;  // no pose inside the bracket
-    }
+    p.t = c.t;
+    p.q = c.q;
     p.report = analyze_singularity(m, s, p.q);
     p.kind = c.indicator == 0 ? "forward (type II): det J_p changes sign"
                               : "inverse (type I): leg " + std::to_string(c.indicator) +
