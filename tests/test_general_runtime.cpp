@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <sstream>
 
 #include "hybridyn/assembly.hpp"
 #include "hybridyn/forward_dynamics.hpp"
@@ -240,6 +241,27 @@ TEST(GeneralRuntime, PathSingularityOfAFourbarIsTheCouplerRockerAlignment) {
   EXPECT_EQ(st.points[0].t, t_star);
   EXPECT_LT((st.points[0].q - path(t_star)).norm(), 1e-15);
   EXPECT_LT(st.points[0].measures.forward.ratio(), 1e-8);
+
+  // A path that gives no pose of the mechanism is refused, naming its t.
+  auto refusal = [&](const std::function<Eigen::VectorXd(double)>& bad) {
+    try {
+      locate_path_singularities(fb, bad, 4.5, 6.2, 0.01);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refusal([&](double t) { return Eigen::VectorXd(path(t).head(2)); }),
+            "locate_path_singularities: path(4.5) gave 2 values; expected nq = 3 finite values");
+  EXPECT_EQ(refusal([&](double t) { return Eigen::VectorXd(path(t) * std::nan("")); }),
+            "locate_path_singularities: path(4.5) gave 3 values, not all finite; expected nq = 3 finite values");
+  const double gap = constraints(fb, Eigen::Vector3d(path(4.51) + Eigen::Vector3d(1e-3, 0, 0))).cwiseAbs().maxCoeff();
+  ASSERT_GT(gap, 1e-5);
+  std::ostringstream expected;
+  expected << "locate_path_singularities: path(4.51) is not an assembled pose (max |Gamma| = " << gap
+           << ", tolerance 1e-09); expected poses that close the loops";
+  EXPECT_EQ(refusal([&](double t) { return Eigen::VectorXd(t > 4.505 ? path(t) + Eigen::Vector3d(1e-3, 0, 0) : path(t)); }),
+            expected.str());
 
   // A step count beyond kMaxPathSteps is refused, not walked as zero steps.
   try {

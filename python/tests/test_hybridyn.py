@@ -449,6 +449,10 @@ def test_a_fixed_seed_path_jumps_and_the_jumps_are_no_singular_points():
             assert np.allclose(q, path(t), atol=1e-12)
             s = fb.singularity_measures(q)
             assert s.forward.ratio > 0.1 and s.inverse.ratio > 0.1
+    # A path whose poses do not close the loops is refused, naming the first such t.
+    with pytest.raises(ValueError, match=r"^locate_path_singularities: path\(0\.1\) is not an assembled pose "
+                                         r"\(max \|Gamma\| = 0\.0692[0-9]*, tolerance 1e-09\); expected poses that close the loops$"):
+        fb.locate_path_singularities(lambda t: q0 + t, 0.0, 1.0, 0.1)
     # Seeded from the previous pose instead (continuation): the same crank
     # motion crosses no sign change at all.
     last = [q0]

@@ -75,6 +75,20 @@ PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(d
       if (why) *why = e.what();
       return false;
     }
+    if (q.size() != m.nq() || !q.allFinite()) {
+      std::ostringstream os;
+      os << who << ": path(" << t << ") gave " << q.size() << " values" << (q.allFinite() ? "" : ", not all finite") << "; expected nq = "
+         << m.nq() << " finite values";
+      throw std::invalid_argument(os.str());
+    }
+    // A pose off the constraints has no meaning for J_p and J_a there.
+    const double gap = m.nc() ? constraints(m, q).cwiseAbs().maxCoeff() : 0.0;
+    if (!(gap <= kPathPoseTolerance)) {
+      std::ostringstream os;
+      os << who << ": path(" << t << ") is not an assembled pose (max |Gamma| = " << gap << ", tolerance " << kPathPoseTolerance
+         << "); expected poses that close the loops";
+      throw std::invalid_argument(os.str());
+    }
     indicators(t, q, v);
     return true;
   };

@@ -129,7 +129,10 @@ constexpr double kJumpClearRatio = 1e-2;
 // that did not shrink 256 times tells nothing (jump false). The walk stops
 // where path throws KinematicsError.
 // Refuses (std::invalid_argument, the message starting with who) a step that
-// is not > 0, more than kMaxPathSteps steps and a t tolerance not > 0.
+// is not > 0, more than kMaxPathSteps steps, a t tolerance not > 0, and a
+// pose of the path that is not nq finite values or leaves the constraints
+// by more than kPathPoseTolerance (max |Gamma|, absolute).
+constexpr double kPathPoseTolerance = 1e-9;
 struct SignChange {
   int indicator = 0;                   // which of the indicators changed sign
   double step_low = 0, step_high = 0;  // the walk's samples it lay between
