@@ -126,6 +126,12 @@ endfunction()
 
 hybridyn_cli_test(OUTPUT fk "tool point e: \\(-?0\\.0[0-9]+, -?0\\.0+, 0\\.6[0-9]+\\) m"
   hybridyn fk --strokes 0.064082,0.064082,0.064082 --arm 0,0.3,0.01)
+# theta1 = pi - 1e-6, theta2 = 1e-6: the proximal links 1e-6 rad off the
+# base line, the elbows 0.2 + 0.4 cos(1e-6) m apart, 2e-13 m short of 2 l2
+# (distal links in line): a forward singularity's neighbourhood.
+hybridyn_cli_test(OUTPUT fk_near_singular
+  "max \\|Gamma\\| = [^\n]*\nNOTE: sigma_min/sigma_max of J_p is [0-9.]+e-0[7-9] here: next to a forward \\(type II\\) singularity"
+  hybridyn fk --model fivebar --actuated 3.141591653589793,1e-06)
 # The count is checked independently (IndependentChecks.AssemblyModeCountByNewtonFromDenseSeeds).
 hybridyn_cli_test(OUTPUT fk_modes "16 real assembly modes" hybridyn fk --strokes 0.064082,0.064082,0.064082 --all-modes)
 # The tool pose of fk --strokes 0.06,0.07,0.05 --arm 0.1,0.3,0.02: ik must give those strokes back.
@@ -177,10 +183,20 @@ hybridyn_cli_test(ERROR workspace_not_square
   hybridyn workspace --model fivebar --axes phi1,phi2 --fix theta1=2.4 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_none)
 
 # hybridyn draw: a 3D line drawing at a pose.
-hybridyn_cli_test(OUTPUT draw "wrote [^ ]*/robot.png: 53 frames, 8 points, the platform, the base, the tool frame"
+hybridyn_cli_test(OUTPUT draw "wrote [^ ]*/robot.png: 53 frames, 8 points, [0-9]+ links, the platform, the base, the tool frame"
   hybridyn draw --case beta --time 20 --out ${CMAKE_CURRENT_BINARY_DIR}/draw_cli/robot.png)
 add_test(NAME cli.draw_images COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn>
          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/draw_images -P ${CMAKE_CURRENT_SOURCE_DIR}/draw_images.cmake)
+# The links drawn: the Stewart platform's six legs (cylinder to piston) and
+# six platform points from its origin: 12; its base frames are fixed offsets
+# from the world, which the base plate shows (no spokes from the origin),
+# and the platform floats (no link to the world).
+hybridyn_cli_test(OUTPUT draw_stewart_links "stewart.png: 19 frames, 18 points, 12 links, the platform, the base, the tool frame"
+  hybridyn draw --model stewart_ups --out ${CMAKE_CURRENT_BINARY_DIR}/draw_cli/stewart.png)
+# A planar platform (x, y, phi) floats too: the three legs and the three
+# platform points: 6 links (the world points A_k are ground, on the plate).
+hybridyn_cli_test(OUTPUT draw_planar_platform "rpr3.png: 7 frames, 9 points, 6 links, the platform, the base, the tool frame"
+  hybridyn draw --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rpr3_planar.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/draw_cli/rpr3.png)
 hybridyn_cli_test(ERROR draw_unassembled
   "hybridyn: error: draw: the pose does not satisfy the constraints \\(max \\|Gamma\\| = [0-9.e-]+, tolerance 1e-9\\); assemble it first"
   hybridyn draw --model fourbar --q 1,1,1 --out ${CMAKE_CURRENT_BINARY_DIR}/draw_none.png)

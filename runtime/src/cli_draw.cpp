@@ -24,13 +24,29 @@ std::string xyz(const Eigen::Vector3d& p) {
   return b;
 }
 
-// A frame whose transforms from its parent translate along x, y and z is a
-// floating body (the platform's 6 pose coordinates): no link joins it to its parent.
-bool floating(const GeneratedModel& g, int f) {
+// Which elementary transforms the coordinates drive: their amounts change
+// when every coordinate moves (the parameters' stay).
+std::vector<bool> driven_transforms(const Model& m, const Eigen::VectorXd& q) {
+  const GeneratedModel& g = m.generated();
+  std::vector<bool> driven(std::max(0, g.ntransforms), false);
+  if (g.ntransforms == 0 || g.transform_amounts == nullptr) return driven;
+  const std::vector<double>& p = m.evaluation_parameters();
+  Eigen::VectorXd a(g.ntransforms), b(g.ntransforms);
+  const Eigen::VectorXd moved = q + Eigen::VectorXd::Constant(m.nq(), 1e-2);
+  g.transform_amounts(q.data(), nullptr, nullptr, p.data(), a.data());
+  g.transform_amounts(moved.data(), nullptr, nullptr, p.data(), b.data());
+  for (int k = 0; k < g.ntransforms; ++k) driven[k] = std::fabs(a[k] - b[k]) > 1e-12 * (1 + std::fabs(a[k]));
+  return driven;
+}
+
+// A frame moved from its parent by coordinates along two or more axes (a
+// platform's x, y, z or a planar one's x, y, with or without rotations) is a
+// floating body: no link joins it to its parent.
+bool floating(const GeneratedModel& g, const std::vector<bool>& driven, int f) {
   bool t[3] = {false, false, false};
   for (int k = g.frame_transform_offsets[f]; k < g.frame_transform_offsets[f + 1]; ++k)
-    if (g.transform_kinds[k] >= 3) t[g.transform_kinds[k] - 3] = true;
-  return t[0] && t[1] && t[2];
+    if (g.transform_kinds[k] >= 3 && driven[k]) t[g.transform_kinds[k] - 3] = true;
+  return t[0] + t[1] + t[2] >= 2;
 }
 
 // Points around their centroid in the frame's own x-y plane: a convex outline.
@@ -52,6 +68,7 @@ struct Scene {
   std::string script;
   Eigen::Vector3d lo, hi;  // bounds of the frame origins and points
   bool platform = false, base = false, tool = false;
+  int links = 0;  // line segments drawn as links
 };
 
 Scene scene(const Model& m, const Eigen::VectorXd& q, bool labels, double size_hint, int highlight_from = -1,
@@ -72,31 +89,11 @@ Scene scene(const Model& m, const Eigen::VectorXd& q, bool labels, double size_h
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   };
-  for (int f = 0; f < g.nframes; ++f) {
-    const Eigen::Vector3d o = origin(f), from = g.frame_parents[f] >= 0 ? origin(g.frame_parents[f]) : Eigen::Vector3d::Zero();
-    grow(o);
-    joints << xyz(o) << "\n";
-    if (!floating(g, f) && (o - from).norm() > 1e-12) links << xyz(from) << "\n" << xyz(o) << "\n\n";
-  }
-  for (int k = 0; k < g.npoints; ++k) {
-    const Eigen::Vector3d p = point(k), o = g.point_frames[k] >= 0 ? origin(g.point_frames[k]) : Eigen::Vector3d::Zero();
-    grow(p);
-    named << xyz(p) << " " << g.point_names[k] << "\n";
-    if ((p - o).norm() > 1e-12) links << xyz(o) << "\n" << xyz(p) << "\n\n";
-  }
+  const std::vector<bool> driven = driven_transforms(m, q);
+  int link_count = 0;
+  for (int f = 0; f < g.nframes; ++f) grow(origin(f));
+  for (int k = 0; k < g.npoints; ++k) grow(point(k));
   const double size = size_hint > 0 ? size_hint : std::max(1e-3, (hi - lo).maxCoeff());
-  // The platform: a frame named "platform" with three or more points away from its origin.
-  bool have_platform = false;
-  for (int f = 0; f < g.nframes; ++f) {
-    if (std::string(g.frame_names[f]) != "platform") continue;
-    std::vector<Eigen::Vector3d> pts;
-    for (int k = 0; k < g.npoints; ++k)
-      if (g.point_frames[k] == f && (point(k) - origin(f)).norm() > 1e-6 * size) pts.push_back(point(k));
-    if (pts.size() >= 3) {
-      for (const auto& p : outline(pts, rotation(f))) platform << xyz(p) << "\n";
-      have_platform = true;
-    }
-  }
   // The base: the distinct origins of the fixed frames (those that stay put
   // when every coordinate moves), when they span a polygon.
   const Eigen::VectorXd moved = q + Eigen::VectorXd::Constant(m.nq(), 1e-2);
@@ -113,6 +110,34 @@ Scene scene(const Model& m, const Eigen::VectorXd& q, bool labels, double size_h
   const bool have_base = fixed.size() >= 3;
   if (have_base)
     for (const auto& p : outline(fixed, Eigen::Matrix3d::Identity())) base << xyz(p) << "\n";
+  for (int f = 0; f < g.nframes; ++f) {
+    const Eigen::Vector3d o = origin(f), from = g.frame_parents[f] >= 0 ? origin(g.frame_parents[f]) : Eigen::Vector3d::Zero();
+    joints << xyz(o) << "\n";
+    // A fixed offset from the world is ground, which the base plate shows
+    // where there is one (no spokes from the world origin to its corners).
+    const bool ground = have_base && g.frame_parents[f] < 0 &&
+                        (o - Eigen::Vector3d(F2(f, 9), F2(f, 10), F2(f, 11))).norm() <= 1e-12 * size;
+    if (!ground && !floating(g, driven, f) && (o - from).norm() > 1e-12)
+      links << xyz(from) << "\n" << xyz(o) << "\n\n", ++link_count;
+  }
+  for (int k = 0; k < g.npoints; ++k) {
+    const Eigen::Vector3d p = point(k), o = g.point_frames[k] >= 0 ? origin(g.point_frames[k]) : Eigen::Vector3d::Zero();
+    named << xyz(p) << " " << g.point_names[k] << "\n";
+    const bool ground = have_base && g.point_frames[k] < 0;  // a point of the world, as a fixed frame
+    if (!ground && (p - o).norm() > 1e-12) links << xyz(o) << "\n" << xyz(p) << "\n\n", ++link_count;
+  }
+  // The platform: a frame named "platform" with three or more points away from its origin.
+  bool have_platform = false;
+  for (int f = 0; f < g.nframes; ++f) {
+    if (std::string(g.frame_names[f]) != "platform") continue;
+    std::vector<Eigen::Vector3d> pts;
+    for (int k = 0; k < g.npoints; ++k)
+      if (g.point_frames[k] == f && (point(k) - origin(f)).norm() > 1e-6 * size) pts.push_back(point(k));
+    if (pts.size() >= 3) {
+      for (const auto& p : outline(pts, rotation(f))) platform << xyz(p) << "\n";
+      have_platform = true;
+    }
+  }
   const bool have_tool = g.tool_frame >= 0;
   if (have_tool) {
     const Eigen::Vector3d o = origin(g.tool_frame);
@@ -148,6 +173,7 @@ Scene scene(const Model& m, const Eigen::VectorXd& q, bool labels, double size_h
   sc.lo = lo;
   sc.hi = hi;
   sc.platform = have_platform;
+  sc.links = link_count;
   sc.base = have_base;
   sc.tool = have_tool;
   return sc;
@@ -206,7 +232,7 @@ void draw(const Model& m, const DrawRequest& r) {
      << "set title \"" << (r.title.empty() ? "model " + m.name() : r.title) << "\" noenhanced\n"
      << header(r.azimuth, r.elevation) << sc.script << "unset output\n";
   run_script(out, gp.str());
-  if (!r.quiet) std::printf("wrote %s: %d frames, %d points%s%s%s\n", r.out.c_str(), g.nframes, g.npoints,
+  if (!r.quiet) std::printf("wrote %s: %d frames, %d points, %d links%s%s%s\n", r.out.c_str(), g.nframes, g.npoints, sc.links,
               sc.platform ? ", the platform" : "", sc.base ? ", the base" : "", sc.tool ? ", the tool frame" : "");
 }
 

@@ -187,14 +187,21 @@ void info(const Model& m, bool json) {
   std::printf("\n");
 }
 
+// Below this sigma_min/sigma_max a pose counts as touching a singularity.
+constexpr double kNearSingularRatio = 1e-6;
+
 void forward_kinematics(const Model& m, const Eigen::VectorXd& actuated, const Eigen::VectorXd& seed, bool json) {
   const AssemblyResult r = assemble(m, actuated, seed);
+  // How near the pose is to a forward singularity, where the actuators no
+  // longer determine it (assembly refuses only beyond condition 1e10).
+  const double forward_ratio = singularity_measures(m, r.q).forward.ratio();
   if (json) {
     ordered_json j;
     j["q"] = named(m.generated().coordinate_names, r.q);
     j["residual"] = r.residual;
     j["iterations"] = r.iterations;
     j["tool"] = tool_json(m, r.q);
+    j["forward_ratio"] = forward_ratio;
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
@@ -205,6 +212,11 @@ void forward_kinematics(const Model& m, const Eigen::VectorXd& actuated, const E
                 p.position.x(), p.position.y(), p.position.z());
   }
   std::printf("max |Gamma| = %.3g, %d Newton iterations\n", r.residual, r.iterations);
+  if (forward_ratio < kNearSingularRatio)
+    std::printf("NOTE: sigma_min/sigma_max of J_p is %.3g here: next to a forward (type II) singularity, where the "
+                "actuators do not determine the pose (another mode is as close; the passive coordinates move much "
+                "for a small change of the actuated ones)\n",
+                forward_ratio);
 }
 
 void inverse_kinematics(const Model& m, const Eigen::Vector3d& position, const std::optional<Eigen::Matrix3d>& rotation,
@@ -352,9 +364,6 @@ void simulate(const Model& m, const SimulateRequest& rq) {
   }
   if (!f.flush()) throw std::runtime_error("cannot write " + rq.csv);
 }
-
-// Below this sigma_min/sigma_max a pose counts as touching a singularity.
-constexpr double kNearSingularRatio = 1e-6;
 
 void singular_along_trajectory(const Model& m, const std::string& csv, double step, double smoothing) {
   const ActuatorTrajectory traj(m, csv, smoothing);
