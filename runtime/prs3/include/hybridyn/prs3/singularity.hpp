@@ -42,8 +42,10 @@ struct SingularPoint {
 // det J_p (forward) or a column of J_a (inverse: the stroke's own constraint
 // derivative dGamma_k/dd_k) changes sign, by bisection to |dt| < t_tolerance:
 // the general walk_sign_changes (singularity_analysis.hpp) with these
-// indicators; a sign change across a jump of the path is no point. The path
-// may end early (path throws KinematicsError): the walk stops there.
+// indicators; a sign change across a jump of the path far from singular
+// (is_path_discontinuity) is no point, and a point whose bracket's middle
+// has no pose is reported at its bracket's low end. The path may end early
+// (path throws KinematicsError): the walk stops there.
 std::vector<SingularPoint> locate_singularities(const Model& m, const HybridStructure& s,
                                                 const std::function<Eigen::VectorXd(double)>& path, double t0,
                                                 double t1, double dt, double t_tolerance = 1e-10);
