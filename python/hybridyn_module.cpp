@@ -577,7 +577,10 @@ PYBIND11_MODULE(hybridyn, mod) {
       .def_readonly("measures", &hybridyn::PathSingularity::measures, "SingularityMeasures there.")
       .def_readonly("jump", &hybridyn::PathSingularity::jump,
                     "0, or the largest coordinate change across the bracket where the path hops between two\n"
-                    "branches that meet at the singular pose (m or rad).");
+                    "branches that meet at the singular pose (m or rad).")
+      .def_readonly("clearance", &hybridyn::PathSingularity::clearance,
+                    "Only bracketed points: the smaller sigma_min/sigma_max of the block at the bracket's ends\n"
+                    "(>= 1e-2: as likely a jump of the pose across the path's gap); 0 for located points.");
   using hybridyn::PathDiscontinuity;
   py::class_<PathDiscontinuity>(mod, "PathDiscontinuity",
                                 "A sign change of det J_p or det J_a across which the path jumps (another assembly\n"
@@ -1151,7 +1154,8 @@ PYBIND11_MODULE(hybridyn, mod) {
       "sequence, the discontinuities (sign changes across a jump of the pose, as a path assembled from a\n"
       "fixed seed gives: seed each pose from the previous one to follow one assembly mode), and reached,\n"
       "stopped and the smallest sigma_min/sigma_max of J_p and J_a met. The walk stops where path raises\n"
-      "KinematicsError (the path left the workspace): stopped says so.");
+      "KinematicsError (the path left the workspace): stopped says so. Raises ValueError for a pose of\n"
+      "the path that is not assembled (max |Gamma| > 1e-9), naming its t.");
 
   // ---- the paper's case studies (3PRS-RRP family)
   mod.def(

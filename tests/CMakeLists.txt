@@ -425,13 +425,27 @@ hybridyn_cli_test(ERROR singular_trajectory_out_of_reach_at_start
   "hybridyn: error: .*fourbar_crank_out_of_reach_at_start.csv: no pose at the trajectory's start t = 0 s: assembly did not converge"
   hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_out_of_reach_at_start.csv)
 # The five-bar's crank at pi rad/s for 2 s (a whole turn), the other motor
-# still. With steps of 0.25 s (pi/4 of crank), the assembly of t = 1.5 from
-# the pose at 1.25 lands in another working mode (the default step, 0.01 s,
-# follows one mode); both determinants change sign across that jump, far
-# from singular on both sides: no singular point.
-hybridyn_cli_test(OUTPUT singular_trajectory_jump
-  "^0 singular points along .*fivebar_crank_turn.csv \\(t from 0 to 2\\)\n  t in \\[1\\.4999[0-9]*, 1\\.5\\] \\(the step from 1\\.25 to 1\\.5\\): the pose jumps \\(phi1 by 2\\.4 rad\\) to another assembly mode, far from singular on both sides, and det J_p and det J_a change sign across the jump, not through zero: no singular point"
+# still. With steps of 0.25 s (pi/4 of crank) each pose is still followed
+# from the last through sub-steps of span / 2000: one working mode, no jump
+# (assembled straight from the pose at 1.25, t = 1.5 lands in another mode;
+# det J_p and det J_a change sign there; GeneralRuntime.JumpsOfAFixedSeedPath*
+# and the Python test show how such a jump is reported).
+hybridyn_cli_test(OUTPUT singular_trajectory_coarse_step_follows_one_mode
+  "^0 singular points along .*fivebar_crank_turn.csv \\(t from 0 to 2\\)\nsmallest sigma_min/sigma_max met"
   hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv --step 0.25)
+# The same crank trajectory out of reach after t = 1.41 (see
+# singular_trajectory_out_of_reach), walked in steps of 0.5 s: the sub-steps
+# find the gap that a step from 1 to 1.5 would jump over.
+hybridyn_cli_test(ERROR singular_trajectory_out_of_reach_coarse_step
+  "the search stopped at t = 1 s, short of the trajectory's end 2 s: assembly did not converge"
+  hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_out_of_reach.csv --step 0.5)
+# The four-bar with a 0.2 m crank, its crank at theta* + (t - 1)^2 / 2 with
+# theta* = acos(0.1075 / 0.12) = 0.46049 rad, where the crank end is
+# l2 - l3 = 0.15 m from the rocker pivot (|C - R|^2 = 0.13 - 0.12 cos theta):
+# the trajectory touches the fold at t = 1 and turns back, crossing nothing.
+hybridyn_cli_test(OUTPUT singular_trajectory_touches_fold
+  "^0 singular points along .*\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[6-9] at t = 1, .*\nNOTE: J_p came within sigma_min/sigma_max [0-9.]+e-0[6-9] of singular at t = 1, where det J_p does not change sign: the trajectory touches a forward singularity there or folds back at it"
+  hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_touches_fold.csv)
 # theta1 = pi - s, theta2 = s, s = (t - 1.0123) / 2: at t = 1.0123 both
 # proximal links lie along the base line, the elbows 0.2 + 0.4 cos s = 0.6 m
 # = 2 l2 apart, the distal links in line (a forward singularity; the end
@@ -441,11 +455,9 @@ hybridyn_cli_test(OUTPUT singular_trajectory_jump
 hybridyn_cli_test(OUTPUT singular_trajectory_distal_links_in_line
   "^2 singular points along .*\n  t = 1\\.012(29|30)[0-9]*: forward \\(type II\\); sigma_min/sigma_max of J_p [0-9.]+e-(09|1[0-9])"
   hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_distal_links_in_line.csv)
-# A touch without a crossing: the four-bar with a 0.2 m crank driven into
-# its fold and back is covered by singular_trajectory_out_of_reach; here a
-# trajectory that only nears one prints nothing of the kind.
+# The crank turn at the default step: nothing singular, no NOTE.
 hybridyn_cli_test(OUTPUT singular_trajectory_no_jump
-  "^0 singular points along .*fivebar_crank_turn.csv \\(t from 0 to 2\\)\nsmallest sigma_min/sigma_max met"
+  "^0 singular points along .*fivebar_crank_turn.csv \\(t from 0 to 2\\)\nsmallest sigma_min/sigma_max met: [^\n]*\n$"
   hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv)
 hybridyn_cli_test(ERROR singular_trajectory_negative_step "hybridyn: error: --step: expected a positive number of seconds, got '-1'"
   hybridyn singular --model fourbar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_out_of_reach.csv --step -1)

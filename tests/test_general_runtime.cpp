@@ -177,6 +177,10 @@ TEST(GeneralRuntime, PathSingularityOfAFourbarIsTheCouplerRockerAlignment) {
   EXPECT_LE(h.points[0].t_low, t_star);
   EXPECT_GE(h.points[0].t_high, t_star);
   EXPECT_EQ(h.points[0].t, h.points[0].t_low);
+  // Its clearance: the smaller J_p ratio at the bracket's ends.
+  EXPECT_EQ(h.points[0].clearance, std::min(singularity_measures(fb, path(h.points[0].t_low)).forward.ratio(),
+                                            singularity_measures(fb, path(h.points[0].t_high)).forward.ratio()));
+  EXPECT_EQ(r.points[0].clearance, 0.0);
   // Located: its bracket is within the tolerance.
   EXPECT_LE(r.points[0].t_high - r.points[0].t_low, 1e-10);
 
@@ -399,6 +403,20 @@ TEST(GeneralRuntime, JumpsOfAFixedSeedPathAreNoSingularPoints) {
   const PathSingularities h = locate_path_singularities(fb, holed, 0.0, 6.28, 0.01);
   EXPECT_TRUE(h.points.empty()) << h.points.size() << " points, the first at t = " << h.points[0].t;
   EXPECT_EQ(h.discontinuities.size(), 4u);
+  // A hole of 1e-3 round each: the bracket cannot shrink enough to tell;
+  // the points are only bracketed, and their clearance (far from singular
+  // at both ends) says they may as well be jumps.
+  auto wide_hole = [&](double t) {
+    for (const auto& d : r.discontinuities)
+      if (std::fabs(t - d.t_low) < 1e-3) throw KinematicsError("a wide hole at the jump");
+    return fixed_seed(t);
+  };
+  const PathSingularities w = locate_path_singularities(fb, wide_hole, 0.0, 6.28, 0.01);
+  ASSERT_EQ(w.points.size(), 4u);
+  for (const auto& p : w.points) {
+    EXPECT_GT(p.t_high - p.t_low, 1e-3);
+    EXPECT_GE(p.clearance, kJumpClearRatio);
+  }
 }
 
 // The trajectory reader: a natural cubic spline through samples of a smooth

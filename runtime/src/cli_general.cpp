@@ -367,18 +367,6 @@ void simulate(const Model& m, const SimulateRequest& rq) {
 
 void singular_along_trajectory(const Model& m, const std::string& csv, double step, double smoothing) {
   const ActuatorTrajectory traj(m, csv, smoothing);
-  // Each pose is seeded from the pose already found at the largest earlier t
-  // (the reference pose for the first): the walk and its bisections follow
-  // the assembly mode from the left, whatever order they ask in.
-  std::map<double, Eigen::VectorXd> found;
-  auto path = [&](double t) {
-    auto after = found.upper_bound(t);
-    if (after != found.begin() && std::prev(after)->first == t) return std::prev(after)->second;
-    const Eigen::VectorXd& seed = after == found.begin() ? m.reference_pose() : std::prev(after)->second;
-    Eigen::VectorXd q = assemble(m, traj.value(t), seed).q;
-    found.emplace_hint(after, t, q);
-    return q;
-  };
   const double span = traj.end() - traj.start();
   if (!(step > 0)) step = span / 200;
   if (step > span) {
@@ -386,6 +374,26 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
     std::snprintf(b, sizeof b, "--step: expected at most the trajectory's span %g s, got %g", span, step);
     throw std::invalid_argument(b);
   }
+  // Each pose is followed from the pose already found at the largest earlier
+  // t (the reference pose for the first), through sub-steps of at most
+  // span / 2000 (a long step would let Newton land in another mode): the walk
+  // and its bisections follow one assembly mode from the left, whatever
+  // order they ask in and whatever --step. The walk never asks more than a
+  // step behind its latest t, so older poses are dropped.
+  const double substep = std::min(step, span / 2000);
+  std::map<double, Eigen::VectorXd> found;
+  auto path = [&](double t) {
+    auto after = found.upper_bound(t);
+    if (after != found.begin() && std::prev(after)->first == t) return std::prev(after)->second;
+    double from = traj.start();
+    Eigen::VectorXd q = m.reference_pose();
+    if (after != found.begin()) from = std::prev(after)->first, q = std::prev(after)->second;
+    const int n = std::max(1, static_cast<int>(std::ceil((t - from) / substep - 1e-9)));
+    for (int k = 1; k <= n; ++k) q = assemble(m, traj.value(k == n ? t : from + (t - from) * k / n), q).q;
+    found.emplace_hint(after, t, q);
+    found.erase(found.begin(), found.lower_bound(t - 1.5 * step));
+    return q;
+  };
   const PathSingularities r = locate_path_singularities(m, path, traj.start(), traj.end(), step, kPathTimeTolerance);
   std::printf("%zu singular points along %s (t from %g to %g)\n", r.points.size(), csv.c_str(), traj.start(),
               traj.end());
@@ -394,9 +402,15 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
   for (const auto& p : r.points) {
     std::printf("  t = %.10g: %s; sigma_min/sigma_max of J_p %.3g, of J_a %.3g\n", p.t, p.kind.c_str(),
                 p.measures.forward.ratio(), p.measures.inverse.ratio());
-    if (p.t_high - p.t_low > kPathTimeTolerance)
-      std::printf("    only bracketed, to [%.10g, %.10g]: the trajectory has no pose at a midpoint of the bisection\n",
+    if (p.t_high - p.t_low > kPathTimeTolerance) {
+      std::printf("    only bracketed, to [%.10g, %.10g]: the trajectory has no pose at a midpoint of the bisection",
                   p.t_low, p.t_high);
+      if (p.clearance >= kJumpClearRatio)
+        std::printf("; sigma_min/sigma_max %.3g or more at both ends: as likely a jump of the pose across the gap as a "
+                    "singular point in it",
+                    p.clearance);
+      std::printf("\n");
+    }
     if (p.jump > 0)
       std::printf("    the assembly hops there by %.3g between two branches that meet at the singular pose\n", p.jump);
   }

@@ -148,8 +148,8 @@ int main(int argc, char** argv) {
   cmd_sing->add_option("--case", case_name, "alpha or beta")->capture_default_str();
   cmd_sing->add_option("--step", step,
                        "sampling step (s) before bisection (default 0.1 on a 3PRS-RRP case, the trajectory's span / "
-                       "200 with --trajectory); a coarse step can step over a stretch with no pose or a point the "
-                       "trajectory only touches")
+                       "200 with --trajectory, whose poses are followed in sub-steps of at most span / 2000 whatever "
+                       "the step); a coarse step can miss a singularity the trajectory only touches")
       ->check(positive_seconds());
   std::string trajectory;
   cmd_sing->add_option("--trajectory", trajectory, "any model: a CSV with t and a column per actuated coordinate");

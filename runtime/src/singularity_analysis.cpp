@@ -162,13 +162,20 @@ PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(d
   return out;
 }
 
-bool is_path_discontinuity(const Model& m, const SignChange& c, bool forward) {
-  if (!c.jump) return false;
+namespace {
+// The block's smaller sigma_min/sigma_max at the bracket's two ends.
+double end_clearance(const Model& m, const SignChange& c, bool forward) {
+  double r = std::numeric_limits<double>::infinity();
   for (const Eigen::VectorXd* q : {&c.q_low, &c.q_high}) {
     const SingularityMeasures s = singularity_measures(m, *q);
-    if (!((forward ? s.forward : s.inverse).ratio() >= kJumpClearRatio)) return false;
+    r = std::min(r, (forward ? s.forward : s.inverse).ratio());
   }
-  return true;
+  return r;
+}
+}  // namespace
+
+bool is_path_discontinuity(const Model& m, const SignChange& c, bool forward) {
+  return c.jump && end_clearance(m, c, forward) >= kJumpClearRatio;
 }
 
 PathSingularities locate_path_singularities(const Model& m, const std::function<Eigen::VectorXd(double)>& path,
@@ -204,6 +211,7 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
     p.q = std::move(c.q);
     p.kind = kind;
     p.jump = c.jump ? c.change : 0.0;
+    if (p.t_high - p.t_low > ttol) p.clearance = end_clearance(m, c, c.indicator == 0);
     p.measures = singularity_measures(m, p.q);
     out.points.push_back(std::move(p));
   }

@@ -73,6 +73,11 @@ struct PathSingularity {
   // close near a singular pose (its block's sigma_min/sigma_max below
   // kJumpClearRatio at an end): the largest coordinate change (m or rad).
   double jump = 0;
+  // Only bracketed points (t_high - t_low > t_tolerance): the block's smaller
+  // sigma_min/sigma_max at the bracket's two ends; kJumpClearRatio or more
+  // says the sign change may as well be a jump of the pose across the gap
+  // in the path. 0 for located points.
+  double clearance = 0;
 };
 
 // A sign change of a determinant across which the path jumps, far from
@@ -159,13 +164,13 @@ PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(d
 bool is_path_discontinuity(const Model& m, const SignChange& c, bool forward);
 
 // Walks path(t) from t0 to t1 in steps dt and bisects each sign change of
-// det J_p and det J_a to |dt| < t_tolerance (and at least kContinuityHalvings
-// times). A sign change is a singular point where the pose's change across
-// the bracket shrank as the bracket did; where it stayed (more than half of
-// it 10 halvings before, and above 1e-7 (1 + |q|)), the path jumped there and
-// it is a discontinuity. The walk stops where path throws KinematicsError
-// (the path left the workspace), and says so in the result.
-// Refuses (std::invalid_argument) more than kMaxPathSteps steps.
+// det J_p and det J_a (walk_sign_changes). A sign change is a singular point
+// unless it is a discontinuity (is_path_discontinuity: the pose jumps across
+// it, far from singular on both sides); a point across a jump between close
+// branches says so in jump, one only bracketed (a gap in the path) its
+// clearance. The walk stops where path throws KinematicsError (the path left
+// the workspace), and says so in the result. Refuses (std::invalid_argument)
+// what walk_sign_changes refuses, a path pose off the constraints included.
 constexpr double kMaxPathSteps = 1e7;
 constexpr int kContinuityHalvings = 12;
 constexpr double kPathTimeTolerance = 1e-10;  // the default t_tolerance
