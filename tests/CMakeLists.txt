@@ -195,8 +195,11 @@ hybridyn_cli_test(OUTPUT draw_stewart_links "stewart.png: 19 frames, 18 points, 
   hybridyn draw --model stewart_ups --out ${CMAKE_CURRENT_BINARY_DIR}/draw_cli/stewart.png)
 # A planar platform (x, y, phi) floats too: the three legs and the three
 # platform points: 6 links (the world points A_k are ground, on the plate).
-hybridyn_cli_test(OUTPUT draw_planar_platform "rpr3.png: 7 frames, 9 points, 6 links, the platform, the base, the tool frame"
-  hybridyn draw --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rpr3_planar.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/draw_cli/rpr3.png)
+# A model file is compiled on first use, which needs the generator.
+if(HYBRIDYN_HAVE_GENERATOR)
+  hybridyn_cli_test(OUTPUT draw_planar_platform "rpr3.png: 7 frames, 9 points, 6 links, the platform, the base, the tool frame"
+    hybridyn draw --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rpr3_planar.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/draw_cli/rpr3.png)
+endif()
 hybridyn_cli_test(ERROR draw_unassembled
   "hybridyn: error: draw: the pose does not satisfy the constraints \\(max \\|Gamma\\| = [0-9.e-]+, tolerance 1e-9\\); assemble it first"
   hybridyn draw --model fourbar --q 1,1,1 --out ${CMAKE_CURRENT_BINARY_DIR}/draw_none.png)
