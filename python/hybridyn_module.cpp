@@ -578,9 +578,11 @@ PYBIND11_MODULE(hybridyn, mod) {
       .def_readonly("jump", &hybridyn::PathSingularity::jump,
                     "0, or the largest coordinate change across the bracket where the path hops between two\n"
                     "branches that meet at the singular pose (m or rad).")
+      .def_readonly("gap", &hybridyn::PathSingularity::gap,
+                    "True: only bracketed, the bisection ended where the path has no pose inside the bracket.")
       .def_readonly("clearance", &hybridyn::PathSingularity::clearance,
-                    "Only bracketed points: the smaller sigma_min/sigma_max of the block at the bracket's ends\n"
-                    "(>= 1e-2: as likely a jump of the pose across the path's gap); 0 for located points.");
+                    "With a gap: the smaller sigma_min/sigma_max of the block at the bracket's ends (>= 1e-2: as\n"
+                    "likely a jump of the pose across the gap); 0 otherwise.");
   using hybridyn::PathDiscontinuity;
   py::class_<PathDiscontinuity>(mod, "PathDiscontinuity",
                                 "A sign change of det J_p or det J_a across which the path jumps (another assembly\n"

@@ -458,6 +458,12 @@ hybridyn_cli_test(OUTPUT singular_trajectory_touches_fold
 hybridyn_cli_test(OUTPUT singular_trajectory_distal_links_in_line
   "^2 singular points along .*\n  t = 1\\.012(29|30)[0-9]*: forward \\(type II\\); sigma_min/sigma_max of J_p [0-9.]+e-(09|1[0-9])"
   hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_distal_links_in_line.csv)
+# The same 1.7e9 s later: t's resolution there (2.4e-7 s) is coarser than
+# the bisection's tolerance; the point is as located as t allows, not "only
+# bracketed", and its t keeps its fractions.
+hybridyn_cli_test(OUTPUT singular_trajectory_late
+  "^2 singular points along .* \\(t from 1700000000 to 1700000002\\)\n  t = 1700000001\\.012[0-9]*: forward \\(type II\\)[^\n]*\n    located to \\[1700000001\\.012[0-9]*, 1700000001\\.012[0-9]*\\], as closely as t's own resolution there allows"
+  hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_distal_links_in_line_late.csv)
 # The crank turn at the default step: nothing singular, no NOTE.
 hybridyn_cli_test(OUTPUT singular_trajectory_no_jump
   "^0 singular points along .*fivebar_crank_turn.csv \\(t from 0 to 2\\)\nsmallest sigma_min/sigma_max met: [^\n]*\n$"

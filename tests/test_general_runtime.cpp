@@ -177,6 +177,8 @@ TEST(GeneralRuntime, PathSingularityOfAFourbarIsTheCouplerRockerAlignment) {
   EXPECT_LE(h.points[0].t_low, t_star);
   EXPECT_GE(h.points[0].t_high, t_star);
   EXPECT_EQ(h.points[0].t, h.points[0].t_low);
+  EXPECT_TRUE(h.points[0].gap);
+  EXPECT_FALSE(r.points[0].gap);
   // Its clearance: the smaller J_p ratio at the bracket's ends.
   EXPECT_EQ(h.points[0].clearance, std::min(singularity_measures(fb, path(h.points[0].t_low)).forward.ratio(),
                                             singularity_measures(fb, path(h.points[0].t_high)).forward.ratio()));
@@ -415,6 +417,7 @@ TEST(GeneralRuntime, JumpsOfAFixedSeedPathAreNoSingularPoints) {
   ASSERT_EQ(w.points.size(), 4u);
   for (const auto& p : w.points) {
     EXPECT_GT(p.t_high - p.t_low, 1e-3);
+    EXPECT_TRUE(p.gap);
     EXPECT_GE(p.clearance, kJumpClearRatio);
   }
 }

@@ -456,7 +456,7 @@ def test_a_fixed_seed_path_jumps_and_the_jumps_are_no_singular_points():
             raise hybridyn.KinematicsError("a gap at the jump")
         return path(t)
     g = fb.locate_path_singularities(gapped, 0.0, 6.28, 0.01)
-    assert len(g) == 4 and all(p.t_high - p.t_low > 1e-3 and p.clearance >= 1e-2 and p.jump == 0 for p in g)
+    assert len(g) == 4 and all(p.t_high - p.t_low > 1e-3 and p.gap and p.clearance >= 1e-2 and p.jump == 0 for p in g)
     # A path whose poses do not close the loops is refused, naming the first such t.
     with pytest.raises(ValueError, match=r"^locate_path_singularities: path\(0\.1\) is not an assembled pose "
                                          r"\(max \|Gamma\| = 0\.0692[0-9]*, tolerance 1e-09\); expected poses that close the loops$"):

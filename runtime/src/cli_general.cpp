@@ -187,6 +187,15 @@ void info(const Model& m, bool json) {
   std::printf("\n");
 }
 
+// t to 10 significant digits after its integer part's (1.7e9 s still shows
+// its fractions).
+std::string time_text(double t) {
+  const int whole = std::fabs(t) >= 1 ? static_cast<int>(std::floor(std::log10(std::fabs(t)))) + 1 : 1;
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", std::min(17, std::max(10, whole + 7)), t);
+  return b;
+}
+
 // Below this sigma_min/sigma_max a pose counts as touching a singularity.
 constexpr double kNearSingularRatio = 1e-6;
 
@@ -395,15 +404,17 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
     return q;
   };
   const PathSingularities r = locate_path_singularities(m, path, traj.start(), traj.end(), step, kPathTimeTolerance);
-  std::printf("%zu singular points along %s (t from %g to %g)\n", r.points.size(), csv.c_str(), traj.start(),
-              traj.end());
+  std::printf("%zu singular points along %s (t from %s to %s)\n", r.points.size(), csv.c_str(),
+              time_text(traj.start()).c_str(), time_text(traj.end()).c_str());
   const GeneratedModel& g = m.generated();
   auto unit = [&](int i) { return g.coordinate_is_angle[i] ? "rad" : "m"; };
   for (const auto& p : r.points) {
-    std::printf("  t = %.10g: %s; sigma_min/sigma_max of J_p %.3g, of J_a %.3g\n", p.t, p.kind.c_str(),
+    std::printf("  t = %s: %s; sigma_min/sigma_max of J_p %.3g, of J_a %.3g\n", time_text(p.t).c_str(), p.kind.c_str(),
                 p.measures.forward.ratio(), p.measures.inverse.ratio());
-    if (p.t_high - p.t_low > kPathTimeTolerance) {
-      std::printf("    only bracketed, to [%.10g, %.10g]: the trajectory has no pose at a midpoint of the bisection",
+    if (!p.gap && p.t_high - p.t_low > kPathTimeTolerance)
+      std::printf("    located to [%.17g, %.17g], as closely as t's own resolution there allows\n", p.t_low, p.t_high);
+    if (p.gap) {
+      std::printf("    only bracketed, to [%.17g, %.17g]: the trajectory has no pose at a midpoint of the bisection",
                   p.t_low, p.t_high);
       if (p.clearance >= kJumpClearRatio)
         std::printf("; sigma_min/sigma_max %.3g or more at both ends: as likely a jump of the pose across the gap as a "
@@ -428,8 +439,9 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
     if (both) ++i;
   }
   if (!std::isnan(r.reached))  // a pose was visited
-    std::printf("smallest sigma_min/sigma_max met: of J_p %.3g at t = %.10g, of J_a %.3g at t = %.10g\n",
-                r.smallest_forward_ratio, r.smallest_forward_t, r.smallest_inverse_ratio, r.smallest_inverse_t);
+    std::printf("smallest sigma_min/sigma_max met: of J_p %.3g at t = %s, of J_a %.3g at t = %s\n",
+                r.smallest_forward_ratio, time_text(r.smallest_forward_t).c_str(), r.smallest_inverse_ratio,
+                time_text(r.smallest_inverse_t).c_str());
   // A near-singular pose with no sign change near it: the trajectory touches
   // a singularity or folds back at it (a square-root fold keeps det's sign).
   auto near_miss = [&](double ratio, double t, const char* block, const char* kind) {

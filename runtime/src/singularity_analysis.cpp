@@ -120,15 +120,20 @@ PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(d
         // The midpoint; where the path has no pose there, a quarter point
         // (a hole narrower than the bracket is walked round).
         double mid = 0;
-        bool have = false;
+        bool have = false, inside = false;
         for (double f : {0.5, 0.25, 0.75}) {
           mid = lo + f * (hi - lo);
-          if (mid > lo && mid < hi && eval(mid, qm, vm.data())) {
+          if (!(mid > lo && mid < hi)) continue;
+          inside = true;
+          if (eval(mid, qm, vm.data())) {
             have = true;
             break;
           }
         }
-        if (!have) break;  // a hole as wide as the bracket, or the bracket is a few ulps wide
+        if (!have) {
+          sc.gap = inside;  // else the bracket is a few ulps of t wide: as located as t allows
+          break;
+        }
         if (flo * vm[c] <= 0) {
           hi = mid, sc.q_high = qm;
         } else {
@@ -211,7 +216,8 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
     p.q = std::move(c.q);
     p.kind = kind;
     p.jump = c.jump ? c.change : 0.0;
-    if (p.t_high - p.t_low > ttol) p.clearance = end_clearance(m, c, c.indicator == 0);
+    p.gap = c.gap;
+    if (c.gap) p.clearance = end_clearance(m, c, c.indicator == 0);
     p.measures = singularity_measures(m, p.q);
     out.points.push_back(std::move(p));
   }

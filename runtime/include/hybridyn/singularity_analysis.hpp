@@ -63,8 +63,9 @@ SingularityMeasures singularity_measures(const Model& m, const Eigen::Ref<const 
 struct PathSingularity {
   double t = 0;
   // The bracket that holds the determinant's sign change, t in it: narrower
-  // than t_tolerance, unless the path had no pose at a midpoint of the
-  // bisection (it leaves the workspace inside the step); t is then t_low.
+  // than t_tolerance (or a few ulps of t), unless the path had no pose at a
+  // midpoint of the bisection (gap; it leaves the workspace inside the step);
+  // t is then t_low.
   double t_low = 0, t_high = 0;
   Eigen::VectorXd q;
   std::string kind;  // "forward (type II)" or "inverse (type I)"
@@ -73,10 +74,13 @@ struct PathSingularity {
   // close near a singular pose (its block's sigma_min/sigma_max below
   // kJumpClearRatio at an end): the largest coordinate change (m or rad).
   double jump = 0;
-  // Only bracketed points (t_high - t_low > t_tolerance): the block's smaller
-  // sigma_min/sigma_max at the bracket's two ends; kJumpClearRatio or more
-  // says the sign change may as well be a jump of the pose across the gap
-  // in the path. 0 for located points.
+  // Only bracketed: the bisection ended where the path has no pose inside
+  // the bracket (wider than t_tolerance then; a bracket a few ulps of t wide,
+  // at large t, is as located as t allows, and no gap).
+  bool gap = false;
+  // With a gap: the block's smaller sigma_min/sigma_max at the bracket's two
+  // ends; kJumpClearRatio or more says the sign change may as well be a jump
+  // of the pose across the gap. 0 otherwise.
   double clearance = 0;
 };
 
@@ -147,6 +151,7 @@ struct SignChange {
   Eigen::VectorXd q;                   // the pose at t, evaluated right after the bisection
   double change = 0;                   // the largest coordinate change across the bracket
   bool jump = false;                   // the path jumps across the bracket
+  bool gap = false;                    // the bisection ended where the path has no pose inside the bracket
 };
 struct PathWalk {
   std::vector<SignChange> changes;  // in the order of the walk, then of the indicators
