@@ -2,6 +2,8 @@
 #ifndef HYBRIDYN_GENERATED_MODEL_HPP
 #define HYBRIDYN_GENERATED_MODEL_HPP
 
+#include <cmath>
+
 namespace hybridyn {
 
 // q, qd, qdd: coordinates, rates, accelerations; p: the parameters, then their parameter terms (np +
@@ -109,7 +111,69 @@ struct GeneratedModel {
   GeneratedForceFunction spring_forces;
   GeneratedForceFunction spring_energy;
   GeneratedForceFunction damping_power;
+  // inverse_dynamics_terms for kLanes samples at once (batches): every array interleaved by lane,
+  // x[i * kLanes + l] for entry i of sample l; p as for one sample.
+  GeneratedFunction inverse_dynamics_terms_lanes;
 };
+
+// The lane-wise functions' samples per call and their type: kLanes doubles, operated on element by element
+// (GCC's vector extension); a double operand is used in every lane.
+inline constexpr int kLanes = 2;
+typedef double Lane __attribute__((vector_size(kLanes * sizeof(double))));
+
+namespace lanes {
+inline Lane load(const double* x) noexcept {
+  Lane v;
+  __builtin_memcpy(&v, x, sizeof v);
+  return v;
+}
+inline void store(double* x, Lane v) noexcept { __builtin_memcpy(x, &v, sizeof v); }
+inline void store(double* x, double v) noexcept {
+  for (int l = 0; l < kLanes; ++l) x[l] = v;
+}
+inline Lane broadcast(double v) noexcept {
+  Lane r;
+  for (int l = 0; l < kLanes; ++l) r[l] = v;
+  return r;
+}
+// sin and cos of one argument together (the compiler makes them one sincos per lane).
+inline void sincos(Lane x, Lane& s, Lane& c) noexcept {
+  for (int l = 0; l < kLanes; ++l) {
+    s[l] = std::sin(x[l]);
+    c[l] = std::cos(x[l]);
+  }
+}
+#define HYBRIDYN_LANE_FUNCTION(f)                                            \
+  inline double f(double x) noexcept { return std::f(x); }                  \
+  inline Lane f(Lane x) noexcept {                                          \
+    Lane r;                                                                 \
+    for (int l = 0; l < kLanes; ++l) r[l] = std::f(x[l]);                   \
+    return r;                                                               \
+  }
+HYBRIDYN_LANE_FUNCTION(sin)
+HYBRIDYN_LANE_FUNCTION(cos)
+HYBRIDYN_LANE_FUNCTION(tan)
+HYBRIDYN_LANE_FUNCTION(atan)
+HYBRIDYN_LANE_FUNCTION(asin)
+HYBRIDYN_LANE_FUNCTION(acos)
+HYBRIDYN_LANE_FUNCTION(exp)
+HYBRIDYN_LANE_FUNCTION(log)
+HYBRIDYN_LANE_FUNCTION(fabs)
+HYBRIDYN_LANE_FUNCTION(sqrt)
+#undef HYBRIDYN_LANE_FUNCTION
+#define HYBRIDYN_LANE_FUNCTION2(f)                                                              \
+  inline double f(double y, double x) noexcept { return std::f(y, x); }                        \
+  inline Lane f(Lane y, Lane x) noexcept {                                                     \
+    Lane r;                                                                                    \
+    for (int l = 0; l < kLanes; ++l) r[l] = std::f(y[l], x[l]);                                \
+    return r;                                                                                  \
+  }                                                                                            \
+  inline Lane f(Lane y, double x) noexcept { return f(y, broadcast(x)); }                        \
+  inline Lane f(double y, Lane x) noexcept { return f(broadcast(y), x); }
+HYBRIDYN_LANE_FUNCTION2(atan2)
+HYBRIDYN_LANE_FUNCTION2(pow)
+#undef HYBRIDYN_LANE_FUNCTION2
+}  // namespace lanes
 
 }  // namespace hybridyn
 

@@ -36,8 +36,11 @@ std::string quoted(const std::string& s) {
 class Printer {
  public:
   // hoisted: temporary -> k, read as p[np + k] (the parameter terms).
-  Printer(const Tape& t, const std::map<int, int>& renumber, const std::map<int, int>& hoisted, const Derivation& d)
-      : tape_(t), renumber_(renumber), hoisted_(hoisted), d_(d) {}
+  // lanes: the lane-wise form (lanes_file): q, qd, qdd read kLanes samples at
+  // once, the functions are hybridyn::lanes' overloads.
+  Printer(const Tape& t, const std::map<int, int>& renumber, const std::map<int, int>& hoisted, const Derivation& d,
+          bool lanes = false)
+      : tape_(t), renumber_(renumber), hoisted_(hoisted), d_(d), lanes_(lanes) {}
 
   std::string operator()(const ex& e, int prec = 0) const {
     if (is_a<numeric>(e) || !has_symbol(e)) {
@@ -98,22 +101,22 @@ class Printer {
           if (k <= 4) {
             for (long i = 0; i < k; ++i) s += (i ? "*" : "") + bb;
           } else {
-            s = "std::pow(" + (*this)(b) + ", " + literal(static_cast<double>(k)) + ")";
+            s = fn("pow") + (*this)(b) + ", " + literal(static_cast<double>(k)) + ")";
           }
           return (prec > 1 && k > 1 && k <= 4) ? "(" + s + ")" : s;
         }
-        if (n.is_equal(numeric(1, 2))) return "std::sqrt(" + (*this)(b) + ")";
+        if (n.is_equal(numeric(1, 2))) return fn("sqrt") + (*this)(b) + ")";
         if (n.is_equal(numeric(-1, 2))) {
-          std::string s = "1.0/std::sqrt(" + (*this)(b) + ")";
+          std::string s = "1.0/" + fn("sqrt") + (*this)(b) + ")";
           return prec > 0 ? "(" + s + ")" : s;
         }
       }
-      return "std::pow(" + (*this)(b) + ", " + (*this)(x) + ")";
+      return fn("pow") + (*this)(b) + ", " + (*this)(x) + ")";
     }
     if (is_a<function>(e)) {
       std::string n = ex_to<function>(e).get_name();
       if (n == "abs") n = "fabs";
-      std::string s = "std::" + n + "(";
+      std::string s = (lanes_ ? "hybridyn::lanes::" : "std::") + n + "(";
       for (std::size_t i = 0; i < e.nops(); ++i) s += (i ? ", " : "") + (*this)(e.op(i));
       return s + ")";
     }
@@ -133,9 +136,9 @@ class Printer {
     const Tape::Info* in = tape_.info(s);
     if (!in) throw std::logic_error("emit: unknown symbol");
     switch (in->kind) {
-      case Tape::Kind::Q: return "q[" + std::to_string(in->index) + "]";
-      case Tape::Kind::QD: return "qd[" + std::to_string(in->index) + "]";
-      case Tape::Kind::QDD: return "qdd[" + std::to_string(in->index) + "]";
+      case Tape::Kind::Q: return input("q", in->index);
+      case Tape::Kind::QD: return input("qd", in->index);
+      case Tape::Kind::QDD: return input("qdd", in->index);
       case Tape::Kind::P:
         if (d_.options.bake_parameters) return literal(d_.model.parameters[in->index].value);
         return "p[" + std::to_string(in->index) + "]";
@@ -148,10 +151,22 @@ class Printer {
     }
     return "";
   }
+  std::string fn(const char* f) const { return std::string(lanes_ ? "hybridyn::lanes::" : "std::") + f + "("; }
+  // Lane-wise, the inputs are loaded once, into q3, qd3, ... (lanes_file).
+  std::string input(const char* array, int i) const {
+    if (!lanes_) return std::string(array) + "[" + std::to_string(i) + "]";
+    std::string name = array + std::to_string(i);
+    inputs_.emplace(array, i);
+    return name;
+  }
   const Tape& tape_;
   const std::map<int, int>& renumber_;
   const std::map<int, int>& hoisted_;
   const Derivation& d_;
+  bool lanes_;
+
+ public:
+  mutable std::set<std::pair<std::string, int>> inputs_;  // the inputs read, lane-wise
 };
 
 std::string stamp(const Derivation& d) {
@@ -226,6 +241,88 @@ std::string function_file(const Derivation& d, const Function& f) {
   if (f.outputs.empty()) os << "  (void)out;\n";
   os << "}\n\n}  // namespace " << ns(d) << "\n";
   return os.str();
+}
+
+// The lane-wise form of f (inverse_dynamics_terms, for batches): the same
+// temporaries in the same order, each operation on a hybridyn::Lane of
+// kLanes samples, so that every lane computes what one call computes, bit
+// for bit (the same IEEE operations; no contraction, -ffp-contract=off). A
+// temporary of parameters only stays a double (broadcast where a lane
+// meets it); sin and cos of one argument are evaluated together, as the
+// compiler fuses them in the scalar code.
+std::string lanes_file(const Derivation& d, const Function& f) {
+  const Tape& tape = *d.tape;
+  const std::vector<char> parameter_only = tape.parameter_only();
+  std::map<int, int> hoisted;
+  if (f.reads_parameter_terms)
+    for (std::size_t k = 0; k < d.parameter_terms.size(); ++k) hoisted[d.parameter_terms[k]] = static_cast<int>(k);
+  std::vector<int> temps = tape.emission_order(f.outputs, f.reads_parameter_terms ? &parameter_only : nullptr);
+  std::map<int, int> renumber;
+  for (std::size_t i = 0; i < temps.size(); ++i) renumber[temps[i]] = static_cast<int>(i);
+  Printer print(tape, renumber, hoisted, d, true);
+  std::set<int> varying;  // temporaries that differ from sample to sample
+  auto varies = [&](const ex& e) {
+    for (const_preorder_iterator i = e.preorder_begin(); i != e.preorder_end(); ++i) {
+      if (!is_a<symbol>(*i)) continue;
+      const Tape::Info* in = tape.info(*i);
+      if (!in) continue;
+      if (in->kind == Tape::Kind::Q || in->kind == Tape::Kind::QD || in->kind == Tape::Kind::QDD) return true;
+      if (in->kind == Tape::Kind::Temp && varying.count(in->index)) return true;
+    }
+    return false;
+  };
+  // sin and cos of the same argument: the second is defined with the first.
+  std::map<std::string, std::pair<int, int>> trig;  // argument -> (sin temp, cos temp), -1 where absent
+  for (int t : temps) {
+    const ex& e = tape.def(t);
+    if (!is_a<function>(e) || e.nops() != 1) continue;
+    const std::string n = ex_to<function>(e).get_name();
+    if (n != "sin" && n != "cos") continue;
+    auto& pair = trig.emplace(print(e.op(0)), std::make_pair(-1, -1)).first->second;
+    (n == "sin" ? pair.first : pair.second) = t;
+  }
+  std::set<int> defined_with_partner;
+  std::ostringstream os, body;
+  os << stamp(d);
+  os << "// " << f.name << "_lanes: " << f.name << " for hybridyn::kLanes samples at once, each array interleaved by lane:\n"
+     << "// q[i * kLanes + l] is q_i of sample l (qd, qdd, out alike); p as for one sample. Lane l holds, bit for bit,\n"
+     << "// what " << f.name << " gives for sample l.\n";
+  for (int t : temps) {
+    const ex& e = tape.def(t);
+    const bool lane = varies(e);
+    if (lane) varying.insert(t);
+    if (defined_with_partner.count(t)) continue;
+    if (lane && is_a<function>(e) && e.nops() == 1) {
+      const auto it = trig.find(print(e.op(0)));
+      if (it != trig.end() && it->second.first >= 0 && it->second.second >= 0) {
+        const int ts = it->second.first, tc = it->second.second;
+        body << "  hybridyn::Lane t" << renumber[ts] << ", t" << renumber[tc] << ";\n"
+           << "  hybridyn::lanes::sincos(" << it->first << ", t" << renumber[ts] << ", t" << renumber[tc] << ");\n";
+        defined_with_partner.insert(t == ts ? tc : ts);
+        varying.insert(t == ts ? tc : ts);
+        continue;
+      }
+    }
+    body << "  const " << (lane ? "hybridyn::Lane" : "double") << " t" << renumber[t] << " = " << print(e) << ";\n";
+  }
+  for (std::size_t i = 0; i < f.outputs.size(); ++i)
+    body << "  hybridyn::lanes::store(out + " << i << " * hybridyn::kLanes, " << print(f.outputs[i]) << ");\n";
+  if (f.outputs.empty()) body << "  (void)out;\n";
+  os << "#include \"model.hpp\"\n\n#include <cmath>\n\nnamespace " << ns(d) << " {\n\n";
+  os << "void " << f.name << "_lanes" << definition_signature(f) << " {\n";
+  os << "  (void)q;\n  (void)qd;\n  (void)qdd;\n  (void)p;\n";
+  for (const auto& [array, i] : print.inputs_)
+    os << "  const hybridyn::Lane " << array << i << " = hybridyn::lanes::load(" << array << " + " << i
+       << " * hybridyn::kLanes);\n";
+  os << body.str() << "}\n\n}  // namespace " << ns(d) << "\n";
+  return os.str();
+}
+
+// The function the lane-wise form is emitted for.
+const Function& lanes_function(const Derivation& d) {
+  for (const auto& f : d.functions)
+    if (f.name == "inverse_dynamics_terms") return f;
+  throw std::logic_error("emit: no inverse_dynamics_terms");
 }
 
 template <class T, class Fn>
@@ -434,6 +531,8 @@ std::string header(const Derivation& d) {
     os << "// " << f.doc << "\n// out: " << f.rows << " x " << f.cols << ".\n";
     os << "void " << f.name << signature(f) << ";\n";
   }
+  os << "// inverse_dynamics_terms for hybridyn::kLanes samples at once, arrays interleaved by lane (x[i * kLanes + l]).\n"
+     << "void inverse_dynamics_terms_lanes" << kSignature << ";\n";
   os << "\n// The p the functions read (nevaluation_parameters): the np parameters, then their parameter terms.\n"
      << "// Call it once per parameter set, not per sample.\n"
      << "inline void evaluation_parameters(const double* parameters, double* p) noexcept {\n"
@@ -468,8 +567,52 @@ std::string descriptor(const Derivation& d) {
     for (const auto& f : d.functions)
       if (f.force_signature) os << " " << f.name << ",";
   }
+  os << "\n    inverse_dynamics_terms_lanes,";
   os << "\n};\n\n}  // namespace " << ns(d) << "\n";
   return os.str();
+}
+
+// What the lane-wise functions are written in: GCC's and Clang's vector
+// extension (one SSE2 register for two doubles, the x86-64 baseline), its
+// operators element by element; the functions of a lane one lane at a time
+// (the same libm calls as the scalar code).
+std::string lanes_support() {
+  return "// The lane-wise functions' samples per call and their type: kLanes doubles, operated on element by element\n"
+         "// (GCC's vector extension); a double operand is used in every lane.\n"
+         "inline constexpr int kLanes = 2;\n"
+         "typedef double Lane __attribute__((vector_size(kLanes * sizeof(double))));\n\n"
+         "namespace lanes {\n"
+         "inline Lane load(const double* x) noexcept {\n  Lane v;\n  __builtin_memcpy(&v, x, sizeof v);\n  return v;\n}\n"
+         "inline void store(double* x, Lane v) noexcept { __builtin_memcpy(x, &v, sizeof v); }\n"
+         "inline void store(double* x, double v) noexcept {\n  for (int l = 0; l < kLanes; ++l) x[l] = v;\n}\n"
+         "inline Lane broadcast(double v) noexcept {\n  Lane r;\n  for (int l = 0; l < kLanes; ++l) r[l] = v;\n  return r;\n}\n"
+         "// sin and cos of one argument together (the compiler makes them one sincos per lane).\n"
+         "inline void sincos(Lane x, Lane& s, Lane& c) noexcept {\n"
+         "  for (int l = 0; l < kLanes; ++l) {\n    s[l] = std::sin(x[l]);\n    c[l] = std::cos(x[l]);\n  }\n}\n"
+         "#define HYBRIDYN_LANE_FUNCTION(f)                                            \\\n"
+         "  inline double f(double x) noexcept { return std::f(x); }                  \\\n"
+         "  inline Lane f(Lane x) noexcept {                                          \\\n"
+         "    Lane r;                                                                 \\\n"
+         "    for (int l = 0; l < kLanes; ++l) r[l] = std::f(x[l]);                   \\\n"
+         "    return r;                                                               \\\n"
+         "  }\n"
+         "HYBRIDYN_LANE_FUNCTION(sin)\nHYBRIDYN_LANE_FUNCTION(cos)\nHYBRIDYN_LANE_FUNCTION(tan)\n"
+         "HYBRIDYN_LANE_FUNCTION(atan)\nHYBRIDYN_LANE_FUNCTION(asin)\nHYBRIDYN_LANE_FUNCTION(acos)\n"
+         "HYBRIDYN_LANE_FUNCTION(exp)\nHYBRIDYN_LANE_FUNCTION(log)\nHYBRIDYN_LANE_FUNCTION(fabs)\n"
+         "HYBRIDYN_LANE_FUNCTION(sqrt)\n"
+         "#undef HYBRIDYN_LANE_FUNCTION\n"
+         "#define HYBRIDYN_LANE_FUNCTION2(f)                                                              \\\n"
+         "  inline double f(double y, double x) noexcept { return std::f(y, x); }                        \\\n"
+         "  inline Lane f(Lane y, Lane x) noexcept {                                                     \\\n"
+         "    Lane r;                                                                                    \\\n"
+         "    for (int l = 0; l < kLanes; ++l) r[l] = std::f(y[l], x[l]);                                \\\n"
+         "    return r;                                                                                  \\\n"
+         "  }                                                                                            \\\n"
+         "  inline Lane f(Lane y, double x) noexcept { return f(y, broadcast(x)); }                        \\\n"
+         "  inline Lane f(double y, Lane x) noexcept { return f(broadcast(y), x); }\n"
+         "HYBRIDYN_LANE_FUNCTION2(atan2)\nHYBRIDYN_LANE_FUNCTION2(pow)\n"
+         "#undef HYBRIDYN_LANE_FUNCTION2\n"
+         "}  // namespace lanes\n\n";
 }
 
 std::string abi_header() {
@@ -478,7 +621,7 @@ std::string abi_header() {
      << ". Do not edit. The same for every model: what the runtime needs to call one.\n";
   // An include guard, not #pragma once: a program may see two identical
   // copies (the installed one and one generated for its own model).
-  os << "#ifndef HYBRIDYN_GENERATED_MODEL_HPP\n#define HYBRIDYN_GENERATED_MODEL_HPP\n\nnamespace hybridyn {\n\n"
+  os << "#ifndef HYBRIDYN_GENERATED_MODEL_HPP\n#define HYBRIDYN_GENERATED_MODEL_HPP\n\n#include <cmath>\n\nnamespace hybridyn {\n\n"
      << "// q, qd, qdd: coordinates, rates, accelerations; p: the parameters, then their parameter terms (np +\n"
      << "// nparameter_terms; parameter_checks and parameter_terms read the np alone); out: caller-owned result,\n"
      << "// overlapping no input.\n"
@@ -538,7 +681,10 @@ std::string abi_header() {
      << "  // A model without force elements has nforces = 0 and null pointers.\n"
      << "  int nforces;\n  const char* const* force_names;\n";
   for (const auto& f : force_function_names()) os << "  GeneratedForceFunction " << f << ";\n";
-  os << "};\n\n}  // namespace hybridyn\n\n#endif  // HYBRIDYN_GENERATED_MODEL_HPP\n";
+  os << "  // inverse_dynamics_terms for kLanes samples at once (batches): every array interleaved by lane,\n"
+     << "  // x[i * kLanes + l] for entry i of sample l; p as for one sample.\n"
+     << "  GeneratedFunction inverse_dynamics_terms_lanes;\n";
+  os << "};\n\n" << lanes_support() << "}  // namespace hybridyn\n\n#endif  // HYBRIDYN_GENERATED_MODEL_HPP\n";
   return os.str();
 }
 
@@ -580,6 +726,7 @@ FileSet emit(const Derivation& d, Part part) {
   files[dir + "model.hpp"] = header(d);
   files[dir + "model.cpp"] = descriptor(d);
   for (const auto& f : d.functions) files[dir + f.name + ".cpp"] = function_file(d, f);
+  files[dir + "inverse_dynamics_terms_lanes.cpp"] = lanes_file(d, lanes_function(d));
   return files;
 }
 

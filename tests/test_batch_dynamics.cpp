@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstring>
 #include <string>
 #include <vector>
 
 #include "hybridyn/batch_dynamics.hpp"
+#include "hybridyn/lanes.hpp"
 #include "support.hpp"
 
 namespace hybridyn::test {
@@ -73,6 +75,100 @@ TEST(BatchDynamics, RowsAreTheSingleCallsWhateverTheNumberOfThreads) {
       EXPECT_TRUE(flambda == flambda0);
     }
   }
+}
+
+// The lane-wise generated function against the scalar one, on every model
+// (also those whose solve is not lane-wise): each lane bit for bit, at states
+// that need not be consistent (random, large rates).
+TEST(BatchDynamics, LaneWiseGeneratedTermsAreTheScalarOnesBitForBit) {
+  for (const ModelCase& c : model_cases()) {
+    SCOPED_TRACE(c.name);
+    Model m(*c.generated);
+    ASSERT_NE(m.generated().inverse_dynamics_terms_lanes, nullptr);
+    const int nq = m.nq(), size = static_cast<int>(inverse_dynamics_terms_size(m));
+    for (int trial = 0; trial < 8; ++trial) {
+      std::vector<double> q(nq * kLanes), qd(nq * kLanes), qdd(nq * kLanes), out(size * kLanes);
+      std::vector<Eigen::VectorXd> x(3 * kLanes);
+      for (int l = 0; l < kLanes; ++l) {
+        x[3 * l] = wiggle(reference(m), 31 * trial + l, 1.0);
+        x[3 * l + 1] = wiggle(Eigen::VectorXd::Zero(nq), 31 * trial + l + 5, 3.0);
+        x[3 * l + 2] = wiggle(Eigen::VectorXd::Zero(nq), 31 * trial + l + 11, 10.0);
+        for (int i = 0; i < nq; ++i) {
+          q[i * kLanes + l] = x[3 * l][i];
+          qd[i * kLanes + l] = x[3 * l + 1][i];
+          qdd[i * kLanes + l] = x[3 * l + 2][i];
+        }
+      }
+      m.generated().inverse_dynamics_terms_lanes(q.data(), qd.data(), qdd.data(), m.evaluation_parameters().data(),
+                                                 out.data());
+      for (int l = 0; l < kLanes; ++l) {
+        Eigen::VectorXd one(size);
+        inverse_dynamics_terms(m, x[3 * l], x[3 * l + 1], x[3 * l + 2], one);
+        int differ = 0;
+        for (int k = 0; k < size; ++k) differ += std::memcmp(&one[k], &out[k * kLanes + l], sizeof(double)) != 0;
+        EXPECT_EQ(differ, 0) << "lane " << l << " trial " << trial;
+      }
+    }
+  }
+}
+
+// The models whose inverse dynamics is square with 1 to 6 constraints are
+// solved lane-wise (every lane done, not left to the single call), and each
+// lane is the single call; a lane that fails (a singular pose, a NaN rate,
+// a limit the condition exceeds) is left to the single call, the other lane done.
+TEST(BatchDynamics, SquareModelsAreSolvedLaneWiseAndAFailingLaneIsLeftToTheSingleCall) {
+  int lane_wise = 0;
+  for (const ModelCase& c : model_cases()) {
+    SCOPED_TRACE(c.name);
+    Model m(*c.generated);
+    InverseDynamicsWorkspace ws(m);
+    InverseDynamicsLanes lw(m);
+    const States s = consistent_states(m, kLanes);
+    const double* q[kLanes];
+    const double* qd[kLanes];
+    const double* qdd[kLanes];
+    RowMatrix efforts(kLanes, m.nu()), lambda(kLanes, m.nc());
+    double* e[kLanes];
+    double* mu[kLanes];
+    double cond[kLanes];
+    for (int l = 0; l < kLanes; ++l) {
+      q[l] = s.q.row(l).data();
+      qd[l] = s.qd.row(l).data();
+      qdd[l] = s.qdd.row(l).data();
+      e[l] = efforts.row(l).data();
+      mu[l] = lambda.row(l).data();
+    }
+    const unsigned done = inverse_dynamics_lanes(m, q, qd, qdd, ws, lw, e, mu, cond);
+    const bool expected = ws.square && m.nc() >= 1 && m.nc() <= 6;
+    EXPECT_EQ(done, expected ? kAllLanes : 0u);
+    if (!expected) continue;
+    ++lane_wise;
+    for (int l = 0; l < kLanes; ++l) {
+      const InverseDynamicsResult r =
+          inverse_dynamics(m, s.q.row(l).transpose(), s.qd.row(l).transpose(), s.qdd.row(l).transpose());
+      EXPECT_TRUE(efforts.row(l) == r.efforts.transpose()) << "lane " << l;
+      EXPECT_TRUE(lambda.row(l) == r.multipliers.transpose()) << "lane " << l;
+      EXPECT_EQ(cond[l], r.condition) << "lane " << l;
+    }
+    // A NaN rate in lane 0: lane 1 alone is done, lane 0's rows untouched.
+    RowMatrix qd_nan = s.qd;
+    qd_nan(0, 0) = std::numeric_limits<double>::quiet_NaN();
+    qd[0] = qd_nan.row(0).data();
+    efforts.setConstant(-7.0);
+    EXPECT_EQ(inverse_dynamics_lanes(m, q, qd, qdd, ws, lw, e, mu, cond), kAllLanes & ~1u);
+    EXPECT_TRUE((efforts.row(0).array() == -7.0).all());
+    qd[0] = s.qd.row(0).data();
+    // A limit below lane 1's condition and above lane 0's: lane 0 alone is done.
+    InverseDynamicsOptions o;
+    static_assert(kLanes == 2, "the limit between two lanes' conditions");
+    const double c0 = cond[0], c1 = cond[1];
+    if (c0 != c1) {
+      o.max_condition = std::sqrt(c0 * c1);
+      const unsigned below = c0 < c1 ? 1u : 2u;
+      EXPECT_EQ(inverse_dynamics_lanes(m, q, qd, qdd, ws, lw, e, mu, cond, o), below);
+    }
+  }
+  EXPECT_GE(lane_wise, 5);  // the 3PRS-RRP, its extension, the four-bar, the five-bar, the delta, ...
 }
 
 TEST(BatchDynamics, TheLowestFailingRowIsReportedWithTheSingleCallsMessage) {

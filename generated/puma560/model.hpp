@@ -167,6 +167,8 @@ void parameter_checks(const double* q, const double* qd, const double* qdd, cons
 // The parameter terms: values that depend on the parameters only and that the other functions (but parameter_checks) read as p[np + k] instead of computing them on every call; evaluate once per parameter set. Reads p only (q, qd, qdd may be null).
 // out: 27 x 1.
 void parameter_terms(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// inverse_dynamics_terms for hybridyn::kLanes samples at once, arrays interleaved by lane (x[i * kLanes + l]).
+void inverse_dynamics_terms_lanes(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 
 // The p the functions read (nevaluation_parameters): the np parameters, then their parameter terms.
 // Call it once per parameter set, not per sample.

@@ -1,6 +1,7 @@
 #include "hybridyn/batch_dynamics.hpp"
 
 #include <algorithm>
+#include <type_traits>
 
 namespace hybridyn {
 
@@ -20,8 +21,11 @@ void check_rows(const char* fn, const char* what, Eigen::Index rows, Eigen::Inde
 // thread, so that an uneven block does not leave a thread idle), records the
 // lowest failing row per worker, and throws the lowest overall. ws: a batch
 // workspace (one thread workspace per worker, first_failure, failure).
-template <class BatchWorkspace, class Sample>
-void for_each_row(const char* fn, int n, WorkerPool* pool, BatchWorkspace& ws, Sample& sample) {
+// lanes: null, or lanes(worker, row) computes rows row .. row + kLanes - 1 at
+// once and returns those it did (bit l: row + l); sample does the others.
+template <class BatchWorkspace, class Sample, class Lanes = std::nullptr_t>
+void for_each_row(const char* fn, int n, WorkerPool* pool, BatchWorkspace& ws, Sample& sample,
+                  Lanes* lanes = nullptr) {
   if (static_cast<int>(ws.workspaces.size()) < worker_count(pool))
     throw std::invalid_argument(std::string(fn) + ": the workspace has " + std::to_string(ws.workspaces.size()) +
                                 " thread workspaces, the pool " + std::to_string(worker_count(pool)) +
@@ -29,17 +33,27 @@ void for_each_row(const char* fn, int n, WorkerPool* pool, BatchWorkspace& ws, S
   std::vector<int>& first_failure = ws.first_failure;
   std::vector<std::exception_ptr>& failure = ws.failure;
   std::fill(first_failure.begin(), first_failure.end(), -1);
-  auto block = [&](int worker, int begin, int end) {
-    for (int row = begin; row < end; ++row) {
-      try {
-        sample(worker, row);
-      } catch (...) {
-        if (first_failure[worker] < 0 || row < first_failure[worker]) {
-          first_failure[worker] = row;
-          failure[worker] = std::current_exception();
-        }
+  auto one = [&](int worker, int row) {
+    try {
+      sample(worker, row);
+    } catch (...) {
+      if (first_failure[worker] < 0 || row < first_failure[worker]) {
+        first_failure[worker] = row;
+        failure[worker] = std::current_exception();
       }
     }
+  };
+  auto block = [&](int worker, int begin, int end) {
+    int row = begin;
+    if constexpr (!std::is_same_v<Lanes, std::nullptr_t>) {
+      if (lanes)
+        for (; row + kLanes <= end; row += kLanes) {
+          const unsigned done = (*lanes)(worker, row);
+          for (int l = 0; l < kLanes; ++l)
+            if (!(done >> l & 1)) one(worker, row + l);
+        }
+    }
+    for (; row < end; ++row) one(worker, row);
   };
   if (!pool || n < 2 * pool->size()) {
     block(0, 0, n);
@@ -73,7 +87,8 @@ void for_each_row(const char* fn, int n, WorkerPool* pool, BatchWorkspace& ws, S
 }  // namespace
 
 InverseDynamicsBatchWorkspace::InverseDynamicsBatchWorkspace(const Model& m, const WorkerPool* pool)
-    : workspaces(worker_count(pool), InverseDynamicsWorkspace(m)), results(worker_count(pool)),
+    : workspaces(worker_count(pool), InverseDynamicsWorkspace(m)), lanes(worker_count(pool), InverseDynamicsLanes(m)),
+      results(worker_count(pool)),
       first_failure(worker_count(pool), -1), failure(worker_count(pool)) {
   for (auto& r : results) {
     r.efforts.resize(m.nu());
@@ -106,7 +121,29 @@ void inverse_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q
     multipliers.row(row) = r.multipliers.transpose();
     if (condition) condition[row] = r.condition;
   };
-  for_each_row(fn, static_cast<int>(n), pool, ws, sample);
+  // kLanes rows at a time where the model allows (lanes.hpp), each the single call's result.
+  auto lanes = [&](int worker, int row) -> unsigned {
+    const double* qs[kLanes];
+    const double* qds[kLanes];
+    const double* qdds[kLanes];
+    double* e[kLanes];
+    double* mu[kLanes];
+    double cond[kLanes];
+    for (int l = 0; l < kLanes; ++l) {
+      qs[l] = q.row(row + l).data();
+      qds[l] = qd.row(row + l).data();
+      qdds[l] = qdd.row(row + l).data();
+      e[l] = efforts.row(row + l).data();
+      mu[l] = multipliers.row(row + l).data();
+    }
+    const unsigned done =
+        inverse_dynamics_lanes(m, qs, qds, qdds, ws.workspaces[worker], ws.lanes[worker], e, mu, cond, o);
+    if (condition)
+      for (int l = 0; l < kLanes; ++l)
+        if (done >> l & 1) condition[row + l] = cond[l];
+    return done;
+  };
+  for_each_row(fn, static_cast<int>(n), pool, ws, sample, &lanes);
 }
 
 void forward_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q, const Eigen::Ref<const RowMatrix>& qd,

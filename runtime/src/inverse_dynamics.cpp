@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "hybridyn/generated_terms.hpp"
+#include "hybridyn/lanes.hpp"
 #include "hybridyn/small_inverse.hpp"
 
 namespace hybridyn {
@@ -312,34 +313,168 @@ void solve_square(const Model& m, InverseDynamicsWorkspace& ws, S& s, InverseDyn
   store_multipliers_and_efforts(m, ws, s.lambda, out);
 }
 
-// Fixed size N <= 6, on the stack: the explicit inverse X of the equilibrated
-// J_p^T (small_inverse.hpp says why), the exact kappa_1 = |J_p|_1 |X|_1, then
-// lambda = X r_p and one step of mixed-precision refinement.
+// The fixed-size square solve (nc = N <= 6) on the stack, on T = double (one
+// sample) or T = Lane (kLanes samples, lanes.hpp): the explicit inverse X of
+// the equilibrated J_p^T (small_inverse.hpp says why), the exact
+// kappa_1 = |J_p|_1 |X|_1, then lambda = X r_p and one step of
+// mixed-precision refinement. Every operation is element-wise and in the same
+// order for both, so that each lane of a batch is, bit for bit, one call.
+template <int N, class T>
+struct FixedSquareSolve {
+  T Jp[N][N], X[N][N];
+  T rp[N], lambda[N], correction[N], row_scale[N], column_scale[N], residual[N];
+};
+
+inline double power_of_two_scale(double big) { return inverse_power_of_two(big); }
+inline Lane power_of_two_scale(Lane big) {
+  Lane r;
+  for (int l = 0; l < kLanes; ++l) r[l] = inverse_power_of_two(big[l]);
+  return r;
+}
+
+// J_p^T lambda = tau_p equilibrated by exact powers of two, as
+// equilibrate_passive_block; J(i, c) and tau(c) read the generated terms.
+template <int N, class T, class Jacobian, class Tau>
+void equilibrate_fixed(const std::vector<int>& passive, const Jacobian& J, const Tau& tau, FixedSquareSolve<N, T>& s) {
+  for (int k = 0; k < N; ++k) {
+    const int c = passive[k];
+    T big{};
+    for (int i = 0; i < N; ++i) {
+      s.Jp[k][i] = J(i, c);  // J_p^T, unscaled
+      const T v = lane_abs(s.Jp[k][i]);
+      big = big < v ? v : big;  // std::max(big, v)
+    }
+    s.row_scale[k] = power_of_two_scale(big);
+    s.rp[k] = s.row_scale[k] * tau(c);
+  }
+  for (int i = 0; i < N; ++i) {
+    T big{};
+    for (int k = 0; k < N; ++k) {
+      const T v = lane_abs(s.row_scale[k] * s.Jp[k][i]);
+      big = big < v ? v : big;
+    }
+    s.column_scale[i] = power_of_two_scale(big);
+  }
+  for (int k = 0; k < N; ++k)
+    for (int i = 0; i < N; ++i) s.Jp[k][i] = s.row_scale[k] * s.Jp[k][i] * s.column_scale[i];
+}
+
+template <int N>
+unsigned invert_fixed(const double (&A)[N][N], double (&X)[N][N]) {
+  return small_inverse_rows<N>(A, X) ? 1u : 0u;
+}
+// Lane by lane: the elimination's row exchanges differ from lane to lane,
+// and as selects (SSE2 has no blend) they cost more than the elimination.
+template <int N>
+unsigned invert_fixed(const Lane (&A)[N][N], Lane (&X)[N][N]) {
+  unsigned regular = 0;
+  for (int l = 0; l < kLanes; ++l) {
+    double a[N][N], x[N][N];
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) a[i][j] = A[i][j][l];
+    if (small_inverse_rows<N>(a, x)) regular |= 1u << l;
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) X[i][j][l] = x[i][j];
+  }
+  return regular;
+}
+
+// |A|_1, the largest column sum, NaN kept (norm_1), in a fixed order.
+template <int N, class T>
+T norm_1_fixed(const T (&A)[N][N]) {
+  T best{};
+  for (int j = 0; j < N; ++j) {
+    T sum = lane_abs(A[0][j]);
+    for (int i = 1; i < N; ++i) sum = sum + lane_abs(A[i][j]);
+    best = ((best != best) | (sum <= best)) ? best : sum;  // max_keeping_nan
+  }
+  return best;
+}
+
+template <int N, class T>
+void multiply_fixed(const T (&X)[N][N], const T (&v)[N], T (&out)[N]) {
+  for (int i = 0; i < N; ++i) {
+    T acc = X[i][0] * v[0];
+    for (int j = 1; j < N; ++j) acc = acc + X[i][j] * v[j];
+    out[i] = acc;
+  }
+}
+
+// lambda = X r_p, the residual r_p - J_p lambda in long double (lane by lane:
+// no vector unit has it; extended_residual's sums), the correction, and the
+// column scaling back.
+template <int N, class T>
+void refine_fixed(FixedSquareSolve<N, T>& s) {
+  multiply_fixed<N>(s.X, s.rp, s.lambda);
+  for (int l = 0; l < lane_count<T>; ++l)
+    for (int i = 0; i < N; ++i) {
+      long double acc = lane_get(s.rp[i], l);
+      for (int j = 0; j < N; ++j) acc -= static_cast<long double>(lane_get(s.Jp[i][j], l)) * lane_get(s.lambda[j], l);
+      lane_set(s.residual[i], l, static_cast<double>(acc));
+    }
+  multiply_fixed<N>(s.X, s.residual, s.correction);
+  for (int i = 0; i < N; ++i) s.lambda[i] = (s.lambda[i] + s.correction[i]) * s.column_scale[i];
+}
+
 template <int N>
 void solve_square_fixed(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamicsResult& out,
                         const InverseDynamicsOptions& o) {
-  using Mat = Eigen::Matrix<double, N, N>;
-  using Vec = Eigen::Matrix<double, N, 1>;
-  struct {
-    Mat Jp, X;
-    Vec rp, lambda, row_scale, column_scale, residual;
-  } s;
-  equilibrate_passive_block<N>(m, ws, s);
-  const bool regular = small_inverse<N>(s.Jp, s.X);
+  FixedSquareSolve<N, double> s;
+  equilibrate_fixed<N>(
+      ws.passive, [&](int i, int c) { return ws.J(i, c); }, [&](int c) { return ws.tau[c]; }, s);
+  const bool regular = invert_fixed<N>(s.Jp, s.X) != 0;
   if (std::isinf(o.max_condition)) {
     out.condition = std::numeric_limits<double>::quiet_NaN();
     // Not checked, but an exactly singular J_p (a zero pivot) has no solution to give.
     if (!regular) refuse_singular(std::numeric_limits<double>::infinity(), o.max_condition, "kappa_1");
   } else {
     // regular: J_p and X finite, so the product is finite or an overflow's inf.
-    out.condition = regular ? norm_1(s.Jp) * norm_1(s.X) : std::numeric_limits<double>::infinity();
+    out.condition = regular ? norm_1_fixed<N>(s.Jp) * norm_1_fixed<N>(s.X) : std::numeric_limits<double>::infinity();
     if (!(out.condition <= o.max_condition)) refuse_singular(out.condition, o.max_condition, "kappa_1");
   }
-  s.lambda.noalias() = s.X * s.rp;
-  extended_residual(s.Jp, s.lambda, s.rp, s.residual);
-  s.lambda.noalias() += s.X * s.residual;
-  s.lambda.array() *= s.column_scale.array();
-  store_multipliers_and_efforts(m, ws, s.lambda, out);
+  refine_fixed<N>(s);
+  store_multipliers_and_efforts(m, ws, Eigen::Map<const Eigen::Matrix<double, N, 1>>(s.lambda), out);
+}
+
+// kLanes samples of solve_square_fixed; terms: inverse_dynamics_terms_lanes'
+// out with the friction and force elements taken off tau; finite_input: the
+// lanes whose state and tau are finite. Returns the lanes solved and written
+// (bit l); the others are left to the single call.
+template <int N>
+unsigned solve_square_lanes(const Model& m, const InverseDynamicsWorkspace& ws, InverseDynamicsLanes& lw,
+                            const double* terms, unsigned finite_input, const InverseDynamicsOptions& o,
+                            double* const (&efforts)[kLanes],
+                            double* const (&multipliers)[kLanes], double (&condition)[kLanes]) {
+  const int nq = m.nq(), nu = m.nu();
+  const auto J = [&](int i, int c) { return lanes::load(terms + (nq + i * nq + c) * kLanes); };
+  const auto tau = [&](int c) { return lanes::load(terms + c * kLanes); };
+  FixedSquareSolve<N, Lane> s;
+  equilibrate_fixed<N>(ws.passive, J, tau, s);
+  unsigned solved = invert_fixed<N>(s.Jp, s.X) & finite_input;
+  Lane cond = lanes::broadcast(std::numeric_limits<double>::quiet_NaN());
+  if (!std::isinf(o.max_condition)) {
+    cond = norm_1_fixed<N>(s.Jp) * norm_1_fixed<N>(s.X);
+    solved &= lane_bits(cond <= o.max_condition);
+  }
+  refine_fixed<N>(s);
+  LaneMask finite = lane_mask(true);
+  for (int i = 0; i < N; ++i) finite &= lane_finite(s.lambda[i]);
+  Lane* e = lw.efforts.data();
+  for (int a = 0; a < nu; ++a) {
+    const int c = ws.actuated[a];
+    Lane v = tau(c);
+    for (int i = 0; i < N; ++i) v = v - J(i, c) * s.lambda[i];
+    e[a] = v;
+    finite &= lane_finite(v);
+  }
+  solved &= lane_bits(finite);
+  for (int l = 0; l < kLanes; ++l) {
+    if (!(solved >> l & 1)) continue;
+    for (int a = 0; a < nu; ++a) efforts[l][a] = e[a][l];
+    for (int i = 0; i < N; ++i) multipliers[l][i] = s.lambda[i][l];
+    condition[l] = cond[l];
+  }
+  return solved;
 }
 
 }  // namespace
@@ -360,6 +495,64 @@ void solve_efforts(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamics
   }
   static_assert(kLargestFixedSquareSolve == 6, "one case per fixed size above");
   solve_square(m, ws, ws.large_square, out, o);
+}
+
+InverseDynamicsLanes::InverseDynamicsLanes(const Model& m)
+    : q(m.nq() * kLanes), qd(m.nq() * kLanes), qdd(m.nq() * kLanes), terms(inverse_dynamics_terms_size(m) * kLanes),
+      efforts(m.nu()) {}
+
+unsigned inverse_dynamics_lanes(const Model& m, const double* const (&q)[kLanes], const double* const (&qd)[kLanes],
+                                const double* const (&qdd)[kLanes], InverseDynamicsWorkspace& ws,
+                                InverseDynamicsLanes& lw, double* const (&efforts)[kLanes],
+                                double* const (&multipliers)[kLanes], double (&condition)[kLanes],
+                                const InverseDynamicsOptions& o) {
+  const int nq = m.nq(), nc = m.nc();
+  if (!ws.square || nc < 1 || nc > kLargestFixedSquareSolve || !m.generated().inverse_dynamics_terms_lanes) return 0;
+  // The state interleaved by lane; a lane with a value that is not finite is
+  // left to the single call, which names it.
+  unsigned finite = kAllLanes;
+  for (int l = 0; l < kLanes; ++l) {
+    bool ok = true;
+    for (int i = 0; i < nq; ++i) {
+      lw.q[i * kLanes + l] = q[l][i];
+      lw.qd[i * kLanes + l] = qd[l][i];
+      lw.qdd[i * kLanes + l] = qdd[l][i];
+      ok = ok && lane_finite(q[l][i]) && lane_finite(qd[l][i]) && lane_finite(qdd[l][i]);
+    }
+    if (!ok) finite &= ~(1u << l);
+  }
+  if (!finite) return 0;
+  m.generated().inverse_dynamics_terms_lanes(lw.q.data(), lw.qd.data(), lw.qdd.data(), m.evaluation_parameters().data(),
+                                             lw.terms.data());
+  // Friction and the force elements lane by lane, off tau as in the single call.
+  const bool friction = o.friction && m.has_friction(), forces = o.forces && m.has_forces();
+  for (int l = 0; l < kLanes && (friction || forces); ++l) {
+    if (!(finite >> l & 1)) continue;
+    const Eigen::Map<const Eigen::VectorXd> ql(q[l], nq), qdl(qd[l], nq);
+    if (friction) {
+      friction_forces(m, ql, qdl, ws.friction);
+      for (int c = 0; c < nq; ++c) lw.terms[c * kLanes + l] = lw.terms[c * kLanes + l] - ws.friction[c];
+    }
+    if (forces) {
+      applied_forces(m, ql, qdl, o.time, ws.applied);
+      for (int c = 0; c < nq; ++c) lw.terms[c * kLanes + l] = lw.terms[c * kLanes + l] - ws.applied[c];
+    }
+  }
+  LaneMask tau_finite = lane_mask(true);
+  for (int c = 0; c < nq; ++c) tau_finite &= lane_finite(lanes::load(lw.terms.data() + c * kLanes));
+  finite &= lane_bits(tau_finite);
+  if (!finite) return 0;
+  unsigned solved = 0;
+  switch (nc) {
+    case 1: solved = solve_square_lanes<1>(m, ws, lw, lw.terms.data(), finite, o, efforts, multipliers, condition); break;
+    case 2: solved = solve_square_lanes<2>(m, ws, lw, lw.terms.data(), finite, o, efforts, multipliers, condition); break;
+    case 3: solved = solve_square_lanes<3>(m, ws, lw, lw.terms.data(), finite, o, efforts, multipliers, condition); break;
+    case 4: solved = solve_square_lanes<4>(m, ws, lw, lw.terms.data(), finite, o, efforts, multipliers, condition); break;
+    case 5: solved = solve_square_lanes<5>(m, ws, lw, lw.terms.data(), finite, o, efforts, multipliers, condition); break;
+    case 6: solved = solve_square_lanes<6>(m, ws, lw, lw.terms.data(), finite, o, efforts, multipliers, condition); break;
+    default: break;
+  }
+  return solved;
 }
 
 InverseDynamicsResult inverse_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -41,6 +41,7 @@ class BatchSampleError : public std::runtime_error {
 struct InverseDynamicsBatchWorkspace {
   InverseDynamicsBatchWorkspace(const Model& m, const WorkerPool* pool = nullptr);
   std::vector<InverseDynamicsWorkspace> workspaces;
+  std::vector<InverseDynamicsLanes> lanes;  // kLanes rows at once (inverse_dynamics_lanes)
   std::vector<InverseDynamicsResult> results;
   std::vector<int> first_failure;  // per worker: lowest failing row, or -1
   std::vector<std::exception_ptr> failure;

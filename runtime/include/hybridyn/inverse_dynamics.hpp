@@ -114,6 +114,27 @@ InverseDynamicsResult inverse_dynamics(const Model& m, const Eigen::Ref<const Ei
                                        const Eigen::Ref<const Eigen::VectorXd>& qdd,
                                        const InverseDynamicsOptions& options = {});
 
+// kLanes samples at once (inverse_dynamics_batch): the generated
+// inverse_dynamics_terms_lanes and the square solve for nc <= 6 on Lanes
+// (lanes.hpp), each lane the single call's result bit for bit. Buffers
+// interleaved by lane, made once.
+struct InverseDynamicsLanes {
+  explicit InverseDynamicsLanes(const Model& m);
+  std::vector<double> q, qd, qdd, terms;  // x[i * kLanes + l]
+  std::vector<Lane> efforts;              // nu
+};
+
+// Sample l: q[l], qd[l], qdd[l] (nq each) in, efforts[l] (nu), multipliers[l]
+// (nc) and condition[l] out. Returns the samples done (bit l for sample l);
+// the others (not finite, singular, past options.max_condition, a model
+// without the square fixed-size solve) are left untouched, for
+// inverse_dynamics to compute or to refuse with its message.
+unsigned inverse_dynamics_lanes(const Model& m, const double* const (&q)[kLanes], const double* const (&qd)[kLanes],
+                                const double* const (&qdd)[kLanes], InverseDynamicsWorkspace& ws,
+                                InverseDynamicsLanes& lanes, double* const (&efforts)[kLanes],
+                                double* const (&multipliers)[kLanes], double (&condition)[kLanes],
+                                const InverseDynamicsOptions& options = {});
+
 // How far (q, qd, qdd) is from a possible motion: max |Gamma| (in the
 // constraints' units), max |J qd| and max |J qdd + Jdot qd|.
 struct MotionResiduals {

@@ -41,16 +41,24 @@ namespace hybridyn {
 // unrolled and the pivot's choice is written without branches (g++ 12 still
 // compiles most of its comparisons to jumps). Benchmark SmallInverse6, on
 // random matrices whose pivots change from call to call, measures it.
+// On arrays: A[i][j] is entry (i, j). False, and X all NaN, for a matrix
+// that is singular to working precision (a zero or non-finite pivot, or a
+// non-finite inverse).
 template <int N>
-bool small_inverse(const Eigen::Matrix<double, N, N>& A, Eigen::Matrix<double, N, N>& X) {
+bool small_inverse_rows(const double (&A)[N][N], double (&X)[N][N]) {
   static_assert(N >= 1 && N <= 16, "small_inverse is for small fixed sizes");
   double a[N][N];  // the rows of P A, becoming those of (P A)^-1
   int row_of[N];   // row_of[k]: the row of A now in row k
+  const auto fail = [&] {
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) X[i][j] = std::numeric_limits<double>::quiet_NaN();
+    return false;
+  };
 #pragma GCC unroll 16
   for (int i = 0; i < N; ++i) {
     row_of[i] = i;
 #pragma GCC unroll 16
-    for (int j = 0; j < N; ++j) a[i][j] = A(i, j);
+    for (int j = 0; j < N; ++j) a[i][j] = A[i][j];
   }
 #pragma GCC unroll 16
   for (int k = 0; k < N; ++k) {
@@ -63,10 +71,7 @@ bool small_inverse(const Eigen::Matrix<double, N, N>& A, Eigen::Matrix<double, N
       p = larger ? i : p;
       best = larger ? v : best;
     }
-    if (!(best > 0) || !std::isfinite(best)) {
-      X.setConstant(std::numeric_limits<double>::quiet_NaN());
-      return false;
-    }
+    if (!(best > 0) || !std::isfinite(best)) return fail();
 #pragma GCC unroll 16
     for (int j = 0; j < N; ++j) std::swap(a[p][j], a[k][j]);
     std::swap(row_of[p], row_of[k]);
@@ -84,11 +89,25 @@ bool small_inverse(const Eigen::Matrix<double, N, N>& A, Eigen::Matrix<double, N
     }
   }
   // A^-1 = (P A)^-1 P: column k of (P A)^-1 is column row_of[k] of A^-1.
+  bool finite = true;
   for (int i = 0; i < N; ++i)
-    for (int k = 0; k < N; ++k) X(i, row_of[k]) = a[i][k];
-  if (X.allFinite()) return true;
-  X.setConstant(std::numeric_limits<double>::quiet_NaN());
-  return false;
+    for (int k = 0; k < N; ++k) {
+      X[i][row_of[k]] = a[i][k];
+      finite = finite && std::isfinite(a[i][k]);
+    }
+  return finite || fail();
+}
+
+// The same on Eigen matrices.
+template <int N>
+bool small_inverse(const Eigen::Matrix<double, N, N>& A, Eigen::Matrix<double, N, N>& X) {
+  double a[N][N], x[N][N];
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) a[i][j] = A(i, j);
+  const bool regular = small_inverse_rows<N>(a, x);
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) X(i, j) = x[i][j];
+  return regular;
 }
 
 }  // namespace hybridyn

@@ -1,0 +1,59 @@
+// Element-wise arithmetic on hybridyn::Lane, the generated code's lane type
+// (kLanes doubles, hybridyn_generated_model.hpp), for the batches' lane-wise
+// solves. Comparisons of Lanes give a LaneMask (all bits set where true),
+// and `mask ? a : b` selects lane by lane (GCC's and Clang's vector
+// extension). The functions below are overloaded for double too, so that one
+// template serves a sample and kLanes samples alike.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include "hybridyn_generated_model.hpp"
+
+namespace hybridyn {
+
+typedef std::int64_t LaneMask __attribute__((vector_size(kLanes * sizeof(double))));
+static_assert(sizeof(LaneMask) == sizeof(Lane), "a mask per lane");
+
+inline LaneMask lane_mask(bool v) {
+  LaneMask m;
+  for (int l = 0; l < kLanes; ++l) m[l] = v ? -1 : 0;
+  return m;
+}
+// Bit l set where lane l of m is.
+inline unsigned lane_bits(LaneMask m) {
+  unsigned b = 0;
+  for (int l = 0; l < kLanes; ++l) b |= (m[l] != 0 ? 1u : 0u) << l;
+  return b;
+}
+inline constexpr unsigned kAllLanes = (1u << kLanes) - 1;
+
+// |x|: the sign bit cleared, as std::fabs does.
+inline double lane_abs(double x) { return std::fabs(x); }
+inline Lane lane_abs(Lane x) {
+  LaneMask bits;
+  std::memcpy(&bits, &x, sizeof x);
+  LaneMask magnitude;
+  for (int l = 0; l < kLanes; ++l) magnitude[l] = INT64_MAX;
+  bits &= magnitude;
+  std::memcpy(&x, &bits, sizeof x);
+  return x;
+}
+// Finite: x - x is 0 for a finite x, NaN for an infinity or a NaN.
+inline bool lane_finite(double x) { return x - x == 0; }
+inline LaneMask lane_finite(Lane x) { return x - x == 0; }
+
+// Lane l of x (l = 0 for a double), read and written.
+inline double lane_get(double x, int) { return x; }
+inline double lane_get(const Lane& x, int l) { return x[l]; }
+inline void lane_set(double& x, int, double v) { x = v; }
+inline void lane_set(Lane& x, int l, double v) { x[l] = v; }
+
+template <class T>
+inline constexpr int lane_count = 1;
+template <>
+inline constexpr int lane_count<Lane> = kLanes;
+
+}  // namespace hybridyn
