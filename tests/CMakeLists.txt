@@ -244,7 +244,7 @@ hybridyn_cli_test(OUTPUT fourbar_spring_id_time
   hybridyn id --model fourbar_spring --set Ta=0.3 --time 0.3
   --state 1.5646842925791393,-1.2852224891004762,1.3845585424379894,0,0,0,0,0,0)
 # hybridyn verify on every shipped model through the command line, and as JSON.
-hybridyn_cli_test(OUTPUT verify_fourbar "verify fourbar: 17 checks.*mass_matrix_hessian +4 .* pass.*fused_terms +4 +0\\.000e\\+00 .* pass.*all 17 checks passed"
+hybridyn_cli_test(OUTPUT verify_fourbar "verify fourbar: 18 checks.*mass_matrix_hessian +4 .* pass.*fused_terms +4 +0\\.000e\\+00 .* pass.*lane_terms +4 +0\\.000e\\+00 +0\\.0e\\+00  pass.*all 18 checks passed"
   hybridyn verify --model fourbar)
 hybridyn_cli_test(OUTPUT verify_json "\"name\": \"constraint_jacobian\".*\"passed\": true\n}"
   hybridyn verify --model stewart_distances --samples 2 --json)
@@ -266,7 +266,7 @@ hybridyn_cli_test(ERROR verify_negative_seed "hybridyn: error: --seed: expected 
 # with the sign of a constraint-Jacobian entry flipped (inject_fault.cmake).
 include(${PROJECT_SOURCE_DIR}/cmake/HybridynGenerate.cmake)
 set(fourbar_functions ${HYBRIDYN_GENERATED_FUNCTIONS})
-foreach(fault mass_matrix constraint_jacobian)
+foreach(fault mass_matrix constraint_jacobian inverse_dynamics_terms_lanes)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/fault_${fault}/fourbar)
   set(srcs ${dir}/model.cpp)
   foreach(f IN LISTS fourbar_functions)
@@ -286,10 +286,13 @@ foreach(fault mass_matrix constraint_jacobian)
   target_link_libraries(fault_${fault} PUBLIC hybridyn_runtime)
   hybridyn_verification_program(verify_fault_${fault} fault_${fault} fourbar)
 endforeach()
-hybridyn_cli_test(ERROR verify_finds_the_mass_matrix_fault "mass_matrix_hessian .*FAIL.*2 of 17 checks FAILED: mass_matrix_hessian fused_terms\n"
+hybridyn_cli_test(ERROR verify_finds_the_mass_matrix_fault "mass_matrix_hessian .*FAIL.*2 of 18 checks FAILED: mass_matrix_hessian fused_terms\n"
   verify_fault_mass_matrix --samples 4)
-hybridyn_cli_test(ERROR verify_finds_the_jacobian_fault "constraint_jacobian .*FAIL.*2 of 17 checks FAILED: constraint_jacobian fused_terms\n"
+hybridyn_cli_test(ERROR verify_finds_the_jacobian_fault "constraint_jacobian .*FAIL.*2 of 18 checks FAILED: constraint_jacobian fused_terms\n"
   verify_fault_constraint_jacobian --samples 4)
+# The lane-wise form alone 1e-7 off: only its bit-for-bit check fails.
+hybridyn_cli_test(ERROR verify_finds_the_lanes_fault "lane_terms .*FAIL.*1 of 18 checks FAILED: lane_terms\n"
+  verify_fault_inverse_dynamics_terms_lanes --samples 4)
 foreach(m fourbar fivebar delta stewart_ups stewart_distances puma560 pendulum fourbar_spring spring_mass)
   add_test(NAME cli.any_model.${m}
            COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DMODEL=${m} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/any-${m}

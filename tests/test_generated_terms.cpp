@@ -35,7 +35,7 @@ TEST_P(GeneratedTerms, EveryVerificationCheckPasses) {
   std::vector<std::string> expected = {"reference_pose", "constraints_independent", "mass_matrix_symmetric",
                                        "mass_matrix_positive", "mass_matrix_hessian", "kinetic_energy_quadratic",
                                        "gravity", "inverse_dynamics", "velocity_product", "frame_rotations",
-                                       "fused_terms"};
+                                       "fused_terms", "lane_terms"};
   const GeneratedModel& g = m.generated();
   if (m.nc() > 0) expected.insert(expected.end(), {"constraint_jacobian", "constraint_bias"});
   if (g.nderived > 0) expected.push_back("derived_rates");

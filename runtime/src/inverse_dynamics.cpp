@@ -245,10 +245,10 @@ namespace {
 // J_p^T lambda = tau_p, equilibrated by exact powers of two (rows: the
 // passive coordinates, m or rad; columns: the constraints, in their units):
 // s.Jp and s.rp are the scaled system, s.column_scale brings lambda back.
-// N: nc where it is fixed at compile time (the loops unroll), else 0.
-template <int N, class S>
+// The same steps as equilibrate_fixed (nc <= 6), on the workspace's matrices.
+template <class S>
 void equilibrate_passive_block(const Model& m, const InverseDynamicsWorkspace& ws, S& s) {
-  const int nc = N > 0 ? N : m.nc();
+  const int nc = m.nc();
   for (int k = 0; k < nc; ++k) {
     const int c = ws.passive[k];
     double big = 0;
@@ -299,7 +299,7 @@ void store_multipliers_and_efforts(const Model& m, const InverseDynamicsWorkspac
 template <class S>
 void solve_square(const Model& m, InverseDynamicsWorkspace& ws, S& s, InverseDynamicsResult& out,
                   const InverseDynamicsOptions& o) {
-  equilibrate_passive_block<0>(m, ws, s);
+  equilibrate_passive_block(m, ws, s);
   s.lu.compute(s.Jp);
   // An infinite limit skips the estimate: for callers that know their motion stays regular.
   out.condition = std::isinf(o.max_condition) ? std::numeric_limits<double>::quiet_NaN()
@@ -321,7 +321,7 @@ void solve_square(const Model& m, InverseDynamicsWorkspace& ws, S& s, InverseDyn
 // order for both, so that each lane of a batch is, bit for bit, one call.
 template <int N, class T>
 struct FixedSquareSolve {
-  T Jp[N][N], X[N][N];
+  T Jp[N][N], X[N][N], Xt[N][N];  // Xt: X by columns
   T rp[N], lambda[N], correction[N], row_scale[N], column_scale[N], residual[N];
 };
 
@@ -379,25 +379,27 @@ unsigned invert_fixed(const Lane (&A)[N][N], Lane (&X)[N][N]) {
   return regular;
 }
 
-// |A|_1, the largest column sum, NaN kept (norm_1), in a fixed order.
+// |A|_1, the largest column sum, NaN kept (norm_1). The column sums are
+// accumulated row after row (each in the order i = 0 .. N - 1), so that the
+// loops run along the rows' contiguous entries.
 template <int N, class T>
 T norm_1_fixed(const T (&A)[N][N]) {
+  T sum[N];
+  for (int j = 0; j < N; ++j) sum[j] = lane_abs(A[0][j]);
+  for (int i = 1; i < N; ++i)
+    for (int j = 0; j < N; ++j) sum[j] = sum[j] + lane_abs(A[i][j]);
   T best{};
-  for (int j = 0; j < N; ++j) {
-    T sum = lane_abs(A[0][j]);
-    for (int i = 1; i < N; ++i) sum = sum + lane_abs(A[i][j]);
-    best = ((best != best) | (sum <= best)) ? best : sum;  // max_keeping_nan
-  }
+  for (int j = 0; j < N; ++j) best = ((best != best) | (sum[j] <= best)) ? best : sum[j];  // max_keeping_nan
   return best;
 }
 
+// out = X v with X given by its columns (Xt[j] is column j of X), summed in
+// the order j = 0 .. N - 1 for every entry: the loops run along the columns.
 template <int N, class T>
-void multiply_fixed(const T (&X)[N][N], const T (&v)[N], T (&out)[N]) {
-  for (int i = 0; i < N; ++i) {
-    T acc = X[i][0] * v[0];
-    for (int j = 1; j < N; ++j) acc = acc + X[i][j] * v[j];
-    out[i] = acc;
-  }
+void multiply_fixed(const T (&Xt)[N][N], const T (&v)[N], T (&out)[N]) {
+  for (int i = 0; i < N; ++i) out[i] = Xt[0][i] * v[0];
+  for (int j = 1; j < N; ++j)
+    for (int i = 0; i < N; ++i) out[i] = out[i] + Xt[j][i] * v[j];
 }
 
 // lambda = X r_p, the residual r_p - J_p lambda in long double (lane by lane:
@@ -405,14 +407,16 @@ void multiply_fixed(const T (&X)[N][N], const T (&v)[N], T (&out)[N]) {
 // column scaling back.
 template <int N, class T>
 void refine_fixed(FixedSquareSolve<N, T>& s) {
-  multiply_fixed<N>(s.X, s.rp, s.lambda);
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) s.Xt[j][i] = s.X[i][j];
+  multiply_fixed<N>(s.Xt, s.rp, s.lambda);
   for (int l = 0; l < lane_count<T>; ++l)
     for (int i = 0; i < N; ++i) {
       long double acc = lane_get(s.rp[i], l);
       for (int j = 0; j < N; ++j) acc -= static_cast<long double>(lane_get(s.Jp[i][j], l)) * lane_get(s.lambda[j], l);
       lane_set(s.residual[i], l, static_cast<double>(acc));
     }
-  multiply_fixed<N>(s.X, s.residual, s.correction);
+  multiply_fixed<N>(s.Xt, s.residual, s.correction);
   for (int i = 0; i < N; ++i) s.lambda[i] = (s.lambda[i] + s.correction[i]) * s.column_scale[i];
 }
 

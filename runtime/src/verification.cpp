@@ -101,6 +101,7 @@ class Verifier {
     friction_check();
     forces_check();
     fused_check();
+    lanes_check();
     r_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r_;
   }
@@ -566,6 +567,35 @@ class Verifier {
       got << id, all;
       want << separate_id, separate_all;
       a.add(got, want);
+    }
+    r_.checks.push_back(a.done());
+  }
+
+  // The lane-wise form the batches call (inverse_dynamics_terms_lanes, kLanes
+  // samples per call) against inverse_dynamics_terms: the same operations in
+  // each lane, so equal bit for bit (tolerance 0).
+  void lanes_check() {
+    Accumulator a("lane_terms", "inverse_dynamics_terms, one sample at a time (bit for bit)", 0.0);
+    const int nq = m_.nq();
+    const Eigen::Index size = inverse_dynamics_terms_size(m_);
+    std::vector<double> q(nq * kLanes), qd(nq * kLanes), qdd(nq * kLanes), out(size * kLanes);
+    Vec one(size), lane(size);
+    for (std::size_t k = 0; k < q_.size(); k += kLanes) {
+      for (int l = 0; l < kLanes; ++l) {
+        const std::size_t s = std::min(k + l, q_.size() - 1);
+        for (int i = 0; i < nq; ++i) {
+          q[i * kLanes + l] = q_[s][i];
+          qd[i * kLanes + l] = qd_[s][i];
+          qdd[i * kLanes + l] = qdd_[s][i];
+        }
+      }
+      m_.generated().inverse_dynamics_terms_lanes(q.data(), qd.data(), qdd.data(), m_.evaluation_parameters().data(),
+                                                  out.data());
+      for (int l = 0; l < kLanes && k + l < q_.size(); ++l) {
+        inverse_dynamics_terms(m_, q_[k + l], qd_[k + l], qdd_[k + l], one);
+        for (Eigen::Index i = 0; i < size; ++i) lane[i] = out[i * kLanes + l];
+        a.add(lane, one);
+      }
     }
     r_.checks.push_back(a.done());
   }
