@@ -112,10 +112,11 @@ TEST(BatchDynamics, LaneWiseGeneratedTermsAreTheScalarOnesBitForBit) {
   }
 }
 
-// The models whose inverse dynamics is square with 1 to 6 constraints are
+// The models whose inverse dynamics is square with at most 6 constraints are
 // solved lane-wise (every lane done, not left to the single call), and each
-// lane is the single call; a lane that fails (a singular pose, a NaN rate,
-// a limit the condition exceeds) is left to the single call, the other lane done.
+// lane is the single call, also without the condition check (max_condition
+// infinite: NaN); a lane that fails (a NaN rate, a limit its condition
+// exceeds) is left to the single call and its row untouched, the other lane done.
 TEST(BatchDynamics, SquareModelsAreSolvedLaneWiseAndAFailingLaneIsLeftToTheSingleCall) {
   int lane_wise = 0;
   for (const ModelCase& c : model_cases()) {
@@ -139,7 +140,7 @@ TEST(BatchDynamics, SquareModelsAreSolvedLaneWiseAndAFailingLaneIsLeftToTheSingl
       mu[l] = lambda.row(l).data();
     }
     const unsigned done = inverse_dynamics_lanes(m, q, qd, qdd, ws, lw, e, mu, cond);
-    const bool expected = ws.square && m.nc() >= 1 && m.nc() <= 6;
+    const bool expected = ws.square && m.nc() <= 6;
     EXPECT_EQ(done, expected ? kAllLanes : 0u);
     if (!expected) continue;
     ++lane_wise;
@@ -150,6 +151,17 @@ TEST(BatchDynamics, SquareModelsAreSolvedLaneWiseAndAFailingLaneIsLeftToTheSingl
       EXPECT_TRUE(lambda.row(l) == r.multipliers.transpose()) << "lane " << l;
       EXPECT_EQ(cond[l], r.condition) << "lane " << l;
     }
+    static_assert(kLanes == 2, "the limit between two lanes' conditions");
+    const double c0 = cond[0], c1 = cond[1];
+    InverseDynamicsOptions unchecked;
+    unchecked.max_condition = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(inverse_dynamics_lanes(m, q, qd, qdd, ws, lw, e, mu, cond, unchecked), kAllLanes);
+    for (int l = 0; l < kLanes; ++l) {
+      const InverseDynamicsResult r = inverse_dynamics(m, s.q.row(l).transpose(), s.qd.row(l).transpose(),
+                                                       s.qdd.row(l).transpose(), unchecked);
+      EXPECT_TRUE(efforts.row(l) == r.efforts.transpose()) << "lane " << l;
+      EXPECT_TRUE(std::isnan(cond[l]) && std::isnan(r.condition)) << "lane " << l;
+    }
     // A NaN rate in lane 0: lane 1 alone is done, lane 0's rows untouched.
     RowMatrix qd_nan = s.qd;
     qd_nan(0, 0) = std::numeric_limits<double>::quiet_NaN();
@@ -158,17 +170,16 @@ TEST(BatchDynamics, SquareModelsAreSolvedLaneWiseAndAFailingLaneIsLeftToTheSingl
     EXPECT_EQ(inverse_dynamics_lanes(m, q, qd, qdd, ws, lw, e, mu, cond), kAllLanes & ~1u);
     EXPECT_TRUE((efforts.row(0).array() == -7.0).all());
     qd[0] = s.qd.row(0).data();
-    // A limit below lane 1's condition and above lane 0's: lane 0 alone is done.
+    // A limit below lane 1's condition and above lane 0's: lane 0 alone is done
+    // (a model without constraints has kappa_1 = 1 in both).
     InverseDynamicsOptions o;
-    static_assert(kLanes == 2, "the limit between two lanes' conditions");
-    const double c0 = cond[0], c1 = cond[1];
     if (c0 != c1) {
       o.max_condition = std::sqrt(c0 * c1);
       const unsigned below = c0 < c1 ? 1u : 2u;
       EXPECT_EQ(inverse_dynamics_lanes(m, q, qd, qdd, ws, lw, e, mu, cond, o), below);
     }
   }
-  EXPECT_GE(lane_wise, 5);  // the 3PRS-RRP, its extension, the four-bar, the five-bar, the delta, ...
+  EXPECT_GE(lane_wise, 7);  // the 3PRS-RRP, its extension, the four-bar, the five-bar, the delta, the PUMA 560, ...
 }
 
 TEST(BatchDynamics, TheLowestFailingRowIsReportedWithTheSingleCallsMessage) {

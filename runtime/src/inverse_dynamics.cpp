@@ -511,7 +511,7 @@ unsigned inverse_dynamics_lanes(const Model& m, const double* const (&q)[kLanes]
                                 double* const (&multipliers)[kLanes], double (&condition)[kLanes],
                                 const InverseDynamicsOptions& o) {
   const int nq = m.nq(), nc = m.nc();
-  if (!ws.square || nc < 1 || nc > kLargestFixedSquareSolve || !m.generated().inverse_dynamics_terms_lanes) return 0;
+  if (!ws.square || nc > kLargestFixedSquareSolve || !m.generated().inverse_dynamics_terms_lanes) return 0;
   // The state interleaved by lane; a lane with a value that is not finite is
   // left to the single call, which names it.
   unsigned finite = kAllLanes;
@@ -546,6 +546,14 @@ unsigned inverse_dynamics_lanes(const Model& m, const double* const (&q)[kLanes]
   for (int c = 0; c < nq; ++c) tau_finite &= lane_finite(lanes::load(lw.terms.data() + c * kLanes));
   finite &= lane_bits(tau_finite);
   if (!finite) return 0;
+  if (nc == 0) {  // a tree with a motor on every joint: the efforts are tau (kappa_1 of the empty J_p is 1)
+    for (int l = 0; l < kLanes; ++l) {
+      if (!(finite >> l & 1)) continue;
+      for (int a = 0; a < m.nu(); ++a) efforts[l][a] = lw.terms[ws.actuated[a] * kLanes + l];
+      condition[l] = std::isinf(o.max_condition) ? std::numeric_limits<double>::quiet_NaN() : 1.0;
+    }
+    return finite;
+  }
   unsigned solved = 0;
   switch (nc) {
     case 1: solved = solve_square_lanes<1>(m, ws, lw, lw.terms.data(), finite, o, efforts, multipliers, condition); break;
