@@ -47,8 +47,9 @@ namespace hybridyn {
 template <int N>
 bool small_inverse_rows(const double (&A)[N][N], double (&X)[N][N]) {
   static_assert(N >= 1 && N <= 16, "small_inverse is for small fixed sizes");
-  double a[N][N];  // the rows of P A, becoming those of (P A)^-1
-  int row_of[N];   // row_of[k]: the row of A now in row k
+  double a[N][N];    // the rows of A, becoming those of (P A)^-1 in the order row[]
+  double* row[N];    // row[k]: the row of a now in position k (an exchange swaps two pointers)
+  int row_of[N];     // row_of[k]: the row of A now in position k
   const auto fail = [&] {
     for (int i = 0; i < N; ++i)
       for (int j = 0; j < N; ++j) X[i][j] = std::numeric_limits<double>::quiet_NaN();
@@ -57,43 +58,45 @@ bool small_inverse_rows(const double (&A)[N][N], double (&X)[N][N]) {
 #pragma GCC unroll 16
   for (int i = 0; i < N; ++i) {
     row_of[i] = i;
+    row[i] = a[i];
 #pragma GCC unroll 16
     for (int j = 0; j < N; ++j) a[i][j] = A[i][j];
   }
 #pragma GCC unroll 16
   for (int k = 0; k < N; ++k) {
     int p = k;
-    double best = std::fabs(a[k][k]);
+    double best = std::fabs(row[k][k]);
 #pragma GCC unroll 16
     for (int i = k + 1; i < N; ++i) {
-      const double v = std::fabs(a[i][k]);
+      const double v = std::fabs(row[i][k]);
       const bool larger = v > best;
       p = larger ? i : p;
       best = larger ? v : best;
     }
     if (!(best > 0) || !std::isfinite(best)) return fail();
-#pragma GCC unroll 16
-    for (int j = 0; j < N; ++j) std::swap(a[p][j], a[k][j]);
+    std::swap(row[p], row[k]);
     std::swap(row_of[p], row_of[k]);
-    const double inv = 1.0 / a[k][k];
-    a[k][k] = 1.0;  // column k now holds the inverse's column: e_k before this step
+    double* __restrict pivot = row[k];
+    const double inv = 1.0 / pivot[k];
+    pivot[k] = 1.0;  // column k now holds the inverse's column: e_k before this step
 #pragma GCC unroll 16
-    for (int j = 0; j < N; ++j) a[k][j] *= inv;
+    for (int j = 0; j < N; ++j) pivot[j] *= inv;
 #pragma GCC unroll 16
     for (int i = 0; i < N; ++i) {
       if (i == k) continue;
-      const double f = a[i][k];
-      a[i][k] = 0.0;
+      double* __restrict r = row[i];
+      const double f = r[k];
+      r[k] = 0.0;
 #pragma GCC unroll 16
-      for (int j = 0; j < N; ++j) a[i][j] -= f * a[k][j];
+      for (int j = 0; j < N; ++j) r[j] -= f * pivot[j];
     }
   }
   // A^-1 = (P A)^-1 P: column k of (P A)^-1 is column row_of[k] of A^-1.
   bool finite = true;
   for (int i = 0; i < N; ++i)
     for (int k = 0; k < N; ++k) {
-      X[i][row_of[k]] = a[i][k];
-      finite = finite && std::isfinite(a[i][k]);
+      X[i][row_of[k]] = row[i][k];
+      finite = finite && std::isfinite(row[i][k]);
     }
   return finite || fail();
 }
