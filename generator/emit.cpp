@@ -249,14 +249,19 @@ std::string function_file(const Derivation& d, const Function& f) {
 // for bit (the same IEEE operations; no contraction, -ffp-contract=off). A
 // temporary of parameters only stays a double (broadcast where a lane
 // meets it); sin and cos of one argument are evaluated together, as the
-// compiler fuses them in the scalar code.
+// compiler fuses them in the scalar code (GCC makes them one sincos call per
+// lane; where another compiler calls sin and cos apart, glibc's sin, cos and
+// sincos give the same values).
 std::string lanes_file(const Derivation& d, const Function& f) {
   const Tape& tape = *d.tape;
   const std::vector<char> parameter_only = tape.parameter_only();
+  // A function made of calls (no constraints) reads the parameter terms in
+  // the functions it calls: so does its lane-wise form.
+  const bool reads_terms = f.reads_parameter_terms || (!f.calls.empty() && !d.options.bake_parameters);
   std::map<int, int> hoisted;
-  if (f.reads_parameter_terms)
+  if (reads_terms)
     for (std::size_t k = 0; k < d.parameter_terms.size(); ++k) hoisted[d.parameter_terms[k]] = static_cast<int>(k);
-  std::vector<int> temps = tape.emission_order(f.outputs, f.reads_parameter_terms ? &parameter_only : nullptr);
+  std::vector<int> temps = tape.emission_order(f.outputs, reads_terms ? &parameter_only : nullptr);
   std::map<int, int> renumber;
   for (std::size_t i = 0; i < temps.size(); ++i) renumber[temps[i]] = static_cast<int>(i);
   Printer print(tape, renumber, hoisted, d, true);
@@ -294,7 +299,9 @@ std::string lanes_file(const Derivation& d, const Function& f) {
     if (defined_with_partner.count(t)) continue;
     if (lane && is_a<function>(e) && e.nops() == 1) {
       const auto it = trig.find(print(e.op(0)));
-      if (it != trig.end() && it->second.first >= 0 && it->second.second >= 0) {
+      // t itself the sin or the cos (tan or exp of the same argument are not).
+      if (it != trig.end() && it->second.first >= 0 && it->second.second >= 0 &&
+          (t == it->second.first || t == it->second.second)) {
         const int ts = it->second.first, tc = it->second.second;
         body << "  hybridyn::Lane t" << renumber[ts] << ", t" << renumber[tc] << ";\n"
            << "  hybridyn::lanes::sincos(" << it->first << ", t" << renumber[ts] << ", t" << renumber[tc] << ");\n";

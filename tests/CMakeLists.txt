@@ -200,6 +200,13 @@ if(HYBRIDYN_HAVE_GENERATOR)
   hybridyn_cli_test(OUTPUT draw_planar_platform "rpr3.png: 7 frames, 9 points, 6 links, the platform, the base, the tool frame"
     hybridyn draw --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rpr3_planar.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/draw_cli/rpr3.png)
 endif()
+# A tan of an angle whose sin and cos the code also has: the lane-wise form
+# compiles (only sin and cos are evaluated together) and is bit for bit the
+# one-sample function.
+if(HYBRIDYN_HAVE_GENERATOR)
+  hybridyn_cli_test(OUTPUT verify_tan_beside_sincos "lane_terms +4 +0\\.000e\\+00 +0\\.0e\\+00  pass.*all [0-9]+ checks passed"
+    hybridyn verify --model ${CMAKE_CURRENT_SOURCE_DIR}/data/pendulum_tan.yaml --samples 4)
+endif()
 hybridyn_cli_test(ERROR draw_unassembled
   "hybridyn: error: draw: the pose does not satisfy the constraints \\(max \\|Gamma\\| = [0-9.e-]+, tolerance 1e-9\\); assemble it first"
   hybridyn draw --model fourbar --q 1,1,1 --out ${CMAKE_CURRENT_BINARY_DIR}/draw_none.png)

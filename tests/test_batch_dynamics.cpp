@@ -38,6 +38,18 @@ States consistent_states(const Model& m, int n) {
   return s;
 }
 
+// Equal bit for bit (+0 and -0 differ; a NaN equals the same NaN).
+template <class A, class B>
+bool same_bits(const Eigen::DenseBase<A>& a, const Eigen::DenseBase<B>& b) {
+  if (a.rows() != b.rows() || a.cols() != b.cols()) return false;
+  for (Eigen::Index i = 0; i < a.rows(); ++i)
+    for (Eigen::Index j = 0; j < a.cols(); ++j) {
+      const double x = a(i, j), y = b(i, j);
+      if (std::memcmp(&x, &y, sizeof x) != 0) return false;
+    }
+  return true;
+}
+
 TEST(BatchDynamics, RowsAreTheSingleCallsWhateverTheNumberOfThreads) {
   WorkerPool one(1), three(3);
   for (const ModelCase& c : model_cases()) {
@@ -65,14 +77,14 @@ TEST(BatchDynamics, RowsAreTheSingleCallsWhateverTheNumberOfThreads) {
       RowMatrix efforts(n, m.nu()), lambda(n, m.nc());
       Eigen::VectorXd cond(n);
       inverse_dynamics_batch(m, s.q, s.qd, s.qdd, iws, efforts, lambda, {}, pool, cond.data());
-      EXPECT_TRUE(efforts == efforts0);
-      EXPECT_TRUE(lambda == lambda0);
-      EXPECT_TRUE(cond.cwiseEqual(cond0).all() || (cond.array().isNaN() == cond0.array().isNaN()).all());
+      EXPECT_TRUE(same_bits(efforts, efforts0));
+      EXPECT_TRUE(same_bits(lambda, lambda0));
+      EXPECT_TRUE(same_bits(cond, cond0));
       ForwardDynamicsBatchWorkspace fws(m, pool);
       RowMatrix qdd(n, m.nq()), flambda(n, m.nc());
       forward_dynamics_batch(m, s.q, s.qd, s.u, fws, qdd, flambda, {}, pool);
-      EXPECT_TRUE(qdd == qdd0);
-      EXPECT_TRUE(flambda == flambda0);
+      EXPECT_TRUE(same_bits(qdd, qdd0));
+      EXPECT_TRUE(same_bits(flambda, flambda0));
     }
   }
 }
@@ -144,31 +156,47 @@ TEST(BatchDynamics, SquareModelsAreSolvedLaneWiseAndAFailingLaneIsLeftToTheSingl
     EXPECT_EQ(done, expected ? kAllLanes : 0u);
     if (!expected) continue;
     ++lane_wise;
-    for (int l = 0; l < kLanes; ++l) {
-      const InverseDynamicsResult r =
-          inverse_dynamics(m, s.q.row(l).transpose(), s.qd.row(l).transpose(), s.qdd.row(l).transpose());
-      EXPECT_TRUE(efforts.row(l) == r.efforts.transpose()) << "lane " << l;
-      EXPECT_TRUE(lambda.row(l) == r.multipliers.transpose()) << "lane " << l;
-      EXPECT_EQ(cond[l], r.condition) << "lane " << l;
+    // Each lane the single call, bit for bit, with these options.
+    auto lanes_are_single_calls = [&](const InverseDynamicsOptions& o, unsigned lanes) {
+      for (int l = 0; l < kLanes; ++l) {
+        if (!(lanes >> l & 1)) continue;
+        const InverseDynamicsResult r =
+            inverse_dynamics(m, s.q.row(l).transpose(), s.qd.row(l).transpose(), s.qdd.row(l).transpose(), o);
+        EXPECT_TRUE(same_bits(efforts.row(l), r.efforts.transpose())) << "lane " << l;
+        EXPECT_TRUE(same_bits(lambda.row(l), r.multipliers.transpose())) << "lane " << l;
+        EXPECT_TRUE(same_bits(Eigen::Matrix<double, 1, 1>(cond[l]), Eigen::Matrix<double, 1, 1>(r.condition)))
+            << "lane " << l;
+      }
+    };
+    lanes_are_single_calls({}, kAllLanes);
+    // Friction and force elements on or off, at another time.
+    for (int variant = 0; variant < 3; ++variant) {
+      InverseDynamicsOptions o;
+      o.time = 0.7;
+      o.friction = variant != 1;
+      o.forces = variant != 2;
+      EXPECT_EQ(inverse_dynamics_lanes(m, q, qd, qdd, ws, lw, e, mu, cond, o), kAllLanes) << "variant " << variant;
+      lanes_are_single_calls(o, kAllLanes);
     }
+    EXPECT_EQ(inverse_dynamics_lanes(m, q, qd, qdd, ws, lw, e, mu, cond), kAllLanes);
     static_assert(kLanes == 2, "the limit between two lanes' conditions");
     const double c0 = cond[0], c1 = cond[1];
     InverseDynamicsOptions unchecked;
     unchecked.max_condition = std::numeric_limits<double>::infinity();
     EXPECT_EQ(inverse_dynamics_lanes(m, q, qd, qdd, ws, lw, e, mu, cond, unchecked), kAllLanes);
-    for (int l = 0; l < kLanes; ++l) {
-      const InverseDynamicsResult r = inverse_dynamics(m, s.q.row(l).transpose(), s.qd.row(l).transpose(),
-                                                       s.qdd.row(l).transpose(), unchecked);
-      EXPECT_TRUE(efforts.row(l) == r.efforts.transpose()) << "lane " << l;
-      EXPECT_TRUE(std::isnan(cond[l]) && std::isnan(r.condition)) << "lane " << l;
-    }
+    lanes_are_single_calls(unchecked, kAllLanes);
+    for (int l = 0; l < kLanes; ++l) EXPECT_TRUE(std::isnan(cond[l])) << "lane " << l;
     // A NaN rate in lane 0: lane 1 alone is done, lane 0's rows untouched.
     RowMatrix qd_nan = s.qd;
     qd_nan(0, 0) = std::numeric_limits<double>::quiet_NaN();
     qd[0] = qd_nan.row(0).data();
     efforts.setConstant(-7.0);
+    lambda.setConstant(-7.0);
+    cond[0] = -7.0;
     EXPECT_EQ(inverse_dynamics_lanes(m, q, qd, qdd, ws, lw, e, mu, cond), kAllLanes & ~1u);
     EXPECT_TRUE((efforts.row(0).array() == -7.0).all());
+    EXPECT_TRUE((lambda.row(0).array() == -7.0).all());
+    EXPECT_EQ(cond[0], -7.0);
     qd[0] = s.qd.row(0).data();
     // A limit below lane 1's condition and above lane 0's: lane 0 alone is done
     // (a model without constraints has kappa_1 = 1 in both).
@@ -177,9 +205,26 @@ TEST(BatchDynamics, SquareModelsAreSolvedLaneWiseAndAFailingLaneIsLeftToTheSingl
       o.max_condition = std::sqrt(c0 * c1);
       const unsigned below = c0 < c1 ? 1u : 2u;
       EXPECT_EQ(inverse_dynamics_lanes(m, q, qd, qdd, ws, lw, e, mu, cond, o), below);
+      lanes_are_single_calls(o, below);
     }
   }
-  EXPECT_GE(lane_wise, 7);  // the 3PRS-RRP, its extension, the four-bar, the five-bar, the delta, the PUMA 560, ...
+  EXPECT_GE(lane_wise, 7);
+  // Buffers made for another model are not used (the single call then
+  // refuses them), in either direction.
+  Model fourbar(models::fourbar()), fivebar(models::fivebar());
+  for (const auto& [model, other] : {std::make_pair(&fourbar, &fivebar), std::make_pair(&fivebar, &fourbar)}) {
+    const States s = consistent_states(*model, kLanes);
+    InverseDynamicsWorkspace ws(*other);
+    InverseDynamicsLanes lw(*other);
+    const double* q[kLanes] = {s.q.row(0).data(), s.q.row(1).data()};
+    const double* qd[kLanes] = {s.qd.row(0).data(), s.qd.row(1).data()};
+    const double* qdd[kLanes] = {s.qdd.row(0).data(), s.qdd.row(1).data()};
+    RowMatrix efforts(kLanes, model->nu()), lambda(kLanes, model->nc());
+    double* e[kLanes] = {efforts.row(0).data(), efforts.row(1).data()};
+    double* mu[kLanes] = {lambda.row(0).data(), lambda.row(1).data()};
+    double cond[kLanes];
+    EXPECT_EQ(inverse_dynamics_lanes(*model, q, qd, qdd, ws, lw, e, mu, cond), 0u) << model->generated().name;
+  }  // the 3PRS-RRP, its extension, the four-bar, the five-bar, the delta, the PUMA 560, ...
 }
 
 TEST(BatchDynamics, TheLowestFailingRowIsReportedWithTheSingleCallsMessage) {
@@ -211,6 +256,33 @@ TEST(BatchDynamics, TheLowestFailingRowIsReportedWithTheSingleCallsMessage) {
     const InverseDynamicsResult r10 =
         inverse_dynamics(m, s.q.row(10).transpose(), s.qd.row(10).transpose(), s.qdd.row(10).transpose());
     EXPECT_TRUE(efforts.row(10) == r10.efforts.transpose());
+  }
+}
+
+// An option the force elements refuse (a time that is not a number) is
+// reported for the first row as the single call reports it, also where the
+// rows go two at a time.
+TEST(BatchDynamics, ARefusedOptionIsReportedForTheFirstRow) {
+  Model m(models::fourbar_spring());
+  const int n = 4;
+  const States s = consistent_states(m, n);
+  InverseDynamicsOptions o;
+  o.time = std::numeric_limits<double>::quiet_NaN();
+  std::string single;
+  try {
+    inverse_dynamics(m, s.q.row(0).transpose(), s.qd.row(0).transpose(), s.qdd.row(0).transpose(), o);
+  } catch (const std::invalid_argument& e) {
+    single = e.what();
+  }
+  ASSERT_FALSE(single.empty()) << "a NaN time must be refused by the single call";
+  InverseDynamicsBatchWorkspace ws(m);
+  RowMatrix efforts(n, m.nu()), lambda(n, m.nc());
+  try {
+    inverse_dynamics_batch(m, s.q, s.qd, s.qdd, ws, efforts, lambda, o);
+    FAIL() << "no error for a NaN time";
+  } catch (const BatchSampleError& e) {
+    EXPECT_EQ(e.sample(), 0);
+    EXPECT_EQ(std::string(e.what()), "inverse_dynamics_batch: sample 0 of 4: " + single);
   }
 }
 

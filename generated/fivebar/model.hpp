@@ -1,4 +1,4 @@
-// Generated from fivebar.yaml (sha256 c79e2cc712d1160b414657907e01370abbe345d80a6eac70d44b9de10e9abc50) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from fivebar.yaml (sha256 c79e2cc712d1160b414657907e01370abbe345d80a6eac70d44b9de10e9abc50) by hybridyn-gen 0.3.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model 'fivebar' (planar five-bar linkage (5R), both base joints actuated).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;

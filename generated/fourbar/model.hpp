@@ -1,4 +1,4 @@
-// Generated from fourbar.yaml (sha256 47c61190c739df32adf6acf21f3319a79ba48bb0113e2000b176a67076c3fc30) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from fourbar.yaml (sha256 47c61190c739df32adf6acf21f3319a79ba48bb0113e2000b176a67076c3fc30) by hybridyn-gen 0.3.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model 'fourbar' (planar four-bar linkage, crank actuated).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;

@@ -1,4 +1,4 @@
-// Generated from fourbar_spring.yaml (sha256 9ae50f91707e0f851466c42825dd91122c26fe549a0a2c6386e52bd5c628f22b) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from fourbar_spring.yaml (sha256 9ae50f91707e0f851466c42825dd91122c26fe549a0a2c6386e52bd5c628f22b) by hybridyn-gen 0.3.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model 'fourbar_spring' (planar four-bar with a spring-damper to the ground and a crank torque).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;

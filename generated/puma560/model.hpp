@@ -1,4 +1,4 @@
-// Generated from puma560.yaml (sha256 f673d2525ee22602f6983d52f9bede481705b69ee40add1b1597e611adb2187f) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from puma560.yaml (sha256 f673d2525ee22602f6983d52f9bede481705b69ee40add1b1597e611adb2187f) by hybridyn-gen 0.3.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model 'puma560' (PUMA 560 serial 6R arm (Armstrong, Khatib & Burdick 1986 link data)).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;

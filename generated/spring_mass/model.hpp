@@ -1,4 +1,4 @@
-// Generated from spring_mass.yaml (sha256 9a4bb1c502c3d2234723688d641c69792d0ebb19fa3b2840668eac16d1b8f51f) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from spring_mass.yaml (sha256 9a4bb1c502c3d2234723688d641c69792d0ebb19fa3b2840668eac16d1b8f51f) by hybridyn-gen 0.3.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model 'spring_mass' (a mass on a linear spring-damper (damped harmonic oscillator)).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;

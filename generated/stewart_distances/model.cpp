@@ -1,10 +1,10 @@
-// Generated from stewart_distances.yaml (sha256 c1c40540097370a08485685dfc9b533152d5480ee863de812a51b23a62884504) by hybridyn-gen 0.2.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from stewart_distances.yaml (sha256 c1c40540097370a08485685dfc9b533152d5480ee863de812a51b23a62884504) by hybridyn-gen 0.3.0. Do not edit: change the model file or the generator and regenerate.
 #include "model.hpp"
 
 namespace hybridyn_stewart_distances {
 
 const hybridyn::GeneratedModel model = {
-    model_name, model_file, model_sha256, "0.2.0", parameters_baked,
+    model_name, model_file, model_sha256, "0.3.0", parameters_baked,
     nq, nc, np, nu, npoints, nframes, nderived, njacobians,
     coordinate_names, coordinate_units, actuated_coordinates, effort_names,
     parameter_names, parameter_units, parameter_defaults, reference_pose,

@@ -48,7 +48,12 @@ void for_each_row(const char* fn, int n, WorkerPool* pool, BatchWorkspace& ws, S
     if constexpr (!std::is_same_v<Lanes, std::nullptr_t>) {
       if (lanes)
         for (; row + kLanes <= end; row += kLanes) {
-          const unsigned done = (*lanes)(worker, row);
+          unsigned done = 0;
+          try {
+            done = (*lanes)(worker, row);
+          } catch (...) {  // each row then goes to the single call, which reports its own error
+            done = 0;
+          }
           for (int l = 0; l < kLanes; ++l)
             if (!(done >> l & 1)) one(worker, row + l);
         }

@@ -512,6 +512,14 @@ unsigned inverse_dynamics_lanes(const Model& m, const double* const (&q)[kLanes]
                                 const InverseDynamicsOptions& o) {
   const int nq = m.nq(), nc = m.nc();
   if (!ws.square || nc > kLargestFixedSquareSolve || !m.generated().inverse_dynamics_terms_lanes) return 0;
+  // Buffers made for another model: the single call says so.
+  const std::size_t terms = static_cast<std::size_t>(inverse_dynamics_terms_size(m));
+  if (lw.q.size() != static_cast<std::size_t>(nq) * kLanes || lw.terms.size() != terms * kLanes ||
+      lw.efforts.size() != static_cast<std::size_t>(m.nu()) || static_cast<std::size_t>(ws.terms.size()) != terms ||
+      ws.passive.size() != static_cast<std::size_t>(nc) || ws.actuated.size() != static_cast<std::size_t>(m.nu()) ||
+      ws.friction.size() != nq || ws.applied.size() != nq)
+    return 0;
+  if (o.forces && m.has_forces() && !std::isfinite(o.time)) return 0;  // applied_forces refuses it
   // The state interleaved by lane; a lane with a value that is not finite is
   // left to the single call, which names it.
   unsigned finite = kAllLanes;
