@@ -5,6 +5,10 @@
 // bit. With a WorkerPool the rows are spread over its threads in contiguous
 // blocks, each thread with its own workspace; without one they run on the
 // calling thread. Nothing is allocated per call once the workspace exists.
+// Inverse dynamics runs kLanes rows at once where the model allows
+// (inverse_dynamics_lanes: the generated inverse_dynamics_terms_lanes and the
+// lane-wise solve, each lane the single call's operations); a row it leaves
+// goes to the single call.
 #pragma once
 
 #include <Eigen/Core>
