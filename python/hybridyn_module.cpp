@@ -809,9 +809,11 @@ PYBIND11_MODULE(hybridyn, mod) {
         const CArray qdd = rows_arg(QDD, "QDD", N, m.nq(), "nq", m.g().coordinate_names);
         py::array_t<double> U({N, static_cast<py::ssize_t>(m.nu())}), L({N, static_cast<py::ssize_t>(m.nc())});
         py::array_t<double> C(N);
-        if (threads < 0)
-          throw py::value_error("threads: expected 0 (all cores) or a positive number of threads, got " +
-                                std::to_string(threads));
+        // Each count's pool lives as long as the process: a count in the
+        // millions would take the machine's last thread ids.
+        if (threads < 0 || threads > hybridyn::kMaxWorkerThreads)
+          throw py::value_error("threads: expected 0 (all cores) or 1 to " + std::to_string(hybridyn::kMaxWorkerThreads) +
+                                " worker threads, got " + std::to_string(threads));
         const double *pq = q.data(), *pqd = qd.data(), *pqdd = qdd.data();
         double *pu = U.mutable_data(), *pl = L.mutable_data(), *pc = C.mutable_data();
         const int nq = m.nq(), nu = m.nu(), nc = m.nc();

@@ -308,6 +308,20 @@ TEST(BatchDynamics, WrongSizesNameTheArgumentAndTheExpectedShape) {
   }
 }
 
+// A thread count past kMaxWorkerThreads (or negative) is refused before any
+// thread starts, naming the count and the range.
+TEST(WorkerPool, AnAbsurdThreadCountIsRefused) {
+  for (int n : {-1, kMaxWorkerThreads + 1, 1000000}) {
+    try {
+      WorkerPool pool(n);
+      FAIL() << n << " threads accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "WorkerPool: " + std::to_string(n) + " threads, expected 0 (all cores) or 1 to 4096");
+    }
+  }
+}
+
 TEST(WorkerPool, RunsEveryItemOnceAndIsReused) {
   WorkerPool pool(3);
   EXPECT_EQ(pool.size(), 3);

@@ -134,8 +134,11 @@ def test_batch_on_worker_threads_is_the_same(prs3):
     with pytest.raises(type(single.value)) as e:
         prs3.inverse_dynamics_batch(Q, QD, QDD, threads=2)
     assert str(e.value) == "row 17: " + str(single.value)
-    with pytest.raises(ValueError, match=r"^threads: expected 0 \(all cores\) or a positive number of threads, got -1$"):
+    with pytest.raises(ValueError, match=r"^threads: expected 0 \(all cores\) or 1 to 4096 worker threads, got -1$"):
         prs3.inverse_dynamics_batch(Q, QD, QDD, threads=-1)
+    # A count that would take the machine's thread ids is refused before any starts.
+    with pytest.raises(ValueError, match=r"^threads: expected 0 \(all cores\) or 1 to 4096 worker threads, got 1000000$"):
+        prs3.inverse_dynamics_batch(Q, QD, QDD, threads=10**6)
     # States that are no motion (rows 23 and 51 off the constraints, row 40's
     # rates): whatever the thread count, the lowest one is named, in the
     # single call's words.

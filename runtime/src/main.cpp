@@ -28,6 +28,7 @@
 #include "hybridyn/model_files.hpp"
 #include "hybridyn/parameter_files.hpp"
 #include "hybridyn/verification.hpp"
+#include "hybridyn/worker_pool.hpp"
 #include "cli_general.hpp"
 #include "cli_workspace.hpp"
 #include "cli_draw.hpp"
@@ -228,7 +229,7 @@ int main(int argc, char** argv) {
                      "name=value: hold a coordinate at this value (SI); the other loop coordinates are solved; repeatable");
   cmd_ws->add_option("--threads", ws_req.threads, "worker threads (0: every core)")
       ->capture_default_str()
-      ->check(whole_number(0, 4096));
+      ->check(whole_number(0, hybridyn::kMaxWorkerThreads));
   cmd_ws->add_option("--out", ws_req.out_dir, "output folder")->capture_default_str();
   cmd_ws->add_flag("--quiet", ws_quiet, "no progress bar");
   hybridyn::cli::DrawRequest draw_req;

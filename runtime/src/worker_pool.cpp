@@ -1,12 +1,17 @@
 #include "hybridyn/worker_pool.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace hybridyn {
 
 WorkerPool::WorkerPool(int threads) {
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (threads < 0 || threads > kMaxWorkerThreads)
+    throw std::invalid_argument("WorkerPool: " + std::to_string(threads) + " threads, expected 0 (all cores) or 1 to " +
+                                std::to_string(kMaxWorkerThreads));
+  if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads_.reserve(threads);
   for (int i = 0; i < threads; ++i) threads_.emplace_back([this, i] { loop(i); });
 }

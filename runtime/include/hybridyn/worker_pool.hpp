@@ -13,9 +13,14 @@
 
 namespace hybridyn {
 
+// The most threads a pool starts: a count past it is a mistake, and starting
+// it would take the process's (or the machine's) last thread ids.
+inline constexpr int kMaxWorkerThreads = 4096;
+
 class WorkerPool {
  public:
-  // threads: 0 for std::thread::hardware_concurrency() (at least 1).
+  // threads: 0 for std::thread::hardware_concurrency() (at least 1), else 1 to
+  // kMaxWorkerThreads; std::invalid_argument otherwise.
   explicit WorkerPool(int threads = 0);
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
