@@ -107,14 +107,32 @@ VectorArg vector_arg(const py::handle& obj, const std::string& name, py::ssize_t
 }
 
 // An (N, n) matrix argument; N = -1 takes any number of rows.
+// finite: false where the caller checks the values itself (rows_finite).
 CArray rows_arg(const py::handle& obj, const std::string& name, py::ssize_t N, py::ssize_t n, const char* what,
-                const char* const* names = nullptr) {
+                const char* const* names = nullptr, bool finite = true) {
   CArray a = to_array(obj, name);
   if (a.ndim() != 2 || a.shape(1) != n || (N >= 0 && a.shape(0) != N))
     throw py::value_error(name + ": expected a 2-D array of shape (" + (N >= 0 ? std::to_string(N) : "N") + ", " +
                           std::to_string(n) + ") (" + what + " per row), got an array of shape " + shape_of(a));
-  check_finite(a.data(), a.size(), name, names, n);
+  if (finite) check_finite(a.data(), a.size(), name, names, n);
   return a;
+}
+
+// Row by row across several arrays of the same shape (N x n): the first value
+// that is not finite in the lowest such row is named, as a batch names the
+// lowest failing row.
+void rows_finite(std::initializer_list<std::pair<const CArray*, const char*>> arrays, const char* const* names) {
+  if (arrays.size() == 0) return;
+  const py::ssize_t N = arrays.begin()->first->shape(0), n = arrays.begin()->first->shape(1);
+  for (py::ssize_t r = 0; r < N; ++r)
+    for (const auto& [a, name] : arrays) {
+      const double* row = a->data() + r * n;
+      for (py::ssize_t k = 0; k < n; ++k)
+        if (!std::isfinite(row[k]))
+          throw py::value_error(std::string(name) + ": expected finite values, got " + number(row[k]) + " at " + name +
+                                "[" + std::to_string(r) + ", " + std::to_string(k) + "]" +
+                                (names ? std::string(" (") + names[k] + ")" : std::string()));
+    }
 }
 
 double finite_scalar(double x, const char* name) {
@@ -803,10 +821,11 @@ PYBIND11_MODULE(hybridyn, mod) {
       [](const PyModel& m, const py::object& Q, const py::object& QD, const py::object& QDD, bool friction,
          bool forces, double time, double max_condition, int threads, bool allow_inconsistent) {
         const auto o = id_options(friction, forces, time, max_condition);
-        const CArray q = rows_arg(Q, "Q", -1, m.nq(), "nq", m.g().coordinate_names);
+        const CArray q = rows_arg(Q, "Q", -1, m.nq(), "nq", m.g().coordinate_names, false);
         const py::ssize_t N = q.shape(0);
-        const CArray qd = rows_arg(QD, "QD", N, m.nq(), "nq", m.g().coordinate_names);
-        const CArray qdd = rows_arg(QDD, "QDD", N, m.nq(), "nq", m.g().coordinate_names);
+        const CArray qd = rows_arg(QD, "QD", N, m.nq(), "nq", m.g().coordinate_names, false);
+        const CArray qdd = rows_arg(QDD, "QDD", N, m.nq(), "nq", m.g().coordinate_names, false);
+        rows_finite({{&q, "Q"}, {&qd, "QD"}, {&qdd, "QDD"}}, m.g().coordinate_names);
         py::array_t<double> U({N, static_cast<py::ssize_t>(m.nu())}), L({N, static_cast<py::ssize_t>(m.nc())});
         py::array_t<double> C(N);
         // Each count's pool lives as long as the process: a count in the
@@ -855,12 +874,14 @@ PYBIND11_MODULE(hybridyn, mod) {
       "Q"_a, "QD"_a, "QDD"_a, py::kw_only(), "friction"_a = true, "forces"_a = true, "time"_a = 0.0,
       "max_condition"_a = hybridyn::kMaxCondition, "threads"_a = 1, "allow_inconsistent"_a = false,
       "Inverse dynamics at N states in one call, looping in C++ without the GIL.\n\n"
-      "Q, QD, QDD: (N, nq) arrays, one state per row (units as inverse_dynamics), each a consistent state\n"
-      "(checked first, on the same threads, naming the lowest row that is not; allow_inconsistent=True\n"
-      "skips the check).\n"
+      "Q, QD, QDD: (N, nq) arrays, one state per row (units as inverse_dynamics), finite (a ValueError\n"
+      "names the lowest row with a value that is not) and each a consistent state (checked before the\n"
+      "dynamics, on the same threads, naming the lowest row that is not, even where a lower row would\n"
+      "fail in the dynamics, say at a singular pose; allow_inconsistent=True skips the check).\n"
       "threads: 1 (this thread), 0 (all cores) or a number of worker threads, started once per count\n"
       "and reused; every row is the same as inverse_dynamics's, whatever the count.\n"
-      "Returns InverseDynamicsResult with efforts (N, nu), multipliers (N, nc), condition (N,).\n"
+      "Returns InverseDynamicsResult with efforts (N, nu), multipliers (N, nc), condition (N,) (NaN with\n"
+      "max_condition=inf, as inverse_dynamics). Rows are computed two at a time where the model allows.\n"
       "An error raises, for the lowest failing row, the same exception type as inverse_dynamics, its\n"
       "message starting 'row i: ' (the other rows are computed).");
   model.def(

@@ -136,6 +136,12 @@ def test_batch_on_worker_threads_is_the_same(prs3):
     assert str(e.value) == "row 17: " + str(single.value)
     with pytest.raises(ValueError, match=r"^threads: expected 0 \(all cores\) or 1 to 4096 worker threads, got -1$"):
         prs3.inverse_dynamics_batch(Q, QD, QDD, threads=-1)
+    # A value that is not finite: the lowest such row is named, whichever array it is in.
+    QD2, QDD2 = QD.copy(), QDD.copy()
+    QD2[20, 0] = np.nan
+    QDD2[3, 0] = np.inf
+    with pytest.raises(ValueError, match=r"^QDD: expected finite values, got inf at QDD\[3, 0\] \(d15\)$"):
+        prs3.inverse_dynamics_batch(Q, QD2, QDD2)
     # A count that would take the machine's thread ids is refused before any starts.
     with pytest.raises(ValueError, match=r"^threads: expected 0 \(all cores\) or 1 to 4096 worker threads, got 1000000$"):
         prs3.inverse_dynamics_batch(Q, QD, QDD, threads=10**6)

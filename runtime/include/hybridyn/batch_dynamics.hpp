@@ -26,7 +26,8 @@ namespace hybridyn {
 
 // A sample of a batch could not be computed. sample() is the lowest failing
 // row (the same whatever the number of threads); what() is
-// "sample K of N: " followed by the single call's message; cause() holds the
+// "inverse_dynamics_batch: sample K of N: " (or forward_dynamics_batch's)
+// followed by the single call's message; cause() holds the
 // single call's exception (SingularConfigurationError, InconsistentMotionError,
 // std::invalid_argument, ...) for std::rethrow_exception.
 class BatchSampleError : public std::runtime_error {
@@ -62,7 +63,8 @@ struct ForwardDynamicsBatchWorkspace {
 // the caller); condition: null, or N entries for each row's kappa_1 estimate
 // (InverseDynamicsResult::condition). Every row is
 // computed even when one fails; then the lowest failing row is thrown as a
-// BatchSampleError (the other rows hold their results).
+// BatchSampleError (the other rows hold their results; a failing row's
+// outputs are left as they were).
 void inverse_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q, const Eigen::Ref<const RowMatrix>& qd,
                             const Eigen::Ref<const RowMatrix>& qdd, InverseDynamicsBatchWorkspace& ws,
                             Eigen::Ref<RowMatrix> efforts, Eigen::Ref<RowMatrix> multipliers,
