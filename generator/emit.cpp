@@ -215,17 +215,30 @@ std::string calls_file(const Derivation& d, const Function& f) {
   return os.str();
 }
 
+// What a function's code is printed from: the temporaries in emission
+// order, their numbers there, and the parameter terms it reads as
+// p[np + k] (hoisted: temporary -> k) where reads_terms.
+struct Emission {
+  std::map<int, int> hoisted, renumber;
+  std::vector<int> temps;
+};
+Emission emission(const Derivation& d, const std::vector<ex>& outputs, bool reads_terms) {
+  Emission e;
+  const std::vector<char> parameter_only = d.tape->parameter_only();
+  if (reads_terms)
+    for (std::size_t k = 0; k < d.parameter_terms.size(); ++k) e.hoisted[d.parameter_terms[k]] = static_cast<int>(k);
+  e.temps = d.tape->emission_order(outputs, reads_terms ? &parameter_only : nullptr);
+  for (std::size_t i = 0; i < e.temps.size(); ++i) e.renumber[e.temps[i]] = static_cast<int>(i);
+  return e;
+}
+
 std::string function_file(const Derivation& d, const Function& f) {
   if (!f.calls.empty()) return calls_file(d, f);
   const Tape& tape = *d.tape;
-  const std::vector<char> parameter_only = tape.parameter_only();
-  std::map<int, int> hoisted;
-  if (f.reads_parameter_terms)
-    for (std::size_t k = 0; k < d.parameter_terms.size(); ++k) hoisted[d.parameter_terms[k]] = static_cast<int>(k);
-  std::vector<int> temps = tape.emission_order(f.outputs, f.reads_parameter_terms ? &parameter_only : nullptr);
-  std::map<int, int> renumber;
-  for (std::size_t i = 0; i < temps.size(); ++i) renumber[temps[i]] = static_cast<int>(i);
-  Printer print(tape, renumber, hoisted, d);
+  const Emission em = emission(d, f.outputs, f.reads_parameter_terms);
+  const std::vector<int>& temps = em.temps;
+  const std::map<int, int>& renumber = em.renumber;
+  Printer print(tape, renumber, em.hoisted, d);
   std::ostringstream os;
   os << stamp(d);
   os << "// " << f.name << ": " << f.doc << "\n";
@@ -236,7 +249,7 @@ std::string function_file(const Derivation& d, const Function& f) {
   os << "#include \"model.hpp\"\n\n#include <cmath>\n\nnamespace " << ns(d) << " {\n\n";
   os << "void " << f.name << definition_signature(f) << " {\n";
   os << "  (void)q;\n  (void)qd;\n  " << (f.force_signature ? "(void)t" : "(void)qdd") << ";\n  (void)p;\n";
-  for (int t : temps) os << "  const double t" << renumber[t] << " = " << print(tape.def(t)) << ";\n";
+  for (int t : temps) os << "  const double t" << renumber.at(t) << " = " << print(tape.def(t)) << ";\n";
   for (std::size_t i = 0; i < f.outputs.size(); ++i) os << "  out[" << i << "] = " << print(f.outputs[i]) << ";\n";
   if (f.outputs.empty()) os << "  (void)out;\n";
   os << "}\n\n}  // namespace " << ns(d) << "\n";
@@ -254,17 +267,13 @@ std::string function_file(const Derivation& d, const Function& f) {
 // sincos give the same values).
 std::string lanes_file(const Derivation& d, const Function& f) {
   const Tape& tape = *d.tape;
-  const std::vector<char> parameter_only = tape.parameter_only();
   // A function made of calls (no constraints) reads the parameter terms in
   // the functions it calls: so does its lane-wise form.
   const bool reads_terms = f.reads_parameter_terms || (!f.calls.empty() && !d.options.bake_parameters);
-  std::map<int, int> hoisted;
-  if (reads_terms)
-    for (std::size_t k = 0; k < d.parameter_terms.size(); ++k) hoisted[d.parameter_terms[k]] = static_cast<int>(k);
-  std::vector<int> temps = tape.emission_order(f.outputs, reads_terms ? &parameter_only : nullptr);
-  std::map<int, int> renumber;
-  for (std::size_t i = 0; i < temps.size(); ++i) renumber[temps[i]] = static_cast<int>(i);
-  Printer print(tape, renumber, hoisted, d, true);
+  const Emission em = emission(d, f.outputs, reads_terms);
+  const std::vector<int>& temps = em.temps;
+  const std::map<int, int>& renumber = em.renumber;
+  Printer print(tape, renumber, em.hoisted, d, true);
   std::set<int> varying;  // temporaries that differ from sample to sample
   auto varies = [&](const ex& e) {
     for (const_preorder_iterator i = e.preorder_begin(); i != e.preorder_end(); ++i) {
@@ -303,14 +312,14 @@ std::string lanes_file(const Derivation& d, const Function& f) {
       if (it != trig.end() && it->second.first >= 0 && it->second.second >= 0 &&
           (t == it->second.first || t == it->second.second)) {
         const int ts = it->second.first, tc = it->second.second;
-        body << "  hybridyn::Lane t" << renumber[ts] << ", t" << renumber[tc] << ";\n"
-           << "  hybridyn::lanes::sincos(" << it->first << ", t" << renumber[ts] << ", t" << renumber[tc] << ");\n";
+        body << "  hybridyn::Lane t" << renumber.at(ts) << ", t" << renumber.at(tc) << ";\n"
+           << "  hybridyn::lanes::sincos(" << it->first << ", t" << renumber.at(ts) << ", t" << renumber.at(tc) << ");\n";
         defined_with_partner.insert(t == ts ? tc : ts);
         varying.insert(t == ts ? tc : ts);
         continue;
       }
     }
-    body << "  const " << (lane ? "hybridyn::Lane" : "double") << " t" << renumber[t] << " = " << print(e) << ";\n";
+    body << "  const " << (lane ? "hybridyn::Lane" : "double") << " t" << renumber.at(t) << " = " << print(e) << ";\n";
   }
   for (std::size_t i = 0; i < f.outputs.size(); ++i)
     body << "  hybridyn::lanes::store(out + " << i << " * hybridyn::kLanes, " << print(f.outputs[i]) << ");\n";

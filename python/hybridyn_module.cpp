@@ -75,13 +75,14 @@ CArray to_array(const py::handle& obj, const std::string& name) {
 }
 
 // The first non-finite entry, as an error naming it (names: one per entry, or null).
+// first_row: the row data[0] is in (for a block of rows of a larger array).
 void check_finite(const double* data, py::ssize_t n, const std::string& name, const char* const* names = nullptr,
-                  py::ssize_t row_length = 0) {
+                  py::ssize_t row_length = 0, py::ssize_t first_row = 0) {
   for (py::ssize_t i = 0; i < n; ++i)
     if (!std::isfinite(data[i])) {
       std::string where;
       if (row_length > 0)
-        where = "[" + std::to_string(i / row_length) + ", " + std::to_string(i % row_length) + "]";
+        where = "[" + std::to_string(first_row + i / row_length) + ", " + std::to_string(i % row_length) + "]";
       else
         where = "[" + std::to_string(i) + "]";
       const py::ssize_t k = row_length > 0 ? i % row_length : i;
@@ -125,14 +126,7 @@ void rows_finite(std::initializer_list<std::pair<const CArray*, const char*>> ar
   if (arrays.size() == 0) return;
   const py::ssize_t N = arrays.begin()->first->shape(0), n = arrays.begin()->first->shape(1);
   for (py::ssize_t r = 0; r < N; ++r)
-    for (const auto& [a, name] : arrays) {
-      const double* row = a->data() + r * n;
-      for (py::ssize_t k = 0; k < n; ++k)
-        if (!std::isfinite(row[k]))
-          throw py::value_error(std::string(name) + ": expected finite values, got " + number(row[k]) + " at " + name +
-                                "[" + std::to_string(r) + ", " + std::to_string(k) + "]" +
-                                (names ? std::string(" (") + names[k] + ")" : std::string()));
-    }
+    for (const auto& [a, name] : arrays) check_finite(a->data() + r * n, n, name, names, n, r);
 }
 
 double finite_scalar(double x, const char* name) {

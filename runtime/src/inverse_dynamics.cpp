@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 #include "hybridyn/generated_terms.hpp"
 #include "hybridyn/lanes.hpp"
@@ -319,6 +320,22 @@ void solve_square(const Model& m, InverseDynamicsWorkspace& ws, S& s, InverseDyn
 // kappa_1 = |J_p|_1 |X|_1, then lambda = X r_p and one step of
 // mixed-precision refinement. Every operation is element-wise and in the same
 // order for both, so that each lane of a batch is, bit for bit, one call.
+// f(std::integral_constant<int, n>{}) for n in 1 .. kLargestFixedSquareSolve
+// (one instance of the fixed-size code per size); false for any other n.
+template <class F>
+bool with_fixed_size(int n, F&& f) {
+  static_assert(kLargestFixedSquareSolve == 6, "one case per fixed size below");
+  switch (n) {
+    case 1: f(std::integral_constant<int, 1>{}); return true;
+    case 2: f(std::integral_constant<int, 2>{}); return true;
+    case 3: f(std::integral_constant<int, 3>{}); return true;
+    case 4: f(std::integral_constant<int, 4>{}); return true;
+    case 5: f(std::integral_constant<int, 5>{}); return true;
+    case 6: f(std::integral_constant<int, 6>{}); return true;
+    default: return false;
+  }
+}
+
 template <int N, class T>
 struct FixedSquareSolve {
   T Jp[N][N], X[N][N], Xt[N][N];  // Xt: X by columns
@@ -488,16 +505,7 @@ void solve_efforts(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamics
   if (!ws.square) return solve_efforts_general(m, ws, out, o);
   // Fixed sizes for the small loops robots have (the 3PRS-RRP's J_p is 6 x 6):
   // the same algorithm, unrolled by the compiler.
-  switch (m.nc()) {
-    case 1: return solve_square_fixed<1>(m, ws, out, o);
-    case 2: return solve_square_fixed<2>(m, ws, out, o);
-    case 3: return solve_square_fixed<3>(m, ws, out, o);
-    case 4: return solve_square_fixed<4>(m, ws, out, o);
-    case 5: return solve_square_fixed<5>(m, ws, out, o);
-    case 6: return solve_square_fixed<6>(m, ws, out, o);
-    default: break;
-  }
-  static_assert(kLargestFixedSquareSolve == 6, "one case per fixed size above");
+  if (with_fixed_size(m.nc(), [&](auto n) { solve_square_fixed<decltype(n)::value>(m, ws, out, o); })) return;
   solve_square(m, ws, ws.large_square, out, o);
 }
 
@@ -525,15 +533,13 @@ unsigned inverse_dynamics_lanes(const Model& m, const double* const (&q)[kLanes]
   unsigned finite = kAllLanes;
   for (int l = 0; l < kLanes; ++l) {
     bool ok = true;
-    for (int i = 0; i < nq; ++i) {
-      lw.q[i * kLanes + l] = q[l][i];
-      lw.qd[i * kLanes + l] = qd[l][i];
-      lw.qdd[i * kLanes + l] = qdd[l][i];
-      ok = ok && lane_finite(q[l][i]) && lane_finite(qd[l][i]) && lane_finite(qdd[l][i]);
-    }
+    for (int i = 0; i < nq; ++i) ok = ok && lane_finite(q[l][i]) && lane_finite(qd[l][i]) && lane_finite(qdd[l][i]);
     if (!ok) finite &= ~(1u << l);
   }
   if (!finite) return 0;
+  interleave(q, nq, lw.q.data());
+  interleave(qd, nq, lw.qd.data());
+  interleave(qdd, nq, lw.qdd.data());
   m.generated().inverse_dynamics_terms_lanes(lw.q.data(), lw.qd.data(), lw.qdd.data(), m.evaluation_parameters().data(),
                                              lw.terms.data());
   // Friction and the force elements lane by lane, off tau as in the single call.
@@ -563,15 +569,9 @@ unsigned inverse_dynamics_lanes(const Model& m, const double* const (&q)[kLanes]
     return finite;
   }
   unsigned solved = 0;
-  switch (nc) {
-    case 1: solved = solve_square_lanes<1>(m, ws, lw, lw.terms.data(), finite, o, efforts, multipliers, condition); break;
-    case 2: solved = solve_square_lanes<2>(m, ws, lw, lw.terms.data(), finite, o, efforts, multipliers, condition); break;
-    case 3: solved = solve_square_lanes<3>(m, ws, lw, lw.terms.data(), finite, o, efforts, multipliers, condition); break;
-    case 4: solved = solve_square_lanes<4>(m, ws, lw, lw.terms.data(), finite, o, efforts, multipliers, condition); break;
-    case 5: solved = solve_square_lanes<5>(m, ws, lw, lw.terms.data(), finite, o, efforts, multipliers, condition); break;
-    case 6: solved = solve_square_lanes<6>(m, ws, lw, lw.terms.data(), finite, o, efforts, multipliers, condition); break;
-    default: break;
-  }
+  with_fixed_size(nc, [&](auto n) {
+    solved = solve_square_lanes<decltype(n)::value>(m, ws, lw, lw.terms.data(), finite, o, efforts, multipliers, condition);
+  });
   return solved;
 }
 

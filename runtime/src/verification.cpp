@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "hybridyn/generated_terms.hpp"
+#include "hybridyn/lanes.hpp"
 
 namespace hybridyn {
 
@@ -581,14 +582,16 @@ class Verifier {
     std::vector<double> q(nq * kLanes), qd(nq * kLanes), qdd(nq * kLanes), out(size * kLanes);
     Vec one(size), lane(size);
     for (std::size_t k = 0; k < q_.size(); k += kLanes) {
+      const double *qs[kLanes], *qds[kLanes], *qdds[kLanes];
       for (int l = 0; l < kLanes; ++l) {
-        const std::size_t s = std::min(k + l, q_.size() - 1);
-        for (int i = 0; i < nq; ++i) {
-          q[i * kLanes + l] = q_[s][i];
-          qd[i * kLanes + l] = qd_[s][i];
-          qdd[i * kLanes + l] = qdd_[s][i];
-        }
+        const std::size_t s = std::min(k + l, q_.size() - 1);  // a last odd sample fills both lanes
+        qs[l] = q_[s].data();
+        qds[l] = qd_[s].data();
+        qdds[l] = qdd_[s].data();
       }
+      interleave(qs, nq, q.data());
+      interleave(qds, nq, qd.data());
+      interleave(qdds, nq, qdd.data());
       m_.generated().inverse_dynamics_terms_lanes(q.data(), qd.data(), qdd.data(), m_.evaluation_parameters().data(),
                                                   out.data());
       for (int l = 0; l < kLanes && k + l < q_.size(); ++l) {

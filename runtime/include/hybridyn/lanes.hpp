@@ -51,6 +51,13 @@ inline double lane_get(const Lane& x, int l) { return x[l]; }
 inline void lane_set(double& x, int, double v) { x = v; }
 inline void lane_set(Lane& x, int l, double v) { x[l] = v; }
 
+// n values of each of kLanes samples (rows[l][i]) into the lane-wise
+// layout the generated functions read, out[i * kLanes + l].
+inline void interleave(const double* const (&rows)[kLanes], int n, double* out) {
+  for (int i = 0; i < n; ++i)
+    for (int l = 0; l < kLanes; ++l) out[i * kLanes + l] = rows[l][i];
+}
+
 template <class T>
 inline constexpr int lane_count = 1;
 template <>
