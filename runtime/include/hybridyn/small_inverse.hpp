@@ -44,12 +44,23 @@ namespace hybridyn {
 // On arrays: A[i][j] is entry (i, j). False, and X all NaN, for a matrix
 // that is singular to working precision (a zero or non-finite pivot, or a
 // non-finite inverse).
+namespace small_inverse_detail {
+// Two adjacent entries of a row: the elimination's updates written on these
+// (GCC's vector extension, one SSE2 register) run two columns per operation.
+// g++ 12 leaves the same loops on doubles scalar: through the row pointers it
+// cannot prove the rows apart.
+typedef double Pair __attribute__((vector_size(2 * sizeof(double))));
+}  // namespace small_inverse_detail
+
 template <int N>
 bool small_inverse_rows(const double (&A)[N][N], double (&X)[N][N]) {
   static_assert(N >= 1 && N <= 16, "small_inverse is for small fixed sizes");
-  double a[N][N];    // the rows of A, becoming those of (P A)^-1 in the order row[]
-  double* row[N];    // row[k]: the row of a now in position k (an exchange swaps two pointers)
-  int row_of[N];     // row_of[k]: the row of A now in position k
+  using Pair = small_inverse_detail::Pair;
+  constexpr int W = (N + 1) / 2;  // Pairs per row; an odd N pads each row with a 0
+  Pair a[N][W];     // the rows of A, becoming those of (P A)^-1 in the order row[]
+  Pair* row[N];     // row[k]: the row of a now in position k (an exchange swaps two pointers)
+  int row_of[N];    // row_of[k]: the row of A now in position k
+  const auto at = [](const Pair* r, int j) { return r[j / 2][j % 2]; };
   const auto fail = [&] {
     for (int i = 0; i < N; ++i)
       for (int j = 0; j < N; ++j) X[i][j] = std::numeric_limits<double>::quiet_NaN();
@@ -60,15 +71,15 @@ bool small_inverse_rows(const double (&A)[N][N], double (&X)[N][N]) {
     row_of[i] = i;
     row[i] = a[i];
 #pragma GCC unroll 16
-    for (int j = 0; j < N; ++j) a[i][j] = A[i][j];
+    for (int w = 0; w < W; ++w) a[i][w] = Pair{A[i][2 * w], 2 * w + 1 < N ? A[i][2 * w + 1] : 0.0};
   }
 #pragma GCC unroll 16
   for (int k = 0; k < N; ++k) {
     int p = k;
-    double best = std::fabs(row[k][k]);
+    double best = std::fabs(at(row[k], k));
 #pragma GCC unroll 16
     for (int i = k + 1; i < N; ++i) {
-      const double v = std::fabs(row[i][k]);
+      const double v = std::fabs(at(row[i], k));
       const bool larger = v > best;
       p = larger ? i : p;
       best = larger ? v : best;
@@ -76,27 +87,34 @@ bool small_inverse_rows(const double (&A)[N][N], double (&X)[N][N]) {
     if (!(best > 0) || !std::isfinite(best)) return fail();
     std::swap(row[p], row[k]);
     std::swap(row_of[p], row_of[k]);
-    double* __restrict pivot = row[k];
-    const double inv = 1.0 / pivot[k];
-    pivot[k] = 1.0;  // column k now holds the inverse's column: e_k before this step
+    Pair* __restrict pivot = row[k];
+    const double inv = 1.0 / at(pivot, k);
+    Pair pk = pivot[k / 2];
+    pk[k % 2] = 1.0;  // column k now holds the inverse's column: e_k before this step
+    pivot[k / 2] = pk;
+    const Pair inv2 = {inv, inv};
 #pragma GCC unroll 16
-    for (int j = 0; j < N; ++j) pivot[j] *= inv;
+    for (int w = 0; w < W; ++w) pivot[w] *= inv2;
 #pragma GCC unroll 16
     for (int i = 0; i < N; ++i) {
       if (i == k) continue;
-      double* __restrict r = row[i];
-      const double f = r[k];
-      r[k] = 0.0;
+      Pair* __restrict r = row[i];
+      const double f = at(r, k);
+      Pair rk = r[k / 2];
+      rk[k % 2] = 0.0;
+      r[k / 2] = rk;
+      const Pair f2 = {f, f};
 #pragma GCC unroll 16
-      for (int j = 0; j < N; ++j) r[j] -= f * pivot[j];
+      for (int w = 0; w < W; ++w) r[w] -= f2 * pivot[w];
     }
   }
   // A^-1 = (P A)^-1 P: column k of (P A)^-1 is column row_of[k] of A^-1.
   bool finite = true;
   for (int i = 0; i < N; ++i)
     for (int k = 0; k < N; ++k) {
-      X[i][row_of[k]] = row[i][k];
-      finite = finite && std::isfinite(row[i][k]);
+      const double v = at(row[i], k);
+      X[i][row_of[k]] = v;
+      finite = finite && std::isfinite(v);
     }
   return finite || fail();
 }
