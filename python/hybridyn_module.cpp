@@ -11,6 +11,7 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 #include <cstdio>
@@ -432,21 +433,34 @@ py::ssize_t first_inconsistent_row(const hybridyn::Model& m, const double* q, co
   }
 }
 
-// One worker pool per thread count, started on first use and kept for the
-// life of the process (never destroyed: its threads only wait between
-// calls). A pool runs one batch at a time, so a call holds its lock.
+// The worker pools of the last kKeptPools thread counts used, each started on
+// first use and kept while it is among them (its threads only wait between
+// calls): a sweep over thread counts does not keep a pool for every count. A
+// pool runs one batch at a time, so a call holds its lock; a call that is
+// using a pool when it leaves the list keeps it (shared ownership) until it
+// returns, and the pool's threads are joined then.
 struct SharedPool {
   std::mutex busy;
   hybridyn::WorkerPool pool;
   explicit SharedPool(int threads) : pool(threads) {}
 };
-SharedPool& shared_pool(int threads) {
+constexpr std::size_t kKeptPools = 4;
+std::shared_ptr<SharedPool> shared_pool(int threads) {
   static std::mutex mutex;
-  static auto* pools = new std::map<int, SharedPool*>;
+  // Most recently used first; never destroyed (no join at interpreter exit).
+  static auto* pools = new std::vector<std::pair<int, std::shared_ptr<SharedPool>>>;
+  std::shared_ptr<SharedPool> evicted;  // joined after the lock is released
   std::lock_guard<std::mutex> lock(mutex);
-  SharedPool*& p = (*pools)[threads];
-  if (!p) p = new SharedPool(threads);
-  return *p;
+  auto it = std::find_if(pools->begin(), pools->end(), [&](const auto& e) { return e.first == threads; });
+  std::pair<int, std::shared_ptr<SharedPool>> entry =
+      it != pools->end() ? std::move(*it) : std::make_pair(threads, std::make_shared<SharedPool>(threads));
+  if (it != pools->end()) pools->erase(it);
+  pools->insert(pools->begin(), entry);
+  if (pools->size() > kKeptPools) {
+    evicted = std::move(pools->back().second);
+    pools->pop_back();
+  }
+  return entry.second;
 }
 
 const char* const kStateDoc =
@@ -822,8 +836,7 @@ PYBIND11_MODULE(hybridyn, mod) {
         rows_finite({{&q, "Q"}, {&qd, "QD"}, {&qdd, "QDD"}}, m.g().coordinate_names);
         py::array_t<double> U({N, static_cast<py::ssize_t>(m.nu())}), L({N, static_cast<py::ssize_t>(m.nc())});
         py::array_t<double> C(N);
-        // Each count's pool lives as long as the process: a count in the
-        // millions would take the machine's last thread ids.
+        // A count in the millions would take the machine's last thread ids.
         if (threads < 0 || threads > hybridyn::kMaxWorkerThreads)
           throw py::value_error("threads: expected 0 (all cores) or 1 to " + std::to_string(hybridyn::kMaxWorkerThreads) +
                                 " worker threads, got " + std::to_string(threads));
@@ -837,7 +850,7 @@ PYBIND11_MODULE(hybridyn, mod) {
           py::gil_scoped_release release;
           using In = Eigen::Map<const hybridyn::RowMatrix>;
           using Out = Eigen::Map<hybridyn::RowMatrix>;
-          SharedPool* shared = threads == 1 ? nullptr : &shared_pool(threads);
+          const std::shared_ptr<SharedPool> shared = threads == 1 ? nullptr : shared_pool(threads);
           std::unique_lock<std::mutex> lock;
           if (shared) lock = std::unique_lock<std::mutex>(shared->busy);
           hybridyn::WorkerPool* pool = shared ? &shared->pool : nullptr;
@@ -872,8 +885,9 @@ PYBIND11_MODULE(hybridyn, mod) {
       "names the lowest row with a value that is not) and each a consistent state (checked before the\n"
       "dynamics, on the same threads, naming the lowest row that is not, even where a lower row would\n"
       "fail in the dynamics, say at a singular pose; allow_inconsistent=True skips the check).\n"
-      "threads: 1 (this thread), 0 (all cores) or a number of worker threads, started once per count\n"
-      "and reused; every row is the same as inverse_dynamics's, whatever the count.\n"
+      "threads: 1 (this thread), 0 (all cores) or a number of worker threads (at most 4096), started\n"
+      "on first use and reused (the pools of the last four counts are kept); every row is the same as\n"
+      "inverse_dynamics's, whatever the count.\n"
       "Returns InverseDynamicsResult with efforts (N, nu), multipliers (N, nc), condition (N,) (NaN with\n"
       "max_condition=inf, as inverse_dynamics). Rows are computed two at a time where the model allows.\n"
       "An error raises, for the lowest failing row, the same exception type as inverse_dynamics, its\n"

@@ -2,6 +2,7 @@
 command-line program of the same build), finite differences and round trips."""
 import math
 import multiprocessing
+import os
 import pathlib
 import pickle
 import re
@@ -145,10 +146,21 @@ def test_batch_on_worker_threads_is_the_same(prs3):
     # A count that would take the machine's thread ids is refused before any starts.
     with pytest.raises(ValueError, match=r"^threads: expected 0 \(all cores\) or 1 to 4096 worker threads, got 1000000$"):
         prs3.inverse_dynamics_batch(Q, QD, QDD, threads=10**6)
+    QDD[41, z] = QDD[17, z] = 0.0
+    # A sweep over thread counts keeps the pools of the last four counts only:
+    # without that, counts 20 to 29 would leave 245 threads waiting.
+    tasks = lambda: len(os.listdir("/proc/self/task"))
+    before = tasks()
+    for threads in range(20, 30):
+        R = prs3.inverse_dynamics_batch(Q, QD, QDD, threads=threads)
+        np.testing.assert_array_equal(R.efforts, R1.efforts)
+    assert tasks() - before <= 26 + 27 + 28 + 29, tasks() - before
+    after = tasks()
+    prs3.inverse_dynamics_batch(Q, QD, QDD, threads=26)  # kept: no thread started
+    assert tasks() == after
     # States that are no motion (rows 23 and 51 off the constraints, row 40's
     # rates): whatever the thread count, the lowest one is named, in the
     # single call's words.
-    QDD[41, z] = QDD[17, z] = 0.0
     Q[51, z] += 1e-3
     Q[23, z] += 1e-3
     QD[40, z] += 1.0
