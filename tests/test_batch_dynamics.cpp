@@ -227,6 +227,113 @@ TEST(BatchDynamics, SquareModelsAreSolvedLaneWiseAndAFailingLaneIsLeftToTheSingl
   }  // the 3PRS-RRP, its extension, the four-bar, the five-bar, the delta, the PUMA 560, ...
 }
 
+// forward_dynamics_lanes: on every shipped model, each lane is the single
+// call bit for bit (accelerations and multipliers), with the default options,
+// at another time, and unchecked; a lane the single call would treat
+// otherwise (a NaN effort, a condition bound that does not prove the limit)
+// is left untouched; Baumgarte stabilization, the LU solver and buffers of
+// another model leave every lane to the single call.
+TEST(BatchDynamics, ForwardDynamicsIsSolvedLaneWiseAndAFailingLaneIsLeftToTheSingleCall) {
+  static_assert(kLanes == 2, "the limit between two lanes' condition bounds");
+  int lane_wise = 0, split_by_limit = 0;
+  for (const ModelCase& c : model_cases()) {
+    SCOPED_TRACE(c.name);
+    Model m(*c.generated);
+    ForwardDynamicsWorkspace ws(m);
+    ForwardDynamicsLanes lw(m);
+    const States s = consistent_states(m, kLanes);
+    const double* q[kLanes];
+    const double* qd[kLanes];
+    const double* u[kLanes];
+    RowMatrix qdd(kLanes, m.nq()), lambda(kLanes, m.nc());
+    double* a[kLanes];
+    double* mu[kLanes];
+    for (int l = 0; l < kLanes; ++l) {
+      q[l] = s.q.row(l).data();
+      qd[l] = s.qd.row(l).data();
+      u[l] = s.u.row(l).data();
+      a[l] = qdd.row(l).data();
+      mu[l] = lambda.row(l).data();
+    }
+    // The single call's results and condition bounds, lane by lane.
+    double bound[kLanes];
+    auto lanes_are_single_calls = [&](const ForwardDynamicsOptions& o, unsigned lanes) {
+      for (int l = 0; l < kLanes; ++l) {
+        ForwardDynamicsWorkspace single(m);
+        Eigen::VectorXd a1(m.nq()), l1(m.nc());
+        forward_dynamics(m, s.q.row(l).transpose(), s.qd.row(l).transpose(), s.u.row(l).transpose(), single, a1, l1, o);
+        bound[l] = single.condition_bound;
+        if (!(lanes >> l & 1)) continue;
+        EXPECT_EQ(single.solved_by, KktSolver::Structured) << "lane " << l;
+        EXPECT_FALSE(single.condition_estimated) << "lane " << l;
+        EXPECT_TRUE(same_bits(qdd.row(l), a1.transpose())) << "lane " << l;
+        EXPECT_TRUE(same_bits(lambda.row(l), l1.transpose())) << "lane " << l;
+      }
+    };
+    ASSERT_EQ(forward_dynamics_lanes(m, q, qd, u, ws, lw, a, mu), kAllLanes);
+    ++lane_wise;
+    lanes_are_single_calls({}, kAllLanes);
+    ForwardDynamicsOptions later;
+    later.time = 0.7;
+    EXPECT_EQ(forward_dynamics_lanes(m, q, qd, u, ws, lw, a, mu, later), kAllLanes);
+    lanes_are_single_calls(later, kAllLanes);
+    ForwardDynamicsOptions unchecked;
+    unchecked.max_condition = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(forward_dynamics_lanes(m, q, qd, u, ws, lw, a, mu, unchecked), kAllLanes);
+    lanes_are_single_calls(unchecked, kAllLanes);
+    // A limit between the two lanes' bounds: the lower lane alone (the other
+    // needs the single call's estimate).
+    lanes_are_single_calls({}, 0);
+    if (std::max(bound[0], bound[1]) > 1.001 * std::min(bound[0], bound[1])) {
+      ForwardDynamicsOptions o;
+      o.max_condition = std::sqrt(bound[0] * bound[1]);
+      const unsigned below = bound[0] < bound[1] ? 1u : 2u;
+      EXPECT_EQ(forward_dynamics_lanes(m, q, qd, u, ws, lw, a, mu, o), below);
+      lanes_are_single_calls(o, below);
+      ++split_by_limit;
+    }
+    // A NaN effort in lane 0 (or a NaN rate for a model without motors):
+    // lane 1 alone, lane 0's rows untouched.
+    RowMatrix u_nan = s.u, qd_nan = s.qd;
+    if (m.nu() > 0) {
+      u_nan(0, 0) = std::numeric_limits<double>::quiet_NaN();
+      u[0] = u_nan.row(0).data();
+    } else {
+      qd_nan(0, 0) = std::numeric_limits<double>::quiet_NaN();
+      qd[0] = qd_nan.row(0).data();
+    }
+    qdd.setConstant(-7.0);
+    lambda.setConstant(-7.0);
+    EXPECT_EQ(forward_dynamics_lanes(m, q, qd, u, ws, lw, a, mu), kAllLanes & ~1u);
+    EXPECT_TRUE((qdd.row(0).array() == -7.0).all());
+    EXPECT_TRUE((lambda.row(0).array() == -7.0).all());
+    u[0] = s.u.row(0).data();
+    qd[0] = s.qd.row(0).data();
+    lanes_are_single_calls({}, kAllLanes & ~1u);
+    // Options the lanes do not take.
+    ForwardDynamicsOptions baumgarte, lu;
+    baumgarte.stabilization = Stabilization::Baumgarte;
+    lu.kkt_solver = KktSolver::Lu;
+    EXPECT_EQ(forward_dynamics_lanes(m, q, qd, u, ws, lw, a, mu, baumgarte), 0u);
+    EXPECT_EQ(forward_dynamics_lanes(m, q, qd, u, ws, lw, a, mu, lu), 0u);
+  }
+  EXPECT_GE(lane_wise, 9);
+  EXPECT_GE(split_by_limit, 3);
+  Model fourbar(models::fourbar()), fivebar(models::fivebar());
+  for (const auto& [model, other] : {std::make_pair(&fourbar, &fivebar), std::make_pair(&fivebar, &fourbar)}) {
+    const States s = consistent_states(*model, kLanes);
+    ForwardDynamicsWorkspace ws(*other);
+    ForwardDynamicsLanes lw(*other);
+    const double* q[kLanes] = {s.q.row(0).data(), s.q.row(1).data()};
+    const double* qd[kLanes] = {s.qd.row(0).data(), s.qd.row(1).data()};
+    const double* u[kLanes] = {s.u.row(0).data(), s.u.row(1).data()};
+    RowMatrix qdd(kLanes, model->nq()), lambda(kLanes, model->nc());
+    double* a[kLanes] = {qdd.row(0).data(), qdd.row(1).data()};
+    double* mu[kLanes] = {lambda.row(0).data(), lambda.row(1).data()};
+    EXPECT_EQ(forward_dynamics_lanes(*model, q, qd, u, ws, lw, a, mu), 0u) << model->generated().name;
+  }
+}
+
 TEST(BatchDynamics, TheLowestFailingRowIsReportedWithTheSingleCallsMessage) {
   Model m(models::prs3_rrp());
   const int n = 40;

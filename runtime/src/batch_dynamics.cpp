@@ -102,8 +102,8 @@ InverseDynamicsBatchWorkspace::InverseDynamicsBatchWorkspace(const Model& m, con
 }
 
 ForwardDynamicsBatchWorkspace::ForwardDynamicsBatchWorkspace(const Model& m, const WorkerPool* pool)
-    : workspaces(worker_count(pool), ForwardDynamicsWorkspace(m)), first_failure(worker_count(pool), -1),
-      failure(worker_count(pool)) {}
+    : workspaces(worker_count(pool), ForwardDynamicsWorkspace(m)), lanes(worker_count(pool), ForwardDynamicsLanes(m)),
+      first_failure(worker_count(pool), -1), failure(worker_count(pool)) {}
 
 void inverse_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q, const Eigen::Ref<const RowMatrix>& qd,
                             const Eigen::Ref<const RowMatrix>& qdd, InverseDynamicsBatchWorkspace& ws,
@@ -169,7 +169,22 @@ void forward_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q
                      Eigen::Map<const Eigen::VectorXd>(qd.row(row).data(), nq),
                      Eigen::Map<const Eigen::VectorXd>(u.row(row).data(), nu), ws.workspaces[worker], a, l, o);
   };
-  for_each_row(fn, static_cast<int>(n), pool, ws, sample);
+  auto lanes = [&](int worker, int row) -> unsigned {
+    const double* qs[kLanes];
+    const double* qds[kLanes];
+    const double* us[kLanes];
+    double* a[kLanes];
+    double* l[kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+      qs[k] = q.row(row + k).data();
+      qds[k] = qd.row(row + k).data();
+      us[k] = u.row(row + k).data();
+      a[k] = qdd.row(row + k).data();
+      l[k] = lambda.row(row + k).data();
+    }
+    return forward_dynamics_lanes(m, qs, qds, us, ws.workspaces[worker], ws.lanes[worker], a, l, o);
+  };
+  for_each_row(fn, static_cast<int>(n), pool, ws, sample, &lanes);
 }
 
 }  // namespace hybridyn

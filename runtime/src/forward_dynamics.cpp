@@ -8,6 +8,7 @@
 
 #include "hybridyn/generated_terms.hpp"
 #include "hybridyn/inverse_dynamics.hpp"
+#include "hybridyn/lanes.hpp"
 
 namespace hybridyn {
 
@@ -20,10 +21,27 @@ ForwardDynamicsWorkspace::ForwardDynamicsWorkspace(const Model& m)
 
 namespace {
 
+// The structured solve below runs on T = double (one sample, on the
+// workspace's arrays) or T = Lane (kLanes samples, forward_dynamics_lanes),
+// every operation element by element and in the same order for both, so that
+// each lane is, bit for bit, one call. KktArrays points at its arrays: M and
+// J row-major as dynamics_terms writes them, the others as in the workspace.
+template <class T>
+struct KktArrays {
+  const T *M, *J;
+  T *A, *B, *scale, *rhs, *Q, *Lt, *inverse_pivot, *solve_scratch, *x, *cx, *cy, *cz, *residual;
+};
+KktArrays<double> arrays(ForwardDynamicsWorkspace& ws) {
+  return {ws.M.data(), ws.J.data(), ws.A.data(), ws.B.data(), ws.scale.data(), ws.rhs.data(),
+          ws.Q.data(), ws.Lt.data(), ws.inverse_pivot.data(), ws.solve_scratch.data(), ws.x.data(),
+          ws.cx.data(), ws.cy.data(), ws.cz.data(), ws.residual.data()};
+}
+
 // |K|_1 of the equilibrated K and |T|_1 of the structured solve's T =
 // [I B^T; 0 I] (kkt_condition_bound), from the loops that scale.
+template <class T>
 struct KktNorms {
-  double k = 0, t = 1;
+  T k{}, t = T{} + 1.0;
 };
 
 // Equilibrates the KKT system before it is factorized: inertias of one robot
@@ -37,31 +55,32 @@ struct KktNorms {
 //       [B   0  ] [S^-1 lambda] = [S b],
 // The condition estimate is then of the scaled K (a property of the
 // configuration, not of the units). Returns |K|_1 and |T|_1.
-KktNorms equilibrate(int nq, int nc, ForwardDynamicsWorkspace& ws) {
-  double* __restrict sc = ws.scale.data();
-  const double* __restrict M = ws.M.data();  // row-major, symmetric: row j is column j
-  const double* __restrict J = ws.J.data();  // row-major
-  double* __restrict A = ws.A.data();        // column-major
-  double* __restrict B = ws.B.data();        // row-major
-  for (int i = 0; i < nq; ++i) sc[i] = inverse_power_of_two(std::sqrt(std::max(M[i * nq + i], 0.0)));
-  KktNorms norms;
+template <class T>
+KktNorms<T> equilibrate(int nq, int nc, const KktArrays<T>& a) {
+  T* __restrict sc = a.scale;
+  const T* __restrict M = a.M;  // row-major, symmetric: row j is column j
+  const T* __restrict J = a.J;  // row-major
+  T* __restrict A = a.A;        // column-major
+  T* __restrict B = a.B;        // row-major
+  for (int i = 0; i < nq; ++i) sc[i] = lane_inverse_power_of_two(lane_sqrt(lane_max(M[i * nq + i], T{})));
+  KktNorms<T> norms;
   for (int r = 0; r < nc; ++r) {
-    const double* row = J + r * nq;
-    double norm2 = 0;
+    const T* row = J + r * nq;
+    T norm2{};
     for (int j = 0; j < nq; ++j) norm2 += row[j] * row[j] * sc[j] * sc[j];
-    const double s = sc[nq + r] = inverse_power_of_two(std::sqrt(norm2));
-    double sum = 0;
-    for (int j = 0; j < nq; ++j) sum += std::fabs(B[r * nq + j] = s * row[j] * sc[j]);
-    norms.k = std::max(norms.k, sum);  // column nq + r of K: row r of B
-    norms.t = std::max(norms.t, 1 + sum);
+    const T s = sc[nq + r] = lane_inverse_power_of_two(lane_sqrt(norm2));
+    T sum{};
+    for (int j = 0; j < nq; ++j) sum += lane_abs(B[r * nq + j] = s * row[j] * sc[j]);
+    norms.k = lane_max(norms.k, sum);  // column nq + r of K: row r of B
+    norms.t = lane_max(norms.t, 1.0 + sum);
   }
   for (int j = 0; j < nq; ++j) {
-    double sum = 0;
-    for (int i = 0; i < nq; ++i) sum += std::fabs(A[j * nq + i] = sc[i] * M[j * nq + i] * sc[j]);
-    for (int r = 0; r < nc; ++r) sum += std::fabs(B[r * nq + j]);
-    norms.k = std::max(norms.k, sum);
+    T sum{};
+    for (int i = 0; i < nq; ++i) sum += lane_abs(A[j * nq + i] = sc[i] * M[j * nq + i] * sc[j]);
+    for (int r = 0; r < nc; ++r) sum += lane_abs(B[r * nq + j]);
+    norms.k = lane_max(norms.k, sum);
   }
-  ws.rhs.array() *= ws.scale.array();
+  for (int i = 0; i < nq + nc; ++i) a.rhs[i] *= sc[i];
   return norms;
 }
 
@@ -82,71 +101,75 @@ KktNorms equilibrate(int nq, int nc, ForwardDynamicsWorkspace& ws) {
 // Lt holds d_k L(i, k), k < i (the unscaled values, for the updates and the
 // backward substitution); inverse_pivot 1 / d. False on a pivot of the wrong
 // sign or not finite, and then the LU of K decides.
-bool factor_structured(int nq, int nc, ForwardDynamicsWorkspace& ws) {
+template <class T>
+unsigned factor_structured(int nq, int nc, const KktArrays<T>& a) {
   const int n = nq + nc;
-  double* __restrict Q = ws.Q.data();
-  double* __restrict Lt = ws.Lt.data();
-  const double* __restrict A = ws.A.data();
-  const double* __restrict B = ws.B.data();
-  double* __restrict inv = ws.inverse_pivot.data();
+  T* __restrict Q = a.Q;
+  T* __restrict Lt = a.Lt;
+  const T* __restrict A = a.A;
+  const T* __restrict B = a.B;
+  T* __restrict inv = a.inverse_pivot;
+  unsigned regular = lane_count<T> == 1 ? 1u : kAllLanes;
   for (int j = 0; j < nq; ++j) {  // A + B^T B, two constraint rows per pass
-    double* col = Q + j * n;
-    const double* a = A + j * nq;
-    for (int i = j; i < nq; ++i) col[i] = a[i];
+    T* col = Q + j * n;
+    const T* aj = A + j * nq;
+    for (int i = j; i < nq; ++i) col[i] = aj[i];
     int r = 0;
     for (; r + 2 <= nc; r += 2) {
-      const double* b0 = B + r * nq;
-      const double* b1 = b0 + nq;
-      const double b0j = b0[j], b1j = b1[j];
+      const T* b0 = B + r * nq;
+      const T* b1 = b0 + nq;
+      const T b0j = b0[j], b1j = b1[j];
       for (int i = j; i < nq; ++i) col[i] += b0[i] * b0j + b1[i] * b1j;
     }
     for (; r < nc; ++r) {
-      const double* b = B + r * nq;
-      const double bj = b[j];
+      const T* b = B + r * nq;
+      const T bj = b[j];
       for (int i = j; i < nq; ++i) col[i] += b[i] * bj;
     }
     for (r = 0; r < nc; ++r) col[nq + r] = B[r * nq + j];
   }
   for (int j = nq; j < n; ++j)
-    for (int i = j; i < n; ++i) Q[i + j * n] = 0;
+    for (int i = j; i < n; ++i) Q[i + j * n] = T{};
   for (int j = 0; j < n; ++j) {
-    double* col = Q + j * n;
-    const double* row = Lt + j * n;
+    T* col = Q + j * n;
+    const T* row = Lt + j * n;
     // Column j less its projections on the earlier columns k,
     // sum_k L(i, k) d_k L(j, k), four of them per pass over col: a quarter of
     // the read-modify-write chains through memory, which bound this loop at
     // these sizes (18 x 18 for the 3PRS-RRP), not its flops.
     int k = 0;
     for (; k + 4 <= j; k += 4) {
-      const double* c0 = Q + k * n;
-      const double* c1 = c0 + n;
-      const double* c2 = c1 + n;
-      const double* c3 = c2 + n;
-      const double v0 = row[k], v1 = row[k + 1], v2 = row[k + 2], v3 = row[k + 3];
+      const T* c0 = Q + k * n;
+      const T* c1 = c0 + n;
+      const T* c2 = c1 + n;
+      const T* c3 = c2 + n;
+      const T v0 = row[k], v1 = row[k + 1], v2 = row[k + 2], v3 = row[k + 3];
       for (int i = j; i < n; ++i) col[i] -= (c0[i] * v0 + c1[i] * v1) + (c2[i] * v2 + c3[i] * v3);
     }
     for (; k + 2 <= j; k += 2) {
-      const double* c0 = Q + k * n;
-      const double* c1 = c0 + n;
-      const double v0 = row[k], v1 = row[k + 1];
+      const T* c0 = Q + k * n;
+      const T* c1 = c0 + n;
+      const T v0 = row[k], v1 = row[k + 1];
       for (int i = j; i < n; ++i) col[i] -= c0[i] * v0 + c1[i] * v1;
     }
     for (; k < j; ++k) {
-      const double* c0 = Q + k * n;
-      const double v0 = row[k];
+      const T* c0 = Q + k * n;
+      const T v0 = row[k];
       for (int i = j; i < n; ++i) col[i] -= c0[i] * v0;
     }
-    const double pivot = col[j];
-    const double signed_pivot = j < nq ? pivot : -pivot;
-    const double s = inv[j] = 1.0 / pivot;
-    // Also a subnormal pivot, whose reciprocal overflows: the LU decides.
-    if (!(signed_pivot > 0) || !std::isfinite(signed_pivot) || !std::isfinite(s)) return false;
+    const T pivot = col[j];
+    const T signed_pivot = j < nq ? pivot : -pivot;
+    const T s = inv[j] = 1.0 / pivot;
+    // Also a subnormal pivot, whose reciprocal overflows: the LU decides (a
+    // lane that breaks down goes on, on meaningless numbers, and is not used).
+    regular &= lanes_where((signed_pivot > 0) & lane_finite(signed_pivot) & lane_finite(s));
+    if (!regular) return 0;
     for (int i = j + 1; i < n; ++i) {
       Lt[i * n + j] = col[i];
       col[i] *= s;
     }
   }
-  return true;
+  return regular;
 }
 
 // x_r = K^-1 v_r for R right-hand sides at once (the R substitutions
@@ -154,20 +177,20 @@ bool factor_structured(int nq, int nc, ForwardDynamicsWorkspace& ws) {
 // the structured factors; v_r may be x_r:
 //   K [y; mu] = v  <=>  Q [y; -mu] = [v_h + B^T v_t; v_t].
 // Both substitutions as column updates (no reduction chains).
-template <int R>
-void solve_structured(int nq, int nc, ForwardDynamicsWorkspace& ws, const double* const (&v)[R], double* const (&x)[R]) {
+template <int R, class T>
+void solve_structured(int nq, int nc, const KktArrays<T>& a, const T* const (&v)[R], T* const (&x)[R]) {
   const int n = nq + nc;
-  const double* __restrict Q = ws.Q.data();
-  const double* __restrict Lt = ws.Lt.data();
-  const double* __restrict B = ws.B.data();
-  const double* __restrict inv = ws.inverse_pivot.data();
-  double* __restrict w = ws.solve_scratch.data();
+  const T* __restrict Q = a.Q;
+  const T* __restrict Lt = a.Lt;
+  const T* __restrict B = a.B;
+  const T* __restrict inv = a.inverse_pivot;
+  T* __restrict w = a.solve_scratch;
   for (int c = 0; c < R; ++c) {
-    double* wc = w + c * n;
+    T* wc = w + c * n;
     for (int i = 0; i < n; ++i) wc[i] = v[c][i];
     for (int r = 0; r < nc; ++r) {
-      const double* b = B + r * nq;
-      const double vr = v[c][nq + r];
+      const T* b = B + r * nq;
+      const T vr = v[c][nq + r];
       for (int j = 0; j < nq; ++j) wc[j] += b[j] * vr;
     }
   }
@@ -175,20 +198,20 @@ void solve_structured(int nq, int nc, ForwardDynamicsWorkspace& ws, const double
   // in registers, half the store-to-load chains of one column at a time).
   int j = 0;
   for (; j + 2 <= n; j += 2) {
-    const double* c0 = Q + j * n;
-    const double* c1 = c0 + n;
+    const T* c0 = Q + j * n;
+    const T* c1 = c0 + n;
     for (int c = 0; c < R; ++c) {
-      double* wc = w + c * n;
-      const double w0 = wc[j];
-      const double w1 = wc[j + 1] -= c0[j + 1] * w0;
+      T* wc = w + c * n;
+      const T w0 = wc[j];
+      const T w1 = wc[j + 1] -= c0[j + 1] * w0;
       for (int i = j + 2; i < n; ++i) wc[i] -= c0[i] * w0 + c1[i] * w1;
     }
   }
   for (; j < n; ++j) {
-    const double* col = Q + j * n;
+    const T* col = Q + j * n;
     for (int c = 0; c < R; ++c) {
-      double* wc = w + c * n;
-      const double wj = wc[j];
+      T* wc = w + c * n;
+      const T wj = wc[j];
       for (int i = j + 1; i < n; ++i) wc[i] -= col[i] * wj;
     }
   }
@@ -196,27 +219,27 @@ void solve_structured(int nq, int nc, ForwardDynamicsWorkspace& ws, const double
   // then w'_k -= d_k L(i, k) z_i, the same as L^T z = D^-1 w' scaled by D.
   int i = n - 1;
   for (; i - 1 >= 0; i -= 2) {
-    const double* r0 = Lt + i * n;  // rows i and i - 1
-    const double* r1 = r0 - n;
+    const T* r0 = Lt + i * n;  // rows i and i - 1
+    const T* r1 = r0 - n;
     for (int c = 0; c < R; ++c) {
-      double* wc = w + c * n;
-      const double z0 = wc[i] * inv[i];
-      const double z1 = (wc[i - 1] - r0[i - 1] * z0) * inv[i - 1];
+      T* wc = w + c * n;
+      const T z0 = wc[i] * inv[i];
+      const T z1 = (wc[i - 1] - r0[i - 1] * z0) * inv[i - 1];
       wc[i] = z0;
       wc[i - 1] = z1;
       for (int k = 0; k < i - 1; ++k) wc[k] -= r0[k] * z0 + r1[k] * z1;
     }
   }
   for (; i >= 0; --i) {
-    const double* row = Lt + i * n;
+    const T* row = Lt + i * n;
     for (int c = 0; c < R; ++c) {
-      double* wc = w + c * n;
-      const double zi = wc[i] *= inv[i];
+      T* wc = w + c * n;
+      const T zi = wc[i] *= inv[i];
       for (int k = 0; k < i; ++k) wc[k] -= row[k] * zi;
     }
   }
   for (int c = 0; c < R; ++c) {
-    const double* wc = w + c * n;
+    const T* wc = w + c * n;
     for (int i = 0; i < nq; ++i) x[c][i] = wc[i];
     for (int i = nq; i < n; ++i) x[c][i] = -wc[i];  // mu = -z_t
   }
@@ -227,55 +250,58 @@ void solve_structured(int nq, int nc, ForwardDynamicsWorkspace& ws, const double
 // rounding level).
 // Two rows per pass: two independent x87 accumulation chains (each row's
 // sum in the same order as one at a time).
-void kkt_residual(int nq, int nc, const ForwardDynamicsWorkspace& ws, const Eigen::VectorXd& xv,
-                  const Eigen::VectorXd& vv, Eigen::VectorXd& rv) {
+// Lane by lane (no vector unit has long double): lane_count<T> samples.
+template <class T>
+void kkt_residual(int nq, int nc, const KktArrays<T>& ka, const T* xv, const T* vv, T* rv) {
   using L = long double;
-  const double* __restrict A = ws.A.data();  // column-major, symmetric: column i is row i
-  const double* __restrict B = ws.B.data();  // row-major
-  const double* __restrict x = xv.data();
-  const double* __restrict v = vv.data();
-  double* __restrict r = rv.data();
-  int i = 0;
-  for (; i + 2 <= nq; i += 2) {
-    const double* a0 = A + i * nq;
-    const double* a1 = a0 + nq;
-    L s0 = v[i], s1 = v[i + 1];
-    for (int j = 0; j < nq; ++j) {
-      const L xj = x[j];
-      s0 -= a0[j] * xj;
-      s1 -= a1[j] * xj;
+  for (int l = 0; l < lane_count<T>; ++l) {
+    const T* __restrict A = ka.A;  // column-major, symmetric: column i is row i
+    const T* __restrict B = ka.B;  // row-major
+    const auto x = [&](int j) { return lane_get(xv[j], l); };
+    const auto v = [&](int j) { return lane_get(vv[j], l); };
+    const auto a = [&](int j) { return lane_get(A[j], l); };
+    const auto b = [&](int j) { return lane_get(B[j], l); };
+    const auto set = [&](int i, L s) { lane_set(rv[i], l, static_cast<double>(s)); };
+    int i = 0;
+    for (; i + 2 <= nq; i += 2) {
+      const int a0 = i * nq, a1 = a0 + nq;
+      L s0 = v(i), s1 = v(i + 1);
+      for (int j = 0; j < nq; ++j) {
+        const L xj = x(j);
+        s0 -= a(a0 + j) * xj;
+        s1 -= a(a1 + j) * xj;
+      }
+      for (int k = 0; k < nc; ++k) {
+        const L xk = x(nq + k);
+        s0 += b(k * nq + i) * xk;
+        s1 += b(k * nq + i + 1) * xk;
+      }
+      set(i, s0);
+      set(i + 1, s1);
     }
-    for (int k = 0; k < nc; ++k) {
-      const L xk = x[nq + k];
-      s0 += B[k * nq + i] * xk;
-      s1 += B[k * nq + i + 1] * xk;
+    for (; i < nq; ++i) {
+      L s0 = v(i);
+      for (int j = 0; j < nq; ++j) s0 -= a(i * nq + j) * static_cast<L>(x(j));
+      for (int k = 0; k < nc; ++k) s0 += b(k * nq + i) * static_cast<L>(x(nq + k));
+      set(i, s0);
     }
-    r[i] = static_cast<double>(s0);
-    r[i + 1] = static_cast<double>(s1);
-  }
-  for (; i < nq; ++i) {
-    L s0 = v[i];
-    for (int j = 0; j < nq; ++j) s0 -= A[i * nq + j] * static_cast<L>(x[j]);
-    for (int k = 0; k < nc; ++k) s0 += B[k * nq + i] * static_cast<L>(x[nq + k]);
-    r[i] = static_cast<double>(s0);
-  }
-  int k = 0;
-  for (; k + 2 <= nc; k += 2) {
-    const double* b0 = B + k * nq;
-    const double* b1 = b0 + nq;
-    L s0 = v[nq + k], s1 = v[nq + k + 1];
-    for (int j = 0; j < nq; ++j) {
-      const L xj = x[j];
-      s0 -= b0[j] * xj;
-      s1 -= b1[j] * xj;
+    int k = 0;
+    for (; k + 2 <= nc; k += 2) {
+      const int b0 = k * nq, b1 = b0 + nq;
+      L s0 = v(nq + k), s1 = v(nq + k + 1);
+      for (int j = 0; j < nq; ++j) {
+        const L xj = x(j);
+        s0 -= b(b0 + j) * xj;
+        s1 -= b(b1 + j) * xj;
+      }
+      set(nq + k, s0);
+      set(nq + k + 1, s1);
     }
-    r[nq + k] = static_cast<double>(s0);
-    r[nq + k + 1] = static_cast<double>(s1);
-  }
-  for (; k < nc; ++k) {
-    L s0 = v[nq + k];
-    for (int j = 0; j < nq; ++j) s0 -= B[k * nq + j] * static_cast<L>(x[j]);
-    r[nq + k] = static_cast<double>(s0);
+    for (; k < nc; ++k) {
+      L s0 = v(nq + k);
+      for (int j = 0; j < nq; ++j) s0 -= b(k * nq + j) * static_cast<L>(x(j));
+      set(nq + k, s0);
+    }
   }
 }
 
@@ -305,37 +331,38 @@ void kkt_residual(int nq, int nc, const ForwardDynamicsWorkspace& ws, const Eige
 // GeneralRuntime.StructuredKktSolveOfEveryModelAgreesWithTheLuAndBoundsTheCondition):
 // so far below any refusal limit that the estimate is only needed where the
 // bound fails to prove the matrix regular.
-double kkt_condition_bound(int nq, int nc, ForwardDynamicsWorkspace& ws, const KktNorms& norms) {
+template <class T>
+T kkt_condition_bound(int nq, int nc, const KktArrays<T>& a, const KktNorms<T>& norms) {
   const int n = nq + nc;
-  const double* __restrict Q = ws.Q.data();
-  const double* __restrict Lt = ws.Lt.data();
-  const double* __restrict inv = ws.inverse_pivot.data();
-  double* __restrict t = ws.cy.data();
-  double* __restrict v = ws.cz.data();
-  double* __restrict root = ws.cx.data();  // 1/sqrt|d|
+  const T* __restrict Q = a.Q;
+  const T* __restrict Lt = a.Lt;
+  const T* __restrict inv = a.inverse_pivot;
+  T* __restrict t = a.cy;
+  T* __restrict v = a.cz;
+  T* __restrict root = a.cx;  // 1/sqrt|d|
   for (int i = 0; i < n; ++i) {
-    root[i] = std::sqrt(std::fabs(inv[i]));
-    t[i] = 1.0;
+    root[i] = lane_sqrt(lane_abs(inv[i]));
+    t[i] = T{} + 1.0;
     v[i] = root[i];
   }
   // By columns of L (Q) and by rows of L (Lt, d_k L(i, k)), interleaved: two
   // independent chains.
   for (int j = 0; j < n; ++j) {
-    const double* col = Q + j * n;
-    const double tj = t[j];
-    for (int i = j + 1; i < n; ++i) t[i] += std::fabs(col[i]) * tj;
+    const T* col = Q + j * n;
+    const T tj = t[j];
+    for (int i = j + 1; i < n; ++i) t[i] += lane_abs(col[i]) * tj;
     const int r = n - 1 - j;
-    const double* row = Lt + r * n;
-    const double vr = v[r];
-    for (int k = 0; k < r; ++k) v[k] += std::fabs(row[k] * inv[k]) * vr;
+    const T* row = Lt + r * n;
+    const T vr = v[r];
+    for (int k = 0; k < r; ++k) v[k] += lane_abs(row[k] * inv[k]) * vr;
   }
-  double u_max = 0, v_max = 0;  // entries positive
+  T u_max{}, v_max{};  // entries positive
   for (int i = 0; i < n; ++i) {  // a NaN kept, though finite factors give none
-    u_max = max_keeping_nan(u_max, t[i] * root[i]);
-    v_max = max_keeping_nan(v_max, v[i]);
+    u_max = lane_max_keeping_nan(u_max, t[i] * root[i]);
+    v_max = lane_max_keeping_nan(v_max, v[i]);
   }
-  const double bound = norms.k * u_max * v_max * norms.t;
-  return std::isfinite(bound) ? bound : std::numeric_limits<double>::infinity();
+  const T bound = norms.k * u_max * v_max * norms.t;
+  return lane_finite(bound) ? bound : T{} + std::numeric_limits<double>::infinity();
 }
 
 // The structured solve; false when its factorization breaks down. The
@@ -345,31 +372,41 @@ double kkt_condition_bound(int nq, int nc, ForwardDynamicsWorkspace& ws, const K
 // and Higham's vector, as inverse_norm_1_estimate), its solves batched by
 // dependence: y1 = K^-1 (1/n) with Higham's y3 = K^-1 x_alt, then
 // z = K^-T E sign(y1) (K^-T = E K^-1 E), then y2 = K^-1 e_argmax|z|.
+// The factorization, the solution and its refinement step; the lanes whose
+// factorization did not break down.
+template <class T>
+unsigned factor_and_solve_structured(int nq, int nc, const KktArrays<T>& a) {
+  const unsigned regular = factor_structured(nq, nc, a);
+  if (!regular) return 0;
+  solve_structured<1, T>(nq, nc, a, {a.rhs}, {a.x});
+  kkt_residual(nq, nc, a, a.x, a.rhs, a.residual);
+  solve_structured<1, T>(nq, nc, a, {a.residual}, {a.cx});
+  for (int i = 0; i < nq + nc; ++i) a.x[i] += a.cx[i];
+  return regular;
+}
+
 bool solve_kkt_structured(int nq, int nc, ForwardDynamicsWorkspace& ws, const ForwardDynamicsOptions& o,
-                          const KktNorms& norms) {
-  if (!factor_structured(nq, nc, ws)) return false;
+                          const KktNorms<double>& norms) {
+  const KktArrays<double> a = arrays(ws);
+  if (!factor_and_solve_structured(nq, nc, a)) return false;
   const int n = nq + nc;
-  solve_structured<1>(nq, nc, ws, {ws.rhs.data()}, {ws.x.data()});
-  kkt_residual(nq, nc, ws, ws.x, ws.rhs, ws.residual);
-  solve_structured<1>(nq, nc, ws, {ws.residual.data()}, {ws.cx.data()});
-  ws.x += ws.cx;
   if (o.max_condition == std::numeric_limits<double>::infinity()) return true;  // an infinite limit skips the conditioning
-  ws.condition_bound = kkt_condition_bound(nq, nc, ws, norms);
+  ws.condition_bound = kkt_condition_bound(nq, nc, a, norms);
   if (bound_proves_limit(ws.condition_bound, n, o.max_condition)) return true;
   ws.condition_estimated = true;
   ws.cy.setConstant(1.0 / n);
   higham_vector(ws.cz);
-  solve_structured<2>(nq, nc, ws, {ws.cy.data(), ws.cz.data()}, {ws.cy.data(), ws.cz.data()});
+  solve_structured<2, double>(nq, nc, a, {a.cy, a.cz}, {a.cy, a.cz});
   double est = ws.cy.cwiseAbs().sum();
   const double alternating = ws.cz.cwiseAbs().sum();
   for (int i = 0; i < n; ++i) ws.cy[i] = (ws.cy[i] >= 0) == (i < nq) ? 1.0 : -1.0;  // E sign(y1)
-  solve_structured<1>(nq, nc, ws, {ws.cy.data()}, {ws.cy.data()});
+  solve_structured<1, double>(nq, nc, a, {a.cy}, {a.cy});
   ws.cy.tail(nc) = -ws.cy.tail(nc);
   Eigen::Index j = 0;
   ws.cy.cwiseAbs().maxCoeff(&j);
   ws.cz.setZero();
   ws.cz[j] = 1.0;
-  solve_structured<1>(nq, nc, ws, {ws.cz.data()}, {ws.cy.data()});
+  solve_structured<1, double>(nq, nc, a, {a.cz}, {a.cy});
   est = higham_bound(std::max(est, ws.cy.cwiseAbs().sum()), alternating, n);
   double cond = norms.k * est;
   if (!std::isfinite(cond)) cond = std::numeric_limits<double>::infinity();
@@ -433,7 +470,7 @@ void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
     ws.Jqd.noalias() = ws.J * qd;
     ws.rhs.tail(nc) -= 2 * w * ws.Jqd + w * w * ws.gamma;
   }
-  const KktNorms norms = equilibrate(nq, nc, ws);
+  const KktNorms<double> norms = equilibrate(nq, nc, arrays(ws));
   ws.solved_by = KktSolver::Structured;
   ws.condition_bound = std::nan("");  // until the solve that is used computes them
   ws.condition_estimated = false;
@@ -448,6 +485,95 @@ void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
                             "; the state's or efforts' values are too large for double precision");
   qdd = ws.x.head(nq);
   lambda = ws.x.tail(nc);
+}
+
+ForwardDynamicsLanes::ForwardDynamicsLanes(const Model& m) {
+  const std::size_t nq = m.nq(), nc = m.nc(), n = nq + nc;
+  for (auto* v : {&M}) v->resize(nq * nq);
+  for (auto* v : {&J, &B}) v->resize(nc * nq);
+  for (auto* v : {&h, &g, &friction, &applied}) v->resize(nq);
+  bias.resize(nc);
+  A.resize(nq * nq);
+  for (auto* v : {&Q, &Lt}) v->resize(n * n);
+  for (auto* v : {&scale, &rhs, &inverse_pivot, &x, &cx, &cy, &cz, &residual}) v->resize(n);
+  solve_scratch.resize(3 * n);
+}
+
+unsigned forward_dynamics_lanes(const Model& m, const double* const (&q)[kLanes], const double* const (&qd)[kLanes],
+                                const double* const (&u)[kLanes], ForwardDynamicsWorkspace& ws,
+                                ForwardDynamicsLanes& lw, double* const (&qdd)[kLanes],
+                                double* const (&lambda)[kLanes], const ForwardDynamicsOptions& o) {
+  const int nq = m.nq(), nc = m.nc(), nu = m.nu(), n = nq + nc;
+  // Baumgarte's J qd is Eigen's product (its own order of sums); the LU and
+  // the estimate are the single call's.
+  if (o.kkt_solver != KktSolver::Structured || o.stabilization == Stabilization::Baumgarte) return 0;
+  const std::size_t snq = nq, sn = n;
+  if (lw.M.size() != snq * snq || lw.J.size() != static_cast<std::size_t>(nc) * snq || lw.rhs.size() != sn ||
+      lw.solve_scratch.size() != 3 * sn || ws.terms.size() != dynamics_terms_size(m) || ws.friction.size() != nq ||
+      ws.applied.size() != nq)
+    return 0;
+  if (m.has_forces() && !std::isfinite(o.time)) return 0;  // applied_forces refuses it
+  unsigned done = kAllLanes;
+  for (int l = 0; l < kLanes; ++l) {
+    bool ok = true;
+    for (int i = 0; i < nq; ++i) ok = ok && lane_finite(q[l][i]) && lane_finite(qd[l][i]);
+    for (int i = 0; i < nu; ++i) ok = ok && lane_finite(u[l][i]);
+    if (!ok) done &= ~(1u << l);
+  }
+  if (!done) return 0;
+  // Sample by sample: the generated terms, friction and force elements.
+  const DynamicsTermsLayout at = dynamics_terms_layout(m);
+  const auto put = [](std::vector<Lane>& dst, const double* src, int count, int l) {
+    for (int i = 0; i < count; ++i) dst[i][l] = src[i];
+  };
+  for (int l = 0; l < kLanes; ++l) {
+    if (!(done >> l & 1)) {  // zeros: its factorization breaks down, and it is not used
+      for (auto* v : {&lw.M, &lw.J, &lw.h, &lw.g, &lw.bias, &lw.friction, &lw.applied})
+        for (Lane& e : *v) e[l] = 0;
+      continue;
+    }
+    m.generated().dynamics_terms(q[l], qd[l], nullptr, m.evaluation_parameters().data(), ws.terms.data());
+    const double* t = ws.terms.data();
+    put(lw.M, t + at.M, nq * nq, l);
+    put(lw.h, t + at.h, nq, l);
+    put(lw.g, t + at.g, nq, l);
+    put(lw.J, t + at.J, nc * nq, l);
+    put(lw.bias, t + at.bias, nc, l);
+    const Eigen::Map<const Eigen::VectorXd> ql(q[l], nq), qdl(qd[l], nq);
+    if (m.has_friction()) friction_forces(m, ql, qdl, ws.friction);
+    else ws.friction.setZero();
+    if (m.has_forces()) applied_forces(m, ql, qdl, o.time, ws.applied);
+    else ws.applied.setZero();
+    put(lw.friction, ws.friction.data(), nq, l);
+    put(lw.applied, ws.applied.data(), nq, l);
+  }
+  // The right-hand side as forward_dynamics forms it.
+  for (int i = 0; i < nq; ++i) lw.rhs[i] = lw.friction[i] + lw.applied[i] - lw.h[i] - lw.g[i];
+  for (int i = 0; i < nu; ++i) {
+    const int c = m.generated().actuated_coordinates[i];
+    for (int l = 0; l < kLanes; ++l) lw.rhs[c][l] += u[l][i];
+  }
+  for (int r = 0; r < nc; ++r) lw.rhs[nq + r] = -lw.bias[r];
+  const KktArrays<Lane> a{lw.M.data(), lw.J.data(), lw.A.data(), lw.B.data(), lw.scale.data(), lw.rhs.data(),
+                          lw.Q.data(), lw.Lt.data(), lw.inverse_pivot.data(), lw.solve_scratch.data(), lw.x.data(),
+                          lw.cx.data(), lw.cy.data(), lw.cz.data(), lw.residual.data()};
+  const KktNorms<Lane> norms = equilibrate(nq, nc, a);
+  done &= factor_and_solve_structured(nq, nc, a);
+  if (!done) return 0;
+  if (o.max_condition != std::numeric_limits<double>::infinity()) {
+    const Lane bound = kkt_condition_bound(nq, nc, a, norms);
+    for (int l = 0; l < kLanes; ++l)
+      if (!bound_proves_limit(bound[l], n, o.max_condition)) done &= ~(1u << l);
+  }
+  LaneMask finite = lane_mask(true);
+  for (int i = 0; i < n; ++i) finite &= lane_finite(lw.x[i] *= lw.scale[i]);
+  done &= lane_bits(finite);
+  for (int l = 0; l < kLanes; ++l) {
+    if (!(done >> l & 1)) continue;
+    for (int i = 0; i < nq; ++i) qdd[l][i] = lw.x[i][l];
+    for (int r = 0; r < nc; ++r) lambda[l][r] = lw.x[nq + r][l];
+  }
+  return done;
 }
 
 ForwardDynamicsResult forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,

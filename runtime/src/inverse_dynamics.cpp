@@ -342,13 +342,6 @@ struct FixedSquareSolve {
   T rp[N], lambda[N], correction[N], row_scale[N], column_scale[N], residual[N];
 };
 
-inline double power_of_two_scale(double big) { return inverse_power_of_two(big); }
-inline Lane power_of_two_scale(Lane big) {
-  Lane r;
-  for (int l = 0; l < kLanes; ++l) r[l] = inverse_power_of_two(big[l]);
-  return r;
-}
-
 // J_p^T lambda = tau_p equilibrated by exact powers of two, as
 // equilibrate_passive_block; J(i, c) and tau(c) read the generated terms.
 template <int N, class T, class Jacobian, class Tau>
@@ -361,7 +354,7 @@ void equilibrate_fixed(const std::vector<int>& passive, const Jacobian& J, const
       const T v = lane_abs(s.Jp[k][i]);
       big = big < v ? v : big;  // std::max(big, v)
     }
-    s.row_scale[k] = power_of_two_scale(big);
+    s.row_scale[k] = lane_inverse_power_of_two(big);
     s.rp[k] = s.row_scale[k] * tau(c);
   }
   for (int i = 0; i < N; ++i) {
@@ -370,7 +363,7 @@ void equilibrate_fixed(const std::vector<int>& passive, const Jacobian& J, const
       const T v = lane_abs(s.row_scale[k] * s.Jp[k][i]);
       big = big < v ? v : big;
     }
-    s.column_scale[i] = power_of_two_scale(big);
+    s.column_scale[i] = lane_inverse_power_of_two(big);
   }
   for (int k = 0; k < N; ++k)
     for (int i = 0; i < N; ++i) s.Jp[k][i] = s.row_scale[k] * s.Jp[k][i] * s.column_scale[i];
@@ -406,7 +399,7 @@ T norm_1_fixed(const T (&A)[N][N]) {
   for (int i = 1; i < N; ++i)
     for (int j = 0; j < N; ++j) sum[j] = sum[j] + lane_abs(A[i][j]);
   T best{};
-  for (int j = 0; j < N; ++j) best = ((best != best) | (sum[j] <= best)) ? best : sum[j];  // max_keeping_nan
+  for (int j = 0; j < N; ++j) best = lane_max_keeping_nan(best, sum[j]);
   return best;
 }
 

@@ -7,7 +7,8 @@
 // calling thread. Nothing is allocated per call once the workspace exists.
 // Inverse dynamics runs kLanes rows at once where the model allows
 // (inverse_dynamics_lanes: the generated inverse_dynamics_terms_lanes and the
-// lane-wise solve, each lane the single call's operations); a row it leaves
+// lane-wise solve, each lane the single call's operations), forward dynamics
+// too (forward_dynamics_lanes: the lane-wise KKT solve); a row they leave
 // goes to the single call.
 #pragma once
 
@@ -55,6 +56,7 @@ struct InverseDynamicsBatchWorkspace {
 struct ForwardDynamicsBatchWorkspace {
   ForwardDynamicsBatchWorkspace(const Model& m, const WorkerPool* pool = nullptr);
   std::vector<ForwardDynamicsWorkspace> workspaces;
+  std::vector<ForwardDynamicsLanes> lanes;  // kLanes rows at once (forward_dynamics_lanes)
   std::vector<int> first_failure;
   std::vector<std::exception_ptr> failure;
 };

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "conditioning.hpp"
+#include "lanes.hpp"
 #include "model.hpp"
 
 namespace hybridyn {
@@ -117,6 +118,32 @@ void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
                       const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& u,
                       ForwardDynamicsWorkspace& ws, Eigen::Ref<Eigen::VectorXd> qdd, Eigen::Ref<Eigen::VectorXd> lambda,
                       const ForwardDynamicsOptions& options = {});
+
+// kLanes samples of forward_dynamics at once, for the batches: the state and
+// the efforts of each sample in turn through the generated dynamics_terms,
+// the friction and force elements, then the equilibration, the structured
+// factorization, the solution, its refinement step and the condition bound
+// on kLanes samples at a time (Lane, lanes.hpp), each lane the single call's
+// operations in the same order, bit for bit. The buffers, made for one
+// model, interleave the samples by lane (entry i of sample l at i * kLanes + l).
+struct ForwardDynamicsLanes {
+  explicit ForwardDynamicsLanes(const Model& m);
+  std::vector<Lane> M, J, h, g, bias, friction, applied;  // as in the workspace
+  std::vector<Lane> A, B, scale, rhs, Q, Lt, inverse_pivot, solve_scratch, x, cx, cy, cz, residual;
+};
+
+// Sample l: q[l], qd[l] (nq each) and u[l] (nu) in, qdd[l] (nq) and
+// lambda[l] (nc) out. Returns the samples done (bit l for sample l); the
+// others are left untouched, for forward_dynamics to compute or to refuse
+// with its message: a value that is not finite, a structured factorization
+// that breaks down (the single call falls back to the LU), a condition bound
+// that does not prove options.max_condition (the single call estimates),
+// results that are not finite, options other than the structured solve
+// without Baumgarte stabilization, buffers made for another model.
+unsigned forward_dynamics_lanes(const Model& m, const double* const (&q)[kLanes], const double* const (&qd)[kLanes],
+                                const double* const (&u)[kLanes], ForwardDynamicsWorkspace& ws,
+                                ForwardDynamicsLanes& lanes, double* const (&qdd)[kLanes],
+                                double* const (&lambda)[kLanes], const ForwardDynamicsOptions& options = {});
 
 struct ForwardDynamicsResult {
   Eigen::VectorXd qdd;          // nq

@@ -6,10 +6,12 @@
 // template serves a sample and kLanes samples alike.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 
+#include "hybridyn/conditioning.hpp"
 #include "hybridyn_generated_model.hpp"
 
 namespace hybridyn {
@@ -29,6 +31,7 @@ inline unsigned lane_bits(LaneMask m) {
   return b;
 }
 inline constexpr unsigned kAllLanes = (1u << kLanes) - 1;
+inline unsigned lanes_where(LaneMask m) { return lane_bits(m); }
 
 // |x|: the sign bit cleared, as std::fabs does.
 inline double lane_abs(double x) { return std::fabs(x); }
@@ -44,6 +47,26 @@ inline Lane lane_abs(Lane x) {
 // Finite: x - x is 0 for a finite x, NaN for an infinity or a NaN.
 inline bool lane_finite(double x) { return x - x == 0; }
 inline LaneMask lane_finite(Lane x) { return x - x == 0; }
+
+// std::max(a, b), lane by lane (b where a < b, else a: a NaN b is dropped).
+inline double lane_max(double a, double b) { return std::max(a, b); }
+inline Lane lane_max(Lane a, Lane b) { return a < b ? b : a; }
+// max_keeping_nan (conditioning.hpp), lane by lane.
+inline double lane_max_keeping_nan(double a, double b) { return max_keeping_nan(a, b); }
+inline Lane lane_max_keeping_nan(Lane a, Lane b) { return ((a != a) | (b <= a)) ? a : b; }
+// std::sqrt and inverse_power_of_two (conditioning.hpp), lane by lane.
+inline double lane_sqrt(double x) { return std::sqrt(x); }
+inline Lane lane_sqrt(Lane x) {
+  for (int l = 0; l < kLanes; ++l) x[l] = std::sqrt(x[l]);
+  return x;
+}
+inline double lane_inverse_power_of_two(double x) { return inverse_power_of_two(x); }
+inline Lane lane_inverse_power_of_two(Lane x) {
+  for (int l = 0; l < kLanes; ++l) x[l] = inverse_power_of_two(x[l]);
+  return x;
+}
+// The lanes where a condition holds, as bits (bit 0 for a double's bool).
+inline unsigned lanes_where(bool v) { return v ? 1u : 0u; }
 
 // Lane l of x (l = 0 for a double), read and written.
 inline double lane_get(double x, int) { return x; }
