@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(hybridyn VERSION 0.3.0 LANGUAGES CXX)
+project(hybridyn VERSION 0.4.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -82,7 +82,7 @@ include(GNUInstallDirs)
 set(HYBRIDYN_MODELS 3prs_rrp 3prs_rrp_extended fourbar puma560 pendulum fivebar delta stewart_ups stewart_distances fourbar_spring spring_mass)
 set(HYBRIDYN_GENERATED_FUNCTIONS
     constraints constraint_jacobian constraint_bias mass_matrix velocity_product gravity
-    inverse_dynamics inverse_dynamics_terms inverse_dynamics_terms_lanes dynamics_terms kinetic_energy potential_energy points frames derived derived_rates
+    inverse_dynamics inverse_dynamics_terms inverse_dynamics_terms_lanes dynamics_terms dynamics_terms_lanes kinetic_energy potential_energy points frames derived derived_rates
     frame_jacobians frame_biases transform_amounts point_offsets friction_forces parameter_checks parameter_terms)
 # A model with force elements (a top-level `forces:` section) has these too.
 set(HYBRIDYN_FORCE_FUNCTIONS applied_forces spring_forces spring_energy damping_power)

@@ -40,7 +40,7 @@ function(hybridyn_generate)
   endif()
   set(out "${CMAKE_CURRENT_BINARY_DIR}/hybridyn_generated_${HG_TARGET}")
   set(functions constraints constraint_jacobian constraint_bias mass_matrix velocity_product gravity
-      inverse_dynamics inverse_dynamics_terms inverse_dynamics_terms_lanes dynamics_terms kinetic_energy potential_energy points frames derived derived_rates
+      inverse_dynamics inverse_dynamics_terms inverse_dynamics_terms_lanes dynamics_terms dynamics_terms_lanes kinetic_energy potential_energy points frames derived derived_rates
       frame_jacobians frame_biases transform_amounts point_offsets friction_forces parameter_checks parameter_terms)
   # A model with force elements (a top-level `forces:` section) has four more.
   file(STRINGS "${model}" forces_line REGEX "^forces:")

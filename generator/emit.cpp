@@ -334,11 +334,11 @@ std::string lanes_file(const Derivation& d, const Function& f) {
   return os.str();
 }
 
-// The function the lane-wise form is emitted for.
-const Function& lanes_function(const Derivation& d) {
+// The functions the lane-wise form is emitted for (lane_function_names()).
+const Function& lanes_function(const Derivation& d, const std::string& name) {
   for (const auto& f : d.functions)
-    if (f.name == "inverse_dynamics_terms") return f;
-  throw std::logic_error("emit: no inverse_dynamics_terms");
+    if (f.name == name) return f;
+  throw std::logic_error("emit: no " + name + " for its lane-wise form");
 }
 
 template <class T, class Fn>
@@ -547,8 +547,9 @@ std::string header(const Derivation& d) {
     os << "// " << f.doc << "\n// out: " << f.rows << " x " << f.cols << ".\n";
     os << "void " << f.name << signature(f) << ";\n";
   }
-  os << "// inverse_dynamics_terms for hybridyn::kLanes samples at once, arrays interleaved by lane (x[i * kLanes + l]).\n"
-     << "void inverse_dynamics_terms_lanes" << kSignature << ";\n";
+  for (const auto& f : lane_function_names())
+    os << "// " << f << " for hybridyn::kLanes samples at once, arrays interleaved by lane (x[i * kLanes + l]).\n"
+       << "void " << f << "_lanes" << kSignature << ";\n";
   os << "\n// The p the functions read (nevaluation_parameters): the np parameters, then their parameter terms.\n"
      << "// Call it once per parameter set, not per sample.\n"
      << "inline void evaluation_parameters(const double* parameters, double* p) noexcept {\n"
@@ -583,7 +584,8 @@ std::string descriptor(const Derivation& d) {
     for (const auto& f : d.functions)
       if (f.force_signature) os << " " << f.name << ",";
   }
-  os << "\n    inverse_dynamics_terms_lanes,";
+  os << "\n   ";
+  for (const auto& f : lane_function_names()) os << " " << f << "_lanes,";
   os << "\n};\n\n}  // namespace " << ns(d) << "\n";
   return os.str();
 }
@@ -697,9 +699,9 @@ std::string abi_header() {
      << "  // A model without force elements has nforces = 0 and null pointers.\n"
      << "  int nforces;\n  const char* const* force_names;\n";
   for (const auto& f : force_function_names()) os << "  GeneratedForceFunction " << f << ";\n";
-  os << "  // inverse_dynamics_terms for kLanes samples at once (batches): every array interleaved by lane,\n"
-     << "  // x[i * kLanes + l] for entry i of sample l; p as for one sample.\n"
-     << "  GeneratedFunction inverse_dynamics_terms_lanes;\n";
+  os << "  // inverse_dynamics_terms and dynamics_terms for kLanes samples at once (batches): every array\n"
+     << "  // interleaved by lane, x[i * kLanes + l] for entry i of sample l; p as for one sample.\n";
+  for (const auto& f : lane_function_names()) os << "  GeneratedFunction " << f << "_lanes;\n";
   os << "};\n\n" << lanes_support() << "}  // namespace hybridyn\n\n#endif  // HYBRIDYN_GENERATED_MODEL_HPP\n";
   return os.str();
 }
@@ -713,6 +715,11 @@ const std::vector<std::string>& function_names() {
       "kinetic_energy",  "potential_energy",    "points",
       "frames",          "derived",             "derived_rates",    "frame_jacobians",  "frame_biases",
       "transform_amounts", "point_offsets",     "friction_forces",  "parameter_checks", "parameter_terms"};
+  return names;
+}
+
+const std::vector<std::string>& lane_function_names() {
+  static const std::vector<std::string> names = {"inverse_dynamics_terms", "dynamics_terms"};
   return names;
 }
 
@@ -742,7 +749,7 @@ FileSet emit(const Derivation& d, Part part) {
   files[dir + "model.hpp"] = header(d);
   files[dir + "model.cpp"] = descriptor(d);
   for (const auto& f : d.functions) files[dir + f.name + ".cpp"] = function_file(d, f);
-  files[dir + "inverse_dynamics_terms_lanes.cpp"] = lanes_file(d, lanes_function(d));
+  for (const auto& f : lane_function_names()) files[dir + f + "_lanes.cpp"] = lanes_file(d, lanes_function(d, f));
   return files;
 }
 

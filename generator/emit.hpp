@@ -25,6 +25,9 @@ const std::vector<std::string>& function_names();
 // The force elements' functions (GeneratedForceFunction), present only for a
 // model with a forces: section, before parameter_checks in its derivation.
 const std::vector<std::string>& force_function_names();
+// The functions also emitted in a lane-wise form, <name>_lanes (kLanes
+// samples per call, the batches'), after them in the descriptor.
+const std::vector<std::string>& lane_function_names();
 
 // An operation count: exact below 1e15, else in powers of ten (a long chain's
 // tree written out without sharing has more operations than a long long holds).

@@ -273,7 +273,7 @@ hybridyn_cli_test(ERROR verify_negative_seed "hybridyn: error: --seed: expected 
 # with the sign of a constraint-Jacobian entry flipped (inject_fault.cmake).
 include(${PROJECT_SOURCE_DIR}/cmake/HybridynGenerate.cmake)
 set(fourbar_functions ${HYBRIDYN_GENERATED_FUNCTIONS})
-foreach(fault mass_matrix constraint_jacobian inverse_dynamics_terms_lanes)
+foreach(fault mass_matrix constraint_jacobian inverse_dynamics_terms_lanes dynamics_terms_lanes)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/fault_${fault}/fourbar)
   set(srcs ${dir}/model.cpp)
   foreach(f IN LISTS fourbar_functions)
@@ -297,9 +297,11 @@ hybridyn_cli_test(ERROR verify_finds_the_mass_matrix_fault "mass_matrix_hessian 
   verify_fault_mass_matrix --samples 4)
 hybridyn_cli_test(ERROR verify_finds_the_jacobian_fault "constraint_jacobian .*FAIL.*2 of 18 checks FAILED: constraint_jacobian fused_terms\n"
   verify_fault_constraint_jacobian --samples 4)
-# The lane-wise form alone 1e-7 off: only its bit-for-bit check fails.
+# The lane-wise forms alone 1e-7 off: only their bit-for-bit check fails.
 hybridyn_cli_test(ERROR verify_finds_the_lanes_fault "lane_terms .*FAIL.*1 of 18 checks FAILED: lane_terms\n"
   verify_fault_inverse_dynamics_terms_lanes --samples 4)
+hybridyn_cli_test(ERROR verify_finds_the_dynamics_lanes_fault "lane_terms .*FAIL.*1 of 18 checks FAILED: lane_terms\n"
+  verify_fault_dynamics_terms_lanes --samples 4)
 foreach(m fourbar fivebar delta stewart_ups stewart_distances puma560 pendulum fourbar_spring spring_mass)
   add_test(NAME cli.any_model.${m}
            COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DMODEL=${m} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/any-${m}

@@ -3,6 +3,7 @@
 #   mass_matrix          M[1][1] (out[4]) 1 % too large
 #   constraint_jacobian  the sign of J[0][0] (out[0]) flipped
 #   inverse_dynamics_terms_lanes  tau_1 (out[1], both lanes) 1e-7 too large
+#   dynamics_terms_lanes          M[0][1] (out[1], both lanes) 1e-7 too large
 #   cmake -DSRC=<generated/model> -DOUT=<dir> -DFAULT=<function> -P inject_fault.cmake
 file(REMOVE_RECURSE ${OUT})
 file(COPY ${SRC}/ DESTINATION ${OUT})
@@ -13,7 +14,7 @@ if(FAULT STREQUAL "mass_matrix")
 elseif(FAULT STREQUAL "constraint_jacobian")
   set(from "out\\[0\\] = ([^;]*);")
   set(to "out[0] = -(\\1);")
-elseif(FAULT STREQUAL "inverse_dynamics_terms_lanes")
+elseif(FAULT STREQUAL "inverse_dynamics_terms_lanes" OR FAULT STREQUAL "dynamics_terms_lanes")
   set(from "store\\(out \\+ 1 \\* hybridyn::kLanes, ([^;]*)\\);")
   set(to "store(out + 1 * hybridyn::kLanes, 1.0000001 * (\\1));")
 else()

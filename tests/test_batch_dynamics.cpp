@@ -97,9 +97,12 @@ TEST(BatchDynamics, LaneWiseGeneratedTermsAreTheScalarOnesBitForBit) {
     SCOPED_TRACE(c.name);
     Model m(*c.generated);
     ASSERT_NE(m.generated().inverse_dynamics_terms_lanes, nullptr);
-    const int nq = m.nq(), size = static_cast<int>(inverse_dynamics_terms_size(m));
+    ASSERT_NE(m.generated().dynamics_terms_lanes, nullptr);
+    const int nq = m.nq(), id_size = static_cast<int>(inverse_dynamics_terms_size(m)),
+              fd_size = dynamics_terms_size(m);
     for (int trial = 0; trial < 8; ++trial) {
-      std::vector<double> q(nq * kLanes), qd(nq * kLanes), qdd(nq * kLanes), out(size * kLanes);
+      std::vector<double> q(nq * kLanes), qd(nq * kLanes), qdd(nq * kLanes), id(id_size * kLanes),
+          fd(fd_size * kLanes);
       std::vector<Eigen::VectorXd> x(3 * kLanes);
       for (int l = 0; l < kLanes; ++l) {
         x[3 * l] = wiggle(reference(m), 31 * trial + l, 1.0);
@@ -111,14 +114,19 @@ TEST(BatchDynamics, LaneWiseGeneratedTermsAreTheScalarOnesBitForBit) {
           qdd[i * kLanes + l] = x[3 * l + 2][i];
         }
       }
-      m.generated().inverse_dynamics_terms_lanes(q.data(), qd.data(), qdd.data(), m.evaluation_parameters().data(),
-                                                 out.data());
+      const double* p = m.evaluation_parameters().data();
+      m.generated().inverse_dynamics_terms_lanes(q.data(), qd.data(), qdd.data(), p, id.data());
+      m.generated().dynamics_terms_lanes(q.data(), qd.data(), nullptr, p, fd.data());
       for (int l = 0; l < kLanes; ++l) {
-        Eigen::VectorXd one(size);
-        inverse_dynamics_terms(m, x[3 * l], x[3 * l + 1], x[3 * l + 2], one);
+        Eigen::VectorXd id_one(id_size), fd_one(fd_size);
+        inverse_dynamics_terms(m, x[3 * l], x[3 * l + 1], x[3 * l + 2], id_one);
+        dynamics_terms(m, x[3 * l], x[3 * l + 1], fd_one);
         int differ = 0;
-        for (int k = 0; k < size; ++k) differ += std::memcmp(&one[k], &out[k * kLanes + l], sizeof(double)) != 0;
-        EXPECT_EQ(differ, 0) << "lane " << l << " trial " << trial;
+        for (int k = 0; k < id_size; ++k) differ += std::memcmp(&id_one[k], &id[k * kLanes + l], sizeof(double)) != 0;
+        EXPECT_EQ(differ, 0) << "inverse_dynamics_terms_lanes, lane " << l << " trial " << trial;
+        differ = 0;
+        for (int k = 0; k < fd_size; ++k) differ += std::memcmp(&fd_one[k], &fd[k * kLanes + l], sizeof(double)) != 0;
+        EXPECT_EQ(differ, 0) << "dynamics_terms_lanes, lane " << l << " trial " << trial;
       }
     }
   }

@@ -1,10 +1,10 @@
-// Generated from 3prs_rrp_extended.yaml (sha256 bb407316c0201723b7050af9276ec3571095ffa9ddacef5a37e7530d8fb205d8) by hybridyn-gen 0.3.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp_extended.yaml (sha256 bb407316c0201723b7050af9276ec3571095ffa9ddacef5a37e7530d8fb205d8) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
 #include "model.hpp"
 
 namespace hybridyn_3prs_rrp_extended {
 
 const hybridyn::GeneratedModel model = {
-    model_name, model_file, model_sha256, "0.3.0", parameters_baked,
+    model_name, model_file, model_sha256, "0.4.0", parameters_baked,
     nq, nc, np, nu, npoints, nframes, nderived, njacobians,
     coordinate_names, coordinate_units, actuated_coordinates, effort_names,
     parameter_names, parameter_units, parameter_defaults, reference_pose,
@@ -18,7 +18,7 @@ const hybridyn::GeneratedModel model = {
     ntransforms, frame_parents, frame_transform_offsets, transform_kinds, point_frames,
     constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, inverse_dynamics_terms, dynamics_terms, kinetic_energy, potential_energy, points, frames, derived, derived_rates, frame_jacobians, frame_biases, transform_amounts, point_offsets, friction_forces, parameter_checks, parameter_terms,
     0, nullptr, nullptr, nullptr, nullptr, nullptr,  // no force elements
-    inverse_dynamics_terms_lanes,
+    inverse_dynamics_terms_lanes, dynamics_terms_lanes,
 };
 
 }  // namespace hybridyn_3prs_rrp_extended

@@ -1,4 +1,4 @@
-// Generated from fivebar.yaml (sha256 c79e2cc712d1160b414657907e01370abbe345d80a6eac70d44b9de10e9abc50) by hybridyn-gen 0.3.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from fivebar.yaml (sha256 c79e2cc712d1160b414657907e01370abbe345d80a6eac70d44b9de10e9abc50) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model 'fivebar' (planar five-bar linkage (5R), both base joints actuated).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
@@ -165,6 +165,8 @@ void parameter_checks(const double* q, const double* qd, const double* qdd, cons
 void parameter_terms(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // inverse_dynamics_terms for hybridyn::kLanes samples at once, arrays interleaved by lane (x[i * kLanes + l]).
 void inverse_dynamics_terms_lanes(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// dynamics_terms for hybridyn::kLanes samples at once, arrays interleaved by lane (x[i * kLanes + l]).
+void dynamics_terms_lanes(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 
 // The p the functions read (nevaluation_parameters): the np parameters, then their parameter terms.
 // Call it once per parameter set, not per sample.

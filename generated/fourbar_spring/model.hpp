@@ -1,4 +1,4 @@
-// Generated from fourbar_spring.yaml (sha256 9ae50f91707e0f851466c42825dd91122c26fe549a0a2c6386e52bd5c628f22b) by hybridyn-gen 0.3.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from fourbar_spring.yaml (sha256 9ae50f91707e0f851466c42825dd91122c26fe549a0a2c6386e52bd5c628f22b) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model 'fourbar_spring' (planar four-bar with a spring-damper to the ground and a crank torque).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
@@ -179,6 +179,8 @@ void parameter_checks(const double* q, const double* qd, const double* qdd, cons
 void parameter_terms(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // inverse_dynamics_terms for hybridyn::kLanes samples at once, arrays interleaved by lane (x[i * kLanes + l]).
 void inverse_dynamics_terms_lanes(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// dynamics_terms for hybridyn::kLanes samples at once, arrays interleaved by lane (x[i * kLanes + l]).
+void dynamics_terms_lanes(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 
 // The p the functions read (nevaluation_parameters): the np parameters, then their parameter terms.
 // Call it once per parameter set, not per sample.

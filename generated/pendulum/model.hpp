@@ -1,4 +1,4 @@
-// Generated from pendulum.yaml (sha256 6c255c67a3cd56b8731515a45238819623ba1fe18cedac8e76197d80716ac461) by hybridyn-gen 0.3.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from pendulum.yaml (sha256 6c255c67a3cd56b8731515a45238819623ba1fe18cedac8e76197d80716ac461) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model 'pendulum' (planar double pendulum, base joint actuated, elbow passive).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
@@ -161,6 +161,8 @@ void parameter_checks(const double* q, const double* qd, const double* qdd, cons
 void parameter_terms(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // inverse_dynamics_terms for hybridyn::kLanes samples at once, arrays interleaved by lane (x[i * kLanes + l]).
 void inverse_dynamics_terms_lanes(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// dynamics_terms for hybridyn::kLanes samples at once, arrays interleaved by lane (x[i * kLanes + l]).
+void dynamics_terms_lanes(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 
 // The p the functions read (nevaluation_parameters): the np parameters, then their parameter terms.
 // Call it once per parameter set, not per sample.

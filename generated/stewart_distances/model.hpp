@@ -1,4 +1,4 @@
-// Generated from stewart_distances.yaml (sha256 c1c40540097370a08485685dfc9b533152d5480ee863de812a51b23a62884504) by hybridyn-gen 0.3.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from stewart_distances.yaml (sha256 c1c40540097370a08485685dfc9b533152d5480ee863de812a51b23a62884504) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model 'stewart_distances' (Gough-Stewart 6-UPS platform (6-6), SimMechanics demo geometry, massless legs as variable-length distances).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
@@ -159,6 +159,8 @@ void parameter_checks(const double* q, const double* qd, const double* qdd, cons
 void parameter_terms(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // inverse_dynamics_terms for hybridyn::kLanes samples at once, arrays interleaved by lane (x[i * kLanes + l]).
 void inverse_dynamics_terms_lanes(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// dynamics_terms for hybridyn::kLanes samples at once, arrays interleaved by lane (x[i * kLanes + l]).
+void dynamics_terms_lanes(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 
 // The p the functions read (nevaluation_parameters): the np parameters, then their parameter terms.
 // Call it once per parameter set, not per sample.

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 
@@ -487,7 +488,8 @@ void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
   lambda = ws.x.tail(nc);
 }
 
-ForwardDynamicsLanes::ForwardDynamicsLanes(const Model& m) {
+ForwardDynamicsLanes::ForwardDynamicsLanes(const Model& m)
+    : q(m.nq() * kLanes), qd(m.nq() * kLanes), terms(dynamics_terms_size(m) * kLanes) {
   const std::size_t nq = m.nq(), nc = m.nc(), n = nq + nc;
   for (auto* v : {&M}) v->resize(nq * nq);
   for (auto* v : {&J, &B}) v->resize(nc * nq);
@@ -508,9 +510,10 @@ unsigned forward_dynamics_lanes(const Model& m, const double* const (&q)[kLanes]
   // the estimate are the single call's.
   if (o.kkt_solver != KktSolver::Structured || o.stabilization == Stabilization::Baumgarte) return 0;
   const std::size_t snq = nq, sn = n;
-  if (lw.M.size() != snq * snq || lw.J.size() != static_cast<std::size_t>(nc) * snq || lw.rhs.size() != sn ||
-      lw.solve_scratch.size() != 3 * sn || ws.terms.size() != dynamics_terms_size(m) || ws.friction.size() != nq ||
-      ws.applied.size() != nq)
+  if (!m.generated().dynamics_terms_lanes || lw.M.size() != snq * snq ||
+      lw.J.size() != static_cast<std::size_t>(nc) * snq || lw.rhs.size() != sn || lw.solve_scratch.size() != 3 * sn ||
+      lw.q.size() != snq * kLanes || lw.terms.size() != static_cast<std::size_t>(dynamics_terms_size(m)) * kLanes ||
+      ws.friction.size() != nq || ws.applied.size() != nq)
     return 0;
   if (m.has_forces() && !std::isfinite(o.time)) return 0;  // applied_forces refuses it
   unsigned done = kAllLanes;
@@ -521,37 +524,46 @@ unsigned forward_dynamics_lanes(const Model& m, const double* const (&q)[kLanes]
     if (!ok) done &= ~(1u << l);
   }
   if (!done) return 0;
-  // Sample by sample: the generated terms, friction and force elements.
-  const DynamicsTermsLayout at = dynamics_terms_layout(m);
-  const auto put = [](std::vector<Lane>& dst, const double* src, int count, int l) {
-    for (int i = 0; i < count; ++i) dst[i][l] = src[i];
-  };
+  // The generated terms of both samples in one call (a lane left to the
+  // single call gets the other's state: its results are not used).
+  const double* qs[kLanes];
+  const double* qds[kLanes];
+  int any = 0;
+  while (!(done >> any & 1)) ++any;
   for (int l = 0; l < kLanes; ++l) {
-    if (!(done >> l & 1)) {  // zeros: its factorization breaks down, and it is not used
-      for (auto* v : {&lw.M, &lw.J, &lw.h, &lw.g, &lw.bias, &lw.friction, &lw.applied})
-        for (Lane& e : *v) e[l] = 0;
-      continue;
-    }
-    m.generated().dynamics_terms(q[l], qd[l], nullptr, m.evaluation_parameters().data(), ws.terms.data());
-    const double* t = ws.terms.data();
-    put(lw.M, t + at.M, nq * nq, l);
-    put(lw.h, t + at.h, nq, l);
-    put(lw.g, t + at.g, nq, l);
-    put(lw.J, t + at.J, nc * nq, l);
-    put(lw.bias, t + at.bias, nc, l);
-    const Eigen::Map<const Eigen::VectorXd> ql(q[l], nq), qdl(qd[l], nq);
+    qs[l] = done >> l & 1 ? q[l] : q[any];
+    qds[l] = done >> l & 1 ? qd[l] : qd[any];
+  }
+  interleave(qs, nq, lw.q.data());
+  interleave(qds, nq, lw.qd.data());
+  m.generated().dynamics_terms_lanes(lw.q.data(), lw.qd.data(), nullptr, m.evaluation_parameters().data(),
+                                     lw.terms.data());
+  const DynamicsTermsLayout at = dynamics_terms_layout(m);
+  const auto take = [&](std::vector<Lane>& dst, int offset, int count) {
+    std::memcpy(dst.data(), lw.terms.data() + static_cast<std::size_t>(offset) * kLanes, count * sizeof(Lane));
+  };
+  take(lw.M, at.M, nq * nq);
+  take(lw.h, at.h, nq);
+  take(lw.g, at.g, nq);
+  take(lw.J, at.J, nc * nq);
+  take(lw.bias, at.bias, nc);
+  // Friction and the force elements sample by sample.
+  for (int l = 0; l < kLanes; ++l) {
+    const Eigen::Map<const Eigen::VectorXd> ql(qs[l], nq), qdl(qds[l], nq);
     if (m.has_friction()) friction_forces(m, ql, qdl, ws.friction);
     else ws.friction.setZero();
     if (m.has_forces()) applied_forces(m, ql, qdl, o.time, ws.applied);
     else ws.applied.setZero();
-    put(lw.friction, ws.friction.data(), nq, l);
-    put(lw.applied, ws.applied.data(), nq, l);
+    for (int i = 0; i < nq; ++i) {
+      lw.friction[i][l] = ws.friction[i];
+      lw.applied[i][l] = ws.applied[i];
+    }
   }
   // The right-hand side as forward_dynamics forms it.
   for (int i = 0; i < nq; ++i) lw.rhs[i] = lw.friction[i] + lw.applied[i] - lw.h[i] - lw.g[i];
   for (int i = 0; i < nu; ++i) {
     const int c = m.generated().actuated_coordinates[i];
-    for (int l = 0; l < kLanes; ++l) lw.rhs[c][l] += u[l][i];
+    for (int l = 0; l < kLanes; ++l) lw.rhs[c][l] += u[done >> l & 1 ? l : any][i];
   }
   for (int r = 0; r < nc; ++r) lw.rhs[nq + r] = -lw.bias[r];
   const KktArrays<Lane> a{lw.M.data(), lw.J.data(), lw.A.data(), lw.B.data(), lw.scale.data(), lw.rhs.data(),

@@ -572,15 +572,17 @@ class Verifier {
     r_.checks.push_back(a.done());
   }
 
-  // The lane-wise form the batches call (inverse_dynamics_terms_lanes, kLanes
-  // samples per call) against inverse_dynamics_terms: the same operations in
-  // each lane, so equal bit for bit (tolerance 0).
+  // The lane-wise forms the batches call (inverse_dynamics_terms_lanes and
+  // dynamics_terms_lanes, kLanes samples per call) against
+  // inverse_dynamics_terms and dynamics_terms: the same operations in each
+  // lane, so equal bit for bit (tolerance 0).
   void lanes_check() {
-    Accumulator a("lane_terms", "inverse_dynamics_terms, one sample at a time (bit for bit)", 0.0);
+    Accumulator a("lane_terms", "inverse_dynamics_terms and dynamics_terms, one sample at a time (bit for bit)", 0.0);
     const int nq = m_.nq();
-    const Eigen::Index size = inverse_dynamics_terms_size(m_);
-    std::vector<double> q(nq * kLanes), qd(nq * kLanes), qdd(nq * kLanes), out(size * kLanes);
-    Vec one(size), lane(size);
+    const Eigen::Index id_size = inverse_dynamics_terms_size(m_), fd_size = dynamics_terms_size(m_);
+    std::vector<double> q(nq * kLanes), qd(nq * kLanes), qdd(nq * kLanes), out(id_size * kLanes);
+    std::vector<double> fd_out(fd_size * kLanes);
+    Vec id_one(id_size), fd_one(fd_size), one(id_size + fd_size), lane(id_size + fd_size);
     for (std::size_t k = 0; k < q_.size(); k += kLanes) {
       const double *qs[kLanes], *qds[kLanes], *qdds[kLanes];
       for (int l = 0; l < kLanes; ++l) {
@@ -592,11 +594,16 @@ class Verifier {
       interleave(qs, nq, q.data());
       interleave(qds, nq, qd.data());
       interleave(qdds, nq, qdd.data());
-      m_.generated().inverse_dynamics_terms_lanes(q.data(), qd.data(), qdd.data(), m_.evaluation_parameters().data(),
-                                                  out.data());
+      const double* p = m_.evaluation_parameters().data();
+      m_.generated().inverse_dynamics_terms_lanes(q.data(), qd.data(), qdd.data(), p, out.data());
+      m_.generated().dynamics_terms_lanes(q.data(), qd.data(), nullptr, p, fd_out.data());
+      // Per sample: both functions' outputs one after the other.
       for (int l = 0; l < kLanes && k + l < q_.size(); ++l) {
-        inverse_dynamics_terms(m_, q_[k + l], qd_[k + l], qdd_[k + l], one);
-        for (Eigen::Index i = 0; i < size; ++i) lane[i] = out[i * kLanes + l];
+        inverse_dynamics_terms(m_, q_[k + l], qd_[k + l], qdd_[k + l], id_one);
+        dynamics_terms(m_, q_[k + l], qd_[k + l], fd_one);
+        one << id_one, fd_one;
+        for (Eigen::Index i = 0; i < id_size; ++i) lane[i] = out[i * kLanes + l];
+        for (Eigen::Index i = 0; i < fd_size; ++i) lane[id_size + i] = fd_out[i * kLanes + l];
         a.add(lane, one);
       }
     }

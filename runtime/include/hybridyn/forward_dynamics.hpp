@@ -119,15 +119,17 @@ void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
                       ForwardDynamicsWorkspace& ws, Eigen::Ref<Eigen::VectorXd> qdd, Eigen::Ref<Eigen::VectorXd> lambda,
                       const ForwardDynamicsOptions& options = {});
 
-// kLanes samples of forward_dynamics at once, for the batches: the state and
-// the efforts of each sample in turn through the generated dynamics_terms,
-// the friction and force elements, then the equilibration, the structured
+// kLanes samples of forward_dynamics at once, for the batches: the generated
+// dynamics_terms_lanes, then the equilibration, the structured
 // factorization, the solution, its refinement step and the condition bound
 // on kLanes samples at a time (Lane, lanes.hpp), each lane the single call's
-// operations in the same order, bit for bit. The buffers, made for one
-// model, interleave the samples by lane (entry i of sample l at i * kLanes + l).
+// operations in the same order, bit for bit; the friction and force elements
+// sample by sample (their own generated functions). The buffers, made for
+// one model, interleave the samples by lane (entry i of sample l at
+// i * kLanes + l).
 struct ForwardDynamicsLanes {
   explicit ForwardDynamicsLanes(const Model& m);
+  std::vector<double> q, qd, terms;  // dynamics_terms_lanes' input and output
   std::vector<Lane> M, J, h, g, bias, friction, applied;  // as in the workspace
   std::vector<Lane> A, B, scale, rhs, Q, Lt, inverse_pivot, solve_scratch, x, cx, cy, cz, residual;
 };

@@ -1,0 +1,152 @@
+// Generated from fourbar.yaml (sha256 47c61190c739df32adf6acf21f3319a79ba48bb0113e2000b176a67076c3fc30) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
+// dynamics_terms_lanes: dynamics_terms for hybridyn::kLanes samples at once, each array interleaved by lane:
+// q[i * kLanes + l] is q_i of sample l (qd, qdd, out alike); p as for one sample. Lane l holds, bit for bit,
+// what dynamics_terms gives for sample l.
+#include "model.hpp"
+
+#include <cmath>
+
+namespace hybridyn_fourbar {
+
+void dynamics_terms_lanes(const double* __restrict q, const double* __restrict qd, const double* __restrict qdd, const double* __restrict p, double* __restrict out) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  (void)p;
+  const hybridyn::Lane q0 = hybridyn::lanes::load(q + 0 * hybridyn::kLanes);
+  const hybridyn::Lane q1 = hybridyn::lanes::load(q + 1 * hybridyn::kLanes);
+  const hybridyn::Lane q2 = hybridyn::lanes::load(q + 2 * hybridyn::kLanes);
+  const hybridyn::Lane qd0 = hybridyn::lanes::load(qd + 0 * hybridyn::kLanes);
+  const hybridyn::Lane qd1 = hybridyn::lanes::load(qd + 1 * hybridyn::kLanes);
+  const hybridyn::Lane qd2 = hybridyn::lanes::load(qd + 2 * hybridyn::kLanes);
+  hybridyn::Lane t8, t0;
+  hybridyn::lanes::sincos(q1, t8, t0);
+  const hybridyn::Lane t1 = p[9]*t0;
+  const hybridyn::Lane t2 = p[10] + t1;
+  const hybridyn::Lane t3 = t2*p[1];
+  const hybridyn::Lane t4 = t3 + p[11]*0.33333333333333331;
+  const hybridyn::Lane t5 = t4 + p[12]*0.33333333333333331;
+  const hybridyn::Lane t6 = p[1]*t1;
+  const hybridyn::Lane t7 = t6*0.5 + p[11]*0.33333333333333331;
+  const hybridyn::Lane t9 = qd0 + qd1;
+  const hybridyn::Lane t10 = p[2]*t9;
+  const hybridyn::Lane t11 = t9*t10;
+  const hybridyn::Lane t12 = qd0*qd0;
+  const hybridyn::Lane t13 = t12*p[1];
+  const hybridyn::Lane t14 = t13*t0;
+  const hybridyn::Lane t15 = t11*0.5 + t14;
+  const hybridyn::Lane t16 = t15*p[5];
+  const hybridyn::Lane t17 = t8*t16;
+  const hybridyn::Lane t18 = t8*t13;
+  const hybridyn::Lane t19 = p[5]*t18;
+  const hybridyn::Lane t20 = t0*t19;
+  const hybridyn::Lane t21 = t17 - t20;
+  const hybridyn::Lane t22 = t21*p[1];
+  const hybridyn::Lane t23 = p[2]*t19;
+  const hybridyn::Lane t24 = -0.5*t23 + t22;
+  const hybridyn::Lane t25 = p[10] + 0.5*t1;
+  const hybridyn::Lane t26 = t25 + p[14]*0.5;
+  hybridyn::Lane t31, t27;
+  hybridyn::lanes::sincos(q0, t31, t27);
+  const hybridyn::Lane t28 = t27*p[7];
+  const hybridyn::Lane t29 = t26*t28;
+  const hybridyn::Lane t30 = t8*p[9];
+  const hybridyn::Lane t32 = p[7]*t31;
+  const hybridyn::Lane t33 = t30*t32;
+  const hybridyn::Lane t34 = -0.5*t33 + t29;
+  const hybridyn::Lane t35 = t8*t32;
+  const hybridyn::Lane t36 = t0*t28;
+  const hybridyn::Lane t37 = t35 - t36;
+  const hybridyn::Lane t38 = t37*p[9];
+  hybridyn::Lane t48, t39;
+  hybridyn::lanes::sincos(q2, t48, t39);
+  const hybridyn::Lane t40 = t39*p[7];
+  const hybridyn::Lane t41 = t40*p[15];
+  const hybridyn::Lane t42 = t0*t31;
+  const hybridyn::Lane t43 = t8*t27;
+  const hybridyn::Lane t44 = t42 + t43;
+  const hybridyn::Lane t45 = p[2]*t44;
+  const hybridyn::Lane t46 = p[1]*t31;
+  const hybridyn::Lane t47 = t45 + t46;
+  const hybridyn::Lane t49 = p[3]*t48;
+  const hybridyn::Lane t50 = t8*t31;
+  const hybridyn::Lane t51 = t27*t0;
+  const hybridyn::Lane t52 = -t51 + t50;
+  const hybridyn::Lane t53 = p[2]*t52;
+  const hybridyn::Lane t54 = t27*p[1];
+  const hybridyn::Lane t55 = t53 - t54;
+  const hybridyn::Lane t56 = t39*p[3];
+  const hybridyn::Lane t57 = t39*qd2;
+  const hybridyn::Lane t58 = qd2*t57;
+  const hybridyn::Lane t59 = p[3]*t58;
+  const hybridyn::Lane t60 = t27*qd0;
+  const hybridyn::Lane t61 = qd0*t60;
+  const hybridyn::Lane t62 = t61*t0;
+  const hybridyn::Lane t63 = qd0*t31;
+  const hybridyn::Lane t64 = t8*qd1;
+  const hybridyn::Lane t65 = t63*t64;
+  const hybridyn::Lane t66 = t62 - t65;
+  const hybridyn::Lane t67 = qd1*t0;
+  const hybridyn::Lane t68 = qd1*t67;
+  const hybridyn::Lane t69 = t27*t68;
+  const hybridyn::Lane t70 = -t65 + t69;
+  const hybridyn::Lane t71 = t66 + t70;
+  const hybridyn::Lane t72 = t60*t67;
+  const hybridyn::Lane t73 = qd1*t64;
+  const hybridyn::Lane t74 = t73*t31;
+  const hybridyn::Lane t75 = t72 - t74;
+  const hybridyn::Lane t76 = t63*qd0;
+  const hybridyn::Lane t77 = t8*t76;
+  const hybridyn::Lane t78 = t72 - t77;
+  const hybridyn::Lane t79 = t75 + t78;
+  const hybridyn::Lane t80 = t71 + t79;
+  const hybridyn::Lane t81 = p[2]*t80;
+  const hybridyn::Lane t82 = t61*p[1];
+  const hybridyn::Lane t83 = t81 + t82;
+  const hybridyn::Lane t84 = t59 - t83;
+  const hybridyn::Lane t85 = t76*p[1];
+  const hybridyn::Lane t86 = t63*t67;
+  const hybridyn::Lane t87 = t8*t61;
+  const hybridyn::Lane t88 = t86 + t87;
+  const hybridyn::Lane t89 = t27*t73;
+  const hybridyn::Lane t90 = t89 + t86;
+  const hybridyn::Lane t91 = t88 + t90;
+  const hybridyn::Lane t92 = t60*t64;
+  const hybridyn::Lane t93 = t76*t0;
+  const hybridyn::Lane t94 = t92 + t93;
+  const hybridyn::Lane t95 = t68*t31;
+  const hybridyn::Lane t96 = t92 + t95;
+  const hybridyn::Lane t97 = t94 + t96;
+  const hybridyn::Lane t98 = t91 + t97;
+  const hybridyn::Lane t99 = p[2]*t98;
+  const hybridyn::Lane t100 = t85 + t99;
+  const hybridyn::Lane t101 = t48*qd2;
+  const hybridyn::Lane t102 = qd2*t101;
+  const hybridyn::Lane t103 = p[3]*t102;
+  const hybridyn::Lane t104 = -t103 + t100;
+  hybridyn::lanes::store(out + 0 * hybridyn::kLanes, t5);
+  hybridyn::lanes::store(out + 1 * hybridyn::kLanes, t7);
+  hybridyn::lanes::store(out + 2 * hybridyn::kLanes, 0.0);
+  hybridyn::lanes::store(out + 3 * hybridyn::kLanes, t7);
+  hybridyn::lanes::store(out + 4 * hybridyn::kLanes, p[11]*0.33333333333333331);
+  hybridyn::lanes::store(out + 5 * hybridyn::kLanes, 0.0);
+  hybridyn::lanes::store(out + 6 * hybridyn::kLanes, 0.0);
+  hybridyn::lanes::store(out + 7 * hybridyn::kLanes, 0.0);
+  hybridyn::lanes::store(out + 8 * hybridyn::kLanes, p[13]*0.33333333333333331);
+  hybridyn::lanes::store(out + 9 * hybridyn::kLanes, -t24);
+  hybridyn::lanes::store(out + 10 * hybridyn::kLanes, 0.5*t23);
+  hybridyn::lanes::store(out + 11 * hybridyn::kLanes, 0.0);
+  hybridyn::lanes::store(out + 12 * hybridyn::kLanes, t34);
+  hybridyn::lanes::store(out + 13 * hybridyn::kLanes, -(t38*0.5));
+  hybridyn::lanes::store(out + 14 * hybridyn::kLanes, t41*0.5);
+  hybridyn::lanes::store(out + 15 * hybridyn::kLanes, t47);
+  hybridyn::lanes::store(out + 16 * hybridyn::kLanes, t45);
+  hybridyn::lanes::store(out + 17 * hybridyn::kLanes, -t49);
+  hybridyn::lanes::store(out + 18 * hybridyn::kLanes, t55);
+  hybridyn::lanes::store(out + 19 * hybridyn::kLanes, t53);
+  hybridyn::lanes::store(out + 20 * hybridyn::kLanes, t56);
+  hybridyn::lanes::store(out + 21 * hybridyn::kLanes, -t84);
+  hybridyn::lanes::store(out + 22 * hybridyn::kLanes, t104);
+}
+
+}  // namespace hybridyn_fourbar
