@@ -120,14 +120,22 @@ CArray rows_arg(const py::handle& obj, const std::string& name, py::ssize_t N, p
   return a;
 }
 
-// Row by row across several arrays of the same shape (N x n): the first value
-// that is not finite in the lowest such row is named, as a batch names the
-// lowest failing row.
-void rows_finite(std::initializer_list<std::pair<const CArray*, const char*>> arrays, const char* const* names) {
+// Row by row across several arrays of N rows (each with its own columns and
+// their names): the first value that is not finite in the lowest such row is
+// named, as a batch names the lowest failing row.
+struct RowsOf {
+  const CArray* array;
+  const char* name;
+  const char* const* names;
+};
+void rows_finite(std::initializer_list<RowsOf> arrays) {
   if (arrays.size() == 0) return;
-  const py::ssize_t N = arrays.begin()->first->shape(0), n = arrays.begin()->first->shape(1);
+  const py::ssize_t N = arrays.begin()->array->shape(0);
   for (py::ssize_t r = 0; r < N; ++r)
-    for (const auto& [a, name] : arrays) check_finite(a->data() + r * n, n, name, names, n, r);
+    for (const RowsOf& a : arrays) {
+      const py::ssize_t n = a.array->shape(1);
+      check_finite(a.array->data() + r * n, n, a.name, a.names, n, r);
+    }
 }
 
 double finite_scalar(double x, const char* name) {
@@ -384,8 +392,9 @@ void refuse_inconsistent(const std::string& who, const hybridyn::MotionInconsist
                           "; no motion of the mechanism has this state (allow_inconsistent=True computes it anyway)");
 }
 
-// The lowest row i < N of (Q, QD, QDD) (N x nq, row-major) that is no motion
-// of the mechanism (motion_inconsistency), or N: every row checked, in
+// The lowest row i < N of (Q, QD, QDD) (N x nq, row-major; QDD null: of
+// (Q, QD)) that is no motion of the mechanism (motion_inconsistency), or N:
+// every row checked, in
 // contiguous blocks over the pool's threads (on this thread without one).
 py::ssize_t first_inconsistent_row(const hybridyn::Model& m, const double* q, const double* qd, const double* qdd,
                                    py::ssize_t N, hybridyn::WorkerPool* pool) {
@@ -397,9 +406,10 @@ py::ssize_t first_inconsistent_row(const hybridyn::Model& m, const double* q, co
     using Row = Eigen::Map<const Eigen::VectorXd>;
     const py::ssize_t from = N * b / blocks, to = N * (b + 1) / blocks;
     for (py::ssize_t i = from; i < to && i < lowest.load(std::memory_order_relaxed); ++i) {
-      if (hybridyn::motion_inconsistency(m, Row(q + i * nq, nq), Row(qd + i * nq, nq), Row(qdd + i * nq, nq)).what ==
-          hybridyn::MotionInconsistency::What::None)
-        continue;
+      const hybridyn::MotionInconsistency c =
+          qdd ? hybridyn::motion_inconsistency(m, Row(q + i * nq, nq), Row(qd + i * nq, nq), Row(qdd + i * nq, nq))
+              : hybridyn::motion_inconsistency(m, Row(q + i * nq, nq), Row(qd + i * nq, nq));
+      if (c.what == hybridyn::MotionInconsistency::What::None) continue;
       py::ssize_t seen = lowest.load();
       while (i < seen && !lowest.compare_exchange_weak(seen, i)) {
       }
@@ -461,6 +471,47 @@ std::shared_ptr<SharedPool> shared_pool(int threads) {
     pools->pop_back();
   }
   return entry.second;
+}
+
+// A batch of N rows: the thread count checked, then without the GIL (other
+// Python threads may run; the inputs are read in place, so one that writes
+// them meanwhile races, as with any numpy call that releases it) on the
+// shared pool of that count: the rows' consistency unless allowed (the lowest
+// row that is no motion named in who's words; qdd null: positions and rates
+// only), then body(pool), a BatchSampleError raised as the lowest failing
+// row's own exception with "row i: " in front.
+template <class Body>
+void run_batch(const hybridyn::Model& m, const char* who, int threads, bool allow_inconsistent, const double* q,
+               const double* qd, const double* qdd, py::ssize_t N, Body&& body) {
+  // A count in the millions would take the machine's last thread ids.
+  if (threads < 0 || threads > hybridyn::kMaxWorkerThreads)
+    throw py::value_error("threads: expected 0 (all cores) or 1 to " + std::to_string(hybridyn::kMaxWorkerThreads) +
+                          " worker threads, got " + std::to_string(threads));
+  py::gil_scoped_release release;
+  const std::shared_ptr<SharedPool> shared = threads == 1 ? nullptr : shared_pool(threads);
+  std::unique_lock<std::mutex> lock;
+  if (shared) lock = std::unique_lock<std::mutex>(shared->busy);
+  hybridyn::WorkerPool* pool = shared ? &shared->pool : nullptr;
+  if (!allow_inconsistent) {
+    const py::ssize_t bad = first_inconsistent_row(m, q, qd, qdd, N, pool);
+    if (bad < N) {
+      using Row = Eigen::Map<const Eigen::VectorXd>;
+      const int nq = m.nq();
+      const Row qb(q + bad * nq, nq), qdb(qd + bad * nq, nq);
+      refuse_inconsistent("row " + std::to_string(bad) + ": " + who,
+                          qdd ? hybridyn::motion_inconsistency(m, qb, qdb, Row(qdd + bad * nq, nq))
+                              : hybridyn::motion_inconsistency(m, qb, qdb));
+    }
+  }
+  try {
+    body(pool);
+  } catch (const hybridyn::BatchSampleError& e) {
+    try {
+      std::rethrow_exception(e.cause());
+    } catch (...) {
+      rethrow_at_row(e.sample());
+    }
+  }
 }
 
 const char* const kStateDoc =
@@ -539,9 +590,9 @@ PYBIND11_MODULE(hybridyn, mod) {
                ", multipliers=" + std::string(py::repr(r.multipliers)) + ")";
       });
   py::class_<PyForwardDynamics>(mod, "ForwardDynamicsResult", "Accelerations and multipliers of forward dynamics.")
-      .def_readonly("qdd", &PyForwardDynamics::qdd, "Accelerations (nq,), m/s^2 and rad/s^2.")
+      .def_readonly("qdd", &PyForwardDynamics::qdd, "Accelerations (nq,), m/s^2 and rad/s^2; (N, nq) for a batch.")
       .def_readonly("multipliers", &PyForwardDynamics::multipliers,
-                    "Constraint multipliers lambda (nc,), as in InverseDynamicsResult.")
+                    "Constraint multipliers lambda (nc,), as in InverseDynamicsResult; (N, nc) for a batch.")
       .def("__repr__", [](const PyForwardDynamics& r) {
         return "ForwardDynamicsResult(qdd=" + std::string(py::repr(r.qdd)) +
                ", multipliers=" + std::string(py::repr(r.multipliers)) + ")";
@@ -833,49 +884,20 @@ PYBIND11_MODULE(hybridyn, mod) {
         const py::ssize_t N = q.shape(0);
         const CArray qd = rows_arg(QD, "QD", N, m.nq(), "nq", m.g().coordinate_names, false);
         const CArray qdd = rows_arg(QDD, "QDD", N, m.nq(), "nq", m.g().coordinate_names, false);
-        rows_finite({{&q, "Q"}, {&qd, "QD"}, {&qdd, "QDD"}}, m.g().coordinate_names);
+        const char* const* names = m.g().coordinate_names;
+        rows_finite({{&q, "Q", names}, {&qd, "QD", names}, {&qdd, "QDD", names}});
         py::array_t<double> U({N, static_cast<py::ssize_t>(m.nu())}), L({N, static_cast<py::ssize_t>(m.nc())});
         py::array_t<double> C(N);
-        // A count in the millions would take the machine's last thread ids.
-        if (threads < 0 || threads > hybridyn::kMaxWorkerThreads)
-          throw py::value_error("threads: expected 0 (all cores) or 1 to " + std::to_string(hybridyn::kMaxWorkerThreads) +
-                                " worker threads, got " + std::to_string(threads));
         const double *pq = q.data(), *pqd = qd.data(), *pqdd = qdd.data();
         double *pu = U.mutable_data(), *pl = L.mutable_data(), *pc = C.mutable_data();
         const int nq = m.nq(), nu = m.nu(), nc = m.nc();
-        {
-          // Other Python threads may run; the inputs are read without the GIL
-          // (a C-contiguous float64 array is not copied), so one that writes
-          // them meanwhile races, as with any numpy call that releases it.
-          py::gil_scoped_release release;
+        run_batch(m.model, "inverse_dynamics", threads, allow_inconsistent, pq, pqd, pqdd, N, [&](hybridyn::WorkerPool* pool) {
           using In = Eigen::Map<const hybridyn::RowMatrix>;
           using Out = Eigen::Map<hybridyn::RowMatrix>;
-          const std::shared_ptr<SharedPool> shared = threads == 1 ? nullptr : shared_pool(threads);
-          std::unique_lock<std::mutex> lock;
-          if (shared) lock = std::unique_lock<std::mutex>(shared->busy);
-          hybridyn::WorkerPool* pool = shared ? &shared->pool : nullptr;
-          if (!allow_inconsistent) {
-            const py::ssize_t bad = first_inconsistent_row(m.model, pq, pqd, pqdd, N, pool);
-            if (bad < N) {
-              using Row = Eigen::Map<const Eigen::VectorXd>;
-              refuse_inconsistent("row " + std::to_string(bad) + ": inverse_dynamics",
-                                  hybridyn::motion_inconsistency(m.model, Row(pq + bad * nq, nq),
-                                                                 Row(pqd + bad * nq, nq), Row(pqdd + bad * nq, nq)));
-            }
-          }
           hybridyn::InverseDynamicsBatchWorkspace ws(m.model, pool);
-          try {
-            hybridyn::inverse_dynamics_batch(m.model, In(pq, N, nq), In(pqd, N, nq), In(pqdd, N, nq), ws,
-                                             Out(pu, N, nu), Out(pl, N, nc), o, pool, pc);
-          } catch (const hybridyn::BatchSampleError& e) {
-            // The lowest failing row, as the same exception type as inverse_dynamics.
-            try {
-              std::rethrow_exception(e.cause());
-            } catch (...) {
-              rethrow_at_row(e.sample());
-            }
-          }
-        }
+          hybridyn::inverse_dynamics_batch(m.model, In(pq, N, nq), In(pqd, N, nq), In(pqdd, N, nq), ws, Out(pu, N, nu),
+                                           Out(pl, N, nc), o, pool, pc);
+        });
         return PyInverseDynamics{U, L, C};
       },
       "Q"_a, "QD"_a, "QDD"_a, py::kw_only(), "friction"_a = true, "forces"_a = true, "time"_a = 0.0,
@@ -917,6 +939,45 @@ PYBIND11_MODULE(hybridyn, mod) {
       "allow_inconsistent); efforts (nu,): N or N m in effort order;\n"
       "time (s): what the force elements see. Returns ForwardDynamicsResult: qdd (nq,), multipliers (nc,).\n"
       "Raises ValueError (shapes, NaN), SingularConfigurationError (KKT matrix too ill-conditioned).");
+  model.def(
+      "forward_dynamics_batch",
+      [](const PyModel& m, const py::object& Q, const py::object& QD, const py::object& Ueff, double time,
+         double max_condition, int threads, bool allow_inconsistent) {
+        hybridyn::ForwardDynamicsOptions o;
+        o.time = finite_scalar(time, "time");
+        if (!(max_condition > 0)) throw py::value_error("max_condition: expected a number > 0, got " + number(max_condition));
+        o.max_condition = max_condition;
+        o.stabilization = hybridyn::Stabilization::None;
+        const char* const* names = m.g().coordinate_names;
+        const CArray q = rows_arg(Q, "Q", -1, m.nq(), "nq", names, false);
+        const py::ssize_t N = q.shape(0);
+        const CArray qd = rows_arg(QD, "QD", N, m.nq(), "nq", names, false);
+        const CArray u = rows_arg(Ueff, "U", N, m.nu(), "nu", m.g().effort_names, false);
+        rows_finite({{&q, "Q", names}, {&qd, "QD", names}, {&u, "U", m.g().effort_names}});
+        py::array_t<double> A({N, static_cast<py::ssize_t>(m.nq())}), L({N, static_cast<py::ssize_t>(m.nc())});
+        const double *pq = q.data(), *pqd = qd.data(), *pu = u.data();
+        double *pa = A.mutable_data(), *pl = L.mutable_data();
+        const int nq = m.nq(), nu = m.nu(), nc = m.nc();
+        run_batch(m.model, "forward_dynamics", threads, allow_inconsistent, pq, pqd, nullptr, N, [&](hybridyn::WorkerPool* pool) {
+          using In = Eigen::Map<const hybridyn::RowMatrix>;
+          using Out = Eigen::Map<hybridyn::RowMatrix>;
+          hybridyn::ForwardDynamicsBatchWorkspace ws(m.model, pool);
+          hybridyn::forward_dynamics_batch(m.model, In(pq, N, nq), In(pqd, N, nq), In(pu, N, nu), ws, Out(pa, N, nq),
+                                           Out(pl, N, nc), o, pool);
+        });
+        return PyForwardDynamics{A, L};
+      },
+      "Q"_a, "QD"_a, "U"_a, py::kw_only(), "time"_a = 0.0, "max_condition"_a = hybridyn::kMaxCondition,
+      "threads"_a = 1, "allow_inconsistent"_a = false,
+      "Forward dynamics at N states in one call, looping in C++ without the GIL.\n\n"
+      "Q, QD: (N, nq) arrays, one state per row, and U: (N, nu) efforts (units as forward_dynamics),\n"
+      "finite (a ValueError names the lowest row with a value that is not) and each a consistent state\n"
+      "(checked first, on the same threads, naming the lowest row that is not; allow_inconsistent=True\n"
+      "skips the check). threads as in inverse_dynamics_batch; every row is the same as\n"
+      "forward_dynamics's, whatever the count. Returns ForwardDynamicsResult with qdd (N, nq) and\n"
+      "multipliers (N, nc). Rows are computed two at a time where they allow (see the README's Batches).\n"
+      "An error raises, for the lowest failing row, the same exception type as forward_dynamics, its\n"
+      "message starting 'row i: ' (the other rows are computed).");
   model.def(
       "simulate",
       [](PyModel& m, const py::object& q0, const py::object& qd0, double t_end, const py::object& efforts,

@@ -116,6 +116,44 @@ def test_batch_matches_the_scalar_call(prs3):
     assert empty.efforts.shape == (0, prs3.nu)
 
 
+def test_forward_dynamics_batch_rows_are_the_single_calls(prs3):
+    states = [hybridyn.case_sample(prs3, "alpha", t) for t in np.linspace(0.5, 45, 61)]
+    Q, QD, QDD = (np.array([s[k] for s in states]) for k in range(3))
+    U = prs3.inverse_dynamics_batch(Q, QD, QDD).efforts
+    R = prs3.forward_dynamics_batch(Q, QD, U)
+    assert R.qdd.shape == (61, prs3.nq) and R.multipliers.shape == (61, prs3.nc)
+    for i in range(len(Q)):  # bit for bit, rows done two at a time or alone (the odd last one)
+        r = prs3.forward_dynamics(Q[i], QD[i], U[i])
+        np.testing.assert_array_equal(R.qdd[i], r.qdd)
+        np.testing.assert_array_equal(R.multipliers[i], r.multipliers)
+    # The efforts of the case accelerations give them back (the KKT solve against the inverse one).
+    np.testing.assert_allclose(R.qdd, QDD, rtol=0, atol=1e-9 * (1 + np.abs(QDD).max()))
+    for threads in (0, 2, 3):
+        np.testing.assert_array_equal(prs3.forward_dynamics_batch(Q, QD, U, threads=threads).qdd, R.qdd)
+    # Errors name the lowest row, in the single call's words.
+    U2 = U.copy()
+    U2[7, 2] = np.nan
+    with pytest.raises(ValueError, match=r"^U: expected finite values, got nan at U\[7, 2\] \(F3\)$"):
+        prs3.forward_dynamics_batch(Q, QD, U2)
+    Q2 = Q.copy()
+    Q2[9, 0] += 1e-3
+    with pytest.raises(ValueError, match=r"^row 9: forward_dynamics: q does not satisfy the constraints"):
+        prs3.forward_dynamics_batch(Q2, QD, U, threads=2)
+    prs3.forward_dynamics_batch(Q2, QD, U, allow_inconsistent=True)
+    U3 = U.copy()
+    U3[11, :] = U3[5, :] = 1.7e308  # accelerations that overflow
+    with pytest.raises(ValueError) as single:
+        prs3.forward_dynamics(Q[5], QD[5], U3[5])
+    for threads in (1, 2):
+        with pytest.raises(ValueError) as e:
+            prs3.forward_dynamics_batch(Q, QD, U3, threads=threads)
+        assert str(e.value) == "row 5: " + str(single.value)
+    with pytest.raises(ValueError, match=r"^U: expected a 2-D array of shape \(61, 6\) \(nu per row\), got an array of shape \(61, 2\)$"):
+        prs3.forward_dynamics_batch(Q, QD, U[:, :2])
+    empty = prs3.forward_dynamics_batch(np.zeros((0, prs3.nq)), np.zeros((0, prs3.nq)), np.zeros((0, prs3.nu)))
+    assert empty.qdd.shape == (0, prs3.nq)
+
+
 def test_batch_on_worker_threads_is_the_same(prs3):
     states = [hybridyn.case_sample(prs3, "alpha", t) for t in np.linspace(0.5, 45, 60)]
     Q, QD, QDD = (np.array([s[k] for s in states]) for k in range(3))
