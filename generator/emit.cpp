@@ -266,6 +266,28 @@ std::string function_file(const Derivation& d, const Function& f) {
 // lane; where another compiler calls sin and cos apart, glibc's sin, cos and
 // sincos give the same values).
 std::string lanes_file(const Derivation& d, const Function& f) {
+  // dynamics_terms of a model without constraints is calls of mass_matrix,
+  // velocity_product and gravity; written out lane-wise, M's n^2 code would
+  // be compiled twice (the n = 32 chain's generated code: 34 s instead of
+  // 16). Its lane-wise form calls the one-sample function lane by lane.
+  if (!f.calls.empty() && f.name == "dynamics_terms") {
+    const int nq = static_cast<int>(d.model.coordinates.size()), size = f.rows * f.cols;
+    std::ostringstream os;
+    os << stamp(d);
+    os << "// " << f.name << "_lanes: " << f.name << " for hybridyn::kLanes samples at once, each array interleaved by lane:\n"
+       << "// q[i * kLanes + l] is q_i of sample l (qd, out alike); p as for one sample. Lane by lane, through " << f.name
+       << "\n// (a model without constraints: its terms share little, and its lane-wise code would double the compile time).\n";
+    os << "#include \"model.hpp\"\n\nnamespace " << ns(d) << " {\n\n";
+    os << "void " << f.name << "_lanes" << definition_signature(f) << " {\n";
+    os << "  (void)qdd;\n  double ql[" << nq << "], qdl[" << nq << "], o[" << size << "];\n"
+       << "  for (int l = 0; l < hybridyn::kLanes; ++l) {\n"
+       << "    for (int i = 0; i < " << nq << "; ++i) {\n"
+       << "      ql[i] = q[i * hybridyn::kLanes + l];\n      qdl[i] = qd[i * hybridyn::kLanes + l];\n    }\n"
+       << "    " << f.name << "(ql, qdl, nullptr, p, o);\n"
+       << "    for (int i = 0; i < " << size << "; ++i) out[i * hybridyn::kLanes + l] = o[i];\n  }\n}\n\n}  // namespace "
+       << ns(d) << "\n";
+    return os.str();
+  }
   const Tape& tape = *d.tape;
   // A function made of calls (no constraints) reads the parameter terms in
   // the functions it calls: so does its lane-wise form.

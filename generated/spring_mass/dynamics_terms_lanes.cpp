@@ -1,21 +1,22 @@
 // Generated from spring_mass.yaml (sha256 9a4bb1c502c3d2234723688d641c69792d0ebb19fa3b2840668eac16d1b8f51f) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
 // dynamics_terms_lanes: dynamics_terms for hybridyn::kLanes samples at once, each array interleaved by lane:
-// q[i * kLanes + l] is q_i of sample l (qd, qdd, out alike); p as for one sample. Lane l holds, bit for bit,
-// what dynamics_terms gives for sample l.
+// q[i * kLanes + l] is q_i of sample l (qd, out alike); p as for one sample. Lane by lane, through dynamics_terms
+// (a model without constraints: its terms share little, and its lane-wise code would double the compile time).
 #include "model.hpp"
-
-#include <cmath>
 
 namespace hybridyn_spring_mass {
 
 void dynamics_terms_lanes(const double* __restrict q, const double* __restrict qd, const double* __restrict qdd, const double* __restrict p, double* __restrict out) noexcept {
-  (void)q;
-  (void)qd;
   (void)qdd;
-  (void)p;
-  hybridyn::lanes::store(out + 0 * hybridyn::kLanes, p[0]);
-  hybridyn::lanes::store(out + 1 * hybridyn::kLanes, 0.0);
-  hybridyn::lanes::store(out + 2 * hybridyn::kLanes, 0.0);
+  double ql[1], qdl[1], o[3];
+  for (int l = 0; l < hybridyn::kLanes; ++l) {
+    for (int i = 0; i < 1; ++i) {
+      ql[i] = q[i * hybridyn::kLanes + l];
+      qdl[i] = qd[i * hybridyn::kLanes + l];
+    }
+    dynamics_terms(ql, qdl, nullptr, p, o);
+    for (int i = 0; i < 3; ++i) out[i * hybridyn::kLanes + l] = o[i];
+  }
 }
 
 }  // namespace hybridyn_spring_mass
