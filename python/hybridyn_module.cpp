@@ -9,6 +9,7 @@
 #include <pybind11/stl.h>
 
 #include <dlfcn.h>
+#include <pthread.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -455,20 +456,39 @@ struct SharedPool {
   explicit SharedPool(int threads) : pool(threads) {}
 };
 constexpr std::size_t kKeptPools = 4;
+struct SharedPools {
+  std::mutex mutex;
+  std::vector<std::pair<int, std::shared_ptr<SharedPool>>> list;  // most recently used first
+};
+// Never destroyed (no join at interpreter exit). A child of fork() starts
+// with a new, empty list: the pools it inherits have no threads there (only
+// the forking thread is copied), so using or joining one would wait forever,
+// and the list's mutex may have been held by another thread; they are left
+// alone (leaked).
+SharedPools* shared_pools_now = nullptr;
+void fresh_shared_pools_in_child() { shared_pools_now = new SharedPools; }
+SharedPools& shared_pools() {
+  static const bool started = [] {
+    shared_pools_now = new SharedPools;
+    pthread_atfork(nullptr, nullptr, fresh_shared_pools_in_child);
+    return true;
+  }();
+  (void)started;
+  return *shared_pools_now;
+}
 std::shared_ptr<SharedPool> shared_pool(int threads) {
-  static std::mutex mutex;
-  // Most recently used first; never destroyed (no join at interpreter exit).
-  static auto* pools = new std::vector<std::pair<int, std::shared_ptr<SharedPool>>>;
+  SharedPools& pools = shared_pools();
   std::shared_ptr<SharedPool> evicted;  // joined after the lock is released
-  std::lock_guard<std::mutex> lock(mutex);
-  auto it = std::find_if(pools->begin(), pools->end(), [&](const auto& e) { return e.first == threads; });
+  std::lock_guard<std::mutex> lock(pools.mutex);
+  auto& list = pools.list;
+  auto it = std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.first == threads; });
   std::pair<int, std::shared_ptr<SharedPool>> entry =
-      it != pools->end() ? std::move(*it) : std::make_pair(threads, std::make_shared<SharedPool>(threads));
-  if (it != pools->end()) pools->erase(it);
-  pools->insert(pools->begin(), entry);
-  if (pools->size() > kKeptPools) {
-    evicted = std::move(pools->back().second);
-    pools->pop_back();
+      it != list.end() ? std::move(*it) : std::make_pair(threads, std::make_shared<SharedPool>(threads));
+  if (it != list.end()) list.erase(it);
+  list.insert(list.begin(), entry);
+  if (list.size() > kKeptPools) {
+    evicted = std::move(list.back().second);
+    list.pop_back();
   }
   return entry.second;
 }

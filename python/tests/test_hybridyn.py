@@ -728,6 +728,25 @@ def test_multiprocessing_map_over_models(prs3):
     assert len(set(serial)) == 3
 
 
+def batch_sweep_in_forked_child(args):
+    m, Q, QD, QDD, expected = args
+    for threads in (2, 3, 4, 5, 6, 7, 2):  # reuses the parent's count, then evicts its pool
+        R = m.inverse_dynamics_batch(Q, QD, QDD, threads=threads)
+        assert np.array_equal(R.efforts.view(np.uint64), expected.view(np.uint64)), threads
+    return True
+
+
+def test_batches_on_threads_work_in_a_forked_child(prs3):
+    # The parent's pools have no threads in a child of fork(): the child
+    # starts its own (before, it waited forever on an inherited pool).
+    states = [hybridyn.case_sample(prs3, "alpha", t) for t in np.linspace(0.5, 45, 20)]
+    Q, QD, QDD = (np.array([s[k] for s in states]) for k in range(3))
+    expected = prs3.inverse_dynamics_batch(Q, QD, QDD, threads=2).efforts
+    with multiprocessing.get_context("fork").Pool(1) as pool:
+        result = pool.map_async(batch_sweep_in_forked_child, [(prs3, Q, QD, QDD, expected)])
+        assert result.get(timeout=120) == [True]
+
+
 # ---- documentation ------------------------------------------------------------------------------
 
 def test_docstrings_say_units_and_shapes():
