@@ -256,7 +256,7 @@ std::string function_file(const Derivation& d, const Function& f) {
   return os.str();
 }
 
-// The lane-wise form of f (inverse_dynamics_terms, for batches): the same
+// The lane-wise form of f (lane_function_names(), for batches): the same
 // temporaries in the same order, each operation on a hybridyn::Lane of
 // kLanes samples, so that every lane computes what one call computes, bit
 // for bit (the same IEEE operations; no contraction, -ffp-contract=off). A

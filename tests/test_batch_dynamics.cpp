@@ -85,6 +85,16 @@ TEST(BatchDynamics, RowsAreTheSingleCallsWhateverTheNumberOfThreads) {
       forward_dynamics_batch(m, s.q, s.qd, s.u, fws, qdd, flambda, {}, pool);
       EXPECT_TRUE(same_bits(qdd, qdd0));
       EXPECT_TRUE(same_bits(flambda, flambda0));
+      // The rows went two at a time (on one thread all but the odd last one;
+      // on three, each block's odd last row alone), where the model allows.
+      const bool id_lanes = InverseDynamicsWorkspace(m).square && m.nc() <= 6;
+      if (!pool) {
+        EXPECT_EQ(lane_rows_done(iws), id_lanes ? n - 1 : 0);
+        EXPECT_EQ(lane_rows_done(fws), n - 1);
+      } else {
+        EXPECT_EQ(lane_rows_done(iws) > 0, id_lanes);
+        EXPECT_GT(lane_rows_done(fws), n / 2);
+      }
     }
   }
 }
@@ -235,18 +245,22 @@ TEST(BatchDynamics, SquareModelsAreSolvedLaneWiseAndAFailingLaneIsLeftToTheSingl
   }  // the 3PRS-RRP, its extension, the four-bar, the five-bar, the delta, the PUMA 560, ...
 }
 
-// forward_dynamics_lanes: on every shipped model, each lane is the single
-// call bit for bit (accelerations and multipliers), with the default options,
-// at another time, and unchecked; a lane the single call would treat
-// otherwise (a NaN effort, a condition bound that does not prove the limit)
-// is left untouched; Baumgarte stabilization, the LU solver and buffers of
-// another model leave every lane to the single call.
+// forward_dynamics_lanes: on every shipped model, and on the four-bar with
+// friction and the spring four-bar with a torque that changes with time, each
+// lane is the single call bit for bit (accelerations and multipliers), with
+// the default options, at another time, and unchecked; a lane the single call
+// would treat otherwise (a NaN effort, a condition bound that does not prove
+// the limit) is left untouched; Baumgarte stabilization, the LU solver and
+// buffers of another model leave every lane to the single call.
 TEST(BatchDynamics, ForwardDynamicsIsSolvedLaneWiseAndAFailingLaneIsLeftToTheSingleCall) {
   static_assert(kLanes == 2, "the limit between two lanes' condition bounds");
-  int lane_wise = 0, split_by_limit = 0;
-  for (const ModelCase& c : model_cases()) {
-    SCOPED_TRACE(c.name);
-    Model m(*c.generated);
+  std::vector<Model> models;
+  for (const ModelCase& c : model_cases()) models.emplace_back(*c.generated);
+  models.push_back(Model(models::fourbar()).with_parameter("c", 0.7));  // viscous friction in every pivot
+  models.push_back(Model(models::fourbar_spring()).with_parameter("Ta", 0.3));  // T0 + Ta sin(w t) on the crank
+  int lane_wise = 0, split_by_limit = 0, with_friction = 0, time_dependent = 0;
+  for (const Model& m : models) {
+    SCOPED_TRACE(m.generated().name);
     ForwardDynamicsWorkspace ws(m);
     ForwardDynamicsLanes lw(m);
     const States s = consistent_states(m, kLanes);
@@ -263,7 +277,8 @@ TEST(BatchDynamics, ForwardDynamicsIsSolvedLaneWiseAndAFailingLaneIsLeftToTheSin
       a[l] = qdd.row(l).data();
       mu[l] = lambda.row(l).data();
     }
-    // The single call's results and condition bounds, lane by lane.
+    // The single call's results and condition bounds, lane by lane; the lanes
+    // not in `lanes` hold the marker -7.
     double bound[kLanes];
     auto lanes_are_single_calls = [&](const ForwardDynamicsOptions& o, unsigned lanes) {
       for (int l = 0; l < kLanes; ++l) {
@@ -271,32 +286,44 @@ TEST(BatchDynamics, ForwardDynamicsIsSolvedLaneWiseAndAFailingLaneIsLeftToTheSin
         Eigen::VectorXd a1(m.nq()), l1(m.nc());
         forward_dynamics(m, s.q.row(l).transpose(), s.qd.row(l).transpose(), s.u.row(l).transpose(), single, a1, l1, o);
         bound[l] = single.condition_bound;
-        if (!(lanes >> l & 1)) continue;
+        if (!(lanes >> l & 1)) {
+          EXPECT_TRUE((qdd.row(l).array() == -7.0).all()) << "lane " << l;
+          EXPECT_TRUE((lambda.row(l).array() == -7.0).all()) << "lane " << l;
+          continue;
+        }
         EXPECT_EQ(single.solved_by, KktSolver::Structured) << "lane " << l;
         EXPECT_FALSE(single.condition_estimated) << "lane " << l;
         EXPECT_TRUE(same_bits(qdd.row(l), a1.transpose())) << "lane " << l;
         EXPECT_TRUE(same_bits(lambda.row(l), l1.transpose())) << "lane " << l;
       }
     };
-    ASSERT_EQ(forward_dynamics_lanes(m, q, qd, u, ws, lw, a, mu), kAllLanes);
+    auto run = [&](const ForwardDynamicsOptions& o) {
+      qdd.setConstant(-7.0);
+      lambda.setConstant(-7.0);
+      return forward_dynamics_lanes(m, q, qd, u, ws, lw, a, mu, o);
+    };
+    ASSERT_EQ(run({}), kAllLanes);
     ++lane_wise;
     lanes_are_single_calls({}, kAllLanes);
+    const RowMatrix at_zero = qdd;
     ForwardDynamicsOptions later;
     later.time = 0.7;
-    EXPECT_EQ(forward_dynamics_lanes(m, q, qd, u, ws, lw, a, mu, later), kAllLanes);
+    EXPECT_EQ(run(later), kAllLanes);
     lanes_are_single_calls(later, kAllLanes);
+    time_dependent += !same_bits(qdd, at_zero);
+    with_friction += m.has_friction();
     ForwardDynamicsOptions unchecked;
     unchecked.max_condition = std::numeric_limits<double>::infinity();
-    EXPECT_EQ(forward_dynamics_lanes(m, q, qd, u, ws, lw, a, mu, unchecked), kAllLanes);
+    EXPECT_EQ(run(unchecked), kAllLanes);
     lanes_are_single_calls(unchecked, kAllLanes);
     // A limit between the two lanes' bounds: the lower lane alone (the other
-    // needs the single call's estimate).
-    lanes_are_single_calls({}, 0);
+    // needs the single call's estimate), the other untouched.
+    lanes_are_single_calls({}, kAllLanes);  // their bounds
     if (std::max(bound[0], bound[1]) > 1.001 * std::min(bound[0], bound[1])) {
       ForwardDynamicsOptions o;
       o.max_condition = std::sqrt(bound[0] * bound[1]);
       const unsigned below = bound[0] < bound[1] ? 1u : 2u;
-      EXPECT_EQ(forward_dynamics_lanes(m, q, qd, u, ws, lw, a, mu, o), below);
+      EXPECT_EQ(run(o), below);
       lanes_are_single_calls(o, below);
       ++split_by_limit;
     }
@@ -310,11 +337,7 @@ TEST(BatchDynamics, ForwardDynamicsIsSolvedLaneWiseAndAFailingLaneIsLeftToTheSin
       qd_nan(0, 0) = std::numeric_limits<double>::quiet_NaN();
       qd[0] = qd_nan.row(0).data();
     }
-    qdd.setConstant(-7.0);
-    lambda.setConstant(-7.0);
-    EXPECT_EQ(forward_dynamics_lanes(m, q, qd, u, ws, lw, a, mu), kAllLanes & ~1u);
-    EXPECT_TRUE((qdd.row(0).array() == -7.0).all());
-    EXPECT_TRUE((lambda.row(0).array() == -7.0).all());
+    EXPECT_EQ(run({}), kAllLanes & ~1u);
     u[0] = s.u.row(0).data();
     qd[0] = s.qd.row(0).data();
     lanes_are_single_calls({}, kAllLanes & ~1u);
@@ -322,13 +345,19 @@ TEST(BatchDynamics, ForwardDynamicsIsSolvedLaneWiseAndAFailingLaneIsLeftToTheSin
     ForwardDynamicsOptions baumgarte, lu;
     baumgarte.stabilization = Stabilization::Baumgarte;
     lu.kkt_solver = KktSolver::Lu;
-    EXPECT_EQ(forward_dynamics_lanes(m, q, qd, u, ws, lw, a, mu, baumgarte), 0u);
-    EXPECT_EQ(forward_dynamics_lanes(m, q, qd, u, ws, lw, a, mu, lu), 0u);
+    EXPECT_EQ(run(baumgarte), 0u);
+    EXPECT_EQ(run(lu), 0u);
   }
-  EXPECT_GE(lane_wise, 9);
+  EXPECT_GE(lane_wise, 11);
   EXPECT_GE(split_by_limit, 3);
-  Model fourbar(models::fourbar()), fivebar(models::fivebar());
-  for (const auto& [model, other] : {std::make_pair(&fourbar, &fivebar), std::make_pair(&fivebar, &fourbar)}) {
+  EXPECT_GE(with_friction, 1);
+  EXPECT_GE(time_dependent, 1);
+  // Buffers made for another model are not used (the single call then
+  // refuses them): nq apart (four-bar, five-bar), and the same nq with nc apart
+  // (delta, PUMA 560: 6 coordinates, 3 and 0 constraints).
+  Model fourbar(models::fourbar()), fivebar(models::fivebar()), delta(models::delta()), puma(models::puma560());
+  for (const auto& [model, other] : {std::make_pair(&fourbar, &fivebar), std::make_pair(&fivebar, &fourbar),
+                                     std::make_pair(&delta, &puma), std::make_pair(&puma, &delta)}) {
     const States s = consistent_states(*model, kLanes);
     ForwardDynamicsWorkspace ws(*other);
     ForwardDynamicsLanes lw(*other);

@@ -122,14 +122,15 @@ def test_forward_dynamics_batch_rows_are_the_single_calls(prs3):
     U = prs3.inverse_dynamics_batch(Q, QD, QDD).efforts
     R = prs3.forward_dynamics_batch(Q, QD, U)
     assert R.qdd.shape == (61, prs3.nq) and R.multipliers.shape == (61, prs3.nc)
+    bits = lambda a: np.ascontiguousarray(a).view(np.uint64)
     for i in range(len(Q)):  # bit for bit, rows done two at a time or alone (the odd last one)
         r = prs3.forward_dynamics(Q[i], QD[i], U[i])
-        np.testing.assert_array_equal(R.qdd[i], r.qdd)
-        np.testing.assert_array_equal(R.multipliers[i], r.multipliers)
+        np.testing.assert_array_equal(bits(R.qdd[i]), bits(r.qdd))
+        np.testing.assert_array_equal(bits(R.multipliers[i]), bits(r.multipliers))
     # The efforts of the case accelerations give them back (the KKT solve against the inverse one).
     np.testing.assert_allclose(R.qdd, QDD, rtol=0, atol=1e-9 * (1 + np.abs(QDD).max()))
     for threads in (0, 2, 3):
-        np.testing.assert_array_equal(prs3.forward_dynamics_batch(Q, QD, U, threads=threads).qdd, R.qdd)
+        np.testing.assert_array_equal(bits(prs3.forward_dynamics_batch(Q, QD, U, threads=threads).qdd), bits(R.qdd))
     # Errors name the lowest row, in the single call's words.
     U2 = U.copy()
     U2[7, 2] = np.nan
@@ -152,6 +153,24 @@ def test_forward_dynamics_batch_rows_are_the_single_calls(prs3):
         prs3.forward_dynamics_batch(Q, QD, U[:, :2])
     empty = prs3.forward_dynamics_batch(np.zeros((0, prs3.nq)), np.zeros((0, prs3.nq)), np.zeros((0, prs3.nu)))
     assert empty.qdd.shape == (0, prs3.nq)
+    # With friction, and with a torque that changes with time, at another time.
+    for m in (hybridyn.Model("fourbar").with_parameter("c", 0.7),
+              hybridyn.Model("fourbar_spring").with_parameter("Ta", 0.3)):
+        rows = []
+        for k in range(9):
+            a = m.reference_pose[m.actuated_coordinates] + 0.05 * k
+            q = m.forward_kinematics(a, seed=m.reference_pose)
+            rows.append((q, m.consistent_rates(q, np.full(m.nq, 0.4 - 0.1 * k)), np.full(m.nu, 0.2 * k - 0.5)))
+        Qm, QDm, Um = (np.array([r[j] for r in rows]) for j in range(3))
+        at = {}
+        for time in (0.0, 0.7):
+            B = at[time] = m.forward_dynamics_batch(Qm, QDm, Um, time=time, threads=2)
+            for i in range(len(rows)):
+                r = m.forward_dynamics(Qm[i], QDm[i], Um[i], time=time)
+                np.testing.assert_array_equal(bits(B.qdd[i]), bits(r.qdd))
+                np.testing.assert_array_equal(bits(B.multipliers[i]), bits(r.multipliers))
+        if m.name == "fourbar_spring":  # the time is seen
+            assert not np.array_equal(at[0.0].qdd, at[0.7].qdd)
 
 
 def test_batch_on_worker_threads_is_the_same(prs3):

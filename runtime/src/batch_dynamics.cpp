@@ -33,6 +33,7 @@ void for_each_row(const char* fn, int n, WorkerPool* pool, BatchWorkspace& ws, S
   std::vector<int>& first_failure = ws.first_failure;
   std::vector<std::exception_ptr>& failure = ws.failure;
   std::fill(first_failure.begin(), first_failure.end(), -1);
+  std::fill(ws.lane_rows.begin(), ws.lane_rows.end(), 0);
   auto one = [&](int worker, int row) {
     try {
       sample(worker, row);
@@ -54,8 +55,10 @@ void for_each_row(const char* fn, int n, WorkerPool* pool, BatchWorkspace& ws, S
           } catch (...) {  // each row then goes to the single call, which reports its own error
             done = 0;
           }
-          for (int l = 0; l < kLanes; ++l)
-            if (!(done >> l & 1)) one(worker, row + l);
+          for (int l = 0; l < kLanes; ++l) {
+            if (done >> l & 1) ++ws.lane_rows[worker];
+            else one(worker, row + l);
+          }
         }
     }
     for (; row < end; ++row) one(worker, row);
@@ -93,7 +96,7 @@ void for_each_row(const char* fn, int n, WorkerPool* pool, BatchWorkspace& ws, S
 
 InverseDynamicsBatchWorkspace::InverseDynamicsBatchWorkspace(const Model& m, const WorkerPool* pool)
     : workspaces(worker_count(pool), InverseDynamicsWorkspace(m)), lanes(worker_count(pool), InverseDynamicsLanes(m)),
-      results(worker_count(pool)),
+      lane_rows(worker_count(pool), 0), results(worker_count(pool)),
       first_failure(worker_count(pool), -1), failure(worker_count(pool)) {
   for (auto& r : results) {
     r.efforts.resize(m.nu());
@@ -103,7 +106,7 @@ InverseDynamicsBatchWorkspace::InverseDynamicsBatchWorkspace(const Model& m, con
 
 ForwardDynamicsBatchWorkspace::ForwardDynamicsBatchWorkspace(const Model& m, const WorkerPool* pool)
     : workspaces(worker_count(pool), ForwardDynamicsWorkspace(m)), lanes(worker_count(pool), ForwardDynamicsLanes(m)),
-      first_failure(worker_count(pool), -1), failure(worker_count(pool)) {}
+      lane_rows(worker_count(pool), 0), first_failure(worker_count(pool), -1), failure(worker_count(pool)) {}
 
 void inverse_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q, const Eigen::Ref<const RowMatrix>& qd,
                             const Eigen::Ref<const RowMatrix>& qdd, InverseDynamicsBatchWorkspace& ws,

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -55,6 +56,22 @@ struct Accumulator {
     diff = std::max(diff, (got.size() == want.size()) ? amax(got - want) : INFINITY);
     scale = std::max({scale, amax(want), amax(got), extra_scale});
   }
+  // Equal bit for bit or not: an entry whose bits differ counts at least the
+  // smallest double (a zero of the other sign) and as infinite where one side
+  // is NaN, so that tolerance 0 fails on any difference.
+  void add_bits(const Vec& got, const Vec& want) {
+    ++c.samples;
+    if (got.size() != want.size()) {
+      diff = INFINITY;
+      return;
+    }
+    for (Eigen::Index i = 0; i < got.size(); ++i) {
+      if (std::memcmp(&got[i], &want[i], sizeof(double)) == 0) continue;
+      const double d = std::fabs(got[i] - want[i]);
+      diff = std::max(diff, std::isnan(d) ? INFINITY : std::max(d, std::numeric_limits<double>::denorm_min()));
+    }
+    scale = std::max({scale, amax(want), amax(got)});
+  }
   // An error that is already relative (a residual of an identity).
   void add_relative(double e) {
     ++c.samples;
@@ -63,6 +80,7 @@ struct Accumulator {
   }
   VerificationCheck done() {
     c.max_error = scale > 0 ? diff / scale : (diff > 0 ? INFINITY : 0.0);
+    if (diff > 0 && c.max_error == 0) c.max_error = std::numeric_limits<double>::denorm_min();  // no underflow to a pass
     if (!std::isfinite(diff)) c.max_error = INFINITY;
     c.passed = c.max_error <= c.tolerance;
     return c;
@@ -604,7 +622,7 @@ class Verifier {
         one << id_one, fd_one;
         for (Eigen::Index i = 0; i < id_size; ++i) lane[i] = out[i * kLanes + l];
         for (Eigen::Index i = 0; i < fd_size; ++i) lane[id_size + i] = fd_out[i * kLanes + l];
-        a.add(lane, one);
+        a.add_bits(lane, one);
       }
     }
     r_.checks.push_back(a.done());

@@ -48,6 +48,7 @@ struct InverseDynamicsBatchWorkspace {
   InverseDynamicsBatchWorkspace(const Model& m, const WorkerPool* pool = nullptr);
   std::vector<InverseDynamicsWorkspace> workspaces;
   std::vector<InverseDynamicsLanes> lanes;  // kLanes rows at once (inverse_dynamics_lanes)
+  std::vector<int> lane_rows;  // per worker: rows the last call did lane-wise (lane_rows_done)
   std::vector<InverseDynamicsResult> results;
   std::vector<int> first_failure;  // per worker: lowest failing row, or -1
   std::vector<std::exception_ptr> failure;
@@ -57,9 +58,20 @@ struct ForwardDynamicsBatchWorkspace {
   ForwardDynamicsBatchWorkspace(const Model& m, const WorkerPool* pool = nullptr);
   std::vector<ForwardDynamicsWorkspace> workspaces;
   std::vector<ForwardDynamicsLanes> lanes;  // kLanes rows at once (forward_dynamics_lanes)
+  std::vector<int> lane_rows;  // per worker: rows the last call did lane-wise (lane_rows_done)
   std::vector<int> first_failure;
   std::vector<std::exception_ptr> failure;
 };
+
+// How many rows of the last batch call with this workspace went kLanes at a
+// time (the others, one at a time, are the single call's): whether a model
+// and its options take the lane-wise path.
+template <class BatchWorkspace>
+int lane_rows_done(const BatchWorkspace& ws) {
+  int n = 0;
+  for (int r : ws.lane_rows) n += r;
+  return n;
+}
 
 // q, qd, qdd: N x nq; efforts: N x nu; multipliers: N x nc (outputs sized by
 // the caller); condition: null, or N entries for each row's kappa_1 estimate
