@@ -3,6 +3,9 @@
 // lowest failing row is reported with the single call's message; the worker
 // pool runs every item exactly once and is reused.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 
 #include <atomic>
 #include <cstring>
@@ -494,6 +497,48 @@ TEST(WorkerPool, RunsEveryItemOnceAndIsReused) {
   auto count = [&](int, int) { ++after; };
   pool.run(4, count);  // still works after an error
   EXPECT_EQ(after.load(), 4);
+}
+
+// A pool copied into a child of fork() has no threads there: run() says so
+// (before, it waited forever), the destructor leaves it alone, and a new pool
+// made in the child works. The child reports by its exit status; an alarm
+// ends it if anything waits.
+TEST(WorkerPool, InAChildOfForkItSaysToMakeANewPool) {
+  WorkerPool pool(2);
+  std::atomic<int> hits{0};
+  auto count = [&](int, int) { ++hits; };
+  pool.run(4, count);  // the threads are running when the process forks
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    alarm(20);
+    int status = 0;
+    try {
+      pool.run(4, count);
+      status = 2;  // no error
+    } catch (const std::logic_error& e) {
+      if (std::string(e.what()) !=
+          "WorkerPool: used in a child of fork(), where its 2 threads do not exist (they run in the parent process); "
+          "make a new WorkerPool in the child")
+        status = 3;
+    }
+    {
+      WorkerPool fresh(2);
+      hits = 0;
+      fresh.run(6, count);
+      if (hits.load() != 6) status = 4;
+    }
+    pool.~WorkerPool();  // leaves the parent's threads alone and returns (_exit runs no destructor again)
+    _exit(status);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "the child did not exit (signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0)
+                                 << ": it waited until the alarm)";
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "2: no error, 3: another message, 4: a new pool in the child failed";
+  hits = 0;
+  pool.run(5, count);  // the parent's pool is untouched
+  EXPECT_EQ(hits.load(), 5);
 }
 
 }  // namespace

@@ -540,6 +540,7 @@ unsigned forward_dynamics_lanes(const Model& m, const double* const (&q)[kLanes]
                                      lw.terms.data());
   const DynamicsTermsLayout at = dynamics_terms_layout(m);
   const auto take = [&](std::vector<Lane>& dst, int offset, int count) {
+    if (count == 0) return;  // no constraints: J and bias are empty (memcpy wants a non-null pointer)
     std::memcpy(dst.data(), lw.terms.data() + static_cast<std::size_t>(offset) * kLanes, count * sizeof(Lane));
   };
   take(lw.M, at.M, nq * nq);

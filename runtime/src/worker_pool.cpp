@@ -1,74 +1,119 @@
 #include "hybridyn/worker_pool.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 namespace hybridyn {
 
-WorkerPool::WorkerPool(int threads) {
+struct WorkerPool::State {
+  void loop(int worker);
+  std::vector<std::thread> threads;
+  std::mutex mutex;
+  std::condition_variable wake, finished;
+  Trampoline call = nullptr;
+  void* work = nullptr;
+  int count = 0, active = 0;
+  std::atomic<int> next{0};
+  long generation = 0;
+  bool stop = false;
+  std::exception_ptr error;
+};
+
+WorkerPool::WorkerPool(int threads) : state_(nullptr), size_(0), owner_(static_cast<long>(getpid())) {
   if (threads < 0 || threads > kMaxWorkerThreads)
     throw std::invalid_argument("WorkerPool: " + std::to_string(threads) + " threads, expected 0 (all cores) or 1 to " +
                                 std::to_string(kMaxWorkerThreads));
   if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads_.reserve(threads);
-  for (int i = 0; i < threads; ++i) threads_.emplace_back([this, i] { loop(i); });
+  auto state = std::make_unique<State>();
+  state->threads.reserve(threads);
+  State* s = state.get();
+  try {
+    for (int i = 0; i < threads; ++i) s->threads.emplace_back([s, i] { s->loop(i); });
+  } catch (...) {
+    {
+      std::lock_guard<std::mutex> lock(s->mutex);
+      s->stop = true;
+    }
+    s->wake.notify_all();
+    for (auto& t : s->threads) t.join();
+    throw;
+  }
+  size_ = threads;
+  state_ = state.release();
 }
 
 WorkerPool::~WorkerPool() {
+  // In a child of fork() the threads are the parent's: joining them, or a
+  // lock one of them held when the process forked, would wait forever.
+  if (static_cast<long>(getpid()) != owner_) return;  // state_ is left (leaked)
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    state_->stop = true;
   }
-  wake_.notify_all();
-  for (auto& t : threads_) t.join();
+  state_->wake.notify_all();
+  for (auto& t : state_->threads) t.join();
+  delete state_;
 }
 
 void WorkerPool::dispatch(int count, Trampoline call, void* work) {
+  if (static_cast<long>(getpid()) != owner_)
+    throw std::logic_error("WorkerPool: used in a child of fork(), where its " + std::to_string(size_) +
+                           " threads do not exist (they run in the parent process); make a new WorkerPool in the child");
   if (count <= 0) return;
-  std::unique_lock<std::mutex> lock(mutex_);
-  call_ = call;
-  work_ = work;
-  count_ = count;
-  next_.store(0, std::memory_order_relaxed);
-  error_ = nullptr;
-  active_ = size();
-  ++generation_;
-  wake_.notify_all();
-  finished_.wait(lock, [this] { return active_ == 0; });
-  call_ = nullptr;
-  work_ = nullptr;
-  if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  State& s = *state_;
+  std::unique_lock<std::mutex> lock(s.mutex);
+  s.call = call;
+  s.work = work;
+  s.count = count;
+  s.next.store(0, std::memory_order_relaxed);
+  s.error = nullptr;
+  s.active = size_;
+  ++s.generation;
+  s.wake.notify_all();
+  s.finished.wait(lock, [&] { return s.active == 0; });
+  s.call = nullptr;
+  s.work = nullptr;
+  if (s.error) std::rethrow_exception(std::exchange(s.error, nullptr));
 }
 
-void WorkerPool::loop(int worker) {
+void WorkerPool::State::loop(int worker) {
   long seen = 0;
   for (;;) {
-    Trampoline call;
-    void* work;
-    int count;
+    Trampoline c;
+    void* w;
+    int n;
     {
-      std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
-      call = call_;
-      work = work_;
-      count = count_;
+      std::unique_lock<std::mutex> lock(mutex);
+      wake.wait(lock, [&] { return stop || generation != seen; });
+      if (stop) return;
+      seen = generation;
+      c = call;
+      w = work;
+      n = count;
     }
     // Items are claimed one at a time from a shared counter: an uneven item
     // (a sample that needs more Newton steps) does not hold the others up.
-    for (int item; (item = next_.fetch_add(1, std::memory_order_relaxed)) < count;) {
+    for (int item; (item = next.fetch_add(1, std::memory_order_relaxed)) < n;) {
       try {
-        call(work, worker, item);
+        c(w, worker, item);
       } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (!error_) error_ = std::current_exception();
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
       }
     }
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (--active_ == 0) finished_.notify_one();
+    std::lock_guard<std::mutex> lock(mutex);
+    if (--active == 0) finished.notify_one();
   }
 }
 

@@ -25,13 +25,15 @@ class WorkerPool {
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
-  int size() const { return static_cast<int>(threads_.size()); }
+  int size() const { return size_; }
 
   // Calls work(worker, item) for every item in [0, count), worker in
   // [0, size()) (each worker runs one item at a time, so per-worker buffers
   // need no locks), and returns when all are done; the first exception thrown
   // is rethrown here after the others finished. Work is any callable; it is
-  // called through a plain function pointer, so nothing is allocated.
+  // called through a plain function pointer, so nothing is allocated. In a
+  // child of fork() (the threads are the parent's) it throws
+  // std::logic_error: make a new pool there.
   template <class Work>
   void run(int count, Work&& work) {
     using W = std::remove_reference_t<Work>;
@@ -43,18 +45,14 @@ class WorkerPool {
  private:
   using Trampoline = void (*)(void*, int, int);
   void dispatch(int count, Trampoline call, void* work);
-  void loop(int worker);
-
-  std::vector<std::thread> threads_;
-  std::mutex mutex_;
-  std::condition_variable wake_, finished_;
-  Trampoline call_ = nullptr;
-  void* work_ = nullptr;
-  int count_ = 0, active_ = 0;
-  std::atomic<int> next_{0};
-  long generation_ = 0;
-  bool stop_ = false;
-  std::exception_ptr error_;
+  // The threads and what they share (worker_pool.cpp). On the heap so that a
+  // pool copied into a child of fork(), where its threads do not exist, can be
+  // left alone: there run() throws std::logic_error and the destructor
+  // neither joins nor touches its locks (it leaks them).
+  struct State;
+  State* state_;
+  int size_;
+  long owner_;  // the process that started the threads (getpid())
 };
 
 }  // namespace hybridyn
