@@ -393,6 +393,17 @@ void refuse_inconsistent(const std::string& who, const hybridyn::MotionInconsist
                           "; no motion of the mechanism has this state (allow_inconsistent=True computes it anyway)");
 }
 
+// Row i of (Q, QD, QDD) (N x nq, row-major; QDD null: of (Q, QD)) against
+// the motions of the mechanism (motion_inconsistency).
+hybridyn::MotionInconsistency row_inconsistency(const hybridyn::Model& m, const double* q, const double* qd,
+                                                const double* qdd, py::ssize_t i) {
+  using Row = Eigen::Map<const Eigen::VectorXd>;
+  const int nq = m.nq();
+  const Row qi(q + i * nq, nq), qdi(qd + i * nq, nq);
+  return qdd ? hybridyn::motion_inconsistency(m, qi, qdi, Row(qdd + i * nq, nq))
+             : hybridyn::motion_inconsistency(m, qi, qdi);
+}
+
 // The lowest row i < N of (Q, QD, QDD) (N x nq, row-major; QDD null: of
 // (Q, QD)) that is no motion of the mechanism (motion_inconsistency), or N:
 // every row checked, in
@@ -400,17 +411,12 @@ void refuse_inconsistent(const std::string& who, const hybridyn::MotionInconsist
 py::ssize_t first_inconsistent_row(const hybridyn::Model& m, const double* q, const double* qd, const double* qdd,
                                    py::ssize_t N, hybridyn::WorkerPool* pool) {
   if (N == 0 || m.nc() == 0) return N;
-  const int nq = m.nq();
   std::atomic<py::ssize_t> lowest{N};
   const int blocks = static_cast<int>(std::min<py::ssize_t>(N, pool ? 8 * pool->size() : 1));
   auto block = [&](int, int b) {
-    using Row = Eigen::Map<const Eigen::VectorXd>;
     const py::ssize_t from = N * b / blocks, to = N * (b + 1) / blocks;
     for (py::ssize_t i = from; i < to && i < lowest.load(std::memory_order_relaxed); ++i) {
-      const hybridyn::MotionInconsistency c =
-          qdd ? hybridyn::motion_inconsistency(m, Row(q + i * nq, nq), Row(qd + i * nq, nq), Row(qdd + i * nq, nq))
-              : hybridyn::motion_inconsistency(m, Row(q + i * nq, nq), Row(qd + i * nq, nq));
-      if (c.what == hybridyn::MotionInconsistency::What::None) continue;
+      if (row_inconsistency(m, q, qd, qdd, i).what == hybridyn::MotionInconsistency::What::None) continue;
       py::ssize_t seen = lowest.load();
       while (i < seen && !lowest.compare_exchange_weak(seen, i)) {
       }
@@ -514,14 +520,7 @@ void run_batch(const hybridyn::Model& m, const char* who, int threads, bool allo
   hybridyn::WorkerPool* pool = shared ? &shared->pool : nullptr;
   if (!allow_inconsistent) {
     const py::ssize_t bad = first_inconsistent_row(m, q, qd, qdd, N, pool);
-    if (bad < N) {
-      using Row = Eigen::Map<const Eigen::VectorXd>;
-      const int nq = m.nq();
-      const Row qb(q + bad * nq, nq), qdb(qd + bad * nq, nq);
-      refuse_inconsistent("row " + std::to_string(bad) + ": " + who,
-                          qdd ? hybridyn::motion_inconsistency(m, qb, qdb, Row(qdd + bad * nq, nq))
-                              : hybridyn::motion_inconsistency(m, qb, qdb));
-    }
+    if (bad < N) refuse_inconsistent("row " + std::to_string(bad) + ": " + who, row_inconsistency(m, q, qd, qdd, bad));
   }
   try {
     body(pool);

@@ -163,7 +163,7 @@ unsigned factor_structured(int nq, int nc, const KktArrays<T>& a) {
     const T s = inv[j] = 1.0 / pivot;
     // Also a subnormal pivot, whose reciprocal overflows: the LU decides (a
     // lane that breaks down goes on, on meaningless numbers, and is not used).
-    regular &= lanes_where((signed_pivot > 0) & lane_finite(signed_pivot) & lane_finite(s));
+    regular &= lane_bits((signed_pivot > 0) & lane_finite(signed_pivot) & lane_finite(s));
     if (!regular) return 0;
     for (int i = j + 1; i < n; ++i) {
       Lt[i * n + j] = col[i];
@@ -516,13 +516,7 @@ unsigned forward_dynamics_lanes(const Model& m, const double* const (&q)[kLanes]
       ws.friction.size() != nq || ws.applied.size() != nq)
     return 0;
   if (m.has_forces() && !std::isfinite(o.time)) return 0;  // applied_forces refuses it
-  unsigned done = kAllLanes;
-  for (int l = 0; l < kLanes; ++l) {
-    bool ok = true;
-    for (int i = 0; i < nq; ++i) ok = ok && lane_finite(q[l][i]) && lane_finite(qd[l][i]);
-    for (int i = 0; i < nu; ++i) ok = ok && lane_finite(u[l][i]);
-    if (!ok) done &= ~(1u << l);
-  }
+  unsigned done = finite_lanes(q, nq) & finite_lanes(qd, nq) & finite_lanes(u, nu);
   if (!done) return 0;
   // The generated terms of both samples in one call (a lane left to the
   // single call gets the other's state: its results are not used).

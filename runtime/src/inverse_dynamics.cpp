@@ -523,12 +523,7 @@ unsigned inverse_dynamics_lanes(const Model& m, const double* const (&q)[kLanes]
   if (o.forces && m.has_forces() && !std::isfinite(o.time)) return 0;  // applied_forces refuses it
   // The state interleaved by lane; a lane with a value that is not finite is
   // left to the single call, which names it.
-  unsigned finite = kAllLanes;
-  for (int l = 0; l < kLanes; ++l) {
-    bool ok = true;
-    for (int i = 0; i < nq; ++i) ok = ok && lane_finite(q[l][i]) && lane_finite(qd[l][i]) && lane_finite(qdd[l][i]);
-    if (!ok) finite &= ~(1u << l);
-  }
+  unsigned finite = finite_lanes(q, nq) & finite_lanes(qd, nq) & finite_lanes(qdd, nq);
   if (!finite) return 0;
   interleave(q, nq, lw.q.data());
   interleave(qd, nq, lw.qd.data());

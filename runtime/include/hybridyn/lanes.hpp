@@ -31,7 +31,8 @@ inline unsigned lane_bits(LaneMask m) {
   return b;
 }
 inline constexpr unsigned kAllLanes = (1u << kLanes) - 1;
-inline unsigned lanes_where(LaneMask m) { return lane_bits(m); }
+// The same for one sample's condition (bit 0), so that a template serves both.
+inline unsigned lane_bits(bool v) { return v ? 1u : 0u; }
 
 // |x|: the sign bit cleared, as std::fabs does.
 inline double lane_abs(double x) { return std::fabs(x); }
@@ -65,9 +66,6 @@ inline Lane lane_inverse_power_of_two(Lane x) {
   for (int l = 0; l < kLanes; ++l) x[l] = inverse_power_of_two(x[l]);
   return x;
 }
-// The lanes where a condition holds, as bits (bit 0 for a double's bool).
-inline unsigned lanes_where(bool v) { return v ? 1u : 0u; }
-
 // Lane l of x (l = 0 for a double), read and written.
 inline double lane_get(double x, int) { return x; }
 inline double lane_get(const Lane& x, int l) { return x[l]; }
@@ -79,6 +77,17 @@ inline void lane_set(Lane& x, int l, double v) { x[l] = v; }
 inline void interleave(const double* const (&rows)[kLanes], int n, double* out) {
   for (int i = 0; i < n; ++i)
     for (int l = 0; l < kLanes; ++l) out[i * kLanes + l] = rows[l][i];
+}
+
+// The samples l whose n values x[l][0 .. n - 1] are all finite (bit l).
+inline unsigned finite_lanes(const double* const (&x)[kLanes], int n) {
+  unsigned bits = 0;
+  for (int l = 0; l < kLanes; ++l) {
+    bool ok = true;
+    for (int i = 0; i < n; ++i) ok = ok && lane_finite(x[l][i]);
+    bits |= (ok ? 1u : 0u) << l;
+  }
+  return bits;
 }
 
 template <class T>
