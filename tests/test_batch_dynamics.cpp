@@ -374,6 +374,65 @@ TEST(BatchDynamics, ForwardDynamicsIsSolvedLaneWiseAndAFailingLaneIsLeftToTheSin
   }
 }
 
+// A pair in which one lane's structured factorization breaks down: the
+// 3PRS-RRP at its reference pose (theta13 = theta14 = s15 = 0), where the
+// stated inertias leave theta13 without inertia and no constraint sees it
+// (MODEL.md), so a pivot of A + B^T B is zero. That lane is left untouched
+// to the single call, which falls back to the LU and refuses the singular
+// matrix; the other lane is the single call bit for bit, in either place.
+TEST(BatchDynamics, ALaneWhoseFactorizationBreaksDownIsLeftToTheSingleCall) {
+  const Model m(models::prs3_rrp());
+  const Eigen::VectorXd q_singular = reference(m);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.nq()), u0 = Eigen::VectorXd::Zero(m.nu());
+  {  // the single call: the structured factorization breaks down, the LU refuses
+    ForwardDynamicsWorkspace single(m);
+    Eigen::VectorXd a1(m.nq()), l1(m.nc());
+    try {
+      forward_dynamics(m, q_singular, zero, u0, single, a1, l1, {});
+      ADD_FAILURE() << "the reference pose was solved";
+    } catch (const SingularConfigurationError& e) {
+      EXPECT_NE(std::string(e.what()).find("the KKT matrix is singular"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(single.solved_by, KktSolver::Lu);
+  }
+  const States s = consistent_states(m, 1);
+  ForwardDynamicsWorkspace ws(m);
+  ForwardDynamicsLanes lw(m);
+  ForwardDynamicsWorkspace single(m);
+  Eigen::VectorXd a1(m.nq()), l1(m.nc());
+  forward_dynamics(m, s.q.row(0).transpose(), s.qd.row(0).transpose(), s.u.row(0).transpose(), single, a1, l1, {});
+  ASSERT_EQ(single.solved_by, KktSolver::Structured);
+  for (int regular = 0; regular < kLanes; ++regular) {
+    SCOPED_TRACE("regular lane " + std::to_string(regular));
+    const double* q[kLanes];
+    const double* qd[kLanes];
+    const double* u[kLanes];
+    RowMatrix qdd(kLanes, m.nq()), lambda(kLanes, m.nc());
+    qdd.setConstant(-7.0);
+    lambda.setConstant(-7.0);
+    double* a[kLanes];
+    double* mu[kLanes];
+    for (int l = 0; l < kLanes; ++l) {
+      const bool r = l == regular;
+      q[l] = r ? s.q.row(0).data() : q_singular.data();
+      qd[l] = r ? s.qd.row(0).data() : zero.data();
+      u[l] = r ? s.u.row(0).data() : u0.data();
+      a[l] = qdd.row(l).data();
+      mu[l] = lambda.row(l).data();
+    }
+    EXPECT_EQ(forward_dynamics_lanes(m, q, qd, u, ws, lw, a, mu), 1u << regular);
+    for (int l = 0; l < kLanes; ++l) {
+      if (l == regular) {
+        EXPECT_TRUE(same_bits(qdd.row(l), a1.transpose()));
+        EXPECT_TRUE(same_bits(lambda.row(l), l1.transpose()));
+      } else {
+        EXPECT_TRUE((qdd.row(l).array() == -7.0).all()) << "lane " << l;
+        EXPECT_TRUE((lambda.row(l).array() == -7.0).all()) << "lane " << l;
+      }
+    }
+  }
+}
+
 TEST(BatchDynamics, TheLowestFailingRowIsReportedWithTheSingleCallsMessage) {
   Model m(models::prs3_rrp());
   const int n = 40;
