@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "hybridyn/generated_terms.hpp"
+#include "hybridyn/levenberg_marquardt.hpp"
 
 namespace hybridyn {
 
@@ -53,7 +54,7 @@ ToolInverseKinematicsResult tool_inverse_kinematics(const Model& m, const std::o
   const int tj = m.generated().tool_jacobian;
   ToolInverseKinematicsResult r;
   r.q = seed;
-  Eigen::VectorXd e(ne), trial(ne);
+  Eigen::VectorXd e(ne);
   Eigen::MatrixXd A(ne, nq);
   auto residual = [&](const Eigen::VectorXd& q, Eigen::VectorXd& out) {
     if (nc) out.head(nc) = constraints(m, q);
@@ -68,30 +69,11 @@ ToolInverseKinematicsResult tool_inverse_kinematics(const Model& m, const std::o
     if (rotation) A.middleRows(nc, 3) = T.middleRows(6 * tj, 3);
     A.bottomRows(3) = T.middleRows(6 * tj + 3, 3);
   };
-  double err = residual(r.q, e), mu = 1e-6;
-  for (r.iterations = 0; r.iterations < o.max_iterations && std::isfinite(err) && err > 1e-15; ++r.iterations) {
-    jacobian(r.q);
-    const Eigen::MatrixXd H = A.transpose() * A;
-    const Eigen::VectorXd g = A.transpose() * e;
-    bool improved = false;
-    for (int k = 0; k < 30 && !improved; ++k) {
-      Eigen::VectorXd dq = (H + mu * Eigen::MatrixXd::Identity(nq, nq)).ldlt().solve(g);
-      const double big = dq.cwiseAbs().maxCoeff();
-      if (big > 0.2) dq *= 0.2 / big;
-      const Eigen::VectorXd qn = r.q - dq;
-      const double en = residual(qn, trial);
-      if (std::isfinite(en) && en < err) {
-        r.q = qn;
-        e = trial;
-        err = en;
-        mu = std::max(mu / 10, 1e-15);
-        improved = true;
-      } else {
-        mu *= 10;
-      }
-    }
-    if (!improved) break;
-  }
+  const LevenbergMarquardtResult lm =
+      levenberg_marquardt(r.q, e, A, o.max_iterations, residual, jacobian,
+                          [](const Eigen::VectorXd& q, const Eigen::VectorXd& dq, Eigen::VectorXd& out) { out = q - dq; });
+  r.iterations = lm.iterations;
+  const double err = lm.error;
   r.error = err;
   if (!(err <= o.tolerance)) {
     std::ostringstream os;

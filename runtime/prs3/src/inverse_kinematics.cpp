@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "hybridyn/generated_terms.hpp"
+#include "hybridyn/levenberg_marquardt.hpp"
 #include "hybridyn/tool_kinematics.hpp"
 
 namespace hybridyn {
@@ -112,35 +113,16 @@ ForwardKinematicsResult inverse_kinematics(const Model& m, const HybridStructure
     }
   };
   // Levenberg-Marquardt: Gauss-Newton where the Jacobian is regular, damped
-  // where it is not (the home pose itself is singular for this mapping, see below).
-  double err = residual(r.q, e), mu = 1e-6;
-  Eigen::VectorXd trial(n);
-  // Iterate to rounding level (the coordinates are then as good as the
-  // conditioning allows); accept below the tolerance.
-  for (r.iterations = 0; r.iterations < o.max_iterations && std::isfinite(err) && err > 1e-15; ++r.iterations) {
-    jacobian(r.q);
-    Eigen::MatrixXd H = A.transpose() * A;
-    Eigen::VectorXd g = A.transpose() * e;
-    bool improved = false;
-    for (int k = 0; k < 30 && !improved; ++k) {
-      Eigen::VectorXd dq = (H + mu * Eigen::MatrixXd::Identity(n, n)).ldlt().solve(g);
-      const double big = dq.cwiseAbs().maxCoeff();
-      if (big > 0.2) dq *= 0.2 / big;
-      Eigen::VectorXd qn = r.q;
-      for (int j = 0; j < n; ++j) qn[unknowns[j]] -= dq[j];
-      double en = residual(qn, trial);
-      if (std::isfinite(en) && en < err) {
-        r.q = qn;
-        e = trial;
-        err = en;
-        mu = std::max(mu / 10, 1e-15);
-        improved = true;
-      } else {
-        mu *= 10;
-      }
-    }
-    if (!improved) break;
-  }
+  // where it is not (the home pose itself is singular for this mapping, see
+  // below); to rounding level, accepted below the tolerance.
+  const LevenbergMarquardtResult lm = levenberg_marquardt(
+      r.q, e, A, o.max_iterations, residual, jacobian,
+      [&](const Eigen::VectorXd& q, const Eigen::VectorXd& dz, Eigen::VectorXd& out) {
+        out = q;
+        for (int j = 0; j < n; ++j) out[unknowns[j]] -= dz[j];
+      });
+  r.iterations = lm.iterations;
+  const double err = lm.error;
   if (!(err <= o.tolerance)) {
     std::ostringstream os;
     os << "inverse kinematics did not converge (tool pose error " << err << " after " << r.iterations
