@@ -244,29 +244,43 @@ void solve_efforts_general(const Model& m, InverseDynamicsWorkspace& ws, Inverse
 namespace {
 
 // J_p^T lambda = tau_p, equilibrated by exact powers of two (rows: the
-// passive coordinates, m or rad; columns: the constraints, in their units):
-// s.Jp and s.rp are the scaled system, s.column_scale brings lambda back.
-// The same steps as equilibrate_fixed (nc <= 6), on the workspace's matrices.
+// passive coordinates, m or rad; columns: the constraints, in their units),
+// on T = double or Lane: Jp(k, i) gets the scaled J_p^T, s.rp the scaled
+// tau_p, s.column_scale brings lambda back. J(i, c) and tau(c) read J and
+// tau (the workspace's or the generated terms); n = nc, an int or, for the
+// fixed sizes, a std::integral_constant (their loops then unrolled).
+template <class T, class Size, class Jacobian, class Tau, class Block, class S>
+void equilibrate_passive(Size n, const std::vector<int>& passive, const Jacobian& J, const Tau& tau, const Block& Jp,
+                         S& s) {
+  for (int k = 0; k < n; ++k) {
+    const int c = passive[k];
+    T big{};
+    for (int i = 0; i < n; ++i) {
+      Jp(k, i) = J(i, c);  // J_p^T, unscaled
+      const T v = lane_abs(Jp(k, i));
+      big = big < v ? v : big;  // std::max(big, v)
+    }
+    s.row_scale[k] = lane_inverse_power_of_two(big);
+    s.rp[k] = s.row_scale[k] * tau(c);
+  }
+  for (int i = 0; i < n; ++i) {
+    T big{};
+    for (int k = 0; k < n; ++k) {
+      const T v = lane_abs(s.row_scale[k] * Jp(k, i));
+      big = big < v ? v : big;
+    }
+    s.column_scale[i] = lane_inverse_power_of_two(big);
+  }
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < n; ++i) Jp(k, i) = s.row_scale[k] * Jp(k, i) * s.column_scale[i];
+}
+
+// On the workspace's matrices (any nc).
 template <class S>
 void equilibrate_passive_block(const Model& m, const InverseDynamicsWorkspace& ws, S& s) {
-  const int nc = m.nc();
-  for (int k = 0; k < nc; ++k) {
-    const int c = ws.passive[k];
-    double big = 0;
-    for (int i = 0; i < nc; ++i) {
-      s.Jp(k, i) = ws.J(i, c);  // J_p^T, unscaled
-      big = std::max(big, std::fabs(s.Jp(k, i)));
-    }
-    s.row_scale[k] = inverse_power_of_two(big);
-    s.rp[k] = s.row_scale[k] * ws.tau[c];
-  }
-  for (int i = 0; i < nc; ++i) {
-    double big = 0;
-    for (int k = 0; k < nc; ++k) big = std::max(big, std::fabs(s.row_scale[k] * s.Jp(k, i)));
-    s.column_scale[i] = inverse_power_of_two(big);
-  }
-  for (int k = 0; k < nc; ++k)
-    for (int i = 0; i < nc; ++i) s.Jp(k, i) = s.row_scale[k] * s.Jp(k, i) * s.column_scale[i];
+  equilibrate_passive<double>(
+      m.nc(), ws.passive, [&](int i, int c) { return ws.J(i, c); }, [&](int c) { return ws.tau[c]; },
+      [&](int k, int i) -> double& { return s.Jp(k, i); }, s);
 }
 
 [[noreturn]] void refuse_singular(double condition, double limit, const char* measure) {
@@ -342,31 +356,12 @@ struct FixedSquareSolve {
   T rp[N], lambda[N], correction[N], row_scale[N], column_scale[N], residual[N];
 };
 
-// J_p^T lambda = tau_p equilibrated by exact powers of two, as
-// equilibrate_passive_block; J(i, c) and tau(c) read the generated terms.
+// The fixed-size equilibration (nc = N); J(i, c) and tau(c) read the
+// generated terms.
 template <int N, class T, class Jacobian, class Tau>
 void equilibrate_fixed(const std::vector<int>& passive, const Jacobian& J, const Tau& tau, FixedSquareSolve<N, T>& s) {
-  for (int k = 0; k < N; ++k) {
-    const int c = passive[k];
-    T big{};
-    for (int i = 0; i < N; ++i) {
-      s.Jp[k][i] = J(i, c);  // J_p^T, unscaled
-      const T v = lane_abs(s.Jp[k][i]);
-      big = big < v ? v : big;  // std::max(big, v)
-    }
-    s.row_scale[k] = lane_inverse_power_of_two(big);
-    s.rp[k] = s.row_scale[k] * tau(c);
-  }
-  for (int i = 0; i < N; ++i) {
-    T big{};
-    for (int k = 0; k < N; ++k) {
-      const T v = lane_abs(s.row_scale[k] * s.Jp[k][i]);
-      big = big < v ? v : big;
-    }
-    s.column_scale[i] = lane_inverse_power_of_two(big);
-  }
-  for (int k = 0; k < N; ++k)
-    for (int i = 0; i < N; ++i) s.Jp[k][i] = s.row_scale[k] * s.Jp[k][i] * s.column_scale[i];
+  equilibrate_passive<T>(std::integral_constant<int, N>{}, passive, J, tau,
+                         [&](int k, int i) -> T& { return s.Jp[k][i]; }, s);
 }
 
 template <int N>
