@@ -14,7 +14,7 @@
 namespace hybridyn {
 
 ForwardDynamicsWorkspace::ForwardDynamicsWorkspace(const Model& m)
-    : terms(dynamics_terms_size(m)), M(m.nq(), m.nq()), J(m.nc(), m.nq()), B(m.nc(), m.nq()), h(m.nq()), g(m.nq()), bias(m.nc()), gamma(m.nc()),
+    : terms(dynamics_terms_size(m)), B(m.nc(), m.nq()), h(m.nq()), g(m.nq()), bias(m.nc()), gamma(m.nc()),
       Jqd(m.nc()), friction(m.nq()), applied(m.nq()), rhs(m.nq() + m.nc()), x(m.nq() + m.nc()),
       cx(m.nq() + m.nc()), cy(m.nq() + m.nc()), cz(m.nq() + m.nc()), scale(m.nq() + m.nc()),
       residual(m.nq() + m.nc()), inverse_pivot(m.nq() + m.nc()), solve_scratch(3 * (m.nq() + m.nc())), A(m.nq(), m.nq()),
@@ -32,8 +32,10 @@ struct KktArrays {
   const T *M, *J;
   T *A, *B, *scale, *rhs, *Q, *Lt, *inverse_pivot, *solve_scratch, *x, *cx, *cy, *cz, *residual;
 };
-KktArrays<double> arrays(ForwardDynamicsWorkspace& ws) {
-  return {ws.M.data(), ws.J.data(), ws.A.data(), ws.B.data(), ws.scale.data(), ws.rhs.data(),
+// M and J are read where dynamics_terms wrote them, in ws.terms.
+KktArrays<double> arrays(ForwardDynamicsWorkspace& ws, const Model& m) {
+  const DynamicsTermsLayout at = dynamics_terms_layout(m);
+  return {ws.terms.data() + at.M, ws.terms.data() + at.J, ws.A.data(), ws.B.data(), ws.scale.data(), ws.rhs.data(),
           ws.Q.data(), ws.Lt.data(), ws.inverse_pivot.data(), ws.solve_scratch.data(), ws.x.data(),
           ws.cx.data(), ws.cy.data(), ws.cz.data(), ws.residual.data()};
 }
@@ -386,9 +388,9 @@ unsigned factor_and_solve_structured(int nq, int nc, const KktArrays<T>& a) {
   return regular;
 }
 
-bool solve_kkt_structured(int nq, int nc, ForwardDynamicsWorkspace& ws, const ForwardDynamicsOptions& o,
+bool solve_kkt_structured(const Model& m, int nq, int nc, ForwardDynamicsWorkspace& ws, const ForwardDynamicsOptions& o,
                           const KktNorms<double>& norms) {
-  const KktArrays<double> a = arrays(ws);
+  const KktArrays<double> a = arrays(ws, m);
   if (!factor_and_solve_structured(nq, nc, a)) return false;
   const int n = nq + nc;
   if (o.max_condition == std::numeric_limits<double>::infinity()) return true;  // an infinite limit skips the conditioning
@@ -452,10 +454,8 @@ void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
   {
     const double* t = ws.terms.data();
     const DynamicsTermsLayout at = dynamics_terms_layout(m);
-    ws.M = Eigen::Map<const RowMatrix>(t + at.M, nq, nq);
     ws.h = Eigen::Map<const Eigen::VectorXd>(t + at.h, nq);
     ws.g = Eigen::Map<const Eigen::VectorXd>(t + at.g, nq);
-    ws.J = Eigen::Map<const RowMatrix>(t + at.J, nc, nq);
     ws.bias = Eigen::Map<const Eigen::VectorXd>(t + at.bias, nc);
   }
   if (m.has_friction()) friction_forces(m, q, qd, ws.friction);
@@ -468,14 +468,14 @@ void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
   if (o.stabilization == Stabilization::Baumgarte) {
     constraints(m, q, ws.gamma);
     const double w = o.baumgarte_omega;
-    ws.Jqd.noalias() = ws.J * qd;
+    ws.Jqd.noalias() = Eigen::Map<const RowMatrix>(ws.terms.data() + dynamics_terms_layout(m).J, nc, nq) * qd;
     ws.rhs.tail(nc) -= 2 * w * ws.Jqd + w * w * ws.gamma;
   }
-  const KktNorms<double> norms = equilibrate(nq, nc, arrays(ws));
+  const KktNorms<double> norms = equilibrate(nq, nc, arrays(ws, m));
   ws.solved_by = KktSolver::Structured;
   ws.condition_bound = std::nan("");  // until the solve that is used computes them
   ws.condition_estimated = false;
-  if (!(o.kkt_solver == KktSolver::Structured && solve_kkt_structured(nq, nc, ws, o, norms))) {
+  if (!(o.kkt_solver == KktSolver::Structured && solve_kkt_structured(m, nq, nc, ws, o, norms))) {
     ws.solved_by = KktSolver::Lu;
     solve_kkt_lu(nq, nc, ws, o);
   }

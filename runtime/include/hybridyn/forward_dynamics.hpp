@@ -95,8 +95,8 @@ struct SimulationResult {
 // Buffers for one KKT solve; reused, so repeated calls allocate nothing.
 struct ForwardDynamicsWorkspace {
   explicit ForwardDynamicsWorkspace(const Model& m);
-  Eigen::VectorXd terms;  // M, h, g, J, Jdot qd as dynamics_terms writes them
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M, J, B;  // B: J equilibrated
+  Eigen::VectorXd terms;  // M, h, g, J, Jdot qd as dynamics_terms writes them (M and J are read there)
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> B;  // J equilibrated
   Eigen::VectorXd h, g, bias, gamma, Jqd, friction, applied, rhs, x, cx, cy, cz;  // cx, cy, cz: scratch of the condition estimate
   Eigen::VectorXd scale, residual;  // equilibration of the KKT system, its refinement residual
   Eigen::VectorXd inverse_pivot, solve_scratch;  // of the structured factorization
