@@ -9,9 +9,11 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "hybridyn/conditioning.hpp"
+#include "hybridyn/lanes.hpp"
 #include "hybridyn/small_inverse.hpp"
 
 namespace hybridyn::test {
@@ -23,6 +25,42 @@ double estimate(const Eigen::MatrixXd& A) {
   Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
   Eigen::VectorXd x, y, z;
   return condition_estimate(lu, A, x, y, z);
+}
+
+// The equilibrations' scale factor: 2^(1 - k) for v = m 2^k, m in [0.5, 1)
+// (frexp), where that is a normal double and v is normal, else 1; the
+// lane-wise form (without branches) is the scalar one bit for bit.
+TEST(Conditioning, InversePowerOfTwoIsTheNearestExactScaleInBothForms) {
+  using L = std::numeric_limits<double>;
+  std::vector<double> v = {0.0, -0.0, L::denorm_min(), 0.5 * L::min(), std::nextafter(L::min(), 0.0), L::min(),
+                           1.0, 1.5, 3.0, 0.75, 1e-300, 1e300, 0x1p1022, std::nextafter(0x1p1023, 0.0), 0x1p1023,
+                           1.5 * 0x1p1023, L::max(), L::infinity(), -L::infinity(), L::quiet_NaN(), -L::quiet_NaN(),
+                           -1.0, -L::min(), -L::max()};
+  std::mt19937_64 rng(7);
+  for (int i = 0; i < 200000; ++i) {  // every exponent, sign and class of double
+    const std::uint64_t bits = rng();
+    double x;
+    std::memcpy(&x, &bits, sizeof x);
+    v.push_back(x);
+  }
+  int scaled = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double x = v[i], r = inverse_power_of_two(x);
+    int k = 0;
+    const bool normal = std::isnormal(x) && x > 0;
+    const double expected = normal ? std::ldexp(1.0, 1 - (std::frexp(x, &k), k)) : 1.0;
+    const double want = normal && std::isnormal(expected) ? expected : 1.0;
+    EXPECT_EQ(std::memcmp(&r, &want, sizeof r), 0) << x << ": " << r << ", expected " << want;
+    scaled += r != 1.0;
+    Lane lane;
+    for (int l = 0; l < kLanes; ++l) lane[l] = v[(i + l) % v.size()];
+    const Lane out = lane_inverse_power_of_two(lane);
+    for (int l = 0; l < kLanes; ++l) {
+      const double one = inverse_power_of_two(lane[l]);
+      EXPECT_EQ(std::memcmp(&out[l], &one, sizeof one), 0) << lane[l] << ": lane " << out[l] << ", scalar " << one;
+    }
+  }
+  EXPECT_GT(scaled, 90000);  // about half of random bits are positive normal numbers in range
 }
 
 TEST(Conditioning, ThePivotRatioTrapIsSeen) {

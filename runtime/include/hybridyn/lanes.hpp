@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 #include "hybridyn/conditioning.hpp"
 #include "hybridyn_generated_model.hpp"
@@ -62,9 +63,19 @@ inline Lane lane_sqrt(Lane x) {
   return x;
 }
 inline double lane_inverse_power_of_two(double x) { return inverse_power_of_two(x); }
+// Without branches: inverse_power_of_two is 2^(1023 - E) = 1 / 2^E for
+// v = 1.f 2^(E - 1023) with DBL_MIN <= v < 2^1023 (biased exponent E in
+// 1 .. 2045), 1 otherwise; 2^E is v with its fraction and sign bits
+// cleared, and the division of 1 by a power of two is exact.
 inline Lane lane_inverse_power_of_two(Lane x) {
-  for (int l = 0; l < kLanes; ++l) x[l] = inverse_power_of_two(x[l]);
-  return x;
+  const LaneMask scaled = (x >= std::numeric_limits<double>::min()) & (x < 0x1p1023);  // false for a NaN
+  LaneMask bits;
+  std::memcpy(&bits, &x, sizeof x);
+  bits &= 0x7ff0000000000000;  // 2^E
+  Lane power, one;
+  std::memcpy(&power, &bits, sizeof power);
+  for (int l = 0; l < kLanes; ++l) one[l] = 1.0;
+  return scaled ? one / power : one;
 }
 // Lane l of x (l = 0 for a double), read and written.
 inline double lane_get(double x, int) { return x; }
