@@ -597,7 +597,8 @@ PYBIND11_MODULE(hybridyn, mod) {
                     "Constraint multipliers lambda (nc,) in constraint order (Model.constraint_names), in the "
                     "constraints' force units (N for length constraints); (N, nc) for a batch.")
       .def_readonly("condition", &PyInverseDynamics::condition,
-                    "Square systems (nc + nu = nq): kappa_1 of J_p, equilibrated (exact for nc <= 6, else estimated), NaN when not\n"
+                    "Square systems (nc + nu = nq): kappa_1 of J_p, the larger of its values equilibrated and in the model's units\n"
+                    "(exact for nc <= 6, else estimated), NaN when not\n"
                     "checked; otherwise sigma_max / sigma_rank of [J^T B]. float; (N,) array for a batch.")
       .def_readonly("passive_modes", &PyInverseDynamics::passive_modes,
                     "The passive modes at q (nq, k): the motions with every motor still, one column each, in\n"

@@ -506,6 +506,12 @@ hybridyn_cli_test(ERROR cases_bad_step "hybridyn: error: case studies: the step 
 # At the located singular point, found by hybridyn singular in the same test (no literal time).
 add_test(NAME expect_error.singular_id
          COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -P ${CMAKE_CURRENT_SOURCE_DIR}/singular_id.cmake)
+# The five-bar's forward (type II) singularity (theta1 = pi, theta2 = 0): the
+# constraints no longer see a passive coordinate; refused by kappa_1 of J_p
+# in the model's units (equilibration alone read about 4 and gave 3e16 N).
+hybridyn_cli_test(ERROR fivebar_type_ii_id
+  "hybridyn: error: inverse dynamics: singular configuration, the condition number \\(kappa_1\\) of the block J_p of the constraint Jacobian for the passive coordinates is [0-9.]+e\\+1[5-7] \\(limit 1e\\+10\\)"
+  hybridyn id --model fivebar --state 3.141592653589793,0,-3.141592653589793,3.141592653589793,0,0,0,0,0,0,0,0)
 hybridyn_cli_test(ERROR bad_case "hybridyn: error: unknown case study 'gamma' \\(expected alpha or beta\\)" hybridyn id --case gamma)
 hybridyn_cli_test(ERROR nan_time "hybridyn: error: --time: expected a finite number" hybridyn id --time nan)
 hybridyn_cli_test(ERROR bad_state "hybridyn: error: --state: q does not satisfy the constraints \\(max \\|Gamma\\| = [0-9.e+-]+, tolerance 1e-09\\)"

@@ -2,12 +2,14 @@
 // actuated coordinates, consistent rates and accelerations against finite
 // differences, singular points along a path, the tool's inverse kinematics,
 // and inverse dynamics through forward dynamics. No 3PRS-RRP code is used.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <sstream>
 
 #include "hybridyn/assembly.hpp"
+#include "hybridyn/batch_dynamics.hpp"
 #include "hybridyn/forward_dynamics.hpp"
 #include "hybridyn/inverse_dynamics.hpp"
 #include "hybridyn/singularity_analysis.hpp"
@@ -96,6 +98,109 @@ TEST(GeneralRuntime, InverseDynamicsDrivesForwardDynamicsAlongAPrescribedMotion)
   state(1.0, q, qd, qdd);
   EXPECT_TRUE(near(r.samples.back().q, q, 1e-7));
   EXPECT_TRUE(near(r.samples.back().qd, qd, 1e-6));
+}
+
+// The condition number inverse dynamics reports and refuses by, recomputed
+// here from J (constraint_jacobian) with Eigen's inverse: kappa_1 of J_p^T
+// equilibrated by powers of two (rows by their largest entry, then columns,
+// from frexp) and in the model's units, the larger of the two. Exact for
+// nc <= 6; beyond, an estimate (a lower bound, within a factor of 3 here).
+TEST(GeneralRuntime, InverseDynamicsConditionIsKappa1OfJpEquilibratedOrInTheModelsUnits) {
+  const auto power = [](double v) {  // the power of two nearest 1 / v
+    int e = 0;
+    std::frexp(v, &e);
+    return v > 0 && std::isfinite(v) ? std::ldexp(1.0, 1 - e) : 1.0;
+  };
+  const auto kappa_1 = [](const Eigen::MatrixXd& A) {
+    return A.cwiseAbs().colwise().sum().maxCoeff() * Eigen::MatrixXd(A.inverse()).cwiseAbs().colwise().sum().maxCoeff();
+  };
+  int models_checked = 0, units_larger = 0;
+  double largest_ratio = 1;
+  for (const ModelCase& c : model_cases()) {
+    const Model m(*c.generated);
+    const int nc = m.nc(), nu = m.nu();
+    if (nc == 0 || nc + nu != m.nq()) continue;
+    SCOPED_TRACE(c.name);
+    std::vector<int> passive;
+    for (int i = 0; i < m.nq(); ++i)
+      if (std::find(m.generated().actuated_coordinates, m.generated().actuated_coordinates + nu, i) ==
+          m.generated().actuated_coordinates + nu)
+        passive.push_back(i);
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::VectorXd q = assemble(m, wiggle(reference(m), k, 0.03));
+      const RowMatrix J = constraint_jacobian(m, q);
+      Eigen::MatrixXd Jpt(nc, nc);
+      for (int r = 0; r < nc; ++r)
+        for (int i = 0; i < nc; ++i) Jpt(r, i) = J(i, passive[r]);
+      Eigen::MatrixXd S = Jpt;
+      for (int r = 0; r < nc; ++r) S.row(r) *= power(S.row(r).cwiseAbs().maxCoeff());
+      for (int i = 0; i < nc; ++i) S.col(i) *= power(S.col(i).cwiseAbs().maxCoeff());
+      const double expected = std::max(kappa_1(S), kappa_1(Jpt));
+      units_larger += kappa_1(Jpt) > kappa_1(S);
+      largest_ratio = std::max(largest_ratio, std::max(kappa_1(Jpt) / kappa_1(S), kappa_1(S) / kappa_1(Jpt)));
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.nq());
+      const double got = inverse_dynamics(m, q, zero, zero).condition;
+      if (nc <= 6) {
+        EXPECT_NEAR(got, expected, 1e-10 * expected) << "state " << k;
+      } else {
+        EXPECT_LE(got, expected * (1 + 1e-10)) << "state " << k;
+        EXPECT_GE(got, expected / 3) << "state " << k;
+      }
+    }
+    ++models_checked;
+  }
+  EXPECT_GE(models_checked, 7);
+  EXPECT_GE(units_larger, 1);  // the max is taken: the 3PRS-RRP's is about 2 x in its units
+  std::printf("kappa_1 of J_p in the model's units against equilibrated: at most %.3g times apart (%d models, 3 states each)\n",
+              largest_ratio, models_checked);
+}
+
+// The five-bar's forward (type II) singularity at theta1 = pi, theta2 = 0:
+// both distal links line up with the base, and the constraints no longer see
+// one passive coordinate. Its row of J_p^T is rounding noise (about 1e-17),
+// which equilibration alone would scale back up (kappa_1 about 4, with
+// multipliers of 3e16 returned); inverse dynamics refuses it, a batch leaves
+// that row to the single call, which names it, and near it kappa_1 grows as
+// 1 / distance.
+TEST(GeneralRuntime, InverseDynamicsRefusesTheFivebarsTypeIISingularity) {
+  const Model m(models::fivebar());
+  const double pi = std::acos(-1.0);
+  Eigen::VectorXd q_s(4);
+  q_s << pi, 0, -pi, pi;
+  ASSERT_LT(constraints(m, q_s).cwiseAbs().maxCoeff(), 1e-14);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(4);
+  try {
+    const InverseDynamicsResult r = inverse_dynamics(m, q_s, zero, zero);
+    ADD_FAILURE() << "accepted: condition " << r.condition << ", multipliers " << r.multipliers.transpose();
+  } catch (const SingularConfigurationError& e) {
+    EXPECT_GT(e.condition(), 1e15);
+    EXPECT_NE(std::string(e.what()).find("singular configuration"), std::string::npos) << e.what();
+  }
+  // Towards it along the actuated coordinates (pi - d, d).
+  double first = 0;
+  for (double d : {1e-2, 1e-4, 1e-6}) {
+    Eigen::VectorXd qa(2);
+    qa << pi - d, d;
+    const Eigen::VectorXd q = assemble(m, qa, q_s).q;
+    const double cond = inverse_dynamics(m, q, zero, zero).condition;
+    if (d == 1e-2) first = cond * d;
+    EXPECT_NEAR(cond * d, first, 0.1 * first) << "d = " << d << ", condition " << cond;
+  }
+  EXPECT_GT(first, 0.5);
+  // A batch of a regular row and the singular one: the error names row 1.
+  RowMatrix q(2, 4), qd = RowMatrix::Zero(2, 4), efforts(2, 2), multipliers(2, 2);
+  Eigen::VectorXd qa(2);
+  qa << pi - 0.3, 0.3;
+  q.row(0) = assemble(m, qa, q_s).q.transpose();
+  q.row(1) = q_s.transpose();
+  InverseDynamicsBatchWorkspace ws(m);
+  try {
+    inverse_dynamics_batch(m, q, qd, qd, ws, efforts, multipliers);
+    ADD_FAILURE() << "the batch accepted the singular row";
+  } catch (const BatchSampleError& e) {
+    EXPECT_EQ(e.sample(), 1);
+    EXPECT_NE(std::string(e.what()).find("singular configuration"), std::string::npos) << e.what();
+  }
 }
 
 // A singular point of a four-bar that is not Grashof (a 0.2 m crank): moving

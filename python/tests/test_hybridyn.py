@@ -807,3 +807,24 @@ def test_from_file_without_a_generator_says_what_is_missing(monkeypatch):
     with pytest.raises(RuntimeError, match=r"^hybridyn-gen is not installed \(it needs GiNaC: apt-get install libginac-dev"):
         hybridyn.Model.from_file(str(SOURCE_DIR / "models" / "fivebar.yaml"))
     assert hybridyn.Model("fivebar").nq > 0
+
+
+def test_the_fivebars_type_ii_singularity_is_refused_by_inverse_dynamics():
+    # theta1 = pi, theta2 = 0: the constraints no longer see a passive
+    # coordinate; kappa_1 of J_p in the model's units says so (equilibrated
+    # alone it read about 4, and multipliers of 3e16 came back).
+    m = hybridyn.Model("fivebar")
+    q = np.array([np.pi, 0.0, -np.pi, np.pi])
+    zero = np.zeros(4)
+    with pytest.raises(hybridyn.SingularConfigurationError) as e:
+        m.inverse_dynamics(q, zero, zero)
+    assert e.value.condition > 1e15
+    assert "singular configuration" in str(e.value)
+    with pytest.raises(hybridyn.SingularConfigurationError):
+        m.inverse_dynamics_batch(np.array([q, q]), np.zeros((2, 4)), np.zeros((2, 4)))
+    # Near it the condition grows as 1 / distance.
+    d = 1e-4
+    near = np.asarray(m.forward_kinematics(np.array([np.pi - d, d]), seed=q))
+    r = m.inverse_dynamics(near, zero, zero)
+    assert 0.5 / d < r.condition < 5 / d
+

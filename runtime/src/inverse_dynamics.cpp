@@ -246,7 +246,8 @@ namespace {
 // J_p^T lambda = tau_p, equilibrated by exact powers of two (rows: the
 // passive coordinates, m or rad; columns: the constraints, in their units),
 // on T = double or Lane: Jp(k, i) gets the scaled J_p^T, s.rp the scaled
-// tau_p, s.column_scale brings lambda back. J(i, c) and tau(c) read J and
+// tau_p, s.column_scale brings lambda back; s.column_sum[i] is the column
+// sum of |J_p^T| before scaling (for kappa_1 in the model's units). J(i, c) and tau(c) read J and
 // tau (the workspace's or the generated terms); n = nc, an int or, for the
 // fixed sizes, a std::integral_constant (their loops then unrolled).
 template <class T, class Size, class Jacobian, class Tau, class Block, class S>
@@ -259,6 +260,7 @@ void equilibrate_passive(Size n, const std::vector<int>& passive, const Jacobian
       Jp(k, i) = J(i, c);  // J_p^T, unscaled
       const T v = lane_abs(Jp(k, i));
       big = big < v ? v : big;  // std::max(big, v)
+      s.column_sum[i] = k == 0 ? v : s.column_sum[i] + v;
     }
     s.row_scale[k] = lane_inverse_power_of_two(big);
     s.rp[k] = s.row_scale[k] * tau(c);
@@ -286,7 +288,7 @@ void equilibrate_passive_block(const Model& m, const InverseDynamicsWorkspace& w
 [[noreturn]] void refuse_singular(double condition, double limit, const char* measure) {
   std::ostringstream os;
   os << "inverse dynamics: singular configuration, the condition number (" << measure
-     << ") of the block J_p of the constraint Jacobian for the passive coordinates (equilibrated) is " << condition
+     << ") of the block J_p of the constraint Jacobian for the passive coordinates is " << condition
      << " (limit " << limit << "); the efforts would be meaningless";
   throw SingularConfigurationError(os.str(), condition);
 }
@@ -319,6 +321,27 @@ void solve_square(const Model& m, InverseDynamicsWorkspace& ws, S& s, InverseDyn
   // An infinite limit skips the estimate: for callers that know their motion stays regular.
   out.condition = std::isinf(o.max_condition) ? std::numeric_limits<double>::quiet_NaN()
                                                : condition_estimate(s.lu, s.Jp, s.x, s.y, s.z);
+  if (!std::isinf(o.max_condition) && out.condition <= o.max_condition) {
+    // In the model's units too (condition_fixed says why): |J_p^T|_1 times
+    // the estimate of |(J_p^T)^-1|_1 = |C J_s^-1 R|_1, from the same LU.
+    double norm = 0;
+    for (int i = 0; i < m.nc(); ++i) norm = max_keeping_nan(norm, s.column_sum[i]);
+    auto& t = s.lambda;  // free until the solve below
+    const double inverse = inverse_norm_1_estimate(
+        s.x, s.y, s.z,
+        [&] {
+          t = s.row_scale.cwiseProduct(s.x);
+          s.y.noalias() = s.lu.solve(t);
+          s.y.array() *= s.column_scale.array();
+        },
+        [&] {
+          t = s.column_scale.cwiseProduct(s.y);
+          s.z.noalias() = s.lu.transpose().solve(t);
+          s.z.array() *= s.row_scale.array();
+        });
+    const double units = norm * inverse;
+    out.condition = max_keeping_nan(out.condition, std::isfinite(units) ? units : std::numeric_limits<double>::infinity());
+  }
   if (!std::isinf(o.max_condition) && !(out.condition <= o.max_condition))
     refuse_singular(out.condition, o.max_condition, "kappa_1 estimate");
   s.lambda = s.lu.solve(s.rp);
@@ -330,8 +353,8 @@ void solve_square(const Model& m, InverseDynamicsWorkspace& ws, S& s, InverseDyn
 
 // The fixed-size square solve (nc = N <= 6) on the stack, on T = double (one
 // sample) or T = Lane (kLanes samples, lanes.hpp): the explicit inverse X of
-// the equilibrated J_p^T (small_inverse.hpp says why), the exact
-// kappa_1 = |J_p|_1 |X|_1, then lambda = X r_p and one step of
+// the equilibrated J_p^T (small_inverse.hpp says why), the exact kappa_1
+// (condition_fixed), then lambda = X r_p and one step of
 // mixed-precision refinement. Every operation is element-wise and in the same
 // order for both, so that each lane of a batch is, bit for bit, one call.
 // f(std::integral_constant<int, n>{}) for n in 1 .. kLargestFixedSquareSolve
@@ -354,6 +377,7 @@ template <int N, class T>
 struct FixedSquareSolve {
   T Jp[N][N], X[N][N], Xt[N][N];  // Xt: X by columns
   T rp[N], lambda[N], correction[N], row_scale[N], column_scale[N], residual[N];
+  T column_sum[N];  // of |J_p^T| in the model's units (equilibrate_passive)
 };
 
 // The fixed-size equilibration (nc = N); J(i, c) and tau(c) read the
@@ -425,6 +449,42 @@ void refine_fixed(FixedSquareSolve<N, T>& s) {
   for (int i = 0; i < N; ++i) s.lambda[i] = (s.lambda[i] + s.correction[i]) * s.column_scale[i];
 }
 
+// kappa_1 of J_p as the limit judges it, from the equilibrated
+// J_s = R J_p^T C and its inverse X: the larger of kappa_1(J_s) =
+// |J_s|_1 |X|_1 and kappa_1 in the model's units, |R^-1 J_s C^-1|_1 |C X R|_1
+// (R and C are powers of two: exact). Equilibration takes out the spread of
+// the units (m and rad), but alone it also scales a row that vanishes at a
+// singularity back up to the size of the others: where the constraints no
+// longer see a passive coordinate (the five-bar's type II singularity), its
+// row of J_p^T is rounding noise (1e-17), and J_s reads as well conditioned
+// (kappa_1 about 4) while the multipliers are 1e16. In the model's units
+// that row is as small as it is. Away from singularities the two are at
+// most 2.14 times apart on the shipped models (printed by
+// GeneralRuntime.InverseDynamicsConditionIsKappa1OfJpEquilibratedOrInTheModelsUnits).
+template <int N, class T>
+T condition_fixed(const FixedSquareSolve<N, T>& s) {
+  // Column sums of |X| and of |C X| (times R below), row after row; those of
+  // |X| are norm_1_fixed's.
+  T xs[N], xu[N];
+  for (int i = 0; i < N; ++i) {
+    xs[i] = lane_abs(s.X[0][i]);
+    xu[i] = xs[i] * s.column_scale[0];
+  }
+  for (int k = 1; k < N; ++k)
+    for (int i = 0; i < N; ++i) {
+      const T b = lane_abs(s.X[k][i]);
+      xs[i] = xs[i] + b;
+      xu[i] = xu[i] + b * s.column_scale[k];
+    }
+  T nu{}, nx{}, nxu{};
+  for (int i = 0; i < N; ++i) {
+    nu = lane_max_keeping_nan(nu, s.column_sum[i]);
+    nx = lane_max_keeping_nan(nx, xs[i]);
+    nxu = lane_max_keeping_nan(nxu, xu[i] * s.row_scale[i]);
+  }
+  return lane_max_keeping_nan(norm_1_fixed<N>(s.Jp) * nx, nu * nxu);
+}
+
 template <int N>
 void solve_square_fixed(const Model& m, InverseDynamicsWorkspace& ws, InverseDynamicsResult& out,
                         const InverseDynamicsOptions& o) {
@@ -438,7 +498,7 @@ void solve_square_fixed(const Model& m, InverseDynamicsWorkspace& ws, InverseDyn
     if (!regular) refuse_singular(std::numeric_limits<double>::infinity(), o.max_condition, "kappa_1");
   } else {
     // regular: J_p and X finite, so the product is finite or an overflow's inf.
-    out.condition = regular ? norm_1_fixed<N>(s.Jp) * norm_1_fixed<N>(s.X) : std::numeric_limits<double>::infinity();
+    out.condition = regular ? condition_fixed<N>(s) : std::numeric_limits<double>::infinity();
     if (!(out.condition <= o.max_condition)) refuse_singular(out.condition, o.max_condition, "kappa_1");
   }
   refine_fixed<N>(s);
@@ -462,7 +522,7 @@ unsigned solve_square_lanes(const Model& m, const InverseDynamicsWorkspace& ws, 
   unsigned solved = invert_fixed<N>(s.Jp, s.X) & finite_input;
   Lane cond = lanes::broadcast(std::numeric_limits<double>::quiet_NaN());
   if (!std::isinf(o.max_condition)) {
-    cond = norm_1_fixed<N>(s.Jp) * norm_1_fixed<N>(s.X);
+    cond = condition_fixed<N>(s);
     solved &= lane_bits(cond <= o.max_condition);
   }
   refine_fixed<N>(s);

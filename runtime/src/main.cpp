@@ -587,7 +587,7 @@ int main(int argc, char** argv) {
         for (int i = 0; i < m.nu(); ++i) std::printf(" %s=%.9g", m.generated().effort_names[i], N.efforts[i]);
         std::printf("\nmultipliers            :");
         for (int i = 0; i < m.nc(); ++i) std::printf(" %s=%.9g", m.generated().constraint_names[i], L.multipliers[i]);
-        std::printf("\ncondition number of J_p (kappa_1, equilibrated): %.4g; largest difference Lagrange - Newton-Euler: %.3g\n",
+        std::printf("\ncondition number of J_p (kappa_1): %.4g; largest difference Lagrange - Newton-Euler: %.3g\n",
                     L.condition, (L.efforts - N.efforts).cwiseAbs().maxCoeff());
         for (int k = 0; k < 3; ++k)
           std::printf("S joint %d force on the platform: (%.6g, %.6g, %.6g) N; R joint %d force on the rod: (%.6g, %.6g, %.6g) N\n",

@@ -31,8 +31,10 @@
 namespace hybridyn {
 
 struct InverseDynamicsOptions {
-  // Square systems (nc + nu = nq): refuse when kappa_1 of the equilibrated
-  // J_p exceeds this (conditioning.hpp): exact for nc <= 6
+  // Square systems (nc + nu = nq): refuse when kappa_1 of J_p (the larger
+  // of its values equilibrated and in the model's units, so that a row
+  // that vanishes at a singularity is not scaled back up) exceeds this
+  // (conditioning.hpp): exact for nc <= 6
   // (small_inverse.hpp), estimated beyond; infinity skips the check
   // (condition is then NaN). Other systems are solved by SVD and judged by
   // their residual, not by this limit.
@@ -49,8 +51,9 @@ struct InverseDynamicsOptions {
 struct InverseDynamicsResult {
   Eigen::VectorXd efforts;      // nu, in effort order (N or N m)
   Eigen::VectorXd multipliers;  // nc (N for the length constraints, in the constraints' units)
-  // Square systems: kappa_1 of J_p, equilibrated (exact for nc <= 6, else
-  // estimated), NaN when not checked; other systems: sigma_max / sigma_rank
+  // Square systems: kappa_1 of J_p, the larger of its values equilibrated
+  // and in the model's units (exact for nc <= 6, else estimated), NaN when
+  // not checked; other systems: sigma_max / sigma_rank
   // of [J^T B] (2-norm, from the SVD).
   double condition = 0;
   // With fewer motors than mobility: the passive modes at q (passive_modes below), nq x k; the
@@ -77,10 +80,11 @@ class InconsistentMotionError : public std::domain_error {
 template <class Mat, class Vec>
 struct SquareSolveBuffers {
   explicit SquareSolveBuffers(int n = Mat::RowsAtCompileTime)
-      : Jp(n, n), rp(n), lambda(n), x(n), y(n), z(n), row_scale(n), column_scale(n), residual(n), lu(n) {}
+      : Jp(n, n), rp(n), lambda(n), x(n), y(n), z(n), row_scale(n), column_scale(n), residual(n), column_sum(n), lu(n) {}
   Mat Jp;
   Vec rp, lambda, x, y, z;  // x, y, z: scratch of the condition estimate
   Vec row_scale, column_scale, residual;  // equilibration and refinement
+  Vec column_sum;                         // of |J_p^T| in the model's units, for kappa_1 there
   Eigen::PartialPivLU<Mat> lu;
 };
 
