@@ -84,6 +84,9 @@ Scene scene(const Model& m, const Eigen::VectorXd& q, bool labels, double size_h
   auto point = [&](int k) { return Eigen::Vector3d(P(k, 0), P(k, 1), P(k, 2)); };
   std::ostringstream links, joints, named, platform, base, tool;
   // Links: each frame's origin to its parent's (world: the origin), each point to its frame's origin.
+  // Each segment is a data block of its own (two blank lines after it): with
+  // one, splot reads the segments as the scans of a grid and also joins
+  // their first and their second points across scans.
   Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
   auto grow = [&](const Eigen::Vector3d& p) {
     lo = lo.cwiseMin(p);
@@ -118,13 +121,13 @@ Scene scene(const Model& m, const Eigen::VectorXd& q, bool labels, double size_h
     const bool ground = have_base && g.frame_parents[f] < 0 &&
                         (o - Eigen::Vector3d(F2(f, 9), F2(f, 10), F2(f, 11))).norm() <= 1e-12 * size;
     if (!ground && !floating(g, driven, f) && (o - from).norm() > 1e-12)
-      links << xyz(from) << "\n" << xyz(o) << "\n\n", ++link_count;
+      links << xyz(from) << "\n" << xyz(o) << "\n\n\n", ++link_count;
   }
   for (int k = 0; k < g.npoints; ++k) {
     const Eigen::Vector3d p = point(k), o = g.point_frames[k] >= 0 ? origin(g.point_frames[k]) : Eigen::Vector3d::Zero();
     named << xyz(p) << " " << g.point_names[k] << "\n";
     const bool ground = have_base && g.point_frames[k] < 0;  // a point of the world, as a fixed frame
-    if (!ground && (p - o).norm() > 1e-12) links << xyz(o) << "\n" << xyz(p) << "\n\n", ++link_count;
+    if (!ground && (p - o).norm() > 1e-12) links << xyz(o) << "\n" << xyz(p) << "\n\n\n", ++link_count;
   }
   // The platform: a frame named "platform" with three or more points away from its origin.
   bool have_platform = false;
@@ -142,7 +145,7 @@ Scene scene(const Model& m, const Eigen::VectorXd& q, bool labels, double size_h
   if (have_tool) {
     const Eigen::Vector3d o = origin(g.tool_frame);
     const Eigen::Matrix3d R = rotation(g.tool_frame);
-    for (int a = 0; a < 3; ++a) tool << xyz(o) << " " << a << "\n" << xyz(o + 0.15 * size * R.col(a)) << " " << a << "\n\n";
+    for (int a = 0; a < 3; ++a) tool << xyz(o) << " " << a << "\n" << xyz(o + 0.15 * size * R.col(a)) << " " << a << "\n\n\n";
   }
   std::ostringstream gp;
   gp << "$links << EOD\n" << links.str() << "EOD\n$joints << EOD\n" << joints.str() << "EOD\n$points << EOD\n"
@@ -188,7 +191,9 @@ std::string header(double azimuth, double elevation) {
   return gp.str();
 }
 
-void run_script(const fs::path& out, const std::string& text) {
+// keep: leave the script beside the PNG (OUT.gp), writing OUT itself, for a
+// user to restyle the drawing and run gnuplot on it again.
+void run_script(const fs::path& out, const std::string& text, bool keep = false) {
   const fs::path dir = out.parent_path();
   fs::path script = out;
   script += ".gp";
@@ -205,8 +210,17 @@ void run_script(const fs::path& out, const std::string& text) {
   fs::path tmp = out;
   tmp += ".tmp";
   fs::rename(tmp, out);
-  fs::remove(script);
   fs::remove(log);
+  if (!keep) {
+    fs::remove(script);
+    return;
+  }
+  std::string kept = text;
+  const std::string temporary = "set output '" + out.filename().string() + ".tmp'";
+  const std::size_t at = kept.find(temporary);
+  if (at != std::string::npos) kept.replace(at, temporary.size(), "set output '" + out.filename().string() + "'");
+  std::ofstream f(script, std::ios::binary | std::ios::trunc);
+  if (!f || !(f << kept).flush()) throw std::runtime_error("cannot write " + script.string());
 }
 
 }  // namespace
@@ -231,7 +245,7 @@ void draw(const Model& m, const DrawRequest& r) {
   gp << "set terminal pngcairo size 900,900 font 'DejaVu Sans,11'\nset output '" << out.filename().string() << ".tmp'\n"
      << "set title \"" << (r.title.empty() ? "model " + m.name() : r.title) << "\" noenhanced\n"
      << header(r.azimuth, r.elevation) << sc.script << "unset output\n";
-  run_script(out, gp.str());
+  run_script(out, gp.str(), r.keep_script);
   if (!r.quiet) std::printf("wrote %s: %d frames, %d points, %d links%s%s%s\n", r.out.c_str(), g.nframes, g.npoints, sc.links,
               sc.platform ? ", the platform" : "", sc.base ? ", the base" : "", sc.tool ? ", the tool frame" : "");
 }

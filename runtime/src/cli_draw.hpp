@@ -16,6 +16,7 @@ struct DrawRequest {
   std::string title;
   std::string out = "robot.png";
   bool quiet = false;          // no "wrote ..." line
+  bool keep_script = false;    // leave the gnuplot script beside the PNG (OUT.gp)
   // A segment between two named points (indices) drawn thick in red with this title: the link a singularity names.
   int highlight_from = -1, highlight_to = -1;
   std::string highlight_title;

@@ -241,6 +241,8 @@ int main(int argc, char** argv) {
   cmd_draw->add_option("--time", draw_time, "time on the case study (s)")->capture_default_str();
   cmd_draw->add_option("--view", draw_view, "azimuth,elevation (deg)")->delimiter(',')->expected(2);
   cmd_draw->add_flag("--labels", draw_req.labels, "the named points' names");
+  cmd_draw->add_flag("--script", draw_req.keep_script,
+                     "keep the gnuplot script beside the PNG (OUT.gp; gnuplot OUT.gp redraws it), to restyle the drawing");
   cmd_draw->add_option("--out", draw_req.out, "the PNG to write")->capture_default_str();
   std::vector<std::string> sets;
   std::string closures;
