@@ -2,6 +2,7 @@
 #include "hybridyn/process.hpp"
 
 #include <dlfcn.h>
+#include <elf.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -115,8 +116,40 @@ using Descriptor = const GeneratedModel* (*)();
 using Layout = unsigned long (*)();
 using Version = const char* (*)();
 
+// Whether the file holds all that its ELF headers say it has: dlopen maps a
+// truncated library's segments beyond the end of the file, and the process
+// dies of SIGBUS when the loader touches them. A cache entry can be cut short
+// (a full disk, a copy that stopped); such an entry is rebuilt instead.
+bool complete_elf(const fs::path& lib, std::string& why) {
+  std::ifstream f(lib, std::ios::binary);
+  std::error_code ec;
+  const auto size = fs::file_size(lib, ec);
+  Elf64_Ehdr eh{};
+  if (!f || ec || !f.read(reinterpret_cast<char*>(&eh), sizeof eh) || std::memcmp(eh.e_ident, ELFMAG, SELFMAG) != 0 ||
+      eh.e_ident[EI_CLASS] != ELFCLASS64) {
+    why = "not a 64-bit ELF library";
+    return false;
+  }
+  const auto beyond = [&](std::uint64_t offset, std::uint64_t length) { return offset > size || length > size - offset; };
+  if (beyond(eh.e_phoff, std::uint64_t(eh.e_phnum) * eh.e_phentsize) ||
+      beyond(eh.e_shoff, std::uint64_t(eh.e_shnum) * eh.e_shentsize) || eh.e_phentsize != sizeof(Elf64_Phdr)) {
+    why = "truncated (" + std::to_string(size) + " bytes; its headers reach beyond)";
+    return false;
+  }
+  for (int i = 0; i < eh.e_phnum; ++i) {
+    Elf64_Phdr ph{};
+    f.seekg(static_cast<std::streamoff>(eh.e_phoff + std::uint64_t(i) * eh.e_phentsize));
+    if (!f.read(reinterpret_cast<char*>(&ph), sizeof ph) || beyond(ph.p_offset, ph.p_filesz)) {
+      why = "truncated (" + std::to_string(size) + " bytes; segment " + std::to_string(i) + " reaches beyond)";
+      return false;
+    }
+  }
+  return true;
+}
+
 // The library's model, or nullptr with why when it must not be used.
 const GeneratedModel* open_library(const fs::path& lib, std::string& why) {
+  if (!complete_elf(lib, why)) return nullptr;
   void* h = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!h) {
     why = dlerror();
