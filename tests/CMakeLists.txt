@@ -154,6 +154,10 @@ hybridyn_cli_test(OUTPUT workspace
   hybridyn workspace --qz 0.5256 --step-deg 5 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_cli)
 hybridyn_cli_test(OUTPUT workspace_any_model "wrote [^ ]*/workspace.csv: 11 x 11 samples of \\(theta1, theta2\\), 121 reachable; workspace.png; force_map.png"
   hybridyn workspace --model fivebar --axes theta1,theta2 --range-deg 20 --step-deg 4 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_fivebar)
+# A serial arm: no loop actuators, the force map of all its motors' static
+# efforts (before, a map of zeros on a log scale, and gnuplot failed).
+hybridyn_cli_test(OUTPUT workspace_serial_arm "wrote [^ ]*/workspace.csv: 7 x 7 samples of \\(q2, q3\\), 49 reachable; workspace.png; force_map.png"
+  hybridyn workspace --model puma560 --axes q2,q3 --range-deg 30 --step-deg 10 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_puma)
 add_test(NAME cli.workspace_images COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn>
          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/workspace_images -P ${CMAKE_CURRENT_SOURCE_DIR}/workspace_images.cmake)
 hybridyn_cli_test(ERROR workspace_bad_axis

@@ -230,6 +230,17 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     act_names.push_back(m.generated().coordinate_names[c]);
   }
   std::string effort_column = "max_loop_effort";
+  // Without loop actuators (a serial arm, a tree): the largest of all its
+  // motors' static efforts.
+  const bool every_motor = !orientation_map && roles.loop_actuated.empty();
+  if (every_motor) {
+    for (std::size_t e = 0; e < roles.actuated.size(); ++e) {
+      act_cols.push_back(roles.actuated[e]);
+      act_efforts.push_back(static_cast<int>(e));
+      act_names.push_back(m.generated().coordinate_names[roles.actuated[e]]);
+    }
+    effort_column = "max_effort";
+  }
   if (orientation_map) {
     const HybridStructure s = prs3_rrp_structure(m);
     act_cols.clear();
@@ -247,6 +258,9 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
   for (const auto& n : act_names) csv << "," << n;
   csv << "," << effort_column << "\n";
   int reachable = 0;
+  // A log colour scale needs positive values a decade or more apart (gnuplot
+  // draws no image over an empty log range, and labels only powers of 10).
+  double largest_effort = 0, smallest_effort = INFINITY;
   for (int i = 0; i < a1.count; ++i)
     for (int j = 0; j < a2.count; ++j) {
       const int k = g.index(i, j);
@@ -259,6 +273,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
       for (int e : act_efforts) big = std::max(big, std::fabs(g.efforts(e, k)));  // NaN stays NaN
       for (int e : act_efforts) if (std::isnan(g.efforts(e, k))) big = NAN;
       csv << "," << (ok ? num(big) : "") << "\n";
+      if (ok && big > 0) largest_effort = std::max(largest_effort, big), smallest_effort = std::min(smallest_effort, big);
     }
   write_file_atomically(dir / "workspace.csv", csv.str());
 
@@ -321,16 +336,27 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     std::string script = map_script("workspace.png", "forward conditioning" + where, "σ_{min} / σ_{max} of J_p",
                                     xl, yl, "column(4)", x0, x1, y0, y1, orientation_map ? &locus : nullptr, 5.0, marks);
     const std::string what = orientation_map ? "largest slider force holding the platform (static, gravity)"
-                                             : "largest loop actuator effort holding the mechanism (static, gravity)";
-    script += map_script("force_map.png", what + where, orientation_map ? "max_k |F_k| (N), log scale: unbounded at the forward locus" : "max |effort| (log scale)", xl, yl,
-                         "column(" + std::to_string(6 + act_cols.size()) + ")", x0, x1, y0, y1,
-                         orientation_map ? &locus : nullptr, 5.0, marks, true);
+                             : every_motor ? "largest actuator effort holding the mechanism (static, gravity)"
+                                           : "largest loop actuator effort holding the mechanism (static, gravity)";
+    // No motor, no efforts to map; efforts all zero, all the same (gravity
+    // held by a vertical slider alone) or within a decade: a linear scale.
+    const bool force_map = !act_cols.empty(), log_colour = largest_effort > 10 * smallest_effort;
+    if (force_map)
+      script += map_script("force_map.png", what + where,
+                           orientation_map ? "max_k |F_k| (N), log scale: unbounded at the forward locus"
+                                           : log_colour ? "max |effort| (log scale)" : "max |effort|",
+                           xl, yl, "column(" + std::to_string(6 + act_cols.size()) + ")", x0, x1, y0, y1,
+                           orientation_map ? &locus : nullptr, 5.0, marks, log_colour);
     write_file_atomically(dir / "maps.gp", script);
     const ProcessResult pr = run_process({"gnuplot", "maps.gp"}, (dir / "gnuplot.log").string(), dir.string(), false);
-    if (!pr.succeeded())
+    std::vector<std::string> made = {"workspace.png"};
+    if (force_map) made.push_back("force_map.png");
+    if (!pr.succeeded()) {
+      for (const auto& f : made) fs::remove(dir / (f + ".tmp"));  // no half-written images left behind
       throw std::runtime_error(pr.spawn_error ? "gnuplot could not be started (install gnuplot-nox)"
                                               : "gnuplot failed (see " + (dir / "gnuplot.log").string() + ")");
-    for (const char* f : {"workspace.png", "force_map.png"}) {
+    }
+    for (const std::string& f : made) {
       fs::rename(dir / (std::string(f) + ".tmp"), dir / f);
       pngs.push_back(f);
     }
