@@ -510,6 +510,10 @@ hybridyn_cli_test(ERROR cases_bad_step "hybridyn: error: case studies: the step 
 # At the located singular point, found by hybridyn singular in the same test (no literal time).
 add_test(NAME expect_error.singular_id
          COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -P ${CMAKE_CURRENT_SOURCE_DIR}/singular_id.cmake)
+# The spring-mass's slider on its anchor: a spring of zero length, its force NaN.
+hybridyn_cli_test(ERROR zero_length_spring_id
+  "hybridyn: error: inverse dynamics: the force elements' generalized forces are not numbers \\(NaN\\) on x at this state: a spring of zero length"
+  hybridyn id --model spring_mass --state 0,0,0)
 # The five-bar's forward (type II) singularity (theta1 = pi, theta2 = 0): the
 # constraints no longer see a passive coordinate; refused by kappa_1 of J_p
 # in the model's units (equilibration alone read about 4 and gave 3e16 N).

@@ -165,6 +165,30 @@ TEST(ForceElements, SpringCoefficientsMustStayNonNegativeAtRunTime) {
 }
 
 // The drive T0 + Ta sin(w t) on theta1 alone, at the time given.
+// The spring-mass's slider on its anchor (x = 0): a spring of zero length
+// has no direction, its force is NaN. Both dynamics say so and name the
+// coordinate and the force elements, rather than blaming the state's size.
+TEST(ForceElements, ASpringOfZeroLengthIsNamedByTheDynamics) {
+  const Model m(models::spring_mass());
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(1), zero = Eigen::VectorXd::Zero(1);
+  ASSERT_TRUE(applied_forces(m, q, zero, 0.0).hasNaN());
+  const std::string expected =
+      ": the force elements' generalized forces are not numbers (NaN) on x at this state: a spring of zero length, "
+      "or an expression outside its domain (the square root or logarithm of a negative value); force elements: spring";
+  try {
+    inverse_dynamics(m, q, zero, zero);
+    ADD_FAILURE() << "inverse dynamics accepted a NaN force";
+  } catch (const std::domain_error& e) {
+    EXPECT_EQ(std::string(e.what()), "inverse dynamics" + expected);
+  }
+  try {
+    forward_dynamics(m, q, zero, zero);
+    ADD_FAILURE() << "forward dynamics accepted a NaN force";
+  } catch (const std::domain_error& e) {
+    EXPECT_EQ(std::string(e.what()), "forward dynamics" + expected);
+  }
+}
+
 TEST(ForceElements, GeneralizedForceIsAFunctionOfTime) {
   const Model m = only({{"T0", 0.5}, {"Ta", 0.2}});
   const Eigen::VectorXd q = m.reference_pose(), qd = rates(m, 2);

@@ -460,8 +460,12 @@ void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
   }
   if (m.has_friction()) friction_forces(m, q, qd, ws.friction);
   else ws.friction.setZero();
-  if (m.has_forces()) applied_forces(m, q, qd, o.time, ws.applied);
-  else ws.applied.setZero();
+  if (m.has_forces()) {
+    applied_forces(m, q, qd, o.time, ws.applied);
+    check_applied_forces(m, ws.applied, "forward dynamics");
+  } else {
+    ws.applied.setZero();
+  }
   ws.rhs.head(nq) = ws.friction + ws.applied - ws.h - ws.g;
   for (int i = 0; i < m.nu(); ++i) ws.rhs[m.generated().actuated_coordinates[i]] += u[i];
   ws.rhs.tail(nc) = -ws.bias;

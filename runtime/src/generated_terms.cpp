@@ -194,6 +194,19 @@ Eigen::VectorXd friction_forces(const Model& m, ConstVectorRef q, ConstVectorRef
   return r;
 }
 
+void check_applied_forces(const Model& m, ConstVectorRef Q, const char* who) {
+  if (Q.allFinite()) return;
+  const GeneratedModel& g = m.generated();
+  std::string on, elements;
+  for (int i = 0; i < Q.size(); ++i)
+    if (!std::isfinite(Q[i])) on += std::string(on.empty() ? "" : ", ") + g.coordinate_names[i];
+  for (int k = 0; k < g.nforces; ++k) elements += std::string(k ? ", " : "") + g.force_names[k];
+  throw std::domain_error(std::string(who) + ": the force elements' generalized forces " +
+                          (Q.hasNaN() ? "are not numbers (NaN)" : "overflowed") + " on " + on +
+                          " at this state: a spring of zero length, or an expression outside its domain (the "
+                          "square root or logarithm of a negative value); force elements: " + elements);
+}
+
 void applied_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, double t, VectorRef out) {
   check_input(m, "applied_forces", "q", q);
   check_input(m, "applied_forces", "qd", qd);

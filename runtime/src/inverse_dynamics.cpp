@@ -53,6 +53,7 @@ void inverse_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
   }
   if (o.forces && m.has_forces()) {
     applied_forces(m, q, qd, o.time, ws.applied);
+    check_applied_forces(m, ws.applied, "inverse dynamics");
     ws.tau -= ws.applied;
   }
   // Finite but huge inputs (1e308) can overflow: say so rather than return inf.

@@ -82,6 +82,12 @@ Eigen::VectorXd applied_forces(const Model& m, ConstVectorRef q, ConstVectorRef 
 void spring_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, VectorRef out);
 Eigen::VectorXd spring_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd);
 double spring_energy(const Model& m, ConstVectorRef q);
+// Throws std::domain_error, "<who>: the force elements' generalized forces
+// are not numbers (NaN) on z2 at this state: ...", naming the coordinates and
+// the model's force elements, when Q (applied_forces' output) is not finite:
+// a spring of zero length, an expression outside its domain. For the
+// dynamics, which would otherwise blame the state's size.
+void check_applied_forces(const Model& m, ConstVectorRef Q, const char* who);
 double damping_power(const Model& m, ConstVectorRef q, ConstVectorRef qd);
 
 // The columns idx of a matrix (the block of J for some coordinates).
