@@ -510,6 +510,18 @@ hybridyn_cli_test(ERROR cases_bad_step "hybridyn: error: case studies: the step 
 # At the located singular point, found by hybridyn singular in the same test (no literal time).
 add_test(NAME expect_error.singular_id
          COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -P ${CMAKE_CURRENT_SOURCE_DIR}/singular_id.cmake)
+# The case studies' options on another model: refused by name, not ignored.
+hybridyn_cli_test(ERROR case_on_another_model
+  "hybridyn: error: id: --case is for the 3PRS-RRP's case studies, not for model 'fourbar'; give --state q,qd,qdd or --trajectory"
+  hybridyn id --model fourbar --case beta --state 1.5708,0.5,0.9,0,0,0,0,0,0)
+hybridyn_cli_test(ERROR passive_on_another_model
+  "hybridyn: error: simulate: --passive is for the 3PRS-RRP's case studies, not for model 'fourbar'; without --efforts its efforts are zero"
+  hybridyn simulate --model fourbar --passive)
+hybridyn_cli_test(ERROR cases_of_another_model
+  "hybridyn: error: cases: the paper's case studies are of the 3PRS-RRP \\(models/3prs_rrp.yaml and its variants\\), not of model 'fourbar'"
+  hybridyn cases --model fourbar --out ${CMAKE_CURRENT_BINARY_DIR}/cases_none)
+hybridyn_cli_test(ERROR model_is_a_folder "hybridyn: error: [^\n]*/models: a folder, not a model file"
+  hybridyn info --model ${CMAKE_SOURCE_DIR}/models)
 # The spring-mass's slider on its anchor: a spring of zero length, its force NaN.
 hybridyn_cli_test(ERROR zero_length_spring_id
   "hybridyn: error: inverse dynamics: the force elements' generalized forces are not numbers \\(NaN\\) on x at this state: a spring of zero length"

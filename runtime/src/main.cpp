@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
   cmd_sing->add_option("--smoothing", smoothing, smoothing_help)->capture_default_str();
   double time = 0, t_from = 10, t_to = 20;
   std::vector<double> state;
-  auto* cmd_id = app.add_subcommand("id", "inverse dynamics: efforts and multipliers (Lagrange and Newton-Euler)");
+  auto* cmd_id = app.add_subcommand("id", "inverse dynamics: efforts and multipliers (3PRS-RRP: Lagrange and Newton-Euler)");
   cmd_id->add_option("--case", case_name, "case study giving the state: alpha or beta")->capture_default_str();
   cmd_id->add_option("--time", time,
                      "time on the case study (s); with --state, the time t the model's force elements see")
@@ -178,9 +178,9 @@ int main(int argc, char** argv) {
   std::string stab = "projection", csv;
   auto* cmd_sim = app.add_subcommand("simulate", "forward dynamics from --q0, --qd0 under constant --efforts (3PRS-RRP: from a case-study state, driven by its inverse-dynamics efforts or passive)");
   cmd_sim->add_option("--case", case_name, "alpha or beta")->capture_default_str();
-  cmd_sim->add_option("--from", t_from, "start time on the case study (s)")->capture_default_str();
-  cmd_sim->add_option("--to", t_to, "end time (s)")->capture_default_str();
-  cmd_sim->add_flag("--passive", passive, "zero efforts instead of the case's inverse dynamics");
+  cmd_sim->add_option("--from", t_from, "start time (s): on the 3PRS-RRP's case study (default 10), else the time of --q0 (default 0)");
+  cmd_sim->add_option("--to", t_to, "end time (s): on the 3PRS-RRP's case study (default 20), else (default --from + 1)");
+  cmd_sim->add_flag("--passive", passive, "3PRS-RRP: zero efforts instead of the case's inverse dynamics");
   cmd_sim->add_option("--stabilization", stab, "projection, baumgarte or none")->capture_default_str();
   cmd_sim->add_option("--csv", csv, "write t, q, qd (and for a case study energy and drift) to this file");
   std::vector<double> q0_values, qd0_values, effort_values;
@@ -297,6 +297,23 @@ int main(int argc, char** argv) {
       m = m.with_parameter(kv.substr(0, eq), x);
     }
     const bool prs3 = is_prs3(m);
+    // The case-study options belong to the 3PRS-RRP: on another model they
+    // would be ignored, so they are refused by name.
+    if (!prs3) {
+      const std::string which = "model '" + m.name() + "'";
+      const auto refuse = [&](CLI::App* c, const char* option, const std::string& instead) {
+        if (*c && c->count(option) > 0)
+          throw std::invalid_argument(std::string(c->get_name()) + ": " + option +
+                                      " is for the 3PRS-RRP's case studies, not for " + which + "; " + instead);
+      };
+      refuse(cmd_id, "--case", "give --state q,qd,qdd or --trajectory");
+      refuse(cmd_sim, "--case", "give --q0, --qd0 and --efforts");
+      refuse(cmd_sim, "--passive", "without --efforts its efforts are zero");
+      refuse(cmd_sing, "--case", "give --trajectory");
+      if (*cmd_cases)
+        throw std::invalid_argument("cases: the paper's case studies are of the 3PRS-RRP (models/3prs_rrp.yaml and its "
+                                    "variants), not of " + which + "; for any model: id --trajectory, simulate, workspace");
+    }
     Eigen::VectorXd seed_q = m.reference_pose();  // assembled for the parameter values in use
     if (!seed.empty()) seed_q = vec(need(seed, m.nq(), "--seed"));
     auto read_state = [&](Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) {

@@ -187,6 +187,7 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
   static std::map<std::string, LoadedModel> loaded;
   std::lock_guard<std::mutex> lock(mutex);
   if (!fs::exists(path)) throw std::runtime_error(path + ": no such model file");
+  if (fs::is_directory(path)) throw std::runtime_error(path + ": a folder, not a model file (ROBOT.yaml or ROBOT.urdf)");
   const auto ends_with = [&](const std::string& s) {
     return path.size() > s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
   };
