@@ -527,8 +527,9 @@ hybridyn_cli_test(ERROR zero_length_spring_id
   "hybridyn: error: inverse dynamics: the force elements' generalized forces are not numbers \\(NaN\\) on x at this state: a spring of zero length"
   hybridyn id --model spring_mass --state 0,0,0)
 # The five-bar's forward (type II) singularity (theta1 = pi, theta2 = 0): the
-# constraints no longer see a passive coordinate; refused by kappa_1 of J_p
-# in the model's units (equilibration alone read about 4 and gave 3e16 N).
+# loop's x constraint no longer sees the passive coordinates; refused by
+# kappa_1 of J_p in the model's units (equilibration alone read about 4 and
+# gave 3e16 N).
 hybridyn_cli_test(ERROR fivebar_type_ii_id
   "hybridyn: error: inverse dynamics: singular configuration, the condition number \\(kappa_1\\) of the block J_p of the constraint Jacobian for the passive coordinates is [0-9.]+e\\+1[5-7] \\(limit 1e\\+10\\)"
   hybridyn id --model fivebar --state 3.141592653589793,0,-3.141592653589793,3.141592653589793,0,0,0,0,0,0,0,0)

@@ -30,7 +30,7 @@ double estimate(const Eigen::MatrixXd& A) {
 // The equilibrations' scale factor: 2^(1 - k) for v = m 2^k, m in [0.5, 1)
 // (frexp), where that is a normal double and v is normal, else 1; the
 // lane-wise form (without branches) is the scalar one bit for bit.
-TEST(Conditioning, InversePowerOfTwoIsTheNearestExactScaleInBothForms) {
+TEST(Conditioning, InversePowerOfTwoScalesIntoOneToTwoExactlyInBothForms) {
   using L = std::numeric_limits<double>;
   std::vector<double> v = {0.0, -0.0, L::denorm_min(), 0.5 * L::min(), std::nextafter(L::min(), 0.0), L::min(),
                            1.0, 1.5, 3.0, 0.75, 1e-300, 1e300, 0x1p1022, std::nextafter(0x1p1023, 0.0), 0x1p1023,

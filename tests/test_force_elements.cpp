@@ -164,7 +164,6 @@ TEST(ForceElements, SpringCoefficientsMustStayNonNegativeAtRunTime) {
   EXPECT_NO_THROW((void)m.with_parameter("cs", 0.0));
 }
 
-// The drive T0 + Ta sin(w t) on theta1 alone, at the time given.
 // The spring-mass's slider on its anchor (x = 0): a spring of zero length
 // has no direction, its force is NaN. Both dynamics say so and name the
 // coordinate and the force elements, rather than blaming the state's size.
@@ -174,7 +173,8 @@ TEST(ForceElements, ASpringOfZeroLengthIsNamedByTheDynamics) {
   ASSERT_TRUE(applied_forces(m, q, zero, 0.0).hasNaN());
   const std::string expected =
       ": the force elements' generalized forces are not numbers (NaN) on x at this state: a spring of zero length, "
-      "or an expression outside its domain (the square root or logarithm of a negative value); force elements: spring";
+      "or an expression outside its domain (the square root or logarithm of a negative value), or the state's values "
+      "too large for double precision; force elements: spring";
   try {
     inverse_dynamics(m, q, zero, zero);
     ADD_FAILURE() << "inverse dynamics accepted a NaN force";
@@ -189,6 +189,7 @@ TEST(ForceElements, ASpringOfZeroLengthIsNamedByTheDynamics) {
   }
 }
 
+// The drive T0 + Ta sin(w t) on theta1 alone, at the time given.
 TEST(ForceElements, GeneralizedForceIsAFunctionOfTime) {
   const Model m = only({{"T0", 0.5}, {"Ta", 0.2}});
   const Eigen::VectorXd q = m.reference_pose(), qd = rates(m, 2);

@@ -106,7 +106,7 @@ TEST(GeneralRuntime, InverseDynamicsDrivesForwardDynamicsAlongAPrescribedMotion)
 // from frexp) and in the model's units, the larger of the two. Exact for
 // nc <= 6; beyond, an estimate (a lower bound, within a factor of 3 here).
 TEST(GeneralRuntime, InverseDynamicsConditionIsKappa1OfJpEquilibratedOrInTheModelsUnits) {
-  const auto power = [](double v) {  // the power of two nearest 1 / v
+  const auto power = [](double v) {  // the power of two that scales v into [1, 2)
     int e = 0;
     std::frexp(v, &e);
     return v > 0 && std::isfinite(v) ? std::ldexp(1.0, 1 - e) : 1.0;
@@ -155,10 +155,54 @@ TEST(GeneralRuntime, InverseDynamicsConditionIsKappa1OfJpEquilibratedOrInTheMode
               largest_ratio, models_checked);
 }
 
+// J_p larger than 6 x 6 goes through the LU and Hager's estimate: the
+// extended 3PRS-RRP (18 constraints), its J at the reference pose with one
+// constraint's passive entries shrunk to 1e-14 of their size (a constraint
+// that all but stops seeing the passive coordinates, as at the five-bar's
+// singularity). Equilibrated, that column of J_p^T is scaled back and kappa_1
+// stays as it was; in the model's units it is 1e14 times larger, and the
+// condition reported is that one (an estimate: within a factor of 3 below
+// the exact value from Eigen's inverse), refused at the default limit.
+TEST(GeneralRuntime, InverseDynamicsLuPathSeesAVanishingConstraintInTheModelsUnits) {
+  const Model m(models::prs3_rrp_extended());
+  ASSERT_GT(m.nc(), 6);
+  const Eigen::VectorXd q = reference(m), zero = Eigen::VectorXd::Zero(m.nq());
+  InverseDynamicsWorkspace ws(m);
+  InverseDynamicsResult out;
+  inverse_dynamics(m, q, zero, zero, ws, out);
+  const double regular = out.condition;
+  std::vector<int> passive;
+  for (int i = 0; i < m.nq(); ++i)
+    if (std::find(m.generated().actuated_coordinates, m.generated().actuated_coordinates + m.nu(), i) ==
+        m.generated().actuated_coordinates + m.nu())
+      passive.push_back(i);
+  const int nc = m.nc();
+  ASSERT_EQ(static_cast<int>(passive.size()), nc);
+  for (int c : passive) ws.J(0, c) *= 1e-14;
+  Eigen::MatrixXd Jpt(nc, nc);
+  for (int r = 0; r < nc; ++r)
+    for (int i = 0; i < nc; ++i) Jpt(r, i) = ws.J(i, passive[r]);
+  const double exact =
+      Jpt.cwiseAbs().colwise().sum().maxCoeff() * Eigen::MatrixXd(Jpt.inverse()).cwiseAbs().colwise().sum().maxCoeff();
+  EXPECT_GT(exact, 1e6 * regular);
+  InverseDynamicsOptions loose;
+  loose.max_condition = 1e30;
+  solve_efforts(m, ws, out, loose);
+  EXPECT_LE(out.condition, exact * (1 + 1e-10));
+  EXPECT_GE(out.condition, exact / 3);
+  try {
+    solve_efforts(m, ws, out);
+    ADD_FAILURE() << "accepted with condition " << out.condition;
+  } catch (const SingularConfigurationError& e) {
+    EXPECT_GE(e.condition(), exact / 3);
+    EXPECT_NE(std::string(e.what()).find("kappa_1 estimate"), std::string::npos) << e.what();
+  }
+}
+
 // The five-bar's forward (type II) singularity at theta1 = pi, theta2 = 0:
-// both distal links line up with the base, and the constraints no longer see
-// one passive coordinate. Its row of J_p^T is rounding noise (about 1e-17),
-// which equilibration alone would scale back up (kappa_1 about 4, with
+// both distal links line up with the base, and the loop's x constraint no
+// longer sees the passive coordinates. Its column of J_p^T is rounding noise
+// (about 1e-17), which equilibration alone scaled back up (kappa_1 about 4, with
 // multipliers of 3e16 returned); inverse dynamics refuses it, a batch leaves
 // that row to the single call, which names it, and near it kappa_1 grows as
 // 1 / distance.

@@ -810,9 +810,9 @@ def test_from_file_without_a_generator_says_what_is_missing(monkeypatch):
 
 
 def test_the_fivebars_type_ii_singularity_is_refused_by_inverse_dynamics():
-    # theta1 = pi, theta2 = 0: the constraints no longer see a passive
-    # coordinate; kappa_1 of J_p in the model's units says so (equilibrated
-    # alone it read about 4, and multipliers of 3e16 came back).
+    # theta1 = pi, theta2 = 0: the loop's x constraint no longer sees the
+    # passive coordinates; kappa_1 of J_p in the model's units says so
+    # (equilibrated alone it read about 4, and multipliers of 3e16 came back).
     m = hybridyn.Model("fivebar")
     q = np.array([np.pi, 0.0, -np.pi, np.pi])
     zero = np.zeros(4)

@@ -343,8 +343,10 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     const bool force_map = !act_cols.empty(), log_colour = largest_effort > 10 * smallest_effort;
     if (force_map)
       script += map_script("force_map.png", what + where,
-                           orientation_map ? "max_k |F_k| (N), log scale: unbounded at the forward locus"
-                                           : log_colour ? "max |effort| (log scale)" : "max |effort|",
+                           orientation_map ? (log_colour ? "max_k |F_k| (N), log scale: unbounded at the forward locus"
+                                                         : "max_k |F_k| (N)")
+                           : log_colour ? "max |effort| (log scale)"
+                                        : "max |effort|",
                            xl, yl, "column(" + std::to_string(6 + act_cols.size()) + ")", x0, x1, y0, y1,
                            orientation_map ? &locus : nullptr, 5.0, marks, log_colour);
     write_file_atomically(dir / "maps.gp", script);

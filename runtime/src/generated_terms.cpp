@@ -204,7 +204,8 @@ void check_applied_forces(const Model& m, ConstVectorRef Q, const char* who) {
   throw std::domain_error(std::string(who) + ": the force elements' generalized forces " +
                           (Q.hasNaN() ? "are not numbers (NaN)" : "overflowed") + " on " + on +
                           " at this state: a spring of zero length, or an expression outside its domain (the "
-                          "square root or logarithm of a negative value); force elements: " + elements);
+                          "square root or logarithm of a negative value), or the state's values too large for double "
+                          "precision; force elements: " + (elements.empty() ? std::string("none") : elements));
 }
 
 void applied_forces(const Model& m, ConstVectorRef q, ConstVectorRef qd, double t, VectorRef out) {

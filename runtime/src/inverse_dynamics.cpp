@@ -454,14 +454,16 @@ void refine_fixed(FixedSquareSolve<N, T>& s) {
 // J_s = R J_p^T C and its inverse X: the larger of kappa_1(J_s) =
 // |J_s|_1 |X|_1 and kappa_1 in the model's units, |R^-1 J_s C^-1|_1 |C X R|_1
 // (R and C are powers of two: exact). Equilibration takes out the spread of
-// the units (m and rad), but alone it also scales a row that vanishes at a
-// singularity back up to the size of the others: where the constraints no
-// longer see a passive coordinate (the five-bar's type II singularity), its
-// row of J_p^T is rounding noise (1e-17), and J_s reads as well conditioned
-// (kappa_1 about 4) while the multipliers are 1e16. In the model's units
-// that row is as small as it is. Away from singularities the two are at
-// most 2.14 times apart on the shipped models (printed by
-// GeneralRuntime.InverseDynamicsConditionIsKappa1OfJpEquilibratedOrInTheModelsUnits).
+// the units (m and rad), but alone it also scales a row or column that
+// vanishes at a singularity back up to the size of the others: where a
+// constraint no longer sees the passive coordinates (the loop's x equation
+// at the five-bar's type II singularity), its column of J_p^T is rounding
+// noise (1e-17), the column scaling brings it back to unit size, and J_s
+// reads as well conditioned (kappa_1 about 4) while the multipliers are
+// 1e16. In the model's units that column is as small as it is. Near the
+// shipped models' reference poses the two are about 2 to 3 times apart at
+// most (GeneralRuntime.InverseDynamicsConditionIsKappa1OfJpEquilibratedOrInTheModelsUnits
+// prints it).
 template <int N, class T>
 T condition_fixed(const FixedSquareSolve<N, T>& s) {
   // Column sums of |X| and of |C X| (times R below), row after row; those of

@@ -3,6 +3,7 @@
 
 #include <dlfcn.h>
 #include <elf.h>
+#include <link.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -121,23 +122,35 @@ using Version = const char* (*)();
 // dies of SIGBUS when the loader touches them. A cache entry can be cut short
 // (a full disk, a copy that stopped); such an entry is rebuilt instead.
 bool complete_elf(const fs::path& lib, std::string& why) {
+  // ElfW: this process's ELF class (64-bit here, 32-bit on i386 or armhf).
+  constexpr unsigned char host_class = sizeof(ElfW(Addr)) == 8 ? ELFCLASS64 : ELFCLASS32;
   std::ifstream f(lib, std::ios::binary);
   std::error_code ec;
   const auto size = fs::file_size(lib, ec);
-  Elf64_Ehdr eh{};
-  if (!f || ec || !f.read(reinterpret_cast<char*>(&eh), sizeof eh) || std::memcmp(eh.e_ident, ELFMAG, SELFMAG) != 0 ||
-      eh.e_ident[EI_CLASS] != ELFCLASS64) {
-    why = "not a 64-bit ELF library";
+  ElfW(Ehdr) eh{};
+  f.read(reinterpret_cast<char*>(&eh), sizeof eh);
+  const std::size_t got = f ? sizeof eh : static_cast<std::size_t>(std::max<std::streamsize>(f.gcount(), 0));
+  const bool magic = got >= SELFMAG && std::memcmp(eh.e_ident, ELFMAG, SELFMAG) == 0;
+  if (ec || !magic) {
+    why = "not an ELF library";
+    return false;
+  }
+  if (got < sizeof eh) {
+    why = "truncated (" + std::to_string(size) + " bytes; shorter than its ELF header)";
+    return false;
+  }
+  if (eh.e_ident[EI_CLASS] != host_class || eh.e_phentsize != sizeof(ElfW(Phdr))) {
+    why = "an ELF library of another class than this program's";
     return false;
   }
   const auto beyond = [&](std::uint64_t offset, std::uint64_t length) { return offset > size || length > size - offset; };
   if (beyond(eh.e_phoff, std::uint64_t(eh.e_phnum) * eh.e_phentsize) ||
-      beyond(eh.e_shoff, std::uint64_t(eh.e_shnum) * eh.e_shentsize) || eh.e_phentsize != sizeof(Elf64_Phdr)) {
+      beyond(eh.e_shoff, std::uint64_t(eh.e_shnum) * eh.e_shentsize)) {
     why = "truncated (" + std::to_string(size) + " bytes; its headers reach beyond)";
     return false;
   }
   for (int i = 0; i < eh.e_phnum; ++i) {
-    Elf64_Phdr ph{};
+    ElfW(Phdr) ph{};
     f.seekg(static_cast<std::streamoff>(eh.e_phoff + std::uint64_t(i) * eh.e_phentsize));
     if (!f.read(reinterpret_cast<char*>(&ph), sizeof ph) || beyond(ph.p_offset, ph.p_filesz)) {
       why = "truncated (" + std::to_string(size) + " bytes; segment " + std::to_string(i) + " reaches beyond)";

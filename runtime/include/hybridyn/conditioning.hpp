@@ -75,8 +75,8 @@ int numerical_rank(const Matrix& A, double margin = kRankMargin) {
 }
 
 // Equilibration and refinement, for the solves whose matrices mix units
-// (m and rad, kg and kg m^2): the power of two nearest 1/v (1 for v = 0 or
-// not finite), so that scaling by it is exact and the scaled system has the
+// (m and rad, kg and kg m^2): the power of two that scales v into [1, 2)
+// (1 for v = 0, subnormal, 2^1023 or more, or not finite), so that scaling by it is exact and the scaled system has the
 // same solution; and the residual b - A x with its sums in long double, for
 // one step of mixed-precision iterative refinement (the error then falls from
 // about kappa * 1e-16 towards rounding level).

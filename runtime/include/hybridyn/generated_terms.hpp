@@ -85,8 +85,8 @@ double spring_energy(const Model& m, ConstVectorRef q);
 // Throws std::domain_error, "<who>: the force elements' generalized forces
 // are not numbers (NaN) on z2 at this state: ...", naming the coordinates and
 // the model's force elements, when Q (applied_forces' output) is not finite:
-// a spring of zero length, an expression outside its domain. For the
-// dynamics, which would otherwise blame the state's size.
+// a spring of zero length, an expression outside its domain, or a state too
+// large. For the dynamics, which would otherwise blame the state's size alone.
 void check_applied_forces(const Model& m, ConstVectorRef Q, const char* who);
 double damping_power(const Model& m, ConstVectorRef q, ConstVectorRef qd);
 

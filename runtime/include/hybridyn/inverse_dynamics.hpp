@@ -32,7 +32,7 @@ namespace hybridyn {
 
 struct InverseDynamicsOptions {
   // Square systems (nc + nu = nq): refuse when kappa_1 of J_p (the larger
-  // of its values equilibrated and in the model's units, so that a row
+  // of its values equilibrated and in the model's units, so that a row or column
   // that vanishes at a singularity is not scaled back up) exceeds this
   // (conditioning.hpp): exact for nc <= 6
   // (small_inverse.hpp), estimated beyond; infinity skips the check

@@ -75,7 +75,7 @@ inline Lane lane_inverse_power_of_two(Lane x) {
   Lane power, one;
   std::memcpy(&power, &bits, sizeof power);
   for (int l = 0; l < kLanes; ++l) one[l] = 1.0;
-  return scaled ? one / power : one;
+  return scaled ? one / (scaled ? power : one) : one;  // no division by 0 (no FE_DIVBYZERO) in the lanes not scaled
 }
 // Lane l of x (l = 0 for a double), read and written.
 inline double lane_get(double x, int) { return x; }
