@@ -56,8 +56,8 @@ TEST(Conditioning, InversePowerOfTwoScalesIntoOneToTwoExactlyInBothForms) {
     for (int l = 0; l < kLanes; ++l) lane[l] = v[(i + l) % v.size()];
     const Lane out = lane_inverse_power_of_two(lane);
     for (int l = 0; l < kLanes; ++l) {
-      const double one = inverse_power_of_two(lane[l]);
-      EXPECT_EQ(std::memcmp(&out[l], &one, sizeof one), 0) << lane[l] << ": lane " << out[l] << ", scalar " << one;
+      const double one = inverse_power_of_two(lane[l]), got = out[l];  // a copy: no address of a vector element (Clang)
+      EXPECT_EQ(std::memcmp(&got, &one, sizeof one), 0) << lane[l] << ": lane " << got << ", scalar " << one;
     }
   }
   EXPECT_GT(scaled, 90000);  // about half of random bits are positive normal numbers in range

@@ -322,9 +322,10 @@ void solve_square(const Model& m, InverseDynamicsWorkspace& ws, S& s, InverseDyn
   // An infinite limit skips the estimate: for callers that know their motion stays regular.
   out.condition = std::isinf(o.max_condition) ? std::numeric_limits<double>::quiet_NaN()
                                                : condition_estimate(s.lu, s.Jp, s.x, s.y, s.z);
-  if (!std::isinf(o.max_condition) && out.condition <= o.max_condition) {
+  if (m.nc() > 0 && !std::isinf(o.max_condition) && out.condition <= o.max_condition) {
     // In the model's units too (condition_fixed says why): |J_p^T|_1 times
-    // the estimate of |(J_p^T)^-1|_1 = |C J_s^-1 R|_1, from the same LU.
+    // the estimate of |(J_p^T)^-1|_1 = |C J_s^-1 R|_1, from the same LU
+    // (nothing to estimate for a tree without constraints: kappa_1 is 1).
     double norm = 0;
     for (int i = 0; i < m.nc(); ++i) norm = max_keeping_nan(norm, s.column_sum[i]);
     auto& t = s.lambda;  // free until the solve below
@@ -335,10 +336,12 @@ void solve_square(const Model& m, InverseDynamicsWorkspace& ws, S& s, InverseDyn
           s.y.noalias() = s.lu.solve(t);
           s.y.array() *= s.column_scale.array();
         },
-        [&] {
-          t = s.column_scale.cwiseProduct(s.y);
-          s.z.noalias() = s.lu.transpose().solve(t);
-          s.z.array() *= s.row_scale.array();
+        [&] {  // J_s^-T = P^T L^-T U^-T (P J_s = L U), in place on z
+          s.z = s.column_scale.cwiseProduct(s.y);
+          s.lu.matrixLU().template triangularView<Eigen::Upper>().transpose().solveInPlace(s.z);
+          s.lu.matrixLU().template triangularView<Eigen::UnitLower>().transpose().solveInPlace(s.z);
+          t = s.lu.permutationP().transpose() * s.z;
+          s.z = s.row_scale.cwiseProduct(t);
         });
     const double units = norm * inverse;
     out.condition = max_keeping_nan(out.condition, std::isfinite(units) ? units : std::numeric_limits<double>::infinity());
