@@ -224,23 +224,15 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
   const CoordinateRoles roles = coordinate_roles(m);
   std::vector<int> act_cols, act_efforts;
   std::vector<std::string> act_names;
-  for (int c : roles.loop_actuated) {
+  // The loop actuators' efforts; without loop actuators (a serial arm, a
+  // tree), every motor's.
+  const bool every_motor = !orientation_map && roles.loop_actuated.empty();
+  for (int c : every_motor ? roles.actuated : roles.loop_actuated) {
     act_cols.push_back(c);
     act_efforts.push_back(static_cast<int>(std::find(roles.actuated.begin(), roles.actuated.end(), c) - roles.actuated.begin()));
     act_names.push_back(m.generated().coordinate_names[c]);
   }
-  std::string effort_column = "max_loop_effort";
-  // Without loop actuators (a serial arm, a tree): the largest of all its
-  // motors' static efforts.
-  const bool every_motor = !orientation_map && roles.loop_actuated.empty();
-  if (every_motor) {
-    for (std::size_t e = 0; e < roles.actuated.size(); ++e) {
-      act_cols.push_back(roles.actuated[e]);
-      act_efforts.push_back(static_cast<int>(e));
-      act_names.push_back(m.generated().coordinate_names[roles.actuated[e]]);
-    }
-    effort_column = "max_effort";
-  }
+  std::string effort_column = every_motor ? "max_effort" : "max_loop_effort";
   if (orientation_map) {
     const HybridStructure s = prs3_rrp_structure(m);
     act_cols.clear();
