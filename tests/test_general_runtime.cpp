@@ -247,6 +247,69 @@ TEST(GeneralRuntime, InverseDynamicsRefusesTheFivebarsTypeIISingularity) {
   }
 }
 
+// Forward dynamics at the same pose: the loop's x row of J is rounding noise
+// (1e-16 of the other row). Equilibrated, that noise row constrained the
+// accelerations along a direction of rounding: at rest they came out
+// [35.6, -35.6, -59.3, 59.3] rad/s^2 while the limit from either side along
+// (pi -+ d, +-d) is about [64.9, -80.5, -20.6, 25.8]; the multiplier was 7e15.
+// Now refused, naming the constraint; near the pose the accelerations are
+// accepted and tend to the limit (the motion through it, with a stage
+// 1.7e-7 rad away, is the README's Python sample).
+TEST(GeneralRuntime, ForwardDynamicsRefusesTheFivebarsTypeIISingularity) {
+  const Model m(models::fivebar());
+  const double pi = std::acos(-1.0);
+  Eigen::VectorXd q_s(4);
+  q_s << pi, 0, -pi, pi;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(4), u = Eigen::VectorXd::Zero(2);
+  try {
+    const ForwardDynamicsResult r = forward_dynamics(m, q_s, zero, u);
+    ADD_FAILURE() << "accepted: qdd " << r.qdd.transpose() << ", multipliers " << r.multipliers.transpose();
+  } catch (const SingularConfigurationError& e) {
+    EXPECT_GT(e.condition(), 1e15);
+    EXPECT_NE(std::string(e.what()).find("singular configuration, the constraint 'loop_x' no longer sees the "
+                                         "coordinates"), std::string::npos) << e.what();
+  }
+  for (KktSolver solver : {KktSolver::Structured, KktSolver::Lu}) {  // the row test comes before either solve
+    ForwardDynamicsOptions o;
+    o.kkt_solver = solver;
+    EXPECT_THROW(forward_dynamics(m, q_s, zero, u, o), SingularConfigurationError);
+  }
+  // Towards it from both sides: accepted, and the same limit (within 1 %,
+  // the passive coordinates' assembly near the singularity limits it).
+  Eigen::VectorXd limit;
+  for (double d : {1e-3, -1e-3, 1e-5, -1e-5}) {
+    Eigen::VectorXd qa(2);
+    qa << pi - d, d;
+    const Eigen::VectorXd q = assemble(m, qa, q_s).q;
+    const ForwardDynamicsResult r = forward_dynamics(m, q, zero, u);
+    ASSERT_TRUE(r.qdd.allFinite());
+    if (limit.size() == 0) limit = r.qdd;
+    EXPECT_LT((r.qdd - limit).norm(), 1e-2 * limit.norm()) << "d = " << d << ": " << r.qdd.transpose();
+    EXPECT_GT(r.multipliers.cwiseAbs().maxCoeff(), 1.0 / std::abs(d));  // the multiplier grows as 1/d
+  }
+  // A batch of a regular row and the singular one (two rows: one lane pair):
+  // the error names row 1, and row 0 is the single call's.
+  RowMatrix q(2, 4), qd = RowMatrix::Zero(2, 4), efforts = RowMatrix::Zero(2, 2), qdd(2, 4), multipliers(2, 2);
+  Eigen::VectorXd qa(2);
+  qa << pi - 0.3, 0.3;
+  q.row(0) = assemble(m, qa, q_s).q.transpose();
+  q.row(1) = q_s.transpose();
+  ForwardDynamicsBatchWorkspace ws(m);
+  try {
+    forward_dynamics_batch(m, q, qd, efforts, ws, qdd, multipliers);
+    ADD_FAILURE() << "the batch accepted the singular row";
+  } catch (const BatchSampleError& e) {
+    EXPECT_EQ(e.sample(), 1);
+    EXPECT_NE(std::string(e.what()).find("'loop_x' no longer sees"), std::string::npos) << e.what();
+  }
+  const ForwardDynamicsResult r0 = forward_dynamics(m, q.row(0).transpose(), zero, u);
+  EXPECT_EQ(Eigen::VectorXd(qdd.row(0).transpose()), r0.qdd);
+  // An infinite limit skips the conditioning, this test too.
+  ForwardDynamicsOptions unchecked;
+  unchecked.max_condition = std::numeric_limits<double>::infinity();
+  EXPECT_NO_THROW(forward_dynamics(m, q_s, zero, u, unchecked));
+}
+
 // A singular point of a four-bar that is not Grashof (a 0.2 m crank): moving
 // its rocker through its range takes the mechanism through the pose where
 // coupler and rocker line up, a forward (type II) point where the crank

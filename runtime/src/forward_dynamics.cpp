@@ -42,10 +42,29 @@ KktArrays<double> arrays(ForwardDynamicsWorkspace& ws, const Model& m) {
 
 // |K|_1 of the equilibrated K and |T|_1 of the structured solve's T =
 // [I B^T; 0 I] (kkt_condition_bound), from the loops that scale.
+// Also the smallest and largest |J_r D|_2^2 over the constraint rows r (the
+// row scaling's norms, before rounding to powers of two).
 template <class T>
 struct KktNorms {
   T k{}, t = T{} + 1.0;
+  T row_min2 = T{} + std::numeric_limits<double>::infinity(), row_max2{};
 };
+
+// A constraint row of J D this much smaller than the largest is rounding
+// noise: the entries of J are sums of products of the size of the largest
+// row's, each rounded (u = 2^-53, up to 128 terms: 2^-46 = 1.4e-14). There
+// the constraint no longer sees any coordinate (the five-bar's loop x
+// equation at its forward, type II, singularity, theta1 = pi, theta2 = 0:
+// the whole x row of J is 1e-17), and the row scaling would bring that noise
+// back to unit size: the equilibrated K reads well conditioned, but its
+// noise row constrains the accelerations along a direction of rounding (at
+// that pose at rest they came out [35.6, -35.6, -59.3, 59.3] rad/s^2 where
+// the limit from either side is [64.9, -80.5, -20.6, 25.8]) and its
+// multiplier was 7e15. Only at rounding level: a motion through such a pose
+// (the passive five-bar falling through it) has stages 1.7e-7 rad from it,
+// where the accelerations and the (large) multipliers are those of the limit
+// to about u / distance.
+constexpr double kNoiseRow = 0x1p-46;
 
 // Equilibrates the KKT system before it is factorized: inertias of one robot
 // span many orders of magnitude (1e-6 kg m^2 for a light arm link, 26 kg for a
@@ -71,6 +90,8 @@ KktNorms<T> equilibrate(int nq, int nc, const KktArrays<T>& a) {
     const T* row = J + r * nq;
     T norm2{};
     for (int j = 0; j < nq; ++j) norm2 += row[j] * row[j] * sc[j] * sc[j];
+    norms.row_min2 = lane_min(norms.row_min2, norm2);
+    norms.row_max2 = lane_max(norms.row_max2, norm2);
     const T s = sc[nq + r] = lane_inverse_power_of_two(lane_sqrt(norm2));
     T sum{};
     for (int j = 0; j < nq; ++j) sum += lane_abs(B[r * nq + j] = s * row[j] * sc[j]);
@@ -308,6 +329,29 @@ void kkt_residual(int nq, int nc, const KktArrays<T>& ka, const T* xv, const T* 
   }
 }
 
+// A constraint row that is rounding noise (kNoiseRow); false for a NaN.
+template <class T>
+auto noise_row(const KktNorms<T>& norms) {
+  return norms.row_min2 < (kNoiseRow * kNoiseRow) * norms.row_max2;
+}
+
+// Names the noise row, from the row norms recomputed (only on this path).
+[[noreturn]] void refuse_noise_row(const Model& m, const ForwardDynamicsWorkspace& ws) {
+  const int nq = m.nq(), nc = m.nc();
+  const Eigen::Map<const RowMatrix> J(ws.terms.data() + dynamics_terms_layout(m).J, nc, nq);
+  Eigen::VectorXd norm(nc);
+  for (int r = 0; r < nc; ++r) norm[r] = (J.row(r).transpose().array() * ws.scale.head(nq).array()).matrix().norm();
+  Eigen::Index weakest = 0;
+  const double ratio = norm.minCoeff(&weakest) / norm.maxCoeff();
+  std::ostringstream os;
+  os << "forward dynamics: singular configuration, the constraint '" << m.generated().constraint_names[weakest]
+     << "' no longer sees the coordinates: its row of J is " << ratio
+     << " times the largest row's (|J_r D|_2, D = diag(1/sqrt(M_ii))), rounding noise (below " << kNoiseRow
+     << "): a forward (type II) singularity, where the KKT matrix is singular and the accelerations and "
+        "multipliers have no value";
+  throw SingularConfigurationError(os.str(), ratio > 0 ? 1 / ratio : std::numeric_limits<double>::infinity());
+}
+
 [[noreturn]] void refuse(double cond, double limit) {
   std::ostringstream os;
   os << "forward dynamics: the KKT matrix is singular (condition number of the equilibrated matrix, kappa_1 "
@@ -476,6 +520,7 @@ void forward_dynamics(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q
     ws.rhs.tail(nc) -= 2 * w * ws.Jqd + w * w * ws.gamma;
   }
   const KktNorms<double> norms = equilibrate(nq, nc, arrays(ws, m));
+  if (o.max_condition != std::numeric_limits<double>::infinity() && noise_row(norms)) refuse_noise_row(m, ws);
   ws.solved_by = KktSolver::Structured;
   ws.condition_bound = std::nan("");  // until the solve that is used computes them
   ws.condition_estimated = false;
@@ -569,6 +614,8 @@ unsigned forward_dynamics_lanes(const Model& m, const double* const (&q)[kLanes]
                           lw.Q.data(), lw.Lt.data(), lw.inverse_pivot.data(), lw.solve_scratch.data(), lw.x.data(),
                           lw.cx.data(), lw.cy.data(), lw.cz.data(), lw.residual.data()};
   const KktNorms<Lane> norms = equilibrate(nq, nc, a);
+  if (o.max_condition != std::numeric_limits<double>::infinity()) done &= ~lane_bits(noise_row(norms));  // the single call refuses
+  if (!done) return 0;
   done &= factor_and_solve_structured(nq, nc, a);
   if (!done) return 0;
   if (o.max_condition != std::numeric_limits<double>::infinity()) {

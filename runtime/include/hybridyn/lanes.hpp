@@ -53,6 +53,9 @@ inline LaneMask lane_finite(Lane x) { return x - x == 0; }
 // std::max(a, b), lane by lane (b where a < b, else a: a NaN b is dropped).
 inline double lane_max(double a, double b) { return std::max(a, b); }
 inline Lane lane_max(Lane a, Lane b) { return a < b ? b : a; }
+// std::min(a, b), lane by lane (b where b < a, else a).
+inline double lane_min(double a, double b) { return std::min(a, b); }
+inline Lane lane_min(Lane a, Lane b) { return b < a ? b : a; }
 // max_keeping_nan (conditioning.hpp), lane by lane.
 inline double lane_max_keeping_nan(double a, double b) { return max_keeping_nan(a, b); }
 inline Lane lane_max_keeping_nan(Lane a, Lane b) { return ((a != a) | (b <= a)) ? a : b; }
