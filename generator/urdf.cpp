@@ -237,8 +237,9 @@ std::string translate_urdf(const UrdfImport& in) {
   std::vector<bool> full;
   if (!in.closures.empty()) {
     const std::string& cf = in.closures;
-    const YAML::Node c = load_yaml(read_text(cf, "closure file"), cf);
-    if (!c.IsMap()) fail(cf, "expected a mapping with closed_loop, type and name_mot");
+    YAML::Node c = load_yaml(read_text(cf, "closure file"), cf);
+    if (c.IsNull()) c = YAML::Node(YAML::NodeType::Map);  // an empty file: an open tree without motors
+    if (!c.IsMap()) fail(cf, "expected a mapping with closed_loop, type and name_mot (an open tree: name_mot alone)");
     for (const auto& kv : c) {
       const std::string k = kv.first.Scalar();
       if (k != "closed_loop" && k != "type" && k != "name_mot")

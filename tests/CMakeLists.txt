@@ -378,8 +378,20 @@ if(HYBRIDYN_HAVE_GENERATOR)
     hybridyn_cli_test(ERROR urdf_id_inconsistent_spin
       "hybridyn: error: inverse dynamics: the motion is not consistent with the dynamics of the passive modes \\(7 constraint forces and efforts for 8 coordinates\\): residual [0-9.e-]+ \\(tolerance [0-9.e-]+\\); largest on .*; the passive modes \\(motions with every motor still\\): mode 1: "
       hybridyn id --model ${urdf}/rssr_model.yaml --state ${rssr_q},${rssr_zero},${rssr_spin})
-    hybridyn_cli_test(ERROR urdf_needs_closures "fivebar.urdf: a URDF needs its closure file"
+    hybridyn_cli_test(ERROR urdf_needs_closures "fivebar.urdf: a URDF needs its closure file \\(--closures CLOSURES.yaml with closed_loop, type and name_mot; an open tree: name_mot alone"
       hybridyn info --model ${urdf}/fivebar.urdf)
+    # The same URDF with an empty closure file: an open tree without motors or
+    # constraints (nothing acts). Inverse dynamics crashed there (an SVD of the
+    # empty [J^T B]). The links move in the horizontal plane: at rest nothing
+    # acts and the motion is consistent; turning, qdd = 0 is not the free motion.
+    hybridyn_cli_test(OUTPUT urdf_passive_tree "4 coordinates, 0 constraint equations, 0 actuated"
+      hybridyn info --model ${urdf}/fivebar.urdf --closures ${urdf}/open_tree_passive.yaml)
+    hybridyn_cli_test(OUTPUT urdf_passive_tree_id_at_rest
+      "efforts    : *\nmultipliers: *\ncondition number: 1\npassive modes \\(0 motors for mobility 4; the motion is consistent with these modes' own dynamics\\)"
+      hybridyn id --model ${urdf}/fivebar.urdf --closures ${urdf}/open_tree_passive.yaml --state 0.3,0.2,0.1,0.4,0,0,0,0,0,0,0,0)
+    hybridyn_cli_test(ERROR urdf_passive_tree_id
+      "hybridyn: error: inverse dynamics: the motion is not consistent with the dynamics of the passive modes \\(0 constraint forces and efforts for 4 coordinates\\): residual [0-9.e+-]+ .*mode 4: "
+      hybridyn id --model ${urdf}/fivebar.urdf --closures ${urdf}/open_tree_passive.yaml --state 0.3,0.2,0.1,0.4,1,1,1,1,0,0,0,0)
     hybridyn_cli_test(ERROR urdf_malformed "bad_malformed.urdf: not a valid URDF \\(urdfdom: "
       hybridyn-gen ${urdf}/bad_malformed.urdf --closures ${urdf}/fivebar_3d.yaml --out ${urdf_out})
     hybridyn_cli_test(ERROR urdf_unknown_frame "bad_unknown_frame.yaml: closed_loop\\[0\\]: unknown frame 'tip3' \\(neither a link nor a joint of "

@@ -170,6 +170,7 @@ Eigen::MatrixXd echelon(Eigen::MatrixXd N) {
 }  // namespace
 
 Eigen::MatrixXd passive_modes(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  if (m.nc() + m.nu() == 0) return echelon(Eigen::MatrixXd::Identity(m.nq(), m.nq()));  // nothing acts; no empty SVD
   const RowMatrix J = m.nc() ? constraint_jacobian(m, q) : RowMatrix(0, m.nq());
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(constraints_and_motors(m, J).transpose(), Eigen::ComputeFullU);
   const int rank = svd_rank(svd.singularValues());
@@ -201,19 +202,28 @@ void solve_efforts_general(const Model& m, InverseDynamicsWorkspace& ws, Inverse
                            const InverseDynamicsOptions& o) {
   const int nq = m.nq(), nc = m.nc(), nu = m.nu();
   const Eigen::MatrixXd A = constraints_and_motors(m, ws.J).transpose();
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const auto& sv = svd.singularValues();
-  const int rank = svd_rank(sv);
-  out.condition = rank ? sv[0] / sv[rank - 1] : 1.0;
-  // The left null space of [J^T B]: the motions no constraint force or effort acts on.
-  out.passive_modes = echelon(svd.matrixU().rightCols(nq - rank));
-  Eigen::VectorXd xs = svd.solve(ws.tau);
-  // Redundant actuation: move along the null space of A to the smallest |u|.
-  if (rank < nc + nu && nu > 0) {
-    const Eigen::MatrixXd N = svd.matrixV().rightCols(nc + nu - rank);
-    const Eigen::MatrixXd SN = N.bottomRows(nu);
-    const Eigen::VectorXd zeta = SN.completeOrthogonalDecomposition().solve(-xs.tail(nu));
-    xs += N * zeta;
+  Eigen::VectorXd xs(nc + nu);
+  if (nc + nu == 0) {
+    // Nothing acts (a passive tree: no motor, no constraint): every motion is
+    // a passive mode, and the motion must be the free one (tau = 0). Eigen's
+    // SVD of the empty nq x 0 matrix crashes.
+    out.condition = 1.0;
+    out.passive_modes = echelon(Eigen::MatrixXd::Identity(nq, nq));
+  } else {
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const auto& sv = svd.singularValues();
+    const int rank = svd_rank(sv);
+    out.condition = rank ? sv[0] / sv[rank - 1] : 1.0;
+    // The left null space of [J^T B]: the motions no constraint force or effort acts on.
+    out.passive_modes = echelon(svd.matrixU().rightCols(nq - rank));
+    xs = svd.solve(ws.tau);
+    // Redundant actuation: move along the null space of A to the smallest |u|.
+    if (rank < nc + nu && nu > 0) {
+      const Eigen::MatrixXd N = svd.matrixV().rightCols(nc + nu - rank);
+      const Eigen::MatrixXd SN = N.bottomRows(nu);
+      const Eigen::VectorXd zeta = SN.completeOrthogonalDecomposition().solve(-xs.tail(nu));
+      xs += N * zeta;
+    }
   }
   const Eigen::VectorXd residual = ws.tau - A * xs;
   const double scale = std::max({1.0, ws.tau.cwiseAbs().maxCoeff(), (A.cwiseAbs() * xs.cwiseAbs()).maxCoeff()});

@@ -206,7 +206,7 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
   };
   const bool urdf = ends_with(".urdf") || ends_with(".URDF");
   if (urdf && o.closures.empty())
-    throw std::runtime_error(path + ": a URDF needs its closure file (--closures CLOSURES.yaml; an open tree: an empty file)");
+    throw std::runtime_error(path + ": a URDF needs its closure file (--closures CLOSURES.yaml with closed_loop, type and name_mot; an open tree: name_mot alone, e.g. 'name_mot: [joint1, joint2]'; every joint passive: an empty file)");
   if (!urdf && !o.closures.empty())
     throw std::runtime_error(path + ": --closures goes with a URDF file (ROBOT.urdf), not with a model file");
   std::string text = read_file(path);
