@@ -7,8 +7,9 @@
 #
 #   hybridyn::Model robot(hybridyn_my_robot::model);
 #
-# The model name is read from the file's `name:` line; CMake re-reads it when
-# the file changes.
+# The model's name and the files to compile come from the generator itself
+# (hybridyn-gen --print-files: the same reading of the file as the build's),
+# run when CMake configures; CMake configures again when the file changes.
 #
 # hybridyn_add_verification_test(TARGET <name> [SAMPLES <n>] [SEED <s>])
 #
@@ -27,30 +28,71 @@ function(hybridyn_generate)
     message(FATAL_ERROR "hybridyn_generate: model file ${model} does not exist")
   endif()
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${model}")
-  file(STRINGS "${model}" name_line REGEX "^name:[ ]*[A-Za-z0-9_]+")
-  if(NOT name_line)
-    message(FATAL_ERROR "hybridyn_generate: ${model} has no 'name:' line")
-  endif()
-  list(GET name_line 0 name_line)
-  string(REGEX REPLACE "^name:[ ]*([A-Za-z0-9_]+).*" "\\1" name "${name_line}")
   if(TARGET hybridyn::gen)
     set(gen hybridyn::gen)
   else()
     set(gen hybridyn-gen)
   endif()
-  set(out "${CMAKE_CURRENT_BINARY_DIR}/hybridyn_generated_${HG_TARGET}")
-  set(functions constraints constraint_jacobian constraint_bias mass_matrix velocity_product gravity
-      inverse_dynamics inverse_dynamics_terms inverse_dynamics_terms_lanes dynamics_terms dynamics_terms_lanes kinetic_energy potential_energy points frames derived derived_rates
-      frame_jacobians frame_biases transform_amounts point_offsets friction_forces parameter_checks parameter_terms)
-  # A model with force elements (a top-level `forces:` section) has four more.
-  file(STRINGS "${model}" forces_line REGEX "^forces:")
-  if(forces_line)
-    list(APPEND functions applied_forces spring_forces spring_energy damping_power)
+  # The generator's program, to run now: the installed package's, else one on PATH.
+  set(gen_program "")
+  if(TARGET hybridyn::gen)
+    get_target_property(imported hybridyn::gen IMPORTED)
+    if(imported)
+      foreach(p IMPORTED_LOCATION IMPORTED_LOCATION_RELEASE IMPORTED_LOCATION_NOCONFIG IMPORTED_LOCATION_RELWITHDEBINFO
+                IMPORTED_LOCATION_MINSIZEREL IMPORTED_LOCATION_DEBUG)
+        get_target_property(location hybridyn::gen ${p})
+        if(location AND EXISTS "${location}")
+          set(gen_program "${location}")
+          break()
+        endif()
+      endforeach()
+    endif()
+  else()
+    find_program(HYBRIDYN_GEN_PROGRAM hybridyn-gen)
+    if(HYBRIDYN_GEN_PROGRAM)
+      set(gen_program "${HYBRIDYN_GEN_PROGRAM}")
+    endif()
   endif()
-  set(srcs "${out}/${name}/model.cpp")
-  foreach(f IN LISTS functions)
-    list(APPEND srcs "${out}/${name}/${f}.cpp")
-  endforeach()
+  set(out "${CMAKE_CURRENT_BINARY_DIR}/hybridyn_generated_${HG_TARGET}")
+  set(srcs)
+  if(gen_program)
+    execute_process(COMMAND "${gen_program}" "${model}" --print-files
+                    RESULT_VARIABLE status OUTPUT_VARIABLE listing ERROR_VARIABLE message)
+    if(NOT status EQUAL 0)
+      string(STRIP "${message}" message)
+      message(FATAL_ERROR "hybridyn_generate: ${message}")
+    endif()
+    string(STRIP "${listing}" listing)
+    string(REPLACE "\n" ";" listing "${listing}")
+    list(GET listing 0 name)
+    list(REMOVE_AT listing 0)
+    foreach(f IN LISTS listing)
+      if(f MATCHES "\\.cpp$")
+        list(APPEND srcs "${out}/${f}")
+      endif()
+    endforeach()
+  else()
+    # No generator to run before the build (one built in this same project):
+    # the name from the file's top-level `name:` line (plain or quoted), and
+    # the force functions where a `forces:` section has entries.
+    file(STRINGS "${model}" name_line REGEX "^name:[ ]*[\"']?[A-Za-z0-9_]+")
+    if(NOT name_line)
+      message(FATAL_ERROR "hybridyn_generate: ${model} has no 'name:' line")
+    endif()
+    list(GET name_line 0 name_line)
+    string(REGEX REPLACE "^name:[ ]*[\"']?([A-Za-z0-9_]+).*" "\\1" name "${name_line}")
+    set(functions constraints constraint_jacobian constraint_bias mass_matrix velocity_product gravity
+        inverse_dynamics inverse_dynamics_terms inverse_dynamics_terms_lanes dynamics_terms dynamics_terms_lanes kinetic_energy potential_energy points frames derived derived_rates
+        frame_jacobians frame_biases transform_amounts point_offsets friction_forces parameter_checks parameter_terms)
+    file(STRINGS "${model}" forces_line REGEX "^forces:")
+    if(forces_line AND NOT forces_line MATCHES "^forces:[ ]*(\\[[ ]*\\]|\\{[ ]*\\})")
+      list(APPEND functions applied_forces spring_forces spring_energy damping_power)
+    endif()
+    set(srcs "${out}/${name}/model.cpp")
+    foreach(f IN LISTS functions)
+      list(APPEND srcs "${out}/${name}/${f}.cpp")
+    endforeach()
+  endif()
   set(flags)
   if(HG_BAKE_PARAMETERS)
     set(flags --bake-parameters)

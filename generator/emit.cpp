@@ -750,6 +750,21 @@ const std::vector<std::string>& force_function_names() {
   return names;
 }
 
+std::vector<std::string> model_function_names(const Model& m) {
+  std::vector<std::string> names = function_names();
+  if (!m.forces.empty())  // the force functions come right before parameter_checks
+    names.insert(names.end() - 2, force_function_names().begin(), force_function_names().end());
+  return names;
+}
+
+std::vector<std::string> model_files(const Model& m) {
+  const std::string dir = m.name + "/";
+  std::vector<std::string> files = {dir + "model.hpp", dir + "model.cpp"};
+  for (const auto& f : model_function_names(m)) files.push_back(dir + f + ".cpp");
+  for (const auto& f : lane_function_names()) files.push_back(dir + f + "_lanes.cpp");
+  return files;
+}
+
 FileSet emit_descriptor_header() {
   return {{"hybridyn_generated_model.hpp", abi_header()}};
 }
@@ -758,12 +773,8 @@ FileSet emit(const Derivation& d, Part part) {
   // The descriptor header lists function_names(); the model's descriptor lists d.functions in the same order.
   std::vector<std::string> have;
   for (const auto& f : d.functions) have.push_back(f.name);
-  std::vector<std::string> want = function_names();
-  if (!d.model.forces.empty()) {
-    // The force functions come right before parameter_checks.
-    want.insert(want.end() - 2, force_function_names().begin(), force_function_names().end());
-  }
-  if (have != want) throw std::logic_error("emit: the derivation's functions differ from function_names()");
+  if (have != model_function_names(d.model))
+    throw std::logic_error("emit: the derivation's functions differ from model_function_names()");
   FileSet files;
   if (part != Part::Model) files = emit_descriptor_header();
   if (part == Part::Header) return files;
@@ -772,6 +783,10 @@ FileSet emit(const Derivation& d, Part part) {
   files[dir + "model.cpp"] = descriptor(d);
   for (const auto& f : d.functions) files[dir + f.name + ".cpp"] = function_file(d, f);
   for (const auto& f : lane_function_names()) files[dir + f + "_lanes.cpp"] = lanes_file(d, lanes_function(d, f));
+  for (const auto& f : model_files(d.model))  // what build systems are told (--print-files)
+    if (!files.count(f)) throw std::logic_error("emit: model_files() names " + f + ", which is not written");
+  if (files.size() != model_files(d.model).size() + (part == Part::All ? 1 : 0))
+    throw std::logic_error("emit: the files written differ from model_files()");
   return files;
 }
 

@@ -28,6 +28,14 @@ const std::vector<std::string>& force_function_names();
 // The functions also emitted in a lane-wise form, <name>_lanes (kLanes
 // samples per call, the batches'), after them in the descriptor.
 const std::vector<std::string>& lane_function_names();
+// The functions a model's derivation has, in descriptor order: function_names()
+// with force_function_names() before parameter_checks when it has force elements.
+std::vector<std::string> model_function_names(const Model& m);
+// The files emit(d, Part::Model) writes for model m, below the output folder
+// (<name>/model.hpp, <name>/model.cpp, <name>/<function>.cpp, ...), from the
+// model alone (no derivation): what a build system compiles
+// (hybridyn-gen --print-files, HybridynGenerate.cmake).
+std::vector<std::string> model_files(const Model& m);
 
 // An operation count: exact below 1e15, else in powers of ten (a long chain's
 // tree written out without sharing has more operations than a long long holds).

@@ -143,12 +143,27 @@ int main(int argc, char** argv) {
                  "with a URDF file (ROBOT.urdf): the closure file (closed_loop, type, name_mot; models/README.md)");
   app.add_flag("--print-model", print_model,
                "print the model in the native format (a URDF's translation) and exit; writes nothing");
+  bool print_files = false;
+  app.add_flag("--print-files", print_files,
+               "print the model's name, then the files --out writes for it below OUT/ (one per line; the header "
+               "hybridyn_generated_model.hpp besides), and exit; writes nothing (for build systems)");
   app.add_option("--only", only,
                  "write (or --check) only 'model' (OUT/<model name>/) or only 'header' (OUT/hybridyn_generated_model.hpp)")
       ->check(CLI::IsMember({"model", "header"}));
   app.set_version_flag("--version", HYBRIDYN_GEN_VERSION);
   CLI11_PARSE(app, argc, argv);
 
+  if (print_files) {
+    try {
+      const Model m = load_any_model(model_path, closures);
+      std::cout << m.name << "\n";
+      for (const auto& f : model_files(m)) std::cout << f << "\n";
+      return 0;
+    } catch (const std::exception& e) {
+      std::cerr << "hybridyn-gen: error: " << e.what() << "\n";
+      return 2;
+    }
+  }
   if (!print_model && out_option->count() == 0) {
     std::cerr << "hybridyn-gen: error: --out is required\n";
     return 2;

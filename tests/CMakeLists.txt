@@ -545,6 +545,20 @@ hybridyn_cli_test(ERROR zero_length_spring_id
 hybridyn_cli_test(ERROR fivebar_type_ii_id
   "hybridyn: error: inverse dynamics: singular configuration, the condition number \\(kappa_1\\) of the block J_p of the constraint Jacobian for the passive coordinates is [0-9.]+e\\+1[5-7] \\(limit 1e\\+10\\)"
   hybridyn id --model fivebar --state 3.141592653589793,0,-3.141592653589793,3.141592653589793,0,0,0,0,0,0,0,0)
+# A seed whose passive coordinates make J_p singular with the new actuated
+# values (the five-bar's distal links parallel, theta1 + phi1 = theta2 + phi2):
+# the message says that it is the starting guess, not a pose.
+hybridyn_cli_test(ERROR fk_singular_seed
+  "hybridyn: error: assembly: the constraint Jacobian's block of the passive loop coordinates is singular \\(condition number [0-9.e+]+, limit 1e\\+10\\) at iteration 0 \\(phi1 = 0, phi2 = 1.5\\): a forward \\(type II\\) singularity of the starting guess \\(the seed's passive coordinates with these actuated values, not yet a pose\\); a seed with other passive coordinates may assemble"
+  hybridyn fk --model fivebar --actuated 2.0,0.5 --seed 2.4,0.7,0,1.5)
+# An output file whose folder cannot be made is refused before the run (a
+# simulation that would have been thrown away), naming the folder; a missing
+# folder is made (simulate_into_new_folder).
+hybridyn_cli_test(ERROR simulate_csv_folder_refused
+  "hybridyn: error: cannot write [^\n]*/CMakeLists.txt/out.csv: cannot make its folder [^\n]*/CMakeLists.txt \\("
+  hybridyn simulate --model fivebar --to 0.01 --csv ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt/out.csv)
+hybridyn_cli_test(OUTPUT simulate_into_new_folder "simulated fivebar from 0 s to 0.01 s"
+  hybridyn simulate --model fivebar --to 0.01 --csv ${CMAKE_CURRENT_BINARY_DIR}/new-folder/deeper/out.csv)
 hybridyn_cli_test(ERROR bad_case "hybridyn: error: unknown case study 'gamma' \\(expected alpha or beta\\)" hybridyn id --case gamma)
 hybridyn_cli_test(ERROR nan_time "hybridyn: error: --time: expected a finite number" hybridyn id --time nan)
 hybridyn_cli_test(ERROR bad_state "hybridyn: error: --state: q does not satisfy the constraints \\(max \\|Gamma\\| = [0-9.e+-]+, tolerance 1e-09\\)"

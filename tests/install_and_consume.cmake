@@ -103,3 +103,39 @@ run(${CMAKE_COMMAND} -S ${WORK}/forces -B ${WORK}/forces/build -DCMAKE_PREFIX_PA
 run(${CMAKE_COMMAND} --build ${WORK}/forces/build)
 run(${WORK}/forces/build/forces)
 message(STATUS "model with force elements: ${out}")
+
+# hybridyn_generate() reads the model's name and files through the generator
+# (hybridyn-gen --print-files), as YAML: a quoted name with a comment after it
+# (a regular expression on the `name:` line refused it), with its force
+# elements' functions.
+file(MAKE_DIRECTORY ${WORK}/quoted)
+file(READ ${SRC}/models/spring_mass.yaml text)
+string(REPLACE "name: spring_mass" "name: \"spring_quoted\"  # quoted, as YAML allows" text "${text}")
+file(WRITE ${WORK}/quoted/model.yaml "${text}")
+file(WRITE ${WORK}/quoted/main.cpp [=[
+#include <cstdio>
+#include <cstring>
+#include "hybridyn/model.hpp"
+#include "spring_quoted/model.hpp"
+int main() {
+  hybridyn::Model m(hybridyn_spring_quoted::model);
+  std::printf("model %s, force elements %d\n", m.generated().name, m.generated().nforces);
+  return std::strcmp(m.generated().name, "spring_quoted") == 0 && m.has_forces() ? 0 : 1;
+}
+]=])
+file(WRITE ${WORK}/quoted/CMakeLists.txt "cmake_minimum_required(VERSION 3.18)\nproject(quoted LANGUAGES CXX)\nfind_package(hybridyn REQUIRED)\nhybridyn_generate(TARGET quoted_model MODEL model.yaml)\nadd_executable(quoted main.cpp)\ntarget_link_libraries(quoted PRIVATE quoted_model)\n")
+run(${CMAKE_COMMAND} -S ${WORK}/quoted -B ${WORK}/quoted/build -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${WORK}/quoted/build)
+run(${WORK}/quoted/build/quoted)
+message(STATUS "quoted model name: ${out}")
+# A model file the generator refuses stops the configure with its message.
+file(MAKE_DIRECTORY ${WORK}/refused)
+file(WRITE ${WORK}/refused/model.yaml "format: hybridyn-model 1\nname: bad name\n")
+file(WRITE ${WORK}/refused/CMakeLists.txt "cmake_minimum_required(VERSION 3.18)\nproject(refused LANGUAGES CXX)\nfind_package(hybridyn REQUIRED)\nhybridyn_generate(TARGET refused_model MODEL model.yaml)\n")
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${WORK}/refused -B ${WORK}/refused/build -DCMAKE_PREFIX_PATH=${prefix}
+                RESULT_VARIABLE status OUTPUT_VARIABLE refused_out ERROR_VARIABLE refused_err)
+# (CMake wraps a message's lines.)
+if(status EQUAL 0 OR NOT refused_err MATCHES "hybridyn_generate: hybridyn-gen: error:[ \n]+[^ ]*refused/model.yaml:1:1:[ \n]+missing[ \n]+required[ \n]+key[ \n]+'bodies'")
+  message(FATAL_ERROR "a refused model file configured (status ${status}):\n${refused_out}\n${refused_err}")
+endif()
+message(STATUS "refused model file: ${refused_err}")

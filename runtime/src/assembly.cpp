@@ -112,6 +112,14 @@ void assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
         os << name << ": the constraint Jacobian's block of the passive loop coordinates is singular (condition "
               "number " << cond << ", limit " << o.max_condition << ") at iteration " << r.iterations << " ("
            << coordinate_listing(m, roles.loop_passive, r.q) << "): a forward (type II) singularity";
+        // At iteration 0 that is the starting guess, not a pose: the seed's
+        // passive coordinates with the new actuated values.
+        if (r.iterations == 0)
+          os << " of the starting guess (the seed's passive coordinates with these actuated values, not yet a pose); "
+                "a seed with other passive coordinates may assemble (--seed; Python seed=), e.g. a pose assembled "
+                "at nearby actuated values";
+        else
+          os << " on the way from the seed: near a singular pose, or at the edge of the workspace";
         throw KinematicsError(os.str());
       }
       ws.dq = ws.lu.solve(ws.G);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hybridyn/generated_terms.hpp"
+#include "hybridyn/output_files.hpp"
 #include "hybridyn/process.hpp"
 
 namespace hybridyn::cli {
@@ -240,7 +241,7 @@ void draw(const Model& m, const DrawRequest& r) {
     throw std::invalid_argument("--view: expected azimuth,elevation in deg with elevation in [-90, 90]");
   const Scene sc = scene(m, r.q, r.labels, 0, r.highlight_from, r.highlight_to, r.highlight_title);
   const fs::path out = fs::absolute(r.out);
-  if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
+  prepare_output_file(out);
   std::ostringstream gp;
   gp << "set terminal pngcairo size 900,900 font 'DejaVu Sans,11'\nset output '" << out.filename().string() << ".tmp'\n"
      << "set title \"" << (r.title.empty() ? "model " + m.name() : r.title) << "\" noenhanced\n"
@@ -262,7 +263,7 @@ void animate(const Model& m, const std::vector<Eigen::VectorXd>& poses, const st
   }
   const double size = std::max(1e-3, (hi - lo).maxCoeff()), pad = 0.05 * size;
   const fs::path out = fs::absolute(gif);
-  if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
+  prepare_output_file(out);
   std::ostringstream gp;
   gp << "set terminal gif animate delay " << delay_cs << " size 640,640 font 'DejaVu Sans,10'\nset output '"
      << out.filename().string() << ".tmp'\n" << header(azimuth, elevation);

@@ -1,5 +1,7 @@
 #include "cli_general.hpp"
 
+#include "hybridyn/output_files.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <Eigen/Dense>
@@ -287,6 +289,7 @@ void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, c
   const ActuatorTrajectory traj(m, csv, smoothing);
   const GeneratedModel& g = m.generated();
   const CoordinateRoles roles = coordinate_roles(m);
+  prepare_output_file(out);
   std::ofstream f(out);
   if (!f) throw std::runtime_error("cannot write " + out);
   f << "t";
@@ -341,6 +344,7 @@ void simulate(const Model& m, const SimulateRequest& rq) {
   ForwardDynamicsOptions o = rq.options;
   o.start_time = rq.from;
   o.output_step = std::min(o.output_step, std::max(1e-6, rq.to - rq.from));
+  if (!rq.csv.empty()) prepare_output_file(rq.csv);  // before the run, not after it
   const Eigen::VectorXd u0 = rq.efforts;
   auto efforts = [&](double, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& u) { u = u0; };
   const SimulationResult r = hybridyn::simulate(m, rq.q0, rq.qd0, rq.to - rq.from, efforts, o);

@@ -24,6 +24,7 @@
 #include "hybridyn/prs3/inverse_kinematics.hpp"
 #include "hybridyn/assembly.hpp"
 #include "hybridyn/models.hpp"
+#include "hybridyn/output_files.hpp"
 #include "hybridyn/prs3/singularity.hpp"
 #include "hybridyn/model_files.hpp"
 #include "hybridyn/parameter_files.hpp"
@@ -634,6 +635,7 @@ int main(int argc, char** argv) {
           hybridyn::inverse_dynamics(m, x.q, x.qd, x.qdd, ws, idr);
           u = idr.efforts;
         };
+        if (!csv.empty()) hybridyn::prepare_output_file(csv);  // before the run, not after it
         auto r = hybridyn::simulate(m, x0.q, x0.qd, t_to - t_from, efforts, o);
         double track = 0, drift = 0, E0 = r.samples.front().kinetic + r.samples.front().potential, balance = 0;
         for (const auto& p : r.samples) {

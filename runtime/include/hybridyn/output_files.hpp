@@ -12,4 +12,11 @@ namespace hybridyn {
 // written.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
 
+// Makes PATH's folder (and the folders above it) where missing, before the
+// work whose result goes there (a simulation, a sweep), so that a mistyped
+// path is found at once, not after the run; every command's output file is
+// treated alike. Throws std::runtime_error "cannot write PATH: ..." naming
+// the folder that cannot be made (a file in the way, no permission).
+void prepare_output_file(const std::filesystem::path& path);
+
 }  // namespace hybridyn
