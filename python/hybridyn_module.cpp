@@ -1170,14 +1170,25 @@ PYBIND11_MODULE(hybridyn, mod) {
       "forward_kinematics",
       [](const PyModel& m, const py::object& actuated, const py::object& seed) {
         const VectorArg a = vector_arg(actuated, "actuated", m.nu(), "nu", m.actuated_names.data());
-        if (seed.is_none()) return vector_out(hybridyn::assemble(m.model, a.v, m.model.reference_pose()).q);
+        if (seed.is_none()) {
+          const hybridyn::FollowedAssembly f = hybridyn::assemble_from(m.model, a.v, m.model.reference_pose());
+          if (!f.followed) {
+            const std::string w = "forward_kinematics: not followed from the reference pose (" + f.why +
+                                  "); the pose may be of another assembly mode than the reference pose's";
+            if (PyErr_WarnEx(PyExc_RuntimeWarning, w.c_str(), 1) != 0) throw py::error_already_set();
+          }
+          return vector_out(f.pose.q);
+        }
         const VectorArg s = m.q(seed, "seed");
         return vector_out(hybridyn::assemble(m.model, a.v, s.v).q);
       },
       "actuated"_a, "seed"_a = py::none(),
       "Forward kinematics (assembly): every coordinate q (nq,) with the actuated coordinates set to\n"
       "`actuated` (nu,), in effort order, m and rad, and the constraints solved (|Gamma| <= 1e-13) by damped\n"
-      "Newton from seed (nq,; default the reference pose): the seed picks the assembly mode.\n"
+      "Newton from seed (nq,): the seed picks the assembly mode. Without a seed, the reference pose's\n"
+      "mode: the actuated values are moved there from the reference pose's in steps of at most 0.05 (rad\n"
+      "or m), each pose seeding the next; where that line meets a singularity, one solve from the\n"
+      "reference pose, with a RuntimeWarning saying so.\n"
       "Raises KinematicsError when it does not converge or J_p is singular, ValueError for shapes/NaN.");
   model.def(
       "consistent_rates",

@@ -224,8 +224,15 @@ add_test(NAME cli.case_animations COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_F
 
 # Any model, by name or as a file outside the repository (generated, compiled and cached on first use).
 hybridyn_cli_test(OUTPUT fourbar_info_json "\"mobility\": 1,.*\"motors\": 1" hybridyn info --model fourbar --json)
-hybridyn_cli_test(OUTPUT fourbar_fk "coordinates: theta1=1\\.2 theta2=.*max \\|Gamma\\| = [0-9.e-]+, [0-9]+ Newton iterations"
+hybridyn_cli_test(OUTPUT fourbar_fk "coordinates: theta1=1\\.2 theta2=.*max \\|Gamma\\| = [0-9.e-]+; followed from the reference pose in [0-9]+ steps \\(its assembly mode\\)"
   hybridyn fk --model fourbar --actuated 1.2)
+# 2.5 rad from the reference crank angle: followed, the rocker stays on the
+# reference pose's side (theta3 = 1.714); one Newton solve from the reference
+# pose (--seed) lands in the other mode (theta3 = -1.069).
+hybridyn_cli_test(OUTPUT fourbar_fk_followed "theta3=1\\.714[0-9]*\n.*followed from the reference pose in 5[01] steps"
+  hybridyn fk --model fourbar --actuated -0.93531571)
+hybridyn_cli_test(OUTPUT fourbar_fk_seeded "theta3=-1\\.068[0-9]*\n.*Newton iterations from the seed"
+  hybridyn fk --model fourbar --actuated -0.93531571 --seed 1.56468429,-1.28522249,1.38455854)
 hybridyn_cli_test(OUTPUT fourbar_id_json "\"efforts\": {\n *\"T1\": [-0-9.e]+\n *},\n *\"multipliers\": {\n *\"loop_x\""
   hybridyn id --model fourbar --json --state 1.5646842925791393,-1.2852224891004762,1.3845585424379894,0,0,0,0,0,0)
 hybridyn_cli_test(OUTPUT fivebar_id_trajectory

@@ -820,6 +820,44 @@ TEST(GeneralRuntime, StructuredKktSolveOfEveryModelAgreesWithTheLuAndBoundsTheCo
   }
 }
 
+// Forward kinematics without a seed follows the reference pose's assembly
+// mode (assemble_from). One Newton solve from the reference pose at a crank
+// angle 2.5 rad away lands the four-bar in its other mode; the mode is the
+// sign of sin(theta3 - theta1 - theta2), the rocker's angle against the
+// coupler's (the side of the coupler the rocker pivot lies on).
+TEST(GeneralRuntime, AssembleFromTheReferencePoseKeepsItsAssemblyMode) {
+  const Model m(models::fourbar());
+  const Eigen::VectorXd ref = m.reference_pose();
+  const auto mode = [](const Eigen::VectorXd& q) { return std::sin(q[2] - q[0] - q[1]); };
+  Eigen::VectorXd a(1);
+  a << ref[0] - 2.5;
+  const Eigen::VectorXd direct = assemble(m, a, ref).q;
+  const FollowedAssembly f = assemble_from(m, a, ref);
+  EXPECT_TRUE(f.followed) << f.why;
+  EXPECT_GE(f.steps, 50);  // 2.5 rad in steps of at most kFollowStep = 0.05
+  EXPECT_LE(f.steps, 51);
+  EXPECT_EQ(f.pose.q[0], a[0]);
+  EXPECT_LT(constraints(m, f.pose.q).cwiseAbs().maxCoeff(), 1e-13);
+  EXPECT_GT(mode(f.pose.q) * mode(ref), 0) << f.pose.q.transpose();
+  EXPECT_LT(mode(direct) * mode(ref), 0) << direct.transpose();  // the defect the continuation removes
+  // Where the line leaves the workspace (the 3PRS-RRP's strokes far apart):
+  // one solve from the start, not followed, and the step that failed named.
+  const Model prs(models::prs3_rrp());
+  Eigen::VectorXd far(6);
+  far << 0.9356232236700424, 0.15216447632605132, -0.032906454811447564, -0.3362363754693054, 0.29314670952726624,
+      0.024467622221190772;
+  const FollowedAssembly g = assemble_from(prs, far, prs.reference_pose());
+  EXPECT_FALSE(g.followed);
+  EXPECT_EQ(g.steps, 1);
+  EXPECT_NE(g.why.find("step 11 of 18 (d15 = "), std::string::npos) << g.why;
+  EXPECT_EQ(g.pose.q, assemble(prs, far, prs.reference_pose()).q);
+  // Bad input as assemble says it.
+  EXPECT_THROW(assemble_from(m, Eigen::VectorXd::Zero(2), ref), std::invalid_argument);
+  Eigen::VectorXd nan(1);
+  nan << std::nan("");
+  EXPECT_THROW(assemble_from(m, nan, ref), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace hybridyn::test
 

@@ -1,3 +1,4 @@
+import warnings
 """The Python module against the C++ library through another path (the
 command-line program of the same build), finite differences and round trips."""
 import math
@@ -97,6 +98,27 @@ def test_forward_kinematics_matches_the_command_line(prs3):
     assert np.abs(prs3.constraints(q)).max() < 1e-12
     roles = prs3.coordinate_roles()
     np.testing.assert_array_equal(q[roles["actuated"]], a)
+
+
+def test_forward_kinematics_without_a_seed_keeps_the_reference_mode(prs3):
+    # The four-bar 2.5 rad from its reference crank angle: followed, the rocker
+    # stays on the reference pose's side of the coupler (sin(theta3 - theta1 -
+    # theta2) keeps its sign); one solve from the reference pose flips it.
+    m = hybridyn.Model("fourbar")
+    ref = m.reference_pose
+    side = lambda q: np.sin(q[2] - q[0] - q[1])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        q = m.forward_kinematics([ref[0] - 2.5])
+    assert side(q) * side(ref) > 0
+    assert side(m.forward_kinematics([ref[0] - 2.5], seed=ref)) * side(ref) < 0
+    # Where the straight line of the actuated values leaves the workspace: one
+    # solve from the reference pose, and a RuntimeWarning that says so.
+    far = [0.9356232236700424, 0.15216447632605132, -0.032906454811447564, -0.3362363754693054,
+           0.29314670952726624, 0.024467622221190772]
+    with pytest.warns(RuntimeWarning, match="not followed from the reference pose \\(step 11 of 18"):
+        q = prs3.forward_kinematics(far)
+    np.testing.assert_array_equal(q, prs3.forward_kinematics(far, seed=prs3.reference_pose))
 
 
 def test_batch_matches_the_scalar_call(prs3):
@@ -508,7 +530,7 @@ def test_a_fixed_seed_path_jumps_and_the_jumps_are_no_singular_points():
     # working mode and det J_p, det J_a change sign across the jump.
     fb = hybridyn.Model("fivebar")
     q0 = fb.reference_pose
-    path = lambda t: fb.forward_kinematics([q0[0] + t, q0[1]])
+    path = lambda t: fb.forward_kinematics([q0[0] + t, q0[1]], seed=q0)  # one solve from q0 (no seed: followed)
     r = fb.locate_path_singularities(path, 0.0, 6.28, 0.01)
     assert len(r) == 0 and r.stopped == ""
     assert len(r.discontinuities) == 4  # two jumps, both determinants changing sign across each

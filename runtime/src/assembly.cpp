@@ -148,6 +148,50 @@ AssemblyResult assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>&
   return r;
 }
 
+FollowedAssembly assemble_from(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
+                               const Eigen::Ref<const Eigen::VectorXd>& start, const AssemblyOptions& o) {
+  FollowedAssembly r;
+  AssemblyWorkspace ws(m);
+  const CoordinateRoles& roles = ws.roles;
+  // Sizes and values as assemble checks them: one solve says what is wrong.
+  if (actuated.size() != m.nu() || start.size() != m.nq() || !actuated.allFinite() || !start.allFinite() ||
+      m.nc() == 0) {
+    r.steps = 1;
+    assemble(m, actuated, start, ws, r.pose, o);
+    return r;
+  }
+  Eigen::VectorXd from(m.nu());
+  for (int i = 0; i < m.nu(); ++i) from[i] = start[roles.actuated[i]];
+  const double span = (actuated - from).cwiseAbs().maxCoeff();
+  const int n = static_cast<int>(std::min<double>(kMaxFollowSteps, std::max(1.0, std::ceil(span / kFollowStep))));
+  Eigen::VectorXd q = start, a(m.nu());
+  try {
+    for (int k = 1; k <= n; ++k) {
+      a = k == n ? Eigen::VectorXd(actuated) : Eigen::VectorXd(from + (actuated - from) * (double(k) / n));
+      assemble(m, a, q, ws, r.pose, o);
+      q = r.pose.q;
+      r.steps = k;
+    }
+    return r;
+  } catch (const KinematicsError& e) {
+    std::ostringstream os;
+    os << "step " << r.steps + 1 << " of " << n << " (" << coordinate_listing(m, roles.actuated, [&] {
+      Eigen::VectorXd at = start;
+      for (int i = 0; i < m.nu(); ++i) at[roles.actuated[i]] = a[i];
+      return at;
+    }()) << "): " << e.what();
+    r.why = os.str();
+  }
+  r.followed = false;
+  r.steps = 1;
+  try {
+    assemble(m, actuated, start, ws, r.pose, o);
+  } catch (const KinematicsError& e) {
+    throw KinematicsError(std::string(e.what()) + "; followed from the start pose instead, it stopped at " + r.why);
+  }
+  return r;
+}
+
 Eigen::VectorXd consistent_rates(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                                  const Eigen::Ref<const Eigen::VectorXd>& qd_given) {
   Eigen::VectorXd qd = qd_given;

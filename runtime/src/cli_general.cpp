@@ -201,8 +201,16 @@ std::string time_text(double t) {
 // Below this sigma_min/sigma_max a pose counts as touching a singularity.
 constexpr double kNearSingularRatio = 1e-6;
 
-void forward_kinematics(const Model& m, const Eigen::VectorXd& actuated, const Eigen::VectorXd& seed, bool json) {
-  const AssemblyResult r = assemble(m, actuated, seed);
+void forward_kinematics(const Model& m, const Eigen::VectorXd& actuated, const Eigen::VectorXd& seed, bool seed_given,
+                        bool json) {
+  FollowedAssembly f;
+  if (seed_given) {
+    f.pose = assemble(m, actuated, seed);
+    f.steps = 1;
+  } else {
+    f = assemble_from(m, actuated, seed);
+  }
+  const AssemblyResult& r = f.pose;
   // How near the pose is to a forward singularity, where the actuators no
   // longer determine it (assembly refuses only beyond condition 1e10).
   const double forward_ratio = singularity_measures(m, r.q).forward.ratio();
@@ -213,6 +221,12 @@ void forward_kinematics(const Model& m, const Eigen::VectorXd& actuated, const E
     j["iterations"] = r.iterations;
     j["tool"] = tool_json(m, r.q);
     j["forward_ratio"] = forward_ratio;
+    // Without --seed: whether the pose is the reference pose's assembly mode, followed step by step.
+    if (!seed_given) {
+      j["followed_from_reference"] = f.followed;
+      j["follow_steps"] = f.steps;
+      if (!f.followed) j["not_followed_because"] = f.why;
+    }
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
@@ -222,7 +236,15 @@ void forward_kinematics(const Model& m, const Eigen::VectorXd& actuated, const E
     std::printf("tool %s at (%.9f, %.9f, %.9f) m\n", m.generated().frame_names[m.generated().tool_frame],
                 p.position.x(), p.position.y(), p.position.z());
   }
-  std::printf("max |Gamma| = %.3g, %d Newton iterations\n", r.residual, r.iterations);
+  if (seed_given) std::printf("max |Gamma| = %.3g, %d Newton iterations from the seed\n", r.residual, r.iterations);
+  else if (f.followed)
+    std::printf("max |Gamma| = %.3g; followed from the reference pose in %d steps (its assembly mode)\n", r.residual,
+                f.steps);
+  else
+    std::printf("max |Gamma| = %.3g, %d Newton iterations from the reference pose\nNOTE: not followed from the "
+                "reference pose (the straight line of the actuated values meets a singularity or leaves the "
+                "workspace at %s); this pose may be of another assembly mode than the reference pose's\n",
+                r.residual, r.iterations, f.why.c_str());
   if (forward_ratio < kNearSingularRatio)
     std::printf("NOTE: sigma_min/sigma_max of J_p is %.3g here: next to a forward (type II) singularity, where the "
                 "actuators do not determine the pose (another mode is as close; the passive coordinates move much "

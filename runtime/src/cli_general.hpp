@@ -12,7 +12,10 @@
 namespace hybridyn::cli {
 
 void info(const Model& m, bool json);
-void forward_kinematics(const Model& m, const Eigen::VectorXd& actuated, const Eigen::VectorXd& seed, bool json);
+// seed_given: --seed was given (one Newton solve from it); otherwise the pose
+// is followed from the reference pose (assemble_from), in its assembly mode.
+void forward_kinematics(const Model& m, const Eigen::VectorXd& actuated, const Eigen::VectorXd& seed, bool seed_given,
+                        bool json);
 void inverse_kinematics(const Model& m, const Eigen::Vector3d& position, const std::optional<Eigen::Matrix3d>& rotation,
                         const Eigen::VectorXd& seed, bool json);
 // time (s): the t the force elements see. note: printed first (or as "note"

@@ -380,7 +380,7 @@ int main(int argc, char** argv) {
     }
     if (*cmd_fk && (!actuated_values.empty() || !prs3)) {
       if (actuated_values.empty()) throw std::invalid_argument("fk: give --actuated with " + std::to_string(m.nu()) + " values");
-      hybridyn::cli::forward_kinematics(m, vec(need(actuated_values, m.nu(), "--actuated")), seed_q, json);
+      hybridyn::cli::forward_kinematics(m, vec(need(actuated_values, m.nu(), "--actuated")), seed_q, !seed.empty(), json);
       done = true;
     }
     if (*cmd_ik && (!prs3 || json)) {

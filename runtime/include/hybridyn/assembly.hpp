@@ -59,6 +59,28 @@ struct AssemblyResult {
 AssemblyResult assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
                         const Eigen::Ref<const Eigen::VectorXd>& seed, const AssemblyOptions& options = {});
 
+// The pose at `actuated` in the assembly mode of `start` (an assembled pose,
+// such as Model::reference_pose()): the actuated values are moved from
+// start's to `actuated` along a straight line in steps of at most
+// kFollowStep (rad or m; at most kMaxFollowSteps steps), each pose seeding
+// the next, so that the passive coordinates stay on start's branch. One
+// Newton solve from start instead can land in another mode far from it (a
+// slider-crank's slider on the other side of the crank's pivot). Where the
+// line meets a singularity or leaves the workspace, the pose is that one
+// Newton solve's, with followed = false and why naming the step that failed.
+// Throws as assemble does for wrong sizes, non-finite values, and when that
+// solve fails too.
+struct FollowedAssembly {
+  AssemblyResult pose;
+  bool followed = true;  // in start's assembly mode, step by step
+  int steps = 0;         // the steps taken (1: one solve)
+  std::string why;       // when not followed: the step's actuated values and assemble's message
+};
+constexpr double kFollowStep = 0.05;
+constexpr int kMaxFollowSteps = 2000;
+FollowedAssembly assemble_from(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
+                               const Eigen::Ref<const Eigen::VectorXd>& start, const AssemblyOptions& options = {});
+
 // Buffers for assemble: reused, so a call allocates nothing when J_p is
 // square with at most kMaxConstraints rows (every model whose motors match
 // its mobility); the least-squares path allocates its factorization.
