@@ -88,6 +88,29 @@ struct Rpy {
   double roll, pitch, yaw;
 };
 
+// Roll, pitch and yaw with R = Rz(yaw) Ry(pitch) Rx(roll) for urdfdom's
+// rotation (the file's rpy, kept as a quaternion). Not urdfdom's getRPY: it
+// rounds every pitch within 4.5e-3 rad of +-pi/2 to +-pi/2 (an origin with
+// rpy = "0.3 1.567 0.2" came out as rot_z(-0.101) rot_y(pi/2), 3.8e-3 rad
+// off). Here pitch = atan2(-r20, hypot(r00, r10)) and yaw = atan2(r10, r00)
+// from the matrix, and roll from what is left, Ry(-pitch) Rz(-yaw) R =
+// Rx(roll), so that the three reproduce R to rounding also at gimbal lock
+// (hypot = 0: yaw = 0, roll takes the rest).
+Rpy rpy_of(const urdf::Rotation& q) {
+  const double x = q.x, y = q.y, z = q.z, w = q.w;
+  const double r00 = 1 - 2 * (y * y + z * z), r10 = 2 * (x * y + w * z), r20 = 2 * (x * z - w * y);
+  const double r01 = 2 * (x * y - w * z), r11 = 1 - 2 * (x * x + z * z), r21 = 2 * (y * z + w * x);
+  Rpy r;
+  r.yaw = std::atan2(r10, r00);
+  r.pitch = std::atan2(-r20, std::hypot(r00, r10));
+  // Column 1 of Ry(-pitch) Rz(-yaw) R = Rx(roll) is (0, cos roll, sin roll).
+  const double cy = std::cos(r.yaw), sy = std::sin(r.yaw), cp = std::cos(r.pitch), sp = std::sin(r.pitch);
+  const double cos_roll = -sy * r01 + cy * r11;                  // row 1 of Rz(-yaw) R
+  const double sin_roll = sp * (cy * r01 + sy * r11) + cp * r21;  // sp row 0 + cp row 2 of it
+  r.roll = std::atan2(sin_roll, cos_roll);
+  return r;
+}
+
 // Elementary transforms of a URDF origin: translation, then R = Rz(yaw) Ry(pitch) Rx(roll).
 void origin_ops(const urdf::Pose& o, YAML::Node& ops) {
   const double t[3] = {o.position.x, o.position.y, o.position.z};
@@ -98,8 +121,7 @@ void origin_ops(const urdf::Pose& o, YAML::Node& ops) {
       n[tn[i]] = num(t[i]);
       ops.push_back(flow(n));
     }
-  Rpy r;
-  o.rotation.getRPY(r.roll, r.pitch, r.yaw);
+  const Rpy r = rpy_of(o.rotation);
   const std::pair<const char*, double> rot[3] = {{"rot_z", r.yaw}, {"rot_y", r.pitch}, {"rot_x", r.roll}};
   for (const auto& [k, v] : rot)
     if (v != 0) {

@@ -520,5 +520,39 @@ TEST(Urdf, JointLimitsAreKeptInTheDescriptor) {
   for (int i = 0; i < n.nq; ++i) EXPECT_EQ(n.coordinate_upper[i], inf);
 }
 
+// Joint origins with pitches at and near +-pi/2 (gimbal lock of the URDF's
+// roll-pitch-yaw): the imported frames are the products of the rpy the file
+// writes, Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll) Rz(q), to rounding. urdfdom's
+// getRPY rounds a pitch within 4.5e-3 rad of +-pi/2 to +-pi/2: j1's 1.567
+// came out as pi/2, its frame 3.8e-3 rad off.
+TEST(Urdf, OriginRotationsNearGimbalLockAreKept) {
+  const Model m(imported("gimbal_chain.urdf", "gimbal_chain.yaml"));
+  struct Origin {
+    double x, y, z, roll, pitch, yaw;
+  };
+  const Origin origins[4] = {{0, 0, 0.1, 0.3, 1.567, 0.2},
+                             {0.2, 0, 0, 0.1, 1.5707963267948966, -0.4},
+                             {0, 0.15, 0.05, -0.2, -1.5705, 0.7},
+                             {0.1, -0.05, 0.2, 0.5, 0.4, -0.3}};
+  const Eigen::Vector4d q(0.4, -0.7, 1.1, 0.25);
+  const RowMatrix F = frames(m, q);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  double worst = 0;
+  for (int i = 0; i < 4; ++i) {
+    const Origin& o = origins[i];
+    T = T * Eigen::Translation3d(o.x, o.y, o.z) * Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ()) *
+        Eigen::AngleAxisd(o.pitch, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(o.roll, Eigen::Vector3d::UnitX()) *
+        Eigen::AngleAxisd(q[i], Eigen::Vector3d::UnitZ());
+    const int f = m.frame_index("l" + std::to_string(i + 1));
+    ASSERT_GE(f, 0);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(F(f, 3 * r + c) - T.linear()(r, c)));
+      worst = std::max(worst, std::abs(F(f, 9 + r) - T.translation()[r]));
+    }
+  }
+  EXPECT_LT(worst, 1e-14);
+  std::printf("gimbal chain: largest difference of the imported frames from the URDF's rpy products %.3g\n", worst);
+}
+
 }  // namespace
 }  // namespace hybridyn::test
