@@ -1186,8 +1186,8 @@ PYBIND11_MODULE(hybridyn, mod) {
       "Forward kinematics (assembly): every coordinate q (nq,) with the actuated coordinates set to\n"
       "`actuated` (nu,), in effort order, m and rad, and the constraints solved (|Gamma| <= 1e-13) by damped\n"
       "Newton from seed (nq,): the seed picks the assembly mode. Without a seed, the reference pose's\n"
-      "mode: the actuated values are moved there from the reference pose's in steps of at most 0.05 (rad\n"
-      "or m), each pose seeding the next; where that line meets a singularity, one solve from the\n"
+      "mode: the actuated values are moved there from the reference pose's (an angle the short way round)\n"
+      "in steps of at most 0.05 (rad or m), each pose seeding the next; where that line meets a singularity, one solve from the\n"
       "reference pose, with a RuntimeWarning saying so.\n"
       "Raises KinematicsError when it does not converge or J_p is singular, ValueError for shapes/NaN.");
   model.def(

@@ -558,6 +558,10 @@ hybridyn_cli_test(ERROR fivebar_type_ii_id
 hybridyn_cli_test(ERROR fk_singular_seed
   "hybridyn: error: assembly: the constraint Jacobian's block of the passive loop coordinates is singular \\(condition number [0-9.e+]+, limit 1e\\+10\\) at iteration 0 \\(phi1 = 0, phi2 = 1.5\\): a forward \\(type II\\) singularity of the starting guess \\(the seed's passive coordinates with these actuated values, not yet a pose\\); a seed with other passive coordinates may assemble"
   hybridyn fk --model fivebar --actuated 2.0,0.5 --seed 2.4,0.7,0,1.5)
+# An actuated angle too large to mean an angle (it was reduced modulo 2 pi to some value).
+hybridyn_cli_test(ERROR fk_angle_too_large
+  "hybridyn: error: assembly: T1's coordinate theta1 = 1e\\+300 rad is too large for an angle \\(beyond 2\\^30 = 1.07e9 rad a double is spaced 2.4e-7 rad or more apart\\); expected the angle within a few turns"
+  hybridyn fk --model fourbar --actuated 1e300)
 # An output file whose folder cannot be made is refused before the run (a
 # simulation that would have been thrown away), naming the folder; a missing
 # folder is made (simulate_into_new_folder).

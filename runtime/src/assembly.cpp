@@ -82,10 +82,23 @@ void assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
   if (seed.size() != m.nq())
     throw std::invalid_argument(std::string(name) + ": the seed has " + std::to_string(seed.size()) +
                                 " entries, expected " + std::to_string(m.nq()));
-  for (int i = 0; i < m.nu(); ++i)
+  for (int i = 0; i < m.nu(); ++i) {
     if (!std::isfinite(actuated[i]))
       throw std::invalid_argument(std::string(name) + ": " + m.generated().effort_names[i] + "'s coordinate " +
                                   m.generated().coordinate_names[roles.actuated[i]] + " is not finite");
+    // An angle is taken modulo 2 pi; beyond 2^30 rad the double holding it is
+    // spaced 2.4e-7 rad or more apart, and what is left of it after the
+    // reduction no longer means the angle that was meant (1e300 rad came out
+    // as some angle).
+    if (m.generated().coordinate_is_angle[roles.actuated[i]] && !(std::fabs(actuated[i]) <= kLargestAngle)) {
+      std::ostringstream os;
+      os << name << ": " << m.generated().effort_names[i] << "'s coordinate "
+         << m.generated().coordinate_names[roles.actuated[i]] << " = " << actuated[i]
+         << " rad is too large for an angle (beyond 2^30 = 1.07e9 rad a double is spaced 2.4e-7 rad or more apart); "
+            "expected the angle within a few turns";
+      throw std::invalid_argument(os.str());
+    }
+  }
   if (!seed.allFinite()) throw std::invalid_argument(std::string(name) + ": the seed is not finite");
   r.q = seed;
   for (int i = 0; i < m.nu(); ++i) r.q[roles.actuated[i]] = actuated[i];
@@ -154,20 +167,28 @@ FollowedAssembly assemble_from(const Model& m, const Eigen::Ref<const Eigen::Vec
   AssemblyWorkspace ws(m);
   const CoordinateRoles& roles = ws.roles;
   // Sizes and values as assemble checks them: one solve says what is wrong.
-  if (actuated.size() != m.nu() || start.size() != m.nq() || !actuated.allFinite() || !start.allFinite() ||
-      m.nc() == 0) {
+  bool refused = actuated.size() != m.nu() || start.size() != m.nq() || !actuated.allFinite() || !start.allFinite();
+  for (int i = 0; i < m.nu() && !refused; ++i)
+    refused = m.generated().coordinate_is_angle[roles.actuated[i]] && !(std::fabs(actuated[i]) <= kLargestAngle);
+  if (refused || m.nc() == 0) {
     r.steps = 1;
     assemble(m, actuated, start, ws, r.pose, o);
     return r;
   }
-  Eigen::VectorXd from(m.nu());
-  for (int i = 0; i < m.nu(); ++i) from[i] = start[roles.actuated[i]];
-  const double span = (actuated - from).cwiseAbs().maxCoeff();
+  // The way there: an angle the short way round (the pose is periodic in
+  // it: whole turns lead back to the same pose).
+  Eigen::VectorXd from(m.nu()), way(m.nu());
+  for (int i = 0; i < m.nu(); ++i) {
+    from[i] = start[roles.actuated[i]];
+    way[i] = actuated[i] - from[i];
+    if (m.generated().coordinate_is_angle[roles.actuated[i]]) way[i] = std::remainder(way[i], 2 * M_PI);
+  }
+  const double span = way.cwiseAbs().maxCoeff();
   const int n = static_cast<int>(std::min<double>(kMaxFollowSteps, std::max(1.0, std::ceil(span / kFollowStep))));
   Eigen::VectorXd q = start, a(m.nu());
   try {
     for (int k = 1; k <= n; ++k) {
-      a = k == n ? Eigen::VectorXd(actuated) : Eigen::VectorXd(from + (actuated - from) * (double(k) / n));
+      a = k == n ? Eigen::VectorXd(actuated) : Eigen::VectorXd(from + way * (double(k) / n));
       assemble(m, a, q, ws, r.pose, o);
       q = r.pose.q;
       r.steps = k;

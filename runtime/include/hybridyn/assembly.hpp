@@ -55,13 +55,15 @@ struct AssemblyResult {
 // Jacobian block J_p of the loop-passive coordinates (least squares when J_p
 // is not square). Throws KinematicsError when it does not converge (naming
 // the residual and the actuated values) or J_p is singular there;
-// std::invalid_argument for wrong sizes or non-finite values.
+// std::invalid_argument for wrong sizes, non-finite values, or an actuated
+// angle beyond kLargestAngle (2^30 rad).
 AssemblyResult assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
                         const Eigen::Ref<const Eigen::VectorXd>& seed, const AssemblyOptions& options = {});
 
 // The pose at `actuated` in the assembly mode of `start` (an assembled pose,
 // such as Model::reference_pose()): the actuated values are moved from
-// start's to `actuated` along a straight line in steps of at most
+// start's to `actuated` along a straight line (an angle the short way round,
+// within pi) in steps of at most
 // kFollowStep (rad or m; at most kMaxFollowSteps steps), each pose seeding
 // the next, so that the passive coordinates stay on start's branch. One
 // Newton solve from start instead can land in another mode far from it (a
@@ -77,6 +79,9 @@ struct FollowedAssembly {
   std::string why;       // when not followed: the step's actuated values and assemble's message
 };
 constexpr double kFollowStep = 0.05;
+// The largest actuated angle assemble accepts, in rad (2^30): beyond it a
+// double is spaced 2.4e-7 rad or more apart.
+constexpr double kLargestAngle = 1073741824.0;
 constexpr int kMaxFollowSteps = 2000;
 FollowedAssembly assemble_from(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
                                const Eigen::Ref<const Eigen::VectorXd>& start, const AssemblyOptions& options = {});
