@@ -199,6 +199,30 @@ TEST(GeneralRuntime, InverseDynamicsLuPathSeesAVanishingConstraintInTheModelsUni
   }
 }
 
+// Two five-bar poses for the batches: a regular one, (pi - 0.3, 0.3) from
+// q_s, and q_s itself, its type II pose.
+RowMatrix regular_and_type_ii_poses(const Model& m, const Eigen::VectorXd& q_s) {
+  const double pi = std::acos(-1.0);
+  RowMatrix q(2, 4);
+  Eigen::VectorXd qa(2);
+  qa << pi - 0.3, 0.3;
+  q.row(0) = assemble(m, qa, q_s).q.transpose();
+  q.row(1) = q_s.transpose();
+  return q;
+}
+
+// The batch call refuses row `row`, with `text` in its message.
+template <class Batch>
+void expect_row_refused(Batch&& batch, int row, const std::string& text) {
+  try {
+    batch();
+    ADD_FAILURE() << "the batch accepted row " << row;
+  } catch (const BatchSampleError& e) {
+    EXPECT_EQ(e.sample(), row);
+    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+  }
+}
+
 // The five-bar's forward (type II) singularity at theta1 = pi, theta2 = 0:
 // both distal links line up with the base, and the loop's x constraint no
 // longer sees the passive coordinates. Its column of J_p^T is rounding noise
@@ -232,19 +256,11 @@ TEST(GeneralRuntime, InverseDynamicsRefusesTheFivebarsTypeIISingularity) {
   }
   EXPECT_GT(first, 0.5);
   // A batch of a regular row and the singular one: the error names row 1.
-  RowMatrix q(2, 4), qd = RowMatrix::Zero(2, 4), efforts(2, 2), multipliers(2, 2);
-  Eigen::VectorXd qa(2);
-  qa << pi - 0.3, 0.3;
-  q.row(0) = assemble(m, qa, q_s).q.transpose();
-  q.row(1) = q_s.transpose();
+  const RowMatrix q = regular_and_type_ii_poses(m, q_s);
+  RowMatrix qd = RowMatrix::Zero(2, 4), efforts(2, 2), multipliers(2, 2);
   InverseDynamicsBatchWorkspace ws(m);
-  try {
-    inverse_dynamics_batch(m, q, qd, qd, ws, efforts, multipliers);
-    ADD_FAILURE() << "the batch accepted the singular row";
-  } catch (const BatchSampleError& e) {
-    EXPECT_EQ(e.sample(), 1);
-    EXPECT_NE(std::string(e.what()).find("singular configuration"), std::string::npos) << e.what();
-  }
+  expect_row_refused([&] { inverse_dynamics_batch(m, q, qd, qd, ws, efforts, multipliers); }, 1,
+                     "singular configuration");
 }
 
 // Forward dynamics at the same pose: the loop's x row of J is rounding noise
@@ -289,19 +305,11 @@ TEST(GeneralRuntime, ForwardDynamicsRefusesTheFivebarsTypeIISingularity) {
   }
   // A batch of a regular row and the singular one (two rows: one lane pair):
   // the error names row 1, and row 0 is the single call's.
-  RowMatrix q(2, 4), qd = RowMatrix::Zero(2, 4), efforts = RowMatrix::Zero(2, 2), qdd(2, 4), multipliers(2, 2);
-  Eigen::VectorXd qa(2);
-  qa << pi - 0.3, 0.3;
-  q.row(0) = assemble(m, qa, q_s).q.transpose();
-  q.row(1) = q_s.transpose();
+  const RowMatrix q = regular_and_type_ii_poses(m, q_s);
+  RowMatrix qd = RowMatrix::Zero(2, 4), efforts = RowMatrix::Zero(2, 2), qdd(2, 4), multipliers(2, 2);
   ForwardDynamicsBatchWorkspace ws(m);
-  try {
-    forward_dynamics_batch(m, q, qd, efforts, ws, qdd, multipliers);
-    ADD_FAILURE() << "the batch accepted the singular row";
-  } catch (const BatchSampleError& e) {
-    EXPECT_EQ(e.sample(), 1);
-    EXPECT_NE(std::string(e.what()).find("'loop_x' no longer sees"), std::string::npos) << e.what();
-  }
+  expect_row_refused([&] { forward_dynamics_batch(m, q, qd, efforts, ws, qdd, multipliers); }, 1,
+                     "'loop_x' no longer sees");
   const ForwardDynamicsResult r0 = forward_dynamics(m, q.row(0).transpose(), zero, u);
   EXPECT_EQ(Eigen::VectorXd(qdd.row(0).transpose()), r0.qdd);
   // An infinite limit skips the conditioning, this test too.
