@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -95,19 +96,30 @@ struct Rpy {
 // off). Here pitch = atan2(-r20, hypot(r00, r10)) and yaw = atan2(r10, r00)
 // from the matrix, and roll from what is left, Ry(-pitch) Rz(-yaw) R =
 // Rx(roll), so that the three reproduce R to rounding also at gimbal lock
-// (hypot = 0: yaw = 0, roll takes the rest).
+// (hypot = 0: yaw = 0, roll takes the rest); away from it (cos pitch > 1/2)
+// roll = atan2(r21, r22) directly.
 Rpy rpy_of(const urdf::Rotation& q) {
   const double x = q.x, y = q.y, z = q.z, w = q.w;
   const double r00 = 1 - 2 * (y * y + z * z), r10 = 2 * (x * y + w * z), r20 = 2 * (x * z - w * y);
   const double r01 = 2 * (x * y - w * z), r11 = 1 - 2 * (x * x + z * z), r21 = 2 * (y * z + w * x);
+  const double r22 = 1 - 2 * (x * x + y * y);
   Rpy r;
+  const double cos_pitch = std::hypot(r00, r10);
   r.yaw = std::atan2(r10, r00);
-  r.pitch = std::atan2(-r20, std::hypot(r00, r10));
-  // Column 1 of Ry(-pitch) Rz(-yaw) R = Rx(roll) is (0, cos roll, sin roll).
-  const double cy = std::cos(r.yaw), sy = std::sin(r.yaw), cp = std::cos(r.pitch), sp = std::sin(r.pitch);
-  const double cos_roll = -sy * r01 + cy * r11;                  // row 1 of Rz(-yaw) R
-  const double sin_roll = sp * (cy * r01 + sy * r11) + cp * r21;  // sp row 0 + cp row 2 of it
-  r.roll = std::atan2(sin_roll, cos_roll);
+  r.pitch = std::atan2(-r20, cos_pitch);
+  if (cos_pitch > 0.5) {
+    r.roll = std::atan2(r21, r22);  // away from gimbal lock: directly (a roll of 0 stays 0)
+  } else {
+    // Column 1 of Ry(-pitch) Rz(-yaw) R = Rx(roll) is (0, cos roll, sin roll).
+    const double cy = std::cos(r.yaw), sy = std::sin(r.yaw), cp = std::cos(r.pitch), sp = std::sin(r.pitch);
+    const double cos_roll = -sy * r01 + cy * r11;                  // row 1 of Rz(-yaw) R
+    const double sin_roll = sp * (cy * r01 + sy * r11) + cp * r21;  // sp row 0 + cp row 2 of it
+    r.roll = std::atan2(sin_roll, cos_roll);
+  }
+  // An angle at rounding level is 0 (no transform written, the generated
+  // code keeps its structural zeros): a file's rpy of 0 came back as 3e-17.
+  for (double* a : {&r.roll, &r.pitch, &r.yaw})
+    if (std::fabs(*a) <= 8 * std::numeric_limits<double>::epsilon() / 2) *a = 0;
   return r;
 }
 

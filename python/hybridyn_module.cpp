@@ -958,7 +958,9 @@ PYBIND11_MODULE(hybridyn, mod) {
       "q, qd (nq,): a consistent state (m, rad; m/s, rad/s; checked as in inverse_dynamics, unless\n"
       "allow_inconsistent); efforts (nu,): N or N m in effort order;\n"
       "time (s): what the force elements see. Returns ForwardDynamicsResult: qdd (nq,), multipliers (nc,).\n"
-      "Raises ValueError (shapes, NaN), SingularConfigurationError (KKT matrix too ill-conditioned).");
+      "Raises ValueError (shapes, NaN), SingularConfigurationError (KKT matrix too ill-conditioned, or a\n"
+      "constraint row of J that is rounding noise, naming the constraint: a type II singularity; any finite\n"
+      "max_condition keeps that check, inf skips it).");
   model.def(
       "forward_dynamics_batch",
       [](const PyModel& m, const py::object& Q, const py::object& QD, const py::object& Ueff, double time,

@@ -385,6 +385,10 @@ if(HYBRIDYN_HAVE_GENERATOR)
     hybridyn_cli_test(ERROR urdf_id_inconsistent_spin
       "hybridyn: error: inverse dynamics: the motion is not consistent with the dynamics of the passive modes \\(7 constraint forces and efforts for 8 coordinates\\): residual [0-9.e-]+ \\(tolerance [0-9.e-]+\\); largest on .*; the passive modes \\(motions with every motor still\\): mode 1: "
       hybridyn id --model ${urdf}/rssr_model.yaml --state ${rssr_q},${rssr_zero},${rssr_spin})
+    # A joint origin's roll of 0 comes back as 0: no rot_x (it came back as 3e-17 once).
+    hybridyn_cli_test(OUTPUT urdf_zero_roll_kept
+      "  - name: l5\n    parent: l4\n    transforms:\n      - \\{trans_x: 0.1\\}\n      - \\{rot_z: 0.5[0-9]*\\}\n      - \\{rot_y: 0.5[0-9]*\\}\n      - \\{rot_z: j5\\}\n"
+      hybridyn-gen ${urdf}/gimbal_chain.urdf --closures ${urdf}/gimbal_chain.yaml --print-model)
     hybridyn_cli_test(ERROR urdf_needs_closures "fivebar.urdf: a URDF needs its closure file \\(--closures CLOSURES.yaml with closed_loop, type and name_mot; an open tree: name_mot alone"
       hybridyn info --model ${urdf}/fivebar.urdf)
     # The same URDF with an empty closure file: an open tree without motors or

@@ -266,11 +266,13 @@ TEST(GeneralRuntime, InverseDynamicsRefusesTheFivebarsTypeIISingularity) {
 // Forward dynamics at the same pose: the loop's x row of J is rounding noise
 // (1e-16 of the other row). Equilibrated, that noise row constrained the
 // accelerations along a direction of rounding: at rest they came out
-// [35.6, -35.6, -59.3, 59.3] rad/s^2 while the limit from either side along
-// (pi -+ d, +-d) is about [64.9, -80.5, -20.6, 25.8]; the multiplier was 7e15.
-// Now refused, naming the constraint; near the pose the accelerations are
-// accepted and tend to the limit (the motion through it, with a stage
-// 1.7e-7 rad away, is the README's Python sample).
+// [35.6, -35.6, -59.3, 59.3] rad/s^2, with a multiplier of 7e15. There they
+// have no value: their limit depends on the way there, [71.2, -71.2, -13.1,
+// 13.1] along (pi - d, d) and [64.8, -80.5, -20.5, 25.8] along (pi + d, 0),
+// from either side. Now refused, naming the constraint; near the pose the
+// accelerations are accepted and are those of an independent null-space
+// solve (the motion through it, with a stage 1.7e-7 rad away, is the
+// README's Python sample).
 TEST(GeneralRuntime, ForwardDynamicsRefusesTheFivebarsTypeIISingularity) {
   const Model m(models::fivebar());
   const double pi = std::acos(-1.0);
@@ -288,21 +290,36 @@ TEST(GeneralRuntime, ForwardDynamicsRefusesTheFivebarsTypeIISingularity) {
   for (KktSolver solver : {KktSolver::Structured, KktSolver::Lu}) {  // the row test comes before either solve
     ForwardDynamicsOptions o;
     o.kkt_solver = solver;
-    EXPECT_THROW(forward_dynamics(m, q_s, zero, u, o), SingularConfigurationError);
+    try {
+      forward_dynamics(m, q_s, zero, u, o);
+      ADD_FAILURE() << "accepted with solver " << static_cast<int>(solver);
+    } catch (const SingularConfigurationError& e) {
+      EXPECT_NE(std::string(e.what()).find("'loop_x' no longer sees"), std::string::npos) << e.what();
+    }
   }
-  // Towards it from both sides: accepted, and the same limit (within 1 %,
-  // the passive coordinates' assembly near the singularity limits it).
-  Eigen::VectorXd limit;
-  for (double d : {1e-3, -1e-3, 1e-5, -1e-5}) {
-    Eigen::VectorXd qa(2);
-    qa << pi - d, d;
-    const Eigen::VectorXd q = assemble(m, qa, q_s).q;
-    const ForwardDynamicsResult r = forward_dynamics(m, q, zero, u);
-    ASSERT_TRUE(r.qdd.allFinite());
-    if (limit.size() == 0) limit = r.qdd;
-    EXPECT_LT((r.qdd - limit).norm(), 1e-2 * limit.norm()) << "d = " << d << ": " << r.qdd.transpose();
-    EXPECT_GT(r.multipliers.cwiseAbs().maxCoeff(), 1.0 / std::abs(d));  // the multiplier grows as 1/d
-  }
+  // Towards it along two ways, from either side (d = 1e-5 and more: nearer,
+  // assembly stops at |Gamma| = O(d^2) below its tolerance, off the mode):
+  // accepted, each the null-space solve q'' = N (N^T M N)^-1 N^T (-g) at rest
+  // (N spans J's null space), and the two ways' limits apart.
+  const auto null_space_accelerations = [&](const Eigen::VectorXd& q) {
+    const Eigen::MatrixXd N = null_space(constraint_jacobian(m, q));
+    const Eigen::MatrixXd M = mass_matrix(m, q);
+    return Eigen::VectorXd(N * (N.transpose() * M * N).ldlt().solve(-N.transpose() * gravity(m, q)));
+  };
+  Eigen::VectorXd limit[2];
+  for (int way = 0; way < 2; ++way)
+    for (double d : {1e-3, -1e-3, 1e-5, -1e-5}) {
+      Eigen::VectorXd qa(2);
+      if (way == 0) qa << pi - d, d;
+      else qa << pi + d, 0;
+      const Eigen::VectorXd q = assemble(m, qa, q_s).q;
+      const ForwardDynamicsResult r = forward_dynamics(m, q, zero, u);
+      const Eigen::VectorXd expected = null_space_accelerations(q);
+      EXPECT_LT((r.qdd - expected).norm(), 1e-10 * expected.norm()) << "way " << way << ", d = " << d;
+      EXPECT_GT(r.multipliers.cwiseAbs().maxCoeff(), 1.0 / std::abs(d));  // the multiplier grows as 1/d
+      limit[way] = r.qdd;
+    }
+  EXPECT_GT((limit[0] - limit[1]).norm(), 0.1 * limit[0].norm()) << limit[0].transpose() << " | " << limit[1].transpose();
   // A batch of a regular row and the singular one (two rows: one lane pair):
   // the error names row 1, and row 0 is the single call's.
   const RowMatrix q = regular_and_type_ii_poses(m, q_s);

@@ -13,6 +13,7 @@
 #include <limits>
 #include <string>
 
+#include "hybridyn/assembly.hpp"
 #include "hybridyn/forward_dynamics.hpp"
 #include "hybridyn/generated_terms.hpp"
 #include "hybridyn/inverse_dynamics.hpp"
@@ -530,15 +531,17 @@ TEST(Urdf, OriginRotationsNearGimbalLockAreKept) {
   struct Origin {
     double x, y, z, roll, pitch, yaw;
   };
-  const Origin origins[4] = {{0, 0, 0.1, 0.3, 1.567, 0.2},
+  const Origin origins[5] = {{0, 0, 0.1, 0.3, 1.567, 0.2},
                              {0.2, 0, 0, 0.1, 1.5707963267948966, -0.4},
                              {0, 0.15, 0.05, -0.2, -1.5705, 0.7},
-                             {0.1, -0.05, 0.2, 0.5, 0.4, -0.3}};
-  const Eigen::Vector4d q(0.4, -0.7, 1.1, 0.25);
+                             {0.1, -0.05, 0.2, 0.5, 0.4, -0.3},
+                             {0.1, 0, 0, 0, 0.5, 0.5}};
+  Eigen::VectorXd q(5);
+  q << 0.4, -0.7, 1.1, 0.25, -0.6;
   const RowMatrix F = frames(m, q);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   double worst = 0;
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < 5; ++i) {
     const Origin& o = origins[i];
     T = T * Eigen::Translation3d(o.x, o.y, o.z) * Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ()) *
         Eigen::AngleAxisd(o.pitch, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(o.roll, Eigen::Vector3d::UnitX()) *
@@ -552,6 +555,21 @@ TEST(Urdf, OriginRotationsNearGimbalLockAreKept) {
   }
   EXPECT_LT(worst, 1e-14);
   std::printf("gimbal chain: largest difference of the imported frames from the URDF's rpy products %.3g\n", worst);
+}
+
+// A closed mechanism without a motor: nothing to move, so forward
+// kinematics from a pose is that pose brought onto the closures (the
+// continuation read the largest of an empty vector of actuated steps).
+TEST(Urdf, ClosedMechanismWithoutMotorsAssemblesFromItsPose) {
+  const Model m(imported("fivebar.urdf", "fivebar_3d_passive.yaml"));
+  ASSERT_EQ(m.nu(), 0);
+  ASSERT_GT(m.nc(), 0);
+  const Eigen::VectorXd none(0), ref = m.reference_pose();
+  const FollowedAssembly f = assemble_from(m, none, ref);
+  EXPECT_TRUE(f.followed);
+  EXPECT_EQ(f.steps, 1);
+  EXPECT_EQ(f.pose.q, assemble(m, none, ref).q);
+  EXPECT_LT(constraints(m, f.pose.q).cwiseAbs().maxCoeff(), 1e-13);
 }
 
 }  // namespace

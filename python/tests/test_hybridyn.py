@@ -1,4 +1,3 @@
-import warnings
 """The Python module against the C++ library through another path (the
 command-line program of the same build), finite differences and round trips."""
 import math
@@ -8,6 +7,7 @@ import pathlib
 import pickle
 import re
 import shutil
+import warnings
 
 import numpy as np
 import pytest

@@ -71,6 +71,16 @@ AssemblyWorkspace::AssemblyWorkspace(const Model& m)
   }
 }
 
+namespace {
+// An angle is taken modulo 2 pi; beyond kLargestAngle (2^30 rad) the double
+// holding it is spaced 2.4e-7 rad or more apart, and what is left of it after
+// the reduction no longer means the angle that was meant (1e300 rad came out
+// as some angle).
+bool angle_too_large(const Model& m, const CoordinateRoles& roles, double value, int i) {
+  return m.generated().coordinate_is_angle[roles.actuated[i]] && !(std::fabs(value) <= kLargestAngle);
+}
+}  // namespace
+
 void assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
               const Eigen::Ref<const Eigen::VectorXd>& seed, AssemblyWorkspace& ws, AssemblyResult& r,
               const AssemblyOptions& o) {
@@ -86,11 +96,7 @@ void assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
     if (!std::isfinite(actuated[i]))
       throw std::invalid_argument(std::string(name) + ": " + m.generated().effort_names[i] + "'s coordinate " +
                                   m.generated().coordinate_names[roles.actuated[i]] + " is not finite");
-    // An angle is taken modulo 2 pi; beyond 2^30 rad the double holding it is
-    // spaced 2.4e-7 rad or more apart, and what is left of it after the
-    // reduction no longer means the angle that was meant (1e300 rad came out
-    // as some angle).
-    if (m.generated().coordinate_is_angle[roles.actuated[i]] && !(std::fabs(actuated[i]) <= kLargestAngle)) {
+    if (angle_too_large(m, roles, actuated[i], i)) {
       std::ostringstream os;
       os << name << ": " << m.generated().effort_names[i] << "'s coordinate "
          << m.generated().coordinate_names[roles.actuated[i]] << " = " << actuated[i]
@@ -168,9 +174,9 @@ FollowedAssembly assemble_from(const Model& m, const Eigen::Ref<const Eigen::Vec
   const CoordinateRoles& roles = ws.roles;
   // Sizes and values as assemble checks them: one solve says what is wrong.
   bool refused = actuated.size() != m.nu() || start.size() != m.nq() || !actuated.allFinite() || !start.allFinite();
-  for (int i = 0; i < m.nu() && !refused; ++i)
-    refused = m.generated().coordinate_is_angle[roles.actuated[i]] && !(std::fabs(actuated[i]) <= kLargestAngle);
-  if (refused || m.nc() == 0) {
+  for (int i = 0; i < m.nu() && !refused; ++i) refused = angle_too_large(m, roles, actuated[i], i);
+  // No loops, or no motor (nothing to move): the one solve is the pose.
+  if (refused || m.nc() == 0 || m.nu() == 0) {
     r.steps = 1;
     assemble(m, actuated, start, ws, r.pose, o);
     return r;
@@ -196,11 +202,7 @@ FollowedAssembly assemble_from(const Model& m, const Eigen::Ref<const Eigen::Vec
     return r;
   } catch (const KinematicsError& e) {
     std::ostringstream os;
-    os << "step " << r.steps + 1 << " of " << n << " (" << coordinate_listing(m, roles.actuated, [&] {
-      Eigen::VectorXd at = start;
-      for (int i = 0; i < m.nu(); ++i) at[roles.actuated[i]] = a[i];
-      return at;
-    }()) << "): " << e.what();
+    os << "step " << r.steps + 1 << " of " << n << ": " << e.what();  // the message names the step's values
     r.why = os.str();
   }
   r.followed = false;

@@ -236,10 +236,11 @@ void forward_kinematics(const Model& m, const Eigen::VectorXd& actuated, const E
     std::printf("tool %s at (%.9f, %.9f, %.9f) m\n", m.generated().frame_names[m.generated().tool_frame],
                 p.position.x(), p.position.y(), p.position.z());
   }
-  if (seed_given) std::printf("max |Gamma| = %.3g, %d Newton iterations from the seed\n", r.residual, r.iterations);
+  if (m.nc() == 0) std::printf("no loops to close: the pose is the actuated values\n");
+  else if (seed_given) std::printf("max |Gamma| = %.3g, %d Newton iterations from the seed\n", r.residual, r.iterations);
   else if (f.followed)
-    std::printf("max |Gamma| = %.3g; followed from the reference pose in %d steps (its assembly mode)\n", r.residual,
-                f.steps);
+    std::printf("max |Gamma| = %.3g; followed from the reference pose in %d step%s (its assembly mode)\n", r.residual,
+                f.steps, f.steps == 1 ? "" : "s");
   else
     std::printf("max |Gamma| = %.3g, %d Newton iterations from the reference pose\nNOTE: not followed from the "
                 "reference pose (the straight line of the actuated values meets a singularity or leaves the "
@@ -327,7 +328,9 @@ void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, c
     traj.sample(t, a, ad, add);
     Eigen::VectorXd q, qd = Eigen::VectorXd::Zero(g.nq), qdd = Eigen::VectorXd::Zero(g.nq);
     try {
-      q = assemble(m, a, seed).q;  // the previous row's pose seeds the next: one assembly mode throughout
+      // The previous row's pose seeds the next: one assembly mode throughout,
+      // the reference pose's from the first row on (fk's without a seed).
+      q = t == traj.times().front() ? assemble_from(m, a, seed).pose.q : assemble(m, a, seed).q;
       for (int i = 0; i < g.nu; ++i) {
         qd[roles.actuated[i]] = ad[i];
         qdd[roles.actuated[i]] = add[i];
@@ -421,8 +424,9 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
     auto after = found.upper_bound(t);
     if (after != found.begin() && std::prev(after)->first == t) return std::prev(after)->second;
     double from = traj.start();
-    Eigen::VectorXd q = m.reference_pose();
+    Eigen::VectorXd q;
     if (after != found.begin()) from = std::prev(after)->first, q = std::prev(after)->second;
+    else q = assemble_from(m, traj.value(from), m.reference_pose()).pose.q;  // fk's pose without a seed
     const int n = std::max(1, static_cast<int>(std::ceil((t - from) / substep - 1e-9)));
     for (int k = 1; k <= n; ++k) q = assemble(m, traj.value(k == n ? t : from + (t - from) * k / n), q).q;
     found.emplace_hint(after, t, q);

@@ -50,17 +50,20 @@ struct KktNorms {
   T row_min2 = T{} + std::numeric_limits<double>::infinity(), row_max2{};
 };
 
-// A constraint row of J D this much smaller than the largest is rounding
-// noise: the entries of J are sums of products of the size of the largest
-// row's, each rounded (u = 2^-53, up to 128 terms: 2^-46 = 1.4e-14). There
-// the constraint no longer sees any coordinate (the five-bar's loop x
-// equation at its forward, type II, singularity, theta1 = pi, theta2 = 0:
-// the whole x row of J is 1e-17), and the row scaling would bring that noise
-// back to unit size: the equilibrated K reads well conditioned, but its
-// noise row constrains the accelerations along a direction of rounding (at
-// that pose at rest they came out [35.6, -35.6, -59.3, 59.3] rad/s^2 where
-// the limit from either side is [64.9, -80.5, -20.6, 25.8]) and its
-// multiplier was 7e15. Only at rounding level: a motion through such a pose
+// A constraint row of J D this much smaller than the largest is taken for
+// rounding noise: where the constraints are written in comparable units
+// (lengths with lengths), a row's terms are of the size of the others', each
+// rounded (u = 2^-53, up to 128 terms: 2^-46 = 1.4e-14). There the
+// constraint no longer sees any coordinate (the five-bar's loop x equation at
+// its forward, type II, singularity, theta1 = pi, theta2 = 0: the whole x row
+// of J is 1e-17), and the row scaling would bring that noise back to unit
+// size: the equilibrated K reads well conditioned, but its noise row
+// constrains the accelerations along a direction of rounding (at that pose
+// at rest they came out [35.6, -35.6, -59.3, 59.3] rad/s^2, where they have
+// no value: their limit is [71.2, -71.2, -13.1, 13.1] along (pi - d, d),
+// [64.8, -80.5, -20.5, 25.8] along (pi + d, 0)) and its multiplier was 7e15.
+// Rows compared with each other: a model's only constraint, or all rows
+// vanishing at once, is not seen. Only at rounding level: a motion through such a pose
 // (the passive five-bar falling through it) has stages 1.7e-7 rad from it,
 // where the accelerations and the (large) multipliers are those of the limit
 // to about u / distance.

@@ -51,7 +51,10 @@ struct ForwardDynamicsOptions {
   // Refuse the KKT solve beyond this kappa_1 estimate (conditioning.hpp;
   // SingularConfigurationError); infinity skips the estimate. The
   // structured solve runs the estimate only where an upper bound of kappa_1
-  // from its factors exceeds the limit (the refusals are the same).
+  // from its factors exceeds the limit (the refusals are the same). Any
+  // finite limit also refuses a constraint row of J that is rounding noise
+  // (below 2^-46 of the largest row of J D: a type II singularity where a
+  // constraint no longer sees the coordinates); infinity skips that too.
   double max_condition = kMaxCondition;
   KktSolver kkt_solver = KktSolver::Structured;
   double start_time = 0;          // s: the time of the initial state; efforts, samples and errors see t from here
