@@ -47,7 +47,8 @@ function(hybridyn_generate)
         endif()
       endforeach()
     endif()
-  else()
+  elseif(NOT TARGET hybridyn-gen)
+    # No generator target: the build runs the hybridyn-gen on PATH, so does this.
     find_program(HYBRIDYN_GEN_PROGRAM hybridyn-gen)
     if(HYBRIDYN_GEN_PROGRAM)
       set(gen_program "${HYBRIDYN_GEN_PROGRAM}")
@@ -58,10 +59,15 @@ function(hybridyn_generate)
   if(gen_program)
     execute_process(COMMAND "${gen_program}" "${model}" --print-files
                     RESULT_VARIABLE status OUTPUT_VARIABLE listing ERROR_VARIABLE message)
-    if(NOT status EQUAL 0)
+    if(NOT status EQUAL 0 AND message MATCHES "not expected[^\n]*--print-files")
+      # A generator from before --print-files (0.4): the file is read below.
+      set(gen_program "")
+    elseif(NOT status EQUAL 0)
       string(STRIP "${message}" message)
       message(FATAL_ERROR "hybridyn_generate: ${message}")
     endif()
+  endif()
+  if(gen_program)
     string(STRIP "${listing}" listing)
     string(REPLACE "\n" ";" listing "${listing}")
     list(GET listing 0 name)
@@ -72,7 +78,8 @@ function(hybridyn_generate)
       endif()
     endforeach()
   else()
-    # No generator to run before the build (one built in this same project):
+    # No generator to run before the build (one built in this same project,
+    # or one from before --print-files):
     # the name from the file's top-level `name:` line (plain or quoted), and
     # the force functions where a `forces:` section has entries.
     file(STRINGS "${model}" name_line REGEX "^name:[ ]*[\"']?[A-Za-z0-9_]+")

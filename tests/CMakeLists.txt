@@ -572,6 +572,12 @@ hybridyn_cli_test(ERROR fk_angle_too_large
 hybridyn_cli_test(ERROR simulate_csv_folder_refused
   "hybridyn: error: cannot write [^\n]*/CMakeLists.txt/out.csv: cannot make its folder [^\n]*/CMakeLists.txt \\("
   hybridyn simulate --model fivebar --to 0.01 --csv ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt/out.csv)
+hybridyn_cli_test(ERROR simulate_csv_is_a_folder
+  "hybridyn: error: cannot write [^\n]*: it is a folder \\(expected a file name\\)"
+  hybridyn simulate --model fivebar --to 0.01 --csv ${CMAKE_CURRENT_BINARY_DIR})
+hybridyn_cli_test(ERROR workspace_out_folder_refused
+  "hybridyn: error: cannot write into [^\n]*/CMakeLists.txt/sub: cannot make it \\("
+  hybridyn workspace --model fivebar --axes theta1,theta2 --out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt/sub)
 hybridyn_cli_test(OUTPUT simulate_into_new_folder "simulated fivebar from 0 s to 0.01 s"
   hybridyn simulate --model fivebar --to 0.01 --csv ${CMAKE_CURRENT_BINARY_DIR}/new-folder/deeper/out.csv)
 hybridyn_cli_test(ERROR bad_case "hybridyn: error: unknown case study 'gamma' \\(expected alpha or beta\\)" hybridyn id --case gamma)

@@ -191,7 +191,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     fixed.push_back(c);
   }
   const GridAxis a1 = axis(c1, start[c1], u1), a2 = axis(c2, start[c2], u2);
-  fs::create_directories(r.out_dir);
+  prepare_output_folder(r.out_dir);
   const fs::path dir(r.out_dir);
 
   WorkerPool pool(r.threads);

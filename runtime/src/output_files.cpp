@@ -17,14 +17,30 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   std::filesystem::rename(tmp, path);
 }
 
-void prepare_output_file(const std::filesystem::path& path) {
-  const std::filesystem::path folder = path.parent_path();
-  if (folder.empty()) return;
+namespace {
+// Makes folder; the reason it cannot be, or "" when it is there.
+std::string make_folder(const std::filesystem::path& folder) {
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
-  if (ec || !std::filesystem::is_directory(folder))
+  if (ec) return ec.message();
+  return std::filesystem::is_directory(folder) ? "" : "not a folder";
+}
+}  // namespace
+
+void prepare_output_file(const std::filesystem::path& path) {
+  if (std::filesystem::is_directory(path))
+    throw std::runtime_error("cannot write " + path.string() + ": it is a folder (expected a file name)");
+  const std::filesystem::path folder = path.parent_path();
+  if (folder.empty()) return;
+  const std::string why = make_folder(folder);
+  if (!why.empty())
     throw std::runtime_error("cannot write " + path.string() + ": cannot make its folder " + folder.string() + " (" +
-                             (ec ? ec.message() : std::string("not a folder")) + ")");
+                             why + ")");
+}
+
+void prepare_output_folder(const std::filesystem::path& folder) {
+  const std::string why = make_folder(folder);
+  if (!why.empty()) throw std::runtime_error("cannot write into " + folder.string() + ": cannot make it (" + why + ")");
 }
 
 }  // namespace hybridyn

@@ -17,6 +17,11 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 // path is found at once, not after the run; every command's output file is
 // treated alike. Throws std::runtime_error "cannot write PATH: ..." naming
 // the folder that cannot be made (a file in the way, no permission).
+// Also refuses a PATH that is itself a folder.
 void prepare_output_file(const std::filesystem::path& path);
+
+// The same for an output folder (cases --out, workspace --out): made where
+// missing; "cannot write into FOLDER: ..." where it cannot be.
+void prepare_output_folder(const std::filesystem::path& folder);
 
 }  // namespace hybridyn

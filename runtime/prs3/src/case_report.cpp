@@ -391,7 +391,7 @@ std::vector<std::string> write_case_studies(const Model& m, const CaseReportOpti
   if (!(o.step > 0) || !std::isfinite(o.step) || o.step > 10)
     throw std::invalid_argument("case studies: the step must be in (0, 10] s, got " + num(o.step));
   const HybridStructure s = prs3_rrp_structure(m);
-  fs::create_directories(o.out_dir);
+  prepare_output_folder(o.out_dir);
   const fs::path dir(o.out_dir);
   const std::vector<Column> cols = case_columns(m);
   CaseRun a = run_case(m, s, CaseStudy::Alpha, o), b = run_case(m, s, CaseStudy::Beta, o);
