@@ -874,7 +874,9 @@ TEST(GeneralRuntime, AssembleFromTheReferencePoseKeepsItsAssemblyMode) {
   const FollowedAssembly g = assemble_from(prs, far, prs.reference_pose());
   EXPECT_FALSE(g.followed);
   EXPECT_EQ(g.steps, 1);
-  EXPECT_NE(g.why.find("step 11 of 18 (d15 = "), std::string::npos) << g.why;
+  EXPECT_NE(g.why.find("step 11 of 18: assembly did not converge in 50 iterations (max |Gamma| = "), std::string::npos)
+      << g.why;
+  EXPECT_NE(g.why.find("for d15 = 0.596690526, "), std::string::npos) << g.why;
   EXPECT_EQ(g.pose.q, assemble(prs, far, prs.reference_pose()).q);
   // Bad input as assemble says it.
   EXPECT_THROW(assemble_from(m, Eigen::VectorXd::Zero(2), ref), std::invalid_argument);
