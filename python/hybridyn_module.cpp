@@ -1028,9 +1028,28 @@ PYBIND11_MODULE(hybridyn, mod) {
           const Eigen::VectorXd u0 = efforts.is_none() ? Eigen::VectorXd::Zero(nu)
                                                        : Eigen::VectorXd(vector_arg(efforts, "efforts", nu, "nu",
                                                                                     m.g().effort_names).v);
-          py::gil_scoped_release release;
-          r = hybridyn::simulate(m.model, q, qd, t_end, [&](double, const Eigen::VectorXd&, const Eigen::VectorXd&,
-                                                            Eigen::VectorXd& u) { u = u0; }, o);
+          // Without the GIL, and no Python code runs: Ctrl-C is looked at every
+          // 1000 right-hand sides (a few ms), so that a run that turned stiff
+          // (efforts in the wrong units) can be stopped.
+          struct Interrupted {};
+          bool interrupted = false;
+          {
+            py::gil_scoped_release release;
+            int calls = 0;
+            try {
+              r = hybridyn::simulate(m.model, q, qd, t_end, [&](double, const Eigen::VectorXd&, const Eigen::VectorXd&,
+                                                                Eigen::VectorXd& u) {
+                u = u0;
+                if (++calls % 1000 == 0) {
+                  py::gil_scoped_acquire gil;
+                  if (PyErr_CheckSignals() != 0) throw Interrupted{};  // the error (KeyboardInterrupt) stays set
+                }
+              }, o);
+            } catch (const Interrupted&) {
+              interrupted = true;
+            }
+          }
+          if (interrupted) throw py::error_already_set();
         } else {
           // A Python function of (t, q, qd): called with the GIL held, its result checked like any input.
           auto f = [&](double t, const Eigen::VectorXd& qq, const Eigen::VectorXd& qqd, Eigen::VectorXd& u) {

@@ -850,3 +850,22 @@ def test_the_fivebars_type_ii_singularity_is_refused_by_inverse_dynamics():
     r = m.inverse_dynamics(near, zero, zero)
     assert 0.5 / d < r.condition < 5 / d
 
+
+
+def test_simulate_with_constant_efforts_stops_on_ctrl_c():
+    # No Python code runs in that simulation; Ctrl-C is looked at every 1000
+    # right-hand sides. Efforts of 1e6 N m make it stiff: it would run for
+    # hours.
+    import signal
+    import threading
+    import time
+    fb = hybridyn.Model("fivebar")
+    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.monotonic()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            fb.simulate(fb.reference_pose, np.zeros(fb.nq), 50.0, efforts=np.array([1e6, 0.0]))
+    finally:
+        timer.cancel()
+    assert time.monotonic() - start < 5.0
