@@ -929,7 +929,8 @@ PYBIND11_MODULE(hybridyn, mod) {
       "fail in the dynamics, say at a singular pose; allow_inconsistent=True skips the check).\n"
       "threads: 1 (this thread), 0 (all cores) or a number of worker threads (at most 4096), started\n"
       "on first use and reused (the pools of the last four counts are kept); every row is the same as\n"
-      "inverse_dynamics's, whatever the count.\n"
+      "inverse_dynamics's, whatever the count. time: one time t (s) for every row (the force elements'\n"
+      "t); rows at different times with time-dependent force elements: one call per time.\n"
       "Returns InverseDynamicsResult with efforts (N, nu), multipliers (N, nc), condition (N,) (NaN with\n"
       "max_condition=inf, as inverse_dynamics). Rows are computed two at a time where the model allows.\n"
       "An error raises, for the lowest failing row, the same exception type as inverse_dynamics, its\n"
@@ -995,8 +996,8 @@ PYBIND11_MODULE(hybridyn, mod) {
       "Q, QD: (N, nq) arrays, one state per row, and U: (N, nu) efforts (units as forward_dynamics),\n"
       "finite (a ValueError names the lowest row with a value that is not) and each a consistent state\n"
       "(checked first, on the same threads, naming the lowest row that is not; allow_inconsistent=True\n"
-      "skips the check). threads as in inverse_dynamics_batch; every row is the same as\n"
-      "forward_dynamics's, whatever the count. Returns ForwardDynamicsResult with qdd (N, nq) and\n"
+      "skips the check). threads and time (one t for every row) as in inverse_dynamics_batch; every row\n"
+      "is the same as forward_dynamics's, whatever the count. Returns ForwardDynamicsResult with qdd (N, nq) and\n"
       "multipliers (N, nc). Rows are computed two at a time where they allow (see the README's Batches).\n"
       "An error raises, for the lowest failing row, the same exception type as forward_dynamics, its\n"
       "message starting 'row i: ' (the other rows are computed).");
@@ -1210,7 +1211,9 @@ PYBIND11_MODULE(hybridyn, mod) {
       "mode: the actuated values are moved there from the reference pose's (an angle the short way round)\n"
       "in steps of at most 0.05 (rad or m), each pose seeding the next; where that line meets a singularity, one solve from the\n"
       "reference pose, with a RuntimeWarning saying so.\n"
-      "Raises KinematicsError when it does not converge or J_p is singular, ValueError for shapes/NaN.");
+      "Raises KinematicsError when it does not converge or a Newton step meets a singular J_p,\n"
+      "ValueError for shapes/NaN. A seed already on the constraints is returned as it is, also at a\n"
+      "singular pose (singularity_measures tells).");
   model.def(
       "consistent_rates",
       [](const PyModel& m, const py::object& q, const py::object& qd) {

@@ -639,6 +639,16 @@ def test_model_file_compiled_at_run_time(tmp_path):
         hybridyn.Model.from_file(str(broken))
     with pytest.raises(RuntimeError, match=r"/nonexistent/robot.yaml: no such model file"):
         hybridyn.Model.from_file("/nonexistent/robot.yaml")
+    # A compiler or a generator that fails without a word is named with its exit status
+    # (the message was "compiling the generated code failed:" and nothing after it).
+    fresh = tmp_path / "fresh_fourbar.yaml"
+    fresh.write_text(text.replace("l2: {value: 0.35,", "l2: {value: 0.38,"))
+    with pytest.raises(RuntimeError, match=r"fresh_fourbar.yaml: compiling the generated code failed: the compiler "
+                                           r"/bin/false exited with status 1 and printed nothing$"):
+        hybridyn.Model.from_file(str(fresh), compiler="/bin/false")
+    with pytest.raises(RuntimeError, match=r"fresh_fourbar.yaml: the generator /bin/false exited with status 1 and "
+                                           r"printed nothing$"):
+        hybridyn.Model.from_file(str(fresh), generator="/bin/false")
 
 
 # ---- a URDF with its closure file ----------------------------------------------------------------

@@ -102,6 +102,13 @@ int run(const std::vector<std::string>& args, const fs::path& log) {
   return r.exit_status < 0 ? 128 : r.exit_status;
 }
 
+// "exited with status N", or that it could not be started (run's 127).
+std::string exit_text(int status) {
+  if (status == 127) return "could not be run (exit status 127: not found, or not a program)";
+  if (status == 128) return "was killed by a signal";
+  return "exited with status " + std::to_string(status);
+}
+
 std::string tail_of(const fs::path& log) {
   std::string t;
   try {
@@ -274,14 +281,16 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
   // An import is generated from its own files (their paths are relative to the model file).
   std::vector<std::string> args = imported ? gen_args : std::vector<std::string>{gen, copy.string()};
   args.insert(args.end(), {"--out", (work / "gen").string(), "--quiet"});
-  if (run(args, log) != 0) {
+  if (const int status = run(args, log); status != 0) {
     // The generator's message, about the user's file rather than the copy.
     std::string msg = tail_of(log);
     for (std::size_t at; (at = msg.find(copy.string())) != std::string::npos;) msg.replace(at, copy.string().size(), path);
     const std::string prefix = "hybridyn-gen: error: ";
-    if (msg.rfind(prefix, 0) == 0) msg = msg.substr(prefix.size());
+    const bool own = msg.rfind(prefix, 0) == 0;  // hybridyn-gen's own refusal: its message says it all
+    if (own) msg = msg.substr(prefix.size());
     fs::remove_all(work);
-    throw std::runtime_error(msg.empty() ? path + ": hybridyn-gen failed" : msg);
+    throw std::runtime_error(own ? msg : path + ": the generator " + gen + " " + exit_text(status) +
+                                             (msg.empty() ? " and printed nothing" : ":\n" + msg));
   }
   // The generated folder and its namespace (hybridyn_<name>).
   fs::path model_dir;
@@ -320,10 +329,11 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
   cmd.push_back((work / "export.cpp").string());
   cmd.push_back("-o");
   cmd.push_back((work / "model.so").string());
-  if (run(cmd, log) != 0) {
+  if (const int status = run(cmd, log); status != 0) {
     const std::string msg = tail_of(log);
     fs::remove_all(work);
-    throw std::runtime_error(path + ": compiling the generated code failed:\n" + msg);
+    throw std::runtime_error(path + ": compiling the generated code failed: the compiler " + cmd.front() + " " +
+                             exit_text(status) + (msg.empty() ? " and printed nothing" : ":\n" + msg));
   }
   fs::rename(work / "model.so", lib);  // atomic: a reader sees the old entry or the whole new one
   fs::remove_all(work);
