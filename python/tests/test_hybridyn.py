@@ -639,6 +639,8 @@ def test_model_file_compiled_at_run_time(tmp_path):
         hybridyn.Model.from_file(str(broken))
     with pytest.raises(RuntimeError, match=r"/nonexistent/robot.yaml: no such model file"):
         hybridyn.Model.from_file("/nonexistent/robot.yaml")
+    with pytest.raises(RuntimeError, match=r"^expected the path of a model file \(ROBOT.yaml or ROBOT.urdf\), got an empty one$"):
+        hybridyn.Model.from_file("")
     # A compiler or a generator that fails without a word is named with its exit status
     # (the message was "compiling the generated code failed:" and nothing after it).
     fresh = tmp_path / "fresh_fourbar.yaml"

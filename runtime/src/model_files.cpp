@@ -206,6 +206,7 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
   static std::mutex mutex;  // one process: one load at a time
   static std::map<std::string, LoadedModel> loaded;
   std::lock_guard<std::mutex> lock(mutex);
+  if (path.empty()) throw std::runtime_error("expected the path of a model file (ROBOT.yaml or ROBOT.urdf), got an empty one");
   if (!fs::exists(path)) throw std::runtime_error(path + ": no such model file");
   if (fs::is_directory(path)) throw std::runtime_error(path + ": a folder, not a model file (ROBOT.yaml or ROBOT.urdf)");
   const auto ends_with = [&](const std::string& s) {
