@@ -139,6 +139,33 @@ void rows_finite(std::initializer_list<RowsOf> arrays) {
     }
 }
 
+// A batch's time: a number (every row at it) or an (N,) array, one per row
+// (s). times is null for a number (o_time set), else the array's data.
+struct BatchTimes {
+  double time = 0;
+  bool given_per_row = false;
+  CArray per_row;  // with given_per_row
+  const double* data() const { return given_per_row ? per_row.data() : nullptr; }
+};
+
+double finite_scalar(double x, const char* name);
+
+BatchTimes batch_times(const py::object& time, py::ssize_t N) {
+  BatchTimes t;
+  if (py::isinstance<py::float_>(time) || py::isinstance<py::int_>(time)) {
+    t.time = finite_scalar(time.cast<double>(), "time");
+    return t;
+  }
+  const CArray a = to_array(time, "time");
+  if (a.ndim() == 0) {
+    t.time = finite_scalar(*a.data(), "time");
+    return t;
+  }
+  t.per_row = vector_arg(time, "time", N, "N: one per row, or a number for every row").array;
+  t.given_per_row = true;
+  return t;
+}
+
 double finite_scalar(double x, const char* name) {
   if (!std::isfinite(x)) throw py::value_error(std::string(name) + ": expected a finite number, got " + number(x));
   return x;
@@ -901,10 +928,11 @@ PYBIND11_MODULE(hybridyn, mod) {
   model.def(
       "inverse_dynamics_batch",
       [](const PyModel& m, const py::object& Q, const py::object& QD, const py::object& QDD, bool friction,
-         bool forces, double time, double max_condition, int threads, bool allow_inconsistent) {
-        const auto o = id_options(friction, forces, time, max_condition);
+         bool forces, const py::object& time, double max_condition, int threads, bool allow_inconsistent) {
         const CArray q = rows_arg(Q, "Q", -1, m.nq(), "nq", m.g().coordinate_names, false);
         const py::ssize_t N = q.shape(0);
+        const BatchTimes times = batch_times(time, N);
+        const auto o = id_options(friction, forces, times.time, max_condition);
         const CArray qd = rows_arg(QD, "QD", N, m.nq(), "nq", m.g().coordinate_names, false);
         const CArray qdd = rows_arg(QDD, "QDD", N, m.nq(), "nq", m.g().coordinate_names, false);
         const char* const* names = m.g().coordinate_names;
@@ -919,7 +947,7 @@ PYBIND11_MODULE(hybridyn, mod) {
           using Out = Eigen::Map<hybridyn::RowMatrix>;
           hybridyn::InverseDynamicsBatchWorkspace ws(m.model, pool);
           hybridyn::inverse_dynamics_batch(m.model, In(pq, N, nq), In(pqd, N, nq), In(pqdd, N, nq), ws, Out(pu, N, nu),
-                                           Out(pl, N, nc), o, pool, pc);
+                                           Out(pl, N, nc), o, pool, pc, times.data());
         });
         return PyInverseDynamics{U, L, C};
       },
@@ -932,8 +960,8 @@ PYBIND11_MODULE(hybridyn, mod) {
       "fail in the dynamics, say at a singular pose; allow_inconsistent=True skips the check).\n"
       "threads: 1 (this thread), 0 (all cores) or a number of worker threads (at most 4096), started\n"
       "on first use and reused (the pools of the last four counts are kept); every row is the same as\n"
-      "inverse_dynamics's, whatever the count. time: one time t (s) for every row (the force elements'\n"
-      "t); rows at different times with time-dependent force elements: one call per time.\n"
+      "inverse_dynamics's, whatever the count. time: the force elements' t (s), a number for every row\n"
+      "or an (N,) array, one per row (a trajectory's times); each row is then inverse_dynamics at its t.\n"
       "Returns InverseDynamicsResult with efforts (N, nu), multipliers (N, nc), condition (N,) (NaN with\n"
       "max_condition=inf, as inverse_dynamics). Rows are computed two at a time where the model allows.\n"
       "An error raises, for the lowest failing row, the same exception type as inverse_dynamics, its\n"
@@ -967,10 +995,9 @@ PYBIND11_MODULE(hybridyn, mod) {
       "max_condition keeps that check, inf skips it).");
   model.def(
       "forward_dynamics_batch",
-      [](const PyModel& m, const py::object& Q, const py::object& QD, const py::object& Ueff, double time,
+      [](const PyModel& m, const py::object& Q, const py::object& QD, const py::object& Ueff, const py::object& time,
          double max_condition, int threads, bool allow_inconsistent) {
         hybridyn::ForwardDynamicsOptions o;
-        o.time = finite_scalar(time, "time");
         if (!(max_condition > 0)) throw py::value_error("max_condition: expected a number > 0, got " + number(max_condition));
         o.max_condition = max_condition;
         o.stabilization = hybridyn::Stabilization::None;
@@ -979,6 +1006,8 @@ PYBIND11_MODULE(hybridyn, mod) {
         const py::ssize_t N = q.shape(0);
         const CArray qd = rows_arg(QD, "QD", N, m.nq(), "nq", names, false);
         const CArray u = rows_arg(Ueff, "U", N, m.nu(), "nu", m.g().effort_names, false);
+        const BatchTimes times = batch_times(time, N);
+        o.time = times.time;
         rows_finite({{&q, "Q", names}, {&qd, "QD", names}, {&u, "U", m.g().effort_names}});
         py::array_t<double> A({N, static_cast<py::ssize_t>(m.nq())}), L({N, static_cast<py::ssize_t>(m.nc())});
         const double *pq = q.data(), *pqd = qd.data(), *pu = u.data();
@@ -989,7 +1018,7 @@ PYBIND11_MODULE(hybridyn, mod) {
           using Out = Eigen::Map<hybridyn::RowMatrix>;
           hybridyn::ForwardDynamicsBatchWorkspace ws(m.model, pool);
           hybridyn::forward_dynamics_batch(m.model, In(pq, N, nq), In(pqd, N, nq), In(pu, N, nu), ws, Out(pa, N, nq),
-                                           Out(pl, N, nc), o, pool);
+                                           Out(pl, N, nc), o, pool, times.data());
         });
         return PyForwardDynamics{A, L};
       },
@@ -999,7 +1028,7 @@ PYBIND11_MODULE(hybridyn, mod) {
       "Q, QD: (N, nq) arrays, one state per row, and U: (N, nu) efforts (units as forward_dynamics),\n"
       "finite (a ValueError names the lowest row with a value that is not) and each a consistent state\n"
       "(checked first, on the same threads, naming the lowest row that is not; allow_inconsistent=True\n"
-      "skips the check). threads and time (one t for every row) as in inverse_dynamics_batch; every row\n"
+      "skips the check). threads and time (a number, or one per row) as in inverse_dynamics_batch; every row\n"
       "is the same as forward_dynamics's, whatever the count. Returns ForwardDynamicsResult with qdd (N, nq) and\n"
       "multipliers (N, nc). Rows are computed two at a time where they allow (see the README's Batches).\n"
       "An error raises, for the lowest failing row, the same exception type as forward_dynamics, its\n"

@@ -516,6 +516,46 @@ TEST(BatchDynamics, WrongSizesNameTheArgumentAndTheExpectedShape) {
 
 // A thread count past kMaxWorkerThreads (or negative) is refused before any
 // thread starts, naming the count and the range.
+// Rows at their own times (a trajectory through time-dependent force
+// elements: the four-bar's crank drive Ta sin(w t)): each row is the single
+// call at its time, bit for bit, on 1 and 2 threads; a lane pair at one time
+// goes lane-wise, a pair at two times row by row.
+TEST(BatchDynamics, RowsAtTheirOwnTimesAreTheSingleCallsAtThoseTimes) {
+  const Model m = Model(models::fourbar_spring()).with_parameter("Ta", 0.3);
+  const int n = 6, nq = m.nq(), nu = m.nu(), nc = m.nc();
+  const Eigen::VectorXd q = m.reference_pose();
+  RowMatrix Q(n, nq), QD = RowMatrix::Zero(n, nq), QDD = RowMatrix::Zero(n, nq);
+  for (int r = 0; r < n; ++r) Q.row(r) = q.transpose();
+  const double times[n] = {0.0, 0.0, 0.4, 0.9, 1.3, 1.3};  // rows 0-1 and 4-5 share a time
+  WorkerPool two(2);
+  for (WorkerPool* pool : {static_cast<WorkerPool*>(nullptr), &two}) {
+    InverseDynamicsBatchWorkspace iw(m, pool);
+    RowMatrix efforts(n, nu), multipliers(n, nc);
+    inverse_dynamics_batch(m, Q, QD, QDD, iw, efforts, multipliers, {}, pool, nullptr, times);
+    ForwardDynamicsBatchWorkspace fw(m, pool);
+    RowMatrix qdd(n, nq), lambda(n, nc);
+    forward_dynamics_batch(m, Q, QD, efforts, fw, qdd, lambda, {}, pool, times);
+    for (int r = 0; r < n; ++r) {
+      InverseDynamicsOptions io;
+      io.time = times[r];
+      const InverseDynamicsResult id = inverse_dynamics(m, q, QD.row(r).transpose(), QDD.row(r).transpose(), io);
+      EXPECT_EQ(Eigen::VectorXd(efforts.row(r).transpose()), id.efforts) << "row " << r;
+      ForwardDynamicsOptions fo;
+      fo.time = times[r];
+      const ForwardDynamicsResult fd = forward_dynamics(m, q, QD.row(r).transpose(), id.efforts, fo);
+      EXPECT_EQ(Eigen::VectorXd(qdd.row(r).transpose()), fd.qdd) << "row " << r;
+      EXPECT_LT(fd.qdd.cwiseAbs().maxCoeff(), 1e-12);  // the efforts of rest hold it at rest
+    }
+    // The drive makes the times matter: rows 2 and 3 differ from row 0.
+    EXPECT_GT(std::abs(efforts(2, 0) - efforts(0, 0)), 0.1);
+    EXPECT_GT(std::abs(efforts(3, 0) - efforts(0, 0)), 0.1);
+    if (!pool) {
+      EXPECT_EQ(lane_rows_done(iw), 4);  // rows 0-1 and 4-5
+      EXPECT_EQ(lane_rows_done(fw), 4);
+    }
+  }
+}
+
 TEST(WorkerPool, AnAbsurdThreadCountIsRefused) {
   for (int n : {-1, kMaxWorkerThreads + 1, 1000000}) {
     try {

@@ -881,3 +881,27 @@ def test_simulate_with_constant_efforts_stops_on_ctrl_c():
     finally:
         timer.cancel()
     assert time.monotonic() - start < 5.0
+
+
+def test_batches_take_a_time_per_row():
+    # The four-bar's crank drive Ta sin(w t): rows at their own times are the
+    # single calls at those times, bit for bit; a number is every row's time.
+    m = hybridyn.Model("fourbar_spring").with_parameter("Ta", 0.3)
+    q = m.reference_pose
+    ts = np.array([0.0, 0.0, 0.4, 0.9, 1.3])
+    Q = np.tile(q, (len(ts), 1))
+    Z = np.zeros_like(Q)
+    R = m.inverse_dynamics_batch(Q, Z, Z, time=ts, threads=2)
+    single = np.array([m.inverse_dynamics(q, Z[0], Z[0], time=t).efforts for t in ts])
+    np.testing.assert_array_equal(R.efforts, single)
+    assert abs(R.efforts[2, 0] - R.efforts[0, 0]) > 0.1
+    F = m.forward_dynamics_batch(Q, Z, R.efforts, time=ts)
+    np.testing.assert_array_equal(F.qdd, np.array([m.forward_dynamics(q, Z[0], R.efforts[i], time=t).qdd
+                                                   for i, t in enumerate(ts)]))
+    np.testing.assert_array_equal(m.inverse_dynamics_batch(Q, Z, Z, time=0.4).efforts,
+                                  np.tile(m.inverse_dynamics(q, Z[0], Z[0], time=0.4).efforts, (len(ts), 1)))
+    with pytest.raises(ValueError, match=r"^time: expected a 1-D array of 5 values \(N: one per row, or a number for "
+                                         r"every row\), got an array of shape \(3,\)$"):
+        m.inverse_dynamics_batch(Q, Z, Z, time=np.zeros(3))
+    with pytest.raises(ValueError, match=r"^time: expected finite values, got nan at time\[1\]$"):
+        m.forward_dynamics_batch(Q, Z, R.efforts, time=np.array([0, np.nan, 0, 0, 0]))

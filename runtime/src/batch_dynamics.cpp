@@ -108,10 +108,29 @@ ForwardDynamicsBatchWorkspace::ForwardDynamicsBatchWorkspace(const Model& m, con
     : workspaces(worker_count(pool), ForwardDynamicsWorkspace(m)), lanes(worker_count(pool), ForwardDynamicsLanes(m)),
       lane_rows(worker_count(pool), 0), first_failure(worker_count(pool), -1), failure(worker_count(pool)) {}
 
+namespace {
+// The options of row `row`: at times[row] where times are given.
+template <class Options>
+Options at_time(const Options& o, const double* times, int row) {
+  Options r = o;
+  if (times) r.time = times[row];
+  return r;
+}
+// Rows row .. row + kLanes - 1 share one time (the lane-wise path takes one),
+// or the time does not matter (a model without force elements).
+bool same_time(const Model& m, const double* times, int row) {
+  if (!times || !m.has_forces()) return true;
+  for (int l = 1; l < kLanes; ++l)
+    if (!(times[row + l] == times[row])) return false;
+  return true;
+}
+}  // namespace
+
 void inverse_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q, const Eigen::Ref<const RowMatrix>& qd,
                             const Eigen::Ref<const RowMatrix>& qdd, InverseDynamicsBatchWorkspace& ws,
                             Eigen::Ref<RowMatrix> efforts, Eigen::Ref<RowMatrix> multipliers,
-                            const InverseDynamicsOptions& o, WorkerPool* pool, double* condition) {
+                            const InverseDynamicsOptions& options, WorkerPool* pool, double* condition,
+                            const double* times) {
   const char* fn = "inverse_dynamics_batch";
   const Eigen::Index n = q.rows();
   check_rows(fn, "q", q.rows(), q.cols(), n, m.nq());
@@ -121,6 +140,7 @@ void inverse_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q
   check_rows(fn, "multipliers", multipliers.rows(), multipliers.cols(), n, m.nc());
   const int nq = m.nq();
   auto sample = [&](int worker, int row) {
+    const InverseDynamicsOptions o = at_time(options, times, row);
     InverseDynamicsResult& r = ws.results[worker];
     inverse_dynamics(m, Eigen::Map<const Eigen::VectorXd>(q.row(row).data(), nq),
                      Eigen::Map<const Eigen::VectorXd>(qd.row(row).data(), nq),
@@ -144,6 +164,8 @@ void inverse_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q
       e[l] = efforts.row(row + l).data();
       mu[l] = multipliers.row(row + l).data();
     }
+    if (!same_time(m, times, row)) return 0u;  // the single calls, each at its time
+    const InverseDynamicsOptions o = at_time(options, times, row);
     const unsigned done =
         inverse_dynamics_lanes(m, qs, qds, qdds, ws.workspaces[worker], ws.lanes[worker], e, mu, cond, o);
     if (condition)
@@ -156,8 +178,8 @@ void inverse_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q
 
 void forward_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q, const Eigen::Ref<const RowMatrix>& qd,
                             const Eigen::Ref<const RowMatrix>& u, ForwardDynamicsBatchWorkspace& ws,
-                            Eigen::Ref<RowMatrix> qdd, Eigen::Ref<RowMatrix> lambda, const ForwardDynamicsOptions& o,
-                            WorkerPool* pool) {
+                            Eigen::Ref<RowMatrix> qdd, Eigen::Ref<RowMatrix> lambda,
+                            const ForwardDynamicsOptions& options, WorkerPool* pool, const double* times) {
   const char* fn = "forward_dynamics_batch";
   const Eigen::Index n = q.rows();
   check_rows(fn, "q", q.rows(), q.cols(), n, m.nq());
@@ -167,6 +189,7 @@ void forward_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q
   check_rows(fn, "lambda", lambda.rows(), lambda.cols(), n, m.nc());
   const int nq = m.nq(), nu = m.nu(), nc = m.nc();
   auto sample = [&](int worker, int row) {
+    const ForwardDynamicsOptions o = at_time(options, times, row);
     Eigen::Map<Eigen::VectorXd> a(qdd.row(row).data(), nq), l(lambda.row(row).data(), nc);
     forward_dynamics(m, Eigen::Map<const Eigen::VectorXd>(q.row(row).data(), nq),
                      Eigen::Map<const Eigen::VectorXd>(qd.row(row).data(), nq),
@@ -185,7 +208,9 @@ void forward_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q
       a[k] = qdd.row(row + k).data();
       l[k] = lambda.row(row + k).data();
     }
-    return forward_dynamics_lanes(m, qs, qds, us, ws.workspaces[worker], ws.lanes[worker], a, l, o);
+    if (!same_time(m, times, row)) return 0u;  // the single calls, each at its time
+    return forward_dynamics_lanes(m, qs, qds, us, ws.workspaces[worker], ws.lanes[worker], a, l,
+                                  at_time(options, times, row));
   };
   for_each_row(fn, static_cast<int>(n), pool, ws, sample, &lanes);
 }

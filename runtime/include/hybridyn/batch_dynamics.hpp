@@ -83,12 +83,16 @@ void inverse_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q
                             const Eigen::Ref<const RowMatrix>& qdd, InverseDynamicsBatchWorkspace& ws,
                             Eigen::Ref<RowMatrix> efforts, Eigen::Ref<RowMatrix> multipliers,
                             const InverseDynamicsOptions& options = {}, WorkerPool* pool = nullptr,
-                            double* condition = nullptr);
+                            double* condition = nullptr, const double* times = nullptr);
 
 // q, qd: N x nq; u: N x nu; qdd: N x nq; lambda: N x nc.
+// times (both batches): null, every row at options.time; or N entries, s,
+// row i at times[i] (the force elements' t, a trajectory's rows), each row
+// then the single call with options.time = times[i].
 void forward_dynamics_batch(const Model& m, const Eigen::Ref<const RowMatrix>& q, const Eigen::Ref<const RowMatrix>& qd,
                             const Eigen::Ref<const RowMatrix>& u, ForwardDynamicsBatchWorkspace& ws,
                             Eigen::Ref<RowMatrix> qdd, Eigen::Ref<RowMatrix> lambda,
-                            const ForwardDynamicsOptions& options = {}, WorkerPool* pool = nullptr);
+                            const ForwardDynamicsOptions& options = {}, WorkerPool* pool = nullptr,
+                            const double* times = nullptr);
 
 }  // namespace hybridyn
