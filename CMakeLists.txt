@@ -56,6 +56,19 @@ endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-ffp-contract=off)
 endif()
+# -mno-fma for the generated code (x86; where the compiler takes it): with
+# -ffp-contract=off g++ 12's SLP vectorizer still fuses a multiply and an
+# add/subtract pair into vfmsubadd where the instruction set has FMA
+# (HYBRIDYN_ARCH=x86-64-v3), in one generated function and not in another
+# (stewart_distances' inverse_dynamics_terms against its lane-wise form, one
+# ulp apart), so the generated code is compiled without FMA instructions.
+# Test generated_code_has_no_fma.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mno-fma HYBRIDYN_HAVE_MNO_FMA)
+set(HYBRIDYN_GENERATED_CODE_OPTIONS "")
+if(HYBRIDYN_HAVE_MNO_FMA)
+  list(APPEND HYBRIDYN_GENERATED_CODE_OPTIONS -mno-fma)
+endif()
 if(HYBRIDYN_SANITIZE OR HYBRIDYN_FUZZ)
   # -g1: line tables are all a sanitizer's stack trace needs, and full debug
   # information of the Eigen-heavy sources costs CI minutes.
@@ -133,7 +146,7 @@ function(hybridyn_model_library name)
   target_include_directories(hybridyn_model_${name} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/generated>)
   # Generated code is flat arithmetic; no fast-math, results must not change.
-  target_compile_options(hybridyn_model_${name} PRIVATE -O2 -Wno-unused-variable)
+  target_compile_options(hybridyn_model_${name} PRIVATE -O2 -Wno-unused-variable ${HYBRIDYN_GENERATED_CODE_OPTIONS})
 endfunction()
 
 # Everything that includes generated headers waits for this target.

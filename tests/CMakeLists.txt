@@ -68,6 +68,19 @@ if(HYBRIDYN_HAVE_GENERATOR)
   endif()
 endif()
 
+# The generated code holds no FMA instruction when compiled for an instruction
+# set that has them (CMakeLists.txt: HYBRIDYN_GENERATED_CODE_OPTIONS).
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=x86-64-v3 HYBRIDYN_HAVE_X86_64_V3)
+if(HYBRIDYN_HAVE_MNO_FMA AND HYBRIDYN_HAVE_X86_64_V3 AND CMAKE_OBJDUMP)
+  add_test(NAME generated_code_has_no_fma
+           COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DOBJDUMP=${CMAKE_OBJDUMP}
+                   -DSOURCE=${PROJECT_SOURCE_DIR}/generated/stewart_distances/inverse_dynamics_terms.cpp
+                   "-DINCLUDES=${PROJECT_SOURCE_DIR}/generated;${PROJECT_SOURCE_DIR}/generated/stewart_distances"
+                   "-DGENERATED_OPTIONS=${HYBRIDYN_GENERATED_CODE_OPTIONS}" -DWORK=${CMAKE_CURRENT_BINARY_DIR}/no-fma
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/generated_code_has_no_fma.cmake)
+endif()
+
 # Zero heap allocations in the per-sample calls (its own program: malloc is
 # interposed, which the sanitizers' own allocator does not allow).
 if(NOT HYBRIDYN_SANITIZE)

@@ -247,6 +247,9 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
   // "fp-contract=off": from before, libraries were compiled with contraction where the CPU has FMA.
   std::string build = std::string(HYBRIDYN_VERSION) + '\0' + std::to_string(sizeof(GeneratedModel)) + '\0' + "hidden" +
                       '\0' + "fp-contract=off";
+#if defined(__x86_64__) || defined(__i386__)
+  build += std::string("\0-mno-fma", 9);  // from before, libraries were compiled with the vectorizer's FMAs
+#endif
 #ifdef HYBRIDYN_ARCH
   build += std::string("\0-march=", 8) + HYBRIDYN_ARCH;  // a runtime built with HYBRIDYN_ARCH: its models too
 #endif
@@ -324,6 +327,9 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
   cmd.push_back("-ffp-contract=off");  // as the project's own code (CMakeLists.txt says why)
 #ifdef HYBRIDYN_ARCH
   cmd.push_back("-march=" HYBRIDYN_ARCH);
+#endif
+#if defined(__x86_64__) || defined(__i386__)
+  cmd.push_back("-mno-fma");  // after -march: as the project's generated code (CMakeLists.txt says why)
 #endif
   for (const auto& e : fs::directory_iterator(model_dir))
     if (e.path().extension() == ".cpp") cmd.push_back(e.path().string());
