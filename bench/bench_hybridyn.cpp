@@ -5,10 +5,12 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <boost/numeric/odeint.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <thread>
 #include <vector>
@@ -24,6 +26,7 @@
 #include "hybridyn/models.hpp"
 #include "hybridyn/prs3/newton_euler.hpp"
 #include "hybridyn/small_inverse.hpp"
+#include "hybridyn/small_inverse_lanes.hpp"
 
 namespace {
 
@@ -108,6 +111,30 @@ void SmallInverse6(benchmark::State& st) {
   }
 }
 BENCHMARK(SmallInverse6);
+
+// small_inverse_lanes on kLanes of the same 64 matrices at once (lane l the
+// matrix after lane l - 1's: the lanes choose different pivot rows), per
+// matrix: items_per_second against SmallInverse6's 1 / time.
+void SmallInverse6Lanes(benchmark::State& st) {
+  std::vector<Eigen::Matrix<double, 6, 6>> A(64);
+  std::srand(7);
+  for (auto& a : A) a.setRandom();
+  std::vector<std::array<std::array<Lane, 6>, 6>> lanes(A.size());
+  for (std::size_t k = 0; k < A.size(); ++k)
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j)
+        for (int l = 0; l < kLanes; ++l) lanes[k][i][j][l] = A[(k + l) % A.size()](i, j);
+  Lane a[6][6], X[6][6];
+  std::size_t k = 0;
+  for (auto _ : st) {
+    std::memcpy(a, lanes[k].data(), sizeof a);
+    benchmark::DoNotOptimize(small_inverse_lanes<6>(a, X));
+    benchmark::ClobberMemory();
+    k = (k + 1) % A.size();
+  }
+  st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()) * kLanes);
+}
+BENCHMARK(SmallInverse6Lanes);
 
 void forward_dynamics_rhs(benchmark::State& st, KktSolver solver) {
   Fixture& f = Fixture::get();

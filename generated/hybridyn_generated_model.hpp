@@ -118,8 +118,14 @@ struct GeneratedModel {
 };
 
 // The lane-wise functions' samples per call and their type: kLanes doubles, operated on element by element
-// (GCC's vector extension); a double operand is used in every lane.
+// (GCC's vector extension); a double operand is used in every lane. As wide as a vector register of the
+// instruction set compiled for: 4 with AVX (HYBRIDYN_ARCH=x86-64-v3 or native), 2 otherwise (SSE2, the
+// x86-64 baseline, and NEON); code built for one width links only with code built for the same.
+#if defined(__AVX__)
+inline constexpr int kLanes = 4;
+#else
 inline constexpr int kLanes = 2;
+#endif
 typedef double Lane __attribute__((vector_size(kLanes * sizeof(double))));
 
 namespace lanes {

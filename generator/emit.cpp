@@ -613,13 +613,19 @@ std::string descriptor(const Derivation& d) {
 }
 
 // What the lane-wise functions are written in: GCC's and Clang's vector
-// extension (one SSE2 register for two doubles, the x86-64 baseline), its
+// extension (one vector register: two doubles in SSE2, the x86-64 baseline, four in AVX), its
 // operators element by element; the functions of a lane one lane at a time
 // (the same libm calls as the scalar code).
 std::string lanes_support() {
   return "// The lane-wise functions' samples per call and their type: kLanes doubles, operated on element by element\n"
-         "// (GCC's vector extension); a double operand is used in every lane.\n"
+         "// (GCC's vector extension); a double operand is used in every lane. As wide as a vector register of the\n"
+         "// instruction set compiled for: 4 with AVX (HYBRIDYN_ARCH=x86-64-v3 or native), 2 otherwise (SSE2, the\n"
+         "// x86-64 baseline, and NEON); code built for one width links only with code built for the same.\n"
+         "#if defined(__AVX__)\n"
+         "inline constexpr int kLanes = 4;\n"
+         "#else\n"
          "inline constexpr int kLanes = 2;\n"
+         "#endif\n"
          "typedef double Lane __attribute__((vector_size(kLanes * sizeof(double))));\n\n"
          "namespace lanes {\n"
          "inline Lane load(const double* x) noexcept {\n  Lane v;\n  __builtin_memcpy(&v, x, sizeof v);\n  return v;\n}\n"

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 
+#include <algorithm>
 #include <atomic>
 #include <cstring>
 #include <string>
@@ -88,16 +89,12 @@ TEST(BatchDynamics, RowsAreTheSingleCallsWhateverTheNumberOfThreads) {
       forward_dynamics_batch(m, s.q, s.qd, s.u, fws, qdd, flambda, {}, pool);
       EXPECT_TRUE(same_bits(qdd, qdd0));
       EXPECT_TRUE(same_bits(flambda, flambda0));
-      // The rows went two at a time (on one thread all but the odd last one;
-      // on three, each block's odd last row alone), where the model allows.
+      // The rows went kLanes at a time, all but the last n mod kLanes (the
+      // threads' blocks are whole groups of kLanes rows), where the model allows.
       const bool id_lanes = InverseDynamicsWorkspace(m).square && m.nc() <= 6;
-      if (!pool) {
-        EXPECT_EQ(lane_rows_done(iws), id_lanes ? n - 1 : 0);
-        EXPECT_EQ(lane_rows_done(fws), n - 1);
-      } else {
-        EXPECT_EQ(lane_rows_done(iws) > 0, id_lanes);
-        EXPECT_GT(lane_rows_done(fws), n / 2);
-      }
+      const int in_lanes = n - n % kLanes;
+      EXPECT_EQ(lane_rows_done(iws), id_lanes ? in_lanes : 0);
+      EXPECT_EQ(lane_rows_done(fws), in_lanes);
     }
   }
 }
@@ -145,11 +142,18 @@ TEST(BatchDynamics, LaneWiseGeneratedTermsAreTheScalarOnesBitForBit) {
   }
 }
 
+// Bit l set where values[l] <= limit: the lanes a condition limit lets through.
+unsigned lanes_at_most(const double (&values)[kLanes], double limit) {
+  unsigned bits = 0;
+  for (int l = 0; l < kLanes; ++l) bits |= (values[l] <= limit ? 1u : 0u) << l;
+  return bits;
+}
+
 // The models whose inverse dynamics is square with at most 6 constraints are
 // solved lane-wise (every lane done, not left to the single call), and each
 // lane is the single call, also without the condition check (max_condition
 // infinite: NaN); a lane that fails (a NaN rate, a limit its condition
-// exceeds) is left to the single call and its row untouched, the other lane done.
+// exceeds) is left to the single call and its row untouched, the other lanes done.
 TEST(BatchDynamics, SquareModelsAreSolvedLaneWiseAndAFailingLaneIsLeftToTheSingleCall) {
   int lane_wise = 0;
   for (const ModelCase& c : model_cases()) {
@@ -200,14 +204,14 @@ TEST(BatchDynamics, SquareModelsAreSolvedLaneWiseAndAFailingLaneIsLeftToTheSingl
       lanes_are_single_calls(o, kAllLanes);
     }
     EXPECT_EQ(inverse_dynamics_lanes(m, q, qd, qdd, ws, lw, e, mu, cond), kAllLanes);
-    static_assert(kLanes == 2, "the limit between two lanes' conditions");
-    const double c0 = cond[0], c1 = cond[1];
+    double conditions[kLanes];
+    std::copy(cond, cond + kLanes, conditions);
     InverseDynamicsOptions unchecked;
     unchecked.max_condition = std::numeric_limits<double>::infinity();
     EXPECT_EQ(inverse_dynamics_lanes(m, q, qd, qdd, ws, lw, e, mu, cond, unchecked), kAllLanes);
     lanes_are_single_calls(unchecked, kAllLanes);
     for (int l = 0; l < kLanes; ++l) EXPECT_TRUE(std::isnan(cond[l])) << "lane " << l;
-    // A NaN rate in lane 0: lane 1 alone is done, lane 0's rows untouched.
+    // A NaN rate in lane 0: the other lanes alone are done, lane 0's rows untouched.
     RowMatrix qd_nan = s.qd;
     qd_nan(0, 0) = std::numeric_limits<double>::quiet_NaN();
     qd[0] = qd_nan.row(0).data();
@@ -219,12 +223,15 @@ TEST(BatchDynamics, SquareModelsAreSolvedLaneWiseAndAFailingLaneIsLeftToTheSingl
     EXPECT_TRUE((lambda.row(0).array() == -7.0).all());
     EXPECT_EQ(cond[0], -7.0);
     qd[0] = s.qd.row(0).data();
-    // A limit below lane 1's condition and above lane 0's: lane 0 alone is done
-    // (a model without constraints has kappa_1 = 1 in both).
+    // A limit between the lanes' smallest and largest conditions: the lanes
+    // below it alone are done (a model without constraints has kappa_1 = 1 in all).
     InverseDynamicsOptions o;
-    if (c0 != c1) {
-      o.max_condition = std::sqrt(c0 * c1);
-      const unsigned below = c0 < c1 ? 1u : 2u;
+    const auto [c_min, c_max] = std::minmax_element(conditions, conditions + kLanes);
+    if (*c_min != *c_max) {
+      o.max_condition = std::sqrt(*c_min * *c_max);
+      const unsigned below = lanes_at_most(conditions, o.max_condition);
+      EXPECT_NE(below, 0u);
+      EXPECT_NE(below, kAllLanes);
       EXPECT_EQ(inverse_dynamics_lanes(m, q, qd, qdd, ws, lw, e, mu, cond, o), below);
       lanes_are_single_calls(o, below);
     }
@@ -237,13 +244,17 @@ TEST(BatchDynamics, SquareModelsAreSolvedLaneWiseAndAFailingLaneIsLeftToTheSingl
     const States s = consistent_states(*model, kLanes);
     InverseDynamicsWorkspace ws(*other);
     InverseDynamicsLanes lw(*other);
-    const double* q[kLanes] = {s.q.row(0).data(), s.q.row(1).data()};
-    const double* qd[kLanes] = {s.qd.row(0).data(), s.qd.row(1).data()};
-    const double* qdd[kLanes] = {s.qdd.row(0).data(), s.qdd.row(1).data()};
+    const double *q[kLanes], *qd[kLanes], *qdd[kLanes];
     RowMatrix efforts(kLanes, model->nu()), lambda(kLanes, model->nc());
-    double* e[kLanes] = {efforts.row(0).data(), efforts.row(1).data()};
-    double* mu[kLanes] = {lambda.row(0).data(), lambda.row(1).data()};
+    double *e[kLanes], *mu[kLanes];
     double cond[kLanes];
+    for (int l = 0; l < kLanes; ++l) {
+      q[l] = s.q.row(l).data();
+      qd[l] = s.qd.row(l).data();
+      qdd[l] = s.qdd.row(l).data();
+      e[l] = efforts.row(l).data();
+      mu[l] = lambda.row(l).data();
+    }
     EXPECT_EQ(inverse_dynamics_lanes(*model, q, qd, qdd, ws, lw, e, mu, cond), 0u) << model->generated().name;
   }  // the 3PRS-RRP, its extension, the four-bar, the five-bar, the delta, the PUMA 560, ...
 }
@@ -256,7 +267,6 @@ TEST(BatchDynamics, SquareModelsAreSolvedLaneWiseAndAFailingLaneIsLeftToTheSingl
 // the limit) is left untouched; Baumgarte stabilization, the LU solver and
 // buffers of another model leave every lane to the single call.
 TEST(BatchDynamics, ForwardDynamicsIsSolvedLaneWiseAndAFailingLaneIsLeftToTheSingleCall) {
-  static_assert(kLanes == 2, "the limit between two lanes' condition bounds");
   std::vector<Model> models;
   for (const ModelCase& c : model_cases()) models.emplace_back(*c.generated);
   models.push_back(Model(models::fourbar()).with_parameter("c", 0.7));  // viscous friction in every pivot
@@ -319,19 +329,22 @@ TEST(BatchDynamics, ForwardDynamicsIsSolvedLaneWiseAndAFailingLaneIsLeftToTheSin
     unchecked.max_condition = std::numeric_limits<double>::infinity();
     EXPECT_EQ(run(unchecked), kAllLanes);
     lanes_are_single_calls(unchecked, kAllLanes);
-    // A limit between the two lanes' bounds: the lower lane alone (the other
-    // needs the single call's estimate), the other untouched.
+    // A limit between the lanes' smallest and largest bounds: the lanes below
+    // it alone (the others need the single call's estimate), the others untouched.
     lanes_are_single_calls({}, kAllLanes);  // their bounds
-    if (std::max(bound[0], bound[1]) > 1.001 * std::min(bound[0], bound[1])) {
+    const auto [b_min, b_max] = std::minmax_element(bound, bound + kLanes);
+    if (*b_max > 1.001 * *b_min) {
       ForwardDynamicsOptions o;
-      o.max_condition = std::sqrt(bound[0] * bound[1]);
-      const unsigned below = bound[0] < bound[1] ? 1u : 2u;
+      o.max_condition = std::sqrt(*b_min * *b_max);
+      const unsigned below = lanes_at_most(bound, o.max_condition);
+      EXPECT_NE(below, 0u);
+      EXPECT_NE(below, kAllLanes);
       EXPECT_EQ(run(o), below);
       lanes_are_single_calls(o, below);
       ++split_by_limit;
     }
     // A NaN effort in lane 0 (or a NaN rate for a model without motors):
-    // lane 1 alone, lane 0's rows untouched.
+    // the other lanes alone, lane 0's rows untouched.
     RowMatrix u_nan = s.u, qd_nan = s.qd;
     if (m.nu() > 0) {
       u_nan(0, 0) = std::numeric_limits<double>::quiet_NaN();
@@ -364,12 +377,16 @@ TEST(BatchDynamics, ForwardDynamicsIsSolvedLaneWiseAndAFailingLaneIsLeftToTheSin
     const States s = consistent_states(*model, kLanes);
     ForwardDynamicsWorkspace ws(*other);
     ForwardDynamicsLanes lw(*other);
-    const double* q[kLanes] = {s.q.row(0).data(), s.q.row(1).data()};
-    const double* qd[kLanes] = {s.qd.row(0).data(), s.qd.row(1).data()};
-    const double* u[kLanes] = {s.u.row(0).data(), s.u.row(1).data()};
+    const double *q[kLanes], *qd[kLanes], *u[kLanes];
     RowMatrix qdd(kLanes, model->nq()), lambda(kLanes, model->nc());
-    double* a[kLanes] = {qdd.row(0).data(), qdd.row(1).data()};
-    double* mu[kLanes] = {lambda.row(0).data(), lambda.row(1).data()};
+    double *a[kLanes], *mu[kLanes];
+    for (int l = 0; l < kLanes; ++l) {
+      q[l] = s.q.row(l).data();
+      qd[l] = s.qd.row(l).data();
+      u[l] = s.u.row(l).data();
+      a[l] = qdd.row(l).data();
+      mu[l] = lambda.row(l).data();
+    }
     EXPECT_EQ(forward_dynamics_lanes(*model, q, qd, u, ws, lw, a, mu), 0u) << model->generated().name;
   }
 }
@@ -518,23 +535,25 @@ TEST(BatchDynamics, WrongSizesNameTheArgumentAndTheExpectedShape) {
 // thread starts, naming the count and the range.
 // Rows at their own times (a trajectory through time-dependent force
 // elements: the four-bar's crank drive Ta sin(w t)): each row is the single
-// call at its time, bit for bit, on 1 and 2 threads; a lane pair at one time
-// goes lane-wise, a pair at two times row by row.
+// call at its time, bit for bit, on 1 and 2 threads; kLanes rows at one time
+// go lane-wise, kLanes rows at different times row by row.
 TEST(BatchDynamics, RowsAtTheirOwnTimesAreTheSingleCallsAtThoseTimes) {
   const Model m = Model(models::fourbar_spring()).with_parameter("Ta", 0.3);
-  const int n = 6, nq = m.nq(), nu = m.nu(), nc = m.nc();
+  const int n = 3 * kLanes, nq = m.nq(), nu = m.nu(), nc = m.nc();
   const Eigen::VectorXd q = m.reference_pose();
   RowMatrix Q(n, nq), QD = RowMatrix::Zero(n, nq), QDD = RowMatrix::Zero(n, nq);
   for (int r = 0; r < n; ++r) Q.row(r) = q.transpose();
-  const double times[n] = {0.0, 0.0, 0.4, 0.9, 1.3, 1.3};  // rows 0-1 and 4-5 share a time
+  // The first and the last kLanes rows share a time (0 and 1.3 s); each of the others has its own.
+  std::vector<double> times(n);
+  for (int r = 0; r < n; ++r) times[r] = r < kLanes ? 0.0 : r >= 2 * kLanes ? 1.3 : 0.4 + 0.5 * (r - kLanes);
   WorkerPool two(2);
   for (WorkerPool* pool : {static_cast<WorkerPool*>(nullptr), &two}) {
     InverseDynamicsBatchWorkspace iw(m, pool);
     RowMatrix efforts(n, nu), multipliers(n, nc);
-    inverse_dynamics_batch(m, Q, QD, QDD, iw, efforts, multipliers, {}, pool, nullptr, times);
+    inverse_dynamics_batch(m, Q, QD, QDD, iw, efforts, multipliers, {}, pool, nullptr, times.data());
     ForwardDynamicsBatchWorkspace fw(m, pool);
     RowMatrix qdd(n, nq), lambda(n, nc);
-    forward_dynamics_batch(m, Q, QD, efforts, fw, qdd, lambda, {}, pool, times);
+    forward_dynamics_batch(m, Q, QD, efforts, fw, qdd, lambda, {}, pool, times.data());
     for (int r = 0; r < n; ++r) {
       InverseDynamicsOptions io;
       io.time = times[r];
@@ -546,12 +565,12 @@ TEST(BatchDynamics, RowsAtTheirOwnTimesAreTheSingleCallsAtThoseTimes) {
       EXPECT_EQ(Eigen::VectorXd(qdd.row(r).transpose()), fd.qdd) << "row " << r;
       EXPECT_LT(fd.qdd.cwiseAbs().maxCoeff(), 1e-12);  // the efforts of rest hold it at rest
     }
-    // The drive makes the times matter: rows 2 and 3 differ from row 0.
-    EXPECT_GT(std::abs(efforts(2, 0) - efforts(0, 0)), 0.1);
-    EXPECT_GT(std::abs(efforts(3, 0) - efforts(0, 0)), 0.1);
+    // The drive makes the times matter: the rows at 0.4 and 0.9 s differ from row 0.
+    EXPECT_GT(std::abs(efforts(kLanes, 0) - efforts(0, 0)), 0.1);
+    EXPECT_GT(std::abs(efforts(kLanes + 1, 0) - efforts(0, 0)), 0.1);
     if (!pool) {
-      EXPECT_EQ(lane_rows_done(iw), 4);  // rows 0-1 and 4-5
-      EXPECT_EQ(lane_rows_done(fw), 4);
+      EXPECT_EQ(lane_rows_done(iw), 2 * kLanes);  // the first and the last kLanes rows
+      EXPECT_EQ(lane_rows_done(fw), 2 * kLanes);
     }
   }
 }

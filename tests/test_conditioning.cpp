@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include "hybridyn/conditioning.hpp"
 #include "hybridyn/lanes.hpp"
 #include "hybridyn/small_inverse.hpp"
+#include "hybridyn/small_inverse_lanes.hpp"
 
 namespace hybridyn::test {
 namespace {
@@ -280,6 +282,70 @@ TEST(Conditioning, SmallInverseInPlaceGivesTheNumbersOfTheAugmentedForm) {
   expect_small_inverse_is_the_augmented_form<4>();
   expect_small_inverse_is_the_augmented_form<5>();
   expect_small_inverse_is_the_augmented_form<6>();
+}
+
+// small_inverse_lanes: each lane is small_inverse_rows of that lane's matrix,
+// bit for bit (the signs of zeros too), and refused where it refuses. The
+// lanes' matrices: small integers with ties and exact zeros (singular ones
+// among them), rows scaled over orders of magnitude, a NaN or an infinity in
+// one lane, and the same matrix in every lane (the rows then exchanged whole).
+template <int N>
+void expect_small_inverse_lanes_are_the_one_matrix_inverse(int& refused, int& mixed_pivots) {
+  std::mt19937_64 rng(17 * N);
+  std::uniform_int_distribution<int> small(-3, 3), kind(0, 5);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (int trial = 0; trial < 600; ++trial) {
+    double a[kLanes][N][N];
+    for (int l = 0; l < kLanes; ++l) {
+      const int k = trial % 7 == 0 && l > 0 ? -1 : kind(rng);  // -1: lane 0's matrix again
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) {
+          if (k < 0) a[l][i][j] = a[0][i][j];
+          else if (k <= 2) a[l][i][j] = rng() % 4 == 0 ? 0.0 : small(rng);
+          else a[l][i][j] = uniform(rng) * std::pow(10.0, (k - 3) * 4.0 * (i % 3) - 4.0);
+        }
+      if (k == 5 && rng() % 3 == 0)
+        a[l][rng() % N][rng() % N] = rng() % 2 ? std::numeric_limits<double>::quiet_NaN()
+                                               : -std::numeric_limits<double>::infinity();
+    }
+    Lane A[N][N], X[N][N];
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j)
+        for (int l = 0; l < kLanes; ++l) A[i][j][l] = a[l][i][j];
+    const unsigned done = small_inverse_lanes<N>(A, X);
+    std::vector<int> first_pivot(kLanes);
+    for (int l = 0; l < kLanes; ++l) {
+      double x[N][N];
+      const bool regular = small_inverse_rows<N>(a[l], x);
+      ASSERT_EQ((done >> l & 1) != 0, regular) << "N = " << N << " trial " << trial << " lane " << l;
+      refused += !regular;
+      int differ = 0;
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) {
+          const double got = X[i][j][l];
+          differ += std::memcmp(&got, &x[i][j], sizeof got) != 0;
+        }
+      EXPECT_EQ(differ, 0) << "N = " << N << " trial " << trial << " lane " << l;
+      int p = 0;  // the lane's first pivot row
+      for (int i = 1; i < N; ++i)
+        if (std::fabs(a[l][i][0]) > std::fabs(a[l][p][0])) p = i;
+      first_pivot[l] = p;
+    }
+    mixed_pivots += std::count(first_pivot.begin(), first_pivot.end(), first_pivot[0]) != kLanes;
+  }
+}
+TEST(Conditioning, SmallInverseLanesAreTheOneMatrixInverseBitForBit) {
+  int refused = 0, mixed_pivots = 0;
+  expect_small_inverse_lanes_are_the_one_matrix_inverse<1>(refused, mixed_pivots);
+  expect_small_inverse_lanes_are_the_one_matrix_inverse<2>(refused, mixed_pivots);
+  expect_small_inverse_lanes_are_the_one_matrix_inverse<3>(refused, mixed_pivots);
+  expect_small_inverse_lanes_are_the_one_matrix_inverse<4>(refused, mixed_pivots);
+  expect_small_inverse_lanes_are_the_one_matrix_inverse<5>(refused, mixed_pivots);
+  expect_small_inverse_lanes_are_the_one_matrix_inverse<6>(refused, mixed_pivots);
+  // The cases the lanes must handle did occur: refused lanes beside regular
+  // ones, and lanes that exchange different rows.
+  EXPECT_GT(refused, 100);
+  EXPECT_GT(mixed_pivots, 1000);
 }
 
 // A NaN anywhere makes the norm NaN, also when a larger finite column

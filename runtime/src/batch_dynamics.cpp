@@ -66,11 +66,13 @@ void for_each_row(const char* fn, int n, WorkerPool* pool, BatchWorkspace& ws, S
   if (!pool || n < 2 * pool->size()) {
     block(0, 0, n);
   } else {
-    const int blocks = std::min(n, 4 * pool->size());
-    auto work = [&](int worker, int b) {
-      block(worker, static_cast<int>(static_cast<long>(n) * b / blocks),
-            static_cast<int>(static_cast<long>(n) * (b + 1) / blocks));
+    // Blocks of whole groups of kLanes rows, so that only the last block has
+    // rows the lanes cannot take (n mod kLanes).
+    const int groups = (n + kLanes - 1) / kLanes, blocks = std::min(groups, 4 * pool->size());
+    const auto start = [&](int b) {
+      return static_cast<int>(std::min<long>(n, static_cast<long>(kLanes) * (static_cast<long>(groups) * b / blocks)));
     };
+    auto work = [&](int worker, int b) { block(worker, start(b), start(b + 1)); };
     pool->run(blocks, work);
   }
   int worst = -1;

@@ -11,6 +11,7 @@
 #include "hybridyn/generated_terms.hpp"
 #include "hybridyn/lanes.hpp"
 #include "hybridyn/small_inverse.hpp"
+#include "hybridyn/small_inverse_lanes.hpp"
 
 namespace hybridyn {
 
@@ -406,20 +407,10 @@ template <int N>
 unsigned invert_fixed(const double (&A)[N][N], double (&X)[N][N]) {
   return small_inverse_rows<N>(A, X) ? 1u : 0u;
 }
-// Lane by lane: the elimination's row exchanges differ from lane to lane,
-// and as selects (SSE2 has no blend) they cost more than the elimination.
+// All lanes together: each lane bit for bit the one-matrix inverse.
 template <int N>
 unsigned invert_fixed(const Lane (&A)[N][N], Lane (&X)[N][N]) {
-  unsigned regular = 0;
-  for (int l = 0; l < kLanes; ++l) {
-    double a[N][N], x[N][N];
-    for (int i = 0; i < N; ++i)
-      for (int j = 0; j < N; ++j) a[i][j] = A[i][j][l];
-    if (small_inverse_rows<N>(a, x)) regular |= 1u << l;
-    for (int i = 0; i < N; ++i)
-      for (int j = 0; j < N; ++j) X[i][j][l] = x[i][j];
-  }
-  return regular;
+  return small_inverse_lanes<N>(A, X);
 }
 
 // |A|_1, the largest column sum, NaN kept (norm_1). The column sums are
