@@ -284,6 +284,39 @@ TEST(Conditioning, SmallInverseInPlaceGivesTheNumbersOfTheAugmentedForm) {
   expect_small_inverse_is_the_augmented_form<6>();
 }
 
+// finite_lanes (lanes.hpp, on the bits) against std::isfinite: values of
+// every class (zeros of both signs, subnormals, the largest double, both
+// infinities, quiet and signalling NaNs with and without sign) at random places.
+TEST(Conditioning, FiniteLanesAreThoseWithOnlyFiniteValues) {
+  std::mt19937_64 rng(5);
+  const double special[] = {0.0, -0.0, 5e-324, -2.2e-308, std::numeric_limits<double>::max(),
+                            -std::numeric_limits<double>::max(), std::numeric_limits<double>::infinity(),
+                            -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN(),
+                            -std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::signaling_NaN()};
+  const int n_special = sizeof special / sizeof special[0];
+  int finite_seen = 0, not_finite_seen = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int n = static_cast<int>(rng() % 20);
+    std::vector<std::vector<double>> rows(kLanes, std::vector<double>(n));
+    const double* x[kLanes];
+    unsigned expected = 0;
+    for (int l = 0; l < kLanes; ++l) {
+      bool finite = true;
+      for (double& v : rows[l]) {
+        v = rng() % 8 == 0 ? special[rng() % n_special] : std::ldexp(double(rng() % 1000) - 500, int(rng() % 200) - 100);
+        finite = finite && std::isfinite(v);
+      }
+      x[l] = rows[l].data();
+      expected |= (finite ? 1u : 0u) << l;
+      finite_seen += finite;
+      not_finite_seen += !finite;
+    }
+    ASSERT_EQ(finite_lanes(x, n), expected) << "trial " << trial;
+  }
+  EXPECT_GT(finite_seen, 1000);
+  EXPECT_GT(not_finite_seen, 1000);
+}
+
 // small_inverse_lanes: each lane is small_inverse_rows of that lane's matrix,
 // bit for bit (the signs of zeros too), and refused where it refuses. The
 // lanes' matrices: small integers with ties and exact zeros (singular ones

@@ -93,13 +93,21 @@ inline void interleave(const double* const (&rows)[kLanes], int n, double* out) 
     for (int l = 0; l < kLanes; ++l) out[i * kLanes + l] = rows[l][i];
 }
 
-// The samples l whose n values x[l][0 .. n - 1] are all finite (bit l).
+// The samples l whose n values x[l][0 .. n - 1] are all finite (bit l). On
+// the bits and without branches, so that the compiler vectorizes the loop
+// (a comparison per value with an early exit took most of
+// inverse_dynamics_lanes' own time): the biased exponent plus one reaches
+// 0x800 only for an infinity or a NaN, whose exponent bits are all set.
 inline unsigned finite_lanes(const double* const (&x)[kLanes], int n) {
   unsigned bits = 0;
   for (int l = 0; l < kLanes; ++l) {
-    bool ok = true;
-    for (int i = 0; i < n; ++i) ok = ok && lane_finite(x[l][i]);
-    bits |= (ok ? 1u : 0u) << l;
+    std::uint64_t special = 0;
+    for (int i = 0; i < n; ++i) {
+      std::uint64_t b;
+      std::memcpy(&b, x[l] + i, sizeof b);
+      special |= ((b >> 52 & 0x7ff) + 1) & 0x800;
+    }
+    bits |= (special == 0 ? 1u : 0u) << l;
   }
   return bits;
 }
