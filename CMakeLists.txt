@@ -56,18 +56,20 @@ endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-ffp-contract=off)
 endif()
-# -mno-fma for the generated code (x86; where the compiler takes it): with
-# -ffp-contract=off g++ 12's SLP vectorizer still fuses a multiply and an
-# add/subtract pair into vfmsubadd where the instruction set has FMA
-# (HYBRIDYN_ARCH=x86-64-v3), in one generated function and not in another
-# (stewart_distances' inverse_dynamics_terms against its lane-wise form, one
-# ulp apart), so the generated code is compiled without FMA instructions.
-# Test generated_code_has_no_fma.
+# -mno-fma -mno-avx512f for the generated code (x86; where the compiler
+# takes them): with -ffp-contract=off g++ 12's SLP vectorizer still fuses a
+# multiply and an add/subtract pair into vfmsubadd where the instruction set
+# has FMA (HYBRIDYN_ARCH=x86-64-v3), in one generated function and not in
+# another (stewart_distances' inverse_dynamics_terms against its lane-wise
+# form, one ulp apart), so the generated code is compiled without FMA
+# instructions; AVX-512 (x86-64-v4) brings its own FMAs, which -mno-fma
+# leaves on. AVX and AVX2 stay (the lanes' width). Test generated_code_has_no_fma.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-mno-fma HYBRIDYN_HAVE_MNO_FMA)
+check_cxx_compiler_flag(-mno-avx512f HYBRIDYN_HAVE_MNO_AVX512F)
 set(HYBRIDYN_GENERATED_CODE_OPTIONS "")
-if(HYBRIDYN_HAVE_MNO_FMA)
-  list(APPEND HYBRIDYN_GENERATED_CODE_OPTIONS -mno-fma)
+if(HYBRIDYN_HAVE_MNO_FMA AND HYBRIDYN_HAVE_MNO_AVX512F)
+  list(APPEND HYBRIDYN_GENERATED_CODE_OPTIONS -mno-fma -mno-avx512f)
 endif()
 if(HYBRIDYN_SANITIZE OR HYBRIDYN_FUZZ)
   # -g1: line tables are all a sanitizer's stack trace needs, and full debug
@@ -254,5 +256,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hybridynConfigVersi
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hybridynConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/hybridynConfigVersion.cmake
               cmake/HybridynGenerate.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hybridyn)
+list(JOIN HYBRIDYN_GENERATED_CODE_OPTIONS " " generated_options)
+string(STRIP "-ffp-contract=off ${generated_options}" HYBRIDYN_PC_GENERATED_CFLAGS)
 configure_file(cmake/hybridyn.pc.in ${CMAKE_CURRENT_BINARY_DIR}/hybridyn.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hybridyn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

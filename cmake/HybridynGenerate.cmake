@@ -118,15 +118,17 @@ function(hybridyn_generate)
   target_compile_features(${HG_TARGET} PUBLIC cxx_std_17)
   target_compile_options(${HG_TARGET} PRIVATE -O2)
   # As hybridyn's own generated code: no FMA contraction and, on x86, no FMA
-  # instructions (g++ 12's vectorizer fuses some despite -ffp-contract=off),
+  # instructions (g++ 12's vectorizer fuses some despite -ffp-contract=off;
+  # AVX-512 has FMAs of its own),
   # so that the fused and the separate generated functions and their
   # lane-wise forms agree to the bit (hybridyn's CMakeLists.txt).
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(${HG_TARGET} PRIVATE -ffp-contract=off)
     include(CheckCXXCompilerFlag)
     check_cxx_compiler_flag(-mno-fma HYBRIDYN_GENERATE_HAVE_MNO_FMA)
-    if(HYBRIDYN_GENERATE_HAVE_MNO_FMA)
-      target_compile_options(${HG_TARGET} PRIVATE -mno-fma)
+    check_cxx_compiler_flag(-mno-avx512f HYBRIDYN_GENERATE_HAVE_MNO_AVX512F)
+    if(HYBRIDYN_GENERATE_HAVE_MNO_FMA AND HYBRIDYN_GENERATE_HAVE_MNO_AVX512F)
+      target_compile_options(${HG_TARGET} PRIVATE -mno-fma -mno-avx512f)  # AVX-512 has FMAs of its own
     endif()
   endif()
   if(TARGET hybridyn::runtime)

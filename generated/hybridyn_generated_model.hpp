@@ -115,17 +115,25 @@ struct GeneratedModel {
   // interleaved by lane, x[i * kLanes + l] for entry i of sample l; p as for one sample.
   GeneratedFunction inverse_dynamics_terms_lanes;
   GeneratedFunction dynamics_terms_lanes;
+  // kLanes of the code that filled this descriptor: the width of its lane-wise functions' arrays.
+  int lanes;
 };
 
 // The lane-wise functions' samples per call and their type: kLanes doubles, operated on element by element
 // (GCC's vector extension); a double operand is used in every lane. As wide as a vector register of the
 // instruction set compiled for: 4 with AVX (HYBRIDYN_ARCH=x86-64-v3 or native), 2 otherwise (SSE2, the
-// x86-64 baseline, and NEON); code built for one width links only with code built for the same.
+// x86-64 baseline, and NEON). A descriptor records the width its code was compiled for (GeneratedModel::lanes),
+// and the runtime refuses one of another width; the declarations that depend on the width are in an inline
+// namespace named after it, so that inline functions of the two widths never stand in for each other.
 #if defined(__AVX__)
-inline constexpr int kLanes = 4;
+#define HYBRIDYN_LANE_WIDTH 4
+#define HYBRIDYN_LANE_NAMESPACE lanes_of_4
 #else
-inline constexpr int kLanes = 2;
+#define HYBRIDYN_LANE_WIDTH 2
+#define HYBRIDYN_LANE_NAMESPACE lanes_of_2
 #endif
+inline namespace HYBRIDYN_LANE_NAMESPACE {
+inline constexpr int kLanes = HYBRIDYN_LANE_WIDTH;
 typedef double Lane __attribute__((vector_size(kLanes * sizeof(double))));
 
 namespace lanes {
@@ -181,6 +189,7 @@ HYBRIDYN_LANE_FUNCTION2(atan2)
 HYBRIDYN_LANE_FUNCTION2(pow)
 #undef HYBRIDYN_LANE_FUNCTION2
 }  // namespace lanes
+}  // inline namespace HYBRIDYN_LANE_NAMESPACE
 
 }  // namespace hybridyn
 

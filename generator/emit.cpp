@@ -608,7 +608,7 @@ std::string descriptor(const Derivation& d) {
   }
   os << "\n   ";
   for (const auto& f : lane_function_names()) os << " " << f << "_lanes,";
-  os << "\n};\n\n}  // namespace " << ns(d) << "\n";
+  os << "\n    hybridyn::kLanes,\n};\n\n}  // namespace " << ns(d) << "\n";
   return os.str();
 }
 
@@ -620,12 +620,18 @@ std::string lanes_support() {
   return "// The lane-wise functions' samples per call and their type: kLanes doubles, operated on element by element\n"
          "// (GCC's vector extension); a double operand is used in every lane. As wide as a vector register of the\n"
          "// instruction set compiled for: 4 with AVX (HYBRIDYN_ARCH=x86-64-v3 or native), 2 otherwise (SSE2, the\n"
-         "// x86-64 baseline, and NEON); code built for one width links only with code built for the same.\n"
+         "// x86-64 baseline, and NEON). A descriptor records the width its code was compiled for (GeneratedModel::lanes),\n"
+         "// and the runtime refuses one of another width; the declarations that depend on the width are in an inline\n"
+         "// namespace named after it, so that inline functions of the two widths never stand in for each other.\n"
          "#if defined(__AVX__)\n"
-         "inline constexpr int kLanes = 4;\n"
+         "#define HYBRIDYN_LANE_WIDTH 4\n"
+         "#define HYBRIDYN_LANE_NAMESPACE lanes_of_4\n"
          "#else\n"
-         "inline constexpr int kLanes = 2;\n"
+         "#define HYBRIDYN_LANE_WIDTH 2\n"
+         "#define HYBRIDYN_LANE_NAMESPACE lanes_of_2\n"
          "#endif\n"
+         "inline namespace HYBRIDYN_LANE_NAMESPACE {\n"
+         "inline constexpr int kLanes = HYBRIDYN_LANE_WIDTH;\n"
          "typedef double Lane __attribute__((vector_size(kLanes * sizeof(double))));\n\n"
          "namespace lanes {\n"
          "inline Lane load(const double* x) noexcept {\n  Lane v;\n  __builtin_memcpy(&v, x, sizeof v);\n  return v;\n}\n"
@@ -658,7 +664,8 @@ std::string lanes_support() {
          "  inline Lane f(double y, Lane x) noexcept { return f(broadcast(y), x); }\n"
          "HYBRIDYN_LANE_FUNCTION2(atan2)\nHYBRIDYN_LANE_FUNCTION2(pow)\n"
          "#undef HYBRIDYN_LANE_FUNCTION2\n"
-         "}  // namespace lanes\n\n";
+         "}  // namespace lanes\n"
+         "}  // inline namespace HYBRIDYN_LANE_NAMESPACE\n\n";
 }
 
 std::string abi_header() {
@@ -730,6 +737,8 @@ std::string abi_header() {
   os << "  // inverse_dynamics_terms and dynamics_terms for kLanes samples at once (batches): every array\n"
      << "  // interleaved by lane, x[i * kLanes + l] for entry i of sample l; p as for one sample.\n";
   for (const auto& f : lane_function_names()) os << "  GeneratedFunction " << f << "_lanes;\n";
+  os << "  // kLanes of the code that filled this descriptor: the width of its lane-wise functions' arrays.\n"
+     << "  int lanes;\n";
   os << "};\n\n" << lanes_support() << "}  // namespace hybridyn\n\n#endif  // HYBRIDYN_GENERATED_MODEL_HPP\n";
   return os.str();
 }

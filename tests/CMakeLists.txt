@@ -69,15 +69,17 @@ if(HYBRIDYN_HAVE_GENERATOR)
 endif()
 
 # The generated code holds no FMA instruction when compiled for an instruction
-# set that has them (CMakeLists.txt: HYBRIDYN_GENERATED_CODE_OPTIONS).
+# set that has them, nor does a model library of this build
+# (CMakeLists.txt: HYBRIDYN_GENERATED_CODE_OPTIONS).
 include(CheckCXXCompilerFlag)
-check_cxx_compiler_flag(-march=x86-64-v3 HYBRIDYN_HAVE_X86_64_V3)
-if(HYBRIDYN_HAVE_MNO_FMA AND HYBRIDYN_HAVE_X86_64_V3 AND CMAKE_OBJDUMP)
+check_cxx_compiler_flag(-march=x86-64-v4 HYBRIDYN_HAVE_X86_64_V4)
+if(HYBRIDYN_GENERATED_CODE_OPTIONS AND HYBRIDYN_HAVE_X86_64_V4 AND CMAKE_OBJDUMP)
   add_test(NAME generated_code_has_no_fma
            COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DOBJDUMP=${CMAKE_OBJDUMP}
                    -DSOURCE=${PROJECT_SOURCE_DIR}/generated/stewart_distances/inverse_dynamics_terms.cpp
                    "-DINCLUDES=${PROJECT_SOURCE_DIR}/generated;${PROJECT_SOURCE_DIR}/generated/stewart_distances"
                    "-DGENERATED_OPTIONS=${HYBRIDYN_GENERATED_CODE_OPTIONS}" -DWORK=${CMAKE_CURRENT_BINARY_DIR}/no-fma
+                   -DLIBRARY=$<TARGET_FILE:hybridyn_model_stewart_distances>
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/generated_code_has_no_fma.cmake)
 endif()
 
@@ -313,7 +315,7 @@ foreach(fault mass_matrix constraint_jacobian inverse_dynamics_terms_lanes dynam
     VERBATIM)
   add_library(fault_${fault} STATIC ${srcs})
   target_include_directories(fault_${fault} PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/fault_${fault})
-  target_compile_options(fault_${fault} PRIVATE -Wno-unused-variable)
+  target_compile_options(fault_${fault} PRIVATE -Wno-unused-variable ${HYBRIDYN_GENERATED_CODE_OPTIONS})
   target_link_libraries(fault_${fault} PUBLIC hybridyn_runtime)
   hybridyn_verification_program(verify_fault_${fault} fault_${fault} fourbar)
 endforeach()

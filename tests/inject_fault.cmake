@@ -2,8 +2,8 @@
 # generated function (FAULT), for the tests that hybridyn verify names it:
 #   mass_matrix          M[1][1] (out[4]) 1 % too large
 #   constraint_jacobian  the sign of J[0][0] (out[0]) flipped
-#   inverse_dynamics_terms_lanes  tau_1 (out[1], both lanes) 1e-7 too large
-#   dynamics_terms_lanes          M[0][1] (out[1], both lanes) 1e-7 too large
+#   inverse_dynamics_terms_lanes  tau_1 (out[1], every lane) 1e-7 too large
+#   dynamics_terms_lanes          M[0][1] (out[1], every lane) 1e-7 too large
 #   cmake -DSRC=<generated/model> -DOUT=<dir> -DFAULT=<function> -P inject_fault.cmake
 file(REMOVE_RECURSE ${OUT})
 file(COPY ${SRC}/ DESTINATION ${OUT})

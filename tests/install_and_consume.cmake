@@ -21,6 +21,12 @@ foreach(f bin/hybridyn bin/hybridyn-gen lib/cmake/hybridyn/hybridynConfig.cmake 
   endif()
 endforeach()
 
+# hybridyn.pc names the options generated code is compiled with.
+file(READ ${prefix}/lib/pkgconfig/hybridyn.pc pc)
+if(NOT pc MATCHES "\ngenerated_cflags=-ffp-contract=off[^\n]*\n")
+  message(FATAL_ERROR "hybridyn.pc has no generated_cflags=-ffp-contract=off ...:\n${pc}")
+endif()
+
 # The exported link interface: the runtime needs no YAML parser (only
 # hybridyn::parameter_files does), and no entry is an empty generator expression.
 file(READ ${prefix}/lib/cmake/hybridyn/hybridynTargets.cmake targets)

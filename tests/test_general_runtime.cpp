@@ -12,6 +12,7 @@
 #include "hybridyn/batch_dynamics.hpp"
 #include "hybridyn/forward_dynamics.hpp"
 #include "hybridyn/inverse_dynamics.hpp"
+#include "hybridyn/lanes.hpp"
 #include "hybridyn/singularity_analysis.hpp"
 #include "hybridyn/tool_kinematics.hpp"
 #include "hybridyn/trajectory.hpp"
@@ -199,15 +200,15 @@ TEST(GeneralRuntime, InverseDynamicsLuPathSeesAVanishingConstraintInTheModelsUni
   }
 }
 
-// Two five-bar poses for the batches: a regular one, (pi - 0.3, 0.3) from
-// q_s, and q_s itself, its type II pose.
+// kLanes five-bar poses for the batches, one lane-wise call: row 1 is q_s,
+// its type II pose, the others a regular one, (pi - 0.3, 0.3) from q_s.
 RowMatrix regular_and_type_ii_poses(const Model& m, const Eigen::VectorXd& q_s) {
   const double pi = std::acos(-1.0);
-  RowMatrix q(2, 4);
+  RowMatrix q(kLanes, 4);
   Eigen::VectorXd qa(2);
   qa << pi - 0.3, 0.3;
-  q.row(0) = assemble(m, qa, q_s).q.transpose();
-  q.row(1) = q_s.transpose();
+  const Eigen::VectorXd regular = assemble(m, qa, q_s).q;
+  for (int r = 0; r < kLanes; ++r) q.row(r) = (r == 1 ? q_s : regular).transpose();
   return q;
 }
 
@@ -255,12 +256,14 @@ TEST(GeneralRuntime, InverseDynamicsRefusesTheFivebarsTypeIISingularity) {
     EXPECT_NEAR(cond * d, first, 0.1 * first) << "d = " << d << ", condition " << cond;
   }
   EXPECT_GT(first, 0.5);
-  // A batch of a regular row and the singular one: the error names row 1.
+  // A batch of regular rows and the singular one in one lane-wise call: the
+  // error names row 1, whose lane was left to the single call.
   const RowMatrix q = regular_and_type_ii_poses(m, q_s);
-  RowMatrix qd = RowMatrix::Zero(2, 4), efforts(2, 2), multipliers(2, 2);
+  RowMatrix qd = RowMatrix::Zero(kLanes, 4), efforts(kLanes, 2), multipliers(kLanes, 2);
   InverseDynamicsBatchWorkspace ws(m);
   expect_row_refused([&] { inverse_dynamics_batch(m, q, qd, qd, ws, efforts, multipliers); }, 1,
                      "singular configuration");
+  EXPECT_EQ(lane_rows_done(ws), kLanes - 1);
 }
 
 // Forward dynamics at the same pose: the loop's x row of J is rounding noise
@@ -320,13 +323,16 @@ TEST(GeneralRuntime, ForwardDynamicsRefusesTheFivebarsTypeIISingularity) {
       limit[way] = r.qdd;
     }
   EXPECT_GT((limit[0] - limit[1]).norm(), 0.1 * limit[0].norm()) << limit[0].transpose() << " | " << limit[1].transpose();
-  // A batch of a regular row and the singular one (two rows: one lane pair):
-  // the error names row 1, and row 0 is the single call's.
+  // A batch of regular rows and the singular one (kLanes rows: one lane-wise
+  // call): the error names row 1, whose lane was left to the single call, and
+  // row 0 is the single call's.
   const RowMatrix q = regular_and_type_ii_poses(m, q_s);
-  RowMatrix qd = RowMatrix::Zero(2, 4), efforts = RowMatrix::Zero(2, 2), qdd(2, 4), multipliers(2, 2);
+  RowMatrix qd = RowMatrix::Zero(kLanes, 4), efforts = RowMatrix::Zero(kLanes, 2), qdd(kLanes, 4),
+            multipliers(kLanes, 2);
   ForwardDynamicsBatchWorkspace ws(m);
   expect_row_refused([&] { forward_dynamics_batch(m, q, qd, efforts, ws, qdd, multipliers); }, 1,
                      "'loop_x' no longer sees");
+  EXPECT_EQ(lane_rows_done(ws), kLanes - 1);
   const ForwardDynamicsResult r0 = forward_dynamics(m, q.row(0).transpose(), zero, u);
   EXPECT_EQ(Eigen::VectorXd(qdd.row(0).transpose()), r0.qdd);
   // An infinite limit skips the conditioning, this test too.

@@ -52,6 +52,20 @@ TEST(Parameters, ADescriptorOfAnotherGeneratorVersionIsRefused) {
   EXPECT_NE(now, "0.2.0");
 }
 
+// A descriptor whose code was compiled for another lane width (kLanes: 4
+// with AVX, 2 without) is refused, naming both: its lane-wise functions
+// would read and write arrays of the other width.
+TEST(Parameters, ADescriptorOfAnotherLaneWidthIsRefused) {
+  GeneratedModel other = models::fourbar();
+  EXPECT_EQ(other.lanes, kLanes);
+  other.lanes = kLanes == 4 ? 2 : 4;
+  EXPECT_EQ(refusal([&] { Model m(other); }),
+            "model 'fourbar': its generated code was compiled for " + std::to_string(other.lanes) +
+                " lanes, this runtime for " + std::to_string(kLanes) +
+                " (4 where the instruction set has AVX, 2 otherwise): compile the model with the runtime's -march "
+                "(the hybridyn::runtime target's or hybridyn.pc's Cflags)");
+}
+
 TEST(Parameters, AbsurdValuesAreRefused) {
   const Model m(models::prs3_rrp());
   const std::vector<Absurd> cases = {

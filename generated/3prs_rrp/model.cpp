@@ -19,6 +19,7 @@ const hybridyn::GeneratedModel model = {
     constraints, constraint_jacobian, constraint_bias, mass_matrix, velocity_product, gravity, inverse_dynamics, inverse_dynamics_terms, dynamics_terms, kinetic_energy, potential_energy, points, frames, derived, derived_rates, frame_jacobians, frame_biases, transform_amounts, point_offsets, friction_forces, parameter_checks, parameter_terms,
     0, nullptr, nullptr, nullptr, nullptr, nullptr,  // no force elements
     inverse_dynamics_terms_lanes, dynamics_terms_lanes,
+    hybridyn::kLanes,
 };
 
 }  // namespace hybridyn_3prs_rrp

@@ -145,7 +145,7 @@ def test_forward_dynamics_batch_rows_are_the_single_calls(prs3):
     R = prs3.forward_dynamics_batch(Q, QD, U)
     assert R.qdd.shape == (61, prs3.nq) and R.multipliers.shape == (61, prs3.nc)
     bits = lambda a: np.ascontiguousarray(a).view(np.uint64)
-    for i in range(len(Q)):  # bit for bit, rows done two at a time or alone (the odd last one)
+    for i in range(len(Q)):  # bit for bit, rows done kLanes at a time or alone (the last ones)
         r = prs3.forward_dynamics(Q[i], QD[i], U[i])
         np.testing.assert_array_equal(bits(R.qdd[i]), bits(r.qdd))
         np.testing.assert_array_equal(bits(R.multipliers[i]), bits(r.multipliers))

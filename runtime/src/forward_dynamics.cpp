@@ -570,8 +570,8 @@ unsigned forward_dynamics_lanes(const Model& m, const double* const (&q)[kLanes]
   if (m.has_forces() && !std::isfinite(o.time)) return 0;  // applied_forces refuses it
   unsigned done = finite_lanes(q, nq) & finite_lanes(qd, nq) & finite_lanes(u, nu);
   if (!done) return 0;
-  // The generated terms of both samples in one call (a lane left to the
-  // single call gets the other's state: its results are not used).
+  // The generated terms of all kLanes samples in one call (a lane left to
+  // the single call is computed too: its results are not used).
   const double* qs[kLanes];
   const double* qds[kLanes];
   int any = 0;

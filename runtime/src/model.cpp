@@ -35,6 +35,12 @@ const GeneratedModel& same_version(const GeneratedModel& g) {
                                 g.generator_version + ", this runtime is hybridyn " + HYBRIDYN_VERSION +
                                 " (another descriptor layout): regenerate it with this version's hybridyn-gen");
 #endif
+  // Its lane-wise functions' arrays are g.lanes samples wide, the runtime's kLanes.
+  if (g.lanes != kLanes)
+    throw std::invalid_argument(std::string("model '") + g.name + "': its generated code was compiled for " +
+                                std::to_string(g.lanes) + " lanes, this runtime for " + std::to_string(kLanes) +
+                                " (4 where the instruction set has AVX, 2 otherwise): compile the model with the "
+                                "runtime's -march (the hybridyn::runtime target's or hybridyn.pc's Cflags)");
   return g;
 }
 }  // namespace

@@ -248,8 +248,9 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
   std::string build = std::string(HYBRIDYN_VERSION) + '\0' + std::to_string(sizeof(GeneratedModel)) + '\0' + "hidden" +
                       '\0' + "fp-contract=off";
 #if defined(__x86_64__) || defined(__i386__)
-  build += std::string("\0-mno-fma", 9);  // from before, libraries were compiled with the vectorizer's FMAs
+  build += std::string("\0-mno-fma -mno-avx512f", 22);  // from before, libraries had the vectorizer's FMAs
 #endif
+  build += std::string("\0lanes=", 7) + std::to_string(kLanes);  // the lane-wise functions' width (below)
 #ifdef HYBRIDYN_ARCH
   build += std::string("\0-march=", 8) + HYBRIDYN_ARCH;  // a runtime built with HYBRIDYN_ARCH: its models too
 #endif
@@ -329,7 +330,15 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
   cmd.push_back("-march=" HYBRIDYN_ARCH);
 #endif
 #if defined(__x86_64__) || defined(__i386__)
-  cmd.push_back("-mno-fma");  // after -march: as the project's generated code (CMakeLists.txt says why)
+#ifndef HYBRIDYN_ARCH
+  // The runtime's lane width (kLanes: 4 with AVX), also where it has AVX from
+  // flags of its own (CXXFLAGS) or the compiler's default: the runtime
+  // refuses a descriptor of another width.
+  cmd.push_back(kLanes == 4 ? "-mavx" : "-mno-avx");
+#endif
+  // After -march: as the project's generated code (CMakeLists.txt says why).
+  cmd.push_back("-mno-fma");
+  cmd.push_back("-mno-avx512f");
 #endif
   for (const auto& e : fs::directory_iterator(model_dir))
     if (e.path().extension() == ".cpp") cmd.push_back(e.path().string());

@@ -604,7 +604,7 @@ class Verifier {
     for (std::size_t k = 0; k < q_.size(); k += kLanes) {
       const double *qs[kLanes], *qds[kLanes], *qdds[kLanes];
       for (int l = 0; l < kLanes; ++l) {
-        const std::size_t s = std::min(k + l, q_.size() - 1);  // a last odd sample fills both lanes
+        const std::size_t s = std::min(k + l, q_.size() - 1);  // the last sample fills the lanes left over
         qs[l] = q_[s].data();
         qds[l] = qd_[s].data();
         qdds[l] = qdd_[s].data();

@@ -16,6 +16,8 @@
 #include "hybridyn_generated_model.hpp"
 
 namespace hybridyn {
+// Width-dependent (kLanes): in the generated header's inline namespace for this width.
+inline namespace HYBRIDYN_LANE_NAMESPACE {
 
 typedef std::int64_t LaneMask __attribute__((vector_size(kLanes * sizeof(double))));
 static_assert(sizeof(LaneMask) == sizeof(Lane), "a mask per lane");
@@ -117,4 +119,5 @@ inline constexpr int lane_count = 1;
 template <>
 inline constexpr int lane_count<Lane> = kLanes;
 
+}  // inline namespace HYBRIDYN_LANE_NAMESPACE
 }  // namespace hybridyn

@@ -67,7 +67,10 @@ unsigned small_inverse_lanes(const Lane (&A)[N][N], Lane (&X)[N][N]) {
       row_of[k] = here ? row_of[i] : t;
       row_of[i] = here ? t : row_of[i];
     }
-    // A lane already refused divides by 1: no division by zero (FE_DIVBYZERO) for it.
+    // A lane already refused divides by 1: no division by zero (FE_DIVBYZERO)
+    // for it. Its elimination goes on, and may raise FE_INVALID or
+    // FE_OVERFLOW where small_inverse_rows would have stopped; its values
+    // are not used.
     const Lane inv = one / (regular ? r[k][k] : one);
     r[k][k] = one;  // column k now holds the inverse's column: e_k before this step
 #pragma GCC unroll 16
