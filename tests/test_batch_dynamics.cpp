@@ -142,6 +142,21 @@ TEST(BatchDynamics, LaneWiseGeneratedTermsAreTheScalarOnesBitForBit) {
   }
 }
 
+// Points the lane-wise calls' row arrays at rows 0 .. kLanes - 1 of the
+// inputs (q, qd, and qdd or u) and of the outputs (efforts or qdd, and the
+// multipliers).
+void point_at_rows(const RowMatrix& q_rows, const RowMatrix& qd_rows, const RowMatrix& x_rows, RowMatrix& out_rows,
+                   RowMatrix& multiplier_rows, const double* (&q)[kLanes], const double* (&qd)[kLanes],
+                   const double* (&x)[kLanes], double* (&out)[kLanes], double* (&multipliers)[kLanes]) {
+  for (int l = 0; l < kLanes; ++l) {
+    q[l] = q_rows.row(l).data();
+    qd[l] = qd_rows.row(l).data();
+    x[l] = x_rows.row(l).data();
+    out[l] = out_rows.row(l).data();
+    multipliers[l] = multiplier_rows.row(l).data();
+  }
+}
+
 // Bit l set where values[l] <= limit: the lanes a condition limit lets through.
 unsigned lanes_at_most(const double (&values)[kLanes], double limit) {
   unsigned bits = 0;
@@ -169,13 +184,7 @@ TEST(BatchDynamics, SquareModelsAreSolvedLaneWiseAndAFailingLaneIsLeftToTheSingl
     double* e[kLanes];
     double* mu[kLanes];
     double cond[kLanes];
-    for (int l = 0; l < kLanes; ++l) {
-      q[l] = s.q.row(l).data();
-      qd[l] = s.qd.row(l).data();
-      qdd[l] = s.qdd.row(l).data();
-      e[l] = efforts.row(l).data();
-      mu[l] = lambda.row(l).data();
-    }
+    point_at_rows(s.q, s.qd, s.qdd, efforts, lambda, q, qd, qdd, e, mu);
     const unsigned done = inverse_dynamics_lanes(m, q, qd, qdd, ws, lw, e, mu, cond);
     const bool expected = ws.square && m.nc() <= 6;
     EXPECT_EQ(done, expected ? kAllLanes : 0u);
@@ -248,13 +257,7 @@ TEST(BatchDynamics, SquareModelsAreSolvedLaneWiseAndAFailingLaneIsLeftToTheSingl
     RowMatrix efforts(kLanes, model->nu()), lambda(kLanes, model->nc());
     double *e[kLanes], *mu[kLanes];
     double cond[kLanes];
-    for (int l = 0; l < kLanes; ++l) {
-      q[l] = s.q.row(l).data();
-      qd[l] = s.qd.row(l).data();
-      qdd[l] = s.qdd.row(l).data();
-      e[l] = efforts.row(l).data();
-      mu[l] = lambda.row(l).data();
-    }
+    point_at_rows(s.q, s.qd, s.qdd, efforts, lambda, q, qd, qdd, e, mu);
     EXPECT_EQ(inverse_dynamics_lanes(*model, q, qd, qdd, ws, lw, e, mu, cond), 0u) << model->generated().name;
   }  // the 3PRS-RRP, its extension, the four-bar, the five-bar, the delta, the PUMA 560, ...
 }
@@ -283,13 +286,7 @@ TEST(BatchDynamics, ForwardDynamicsIsSolvedLaneWiseAndAFailingLaneIsLeftToTheSin
     RowMatrix qdd(kLanes, m.nq()), lambda(kLanes, m.nc());
     double* a[kLanes];
     double* mu[kLanes];
-    for (int l = 0; l < kLanes; ++l) {
-      q[l] = s.q.row(l).data();
-      qd[l] = s.qd.row(l).data();
-      u[l] = s.u.row(l).data();
-      a[l] = qdd.row(l).data();
-      mu[l] = lambda.row(l).data();
-    }
+    point_at_rows(s.q, s.qd, s.u, qdd, lambda, q, qd, u, a, mu);
     // The single call's results and condition bounds, lane by lane; the lanes
     // not in `lanes` hold the marker -7.
     double bound[kLanes];
@@ -380,13 +377,7 @@ TEST(BatchDynamics, ForwardDynamicsIsSolvedLaneWiseAndAFailingLaneIsLeftToTheSin
     const double *q[kLanes], *qd[kLanes], *u[kLanes];
     RowMatrix qdd(kLanes, model->nq()), lambda(kLanes, model->nc());
     double *a[kLanes], *mu[kLanes];
-    for (int l = 0; l < kLanes; ++l) {
-      q[l] = s.q.row(l).data();
-      qd[l] = s.qd.row(l).data();
-      u[l] = s.u.row(l).data();
-      a[l] = qdd.row(l).data();
-      mu[l] = lambda.row(l).data();
-    }
+    point_at_rows(s.q, s.qd, s.u, qdd, lambda, q, qd, u, a, mu);
     EXPECT_EQ(forward_dynamics_lanes(*model, q, qd, u, ws, lw, a, mu), 0u) << model->generated().name;
   }
 }
