@@ -71,6 +71,9 @@ set(HYBRIDYN_GENERATED_CODE_OPTIONS "")
 if(HYBRIDYN_HAVE_MNO_FMA AND HYBRIDYN_HAVE_MNO_AVX512F)
   list(APPEND HYBRIDYN_GENERATED_CODE_OPTIONS -mno-fma -mno-avx512f)
 endif()
+# The same options for the models compiled on first use (the runtime's
+# model_files.cpp), hybridyn_generate (hybridynConfig.cmake) and hybridyn.pc.
+list(JOIN HYBRIDYN_GENERATED_CODE_OPTIONS " " HYBRIDYN_GENERATED_CODE_OPTIONS_TEXT)
 if(HYBRIDYN_SANITIZE OR HYBRIDYN_FUZZ)
   # -g1: line tables are all a sanitizer's stack trace needs, and full debug
   # information of the Eigen-heavy sources costs CI minutes.
@@ -256,7 +259,6 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hybridynConfigVersi
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hybridynConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/hybridynConfigVersion.cmake
               cmake/HybridynGenerate.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hybridyn)
-list(JOIN HYBRIDYN_GENERATED_CODE_OPTIONS " " generated_options)
-string(STRIP "-ffp-contract=off ${generated_options}" HYBRIDYN_PC_GENERATED_CFLAGS)
+string(STRIP "-ffp-contract=off ${HYBRIDYN_GENERATED_CODE_OPTIONS_TEXT}" HYBRIDYN_PC_GENERATED_CFLAGS)
 configure_file(cmake/hybridyn.pc.in ${CMAKE_CURRENT_BINARY_DIR}/hybridyn.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hybridyn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -119,17 +119,12 @@ function(hybridyn_generate)
   target_compile_options(${HG_TARGET} PRIVATE -O2)
   # As hybridyn's own generated code: no FMA contraction and, on x86, no FMA
   # instructions (g++ 12's vectorizer fuses some despite -ffp-contract=off;
-  # AVX-512 has FMAs of its own),
-  # so that the fused and the separate generated functions and their
-  # lane-wise forms agree to the bit (hybridyn's CMakeLists.txt).
+  # AVX-512 has FMAs of its own), so that the fused and the separate
+  # generated functions and their lane-wise forms agree to the bit
+  # (hybridyn's CMakeLists.txt; the options come from hybridynConfig.cmake).
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(${HG_TARGET} PRIVATE -ffp-contract=off)
-    include(CheckCXXCompilerFlag)
-    check_cxx_compiler_flag(-mno-fma HYBRIDYN_GENERATE_HAVE_MNO_FMA)
-    check_cxx_compiler_flag(-mno-avx512f HYBRIDYN_GENERATE_HAVE_MNO_AVX512F)
-    if(HYBRIDYN_GENERATE_HAVE_MNO_FMA AND HYBRIDYN_GENERATE_HAVE_MNO_AVX512F)
-      target_compile_options(${HG_TARGET} PRIVATE -mno-fma -mno-avx512f)  # AVX-512 has FMAs of its own
-    endif()
+    get_property(generated_code_options GLOBAL PROPERTY HYBRIDYN_GENERATED_CODE_OPTIONS)
+    target_compile_options(${HG_TARGET} PRIVATE -ffp-contract=off ${generated_code_options})
   endif()
   if(TARGET hybridyn::runtime)
     target_link_libraries(${HG_TARGET} PUBLIC hybridyn::runtime)

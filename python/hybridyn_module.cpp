@@ -274,10 +274,9 @@ hybridyn::ModelFileOptions file_options(std::optional<std::string> generator, st
 
 // o.closures: a bare URDF's closure file ("" otherwise), as --closures.
 PyModel model_from_file(const std::string& path, hybridyn::ModelFileOptions o) {
-  // As load_model_file says it (fs::absolute of "" throws a message about paths).
-  if (path.empty())
-    throw std::runtime_error("expected the path of a model file (ROBOT.yaml or ROBOT.urdf), got an empty one");
-  const std::string abs = fs::absolute(path).lexically_normal().string();
+  // An empty path goes through as it is: load_model_file refuses it by name
+  // (fs::absolute of "" would throw a message about paths).
+  const std::string abs = path.empty() ? path : fs::absolute(path).lexically_normal().string();
   if (!o.closures.empty()) o.closures = fs::absolute(o.closures).lexically_normal().string();
   const hybridyn::GeneratedModel* g = nullptr;
   std::string text, closures_text;

@@ -16,6 +16,9 @@ if(HYBRIDYN_ARCH)  # the top-level CMakeLists.txt says why PUBLIC
   target_compile_options(hybridyn_runtime PUBLIC -march=${HYBRIDYN_MARCH})
   target_compile_definitions(hybridyn_runtime PRIVATE HYBRIDYN_ARCH="${HYBRIDYN_MARCH}")
 endif()
+# The generated code's options (the top-level CMakeLists.txt says why), for the models compiled on first use.
+target_compile_definitions(hybridyn_runtime PRIVATE
+                           HYBRIDYN_GENERATED_CODE_OPTIONS="${HYBRIDYN_GENERATED_CODE_OPTIONS_TEXT}")
 set_target_properties(hybridyn_runtime PROPERTIES EXPORT_NAME runtime)
 add_dependencies(hybridyn_runtime hybridyn_generate)
 

@@ -247,9 +247,8 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
   // "fp-contract=off": from before, libraries were compiled with contraction where the CPU has FMA.
   std::string build = std::string(HYBRIDYN_VERSION) + '\0' + std::to_string(sizeof(GeneratedModel)) + '\0' + "hidden" +
                       '\0' + "fp-contract=off";
-#if defined(__x86_64__) || defined(__i386__)
-  build += std::string("\0-mno-fma -mno-avx512f", 22);  // from before, libraries had the vectorizer's FMAs
-#endif
+  // From before, libraries had the vectorizer's FMAs.
+  if (*HYBRIDYN_GENERATED_CODE_OPTIONS) build += std::string(1, '\0') + HYBRIDYN_GENERATED_CODE_OPTIONS;
   build += std::string("\0lanes=", 7) + std::to_string(kLanes);  // the lane-wise functions' width (below)
 #ifdef HYBRIDYN_ARCH
   build += std::string("\0-march=", 8) + HYBRIDYN_ARCH;  // a runtime built with HYBRIDYN_ARCH: its models too
@@ -329,17 +328,15 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
 #ifdef HYBRIDYN_ARCH
   cmd.push_back("-march=" HYBRIDYN_ARCH);
 #endif
-#if defined(__x86_64__) || defined(__i386__)
-#ifndef HYBRIDYN_ARCH
+#if (defined(__x86_64__) || defined(__i386__)) && !defined(HYBRIDYN_ARCH)
   // The runtime's lane width (kLanes: 4 with AVX), also where it has AVX from
   // flags of its own (CXXFLAGS) or the compiler's default: the runtime
   // refuses a descriptor of another width.
   cmd.push_back(kLanes == 4 ? "-mavx" : "-mno-avx");
 #endif
   // After -march: as the project's generated code (CMakeLists.txt says why).
-  cmd.push_back("-mno-fma");
-  cmd.push_back("-mno-avx512f");
-#endif
+  std::istringstream generated_code_options(HYBRIDYN_GENERATED_CODE_OPTIONS);
+  for (std::string option; generated_code_options >> option;) cmd.push_back(option);
   for (const auto& e : fs::directory_iterator(model_dir))
     if (e.path().extension() == ".cpp") cmd.push_back(e.path().string());
   cmd.push_back((work / "export.cpp").string());
