@@ -85,8 +85,19 @@ bool small_inverse_rows(const double (&A)[N][N], double (&X)[N][N]) {
       best = larger ? v : best;
     }
     if (!(best > 0) || !std::isfinite(best)) return fail();
-    std::swap(row[p], row[k]);
-    std::swap(row_of[p], row_of[k]);
+    // The exchange by selects over the candidate rows, not by row[p]: with
+    // every index a constant of the unrolled loops, the pointers stay in
+    // registers instead of a store and a load on the pivot's dependence chain.
+#pragma GCC unroll 16
+    for (int i = k + 1; i < N; ++i) {
+      const bool here = p == i;
+      Pair* const ri = row[i];
+      const int oi = row_of[i];
+      row[i] = here ? row[k] : ri;
+      row_of[i] = here ? row_of[k] : oi;
+      row[k] = here ? ri : row[k];
+      row_of[k] = here ? oi : row_of[k];
+    }
     Pair* __restrict pivot = row[k];
     const double inv = 1.0 / at(pivot, k);
     Pair pk = pivot[k / 2];
