@@ -435,11 +435,16 @@ Model parse(const std::string& text, const std::string& file, bool imported) {
   std::map<std::string, double> parameter_values;
   for (const Parameter& p : m.parameters) parameter_values[p.name] = p.value;
   each(root["coordinates"], child(c, "coordinates"), [&](const YAML::Node& n, const Ctx& cc) {
-    require_map(n, cc, {"name", "unit", "reference", "actuated", "limits", "note"}, {"name", "reference"});
+    require_map(n, cc, {"name", "unit", "reference", "actuated", "limits", "note"}, {"name", "unit", "reference"});
     Coordinate q;
     q.name = name_of(n["name"], child(cc, "name"));
     claim(q.name, n["name"], child(cc, "name"));
-    if (n["unit"]) q.unit = scalar(n["unit"], child(cc, "unit"));
+    // The unit says what the coordinate is: an angle (wrapped, efforts in
+    // N m) or a length (efforts in N); SI only, as everywhere in the file.
+    q.unit = scalar(n["unit"], child(cc, "unit"));
+    if (q.unit != "rad" && q.unit != "m")
+      fail(n["unit"], child(cc, "unit"),
+           "expected rad (an angle) or m (a length), in SI units as everywhere in the file, got '" + q.unit + "'");
     q.reference = constant(n["reference"], child(cc, "reference"), parameter_values, "a reference value");
     if (n["actuated"]) {
       const YAML::Node a = n["actuated"];
@@ -447,6 +452,11 @@ Model parse(const std::string& text, const std::string& file, bool imported) {
       require_map(a, ca, {"effort", "unit"}, {"effort"});
       q.actuated = true;
       q.effort = name_of(a["effort"], child(ca, "effort"));
+      // Efforts are named in the results (id --json, Python's effort_names): one name, one effort.
+      for (const Coordinate& o : m.coordinates)
+        if (o.actuated && o.effort == q.effort)
+          fail(a["effort"], child(ca, "effort"),
+               "the effort name '" + q.effort + "' is used twice (coordinates " + o.name + " and " + q.name + ")");
       if (a["unit"]) q.effort_unit = scalar(a["unit"], child(ca, "unit"));
     }
     if (const YAML::Node l = n["limits"]) {

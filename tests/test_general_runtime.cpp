@@ -266,6 +266,39 @@ TEST(GeneralRuntime, InverseDynamicsRefusesTheFivebarsTypeIISingularity) {
   EXPECT_EQ(lane_rows_done(ws), kLanes - 1);
 }
 
+// At the same pose J_p is singular: the passive rates are not determined by
+// the actuated ones. Rates that already close the loops (at rest) are kept;
+// others are refused, naming the singularity and the residual.
+TEST(GeneralRuntime, ConsistentRatesAtTheFivebarsTypeIIPoseKeepRatesThatCloseTheLoops) {
+  const Model m(models::fivebar());
+  const double pi = std::acos(-1.0);
+  Eigen::VectorXd q_s(4);
+  q_s << pi, 0, -pi, pi;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(4);
+  EXPECT_EQ(consistent_rates(m, q_s, zero), zero);
+  const Eigen::VectorXd qd = consistent_rates(m, q_s, zero), qdd = consistent_accelerations(m, q_s, qd, zero);
+  EXPECT_LE((constraint_jacobian(m, q_s) * qdd + constraint_bias(m, q_s, qd)).cwiseAbs().maxCoeff(), 1e-12);
+  // A rate of an actuated joint moves the loop out of its singular pose in a
+  // way J_p cannot follow: refused.
+  const CoordinateRoles roles = coordinate_roles(m);
+  Eigen::VectorXd moving = zero;
+  moving[roles.actuated[0]] = 1;
+  try {
+    const Eigen::VectorXd r = consistent_rates(m, q_s, moving);
+    ADD_FAILURE() << "accepted: " << r.transpose();
+  } catch (const KinematicsError& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("consistent rates: the constraint Jacobian's block of the passive loop coordinates has rank 1 of "
+                     "2: a singular configuration (forward, type II); the given rates do not satisfy the constraints "
+                     "either (max residual "), std::string::npos) << w;
+  }
+  // Away from it the passive rates are solved for as before.
+  Eigen::VectorXd qa(2);
+  qa << pi - 0.3, 0.3;
+  const Eigen::VectorXd q = assemble(m, qa, q_s).q;
+  EXPECT_LE((constraint_jacobian(m, q) * consistent_rates(m, q, moving)).cwiseAbs().maxCoeff(), 1e-12);
+}
+
 // Forward dynamics at the same pose: the loop's x row of J is rounding noise
 // (1e-16 of the other row). Equilibrated, that noise row constrained the
 // accelerations along a direction of rounding: at rest they came out

@@ -215,30 +215,50 @@ FollowedAssembly assemble_from(const Model& m, const Eigen::Ref<const Eigen::Vec
   return r;
 }
 
+namespace {
+// The loop-passive entries of x that solve J x = -bias, the others as given.
+// Where J_p is singular (a forward, type II, singularity) they are not
+// determined by the others: given values that already satisfy the equations
+// (the tolerance of motion_inconsistency) are kept, as at rest at such a pose.
+Eigen::VectorXd solve_loop_passive(const Model& m, const RowMatrix& J, const Eigen::Ref<const Eigen::VectorXd>& given,
+                                   const Eigen::VectorXd& bias, const char* what, const char* name, double size) {
+  const CoordinateRoles roles = coordinate_roles(m);
+  Eigen::VectorXd x = given;
+  for (int i : roles.loop_passive) x[i] = 0;
+  Eigen::VectorXd passive;
+  try {
+    passive = solve_passive(roles, J, -(J * x) - bias, what);
+  } catch (const KinematicsError& e) {
+    const double residual = (J * given + bias).cwiseAbs().maxCoeff();
+    const double tolerance = 1e-9 * std::max(1.0, size);
+    if (residual <= tolerance) return Eigen::VectorXd(given);
+    std::ostringstream os;
+    os << e.what() << "; the given " << name << " do not satisfy the constraints either (max residual " << residual
+       << ", tolerance " << tolerance << ")";
+    throw KinematicsError(os.str());
+  }
+  for (std::size_t k = 0; k < roles.loop_passive.size(); ++k) x[roles.loop_passive[k]] = passive[k];
+  return x;
+}
+double max_abs(const Eigen::Ref<const Eigen::VectorXd>& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+}  // namespace
+
 Eigen::VectorXd consistent_rates(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                                  const Eigen::Ref<const Eigen::VectorXd>& qd_given) {
-  Eigen::VectorXd qd = qd_given;
-  if (m.nc() == 0) return qd;
-  const CoordinateRoles roles = coordinate_roles(m);
+  if (m.nc() == 0) return qd_given;
   const RowMatrix J = constraint_jacobian(m, q);
-  for (int i : roles.loop_passive) qd[i] = 0;
-  const Eigen::VectorXd x = solve_passive(roles, J, -(J * qd), "consistent rates");
-  for (std::size_t k = 0; k < roles.loop_passive.size(); ++k) qd[roles.loop_passive[k]] = x[k];
-  return qd;
+  return solve_loop_passive(m, J, qd_given, Eigen::VectorXd::Zero(m.nc()), "consistent rates", "rates",
+                            J.cwiseAbs().maxCoeff() * max_abs(qd_given));
 }
 
 Eigen::VectorXd consistent_accelerations(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                                          const Eigen::Ref<const Eigen::VectorXd>& qd,
                                          const Eigen::Ref<const Eigen::VectorXd>& qdd_given) {
-  Eigen::VectorXd qdd = qdd_given;
-  if (m.nc() == 0) return qdd;
-  const CoordinateRoles roles = coordinate_roles(m);
+  if (m.nc() == 0) return qdd_given;
   const RowMatrix J = constraint_jacobian(m, q);
-  for (int i : roles.loop_passive) qdd[i] = 0;
-  const Eigen::VectorXd x =
-      solve_passive(roles, J, -(J * qdd) - constraint_bias(m, q, qd), "consistent accelerations");
-  for (std::size_t k = 0; k < roles.loop_passive.size(); ++k) qdd[roles.loop_passive[k]] = x[k];
-  return qdd;
+  const double Jn = J.cwiseAbs().maxCoeff(), v = max_abs(qd);
+  return solve_loop_passive(m, J, qdd_given, constraint_bias(m, q, qd), "consistent accelerations", "accelerations",
+                            Jn * max_abs(qdd_given) + Jn * v * v);
 }
 
 }  // namespace hybridyn

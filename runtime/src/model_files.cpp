@@ -49,6 +49,15 @@ std::string fnv(const std::string& text) {
   return b;
 }
 
+// The generator program's content, hashed once per process: a library is
+// what that generator made of the file, and a rebuilt or upgraded generator
+// (new rules, other code) makes another.
+std::string generator_fingerprint(const std::string& gen) {
+  static std::map<std::string, std::string> known;  // load_model_file's lock guards it
+  if (auto it = known.find(gen); it != known.end()) return it->second;
+  return known[gen] = fnv(read_file(gen));
+}
+
 std::string find_on_path(const std::string& name) {
   if (name.find('/') != std::string::npos) return access(name.c_str(), X_OK) == 0 ? name : "";
   const char* path = std::getenv("PATH");
@@ -256,6 +265,7 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
   // Another compiler (CXX=clang++) builds another library. Its name, not its
   // path: a cached library is found without a compiler installed.
   build += '\0' + compiler_name(o);
+  build += std::string("\0generator=", 11) + generator_fingerprint(gen);
   const std::string key = fnv(text + '\0' + build);
   if (auto it = loaded.find(key); it != loaded.end()) return it->second;
   const fs::path root = cache_root(o);
