@@ -500,9 +500,32 @@ hybridyn_cli_test(ERROR singular_trajectory_out_of_reach_coarse_step
 # theta* = acos(0.1075 / 0.12) = 0.46049 rad, where the crank end is
 # l2 - l3 = 0.15 m from the rocker pivot (|C - R|^2 = 0.13 - 0.12 cos theta):
 # the trajectory touches the fold at t = 1 and turns back, crossing nothing.
+# The ratio's minimum is searched between the walk's samples (it is about
+# 1e-6 of t from 1: the assembly's own resolution at a singular J_p).
 hybridyn_cli_test(OUTPUT singular_trajectory_touches_fold
-  "^0 singular points along .*\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[6-9] at t = 1, .*\nNOTE: J_p came within sigma_min/sigma_max [0-9.]+e-0[6-9] of singular at t = 1, where det J_p does not change sign: the trajectory touches a forward singularity there or folds back at it"
+  "^0 singular points along .*\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[6-9] at t = 1(\\.00000[0-9]+)?, .*\nNOTE: J_p came within sigma_min/sigma_max [0-9.]+e-0[6-9] of singular at t = 1(\\.00000[0-9]+)?, where det J_p does not change sign: the trajectory touches a forward singularity there or folds back at it"
   hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_touches_fold.csv)
+# The same with the walk's samples at 0.9 and 1.2 s: there sigma_min/sigma_max
+# is 0.027 and more (it falls linearly to the fold), and the search between
+# them still finds the fold.
+hybridyn_cli_test(OUTPUT singular_trajectory_touches_fold_between_steps
+  "smallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[6-9] at t = 1(\\.00000[0-9]+)?, .*\nNOTE: J_p came within sigma_min/sigma_max [0-9.]+e-0[6-9] of singular at t = 1(\\.00000[0-9]+)?, where det J_p does not change sign"
+  hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_touches_fold.csv --step 0.3)
+# id along it: the efforts are computed, and a NOTE says where J_p's
+# condition number is largest.
+hybridyn_cli_test(OUTPUT id_trajectory_touches_fold
+  "largest condition number [0-9.]+e\\+0[5-7]\\)\nNOTE: the condition number of J_p reached [0-9.]+e\\+0[5-7] at t = 1: the trajectory passes near a forward \\(type II\\) singularity there, or reaches it and folds back .*'singular --trajectory .*fourbar_crank_touches_fold.csv' locates it"
+  hybridyn id --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_touches_fold.csv --out ${CMAKE_CURRENT_BINARY_DIR}/touches_fold_efforts.csv)
+# A 3-RRR with a wrist, written by a new user (tests/data/rrr3_wrist.yaml),
+# along a platform motion planned through a forward singularity: followed from
+# the actuated coordinates, the assembly folds back at t = 0.4675, which the
+# walk's steps (1/200 of the span) saw as sigma_min/sigma_max 2.4e-4 and the
+# search between them finds; verify passes on that model.
+hybridyn_cli_test(OUTPUT singular_rrr3_wrist_folds_back
+  "^0 singular points along .*\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[6-9] at t = 0\\.4674[0-9]*, .*\nNOTE: J_p came within sigma_min/sigma_max [0-9.]+e-0[6-9] of singular at t = 0\\.4674[0-9]*, where det J_p does not change sign"
+  hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist_type_ii.csv)
+hybridyn_cli_test(OUTPUT verify_rrr3_wrist "all 20 checks passed"
+  hybridyn verify --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml)
 # theta1 = pi - s, theta2 = s, s = (t - 1.0123) / 2: at t = 1.0123 both
 # proximal links lie along the base line, the elbows 0.2 + 0.4 cos s = 0.6 m
 # = 2 l2 apart, the distal links in line (a forward singularity; the end

@@ -200,6 +200,10 @@ std::string time_text(double t) {
 
 // Below this sigma_min/sigma_max a pose counts as touching a singularity.
 constexpr double kNearSingularRatio = 1e-6;
+// Above this kappa_1 of J_p, id along a trajectory says where: the efforts
+// are still computed (refused only past InverseDynamicsOptions::max_condition),
+// but grow as 1 / distance to the singularity.
+constexpr double kNearSingularCondition = 1e3;
 
 void forward_kinematics(const Model& m, const Eigen::VectorXd& actuated, const Eigen::VectorXd& seed, bool seed_given,
                         bool json) {
@@ -323,7 +327,7 @@ void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, c
   InverseDynamicsWorkspace ws(m);
   InverseDynamicsResult r;
   char b[40];
-  double worst_condition = 0;
+  double worst_condition = 0, worst_t = traj.start();
   for (double t : traj.times()) {
     traj.sample(t, a, ad, add);
     Eigen::VectorXd q, qd = Eigen::VectorXd::Zero(g.nq), qdd = Eigen::VectorXd::Zero(g.nq);
@@ -345,7 +349,7 @@ void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, c
       throw std::runtime_error(csv + ": at t = " + b + " s: " + e.what());
     }
     seed = q;
-    worst_condition = std::max(worst_condition, r.condition);
+    if (r.condition > worst_condition) worst_condition = r.condition, worst_t = t;
     std::snprintf(b, sizeof b, "%.17g", t);
     f << b;
     for (int i = 0; i < g.nu; ++i) std::snprintf(b, sizeof b, ",%.17g", r.efforts[i]), f << b;
@@ -358,6 +362,14 @@ void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, c
                 traj.smoothing_residual());
   std::printf("wrote %s: efforts and multipliers at %zu samples from t = %g to %g s (largest condition number %.3g)\n",
               out.c_str(), traj.times().size(), traj.start(), traj.end(), worst_condition);
+  // Following the actuated coordinates, a motion that reaches a forward
+  // singularity turns back on its assembly branch (a fold) rather than
+  // crossing it: the efforts past it are those of the branch followed.
+  if (worst_condition > kNearSingularCondition)
+    std::printf("NOTE: the condition number of J_p reached %.3g at t = %.10g: the trajectory passes near a forward "
+                "(type II) singularity there, or reaches it and folds back (each pose is assembled from the "
+                "actuated coordinates, on the branch of the previous one); 'singular --trajectory %s' locates it\n",
+                worst_condition, worst_t, csv.c_str());
 }
 
 void simulate(const Model& m, const SimulateRequest& rq) {
@@ -416,8 +428,8 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
   // t (the reference pose for the first), through sub-steps of at most
   // span / 2000 (a long step would let Newton land in another mode): the walk
   // and its bisections follow one assembly mode from the left, whatever
-  // order they ask in and whatever --step. The walk never asks more than a
-  // step behind its latest t, so older poses are dropped.
+  // order they ask in and whatever --step. The walk never asks more than two
+  // steps behind its latest t, so older poses are dropped.
   const double substep = std::min(step, span / 2000);
   std::map<double, Eigen::VectorXd> found;
   auto path = [&](double t) {
@@ -430,7 +442,7 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
     const int n = std::max(1, static_cast<int>(std::ceil((t - from) / substep - 1e-9)));
     for (int k = 1; k <= n; ++k) q = assemble(m, traj.value(k == n ? t : from + (t - from) * k / n), q).q;
     found.emplace_hint(after, t, q);
-    found.erase(found.begin(), found.lower_bound(t - 1.5 * step));
+    found.erase(found.begin(), found.lower_bound(t - 2.5 * step));
     return q;
   };
   const PathSingularities r = locate_path_singularities(m, path, traj.start(), traj.end(), step, kPathTimeTolerance);

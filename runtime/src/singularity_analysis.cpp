@@ -52,7 +52,7 @@ SingularityMeasures singularity_measures(const Model& m, const Eigen::Ref<const 
 
 PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(double)>& path, int count,
                            const PathIndicators& indicators, double t0, double t1, double dt, double ttol,
-                           const std::string& who) {
+                           const std::string& who, const std::vector<double>& refine_below) {
   if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument(who + ": the step must be > 0");
   if (!std::isfinite(t0) || !std::isfinite(t1) || !(t1 >= t0))
     throw std::invalid_argument(who + ": expected finite t0 <= t1");
@@ -93,11 +93,37 @@ PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(d
     return true;
   };
   Eigen::VectorXd qa, qb, qm;
-  std::vector<double> va(count), vb(count), vm(count);
+  std::vector<double> va(count), vb(count), vm(count), vz(count);
   if (!eval(t0, qa, va.data(), &out.stopped)) {
     out.reached = std::numeric_limits<double>::quiet_NaN();
     return out;
   }
+  // The sample before ta (tz, vz), for the minima of the refined indicators.
+  double tz = std::numeric_limits<double>::quiet_NaN();
+  // A minimum of indicator c at ta below refine_below[c], between tz and tb:
+  // golden-section search down to ttol (the indicators are evaluated at each
+  // pose it visits, so the caller sees the pose nearest the minimum). Where
+  // a path reaches a singularity and turns back on its branch (it folds back),
+  // the distance to singular falls linearly to zero at one t, which samples
+  // a step apart see as a modest minimum (2e-4 at a 3-RRR's fold, 2e-7 with
+  // 100 times smaller steps).
+  auto refine_minimum = [&](int c, double sample, double next) {
+    constexpr double kGolden = 0.3819660112501051;  // 2 - the golden ratio
+    // The bracket (lo, mid, hi), f(mid) the smallest: at first the walk's sample.
+    double lo = tz, mid = sample, hi = next, fmid = va[c];
+    for (int k = 0; k < kMaxHalvings && hi - lo > ttol; ++k) {
+      const bool right = hi - mid > mid - lo;  // probe the larger side
+      const double x = right ? mid + kGolden * (hi - mid) : mid - kGolden * (mid - lo);
+      if (!(x > lo && x < hi) || x == mid) break;  // as narrow as t allows
+      if (!eval(x, qm, vm.data())) break;          // no pose there: what was found stands
+      if (vm[c] < fmid) {
+        (right ? lo : hi) = mid;
+        mid = x, fmid = vm[c];
+      } else {
+        (right ? hi : lo) = x;
+      }
+    }
+  };
   const int steps = static_cast<int>(step_count);
   double ta = t0;
   for (int i = 1; i <= steps; ++i) {
@@ -159,6 +185,16 @@ PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(d
       if (!eval(sc.t, sc.q, vm.data())) sc.t = lo, sc.q = sc.q_low;
       out.changes.push_back(std::move(sc));
     }
+    // After the bisections: their poses are followed from the same earlier
+    // poses as without the search (a path that seeds each pose from the
+    // latest one before it), and the walk's later ones too (all past tb).
+    if (!std::isnan(tz))
+      for (int c = 0; c < count && c < static_cast<int>(refine_below.size()); ++c)
+        // A minimum, not rounding noise on a flat stretch (a ratio that stays 1).
+        if (va[c] < refine_below[c] && va[c] < (1 - 1e-9) * vz[c] && va[c] < (1 - 1e-9) * vb[c])
+          refine_minimum(c, ta, tb);
+    tz = ta;
+    vz = va;
     ta = tb;
     std::swap(qa, qb);
     std::swap(va, vb);
@@ -189,13 +225,16 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
   auto closest = [](double ratio, double t, double& smallest, double& at) {
     if (!std::isnan(smallest) && !(ratio >= smallest)) smallest = ratio, at = t;
   };
+  // The determinants change sign at a crossing; the ratios' minima are searched.
   auto indicators = [&](double t, const Eigen::VectorXd& q, double* v) {
     const SingularityMeasures s = singularity_measures(m, q);
     closest(s.forward.ratio(), t, out.smallest_forward_ratio, out.smallest_forward_t);
     closest(s.inverse.ratio(), t, out.smallest_inverse_ratio, out.smallest_inverse_t);
     v[0] = s.forward_determinant, v[1] = s.inverse_determinant;
+    v[2] = s.forward.ratio(), v[3] = s.inverse.ratio();
   };
-  PathWalk w = walk_sign_changes(m, path, 2, indicators, t0, t1, dt, ttol, "locate_path_singularities");
+  PathWalk w = walk_sign_changes(m, path, 4, indicators, t0, t1, dt, ttol, "locate_path_singularities",
+                                 {0, 0, kRefineRatioBelow, kRefineRatioBelow});
   out.reached = w.reached;
   out.stopped = std::move(w.stopped);
   for (SignChange& c : w.changes) {

@@ -137,6 +137,11 @@ constexpr double kJumpClearRatio = 1e-2;
 // the path: the indicator is continuous along a continuous path; a bracket
 // that did not shrink 256 times tells nothing (jump false). The walk stops
 // where path throws KinematicsError.
+// refine_below[c] (optional, one per indicator): a minimum of indicator c at
+// a sample of the walk, below that value and below both neighbouring
+// samples (by more than 1e-9 of their value), is searched (golden section, down to t_tolerance) between them;
+// the poses it visits go to indicators as any other. The walk then asks path
+// for t up to two steps behind its latest t.
 // Refuses (std::invalid_argument, the message starting with who) a step that
 // is not > 0, more than kMaxPathSteps steps, a t tolerance not > 0, and a
 // pose of the path that is not nq finite values or leaves the constraints
@@ -161,7 +166,7 @@ struct PathWalk {
 using PathIndicators = std::function<void(double t, const Eigen::VectorXd& q, double* values)>;
 PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(double)>& path, int count,
                            const PathIndicators& indicators, double t0, double t1, double dt, double t_tolerance,
-                           const std::string& who);
+                           const std::string& who, const std::vector<double>& refine_below = {});
 // A jump of the path (c.jump) with the block (forward: J_p; inverse: J_a)
 // at sigma_min/sigma_max kJumpClearRatio or more at both ends: a
 // discontinuity. A jump next to a singular pose, where two branches are
@@ -169,13 +174,20 @@ PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(d
 bool is_path_discontinuity(const Model& m, const SignChange& c, bool forward);
 
 // Walks path(t) from t0 to t1 in steps dt and bisects each sign change of
-// det J_p and det J_a (walk_sign_changes). A sign change is a singular point
+// det J_p and det J_a (walk_sign_changes). A minimum of sigma_min/sigma_max
+// of J_p or J_a at a sample below kRefineRatioBelow is searched between its
+// neighbouring samples (the ratio falls linearly towards a fold: 0.027 at a
+// sample 0.1 s from the four-bar's), so that the smallest ratios are those of the poses
+// nearest singular, not of the nearest samples: a path that reaches a
+// singularity and folds back there (det keeps its sign) comes within the
+// search's resolution of it. A sign change is a singular point
 // unless it is a discontinuity (is_path_discontinuity: the pose jumps across
 // it, far from singular on both sides); a point across a jump between close
 // branches says so in jump, one only bracketed (a gap in the path) its
 // clearance. The walk stops where path throws KinematicsError (the path left
 // the workspace), and says so in the result. Refuses (std::invalid_argument)
 // what walk_sign_changes refuses, a path pose off the constraints included.
+constexpr double kRefineRatioBelow = 0.5;
 constexpr double kMaxPathSteps = 1e7;
 constexpr int kContinuityHalvings = 12;
 constexpr double kPathTimeTolerance = 1e-10;  // the default t_tolerance
