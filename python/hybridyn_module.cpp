@@ -67,6 +67,10 @@ std::string number(double x) {
   return b;
 }
 
+std::string block_repr(const hybridyn::BlockConditioning& b) {
+  return "BlockConditioning(sigma_min=" + number(b.sigma_min) + ", sigma_max=" + number(b.sigma_max) + ")";
+}
+
 CArray to_array(const py::handle& obj, const std::string& name) {
   if (obj.is_none()) throw py::type_error(name + ": expected an array of float64, got None");
   CArray a = CArray::ensure(obj);
@@ -667,9 +671,7 @@ PYBIND11_MODULE(hybridyn, mod) {
       .def_readonly("sigma_max", &hybridyn::BlockConditioning::sigma_max, "Largest singular value.")
       .def_readonly("condition", &hybridyn::BlockConditioning::condition, "sigma_max / sigma_min (inf when singular).")
       .def_property_readonly("ratio", &hybridyn::BlockConditioning::ratio, "sigma_min / sigma_max (0 when singular).")
-      .def("__repr__", [](const hybridyn::BlockConditioning& b) {
-        return "BlockConditioning(sigma_min=" + number(b.sigma_min) + ", sigma_max=" + number(b.sigma_max) + ")";
-      });
+      .def("__repr__", &block_repr);
   py::class_<hybridyn::SingularityMeasures>(mod, "SingularityMeasures",
                                             "Closeness to the forward (type II) and inverse (type I) singularities.")
       .def_readonly("forward", &hybridyn::SingularityMeasures::forward,
@@ -683,7 +685,12 @@ PYBIND11_MODULE(hybridyn, mod) {
       .def_readonly("forward_determinant", &hybridyn::SingularityMeasures::forward_determinant,
                     "det J_p when square (NaN otherwise); changes sign through a forward singularity.")
       .def_readonly("inverse_determinant", &hybridyn::SingularityMeasures::inverse_determinant,
-                    "det J_a when square (NaN otherwise).");
+                    "det J_a when square (NaN otherwise).")
+      .def("__repr__", [](const hybridyn::SingularityMeasures& s) {
+        return "SingularityMeasures(forward=" + block_repr(s.forward) + ", inverse=" + block_repr(s.inverse) +
+               ", forward_determinant=" + number(s.forward_determinant) +
+               ", inverse_determinant=" + number(s.inverse_determinant) + ")";
+      });
   py::class_<PyToolIK>(mod, "ToolInverseKinematicsResult", "Inverse kinematics of the tool frame.")
       .def_readonly("q", &PyToolIK::q, "Every coordinate (nq,), angles wrapped into (-pi, pi].")
       .def_readonly("error", &PyToolIK::error, "Largest remaining error (m, rad).")

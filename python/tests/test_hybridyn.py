@@ -325,6 +325,16 @@ def test_singularity_measures_against_numpys_svd(prs3):
         assert block.sigma_min == pytest.approx(sv.min(), rel=1e-8)
         assert block.ratio == pytest.approx(sv.min() / sv.max(), rel=1e-8)
     assert s.forward_determinant == pytest.approx(np.linalg.det(J[:, roles["loop_passive"]]), rel=1e-9)
+    # The repr names every field, each number to 17 digits (read back exactly).
+    number = r"([-+0-9.eEnaif]+)"
+    block = rf"BlockConditioning\(sigma_min={number}, sigma_max={number}\)"
+    shown = re.fullmatch(rf"SingularityMeasures\(forward={block}, inverse={block}, forward_determinant={number}, "
+                         rf"inverse_determinant={number}\)", repr(s))
+    assert shown, repr(s)
+    fields = [s.forward.sigma_min, s.forward.sigma_max, s.inverse.sigma_min, s.inverse.sigma_max,
+              s.forward_determinant, s.inverse_determinant]  # J_a is 6 x 3 here: its determinant NaN
+    assert math.isnan(s.inverse_determinant)
+    assert all(float(x) == v or (math.isnan(float(x)) and math.isnan(v)) for x, v in zip(shown.groups(), fields))
 
 
 def test_tool_inverse_kinematics_round_trip(prs3):

@@ -327,9 +327,12 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
       }
     std::string script = map_script("workspace.png", "forward conditioning" + where, "σ_{min} / σ_{max} of J_p",
                                     xl, yl, "column(4)", x0, x1, y0, y1, orientation_map ? &locus : nullptr, 5.0, marks);
-    const std::string what = orientation_map ? "largest slider force holding the platform (static, gravity)"
-                             : every_motor ? "largest actuator effort holding the mechanism (static, gravity)"
-                                           : "largest loop actuator effort holding the mechanism (static, gravity)";
+    // What the efforts hold: gravity, and the force elements at rest (t = 0) where the model has them.
+    const std::string held = m.has_forces() ? " (static, gravity and force elements)" : " (static, gravity)";
+    const std::string what = (orientation_map ? "largest slider force holding the platform"
+                              : every_motor   ? "largest actuator effort holding the mechanism"
+                                              : "largest loop actuator effort holding the mechanism") +
+                             held;
     // No motor, no efforts to map; efforts all zero, all the same (gravity
     // held by a vertical slider alone) or within a decade: a linear scale.
     const bool force_map = !act_cols.empty(), log_colour = largest_effort > 10 * smallest_effort;
