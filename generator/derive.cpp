@@ -738,16 +738,25 @@ class Deriver {
     Eigen::MatrixXd J(nc, nq_);
     Eigen::VectorXd G(nc);
     auto eval = [&]() { evaluate_constraints(gamma, jac, q, G, J); };
-    // Gauss-Newton with minimum-norm steps: the nearest assembled pose.
+    // Gauss-Newton with minimum-norm steps: the nearest assembled pose. The
+    // iterate with the smallest |Gamma| is kept: where no pose closes the
+    // loops the iterates need not approach one.
+    std::vector<double> best = q;
+    double best_norm = std::numeric_limits<double>::infinity();
     for (int it = 0; it < 50; ++it) {
       eval();
       if (!G.allFinite() || !J.allFinite())
         throw ModelError(m_.mobility.where, "the constraints are not finite at the reference pose (check the coordinates' reference values)");
+      if (G.norm() < best_norm) best_norm = G.norm(), best = q;
       if (G.norm() < 1e-14) break;
       Eigen::VectorXd dq = J.completeOrthogonalDecomposition().solve(G);
       for (int i = 0; i < nq_; ++i) q[i] -= dq[i];
     }
     eval();
+    if (!(G.norm() <= best_norm)) {
+      q = best;
+      eval();
+    }
     // Moves below rounding level (1e-13, of the coordinate's unit or relative
     // to a reference above 1) are put back: a coordinate the constraints
     // leave at its reference would otherwise carry 1e-25 of noise whose bits
@@ -783,10 +792,26 @@ class Deriver {
     }
     std::ostringstream pose;
     for (int i = 0; i < nq_; ++i) pose << (i ? ", " : "") << m_.coordinates[i].name << "=" << q[i];
-    if (r.residual > 1e-9)
+    if (r.residual > 1e-9) {
+      // The equations that stay open, largest first, and the pose with its
+      // angles reduced modulo 2 pi (the iterates may have wound them up).
+      const std::vector<std::string> names = constraint_equation_names(m_);
+      std::vector<int> order(nc);
+      for (int i = 0; i < nc; ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return std::fabs(G[a]) > std::fabs(G[b]); });
+      std::ostringstream open, reached;
+      for (int k = 0; k < std::min(nc, 3); ++k)
+        if (std::fabs(G[order[k]]) > 1e-9) open << (k ? ", " : "") << names[order[k]] << " = " << fmt(G[order[k]]);
+      for (int i = 0; i < nq_; ++i) {
+        const bool angle = m_.coordinates[i].unit == "rad";
+        reached << (i ? ", " : "") << m_.coordinates[i].name << "=" << (angle ? std::remainder(q[i], 2 * M_PI) : q[i]);
+      }
       throw ModelError(m_.mobility.where, "the reference pose cannot be brought onto the constraints (|Gamma| = " +
-                                              fmt(r.residual) + " after Gauss-Newton, reached " + pose.str() +
-                                              "); give reference values near an assembled pose");
+                                              fmt(r.residual) + " at best after Gauss-Newton; open: " + open.str() +
+                                              "; at " + reached.str() +
+                                              ", angles modulo 2 pi): give reference values near an assembled pose, "
+                                              "or check that the dimensions let the loops close");
+    }
     for (const VariableDistance& v : variable_distances_) {
       auto tv = tape_->evaluate_for({v.length}, q, z, z, pvals_);
       const double L = tape_->eval(v.length, tv, q, z, z, pvals_);

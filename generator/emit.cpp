@@ -392,15 +392,7 @@ std::string header(const Derivation& d) {
     pu.push_back(p.unit);
     pd.push_back(p.value);
   }
-  for (const auto& c : m.constraints) {
-    if (c.kind == Constraint::Kind::Coincident) {
-      for (int k : c.components) kn.push_back(c.name + "_" + "xyz"[k]);
-    } else if (c.kind == Constraint::Kind::SameOrientation) {
-      for (int k : c.components) kn.push_back(c.name + "_" + "xyz"[k]);
-    } else {
-      kn.push_back(c.name);
-    }
-  }
+  kn = constraint_equation_names(m);
   auto q = [](const std::string& s) { return quoted(s); };
   auto num = [](double v) { return literal(v); };
   auto integer = [](int v) { return std::to_string(v); };

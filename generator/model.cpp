@@ -39,6 +39,17 @@ int Model::constraint_count() const {
   for (const auto& c : constraints) n += c.count();
   return n;
 }
+std::vector<std::string> constraint_equation_names(const Model& m) {
+  std::vector<std::string> names;
+  for (const auto& c : m.constraints) {
+    if (c.kind == Constraint::Kind::Coincident || c.kind == Constraint::Kind::SameOrientation) {
+      for (int k : c.components) names.push_back(c.name + "_" + "xyz"[k]);
+    } else {
+      names.push_back(c.name);
+    }
+  }
+  return names;
+}
 const Frame* Model::find_frame(const std::string& n) const {
   for (const auto& f : frames)
     if (f.name == n) return &f;

@@ -222,6 +222,10 @@ struct Model {
 
 // Reads and validates a model file. Throws ModelError naming the problem.
 Model load_model(const std::string& path);
+// One name per constraint equation, in the order of Gamma: a coincident or
+// same_orientation constraint's components as name_x, name_y, name_z, any
+// other constraint by its name.
+std::vector<std::string> constraint_equation_names(const Model& m);
 // Same, from text (for tests and fuzzing); `name` is used in messages.
 Model parse_model(const std::string& text, const std::string& name);
 // The same for the native translation of a URDF (urdf.cpp): no mobility section.

@@ -135,6 +135,12 @@ TEST(Generator, ErrorsNameTheFileLineKeyAndWhatWasExpected) {
        "coordinates[2].actuated.effort: the effort name 'T1' is used twice (coordinates theta1 and theta3)"},
       {"l1: {value: 0.1,", "l1: {value: -0.1,", "the value -0.1 is outside the parameter's range (0, inf)"},
       {"l1: {value: 0.1, range: \"(0, inf)\"", "l1: {value: 0.1, range: \"0 to 1\"", "expected an interval"},
+      // A crank longer than the other three links together: the loop cannot close; its open equations are named.
+      {"l1: {value: 0.1,", "l1: {value: 2.0,",
+       "mobility: the reference pose cannot be brought onto the constraints (|Gamma| = "},
+      {"l1: {value: 0.1,", "l1: {value: 2.0,", " at best after Gauss-Newton; open: loop_"},
+      {"l1: {value: 0.1,", "l1: {value: 2.0,", ", angles modulo 2 pi): give reference values near an assembled pose, or "
+                                               "check that the dimensions let the loops close"},
       {"l3: {value: 0.2, range: \"(0, inf)\"", "l3: {value: 0.2, range: \"(1, 0)\"", "the range '(1, 0)' is empty"},
       {"l3: {value: 0.2, range: \"(0, inf)\"", "l3: {value: 0.2, range: \"(0, x)\"", "expected a number, -inf or inf as a bound"},
       // Parameter values as expressions of numbers, pi and earlier parameters.
