@@ -618,6 +618,12 @@ hybridyn_cli_test(ERROR workspace_out_folder_refused
   hybridyn workspace --model fivebar --axes theta1,theta2 --out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt/sub)
 hybridyn_cli_test(OUTPUT simulate_into_new_folder "simulated fivebar from 0 s to 0.01 s"
   hybridyn simulate --model fivebar --to 0.01 --csv ${CMAKE_CURRENT_BINARY_DIR}/new-folder/deeper/out.csv)
+# A run that fails after making its output's folders (the five-bar started at
+# its type II pose) leaves none of them behind.
+add_test(NAME expect_error.simulate_failed_leaves_no_folder
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:hybridyn>;simulate;--model;fivebar;--q0;3.141592653589793,0,-3.141592653589793,3.141592653589793;--to;0.1;--csv;${CMAKE_CURRENT_BINARY_DIR}/failed-run/deeper/out.csv"
+                 "-DREGEX=hybridyn: error: forward dynamics: singular configuration" -DSTATUS=2
+                 -DABSENT=${CMAKE_CURRENT_BINARY_DIR}/failed-run -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
 hybridyn_cli_test(ERROR bad_case "hybridyn: error: unknown case study 'gamma' \\(expected alpha or beta\\)" hybridyn id --case gamma)
 hybridyn_cli_test(ERROR nan_time "hybridyn: error: --time: expected a finite number" hybridyn id --time nan)
 hybridyn_cli_test(ERROR bad_state "hybridyn: error: --state: q does not satisfy the constraints \\(max \\|Gamma\\| = [0-9.e+-]+, tolerance 1e-09\\)"

@@ -1,5 +1,7 @@
-# cmake -DCMD=<command> -DREGEX=<regex> [-DSUCCESS=1 | -DSTATUS=<n>] -P expect_run.cmake
+# cmake -DCMD=<command> -DREGEX=<regex> [-DSUCCESS=1 | -DSTATUS=<n>] [-DABSENT=<path>] -P expect_run.cmake
 #
+# ABSENT: a path removed before the run that must not exist after it (a
+# folder a failed command must not leave behind).
 # Runs CMD and fails unless it exits non-zero (with SUCCESS: exits 0; with STATUS: exits n) AND its
 # stdout + stderr match REGEX: a refusal must say why, a result must be there. CMD is a list: the program, then its
 # arguments. An argument may contain ';' (and REGEX too): write it as %3B and a
@@ -26,7 +28,13 @@ foreach(arg IN LISTS CMD)
   string(APPEND shown " '${arg}'")
 endforeach()
 decode(regex "${REGEX}")
+if(DEFINED ABSENT)
+  file(REMOVE_RECURSE "${ABSENT}")
+endif()
 cmake_language(EVAL CODE "execute_process(COMMAND ${call} RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)")
+if(DEFINED ABSENT AND EXISTS "${ABSENT}")
+  message(FATAL_ERROR "${ABSENT} exists after the run of:${shown}")
+endif()
 
 set(output "${out}${err}")
 if(SUCCESS AND NOT result EQUAL 0)

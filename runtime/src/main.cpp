@@ -669,6 +669,7 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "hybridyn: error: " << e.what() << "\n";
+    hybridyn::remove_empty_prepared_folders();  // the output folders this run made and wrote nothing into
     return 2;
   }
 }

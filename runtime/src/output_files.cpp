@@ -1,7 +1,9 @@
 #include "hybridyn/output_files.hpp"
 
 #include <fstream>
+#include <mutex>
 #include <stdexcept>
+#include <vector>
 
 namespace hybridyn {
 
@@ -18,14 +20,41 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 }
 
 namespace {
+// The folders make_folder made, in the order made (each below the one before).
+std::vector<std::filesystem::path>& made_folders() {
+  static std::vector<std::filesystem::path> made;
+  return made;
+}
+std::mutex made_mutex;
+
 // Makes folder; the reason it cannot be, or "" when it is there.
 std::string make_folder(const std::filesystem::path& folder) {
+  // The missing ones, outermost first: those this call makes.
+  std::vector<std::filesystem::path> missing;
   std::error_code ec;
+  for (std::filesystem::path p = folder; !p.empty() && !std::filesystem::exists(p, ec); p = p.parent_path()) {
+    missing.insert(missing.begin(), p);
+    if (p == p.parent_path()) break;
+  }
   std::filesystem::create_directories(folder, ec);
   if (ec) return ec.message();
+  {
+    const std::lock_guard<std::mutex> lock(made_mutex);
+    for (const auto& p : missing)
+      if (std::filesystem::is_directory(p, ec)) made_folders().push_back(p);
+  }
   return std::filesystem::is_directory(folder) ? "" : "not a folder";
 }
 }  // namespace
+
+void remove_empty_prepared_folders() {
+  const std::lock_guard<std::mutex> lock(made_mutex);
+  auto& made = made_folders();
+  std::error_code ec;
+  for (auto it = made.rbegin(); it != made.rend(); ++it)
+    if (std::filesystem::is_directory(*it, ec) && std::filesystem::is_empty(*it, ec)) std::filesystem::remove(*it, ec);
+  made.clear();
+}
 
 void prepare_output_file(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path))

@@ -24,4 +24,9 @@ void prepare_output_file(const std::filesystem::path& path);
 // missing; "cannot write into FOLDER: ..." where it cannot be.
 void prepare_output_folder(const std::filesystem::path& folder);
 
+// Removes the folders the two above made in this process that are still
+// empty, deepest first: a command that fails after preparing its output
+// leaves no empty folders behind (the command line's error exit calls it).
+void remove_empty_prepared_folders();
+
 }  // namespace hybridyn
