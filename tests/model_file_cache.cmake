@@ -3,7 +3,7 @@
 # A model file given on the command line (outside the repository): the first
 # call generates and compiles it, the next loads the cached library; a damaged
 # entry is rebuilt, never loaded; three processes asking for the same new
-# model at once end with one valid entry.
+# model at once end with one valid entry; a killed build's folder goes a day later.
 file(REMOVE_RECURSE ${CACHE})
 set(ENV{XDG_CACHE_HOME} ${CACHE})
 function(call expect_regex)
@@ -14,7 +14,19 @@ function(call expect_regex)
   string(REGEX MATCH "in [0-9.]+ s" took "${err}")
   message(STATUS "${expect_regex}: ok ${took}")
 endfunction()
+# The build folder of a process killed while compiling, two days old, is
+# removed by the next build; one of today (a build in progress) is not.
+file(MAKE_DIRECTORY ${CACHE}/hybridyn/build.abandoned ${CACHE}/hybridyn/build.recent)
+file(WRITE ${CACHE}/hybridyn/build.abandoned/build.log "killed")
+execute_process(COMMAND touch -d "2 days ago" ${CACHE}/hybridyn/build.abandoned RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "touch -d failed")
+endif()
 call("generated and compiled in [0-9.]+ s into")
+if(EXISTS ${CACHE}/hybridyn/build.abandoned OR NOT EXISTS ${CACHE}/hybridyn/build.recent)
+  message(FATAL_ERROR "expected build.abandoned removed and build.recent kept")
+endif()
+file(REMOVE_RECURSE ${CACHE}/hybridyn/build.recent)
 call("cached library")
 # A truncated library is detected and rebuilt.
 file(GLOB libs ${CACHE}/hybridyn/*.so)

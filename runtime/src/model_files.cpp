@@ -200,6 +200,20 @@ const GeneratedModel* open_library(const fs::path& lib, std::string& why) {
   return nullptr;
 }
 
+// Build folders of processes killed while compiling (a build takes minutes):
+// removed once a day old. A build in progress elsewhere is younger.
+void remove_abandoned_builds(const fs::path& root) {
+  std::error_code ec;
+  const auto day_ago = fs::file_time_type::clock::now() - std::chrono::hours(24);
+  for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path p = it->path();
+    if (p.filename().string().rfind("build.", 0) != 0 || !it->is_directory(ec)) continue;
+    const auto when = fs::last_write_time(p, ec);
+    if (!ec && when < day_ago) fs::remove_all(p, ec);
+    ec.clear();
+  }
+}
+
 fs::path cache_root(const ModelFileOptions& o) {
   if (!o.cache_dir.empty()) return o.cache_dir;
   const char* xdg = std::getenv("XDG_CACHE_HOME");
@@ -283,6 +297,7 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
     if (o.verbose) std::fprintf(stderr, "hybridyn: %s: cached library unusable (%s), rebuilding\n", path.c_str(), why.c_str());
   }
   const auto t0 = std::chrono::steady_clock::now();
+  remove_abandoned_builds(root);
   char tmpl[] = "build.XXXXXX";
   const fs::path work_template = root / tmpl;
   std::string wt = work_template.string();
