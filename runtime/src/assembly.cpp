@@ -79,13 +79,10 @@ namespace {
 bool angle_too_large(const Model& m, const CoordinateRoles& roles, double value, int i) {
   return m.generated().coordinate_is_angle[roles.actuated[i]] && !(std::fabs(value) <= kLargestAngle);
 }
-}  // namespace
 
-void assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
-              const Eigen::Ref<const Eigen::VectorXd>& seed, AssemblyWorkspace& ws, AssemblyResult& r,
-              const AssemblyOptions& o) {
-  const CoordinateRoles& roles = ws.roles;
-  const char* name = o.name;
+// The sizes and values assemble and assemble_from accept; std::invalid_argument naming the first problem.
+void check_assembly_input(const Model& m, const CoordinateRoles& roles, const Eigen::Ref<const Eigen::VectorXd>& actuated,
+                          const Eigen::Ref<const Eigen::VectorXd>& seed, const char* name) {
   if (actuated.size() != m.nu())
     throw std::invalid_argument(std::string(name) + ": " + std::to_string(actuated.size()) +
                                 " actuated values, expected " + std::to_string(m.nu()));
@@ -106,6 +103,15 @@ void assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
     }
   }
   if (!seed.allFinite()) throw std::invalid_argument(std::string(name) + ": the seed is not finite");
+}
+}  // namespace
+
+void assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
+              const Eigen::Ref<const Eigen::VectorXd>& seed, AssemblyWorkspace& ws, AssemblyResult& r,
+              const AssemblyOptions& o) {
+  const CoordinateRoles& roles = ws.roles;
+  const char* name = o.name;
+  check_assembly_input(m, roles, actuated, seed, name);
   r.q = seed;
   for (int i = 0; i < m.nu(); ++i) r.q[roles.actuated[i]] = actuated[i];
   r.iterations = 0;
@@ -172,11 +178,9 @@ FollowedAssembly assemble_from(const Model& m, const Eigen::Ref<const Eigen::Vec
   FollowedAssembly r;
   AssemblyWorkspace ws(m);
   const CoordinateRoles& roles = ws.roles;
-  // Sizes and values as assemble checks them: one solve says what is wrong.
-  bool refused = actuated.size() != m.nu() || start.size() != m.nq() || !actuated.allFinite() || !start.allFinite();
-  for (int i = 0; i < m.nu() && !refused; ++i) refused = angle_too_large(m, roles, actuated[i], i);
+  check_assembly_input(m, roles, actuated, start, o.name);
   // No loops, or no motor (nothing to move): the one solve is the pose.
-  if (refused || m.nc() == 0 || m.nu() == 0) {
+  if (m.nc() == 0 || m.nu() == 0) {
     r.steps = 1;
     assemble(m, actuated, start, ws, r.pose, o);
     return r;
