@@ -580,6 +580,8 @@ PYBIND11_MODULE(hybridyn, mod) {
       "Errors: ValueError for wrong shapes and non-finite input, SingularConfigurationError and\n"
       "KinematicsError (subclasses of RuntimeError) with the C++ runtime's message.";
   mod.attr("__version__") = HYBRIDYN_PY_VERSION;
+  // The batches' lane width (hybridyn::kLanes): rows go lane-wise this many at a time.
+  mod.attr("LANES") = hybridyn::kLanes;
 
   static py::exception<hybridyn::SingularConfigurationError> singular_exc(mod, "SingularConfigurationError",
                                                                           PyExc_RuntimeError);
@@ -969,7 +971,7 @@ PYBIND11_MODULE(hybridyn, mod) {
       "inverse_dynamics's, whatever the count. time: the force elements' t (s), a number for every row\n"
       "or an (N,) array, one per row (a trajectory's times); each row is then inverse_dynamics at its t.\n"
       "Returns InverseDynamicsResult with efforts (N, nu), multipliers (N, nc), condition (N,) (NaN with\n"
-      "max_condition=inf, as inverse_dynamics). Rows are computed kLanes at a time where the model allows (2, or 4 in a build for AVX).\n"
+      "max_condition=inf, as inverse_dynamics). Rows are computed hybridyn.LANES at a time where the model allows (2, or 4 in a build for AVX).\n"
       "An error raises, for the lowest failing row, the same exception type as inverse_dynamics, its\n"
       "message starting 'row i: ' (the other rows are computed).");
   model.def(
@@ -1036,7 +1038,7 @@ PYBIND11_MODULE(hybridyn, mod) {
       "(checked first, on the same threads, naming the lowest row that is not; allow_inconsistent=True\n"
       "skips the check). threads and time (a number, or one per row) as in inverse_dynamics_batch; every row\n"
       "is the same as forward_dynamics's, whatever the count. Returns ForwardDynamicsResult with qdd (N, nq) and\n"
-      "multipliers (N, nc). Rows are computed kLanes at a time where they allow (2, or 4 in a build for AVX; see the README's Batches).\n"
+      "multipliers (N, nc). Rows are computed hybridyn.LANES at a time where they allow (2, or 4 in a build for AVX; see the README's Batches).\n"
       "An error raises, for the lowest failing row, the same exception type as forward_dynamics, its\n"
       "message starting 'row i: ' (the other rows are computed).");
   model.def(

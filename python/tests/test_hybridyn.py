@@ -136,6 +136,8 @@ def test_batch_matches_the_scalar_call(prs3):
     np.testing.assert_array_equal(R2.efforts, R.efforts)
     empty = prs3.inverse_dynamics_batch(np.zeros((0, prs3.nq)), np.zeros((0, prs3.nq)), np.zeros((0, prs3.nq)))
     assert empty.efforts.shape == (0, prs3.nu)
+    # The lane width the rows go in: 4 in a build for AVX, else 2.
+    assert hybridyn.LANES in (2, 4) and isinstance(hybridyn.LANES, int)
 
 
 def test_forward_dynamics_batch_rows_are_the_single_calls(prs3):
