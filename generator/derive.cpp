@@ -532,6 +532,7 @@ class Deriver {
       for (int k = 0; k < rank; ++k) keep[rows[qr.colsPermutation().indices()[k]]] = true;
     }
     out.constraints.clear();
+    const std::vector<std::string> names = constraint_equation_names(m_);  // one per row
     int row = 0;
     for (const auto& k : m_.constraints) {
       Constraint kk = k;
@@ -539,12 +540,11 @@ class Deriver {
       kk.components.clear();
       bool any = false;
       for (int c = 0; c < k.count(); ++c, ++row) {
-        const std::string eq = per_component ? k.name + "_" + "xyz"[k.components[c]] : k.name;
         if (keep[row]) {
           any = true;
           if (per_component) kk.components.push_back(k.components[c]);
         } else {
-          r.dropped.push_back(eq);
+          r.dropped.push_back(names[row]);
         }
       }
       if (any) out.constraints.push_back(kk);
@@ -800,8 +800,8 @@ class Deriver {
       for (int i = 0; i < nc; ++i) order[i] = i;
       std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return std::fabs(G[a]) > std::fabs(G[b]); });
       std::ostringstream open, reached;
-      for (int k = 0; k < std::min(nc, 3); ++k)
-        if (std::fabs(G[order[k]]) > 1e-9) open << (k ? ", " : "") << names[order[k]] << " = " << fmt(G[order[k]]);
+      for (int k = 0; k < std::min(nc, 3); ++k)  // the largest always, the next two where they are open
+        if (k == 0 || std::fabs(G[order[k]]) > 1e-9) open << (k ? ", " : "") << names[order[k]] << " = " << fmt(G[order[k]]);
       for (int i = 0; i < nq_; ++i) {
         const bool angle = m_.coordinates[i].unit == "rad";
         reached << (i ? ", " : "") << m_.coordinates[i].name << "=" << (angle ? std::remainder(q[i], 2 * M_PI) : q[i]);

@@ -1261,13 +1261,16 @@ PYBIND11_MODULE(hybridyn, mod) {
       },
       "q"_a, "qd"_a,
       "Rates (nq,) that keep the loops closed: the entries of qd that are not loop-passive as given, the\n"
-      "loop-passive ones solving J qd = 0.");
+      "loop-passive ones solving J qd = 0. Where J_p is singular (a forward, type II, singularity) they are\n"
+      "not determined: qd is returned as given if it already satisfies J qd = 0 (at rest, say), else\n"
+      "KinematicsError.");
   model.def(
       "consistent_accelerations",
       [](const PyModel& m, const py::object& q, const py::object& qd, const py::object& qdd) {
         return vector_out(hybridyn::consistent_accelerations(m.model, m.q(q).v, m.q(qd, "qd").v, m.q(qdd, "qdd").v));
       },
-      "q"_a, "qd"_a, "qdd"_a, "Accelerations (nq,) likewise from J qdd + Jdot qd = 0 (qd consistent).");
+      "q"_a, "qd"_a, "qdd"_a, "Accelerations (nq,) likewise from J qdd + Jdot qd = 0 (qd consistent), with the same rule where J_p\n"
+      "is singular.");
   model.def(
       "coordinate_roles",
       [](const PyModel& m) {
@@ -1342,7 +1345,11 @@ PYBIND11_MODULE(hybridyn, mod) {
       "to t_tolerance. Returns PathSingularities: the PathSingularity points (t, q, kind, measures) as a\n"
       "sequence, the discontinuities (sign changes across a jump of the pose, as a path assembled from a\n"
       "fixed seed gives: seed each pose from the previous one to follow one assembly mode), and reached,\n"
-      "stopped and the smallest sigma_min/sigma_max of J_p and J_a met. The walk stops where path raises\n"
+      "stopped and the smallest sigma_min/sigma_max of J_p and J_a met. A minimum of either ratio below 0.5\n"
+      "at a step is searched between its neighbouring steps (golden section), so that a path that folds\n"
+      "back at a singularity comes within the search's resolution of it. path is therefore asked for t\n"
+      "up to two steps behind the latest (bisections and searches), then for the latest step's t again\n"
+      "before the walk goes on. The walk stops where path raises\n"
       "KinematicsError (the path left the workspace): stopped says so. Raises ValueError for a pose of\n"
       "the path that is not assembled (max |Gamma| > 1e-9), naming its t.");
 

@@ -503,13 +503,13 @@ hybridyn_cli_test(ERROR singular_trajectory_out_of_reach_coarse_step
 # The ratio's minimum is searched between the walk's samples (it is about
 # 1e-6 of t from 1: the assembly's own resolution at a singular J_p).
 hybridyn_cli_test(OUTPUT singular_trajectory_touches_fold
-  "^0 singular points along .*\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[6-9] at t = 1(\\.00000[0-9]+)?, .*\nNOTE: J_p came within sigma_min/sigma_max [0-9.]+e-0[6-9] of singular at t = 1(\\.00000[0-9]+)?, where det J_p does not change sign: the trajectory touches a forward singularity there or folds back at it"
+  "^0 singular points along .*\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[6-9] at t = (0\\.99999[0-9]+|1(\\.00000[0-9]+)?), .*\nNOTE: J_p came within sigma_min/sigma_max [0-9.]+e-0[6-9] of singular at t = (0\\.99999[0-9]+|1(\\.00000[0-9]+)?), where det J_p does not change sign: the trajectory touches a forward singularity there or folds back at it"
   hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_touches_fold.csv)
 # The same with the walk's samples at 0.9 and 1.2 s: there sigma_min/sigma_max
 # is 0.027 and more (it falls linearly to the fold), and the search between
 # them still finds the fold.
 hybridyn_cli_test(OUTPUT singular_trajectory_touches_fold_between_steps
-  "smallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[6-9] at t = 1(\\.00000[0-9]+)?, .*\nNOTE: J_p came within sigma_min/sigma_max [0-9.]+e-0[6-9] of singular at t = 1(\\.00000[0-9]+)?, where det J_p does not change sign"
+  "smallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[6-9] at t = (0\\.99999[0-9]+|1(\\.00000[0-9]+)?), .*\nNOTE: J_p came within sigma_min/sigma_max [0-9.]+e-0[6-9] of singular at t = (0\\.99999[0-9]+|1(\\.00000[0-9]+)?), where det J_p does not change sign"
   hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_touches_fold.csv --step 0.3)
 # id along it: the efforts are computed, and a NOTE says where J_p's
 # condition number is largest.
@@ -526,6 +526,14 @@ hybridyn_cli_test(OUTPUT singular_rrr3_wrist_folds_back
   hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist_type_ii.csv)
 hybridyn_cli_test(OUTPUT verify_rrr3_wrist "all 20 checks passed"
   hybridyn verify --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml)
+# From rest at a type II pose of it (every elbow at 90 degrees; the singular
+# values of J_p are 1.7 ... 5e-17, of J 1.8 ... 0.20: J has full rank): the
+# rates at rest close the loops and are kept, and forward dynamics is defined
+# there (before, simulate refused: "consistent rates: ... rank 5 of 6").
+hybridyn_cli_test(OUTPUT simulate_rrr3_wrist_from_a_type_ii_pose
+  "simulated rrr3_wrist from 0 s to 0.05 s: [0-9]+ steps accepted"
+  hybridyn simulate --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml --to 0.05
+  --q0 0.0,0.0,0.6435011087932843,-2.498091544796509,1.5707963267948966,-0.4036964424033136,1.5707963267948957,1.6906986599898817,1.5707963267948966,0.0)
 # theta1 = pi - s, theta2 = s, s = (t - 1.0123) / 2: at t = 1.0123 both
 # proximal links lie along the base line, the elbows 0.2 + 0.4 cos s = 0.6 m
 # = 2 l2 apart, the distal links in line (a forward singularity; the end

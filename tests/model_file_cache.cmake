@@ -3,7 +3,8 @@
 # A model file given on the command line (outside the repository): the first
 # call generates and compiles it, the next loads the cached library; a damaged
 # entry is rebuilt, never loaded; three processes asking for the same new
-# model at once end with one valid entry; a killed build's folder goes a day later.
+# model at once end with one valid entry; a killed build's folder goes a day
+# later; another generator program makes another entry.
 file(REMOVE_RECURSE ${CACHE})
 set(ENV{XDG_CACHE_HOME} ${CACHE})
 function(call expect_regex)
@@ -63,4 +64,17 @@ list(LENGTH libs n)
 if(NOT n EQUAL 1 OR leftovers)
   message(FATAL_ERROR "after concurrent use: ${n} libraries (expected 1), leftovers: ${leftovers}")
 endif()
+call("cached library")
+# Another generator program (a rebuilt hybridyn-gen: here the same one with a
+# byte appended, which runs the same) makes a new entry; the old one stays.
+get_filename_component(bin ${HYBRIDYN} DIRECTORY)
+file(REMOVE_RECURSE ${CACHE}/other-generator)
+file(MAKE_DIRECTORY ${CACHE}/other-generator)
+file(COPY ${HYBRIDYN} ${bin}/hybridyn-gen DESTINATION ${CACHE}/other-generator)
+file(APPEND ${CACHE}/other-generator/hybridyn-gen "x")
+set(plain_hybridyn ${HYBRIDYN})
+set(HYBRIDYN ${CACHE}/other-generator/hybridyn)
+call("generated and compiled in [0-9.]+ s into")
+call("cached library")
+set(HYBRIDYN ${plain_hybridyn})
 call("cached library")

@@ -278,9 +278,22 @@ TEST(GeneralRuntime, ConsistentRatesAtTheFivebarsTypeIIPoseKeepRatesThatCloseThe
   EXPECT_EQ(consistent_rates(m, q_s, zero), zero);
   const Eigen::VectorXd qd = consistent_rates(m, q_s, zero), qdd = consistent_accelerations(m, q_s, qd, zero);
   EXPECT_LE((constraint_jacobian(m, q_s) * qdd + constraint_bias(m, q_s, qd)).cwiseAbs().maxCoeff(), 1e-12);
+  // A rate of the passive coordinates along J_p's null vector (a motion the
+  // motors do not determine there) closes the loops too, and is kept as given.
+  const CoordinateRoles roles = coordinate_roles(m);
+  {
+    const RowMatrix J = constraint_jacobian(m, q_s);
+    Eigen::MatrixXd Jp(J.rows(), roles.loop_passive.size());
+    for (std::size_t k = 0; k < roles.loop_passive.size(); ++k) Jp.col(k) = J.col(roles.loop_passive[k]);
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jp, Eigen::ComputeFullV);
+    Eigen::VectorXd self_motion = zero;
+    for (std::size_t k = 0; k < roles.loop_passive.size(); ++k)
+      self_motion[roles.loop_passive[k]] = svd.matrixV()(static_cast<Eigen::Index>(k), Jp.cols() - 1);
+    ASSERT_LT((J * self_motion).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_EQ(consistent_rates(m, q_s, self_motion), self_motion);
+  }
   // A rate of an actuated joint moves the loop out of its singular pose in a
   // way J_p cannot follow: refused.
-  const CoordinateRoles roles = coordinate_roles(m);
   Eigen::VectorXd moving = zero;
   moving[roles.actuated[0]] = 1;
   try {
@@ -627,6 +640,46 @@ namespace {
 // J_p and J_a are far from singular on both sides, and following the same
 // motion by continuation (each pose seeded from the previous) crosses no
 // sign change at all.
+// The minima of sigma_min/sigma_max are searched, the determinants' are not:
+// a path standing still (both ratios constant) is asked exactly once per
+// step, whatever the signs of det J_p and det J_a (a negative determinant was
+// once taken for a minimum below the search's limit, at every step). A path
+// that passes near a singular pose (a V-shaped minimum between two steps)
+// gets the search.
+TEST(GeneralRuntime, PathWalkSearchesTheRatiosMinimaOnly) {
+  const Model fb(models::fivebar());
+  const double pi = std::acos(-1.0);
+  Eigen::VectorXd mirrored = fb.reference_pose();
+  mirrored[2] = -mirrored[2], mirrored[3] = -mirrored[3];  // the elbows the other way
+  const CoordinateRoles roles = coordinate_roles(fb);
+  Eigen::VectorXd qa(2);
+  for (int i = 0; i < 2; ++i) qa[i] = mirrored[roles.actuated[i]];
+  mirrored = assemble(fb, qa, mirrored).q;
+  const SingularityMeasures a = singularity_measures(fb, fb.reference_pose()), b = singularity_measures(fb, mirrored);
+  ASSERT_LT(a.forward_determinant * b.forward_determinant, 0) << "two modes with det J_p of both signs";
+  for (const Eigen::VectorXd& q : {fb.reference_pose(), mirrored}) {
+    int calls = 0;
+    const PathSingularities r = locate_path_singularities(fb, [&](double) { ++calls; return q; }, 0.0, 1.0, 0.01);
+    EXPECT_EQ(calls, 101) << "det J_p " << singularity_measures(fb, q).forward_determinant;
+    EXPECT_TRUE(r.points.empty());
+  }
+  // Towards the type II pose (pi, 0) and back, nearest it between two steps.
+  const Eigen::VectorXd q_s = (Eigen::VectorXd(4) << pi, 0, -pi, pi).finished();
+  int calls = 0;
+  Eigen::VectorXd last = q_s;
+  auto near = [&](double t) {
+    ++calls;
+    const double d = 0.05 + 0.3 * std::fabs(t - 0.505);
+    Eigen::VectorXd to(2);
+    to << pi - d, d;
+    return last = assemble(fb, to, last).q;
+  };
+  const PathSingularities r = locate_path_singularities(fb, near, 0.0, 1.0, 0.01);
+  EXPECT_GT(calls, 101 + 20);  // the search
+  EXPECT_NEAR(r.smallest_forward_t, 0.505, 1e-8);
+  EXPECT_LT(r.smallest_forward_ratio, singularity_measures(fb, near(0.5)).forward.ratio());
+}
+
 TEST(GeneralRuntime, JumpsOfAFixedSeedPathAreNoSingularPoints) {
   Model fb(models::fivebar());
   const Eigen::VectorXd q0 = fb.reference_pose();
@@ -655,7 +708,7 @@ TEST(GeneralRuntime, JumpsOfAFixedSeedPathAreNoSingularPoints) {
   Eigen::VectorXd last = q0;
   double t_last = 0;
   auto continued = [&](double t) {
-    if (t < t_last) last = q0, t_last = 0;  // a walk evaluates forward; restart otherwise
+    if (t < t_last) last = q0, t_last = 0;  // the walk goes forward but for its bisections and searches: restart there
     for (double s = t_last; s < t; s = std::min(t, s + 0.005)) last = assemble(fb, actuated(std::min(t, s + 0.005)), last).q;
     t_last = t;
     return last;

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "derive.hpp"
@@ -178,6 +179,24 @@ TEST(Generator, ErrorsNameTheFileLineKeyAndWhatWasExpected) {
   const auto at = text.find("mass: m2,");
   const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
   EXPECT_NE(e.find("broken.yaml:" + std::to_string(line) + ":"), std::string::npos) << e;
+}
+
+// The fuzzers' crash regressions (fuzz/regressions/model) must still reach
+// the check that once crashed, not stop at an earlier refusal (a key the
+// format came to require), or their replay tests nothing.
+TEST(Generator, FuzzRegressionsReachTheChecksTheyGuard) {
+  const std::string dir = std::string(HYBRIDYN_SOURCE_DIR) + "/fuzz/regressions/model/";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"division_by_zero.yaml", "cannot read the expression 'q/0 + 1e999999': power::eval(): division by zero"},
+      {"power_tower.yaml", "in 'q*9^9^9': an exponent must be a whole number from -64 to 64"},
+  };
+  for (const auto& [file, expect] : cases) {
+    std::ifstream in(dir + file);
+    ASSERT_TRUE(in) << dir + file;
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string e = error_of(text);
+    EXPECT_NE(e.find(expect), std::string::npos) << file << ": " << e;
+  }
 }
 
 TEST(Generator, IsDeterministicAndSharesSubexpressions) {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "hybridyn/generated_terms.hpp"
+#include "hybridyn/inverse_dynamics.hpp"
 
 namespace hybridyn {
 
@@ -223,9 +224,9 @@ namespace {
 // The loop-passive entries of x that solve J x = -bias, the others as given.
 // Where J_p is singular (a forward, type II, singularity) they are not
 // determined by the others: given values that already satisfy the equations
-// (the tolerance of motion_inconsistency) are kept, as at rest at such a pose.
+// (within the tolerance given: motion_tolerances') are kept, as at rest at such a pose.
 Eigen::VectorXd solve_loop_passive(const Model& m, const RowMatrix& J, const Eigen::Ref<const Eigen::VectorXd>& given,
-                                   const Eigen::VectorXd& bias, const char* what, const char* name, double size) {
+                                   const Eigen::VectorXd& bias, const char* what, const char* name, double tolerance) {
   const CoordinateRoles roles = coordinate_roles(m);
   Eigen::VectorXd x = given;
   for (int i : roles.loop_passive) x[i] = 0;
@@ -234,7 +235,6 @@ Eigen::VectorXd solve_loop_passive(const Model& m, const RowMatrix& J, const Eig
     passive = solve_passive(roles, J, -(J * x) - bias, what);
   } catch (const KinematicsError& e) {
     const double residual = (J * given + bias).cwiseAbs().maxCoeff();
-    const double tolerance = 1e-9 * std::max(1.0, size);
     if (residual <= tolerance) return Eigen::VectorXd(given);
     std::ostringstream os;
     os << e.what() << "; the given " << name << " do not satisfy the constraints either (max residual " << residual
@@ -252,7 +252,7 @@ Eigen::VectorXd consistent_rates(const Model& m, const Eigen::Ref<const Eigen::V
   if (m.nc() == 0) return qd_given;
   const RowMatrix J = constraint_jacobian(m, q);
   return solve_loop_passive(m, J, qd_given, Eigen::VectorXd::Zero(m.nc()), "consistent rates", "rates",
-                            J.cwiseAbs().maxCoeff() * max_abs(qd_given));
+                            motion_tolerances(J.cwiseAbs().maxCoeff(), max_abs(qd_given), 0).velocity);
 }
 
 Eigen::VectorXd consistent_accelerations(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -260,9 +260,8 @@ Eigen::VectorXd consistent_accelerations(const Model& m, const Eigen::Ref<const 
                                          const Eigen::Ref<const Eigen::VectorXd>& qdd_given) {
   if (m.nc() == 0) return qdd_given;
   const RowMatrix J = constraint_jacobian(m, q);
-  const double Jn = J.cwiseAbs().maxCoeff(), v = max_abs(qd);
   return solve_loop_passive(m, J, qdd_given, constraint_bias(m, q, qd), "consistent accelerations", "accelerations",
-                            Jn * max_abs(qdd_given) + Jn * v * v);
+                            motion_tolerances(J.cwiseAbs().maxCoeff(), max_abs(qd), max_abs(qdd_given)).acceleration);
 }
 
 }  // namespace hybridyn

@@ -365,7 +365,8 @@ void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, c
   // Following the actuated coordinates, a motion that reaches a forward
   // singularity turns back on its assembly branch (a fold) rather than
   // crossing it: the efforts past it are those of the branch followed.
-  if (worst_condition > kNearSingularCondition)
+  // Square systems only: elsewhere the condition is that of [J^T B] (inverse_dynamics.hpp).
+  if (m.nc() + m.nu() == m.nq() && worst_condition > kNearSingularCondition)
     std::printf("NOTE: the condition number of J_p reached %.3g at t = %.10g: the trajectory passes near a forward "
                 "(type II) singularity there, or reaches it and folds back (each pose is assembled from the "
                 "actuated coordinates, on the branch of the previous one); 'singular --trajectory %s' locates it\n",

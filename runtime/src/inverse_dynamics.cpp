@@ -82,11 +82,7 @@ MotionInconsistency inconsistency(const Model& m, const ConstRef& q, const Const
   if (m.nc() == 0) return r;
   const RowMatrix J = constraint_jacobian(m, q);  // once, for the residuals and the tolerances
   const MotionResiduals res = residuals_with(m, J, q, qd, qdd);
-  const double Jn = J.cwiseAbs().maxCoeff(), v = max_abs(qd), a = qdd ? max_abs(*qdd) : 0.0;
-  MotionResiduals tol;
-  tol.position = 1e-9;
-  tol.velocity = 1e-9 * std::max(1.0, Jn * v);
-  tol.acceleration = 1e-9 * std::max(1.0, Jn * a + Jn * v * v);
+  const MotionResiduals tol = motion_tolerances(J.cwiseAbs().maxCoeff(), max_abs(qd), qdd ? max_abs(*qdd) : 0.0);
   char b[160];
   using W = MotionInconsistency::What;
   if (!(res.position <= tol.position)) {
@@ -107,6 +103,14 @@ MotionInconsistency inconsistency(const Model& m, const ConstRef& q, const Const
   return r;
 }
 }  // namespace
+
+MotionResiduals motion_tolerances(double Jn, double v, double a) {
+  MotionResiduals tol;
+  tol.position = 1e-9;
+  tol.velocity = 1e-9 * std::max(1.0, Jn * v);
+  tol.acceleration = 1e-9 * std::max(1.0, Jn * a + Jn * v * v);
+  return tol;
+}
 
 MotionResiduals consistent_motion_residuals(const Model& m, const ConstRef& q, const ConstRef& qd,
                                             const ConstRef& qdd) {

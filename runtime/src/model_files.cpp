@@ -53,9 +53,18 @@ std::string fnv(const std::string& text) {
 // what that generator made of the file, and a rebuilt or upgraded generator
 // (new rules, other code) makes another.
 std::string generator_fingerprint(const std::string& gen) {
+  // Hashed again when the program at that path changes (a rebuild during a long session).
+  std::error_code ec;
+  const auto size = fs::file_size(gen, ec);
+  const auto when = fs::last_write_time(gen, ec).time_since_epoch().count();
+  const std::string id = gen + '\0' + std::to_string(size) + '\0' + std::to_string(when);
   static std::map<std::string, std::string> known;  // load_model_file's lock guards it
-  if (auto it = known.find(gen); it != known.end()) return it->second;
-  return known[gen] = fnv(read_file(gen));
+  if (auto it = known.find(id); it != known.end()) return it->second;
+  std::ifstream in(gen, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read the generator program " + gen + " (to key the model cache)");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return known[id] = fnv(ss.str());
 }
 
 std::string find_on_path(const std::string& name) {

@@ -188,11 +188,22 @@ PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(d
     // After the bisections: their poses are followed from the same earlier
     // poses as without the search (a path that seeds each pose from the
     // latest one before it), and the walk's later ones too (all past tb).
+    bool searched = false;
     if (!std::isnan(tz))
-      for (int c = 0; c < count && c < static_cast<int>(refine_below.size()); ++c)
-        // A minimum, not rounding noise on a flat stretch (a ratio that stays 1).
-        if (va[c] < refine_below[c] && va[c] < (1 - 1e-9) * vz[c] && va[c] < (1 - 1e-9) * vb[c])
+      for (int c = 0; c < count && c < static_cast<int>(refine_below.size()); ++c) {
+        // A minimum: below the sample before by more than rounding noise (a
+        // ratio that stays 1 is no minimum), not above the one after (a
+        // minimum halfway between two equal samples is searched from the first).
+        const double below = refine_below[c];
+        if (below > 0 && va[c] < below && va[c] < vz[c] - 1e-9 * std::fabs(vz[c]) &&
+            va[c] <= vb[c] + 1e-9 * std::fabs(vb[c])) {
           refine_minimum(c, ta, tb);
+          searched = true;
+        }
+      }
+    // The path's latest pose is tb's again (a path that seeds each pose from
+    // the one it gave last goes on from there).
+    if (searched && !eval(tb, qb, vb.data(), &out.stopped)) break;
     tz = ta;
     vz = va;
     ta = tb;

@@ -1,7 +1,7 @@
 format: hybridyn-model 1
 name: x
 parameters: {a: 1}
-coordinates: [{name: q, reference: 0}]
+coordinates: [{name: q, unit: rad, reference: 0}]
 frames: [{name: f, parent: world, transforms: [{rot_z: "q/0 + 1e999999"}]}]
 bodies: [{name: b, frame: f, mass: a, com: [a, 0, 0], inertia: zero}]
 constraints: []

@@ -159,6 +159,9 @@ struct MotionInconsistency {
   enum class What { None, Position, Velocity, Acceleration } what = What::None;
   std::string message;
 };
+// Those tolerances, from the max norms |J|, |qd| and |qdd| (consistent_rates
+// and consistent_accelerations judge given values by them too).
+MotionResiduals motion_tolerances(double J_norm, double qd_norm, double qdd_norm);
 MotionInconsistency motion_inconsistency(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                                          const Eigen::Ref<const Eigen::VectorXd>& qd);
 MotionInconsistency motion_inconsistency(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -1,8 +1,9 @@
 // Any model file at run time: generate its code with hybridyn-gen, compile it
 // with the system's C++ compiler into a shared library, cache the library
 // under the user's cache folder ($XDG_CACHE_HOME/hybridyn, else
-// ~/.cache/hybridyn) keyed by the file's content and the generator's version,
-// and load it. The next call with the same file loads the cached library.
+// ~/.cache/hybridyn) keyed by the file's content, hybridyn's version, the
+// generator program's content (a rebuilt hybridyn-gen makes new entries), the
+// compiler and the generated code's options, and load it. The next call with the same file loads the cached library.
 // A URDF (ROBOT.urdf with options.closures) or a model file with a `urdf:`
 // section is keyed by its native translation (hybridyn-gen --print-model),
 // which holds everything the URDF and closure files say.

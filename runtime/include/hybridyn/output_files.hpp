@@ -27,6 +27,8 @@ void prepare_output_folder(const std::filesystem::path& folder);
 // Removes the folders the two above made in this process that are still
 // empty, deepest first: a command that fails after preparing its output
 // leaves no empty folders behind (the command line's error exit calls it).
+// Another process that took such a folder for its output in the meantime and
+// has not written into it yet loses it (and then cannot write there).
 void remove_empty_prepared_folders();
 
 }  // namespace hybridyn

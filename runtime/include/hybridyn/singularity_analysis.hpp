@@ -108,7 +108,7 @@ struct PathSingularities {
   double reached = 0;   // the last step with a pose: t1 when the walk went the whole way, NaN: none at t0
   std::string stopped;  // "" or why it stopped before t1: the path's KinematicsError message
   // The smallest sigma_min/sigma_max of J_p (forward) and of J_a (inverse) at
-  // the poses the walk and its bisections visited, and the t of each (NaN
+  // the poses the walk, its bisections and its searches of minima visited, and the t of each (NaN
   // where none was visited). A NaN ratio, once met, is kept: it is the news.
   // A ratio is blind to scale: a block that shrinks as a whole keeps ratio 1
   // (the delta's J_a at its legs' stretched pose is 2e-11 I); the sign change
@@ -137,11 +137,15 @@ constexpr double kJumpClearRatio = 1e-2;
 // the path: the indicator is continuous along a continuous path; a bracket
 // that did not shrink 256 times tells nothing (jump false). The walk stops
 // where path throws KinematicsError.
-// refine_below[c] (optional, one per indicator): a minimum of indicator c at
-// a sample of the walk, below that value and below both neighbouring
-// samples (by more than 1e-9 of their value), is searched (golden section, down to t_tolerance) between them;
-// the poses it visits go to indicators as any other. The walk then asks path
-// for t up to two steps behind its latest t.
+// refine_below[c] (optional, one per indicator; 0 or less: not searched): a
+// minimum of indicator c at a sample of the walk, below that value, below the
+// sample before by more than 1e-9 of its value and not above the one after,
+// is searched (golden section, down to t_tolerance) between those two
+// samples, after the step's bisections; the poses it visits go to indicators
+// as any other, and path(tb) is asked again after it, so that a path that
+// seeds each pose from its last one goes on from the walk's latest pose. The
+// walk then asks path for t up to two steps behind its latest t. The first
+// and the last sample (t1, or where the walk stops) are not searched.
 // Refuses (std::invalid_argument, the message starting with who) a step that
 // is not > 0, more than kMaxPathSteps steps, a t tolerance not > 0, and a
 // pose of the path that is not nq finite values or leaves the constraints

@@ -24,7 +24,6 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
-#include <utility>
 
 namespace hybridyn {
 
