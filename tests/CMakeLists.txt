@@ -516,24 +516,27 @@ hybridyn_cli_test(OUTPUT singular_trajectory_touches_fold_between_steps
 hybridyn_cli_test(OUTPUT id_trajectory_touches_fold
   "largest condition number [0-9.]+e\\+0[5-7]\\)\nNOTE: the condition number of J_p reached [0-9.]+e\\+0[5-7] at t = 1: the trajectory passes near a forward \\(type II\\) singularity there, or reaches it and folds back .*'singular --trajectory .*fourbar_crank_touches_fold.csv' locates it"
   hybridyn id --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_touches_fold.csv --out ${CMAKE_CURRENT_BINARY_DIR}/touches_fold_efforts.csv)
-# A 3-RRR with a wrist, written by a new user (tests/data/rrr3_wrist.yaml),
-# along a platform motion planned through a forward singularity: followed from
-# the actuated coordinates, the assembly folds back at t = 0.4675, which the
-# walk's steps (1/200 of the span) saw as sigma_min/sigma_max 2.4e-4 and the
-# search between them finds; verify passes on that model.
-hybridyn_cli_test(OUTPUT singular_rrr3_wrist_folds_back
-  "^0 singular points along .*\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[6-9] at t = 0\\.4674[0-9]*, .*\nNOTE: J_p came within sigma_min/sigma_max [0-9.]+e-0[6-9] of singular at t = 0\\.4674[0-9]*, where det J_p does not change sign"
-  hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist_type_ii.csv)
-hybridyn_cli_test(OUTPUT verify_rrr3_wrist "all 20 checks passed"
-  hybridyn verify --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml)
-# From rest at a type II pose of it (every elbow at 90 degrees; the singular
-# values of J_p are 1.7 ... 5e-17, of J 1.8 ... 0.20: J has full rank): the
-# rates at rest close the loops and are kept, and forward dynamics is defined
-# there (before, simulate refused: "consistent rates: ... rank 5 of 6").
-hybridyn_cli_test(OUTPUT simulate_rrr3_wrist_from_a_type_ii_pose
-  "simulated rrr3_wrist from 0 s to 0.05 s: [0-9]+ steps accepted"
-  hybridyn simulate --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml --to 0.05
-  --q0 0.0,0.0,0.6435011087932843,-2.498091544796509,1.5707963267948966,-0.4036964424033136,1.5707963267948957,1.6906986599898817,1.5707963267948966,0.0)
+# Compiled on first use: a build with the generator only.
+if(HYBRIDYN_HAVE_GENERATOR)
+  # A 3-RRR with a wrist, written by a new user (tests/data/rrr3_wrist.yaml),
+  # along a platform motion planned through a forward singularity: followed from
+  # the actuated coordinates, the assembly folds back at t = 0.4675, which the
+  # walk's steps (1/200 of the span) saw as sigma_min/sigma_max 2.4e-4 and the
+  # search between them finds; verify passes on that model.
+  hybridyn_cli_test(OUTPUT singular_rrr3_wrist_folds_back
+    "^0 singular points along .*\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[6-9] at t = 0\\.4674[0-9]*, .*\nNOTE: J_p came within sigma_min/sigma_max [0-9.]+e-0[6-9] of singular at t = 0\\.4674[0-9]*, where det J_p does not change sign"
+    hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist_type_ii.csv)
+  hybridyn_cli_test(OUTPUT verify_rrr3_wrist "all 20 checks passed"
+    hybridyn verify --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml)
+  # From rest at a type II pose of it (every elbow at 90 degrees; the singular
+  # values of J_p are 1.7 ... 5e-17, of J 1.8 ... 0.20: J has full rank): the
+  # rates at rest close the loops and are kept, and forward dynamics is defined
+  # there (before, simulate refused: "consistent rates: ... rank 5 of 6").
+  hybridyn_cli_test(OUTPUT simulate_rrr3_wrist_from_a_type_ii_pose
+    "simulated rrr3_wrist from 0 s to 0.05 s: [0-9]+ steps accepted"
+    hybridyn simulate --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml --to 0.05
+    --q0 0.0,0.0,0.6435011087932843,-2.498091544796509,1.5707963267948966,-0.4036964424033136,1.5707963267948957,1.6906986599898817,1.5707963267948966,0.0)
+endif()
 # theta1 = pi - s, theta2 = s, s = (t - 1.0123) / 2: at t = 1.0123 both
 # proximal links lie along the base line, the elbows 0.2 + 0.4 cos s = 0.6 m
 # = 2 l2 apart, the distal links in line (a forward singularity; the end
