@@ -244,7 +244,6 @@ Eigen::VectorXd solve_loop_passive(const Model& m, const RowMatrix& J, const Eig
   for (std::size_t k = 0; k < roles.loop_passive.size(); ++k) x[roles.loop_passive[k]] = passive[k];
   return x;
 }
-double max_abs(const Eigen::Ref<const Eigen::VectorXd>& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
 }  // namespace
 
 Eigen::VectorXd consistent_rates(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -252,7 +251,7 @@ Eigen::VectorXd consistent_rates(const Model& m, const Eigen::Ref<const Eigen::V
   if (m.nc() == 0) return qd_given;
   const RowMatrix J = constraint_jacobian(m, q);
   return solve_loop_passive(m, J, qd_given, Eigen::VectorXd::Zero(m.nc()), "consistent rates", "rates",
-                            motion_tolerances(J.cwiseAbs().maxCoeff(), max_abs(qd_given), 0).velocity);
+                            motion_tolerances(J, qd_given).velocity);
 }
 
 Eigen::VectorXd consistent_accelerations(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -261,7 +260,7 @@ Eigen::VectorXd consistent_accelerations(const Model& m, const Eigen::Ref<const 
   if (m.nc() == 0) return qdd_given;
   const RowMatrix J = constraint_jacobian(m, q);
   return solve_loop_passive(m, J, qdd_given, constraint_bias(m, q, qd), "consistent accelerations", "accelerations",
-                            motion_tolerances(J.cwiseAbs().maxCoeff(), max_abs(qd), max_abs(qdd_given)).acceleration);
+                            motion_tolerances(J, qd, &qdd_given).acceleration);
 }
 
 }  // namespace hybridyn

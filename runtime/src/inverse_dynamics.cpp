@@ -75,14 +75,13 @@ MotionResiduals residuals_with(const Model& m, const RowMatrix& J, const ConstRe
   if (qdd) r.acceleration = (J * *qdd + constraint_bias(m, q, qd)).cwiseAbs().maxCoeff();
   return r;
 }
-double max_abs(const ConstRef& x) { return x.size() ? x.cwiseAbs().maxCoeff() : 0.0; }
 
 MotionInconsistency inconsistency(const Model& m, const ConstRef& q, const ConstRef& qd, const ConstRef* qdd) {
   MotionInconsistency r;
   if (m.nc() == 0) return r;
   const RowMatrix J = constraint_jacobian(m, q);  // once, for the residuals and the tolerances
   const MotionResiduals res = residuals_with(m, J, q, qd, qdd);
-  const MotionResiduals tol = motion_tolerances(J.cwiseAbs().maxCoeff(), max_abs(qd), qdd ? max_abs(*qdd) : 0.0);
+  const MotionResiduals tol = motion_tolerances(J, qd, qdd);
   char b[160];
   using W = MotionInconsistency::What;
   if (!(res.position <= tol.position)) {
@@ -104,7 +103,9 @@ MotionInconsistency inconsistency(const Model& m, const ConstRef& q, const Const
 }
 }  // namespace
 
-MotionResiduals motion_tolerances(double Jn, double v, double a) {
+MotionResiduals motion_tolerances(const RowMatrix& J, const ConstRef& qd, const ConstRef* qdd) {
+  const auto max_abs = [](const ConstRef& x) { return x.size() ? x.cwiseAbs().maxCoeff() : 0.0; };
+  const double Jn = J.size() ? J.cwiseAbs().maxCoeff() : 0.0, v = max_abs(qd), a = qdd ? max_abs(*qdd) : 0.0;
   MotionResiduals tol;
   tol.position = 1e-9;
   tol.velocity = 1e-9 * std::max(1.0, Jn * v);

@@ -29,9 +29,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_file(const fs::path& p) {
+// what: what the file is, for the message.
+std::string read_file(const fs::path& p, const char* what = "the model file") {
   std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error(p.string() + ": cannot open the model file");
+  if (!in) throw std::runtime_error(p.string() + ": cannot open " + what);
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -60,11 +61,7 @@ std::string generator_fingerprint(const std::string& gen) {
   const std::string id = gen + '\0' + std::to_string(size) + '\0' + std::to_string(when);
   static std::map<std::string, std::string> known;  // load_model_file's lock guards it
   if (auto it = known.find(id); it != known.end()) return it->second;
-  std::ifstream in(gen, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read the generator program " + gen + " (to key the model cache)");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return known[id] = fnv(ss.str());
+  return known[id] = fnv(read_file(gen, "the generator program (to key the model cache)"));
 }
 
 std::string find_on_path(const std::string& name) {

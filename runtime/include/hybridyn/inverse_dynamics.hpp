@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "conditioning.hpp"
+#include "generated_terms.hpp"
 #include "model.hpp"
 
 namespace hybridyn {
@@ -159,9 +160,10 @@ struct MotionInconsistency {
   enum class What { None, Position, Velocity, Acceleration } what = What::None;
   std::string message;
 };
-// Those tolerances, from the max norms |J|, |qd| and |qdd| (consistent_rates
-// and consistent_accelerations judge given values by them too).
-MotionResiduals motion_tolerances(double J_norm, double qd_norm, double qdd_norm);
+// Those tolerances at J = J(q) for qd and qdd (none: |qdd| = 0); consistent_rates
+// and consistent_accelerations judge given values by them too.
+MotionResiduals motion_tolerances(const RowMatrix& J, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                  const Eigen::Ref<const Eigen::VectorXd>* qdd = nullptr);
 MotionInconsistency motion_inconsistency(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                                          const Eigen::Ref<const Eigen::VectorXd>& qd);
 MotionInconsistency motion_inconsistency(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
