@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(hybridyn VERSION 0.4.0 LANGUAGES CXX)
+project(hybridyn VERSION 0.5.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -101,7 +101,7 @@ set(HYBRIDYN_MODELS 3prs_rrp 3prs_rrp_extended fourbar puma560 pendulum fivebar 
 set(HYBRIDYN_GENERATED_FUNCTIONS
     constraints constraint_jacobian constraint_bias mass_matrix velocity_product gravity
     inverse_dynamics inverse_dynamics_terms inverse_dynamics_terms_lanes dynamics_terms dynamics_terms_lanes kinetic_energy potential_energy points frames derived derived_rates
-    frame_jacobians frame_biases transform_amounts point_offsets friction_forces parameter_checks parameter_terms)
+    frame_jacobians frame_biases transform_amounts point_offsets friction_forces parameter_checks parameter_terms kkt)
 # A model with force elements (a top-level `forces:` section) has these too.
 set(HYBRIDYN_FORCE_FUNCTIONS applied_forces spring_forces spring_energy damping_power)
 

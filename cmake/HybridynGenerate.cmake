@@ -90,7 +90,7 @@ function(hybridyn_generate)
     string(REGEX REPLACE "^name:[ ]*[\"']?([A-Za-z0-9_]+).*" "\\1" name "${name_line}")
     set(functions constraints constraint_jacobian constraint_bias mass_matrix velocity_product gravity
         inverse_dynamics inverse_dynamics_terms inverse_dynamics_terms_lanes dynamics_terms dynamics_terms_lanes kinetic_energy potential_energy points frames derived derived_rates
-        frame_jacobians frame_biases transform_amounts point_offsets friction_forces parameter_checks parameter_terms)
+        frame_jacobians frame_biases transform_amounts point_offsets friction_forces parameter_checks parameter_terms kkt)
     file(STRINGS "${model}" forces_line REGEX "^forces:")
     if(forces_line AND NOT forces_line MATCHES "^forces:[ ]*(\\[[ ]*\\]|\\{[ ]*\\})")
       list(APPEND functions applied_forces spring_forces spring_energy damping_power)

@@ -2,7 +2,7 @@
 # numeric mobility check), OpenSSL (the model hash in every generated file).
 # urdfdom (with TinyXML, for the joints' order in the file, which urdfdom's
 # maps lose): URDF import, left out where it is not installed.
-add_library(hybridyn_genlib STATIC model.cpp expression.cpp tape.cpp derive.cpp emit.cpp urdf.cpp)
+add_library(hybridyn_genlib STATIC model.cpp expression.cpp tape.cpp derive.cpp emit.cpp kkt.cpp urdf.cpp)
 target_include_directories(hybridyn_genlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hybridyn_genlib PUBLIC PkgConfig::GINAC yaml-cpp Eigen3::Eigen OpenSSL::Crypto)
 pkg_check_modules(URDFDOM IMPORTED_TARGET urdfdom)

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "kkt.hpp"
 #include "version.hpp"
 
 namespace hybridyn::gen {
@@ -182,6 +183,11 @@ const char* kSignature = "(const double* q, const double* qd, const double* qdd,
 // The force elements' functions: the time t (s) in place of qdd.
 const char* kForceSignature = "(const double* q, const double* qd, double t, const double* p, double* out) noexcept";
 const char* signature(const Function& f) { return f.force_signature ? kForceSignature : kSignature; }
+// Forward dynamics' KKT factorization and solve (kkt.hpp).
+const char* kKktFactorSignature =
+    "(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept";
+const char* kKktSolveSignature =
+    "(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v, double* x) noexcept";
 // The definitions say that out overlaps no input (top-level qualifiers: the
 // function type is the declared one), so that the compiler may read p after
 // writing out without reloading.
@@ -363,6 +369,40 @@ const Function& lanes_function(const Derivation& d, const std::string& name) {
   throw std::logic_error("emit: no " + name + " for its lane-wise form");
 }
 
+// Forward dynamics' KKT factorization and solve for the sparsity of M and J
+// in dynamics_terms (the entries it writes as 0.0 are zero for every q).
+KktCode kkt_of(const Derivation& d) {
+  const Function& f = lanes_function(d, "dynamics_terms");
+  const int nq = static_cast<int>(d.model.coordinates.size());
+  const std::size_t before_j = static_cast<std::size_t>(nq) * nq + 2 * nq;
+  const int nc = static_cast<int>((f.outputs.size() - before_j) / (nq + 1));
+  if (before_j + static_cast<std::size_t>(nc) * (nq + 1) != f.outputs.size())
+    throw std::logic_error("emit: dynamics_terms' outputs are not M, h, g, J and Jdot qd");
+  KktPattern p;
+  p.nq = nq;
+  p.nc = nc;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(nq) * nq; ++k) p.M.push_back(!f.outputs[k].is_zero());
+  for (std::size_t k = 0; k < static_cast<std::size_t>(nc) * nq; ++k) p.J.push_back(!f.outputs[before_j + k].is_zero());
+  return kkt_code(p, ns(d));
+}
+
+std::string kkt_file(const Derivation& d, const KktCode& c) {
+  std::ostringstream os;
+  os << stamp(d);
+  const int nq = static_cast<int>(d.model.coordinates.size());
+  const int n = nq + static_cast<int>(constraint_equation_names(d.model).size());
+  os << "// kkt_factor, kkt_solve: forward dynamics' structured KKT factorization (L D L^T) and its solve, the\n"
+     << "// runtime's factor_structured and solve_structured written out for this model's sparsity: L has " << c.nonzeros
+     << " of its\n// " << static_cast<long>(n) * (n - 1) / 2 << " entries below the diagonal, " << c.updates
+     << " multiplications in the column updates.\n";
+  if (!c.written)
+    os << "// Not written: more than " << kLargestWrittenKktUpdates
+       << " multiplications (the runtime's loops factor this model).\n";
+  os << "#include \"model.hpp\"\n\n";
+  if (c.written) os << c.body;
+  return os.str();
+}
+
 template <class T, class Fn>
 std::string array(const std::string& type, const std::string& name, const std::vector<T>& v, Fn fmt,
                   const std::string& empty) {
@@ -374,7 +414,7 @@ std::string array(const std::string& type, const std::string& name, const std::v
   return os.str();
 }
 
-std::string header(const Derivation& d) {
+std::string header(const Derivation& d, const KktCode& kkt) {
   const Model& m = d.model;
   std::vector<std::string> cn, cu, pn, pu, en, kn;
   std::vector<double> pd;
@@ -564,6 +604,11 @@ std::string header(const Derivation& d) {
   for (const auto& f : lane_function_names())
     os << "// " << f << " for hybridyn::kLanes samples at once, arrays interleaved by lane (x[i * kLanes + l]).\n"
        << "void " << f << "_lanes" << kSignature << ";\n";
+  if (kkt.written)
+    os << "// Forward dynamics' KKT factorization and solve for this model's sparsity (hybridyn::GeneratedKktFactor,\n"
+       << "// GeneratedKktSolve), one sample and kLanes samples.\n"
+       << "unsigned kkt_factor" << kKktFactorSignature << ";\nunsigned kkt_factor_lanes" << kKktFactorSignature << ";\n"
+       << "void kkt_solve" << kKktSolveSignature << ";\nvoid kkt_solve_lanes" << kKktSolveSignature << ";\n";
   os << "\n// The p the functions read (nevaluation_parameters): the np parameters, then their parameter terms.\n"
      << "// Call it once per parameter set, not per sample.\n"
      << "inline void evaluation_parameters(const double* parameters, double* p) noexcept {\n"
@@ -574,7 +619,7 @@ std::string header(const Derivation& d) {
   return os.str();
 }
 
-std::string descriptor(const Derivation& d) {
+std::string descriptor(const Derivation& d, const KktCode& kkt) {
   std::ostringstream os;
   os << stamp(d) << "#include \"model.hpp\"\n\nnamespace " << ns(d) << " {\n\n";
   os << "const hybridyn::GeneratedModel model = {\n"
@@ -600,7 +645,10 @@ std::string descriptor(const Derivation& d) {
   }
   os << "\n   ";
   for (const auto& f : lane_function_names()) os << " " << f << "_lanes,";
-  os << "\n    hybridyn::kLanes,\n};\n\n}  // namespace " << ns(d) << "\n";
+  os << "\n    hybridyn::kLanes,\n";
+  os << (kkt.written ? "    kkt_factor, kkt_factor_lanes, kkt_solve, kkt_solve_lanes,\n"
+                     : "    nullptr, nullptr, nullptr, nullptr,  // the runtime's loops factor this model\n");
+  os << "};\n\n}  // namespace " << ns(d) << "\n";
   return os.str();
 }
 
@@ -672,7 +720,13 @@ std::string abi_header() {
      << "// overlapping no input.\n"
      << "using GeneratedFunction = void (*)" << kSignature << ";\n"
      << "// The force elements' functions: t, the time (s), in place of qdd.\n"
-     << "using GeneratedForceFunction = void (*)" << kForceSignature << ";\n\n"
+     << "using GeneratedForceFunction = void (*)" << kForceSignature << ";\n"
+     << "// Forward dynamics' structured KKT factorization Q = L D L^T and its solve x = K^-1 v\n"
+     << "// (runtime/src/forward_dynamics.cpp), written out for one model's sparsity: A (nq x nq, column-major) and\n"
+     << "// B (nc x nq, row-major) are the equilibrated M and J; Q and Lt n x n, inverse_pivot, v and x n (n = nq + nc;\n"
+     << "// x may be v). The factorization's result has bit l set where sample l factored (bit 0 for one sample).\n"
+     << "using GeneratedKktFactor = unsigned (*)" << kKktFactorSignature << ";\n"
+     << "using GeneratedKktSolve = void (*)" << kKktSolveSignature << ";\n\n"
      << "// A rule of the model file on parameter values, applied by the runtime to the values in use:\n"
      << "// Mass >= 0 (1 value), Inertia symmetric, positive semi-definite, triangle inequality of the principal\n"
      << "// moments (9 values, row-major), Distance > 0 and RodLength > 0 (1), RodInertia >= 0 (1),\n"
@@ -730,7 +784,10 @@ std::string abi_header() {
      << "  // interleaved by lane, x[i * kLanes + l] for entry i of sample l; p as for one sample.\n";
   for (const auto& f : lane_function_names()) os << "  GeneratedFunction " << f << "_lanes;\n";
   os << "  // kLanes of the code that filled this descriptor: the width of its lane-wise functions' arrays.\n"
-     << "  int lanes;\n";
+     << "  int lanes;\n"
+     << "  // kkt_factor and kkt_solve, one sample and kLanes samples (arrays interleaved by lane); null where the\n"
+     << "  // factorization is too large to be written out (the runtime's loops factor the model).\n"
+     << "  GeneratedKktFactor kkt_factor, kkt_factor_lanes;\n  GeneratedKktSolve kkt_solve, kkt_solve_lanes;\n";
   os << "};\n\n" << lanes_support() << "}  // namespace hybridyn\n\n#endif  // HYBRIDYN_GENERATED_MODEL_HPP\n";
   return os.str();
 }
@@ -769,6 +826,7 @@ std::vector<std::string> model_files(const Model& m) {
   std::vector<std::string> files = {dir + "model.hpp", dir + "model.cpp"};
   for (const auto& f : model_function_names(m)) files.push_back(dir + f + ".cpp");
   for (const auto& f : lane_function_names()) files.push_back(dir + f + "_lanes.cpp");
+  files.push_back(dir + "kkt.cpp");
   return files;
 }
 
@@ -786,8 +844,10 @@ FileSet emit(const Derivation& d, Part part) {
   if (part != Part::Model) files = emit_descriptor_header();
   if (part == Part::Header) return files;
   const std::string dir = d.model.name + "/";
-  files[dir + "model.hpp"] = header(d);
-  files[dir + "model.cpp"] = descriptor(d);
+  const KktCode kkt = kkt_of(d);
+  files[dir + "model.hpp"] = header(d, kkt);
+  files[dir + "model.cpp"] = descriptor(d, kkt);
+  files[dir + "kkt.cpp"] = kkt_file(d, kkt);
   for (const auto& f : d.functions) files[dir + f.name + ".cpp"] = function_file(d, f);
   for (const auto& f : lane_function_names()) files[dir + f + "_lanes.cpp"] = lanes_file(d, lanes_function(d, f));
   for (const auto& f : model_files(d.model))  // what build systems are told (--print-files)

@@ -1,2 +1,2 @@
 #pragma once
-#define HYBRIDYN_GEN_VERSION "0.4.0"
+#define HYBRIDYN_GEN_VERSION "0.5.0"

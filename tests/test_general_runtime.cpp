@@ -894,6 +894,104 @@ TEST(GeneralRuntime, ForwardDynamicsOfEveryModelAgreesWithAnExtendedPrecisionSol
   }
 }
 
+// The generator writes forward dynamics' KKT factorization and solve out for
+// each model's sparsity (kkt.cpp) where they are small enough; elsewhere the
+// runtime's loops run. On every shipped model, at assembled states and at
+// states far from any assembly (the generated terms are defined at every q,
+// so their zeros are tested where no symmetry of the reference pose helps),
+// against the loops on a copy of the descriptor without them: the same
+// factors to rounding, with L exactly zero wherever the written code leaves
+// it zero (an entry it wrongly took for a structural zero would show there),
+// and the same accelerations and multipliers.
+TEST(GeneralRuntime, WrittenKktFactorizationAgreesWithTheLoopsOnEveryModel) {
+  int written = 0, looped = 0;
+  for (const ModelCase& c : model_cases()) {
+    GeneratedModel loops = *c.generated;
+    const bool has = loops.kkt_factor != nullptr;
+    EXPECT_EQ(has, loops.kkt_factor_lanes != nullptr) << c.name;
+    EXPECT_EQ(has, loops.kkt_solve != nullptr) << c.name;
+    EXPECT_EQ(has, loops.kkt_solve_lanes != nullptr) << c.name;
+    (has ? written : looped) += 1;
+    loops.kkt_factor = loops.kkt_factor_lanes = nullptr;
+    loops.kkt_solve = loops.kkt_solve_lanes = nullptr;
+    const Model m(*c.generated), plain(loops);
+    ForwardDynamicsWorkspace wm(m), wp(plain);
+    const int nq = m.nq(), nc = m.nc(), n = nq + nc;
+    // The written code's structural zeros of L: what it writes as 0 when
+    // every entry of A and B it reads is NaN.
+    std::vector<char> structural_zero(static_cast<std::size_t>(n) * n, 0);
+    if (has) {
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      std::vector<double> A(nq * nq, nan), B(nc * nq, nan), Q(n * n, nan), Lt(n * n, nan), inv(n, nan);
+      EXPECT_EQ(c.generated->kkt_factor(A.data(), B.data(), Q.data(), Lt.data(), inv.data()), 0u) << c.name;
+      for (int j = 0; j < n; ++j)
+        for (int i = j + 1; i < n; ++i) {
+          structural_zero[i * n + j] = Q[j * n + i] == 0;
+          EXPECT_EQ(Q[j * n + i] == 0, Lt[i * n + j] == 0) << c.name << ": L(" << i << ", " << j << ")";
+          EXPECT_TRUE(Q[j * n + i] == 0 || std::isnan(Q[j * n + i])) << c.name << ": L(" << i << ", " << j << ")";
+        }
+    }
+    double factor_difference = 0, solution_difference = 0;
+    int zeros = 0;
+    for (int k = 0; k < 6; ++k) {
+      const bool assembled = k < 3;
+      const Eigen::VectorXd q = assembled ? test::assemble(m, wiggle(reference(m), k, 0.02))
+                                          : wiggle(reference(m), k, 1.0);
+      const Eigen::VectorXd qd = assembled ? consistent_rates(m, q, wiggle(Eigen::VectorXd::Zero(nq), k + 7, 0.3))
+                                           : wiggle(Eigen::VectorXd::Zero(nq), k + 7, 0.3);
+      const Eigen::VectorXd u = wiggle(Eigen::VectorXd::Zero(m.nu()), k + 3, 1.0);
+      Eigen::VectorXd qdd_m(nq), qdd_p(nq), lambda_m(nc), lambda_p(nc);
+      ForwardDynamicsOptions o;
+      o.max_condition = std::numeric_limits<double>::infinity();  // far from any assembly too
+      try {
+        forward_dynamics(m, q, qd, u, wm, qdd_m, lambda_m, o);
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << c.name << " state " << k << ": " << e.what();
+        continue;
+      }
+      forward_dynamics(plain, q, qd, u, wp, qdd_p, lambda_p, o);
+      ASSERT_EQ(wm.solved_by, wp.solved_by) << c.name << " state " << k;
+      if (wm.solved_by != KktSolver::Structured) continue;  // a pivot broke down in both: the LU decided
+      for (int j = 0; j < n; ++j) {
+        const double dj = std::fabs(wp.Q(j, j));
+        factor_difference = std::max(factor_difference, std::fabs(wm.Q(j, j) - wp.Q(j, j)) / dj);
+        factor_difference =
+            std::max(factor_difference, std::fabs(wm.inverse_pivot[j] - wp.inverse_pivot[j]) * dj);
+        for (int i = j + 1; i < n; ++i) {
+          if (structural_zero[i * n + j]) {
+            ++zeros;
+            EXPECT_EQ(wm.Q(i, j), 0) << c.name << " state " << k << ": L(" << i << ", " << j << ")";
+            EXPECT_EQ(wp.Q(i, j), 0) << c.name << " state " << k << ": L(" << i << ", " << j << ")";
+            EXPECT_EQ(wp.Lt(j, i), 0) << c.name << " state " << k << ": d L(" << i << ", " << j << ")";
+          }
+          // L's entries against 1 (its columns are scaled by the pivots),
+          // d L against the pivots' scale.
+          factor_difference = std::max(factor_difference, std::fabs(wm.Q(i, j) - wp.Q(i, j)) / std::max(1.0, std::fabs(wp.Q(i, j))));
+          // (Lt's storage: row i of the factorization's Lt at data()[i * n ...], Lt(j, i) here.)
+          factor_difference = std::max(factor_difference, std::fabs(wm.Lt(j, i) - wp.Lt(j, i)) /
+                                                              std::max(dj, std::fabs(wp.Lt(j, i))));
+        }
+      }
+      Eigen::VectorXd xm(n), xp(n);
+      xm << qdd_m, lambda_m;
+      xp << qdd_p, lambda_p;
+      solution_difference = std::max(solution_difference, (xm - xp).norm() / std::max(xp.norm(), 1e-300));
+    }
+    // Both factorizations round each entry's sum in their own order; the
+    // refined solutions then differ by rounding of the solution.
+    EXPECT_LT(factor_difference, 1e-12) << c.name;
+    EXPECT_LT(solution_difference, 1e-14) << c.name;
+    std::printf("[ kkt ] %-18s %s: factors apart by %.2e, solutions by %.2e, %d zeros of L compared\n",
+                c.name.c_str(), has ? "written out" : "loops      ", factor_difference, solution_difference, zeros);
+  }
+  // Both kinds among the shipped models: the 3PRS-RRP written out, its
+  // extended form (9,988 multiplications) factored by the loops.
+  EXPECT_NE(models::prs3_rrp().kkt_factor, nullptr);
+  EXPECT_EQ(models::prs3_rrp_extended().kkt_factor, nullptr);
+  EXPECT_GT(written, 0);
+  EXPECT_GT(looped, 0);
+}
+
 // Every shipped model: the structured KKT factorization (the default) is the
 // one used, not its LU fallback, and it and the LU are each as accurate as
 // the extended-precision solve allows; both kappa_1 estimates are lower

@@ -5,7 +5,7 @@
 #   cmake --build build-example && build-example/controller
 cmake_minimum_required(VERSION 3.18)
 project(hybridyn_controller_example LANGUAGES CXX)
-find_package(hybridyn 0.4 REQUIRED)
+find_package(hybridyn 0.5 REQUIRED)
 
 # Regenerated whenever models/3prs_rrp_long_rod.yaml changes.
 hybridyn_generate(TARGET long_rod_model MODEL models/3prs_rrp_long_rod.yaml)

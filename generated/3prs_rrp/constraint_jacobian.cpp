@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
 // constraint_jacobian: Constraint Jacobian J = dGamma/dq, nc x nq, row-major: out[i*nq + j] = dGamma_i/dq_j. Reads q only (qd, qdd may be null).
 // 297 operations after CSE (1854 written out without sharing), 177 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"

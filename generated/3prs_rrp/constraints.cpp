@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
 // constraints: Holonomic constraints Gamma(q), zero on the assembled mechanism. out[i], i in constraint order. Reads q only (qd, qdd may be null).
 // 128 operations after CSE (359 written out without sharing), 88 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"

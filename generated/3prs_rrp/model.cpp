@@ -1,10 +1,10 @@
-// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
 #include "model.hpp"
 
 namespace hybridyn_3prs_rrp {
 
 const hybridyn::GeneratedModel model = {
-    model_name, model_file, model_sha256, "0.4.0", parameters_baked,
+    model_name, model_file, model_sha256, "0.5.0", parameters_baked,
     nq, nc, np, nu, npoints, nframes, nderived, njacobians,
     coordinate_names, coordinate_units, actuated_coordinates, effort_names,
     parameter_names, parameter_units, parameter_defaults, reference_pose,
@@ -20,6 +20,7 @@ const hybridyn::GeneratedModel model = {
     0, nullptr, nullptr, nullptr, nullptr, nullptr,  // no force elements
     inverse_dynamics_terms_lanes, dynamics_terms_lanes,
     hybridyn::kLanes,
+    kkt_factor, kkt_factor_lanes, kkt_solve, kkt_solve_lanes,
 };
 
 }  // namespace hybridyn_3prs_rrp

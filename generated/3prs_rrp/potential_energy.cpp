@@ -1,4 +1,4 @@
-// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
 // potential_energy: Potential energy U(q) = -sum m g . r_G (paper eqs. 53-54), J. out[0]. Reads q only (qd, qdd may be null).
 // 97 operations after CSE (338 written out without sharing), 91 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"

@@ -1,10 +1,10 @@
-// Generated from 3prs_rrp_extended.yaml (sha256 bb407316c0201723b7050af9276ec3571095ffa9ddacef5a37e7530d8fb205d8) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from 3prs_rrp_extended.yaml (sha256 bb407316c0201723b7050af9276ec3571095ffa9ddacef5a37e7530d8fb205d8) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
 #include "model.hpp"
 
 namespace hybridyn_3prs_rrp_extended {
 
 const hybridyn::GeneratedModel model = {
-    model_name, model_file, model_sha256, "0.4.0", parameters_baked,
+    model_name, model_file, model_sha256, "0.5.0", parameters_baked,
     nq, nc, np, nu, npoints, nframes, nderived, njacobians,
     coordinate_names, coordinate_units, actuated_coordinates, effort_names,
     parameter_names, parameter_units, parameter_defaults, reference_pose,
@@ -20,6 +20,7 @@ const hybridyn::GeneratedModel model = {
     0, nullptr, nullptr, nullptr, nullptr, nullptr,  // no force elements
     inverse_dynamics_terms_lanes, dynamics_terms_lanes,
     hybridyn::kLanes,
+    nullptr, nullptr, nullptr, nullptr,  // the runtime's loops factor this model
 };
 
 }  // namespace hybridyn_3prs_rrp_extended

@@ -1,4 +1,4 @@
-// Generated from delta.yaml (sha256 33de4c99dc59cc769dbcf73356800038c5d8b03fac011c101d20a5b574b98c22) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from delta.yaml (sha256 33de4c99dc59cc769dbcf73356800038c5d8b03fac011c101d20a5b574b98c22) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
 // dynamics_terms_lanes: dynamics_terms for hybridyn::kLanes samples at once, each array interleaved by lane:
 // q[i * kLanes + l] is q_i of sample l (qd, qdd, out alike); p as for one sample. Lane l holds, bit for bit,
 // what dynamics_terms gives for sample l.

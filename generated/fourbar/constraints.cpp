@@ -1,4 +1,4 @@
-// Generated from fourbar.yaml (sha256 47c61190c739df32adf6acf21f3319a79ba48bb0113e2000b176a67076c3fc30) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from fourbar.yaml (sha256 47c61190c739df32adf6acf21f3319a79ba48bb0113e2000b176a67076c3fc30) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
 // constraints: Holonomic constraints Gamma(q), zero on the assembled mechanism. out[i], i in constraint order. Reads q only (qd, qdd may be null).
 // 23 operations after CSE (29 written out without sharing), 23 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"

@@ -1,4 +1,4 @@
-// Generated from fourbar.yaml (sha256 47c61190c739df32adf6acf21f3319a79ba48bb0113e2000b176a67076c3fc30) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from fourbar.yaml (sha256 47c61190c739df32adf6acf21f3319a79ba48bb0113e2000b176a67076c3fc30) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
 // dynamics_terms_lanes: dynamics_terms for hybridyn::kLanes samples at once, each array interleaved by lane:
 // q[i * kLanes + l] is q_i of sample l (qd, qdd, out alike); p as for one sample. Lane l holds, bit for bit,
 // what dynamics_terms gives for sample l.

@@ -1,10 +1,10 @@
-// Generated from fourbar_spring.yaml (sha256 9ae50f91707e0f851466c42825dd91122c26fe549a0a2c6386e52bd5c628f22b) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from fourbar_spring.yaml (sha256 9ae50f91707e0f851466c42825dd91122c26fe549a0a2c6386e52bd5c628f22b) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
 #include "model.hpp"
 
 namespace hybridyn_fourbar_spring {
 
 const hybridyn::GeneratedModel model = {
-    model_name, model_file, model_sha256, "0.4.0", parameters_baked,
+    model_name, model_file, model_sha256, "0.5.0", parameters_baked,
     nq, nc, np, nu, npoints, nframes, nderived, njacobians,
     coordinate_names, coordinate_units, actuated_coordinates, effort_names,
     parameter_names, parameter_units, parameter_defaults, reference_pose,
@@ -20,6 +20,7 @@ const hybridyn::GeneratedModel model = {
     nforces, force_names, applied_forces, spring_forces, spring_energy, damping_power,
     inverse_dynamics_terms_lanes, dynamics_terms_lanes,
     hybridyn::kLanes,
+    kkt_factor, kkt_factor_lanes, kkt_solve, kkt_solve_lanes,
 };
 
 }  // namespace hybridyn_fourbar_spring

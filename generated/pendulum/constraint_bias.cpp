@@ -1,4 +1,4 @@
-// Generated from pendulum.yaml (sha256 6c255c67a3cd56b8731515a45238819623ba1fe18cedac8e76197d80716ac461) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from pendulum.yaml (sha256 6c255c67a3cd56b8731515a45238819623ba1fe18cedac8e76197d80716ac461) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
 // constraint_bias: Constraint bias Jdot(q, qd) * qd, so that d2Gamma/dt2 = J qdd + bias. out[i]. Reads q, qd.
 // 0 operations after CSE (0 written out without sharing), 0 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"

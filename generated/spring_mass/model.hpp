@@ -1,4 +1,4 @@
-// Generated from spring_mass.yaml (sha256 9a4bb1c502c3d2234723688d641c69792d0ebb19fa3b2840668eac16d1b8f51f) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from spring_mass.yaml (sha256 9a4bb1c502c3d2234723688d641c69792d0ebb19fa3b2840668eac16d1b8f51f) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model 'spring_mass' (a mass on a linear spring-damper (damped harmonic oscillator)).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
@@ -177,6 +177,12 @@ void parameter_terms(const double* q, const double* qd, const double* qdd, const
 void inverse_dynamics_terms_lanes(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // dynamics_terms for hybridyn::kLanes samples at once, arrays interleaved by lane (x[i * kLanes + l]).
 void dynamics_terms_lanes(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Forward dynamics' KKT factorization and solve for this model's sparsity (hybridyn::GeneratedKktFactor,
+// GeneratedKktSolve), one sample and kLanes samples.
+unsigned kkt_factor(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept;
+unsigned kkt_factor_lanes(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept;
+void kkt_solve(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v, double* x) noexcept;
+void kkt_solve_lanes(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v, double* x) noexcept;
 
 // The p the functions read (nevaluation_parameters): the np parameters, then their parameter terms.
 // Call it once per parameter set, not per sample.

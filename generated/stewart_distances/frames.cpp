@@ -1,4 +1,4 @@
-// Generated from stewart_distances.yaml (sha256 c1c40540097370a08485685dfc9b533152d5480ee863de812a51b23a62884504) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from stewart_distances.yaml (sha256 c1c40540097370a08485685dfc9b533152d5480ee863de812a51b23a62884504) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
 // frames: Frame poses in world, nframes x 12: out[12*k + 3*i + j] = R_ij (i, j < 3, row-major), out[12*k + 9 + i] = origin_i. Reads q only (qd, qdd may be null).
 // 24 operations after CSE (49 written out without sharing), 24 temporaries; reads the parameter terms p[np + k].
 #include "model.hpp"

@@ -1,4 +1,4 @@
-// Generated from stewart_distances.yaml (sha256 c1c40540097370a08485685dfc9b533152d5480ee863de812a51b23a62884504) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from stewart_distances.yaml (sha256 c1c40540097370a08485685dfc9b533152d5480ee863de812a51b23a62884504) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
 // Sizes, names and parameter order of model 'stewart_distances' (Gough-Stewart 6-UPS platform (6-6), SimMechanics demo geometry, massless legs as variable-length distances).
 // Every function has the one signature
 //   void f(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
@@ -161,6 +161,12 @@ void parameter_terms(const double* q, const double* qd, const double* qdd, const
 void inverse_dynamics_terms_lanes(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // dynamics_terms for hybridyn::kLanes samples at once, arrays interleaved by lane (x[i * kLanes + l]).
 void dynamics_terms_lanes(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
+// Forward dynamics' KKT factorization and solve for this model's sparsity (hybridyn::GeneratedKktFactor,
+// GeneratedKktSolve), one sample and kLanes samples.
+unsigned kkt_factor(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept;
+unsigned kkt_factor_lanes(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept;
+void kkt_solve(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v, double* x) noexcept;
+void kkt_solve_lanes(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v, double* x) noexcept;
 
 // The p the functions read (nevaluation_parameters): the np parameters, then their parameter terms.
 // Call it once per parameter set, not per sample.

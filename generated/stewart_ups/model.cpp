@@ -1,10 +1,10 @@
-// Generated from stewart_ups.yaml (sha256 2438a516e803ba1b4c17dd3b1123d379b580fc7f55bfa04793323e6bf24bce3d) by hybridyn-gen 0.4.0. Do not edit: change the model file or the generator and regenerate.
+// Generated from stewart_ups.yaml (sha256 2438a516e803ba1b4c17dd3b1123d379b580fc7f55bfa04793323e6bf24bce3d) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
 #include "model.hpp"
 
 namespace hybridyn_stewart_ups {
 
 const hybridyn::GeneratedModel model = {
-    model_name, model_file, model_sha256, "0.4.0", parameters_baked,
+    model_name, model_file, model_sha256, "0.5.0", parameters_baked,
     nq, nc, np, nu, npoints, nframes, nderived, njacobians,
     coordinate_names, coordinate_units, actuated_coordinates, effort_names,
     parameter_names, parameter_units, parameter_defaults, reference_pose,
@@ -20,6 +20,7 @@ const hybridyn::GeneratedModel model = {
     0, nullptr, nullptr, nullptr, nullptr, nullptr,  // no force elements
     inverse_dynamics_terms_lanes, dynamics_terms_lanes,
     hybridyn::kLanes,
+    nullptr, nullptr, nullptr, nullptr,  // the runtime's loops factor this model
 };
 
 }  // namespace hybridyn_stewart_ups

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 #include "hybridyn/generated_terms.hpp"
 #include "hybridyn/inverse_dynamics.hpp"
@@ -424,13 +425,38 @@ T kkt_condition_bound(int nq, int nc, const KktArrays<T>& a, const KktNorms<T>& 
 // z = K^-T E sign(y1) (K^-T = E K^-1 E), then y2 = K^-1 e_argmax|z|.
 // The factorization, the solution and its refinement step; the lanes whose
 // factorization did not break down.
+// The generator's kkt_factor and kkt_solve (its kkt.cpp: the two
+// functions above written out for the model's sparsity, without its zeros),
+// for one sample or lane-wise; the loops above where it wrote none. They
+// write the same arrays (with L's zeros), which the condition's bound and
+// estimate read.
+double* raw(double* x) { return x; }
+double* raw(Lane* x) { return reinterpret_cast<double*>(x); }  // interleaved by lane, as the generated code reads them
 template <class T>
-unsigned factor_and_solve_structured(int nq, int nc, const KktArrays<T>& a) {
-  const unsigned regular = factor_structured(nq, nc, a);
+struct WrittenKkt {
+  GeneratedKktFactor factor;
+  GeneratedKktSolve solve;
+};
+template <class T>
+WrittenKkt<T> written_kkt(const GeneratedModel& g) {
+  if (std::is_same<T, double>::value) return {g.kkt_factor, g.kkt_solve};
+  return {g.kkt_factor_lanes, g.kkt_solve_lanes};
+}
+template <class T>
+void solve_once(const WrittenKkt<T>& w, int nq, int nc, const KktArrays<T>& a, T* v, T* x) {
+  if (w.solve) w.solve(raw(a.Q), raw(a.Lt), raw(a.B), raw(a.inverse_pivot), raw(v), raw(x));
+  else solve_structured<1, T>(nq, nc, a, {v}, {x});
+}
+template <class T>
+unsigned factor_and_solve_structured(const GeneratedModel& g, int nq, int nc, const KktArrays<T>& a) {
+  WrittenKkt<T> w = written_kkt<T>(g);
+  if (!w.factor || !w.solve) w = {nullptr, nullptr};  // both or neither
+  const unsigned regular =
+      w.factor ? w.factor(raw(a.A), raw(a.B), raw(a.Q), raw(a.Lt), raw(a.inverse_pivot)) : factor_structured(nq, nc, a);
   if (!regular) return 0;
-  solve_structured<1, T>(nq, nc, a, {a.rhs}, {a.x});
+  solve_once(w, nq, nc, a, a.rhs, a.x);
   kkt_residual(nq, nc, a, a.x, a.rhs, a.residual);
-  solve_structured<1, T>(nq, nc, a, {a.residual}, {a.cx});
+  solve_once(w, nq, nc, a, a.residual, a.cx);
   for (int i = 0; i < nq + nc; ++i) a.x[i] += a.cx[i];
   return regular;
 }
@@ -438,7 +464,7 @@ unsigned factor_and_solve_structured(int nq, int nc, const KktArrays<T>& a) {
 bool solve_kkt_structured(const Model& m, int nq, int nc, ForwardDynamicsWorkspace& ws, const ForwardDynamicsOptions& o,
                           const KktNorms<double>& norms) {
   const KktArrays<double> a = arrays(ws, m);
-  if (!factor_and_solve_structured(nq, nc, a)) return false;
+  if (!factor_and_solve_structured(m.generated(), nq, nc, a)) return false;
   const int n = nq + nc;
   if (o.max_condition == std::numeric_limits<double>::infinity()) return true;  // an infinite limit skips the conditioning
   ws.condition_bound = kkt_condition_bound(nq, nc, a, norms);
@@ -619,7 +645,7 @@ unsigned forward_dynamics_lanes(const Model& m, const double* const (&q)[kLanes]
   const KktNorms<Lane> norms = equilibrate(nq, nc, a);
   if (o.max_condition != std::numeric_limits<double>::infinity()) done &= ~lane_bits(noise_row(norms));  // the single call refuses
   if (!done) return 0;
-  done &= factor_and_solve_structured(nq, nc, a);
+  done &= factor_and_solve_structured(m.generated(), nq, nc, a);
   if (!done) return 0;
   if (o.max_condition != std::numeric_limits<double>::infinity()) {
     const Lane bound = kkt_condition_bound(nq, nc, a, norms);

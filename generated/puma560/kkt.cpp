@@ -1,0 +1,199 @@
+// Generated from puma560.yaml (sha256 f673d2525ee22602f6983d52f9bede481705b69ee40add1b1597e611adb2187f) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
+// kkt_factor, kkt_solve: forward dynamics' structured KKT factorization (L D L^T) and its solve, the
+// runtime's factor_structured and solve_structured written out for this model's sparsity: L has 15 of its
+// 15 entries below the diagonal, 35 multiplications in the column updates.
+#include "model.hpp"
+
+namespace hybridyn_puma560 {
+
+namespace {
+
+// One sample (double) or kLanes samples (hybridyn::Lane, arrays interleaved by lane): the same
+// operations in the same order, so that each lane is, bit for bit, the one-sample call.
+template <class T>
+struct KktIo;
+template <>
+struct KktIo<double> {
+  static double get(const double* x, int i) noexcept { return x[i]; }
+  static void put(double* x, int i, double v) noexcept { x[i] = v; }
+  static bool all() noexcept { return true; }
+  // The pivot of the expected sign (d > 0 for a coordinate, < 0 for a constraint), it and its reciprocal finite.
+  static bool good(double d, double s, bool positive) noexcept {
+    const double signed_pivot = positive ? d : -d;
+    return (signed_pivot > 0) & (signed_pivot - signed_pivot == 0) & (s - s == 0);
+  }
+  static unsigned bits(bool ok) noexcept { return ok ? 1u : 0u; }
+};
+template <>
+struct KktIo<hybridyn::Lane> {
+  using T = hybridyn::Lane;
+  using Mask = decltype(T{} == T{});
+  static T get(const double* x, int i) noexcept { return hybridyn::lanes::load(x + i * hybridyn::kLanes); }
+  static void put(double* x, int i, T v) noexcept { hybridyn::lanes::store(x + i * hybridyn::kLanes, v); }
+  static Mask all() noexcept { return T{} == T{}; }
+  static Mask good(T d, T s, bool positive) noexcept {
+    const T signed_pivot = positive ? d : -d;
+    return (signed_pivot > 0) & (signed_pivot - signed_pivot == 0) & (s - s == 0);
+  }
+  static unsigned bits(Mask ok) noexcept {
+    unsigned b = 0;
+    for (int l = 0; l < hybridyn::kLanes; ++l) b |= (ok[l] != 0 ? 1u : 0u) << l;
+    return b;
+  }
+};
+
+// Q = [A + B^T B, B^T; B, 0] = L D L^T, in the runtime's storage (n = 6): Q column-major, d_j on its diagonal and L(i, j) below;
+// Lt row i holds d_k L(i, k), k < i; inverse_pivot 1 / d. Every entry there is written (zeros where L has none).
+// Every column is computed; the result says for which samples every pivot had its sign and was finite.
+template <class T>
+unsigned factor(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {
+  using Io = KktIo<T>;
+  auto ok = Io::all();
+  // column 0
+  const T c0_0 = Io::get(A, 0);
+  const T c1_0 = Io::get(A, 1);
+  const T c2_0 = Io::get(A, 2);
+  const T c3_0 = Io::get(A, 3);
+  const T c4_0 = Io::get(A, 4);
+  const T c5_0 = Io::get(A, 5);
+  const T s0 = 1.0 / c0_0;
+  ok = ok & Io::good(c0_0, s0, true);
+  Io::put(inverse_pivot, 0, s0);
+  Io::put(Q, 0, c0_0);
+  const T l1_0 = c1_0 * s0;
+  Io::put(Q, 1, l1_0);
+  Io::put(Lt, 6, c1_0);
+  const T l2_0 = c2_0 * s0;
+  Io::put(Q, 2, l2_0);
+  Io::put(Lt, 12, c2_0);
+  const T l3_0 = c3_0 * s0;
+  Io::put(Q, 3, l3_0);
+  Io::put(Lt, 18, c3_0);
+  const T l4_0 = c4_0 * s0;
+  Io::put(Q, 4, l4_0);
+  Io::put(Lt, 24, c4_0);
+  const T l5_0 = c5_0 * s0;
+  Io::put(Q, 5, l5_0);
+  Io::put(Lt, 30, c5_0);
+  // column 1
+  const T c1_1 = Io::get(A, 7) - l1_0 * c1_0;
+  const T c2_1 = Io::get(A, 8) - l2_0 * c1_0;
+  const T c3_1 = Io::get(A, 9) - l3_0 * c1_0;
+  const T c4_1 = Io::get(A, 10) - l4_0 * c1_0;
+  const T c5_1 = Io::get(A, 11) - l5_0 * c1_0;
+  const T s1 = 1.0 / c1_1;
+  ok = ok & Io::good(c1_1, s1, true);
+  Io::put(inverse_pivot, 1, s1);
+  Io::put(Q, 7, c1_1);
+  const T l2_1 = c2_1 * s1;
+  Io::put(Q, 8, l2_1);
+  Io::put(Lt, 13, c2_1);
+  const T l3_1 = c3_1 * s1;
+  Io::put(Q, 9, l3_1);
+  Io::put(Lt, 19, c3_1);
+  const T l4_1 = c4_1 * s1;
+  Io::put(Q, 10, l4_1);
+  Io::put(Lt, 25, c4_1);
+  const T l5_1 = c5_1 * s1;
+  Io::put(Q, 11, l5_1);
+  Io::put(Lt, 31, c5_1);
+  // column 2
+  const T c2_2 = Io::get(A, 14) - l2_0 * c2_0 - l2_1 * c2_1;
+  const T c3_2 = Io::get(A, 15) - l3_0 * c2_0 - l3_1 * c2_1;
+  const T c4_2 = Io::get(A, 16) - l4_0 * c2_0 - l4_1 * c2_1;
+  const T c5_2 = Io::get(A, 17) - l5_0 * c2_0 - l5_1 * c2_1;
+  const T s2 = 1.0 / c2_2;
+  ok = ok & Io::good(c2_2, s2, true);
+  Io::put(inverse_pivot, 2, s2);
+  Io::put(Q, 14, c2_2);
+  const T l3_2 = c3_2 * s2;
+  Io::put(Q, 15, l3_2);
+  Io::put(Lt, 20, c3_2);
+  const T l4_2 = c4_2 * s2;
+  Io::put(Q, 16, l4_2);
+  Io::put(Lt, 26, c4_2);
+  const T l5_2 = c5_2 * s2;
+  Io::put(Q, 17, l5_2);
+  Io::put(Lt, 32, c5_2);
+  // column 3
+  const T c3_3 = Io::get(A, 21) - l3_0 * c3_0 - l3_1 * c3_1 - l3_2 * c3_2;
+  const T c4_3 = Io::get(A, 22) - l4_0 * c3_0 - l4_1 * c3_1 - l4_2 * c3_2;
+  const T c5_3 = Io::get(A, 23) - l5_0 * c3_0 - l5_1 * c3_1 - l5_2 * c3_2;
+  const T s3 = 1.0 / c3_3;
+  ok = ok & Io::good(c3_3, s3, true);
+  Io::put(inverse_pivot, 3, s3);
+  Io::put(Q, 21, c3_3);
+  const T l4_3 = c4_3 * s3;
+  Io::put(Q, 22, l4_3);
+  Io::put(Lt, 27, c4_3);
+  const T l5_3 = c5_3 * s3;
+  Io::put(Q, 23, l5_3);
+  Io::put(Lt, 33, c5_3);
+  // column 4
+  const T c4_4 = Io::get(A, 28) - l4_0 * c4_0 - l4_1 * c4_1 - l4_2 * c4_2 - l4_3 * c4_3;
+  const T c5_4 = -(l5_0 * c4_0) - l5_1 * c4_1 - l5_2 * c4_2 - l5_3 * c4_3;
+  const T s4 = 1.0 / c4_4;
+  ok = ok & Io::good(c4_4, s4, true);
+  Io::put(inverse_pivot, 4, s4);
+  Io::put(Q, 28, c4_4);
+  const T l5_4 = c5_4 * s4;
+  Io::put(Q, 29, l5_4);
+  Io::put(Lt, 34, c5_4);
+  // column 5
+  const T c5_5 = Io::get(A, 35) - l5_0 * c5_0 - l5_1 * c5_1 - l5_2 * c5_2 - l5_3 * c5_3 - l5_4 * c5_4;
+  const T s5 = 1.0 / c5_5;
+  ok = ok & Io::good(c5_5, s5, true);
+  Io::put(inverse_pivot, 5, s5);
+  Io::put(Q, 35, c5_5);
+  return Io::bits(ok);
+}
+
+// x = K^-1 v for K = [A, -B^T; B, 0] from the factors above; v is read before x is written (x may be v).
+template <class T>
+void solve(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v,
+           double* x) noexcept {
+  using Io = KktIo<T>;
+  const T w0 = Io::get(v, 0);
+  const T w1 = Io::get(v, 1);
+  const T w2 = Io::get(v, 2);
+  const T w3 = Io::get(v, 3);
+  const T w4 = Io::get(v, 4);
+  const T w5 = Io::get(v, 5);
+  const T y0 = w0;
+  const T y1 = w1 - Io::get(Q, 1) * y0;
+  const T y2 = w2 - Io::get(Q, 2) * y0 - Io::get(Q, 8) * y1;
+  const T y3 = w3 - Io::get(Q, 3) * y0 - Io::get(Q, 9) * y1 - Io::get(Q, 15) * y2;
+  const T y4 = w4 - Io::get(Q, 4) * y0 - Io::get(Q, 10) * y1 - Io::get(Q, 16) * y2 - Io::get(Q, 22) * y3;
+  const T y5 = w5 - Io::get(Q, 5) * y0 - Io::get(Q, 11) * y1 - Io::get(Q, 17) * y2 - Io::get(Q, 23) * y3 - Io::get(Q, 29) * y4;
+  const T z5 = y5 * Io::get(inverse_pivot, 5);
+  const T z4 = (y4 - Io::get(Lt, 34) * z5) * Io::get(inverse_pivot, 4);
+  const T z3 = (y3 - Io::get(Lt, 33) * z5 - Io::get(Lt, 27) * z4) * Io::get(inverse_pivot, 3);
+  const T z2 = (y2 - Io::get(Lt, 32) * z5 - Io::get(Lt, 26) * z4 - Io::get(Lt, 20) * z3) * Io::get(inverse_pivot, 2);
+  const T z1 = (y1 - Io::get(Lt, 31) * z5 - Io::get(Lt, 25) * z4 - Io::get(Lt, 19) * z3 - Io::get(Lt, 13) * z2) * Io::get(inverse_pivot, 1);
+  const T z0 = (y0 - Io::get(Lt, 30) * z5 - Io::get(Lt, 24) * z4 - Io::get(Lt, 18) * z3 - Io::get(Lt, 12) * z2 - Io::get(Lt, 6) * z1) * Io::get(inverse_pivot, 0);
+  Io::put(x, 0, z0);
+  Io::put(x, 1, z1);
+  Io::put(x, 2, z2);
+  Io::put(x, 3, z3);
+  Io::put(x, 4, z4);
+  Io::put(x, 5, z5);
+}
+
+}  // namespace
+
+unsigned kkt_factor(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {
+  return factor<double>(A, B, Q, Lt, inverse_pivot);
+}
+unsigned kkt_factor_lanes(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {
+  return factor<hybridyn::Lane>(A, B, Q, Lt, inverse_pivot);
+}
+void kkt_solve(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v,
+               double* x) noexcept {
+  solve<double>(Q, Lt, B, inverse_pivot, v, x);
+}
+void kkt_solve_lanes(const double* Q, const double* Lt, const double* B, const double* inverse_pivot,
+                     const double* v, double* x) noexcept {
+  solve<hybridyn::Lane>(Q, Lt, B, inverse_pivot, v, x);
+}
+
+}  // namespace hybridyn_puma560

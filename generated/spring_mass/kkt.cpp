@@ -1,0 +1,89 @@
+// Generated from spring_mass.yaml (sha256 9a4bb1c502c3d2234723688d641c69792d0ebb19fa3b2840668eac16d1b8f51f) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
+// kkt_factor, kkt_solve: forward dynamics' structured KKT factorization (L D L^T) and its solve, the
+// runtime's factor_structured and solve_structured written out for this model's sparsity: L has 0 of its
+// 0 entries below the diagonal, 0 multiplications in the column updates.
+#include "model.hpp"
+
+namespace hybridyn_spring_mass {
+
+namespace {
+
+// One sample (double) or kLanes samples (hybridyn::Lane, arrays interleaved by lane): the same
+// operations in the same order, so that each lane is, bit for bit, the one-sample call.
+template <class T>
+struct KktIo;
+template <>
+struct KktIo<double> {
+  static double get(const double* x, int i) noexcept { return x[i]; }
+  static void put(double* x, int i, double v) noexcept { x[i] = v; }
+  static bool all() noexcept { return true; }
+  // The pivot of the expected sign (d > 0 for a coordinate, < 0 for a constraint), it and its reciprocal finite.
+  static bool good(double d, double s, bool positive) noexcept {
+    const double signed_pivot = positive ? d : -d;
+    return (signed_pivot > 0) & (signed_pivot - signed_pivot == 0) & (s - s == 0);
+  }
+  static unsigned bits(bool ok) noexcept { return ok ? 1u : 0u; }
+};
+template <>
+struct KktIo<hybridyn::Lane> {
+  using T = hybridyn::Lane;
+  using Mask = decltype(T{} == T{});
+  static T get(const double* x, int i) noexcept { return hybridyn::lanes::load(x + i * hybridyn::kLanes); }
+  static void put(double* x, int i, T v) noexcept { hybridyn::lanes::store(x + i * hybridyn::kLanes, v); }
+  static Mask all() noexcept { return T{} == T{}; }
+  static Mask good(T d, T s, bool positive) noexcept {
+    const T signed_pivot = positive ? d : -d;
+    return (signed_pivot > 0) & (signed_pivot - signed_pivot == 0) & (s - s == 0);
+  }
+  static unsigned bits(Mask ok) noexcept {
+    unsigned b = 0;
+    for (int l = 0; l < hybridyn::kLanes; ++l) b |= (ok[l] != 0 ? 1u : 0u) << l;
+    return b;
+  }
+};
+
+// Q = [A + B^T B, B^T; B, 0] = L D L^T, in the runtime's storage (n = 1): Q column-major, d_j on its diagonal and L(i, j) below;
+// Lt row i holds d_k L(i, k), k < i; inverse_pivot 1 / d. Every entry there is written (zeros where L has none).
+// Every column is computed; the result says for which samples every pivot had its sign and was finite.
+template <class T>
+unsigned factor(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {
+  using Io = KktIo<T>;
+  auto ok = Io::all();
+  // column 0
+  const T c0_0 = Io::get(A, 0);
+  const T s0 = 1.0 / c0_0;
+  ok = ok & Io::good(c0_0, s0, true);
+  Io::put(inverse_pivot, 0, s0);
+  Io::put(Q, 0, c0_0);
+  return Io::bits(ok);
+}
+
+// x = K^-1 v for K = [A, -B^T; B, 0] from the factors above; v is read before x is written (x may be v).
+template <class T>
+void solve(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v,
+           double* x) noexcept {
+  using Io = KktIo<T>;
+  const T w0 = Io::get(v, 0);
+  const T y0 = w0;
+  const T z0 = y0 * Io::get(inverse_pivot, 0);
+  Io::put(x, 0, z0);
+}
+
+}  // namespace
+
+unsigned kkt_factor(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {
+  return factor<double>(A, B, Q, Lt, inverse_pivot);
+}
+unsigned kkt_factor_lanes(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {
+  return factor<hybridyn::Lane>(A, B, Q, Lt, inverse_pivot);
+}
+void kkt_solve(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v,
+               double* x) noexcept {
+  solve<double>(Q, Lt, B, inverse_pivot, v, x);
+}
+void kkt_solve_lanes(const double* Q, const double* Lt, const double* B, const double* inverse_pivot,
+                     const double* v, double* x) noexcept {
+  solve<hybridyn::Lane>(Q, Lt, B, inverse_pivot, v, x);
+}
+
+}  // namespace hybridyn_spring_mass

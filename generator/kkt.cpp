@@ -1,0 +1,168 @@
+#include "kkt.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace hybridyn::gen {
+
+namespace {
+std::string at(const char* array, long i) { return "Io::get(" + std::string(array) + ", " + std::to_string(i) + ")"; }
+std::string name(char c, int i, int j) { return std::string(1, c) + std::to_string(i) + "_" + std::to_string(j); }
+std::string name(char c, int i) { return std::string(1, c) + std::to_string(i); }
+}  // namespace
+
+KktCode kkt_code(const KktPattern& p, const std::string& ns) {
+  const int nq = p.nq, nc = p.nc, n = nq + nc;
+  if (p.M.size() != static_cast<std::size_t>(nq) * nq || p.J.size() != static_cast<std::size_t>(nc) * nq)
+    throw std::logic_error("kkt_code: the pattern's sizes differ from nq and nc");
+  const auto m = [&](int i, int j) { return p.M[i * nq + j] || p.M[j * nq + i]; };  // M is symmetric
+  const auto jac = [&](int r, int j) { return static_cast<bool>(p.J[r * nq + j]); };
+  // L's structural nonzeros below the diagonal, in the runtime's order of
+  // elimination (coordinates, then constraints): those of
+  // Q = [A + B^T B, B^T; B, 0], then the fill, column by column (L(i, j) for
+  // i > j is nonzero where Q(i, j) is or some k < j has L(i, k) and L(j, k)).
+  std::vector<char> L(static_cast<std::size_t>(n) * n, 0);
+  const auto l = [&](int i, int j) -> char& { return L[static_cast<std::size_t>(i) * n + j]; };
+  for (int j = 0; j < nq; ++j) {
+    for (int i = j + 1; i < nq; ++i) {
+      bool nz = m(i, j);
+      for (int r = 0; r < nc && !nz; ++r) nz = jac(r, i) && jac(r, j);
+      l(i, j) = nz;
+    }
+    for (int r = 0; r < nc; ++r) l(nq + r, j) = jac(r, j);
+  }
+  for (int j = 0; j < n; ++j)
+    for (int i = j + 1; i < n; ++i)
+      for (int k = 0; k < j && !l(i, j); ++k)
+        if (l(i, k) && l(j, k)) l(i, j) = 1;
+  KktCode c;
+  for (int j = 0; j < n; ++j)
+    for (int i = j; i < n; ++i) {
+      if (i > j && !l(i, j)) continue;
+      if (i > j) ++c.nonzeros;
+      for (int k = 0; k < j; ++k)
+        if (l(j, k) && (i == j || l(i, k))) ++c.updates;
+    }
+  if (c.updates > kLargestWrittenKktUpdates) return c;
+  c.written = true;
+  std::ostringstream os;
+  os << "namespace " << ns << " {\n\nnamespace {\n\n"
+     << "// One sample (double) or kLanes samples (hybridyn::Lane, arrays interleaved by lane): the same\n"
+     << "// operations in the same order, so that each lane is, bit for bit, the one-sample call.\n"
+     << "template <class T>\nstruct KktIo;\n"
+     << "template <>\nstruct KktIo<double> {\n"
+     << "  static double get(const double* x, int i) noexcept { return x[i]; }\n"
+     << "  static void put(double* x, int i, double v) noexcept { x[i] = v; }\n"
+     << "  static bool all() noexcept { return true; }\n"
+     << "  // The pivot of the expected sign (d > 0 for a coordinate, < 0 for a constraint), it and its reciprocal finite.\n"
+     << "  static bool good(double d, double s, bool positive) noexcept {\n"
+     << "    const double signed_pivot = positive ? d : -d;\n"
+     << "    return (signed_pivot > 0) & (signed_pivot - signed_pivot == 0) & (s - s == 0);\n  }\n"
+     << "  static unsigned bits(bool ok) noexcept { return ok ? 1u : 0u; }\n};\n"
+     << "template <>\nstruct KktIo<hybridyn::Lane> {\n"
+     << "  using T = hybridyn::Lane;\n  using Mask = decltype(T{} == T{});\n"
+     << "  static T get(const double* x, int i) noexcept { return hybridyn::lanes::load(x + i * hybridyn::kLanes); }\n"
+     << "  static void put(double* x, int i, T v) noexcept { hybridyn::lanes::store(x + i * hybridyn::kLanes, v); }\n"
+     << "  static Mask all() noexcept { return T{} == T{}; }\n"
+     << "  static Mask good(T d, T s, bool positive) noexcept {\n"
+     << "    const T signed_pivot = positive ? d : -d;\n"
+     << "    return (signed_pivot > 0) & (signed_pivot - signed_pivot == 0) & (s - s == 0);\n  }\n"
+     << "  static unsigned bits(Mask ok) noexcept {\n    unsigned b = 0;\n"
+     << "    for (int l = 0; l < hybridyn::kLanes; ++l) b |= (ok[l] != 0 ? 1u : 0u) << l;\n    return b;\n  }\n};\n\n";
+
+  // The factorization: column j of Q less its projections on the earlier
+  // columns, sum_k L(i, k) d_k L(j, k), its pivot d_j, then L(i, j) =
+  // c_ij / d_j; c_ij (= d_j L(i, j)) is what Lt keeps.
+  os << "// Q = [A + B^T B, B^T; B, 0] = L D L^T, in the runtime's storage (n = " << n
+     << "): Q column-major, d_j on its diagonal and L(i, j) below;\n"
+     << "// Lt row i holds d_k L(i, k), k < i; inverse_pivot 1 / d. Every entry there is written (zeros where L has none).\n"
+     << "// Every column is computed; the result says for which samples every pivot had its sign and was finite.\n"
+     << "template <class T>\n"
+     << "unsigned factor(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {\n"
+     << "  using Io = KktIo<T>;\n  auto ok = Io::all();\n";
+  for (int j = 0; j < n; ++j) {
+    os << "  // column " << j << "\n";
+    for (int i = j; i < n; ++i) {
+      if (i > j && !l(i, j)) continue;
+      std::string e;
+      if (i < nq) {  // j <= i < nq: A + B^T B
+        if (m(i, j) || i == j) e = at("A", static_cast<long>(j) * nq + i);
+        for (int r = 0; r < nc; ++r)
+          if (jac(r, i) && jac(r, j))
+            e += (e.empty() ? "" : " + ") + at("B", static_cast<long>(r) * nq + i) + " * " +
+                 at("B", static_cast<long>(r) * nq + j);
+      } else if (j < nq && jac(i - nq, j)) {
+        e = at("B", static_cast<long>(i - nq) * nq + j);
+      }
+      for (int k = 0; k < j; ++k) {
+        if (!(l(j, k) && (i == j || l(i, k)))) continue;
+        const std::string product = name('l', i, k) + " * " + name('c', j, k);
+        e = e.empty() ? "-(" + product + ")" : e + " - " + product;
+      }
+      if (e.empty()) e = "T{}";
+      os << "  const T " << name('c', i, j) << " = " << e << ";\n";
+    }
+    const std::string d = name('c', j, j), s = name('s', j);
+    os << "  const T " << s << " = 1.0 / " << d << ";\n"
+       << "  ok = ok & Io::good(" << d << ", " << s << ", " << (j < nq ? "true" : "false") << ");\n"
+       << "  Io::put(inverse_pivot, " << j << ", " << s << ");\n"
+       << "  Io::put(Q, " << static_cast<long>(j) * n + j << ", " << d << ");\n";
+    for (int i = j + 1; i < n; ++i) {
+      const long q = static_cast<long>(j) * n + i, t = static_cast<long>(i) * n + j;
+      if (!l(i, j)) {
+        os << "  Io::put(Q, " << q << ", T{});\n  Io::put(Lt, " << t << ", T{});\n";
+        continue;
+      }
+      os << "  const T " << name('l', i, j) << " = " << name('c', i, j) << " * " << s << ";\n"
+         << "  Io::put(Q, " << q << ", " << name('l', i, j) << ");\n"
+         << "  Io::put(Lt, " << t << ", " << name('c', i, j) << ");\n";
+    }
+  }
+  os << "  return Io::bits(ok);\n}\n\n";
+
+  // The solve: K [y; mu] = v <=> Q [y; -mu] = [v_h + B^T v_t; v_t].
+  os << "// x = K^-1 v for K = [A, -B^T; B, 0] from the factors above; v is read before x is written (x may be v).\n"
+     << "template <class T>\n"
+     << "void solve(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v,\n"
+     << "           double* x) noexcept {\n  using Io = KktIo<T>;\n";
+  for (int r = 0; r < nc; ++r) os << "  const T " << name('w', nq + r) << " = " << at("v", nq + r) << ";\n";
+  for (int i = 0; i < nq; ++i) {
+    std::string e = at("v", i);
+    for (int r = 0; r < nc; ++r)
+      if (jac(r, i)) e += " + " + at("B", static_cast<long>(r) * nq + i) + " * " + name('w', nq + r);
+    os << "  const T " << name('w', i) << " = " << e << ";\n";
+  }
+  for (int i = 0; i < n; ++i) {  // L y = w
+    std::string e = name('w', i);
+    for (int j = 0; j < i; ++j)
+      if (l(i, j)) e += " - " + at("Q", static_cast<long>(j) * n + i) + " * " + name('y', j);
+    os << "  const T " << name('y', i) << " = " << e << ";\n";
+  }
+  for (int i = n - 1; i >= 0; --i) {  // D L^T z = y, Lt(k, i) = d_i L(k, i)
+    std::string e = name('y', i);
+    bool any = false;
+    for (int k = n - 1; k > i; --k)
+      if (l(k, i)) {
+        e += " - " + at("Lt", static_cast<long>(k) * n + i) + " * " + name('z', k);
+        any = true;
+      }
+    os << "  const T " << name('z', i) << " = " << (any ? "(" + e + ")" : e) << " * " << at("inverse_pivot", i)
+       << ";\n";
+  }
+  for (int i = 0; i < n; ++i)
+    os << "  Io::put(x, " << i << ", " << (i < nq ? "" : "-") << name('z', i) << ");\n";
+  os << "}\n\n}  // namespace\n\n";
+  os << "unsigned kkt_factor(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {\n"
+     << "  return factor<double>(A, B, Q, Lt, inverse_pivot);\n}\n"
+     << "unsigned kkt_factor_lanes(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {\n"
+     << "  return factor<hybridyn::Lane>(A, B, Q, Lt, inverse_pivot);\n}\n"
+     << "void kkt_solve(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v,\n"
+     << "               double* x) noexcept {\n  solve<double>(Q, Lt, B, inverse_pivot, v, x);\n}\n"
+     << "void kkt_solve_lanes(const double* Q, const double* Lt, const double* B, const double* inverse_pivot,\n"
+     << "                     const double* v, double* x) noexcept {\n  solve<hybridyn::Lane>(Q, Lt, B, inverse_pivot, v, x);\n}\n\n"
+     << "}  // namespace " << ns << "\n";
+  c.body = os.str();
+  return c;
+}
+
+}  // namespace hybridyn::gen

@@ -1,0 +1,35 @@
+// Forward dynamics' structured KKT factorization and its solve written out
+// for one model's sparsity (the generated file kkt.cpp): the runtime's
+// factor_structured and solve_structured (runtime/src/forward_dynamics.cpp)
+// as straight-line code that neither reads nor multiplies the entries of M,
+// J and L that are zero for every q.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace hybridyn::gen {
+
+// Which entries of M (nq x nq, row-major) and J (nc x nq, row-major) can be
+// nonzero: those whose generated expression is not identically 0.
+struct KktPattern {
+  int nq = 0, nc = 0;
+  std::vector<bool> M, J;
+};
+
+// Above this many multiplications in the factorization's updates the code is
+// not written (the runtime's loops factor such a model): the code grows with
+// them, and past a few thousand compiling it costs more than the loops lose
+// (the 32-joint chain, M full: 5,456; the 3PRS-RRP: 630).
+constexpr long kLargestWrittenKktUpdates = 4000;
+
+struct KktCode {
+  bool written = false;  // false: too large (kLargestWrittenKktUpdates), no functions defined
+  long updates = 0;      // multiplications of the factorization's column updates
+  long nonzeros = 0;     // structural nonzeros of L below the diagonal, of n (n - 1) / 2
+  std::string body;      // the definitions of kkt_factor, kkt_solve and their _lanes forms, in namespace ns
+};
+
+KktCode kkt_code(const KktPattern& p, const std::string& ns);
+
+}  // namespace hybridyn::gen
