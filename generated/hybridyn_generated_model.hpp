@@ -12,12 +12,13 @@ namespace hybridyn {
 using GeneratedFunction = void (*)(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // The force elements' functions: t, the time (s), in place of qdd.
 using GeneratedForceFunction = void (*)(const double* q, const double* qd, double t, const double* p, double* out) noexcept;
-// Forward dynamics' structured KKT factorization Q = L D L^T and its solve x = K^-1 v
-// (runtime/src/forward_dynamics.cpp), written out for one model's sparsity: A (nq x nq, column-major) and
-// B (nc x nq, row-major) are the equilibrated M and J; Q and Lt n x n, inverse_pivot, v and x n (n = nq + nc;
-// x may be v). The factorization's result has bit l set where sample l factored (bit 0 for one sample).
-using GeneratedKktFactor = unsigned (*)(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept;
-using GeneratedKktSolve = void (*)(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v, double* x) noexcept;
+// Forward dynamics' structured KKT factorization Q = L D L^T, the solution x = K^-1 rhs and one step of
+// refinement with a long double residual (runtime/src/forward_dynamics.cpp, factor_and_solve_structured),
+// written out for one model's sparsity: A (nq x nq, column-major) and B (nc x nq, row-major) are the
+// equilibrated M and J, rhs the equilibrated right-hand side; out: Q and Lt (n x n), inverse_pivot and x (n),
+// n = nq + nc. The result has bit l set where sample l factored (bit 0 for one sample); x is not written
+// where no sample did.
+using GeneratedKktFunction = unsigned (*)(const double* A, const double* B, const double* rhs, double* Q, double* Lt, double* inverse_pivot, double* x) noexcept;
 
 // A rule of the model file on parameter values, applied by the runtime to the values in use:
 // Mass >= 0 (1 value), Inertia symmetric, positive semi-definite, triangle inequality of the principal
@@ -123,10 +124,9 @@ struct GeneratedModel {
   GeneratedFunction dynamics_terms_lanes;
   // kLanes of the code that filled this descriptor: the width of its lane-wise functions' arrays.
   int lanes;
-  // kkt_factor and kkt_solve, one sample and kLanes samples (arrays interleaved by lane); null where the
+  // kkt_factor_and_solve, one sample and kLanes samples (arrays interleaved by lane); null where the
   // factorization is too large to be written out (the runtime's loops factor the model).
-  GeneratedKktFactor kkt_factor, kkt_factor_lanes;
-  GeneratedKktSolve kkt_solve, kkt_solve_lanes;
+  GeneratedKktFunction kkt_factor_and_solve, kkt_factor_and_solve_lanes;
 };
 
 // The lane-wise functions' samples per call and their type: kLanes doubles, operated on element by element

@@ -184,10 +184,9 @@ const char* kSignature = "(const double* q, const double* qd, const double* qdd,
 const char* kForceSignature = "(const double* q, const double* qd, double t, const double* p, double* out) noexcept";
 const char* signature(const Function& f) { return f.force_signature ? kForceSignature : kSignature; }
 // Forward dynamics' KKT factorization and solve (kkt.hpp).
-const char* kKktFactorSignature =
-    "(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept";
-const char* kKktSolveSignature =
-    "(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v, double* x) noexcept";
+const char* kKktSignature =
+    "(const double* A, const double* B, const double* rhs, double* Q, double* Lt, double* inverse_pivot, double* x) "
+    "noexcept";
 // The definitions say that out overlaps no input (top-level qualifiers: the
 // function type is the declared one), so that the compiler may read p after
 // writing out without reloading.
@@ -391,8 +390,8 @@ std::string kkt_file(const Derivation& d, const KktCode& c) {
   os << stamp(d);
   const int nq = static_cast<int>(d.model.coordinates.size());
   const int n = nq + static_cast<int>(constraint_equation_names(d.model).size());
-  os << "// kkt_factor, kkt_solve: forward dynamics' structured KKT factorization (L D L^T) and its solve, the\n"
-     << "// runtime's factor_structured and solve_structured written out for this model's sparsity: L has " << c.nonzeros
+  os << "// kkt_factor_and_solve: forward dynamics' structured KKT factorization (L D L^T), its solve and one step of\n"
+     << "// refinement, the runtime's factor_and_solve_structured written out for this model's sparsity: L has " << c.nonzeros
      << " of its\n// " << static_cast<long>(n) * (n - 1) / 2 << " entries below the diagonal, " << c.updates
      << " multiplications in the column updates.\n";
   if (!c.written)
@@ -605,10 +604,10 @@ std::string header(const Derivation& d, const KktCode& kkt) {
     os << "// " << f << " for hybridyn::kLanes samples at once, arrays interleaved by lane (x[i * kLanes + l]).\n"
        << "void " << f << "_lanes" << kSignature << ";\n";
   if (kkt.written)
-    os << "// Forward dynamics' KKT factorization and solve for this model's sparsity (hybridyn::GeneratedKktFactor,\n"
-       << "// GeneratedKktSolve), one sample and kLanes samples.\n"
-       << "unsigned kkt_factor" << kKktFactorSignature << ";\nunsigned kkt_factor_lanes" << kKktFactorSignature << ";\n"
-       << "void kkt_solve" << kKktSolveSignature << ";\nvoid kkt_solve_lanes" << kKktSolveSignature << ";\n";
+    os << "// Forward dynamics' KKT factorization, solve and refinement for this model's sparsity\n"
+       << "// (hybridyn::GeneratedKktFunction), one sample and kLanes samples.\n"
+       << "unsigned kkt_factor_and_solve" << kKktSignature << ";\nunsigned kkt_factor_and_solve_lanes" << kKktSignature
+       << ";\n";
   os << "\n// The p the functions read (nevaluation_parameters): the np parameters, then their parameter terms.\n"
      << "// Call it once per parameter set, not per sample.\n"
      << "inline void evaluation_parameters(const double* parameters, double* p) noexcept {\n"
@@ -646,8 +645,8 @@ std::string descriptor(const Derivation& d, const KktCode& kkt) {
   os << "\n   ";
   for (const auto& f : lane_function_names()) os << " " << f << "_lanes,";
   os << "\n    hybridyn::kLanes,\n";
-  os << (kkt.written ? "    kkt_factor, kkt_factor_lanes, kkt_solve, kkt_solve_lanes,\n"
-                     : "    nullptr, nullptr, nullptr, nullptr,  // the runtime's loops factor this model\n");
+  os << (kkt.written ? "    kkt_factor_and_solve, kkt_factor_and_solve_lanes,\n"
+                     : "    nullptr, nullptr,  // the runtime's loops factor this model\n");
   os << "};\n\n}  // namespace " << ns(d) << "\n";
   return os.str();
 }
@@ -721,12 +720,13 @@ std::string abi_header() {
      << "using GeneratedFunction = void (*)" << kSignature << ";\n"
      << "// The force elements' functions: t, the time (s), in place of qdd.\n"
      << "using GeneratedForceFunction = void (*)" << kForceSignature << ";\n"
-     << "// Forward dynamics' structured KKT factorization Q = L D L^T and its solve x = K^-1 v\n"
-     << "// (runtime/src/forward_dynamics.cpp), written out for one model's sparsity: A (nq x nq, column-major) and\n"
-     << "// B (nc x nq, row-major) are the equilibrated M and J; Q and Lt n x n, inverse_pivot, v and x n (n = nq + nc;\n"
-     << "// x may be v). The factorization's result has bit l set where sample l factored (bit 0 for one sample).\n"
-     << "using GeneratedKktFactor = unsigned (*)" << kKktFactorSignature << ";\n"
-     << "using GeneratedKktSolve = void (*)" << kKktSolveSignature << ";\n\n"
+     << "// Forward dynamics' structured KKT factorization Q = L D L^T, the solution x = K^-1 rhs and one step of\n"
+     << "// refinement with a long double residual (runtime/src/forward_dynamics.cpp, factor_and_solve_structured),\n"
+     << "// written out for one model's sparsity: A (nq x nq, column-major) and B (nc x nq, row-major) are the\n"
+     << "// equilibrated M and J, rhs the equilibrated right-hand side; out: Q and Lt (n x n), inverse_pivot and x (n),\n"
+     << "// n = nq + nc. The result has bit l set where sample l factored (bit 0 for one sample); x is not written\n"
+     << "// where no sample did.\n"
+     << "using GeneratedKktFunction = unsigned (*)" << kKktSignature << ";\n\n"
      << "// A rule of the model file on parameter values, applied by the runtime to the values in use:\n"
      << "// Mass >= 0 (1 value), Inertia symmetric, positive semi-definite, triangle inequality of the principal\n"
      << "// moments (9 values, row-major), Distance > 0 and RodLength > 0 (1), RodInertia >= 0 (1),\n"
@@ -785,9 +785,9 @@ std::string abi_header() {
   for (const auto& f : lane_function_names()) os << "  GeneratedFunction " << f << "_lanes;\n";
   os << "  // kLanes of the code that filled this descriptor: the width of its lane-wise functions' arrays.\n"
      << "  int lanes;\n"
-     << "  // kkt_factor and kkt_solve, one sample and kLanes samples (arrays interleaved by lane); null where the\n"
+     << "  // kkt_factor_and_solve, one sample and kLanes samples (arrays interleaved by lane); null where the\n"
      << "  // factorization is too large to be written out (the runtime's loops factor the model).\n"
-     << "  GeneratedKktFactor kkt_factor, kkt_factor_lanes;\n  GeneratedKktSolve kkt_solve, kkt_solve_lanes;\n";
+     << "  GeneratedKktFunction kkt_factor_and_solve, kkt_factor_and_solve_lanes;\n";
   os << "};\n\n" << lanes_support() << "}  // namespace hybridyn\n\n#endif  // HYBRIDYN_GENERATED_MODEL_HPP\n";
   return os.str();
 }

@@ -151,15 +151,94 @@ KktCode kkt_code(const KktPattern& p, const std::string& ns) {
   }
   for (int i = 0; i < n; ++i)
     os << "  Io::put(x, " << i << ", " << (i < nq ? "" : "-") << name('z', i) << ");\n";
-  os << "}\n\n}  // namespace\n\n";
-  os << "unsigned kkt_factor(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {\n"
-     << "  return factor<double>(A, B, Q, Lt, inverse_pivot);\n}\n"
-     << "unsigned kkt_factor_lanes(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {\n"
-     << "  return factor<hybridyn::Lane>(A, B, Q, Lt, inverse_pivot);\n}\n"
-     << "void kkt_solve(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v,\n"
-     << "               double* x) noexcept {\n  solve<double>(Q, Lt, B, inverse_pivot, v, x);\n}\n"
-     << "void kkt_solve_lanes(const double* Q, const double* Lt, const double* B, const double* inverse_pivot,\n"
-     << "                     const double* v, double* x) noexcept {\n  solve<hybridyn::Lane>(Q, Lt, B, inverse_pivot, v, x);\n}\n\n"
+  os << "}\n\n";
+
+  // The refinement's residual r = v - K x, its sums in long double: the
+  // runtime's kkt_residual in the same order, without the products with K's
+  // structural zeros (which add nothing: the same sums). As loops over
+  // tables of the nonzeros, one x87 accumulation chain per row: written out
+  // as straight-line code, the compiler interleaves the rows and spills the
+  // x87 stack (80-bit stores and loads), 1.5 times slower than the loops.
+  // Per row: the entries it subtracts, then those it adds (index into A or
+  // B, index into x), K = [A, -B^T; B, 0].
+  std::vector<int> minus_start{0}, minus_entry, minus_x, plus_start{0}, plus_entry, plus_x;
+  for (int i = 0; i < n; ++i) {
+    if (i < nq) {
+      for (int j = 0; j < nq; ++j)
+        if (m(i, j) || i == j) {
+          minus_entry.push_back(i * nq + j);
+          minus_x.push_back(j);
+        }
+      for (int k = 0; k < nc; ++k)
+        if (jac(k, i)) {
+          plus_entry.push_back(k * nq + i);
+          plus_x.push_back(nq + k);
+        }
+    } else {
+      for (int j = 0; j < nq; ++j)
+        if (jac(i - nq, j)) {
+          minus_entry.push_back((i - nq) * nq + j);
+          minus_x.push_back(j);
+        }
+    }
+    minus_start.push_back(static_cast<int>(minus_entry.size()));
+    plus_start.push_back(static_cast<int>(plus_entry.size()));
+  }
+  const auto table = [&](const char* what, const std::vector<int>& v) {
+    os << "constexpr int " << what << "[] = {";
+    for (std::size_t i = 0; i < v.size(); ++i) os << (i ? (i % 20 ? ", " : ",\n    ") : "") << v[i];
+    if (v.empty()) os << "0";
+    os << "};\n";
+  };
+  os << "// K's nonzeros by rows, for the residual: row i subtracts A or B (rows < " << nq
+     << " A, after them B) entry minus_entry[p] times x[minus_x[p]], p in [minus_start[i], minus_start[i + 1]),\n"
+     << "// and adds B entry plus_entry[p] times x[plus_x[p]].\n";
+  table("minus_start", minus_start);
+  table("minus_entry", minus_entry);
+  table("minus_x", minus_x);
+  table("plus_start", plus_start);
+  table("plus_entry", plus_entry);
+  table("plus_x", plus_x);
+  os << "\n// r = v - K x with its sums in long double, for lanes l to l + P - 1 of S interleaved samples (S = 1: one\n"
+     << "// sample), P = 1 or 2 lanes side by side (two x87 accumulation chains; an array of long double sums would\n"
+     << "// live in memory): each lane's sums in the same order as one sample's.\n"
+     << "template <int S, int P>\n"
+     << "void residual(const double* A, const double* B, const double* x, const double* v, double* r, int l) noexcept {\n"
+     << "  using L = long double;\n"
+     << "  for (int i = 0; i < " << n << "; ++i) {\n"
+     << "    const double* K = i < " << nq << " ? A : B;\n"
+     << "    L s0 = v[i * S + l], s1 = P > 1 ? v[i * S + l + 1] : 0.0;\n"
+     << "    for (int p = minus_start[i]; p < minus_start[i + 1]; ++p) {\n"
+     << "      const double* k = K + minus_entry[p] * S + l;\n      const double* y = x + minus_x[p] * S + l;\n"
+     << "      s0 -= static_cast<L>(k[0]) * y[0];\n"
+     << "      if (P > 1) s1 -= static_cast<L>(k[1]) * y[1];\n    }\n"
+     << "    for (int p = plus_start[i]; p < plus_start[i + 1]; ++p) {\n"
+     << "      const double* k = B + plus_entry[p] * S + l;\n      const double* y = x + plus_x[p] * S + l;\n"
+     << "      s0 += static_cast<L>(k[0]) * y[0];\n"
+     << "      if (P > 1) s1 += static_cast<L>(k[1]) * y[1];\n    }\n"
+     << "    r[i * S + l] = static_cast<double>(s0);\n"
+     << "    if (P > 1) r[i * S + l + 1] = static_cast<double>(s1);\n"
+     << "  }\n";
+  os << "}\n\n"
+     << "template <class T, int S>\n"
+     << "unsigned factor_and_solve(const double* A, const double* B, const double* rhs, double* Q, double* Lt,\n"
+     << "                          double* inverse_pivot, double* x) noexcept {\n"
+     << "  const unsigned regular = factor<T>(A, B, Q, Lt, inverse_pivot);\n"
+     << "  if (!regular) return 0;\n"
+     << "  solve<T>(Q, Lt, B, inverse_pivot, rhs, x);\n"
+     << "  double r[" << n << " * S], correction[" << n << " * S];\n"
+     << "  if (S == 1) residual<S, 1>(A, B, x, rhs, r, 0);\n"
+     << "  else\n"
+     << "    for (int l = 0; l < S; l += 2) residual<S, 2>(A, B, x, rhs, r, l);  // kLanes is even\n"
+     << "  solve<T>(Q, Lt, B, inverse_pivot, r, correction);\n"
+     << "  for (int i = 0; i < " << n << " * S; ++i) x[i] += correction[i];\n"
+     << "  return regular;\n}\n\n}  // namespace\n\n";
+  os << "unsigned kkt_factor_and_solve(const double* A, const double* B, const double* rhs, double* Q, double* Lt,\n"
+     << "                              double* inverse_pivot, double* x) noexcept {\n"
+     << "  return factor_and_solve<double, 1>(A, B, rhs, Q, Lt, inverse_pivot, x);\n}\n"
+     << "unsigned kkt_factor_and_solve_lanes(const double* A, const double* B, const double* rhs, double* Q, double* Lt,\n"
+     << "                                    double* inverse_pivot, double* x) noexcept {\n"
+     << "  return factor_and_solve<hybridyn::Lane, hybridyn::kLanes>(A, B, rhs, Q, Lt, inverse_pivot, x);\n}\n\n"
      << "}  // namespace " << ns << "\n";
   c.body = os.str();
   return c;

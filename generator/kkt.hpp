@@ -1,6 +1,6 @@
-// Forward dynamics' structured KKT factorization and its solve written out
-// for one model's sparsity (the generated file kkt.cpp): the runtime's
-// factor_structured and solve_structured (runtime/src/forward_dynamics.cpp)
+// Forward dynamics' structured KKT factorization, solve and refinement step
+// written out for one model's sparsity (the generated file kkt.cpp): the
+// runtime's factor_and_solve_structured (runtime/src/forward_dynamics.cpp)
 // as straight-line code that neither reads nor multiplies the entries of M,
 // J and L that are zero for every q.
 #pragma once
@@ -27,7 +27,7 @@ struct KktCode {
   bool written = false;  // false: too large (kLargestWrittenKktUpdates), no functions defined
   long updates = 0;      // multiplications of the factorization's column updates
   long nonzeros = 0;     // structural nonzeros of L below the diagonal, of n (n - 1) / 2
-  std::string body;      // the definitions of kkt_factor, kkt_solve and their _lanes forms, in namespace ns
+  std::string body;      // the definitions of kkt_factor_and_solve and its _lanes form, in namespace ns
 };
 
 KktCode kkt_code(const KktPattern& p, const std::string& ns);

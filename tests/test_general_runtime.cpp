@@ -907,13 +907,10 @@ TEST(GeneralRuntime, WrittenKktFactorizationAgreesWithTheLoopsOnEveryModel) {
   int written = 0, looped = 0;
   for (const ModelCase& c : model_cases()) {
     GeneratedModel loops = *c.generated;
-    const bool has = loops.kkt_factor != nullptr;
-    EXPECT_EQ(has, loops.kkt_factor_lanes != nullptr) << c.name;
-    EXPECT_EQ(has, loops.kkt_solve != nullptr) << c.name;
-    EXPECT_EQ(has, loops.kkt_solve_lanes != nullptr) << c.name;
+    const bool has = loops.kkt_factor_and_solve != nullptr;
+    EXPECT_EQ(has, loops.kkt_factor_and_solve_lanes != nullptr) << c.name;
     (has ? written : looped) += 1;
-    loops.kkt_factor = loops.kkt_factor_lanes = nullptr;
-    loops.kkt_solve = loops.kkt_solve_lanes = nullptr;
+    loops.kkt_factor_and_solve = loops.kkt_factor_and_solve_lanes = nullptr;
     const Model m(*c.generated), plain(loops);
     ForwardDynamicsWorkspace wm(m), wp(plain);
     const int nq = m.nq(), nc = m.nc(), n = nq + nc;
@@ -922,8 +919,12 @@ TEST(GeneralRuntime, WrittenKktFactorizationAgreesWithTheLoopsOnEveryModel) {
     std::vector<char> structural_zero(static_cast<std::size_t>(n) * n, 0);
     if (has) {
       const double nan = std::numeric_limits<double>::quiet_NaN();
-      std::vector<double> A(nq * nq, nan), B(nc * nq, nan), Q(n * n, nan), Lt(n * n, nan), inv(n, nan);
-      EXPECT_EQ(c.generated->kkt_factor(A.data(), B.data(), Q.data(), Lt.data(), inv.data()), 0u) << c.name;
+      std::vector<double> A(nq * nq, nan), B(nc * nq, nan), rhs(n, nan), Q(n * n, nan), Lt(n * n, nan), inv(n, nan),
+          x(n, nan);
+      EXPECT_EQ(c.generated->kkt_factor_and_solve(A.data(), B.data(), rhs.data(), Q.data(), Lt.data(), inv.data(),
+                                                  x.data()),
+                0u)
+          << c.name;
       for (int j = 0; j < n; ++j)
         for (int i = j + 1; i < n; ++i) {
           structural_zero[i * n + j] = Q[j * n + i] == 0;
@@ -986,8 +987,8 @@ TEST(GeneralRuntime, WrittenKktFactorizationAgreesWithTheLoopsOnEveryModel) {
   }
   // Both kinds among the shipped models: the 3PRS-RRP written out, its
   // extended form (9,988 multiplications) factored by the loops.
-  EXPECT_NE(models::prs3_rrp().kkt_factor, nullptr);
-  EXPECT_EQ(models::prs3_rrp_extended().kkt_factor, nullptr);
+  EXPECT_NE(models::prs3_rrp().kkt_factor_and_solve, nullptr);
+  EXPECT_EQ(models::prs3_rrp_extended().kkt_factor_and_solve, nullptr);
   EXPECT_GT(written, 0);
   EXPECT_GT(looped, 0);
 }

@@ -1,6 +1,6 @@
 // Generated from 3prs_rrp.yaml (sha256 f53250a88d3348130415d8dafaf9157f272053bf575ff97871c813b0a34c8076) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
-// kkt_factor, kkt_solve: forward dynamics' structured KKT factorization (L D L^T) and its solve, the
-// runtime's factor_structured and solve_structured written out for this model's sparsity: L has 125 of its
+// kkt_factor_and_solve: forward dynamics' structured KKT factorization (L D L^T), its solve and one step of
+// refinement, the runtime's factor_and_solve_structured written out for this model's sparsity: L has 125 of its
 // 153 entries below the diagonal, 630 multiplications in the column updates.
 #include "model.hpp"
 
@@ -795,21 +795,81 @@ void solve(const double* Q, const double* Lt, const double* B, const double* inv
   Io::put(x, 17, -z17);
 }
 
+// K's nonzeros by rows, for the residual: row i subtracts A or B (rows < 12 A, after them B) entry minus_entry[p] times x[minus_x[p]], p in [minus_start[i], minus_start[i + 1]),
+// and adds B entry plus_entry[p] times x[plus_x[p]].
+constexpr int minus_start[] = {0, 6, 13, 20, 31, 43, 55, 65, 73, 83, 92, 100, 108, 115, 122, 129, 132, 137, 142};
+constexpr int minus_entry[] = {0, 3, 4, 5, 6, 8, 13, 15, 16, 17, 18, 19, 20, 26, 27, 28, 29, 30, 31, 32,
+    36, 37, 38, 39, 40, 41, 42, 44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55, 56,
+    57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76,
+    77, 78, 81, 82, 83, 85, 86, 88, 89, 91, 93, 94, 95, 96, 97, 98, 99, 100, 101, 104,
+    105, 106, 107, 111, 112, 113, 114, 115, 116, 117, 118, 119, 123, 124, 125, 126, 127, 128, 129, 130,
+    135, 136, 137, 138, 139, 140, 141, 143, 0, 3, 4, 5, 6, 7, 8, 13, 15, 16, 17, 18,
+    19, 20, 26, 27, 28, 29, 30, 31, 32, 40, 41, 43, 51, 52, 53, 54, 55, 63, 64, 65,
+    66, 67};
+constexpr int minus_x[] = {0, 3, 4, 5, 6, 8, 1, 3, 4, 5, 6, 7, 8, 2, 3, 4, 5, 6, 7, 8,
+    0, 1, 2, 3, 4, 5, 6, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 6, 7, 8,
+    9, 10, 11, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4,
+    5, 6, 9, 10, 11, 1, 2, 4, 5, 7, 9, 10, 11, 0, 1, 2, 3, 4, 5, 8,
+    9, 10, 11, 3, 4, 5, 6, 7, 8, 9, 10, 11, 3, 4, 5, 6, 7, 8, 9, 10,
+    3, 4, 5, 6, 7, 8, 9, 11, 0, 3, 4, 5, 6, 7, 8, 1, 3, 4, 5, 6,
+    7, 8, 2, 3, 4, 5, 6, 7, 8, 4, 5, 7, 3, 4, 5, 6, 7, 3, 4, 5,
+    6, 7};
+constexpr int plus_start[] = {0, 1, 2, 3, 8, 14, 20, 25, 31, 34, 34, 34, 34, 34, 34, 34, 34, 34, 34};
+constexpr int plus_entry[] = {0, 13, 26, 3, 15, 27, 51, 63, 4, 16, 28, 40, 52, 64, 5, 17, 29, 41, 53, 65,
+    6, 18, 30, 54, 66, 7, 19, 31, 43, 55, 67, 8, 20, 32};
+constexpr int plus_x[] = {12, 13, 14, 12, 13, 14, 16, 17, 12, 13, 14, 15, 16, 17, 12, 13, 14, 15, 16, 17,
+    12, 13, 14, 16, 17, 12, 13, 14, 15, 16, 17, 12, 13, 14};
+
+// r = v - K x with its sums in long double, for lanes l to l + P - 1 of S interleaved samples (S = 1: one
+// sample), P = 1 or 2 lanes side by side (two x87 accumulation chains; an array of long double sums would
+// live in memory): each lane's sums in the same order as one sample's.
+template <int S, int P>
+void residual(const double* A, const double* B, const double* x, const double* v, double* r, int l) noexcept {
+  using L = long double;
+  for (int i = 0; i < 18; ++i) {
+    const double* K = i < 12 ? A : B;
+    L s0 = v[i * S + l], s1 = P > 1 ? v[i * S + l + 1] : 0.0;
+    for (int p = minus_start[i]; p < minus_start[i + 1]; ++p) {
+      const double* k = K + minus_entry[p] * S + l;
+      const double* y = x + minus_x[p] * S + l;
+      s0 -= static_cast<L>(k[0]) * y[0];
+      if (P > 1) s1 -= static_cast<L>(k[1]) * y[1];
+    }
+    for (int p = plus_start[i]; p < plus_start[i + 1]; ++p) {
+      const double* k = B + plus_entry[p] * S + l;
+      const double* y = x + plus_x[p] * S + l;
+      s0 += static_cast<L>(k[0]) * y[0];
+      if (P > 1) s1 += static_cast<L>(k[1]) * y[1];
+    }
+    r[i * S + l] = static_cast<double>(s0);
+    if (P > 1) r[i * S + l + 1] = static_cast<double>(s1);
+  }
+}
+
+template <class T, int S>
+unsigned factor_and_solve(const double* A, const double* B, const double* rhs, double* Q, double* Lt,
+                          double* inverse_pivot, double* x) noexcept {
+  const unsigned regular = factor<T>(A, B, Q, Lt, inverse_pivot);
+  if (!regular) return 0;
+  solve<T>(Q, Lt, B, inverse_pivot, rhs, x);
+  double r[18 * S], correction[18 * S];
+  if (S == 1) residual<S, 1>(A, B, x, rhs, r, 0);
+  else
+    for (int l = 0; l < S; l += 2) residual<S, 2>(A, B, x, rhs, r, l);  // kLanes is even
+  solve<T>(Q, Lt, B, inverse_pivot, r, correction);
+  for (int i = 0; i < 18 * S; ++i) x[i] += correction[i];
+  return regular;
+}
+
 }  // namespace
 
-unsigned kkt_factor(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {
-  return factor<double>(A, B, Q, Lt, inverse_pivot);
+unsigned kkt_factor_and_solve(const double* A, const double* B, const double* rhs, double* Q, double* Lt,
+                              double* inverse_pivot, double* x) noexcept {
+  return factor_and_solve<double, 1>(A, B, rhs, Q, Lt, inverse_pivot, x);
 }
-unsigned kkt_factor_lanes(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {
-  return factor<hybridyn::Lane>(A, B, Q, Lt, inverse_pivot);
-}
-void kkt_solve(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v,
-               double* x) noexcept {
-  solve<double>(Q, Lt, B, inverse_pivot, v, x);
-}
-void kkt_solve_lanes(const double* Q, const double* Lt, const double* B, const double* inverse_pivot,
-                     const double* v, double* x) noexcept {
-  solve<hybridyn::Lane>(Q, Lt, B, inverse_pivot, v, x);
+unsigned kkt_factor_and_solve_lanes(const double* A, const double* B, const double* rhs, double* Q, double* Lt,
+                                    double* inverse_pivot, double* x) noexcept {
+  return factor_and_solve<hybridyn::Lane, hybridyn::kLanes>(A, B, rhs, Q, Lt, inverse_pivot, x);
 }
 
 }  // namespace hybridyn_3prs_rrp

@@ -20,7 +20,7 @@ const hybridyn::GeneratedModel model = {
     0, nullptr, nullptr, nullptr, nullptr, nullptr,  // no force elements
     inverse_dynamics_terms_lanes, dynamics_terms_lanes,
     hybridyn::kLanes,
-    nullptr, nullptr, nullptr, nullptr,  // the runtime's loops factor this model
+    nullptr, nullptr,  // the runtime's loops factor this model
 };
 
 }  // namespace hybridyn_3prs_rrp_extended

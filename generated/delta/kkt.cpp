@@ -1,6 +1,6 @@
 // Generated from delta.yaml (sha256 33de4c99dc59cc769dbcf73356800038c5d8b03fac011c101d20a5b574b98c22) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
-// kkt_factor, kkt_solve: forward dynamics' structured KKT factorization (L D L^T) and its solve, the
-// runtime's factor_structured and solve_structured written out for this model's sparsity: L has 27 of its
+// kkt_factor_and_solve: forward dynamics' structured KKT factorization (L D L^T), its solve and one step of
+// refinement, the runtime's factor_and_solve_structured written out for this model's sparsity: L has 27 of its
 // 36 entries below the diagonal, 65 multiplications in the column updates.
 #include "model.hpp"
 
@@ -275,21 +275,67 @@ void solve(const double* Q, const double* Lt, const double* B, const double* inv
   Io::put(x, 8, -z8);
 }
 
+// K's nonzeros by rows, for the residual: row i subtracts A or B (rows < 6 A, after them B) entry minus_entry[p] times x[minus_x[p]], p in [minus_start[i], minus_start[i + 1]),
+// and adds B entry plus_entry[p] times x[plus_x[p]].
+constexpr int minus_start[] = {0, 3, 7, 11, 15, 18, 22, 26, 30, 34};
+constexpr int minus_entry[] = {0, 3, 5, 7, 9, 10, 11, 14, 15, 16, 17, 18, 19, 20, 21, 25, 26, 28, 30, 31,
+    32, 35, 0, 3, 4, 5, 7, 9, 10, 11, 14, 15, 16, 17};
+constexpr int minus_x[] = {0, 3, 5, 1, 3, 4, 5, 2, 3, 4, 5, 0, 1, 2, 3, 1, 2, 4, 0, 1,
+    2, 5, 0, 3, 4, 5, 1, 3, 4, 5, 2, 3, 4, 5};
+constexpr int plus_start[] = {0, 1, 2, 3, 6, 9, 12, 12, 12, 12};
+constexpr int plus_entry[] = {0, 7, 14, 3, 9, 15, 4, 10, 16, 5, 11, 17};
+constexpr int plus_x[] = {6, 7, 8, 6, 7, 8, 6, 7, 8, 6, 7, 8};
+
+// r = v - K x with its sums in long double, for lanes l to l + P - 1 of S interleaved samples (S = 1: one
+// sample), P = 1 or 2 lanes side by side (two x87 accumulation chains; an array of long double sums would
+// live in memory): each lane's sums in the same order as one sample's.
+template <int S, int P>
+void residual(const double* A, const double* B, const double* x, const double* v, double* r, int l) noexcept {
+  using L = long double;
+  for (int i = 0; i < 9; ++i) {
+    const double* K = i < 6 ? A : B;
+    L s0 = v[i * S + l], s1 = P > 1 ? v[i * S + l + 1] : 0.0;
+    for (int p = minus_start[i]; p < minus_start[i + 1]; ++p) {
+      const double* k = K + minus_entry[p] * S + l;
+      const double* y = x + minus_x[p] * S + l;
+      s0 -= static_cast<L>(k[0]) * y[0];
+      if (P > 1) s1 -= static_cast<L>(k[1]) * y[1];
+    }
+    for (int p = plus_start[i]; p < plus_start[i + 1]; ++p) {
+      const double* k = B + plus_entry[p] * S + l;
+      const double* y = x + plus_x[p] * S + l;
+      s0 += static_cast<L>(k[0]) * y[0];
+      if (P > 1) s1 += static_cast<L>(k[1]) * y[1];
+    }
+    r[i * S + l] = static_cast<double>(s0);
+    if (P > 1) r[i * S + l + 1] = static_cast<double>(s1);
+  }
+}
+
+template <class T, int S>
+unsigned factor_and_solve(const double* A, const double* B, const double* rhs, double* Q, double* Lt,
+                          double* inverse_pivot, double* x) noexcept {
+  const unsigned regular = factor<T>(A, B, Q, Lt, inverse_pivot);
+  if (!regular) return 0;
+  solve<T>(Q, Lt, B, inverse_pivot, rhs, x);
+  double r[9 * S], correction[9 * S];
+  if (S == 1) residual<S, 1>(A, B, x, rhs, r, 0);
+  else
+    for (int l = 0; l < S; l += 2) residual<S, 2>(A, B, x, rhs, r, l);  // kLanes is even
+  solve<T>(Q, Lt, B, inverse_pivot, r, correction);
+  for (int i = 0; i < 9 * S; ++i) x[i] += correction[i];
+  return regular;
+}
+
 }  // namespace
 
-unsigned kkt_factor(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {
-  return factor<double>(A, B, Q, Lt, inverse_pivot);
+unsigned kkt_factor_and_solve(const double* A, const double* B, const double* rhs, double* Q, double* Lt,
+                              double* inverse_pivot, double* x) noexcept {
+  return factor_and_solve<double, 1>(A, B, rhs, Q, Lt, inverse_pivot, x);
 }
-unsigned kkt_factor_lanes(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {
-  return factor<hybridyn::Lane>(A, B, Q, Lt, inverse_pivot);
-}
-void kkt_solve(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v,
-               double* x) noexcept {
-  solve<double>(Q, Lt, B, inverse_pivot, v, x);
-}
-void kkt_solve_lanes(const double* Q, const double* Lt, const double* B, const double* inverse_pivot,
-                     const double* v, double* x) noexcept {
-  solve<hybridyn::Lane>(Q, Lt, B, inverse_pivot, v, x);
+unsigned kkt_factor_and_solve_lanes(const double* A, const double* B, const double* rhs, double* Q, double* Lt,
+                                    double* inverse_pivot, double* x) noexcept {
+  return factor_and_solve<hybridyn::Lane, hybridyn::kLanes>(A, B, rhs, Q, Lt, inverse_pivot, x);
 }
 
 }  // namespace hybridyn_delta

@@ -1,6 +1,6 @@
 // Generated from puma560.yaml (sha256 f673d2525ee22602f6983d52f9bede481705b69ee40add1b1597e611adb2187f) by hybridyn-gen 0.5.0. Do not edit: change the model file or the generator and regenerate.
-// kkt_factor, kkt_solve: forward dynamics' structured KKT factorization (L D L^T) and its solve, the
-// runtime's factor_structured and solve_structured written out for this model's sparsity: L has 15 of its
+// kkt_factor_and_solve: forward dynamics' structured KKT factorization (L D L^T), its solve and one step of
+// refinement, the runtime's factor_and_solve_structured written out for this model's sparsity: L has 15 of its
 // 15 entries below the diagonal, 35 multiplications in the column updates.
 #include "model.hpp"
 
@@ -179,21 +179,67 @@ void solve(const double* Q, const double* Lt, const double* B, const double* inv
   Io::put(x, 5, z5);
 }
 
+// K's nonzeros by rows, for the residual: row i subtracts A or B (rows < 6 A, after them B) entry minus_entry[p] times x[minus_x[p]], p in [minus_start[i], minus_start[i + 1]),
+// and adds B entry plus_entry[p] times x[plus_x[p]].
+constexpr int minus_start[] = {0, 6, 12, 18, 24, 29, 34};
+constexpr int minus_entry[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19,
+    20, 21, 22, 23, 24, 25, 26, 27, 28, 30, 31, 32, 33, 35};
+constexpr int minus_x[] = {0, 1, 2, 3, 4, 5, 0, 1, 2, 3, 4, 5, 0, 1, 2, 3, 4, 5, 0, 1,
+    2, 3, 4, 5, 0, 1, 2, 3, 4, 0, 1, 2, 3, 5};
+constexpr int plus_start[] = {0, 0, 0, 0, 0, 0, 0};
+constexpr int plus_entry[] = {0};
+constexpr int plus_x[] = {0};
+
+// r = v - K x with its sums in long double, for lanes l to l + P - 1 of S interleaved samples (S = 1: one
+// sample), P = 1 or 2 lanes side by side (two x87 accumulation chains; an array of long double sums would
+// live in memory): each lane's sums in the same order as one sample's.
+template <int S, int P>
+void residual(const double* A, const double* B, const double* x, const double* v, double* r, int l) noexcept {
+  using L = long double;
+  for (int i = 0; i < 6; ++i) {
+    const double* K = i < 6 ? A : B;
+    L s0 = v[i * S + l], s1 = P > 1 ? v[i * S + l + 1] : 0.0;
+    for (int p = minus_start[i]; p < minus_start[i + 1]; ++p) {
+      const double* k = K + minus_entry[p] * S + l;
+      const double* y = x + minus_x[p] * S + l;
+      s0 -= static_cast<L>(k[0]) * y[0];
+      if (P > 1) s1 -= static_cast<L>(k[1]) * y[1];
+    }
+    for (int p = plus_start[i]; p < plus_start[i + 1]; ++p) {
+      const double* k = B + plus_entry[p] * S + l;
+      const double* y = x + plus_x[p] * S + l;
+      s0 += static_cast<L>(k[0]) * y[0];
+      if (P > 1) s1 += static_cast<L>(k[1]) * y[1];
+    }
+    r[i * S + l] = static_cast<double>(s0);
+    if (P > 1) r[i * S + l + 1] = static_cast<double>(s1);
+  }
+}
+
+template <class T, int S>
+unsigned factor_and_solve(const double* A, const double* B, const double* rhs, double* Q, double* Lt,
+                          double* inverse_pivot, double* x) noexcept {
+  const unsigned regular = factor<T>(A, B, Q, Lt, inverse_pivot);
+  if (!regular) return 0;
+  solve<T>(Q, Lt, B, inverse_pivot, rhs, x);
+  double r[6 * S], correction[6 * S];
+  if (S == 1) residual<S, 1>(A, B, x, rhs, r, 0);
+  else
+    for (int l = 0; l < S; l += 2) residual<S, 2>(A, B, x, rhs, r, l);  // kLanes is even
+  solve<T>(Q, Lt, B, inverse_pivot, r, correction);
+  for (int i = 0; i < 6 * S; ++i) x[i] += correction[i];
+  return regular;
+}
+
 }  // namespace
 
-unsigned kkt_factor(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {
-  return factor<double>(A, B, Q, Lt, inverse_pivot);
+unsigned kkt_factor_and_solve(const double* A, const double* B, const double* rhs, double* Q, double* Lt,
+                              double* inverse_pivot, double* x) noexcept {
+  return factor_and_solve<double, 1>(A, B, rhs, Q, Lt, inverse_pivot, x);
 }
-unsigned kkt_factor_lanes(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {
-  return factor<hybridyn::Lane>(A, B, Q, Lt, inverse_pivot);
-}
-void kkt_solve(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v,
-               double* x) noexcept {
-  solve<double>(Q, Lt, B, inverse_pivot, v, x);
-}
-void kkt_solve_lanes(const double* Q, const double* Lt, const double* B, const double* inverse_pivot,
-                     const double* v, double* x) noexcept {
-  solve<hybridyn::Lane>(Q, Lt, B, inverse_pivot, v, x);
+unsigned kkt_factor_and_solve_lanes(const double* A, const double* B, const double* rhs, double* Q, double* Lt,
+                                    double* inverse_pivot, double* x) noexcept {
+  return factor_and_solve<hybridyn::Lane, hybridyn::kLanes>(A, B, rhs, Q, Lt, inverse_pivot, x);
 }
 
 }  // namespace hybridyn_puma560

@@ -20,7 +20,7 @@ const hybridyn::GeneratedModel model = {
     0, nullptr, nullptr, nullptr, nullptr, nullptr,  // no force elements
     inverse_dynamics_terms_lanes, dynamics_terms_lanes,
     hybridyn::kLanes,
-    kkt_factor, kkt_factor_lanes, kkt_solve, kkt_solve_lanes,
+    kkt_factor_and_solve, kkt_factor_and_solve_lanes,
 };
 
 }  // namespace hybridyn_puma560

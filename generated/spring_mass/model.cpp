@@ -20,7 +20,7 @@ const hybridyn::GeneratedModel model = {
     nforces, force_names, applied_forces, spring_forces, spring_energy, damping_power,
     inverse_dynamics_terms_lanes, dynamics_terms_lanes,
     hybridyn::kLanes,
-    kkt_factor, kkt_factor_lanes, kkt_solve, kkt_solve_lanes,
+    kkt_factor_and_solve, kkt_factor_and_solve_lanes,
 };
 
 }  // namespace hybridyn_spring_mass

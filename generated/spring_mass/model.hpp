@@ -177,12 +177,10 @@ void parameter_terms(const double* q, const double* qd, const double* qdd, const
 void inverse_dynamics_terms_lanes(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
 // dynamics_terms for hybridyn::kLanes samples at once, arrays interleaved by lane (x[i * kLanes + l]).
 void dynamics_terms_lanes(const double* q, const double* qd, const double* qdd, const double* p, double* out) noexcept;
-// Forward dynamics' KKT factorization and solve for this model's sparsity (hybridyn::GeneratedKktFactor,
-// GeneratedKktSolve), one sample and kLanes samples.
-unsigned kkt_factor(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept;
-unsigned kkt_factor_lanes(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept;
-void kkt_solve(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v, double* x) noexcept;
-void kkt_solve_lanes(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v, double* x) noexcept;
+// Forward dynamics' KKT factorization, solve and refinement for this model's sparsity
+// (hybridyn::GeneratedKktFunction), one sample and kLanes samples.
+unsigned kkt_factor_and_solve(const double* A, const double* B, const double* rhs, double* Q, double* Lt, double* inverse_pivot, double* x) noexcept;
+unsigned kkt_factor_and_solve_lanes(const double* A, const double* B, const double* rhs, double* Q, double* Lt, double* inverse_pivot, double* x) noexcept;
 
 // The p the functions read (nevaluation_parameters): the np parameters, then their parameter terms.
 // Call it once per parameter set, not per sample.

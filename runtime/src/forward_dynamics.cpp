@@ -425,38 +425,22 @@ T kkt_condition_bound(int nq, int nc, const KktArrays<T>& a, const KktNorms<T>& 
 // z = K^-T E sign(y1) (K^-T = E K^-1 E), then y2 = K^-1 e_argmax|z|.
 // The factorization, the solution and its refinement step; the lanes whose
 // factorization did not break down.
-// The generator's kkt_factor and kkt_solve (its kkt.cpp: the two
-// functions above written out for the model's sparsity, without its zeros),
-// for one sample or lane-wise; the loops above where it wrote none. They
-// write the same arrays (with L's zeros), which the condition's bound and
-// estimate read.
+// The generator's kkt_factor_and_solve (its kkt.cpp: this function written
+// out for the model's sparsity, without its zeros; the same arrays written,
+// L's zeros too, which the condition's bound and estimate read), for one
+// sample or lane-wise; the loops above where it wrote none.
 double* raw(double* x) { return x; }
 double* raw(Lane* x) { return reinterpret_cast<double*>(x); }  // interleaved by lane, as the generated code reads them
 template <class T>
-struct WrittenKkt {
-  GeneratedKktFactor factor;
-  GeneratedKktSolve solve;
-};
-template <class T>
-WrittenKkt<T> written_kkt(const GeneratedModel& g) {
-  if (std::is_same<T, double>::value) return {g.kkt_factor, g.kkt_solve};
-  return {g.kkt_factor_lanes, g.kkt_solve_lanes};
-}
-template <class T>
-void solve_once(const WrittenKkt<T>& w, int nq, int nc, const KktArrays<T>& a, T* v, T* x) {
-  if (w.solve) w.solve(raw(a.Q), raw(a.Lt), raw(a.B), raw(a.inverse_pivot), raw(v), raw(x));
-  else solve_structured<1, T>(nq, nc, a, {v}, {x});
-}
-template <class T>
 unsigned factor_and_solve_structured(const GeneratedModel& g, int nq, int nc, const KktArrays<T>& a) {
-  WrittenKkt<T> w = written_kkt<T>(g);
-  if (!w.factor || !w.solve) w = {nullptr, nullptr};  // both or neither
-  const unsigned regular =
-      w.factor ? w.factor(raw(a.A), raw(a.B), raw(a.Q), raw(a.Lt), raw(a.inverse_pivot)) : factor_structured(nq, nc, a);
+  const GeneratedKktFunction written =
+      std::is_same<T, double>::value ? g.kkt_factor_and_solve : g.kkt_factor_and_solve_lanes;
+  if (written) return written(raw(a.A), raw(a.B), raw(a.rhs), raw(a.Q), raw(a.Lt), raw(a.inverse_pivot), raw(a.x));
+  const unsigned regular = factor_structured(nq, nc, a);
   if (!regular) return 0;
-  solve_once(w, nq, nc, a, a.rhs, a.x);
+  solve_structured<1, T>(nq, nc, a, {a.rhs}, {a.x});
   kkt_residual(nq, nc, a, a.x, a.rhs, a.residual);
-  solve_once(w, nq, nc, a, a.residual, a.cx);
+  solve_structured<1, T>(nq, nc, a, {a.residual}, {a.cx});
   for (int i = 0; i < nq + nc; ++i) a.x[i] += a.cx[i];
   return regular;
 }
