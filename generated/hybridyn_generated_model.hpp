@@ -16,8 +16,9 @@ using GeneratedForceFunction = void (*)(const double* q, const double* qd, doubl
 // refinement with a long double residual (runtime/src/forward_dynamics.cpp, factor_and_solve_structured),
 // written out for one model's sparsity: A (nq x nq, column-major) and B (nc x nq, row-major) are the
 // equilibrated M and J, rhs the equilibrated right-hand side; out: Q and Lt (n x n), inverse_pivot and x (n),
-// n = nq + nc. The result has bit l set where sample l factored (bit 0 for one sample); x is not written
-// where no sample did.
+// n = nq + nc: Q column-major with d_j on its diagonal and L (unit lower triangular) below it, Lt by rows
+// (row i holds d_k L(i, k), k < i), their lower triangles only, inverse_pivot 1 / d. The result has bit l set
+// where sample l factored (bit 0 for one sample); x is not written where no sample did.
 using GeneratedKktFunction = unsigned (*)(const double* A, const double* B, const double* rhs, double* Q, double* Lt, double* inverse_pivot, double* x) noexcept;
 
 // A rule of the model file on parameter values, applied by the runtime to the values in use:

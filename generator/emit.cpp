@@ -395,8 +395,8 @@ std::string kkt_file(const Derivation& d, const KktCode& c) {
      << " of its\n// " << static_cast<long>(n) * (n - 1) / 2 << " entries below the diagonal, " << c.updates
      << " multiplications in the column updates.\n";
   if (!c.written)
-    os << "// Not written: more than " << kLargestWrittenKktUpdates
-       << " multiplications (the runtime's loops factor this model).\n";
+    os << "// Not written: more than " << kLargestWrittenKkt
+       << " multiplications and entries of L together (the runtime's loops factor this model).\n";
   os << "#include \"model.hpp\"\n\n";
   if (c.written) os << c.body;
   return os.str();
@@ -724,8 +724,9 @@ std::string abi_header() {
      << "// refinement with a long double residual (runtime/src/forward_dynamics.cpp, factor_and_solve_structured),\n"
      << "// written out for one model's sparsity: A (nq x nq, column-major) and B (nc x nq, row-major) are the\n"
      << "// equilibrated M and J, rhs the equilibrated right-hand side; out: Q and Lt (n x n), inverse_pivot and x (n),\n"
-     << "// n = nq + nc. The result has bit l set where sample l factored (bit 0 for one sample); x is not written\n"
-     << "// where no sample did.\n"
+     << "// n = nq + nc: Q column-major with d_j on its diagonal and L (unit lower triangular) below it, Lt by rows\n"
+     << "// (row i holds d_k L(i, k), k < i), their lower triangles only, inverse_pivot 1 / d. The result has bit l set\n"
+     << "// where sample l factored (bit 0 for one sample); x is not written where no sample did.\n"
      << "using GeneratedKktFunction = unsigned (*)" << kKktSignature << ";\n\n"
      << "// A rule of the model file on parameter values, applied by the runtime to the values in use:\n"
      << "// Mass >= 0 (1 value), Inertia symmetric, positive semi-definite, triangle inequality of the principal\n"

@@ -43,7 +43,7 @@ KktCode kkt_code(const KktPattern& p, const std::string& ns) {
       for (int k = 0; k < j; ++k)
         if (l(j, k) && (i == j || l(i, k))) ++c.updates;
     }
-  if (c.updates > kLargestWrittenKktUpdates) return c;
+  if (c.updates + static_cast<long>(n) * (n - 1) / 2 > kLargestWrittenKkt) return c;
   c.written = true;
   std::ostringstream os;
   os << "namespace " << ns << " {\n\nnamespace {\n\n"
@@ -75,11 +75,13 @@ KktCode kkt_code(const KktPattern& p, const std::string& ns) {
   // c_ij / d_j; c_ij (= d_j L(i, j)) is what Lt keeps.
   os << "// Q = [A + B^T B, B^T; B, 0] = L D L^T, in the runtime's storage (n = " << n
      << "): Q column-major, d_j on its diagonal and L(i, j) below;\n"
-     << "// Lt row i holds d_k L(i, k), k < i; inverse_pivot 1 / d. Every entry there is written (zeros where L has none).\n"
+     << "// Lt row i holds d_k L(i, k), k < i; inverse_pivot 1 / d. Q's diagonal and strict lower triangle and Lt's strict\n"
+     << "// lower triangle are written (zeros where L has none); their upper triangles are not touched.\n"
      << "// Every column is computed; the result says for which samples every pivot had its sign and was finite.\n"
      << "template <class T>\n"
      << "unsigned factor(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {\n"
-     << "  using Io = KktIo<T>;\n  auto ok = Io::all();\n";
+     << "  using Io = KktIo<T>;\n  (void)A;\n  (void)B;\n  (void)Q;\n  (void)Lt;  // not all read or written by every model\n"
+     << "  auto ok = Io::all();\n";
   for (int j = 0; j < n; ++j) {
     os << "  // column " << j << "\n";
     for (int i = j; i < n; ++i) {
@@ -124,7 +126,7 @@ KktCode kkt_code(const KktPattern& p, const std::string& ns) {
   os << "// x = K^-1 v for K = [A, -B^T; B, 0] from the factors above; v is read before x is written (x may be v).\n"
      << "template <class T>\n"
      << "void solve(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v,\n"
-     << "           double* x) noexcept {\n  using Io = KktIo<T>;\n";
+     << "           double* x) noexcept {\n  using Io = KktIo<T>;\n  (void)Q;\n  (void)Lt;\n  (void)B;  // not all read by every model\n";
   for (int r = 0; r < nc; ++r) os << "  const T " << name('w', nq + r) << " = " << at("v", nq + r) << ";\n";
   for (int i = 0; i < nq; ++i) {
     std::string e = at("v", i);
@@ -204,7 +206,7 @@ KktCode kkt_code(const KktPattern& p, const std::string& ns) {
      << "// live in memory): each lane's sums in the same order as one sample's.\n"
      << "template <int S, int P>\n"
      << "void residual(const double* A, const double* B, const double* x, const double* v, double* r, int l) noexcept {\n"
-     << "  using L = long double;\n"
+     << "  using L = long double;\n  (void)B;  // not read by a model without constraints\n"
      << "  for (int i = 0; i < " << n << "; ++i) {\n"
      << "    const double* K = i < " << nq << " ? A : B;\n"
      << "    L s0 = v[i * S + l], s1 = P > 1 ? v[i * S + l + 1] : 0.0;\n"

@@ -17,14 +17,15 @@ struct KktPattern {
   std::vector<bool> M, J;
 };
 
-// Above this many multiplications in the factorization's updates the code is
-// not written (the runtime's loops factor such a model): the code grows with
-// them, and past a few thousand compiling it costs more than the loops lose
-// (the 32-joint chain, M full: 5,456; the 3PRS-RRP: 630).
-constexpr long kLargestWrittenKktUpdates = 4000;
+// Above this size, the multiplications of the factorization's updates plus
+// the n (n - 1) / 2 entries of L it writes, the code is not written (the
+// runtime's loops factor such a model): the code grows with both, and past a
+// few thousand compiling it costs more than the loops lose (the 32-joint
+// chain, M full: 5,456 + 496; the 3PRS-RRP: 630 + 153).
+constexpr long kLargestWrittenKkt = 4000;
 
 struct KktCode {
-  bool written = false;  // false: too large (kLargestWrittenKktUpdates), no functions defined
+  bool written = false;  // false: too large (kLargestWrittenKkt), no functions defined
   long updates = 0;      // multiplications of the factorization's column updates
   long nonzeros = 0;     // structural nonzeros of L below the diagonal, of n (n - 1) / 2
   std::string body;      // the definitions of kkt_factor_and_solve and its _lanes form, in namespace ns

@@ -277,7 +277,7 @@ hybridyn_cli_test(OUTPUT fourbar_spring_id_time
   hybridyn id --model fourbar_spring --set Ta=0.3 --time 0.3
   --state 1.5646842925791393,-1.2852224891004762,1.3845585424379894,0,0,0,0,0,0)
 # hybridyn verify on every shipped model through the command line, and as JSON.
-hybridyn_cli_test(OUTPUT verify_fourbar "verify fourbar: 18 checks.*mass_matrix_hessian +4 .* pass.*fused_terms +4 +0\\.000e\\+00 .* pass.*lane_terms +4 +0\\.000e\\+00 +0\\.0e\\+00  pass.*all 18 checks passed"
+hybridyn_cli_test(OUTPUT verify_fourbar "verify fourbar: 19 checks.*mass_matrix_hessian +4 .* pass.*fused_terms +4 +0\\.000e\\+00 .* pass.*lane_terms +4 +0\\.000e\\+00 +0\\.0e\\+00  pass.*all 19 checks passed"
   hybridyn verify --model fourbar)
 hybridyn_cli_test(OUTPUT verify_json "\"name\": \"constraint_jacobian\".*\"passed\": true\n}"
   hybridyn verify --model stewart_distances --samples 2 --json)
@@ -302,15 +302,19 @@ set(fourbar_functions ${HYBRIDYN_GENERATED_FUNCTIONS})
 foreach(fault mass_matrix constraint_jacobian inverse_dynamics_terms_lanes dynamics_terms_lanes)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/fault_${fault}/fourbar)
   set(srcs ${dir}/model.cpp)
+  # The copy is made again when any file of the generated model changes (a
+  # descriptor of an older layout beside the runtime's would crash).
+  set(originals ${PROJECT_SOURCE_DIR}/generated/fourbar/model.cpp ${PROJECT_SOURCE_DIR}/generated/fourbar/model.hpp
+                ${PROJECT_SOURCE_DIR}/generated/hybridyn_generated_model.hpp)
   foreach(f IN LISTS fourbar_functions)
     list(APPEND srcs ${dir}/${f}.cpp)
+    list(APPEND originals ${PROJECT_SOURCE_DIR}/generated/fourbar/${f}.cpp)
   endforeach()
   add_custom_command(
     OUTPUT ${srcs}
     COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/generated/fourbar -DOUT=${dir} -DFAULT=${fault}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/inject_fault.cmake
-    DEPENDS ${PROJECT_SOURCE_DIR}/generated/fourbar/${fault}.cpp ${CMAKE_CURRENT_SOURCE_DIR}/inject_fault.cmake
-            hybridyn_generate
+    DEPENDS ${originals} ${CMAKE_CURRENT_SOURCE_DIR}/inject_fault.cmake hybridyn_generate
     COMMENT "a copy of generated/fourbar with a fault in ${fault}.cpp"
     VERBATIM)
   add_library(fault_${fault} STATIC ${srcs})
@@ -319,14 +323,14 @@ foreach(fault mass_matrix constraint_jacobian inverse_dynamics_terms_lanes dynam
   target_link_libraries(fault_${fault} PUBLIC hybridyn_runtime)
   hybridyn_verification_program(verify_fault_${fault} fault_${fault} fourbar)
 endforeach()
-hybridyn_cli_test(ERROR verify_finds_the_mass_matrix_fault "mass_matrix_hessian .*FAIL.*2 of 18 checks FAILED: mass_matrix_hessian fused_terms\n"
+hybridyn_cli_test(ERROR verify_finds_the_mass_matrix_fault "mass_matrix_hessian .*FAIL.*2 of 19 checks FAILED: mass_matrix_hessian fused_terms\n"
   verify_fault_mass_matrix --samples 4)
-hybridyn_cli_test(ERROR verify_finds_the_jacobian_fault "constraint_jacobian .*FAIL.*2 of 18 checks FAILED: constraint_jacobian fused_terms\n"
+hybridyn_cli_test(ERROR verify_finds_the_jacobian_fault "constraint_jacobian .*FAIL.*2 of 19 checks FAILED: constraint_jacobian fused_terms\n"
   verify_fault_constraint_jacobian --samples 4)
 # The lane-wise forms alone 1e-7 off: only their bit-for-bit check fails.
-hybridyn_cli_test(ERROR verify_finds_the_lanes_fault "lane_terms .*FAIL.*1 of 18 checks FAILED: lane_terms\n"
+hybridyn_cli_test(ERROR verify_finds_the_lanes_fault "lane_terms .*FAIL.*1 of 19 checks FAILED: lane_terms\n"
   verify_fault_inverse_dynamics_terms_lanes --samples 4)
-hybridyn_cli_test(ERROR verify_finds_the_dynamics_lanes_fault "lane_terms .*FAIL.*1 of 18 checks FAILED: lane_terms\n"
+hybridyn_cli_test(ERROR verify_finds_the_dynamics_lanes_fault "lane_terms .*FAIL.*1 of 19 checks FAILED: lane_terms\n"
   verify_fault_dynamics_terms_lanes --samples 4)
 foreach(m fourbar fivebar delta stewart_ups stewart_distances puma560 pendulum fourbar_spring spring_mass)
   add_test(NAME cli.any_model.${m}
@@ -526,7 +530,7 @@ if(HYBRIDYN_HAVE_GENERATOR)
   hybridyn_cli_test(OUTPUT singular_rrr3_wrist_folds_back
     "^0 singular points along .*\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[6-9] at t = 0\\.4674[0-9]*, .*\nNOTE: J_p came within sigma_min/sigma_max [0-9.]+e-0[6-9] of singular at t = 0\\.4674[0-9]*, where det J_p does not change sign"
     hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist_type_ii.csv)
-  hybridyn_cli_test(OUTPUT verify_rrr3_wrist "all 20 checks passed"
+  hybridyn_cli_test(OUTPUT verify_rrr3_wrist "all 21 checks passed"
     hybridyn verify --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml)
   # From rest at a type II pose of it (every elbow at 90 degrees; the singular
   # values of J_p are 1.7 ... 5e-17, of J 1.8 ... 0.20: J has full rank): the

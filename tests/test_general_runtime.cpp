@@ -902,7 +902,11 @@ TEST(GeneralRuntime, ForwardDynamicsOfEveryModelAgreesWithAnExtendedPrecisionSol
 // against the loops on a copy of the descriptor without them: the same
 // factors to rounding, with L exactly zero wherever the written code leaves
 // it zero (an entry it wrongly took for a structural zero would show there),
-// and the same accelerations and multipliers.
+// and the same accelerations and multipliers. (Its refinement step is what
+// brings the 3PRS-RRP's case-study accelerations within 1e-10 of the
+// extended-precision solve, Dynamics.ForwardDynamicsIsAccurateAgainstAnExtendedPrecisionSolve:
+// without it they are 1.2e-9 to 8.6e-9 off, measured in this stop; at the
+// states here both solves are at rounding level either way.)
 TEST(GeneralRuntime, WrittenKktFactorizationAgreesWithTheLoopsOnEveryModel) {
   int written = 0, looped = 0;
   for (const ModelCase& c : model_cases()) {
@@ -933,7 +937,7 @@ TEST(GeneralRuntime, WrittenKktFactorizationAgreesWithTheLoopsOnEveryModel) {
         }
     }
     double factor_difference = 0, solution_difference = 0;
-    int zeros = 0;
+    int zeros = 0, compared = 0;
     for (int k = 0; k < 6; ++k) {
       const bool assembled = k < 3;
       const Eigen::VectorXd q = assembled ? test::assemble(m, wiggle(reference(m), k, 0.02))
@@ -953,6 +957,7 @@ TEST(GeneralRuntime, WrittenKktFactorizationAgreesWithTheLoopsOnEveryModel) {
       forward_dynamics(plain, q, qd, u, wp, qdd_p, lambda_p, o);
       ASSERT_EQ(wm.solved_by, wp.solved_by) << c.name << " state " << k;
       if (wm.solved_by != KktSolver::Structured) continue;  // a pivot broke down in both: the LU decided
+      ++compared;
       for (int j = 0; j < n; ++j) {
         const double dj = std::fabs(wp.Q(j, j));
         factor_difference = std::max(factor_difference, std::fabs(wm.Q(j, j) - wp.Q(j, j)) / dj);
@@ -980,6 +985,7 @@ TEST(GeneralRuntime, WrittenKktFactorizationAgreesWithTheLoopsOnEveryModel) {
     }
     // Both factorizations round each entry's sum in their own order; the
     // refined solutions then differ by rounding of the solution.
+    EXPECT_GE(compared, 5) << c.name << ": too few states factored to compare";
     EXPECT_LT(factor_difference, 1e-12) << c.name;
     EXPECT_LT(solution_difference, 1e-14) << c.name;
     std::printf("[ kkt ] %-18s %s: factors apart by %.2e, solutions by %.2e, %d zeros of L compared\n",

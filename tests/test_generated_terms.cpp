@@ -38,6 +38,7 @@ TEST_P(GeneratedTerms, EveryVerificationCheckPasses) {
                                        "fused_terms", "lane_terms"};
   const GeneratedModel& g = m.generated();
   if (m.nc() > 0) expected.insert(expected.end(), {"constraint_jacobian", "constraint_bias"});
+  if (g.kkt_factor_and_solve) expected.push_back("written_kkt");
   if (g.nderived > 0) expected.push_back("derived_rates");
   if (g.nframes > 0) expected.push_back("frames");
   if (g.npoints > 0) expected.push_back("points");

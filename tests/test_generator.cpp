@@ -14,6 +14,7 @@
 
 #include "derive.hpp"
 #include "emit.hpp"
+#include "kkt.hpp"
 #include "model.hpp"
 #include "urdf.hpp"
 #include "version.hpp"
@@ -45,6 +46,74 @@ std::string error_of(const std::string& text) {
     return e.what();
   }
   return "";
+}
+
+// The written KKT factorization's sparsity (kkt.hpp) on patterns small
+// enough to count by hand, Q = [A + B^T B, B^T; B, 0] eliminated in order:
+// the nonzeros of L below the diagonal and the multiplications of the column
+// updates (for each column j and each row i >= j it keeps, one per k < j
+// with L(j, k) and L(i, k) nonzero).
+TEST(Generator, WrittenKktCountsTheFillOfHandMadePatterns) {
+  const auto pattern = [](int nq, int nc, std::vector<std::pair<int, int>> m, std::vector<std::pair<int, int>> j) {
+    KktPattern p;
+    p.nq = nq;
+    p.nc = nc;
+    p.M.assign(nq * nq, false);
+    p.J.assign(nc * nq, false);
+    for (int i = 0; i < nq; ++i) p.M[i * nq + i] = true;
+    for (auto [a, b] : m) p.M[a * nq + b] = p.M[b * nq + a] = true;
+    for (auto [r, c] : j) p.J[r * nq + c] = true;
+    return p;
+  };
+  // A diagonal M without constraints: nothing below the diagonal, no update.
+  KktCode c = kkt_code(pattern(3, 0, {}, {}), "x");
+  EXPECT_TRUE(c.written);
+  EXPECT_EQ(c.nonzeros, 0);
+  EXPECT_EQ(c.updates, 0);
+  EXPECT_EQ(c.body.find("const T l"), std::string::npos);
+  EXPECT_NE(c.body.find("Io::put(Q, 1, T{});"), std::string::npos);  // L(1, 0) = 0, written as such
+  // Two blocks {0, 1}, {2, 3}: L(1, 0) and L(3, 2); one update each for the
+  // diagonal of columns 1 and 3.
+  c = kkt_code(pattern(4, 0, {{0, 1}, {2, 3}}, {}), "x");
+  EXPECT_EQ(c.nonzeros, 2);
+  EXPECT_EQ(c.updates, 2);
+  // An arrow: 0 coupled with 1 and 2, which are not coupled: L(2, 1) fills
+  // in; updates: column 1 rows 1 and 2 by k = 0, column 2 row 2 by k = 0, 1.
+  c = kkt_code(pattern(3, 0, {{0, 1}, {0, 2}}, {}), "x");
+  EXPECT_EQ(c.nonzeros, 3);
+  EXPECT_EQ(c.updates, 4);
+  // The other arrow (2 coupled with 0 and 1) has no fill: eliminating the
+  // hub last keeps L(1, 0) zero.
+  c = kkt_code(pattern(3, 0, {{2, 0}, {2, 1}}, {}), "x");
+  EXPECT_EQ(c.nonzeros, 2);
+  EXPECT_EQ(c.updates, 2);
+  // A diagonal M and one constraint on both coordinates, J = [1 1]: B^T B
+  // couples them (L(1, 0)), B gives L(2, 0) and L(2, 1); updates: column 1
+  // rows 1 and 2 by k = 0, column 2 row 2 by k = 0, 1.
+  c = kkt_code(pattern(2, 1, {}, {{0, 0}, {0, 1}}), "x");
+  EXPECT_EQ(c.nonzeros, 3);
+  EXPECT_EQ(c.updates, 4);
+  // A coordinate without inertia seen by a constraint alone (M(1, 1) is
+  // still read: a zero pivot then, and the runtime's LU decides), and a
+  // constraint on coordinate 1 only: L(2, 1); nothing else couples them.
+  KktPattern massless = pattern(2, 1, {}, {{0, 1}});
+  massless.M[1 * 2 + 1] = false;
+  c = kkt_code(massless, "x");
+  EXPECT_EQ(c.nonzeros, 1);
+  EXPECT_EQ(c.updates, 1);
+  EXPECT_NE(c.body.find("Io::get(A, 3)"), std::string::npos);
+  // Too large: a full M of 30 coordinates, 4,495 multiplications and 435
+  // entries of L, past kLargestWrittenKkt: nothing written.
+  std::vector<std::pair<int, int>> full;
+  for (int a = 0; a < 30; ++a)
+    for (int b = 0; b < a; ++b) full.emplace_back(a, b);
+  c = kkt_code(pattern(30, 0, full, {}), "x");
+  EXPECT_FALSE(c.written);
+  EXPECT_EQ(c.updates, 4495);  // sum over j of j (30 - j)
+  EXPECT_TRUE(c.body.empty());
+  KktPattern wrong = pattern(2, 1, {}, {});
+  wrong.J.pop_back();
+  EXPECT_THROW(kkt_code(wrong, "x"), std::logic_error);
 }
 
 TEST(Generator, RefusesAModelWhoseMobilityDisagreesWithGruebler) {

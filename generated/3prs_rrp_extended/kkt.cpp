@@ -2,6 +2,6 @@
 // kkt_factor_and_solve: forward dynamics' structured KKT factorization (L D L^T), its solve and one step of
 // refinement, the runtime's factor_and_solve_structured written out for this model's sparsity: L has 768 of its
 // 861 entries below the diagonal, 9988 multiplications in the column updates.
-// Not written: more than 4000 multiplications (the runtime's loops factor this model).
+// Not written: more than 4000 multiplications and entries of L together (the runtime's loops factor this model).
 #include "model.hpp"
 

@@ -43,11 +43,16 @@ struct KktIo<hybridyn::Lane> {
 };
 
 // Q = [A + B^T B, B^T; B, 0] = L D L^T, in the runtime's storage (n = 1): Q column-major, d_j on its diagonal and L(i, j) below;
-// Lt row i holds d_k L(i, k), k < i; inverse_pivot 1 / d. Every entry there is written (zeros where L has none).
+// Lt row i holds d_k L(i, k), k < i; inverse_pivot 1 / d. Q's diagonal and strict lower triangle and Lt's strict
+// lower triangle are written (zeros where L has none); their upper triangles are not touched.
 // Every column is computed; the result says for which samples every pivot had its sign and was finite.
 template <class T>
 unsigned factor(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {
   using Io = KktIo<T>;
+  (void)A;
+  (void)B;
+  (void)Q;
+  (void)Lt;  // not all read or written by every model
   auto ok = Io::all();
   // column 0
   const T c0_0 = Io::get(A, 0);
@@ -63,6 +68,9 @@ template <class T>
 void solve(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v,
            double* x) noexcept {
   using Io = KktIo<T>;
+  (void)Q;
+  (void)Lt;
+  (void)B;  // not all read by every model
   const T w0 = Io::get(v, 0);
   const T y0 = w0;
   const T z0 = y0 * Io::get(inverse_pivot, 0);
@@ -84,6 +92,7 @@ constexpr int plus_x[] = {0};
 template <int S, int P>
 void residual(const double* A, const double* B, const double* x, const double* v, double* r, int l) noexcept {
   using L = long double;
+  (void)B;  // not read by a model without constraints
   for (int i = 0; i < 1; ++i) {
     const double* K = i < 1 ? A : B;
     L s0 = v[i * S + l], s1 = P > 1 ? v[i * S + l + 1] : 0.0;

@@ -416,19 +416,13 @@ T kkt_condition_bound(int nq, int nc, const KktArrays<T>& a, const KktNorms<T>& 
   return lane_finite(bound) ? bound : T{} + std::numeric_limits<double>::infinity();
 }
 
-// The structured solve; false when its factorization breaks down. The
-// solution with one step of refinement, then the conditioning: when the bound
-// above is within the limit, the (lower) estimate cannot exceed it, and the
-// estimate is skipped; otherwise Hager's estimate (conditioning.hpp, two steps
-// and Higham's vector, as inverse_norm_1_estimate), its solves batched by
-// dependence: y1 = K^-1 (1/n) with Higham's y3 = K^-1 x_alt, then
-// z = K^-T E sign(y1) (K^-T = E K^-1 E), then y2 = K^-1 e_argmax|z|.
 // The factorization, the solution and its refinement step; the lanes whose
-// factorization did not break down.
-// The generator's kkt_factor_and_solve (its kkt.cpp: this function written
-// out for the model's sparsity, without its zeros; the same arrays written,
-// L's zeros too, which the condition's bound and estimate read), for one
-// sample or lane-wise; the loops above where it wrote none.
+// factorization did not break down. The generator's kkt_factor_and_solve
+// (its kkt.cpp: this function written out for the model's sparsity, without
+// its zeros; the same arrays written, Q's and Lt's lower triangles with L's
+// zeros, which the condition's bound and estimate read; its residual and
+// correction on its own stack), for one sample or lane-wise; the loops above
+// where it wrote none.
 double* raw(double* x) { return x; }
 double* raw(Lane* x) { return reinterpret_cast<double*>(x); }  // interleaved by lane, as the generated code reads them
 template <class T>
@@ -445,6 +439,13 @@ unsigned factor_and_solve_structured(const GeneratedModel& g, int nq, int nc, co
   return regular;
 }
 
+// The structured solve; false when its factorization breaks down. The
+// solution with one step of refinement, then the conditioning: when the bound
+// above is within the limit, the (lower) estimate cannot exceed it, and the
+// estimate is skipped; otherwise Hager's estimate (conditioning.hpp, two steps
+// and Higham's vector, as inverse_norm_1_estimate), its solves batched by
+// dependence: y1 = K^-1 (1/n) with Higham's y3 = K^-1 x_alt, then
+// z = K^-T E sign(y1) (K^-T = E K^-1 E), then y2 = K^-1 e_argmax|z|.
 bool solve_kkt_structured(const Model& m, int nq, int nc, ForwardDynamicsWorkspace& ws, const ForwardDynamicsOptions& o,
                           const KktNorms<double>& norms) {
   const KktArrays<double> a = arrays(ws, m);

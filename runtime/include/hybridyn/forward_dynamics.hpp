@@ -101,7 +101,7 @@ struct ForwardDynamicsWorkspace {
   Eigen::VectorXd terms;  // M, h, g, J, Jdot qd as dynamics_terms writes them (M and J are read there)
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> B;  // J equilibrated
   Eigen::VectorXd h, g, bias, gamma, Jqd, friction, applied, rhs, x, cx, cy, cz;  // cx, cy, cz: scratch of the condition estimate
-  Eigen::VectorXd scale, residual;  // equilibration of the KKT system, its refinement residual
+  Eigen::VectorXd scale, residual;  // equilibration of the KKT system, the loops' refinement residual (not the written code's)
   Eigen::VectorXd inverse_pivot, solve_scratch;  // of the structured factorization
   Eigen::MatrixXd A;                // M equilibrated
   Eigen::MatrixXd Q, Lt;            // the structured factorization (lower triangle), its rows
