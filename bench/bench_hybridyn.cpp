@@ -184,6 +184,29 @@ BENCHMARK(ForwardDynamicsRhs);
 BENCHMARK(ForwardDynamicsRhsLu);
 BENCHMARK(ForwardDynamicsRhsEstimated);
 
+// The KKT factorization, solve and refinement step the generator writes out
+// for a model's sparsity (kkt_factor_and_solve) against the runtime's loops
+// (the same descriptor without it): ForwardDynamicsKkt/<model>/written and
+// /loops, on each shipped model whose factorization is written out, at a
+// state near its reference pose (projected onto the constraints), at rest,
+// every effort 0.3.
+void ForwardDynamicsKkt(benchmark::State& st, const GeneratedModel* g, bool written) {
+  GeneratedModel loops = *g;
+  loops.kkt_factor_and_solve = loops.kkt_factor_and_solve_lanes = nullptr;
+  const Model m(written ? *g : loops);
+  Eigen::VectorXd q = m.reference_pose(), qd = Eigen::VectorXd::Zero(m.nq());
+  for (int i = 0; i < q.size(); ++i) q[i] += 0.03 * std::sin(1.7 * i + 0.4);
+  project_onto_constraints(m, q, qd);
+  const Eigen::VectorXd u = Eigen::VectorXd::Constant(m.nu(), 0.3);
+  ForwardDynamicsWorkspace ws(m);
+  Eigen::VectorXd qdd(m.nq()), lambda(m.nc());
+  for (auto _ : st) {
+    forward_dynamics(m, q, qd, u, ws, qdd, lambda);
+    benchmark::DoNotOptimize(qdd.data());
+  }
+  if (ws.solved_by != KktSolver::Structured) st.SkipWithError("the KKT solve fell back to the LU");
+}
+
 void IntegratorStep(benchmark::State& st) {
   namespace odeint = boost::numeric::odeint;
   Fixture& f = Fixture::get();
@@ -385,6 +408,14 @@ class RatioReporter : public benchmark::BenchmarkReporter {
                  get("ForwardDynamicsRhsEstimated") / fd);
     std::fprintf(stderr, "  forward dynamics batch / single calls (throughput):  %.2fx (1 thread), %.2fx (all cores)\n",
                  fd * kBatch / get("ForwardDynamicsRhsBatch"), fd * kBatch / get("ForwardDynamicsRhsBatchAllCores"));
+    // The written KKT code against the runtime's loops, model by model.
+    for (const models::ShippedModel& s : models::shipped()) {
+      const std::string k = std::string("ForwardDynamicsKkt/") + s.name;
+      if (medians_.count(k + "/written") && medians_.count(k + "/loops"))
+        std::fprintf(stderr, "  forward dynamics of %s, loops / written KKT code:%*s%.2fx\n", s.name,
+                     static_cast<int>(std::max<std::size_t>(1, 18 - std::strlen(s.name))), "",
+                     get(k + "/loops") / get(k + "/written"));
+    }
   }
 
  private:
@@ -424,6 +455,14 @@ int main(int argc, char** argv) {
              {"Generated/frame_jacobians", g.frame_jacobians, 6 * g.njacobians * g.nq},
              {"Generated/friction_forces", g.friction_forces, g.nq}};
   for (const auto& f : fns) benchmark::RegisterBenchmark(f.name, GeneratedCall, f.fn, f.out);
+  for (const models::ShippedModel& s : models::shipped()) {
+    const GeneratedModel* m = &s.get();
+    if (m->kkt_factor_and_solve && m->nc > 0)
+      for (bool written : {true, false})
+        benchmark::RegisterBenchmark(
+            (std::string("ForwardDynamicsKkt/") + s.name + (written ? "/written" : "/loops")).c_str(),
+            ForwardDynamicsKkt, m, written);
+  }
   benchmark::AddCustomContext("model", std::string(g.name) + " (" + g.model_file + ", sha256 " + std::string(g.model_sha256).substr(0, 16) + ")");
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
