@@ -200,6 +200,96 @@ HYBRIDYN_LANE_FUNCTION2(atan2)
 HYBRIDYN_LANE_FUNCTION2(pow)
 #undef HYBRIDYN_LANE_FUNCTION2
 }  // namespace lanes
+
+// What every model's kkt_factor_and_solve (its kkt.cpp) is built from.
+namespace kkt {
+// One sample (double) or kLanes samples (Lane, arrays interleaved by lane): the same operations in the
+// same order, so that each lane is, bit for bit, the one-sample call.
+template <class T>
+struct Io;
+template <>
+struct Io<double> {
+  static double get(const double* x, int i) noexcept { return x[i]; }
+  static void put(double* x, int i, double v) noexcept { x[i] = v; }
+  static bool all() noexcept { return true; }
+  // The pivot of the expected sign (d > 0 for a coordinate, < 0 for a constraint), it and its reciprocal finite.
+  static bool good(double d, double s, bool positive) noexcept {
+    const double signed_pivot = positive ? d : -d;
+    return (signed_pivot > 0) & (signed_pivot - signed_pivot == 0) & (s - s == 0);
+  }
+  static unsigned bits(bool ok) noexcept { return ok ? 1u : 0u; }
+};
+template <>
+struct Io<Lane> {
+  using Mask = decltype(Lane{} == Lane{});
+  static Lane get(const double* x, int i) noexcept { return lanes::load(x + i * kLanes); }
+  static void put(double* x, int i, Lane v) noexcept { lanes::store(x + i * kLanes, v); }
+  static Mask all() noexcept { return Lane{} == Lane{}; }
+  static Mask good(Lane d, Lane s, bool positive) noexcept {
+    const Lane signed_pivot = positive ? d : -d;
+    return (signed_pivot > 0) & (signed_pivot - signed_pivot == 0) & (s - s == 0);
+  }
+  static unsigned bits(Mask ok) noexcept {
+    unsigned b = 0;
+    for (int l = 0; l < kLanes; ++l) b |= (ok[l] != 0 ? 1u : 0u) << l;
+    return b;
+  }
+};
+
+// K = [A, -B^T; B, 0] by rows (n = nq + nc rows): row i subtracts entry minus_entry[p] of A (rows < nq) or
+// B (after them) times x[minus_x[p]], p in [minus_start[i], minus_start[i + 1]), and adds entry plus_entry[p]
+// of B times x[plus_x[p]] (the model's nonzeros only).
+struct Tables {
+  int n, nq;
+  const int *minus_start, *minus_entry, *minus_x, *plus_start, *plus_entry, *plus_x;
+};
+
+// r = v - K x with its sums in long double, for lanes l to l + P - 1 of S interleaved samples (S = 1: one
+// sample), P = 1 or 2 lanes side by side (two x87 accumulation chains; an array of long double sums would
+// live in memory): each lane's sums in the same order as one sample's. Inlined into each model's
+// factor_and_solve, where its tables are constants (shared, the loops read them from memory: 8 % slower).
+template <int S, int P>
+__attribute__((always_inline)) inline void residual(const Tables& t, const double* A, const double* B, const double* x, const double* v, double* r,
+              int l) noexcept {
+  using L = long double;
+  for (int i = 0; i < t.n; ++i) {
+    const double* K = i < t.nq ? A : B;
+    L s0 = v[i * S + l], s1 = P > 1 ? v[i * S + l + 1] : 0.0;
+    for (int p = t.minus_start[i]; p < t.minus_start[i + 1]; ++p) {
+      const double* k = K + t.minus_entry[p] * S + l;
+      const double* y = x + t.minus_x[p] * S + l;
+      s0 -= static_cast<L>(k[0]) * y[0];
+      if (P > 1) s1 -= static_cast<L>(k[1]) * y[1];
+    }
+    for (int p = t.plus_start[i]; p < t.plus_start[i + 1]; ++p) {
+      const double* k = B + t.plus_entry[p] * S + l;
+      const double* y = x + t.plus_x[p] * S + l;
+      s0 += static_cast<L>(k[0]) * y[0];
+      if (P > 1) s1 += static_cast<L>(k[1]) * y[1];
+    }
+    r[i * S + l] = static_cast<double>(s0);
+    if (P > 1) r[i * S + l + 1] = static_cast<double>(s1);
+  }
+}
+
+// The factorization, the solution and one refinement step (the runtime's factor_and_solve_structured) for
+// N = n unknowns of S samples, from the model's own factor(A, B, Q, Lt, inverse_pivot) and
+// solve(Q, Lt, B, inverse_pivot, v, x) over T (double, S = 1, or Lane, S = kLanes).
+template <class T, int S, int N, class Factor, class Solve>
+unsigned factor_and_solve(Factor factor, Solve solve, const Tables& t, const double* A, const double* B,
+                          const double* rhs, double* Q, double* Lt, double* inverse_pivot, double* x) noexcept {
+  const unsigned regular = factor(A, B, Q, Lt, inverse_pivot);
+  if (!regular) return 0;
+  solve(Q, Lt, B, inverse_pivot, rhs, x);
+  double r[N * S], correction[N * S];
+  if (S == 1) residual<S, 1>(t, A, B, x, rhs, r, 0);
+  else
+    for (int l = 0; l < S; l += 2) residual<S, 2>(t, A, B, x, rhs, r, l);  // kLanes is even
+  solve(Q, Lt, B, inverse_pivot, r, correction);
+  for (int i = 0; i < N * S; ++i) x[i] += correction[i];
+  return regular;
+}
+}  // namespace kkt
 }  // inline namespace HYBRIDYN_LANE_NAMESPACE
 
 }  // namespace hybridyn

@@ -46,29 +46,7 @@ KktCode kkt_code(const KktPattern& p, const std::string& ns) {
   if (c.updates + static_cast<long>(n) * (n - 1) / 2 > kLargestWrittenKkt) return c;
   c.written = true;
   std::ostringstream os;
-  os << "namespace " << ns << " {\n\nnamespace {\n\n"
-     << "// One sample (double) or kLanes samples (hybridyn::Lane, arrays interleaved by lane): the same\n"
-     << "// operations in the same order, so that each lane is, bit for bit, the one-sample call.\n"
-     << "template <class T>\nstruct KktIo;\n"
-     << "template <>\nstruct KktIo<double> {\n"
-     << "  static double get(const double* x, int i) noexcept { return x[i]; }\n"
-     << "  static void put(double* x, int i, double v) noexcept { x[i] = v; }\n"
-     << "  static bool all() noexcept { return true; }\n"
-     << "  // The pivot of the expected sign (d > 0 for a coordinate, < 0 for a constraint), it and its reciprocal finite.\n"
-     << "  static bool good(double d, double s, bool positive) noexcept {\n"
-     << "    const double signed_pivot = positive ? d : -d;\n"
-     << "    return (signed_pivot > 0) & (signed_pivot - signed_pivot == 0) & (s - s == 0);\n  }\n"
-     << "  static unsigned bits(bool ok) noexcept { return ok ? 1u : 0u; }\n};\n"
-     << "template <>\nstruct KktIo<hybridyn::Lane> {\n"
-     << "  using T = hybridyn::Lane;\n  using Mask = decltype(T{} == T{});\n"
-     << "  static T get(const double* x, int i) noexcept { return hybridyn::lanes::load(x + i * hybridyn::kLanes); }\n"
-     << "  static void put(double* x, int i, T v) noexcept { hybridyn::lanes::store(x + i * hybridyn::kLanes, v); }\n"
-     << "  static Mask all() noexcept { return T{} == T{}; }\n"
-     << "  static Mask good(T d, T s, bool positive) noexcept {\n"
-     << "    const T signed_pivot = positive ? d : -d;\n"
-     << "    return (signed_pivot > 0) & (signed_pivot - signed_pivot == 0) & (s - s == 0);\n  }\n"
-     << "  static unsigned bits(Mask ok) noexcept {\n    unsigned b = 0;\n"
-     << "    for (int l = 0; l < hybridyn::kLanes; ++l) b |= (ok[l] != 0 ? 1u : 0u) << l;\n    return b;\n  }\n};\n\n";
+  os << "namespace " << ns << " {\n\nnamespace {\n\n";
 
   // The factorization: column j of Q less its projections on the earlier
   // columns, sum_k L(i, k) d_k L(j, k), its pivot d_j, then L(i, j) =
@@ -80,7 +58,7 @@ KktCode kkt_code(const KktPattern& p, const std::string& ns) {
      << "// Every column is computed; the result says for which samples every pivot had its sign and was finite.\n"
      << "template <class T>\n"
      << "unsigned factor(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {\n"
-     << "  using Io = KktIo<T>;\n  (void)A;\n  (void)B;\n  (void)Q;\n  (void)Lt;  // not all read or written by every model\n"
+     << "  using Io = hybridyn::kkt::Io<T>;\n  (void)A;\n  (void)B;\n  (void)Q;\n  (void)Lt;  // not all read or written by every model\n"
      << "  auto ok = Io::all();\n";
   for (int j = 0; j < n; ++j) {
     os << "  // column " << j << "\n";
@@ -126,7 +104,7 @@ KktCode kkt_code(const KktPattern& p, const std::string& ns) {
   os << "// x = K^-1 v for K = [A, -B^T; B, 0] from the factors above; v is read before x is written (x may be v).\n"
      << "template <class T>\n"
      << "void solve(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v,\n"
-     << "           double* x) noexcept {\n  using Io = KktIo<T>;\n  (void)Q;\n  (void)Lt;\n  (void)B;  // not all read by every model\n";
+     << "           double* x) noexcept {\n  using Io = hybridyn::kkt::Io<T>;\n  (void)Q;\n  (void)Lt;\n  (void)B;  // not all read by every model\n";
   for (int r = 0; r < nc; ++r) os << "  const T " << name('w', nq + r) << " = " << at("v", nq + r) << ";\n";
   for (int i = 0; i < nq; ++i) {
     std::string e = at("v", i);
@@ -155,14 +133,14 @@ KktCode kkt_code(const KktPattern& p, const std::string& ns) {
     os << "  Io::put(x, " << i << ", " << (i < nq ? "" : "-") << name('z', i) << ");\n";
   os << "}\n\n";
 
-  // The refinement's residual r = v - K x, its sums in long double: the
-  // runtime's kkt_residual in the same order, without the products with K's
-  // structural zeros (which add nothing: the same sums). As loops over
-  // tables of the nonzeros, one x87 accumulation chain per row: written out
-  // as straight-line code, the compiler interleaves the rows and spills the
-  // x87 stack (80-bit stores and loads), 1.5 times slower than the loops.
-  // Per row: the entries it subtracts, then those it adds (index into A or
-  // B, index into x), K = [A, -B^T; B, 0].
+  // The refinement's residual r = v - K x, its sums in long double
+  // (hybridyn::kkt::residual, in the descriptor header): the runtime's
+  // kkt_residual in the same order, without the products with K's structural
+  // zeros (which add nothing: the same sums). Loops over tables of the
+  // nonzeros: written out as straight-line code, the compiler interleaves
+  // the rows and spills the x87 stack (80-bit stores and loads), about 1.5
+  // times as long. Per row: the entries it subtracts, then those it adds
+  // (index into A or B, index into x), K = [A, -B^T; B, 0].
   std::vector<int> minus_start{0}, minus_entry, minus_x, plus_start{0}, plus_entry, plus_x;
   for (int i = 0; i < n; ++i) {
     if (i < nq) {
@@ -201,47 +179,19 @@ KktCode kkt_code(const KktPattern& p, const std::string& ns) {
   table("plus_start", plus_start);
   table("plus_entry", plus_entry);
   table("plus_x", plus_x);
-  os << "\n// r = v - K x with its sums in long double, for lanes l to l + P - 1 of S interleaved samples (S = 1: one\n"
-     << "// sample), P = 1 or 2 lanes side by side (two x87 accumulation chains; an array of long double sums would\n"
-     << "// live in memory): each lane's sums in the same order as one sample's.\n"
-     << "template <int S, int P>\n"
-     << "void residual(const double* A, const double* B, const double* x, const double* v, double* r, int l) noexcept {\n"
-     << "  using L = long double;\n  (void)B;  // not read by a model without constraints\n"
-     << "  for (int i = 0; i < " << n << "; ++i) {\n"
-     << "    const double* K = i < " << nq << " ? A : B;\n"
-     << "    L s0 = v[i * S + l], s1 = P > 1 ? v[i * S + l + 1] : 0.0;\n"
-     << "    for (int p = minus_start[i]; p < minus_start[i + 1]; ++p) {\n"
-     << "      const double* k = K + minus_entry[p] * S + l;\n      const double* y = x + minus_x[p] * S + l;\n"
-     << "      s0 -= static_cast<L>(k[0]) * y[0];\n"
-     << "      if (P > 1) s1 -= static_cast<L>(k[1]) * y[1];\n    }\n"
-     << "    for (int p = plus_start[i]; p < plus_start[i + 1]; ++p) {\n"
-     << "      const double* k = B + plus_entry[p] * S + l;\n      const double* y = x + plus_x[p] * S + l;\n"
-     << "      s0 += static_cast<L>(k[0]) * y[0];\n"
-     << "      if (P > 1) s1 += static_cast<L>(k[1]) * y[1];\n    }\n"
-     << "    r[i * S + l] = static_cast<double>(s0);\n"
-     << "    if (P > 1) r[i * S + l + 1] = static_cast<double>(s1);\n"
-     << "  }\n";
-  os << "}\n\n"
-     << "template <class T, int S>\n"
-     << "unsigned factor_and_solve(const double* A, const double* B, const double* rhs, double* Q, double* Lt,\n"
-     << "                          double* inverse_pivot, double* x) noexcept {\n"
-     << "  const unsigned regular = factor<T>(A, B, Q, Lt, inverse_pivot);\n"
-     << "  if (!regular) return 0;\n"
-     << "  solve<T>(Q, Lt, B, inverse_pivot, rhs, x);\n"
-     << "  double r[" << n << " * S], correction[" << n << " * S];\n"
-     << "  if (S == 1) residual<S, 1>(A, B, x, rhs, r, 0);\n"
-     << "  else\n"
-     << "    for (int l = 0; l < S; l += 2) residual<S, 2>(A, B, x, rhs, r, l);  // kLanes is even\n"
-     << "  solve<T>(Q, Lt, B, inverse_pivot, r, correction);\n"
-     << "  for (int i = 0; i < " << n << " * S; ++i) x[i] += correction[i];\n"
-     << "  return regular;\n}\n\n}  // namespace\n\n";
-  os << "unsigned kkt_factor_and_solve(const double* A, const double* B, const double* rhs, double* Q, double* Lt,\n"
-     << "                              double* inverse_pivot, double* x) noexcept {\n"
-     << "  return factor_and_solve<double, 1>(A, B, rhs, Q, Lt, inverse_pivot, x);\n}\n"
-     << "unsigned kkt_factor_and_solve_lanes(const double* A, const double* B, const double* rhs, double* Q, double* Lt,\n"
-     << "                                    double* inverse_pivot, double* x) noexcept {\n"
-     << "  return factor_and_solve<hybridyn::Lane, hybridyn::kLanes>(A, B, rhs, Q, Lt, inverse_pivot, x);\n}\n\n"
-     << "}  // namespace " << ns << "\n";
+  os << "constexpr hybridyn::kkt::Tables tables = {" << n << ", " << nq
+     << ", minus_start, minus_entry, minus_x, plus_start, plus_entry, plus_x};\n\n}  // namespace\n\n";
+  const auto wrapper = [&](const char* suffix, const char* type, const char* lanes) {
+    os << "unsigned kkt_factor_and_solve" << suffix
+       << "(const double* A, const double* B, const double* rhs, double* Q,\n"
+       << "    double* Lt, double* inverse_pivot, double* x) noexcept {\n"
+       << "  return hybridyn::kkt::factor_and_solve<" << type << ", " << lanes << ", " << n << ">(\n"
+       << "      [](auto... a) { return factor<" << type << ">(a...); },\n"
+       << "      [](auto... a) { solve<" << type << ">(a...); }, tables, A, B, rhs, Q, Lt, inverse_pivot, x);\n}\n";
+  };
+  wrapper("", "double", "1");
+  wrapper("_lanes", "hybridyn::Lane", "hybridyn::kLanes");
+  os << "\n}  // namespace " << ns << "\n";
   c.body = os.str();
   return c;
 }

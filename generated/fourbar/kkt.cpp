@@ -8,47 +8,13 @@ namespace hybridyn_fourbar {
 
 namespace {
 
-// One sample (double) or kLanes samples (hybridyn::Lane, arrays interleaved by lane): the same
-// operations in the same order, so that each lane is, bit for bit, the one-sample call.
-template <class T>
-struct KktIo;
-template <>
-struct KktIo<double> {
-  static double get(const double* x, int i) noexcept { return x[i]; }
-  static void put(double* x, int i, double v) noexcept { x[i] = v; }
-  static bool all() noexcept { return true; }
-  // The pivot of the expected sign (d > 0 for a coordinate, < 0 for a constraint), it and its reciprocal finite.
-  static bool good(double d, double s, bool positive) noexcept {
-    const double signed_pivot = positive ? d : -d;
-    return (signed_pivot > 0) & (signed_pivot - signed_pivot == 0) & (s - s == 0);
-  }
-  static unsigned bits(bool ok) noexcept { return ok ? 1u : 0u; }
-};
-template <>
-struct KktIo<hybridyn::Lane> {
-  using T = hybridyn::Lane;
-  using Mask = decltype(T{} == T{});
-  static T get(const double* x, int i) noexcept { return hybridyn::lanes::load(x + i * hybridyn::kLanes); }
-  static void put(double* x, int i, T v) noexcept { hybridyn::lanes::store(x + i * hybridyn::kLanes, v); }
-  static Mask all() noexcept { return T{} == T{}; }
-  static Mask good(T d, T s, bool positive) noexcept {
-    const T signed_pivot = positive ? d : -d;
-    return (signed_pivot > 0) & (signed_pivot - signed_pivot == 0) & (s - s == 0);
-  }
-  static unsigned bits(Mask ok) noexcept {
-    unsigned b = 0;
-    for (int l = 0; l < hybridyn::kLanes; ++l) b |= (ok[l] != 0 ? 1u : 0u) << l;
-    return b;
-  }
-};
-
 // Q = [A + B^T B, B^T; B, 0] = L D L^T, in the runtime's storage (n = 5): Q column-major, d_j on its diagonal and L(i, j) below;
 // Lt row i holds d_k L(i, k), k < i; inverse_pivot 1 / d. Q's diagonal and strict lower triangle and Lt's strict
 // lower triangle are written (zeros where L has none); their upper triangles are not touched.
 // Every column is computed; the result says for which samples every pivot had its sign and was finite.
 template <class T>
 unsigned factor(const double* A, const double* B, double* Q, double* Lt, double* inverse_pivot) noexcept {
-  using Io = KktIo<T>;
+  using Io = hybridyn::kkt::Io<T>;
   (void)A;
   (void)B;
   (void)Q;
@@ -131,7 +97,7 @@ unsigned factor(const double* A, const double* B, double* Q, double* Lt, double*
 template <class T>
 void solve(const double* Q, const double* Lt, const double* B, const double* inverse_pivot, const double* v,
            double* x) noexcept {
-  using Io = KktIo<T>;
+  using Io = hybridyn::kkt::Io<T>;
   (void)Q;
   (void)Lt;
   (void)B;  // not all read by every model
@@ -165,58 +131,21 @@ constexpr int minus_x[] = {0, 1, 0, 1, 2, 0, 1, 2, 0, 1, 2};
 constexpr int plus_start[] = {0, 2, 4, 6, 6, 6};
 constexpr int plus_entry[] = {0, 3, 1, 4, 2, 5};
 constexpr int plus_x[] = {3, 4, 3, 4, 3, 4};
-
-// r = v - K x with its sums in long double, for lanes l to l + P - 1 of S interleaved samples (S = 1: one
-// sample), P = 1 or 2 lanes side by side (two x87 accumulation chains; an array of long double sums would
-// live in memory): each lane's sums in the same order as one sample's.
-template <int S, int P>
-void residual(const double* A, const double* B, const double* x, const double* v, double* r, int l) noexcept {
-  using L = long double;
-  (void)B;  // not read by a model without constraints
-  for (int i = 0; i < 5; ++i) {
-    const double* K = i < 3 ? A : B;
-    L s0 = v[i * S + l], s1 = P > 1 ? v[i * S + l + 1] : 0.0;
-    for (int p = minus_start[i]; p < minus_start[i + 1]; ++p) {
-      const double* k = K + minus_entry[p] * S + l;
-      const double* y = x + minus_x[p] * S + l;
-      s0 -= static_cast<L>(k[0]) * y[0];
-      if (P > 1) s1 -= static_cast<L>(k[1]) * y[1];
-    }
-    for (int p = plus_start[i]; p < plus_start[i + 1]; ++p) {
-      const double* k = B + plus_entry[p] * S + l;
-      const double* y = x + plus_x[p] * S + l;
-      s0 += static_cast<L>(k[0]) * y[0];
-      if (P > 1) s1 += static_cast<L>(k[1]) * y[1];
-    }
-    r[i * S + l] = static_cast<double>(s0);
-    if (P > 1) r[i * S + l + 1] = static_cast<double>(s1);
-  }
-}
-
-template <class T, int S>
-unsigned factor_and_solve(const double* A, const double* B, const double* rhs, double* Q, double* Lt,
-                          double* inverse_pivot, double* x) noexcept {
-  const unsigned regular = factor<T>(A, B, Q, Lt, inverse_pivot);
-  if (!regular) return 0;
-  solve<T>(Q, Lt, B, inverse_pivot, rhs, x);
-  double r[5 * S], correction[5 * S];
-  if (S == 1) residual<S, 1>(A, B, x, rhs, r, 0);
-  else
-    for (int l = 0; l < S; l += 2) residual<S, 2>(A, B, x, rhs, r, l);  // kLanes is even
-  solve<T>(Q, Lt, B, inverse_pivot, r, correction);
-  for (int i = 0; i < 5 * S; ++i) x[i] += correction[i];
-  return regular;
-}
+constexpr hybridyn::kkt::Tables tables = {5, 3, minus_start, minus_entry, minus_x, plus_start, plus_entry, plus_x};
 
 }  // namespace
 
-unsigned kkt_factor_and_solve(const double* A, const double* B, const double* rhs, double* Q, double* Lt,
-                              double* inverse_pivot, double* x) noexcept {
-  return factor_and_solve<double, 1>(A, B, rhs, Q, Lt, inverse_pivot, x);
+unsigned kkt_factor_and_solve(const double* A, const double* B, const double* rhs, double* Q,
+    double* Lt, double* inverse_pivot, double* x) noexcept {
+  return hybridyn::kkt::factor_and_solve<double, 1, 5>(
+      [](auto... a) { return factor<double>(a...); },
+      [](auto... a) { solve<double>(a...); }, tables, A, B, rhs, Q, Lt, inverse_pivot, x);
 }
-unsigned kkt_factor_and_solve_lanes(const double* A, const double* B, const double* rhs, double* Q, double* Lt,
-                                    double* inverse_pivot, double* x) noexcept {
-  return factor_and_solve<hybridyn::Lane, hybridyn::kLanes>(A, B, rhs, Q, Lt, inverse_pivot, x);
+unsigned kkt_factor_and_solve_lanes(const double* A, const double* B, const double* rhs, double* Q,
+    double* Lt, double* inverse_pivot, double* x) noexcept {
+  return hybridyn::kkt::factor_and_solve<hybridyn::Lane, hybridyn::kLanes, 5>(
+      [](auto... a) { return factor<hybridyn::Lane>(a...); },
+      [](auto... a) { solve<hybridyn::Lane>(a...); }, tables, A, B, rhs, Q, Lt, inverse_pivot, x);
 }
 
 }  // namespace hybridyn_fourbar
