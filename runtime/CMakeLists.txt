@@ -2,7 +2,7 @@
 add_library(hybridyn_runtime STATIC
   src/model.cpp src/generated_terms.cpp src/inverse_dynamics.cpp src/forward_dynamics.cpp
   src/assembly.cpp src/tool_kinematics.cpp src/singularity_analysis.cpp src/model_files.cpp src/trajectory.cpp
-  src/process.cpp src/verification.cpp src/worker_pool.cpp src/batch_dynamics.cpp src/grid_continuation.cpp
+  src/process.cpp src/verification.cpp src/worker_pool.cpp src/written_kkt_comparison.cpp src/batch_dynamics.cpp src/grid_continuation.cpp
   src/output_files.cpp)
 target_compile_definitions(hybridyn_runtime PRIVATE HYBRIDYN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hybridyn_runtime PRIVATE ${CMAKE_DL_LIBS})

@@ -295,11 +295,12 @@ hybridyn_cli_test(ERROR verify_fractional_samples "hybridyn: error: --samples: e
 hybridyn_cli_test(ERROR verify_negative_seed "hybridyn: error: --seed: expected a whole number from 0 to 4294967295, got '-1'"
   hybridyn verify --model fourbar --seed -1)
 # verify fails, naming exactly the check, when the compiled code is wrong: a
-# copy of generated/fourbar with one mass-matrix coefficient 1 % off, and one
-# with the sign of a constraint-Jacobian entry flipped (inject_fault.cmake).
+# copy of generated/fourbar with one mass-matrix coefficient 1 % off, one
+# with the sign of a constraint-Jacobian entry flipped, and the others
+# inject_fault.cmake lists.
 include(${PROJECT_SOURCE_DIR}/cmake/HybridynGenerate.cmake)
 set(fourbar_functions ${HYBRIDYN_GENERATED_FUNCTIONS})
-foreach(fault mass_matrix constraint_jacobian inverse_dynamics_terms_lanes dynamics_terms_lanes)
+foreach(fault mass_matrix constraint_jacobian inverse_dynamics_terms_lanes dynamics_terms_lanes kkt)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/fault_${fault}/fourbar)
   set(srcs ${dir}/model.cpp)
   # The copy is made again when any file of the generated model changes (a
@@ -332,6 +333,10 @@ hybridyn_cli_test(ERROR verify_finds_the_lanes_fault "lane_terms .*FAIL.*1 of 19
   verify_fault_inverse_dynamics_terms_lanes --samples 4)
 hybridyn_cli_test(ERROR verify_finds_the_dynamics_lanes_fault "lane_terms .*FAIL.*1 of 19 checks FAILED: lane_terms\n"
   verify_fault_dynamics_terms_lanes --samples 4)
+# The written KKT factorization's first pivot 1 % off: its refinement step
+# brings the accelerations back near the loops', but not to rounding.
+hybridyn_cli_test(ERROR verify_finds_the_written_kkt_fault "written_kkt .*FAIL.*1 of 19 checks FAILED: written_kkt\n"
+  verify_fault_kkt --samples 4)
 foreach(m fourbar fivebar delta stewart_ups stewart_distances puma560 pendulum fourbar_spring spring_mass)
   add_test(NAME cli.any_model.${m}
            COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DMODEL=${m} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/any-${m}

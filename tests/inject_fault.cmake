@@ -4,6 +4,7 @@
 #   constraint_jacobian  the sign of J[0][0] (out[0]) flipped
 #   inverse_dynamics_terms_lanes  tau_1 (out[1], every lane) 1e-7 too large
 #   dynamics_terms_lanes          M[0][1] (out[1], every lane) 1e-7 too large
+#   kkt                  the first pivot of the written KKT factorization 1 % too large
 #   cmake -DSRC=<generated/model> -DOUT=<dir> -DFAULT=<function> -P inject_fault.cmake
 file(REMOVE_RECURSE ${OUT})
 file(COPY ${SRC}/ DESTINATION ${OUT})
@@ -17,6 +18,9 @@ elseif(FAULT STREQUAL "constraint_jacobian")
 elseif(FAULT STREQUAL "inverse_dynamics_terms_lanes" OR FAULT STREQUAL "dynamics_terms_lanes")
   set(from "store\\(out \\+ 1 \\* hybridyn::kLanes, ([^;]*)\\);")
   set(to "store(out + 1 * hybridyn::kLanes, 1.0000001 * (\\1));")
+elseif(FAULT STREQUAL "kkt")
+  set(from "const T c0_0 = ([^;]*);")
+  set(to "const T c0_0 = 1.01 * (\\1);")
 else()
   message(FATAL_ERROR "inject_fault: unknown fault '${FAULT}'")
 endif()

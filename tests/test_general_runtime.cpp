@@ -16,6 +16,7 @@
 #include "hybridyn/singularity_analysis.hpp"
 #include "hybridyn/tool_kinematics.hpp"
 #include "hybridyn/trajectory.hpp"
+#include "hybridyn/written_kkt_comparison.hpp"
 
 #include <fstream>
 #include <random>
@@ -899,43 +900,30 @@ TEST(GeneralRuntime, ForwardDynamicsOfEveryModelAgreesWithAnExtendedPrecisionSol
 // runtime's loops run. On every shipped model, at assembled states and at
 // states far from any assembly (the generated terms are defined at every q,
 // so their zeros are tested where no symmetry of the reference pose helps),
-// against the loops on a copy of the descriptor without them: the same
+// against the loops on a copy of the descriptor without them
+// (WrittenKktComparison, the comparison verify's written_kkt check runs on a
+// user's own model): the same
 // factors to rounding, with L exactly zero wherever the written code leaves
 // it zero (an entry it wrongly took for a structural zero would show there),
 // and the same accelerations and multipliers. (Its refinement step is what
 // brings the 3PRS-RRP's case-study accelerations within 1e-10 of the
 // extended-precision solve, Dynamics.ForwardDynamicsIsAccurateAgainstAnExtendedPrecisionSolve:
-// without it they are 1.2e-9 to 8.6e-9 off, measured in this stop; at the
+// without it they are 1.2e-9 to 8.6e-9 off, measured at stop 38; at the
 // states here both solves are at rounding level either way.)
 TEST(GeneralRuntime, WrittenKktFactorizationAgreesWithTheLoopsOnEveryModel) {
   int written = 0, looped = 0;
   for (const ModelCase& c : model_cases()) {
-    GeneratedModel loops = *c.generated;
-    const bool has = loops.kkt_factor_and_solve != nullptr;
-    EXPECT_EQ(has, loops.kkt_factor_and_solve_lanes != nullptr) << c.name;
+    const Model m(*c.generated);
+    const bool has = WrittenKktComparison::has_written_kkt(m);
+    EXPECT_EQ(has, c.generated->kkt_factor_and_solve_lanes != nullptr) << c.name;
     (has ? written : looped) += 1;
-    loops.kkt_factor_and_solve = loops.kkt_factor_and_solve_lanes = nullptr;
-    const Model m(*c.generated), plain(loops);
-    ForwardDynamicsWorkspace wm(m), wp(plain);
-    const int nq = m.nq(), nc = m.nc(), n = nq + nc;
-    // The written code's structural zeros of L: what it writes as 0 when
-    // every entry of A and B it reads is NaN.
-    std::vector<char> structural_zero(static_cast<std::size_t>(n) * n, 0);
-    if (has) {
-      const double nan = std::numeric_limits<double>::quiet_NaN();
-      std::vector<double> A(nq * nq, nan), B(nc * nq, nan), rhs(n, nan), Q(n * n, nan), Lt(n * n, nan), inv(n, nan),
-          x(n, nan);
-      EXPECT_EQ(c.generated->kkt_factor_and_solve(A.data(), B.data(), rhs.data(), Q.data(), Lt.data(), inv.data(),
-                                                  x.data()),
-                0u)
-          << c.name;
-      for (int j = 0; j < n; ++j)
-        for (int i = j + 1; i < n; ++i) {
-          structural_zero[i * n + j] = Q[j * n + i] == 0;
-          EXPECT_EQ(Q[j * n + i] == 0, Lt[i * n + j] == 0) << c.name << ": L(" << i << ", " << j << ")";
-          EXPECT_TRUE(Q[j * n + i] == 0 || std::isnan(Q[j * n + i])) << c.name << ": L(" << i << ", " << j << ")";
-        }
+    if (!has) {
+      EXPECT_THROW(WrittenKktComparison{m}, std::invalid_argument) << c.name;
+      continue;
     }
+    WrittenKktComparison compare(m);
+    EXPECT_TRUE(compare.pattern_consistent()) << c.name;
+    const int nq = m.nq();
     double factor_difference = 0, solution_difference = 0;
     int zeros = 0, compared = 0;
     for (int k = 0; k < 6; ++k) {
@@ -945,51 +933,25 @@ TEST(GeneralRuntime, WrittenKktFactorizationAgreesWithTheLoopsOnEveryModel) {
       const Eigen::VectorXd qd = assembled ? consistent_rates(m, q, wiggle(Eigen::VectorXd::Zero(nq), k + 7, 0.3))
                                            : wiggle(Eigen::VectorXd::Zero(nq), k + 7, 0.3);
       const Eigen::VectorXd u = wiggle(Eigen::VectorXd::Zero(m.nu()), k + 3, 1.0);
-      Eigen::VectorXd qdd_m(nq), qdd_p(nq), lambda_m(nc), lambda_p(nc);
       ForwardDynamicsOptions o;
       o.max_condition = std::numeric_limits<double>::infinity();  // far from any assembly too
-      try {
-        forward_dynamics(m, q, qd, u, wm, qdd_m, lambda_m, o);
-      } catch (const std::exception& e) {
-        ADD_FAILURE() << c.name << " state " << k << ": " << e.what();
-        continue;
-      }
-      forward_dynamics(plain, q, qd, u, wp, qdd_p, lambda_p, o);
-      ASSERT_EQ(wm.solved_by, wp.solved_by) << c.name << " state " << k;
-      if (wm.solved_by != KktSolver::Structured) continue;  // a pivot broke down in both: the LU decided
+      const WrittenKktDifference d = compare.compare(q, qd, u, o);
+      EXPECT_EQ(d.refusal, "") << c.name << " state " << k;
+      ASSERT_TRUE(d.same_outcome) << c.name << " state " << k;
+      if (!d.compared) continue;  // a pivot broke down in both: the LU decided
       ++compared;
-      for (int j = 0; j < n; ++j) {
-        const double dj = std::fabs(wp.Q(j, j));
-        factor_difference = std::max(factor_difference, std::fabs(wm.Q(j, j) - wp.Q(j, j)) / dj);
-        factor_difference =
-            std::max(factor_difference, std::fabs(wm.inverse_pivot[j] - wp.inverse_pivot[j]) * dj);
-        for (int i = j + 1; i < n; ++i) {
-          if (structural_zero[i * n + j]) {
-            ++zeros;
-            EXPECT_EQ(wm.Q(i, j), 0) << c.name << " state " << k << ": L(" << i << ", " << j << ")";
-            EXPECT_EQ(wp.Q(i, j), 0) << c.name << " state " << k << ": L(" << i << ", " << j << ")";
-            EXPECT_EQ(wp.Lt(j, i), 0) << c.name << " state " << k << ": d L(" << i << ", " << j << ")";
-          }
-          // L's entries against 1 (its columns are scaled by the pivots),
-          // d L against the pivots' scale.
-          factor_difference = std::max(factor_difference, std::fabs(wm.Q(i, j) - wp.Q(i, j)) / std::max(1.0, std::fabs(wp.Q(i, j))));
-          // (Lt's storage: row i of the factorization's Lt at data()[i * n ...], Lt(j, i) here.)
-          factor_difference = std::max(factor_difference, std::fabs(wm.Lt(j, i) - wp.Lt(j, i)) /
-                                                              std::max(dj, std::fabs(wp.Lt(j, i))));
-        }
-      }
-      Eigen::VectorXd xm(n), xp(n);
-      xm << qdd_m, lambda_m;
-      xp << qdd_p, lambda_p;
-      solution_difference = std::max(solution_difference, (xm - xp).norm() / std::max(xp.norm(), 1e-300));
+      zeros += d.zeros;
+      EXPECT_EQ(d.zeros_violated, 0) << c.name << " state " << k;
+      factor_difference = std::max(factor_difference, d.factors);
+      solution_difference = std::max(solution_difference, d.solution);
     }
     // Both factorizations round each entry's sum in their own order; the
     // refined solutions then differ by rounding of the solution.
     EXPECT_GE(compared, 5) << c.name << ": too few states factored to compare";
     EXPECT_LT(factor_difference, 1e-12) << c.name;
     EXPECT_LT(solution_difference, 1e-14) << c.name;
-    std::printf("[ kkt ] %-18s %s: factors apart by %.2e, solutions by %.2e, %d zeros of L compared\n",
-                c.name.c_str(), has ? "written out" : "loops      ", factor_difference, solution_difference, zeros);
+    std::printf("[ kkt ] %-18s factors apart by %.2e, solutions by %.2e, %d zeros of L compared\n", c.name.c_str(),
+                factor_difference, solution_difference, zeros);
   }
   // Both kinds among the shipped models: the 3PRS-RRP written out, its
   // extended form (9,988 multiplications) factored by the loops.

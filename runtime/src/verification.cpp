@@ -18,6 +18,7 @@
 #include "hybridyn/forward_dynamics.hpp"
 #include "hybridyn/generated_terms.hpp"
 #include "hybridyn/lanes.hpp"
+#include "hybridyn/written_kkt_comparison.hpp"
 
 namespace hybridyn {
 
@@ -632,74 +633,24 @@ class Verifier {
 
   // Forward dynamics' KKT factorization, solve and refinement written out for
   // the model's sparsity (the generated kkt_factor_and_solve), only where the
-  // generator wrote them, against the runtime's loops (the same descriptor
-  // without them) on the samples' KKT systems with random efforts: the
-  // factors to rounding (d and 1 / d against d, L against 1, d L against d),
-  // L exactly zero wherever the written code leaves it zero (where it writes
-  // 0 with every input NaN: an entry of M or J it wrongly took for a
-  // structural zero shows there, or in the factors), and the same solution.
+  // generator wrote them, against the runtime's loops on the samples' KKT
+  // systems with random efforts (WrittenKktComparison: the factors to
+  // rounding, L exactly zero wherever the written code leaves it zero, the
+  // same solution; a refusal by one and not the other, or an inconsistent
+  // pattern, fails).
   void written_kkt_check() {
-    const GeneratedModel& g = m_.generated();
-    if (!g.kkt_factor_and_solve) return;
+    if (!WrittenKktComparison::has_written_kkt(m_)) return;
     Accumulator a("written_kkt", "the runtime's loops on the same KKT systems (L's zeros exactly)", 1e-12);
-    GeneratedModel without = g;
-    without.kkt_factor_and_solve = without.kkt_factor_and_solve_lanes = nullptr;
-    std::vector<std::pair<std::string, double>> changed;
-    for (int i = 0; i < g.np; ++i)
-      if (m_.parameters()[i] != g.parameter_defaults[i]) changed.emplace_back(g.parameter_names[i], m_.parameters()[i]);
-    const Model loops = changed.empty() ? Model(without) : Model(without).with_parameters(changed, "verify");
-    const int nq = m_.nq(), nc = m_.nc(), n = nq + nc;
-    std::vector<char> zero(static_cast<std::size_t>(n) * n, 0);  // L(i, j) at i * n + j
-    {
-      const double nan = std::numeric_limits<double>::quiet_NaN();
-      std::vector<double> A(nq * nq, nan), B(nc * nq, nan), rhs(n, nan), Q(n * n, nan), Lt(n * n, nan), inv(n, nan),
-          x(n, nan);
-      g.kkt_factor_and_solve(A.data(), B.data(), rhs.data(), Q.data(), Lt.data(), inv.data(), x.data());
-      for (int j = 0; j < n; ++j)
-        for (int i = j + 1; i < n; ++i) zero[i * n + j] = Q[j * n + i] == 0;
-    }
-    ForwardDynamicsWorkspace wa(m_), wb(loops);
+    WrittenKktComparison compare(m_);
     ForwardDynamicsOptions o;
     o.max_condition = std::numeric_limits<double>::infinity();  // every sample, as far as it factors
     std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-    Vec u(m_.nu()), qdd_a(nq), qdd_b(nq), lambda_a(nc), lambda_b(nc), xa(n), xb(n);
+    Vec u(m_.nu());
     for (std::size_t k = 0; k < q_.size(); ++k) {
       for (int i = 0; i < m_.nu(); ++i) u[i] = uniform(rng_);
-      // A state the solve refuses (accelerations that overflow) is refused by both or the check fails.
-      bool solved_a = true, solved_b = true;
-      try {
-        forward_dynamics(m_, q_[k], qd_[k], u, wa, qdd_a, lambda_a, o);
-      } catch (const std::exception&) {
-        solved_a = false;
-      }
-      try {
-        forward_dynamics(loops, q_[k], qd_[k], u, wb, qdd_b, lambda_b, o);
-      } catch (const std::exception&) {
-        solved_b = false;
-      }
-      if (solved_a != solved_b || (solved_a && wa.solved_by != wb.solved_by)) {
-        a.add_relative(INFINITY);
-        continue;
-      }
-      if (!solved_a) {
-        a.add_relative(0);
-        continue;
-      }
-      double e = 0;
-      for (int j = 0; j < n && wa.solved_by == KktSolver::Structured; ++j) {
-        const double d = std::fabs(wb.Q(j, j));
-        e = std::max({e, std::fabs(wa.Q(j, j) - wb.Q(j, j)) / d, std::fabs(wa.inverse_pivot[j] - wb.inverse_pivot[j]) * d});
-        for (int i = j + 1; i < n; ++i) {
-          // Lt's row i is its storage's column i (data()[i * n ...]).
-          if (zero[i * n + j] && (wa.Q(i, j) != 0 || wb.Q(i, j) != 0 || wb.Lt(j, i) != 0)) e = INFINITY;
-          e = std::max(e, std::fabs(wa.Q(i, j) - wb.Q(i, j)) / std::max(1.0, std::fabs(wb.Q(i, j))));
-          e = std::max(e, std::fabs(wa.Lt(j, i) - wb.Lt(j, i)) / std::max(d, std::fabs(wb.Lt(j, i))));
-        }
-      }
-      xa << qdd_a, lambda_a;
-      xb << qdd_b, lambda_b;
-      e = std::max(e, (xa - xb).norm() / std::max(xb.norm(), 1e-300));
-      a.add_relative(std::isnan(e) ? INFINITY : e);
+      const WrittenKktDifference d = compare.compare(q_[k], qd_[k], u, o);
+      const bool wrong = !compare.pattern_consistent() || !d.same_outcome || d.zeros_violated > 0;
+      a.add_relative(wrong ? INFINITY : std::max(d.factors, d.solution));
     }
     r_.checks.push_back(a.done());
   }
