@@ -65,6 +65,48 @@ TEST(Conditioning, InversePowerOfTwoScalesIntoOneToTwoExactlyInBothForms) {
   EXPECT_GT(scaled, 90000);  // about half of random bits are positive normal numbers in range
 }
 
+// The forward dynamics' equilibration scale, 2^-floor(E / 2) for v = 1.f 2^E
+// (normal and positive, else 1), from the exponent bits: against frexp and
+// ldexp (frexp's k is E + 1), within sqrt(2) of 1 / sqrt(v) (v s^2 in
+// [1, 4)), and the lane-wise form bit for bit the scalar one.
+TEST(Conditioning, InverseSqrtPowerOfTwoIsTheExponentsHalfInBothForms) {
+  using L = std::numeric_limits<double>;
+  std::vector<double> v = {0.0, -0.0, L::denorm_min(), std::nextafter(L::min(), 0.0), L::min(), 2 * L::min(),
+                           1.0, 2.0, 3.999, 4.0, 0.5, 0.25, 0.2, 1e-300, 1e300, std::nextafter(4.0, 0.0),
+                           L::max(), L::infinity(), -L::infinity(), L::quiet_NaN(), -L::quiet_NaN(), -1.0, -L::min()};
+  std::mt19937_64 rng(11);
+  for (int i = 0; i < 200000; ++i) {
+    const std::uint64_t bits = rng();
+    double x;
+    std::memcpy(&x, &bits, sizeof x);
+    v.push_back(x);
+  }
+  int scaled = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double x = v[i], r = inverse_sqrt_power_of_two(x);
+    const bool normal = std::isnormal(x) && x > 0;
+    int k = 0;
+    if (normal) std::frexp(x, &k);
+    const int E = k - 1;
+    const int half = E >= 0 ? E / 2 : -((-E + 1) / 2);  // floor(E / 2)
+    const double want = normal ? std::ldexp(1.0, -half) : 1.0;
+    EXPECT_EQ(std::memcmp(&r, &want, sizeof r), 0) << x << ": " << r << ", expected " << want;
+    if (normal) {
+      const double scaled_v = std::ldexp(std::ldexp(x, -half), -half);  // x r^2, exact
+      EXPECT_TRUE(scaled_v >= 1.0 && scaled_v < 4.0) << x;
+    }
+    scaled += r != 1.0;
+    Lane lane;
+    for (int l = 0; l < kLanes; ++l) lane[l] = v[(i + l) % v.size()];
+    const Lane out = lane_inverse_sqrt_power_of_two(lane);
+    for (int l = 0; l < kLanes; ++l) {
+      const double one = inverse_sqrt_power_of_two(lane[l]), got = out[l];
+      EXPECT_EQ(std::memcmp(&got, &one, sizeof one), 0) << lane[l] << ": lane " << got << ", scalar " << one;
+    }
+  }
+  EXPECT_GT(scaled, 90000);
+}
+
 TEST(Conditioning, ThePivotRatioTrapIsSeen) {
   Eigen::MatrixXd A(2, 2);
   A << 1, 1e8, 0, 1;  // pivots 1 and 1, yet kappa_1 = (1e8 + 1)^2

@@ -73,10 +73,11 @@ constexpr double kNoiseRow = 0x1p-46;
 // Equilibrates the KKT system before it is factorized: inertias of one robot
 // span many orders of magnitude (1e-6 kg m^2 for a light arm link, 26 kg for a
 // platform), and an unscaled solve then loses up to 1e-5 of the light
-// coordinates' accelerations. Coordinates are scaled symmetrically by
-// 1/sqrt(M_ii) (unit diagonal of the scaled M; a coordinate without inertia
-// keeps scale 1), constraint rows by 1/|row of J D| (each rounded to a power
-// of two, so that the scaling is exact):
+// coordinates' accelerations. Coordinates are scaled symmetrically by about
+// 1/sqrt(M_ii) (the scaled M's diagonal in [1, 4); a coordinate without
+// inertia keeps scale 1), constraint rows by about 1/|row of J D|, each a
+// power of two, so that the scaling is exact (inverse_sqrt_power_of_two,
+// from the exponent of M_ii and of |row of J D|^2: no square root):
 //   K = [A  -B^T] [D^-1 qdd   ]   [D f]      A = D M D,  B = S J D.
 //       [B   0  ] [S^-1 lambda] = [S b],
 // The condition estimate is then of the scaled K (a property of the
@@ -88,7 +89,7 @@ KktNorms<T> equilibrate(int nq, int nc, const KktArrays<T>& a) {
   const T* __restrict J = a.J;  // row-major
   T* __restrict A = a.A;        // column-major
   T* __restrict B = a.B;        // row-major
-  for (int i = 0; i < nq; ++i) sc[i] = lane_inverse_power_of_two(lane_sqrt(lane_max(M[i * nq + i], T{})));
+  for (int i = 0; i < nq; ++i) sc[i] = lane_inverse_sqrt_power_of_two(M[i * nq + i]);
   KktNorms<T> norms;
   for (int r = 0; r < nc; ++r) {
     const T* row = J + r * nq;
@@ -96,7 +97,7 @@ KktNorms<T> equilibrate(int nq, int nc, const KktArrays<T>& a) {
     for (int j = 0; j < nq; ++j) norm2 += row[j] * row[j] * sc[j] * sc[j];
     norms.row_min2 = lane_min(norms.row_min2, norm2);
     norms.row_max2 = lane_max(norms.row_max2, norm2);
-    const T s = sc[nq + r] = lane_inverse_power_of_two(lane_sqrt(norm2));
+    const T s = sc[nq + r] = lane_inverse_sqrt_power_of_two(norm2);
     T sum{};
     for (int j = 0; j < nq; ++j) sum += lane_abs(B[r * nq + j] = s * row[j] * sc[j]);
     norms.k = lane_max(norms.k, sum);  // column nq + r of K: row r of B

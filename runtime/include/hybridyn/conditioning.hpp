@@ -94,6 +94,23 @@ inline double inverse_power_of_two(double v) {
   std::memcpy(&r, &out, sizeof r);
   return r;
 }
+// The power of two near 1 / sqrt(v) that equilibration scales by,
+// 2^-floor(E / 2) for v = 1.f 2^E (normal, finite, positive; 1 otherwise,
+// as above): within a factor sqrt(2) of 1 / sqrt(v), so that v times its
+// square lies in [1, 4). From the exponent bits alone: no square root on the
+// equilibration's path. With the biased exponent b = E + 1023 (odd 1023),
+// floor(E / 2) = floor((b + 1) / 2) - 512, and the result's biased exponent
+// is 1535 - (b + 1) / 2.
+inline double inverse_sqrt_power_of_two(double v) {
+  if (!(v >= std::numeric_limits<double>::min()) || !(v < std::numeric_limits<double>::infinity())) return 1.0;
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  const std::uint64_t out = (1535 - (((bits >> 52) + 1) >> 1)) << 52;
+  double r = 0;
+  std::memcpy(&r, &out, sizeof r);
+  return r;
+}
+
 template <class Matrix, class X, class B, class R>
 void extended_residual(const Matrix& A, const X& x, const B& b, R& r) {
   for (Eigen::Index i = 0; i < A.rows(); ++i) {

@@ -82,6 +82,20 @@ inline Lane lane_inverse_power_of_two(Lane x) {
   for (int l = 0; l < kLanes; ++l) one[l] = 1.0;
   return scaled ? one / (scaled ? power : one) : one;  // no division by 0 (no FE_DIVBYZERO) in the lanes not scaled
 }
+// inverse_sqrt_power_of_two (conditioning.hpp), lane by lane and without
+// branches: the exponent arithmetic on unsigned lanes (logical shifts),
+// 1 where the value is not normal, finite and positive.
+inline double lane_inverse_sqrt_power_of_two(double x) { return inverse_sqrt_power_of_two(x); }
+inline Lane lane_inverse_sqrt_power_of_two(Lane x) {
+  typedef std::uint64_t Bits __attribute__((vector_size(sizeof(Lane))));
+  const LaneMask normal = (x >= std::numeric_limits<double>::min()) & (x < std::numeric_limits<double>::infinity());
+  Bits bits;
+  std::memcpy(&bits, &x, sizeof x);
+  bits = (1535 - (((bits >> 52) + 1) >> 1)) << 52;
+  Lane power;
+  std::memcpy(&power, &bits, sizeof power);
+  return normal ? power : lanes::broadcast(1.0);
+}
 // Lane l of x (l = 0 for a double), read and written.
 inline double lane_get(double x, int) { return x; }
 inline double lane_get(const Lane& x, int l) { return x[l]; }

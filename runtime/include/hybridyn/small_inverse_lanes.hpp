@@ -84,24 +84,34 @@ unsigned small_inverse_lanes(const Lane (&A)[N][N], Lane (&X)[N][N]) {
       for (int j = 0; j < N; ++j) r[i][j] = r[i][j] - f * r[k][j];
     }
   }
-  // A^-1 = (P A)^-1 P, lane by lane: column k of (P A)^-1 is column row_of[k] of A^-1.
-  unsigned done = 0;
-  for (int l = 0; l < kLanes; ++l) {
-    bool finite = regular[l] != 0;
-    if (finite)
+  // A^-1 = (P A)^-1 P: column k of (P A)^-1 is column row_of[k] of A^-1.
+  // Where every lane has the same permutation (as along a trajectory) whole
+  // lanes are moved, else lane by lane.
+  LaneMask finite = regular;
+#pragma GCC unroll 16
+  for (int i = 0; i < N; ++i)
+#pragma GCC unroll 16
+    for (int k = 0; k < N; ++k) finite &= lane_finite(r[i][k]);
+  bool same = true;
+#pragma GCC unroll 16
+  for (int k = 0; k < N; ++k) same = same && lane_bits(row_of[k] == lanes::broadcast(row_of[k][0])) == kAllLanes;
+  if (same) {
+#pragma GCC unroll 16
+    for (int k = 0; k < N; ++k) {
+      const int c = static_cast<int>(row_of[k][0]);
+#pragma GCC unroll 16
+      for (int i = 0; i < N; ++i) X[i][c] = r[i][k];
+    }
+  } else {
+    for (int l = 0; l < kLanes; ++l)
       for (int i = 0; i < N; ++i)
-        for (int k = 0; k < N; ++k) {
-          const double v = r[i][k][l];
-          X[i][static_cast<int>(row_of[k][l])][l] = v;
-          finite = finite && std::isfinite(v);
-        }
-    if (finite) {
-      done |= 1u << l;
-    } else {
+        for (int k = 0; k < N; ++k) X[i][static_cast<int>(row_of[k][l])][l] = r[i][k][l];
+  }
+  const unsigned done = lane_bits(finite);
+  for (int l = 0; l < kLanes; ++l)
+    if (!(done >> l & 1))
       for (int i = 0; i < N; ++i)
         for (int j = 0; j < N; ++j) X[i][j][l] = std::numeric_limits<double>::quiet_NaN();
-    }
-  }
   return done;
 }
 
