@@ -70,17 +70,17 @@ inline Lane lane_sqrt(Lane x) {
 inline double lane_inverse_power_of_two(double x) { return inverse_power_of_two(x); }
 // Without branches: inverse_power_of_two is 2^(1023 - E) = 1 / 2^E for
 // v = 1.f 2^(E - 1023) with DBL_MIN <= v < 2^1023 (biased exponent E in
-// 1 .. 2045), 1 otherwise; 2^E is v with its fraction and sign bits
-// cleared, and the division of 1 by a power of two is exact.
+// 1 .. 2045), 1 otherwise; its bits are the biased exponent 2046 - E, from
+// the exponent arithmetic on unsigned lanes (logical shifts), no division.
 inline Lane lane_inverse_power_of_two(Lane x) {
+  typedef std::uint64_t Bits __attribute__((vector_size(sizeof(Lane))));
   const LaneMask scaled = (x >= std::numeric_limits<double>::min()) & (x < 0x1p1023);  // false for a NaN
-  LaneMask bits;
+  Bits bits;
   std::memcpy(&bits, &x, sizeof x);
-  bits &= 0x7ff0000000000000;  // 2^E
-  Lane power, one;
+  bits = (2046 - (bits >> 52)) << 52;  // the sign bit is 0 where scaled
+  Lane power;
   std::memcpy(&power, &bits, sizeof power);
-  for (int l = 0; l < kLanes; ++l) one[l] = 1.0;
-  return scaled ? one / (scaled ? power : one) : one;  // no division by 0 (no FE_DIVBYZERO) in the lanes not scaled
+  return scaled ? power : lanes::broadcast(1.0);
 }
 // inverse_sqrt_power_of_two (conditioning.hpp), lane by lane and without
 // branches: the exponent arithmetic on unsigned lanes (logical shifts),
