@@ -47,6 +47,9 @@ void for_each_row(const char* fn, int n, WorkerPool* pool, BatchWorkspace& ws, S
   auto block = [&](int worker, int begin, int end) {
     int row = begin;
     if constexpr (!std::is_same_v<Lanes, std::nullptr_t>) {
+      // Counted here and added once: the workers' counters share a cache
+      // line, and a write per row made it travel between the cores.
+      int lane_rows = 0;
       if (lanes)
         for (; row + kLanes <= end; row += kLanes) {
           unsigned done = 0;
@@ -56,10 +59,11 @@ void for_each_row(const char* fn, int n, WorkerPool* pool, BatchWorkspace& ws, S
             done = 0;
           }
           for (int l = 0; l < kLanes; ++l) {
-            if (done >> l & 1) ++ws.lane_rows[worker];
+            if (done >> l & 1) ++lane_rows;
             else one(worker, row + l);
           }
         }
+      ws.lane_rows[worker] += lane_rows;
     }
     for (; row < end; ++row) one(worker, row);
   };

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <memory>
@@ -16,6 +17,35 @@
 
 namespace hybridyn {
 
+namespace {
+
+// A thread that has finished its part of a batch, or is waiting for one to
+// finish, polls for this long before it sleeps on a condition variable.
+// Waking a sleeping thread goes through the kernel (and, in a virtual
+// machine, a halted virtual CPU): on this project's 2-core machine that took
+// about 100 us, as long as half a batch of 518 inverse-dynamics samples, so
+// that two threads were no faster than one (InverseDynamicsBatchAllCores,
+// 2026-12-24). Batches that follow each other within this time (a sweep, a
+// controller's cycle) find the threads awake; a thread idle for longer costs
+// nothing.
+constexpr std::chrono::microseconds kPollBeforeSleep{200};
+
+
+// Polls until done() or the time is up; true when done() became true.
+template <class Done>
+bool poll_for(Done&& done) {
+  const auto until = std::chrono::steady_clock::now() + kPollBeforeSleep;
+  for (int i = 0;; ++i) {
+    if (done()) return true;
+    // Yielding, not spinning: a thread that is runnable on this core (the
+    // caller, woken by the last worker) runs at once.
+    std::this_thread::yield();
+    if ((i & 15) == 15 && std::chrono::steady_clock::now() >= until) return false;
+  }
+}
+
+}  // namespace
+
 struct WorkerPool::State {
   void loop(int worker);
   std::vector<std::thread> threads;
@@ -23,9 +53,11 @@ struct WorkerPool::State {
   std::condition_variable wake, finished;
   Trampoline call = nullptr;
   void* work = nullptr;
-  int count = 0, active = 0;
+  int count = 0;
   std::atomic<int> next{0};
-  long generation = 0;
+  // Changed under the mutex; read without it too, by the threads' polling.
+  std::atomic<int> active{0};
+  std::atomic<long> generation{0};
   bool stop = false;
   std::exception_ptr error;
 };
@@ -72,16 +104,20 @@ void WorkerPool::dispatch(int count, Trampoline call, void* work) {
                            " threads do not exist (they run in the parent process); make a new WorkerPool in the child");
   if (count <= 0) return;
   State& s = *state_;
-  std::unique_lock<std::mutex> lock(s.mutex);
-  s.call = call;
-  s.work = work;
-  s.count = count;
-  s.next.store(0, std::memory_order_relaxed);
-  s.error = nullptr;
-  s.active = size_;
-  ++s.generation;
+  {
+    std::lock_guard<std::mutex> lock(s.mutex);
+    s.call = call;
+    s.work = work;
+    s.count = count;
+    s.next.store(0, std::memory_order_relaxed);
+    s.error = nullptr;
+    s.active.store(size_, std::memory_order_relaxed);
+    s.generation.fetch_add(1, std::memory_order_release);
+  }
   s.wake.notify_all();
-  s.finished.wait(lock, [&] { return s.active == 0; });
+  poll_for([&] { return s.active.load(std::memory_order_acquire) == 0; });
+  std::unique_lock<std::mutex> lock(s.mutex);
+  s.finished.wait(lock, [&] { return s.active.load(std::memory_order_relaxed) == 0; });
   s.call = nullptr;
   s.work = nullptr;
   if (s.error) std::rethrow_exception(std::exchange(s.error, nullptr));
@@ -93,11 +129,13 @@ void WorkerPool::State::loop(int worker) {
     Trampoline c;
     void* w;
     int n;
+    // Polling first (kPollBeforeSleep); the mutex and the condition decide.
+    poll_for([&] { return generation.load(std::memory_order_acquire) != seen; });
     {
       std::unique_lock<std::mutex> lock(mutex);
-      wake.wait(lock, [&] { return stop || generation != seen; });
+      wake.wait(lock, [&] { return stop || generation.load(std::memory_order_relaxed) != seen; });
       if (stop) return;
-      seen = generation;
+      seen = generation.load(std::memory_order_relaxed);
       c = call;
       w = work;
       n = count;
@@ -113,7 +151,7 @@ void WorkerPool::State::loop(int worker) {
       }
     }
     std::lock_guard<std::mutex> lock(mutex);
-    if (--active == 0) finished.notify_one();
+    if (active.fetch_sub(1, std::memory_order_acq_rel) == 1) finished.notify_one();
   }
 }
 
