@@ -351,7 +351,7 @@ auto noise_row(const KktNorms<T>& norms) {
   std::ostringstream os;
   os << "forward dynamics: singular configuration, the constraint '" << m.generated().constraint_names[weakest]
      << "' no longer sees the coordinates: its row of J is " << ratio
-     << " times the largest row's (|J_r D|_2, D = diag(1/sqrt(M_ii))), rounding noise (below " << kNoiseRow
+     << " times the largest row's (|J_r D|_2, D = diag(about 1/sqrt(M_ii))), rounding noise (below " << kNoiseRow
      << "): a forward (type II) singularity, where the KKT matrix is singular and the accelerations and "
         "multipliers have no value";
   throw SingularConfigurationError(os.str(), ratio > 0 ? 1 / ratio : std::numeric_limits<double>::infinity());

@@ -1,7 +1,7 @@
 // Forward dynamics of the constrained system: the KKT system
 //   [ M  -J^T ] [ qdd    ]   [ B u + Q_f + Q_e - h - g  ]
 //   [ J   0   ] [ lambda ] = [ -Jdot qd - stabilization ]
-// equilibrated (coordinates by 1/sqrt(M_ii), constraint rows by their norms),
+// equilibrated (coordinates by about 1/sqrt(M_ii), constraint rows by their norms),
 // solved by a structured factorization (the constraint rows added to the
 // coordinate rows, which makes the leading block positive definite also where
 // M is singular, then an LDL^T factorization of the symmetric
