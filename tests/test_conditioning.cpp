@@ -29,22 +29,29 @@ double estimate(const Eigen::MatrixXd& A) {
   return condition_estimate(lu, A, x, y, z);
 }
 
-// The equilibrations' scale factor: 2^(1 - k) for v = m 2^k, m in [0.5, 1)
-// (frexp), where that is a normal double and v is normal, else 1; the
-// lane-wise form (without branches) is the scalar one bit for bit.
-TEST(Conditioning, InversePowerOfTwoScalesIntoOneToTwoExactlyInBothForms) {
-  using L = std::numeric_limits<double>;
-  std::vector<double> v = {0.0, -0.0, L::denorm_min(), 0.5 * L::min(), std::nextafter(L::min(), 0.0), L::min(),
-                           1.0, 1.5, 3.0, 0.75, 1e-300, 1e300, 0x1p1022, std::nextafter(0x1p1023, 0.0), 0x1p1023,
-                           1.5 * 0x1p1023, L::max(), L::infinity(), -L::infinity(), L::quiet_NaN(), -L::quiet_NaN(),
-                           -1.0, -L::min(), -L::max()};
-  std::mt19937_64 rng(7);
-  for (int i = 0; i < 200000; ++i) {  // every exponent, sign and class of double
+// The given values and 200,000 doubles of random bits (every exponent, sign
+// and class of double).
+std::vector<double> with_random_doubles(std::vector<double> v, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  for (int i = 0; i < 200000; ++i) {
     const std::uint64_t bits = rng();
     double x;
     std::memcpy(&x, &bits, sizeof x);
     v.push_back(x);
   }
+  return v;
+}
+
+// The equilibrations' scale factor: 2^(1 - k) for v = m 2^k, m in [0.5, 1)
+// (frexp), where that is a normal double and v is normal, else 1; the
+// lane-wise form (without branches) is the scalar one bit for bit.
+TEST(Conditioning, InversePowerOfTwoScalesIntoOneToTwoExactlyInBothForms) {
+  using L = std::numeric_limits<double>;
+  const std::vector<double> v = with_random_doubles(
+      {0.0, -0.0, L::denorm_min(), 0.5 * L::min(), std::nextafter(L::min(), 0.0), L::min(), 1.0, 1.5, 3.0, 0.75,
+       1e-300, 1e300, 0x1p1022, std::nextafter(0x1p1023, 0.0), 0x1p1023, 1.5 * 0x1p1023, L::max(), L::infinity(),
+       -L::infinity(), L::quiet_NaN(), -L::quiet_NaN(), -1.0, -L::min(), -L::max()},
+      7);
   int scaled = 0;
   for (std::size_t i = 0; i < v.size(); ++i) {
     const double x = v[i], r = inverse_power_of_two(x);
@@ -71,16 +78,11 @@ TEST(Conditioning, InversePowerOfTwoScalesIntoOneToTwoExactlyInBothForms) {
 // [1, 4)), and the lane-wise form bit for bit the scalar one.
 TEST(Conditioning, InverseSqrtPowerOfTwoIsTheExponentsHalfInBothForms) {
   using L = std::numeric_limits<double>;
-  std::vector<double> v = {0.0, -0.0, L::denorm_min(), std::nextafter(L::min(), 0.0), L::min(), 2 * L::min(),
-                           1.0, 2.0, 3.999, 4.0, 0.5, 0.25, 0.2, 1e-300, 1e300, std::nextafter(4.0, 0.0),
-                           L::max(), L::infinity(), -L::infinity(), L::quiet_NaN(), -L::quiet_NaN(), -1.0, -L::min()};
-  std::mt19937_64 rng(11);
-  for (int i = 0; i < 200000; ++i) {
-    const std::uint64_t bits = rng();
-    double x;
-    std::memcpy(&x, &bits, sizeof x);
-    v.push_back(x);
-  }
+  const std::vector<double> v = with_random_doubles(
+      {0.0, -0.0, L::denorm_min(), std::nextafter(L::min(), 0.0), L::min(), 2 * L::min(), 1.0, 2.0, 3.999, 4.0, 0.5,
+       0.25, 0.2, 1e-300, 1e300, std::nextafter(4.0, 0.0), L::max(), L::infinity(), -L::infinity(), L::quiet_NaN(),
+       -L::quiet_NaN(), -1.0, -L::min()},
+      11);
   int scaled = 0;
   for (std::size_t i = 0; i < v.size(); ++i) {
     const double x = v[i], r = inverse_sqrt_power_of_two(x);
