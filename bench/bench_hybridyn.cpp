@@ -281,6 +281,30 @@ void CaseSweepAllCores(benchmark::State& st) {
 }
 BENCHMARK(CaseSweepAllCores)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// One call of a 2-thread pool, 8 items of busy work of item_us each (with 5
+// us, 20 us of wall time if the threads were always ready), its threads
+// polling between calls (the default, kDefaultWorkerPoll) or sleeping at
+// once (poll 0): what handing a call to sleeping threads costs.
+void WorkerPoolCall(benchmark::State& st) {
+  static WorkerPool polling(2), sleeping(2, std::chrono::microseconds(0));
+  WorkerPool& pool = st.range(0) ? polling : sleeping;
+  const auto item = std::chrono::microseconds(st.range(1));
+  auto work = [&](int, int) {
+    const auto until = std::chrono::steady_clock::now() + item;
+    while (std::chrono::steady_clock::now() < until) {
+    }
+  };
+  for (auto _ : st) pool.run(8, work);
+}
+BENCHMARK(WorkerPoolCall)
+    ->ArgNames({"polling", "item_us"})
+    ->Args({1, 0})
+    ->Args({0, 0})
+    ->Args({1, 5})
+    ->Args({0, 5})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+
 // Batches of 518 states of the alpha sweep (one row each, t = 0.05 s, 0.15 s,
 // ...: between the sweep's samples, so not at the home pose, where a
 // coordinate has no inertia and forward dynamics refuses): throughput in

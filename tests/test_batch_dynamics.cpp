@@ -9,8 +9,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstring>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "hybridyn/batch_dynamics.hpp"
@@ -578,10 +580,28 @@ TEST(WorkerPool, AnAbsurdThreadCountIsRefused) {
   }
 }
 
-TEST(WorkerPool, RunsEveryItemOnceAndIsReused) {
-  WorkerPool pool(3);
+TEST(WorkerPool, APollTimeOutOfRangeIsRefused) {
+  for (long us : {-1L, 1000001L}) {
+    try {
+      WorkerPool pool(2, std::chrono::microseconds(us));
+      FAIL() << us << " us accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "WorkerPool: a poll of " + std::to_string(us) + " us, expected 0 (sleep at once) to 1000000 us");
+    }
+  }
+}
+
+// With the threads polling between calls (the default), sleeping at once
+// (poll 0), and calls far apart (the threads asleep after their poll).
+class WorkerPoolPolls : public ::testing::TestWithParam<long> {};
+INSTANTIATE_TEST_SUITE_P(PollTimes, WorkerPoolPolls, ::testing::Values(200L, 0L, 50L));
+
+TEST_P(WorkerPoolPolls, RunsEveryItemOnceAndIsReused) {
+  WorkerPool pool(3, std::chrono::microseconds(GetParam()));
   EXPECT_EQ(pool.size(), 3);
   for (int round = 0; round < 200; ++round) {
+    if (round % 50 == 49) std::this_thread::sleep_for(std::chrono::microseconds(2 * GetParam() + 100));
     const int count = round % 17;
     std::vector<std::atomic<int>> hits(count);
     std::atomic<int> bad_worker{0};

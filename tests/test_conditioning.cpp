@@ -74,15 +74,21 @@ TEST(Conditioning, InversePowerOfTwoScalesIntoOneToTwoExactlyInBothForms) {
 
 // The forward dynamics' equilibration scale, 2^-floor(E / 2) for v = 1.f 2^E
 // (normal and positive, else 1), from the exponent bits: against frexp and
-// ldexp (frexp's k is E + 1), within sqrt(2) of 1 / sqrt(v) (v s^2 in
-// [1, 4)), and the lane-wise form bit for bit the scalar one.
+// ldexp (frexp's k is E + 1) and against inverse_power_of_two(sqrt(v)), and
+// the lane-wise form bit for bit the scalar one.
 TEST(Conditioning, InverseSqrtPowerOfTwoIsTheExponentsHalfInBothForms) {
   using L = std::numeric_limits<double>;
-  const std::vector<double> v = with_random_doubles(
+  std::vector<double> v = with_random_doubles(
       {0.0, -0.0, L::denorm_min(), std::nextafter(L::min(), 0.0), L::min(), 2 * L::min(), 1.0, 2.0, 3.999, 4.0, 0.5,
        0.25, 0.2, 1e-300, 1e300, std::nextafter(4.0, 0.0), L::max(), L::infinity(), -L::infinity(), L::quiet_NaN(),
        -L::quiet_NaN(), -1.0, -L::min()},
       11);
+  std::vector<double> edges;  // every power of two and the double below it
+  for (int e = -1074; e <= 1023; ++e) {
+    edges.push_back(std::ldexp(1.0, e));
+    edges.push_back(std::nextafter(std::ldexp(1.0, e), 0.0));
+  }
+  v.insert(v.end(), edges.begin(), edges.end());
   int scaled = 0;
   for (std::size_t i = 0; i < v.size(); ++i) {
     const double x = v[i], r = inverse_sqrt_power_of_two(x);
@@ -93,9 +99,11 @@ TEST(Conditioning, InverseSqrtPowerOfTwoIsTheExponentsHalfInBothForms) {
     const int half = E >= 0 ? E / 2 : -((-E + 1) / 2);  // floor(E / 2)
     const double want = normal ? std::ldexp(1.0, -half) : 1.0;
     EXPECT_EQ(std::memcmp(&r, &want, sizeof r), 0) << x << ": " << r << ", expected " << want;
+    // The same as the power of two of the rounded square root, which the
+    // equilibration used before (for every normal positive double: the
+    // rounding never reaches the next power of two).
     if (normal) {
-      const double scaled_v = std::ldexp(std::ldexp(x, -half), -half);  // x r^2, exact
-      EXPECT_TRUE(scaled_v >= 1.0 && scaled_v < 4.0) << x;
+      EXPECT_EQ(r, inverse_power_of_two(std::sqrt(x))) << x;
     }
     scaled += r != 1.0;
     Lane lane;

@@ -75,7 +75,9 @@ constexpr double kNoiseRow = 0x1p-46;
 // platform), and an unscaled solve then loses up to 1e-5 of the light
 // coordinates' accelerations. Coordinates are scaled symmetrically by about
 // 1/sqrt(M_ii) (the scaled M's diagonal in [1, 4); a coordinate without
-// inertia keeps scale 1), constraint rows by about 1/|row of J D|, each a
+// inertia, M_ii below DBL_MIN = 2.2e-308, keeps scale 1, and so does a
+// constraint row with |row of J D|^2 below it), constraint rows by about
+// 1/|row of J D|, each a
 // power of two, so that the scaling is exact (inverse_sqrt_power_of_two,
 // from the exponent of M_ii and of |row of J D|^2: no square root):
 //   K = [A  -B^T] [D^-1 qdd   ]   [D f]      A = D M D,  B = S J D.

@@ -646,12 +646,24 @@ class Verifier {
     o.max_condition = std::numeric_limits<double>::infinity();  // every sample, as far as it factors
     std::uniform_real_distribution<double> uniform(-1.0, 1.0);
     Vec u(m_.nu());
+    std::string why;  // the first sample's reason for an infinite error, said with the check
+    if (!compare.pattern_consistent())
+      why = "the written code's zeros are not consistent (with every input NaN it did not refuse, or left L and d L "
+            "zero at different places, or has no lane-wise form)";
     for (std::size_t k = 0; k < q_.size(); ++k) {
       for (int i = 0; i < m_.nu(); ++i) u[i] = uniform(rng_);
       const WrittenKktDifference d = compare.compare(q_[k], qd_[k], u, o);
-      const bool wrong = !compare.pattern_consistent() || !d.same_outcome || d.zeros_violated > 0;
-      a.add_relative(wrong ? INFINITY : std::max(d.factors, d.solution));
+      std::string wrong;
+      if (!d.same_outcome)
+        wrong = d.refusal.empty() ? "the loops refused or used another solver where the written code solved"
+                                  : "the written code refused where the loops solved: " + d.refusal;
+      else if (d.zeros_violated > 0)
+        wrong = "L is not zero at " + std::to_string(d.zeros_violated) + " of the written code's structural zeros";
+      if (why.empty() && !wrong.empty()) why = "sample " + std::to_string(k + 1) + ": " + wrong;
+      const bool fails = !compare.pattern_consistent() || !wrong.empty();
+      a.add_relative(fails ? INFINITY : std::max(d.factors, d.solution));
     }
+    if (!why.empty()) a.c.against += "; " + why;
     r_.checks.push_back(a.done());
   }
 

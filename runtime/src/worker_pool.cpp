@@ -19,26 +19,15 @@ namespace hybridyn {
 
 namespace {
 
-// A thread that has finished its part of a batch, or is waiting for one to
-// finish, polls for this long before it sleeps on a condition variable.
-// Waking a sleeping thread goes through the kernel (and, in a virtual
-// machine, a halted virtual CPU): on this project's 2-core machine that took
-// about 100 us, as long as half a batch of 518 inverse-dynamics samples, so
-// that two threads were no faster than one (InverseDynamicsBatchAllCores,
-// 2026-12-24). Batches that follow each other within this time (a sweep, a
-// controller's cycle) find the threads awake; a thread idle for longer costs
-// nothing.
-constexpr std::chrono::microseconds kPollBeforeSleep{200};
-
-
-// Polls until done() or the time is up; true when done() became true.
+// Polls until done(), or until the time is up (false), yielding the core in
+// between: a thread that is runnable on this core (the caller, woken by the
+// last worker) runs at once.
 template <class Done>
-bool poll_for(Done&& done) {
-  const auto until = std::chrono::steady_clock::now() + kPollBeforeSleep;
+bool poll_for(std::chrono::microseconds time, Done&& done) {
+  if (time.count() <= 0) return done();
+  const auto until = std::chrono::steady_clock::now() + time;
   for (int i = 0;; ++i) {
     if (done()) return true;
-    // Yielding, not spinning: a thread that is runnable on this core (the
-    // caller, woken by the last worker) runs at once.
     std::this_thread::yield();
     if ((i & 15) == 15 && std::chrono::steady_clock::now() >= until) return false;
   }
@@ -58,16 +47,23 @@ struct WorkerPool::State {
   // Changed under the mutex; read without it too, by the threads' polling.
   std::atomic<int> active{0};
   std::atomic<long> generation{0};
+  std::chrono::microseconds poll{0};
   bool stop = false;
+  std::atomic<bool> stopping{false};  // stop, for the polling
   std::exception_ptr error;
 };
 
-WorkerPool::WorkerPool(int threads) : state_(nullptr), size_(0), owner_(static_cast<long>(getpid())) {
+WorkerPool::WorkerPool(int threads, std::chrono::microseconds poll)
+    : state_(nullptr), size_(0), owner_(static_cast<long>(getpid())) {
   if (threads < 0 || threads > kMaxWorkerThreads)
     throw std::invalid_argument("WorkerPool: " + std::to_string(threads) + " threads, expected 0 (all cores) or 1 to " +
                                 std::to_string(kMaxWorkerThreads));
+  if (poll.count() < 0 || poll > std::chrono::seconds(1))
+    throw std::invalid_argument("WorkerPool: a poll of " + std::to_string(poll.count()) +
+                                " us, expected 0 (sleep at once) to 1000000 us");
   if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   auto state = std::make_unique<State>();
+  state->poll = poll;
   state->threads.reserve(threads);
   State* s = state.get();
   try {
@@ -76,6 +72,7 @@ WorkerPool::WorkerPool(int threads) : state_(nullptr), size_(0), owner_(static_c
     {
       std::lock_guard<std::mutex> lock(s->mutex);
       s->stop = true;
+      s->stopping.store(true, std::memory_order_relaxed);
     }
     s->wake.notify_all();
     for (auto& t : s->threads) t.join();
@@ -92,6 +89,7 @@ WorkerPool::~WorkerPool() {
   {
     std::lock_guard<std::mutex> lock(state_->mutex);
     state_->stop = true;
+    state_->stopping.store(true, std::memory_order_relaxed);
   }
   state_->wake.notify_all();
   for (auto& t : state_->threads) t.join();
@@ -115,7 +113,8 @@ void WorkerPool::dispatch(int count, Trampoline call, void* work) {
     s.generation.fetch_add(1, std::memory_order_release);
   }
   s.wake.notify_all();
-  poll_for([&] { return s.active.load(std::memory_order_acquire) == 0; });
+  // The caller sleeps at once (no polling): a caller of real-time priority
+  // would keep a worker sharing its core from running while it polled.
   std::unique_lock<std::mutex> lock(s.mutex);
   s.finished.wait(lock, [&] { return s.active.load(std::memory_order_relaxed) == 0; });
   s.call = nullptr;
@@ -129,8 +128,10 @@ void WorkerPool::State::loop(int worker) {
     Trampoline c;
     void* w;
     int n;
-    // Polling first (kPollBeforeSleep); the mutex and the condition decide.
-    poll_for([&] { return generation.load(std::memory_order_acquire) != seen; });
+    // Polling first (the pool's poll time); the mutex and the condition decide.
+    poll_for(poll, [&] {
+      return generation.load(std::memory_order_acquire) != seen || stopping.load(std::memory_order_relaxed);
+    });
     {
       std::unique_lock<std::mutex> lock(mutex);
       wake.wait(lock, [&] { return stop || generation.load(std::memory_order_relaxed) != seen; });

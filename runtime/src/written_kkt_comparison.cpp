@@ -1,5 +1,7 @@
 #include "hybridyn/written_kkt_comparison.hpp"
 
+#include "hybridyn/conditioning.hpp"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -77,19 +79,20 @@ WrittenKktDifference WrittenKktComparison::compare(const Eigen::Ref<const Eigen:
   } catch (const std::exception&) {
     solved_b = false;
   }
-  xa << qdd_a, lambda_a;
-  xb << qdd_b, lambda_b;
   const ForwardDynamicsWorkspace &wa = written_ws_, &wb = loops_ws_;
   r.same_outcome = solved_a == solved_b && (!solved_a || wa.solved_by == wb.solved_by);
   if (!r.same_outcome || !solved_a) return r;
+  xa << qdd_a, lambda_a;
+  xb << qdd_b, lambda_b;
   r.solution = (xa - xb).norm() / std::max(xb.norm(), 1e-300);
   // A pivot broke down in both: the LU decided, and there are no factors.
   if (wa.solved_by != KktSolver::Structured) return r;
   r.compared = true;
   for (int j = 0; j < n; ++j) {
     const double d = std::fabs(wb.Q(j, j));
-    r.factors = std::max({r.factors, std::fabs(wa.Q(j, j) - wb.Q(j, j)) / d,
-                          std::fabs(wa.inverse_pivot[j] - wb.inverse_pivot[j]) * d});
+    // max_keeping_nan: a NaN in either factorization is a difference, not dropped.
+    r.factors = max_keeping_nan(r.factors, std::fabs(wa.Q(j, j) - wb.Q(j, j)) / d);
+    r.factors = max_keeping_nan(r.factors, std::fabs(wa.inverse_pivot[j] - wb.inverse_pivot[j]) * d);
     for (int i = j + 1; i < n; ++i) {
       // Lt's row i is its storage's column i (data()[i * n ...]): Lt(j, i) here.
       if (zero_[i * n + j]) {
@@ -97,8 +100,8 @@ WrittenKktDifference WrittenKktComparison::compare(const Eigen::Ref<const Eigen:
         if (wa.Q(i, j) != 0 || wb.Q(i, j) != 0 || wb.Lt(j, i) != 0) ++r.zeros_violated;
       }
       // L's entries against 1 (its columns are scaled by the pivots), d L against the pivots' scale.
-      r.factors = std::max(r.factors, std::fabs(wa.Q(i, j) - wb.Q(i, j)) / std::max(1.0, std::fabs(wb.Q(i, j))));
-      r.factors = std::max(r.factors, std::fabs(wa.Lt(j, i) - wb.Lt(j, i)) / std::max(d, std::fabs(wb.Lt(j, i))));
+      r.factors = max_keeping_nan(r.factors, std::fabs(wa.Q(i, j) - wb.Q(i, j)) / std::max(1.0, std::fabs(wb.Q(i, j))));
+      r.factors = max_keeping_nan(r.factors, std::fabs(wa.Lt(j, i) - wb.Lt(j, i)) / std::max(d, std::fabs(wb.Lt(j, i))));
     }
   }
   if (std::isnan(r.factors)) r.factors = std::numeric_limits<double>::infinity();

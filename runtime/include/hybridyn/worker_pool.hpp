@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
@@ -17,11 +18,27 @@ namespace hybridyn {
 // it would take the process's (or the machine's) last thread ids.
 inline constexpr int kMaxWorkerThreads = 4096;
 
+// How long a worker that has finished its part of a call polls for the next
+// call (yielding its core in between) before it sleeps. Waking sleeping
+// threads goes through the kernel (and, in a virtual machine, halted virtual
+// CPUs): on this project's 2-core machine a call of a 2-thread pool with 8
+// items of 5 us each (20 us if the threads were always ready) took 53 us
+// with the threads asleep and 33 us with them polling, an empty call 21 and
+// 11 us (benchmark WorkerPoolCall, 2026-12-24). The caller itself sleeps at
+// once. Calls less than this apart (a sweep, batches
+// in a loop) find the threads awake; a controller calling once per 1 ms
+// cycle does not, and each call then leaves every worker polling for this
+// long. 0 makes them sleep at once (workers started by a thread of real-time
+// priority inherit it, and would keep lower priorities off their cores
+// while they poll).
+inline constexpr std::chrono::microseconds kDefaultWorkerPoll{200};
+
 class WorkerPool {
  public:
   // threads: 0 for std::thread::hardware_concurrency() (at least 1), else 1 to
-  // kMaxWorkerThreads; std::invalid_argument otherwise.
-  explicit WorkerPool(int threads = 0);
+  // kMaxWorkerThreads; poll: 0 to 1 s (kDefaultWorkerPoll says what it does);
+  // std::invalid_argument otherwise.
+  explicit WorkerPool(int threads = 0, std::chrono::microseconds poll = kDefaultWorkerPoll);
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;

@@ -36,7 +36,9 @@ class WrittenKktComparison {
   // m: a model whose descriptor has the written code (has_written_kkt);
   // std::invalid_argument otherwise. The loops run on a copy of its
   // descriptor without it, with m's parameters.
+  // m is kept by reference: it must outlive the comparison (a temporary is refused).
   explicit WrittenKktComparison(const Model& m);
+  explicit WrittenKktComparison(Model&&) = delete;
   WrittenKktComparison(const WrittenKktComparison&) = delete;  // loops_ points into loops_descriptor_
   WrittenKktComparison& operator=(const WrittenKktComparison&) = delete;
 
@@ -46,8 +48,8 @@ class WrittenKktComparison {
   // entry of A and B it reads is NaN (an entry of M or J it wrongly took for
   // a structural zero then shows as a zero of L the loops fill, or in the
   // factors). Consistent: that call refused (returned 0), the lane-wise
-  // function exists too, and it left L and d L zero at the same places and
-  // NaN elsewhere.
+  // function exists too (the generator writes both or neither), and it left
+  // L and d L zero at the same places and NaN elsewhere.
   bool pattern_consistent() const { return consistent_; }
   int structural_zeros() const;
 
