@@ -22,9 +22,9 @@ inline constexpr int kMaxWorkerThreads = 4096;
 // call (yielding its core in between) before it sleeps. Waking sleeping
 // threads goes through the kernel (and, in a virtual machine, halted virtual
 // CPUs): on this project's 2-core machine a call of a 2-thread pool with 8
-// items of 5 us each (20 us if the threads were always ready) took 53 us
-// with the threads asleep and 33 us with them polling, an empty call 21 and
-// 11 us (benchmark WorkerPoolCall, 2026-12-24). The caller itself sleeps at
+// items of 5 us each (20 us if the threads were always ready) took 51 us
+// with the threads asleep and 34 us with them polling, an empty call 28 and
+// 13 us (benchmark WorkerPoolCall, 2026-12-24 23:38 UTC). The caller itself sleeps at
 // once. Calls less than this apart (a sweep, batches
 // in a loop) find the threads awake; a controller calling once per 1 ms
 // cycle does not, and each call then leaves every worker polling for this
