@@ -27,6 +27,7 @@
 #include "hybridyn/prs3/newton_euler.hpp"
 #include "hybridyn/small_inverse.hpp"
 #include "hybridyn/small_inverse_lanes.hpp"
+#include "hybridyn/written_kkt_comparison.hpp"
 
 namespace {
 
@@ -191,8 +192,7 @@ BENCHMARK(ForwardDynamicsRhsEstimated);
 // state near its reference pose (projected onto the constraints), at rest,
 // every effort 0.3.
 void ForwardDynamicsKkt(benchmark::State& st, const GeneratedModel* g, bool written) {
-  GeneratedModel loops = *g;
-  loops.kkt_factor_and_solve = loops.kkt_factor_and_solve_lanes = nullptr;
+  const GeneratedModel loops = without_written_kkt(*g);
   const Model m(written ? *g : loops);
   Eigen::VectorXd q = m.reference_pose(), qd = Eigen::VectorXd::Zero(m.nq());
   for (int i = 0; i < q.size(); ++i) q[i] += 0.03 * std::sin(1.7 * i + 0.4);

@@ -19,17 +19,16 @@ namespace hybridyn {
 
 namespace {
 
-// Polls until done(), or until the time is up (false), yielding the core in
-// between: a thread that is runnable on this core (the caller, woken by the
-// last worker) runs at once.
+// Polls until done() or until the time is up, yielding the core in between:
+// a thread that is runnable on this core (the caller, woken by the last
+// worker) runs at once.
 template <class Done>
-bool poll_for(std::chrono::microseconds time, Done&& done) {
-  if (time.count() <= 0) return done();
+void poll_for(std::chrono::microseconds time, Done&& done) {
+  if (time.count() <= 0) return;
   const auto until = std::chrono::steady_clock::now() + time;
-  for (int i = 0;; ++i) {
-    if (done()) return true;
+  for (int i = 0; !done(); ++i) {
     std::this_thread::yield();
-    if ((i & 15) == 15 && std::chrono::steady_clock::now() >= until) return false;
+    if ((i & 15) == 15 && std::chrono::steady_clock::now() >= until) return;
   }
 }
 
@@ -42,14 +41,12 @@ struct WorkerPool::State {
   std::condition_variable wake, finished;
   Trampoline call = nullptr;
   void* work = nullptr;
-  int count = 0;
+  int count = 0, active = 0;
   std::atomic<int> next{0};
-  // Changed under the mutex; read without it too, by the threads' polling.
-  std::atomic<int> active{0};
+  // Changed under the mutex; read without it too, by the workers' polling.
   std::atomic<long> generation{0};
+  std::atomic<bool> stop{false};
   std::chrono::microseconds poll{0};
-  bool stop = false;
-  std::atomic<bool> stopping{false};  // stop, for the polling
   std::exception_ptr error;
 };
 
@@ -72,7 +69,6 @@ WorkerPool::WorkerPool(int threads, std::chrono::microseconds poll)
     {
       std::lock_guard<std::mutex> lock(s->mutex);
       s->stop = true;
-      s->stopping.store(true, std::memory_order_relaxed);
     }
     s->wake.notify_all();
     for (auto& t : s->threads) t.join();
@@ -89,7 +85,6 @@ WorkerPool::~WorkerPool() {
   {
     std::lock_guard<std::mutex> lock(state_->mutex);
     state_->stop = true;
-    state_->stopping.store(true, std::memory_order_relaxed);
   }
   state_->wake.notify_all();
   for (auto& t : state_->threads) t.join();
@@ -109,14 +104,14 @@ void WorkerPool::dispatch(int count, Trampoline call, void* work) {
     s.count = count;
     s.next.store(0, std::memory_order_relaxed);
     s.error = nullptr;
-    s.active.store(size_, std::memory_order_relaxed);
+    s.active = size_;
     s.generation.fetch_add(1, std::memory_order_release);
   }
   s.wake.notify_all();
   // The caller sleeps at once (no polling): a caller of real-time priority
   // would keep a worker sharing its core from running while it polled.
   std::unique_lock<std::mutex> lock(s.mutex);
-  s.finished.wait(lock, [&] { return s.active.load(std::memory_order_relaxed) == 0; });
+  s.finished.wait(lock, [&] { return s.active == 0; });
   s.call = nullptr;
   s.work = nullptr;
   if (s.error) std::rethrow_exception(std::exchange(s.error, nullptr));
@@ -130,7 +125,7 @@ void WorkerPool::State::loop(int worker) {
     int n;
     // Polling first (the pool's poll time); the mutex and the condition decide.
     poll_for(poll, [&] {
-      return generation.load(std::memory_order_acquire) != seen || stopping.load(std::memory_order_relaxed);
+      return generation.load(std::memory_order_acquire) != seen || stop.load(std::memory_order_relaxed);
     });
     {
       std::unique_lock<std::mutex> lock(mutex);
@@ -152,7 +147,7 @@ void WorkerPool::State::loop(int worker) {
       }
     }
     std::lock_guard<std::mutex> lock(mutex);
-    if (active.fetch_sub(1, std::memory_order_acq_rel) == 1) finished.notify_one();
+    if (--active == 0) finished.notify_one();
   }
 }
 

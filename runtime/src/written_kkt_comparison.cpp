@@ -18,12 +18,6 @@ const Model& with_written_kkt(const Model& m) {
   return m;
 }
 
-GeneratedModel without_written_kkt(const GeneratedModel& g) {
-  GeneratedModel loops = g;
-  loops.kkt_factor_and_solve = loops.kkt_factor_and_solve_lanes = nullptr;
-  return loops;
-}
-
 // m's parameters where they differ from the descriptor's defaults.
 Model with_parameters_of(const Model& m, const GeneratedModel& loops) {
   std::vector<std::pair<std::string, double>> changed;
@@ -33,6 +27,12 @@ Model with_parameters_of(const Model& m, const GeneratedModel& loops) {
 }
 
 }  // namespace
+
+GeneratedModel without_written_kkt(const GeneratedModel& g) {
+  GeneratedModel loops = g;
+  loops.kkt_factor_and_solve = loops.kkt_factor_and_solve_lanes = nullptr;
+  return loops;
+}
 
 WrittenKktComparison::WrittenKktComparison(const Model& m)
     : m_(with_written_kkt(m)), loops_descriptor_(without_written_kkt(m.generated())),

@@ -48,9 +48,12 @@ inline Lane lane_abs(Lane x) {
   std::memcpy(&x, &bits, sizeof x);
   return x;
 }
-// Finite: x - x is 0 for a finite x, NaN for an infinity or a NaN.
-inline bool lane_finite(double x) { return x - x == 0; }
-inline LaneMask lane_finite(Lane x) { return x - x == 0; }
+// Finite: neither NaN (x == x) nor infinite, by quiet comparisons (no
+// FE_INVALID for an infinity or a NaN, as std::isfinite).
+inline bool lane_finite(double x) { return std::isfinite(x); }
+inline LaneMask lane_finite(Lane x) {
+  return (x == x) & (lane_abs(x) != std::numeric_limits<double>::infinity());
+}
 
 // std::max(a, b), lane by lane (b where a < b, else a: a NaN b is dropped).
 inline double lane_max(double a, double b) { return std::max(a, b); }
@@ -68,33 +71,32 @@ inline Lane lane_sqrt(Lane x) {
   return x;
 }
 inline double lane_inverse_power_of_two(double x) { return inverse_power_of_two(x); }
-// Without branches: inverse_power_of_two is 2^(1023 - E) = 1 / 2^E for
-// v = 1.f 2^(E - 1023) with DBL_MIN <= v < 2^1023 (biased exponent E in
-// 1 .. 2045), 1 otherwise; its bits are the biased exponent 2046 - E, from
-// the exponent arithmetic on unsigned lanes (logical shifts), no division.
-inline Lane lane_inverse_power_of_two(Lane x) {
+// The power of two whose biased exponent is exponent(b), b the biased
+// exponent of x (with the sign bit above it), lane by lane and without
+// branches, where keep is set; 1 elsewhere. On unsigned lanes: logical shifts.
+template <class Exponent>
+inline Lane lane_power_of_two_from_exponent(Lane x, LaneMask keep, Exponent exponent) {
   typedef std::uint64_t Bits __attribute__((vector_size(sizeof(Lane))));
-  const LaneMask scaled = (x >= std::numeric_limits<double>::min()) & (x < 0x1p1023);  // false for a NaN
   Bits bits;
   std::memcpy(&bits, &x, sizeof x);
-  bits = (2046 - (bits >> 52)) << 52;  // the sign bit is 0 where scaled
+  bits = exponent(bits >> 52) << 52;
   Lane power;
   std::memcpy(&power, &bits, sizeof power);
-  return scaled ? power : lanes::broadcast(1.0);
+  return keep ? power : lanes::broadcast(1.0);
 }
-// inverse_sqrt_power_of_two (conditioning.hpp), lane by lane and without
-// branches: the exponent arithmetic on unsigned lanes (logical shifts),
-// 1 where the value is not normal, finite and positive.
+// inverse_power_of_two is 2^(1023 - E) = 1 / 2^E for v = 1.f 2^(E - 1023)
+// with DBL_MIN <= v < 2^1023 (biased exponent E in 1 .. 2045), 1 otherwise:
+// biased exponent 2046 - E, no division.
+inline Lane lane_inverse_power_of_two(Lane x) {
+  const LaneMask scaled = (x >= std::numeric_limits<double>::min()) & (x < 0x1p1023);  // false for a NaN
+  return lane_power_of_two_from_exponent(x, scaled, [](auto b) { return 2046 - b; });  // the sign bit is 0 where scaled
+}
+// inverse_sqrt_power_of_two (conditioning.hpp): 1 where the value is not
+// normal, finite and positive.
 inline double lane_inverse_sqrt_power_of_two(double x) { return inverse_sqrt_power_of_two(x); }
 inline Lane lane_inverse_sqrt_power_of_two(Lane x) {
-  typedef std::uint64_t Bits __attribute__((vector_size(sizeof(Lane))));
   const LaneMask normal = (x >= std::numeric_limits<double>::min()) & (x < std::numeric_limits<double>::infinity());
-  Bits bits;
-  std::memcpy(&bits, &x, sizeof x);
-  bits = (1535 - (((bits >> 52) + 1) >> 1)) << 52;
-  Lane power;
-  std::memcpy(&power, &bits, sizeof power);
-  return normal ? power : lanes::broadcast(1.0);
+  return lane_power_of_two_from_exponent(x, normal, [](auto b) { return 1535 - ((b + 1) >> 1); });
 }
 // Lane l of x (l = 0 for a double), read and written.
 inline double lane_get(double x, int) { return x; }

@@ -91,9 +91,7 @@ unsigned small_inverse_lanes(const Lane (&A)[N][N], Lane (&X)[N][N]) {
 #pragma GCC unroll 16
   for (int i = 0; i < N; ++i)
 #pragma GCC unroll 16
-    // Quiet comparisons (neither NaN nor infinite), not x - x == 0: no
-    // FE_INVALID for an overflowed entry, as small_inverse_rows' isfinite.
-    for (int k = 0; k < N; ++k) finite &= (r[i][k] == r[i][k]) & (lane_abs(r[i][k]) != std::numeric_limits<double>::infinity());
+    for (int k = 0; k < N; ++k) finite &= lane_finite(r[i][k]);
   bool same = true;
 #pragma GCC unroll 16
   for (int k = 0; k < N; ++k) same = same && lane_bits(row_of[k] == lanes::broadcast(row_of[k][0])) == kAllLanes;

@@ -14,6 +14,10 @@
 
 namespace hybridyn {
 
+// A copy of descriptor g without its written KKT code: forward dynamics on
+// it runs the runtime's loops.
+GeneratedModel without_written_kkt(const GeneratedModel& g);
+
 // Of one state: the written code's result against the loops'.
 struct WrittenKktDifference {
   // Both solved by the same solver, or both refused (refusal: the written
