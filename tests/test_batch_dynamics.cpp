@@ -628,6 +628,70 @@ TEST_P(WorkerPoolPolls, RunsEveryItemOnceAndIsReused) {
   EXPECT_EQ(after.load(), 4);
 }
 
+// Worker 0 is the calling thread and each other worker one started thread
+// of its own: a pool of one starts none and runs every item on the caller,
+// in item order (also in a child of fork(), where there is no thread to
+// miss); with three, worker 0 is the caller and workers 1 and 2 two other
+// threads, each the same thread in every call.
+TEST(WorkerPool, WorkerZeroIsTheCaller) {
+  const std::thread::id caller = std::this_thread::get_id();
+  WorkerPool one(1);
+  EXPECT_EQ(one.size(), 1);
+  std::vector<int> order;
+  bool elsewhere = false;
+  auto record = [&](int worker, int item) {
+    elsewhere = elsewhere || worker != 0 || std::this_thread::get_id() != caller;
+    order.push_back(item);
+  };
+  one.run(5, record);
+  EXPECT_FALSE(elsewhere);
+  EXPECT_EQ(order, (std::vector<int>{0, 1, 2, 3, 4}));
+  auto failing = [&](int, int item) {
+    order.push_back(item);
+    if (item == 1 || item == 3) throw std::runtime_error("item " + std::to_string(item) + " failed");
+  };
+  order.clear();
+  try {
+    one.run(5, failing);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "item 1 failed");  // the first, after every item ran
+  }
+  EXPECT_EQ(order, (std::vector<int>{0, 1, 2, 3, 4}));
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    alarm(20);
+    int hits = 0;
+    one.run(3, [&](int, int) { ++hits; });
+    _exit(hits == 3 ? 0 : 2);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "a one-worker pool did not run its items in a child of fork()";
+
+  WorkerPool three(3, std::chrono::microseconds(0));
+  std::vector<std::vector<std::thread::id>> seen(3);  // slot w written by worker w alone
+  for (int call = 0; call < 20; ++call)
+    three.run(12, [&](int worker, int) {
+      const std::thread::id id = std::this_thread::get_id();
+      if (std::find(seen[worker].begin(), seen[worker].end(), id) == seen[worker].end()) seen[worker].push_back(id);
+      std::this_thread::sleep_for(std::chrono::microseconds(100));  // slow items: the others wake and take some
+    });
+  EXPECT_EQ(seen[0], std::vector<std::thread::id>{caller});
+  for (int w = 1; w < 3; ++w) {
+    ASSERT_LE(seen[w].size(), 1u) << "worker " << w << " ran on more than one thread";
+    if (!seen[w].empty()) {
+      EXPECT_NE(seen[w][0], caller) << "worker " << w;
+    }
+  }
+  if (!seen[1].empty() && !seen[2].empty()) {
+    EXPECT_NE(seen[1][0], seen[2][0]);
+  }
+  EXPECT_FALSE(seen[1].empty() && seen[2].empty()) << "no started thread took an item in 20 calls of 12 x 100 us";
+}
+
 // A pool copied into a child of fork() has no threads there: run() says so
 // (before, it waited forever), the destructor leaves it alone, and a new pool
 // made in the child works. The child reports by its exit status; an alarm
@@ -647,8 +711,8 @@ TEST(WorkerPool, InAChildOfForkItSaysToMakeANewPool) {
       status = 2;  // no error
     } catch (const std::logic_error& e) {
       if (std::string(e.what()) !=
-          "WorkerPool: used in a child of fork(), where its 2 threads do not exist (they run in the parent process); "
-          "make a new WorkerPool in the child")
+          "WorkerPool: used in a child of fork(), where its 1 started thread does not exist (it runs in the parent "
+          "process); make a new WorkerPool in the child")
         status = 3;
     }
     {

@@ -36,6 +36,7 @@ void poll_for(std::chrono::microseconds time, Done&& done) {
 
 struct WorkerPool::State {
   void loop(int worker);
+  void take_items(int worker, Trampoline call, void* work, int count);
   std::vector<std::thread> threads;
   std::mutex mutex;
   std::condition_variable wake, finished;
@@ -61,10 +62,11 @@ WorkerPool::WorkerPool(int threads, std::chrono::microseconds poll)
   if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   auto state = std::make_unique<State>();
   state->poll = poll;
-  state->threads.reserve(threads);
+  // The caller is worker 0: threads - 1 are started, workers 1 to threads - 1.
+  state->threads.reserve(threads - 1);
   State* s = state.get();
   try {
-    for (int i = 0; i < threads; ++i) s->threads.emplace_back([s, i] { s->loop(i); });
+    for (int i = 1; i < threads; ++i) s->threads.emplace_back([s, i] { s->loop(i); });
   } catch (...) {
     {
       std::lock_guard<std::mutex> lock(s->mutex);
@@ -92,11 +94,25 @@ WorkerPool::~WorkerPool() {
 }
 
 void WorkerPool::dispatch(int count, Trampoline call, void* work) {
-  if (static_cast<long>(getpid()) != owner_)
-    throw std::logic_error("WorkerPool: used in a child of fork(), where its " + std::to_string(size_) +
-                           " threads do not exist (they run in the parent process); make a new WorkerPool in the child");
-  if (count <= 0) return;
   State& s = *state_;
+  const int started = static_cast<int>(s.threads.size());
+  if (started > 0 && static_cast<long>(getpid()) != owner_)
+    throw std::logic_error("WorkerPool: used in a child of fork(), where its " + std::to_string(started) + " started thread" +
+                           (started == 1 ? " does not exist (it runs" : "s do not exist (they run") +
+                           " in the parent process); make a new WorkerPool in the child");
+  if (count <= 0) return;
+  if (started == 0) {  // one worker, the caller: no thread, no lock
+    std::exception_ptr error;
+    for (int item = 0; item < count; ++item) {
+      try {
+        call(work, 0, item);
+      } catch (...) {
+        if (!error) error = std::current_exception();
+      }
+    }
+    if (error) std::rethrow_exception(error);
+    return;
+  }
   {
     std::lock_guard<std::mutex> lock(s.mutex);
     s.call = call;
@@ -104,17 +120,33 @@ void WorkerPool::dispatch(int count, Trampoline call, void* work) {
     s.count = count;
     s.next.store(0, std::memory_order_relaxed);
     s.error = nullptr;
-    s.active = size_;
+    s.active = started;
     s.generation.fetch_add(1, std::memory_order_release);
   }
   s.wake.notify_all();
-  // The caller sleeps at once (no polling): a caller of real-time priority
-  // would keep a worker sharing its core from running while it polled.
+  // The caller takes items as worker 0 while the others wake up (one wake-up
+  // fewer on the critical path), then sleeps at once (no polling): a caller
+  // of real-time priority would keep a worker sharing its core from running
+  // while it polled.
+  s.take_items(0, call, work, count);
   std::unique_lock<std::mutex> lock(s.mutex);
   s.finished.wait(lock, [&] { return s.active == 0; });
   s.call = nullptr;
   s.work = nullptr;
   if (s.error) std::rethrow_exception(std::exchange(s.error, nullptr));
+}
+
+// Items are claimed one at a time from a shared counter: an uneven item (a
+// sample that needs more Newton steps) does not hold the others up.
+void WorkerPool::State::take_items(int worker, Trampoline c, void* w, int n) {
+  for (int item; (item = next.fetch_add(1, std::memory_order_relaxed)) < n;) {
+    try {
+      c(w, worker, item);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+    }
+  }
 }
 
 void WorkerPool::State::loop(int worker) {
@@ -136,16 +168,7 @@ void WorkerPool::State::loop(int worker) {
       w = work;
       n = count;
     }
-    // Items are claimed one at a time from a shared counter: an uneven item
-    // (a sample that needs more Newton steps) does not hold the others up.
-    for (int item; (item = next.fetch_add(1, std::memory_order_relaxed)) < n;) {
-      try {
-        c(w, worker, item);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-      }
-    }
+    take_items(worker, c, w, n);
     std::lock_guard<std::mutex> lock(mutex);
     if (--active == 0) finished.notify_one();
   }

@@ -35,7 +35,9 @@ inline constexpr std::chrono::microseconds kDefaultWorkerPoll{200};
 
 class WorkerPool {
  public:
-  // threads: 0 for std::thread::hardware_concurrency() (at least 1), else 1 to
+  // threads: the workers, the calling thread among them (threads - 1 are
+  // started; 1 starts none and runs every item on the caller): 0 for
+  // std::thread::hardware_concurrency() (at least 1), else 1 to
   // kMaxWorkerThreads; poll: 0 to 1 s (kDefaultWorkerPoll says what it does);
   // std::invalid_argument otherwise.
   explicit WorkerPool(int threads = 0, std::chrono::microseconds poll = kDefaultWorkerPoll);
@@ -46,11 +48,13 @@ class WorkerPool {
 
   // Calls work(worker, item) for every item in [0, count), worker in
   // [0, size()) (each worker runs one item at a time, so per-worker buffers
-  // need no locks), and returns when all are done; the first exception thrown
-  // is rethrown here after the others finished. Work is any callable; it is
-  // called through a plain function pointer, so nothing is allocated. In a
-  // child of fork() (the threads are the parent's) it throws
-  // std::logic_error: make a new pool there.
+  // need no locks; worker 0 is the calling thread, which takes items while
+  // the others wake up), and returns when all are done; the first exception
+  // thrown is rethrown here after the others finished. Work is any callable;
+  // it is called through a plain function pointer, so nothing is allocated.
+  // Not reentrant: work must not call run() on the same pool. In a child of
+  // fork() (the started threads are the parent's) a pool of more than one
+  // worker throws std::logic_error: make a new pool there.
   template <class Work>
   void run(int count, Work&& work) {
     using W = std::remove_reference_t<Work>;
