@@ -297,32 +297,37 @@ hybridyn_cli_test(ERROR verify_negative_seed "hybridyn: error: --seed: expected 
 # verify fails, naming exactly the check, when the compiled code is wrong: a
 # copy of generated/fourbar with one mass-matrix coefficient 1 % off, one
 # with the sign of a constraint-Jacobian entry flipped, and the others
-# inject_fault.cmake lists.
+# inject_fault.cmake lists (one on generated/delta).
 include(${PROJECT_SOURCE_DIR}/cmake/HybridynGenerate.cmake)
-set(fourbar_functions ${HYBRIDYN_GENERATED_FUNCTIONS})
-foreach(fault mass_matrix constraint_jacobian inverse_dynamics_terms_lanes dynamics_terms_lanes kkt)
-  set(dir ${CMAKE_CURRENT_BINARY_DIR}/fault_${fault}/fourbar)
+set(generated_functions ${HYBRIDYN_GENERATED_FUNCTIONS})
+# FAULT:MODEL; the zero-pattern fault on delta, whose L has structural zeros (the four-bar's has none).
+foreach(fault_model mass_matrix:fourbar constraint_jacobian:fourbar inverse_dynamics_terms_lanes:fourbar
+                    dynamics_terms_lanes:fourbar kkt:fourbar kkt_zero:delta)
+  string(REPLACE ":" ";" fault_model ${fault_model})
+  list(GET fault_model 0 fault)
+  list(GET fault_model 1 model)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/fault_${fault}/${model})
   set(srcs ${dir}/model.cpp)
   # The copy is made again when any file of the generated model changes (a
   # descriptor of an older layout beside the runtime's would crash).
-  set(originals ${PROJECT_SOURCE_DIR}/generated/fourbar/model.cpp ${PROJECT_SOURCE_DIR}/generated/fourbar/model.hpp
+  set(originals ${PROJECT_SOURCE_DIR}/generated/${model}/model.cpp ${PROJECT_SOURCE_DIR}/generated/${model}/model.hpp
                 ${PROJECT_SOURCE_DIR}/generated/hybridyn_generated_model.hpp)
-  foreach(f IN LISTS fourbar_functions)
+  foreach(f IN LISTS generated_functions)
     list(APPEND srcs ${dir}/${f}.cpp)
-    list(APPEND originals ${PROJECT_SOURCE_DIR}/generated/fourbar/${f}.cpp)
+    list(APPEND originals ${PROJECT_SOURCE_DIR}/generated/${model}/${f}.cpp)
   endforeach()
   add_custom_command(
     OUTPUT ${srcs}
-    COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/generated/fourbar -DOUT=${dir} -DFAULT=${fault}
+    COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/generated/${model} -DOUT=${dir} -DFAULT=${fault}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/inject_fault.cmake
     DEPENDS ${originals} ${CMAKE_CURRENT_SOURCE_DIR}/inject_fault.cmake hybridyn_generate
-    COMMENT "a copy of generated/fourbar with a fault in ${fault}.cpp"
+    COMMENT "a copy of generated/${model} with the fault ${fault}"
     VERBATIM)
   add_library(fault_${fault} STATIC ${srcs})
   target_include_directories(fault_${fault} PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/fault_${fault})
   target_compile_options(fault_${fault} PRIVATE -Wno-unused-variable ${HYBRIDYN_GENERATED_CODE_OPTIONS})
   target_link_libraries(fault_${fault} PUBLIC hybridyn_runtime)
-  hybridyn_verification_program(verify_fault_${fault} fault_${fault} fourbar)
+  hybridyn_verification_program(verify_fault_${fault} fault_${fault} ${model})
 endforeach()
 hybridyn_cli_test(ERROR verify_finds_the_mass_matrix_fault "mass_matrix_hessian .*FAIL.*2 of 19 checks FAILED: mass_matrix_hessian fused_terms\n"
   verify_fault_mass_matrix --samples 4)
@@ -337,6 +342,11 @@ hybridyn_cli_test(ERROR verify_finds_the_dynamics_lanes_fault "lane_terms .*FAIL
 # brings the accelerations back near the loops', but not to rounding.
 hybridyn_cli_test(ERROR verify_finds_the_written_kkt_fault "written_kkt .*FAIL.*1 of 19 checks FAILED: written_kkt\n"
   verify_fault_kkt --samples 4)
+# Delta's written factorization leaves L(3, 0) zero where it is not (as a
+# generator that dropped a fill-in would): the zero-pattern comparison names it.
+hybridyn_cli_test(ERROR verify_finds_the_written_kkt_zero_fault
+  "written_kkt .*FAIL.*sample 1: L is not zero at 1 of the written code's structural zeros.*1 of 19 checks FAILED: written_kkt\n"
+  verify_fault_kkt_zero --samples 4)
 foreach(m fourbar fivebar delta stewart_ups stewart_distances puma560 pendulum fourbar_spring spring_mass)
   add_test(NAME cli.any_model.${m}
            COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn> -DMODEL=${m} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/any-${m}

@@ -5,6 +5,8 @@
 #   inverse_dynamics_terms_lanes  tau_1 (out[1], every lane) 1e-7 too large
 #   dynamics_terms_lanes          M[0][1] (out[1], every lane) 1e-7 too large
 #   kkt                  the first pivot of the written KKT factorization 1 % too large
+#   kkt_zero             L(3, 0) and d_0 L(3, 0) of the written KKT factorization (n = 9, delta) stored as
+#                        zeros, as if they were structural (the others computed from their true values)
 #   cmake -DSRC=<generated/model> -DOUT=<dir> -DFAULT=<function> -P inject_fault.cmake
 file(REMOVE_RECURSE ${OUT})
 file(COPY ${SRC}/ DESTINATION ${OUT})
@@ -21,12 +23,28 @@ elseif(FAULT STREQUAL "inverse_dynamics_terms_lanes" OR FAULT STREQUAL "dynamics
 elseif(FAULT STREQUAL "kkt")
   set(from "const T c0_0 = ([^;]*);")
   set(to "const T c0_0 = 1.01 * (\\1);")
+elseif(FAULT STREQUAL "kkt_zero")
+  set(function kkt)
+  set(from "Io::put\\(Q, 3, l3_0\\);")
+  set(to "Io::put(Q, 3, T{});")
+  set(from2 "Io::put\\(Lt, 27, c3_0\\);")
+  set(to2 "Io::put(Lt, 27, T{});")
 else()
   message(FATAL_ERROR "inject_fault: unknown fault '${FAULT}'")
 endif()
-file(READ ${OUT}/${FAULT}.cpp text)
-string(REGEX REPLACE "${from}" "${to}" changed "${text}")
-if(changed STREQUAL text)
-  message(FATAL_ERROR "inject_fault: '${from}' not found in ${OUT}/${FAULT}.cpp")
+if(NOT function)
+  set(function ${FAULT})
 endif()
-file(WRITE ${OUT}/${FAULT}.cpp "${changed}")
+file(READ ${OUT}/${function}.cpp text)
+# Each pattern one replacement, or two (from2, to2); each must be found.
+foreach(k "" 2)
+  if(NOT DEFINED from${k})
+    continue()
+  endif()
+  string(REGEX REPLACE "${from${k}}" "${to${k}}" changed "${text}")
+  if(changed STREQUAL text)
+    message(FATAL_ERROR "inject_fault: '${from${k}}' not found in ${OUT}/${function}.cpp")
+  endif()
+  set(text "${changed}")
+endforeach()
+file(WRITE ${OUT}/${function}.cpp "${text}")
