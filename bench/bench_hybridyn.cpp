@@ -281,10 +281,11 @@ void CaseSweepAllCores(benchmark::State& st) {
 }
 BENCHMARK(CaseSweepAllCores)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// One call of a 2-thread pool, 8 items of busy work of item_us each (with 5
-// us, 20 us of wall time if the threads were always ready), its threads
-// polling between calls (the default, kDefaultWorkerPoll) or sleeping at
-// once (poll 0): what handing a call to sleeping threads costs.
+// One call of a 2-worker pool (the caller and one started thread), 8 items
+// of busy work of item_us each (with 5 us, 20 us of wall time if both were
+// always ready), its thread polling between calls (the default,
+// kDefaultWorkerPoll) or sleeping at once (poll 0): what handing a call to a
+// sleeping thread costs.
 void WorkerPoolCall(benchmark::State& st) {
   static WorkerPool polling(2), sleeping(2, std::chrono::microseconds(0));
   WorkerPool& pool = st.range(0) ? polling : sleeping;

@@ -21,16 +21,16 @@ inline constexpr int kMaxWorkerThreads = 4096;
 // How long a worker that has finished its part of a call polls for the next
 // call (yielding its core in between) before it sleeps. Waking sleeping
 // threads goes through the kernel (and, in a virtual machine, halted virtual
-// CPUs): on this project's 2-core machine a call of a 2-thread pool with 8
-// items of 5 us each (20 us if the threads were always ready) took 51 us
-// with the threads asleep and 34 us with them polling, an empty call 28 and
-// 13 us (benchmark WorkerPoolCall, 2026-12-24 23:38 UTC). The caller itself sleeps at
-// once. Calls less than this apart (a sweep, batches
+// CPUs): on this project's 2-core machine a call of a 2-worker pool with 8
+// items of 5 us each (20 us if both workers were always ready) took 41 us
+// with the started thread asleep and 31 us with it polling, an empty call 21
+// and 4 us (benchmark WorkerPoolCall, 2026-12-25 01:59 UTC). The caller
+// itself (worker 0) never polls. Calls less than this apart (a sweep, batches
 // in a loop) find the threads awake; a controller calling once per 1 ms
-// cycle does not, and each call then leaves every worker polling for this
-// long. 0 makes them sleep at once (workers started by a thread of real-time
-// priority inherit it, and would keep lower priorities off their cores
-// while they poll).
+// cycle does not, and each call then leaves every started thread polling for
+// this long. 0 makes them sleep at once (threads started by a thread of
+// real-time priority inherit it, and would keep lower priorities off their
+// cores while they poll).
 inline constexpr std::chrono::microseconds kDefaultWorkerPoll{200};
 
 class WorkerPool {
