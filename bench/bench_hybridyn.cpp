@@ -185,6 +185,170 @@ BENCHMARK(ForwardDynamicsRhs);
 BENCHMARK(ForwardDynamicsRhsLu);
 BENCHMARK(ForwardDynamicsRhsEstimated);
 
+// A sketch, not a product path: what a coordinate-partitioning (null-space)
+// forward dynamics would cost at most for this robot, the next step issue 14
+// considered for the 1 us target. The same dynamics_terms call and right-hand
+// side as ForwardDynamicsRhs, then, with q = (q_i, q_d) split into the
+// actuated coordinates and the others: partial-pivot LU of J_d (nc x nc),
+// X = -J_d^-1 J_i, the reduced mass matrix S^T M S (S = [I; X]), its LDL^T,
+// qdd, and lambda from J_d^T lambda = (M qdd - f)_d. Fixed sizes, plain loops,
+// no equilibration, no refinement step, no condition bound and no checks:
+// each of those would add to it. Counter qdd_difference: max |qdd - the
+// product's qdd| over max |qdd| at the case state (the product's solve is
+// refined; this one is not).
+template <int NQ, int NC>
+struct NullSpaceSketch {
+  static constexpr int NI = NQ - NC;
+  int independent[NI], dependent[NC];
+  int loop_independent[NI], free_independent[NI], nloop = 0, nfree = 0;  // loop: J's column not zero
+  explicit NullSpaceSketch(const Model& m) {
+    std::vector<bool> actuated(NQ, false);
+    for (int i = 0; i < NI; ++i) actuated[independent[i] = m.generated().actuated_coordinates[i]] = true;
+    for (int i = 0, k = 0; i < NQ; ++i)
+      if (!actuated[i]) dependent[k++] = i;
+    for (int k = 0; k < NI; ++k) {
+      const int c = independent[k];
+      if (m.generated().loop_coordinates[c]) loop_independent[nloop++] = k;
+      else free_independent[nfree++] = k;
+    }
+  }
+  // M (NQ x NQ) and J (NC x NQ) row-major, f the generalized forces (NQ), b = -Jdot qd (NC).
+  void solve(const double* M, const double* J, const double* f, const double* b, double* qdd, double* lambda) const {
+    double a[NC][NC], x[NI][NC], s[NC], inv[NC];  // a: J_d column-major, then its LU; x: the columns of X
+    int perm[NC];
+    for (int r = 0; r < NC; ++r) {
+      perm[r] = r;
+      for (int c = 0; c < NC; ++c) a[c][r] = J[r * NQ + dependent[c]];
+      for (int k = 0; k < NI; ++k) x[k][r] = -J[r * NQ + independent[k]];
+      s[r] = b[r];
+    }
+    for (int j = 0; j < NC; ++j) {
+      int p = j;
+      for (int r = j + 1; r < NC; ++r)
+        if (std::abs(a[j][r]) > std::abs(a[j][p])) p = r;
+      if (p != j) {
+        for (int c = 0; c < NC; ++c) std::swap(a[c][j], a[c][p]);
+        for (int k = 0; k < NI; ++k) std::swap(x[k][j], x[k][p]);
+        std::swap(perm[j], perm[p]);
+        std::swap(s[j], s[p]);
+      }
+      inv[j] = 1.0 / a[j][j];
+      for (int r = j + 1; r < NC; ++r) {
+        const double l = a[j][r] *= inv[j];
+        for (int c = j + 1; c < NC; ++c) a[c][r] -= l * a[c][j];
+        for (int q = 0; q < nloop; ++q) x[loop_independent[q]][r] -= l * x[loop_independent[q]][j];
+        s[r] -= l * s[j];
+      }
+    }
+    for (int r = NC - 1; r >= 0; --r) {
+      for (int c = r + 1; c < NC; ++c) {
+        for (int q = 0; q < nloop; ++q) x[loop_independent[q]][r] -= a[c][r] * x[loop_independent[q]][c];
+        s[r] -= a[c][r] * s[c];
+      }
+      for (int q = 0; q < nloop; ++q) x[loop_independent[q]][r] *= inv[r];
+      s[r] *= inv[r];
+    }
+    // M S by columns (a free coordinate's column of S is a unit vector), then S^T M S and S^T (f - M s).
+    double MS[NI][NQ], Mr[NI][NI], fr[NI], g[NQ];
+    for (int k = 0; k < NI; ++k)
+      for (int i = 0; i < NQ; ++i) {
+        double v = M[i * NQ + independent[k]];
+        if (std::find(loop_independent, loop_independent + nloop, k) != loop_independent + nloop)
+          for (int d = 0; d < NC; ++d) v += M[i * NQ + dependent[d]] * x[k][d];
+        MS[k][i] = v;
+      }
+    for (int i = 0; i < NQ; ++i) {
+      double v = f[i];
+      for (int d = 0; d < NC; ++d) v -= M[i * NQ + dependent[d]] * s[d];
+      g[i] = v;
+    }
+    for (int i = 0; i < NI; ++i) {
+      for (int k = 0; k <= i; ++k) {
+        double v = MS[k][independent[i]];
+        for (int d = 0; d < NC; ++d) v += x[i][d] * MS[k][dependent[d]];
+        Mr[i][k] = v;
+      }
+      double v = g[independent[i]];
+      for (int d = 0; d < NC; ++d) v += x[i][d] * g[dependent[d]];
+      fr[i] = v;
+    }
+    double dd[NI], id[NI], y[NI];
+    for (int j = 0; j < NI; ++j) {
+      double v = Mr[j][j];
+      for (int k = 0; k < j; ++k) v -= Mr[j][k] * Mr[j][k] * dd[k];
+      dd[j] = v;
+      id[j] = 1.0 / v;
+      for (int i = j + 1; i < NI; ++i) {
+        double w = Mr[i][j];
+        for (int k = 0; k < j; ++k) w -= Mr[i][k] * Mr[j][k] * dd[k];
+        Mr[i][j] = w * id[j];
+      }
+    }
+    for (int i = 0; i < NI; ++i) {
+      double v = fr[i];
+      for (int k = 0; k < i; ++k) v -= Mr[i][k] * y[k];
+      y[i] = v;
+    }
+    for (int i = NI - 1; i >= 0; --i) {
+      double v = y[i] * id[i];
+      for (int k = i + 1; k < NI; ++k) v -= Mr[k][i] * y[k];
+      y[i] = v;
+    }
+    for (int k = 0; k < NI; ++k) qdd[independent[k]] = y[k];
+    for (int d = 0; d < NC; ++d) {
+      double v = s[d];
+      for (int k = 0; k < NI; ++k) v += x[k][d] * y[k];
+      qdd[dependent[d]] = v;
+    }
+    // J_d = P^T L U: J_d^T lambda = r is U^T L^T (P lambda) = r.
+    double r[NC];
+    for (int c = 0; c < NC; ++c) {
+      double v = -f[dependent[c]];
+      for (int j = 0; j < NQ; ++j) v += M[dependent[c] * NQ + j] * qdd[j];
+      r[c] = v;
+    }
+    for (int c = 0; c < NC; ++c) {
+      double v = r[c];
+      for (int k = 0; k < c; ++k) v -= a[c][k] * r[k];
+      r[c] = v * inv[c];
+    }
+    for (int c = NC - 1; c >= 0; --c)
+      for (int k = c + 1; k < NC; ++k) r[c] -= a[c][k] * r[k];
+    for (int c = 0; c < NC; ++c) lambda[perm[c]] = r[c];
+  }
+};
+void ForwardDynamicsRhsNullSpaceSketch(benchmark::State& st) {
+  Fixture& f = Fixture::get();
+  constexpr int nq = 12, nc = 6;
+  if (f.m.nq() != nq || f.m.nc() != nc || f.m.nu() != nq - nc || f.m.has_friction() || f.m.has_forces()) {
+    st.SkipWithError("the sketch is written for the 3PRS-RRP's sizes, without friction or force elements");
+    return;
+  }
+  const NullSpaceSketch<nq, nc> sketch(f.m);
+  const Eigen::VectorXd u = inverse_dynamics(f.m, f.x.q, f.x.qd, f.x.qdd).efforts;
+  const DynamicsTermsLayout at = dynamics_terms_layout(f.m);
+  Eigen::VectorXd terms(dynamics_terms_size(f.m));
+  double rhs[nq], b[nc], qdd[nq], lambda[nc];
+  auto call = [&] {
+    dynamics_terms(f.m, f.x.q, f.x.qd, terms);
+    const double* t = terms.data();
+    for (int i = 0; i < nq; ++i) rhs[i] = -t[at.h + i] - t[at.g + i];
+    for (int i = 0; i < nq - nc; ++i) rhs[f.m.generated().actuated_coordinates[i]] += u[i];
+    for (int i = 0; i < nc; ++i) b[i] = -t[at.bias + i];
+    sketch.solve(t + at.M, t + at.J, rhs, b, qdd, lambda);
+  };
+  call();
+  const ForwardDynamicsResult product = forward_dynamics(f.m, f.x.q, f.x.qd, u);
+  const Eigen::Map<const Eigen::VectorXd> mine(qdd, nq);
+  st.counters["qdd_difference"] = (mine - product.qdd).cwiseAbs().maxCoeff() / product.qdd.cwiseAbs().maxCoeff();
+  for (auto _ : st) {
+    call();
+    benchmark::DoNotOptimize(qdd);
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(ForwardDynamicsRhsNullSpaceSketch);
+
 // The KKT factorization, solve and refinement step the generator writes out
 // for a model's sparsity (kkt_factor_and_solve) against the runtime's loops
 // (the same descriptor without it): ForwardDynamicsKkt/<model>/written and
