@@ -185,17 +185,21 @@ BENCHMARK(ForwardDynamicsRhs);
 BENCHMARK(ForwardDynamicsRhsLu);
 BENCHMARK(ForwardDynamicsRhsEstimated);
 
-// A sketch, not a product path: what a coordinate-partitioning (null-space)
-// forward dynamics would cost at most for this robot, the next step issue 14
-// considered for the 1 us target. The same dynamics_terms call and right-hand
-// side as ForwardDynamicsRhs, then, with q = (q_i, q_d) split into the
-// actuated coordinates and the others: partial-pivot LU of J_d (nc x nc),
-// X = -J_d^-1 J_i, the reduced mass matrix S^T M S (S = [I; X]), its LDL^T,
-// qdd, and lambda from J_d^T lambda = (M qdd - f)_d. Fixed sizes, plain loops,
-// no equilibration, no refinement step, no condition bound and no checks:
-// each of those would add to it. Counter qdd_difference: max |qdd - the
-// product's qdd| over max |qdd| at the case state (the product's solve is
-// refined; this one is not).
+// A sketch, not a product path: a lower bound of what a
+// coordinate-partitioning (null-space) forward dynamics would cost for this
+// robot, the next step issue 14 considered for its 1 us target. The same
+// dynamics_terms call and right-hand side as ForwardDynamicsRhs, then, with
+// q = (q_i, q_d) split into the actuated coordinates and the others:
+// partial-pivot LU of J_d (nc x nc), X = -J_d^-1 J_i (only for the
+// independent coordinates the constraints depend on, loop_coordinates: J's
+// other columns are structurally zero), the reduced mass matrix S^T M S
+// (S = [I; X]), its LDL^T, qdd, and lambda from J_d^T lambda = (M qdd - f)_d.
+// No equilibration, no refinement step, no condition bound, no checks, no
+// fallback where J_d is singular: each would add to it. Its sizes are
+// compile-time constants (the loops unroll), the product's are the model's at
+// run time: part of any gap is that, not the algorithm. Counter
+// qdd_difference: max |qdd - the product's qdd| over max |qdd| at the case
+// state (the product's solve is refined; this one is not).
 template <int NQ, int NC>
 struct NullSpaceSketch {
   static constexpr int NI = NQ - NC;

@@ -7,7 +7,7 @@
 #   kkt                  the first pivot of the written KKT factorization 1 % too large
 #   kkt_zero             L(3, 0) and d_0 L(3, 0) of the written KKT factorization (n = 9, delta) stored as
 #                        zeros, as if they were structural (the others computed from their true values)
-#   cmake -DSRC=<generated/model> -DOUT=<dir> -DFAULT=<function> -P inject_fault.cmake
+#   cmake -DSRC=<generated/model> -DOUT=<dir> -DFAULT=<fault, a name above> -P inject_fault.cmake
 file(REMOVE_RECURSE ${OUT})
 file(COPY ${SRC}/ DESTINATION ${OUT})
 file(COPY ${SRC}/../hybridyn_generated_model.hpp DESTINATION ${OUT}/..)  # model.hpp includes it
@@ -36,15 +36,18 @@ if(NOT function)
   set(function ${FAULT})
 endif()
 file(READ ${OUT}/${function}.cpp text)
-# Each pattern one replacement, or two (from2, to2); each must be found.
+# Each pattern one replacement, or two (from2, to2); each must match exactly once.
 foreach(k "" 2)
   if(NOT DEFINED from${k})
     continue()
   endif()
-  string(REGEX REPLACE "${from${k}}" "${to${k}}" changed "${text}")
-  if(changed STREQUAL text)
-    message(FATAL_ERROR "inject_fault: '${from${k}}' not found in ${OUT}/${function}.cpp")
+  # Counted through a marker: a match holds semicolons, which a CMake list would split.
+  string(REGEX REPLACE "${from${k}}" "@INJECT_FAULT_MATCH@" marked "${text}")
+  string(REGEX MATCHALL "@INJECT_FAULT_MATCH@" matches "${marked}")
+  list(LENGTH matches count)
+  if(NOT count EQUAL 1)
+    message(FATAL_ERROR "inject_fault: '${from${k}}' matches ${count} times in ${OUT}/${function}.cpp, expected once")
   endif()
-  set(text "${changed}")
+  string(REGEX REPLACE "${from${k}}" "${to${k}}" text "${text}")
 endforeach()
 file(WRITE ${OUT}/${function}.cpp "${text}")

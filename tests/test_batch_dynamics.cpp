@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <thread>
 #include <vector>
@@ -690,6 +691,76 @@ TEST(WorkerPool, WorkerZeroIsTheCaller) {
     EXPECT_NE(seen[1][0], seen[2][0]);
   }
   EXPECT_FALSE(seen[1].empty() && seen[2].empty()) << "no started thread took an item in 20 calls of 12 x 100 us";
+}
+
+// Worker 0 (the caller) throwing in a pool of three: every item still runs
+// once and its exception comes back. A call from one of the items, or from
+// another thread during a call, is refused (before, the first would have
+// dropped items and the second mixed two calls' items), and so is a count
+// whose claims would overflow.
+TEST(WorkerPool, OneCallAtATime) {
+  WorkerPool pool(3);
+  std::vector<std::atomic<int>> hits(30);
+  try {
+    pool.run(30, [&](int worker, int item) {
+      ++hits[item];
+      if (worker == 0) throw std::runtime_error("worker 0 failed");
+    });
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "worker 0 failed");
+  }
+  for (int i = 0; i < 30; ++i) EXPECT_EQ(hits[i].load(), 1) << "item " << i;
+
+  const std::string refusal =
+      "WorkerPool: run() called while the pool runs a call (from one of its items, or from another thread at the same "
+      "time); a pool runs one call at a time";
+  std::atomic<int> outer{0};
+  try {
+    pool.run(4, [&](int, int item) {
+      ++outer;
+      if (item == 0) pool.run(2, [](int, int) {});
+    });
+    FAIL() << "the nested call was not refused";
+  } catch (const std::logic_error& e) {
+    EXPECT_EQ(std::string(e.what()), refusal);
+  }
+  EXPECT_EQ(outer.load(), 4);
+
+  std::atomic<bool> inside{false}, tried{false};
+  std::string other;
+  std::thread second([&] {
+    while (!inside) std::this_thread::yield();
+    try {
+      pool.run(1, [](int, int) {});
+      other = "no error";
+    } catch (const std::logic_error& e) {
+      other = e.what();
+    }
+    tried = true;
+  });
+  pool.run(1, [&](int, int) {
+    inside = true;
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (!tried && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+  });
+  second.join();
+  EXPECT_EQ(other, refusal);
+  std::atomic<int> after{0};
+  pool.run(5, [&](int, int) { ++after; });  // refused calls leave the pool working
+  EXPECT_EQ(after.load(), 5);
+
+  for (int workers : {1, 3}) {
+    WorkerPool p(workers);
+    const int most = std::numeric_limits<int>::max() - workers;
+    try {
+      p.run(most + 1, [](int, int) {});
+      FAIL() << "no error";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "WorkerPool: " + std::to_string(most + 1) + " items, expected at most " + std::to_string(most));
+    }
+  }
 }
 
 // A pool copied into a child of fork() has no threads there: run() says so

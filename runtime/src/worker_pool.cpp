@@ -7,6 +7,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -47,6 +48,7 @@ struct WorkerPool::State {
   // Changed under the mutex; read without it too, by the workers' polling.
   std::atomic<long> generation{0};
   std::atomic<bool> stop{false};
+  std::atomic<bool> running{false};  // a call is in dispatch
   std::chrono::microseconds poll{0};
   std::exception_ptr error;
 };
@@ -83,7 +85,10 @@ WorkerPool::WorkerPool(int threads, std::chrono::microseconds poll)
 WorkerPool::~WorkerPool() {
   // In a child of fork() the threads are the parent's: joining them, or a
   // lock one of them held when the process forked, would wait forever.
-  if (static_cast<long>(getpid()) != owner_) return;  // state_ is left (leaked)
+  if (static_cast<long>(getpid()) != owner_) {
+    if (state_->threads.empty()) delete state_;  // a pool of one has no thread and no lock another held
+    return;                                      // else state_ is left (leaked)
+  }
   {
     std::lock_guard<std::mutex> lock(state_->mutex);
     state_->stop = true;
@@ -100,8 +105,22 @@ void WorkerPool::dispatch(int count, Trampoline call, void* work) {
     throw std::logic_error("WorkerPool: used in a child of fork(), where its " + std::to_string(started) + " started thread" +
                            (started == 1 ? " does not exist (it runs" : "s do not exist (they run") +
                            " in the parent process); make a new WorkerPool in the child");
+  // One call at a time: a second (from one of the items, where worker 0 is
+  // the caller, or from another thread) would overwrite this one's items.
+  if (s.running.exchange(true, std::memory_order_acquire))
+    throw std::logic_error(
+        "WorkerPool: run() called while the pool runs a call (from one of its items, or from another thread at the "
+        "same time); a pool runs one call at a time");
+  struct Done {
+    std::atomic<bool>& running;
+    ~Done() { running.store(false, std::memory_order_release); }
+  } done{s.running};
+  // Every worker claims one item past the last (next.fetch_add below).
+  if (count > std::numeric_limits<int>::max() - size_)
+    throw std::invalid_argument("WorkerPool: " + std::to_string(count) + " items, expected at most " +
+                                std::to_string(std::numeric_limits<int>::max() - size_));
   if (count <= 0) return;
-  if (started == 0) {  // one worker, the caller: no thread, no lock
+  if (started == 0) {  // one worker, the caller: no thread, no lock; the items in order
     std::exception_ptr error;
     for (int item = 0; item < count; ++item) {
       try {

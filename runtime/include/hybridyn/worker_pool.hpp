@@ -1,6 +1,6 @@
 // Worker threads started once and reused for every batch: a sweep or a batch
-// of dynamics samples hands its items to threads that already exist, so no
-// thread is created (and nothing is allocated) per call.
+// of dynamics samples hands its items to the calling thread and threads that
+// already exist, so no thread is created (and nothing is allocated) per call.
 #pragma once
 
 #include <atomic>
@@ -52,9 +52,12 @@ class WorkerPool {
   // the others wake up), and returns when all are done; the first exception
   // thrown is rethrown here after the others finished. Work is any callable;
   // it is called through a plain function pointer, so nothing is allocated.
-  // Not reentrant: work must not call run() on the same pool. In a child of
-  // fork() (the started threads are the parent's) a pool of more than one
-  // worker throws std::logic_error: make a new pool there.
+  // A pool of one runs the items in order. One call at a time: run() from
+  // one of the items, or from another thread during a call, throws
+  // std::logic_error (so does an item's nested call, rethrown by the outer
+  // one); so does, in a child of fork() (the started threads are the
+  // parent's), a pool of more than one worker: make a new pool there. More
+  // than INT_MAX - size() items: std::invalid_argument.
   template <class Work>
   void run(int count, Work&& work) {
     using W = std::remove_reference_t<Work>;
