@@ -48,16 +48,18 @@ class WorkerPool {
 
   // Calls work(worker, item) for every item in [0, count), worker in
   // [0, size()) (each worker runs one item at a time, so per-worker buffers
-  // need no locks; worker 0 is the calling thread, which takes items while
-  // the others wake up), and returns when all are done; the first exception
-  // thrown is rethrown here after the others finished. Work is any callable;
-  // it is called through a plain function pointer, so nothing is allocated.
-  // A pool of one runs the items in order. One call at a time: run() from
-  // one of the items, or from another thread during a call, throws
-  // std::logic_error (so does an item's nested call, rethrown by the outer
-  // one); so does, in a child of fork() (the started threads are the
-  // parent's), a pool of more than one worker: make a new pool there. More
-  // than INT_MAX - size() items: std::invalid_argument.
+  // need no locks; worker 0 is the calling thread, on its own stack, which
+  // takes items while the others wake up), and returns when all are done;
+  // the first exception thrown is rethrown here after the others finished.
+  // Work is any callable; it is called through a plain function pointer, so
+  // nothing is allocated. A pool of one runs the items in order.
+  // One call at a time: run() from one of the items (rethrown by the outer
+  // call) or from another thread during a call throws std::logic_error, and
+  // so does a child of fork() taken during a call on another thread (it
+  // inherits the pool as running). In a child of fork() (the started threads
+  // are the parent's) a pool of more than one worker throws std::logic_error:
+  // make a new pool there. More than INT_MAX - size() items:
+  // std::invalid_argument.
   template <class Work>
   void run(int count, Work&& work) {
     using W = std::remove_reference_t<Work>;
