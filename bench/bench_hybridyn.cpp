@@ -204,16 +204,16 @@ template <int NQ, int NC>
 struct NullSpaceSketch {
   static constexpr int NI = NQ - NC;
   int independent[NI], dependent[NC];
-  int loop_independent[NI], free_independent[NI], nloop = 0, nfree = 0;  // loop: J's column not zero
+  int loop_independent[NI], nloop = 0;  // loop: J's column not zero
+  bool loop[NI];
   explicit NullSpaceSketch(const Model& m) {
     std::vector<bool> actuated(NQ, false);
     for (int i = 0; i < NI; ++i) actuated[independent[i] = m.generated().actuated_coordinates[i]] = true;
     for (int i = 0, k = 0; i < NQ; ++i)
       if (!actuated[i]) dependent[k++] = i;
     for (int k = 0; k < NI; ++k) {
-      const int c = independent[k];
-      if (m.generated().loop_coordinates[c]) loop_independent[nloop++] = k;
-      else free_independent[nfree++] = k;
+      loop[k] = m.generated().loop_coordinates[independent[k]];
+      if (loop[k]) loop_independent[nloop++] = k;
     }
   }
   // M (NQ x NQ) and J (NC x NQ) row-major, f the generalized forces (NQ), b = -Jdot qd (NC).
@@ -257,7 +257,7 @@ struct NullSpaceSketch {
     for (int k = 0; k < NI; ++k)
       for (int i = 0; i < NQ; ++i) {
         double v = M[i * NQ + independent[k]];
-        if (std::find(loop_independent, loop_independent + nloop, k) != loop_independent + nloop)
+        if (loop[k])
           for (int d = 0; d < NC; ++d) v += M[i * NQ + dependent[d]] * x[k][d];
         MS[k][i] = v;
       }

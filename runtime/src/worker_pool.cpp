@@ -120,18 +120,8 @@ void WorkerPool::dispatch(int count, Trampoline call, void* work) {
     throw std::invalid_argument("WorkerPool: " + std::to_string(count) + " items, expected at most " +
                                 std::to_string(std::numeric_limits<int>::max() - size_));
   if (count <= 0) return;
-  if (started == 0) {  // one worker, the caller: no thread, no lock; the items in order
-    std::exception_ptr error;
-    for (int item = 0; item < count; ++item) {
-      try {
-        call(work, 0, item);
-      } catch (...) {
-        if (!error) error = std::current_exception();
-      }
-    }
-    if (error) std::rethrow_exception(error);
-    return;
-  }
+  // A pool of one (no started thread) takes the same path: the caller takes
+  // every item, in order, and finds active at 0.
   {
     std::lock_guard<std::mutex> lock(s.mutex);
     s.call = call;
