@@ -167,12 +167,13 @@ hybridyn_cli_test(OUTPUT id_friction
 hybridyn_cli_test(OUTPUT workspace
   "wrote [^ ]*/workspace.csv: 29 x 29 samples of \\(alpha, beta\\), [0-9]+ reachable; singular_locus.csv: [0-9]+ points on 72 rays; workspace.png; force_map.png\n.*alpha case study: forward singular point at 52\\.3912[0-9]* deg\nbeta case study: forward singular point at 59\\.8040[0-9]* deg"
   hybridyn workspace --qz 0.5256 --step-deg 5 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_cli)
-hybridyn_cli_test(OUTPUT workspace_any_model "wrote [^ ]*/workspace.csv: 11 x 11 samples of \\(theta1, theta2\\), 121 reachable; workspace.png; force_map.png"
-  hybridyn workspace --model fivebar --axes theta1,theta2 --range-deg 20 --step-deg 4 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_fivebar)
+# One worker: "on 1 thread" (before, "on 1 threads").
+hybridyn_cli_test(OUTPUT workspace_any_model "wrote [^ ]*/workspace.csv: 11 x 11 samples of \\(theta1, theta2\\), 121 reachable; workspace.png; force_map.png\n[0-9.]+ s on 1 thread\n"
+  hybridyn workspace --model fivebar --axes theta1,theta2 --range-deg 20 --step-deg 4 --threads 1 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_fivebar)
 # A serial arm: no loop actuators, the force map of all its motors' static
 # efforts (before, a map of zeros on a log scale, and gnuplot failed).
-hybridyn_cli_test(OUTPUT workspace_serial_arm "wrote [^ ]*/workspace.csv: 7 x 7 samples of \\(q2, q3\\), 49 reachable; workspace.png; force_map.png"
-  hybridyn workspace --model puma560 --axes q2,q3 --range-deg 30 --step-deg 10 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_puma)
+hybridyn_cli_test(OUTPUT workspace_serial_arm "wrote [^ ]*/workspace.csv: 7 x 7 samples of \\(q2, q3\\), 49 reachable; workspace.png; force_map.png\n[0-9.]+ s on 2 threads\n"
+  hybridyn workspace --model puma560 --axes q2,q3 --range-deg 30 --step-deg 10 --threads 2 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_puma)
 add_test(NAME cli.workspace_images COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn>
          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/workspace_images -P ${CMAKE_CURRENT_SOURCE_DIR}/workspace_images.cmake)
 hybridyn_cli_test(ERROR workspace_bad_axis

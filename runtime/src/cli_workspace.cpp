@@ -364,7 +364,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
               a2.count, n1.c_str(), n2.c_str(), reachable);
   if (orientation_map) std::printf("; singular_locus.csv: %zu points on %d rays", locus.size(), 72);
   for (const auto& p : pngs) std::printf("; %s", p.c_str());
-  std::printf("\n%.2f s on %d threads\n", secs, pool.size());
+  std::printf("\n%.2f s on %d thread%s\n", secs, pool.size(), pool.size() == 1 ? "" : "s");
   for (const Mark& mk : marks)
     if (mk.singular)
       std::printf("%s: forward singular point at %.6f deg\n", mk.title.c_str(), std::hypot(mk.x_end, mk.y_end));
