@@ -70,9 +70,11 @@ struct Scene {
   Eigen::Vector3d lo, hi;  // bounds of the frame origins and points
   bool platform = false, base = false, tool = false;
   int links = 0;  // line segments drawn as links
+  std::vector<Eigen::Vector3d> markers;  // the frame origins and named points drawn
+  std::vector<std::pair<Eigen::Vector3d, std::string>> named;  // the named points and their names
 };
 
-Scene scene(const Model& m, const Eigen::VectorXd& q, bool labels, double size_hint, int highlight_from = -1,
+Scene scene(const Model& m, const Eigen::VectorXd& q, double size_hint, int highlight_from = -1,
             int highlight_to = -1, const std::string& highlight_title = "") {
   const GeneratedModel& g = m.generated();
   const RowMatrix F = frames(m, q), P = points(m, q);
@@ -164,7 +166,6 @@ Scene scene(const Model& m, const Eigen::VectorXd& q, bool labels, double size_h
   gp << "$links with lines lw 2.5 lc rgb '#222222' title 'links', "
      << "$joints with points pt 7 ps 0.7 lc rgb '#cc6600' title 'joints (frame origins)', "
      << "$points using 1:2:3 with points pt 6 ps 1.3 lw 1.5 lc rgb '#aa0000' title 'named points'";
-  if (labels) gp << ", $points using 1:2:3:4 with labels offset 1,1 font ',9' noenhanced notitle";
   if (highlight_from >= 0 && highlight_to >= 0 && highlight_from < g.npoints && highlight_to < g.npoints)
     gp << ", $highlight with lines lw 6 lc rgb '#e31a1c' title \"" << highlight_title << "\" noenhanced";
   if (have_tool)
@@ -173,6 +174,11 @@ Scene scene(const Model& m, const Eigen::VectorXd& q, bool labels, double size_h
        << ", keyentry with lines lw 3 lt 13 title 'tool z'";
   gp << "\n";
   Scene sc;
+  for (int f = 0; f < g.nframes; ++f) sc.markers.push_back(origin(f));
+  for (int k = 0; k < g.npoints; ++k) {
+    sc.markers.push_back(point(k));
+    sc.named.emplace_back(point(k), g.point_names[k]);
+  }
   sc.script = gp.str();
   sc.lo = lo;
   sc.hi = hi;
@@ -181,6 +187,74 @@ Scene scene(const Model& m, const Eigen::VectorXd& q, bool labels, double size_h
   sc.base = have_base;
   sc.tool = have_tool;
   return sc;
+}
+
+// The named points' labels (--labels), each put beside its point where it
+// covers no other label and no drawn point: one "set label" per point, at the
+// first free place of eight around it (right above, right below, left above,
+// left below, right, left, above, below), else the one overlapping least.
+// Overlaps are judged on the picture: the points projected as gnuplot's
+// "set view 90 - elevation, azimuth" does (about z by the azimuth, then
+// about the new x by 90 - elevation; "view equal xyz": one scale for all
+// axes), in pixels of the 900 x 900 drawing, with the scale and the font's
+// size measured on it (about 440 pixels for the larger of the x and y
+// ranges gnuplot chooses; a 9 pt character about 7 x 12 pixels; offsets in the terminal's
+// characters, about 9 x 17 pixels).
+std::string placed_labels(const Scene& sc, double azimuth, double elevation) {
+  const double rz = azimuth * M_PI / 180, rx = (90 - elevation) * M_PI / 180;
+  const auto screen = [&](const Eigen::Vector3d& p) {
+    const double y1 = -p.x() * std::sin(rz) + p.y() * std::cos(rz);
+    return Eigen::Vector2d(p.x() * std::cos(rz) + p.y() * std::sin(rz), y1 * std::cos(rx) + p.z() * std::sin(rx));
+  };
+  // gnuplot's autoscaled range of an axis: the data's, widened to whole tic
+  // steps (its quantize_normal_tics, 20 tics as guide).
+  const auto autoscaled = [](double lo, double hi) {
+    const double range = hi - lo;
+    if (!(range > 0)) return 1.0;
+    const double power = std::pow(10.0, std::floor(std::log10(range))), norm = range / power, per = 20 / norm;
+    const double tic = power * (per > 40 ? 0.05 : per > 20 ? 0.1 : per > 10 ? 0.2 : per > 4 ? 0.5 : per > 2 ? 1 : per > 0.5 ? 2 : std::ceil(norm));
+    return tic * (std::ceil(hi / tic - 1e-9) - std::floor(lo / tic + 1e-9));
+  };
+  const double extent = std::max({1e-3, autoscaled(sc.lo.x(), sc.hi.x()), autoscaled(sc.lo.y(), sc.hi.y())});
+  const double px = 440 / extent;  // pixels per metre
+  const double char_w = 7, char_h = 12, offset_w = 9, offset_h = 17, marker = 6;
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+  const auto overlap = [](const Box& a, const Box& b) {
+    const double w = std::min(a.x1, b.x1) - std::max(a.x0, b.x0), h = std::min(a.y1, b.y1) - std::max(a.y0, b.y0);
+    return w > 0 && h > 0 ? w * h : 0.0;
+  };
+  std::vector<Box> taken;
+  for (const auto& p : sc.markers) {
+    const Eigen::Vector2d s = px * screen(p);
+    taken.push_back({s.x() - marker, s.y() - marker, s.x() + marker, s.y() + marker});
+  }
+  std::ostringstream gp;
+  int tag = 100;  // clear of any label a user's restyled script adds
+  for (const auto& [p, name] : sc.named) {
+    const Eigen::Vector2d s = px * screen(p);
+    const double w = char_w * static_cast<double>(name.size()), left = -1 - w / offset_w;
+    const double places[8][2] = {{1, 1}, {1, -1}, {left, 1}, {left, -1}, {1, 0}, {left, 0}, {-0.5 * w / offset_w, 1.2},
+                                 {-0.5 * w / offset_w, -1.2}};
+    int best = 0;
+    double least = INFINITY;
+    for (int c = 0; c < 8 && least > 0; ++c) {
+      const double x0 = s.x() + places[c][0] * offset_w, yc = s.y() + places[c][1] * offset_h;
+      const Box b{x0, yc - 0.5 * char_h, x0 + w, yc + 0.5 * char_h};
+      double covered = 0;
+      for (const Box& t : taken) covered += overlap(b, t);
+      if (covered < least) least = covered, best = c;
+    }
+    const double x0 = s.x() + places[best][0] * offset_w, yc = s.y() + places[best][1] * offset_h;
+    taken.push_back({x0, yc - 0.5 * char_h, x0 + w, yc + 0.5 * char_h});
+    char b[96];
+    std::snprintf(b, sizeof b, " at %.9g,%.9g,%.9g offset %.3g,%.3g", p.x(), p.y(), p.z(), places[best][0], places[best][1]);
+    std::string quoted;  // a name in a gnuplot string: its quotes and backslashes escaped
+    for (char ch : name) quoted += ch == '"' || ch == '\\' ? std::string("\\") + ch : std::string(1, ch);
+    gp << "set label " << tag++ << " \"" << quoted << "\"" << b << " font ',9' noenhanced front\n";
+  }
+  return gp.str();
 }
 
 std::string header(double azimuth, double elevation) {
@@ -239,13 +313,14 @@ void draw(const Model& m, const DrawRequest& r) {
   }
   if (!std::isfinite(r.azimuth) || !std::isfinite(r.elevation) || r.elevation < -90 || r.elevation > 90)
     throw std::invalid_argument("--view: expected azimuth,elevation in deg with elevation in [-90, 90]");
-  const Scene sc = scene(m, r.q, r.labels, 0, r.highlight_from, r.highlight_to, r.highlight_title);
+  const Scene sc = scene(m, r.q, 0, r.highlight_from, r.highlight_to, r.highlight_title);
   const fs::path out = fs::absolute(r.out);
   prepare_output_file(out);
   std::ostringstream gp;
   gp << "set terminal pngcairo size 900,900 font 'DejaVu Sans,11'\nset output '" << out.filename().string() << ".tmp'\n"
      << "set title \"" << (r.title.empty() ? "model " + m.name() : r.title) << "\" noenhanced\n"
-     << header(r.azimuth, r.elevation) << sc.script << "unset output\n";
+     << header(r.azimuth, r.elevation) << (r.labels ? placed_labels(sc, r.azimuth, r.elevation) : "") << sc.script
+     << "unset output\n";
   run_script(out, gp.str(), r.keep_script);
   if (!r.quiet) std::printf("wrote %s: %d frames, %d points, %d links%s%s%s\n", r.out.c_str(), g.nframes, g.npoints, sc.links,
               sc.platform ? ", the platform" : "", sc.base ? ", the base" : "", sc.tool ? ", the tool frame" : "");
@@ -257,7 +332,7 @@ void animate(const Model& m, const std::vector<Eigen::VectorXd>& poses, const st
   // Fixed axes over the whole motion, so that the robot moves and the frame does not.
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
   for (const auto& q : poses) {
-    const Scene sc = scene(m, q, false, 1);
+    const Scene sc = scene(m, q, 1);
     lo = lo.cwiseMin(sc.lo);
     hi = hi.cwiseMax(sc.hi);
   }
@@ -270,7 +345,7 @@ void animate(const Model& m, const std::vector<Eigen::VectorXd>& poses, const st
   gp << "set xrange [" << lo.x() - pad << ":" << hi.x() + pad << "]\nset yrange [" << lo.y() - pad << ":" << hi.y() + pad
      << "]\nset zrange [" << lo.z() - pad << ":" << hi.z() + pad << "]\n";
   for (std::size_t i = 0; i < poses.size(); ++i)
-    gp << "set title \"" << titles[i] << "\" noenhanced\n" << scene(m, poses[i], false, size).script;
+    gp << "set title \"" << titles[i] << "\" noenhanced\n" << scene(m, poses[i], size).script;
   gp << "unset output\n";
   run_script(out, gp.str());
 }
