@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
@@ -119,6 +121,30 @@ std::vector<double> need(const std::vector<double>& v, std::size_t n, const char
   for (double x : v)
     if (!std::isfinite(x)) throw std::invalid_argument(std::string(what) + ": values must be finite");
   return v;
+}
+
+// hybridyn cache [--clear]: the model-file cache's entries (model_files.hpp).
+int cache_command(bool clear) {
+  const std::string folder = hybridyn::model_file_cache_folder();
+  if (clear) {
+    const int n = hybridyn::clear_model_file_cache();
+    std::printf("removed %d entr%s from %s\n", n, n == 1 ? "y" : "ies", folder.c_str());
+    return 0;
+  }
+  const auto entries = hybridyn::model_file_cache_entries();
+  std::uintmax_t bytes = 0;
+  for (const auto& e : entries) bytes += e.bytes;
+  std::printf("%s: %zu entr%s, %.2f MB (entries unused for 30 days are removed when a new one is built)\n",
+              folder.c_str(), entries.size(), entries.size() == 1 ? "y" : "ies", static_cast<double>(bytes) / 1e6);
+  for (const auto& e : entries) {
+    char when[32] = "?";
+    std::tm t{};
+    if (gmtime_r(&e.last_used, &t)) std::strftime(when, sizeof when, "%Y-%m-%d %H:%M UTC", &t);
+    std::printf("  %s  last used %s  %.0f kB  model %s  from %s\n",
+                std::filesystem::path(e.library).filename().c_str(), when, static_cast<double>(e.bytes) / 1e3,
+                e.model.empty() ? "?" : e.model.c_str(), e.source.empty() ? "?" : e.source.c_str());
+  }
+  return 0;
 }
 
 }  // namespace
@@ -245,6 +271,10 @@ int main(int argc, char** argv) {
   cmd_draw->add_flag("--script", draw_req.keep_script,
                      "keep the gnuplot script beside the PNG (OUT.gp; gnuplot OUT.gp redraws it), to restyle the drawing");
   cmd_draw->add_option("--out", draw_req.out, "the PNG to write")->capture_default_str();
+  bool cache_clear = false;
+  auto* cmd_cache = app.add_subcommand(
+      "cache", "the compiled models of model files (--model FILE): list them, the most recently used first, or remove them");
+  cmd_cache->add_flag("--clear", cache_clear, "remove every entry (the next use of a model file compiles it again)");
   std::vector<std::string> sets;
   std::string closures;
   bool json = false, verbose = false;
@@ -282,6 +312,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "hybridyn: error: " << e.what() << " (hybridyn --help, or hybridyn SUBCOMMAND --help)\n";
     return 2;
+  }
+  if (*cmd_cache) {
+    try {
+      return cache_command(cache_clear);
+    } catch (const std::exception& e) {
+      std::cerr << "hybridyn: error: cache: " << e.what() << "\n";
+      return 1;
+    }
   }
   const bool sim_from_set = cmd_sim->count("--from") > 0, sim_to_set = cmd_sim->count("--to") > 0;
   const bool sing_step_set = cmd_sing->count("--step") > 0;

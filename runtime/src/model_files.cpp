@@ -6,11 +6,13 @@
 #include <link.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -220,16 +222,80 @@ void remove_abandoned_builds(const fs::path& root) {
   }
 }
 
-fs::path cache_root(const ModelFileOptions& o) {
-  if (!o.cache_dir.empty()) return o.cache_dir;
-  const char* xdg = std::getenv("XDG_CACHE_HOME");
-  if (xdg && *xdg) return fs::path(xdg) / "hybridyn";
-  const char* home = std::getenv("HOME");
-  if (!home || !*home) throw std::runtime_error("no cache folder: neither XDG_CACHE_HOME nor HOME is set");
-  return fs::path(home) / ".cache" / "hybridyn";
+// An entry's description beside it (KEY.txt): the model's name and the file
+// it was built from, for `hybridyn cache`.
+fs::path description_of(const fs::path& lib) {
+  fs::path d = lib;
+  return d.replace_extension(".txt");
+}
+
+// Entries unused for this long are removed when a new one is built: every
+// edit of a model file makes a new entry, and the old ones would otherwise
+// stay for ever. An entry's modification time is its last use (a load from
+// the cache sets it).
+constexpr auto kUnusedEntryLifetime = std::chrono::hours(24 * 30);
+
+void remove_unused_entries(const fs::path& root) {
+  std::error_code ec;
+  const auto limit = fs::file_time_type::clock::now() - kUnusedEntryLifetime;
+  for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path p = it->path();
+    if (p.extension() != ".so" || !it->is_regular_file(ec)) continue;
+    const auto when = fs::last_write_time(p, ec);
+    // A process that has it loaded keeps its mapping: unlinking is safe.
+    if (!ec && when < limit) fs::remove(p, ec), fs::remove(description_of(p), ec);
+    ec.clear();
+  }
 }
 
 }  // namespace
+
+std::string model_file_cache_folder(const ModelFileOptions& o) {
+  if (!o.cache_dir.empty()) return o.cache_dir;
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  if (xdg && *xdg) return (fs::path(xdg) / "hybridyn").string();
+  const char* home = std::getenv("HOME");
+  if (!home || !*home) throw std::runtime_error("no cache folder: neither XDG_CACHE_HOME nor HOME is set");
+  return (fs::path(home) / ".cache" / "hybridyn").string();
+}
+
+std::vector<ModelFileCacheEntry> model_file_cache_entries(const ModelFileOptions& o) {
+  std::vector<ModelFileCacheEntry> entries;
+  const fs::path root = model_file_cache_folder(o);
+  std::error_code ec;
+  if (!fs::is_directory(root, ec)) return entries;
+  for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path p = it->path();
+    std::error_code e;
+    if (p.extension() != ".so" || !it->is_regular_file(e)) continue;
+    ModelFileCacheEntry entry;
+    entry.library = p.string();
+    entry.bytes = fs::file_size(p, e);
+    const auto when = fs::last_write_time(p, e);
+    // file_time_type's clock to the system clock (C++17 has no clock_cast): through now on both.
+    entry.last_used = std::chrono::system_clock::to_time_t(
+        std::chrono::system_clock::now() +
+        std::chrono::duration_cast<std::chrono::system_clock::duration>(when - fs::file_time_type::clock::now()));
+    std::ifstream in(description_of(p));
+    std::getline(in, entry.model);
+    std::getline(in, entry.source);
+    entries.push_back(entry);
+  }
+  std::sort(entries.begin(), entries.end(),
+            [](const ModelFileCacheEntry& a, const ModelFileCacheEntry& b) { return a.last_used > b.last_used; });
+  return entries;
+}
+
+int clear_model_file_cache(const ModelFileOptions& o) {
+  int removed = 0;
+  for (const ModelFileCacheEntry& e : model_file_cache_entries(o)) {
+    std::error_code ec;
+    if (fs::remove(e.library, ec)) ++removed;
+    fs::remove(description_of(e.library), ec);
+  }
+  remove_abandoned_builds(model_file_cache_folder(o));
+  return removed;
+}
 
 LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) {
   static std::mutex mutex;  // one process: one load at a time
@@ -288,7 +354,7 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
   build += std::string("\0generator=", 11) + generator_fingerprint(gen);
   const std::string key = fnv(text + '\0' + build);
   if (auto it = loaded.find(key); it != loaded.end()) return it->second;
-  const fs::path root = cache_root(o);
+  const fs::path root = model_file_cache_folder(o);
   fs::create_directories(root);
   const fs::path lib = root / (key + ".so");
   LoadedModel r;
@@ -297,6 +363,8 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
   if (fs::exists(lib)) {
     if ((r.model = open_library(lib, why))) {
       r.from_cache = true;
+      std::error_code ec;  // its last use, for remove_unused_entries (a read-only cache keeps its times)
+      fs::last_write_time(lib, fs::file_time_type::clock::now(), ec);
       if (o.verbose) std::fprintf(stderr, "hybridyn: %s: cached library %s\n", path.c_str(), lib.c_str());
       return loaded[key] = r;
     }
@@ -304,6 +372,7 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
   }
   const auto t0 = std::chrono::steady_clock::now();
   remove_abandoned_builds(root);
+  remove_unused_entries(root);
   char tmpl[] = "build.XXXXXX";
   const fs::path work_template = root / tmpl;
   std::string wt = work_template.string();
@@ -378,6 +447,11 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
     fs::remove_all(work);
     throw std::runtime_error(path + ": compiling the generated code failed: the compiler " + cmd.front() + " " +
                              exit_text(status) + (msg.empty() ? " and printed nothing" : ":\n" + msg));
+  }
+  {
+    // Its description first: an entry has one from the moment it exists.
+    std::ofstream(work / "model.txt") << model_dir.filename().string() << "\n" << fs::absolute(path).string() << "\n";
+    fs::rename(work / "model.txt", description_of(lib));
   }
   fs::rename(work / "model.so", lib);  // atomic: a reader sees the old entry or the whole new one
   fs::remove_all(work);

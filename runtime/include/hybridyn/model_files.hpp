@@ -15,7 +15,10 @@
 // of GeneratedModel, is rebuilt, never used.
 #pragma once
 
+#include <cstdint>
+#include <ctime>
 #include <string>
+#include <vector>
 
 #include "hybridyn_generated_model.hpp"
 
@@ -40,5 +43,23 @@ struct LoadedModel {
 // a compiler, with the Debian package to install) or what failed (the
 // generator's message for a malformed model file, the compiler's output).
 LoadedModel load_model_file(const std::string& path, const ModelFileOptions& options = {});
+
+// The cache itself (`hybridyn cache`). An entry's modification time is its
+// last use: a load from the cache sets it, and building a new entry removes
+// those unused for 30 days (each edit of a model file makes a new entry).
+struct ModelFileCacheEntry {
+  std::string library;          // the shared library
+  std::string model;            // the model's name ("" for an entry built before names were kept)
+  std::string source;           // the file it was built from, as an absolute path then
+  std::uintmax_t bytes = 0;     // the library's size
+  std::time_t last_used = 0;    // its last load or its build
+};
+// The folder: options.cache_dir, else $XDG_CACHE_HOME/hybridyn, else $HOME/.cache/hybridyn.
+std::string model_file_cache_folder(const ModelFileOptions& options = {});
+// Its entries, the most recently used first (none when the folder does not exist).
+std::vector<ModelFileCacheEntry> model_file_cache_entries(const ModelFileOptions& options = {});
+// Removes every entry (a process that has one loaded keeps using it) and the
+// folders of builds killed a day ago or more; returns the entries removed.
+int clear_model_file_cache(const ModelFileOptions& options = {});
 
 }  // namespace hybridyn
