@@ -227,6 +227,14 @@ if(HYBRIDYN_HAVE_GENERATOR)
   hybridyn_cli_test(OUTPUT verify_tan_beside_sincos "lane_terms +4 +0\\.000e\\+00 +0\\.0e\\+00  pass.*all [0-9]+ checks passed"
     hybridyn verify --model ${CMAKE_CURRENT_SOURCE_DIR}/data/pendulum_tan.yaml --samples 4)
 endif()
+# Parameter values for which a body's centre of mass is 0/0 (a lumped body of
+# mass zero): the rules pass, the mass matrix would be NaN, and before, info
+# printed NaN and verify passed every check (NaN against NaN).
+if(HYBRIDYN_HAVE_GENERATOR)
+  hybridyn_cli_test(ERROR nan_dynamics_refused
+    "hybridyn: error: parameter mp = 0: the mass matrix is not finite at the reference pose \\(M\\(theta1, theta1\\) = nan\\): an expression of a body's mass, centre of mass or inertia divides by zero or overflows for these parameter values \\(model file pendulum_lumped.yaml\\)"
+    hybridyn verify --model ${CMAKE_CURRENT_SOURCE_DIR}/data/pendulum_lumped.yaml --set m2=0 --set mp=0)
+endif()
 hybridyn_cli_test(ERROR draw_unassembled
   "hybridyn: error: draw: the pose does not satisfy the constraints \\(max \\|Gamma\\| = [0-9.e-]+, tolerance 1e-9\\); assemble it first"
   hybridyn draw --model fourbar --q 1,1,1 --out ${CMAKE_CURRENT_BINARY_DIR}/draw_none.png)

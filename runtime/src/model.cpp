@@ -191,6 +191,7 @@ void Model::update(const std::vector<int>& changed, const std::string& context) 
     if (g.constraint_parameters[i] && p_[i] != g.parameter_defaults[i]) geometry.push_back(i);
   if (geometry.empty()) {
     reference_ = Eigen::Map<const Eigen::VectorXd>(g.reference_pose, g.nq);
+    check_finite_dynamics(changed.empty() ? "" : naming(changed));
     return;
   }
   Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(g.coordinate_references, g.nq);
@@ -223,6 +224,33 @@ void Model::update(const std::vector<int>& changed, const std::string& context) 
                                   ", expected " + std::to_string(g.nc) + ")");
   }
   reference_ = q;
+  check_finite_dynamics(naming(changed));
+}
+
+// M and g at the reference pose: a body's mass, centre of mass or inertia
+// written as an expression that divides by zero or overflows for these
+// values (com: [L1/(L2 - 0.4), 0, 0] at L2 = 0.4, or a lumped centre of mass
+// over a total mass of zero) passes the rules above and would make every
+// term inf or NaN, and every check compare NaN with NaN.
+void Model::check_finite_dynamics(const std::string& who) const {
+  const GeneratedModel& g = *g_;
+  const int n = g.nq;
+  std::vector<double> M(static_cast<std::size_t>(n) * n), G(n);
+  g.mass_matrix(reference_.data(), nullptr, nullptr, pe_.data(), M.data());
+  g.gravity(reference_.data(), nullptr, nullptr, pe_.data(), G.data());
+  std::string bad;
+  for (int i = 0; i < n * n && bad.empty(); ++i)
+    if (!std::isfinite(M[i]))
+      bad = "the mass matrix is not finite at the reference pose (M(" + std::string(g.coordinate_names[i / n]) + ", " +
+            g.coordinate_names[i % n] + ") = " + (std::isnan(M[i]) ? "nan" : num(M[i])) + ")";
+  for (int i = 0; i < n && bad.empty(); ++i)
+    if (!std::isfinite(G[i]))
+      bad = "the gravity vector is not finite at the reference pose (g(" + std::string(g.coordinate_names[i]) +
+            ") = " + (std::isnan(G[i]) ? "nan" : num(G[i])) + ")";
+  if (bad.empty()) return;
+  throw std::invalid_argument((who.empty() ? "model '" + std::string(g.name) + "': " : who) + bad +
+                              ": an expression of a body's mass, centre of mass or inertia divides by zero or "
+                              "overflows for these parameter values (model file " + g.model_file + ")");
 }
 
 void Model::set(std::string_view name, double value) {

@@ -55,8 +55,11 @@ struct Accumulator {
   void add(const Mat& got, const Mat& want, double extra_scale = 0) {
     ++c.samples;
     if (got.size() == 0) return;
-    diff = std::max(diff, (got.size() == want.size()) ? amax(got - want) : INFINITY);
-    scale = std::max({scale, amax(want), amax(got), extra_scale});
+    // A value that is not finite fails: NaN against NaN would otherwise read
+    // as a difference of 0 (maxCoeff and std::max drop NaN).
+    const bool finite = got.allFinite() && want.allFinite();
+    diff = std::max(diff, (got.size() == want.size() && finite) ? amax(got - want) : INFINITY);
+    if (finite) scale = std::max({scale, amax(want), amax(got), extra_scale});
   }
   // Equal bit for bit or not: an entry whose bits differ counts at least the
   // smallest double (a zero of the other sign) and as infinite where one side
@@ -77,7 +80,7 @@ struct Accumulator {
   // An error that is already relative (a residual of an identity).
   void add_relative(double e) {
     ++c.samples;
-    diff = std::max(diff, e);
+    diff = std::max(diff, std::isnan(e) ? INFINITY : e);
     scale = std::max(scale, 1.0);
   }
   VerificationCheck done() {

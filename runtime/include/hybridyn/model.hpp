@@ -76,6 +76,7 @@ class Model {
   // Applies the rules and assembles the reference pose for p_; `changed`
   // (parameter indices) and `context` name the change in error messages.
   void update(const std::vector<int>& changed, const std::string& context);
+  void check_finite_dynamics(const std::string& who) const;  // M and g at the reference pose finite, else throws
   void set(std::string_view name, double value);
   const GeneratedModel* g_;
   std::vector<double> p_;
