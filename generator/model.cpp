@@ -468,7 +468,18 @@ Model parse(const std::string& text, const std::string& file, bool imported) {
         if (o.actuated && o.effort == q.effort)
           fail(a["effort"], child(ca, "effort"),
                "the effort name '" + q.effort + "' is used twice (coordinates " + o.name + " and " + q.name + ")");
-      if (a["unit"]) q.effort_unit = scalar(a["unit"], child(ca, "unit"));
+      if (a["unit"]) {
+        q.effort_unit = scalar(a["unit"], child(ca, "unit"));
+        // The effort on a length is a force, on an angle a torque: a unit that says otherwise is a slip
+        // (a motor on the wrong coordinate, or a torque where the joint is prismatic).
+        const bool angle = q.unit == "rad";
+        const bool ok = angle ? (q.effort_unit == "N*m" || q.effort_unit == "N m" || q.effort_unit == "Nm")
+                              : q.effort_unit == "N";
+        if (!ok)
+          fail(a["unit"], child(ca, "unit"),
+               std::string("expected ") + (angle ? "N*m (a torque: coordinate '" : "N (a force: coordinate '") + q.name +
+                   "' is " + (angle ? "an angle, rad" : "a length, m") + "), got '" + q.effort_unit + "'");
+      }
     }
     if (const YAML::Node l = n["limits"]) {
       Ctx cl = child(cc, "limits");

@@ -200,6 +200,15 @@ TEST(Generator, ErrorsNameTheFileLineKeyAndWhatWasExpected) {
       {"{name: theta3, unit: rad, reference: 1.40}", "{name: theta3, unit: deg, reference: 1.40}",
        "coordinates[2].unit: expected rad (an angle) or m (a length), in SI units as everywhere in the file, got 'deg'"},
       {"{name: theta3, unit: rad, reference: 1.40}", "{name: theta3, reference: 1.40}", "missing required key 'unit'"},
+      // An effort's unit fits its coordinate: a torque on an angle, a force on a length.
+      {"actuated: {effort: T1, unit: N*m}", "actuated: {effort: T1, unit: N}",
+       "coordinates[0].actuated.unit: expected N*m (a torque: coordinate 'theta1' is an angle, rad), got 'N'"},
+      // A coordinate that moves nothing (the rocker's angle written as a number): the mobility count still
+      // comes out at 1 (two loop equations in theta1, theta2), every forward-dynamics solve would be singular.
+      {"dh: {alpha: 0, a: l0, theta: theta3, d: 0}", "dh: {alpha: 0, a: l0, theta: 1.4, d: 0}",
+       "coordinates[2]: coordinate 'theta3' moves no body and enters no constraint (its row of the mass matrix and its "
+       "column of the constraint Jacobian are zero): it has no inertia, and the dynamics would be singular; use it in "
+       "a frame's transforms (or remove it)"},
       {"{name: theta3, unit: rad, reference: 1.40}",
        "{name: theta3, unit: rad, reference: 1.40, actuated: {effort: T1, unit: N*m}}",
        "coordinates[2].actuated.effort: the effort name 'T1' is used twice (coordinates theta1 and theta3)"},
