@@ -211,7 +211,6 @@ class Deriver {
     timed(function("mass_matrix", "Mass matrix M(q) = d2K/dqd2, nq x nq, symmetric, row-major: out[i*nq + j]." + std::string(q_deps_only), nq_, nq_), [&](Function& f) {
       f.outputs = mass_matrix();
     });
-    refuse_coordinates_that_move_nothing(out.functions.back().outputs, jacobian_of(out));
     timed(function("velocity_product", "Coriolis and centrifugal vector h(q, qd) (the part of tau quadratic in qd). out[j]. Reads q, qd.", nq_, 1), [&](Function& f) {
       f.outputs = residual(false, false);
     });
@@ -269,6 +268,7 @@ class Deriver {
         for (int i = 0; i < 3; ++i) f.outputs.push_back(s.p[i]);
       }
     });
+    refuse_coordinates_that_move_nothing(out);
     timed(function("derived", "Derived angles (passive joint angles), rad. out[k], k in derived order." + std::string(q_deps_only), static_cast<int>(m_.derived.size()), 1), [&](Function& f) {
       for (std::size_t i = 0; i < m_.derived.size(); ++i) {
         out.derived_names.push_back(m_.derived[i].name);
@@ -970,28 +970,25 @@ class Deriver {
     return w;
   }
 
-  const std::vector<ex>& jacobian_of(const Derivation& out) const {
+  // A coordinate that moves no frame and enters no constraint (a transform
+  // written with a number where the coordinate was meant) has no inertia and
+  // no constraint force: the mobility count can still come out right, and
+  // every forward-dynamics solve is singular. (A coordinate that moves only
+  // massless frames is kept: kinematics and inverse dynamics still hold.)
+  void refuse_coordinates_that_move_nothing(const Derivation& out) const {
+    std::vector<bool> used(nq_, false);
     for (const Function& f : out.functions)
-      if (f.name == "constraint_jacobian") return f.outputs;
-    throw std::logic_error("derive: no constraint_jacobian before the mass matrix");
-  }
-
-  // A coordinate that no body's motion and no constraint depends on (M(i, i)
-  // and J's column i identically zero: a transform written with a number
-  // where the coordinate was meant) has no inertia and no constraint force:
-  // the mobility count can still come out right, and every forward-dynamics
-  // solve is singular.
-  void refuse_coordinates_that_move_nothing(const std::vector<ex>& M, const std::vector<ex>& J) const {
-    const int nc = nq_ ? static_cast<int>(J.size()) / nq_ : 0;
+      if (f.name == "frames" || f.name == "constraints")
+        for (const ex& e : f.outputs) {
+          const auto d = tape_->deps(e);
+          for (int i = 0; i < nq_; ++i) used[i] = used[i] || d[i];
+        }
     for (int i = 0; i < nq_; ++i) {
-      if (!M[i * nq_ + i].is_zero()) continue;
-      bool constrained = false;
-      for (int r = 0; r < nc && !constrained; ++r) constrained = !J[r * nq_ + i].is_zero();
-      if (constrained) continue;
+      if (used[i]) continue;
       const Coordinate& c = m_.coordinates[i];
-      throw ModelError(c.where, "coordinate '" + c.name + "' moves no body and enters no constraint (its row of the "
-                                "mass matrix and its column of the constraint Jacobian are zero): it has no inertia, and "
-                                "the dynamics would be singular; use it in a frame's transforms (or remove it)");
+      throw ModelError(c.where, "coordinate '" + c.name + "' moves no frame and enters no constraint: it has no "
+                                "inertia and no constraint acts on it, so the dynamics would be singular; use it in a "
+                                "frame's transforms (or remove it)");
     }
   }
 

@@ -206,9 +206,8 @@ TEST(Generator, ErrorsNameTheFileLineKeyAndWhatWasExpected) {
       // A coordinate that moves nothing (the rocker's angle written as a number): the mobility count still
       // comes out at 1 (two loop equations in theta1, theta2), every forward-dynamics solve would be singular.
       {"dh: {alpha: 0, a: l0, theta: theta3, d: 0}", "dh: {alpha: 0, a: l0, theta: 1.4, d: 0}",
-       "coordinates[2]: coordinate 'theta3' moves no body and enters no constraint (its row of the mass matrix and its "
-       "column of the constraint Jacobian are zero): it has no inertia, and the dynamics would be singular; use it in "
-       "a frame's transforms (or remove it)"},
+       "coordinates[2]: coordinate 'theta3' moves no frame and enters no constraint: it has no inertia and no "
+       "constraint acts on it, so the dynamics would be singular; use it in a frame's transforms (or remove it)"},
       {"{name: theta3, unit: rad, reference: 1.40}",
        "{name: theta3, unit: rad, reference: 1.40, actuated: {effort: T1, unit: N*m}}",
        "coordinates[2].actuated.effort: the effort name 'T1' is used twice (coordinates theta1 and theta3)"},
