@@ -1195,15 +1195,23 @@ PYBIND11_MODULE(hybridyn, mod) {
   model.def(
       "applied_forces",
       [](const PyModel& m, const py::object& q, const py::object& qd, double t) {
-        return vector_out(hybridyn::applied_forces(m.model, m.q(q).v, m.q(qd, "qd").v, finite_scalar(t, "t")));
+        const Eigen::VectorXd Q = hybridyn::applied_forces(m.model, m.q(q).v, m.q(qd, "qd").v, finite_scalar(t, "t"));
+        hybridyn::check_applied_forces(m.model, Q, "applied_forces");  // NaN at a spring of zero length: a ValueError
+        return vector_out(Q);
       },
-      "q"_a, "qd"_a, "t"_a = 0.0, "The force elements' generalized forces Q_e(q, qd, t) (nq,), N or N m (zero without).");
+      "q"_a, "qd"_a, "t"_a = 0.0,
+      "The force elements' generalized forces Q_e(q, qd, t) (nq,), N or N m (zero without); ValueError where they "
+      "are not finite (a spring of zero length).");
   model.def(
       "spring_forces",
       [](const PyModel& m, const py::object& q, const py::object& qd) {
-        return vector_out(hybridyn::spring_forces(m.model, m.q(q).v, m.q(qd, "qd").v));
+        const Eigen::VectorXd Q = hybridyn::spring_forces(m.model, m.q(q).v, m.q(qd, "qd").v);
+        hybridyn::check_applied_forces(m.model, Q, "spring_forces");
+        return vector_out(Q);
       },
-      "q"_a, "qd"_a, "The springs' and their dampers' part of applied_forces (nq,), N or N m (zero without).");
+      "q"_a, "qd"_a,
+      "The springs' and their dampers' part of applied_forces (nq,), N or N m (zero without); ValueError where it is "
+      "not finite (a spring of zero length).");
   model.def("spring_energy", [](const PyModel& m, const py::object& q) { return hybridyn::spring_energy(m.model, m.q(q).v); },
             "q"_a, "Potential energy of the force elements' springs, J.");
   model.def(

@@ -483,9 +483,9 @@ hybridyn_cli_test(ERROR misspelt_subcommand
 hybridyn_cli_test(ERROR unknown_flag "The following arguments were not expected: red --colour"
   hybridyn fk --strokes 0,0,0 --colour red)
 hybridyn_cli_test(ERROR missing_value "--strokes: 1 required FLOAT missing" hybridyn fk --strokes)
-hybridyn_cli_test(ERROR nan_strokes "hybridyn: error: --strokes: values must be finite" hybridyn fk --strokes nan,0.06,0.06)
-hybridyn_cli_test(ERROR nan_middle_stroke "hybridyn: error: --strokes: values must be finite" hybridyn fk --strokes 0.9,nan,0.1)
-hybridyn_cli_test(ERROR inf_position "hybridyn: error: --position: values must be finite" hybridyn ik --position inf,0,0.6)
+hybridyn_cli_test(ERROR nan_strokes "hybridyn: error: --strokes: values must be finite, got nan as value 1 of 3" hybridyn fk --strokes nan,0.06,0.06)
+hybridyn_cli_test(ERROR nan_middle_stroke "hybridyn: error: --strokes: values must be finite, got nan as value 2 of 3" hybridyn fk --strokes 0.9,nan,0.1)
+hybridyn_cli_test(ERROR inf_position "hybridyn: error: --position: values must be finite, got inf as value 1 of 3" hybridyn ik --position inf,0,0.6)
 hybridyn_cli_test(ERROR wrong_count "--strokes: At least 3 required but received 2" hybridyn fk --strokes 0.06,0.06)
 hybridyn_cli_test(ERROR out_of_reach "hybridyn: error: forward kinematics did not converge in 50 iterations \\(max \\|Gamma\\| = [0-9.e+-]+\\) for d15 = 3"
   hybridyn fk --strokes 3,3,3)

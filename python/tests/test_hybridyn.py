@@ -316,6 +316,16 @@ def test_spring_forces_are_the_spring_energys_gradient_and_part_of_the_applied_f
     assert np.abs(off.spring_forces(q, qd)).max() == 0.0
 
 
+def test_a_spring_of_zero_length_is_refused_not_returned_as_nan():
+    # The slider on the anchor: the spring's direction is 0/0. Before, both returned [nan].
+    m = hybridyn.Model("spring_mass")
+    for call in (lambda: m.applied_forces([0.0], [0.0], 0.0), lambda: m.spring_forces([0.0], [0.0])):
+        with pytest.raises(ValueError, match=r"generalized forces are not numbers \(NaN\) on x at this state: a spring "
+                                             r"of zero length.*force elements: spring"):
+            call()
+    assert np.isfinite(m.spring_forces([0.1], [0.0])).all()  # off the anchor, a number
+
+
 def test_singularity_measures_against_numpys_svd(prs3):
     q, _, _ = hybridyn.case_sample(prs3, "alpha", 20.0)
     s = prs3.singularity_measures(q)

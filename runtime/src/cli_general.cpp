@@ -491,10 +491,19 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
     if (!(ratio < kNearSingularRatio)) return;
     for (const auto& p : r.points)
       if (p.kind.rfind(kind, 0) == 0 && std::fabs(p.t - t) <= step) return;
+    // Singular to rounding: a block that is singular at every pose (a
+    // biglide's J_a, whose motor columns are dependent) says nothing there.
+    if (ratio < 1e-13) {
+      std::printf("NOTE: %s is singular to rounding at t = %.10g (sigma_min/sigma_max %.3g) and det %s does not change "
+                  "sign: the trajectory touches a%s %s singularity there, or %s is singular at every pose of this model "
+                  "(its columns dependent by the design) and its determinant detects no %s singularity\n",
+                  block, t, ratio, block, kind[0] == 'i' ? "n" : "", kind, block, kind);
+      return;
+    }
     std::printf("NOTE: %s came within sigma_min/sigma_max %.3g of singular at t = %.10g, where det %s does not "
-                "change sign: the trajectory touches a %s singularity there or folds back at it (or a smaller --step "
+                "change sign: the trajectory touches a%s %s singularity there or folds back at it (or a smaller --step "
                 "finds a crossing)\n",
-                block, ratio, t, block, kind);
+                block, ratio, t, block, kind[0] == 'i' ? "n" : "", kind);
   };
   near_miss(r.smallest_forward_ratio, r.smallest_forward_t, "J_p", "forward");
   near_miss(r.smallest_inverse_ratio, r.smallest_inverse_t, "J_a", "inverse");

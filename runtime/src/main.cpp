@@ -118,8 +118,11 @@ std::vector<double> need(const std::vector<double>& v, std::size_t n, const char
   if (v.size() != n)
     throw std::invalid_argument(std::string(what) + ": expected " + std::to_string(n) + " values, got " +
                                 std::to_string(v.size()));
-  for (double x : v)
-    if (!std::isfinite(x)) throw std::invalid_argument(std::string(what) + ": values must be finite");
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw std::invalid_argument(std::string(what) + ": values must be finite, got " +
+                                  (std::isnan(v[i]) ? "nan" : v[i] > 0 ? "inf" : "-inf") + " as value " +
+                                  std::to_string(i + 1) + " of " + std::to_string(v.size()));
   return v;
 }
 
