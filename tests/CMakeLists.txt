@@ -478,7 +478,7 @@ endif()
 # Bad input: a clear error naming the problem, a non-zero exit, never a crash.
 hybridyn_cli_test(ERROR unknown_subcommand "A subcommand is required" hybridyn)
 hybridyn_cli_test(ERROR misspelt_subcommand
-  "hybridyn: error: unknown subcommand 'simulte' \\(expected one of info, fk, ik, singular, id, simulate, cases, verify, workspace, draw\\)"
+  "hybridyn: error: unknown subcommand 'simulte' \\(expected one of info, fk, ik, singular, id, simulate, cases, verify, workspace, draw, cache\\)"
   hybridyn simulte --to 1)
 hybridyn_cli_test(ERROR unknown_flag "The following arguments were not expected: red --colour"
   hybridyn fk --strokes 0,0,0 --colour red)
