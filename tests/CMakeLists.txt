@@ -248,6 +248,17 @@ add_test(NAME cli.case_animations COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_F
 
 # Any model, by name or as a file outside the repository (generated, compiled and cached on first use).
 hybridyn_cli_test(OUTPUT fourbar_info_json "\"mobility\": 1,.*\"motors\": 1" hybridyn info --model fourbar --json)
+# info gives sigma_min/sigma_max of J_p at the reference pose, with a NOTE only
+# where it is below 1e-3: none for the four-bar; for a biglide whose reference
+# values assemble on the stretched pose (links along the rail), the NOTE.
+hybridyn_cli_test(OUTPUT info_reference_regular
+  "there: sigma_min/sigma_max of J_p \\(the passive loop coordinates' block\\) 0\\.[0-9]+\n  point "
+  hybridyn info --model fourbar)
+if(HYBRIDYN_HAVE_GENERATOR)
+  hybridyn_cli_test(OUTPUT info_reference_near_singular
+    "reference pose: s1=-0\\.39999[0-9]+ a1=-?[0-9.]+e-05 s2=0\\.39999[0-9]+ a2=3\\.1416[0-9]+\n.*sigma_min/sigma_max of J_p \\(the passive loop coordinates' block\\) [0-9.]+e-05\n  NOTE: the reference pose is within sigma_min/sigma_max [0-9.]+e-05 of a forward \\(type II\\) singularity \\(below 1e-03\\)"
+    hybridyn info --model ${CMAKE_CURRENT_SOURCE_DIR}/data/biglide_stretched.yaml)
+endif()
 hybridyn_cli_test(OUTPUT fourbar_fk "coordinates: theta1=1\\.2 theta2=.*max \\|Gamma\\| = [0-9.e-]+; followed from the reference pose in [0-9]+ steps \\(its assembly mode\\)"
   hybridyn fk --model fourbar --actuated 1.2)
 # 2.5 rad from the reference crank angle: followed, the rocker stays on the

@@ -80,6 +80,9 @@ ordered_json limits_json(const GeneratedModel& g, int i) {
 
 // The unit of the generalized force on a coordinate: a torque on an angle, a
 // force on a length.
+// info's NOTE on a reference pose this near a forward singularity (sigma_min/sigma_max of J_p).
+constexpr double kReferenceNearSingularRatio = 1e-3;
+
 const char* effort_unit(const std::string& coordinate_unit) {
   return coordinate_unit == "rad" ? "N m" : coordinate_unit == "m" ? "N" : "(force times length per coordinate unit)";
 }
@@ -127,6 +130,10 @@ void info(const Model& m, bool json) {
     j["passive_modes"] = modes_json(m, modes);
     j["reference_pose"] = named(g.coordinate_names, q);
     j["reference_residual"] = residual;
+    if (g.nc > 0) {
+      const BlockConditioning f = singularity_measures(m, q).forward;
+      j["reference_forward_sigma_ratio"] = f.sigma_min / f.sigma_max;
+    }
     j["tool"] = tool_json(m, q);
     j["potential_energy"] = potential_energy(m, q);
     if (m.has_forces()) {
@@ -172,6 +179,18 @@ void info(const Model& m, bool json) {
   for (int i = 0; i < g.nq; ++i) std::printf(" %s=%.12g", g.coordinate_names[i], q[i]);
   std::printf("\n  there: |Gamma| = %.3g, K = %.6g J, U = %.6g J\n", residual, kinetic_energy(m, q, zero),
               potential_energy(m, q));
+  if (g.nc > 0) {
+    // A reference pose next to a forward singularity (values that assemble in
+    // an unintended, stretched mode) makes every effort there huge: said here.
+    const BlockConditioning f = singularity_measures(m, q).forward;
+    const double ratio = f.sigma_min / f.sigma_max;
+    std::printf("  there: sigma_min/sigma_max of J_p (the passive loop coordinates' block) %.3g\n", ratio);
+    if (!(ratio >= kReferenceNearSingularRatio))
+      std::printf("  NOTE: the reference pose is within sigma_min/sigma_max %.3g of a forward (type II) singularity "
+                  "(below %.0e): efforts and accelerations near it are large; if it is not the assembly mode meant, "
+                  "give the coordinates' reference values nearer that mode\n",
+                  ratio, kReferenceNearSingularRatio);
+  }
   if (m.has_forces()) {
     std::printf("  force elements:");
     for (int k = 0; k < g.nforces; ++k) std::printf(" %s", g.force_names[k]);

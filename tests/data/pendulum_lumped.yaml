@@ -3,7 +3,7 @@
 # whose centre of mass is the mass-weighted mean, l2 (m2/2 + mp) / (m2 + mp).
 # With m2 = mp = 0 that is 0/0: the rules (masses >= 0, a finite inertia)
 # pass, and the mass matrix would be NaN; the model refuses it (test
-# cli.nan_dynamics_refused).
+# expect_error.nan_dynamics_refused).
 format: hybridyn-model 1
 name: pendulum_lumped
 title: planar double pendulum with a payload lumped into rod 2
