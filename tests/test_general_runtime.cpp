@@ -792,6 +792,10 @@ TEST(GeneralRuntime, TrajectorySplineAndGivenDerivatives) {
     return std::string("accepted");
   };
   EXPECT_NE(message("t,theta1\n0,1\n1,2\n").find(":1: no column for the actuated coordinate 'theta2'"), std::string::npos);
+  // A misspelt column is named.
+  EXPECT_NE(message("t,theta1,Theta2\n0,1,2\n1,2,3\n")
+                .find(":1: no column for the actuated coordinate 'theta2' (columns that name no actuated coordinate: 'Theta2')"),
+            std::string::npos);
   EXPECT_NE(message("t,theta1,theta2\n0,1,2\n0,1,2\n").find(":3: t must increase (0 after 0)"), std::string::npos);
   // Both times as written (the earlier one was printed with six decimals).
   EXPECT_NE(message("t,theta1,theta2\n0.1,1,2\n0.2,1,2\n0.20000000000000001,1,2\n")

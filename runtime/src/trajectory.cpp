@@ -45,7 +45,20 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
   for (int a = 0; a < g.nu; ++a) {
     const std::string n = g.coordinate_names[g.actuated_coordinates[a]];
     col[a] = find(n);
-    if (col[a] < 0) throw std::runtime_error(path + ":1: no column for the actuated coordinate '" + n + "'");
+    if (col[a] < 0) {
+      // The header's other columns: a misspelt name is among them.
+      std::string others;
+      for (std::size_t k = 1; k < header.size(); ++k) {
+        bool known = false;
+        for (int b = 0; b < g.nu && !known; ++b) {
+          const std::string c = g.coordinate_names[g.actuated_coordinates[b]];
+          known = header[k] == c || header[k] == c + "_dot" || header[k] == c + "_ddot";
+        }
+        if (!known) others += (others.empty() ? "" : ", ") + ("'" + header[k] + "'");
+      }
+      throw std::runtime_error(path + ":1: no column for the actuated coordinate '" + n + "'" +
+                               (others.empty() ? std::string() : " (columns that name no actuated coordinate: " + others + ")"));
+    }
     dcol[a] = find(n + "_dot");
     ddcol[a] = find(n + "_ddot");
     with_rates += dcol[a] >= 0;
