@@ -970,25 +970,30 @@ class Deriver {
     return w;
   }
 
-  // A coordinate that moves no frame and enters no constraint (a transform
-  // written with a number where the coordinate was meant) has no inertia and
-  // no constraint force: the mobility count can still come out right, and
-  // every forward-dynamics solve is singular. (A coordinate that moves only
-  // massless frames is kept: kinematics and inverse dynamics still hold.)
+  // A coordinate that moves no frame, no point and no body and enters no
+  // constraint (a transform written with a number where the coordinate was
+  // meant) has no inertia and no constraint force: the mobility count can
+  // still come out right, and every forward-dynamics solve is singular. (A
+  // coordinate that moves only massless frames is kept: kinematics and
+  // inverse dynamics still hold; one that moves only a centre of mass, a ball
+  // rolling along a beam, has M(i, i) = m.)
   void refuse_coordinates_that_move_nothing(const Derivation& out) const {
     std::vector<bool> used(nq_, false);
-    for (const Function& f : out.functions)
-      if (f.name == "frames" || f.name == "constraints")
+    for (const Function& f : out.functions) {
+      if (f.name == "frames" || f.name == "points" || f.name == "constraints")
         for (const ex& e : f.outputs) {
           const auto d = tape_->deps(e);
           for (int i = 0; i < nq_; ++i) used[i] = used[i] || d[i];
         }
+      if (f.name == "mass_matrix")
+        for (int i = 0; i < nq_; ++i) used[i] = used[i] || !f.outputs[i * nq_ + i].is_zero();
+    }
     for (int i = 0; i < nq_; ++i) {
       if (used[i]) continue;
       const Coordinate& c = m_.coordinates[i];
-      throw ModelError(c.where, "coordinate '" + c.name + "' moves no frame and enters no constraint: it has no "
-                                "inertia and no constraint acts on it, so the dynamics would be singular; use it in a "
-                                "frame's transforms (or remove it)");
+      throw ModelError(c.where, "coordinate '" + c.name + "' moves no frame, point or body and enters no constraint: it "
+                                "has no inertia and no constraint acts on it, so the dynamics would be singular; use it "
+                                "in a frame's transforms (or remove it)");
     }
   }
 

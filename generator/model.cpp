@@ -473,12 +473,14 @@ Model parse(const std::string& text, const std::string& file, bool imported) {
         // The effort on a length is a force, on an angle a torque: a unit that says otherwise is a slip
         // (a motor on the wrong coordinate, or a torque where the joint is prismatic).
         const bool angle = q.unit == "rad";
-        const bool ok = angle ? (q.effort_unit == "N*m" || q.effort_unit == "N m" || q.effort_unit == "Nm")
-                              : q.effort_unit == "N";
+        static const char* const torque[] = {"N*m", "N m", "Nm", "N.m", "N-m", "N\u00b7m"};
+        bool ok = !angle && q.effort_unit == "N";
+        for (const char* t : torque) ok = ok || (angle && q.effort_unit == t);
         if (!ok)
           fail(a["unit"], child(ca, "unit"),
-               std::string("expected ") + (angle ? "N*m (a torque: coordinate '" : "N (a force: coordinate '") + q.name +
-                   "' is " + (angle ? "an angle, rad" : "a length, m") + "), got '" + q.effort_unit + "'");
+               std::string("expected ") +
+                   (angle ? "N*m (or N m, Nm, N.m, N-m, N\u00b7m: a torque, coordinate '" : "N (a force: coordinate '") +
+                   q.name + "' is " + (angle ? "an angle, rad" : "a length, m") + "), got '" + q.effort_unit + "'");
       }
     }
     if (const YAML::Node l = n["limits"]) {

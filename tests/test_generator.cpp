@@ -202,12 +202,14 @@ TEST(Generator, ErrorsNameTheFileLineKeyAndWhatWasExpected) {
       {"{name: theta3, unit: rad, reference: 1.40}", "{name: theta3, reference: 1.40}", "missing required key 'unit'"},
       // An effort's unit fits its coordinate: a torque on an angle, a force on a length.
       {"actuated: {effort: T1, unit: N*m}", "actuated: {effort: T1, unit: N}",
-       "coordinates[0].actuated.unit: expected N*m (a torque: coordinate 'theta1' is an angle, rad), got 'N'"},
+       "coordinates[0].actuated.unit: expected N*m (or N m, Nm, N.m, N-m, N\u00b7m: a torque, coordinate 'theta1' is an "
+       "angle, rad), got 'N'"},
+      {"actuated: {effort: T1, unit: N*m}", "actuated: {effort: T1, unit: kg}", "expected N*m (or N m,"},
       // A coordinate that moves nothing (the rocker's angle written as a number): the mobility count still
       // comes out at 1 (two loop equations in theta1, theta2), every forward-dynamics solve would be singular.
       {"dh: {alpha: 0, a: l0, theta: theta3, d: 0}", "dh: {alpha: 0, a: l0, theta: 1.4, d: 0}",
-       "coordinates[2]: coordinate 'theta3' moves no frame and enters no constraint: it has no inertia and no "
-       "constraint acts on it, so the dynamics would be singular; use it in a frame's transforms (or remove it)"},
+       "coordinates[2]: coordinate 'theta3' moves no frame, point or body and enters no constraint: it has no inertia "
+       "and no constraint acts on it, so the dynamics would be singular; use it in a frame's transforms (or remove it)"},
       {"{name: theta3, unit: rad, reference: 1.40}",
        "{name: theta3, unit: rad, reference: 1.40, actuated: {effort: T1, unit: N*m}}",
        "coordinates[2].actuated.effort: the effort name 'T1' is used twice (coordinates theta1 and theta3)"},
@@ -256,6 +258,42 @@ TEST(Generator, ErrorsNameTheFileLineKeyAndWhatWasExpected) {
   const auto at = text.find("mass: m2,");
   const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
   EXPECT_NE(e.find("broken.yaml:" + std::to_string(line) + ":"), std::string::npos) << e;
+}
+
+// A coordinate that moves only a centre of mass (a ball rolling along a
+// beam: s in the ball's com, no frame of its own) or only a point is not a
+// coordinate that moves nothing: both generate. Refused, for the check of
+// coordinates that move nothing, before it looked at points and bodies.
+TEST(Generator, ACoordinateThatMovesOnlyACentreOfMassOrAPointIsKept) {
+  const std::string ball = R"(format: hybridyn-model 1
+name: ball_on_beam
+title: a ball along a beam
+parameters:
+  m: {value: 0.1, unit: kg}
+  mb: {value: 1.0, unit: kg}
+  g: {value: 9.81, unit: m/s^2}
+gravity: [0, -g, 0]
+coordinates:
+  - {name: theta, unit: rad, reference: 0.1, actuated: {effort: T, unit: N*m}}
+  - {name: s, unit: m, reference: 0.3}
+frames:
+  - {name: beam, parent: world, transforms: [{rot_z: theta}]}
+points:
+  - {name: tip, frame: beam, at: [1, 0, 0]}
+bodies:
+  - {name: beam_b, frame: beam, mass: mb, com: [0.5, 0, 0], inertia: {diag: [0, 0.08, 0.08]}}
+  - {name: ball, frame: beam, mass: m, com: [s, 0, 0], inertia: zero}
+constraints: []
+mobility:
+  space: 3
+  links: 3
+  joints: {R: 1, P: 1}
+)";
+  EXPECT_EQ(error_of(ball), "");
+  EXPECT_EQ(error_of(replace(replace(ball, "com: [s, 0, 0]", "com: [0.2, 0, 0]"), "at: [1, 0, 0]", "at: [s, 0, 0]")), "");
+  // With neither, s moves nothing.
+  EXPECT_NE(error_of(replace(ball, "com: [s, 0, 0]", "com: [0.2, 0, 0]")).find("coordinate 's' moves no frame"),
+            std::string::npos);
 }
 
 // The fuzzers' crash regressions (fuzz/regressions/model) must still reach
