@@ -79,9 +79,10 @@ call("cached library")
 set(HYBRIDYN ${plain_hybridyn})
 call("cached library")
 # hybridyn cache lists the entries, the most recently used first, each with its
-# model's name and the file it came from; an entry unused for 30 days goes
-# when a new one is built (here the other generator's entry, dated 40 days
-# back, goes when the cache is rebuilt below); --clear removes every entry.
+# model's name and the file it came from; a load from the cache marks an
+# entry's last use, and an entry unused for 30 days goes when a new one is
+# built; --clear removes every entry. Files the cache did not make (a shared
+# folder) are neither listed nor removed.
 get_filename_component(model_path ${MODEL} ABSOLUTE)
 get_filename_component(model_stem ${MODEL} NAME_WE)
 function(cache_command expect_regex)
@@ -91,28 +92,46 @@ function(cache_command expect_regex)
   endif()
   set(listing "${out}" PARENT_SCOPE)
 endfunction()
+file(WRITE ${CACHE}/hybridyn/libmine.so "someone else's library")
+file(WRITE ${CACHE}/hybridyn/notes.txt "someone else's notes")
 string(REPLACE "." "\\." model_regex "${model_path}")
-cache_command("^[^\n]*/hybridyn: 2 entries, [0-9.]+ MB \\(entries unused for 30 days are removed when a new one is built\\)\n  [0-9a-f]+\\.so  last used [0-9-]+ [0-9:]+ UTC  [0-9]+ kB  model [A-Za-z0-9_]+  from ${model_regex}\n  [0-9a-f]+\\.so  last used")
-# The entry just used (plain generator) is listed first; the other one is dated back.
-string(REGEX MATCHALL "[0-9a-f]+\\.so" listed "${listing}")
-list(GET listed 1 older)
-execute_process(COMMAND touch -d "40 days ago" ${CACHE}/hybridyn/${older} RESULT_VARIABLE rc)
-# A new entry (an edited model file) is built: the one unused for 40 days goes.
+cache_command("^[^\n]*/hybridyn: 2 entries, [0-9.]+ MB \\(entries unused for 30 days are removed when a new one is built\\)\n  [0-9a-f]+\\.so  last used [0-9-]+ [0-9:]+ UTC  [0-9]+ kB  model [A-Za-z0-9_]+  from ${model_regex}\n  [0-9a-f]+\\.so  last used [^\n]*\n$")
+# Both entries dated 40 days back; the plain generator's is then loaded from
+# the cache, which marks it used now.
+file(GLOB aged ${CACHE}/hybridyn/*.so)
+list(REMOVE_ITEM aged ${CACHE}/hybridyn/libmine.so)
+execute_process(COMMAND touch -d "40 days ago" ${aged} ${CACHE}/hybridyn/libmine.so RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "touch -d failed")
+endif()
+execute_process(COMMAND ${HYBRIDYN} info --model ${MODEL} --verbose OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT err MATCHES "cached library ([^\n]*\\.so)")
+  message(FATAL_ERROR "expected a load from the cache, got:\n${err}")
+endif()
+set(used ${CMAKE_MATCH_1})
+# A new entry (an edited model file) is built: the other one, unused for 40 days, goes; the one just used stays.
 file(READ ${MODEL} text)
 file(WRITE ${CACHE}/edited_${model_stem}.yaml "${text}\n# edited\n")
 set(saved_model ${MODEL})
 set(MODEL ${CACHE}/edited_${model_stem}.yaml)
 call("generated and compiled in [0-9.]+ s into")
 set(MODEL ${saved_model})
-if(EXISTS ${CACHE}/hybridyn/${older})
-  message(FATAL_ERROR "the entry ${older}, unused for 40 days, is still there after a new entry was built")
+file(GLOB left ${CACHE}/hybridyn/*.so)
+list(LENGTH left n)
+if(NOT EXISTS ${used} OR NOT n EQUAL 3 OR NOT EXISTS ${CACHE}/hybridyn/libmine.so)
+  message(FATAL_ERROR "after a new entry: expected the entry just used (${used}), the new one and libmine.so, got ${left}")
 endif()
 cache_command("2 entries")
+file(WRITE ${CACHE}/hybridyn/0123456789abcdef.txt "a description whose library is gone")
 cache_command("^removed 2 entries from [^\n]*/hybridyn\n$" --clear)
 cache_command("0 entries")
-file(GLOB left ${CACHE}/hybridyn/*)
-if(left)
-  message(FATAL_ERROR "hybridyn cache --clear left ${left}")
+file(GLOB left RELATIVE ${CACHE}/hybridyn ${CACHE}/hybridyn/*)
+if(NOT left STREQUAL "libmine.so;notes.txt")
+  message(FATAL_ERROR "hybridyn cache --clear left ${left}, expected only the files it did not make (libmine.so;notes.txt)")
 endif()
+# --folder: another cache folder (Python's cache_dir=).
+file(MAKE_DIRECTORY ${CACHE}/elsewhere)
+file(COPY_FILE ${CACHE}/hybridyn/libmine.so ${CACHE}/elsewhere/fedcba9876543210.so)
+cache_command("^${CACHE}/elsewhere: 1 entry, [0-9.]+ MB[^\n]*\n  fedcba9876543210\\.so  last used [^\n]*  model \\?  from \\?\n$" --folder ${CACHE}/elsewhere)
 call("generated and compiled in [0-9.]+ s into")
-message(STATUS "hybridyn cache: listing, removal of entries unused for 30 days, --clear: ok")
+message(STATUS "hybridyn cache: listing, last use on load, removal of entries unused for 30 days, --clear, --folder: ok")

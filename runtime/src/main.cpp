@@ -127,14 +127,16 @@ std::vector<double> need(const std::vector<double>& v, std::size_t n, const char
 }
 
 // hybridyn cache [--clear]: the model-file cache's entries (model_files.hpp).
-int cache_command(bool clear) {
-  const std::string folder = hybridyn::model_file_cache_folder();
+int cache_command(bool clear, const std::string& folder_option) {
+  hybridyn::ModelFileOptions o;
+  o.cache_dir = folder_option;
+  const std::string folder = hybridyn::model_file_cache_folder(o);
   if (clear) {
-    const int n = hybridyn::clear_model_file_cache();
+    const int n = hybridyn::clear_model_file_cache(o);
     std::printf("removed %d entr%s from %s\n", n, n == 1 ? "y" : "ies", folder.c_str());
     return 0;
   }
-  const auto entries = hybridyn::model_file_cache_entries();
+  const auto entries = hybridyn::model_file_cache_entries(o);
   std::uintmax_t bytes = 0;
   for (const auto& e : entries) bytes += e.bytes;
   std::printf("%s: %zu entr%s, %.2f MB (entries unused for 30 days are removed when a new one is built)\n",
@@ -275,9 +277,12 @@ int main(int argc, char** argv) {
                      "keep the gnuplot script beside the PNG (OUT.gp; gnuplot OUT.gp redraws it), to restyle the drawing");
   cmd_draw->add_option("--out", draw_req.out, "the PNG to write")->capture_default_str();
   bool cache_clear = false;
+  std::string cache_folder;
   auto* cmd_cache = app.add_subcommand(
       "cache", "the compiled models of model files (--model FILE): list them, the most recently used first, or remove them");
   cmd_cache->add_flag("--clear", cache_clear, "remove every entry (the next use of a model file compiles it again)");
+  cmd_cache->add_option("--folder", cache_folder,
+                        "the cache folder (default $XDG_CACHE_HOME/hybridyn, else ~/.cache/hybridyn; Python's cache_dir)");
   std::vector<std::string> sets;
   std::string closures;
   bool json = false, verbose = false;
@@ -318,7 +323,7 @@ int main(int argc, char** argv) {
   }
   if (*cmd_cache) {
     try {
-      return cache_command(cache_clear);
+      return cache_command(cache_clear, cache_folder);
     } catch (const std::exception& e) {
       std::cerr << "hybridyn: error: cache: " << e.what() << "\n";
       return 1;

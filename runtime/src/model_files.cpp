@@ -229,6 +229,15 @@ fs::path description_of(const fs::path& lib) {
   return d.replace_extension(".txt");
 }
 
+// A name this cache gave: the key (fnv, 16 hex digits) and .so or .txt. The
+// folder may be shared (a cache_dir given to Python): nothing else in it is
+// listed, aged or removed.
+bool entry_name(const fs::path& p, const char* extension) {
+  const std::string stem = p.stem().string();
+  return p.extension() == extension && stem.size() == 16 &&
+         stem.find_first_not_of("0123456789abcdef") == std::string::npos;
+}
+
 // Entries unused for this long are removed when a new one is built: every
 // edit of a model file makes a new entry, and the old ones would otherwise
 // stay for ever. An entry's modification time is its last use (a load from
@@ -240,11 +249,11 @@ void remove_unused_entries(const fs::path& root) {
   const auto limit = fs::file_time_type::clock::now() - kUnusedEntryLifetime;
   for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
     const fs::path p = it->path();
-    if (p.extension() != ".so" || !it->is_regular_file(ec)) continue;
-    const auto when = fs::last_write_time(p, ec);
+    std::error_code e;
+    if (!entry_name(p, ".so") || !it->is_regular_file(e)) continue;
+    const auto when = fs::last_write_time(p, e);
     // A process that has it loaded keeps its mapping: unlinking is safe.
-    if (!ec && when < limit) fs::remove(p, ec), fs::remove(description_of(p), ec);
-    ec.clear();
+    if (!e && when < limit) fs::remove(p, e), fs::remove(description_of(p), e);
   }
 }
 
@@ -263,15 +272,17 @@ std::vector<ModelFileCacheEntry> model_file_cache_entries(const ModelFileOptions
   std::vector<ModelFileCacheEntry> entries;
   const fs::path root = model_file_cache_folder(o);
   std::error_code ec;
-  if (!fs::is_directory(root, ec)) return entries;
+  if (!fs::exists(root, ec)) return entries;  // nothing cached yet
   for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
     const fs::path p = it->path();
     std::error_code e;
-    if (p.extension() != ".so" || !it->is_regular_file(e)) continue;
+    if (!entry_name(p, ".so") || !it->is_regular_file(e)) continue;
     ModelFileCacheEntry entry;
     entry.library = p.string();
     entry.bytes = fs::file_size(p, e);
+    if (e) continue;  // removed while listed (a clear or a build elsewhere)
     const auto when = fs::last_write_time(p, e);
+    if (e) continue;
     // file_time_type's clock to the system clock (C++17 has no clock_cast): through now on both.
     entry.last_used = std::chrono::system_clock::to_time_t(
         std::chrono::system_clock::now() +
@@ -281,6 +292,7 @@ std::vector<ModelFileCacheEntry> model_file_cache_entries(const ModelFileOptions
     std::getline(in, entry.source);
     entries.push_back(entry);
   }
+  if (ec) throw std::runtime_error("cannot read the cache folder " + root.string() + ": " + ec.message());
   std::sort(entries.begin(), entries.end(),
             [](const ModelFileCacheEntry& a, const ModelFileCacheEntry& b) { return a.last_used > b.last_used; });
   return entries;
@@ -293,7 +305,17 @@ int clear_model_file_cache(const ModelFileOptions& o) {
     if (fs::remove(e.library, ec)) ++removed;
     fs::remove(description_of(e.library), ec);
   }
-  remove_abandoned_builds(model_file_cache_folder(o));
+  // Descriptions left without their library (a build that died between its two renames).
+  const fs::path root = model_file_cache_folder(o);
+  std::error_code ec;
+  std::vector<fs::path> orphans;
+  for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code e;
+    fs::path so = it->path();
+    if (entry_name(it->path(), ".txt") && !fs::exists(so.replace_extension(".so"), e)) orphans.push_back(it->path());
+  }
+  for (const fs::path& p : orphans) fs::remove(p, ec);
+  remove_abandoned_builds(root);
   return removed;
 }
 
@@ -453,10 +475,16 @@ LoadedModel load_model_file(const std::string& path, const ModelFileOptions& o) 
     std::ofstream(work / "model.txt") << model_dir.filename().string() << "\n" << fs::absolute(path).string() << "\n";
     fs::rename(work / "model.txt", description_of(lib));
   }
+  // Loaded before it is renamed into place: a `hybridyn cache --clear`
+  // elsewhere between the rename and a load would leave nothing to load (the
+  // mapping outlives the rename and the build folder's removal).
+  if (!(r.model = open_library(work / "model.so", why))) {
+    fs::remove_all(work);
+    throw std::runtime_error(lib.string() + ": the library just built does not load: " + why);
+  }
   fs::rename(work / "model.so", lib);  // atomic: a reader sees the old entry or the whole new one
   fs::remove_all(work);
   r.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!(r.model = open_library(lib, why))) throw std::runtime_error(lib.string() + ": the library just built does not load: " + why);
   if (o.verbose)
     std::fprintf(stderr, "hybridyn: %s: generated and compiled in %.2f s into %s\n", path.c_str(), r.build_seconds,
                  lib.c_str());
