@@ -232,8 +232,11 @@ endif()
 # printed NaN and verify passed every check (NaN against NaN).
 if(HYBRIDYN_HAVE_GENERATOR)
   hybridyn_cli_test(ERROR nan_dynamics_refused
-    "hybridyn: error: parameter mp = 0: the mass matrix is not finite at the reference pose \\(M\\(theta1, theta1\\) = nan\\): an expression of a body's mass, centre of mass or inertia divides by zero or overflows for these parameter values \\(model file pendulum_lumped.yaml\\)"
+    "hybridyn: error: parameters m2 = 0, mp = 0: the mass matrix is not finite at the reference pose \\(M\\(theta1, theta1\\) = nan\\): an expression of a body's mass, centre of mass or inertia divides by zero or overflows for these parameter values \\(model file pendulum_lumped.yaml\\)"
     hybridyn verify --model ${CMAKE_CURRENT_SOURCE_DIR}/data/pendulum_lumped.yaml --set m2=0 --set mp=0)
+  # The --set values are judged together: a path through 0/0 to valid values is not refused on the way.
+  hybridyn_cli_test(OUTPUT nan_dynamics_on_the_way "all [0-9]+ checks passed"
+    hybridyn verify --model ${CMAKE_CURRENT_SOURCE_DIR}/data/pendulum_lumped.yaml --set mp=0 --set m2=0 --set m2=0.7 --samples 2)
 endif()
 hybridyn_cli_test(ERROR draw_unassembled
   "hybridyn: error: draw: the pose does not satisfy the constraints \\(max \\|Gamma\\| = [0-9.e-]+, tolerance 1e-9\\); assemble it first"
@@ -255,6 +258,11 @@ hybridyn_cli_test(OUTPUT info_reference_regular
   "there: sigma_min/sigma_max of J_p \\(the passive loop coordinates' block\\) 0\\.[0-9]+\n  point "
   hybridyn info --model fourbar)
 if(HYBRIDYN_HAVE_GENERATOR)
+  # J_a of a biglide (the carriages' columns of J) is singular at every pose:
+  # the NOTE says that its determinant may detect nothing for this model.
+  hybridyn_cli_test(OUTPUT singular_ja_singular_everywhere
+    "of J_a 0 at t = 0\nNOTE: J_a is singular to rounding at t = 0 \\(sigma_min/sigma_max 0\\) and det J_a does not change sign: the trajectory touches an inverse singularity there, or J_a is singular at every pose of this model"
+    hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/biglide_stretched.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/biglide_trajectory.csv)
   hybridyn_cli_test(OUTPUT info_reference_near_singular
     "reference pose: s1=-0\\.39999[0-9]+ a1=-?[0-9.]+e-05 s2=0\\.39999[0-9]+ a2=3\\.1416[0-9]+\n.*sigma_min/sigma_max of J_p \\(the passive loop coordinates' block\\) [0-9.]+e-05\n  NOTE: the reference pose is within sigma_min/sigma_max [0-9.]+e-05 of a forward \\(type II\\) singularity \\(below 1e-03\\)"
     hybridyn info --model ${CMAKE_CURRENT_SOURCE_DIR}/data/biglide_stretched.yaml)

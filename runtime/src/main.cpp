@@ -334,6 +334,10 @@ int main(int argc, char** argv) {
   try {
     hybridyn::Model m(resolve_model(model_name, closures, verbose));
     if (!params_file.empty()) m = with_parameters_from_file(m, params_file);
+    // All --set values at once: the rules and the model's checks judge the
+    // final values, not each step on the way (m2=0 then mp=0 would otherwise
+    // blame mp alone, and mp=0 m2=0 m2=0.7 be refused on the way).
+    std::vector<std::pair<std::string, double>> changes;
     for (const auto& kv : sets) {
       const auto eq = kv.find('=');
       if (eq == std::string::npos) throw std::invalid_argument("--set: expected name=value, got '" + kv + "'");
@@ -341,8 +345,9 @@ int main(int argc, char** argv) {
       const std::string v = kv.substr(eq + 1);
       const double x = std::strtod(v.c_str(), &end);
       if (v.empty() || *end != '\0') throw std::invalid_argument("--set " + kv + ": the value is not a number");
-      m = m.with_parameter(kv.substr(0, eq), x);
+      changes.emplace_back(kv.substr(0, eq), x);
     }
+    if (!changes.empty()) m = m.with_parameters(changes, "");
     const bool prs3 = is_prs3(m);
     // The case-study options belong to the 3PRS-RRP: on another model they
     // would be ignored, so they are refused by name.
