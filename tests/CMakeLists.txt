@@ -232,7 +232,7 @@ endif()
 # printed NaN and verify passed every check (NaN against NaN).
 if(HYBRIDYN_HAVE_GENERATOR)
   hybridyn_cli_test(ERROR nan_dynamics_refused
-    "hybridyn: error: parameters m2 = 0, mp = 0: the mass matrix is not finite at the reference pose \\(M\\(theta1, theta1\\) = nan\\): an expression of a body's mass, centre of mass or inertia divides by zero or overflows for these parameter values \\(model file pendulum_lumped.yaml\\)"
+    "hybridyn: error: parameters m2 = 0, mp = 0: the mass matrix is not finite at the reference pose \\(M\\(theta1, theta1\\) = nan\\): an expression of a body's mass, centre of mass or inertia \\(or the gravity\\) divides by zero or overflows for these parameter values \\(model file pendulum_lumped.yaml\\)"
     hybridyn verify --model ${CMAKE_CURRENT_SOURCE_DIR}/data/pendulum_lumped.yaml --set m2=0 --set mp=0)
   # The --set values are judged together: a path through 0/0 to valid values is not refused on the way.
   hybridyn_cli_test(OUTPUT nan_dynamics_on_the_way "all [0-9]+ checks passed"

@@ -212,6 +212,32 @@ TEST(ParameterTerms, FollowTheParameterValuesIntoEveryFunction) {
   EXPECT_TRUE(r.passed());
 }
 
+// A term that is NaN fails the checks that read it: before, a comparison of
+// NaN with NaN read as a difference of 0 (maxCoeff and std::max drop NaN) and
+// passed. Here the four-bar's potential energy is NaN (M and g, which the
+// model itself checks, are not): "gravity" (g against dU/dq) must fail, and
+// the report with it.
+void nan_energy(const double*, const double*, const double*, const double*, double* out) noexcept {
+  out[0] = std::numeric_limits<double>::quiet_NaN();
+}
+TEST(Verification, ATermThatIsNotANumberFailsItsCheck) {
+  GeneratedModel broken = models::fourbar();
+  broken.potential_energy = nan_energy;
+  const Model m(broken);
+  VerificationOptions o;
+  o.samples = 2;
+  const VerificationReport r = verify(m, o);
+  bool seen = false;
+  for (const auto& c : r.checks)
+    if (c.name == "gravity") {
+      seen = true;
+      EXPECT_FALSE(c.passed);
+      EXPECT_TRUE(std::isinf(c.max_error)) << c.max_error;
+    }
+  EXPECT_TRUE(seen);
+  EXPECT_FALSE(r.passed());
+}
+
 INSTANTIATE_TEST_SUITE_P(ShippedModels, GeneratedTerms, ::testing::ValuesIn(model_cases()),
                          [](const auto& info) { return info.param.name; });
 

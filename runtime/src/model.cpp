@@ -249,8 +249,8 @@ void Model::check_finite_dynamics(const std::string& who) const {
             ") = " + (std::isnan(G[i]) ? "nan" : num(G[i])) + ")";
   if (bad.empty()) return;
   throw std::invalid_argument((who.empty() ? "model '" + std::string(g.name) + "': " : who) + bad +
-                              ": an expression of a body's mass, centre of mass or inertia divides by zero or "
-                              "overflows for these parameter values (model file " + g.model_file + ")");
+                              ": an expression of a body's mass, centre of mass or inertia (or the gravity) divides "
+                              "by zero or overflows for these parameter values (model file " + g.model_file + ")");
 }
 
 void Model::set(std::string_view name, double value) {
