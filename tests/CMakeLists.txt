@@ -264,7 +264,7 @@ if(HYBRIDYN_HAVE_GENERATOR)
     "of J_a 0 at t = 0\nNOTE: J_a is singular to rounding at t = 0 \\(sigma_min/sigma_max 0\\) and det J_a does not change sign: the trajectory touches an inverse singularity there, or J_a is singular at every pose of this model"
     hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/biglide_stretched.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/biglide_trajectory.csv)
   hybridyn_cli_test(OUTPUT info_reference_near_singular
-    "reference pose: s1=-0\\.39999[0-9]+ a1=-?[0-9.]+e-05 s2=0\\.39999[0-9]+ a2=3\\.1416[0-9]+\n.*sigma_min/sigma_max of J_p \\(the passive loop coordinates' block\\) [0-9.]+e-05\n  NOTE: the reference pose is within sigma_min/sigma_max [0-9.]+e-05 of a forward \\(type II\\) singularity \\(below 1e-03\\)"
+    "reference pose: s1=-0\\.39999[0-9]+ a1=-?[0-9.]+e-05 s2=0\\.39999[0-9]+ a2=3\\.1416[0-9]+\n.*  NOTE: the reference pose's a1 = -?[0-9.]+e-05 rad is outside its limits \\[-1\\.5, -0\\.5\\]: the mechanism assembled in another mode than the model file's reference values \\(check the parameter values\\)\n  there: sigma_min/sigma_max of J_p \\(the passive loop coordinates' block\\) [0-9.]+e-05\n  NOTE: the reference pose is within sigma_min/sigma_max [0-9.]+e-05 of a forward \\(type II\\) singularity \\(below 1e-03\\)"
     hybridyn info --model ${CMAKE_CURRENT_SOURCE_DIR}/data/biglide_stretched.yaml)
 endif()
 hybridyn_cli_test(OUTPUT fourbar_fk "coordinates: theta1=1\\.2 theta2=.*max \\|Gamma\\| = [0-9.e-]+; followed from the reference pose in [0-9]+ steps \\(its assembly mode\\)"
@@ -496,6 +496,8 @@ endif()
 
 # Bad input: a clear error naming the problem, a non-zero exit, never a crash.
 hybridyn_cli_test(ERROR unknown_subcommand "A subcommand is required" hybridyn)
+hybridyn_cli_test(ERROR cache_no_such_folder "hybridyn: error: cache: --folder [^ ]*/no_such_cache: no such folder"
+  hybridyn cache --folder ${CMAKE_CURRENT_BINARY_DIR}/no_such_cache)
 hybridyn_cli_test(ERROR misspelt_subcommand
   "hybridyn: error: unknown subcommand 'simulte' \\(expected one of info, fk, ik, singular, id, simulate, cases, verify, workspace, draw, cache\\)"
   hybridyn simulte --to 1)

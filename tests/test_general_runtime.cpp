@@ -311,6 +311,58 @@ TEST(GeneralRuntime, ConsistentRatesAtTheFivebarsTypeIIPoseKeepRatesThatCloseThe
   qa << pi - 0.3, 0.3;
   const Eigen::VectorXd q = assemble(m, qa, q_s).q;
   EXPECT_LE((constraint_jacobian(m, q) * consistent_rates(m, q, moving)).cwiseAbs().maxCoeff(), 1e-12);
+  // Next to it (sigma_min/sigma_max of J_p below 1e-10, inverse dynamics'
+  // limit): refused too. Before, the rank-revealing solve counted J_p as
+  // regular and returned passive rates of order one along its null vector
+  // (a user's 3-RPS at a pitchfork singularity).
+  {
+    const RowMatrix J = constraint_jacobian(m, q_s);
+    Eigen::MatrixXd Jp(J.rows(), roles.loop_passive.size());
+    for (std::size_t k = 0; k < roles.loop_passive.size(); ++k) Jp.col(k) = J.col(roles.loop_passive[k]);
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jp, Eigen::ComputeFullV);
+    Eigen::VectorXd near = q_s;
+    for (std::size_t k = 0; k < roles.loop_passive.size(); ++k)
+      near[roles.loop_passive[k]] += 1e-12 * svd.matrixV()(static_cast<Eigen::Index>(k), Jp.cols() - 1);
+    const RowMatrix Jn = constraint_jacobian(m, near);
+    Eigen::MatrixXd Jpn(Jn.rows(), roles.loop_passive.size());
+    for (std::size_t k = 0; k < roles.loop_passive.size(); ++k) Jpn.col(k) = Jn.col(roles.loop_passive[k]);
+    const Eigen::VectorXd sv = Jpn.jacobiSvd().singularValues();
+    ASSERT_GT(sv[sv.size() - 1], 0.0);
+    ASSERT_LT(sv[sv.size() - 1] / sv[0], 1e-10);
+    ASSERT_LE(constraints(m, near).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_THROW(consistent_rates(m, near, moving), KinematicsError);
+  }
+}
+
+// Rates of a pose that is not assembled, and accelerations of rates that are
+// not those of a motion, mean nothing: refused, with the residual. Before,
+// both returned numbers.
+TEST(GeneralRuntime, ConsistentRatesAndAccelerationsRefuseAnUnassembledPoseOrInconsistentRates) {
+  const Model m(models::fivebar());
+  const Eigen::VectorXd q = m.reference_pose(), zero = Eigen::VectorXd::Zero(m.nq());
+  Eigen::VectorXd given = zero;
+  given[coordinate_roles(m).actuated[0]] = 1;
+  const auto message = [](auto f) {
+    try {
+      f();
+    } catch (const KinematicsError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const Eigen::VectorXd off = q + Eigen::VectorXd::Constant(m.nq(), 0.01);
+  EXPECT_NE(message([&] { consistent_rates(m, off, given); })
+                .find("consistent rates: q does not satisfy the constraints (max |Gamma| = "),
+            std::string::npos);
+  EXPECT_NE(message([&] { consistent_accelerations(m, off, zero, zero); })
+                .find("consistent accelerations: q does not satisfy the constraints"),
+            std::string::npos);
+  EXPECT_NE(message([&] { consistent_accelerations(m, q, given, zero); })
+                .find("consistent accelerations: qd violates the velocity constraints (max |J qd| = "),
+            std::string::npos);
+  // With consistent rates they work as before.
+  const Eigen::VectorXd qd = consistent_rates(m, q, given), qdd = consistent_accelerations(m, q, qd, zero);
+  EXPECT_LE((constraint_jacobian(m, q) * qdd + constraint_bias(m, q, qd)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 // Forward dynamics at the same pose: the loop's x row of J is rounding noise

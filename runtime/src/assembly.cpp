@@ -46,10 +46,14 @@ namespace {
 
 // Solves J_p x = b for the loop-passive entries (least squares, minimum norm
 // when J_p is not square or not regular).
+// relative_threshold: pivots of the rank-revealing factorization at most this
+// share of the largest count as zero (0: Eigen's default, rounding level).
 Eigen::VectorXd solve_passive(const CoordinateRoles& roles, const RowMatrix& J, const Eigen::VectorXd& b,
-                              const char* what) {
+                              const char* what, double relative_threshold = 0) {
   const Eigen::MatrixXd Jp = select_columns(J, roles.loop_passive);
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(Jp);
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod;
+  if (relative_threshold > 0) cod.setThreshold(relative_threshold);
+  cod.compute(Jp);
   if (cod.rank() < std::min<Eigen::Index>(Jp.rows(), Jp.cols()))
     throw KinematicsError(std::string(what) + ": the constraint Jacobian's block of the passive loop coordinates has "
                           "rank " + std::to_string(cod.rank()) + " of " +
@@ -232,7 +236,10 @@ Eigen::VectorXd solve_loop_passive(const Model& m, const RowMatrix& J, const Eig
   for (int i : roles.loop_passive) x[i] = 0;
   Eigen::VectorXd passive;
   try {
-    passive = solve_passive(roles, J, -(J * x) - bias, what);
+    // Near singular counts as singular, as inverse dynamics' limit has it
+    // (kappa 1e10): a pose 1e-11 from a type II singularity gave passive
+    // rates of order one along the motion the motors do not determine.
+    passive = solve_passive(roles, J, -(J * x) - bias, what, 1.0 / kMaxCondition);
   } catch (const KinematicsError& e) {
     const double residual = (J * given + bias).cwiseAbs().maxCoeff();
     if (residual <= tolerance) return Eigen::VectorXd(given);
@@ -246,9 +253,24 @@ Eigen::VectorXd solve_loop_passive(const Model& m, const RowMatrix& J, const Eig
 }
 }  // namespace
 
+namespace {
+// q on the constraints (motion_tolerances' 1e-9): rates and accelerations of
+// a pose that is not assembled mean nothing.
+void require_assembled(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q, const char* what) {
+  const double residual = constraints(m, q).cwiseAbs().maxCoeff();
+  if (!(residual <= 1e-9)) {
+    std::ostringstream os;
+    os << what << ": q does not satisfy the constraints (max |Gamma| = " << residual
+       << ", tolerance 1e-09); assemble it first";
+    throw KinematicsError(os.str());
+  }
+}
+}  // namespace
+
 Eigen::VectorXd consistent_rates(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                                  const Eigen::Ref<const Eigen::VectorXd>& qd_given) {
   if (m.nc() == 0) return qd_given;
+  require_assembled(m, q, "consistent rates");
   const RowMatrix J = constraint_jacobian(m, q);
   return solve_loop_passive(m, J, qd_given, Eigen::VectorXd::Zero(m.nc()), "consistent rates", "rates",
                             motion_tolerances(J, qd_given).velocity);
@@ -258,7 +280,16 @@ Eigen::VectorXd consistent_accelerations(const Model& m, const Eigen::Ref<const 
                                          const Eigen::Ref<const Eigen::VectorXd>& qd,
                                          const Eigen::Ref<const Eigen::VectorXd>& qdd_given) {
   if (m.nc() == 0) return qdd_given;
+  require_assembled(m, q, "consistent accelerations");
   const RowMatrix J = constraint_jacobian(m, q);
+  // The accelerations of a motion: qd must be one (consistent_rates gives it).
+  const double velocity = (J * qd).cwiseAbs().maxCoeff(), tolerance = motion_tolerances(J, qd).velocity;
+  if (!(velocity <= tolerance)) {
+    std::ostringstream os;
+    os << "consistent accelerations: qd violates the velocity constraints (max |J qd| = " << velocity
+       << ", tolerance " << tolerance << "); make it consistent first (consistent_rates)";
+    throw KinematicsError(os.str());
+  }
   return solve_loop_passive(m, J, qdd_given, constraint_bias(m, q, qd), "consistent accelerations", "accelerations",
                             motion_tolerances(J, qd, &qdd_given).acceleration);
 }

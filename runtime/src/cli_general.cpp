@@ -179,6 +179,13 @@ void info(const Model& m, bool json) {
   for (int i = 0; i < g.nq; ++i) std::printf(" %s=%.12g", g.coordinate_names[i], q[i]);
   std::printf("\n  there: |Gamma| = %.3g, K = %.6g J, U = %.6g J\n", residual, kinetic_energy(m, q, zero),
               potential_energy(m, q));
+  // The reference pose outside the file's own limits (a parameter change
+  // that assembles the mechanism only in a mode nobody meant): said here.
+  for (int i = 0; i < g.nq; ++i)
+    if (q[i] < g.coordinate_lower[i] || q[i] > g.coordinate_upper[i])
+      std::printf("  NOTE: the reference pose's %s = %.9g %s is outside its limits [%.9g, %.9g]: the mechanism assembled "
+                  "in another mode than the model file's reference values (check the parameter values)\n",
+                  g.coordinate_names[i], q[i], g.coordinate_units[i], g.coordinate_lower[i], g.coordinate_upper[i]);
   if (g.nc > 0) {
     // A reference pose next to a forward singularity (values that assemble in
     // an unintended, stretched mode) makes every effort there huge: said here.

@@ -131,6 +131,9 @@ int cache_command(bool clear, const std::string& folder_option) {
   hybridyn::ModelFileOptions o;
   o.cache_dir = folder_option;
   const std::string folder = hybridyn::model_file_cache_folder(o);
+  // A folder named on the command line must exist (a typo would read as an empty cache).
+  if (!folder_option.empty() && !std::filesystem::is_directory(folder))
+    throw std::invalid_argument("--folder " + folder + ": no such folder");
   if (clear) {
     const int n = hybridyn::clear_model_file_cache(o);
     std::printf("removed %d entr%s from %s\n", n, n == 1 ? "y" : "ies", folder.c_str());
@@ -326,7 +329,7 @@ int main(int argc, char** argv) {
       return cache_command(cache_clear, cache_folder);
     } catch (const std::exception& e) {
       std::cerr << "hybridyn: error: cache: " << e.what() << "\n";
-      return 1;
+      return 2;
     }
   }
   const bool sim_from_set = cmd_sim->count("--from") > 0, sim_to_set = cmd_sim->count("--to") > 0;

@@ -3,8 +3,9 @@
 # at a pin) whose reference values are a user's slip: a1 = -60 deg with
 # a2 = 120 deg. Gauss-Newton from there lands on the stretched pose (both
 # links along the rail), 2e-5 of sigma_min/sigma_max from a forward
-# singularity; info says so (test cli.info_reference_near_singular). From a
-# user's trial of a biglide with a wrist.
+# singularity, and outside a1's limits; info says both (test
+# cli.info_reference_near_singular). From a user's trial of a biglide with a
+# wrist.
 format: hybridyn-model 1
 name: biglide_stretched
 title: 2-PRR biglide, reference values next to the stretched pose
@@ -17,7 +18,7 @@ parameters:
 gravity: [0, -g, 0]
 coordinates:
   - {name: s1, unit: m, reference: -0.2, actuated: {effort: F1, unit: N}}
-  - {name: a1, unit: rad, reference: -1.0472}
+  - {name: a1, unit: rad, reference: -1.0472, limits: {lower: -1.5, upper: -0.5}}
   - {name: s2, unit: m, reference: 0.2, actuated: {effort: F2, unit: N}}
   - {name: a2, unit: rad, reference: 2.0944}
 frames:

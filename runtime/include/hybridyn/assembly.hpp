@@ -107,13 +107,17 @@ void assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
 // Rates that keep the loops closed: the entries of qd that are not
 // loop-passive are taken as given, the loop-passive ones solve J qd = 0.
 // Where the block J_p of the loop-passive coordinates is singular (a forward,
-// type II, singularity) they are not determined: qd_given is kept if it
+// type II, singularity; or within 1e-10 of the largest pivot of its
+// rank-revealing factorization, inverse dynamics' kMaxCondition) they are not
+// determined: qd_given is kept if it
 // already satisfies J qd = 0 (max |J qd| <= 1e-9 max(1, |J| |qd|), as
 // motion_inconsistency), as at rest at such a pose; else KinematicsError.
+// q must be assembled (max |Gamma| <= 1e-9), else KinematicsError.
 Eigen::VectorXd consistent_rates(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                                  const Eigen::Ref<const Eigen::VectorXd>& qd_given);
-// Accelerations likewise from J qdd + Jdot qd = 0 (qd consistent), with
-// the same rule where J_p is singular.
+// Accelerations likewise from J qdd + Jdot qd = 0, with the same rule where
+// J_p is singular; q assembled and qd consistent (max |J qd| within
+// motion_tolerances), else KinematicsError.
 Eigen::VectorXd consistent_accelerations(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                                          const Eigen::Ref<const Eigen::VectorXd>& qd,
                                          const Eigen::Ref<const Eigen::VectorXd>& qdd_given);
