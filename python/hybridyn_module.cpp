@@ -1269,16 +1269,17 @@ PYBIND11_MODULE(hybridyn, mod) {
       },
       "q"_a, "qd"_a,
       "Rates (nq,) that keep the loops closed: the entries of qd that are not loop-passive as given, the\n"
-      "loop-passive ones solving J qd = 0. Where J_p is singular (a forward, type II, singularity) they are\n"
-      "not determined: qd is returned as given if it already satisfies J qd = 0 (at rest, say), else\n"
-      "KinematicsError.");
+      "loop-passive ones solving J qd = 0. Where J_p is singular (a forward, type II, singularity, or\n"
+      "within 1e-10 of one) they are not determined: qd is returned as given if it already satisfies\n"
+      "J qd = 0 (at rest, say), else KinematicsError. KinematicsError too where q is not assembled\n"
+      "(max |Gamma| > 1e-9).");
   model.def(
       "consistent_accelerations",
       [](const PyModel& m, const py::object& q, const py::object& qd, const py::object& qdd) {
         return vector_out(hybridyn::consistent_accelerations(m.model, m.q(q).v, m.q(qd, "qd").v, m.q(qdd, "qdd").v));
       },
-      "q"_a, "qd"_a, "qdd"_a, "Accelerations (nq,) likewise from J qdd + Jdot qd = 0 (qd consistent), with the same rule where J_p\n"
-      "is singular.");
+      "q"_a, "qd"_a, "qdd"_a, "Accelerations (nq,) likewise from J qdd + Jdot qd = 0, with the same rule where J_p\n"
+      "is singular; KinematicsError where q is not assembled or qd is not consistent (consistent_rates).");
   model.def(
       "coordinate_roles",
       [](const PyModel& m) {
