@@ -55,6 +55,7 @@ class Deriver {
     for (int i = 0; i < nq_; ++i) force_syms_[m.coordinates[i].name + "_dot"] = tape_->qd(i);
     force_syms_["t"] = tape_->time();
     derived_.resize(m.derived.size());
+    derived_length_.resize(m.derived.size());
     derived_state_.resize(m.derived.size(), 0);
     V3 zero = {ex(0), ex(0), ex(0)};
     for (int i = 0; i < 3; ++i)
@@ -162,6 +163,7 @@ class Deriver {
     // The frames turn by this angle: their cos and sin are x/r and y/r (turned
     // by the axis angle), not calls on the atan2.
     const ex r = tape_->intern(sqrt(x * x + y * y));
+    derived_length_[i] = r;
     const ex c = tape_->intern(x / r), sn = tape_->intern(y / r);
     const ex cos_d = tape_->intern(c * cos(axis_angle) + sn * sin(axis_angle));
     const ex sin_d = tape_->intern(sn * cos(axis_angle) - c * sin(axis_angle));
@@ -275,6 +277,7 @@ class Deriver {
         f.outputs.push_back(derived(static_cast<int>(i)));
       }
     });
+    refuse_undefined_derived_angles(out.mobility.pose);
     timed(function("derived_rates", "Time derivatives of the derived angles, rad/s. out[k]. Reads q, qd.", static_cast<int>(m_.derived.size()), 1), [&](Function& f) {
       for (std::size_t i = 0; i < m_.derived.size(); ++i) f.outputs.push_back(tape_->dt(derived(static_cast<int>(i)), false));
     });
@@ -970,6 +973,28 @@ class Deriver {
     return w;
   }
 
+  // A derived angle is atan2(y, x) of its direction in its frame's plane:
+  // where that has no length (two points that coincide once assembled, as a
+  // spherical joint's centre seen from both sides, or a direction along the
+  // frame's z) the angle is undefined, its rate 0/0, and friction on it
+  // 1e15. Refused at the reference pose, as distances that must be positive.
+  void refuse_undefined_derived_angles(const std::vector<double>& q) const {
+    if (q.size() != static_cast<std::size_t>(nq_)) return;  // no projected pose (nothing to judge)
+    const std::vector<double> z(nq_, 0.0);
+    for (std::size_t i = 0; i < m_.derived.size(); ++i) {
+      const ex& r = derived_length_[i];
+      const auto tv = tape_->evaluate_for({r}, q, z, z, pvals_);
+      const double length = tape_->eval(r, tv, q, z, z, pvals_);
+      if (length > 1e-10) continue;
+      const Derived& d = m_.derived[i];
+      const std::string toward = d.toward.is_axis ? "the axis of frame '" + d.toward.frame + "'"
+                                                  : "the direction from point '" + d.toward.from + "' to '" + d.toward.to + "'";
+      throw ModelError(d.where, "derived angle '" + d.name + "': " + toward + " has no length in the x-y plane of frame '" +
+                                    d.frame + "' at the reference pose (" + fmt(length) + "): the angle is undefined "
+                                    "there; choose a direction that stays off the frame's z axis (points that stay apart)");
+    }
+  }
+
   // A coordinate that moves no frame, no point and no body and enters no
   // constraint (a transform written with a number where the coordinate was
   // meant) has no inertia and no constraint force: the mobility count can
@@ -1469,6 +1494,7 @@ class Deriver {
   symtab syms_, force_syms_;
   std::vector<symbol> placeholders_;
   std::vector<ex> derived_;
+  std::vector<ex> derived_length_;  // r = |(x, y)| of each derived angle's direction in its frame's plane
   std::vector<int> derived_state_;
   FrameState world_;
   std::map<std::string, FrameState> frames_;

@@ -200,6 +200,10 @@ TEST(Generator, ErrorsNameTheFileLineKeyAndWhatWasExpected) {
       {"{name: theta3, unit: rad, reference: 1.40}", "{name: theta3, unit: deg, reference: 1.40}",
        "coordinates[2].unit: expected rad (an angle) or m (a length), in SI units as everywhere in the file, got 'deg'"},
       {"{name: theta3, unit: rad, reference: 1.40}", "{name: theta3, reference: 1.40}", "missing required key 'unit'"},
+      // A derived angle toward two points that coincide once assembled (the loop's closing points) is undefined.
+      {"toward: {frame: rocker, axis: x}", "toward: {from: coupler_end, to: rocker_end}",
+       "derived angle 'theta4': the direction from point 'coupler_end' to 'rocker_end' has no length in the x-y plane "
+       "of frame 'coupler' at the reference pose ("},
       // An effort's unit fits its coordinate: a torque on an angle, a force on a length.
       {"actuated: {effort: T1, unit: N*m}", "actuated: {effort: T1, unit: N}",
        "coordinates[0].actuated.unit: expected N*m (or N m, Nm, N.m, N-m, N\u00b7m: a torque, coordinate 'theta1' is an "
