@@ -206,6 +206,7 @@ class Deriver {
     });
     // Refuse a model whose mobility disagrees before spending time on dynamics.
     out.mobility = check_mobility(gamma, out.functions.back().outputs);
+    reference_q_ = out.mobility.pose;
     timed(function("constraint_bias", "Constraint bias Jdot(q, qd) * qd, so that d2Gamma/dt2 = J qdd + bias. out[i]. Reads q, qd.", nc, 1), [&](Function& f) {
       for (int i = 0; i < nc; ++i) f.outputs.push_back(tape_->dt(tape_->dt(gamma[i], false), false));
     });
@@ -616,6 +617,16 @@ class Deriver {
           ex s = 0;
           for (int i = 0; i < 3; ++i) s += pow(tape_->intern(b[i] - a[i]), 2);
           ex l = tape_->intern(sqrt(tape_->intern(s)));
+          // Between two points that coincide at the reference pose its direction is 0/0: NaN forces.
+          if (reference_q_.size() == static_cast<std::size_t>(nq_)) {
+            const std::vector<double> z(nq_, 0.0);
+            const double length = tape_->eval(l, tape_->evaluate_for({l}, reference_q_, z, z, pvals_), reference_q_, z, z, pvals_);
+            if (!(length > 1e-10))
+              throw ModelError(e.where, "spring '" + e.name + "': its points '" + e.a + "' and '" + e.b +
+                                            "' coincide at the reference pose (length " + fmt(length) +
+                                            "): its direction, and so its force, is undefined there; attach it to "
+                                            "points that stay apart");
+          }
           ex stretch = tape_->intern(l - l0);
           ex ldot = tape_->dt(l, false);
           r.U = tape_->intern(r.U + k * stretch * stretch / 2);
@@ -1494,7 +1505,8 @@ class Deriver {
   symtab syms_, force_syms_;
   std::vector<symbol> placeholders_;
   std::vector<ex> derived_;
-  std::vector<ex> derived_length_;  // r = |(x, y)| of each derived angle's direction in its frame's plane
+  std::vector<ex> derived_length_;
+  std::vector<double> reference_q_;  // the reference pose projected onto the constraints (check_mobility)  // r = |(x, y)| of each derived angle's direction in its frame's plane
   std::vector<int> derived_state_;
   FrameState world_;
   std::map<std::string, FrameState> frames_;

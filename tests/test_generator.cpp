@@ -264,6 +264,21 @@ TEST(Generator, ErrorsNameTheFileLineKeyAndWhatWasExpected) {
   EXPECT_NE(e.find("broken.yaml:" + std::to_string(line) + ":"), std::string::npos) << e;
 }
 
+// A spring between two points that coincide once assembled (the four-bar's
+// loop-closing points) has no direction there: refused at its line.
+TEST(Generator, ASpringBetweenPointsThatCoincideIsRefused) {
+  std::ifstream in(std::string(HYBRIDYN_SOURCE_DIR) + "/models/fourbar_spring.yaml");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  EXPECT_EQ(error_of(text), "");
+  const std::string e = error_of(replace(text, "between: [anchor, coupler_mid]", "between: [coupler_end, rocker_end]"));
+  EXPECT_NE(e.find("spring 'spring': its points 'coupler_end' and 'rocker_end' coincide at the reference pose (length "),
+            std::string::npos)
+      << e;
+  EXPECT_EQ(e.rfind("broken.yaml:", 0), 0u) << e;
+}
+
 // A coordinate that moves only a centre of mass (a ball rolling along a
 // beam: s in the ball's com, no frame of its own) or only a point is not a
 // coordinate that moves nothing: both generate. Refused, for the check of
