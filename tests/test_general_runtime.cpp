@@ -282,15 +282,24 @@ TEST(GeneralRuntime, ConsistentRatesAtTheFivebarsTypeIIPoseKeepRatesThatCloseThe
   // A rate of the passive coordinates along J_p's null vector (a motion the
   // motors do not determine there) closes the loops too, and is kept as given.
   const CoordinateRoles roles = coordinate_roles(m);
-  {
-    const RowMatrix J = constraint_jacobian(m, q_s);
+  // J_p at a pose, and the passive motion along its last right singular vector.
+  const auto passive_block = [&](const Eigen::VectorXd& at) {
+    const RowMatrix J = constraint_jacobian(m, at);
     Eigen::MatrixXd Jp(J.rows(), roles.loop_passive.size());
     for (std::size_t k = 0; k < roles.loop_passive.size(); ++k) Jp.col(k) = J.col(roles.loop_passive[k]);
+    return Jp;
+  };
+  const auto null_motion = [&](const Eigen::VectorXd& at) {
+    const Eigen::MatrixXd Jp = passive_block(at);
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jp, Eigen::ComputeFullV);
-    Eigen::VectorXd self_motion = zero;
+    Eigen::VectorXd v = zero;
     for (std::size_t k = 0; k < roles.loop_passive.size(); ++k)
-      self_motion[roles.loop_passive[k]] = svd.matrixV()(static_cast<Eigen::Index>(k), Jp.cols() - 1);
-    ASSERT_LT((J * self_motion).cwiseAbs().maxCoeff(), 1e-12);
+      v[roles.loop_passive[k]] = svd.matrixV()(static_cast<Eigen::Index>(k), Jp.cols() - 1);
+    return v;
+  };
+  {
+    const Eigen::VectorXd self_motion = null_motion(q_s);
+    ASSERT_LT((constraint_jacobian(m, q_s) * self_motion).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_EQ(consistent_rates(m, q_s, self_motion), self_motion);
   }
   // A rate of an actuated joint moves the loop out of its singular pose in a
@@ -316,17 +325,8 @@ TEST(GeneralRuntime, ConsistentRatesAtTheFivebarsTypeIIPoseKeepRatesThatCloseThe
   // regular and returned passive rates of order one along its null vector
   // (a user's 3-RPS at a pitchfork singularity).
   {
-    const RowMatrix J = constraint_jacobian(m, q_s);
-    Eigen::MatrixXd Jp(J.rows(), roles.loop_passive.size());
-    for (std::size_t k = 0; k < roles.loop_passive.size(); ++k) Jp.col(k) = J.col(roles.loop_passive[k]);
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jp, Eigen::ComputeFullV);
-    Eigen::VectorXd near = q_s;
-    for (std::size_t k = 0; k < roles.loop_passive.size(); ++k)
-      near[roles.loop_passive[k]] += 1e-12 * svd.matrixV()(static_cast<Eigen::Index>(k), Jp.cols() - 1);
-    const RowMatrix Jn = constraint_jacobian(m, near);
-    Eigen::MatrixXd Jpn(Jn.rows(), roles.loop_passive.size());
-    for (std::size_t k = 0; k < roles.loop_passive.size(); ++k) Jpn.col(k) = Jn.col(roles.loop_passive[k]);
-    const Eigen::VectorXd sv = Jpn.jacobiSvd().singularValues();
+    const Eigen::VectorXd near = q_s + 1e-12 * null_motion(q_s);
+    const Eigen::VectorXd sv = passive_block(near).jacobiSvd().singularValues();
     ASSERT_GT(sv[sv.size() - 1], 0.0);
     ASSERT_LT(sv[sv.size() - 1] / sv[0], 1e-10);
     ASSERT_LE(constraints(m, near).cwiseAbs().maxCoeff(), 1e-9);
