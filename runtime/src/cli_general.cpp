@@ -483,7 +483,8 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
     if (!p.gap && p.t_high - p.t_low > kPathTimeTolerance)
       std::printf("    located to [%.17g, %.17g], as closely as t's own resolution there allows\n", p.t_low, p.t_high);
     if (p.gap) {
-      std::printf("    only bracketed, to [%.17g, %.17g]: the trajectory has no pose at a midpoint of the bisection",
+      std::printf("    only bracketed, to [%.17g, %.17g]: no pose was found at a midpoint of the bisection (the "
+                  "trajectory leaves the workspace there, or J_p is too near singular there for the assembly to follow)",
                   p.t_low, p.t_high);
       if (p.clearance >= kJumpClearRatio)
         std::printf("; sigma_min/sigma_max %.3g or more at both ends: as likely a jump of the pose across the gap as a "
