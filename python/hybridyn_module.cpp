@@ -717,7 +717,10 @@ PYBIND11_MODULE(hybridyn, mod) {
                     "True: only bracketed, the bisection ended where the path has no pose inside the bracket.")
       .def_readonly("clearance", &hybridyn::PathSingularity::clearance,
                     "With a gap: the smaller sigma_min/sigma_max of the block at the bracket's ends (>= 1e-2: as\n"
-                    "likely a jump of the pose across the gap); 0 otherwise.");
+                    "likely a jump of the pose across the gap); 0 otherwise.")
+      .def_readonly("end", &hybridyn::PathSingularity::end,
+                    "The path's last pose (none past t_high: it leaves the workspace at its edge, or the assembly\n"
+                    "cannot follow it through a branch point), with J_p within 1e-3 of singular; forward, t = t_low.");
   using hybridyn::PathDiscontinuity;
   py::class_<PathDiscontinuity>(mod, "PathDiscontinuity",
                                 "A sign change of det J_p or det J_a across which the path jumps (another assembly\n"

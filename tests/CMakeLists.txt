@@ -515,11 +515,13 @@ hybridyn_cli_test(ERROR ik_unreachable "hybridyn: error: inverse kinematics did 
 # A planar tool pose (beta = theta13 = 0, theta14 = 0.48 from fk --arm 0,0.48,0): alpha and theta14 move the tool alike.
 # The four-bar with l1 = 0.2 is no crank-rocker: the crank cannot go below
 # 0.4603 rad (|crank end - rocker pivot| = l2 - l3 there), which this sweep
-# from 1.5647 rad down passes after t = 1.41 s. What was searched is printed,
-# with the fold's small sigma_min/sigma_max of J_p at the last pose, then the
-# refusal to call the rest searched.
+# from 1.5647 rad down at 0.78 rad/s passes at t* = (1.56468429 - 0.46049343)
+# / 0.78 = 1.415629314 s (|crank end - rocker pivot|^2 = 0.13 - 0.12 cos theta1
+# = 0.15^2). The end of the poses is bisected to 1e-10 s: that last pose, with
+# J_p next to singular there, is the singular point where the trajectory
+# leaves the workspace; then the refusal to call the rest searched.
 hybridyn_cli_test(ERROR singular_trajectory_out_of_reach
-  "smallest sigma_min/sigma_max met: of J_p 0\\.0[0-9]+ at t = 1\\.41, .*hybridyn: error: .*fourbar_crank_out_of_reach.csv: the search stopped at t = 1\\.41 s, short of the trajectory's end 2 s: assembly did not converge"
+  "^1 singular points along .*\n  t = 1\\.415629314: forward \\(type II\\); sigma_min/sigma_max of J_p [0-9.]+e-0[5-9], of J_a 1\n    the trajectory's last pose: none is found past t = 1\\.4156293140[0-9]* \\(the trajectory leaves the workspace at its edge there, or the assembly cannot follow it through the singular pose, where branches meet\\)\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[5-9] at t = 1\\.415629314, .*hybridyn: error: .*fourbar_crank_out_of_reach.csv: the search stopped at the forward singular point t = 1\\.415629314 s, short of the trajectory's end 2 s: assembly did not converge"
   hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_out_of_reach.csv)
 # A start that is no motion is assembled, and the run says so (theta2 = -1.27
 # is the four-bar file's unassembled value; the loop closes near -1.285).
@@ -541,9 +543,10 @@ hybridyn_cli_test(OUTPUT singular_trajectory_coarse_step_follows_one_mode
   hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv --step 0.25)
 # The same crank trajectory out of reach after t = 1.41 (see
 # singular_trajectory_out_of_reach), walked in steps of 0.5 s: the sub-steps
-# find the gap that a step from 1 to 1.5 would jump over.
+# find the gap that a step from 1 to 1.5 would jump over, and the bisection
+# between 1 and 1.5 the same edge.
 hybridyn_cli_test(ERROR singular_trajectory_out_of_reach_coarse_step
-  "the search stopped at t = 1 s, short of the trajectory's end 2 s: assembly did not converge"
+  "the search stopped at the forward singular point t = 1\\.415629314 s, short of the trajectory's end 2 s: assembly did not converge"
   hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_out_of_reach.csv --step 0.5)
 # The four-bar with a 0.2 m crank, its crank at theta* + (t - 1)^2 / 2 with
 # theta* = acos(0.1075 / 0.12) = 0.46049 rad, where the crank end is

@@ -490,7 +490,8 @@ TEST(GeneralRuntime, PathSingularityOfAFourbarIsTheCouplerRockerAlignment) {
     return path(t);
   };
   const PathSingularities cut = locate_path_singularities(fb, leaving, 4.5, 6.2, 0.01);
-  ASSERT_EQ(cut.points.size(), r.points.size());
+  ASSERT_EQ(cut.points.size(), r.points.size());  // J_p regular at the last pose: no point there
+  EXPECT_FALSE(cut.points.back().end);
   EXPECT_EQ(cut.points[0].t, r.points[0].t);
   EXPECT_NEAR(cut.reached, 6.0, 1e-12);
   EXPECT_EQ(cut.stopped, "no pose beyond 6");
@@ -699,6 +700,48 @@ namespace {
 // once taken for a minimum below the search's limit, at every step). A path
 // that passes near a singular pose (a V-shaped minimum between two steps)
 // gets the search.
+// The same four-bar driven by its crank, theta1 = 1 - t, assembled by hand
+// (rocker end R on the circles of radius l2 round the crank end C and l3 round
+// the rocker pivot P): no pose once |P - C| < l2 - l3, at theta1* =
+// acos((l0^2 + l1^2 - (l2 - l3)^2) / (2 l0 l1)) = 0.46049 rad. The walk's
+// last pose, bisected to 1e-10, is that edge: a singular point that ends
+// the path (PathSingularity::end), J_p singular there.
+TEST(GeneralRuntime, PathThatLeavesTheWorkspaceAtAFoldEndsAtASingularPoint) {
+  Model fb = Model(models::fourbar()).with_parameter("l1", 0.2);
+  const double l0 = fb.parameter("l0"), l1 = fb.parameter("l1"), l2 = fb.parameter("l2"), l3 = fb.parameter("l3");
+  auto path = [&](double t) {
+    const double theta1 = 1.0 - t;
+    const Eigen::Vector2d C(l1 * std::cos(theta1), l1 * std::sin(theta1)), P(l0, 0);
+    const double d = (P - C).norm();
+    if (d < l2 - l3) throw KinematicsError("the crank end is too near the rocker pivot");
+    const double a = (l2 * l2 - l3 * l3 + d * d) / (2 * d), h = std::sqrt(std::max(0.0, l2 * l2 - a * a));
+    const Eigen::Vector2d e = (P - C) / d, n(-e.y(), e.x());
+    const Eigen::Vector2d R = C + a * e + h * n;
+    Eigen::VectorXd q(3);
+    q[0] = theta1;
+    q[1] = std::atan2(R.y() - C.y(), R.x() - C.x()) - theta1;
+    q[2] = std::atan2(R.y(), R.x() - l0);
+    return wrap_angles(fb, q);
+  };
+  for (double t : {0.0, 0.3, 0.5}) EXPECT_LT(constraints(fb, path(t)).cwiseAbs().maxCoeff(), 1e-13);
+  const double t_star = 1.0 - std::acos((l0 * l0 + l1 * l1 - (l2 - l3) * (l2 - l3)) / (2 * l0 * l1));
+  const PathSingularities r = locate_path_singularities(fb, path, 0.0, 1.0, 0.01);
+  ASSERT_EQ(r.points.size(), 1u);
+  const PathSingularity& p = r.points[0];
+  EXPECT_TRUE(p.end);
+  EXPECT_EQ(p.kind, "forward (type II)");
+  EXPECT_EQ(p.t, p.t_low);
+  EXPECT_LE(p.t_high - p.t_low, 1e-10);
+  EXPECT_LE(p.t_low, t_star + 1e-15);
+  EXPECT_GE(p.t_high, t_star - 1e-15);
+  EXPECT_LT(p.measures.forward.ratio(), 1e-4);
+  EXPECT_EQ(p.q, path(p.t));
+  EXPECT_EQ(r.stopped, "the crank end is too near the rocker pivot");
+  EXPECT_NEAR(r.reached, 0.53, 1e-12);  // the walk's last step with a pose
+  // The smallest ratio met is the end's.
+  EXPECT_EQ(r.smallest_forward_ratio, p.measures.forward.ratio());
+}
+
 TEST(GeneralRuntime, PathWalkSearchesTheRatiosMinimaOnly) {
   const Model fb(models::fivebar());
   const double pi = std::acos(-1.0);

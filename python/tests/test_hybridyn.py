@@ -531,6 +531,7 @@ def test_singular_configuration_error_carries_the_cpp_message(prs3):
     cut = prs3.locate_path_singularities(leaving, 0.0, 90.0, 0.5)
     assert cut.reached == 60.0 and cut.stopped == "no pose beyond 60"
     assert [p.t for p in cut] == [p.t for p in points if p.t <= 60.0]
+    assert not any(p.end for p in cut)  # J_p regular at the last pose: not a point that ends the path
     t = forward[0].t
     q, qd, qdd = hybridyn.case_sample(prs3, "alpha", t)
     with pytest.raises(hybridyn.SingularConfigurationError) as e:

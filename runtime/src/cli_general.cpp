@@ -494,6 +494,11 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
     }
     if (p.jump > 0)
       std::printf("    the assembly hops there by %.3g between two branches that meet at the singular pose\n", p.jump);
+    if (p.end)
+      std::printf("    the trajectory's last pose: none is found past t = %.17g (the trajectory leaves the workspace "
+                  "at its edge there, or the assembly cannot follow it through the singular pose, where branches "
+                  "meet)\n",
+                  p.t_high);
   }
   for (std::size_t i = 0; i < r.discontinuities.size(); ++i) {
     const PathDiscontinuity& d = r.discontinuities[i];
@@ -539,6 +544,9 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
     char b[128];
     if (std::isnan(r.reached))
       std::snprintf(b, sizeof b, "no pose at the trajectory's start t = %g s: ", traj.start());
+    else if (!r.points.empty() && r.points.back().end)
+      std::snprintf(b, sizeof b, "the search stopped at the forward singular point t = %.10g s, short of the "
+                    "trajectory's end %g s: ", r.points.back().t, traj.end());
     else
       std::snprintf(b, sizeof b, "the search stopped at t = %.10g s, short of the trajectory's end %g s: ", r.reached,
                     traj.end());

@@ -124,11 +124,25 @@ PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(d
       }
     }
   };
+  // The walk stopped between ta (a pose) and tb (none): where the poses end,
+  // by bisection (the indicators are evaluated at each pose it visits).
+  auto locate_end = [&](double lo, double hi, Eigen::VectorXd q) {
+    for (int k = 0; k < kMaxHalvings && hi - lo > ttol; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      if (!(mid > lo && mid < hi)) break;  // as narrow as t allows
+      if (eval(mid, qm, vm.data())) lo = mid, q = qm;
+      else hi = mid;
+    }
+    out.end_low = lo, out.end_high = hi, out.end_q = std::move(q);
+  };
   const int steps = static_cast<int>(step_count);
   double ta = t0;
   for (int i = 1; i <= steps; ++i) {
     const double tb = std::min(t1, t0 + i * dt);
-    if (!eval(tb, qb, vb.data(), &out.stopped)) break;
+    if (!eval(tb, qb, vb.data(), &out.stopped)) {
+      locate_end(ta, tb, qa);
+      break;
+    }
     for (int c = 0; c < count; ++c) {
       if (!(va[c] * vb[c] < 0)) continue;  // NaN never changes sign
       // lo is always a t with a pose. change[k]: the pose's change across the
@@ -203,7 +217,10 @@ PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(d
       }
     // The path's latest pose is tb's again (a path that seeds each pose from
     // the one it gave last goes on from there).
-    if (searched && !eval(tb, qb, vb.data(), &out.stopped)) break;
+    if (searched && !eval(tb, qb, vb.data(), &out.stopped)) {
+      locate_end(ta, tb, qa);
+      break;
+    }
     tz = ta;
     vz = va;
     ta = tb;
@@ -270,6 +287,20 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
     if (c.gap) p.clearance = end_clearance(m, c, c.indicator == 0);
     p.measures = singularity_measures(m, p.q);
     out.points.push_back(std::move(p));
+  }
+  // The last pose next to a forward singularity: the path ends there.
+  if (w.end_q.size()) {
+    const SingularityMeasures s = singularity_measures(m, w.end_q);
+    if (!(s.forward.ratio() >= kEndRatioBelow)) {
+      PathSingularity p;
+      p.t = p.t_low = w.end_low;
+      p.t_high = w.end_high;
+      p.q = std::move(w.end_q);
+      p.kind = "forward (type II)";
+      p.measures = s;
+      p.end = true;
+      out.points.push_back(std::move(p));
+    }
   }
   return out;
 }

@@ -82,6 +82,12 @@ struct PathSingularity {
   // ends; kJumpClearRatio or more says the sign change may as well be a jump
   // of the pose across the gap. 0 otherwise.
   double clearance = 0;
+  // The path's last pose: it has none past t_high (the walk stopped there),
+  // and J_p at t = t_low is within kEndRatioBelow of singular. No sign change
+  // is needed: the path leaves the workspace at its edge (a fold), or the
+  // assembly cannot follow it through a branch point (a biglide's legs in
+  // line). Always forward (type II); t = t_low.
+  bool end = false;
 };
 
 // A sign change of a determinant across which the path jumps, far from
@@ -166,6 +172,11 @@ struct PathWalk {
   std::vector<SignChange> changes;  // in the order of the walk, then of the indicators
   double reached = 0;               // as PathSingularities::reached
   std::string stopped;              // as PathSingularities::stopped
+  // Where the walk stopped after t0: the last t with a pose and the first
+  // without, bisected to t_tolerance (or as far as t's resolution allows),
+  // and the pose at end_low. NaN (q empty) otherwise.
+  double end_low = std::numeric_limits<double>::quiet_NaN(), end_high = std::numeric_limits<double>::quiet_NaN();
+  Eigen::VectorXd end_q;
 };
 using PathIndicators = std::function<void(double t, const Eigen::VectorXd& q, double* values)>;
 PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(double)>& path, int count,
@@ -189,9 +200,13 @@ bool is_path_discontinuity(const Model& m, const SignChange& c, bool forward);
 // it, far from singular on both sides); a point across a jump between close
 // branches says so in jump, one only bracketed (a gap in the path) its
 // clearance. The walk stops where path throws KinematicsError (the path left
-// the workspace), and says so in the result. Refuses (std::invalid_argument)
+// the workspace), and says so in the result; where J_p is within
+// kEndRatioBelow of singular at the last pose (bisected between the last
+// step with a pose and the first without), that pose is a singular point
+// too (PathSingularity::end). Refuses (std::invalid_argument)
 // what walk_sign_changes refuses, a path pose off the constraints included.
 constexpr double kRefineRatioBelow = 0.5;
+constexpr double kEndRatioBelow = 1e-3;
 constexpr double kMaxPathSteps = 1e7;
 constexpr int kContinuityHalvings = 12;
 constexpr double kPathTimeTolerance = 1e-10;  // the default t_tolerance
