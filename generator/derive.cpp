@@ -753,25 +753,43 @@ class Deriver {
     Eigen::MatrixXd J(nc, nq_);
     Eigen::VectorXd G(nc);
     auto eval = [&]() { evaluate_constraints(gamma, jac, q, G, J); };
-    // Gauss-Newton with minimum-norm steps: the nearest assembled pose. The
-    // iterate with the smallest |Gamma| is kept: where no pose closes the
-    // loops the iterates need not approach one.
-    std::vector<double> best = q;
-    double best_norm = std::numeric_limits<double>::infinity();
-    for (int it = 0; it < 50; ++it) {
+    // Gauss-Newton with minimum-norm steps over the coordinates that moves
+    // marks, from the reference values. The iterate with the smallest |Gamma|
+    // is kept: where no pose closes the loops the iterates need not approach one.
+    std::vector<bool> passive(nq_), every(nq_, true);
+    auto project = [&](const std::vector<bool>& moves) {
+      for (int i = 0; i < nq_; ++i) q[i] = m_.coordinates[i].reference;
+      std::vector<double> best = q;
+      double best_norm = std::numeric_limits<double>::infinity();
+      for (int it = 0; it < 50; ++it) {
+        eval();
+        if (!G.allFinite() || !J.allFinite()) {
+          if (it == 0 || moves == every)
+            throw ModelError(m_.mobility.where, "the constraints are not finite at the reference pose (check the coordinates' reference values)");
+          break;  // the motors held: the iterates left the region where the loops are defined; all coordinates next
+        }
+        if (G.norm() < best_norm) best_norm = G.norm(), best = q;
+        if (G.norm() < 1e-14) break;
+        for (int i = 0; i < nq_; ++i)
+          if (!moves[i]) J.col(i).setZero();
+        Eigen::VectorXd dq = J.completeOrthogonalDecomposition().solve(G);
+        for (int i = 0; i < nq_; ++i) q[i] -= dq[i];
+      }
       eval();
-      if (!G.allFinite() || !J.allFinite())
-        throw ModelError(m_.mobility.where, "the constraints are not finite at the reference pose (check the coordinates' reference values)");
-      if (G.norm() < best_norm) best_norm = G.norm(), best = q;
-      if (G.norm() < 1e-14) break;
-      Eigen::VectorXd dq = J.completeOrthogonalDecomposition().solve(G);
-      for (int i = 0; i < nq_; ++i) q[i] -= dq[i];
-    }
-    eval();
-    if (!(G.norm() <= best_norm)) {
-      q = best;
-      eval();
-    }
+      if (!(G.norm() <= best_norm)) {
+        q = best;
+        eval();
+      }
+      return G.norm();
+    };
+    // The motors held at the file's values first: the reference pose is then
+    // the assembly there, as fk gives it (a workspace axis or a trajectory
+    // from the reference starts at the values written). Where that does not
+    // close the loops (the values out of reach, or J_p singular on the way),
+    // over every coordinate: the nearest assembled pose.
+    bool any_motor = false;
+    for (int i = 0; i < nq_; ++i) passive[i] = !m_.coordinates[i].actuated, any_motor = any_motor || m_.coordinates[i].actuated;
+    if (!any_motor || !(project(passive) <= 1e-12)) project(every);
     // Moves below rounding level (1e-13, of the coordinate's unit or relative
     // to a reference above 1) are put back: a coordinate the constraints
     // leave at its reference would otherwise carry 1e-25 of noise whose bits

@@ -407,10 +407,13 @@ if(HYBRIDYN_HAVE_GENERATOR)
     hybridyn verify --model ${CMAKE_CURRENT_BINARY_DIR}/outside/fourbar_literal_spring.yaml --samples 3)
   set_tests_properties(cli.verify_literal_spring PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/literal-spring-cache")
   # The four-bar's file gives theta1 = 1.5708, theta2 = -1.27, theta3 = 1.4
-  # rad; the loop closes near 1.5647, -1.2852, 1.3846 (the pose `hybridyn
-  # info` shows): the report lists each move, the largest first.
+  # rad. The crank (the motor) is held at 1.5708 and the loop closed by the
+  # passive angles: the rocker end on the circles of radius l2 = 0.35 round
+  # the crank end and l3 = 0.2 round the rocker pivot (l0 = 0.3, l1 = 0.1)
+  # gives theta2 = -1.2909853804, theta3 = 1.3878425878 on the file's branch.
+  # The report lists each move, the largest first; the crank does not move.
   hybridyn_cli_test(OUTPUT gen_reference_moved
-    "reference pose: brought onto the constraints; moved by more than 1e-6: theta3 from 1\\.4 to 1\\.3845[0-9]*, theta2 from -1\\.27 to -1\\.2852[0-9]*, theta1 from 1\\.5708 to 1\\.5646[0-9]*\n"
+    "reference pose: brought onto the constraints; moved by more than 1e-6: theta2 from -1\\.27 to -1\\.29098538, theta3 from 1\\.4 to 1\\.38784259\n"
     hybridyn-gen ${PROJECT_SOURCE_DIR}/models/fourbar.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/gen-reference-moved)
   if(HYBRIDYN_HAVE_URDF)
     # URDF import: the generation report (closures reduced, mobility against the motors), the

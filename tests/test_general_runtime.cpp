@@ -36,6 +36,31 @@ TEST(GeneralRuntime, RolesComeFromTheDescriptor) {
 
 // The four-bar's crank turns; assembly follows it, and its rates and
 // accelerations are the derivatives of the assembled path.
+// The reference pose holds the motors at the model file's values (the
+// four-bar's crank at 1.5708 rad, the 3PRS-RRP's strokes at 0.064082 m), in
+// the generated pose and when a geometry change makes the runtime assemble it
+// again; the passive angles are those that close the loop there (the rocker
+// end on both circles, computed by hand).
+TEST(GeneralRuntime, TheReferencePoseHoldsTheMotorsAtTheFilesValues) {
+  const Model prs(models::prs3_rrp());
+  for (int a = 0; a < prs.nu(); ++a) {
+    const int i = prs.generated().actuated_coordinates[a];
+    EXPECT_EQ(prs.reference_pose()[i], prs.generated().coordinate_references[i]) << prs.generated().coordinate_names[i];
+  }
+  EXPECT_EQ(prs.reference_pose()[0], 0.064082);  // d15
+  for (double l0 : {0.3, 0.31}) {
+    const Model fb = Model(models::fourbar()).with_parameter("l0", l0);
+    const Eigen::VectorXd q = fb.reference_pose();
+    EXPECT_EQ(q[0], 1.5708) << "l0 = " << l0;
+    const double l1 = fb.parameter("l1"), l2 = fb.parameter("l2"), l3 = fb.parameter("l3");
+    const Eigen::Vector2d C(l1 * std::cos(q[0]), l1 * std::sin(q[0])), P(l0, 0);
+    const double d = (P - C).norm(), a = (l2 * l2 - l3 * l3 + d * d) / (2 * d), h = std::sqrt(l2 * l2 - a * a);
+    const Eigen::Vector2d e = (P - C) / d, n(-e.y(), e.x()), R = C + a * e + h * n;  // the file's branch
+    EXPECT_NEAR(q[1], std::atan2(R.y() - C.y(), R.x() - C.x()) - q[0], 1e-12) << "l0 = " << l0;
+    EXPECT_NEAR(q[2], std::atan2(R.y(), R.x() - l0), 1e-12) << "l0 = " << l0;
+  }
+}
+
 TEST(GeneralRuntime, AssemblyAlongACrankMotionMatchesDifferences) {
   Model fb(models::fourbar());
   Eigen::VectorXd last = fb.reference_pose();

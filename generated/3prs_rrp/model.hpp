@@ -44,7 +44,7 @@ inline constexpr bool parameter_lower_open[] = {true, true, true, false, true, f
 inline constexpr bool parameter_upper_open[] = {true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true, true};
 inline constexpr const char* parameter_ranges[] = {"(0, 1.5707963267948966)", "(0, inf)", "(0, inf)", "[0, inf)", "", "[0, inf)", "", "", "", "", "", "", "", "", "", "", "", "", "", "", "", "", "", "", "", ""};
 // The model's reference pose projected onto the constraints (Gauss-Newton), an assembled pose.
-inline constexpr double reference_pose[] = {0.064082000514838991, 0.064082000514838991, 0.064082000514838991, 0.0, 0.0, 0.0, 0.0, 0.0, 0.52559999777053412, 0.0, 0.0, 0.0};
+inline constexpr double reference_pose[] = {0.064082, 0.064082, 0.064082, 0.0, 0.0, 0.0, 0.0, 0.0, 0.52559999741386687, 0.0, 0.0, 0.0};
 inline constexpr const char* constraint_names[] = {"rod_length1", "rod_length2", "rod_length3", "leg_plane1", "leg_plane2", "leg_plane3"};
 inline constexpr const char* point_names[] = {"B1", "C1", "B2", "C2", "B3", "C3", "q", "e"};
 inline constexpr const char* frame_names[] = {"leg1_1", "leg1_2", "leg1_3", "leg1_4", "leg1_5", "leg1_6z", "leg1_6", "leg1_7z", "leg1_7", "leg1_8z", "leg1_8", "leg1_9z", "leg1_9", "leg1_10", "leg1_11", "leg1_12", "leg2_1", "leg2_2", "leg2_3", "leg2_4", "leg2_5", "leg2_6z", "leg2_6", "leg2_7z", "leg2_7", "leg2_8z", "leg2_8", "leg2_9z", "leg2_9", "leg2_10", "leg2_11", "leg2_12", "leg3_1", "leg3_2", "leg3_3", "leg3_4", "leg3_5", "leg3_6z", "leg3_6", "leg3_7z", "leg3_7", "leg3_8z", "leg3_8", "leg3_9z", "leg3_9", "leg3_10", "leg3_11", "leg3_12", "platform", "arm_13", "arm_14", "arm_15", "tool"};

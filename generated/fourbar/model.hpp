@@ -44,7 +44,7 @@ inline constexpr bool parameter_lower_open[] = {true, true, true, true, true, tr
 inline constexpr bool parameter_upper_open[] = {true, true, true, true, true, true, true, true, true};
 inline constexpr const char* parameter_ranges[] = {"(0, inf)", "(0, inf)", "(0, inf)", "(0, inf)", "", "", "", "", ""};
 // The model's reference pose projected onto the constraints (Gauss-Newton), an assembled pose.
-inline constexpr double reference_pose[] = {1.5646842925791393, -1.2852224891004762, 1.3845585424379894};
+inline constexpr double reference_pose[] = {1.5708, -1.2909853804466258, 1.3878425878277036};
 inline constexpr const char* constraint_names[] = {"loop_x", "loop_y"};
 inline constexpr const char* point_names[] = {"coupler_end", "rocker_end"};
 inline constexpr const char* frame_names[] = {"crank", "coupler", "rocker"};

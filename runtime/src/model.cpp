@@ -194,7 +194,8 @@ void Model::update(const std::vector<int>& changed, const std::string& context) 
     check_finite_dynamics(changed.empty() ? "" : naming(changed));
     return;
   }
-  Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(g.coordinate_references, g.nq);
+  const Eigen::Map<const Eigen::VectorXd> file_reference(g.coordinate_references, g.nq);
+  Eigen::VectorXd q = file_reference;
   Eigen::VectorXd G(g.nc);
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J(g.nc, g.nq);
   auto eval = [&]() {
@@ -202,15 +203,28 @@ void Model::update(const std::vector<int>& changed, const std::string& context) 
     g.constraint_jacobian(q.data(), nullptr, nullptr, pe_.data(), J.data());
   };
   const std::string who = naming(geometry);
-  // Gauss-Newton with minimum-norm steps: the nearest assembled pose (generator/derive.cpp, check_mobility).
-  for (int it = 0; it < 50 && g.nc > 0; ++it) {
+  // Gauss-Newton with minimum-norm steps as hybridyn-gen does (generator/derive.cpp, check_mobility): with the
+  // motors held at the file's values first (the assembly there), else over every coordinate (the nearest
+  // assembled pose). held: the motors held; a non-finite step then only ends that try.
+  auto project = [&](bool held) {
+    q = file_reference;
+    for (int it = 0; it < 50 && g.nc > 0; ++it) {
+      eval();
+      if (!G.allFinite() || !J.allFinite()) {
+        if (held) return false;
+        throw std::invalid_argument(who + "the constraints are not finite on the way from the model file's "
+                                          "reference pose to an assembled one");
+      }
+      if (G.norm() < 1e-14) break;
+      if (held)
+        for (int a = 0; a < g.nu; ++a) J.col(g.actuated_coordinates[a]).setZero();
+      q -= Eigen::MatrixXd(J).completeOrthogonalDecomposition().solve(G);
+    }
+    if (g.nc == 0) return true;
     eval();
-    if (!G.allFinite() || !J.allFinite())
-      throw std::invalid_argument(who + "the constraints are not finite on the way from the model file's "
-                                        "reference pose to an assembled one");
-    if (G.norm() < 1e-14) break;
-    q -= Eigen::MatrixXd(J).completeOrthogonalDecomposition().solve(G);
-  }
+    return G.norm() <= 1e-12;
+  };
+  if (g.nu == 0 || !project(true)) project(false);
   if (g.nc > 0) {
     eval();
     const double residual = G.norm();
