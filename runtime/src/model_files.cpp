@@ -208,18 +208,27 @@ const GeneratedModel* open_library(const fs::path& lib, std::string& why) {
   return nullptr;
 }
 
+// f(entry) for each entry of the folder root; the error where it cannot be
+// read. An entry that vanishes meanwhile (a clear or a build elsewhere) is
+// f's to skip.
+template <class F>
+std::error_code for_each_entry(const fs::path& root, F&& f) {
+  std::error_code ec;
+  for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) f(*it);
+  return ec;
+}
+
 // Build folders of processes killed while compiling (a build takes minutes):
 // removed once a day old. A build in progress elsewhere is younger.
 void remove_abandoned_builds(const fs::path& root) {
-  std::error_code ec;
   const auto day_ago = fs::file_time_type::clock::now() - std::chrono::hours(24);
-  for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
-    const fs::path p = it->path();
-    if (p.filename().string().rfind("build.", 0) != 0 || !it->is_directory(ec)) continue;
+  for_each_entry(root, [&](const fs::directory_entry& entry) {
+    const fs::path& p = entry.path();
+    std::error_code ec;
+    if (p.filename().string().rfind("build.", 0) != 0 || !entry.is_directory(ec)) return;
     const auto when = fs::last_write_time(p, ec);
     if (!ec && when < day_ago) fs::remove_all(p, ec);
-    ec.clear();
-  }
+  });
 }
 
 // An entry's description beside it (KEY.txt): the model's name and the file
@@ -245,16 +254,15 @@ bool entry_name(const fs::path& p, const char* extension) {
 constexpr auto kUnusedEntryLifetime = std::chrono::hours(24 * 30);
 
 void remove_unused_entries(const fs::path& root) {
-  std::error_code ec;
   const auto limit = fs::file_time_type::clock::now() - kUnusedEntryLifetime;
-  for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
-    const fs::path p = it->path();
+  for_each_entry(root, [&](const fs::directory_entry& entry) {
+    const fs::path& p = entry.path();
     std::error_code e;
-    if (!entry_name(p, ".so") || !it->is_regular_file(e)) continue;
+    if (!entry_name(p, ".so") || !entry.is_regular_file(e)) return;
     const auto when = fs::last_write_time(p, e);
     // A process that has it loaded keeps its mapping: unlinking is safe.
     if (!e && when < limit) fs::remove(p, e), fs::remove(description_of(p), e);
-  }
+  });
 }
 
 }  // namespace
@@ -273,16 +281,16 @@ std::vector<ModelFileCacheEntry> model_file_cache_entries(const ModelFileOptions
   const fs::path root = model_file_cache_folder(o);
   std::error_code ec;
   if (!fs::exists(root, ec)) return entries;  // nothing cached yet
-  for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
-    const fs::path p = it->path();
+  const std::error_code unread = for_each_entry(root, [&](const fs::directory_entry& it) {
+    const fs::path& p = it.path();
     std::error_code e;
-    if (!entry_name(p, ".so") || !it->is_regular_file(e)) continue;
+    if (!entry_name(p, ".so") || !it.is_regular_file(e)) return;
     ModelFileCacheEntry entry;
     entry.library = p.string();
     entry.bytes = fs::file_size(p, e);
-    if (e) continue;  // removed while listed (a clear or a build elsewhere)
+    if (e) return;  // removed while listed (a clear or a build elsewhere)
     const auto when = fs::last_write_time(p, e);
-    if (e) continue;
+    if (e) return;
     // file_time_type's clock to the system clock (C++17 has no clock_cast): through now on both.
     entry.last_used = std::chrono::system_clock::to_time_t(
         std::chrono::system_clock::now() +
@@ -291,8 +299,8 @@ std::vector<ModelFileCacheEntry> model_file_cache_entries(const ModelFileOptions
     std::getline(in, entry.model);
     std::getline(in, entry.source);
     entries.push_back(entry);
-  }
-  if (ec) throw std::runtime_error("cannot read the cache folder " + root.string() + ": " + ec.message());
+  });
+  if (unread) throw std::runtime_error("cannot read the cache folder " + root.string() + ": " + unread.message());
   std::sort(entries.begin(), entries.end(),
             [](const ModelFileCacheEntry& a, const ModelFileCacheEntry& b) { return a.last_used > b.last_used; });
   return entries;
@@ -307,13 +315,13 @@ int clear_model_file_cache(const ModelFileOptions& o) {
   }
   // Descriptions left without their library (a build that died between its two renames).
   const fs::path root = model_file_cache_folder(o);
-  std::error_code ec;
   std::vector<fs::path> orphans;
-  for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
+  for_each_entry(root, [&](const fs::directory_entry& it) {
     std::error_code e;
-    fs::path so = it->path();
-    if (entry_name(it->path(), ".txt") && !fs::exists(so.replace_extension(".so"), e)) orphans.push_back(it->path());
-  }
+    fs::path so = it.path();
+    if (entry_name(it.path(), ".txt") && !fs::exists(so.replace_extension(".so"), e)) orphans.push_back(it.path());
+  });
+  std::error_code ec;
   for (const fs::path& p : orphans) fs::remove(p, ec);
   remove_abandoned_builds(root);
   return removed;
