@@ -361,6 +361,34 @@ def test_tool_inverse_kinematics_round_trip(prs3):
     np.testing.assert_allclose(R2, R, atol=1e-10)
 
 
+def test_id_along_rows_far_apart_stays_in_the_reference_poses_mode(fourbar, tmp_path):
+    """`id --trajectory` with the four-bar's crank 2.5 rad from one row to the next (rates given): the
+    rows are followed along the spline in sub-steps, so the last row's pose is the reference pose's mode
+    (forward_kinematics without a seed, theta3 = 1.714), not the other one a single Newton solve from the
+    previous row lands in (theta3 = -1.069). Its efforts are those of inverse_dynamics at that pose, and
+    those of the same motion sampled finely."""
+    m = fourbar
+    a0, a1 = 1.5708, -0.93531571
+    rate = (a1 - a0) / 1.0
+    results = []
+    for rows in (2, 101):
+        csv, out = tmp_path / f"rows{rows}.csv", tmp_path / f"rows{rows}_out.csv"
+        t = np.linspace(0.0, 1.0, rows)
+        csv.write_text("t,theta1,theta1_dot,theta1_ddot\n" + "".join(f"{s!r},{a0 + rate * s!r},{rate!r},0\n" for s in t))
+        run_cli("id", "--model", "fourbar", "--trajectory", csv, "--out", out)
+        results.append(np.loadtxt(out, delimiter=",", skiprows=1)[-1])
+    q = m.forward_kinematics([a1])
+    assert q[2] > 1.7 and q[2] < 1.72
+    roles = m.coordinate_roles()
+    qd = np.zeros(m.nq)
+    qd[roles["actuated"][0]] = rate
+    qd = m.consistent_rates(q, qd)
+    qdd = m.consistent_accelerations(q, qd, np.zeros(m.nq))
+    efforts = m.inverse_dynamics(q, qd, qdd).efforts
+    np.testing.assert_allclose(results[0][1], efforts[0], rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(results[0], results[1], rtol=1e-9, atol=1e-12)
+
+
 # ---- simulation ---------------------------------------------------------------------------------
 
 def test_simulate_matches_the_command_line(fourbar, tmp_path):

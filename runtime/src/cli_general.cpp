@@ -353,14 +353,25 @@ void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, c
   InverseDynamicsWorkspace ws(m);
   InverseDynamicsResult r;
   char b[40];
-  double worst_condition = 0, worst_t = traj.start();
+  double worst_condition = 0, worst_t = traj.start(), previous_t = traj.start();
   for (double t : traj.times()) {
     traj.sample(t, a, ad, add);
     Eigen::VectorXd q, qd = Eigen::VectorXd::Zero(g.nq), qdd = Eigen::VectorXd::Zero(g.nq);
     try {
       // The previous row's pose seeds the next: one assembly mode throughout,
       // the reference pose's from the first row on (fk's without a seed).
-      q = t == traj.times().front() ? assemble_from(m, a, seed).pose.q : assemble(m, a, seed).q;
+      // Rows far apart are followed along the spline in sub-steps of at most
+      // kFollowStep (rad or m), each pose seeding the next: one Newton solve
+      // over a long step can land in another mode (a Jansen leg's loop near
+      // its fold, with rows 0.157 rad of crank apart, did).
+      if (t == traj.times().front()) {
+        q = assemble_from(m, a, seed).pose.q;
+      } else {
+        const double span = (a - traj.value(previous_t)).cwiseAbs().maxCoeff();
+        const int n = std::min(kMaxFollowSteps, std::max(1, static_cast<int>(std::ceil(span / kFollowStep))));
+        for (int k = 1; k < n; ++k) seed = assemble(m, traj.value(previous_t + (t - previous_t) * k / n), seed).q;
+        q = assemble(m, a, seed).q;
+      }
       for (int i = 0; i < g.nu; ++i) {
         qd[roles.actuated[i]] = ad[i];
         qdd[roles.actuated[i]] = add[i];
@@ -375,6 +386,7 @@ void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, c
       throw std::runtime_error(csv + ": at t = " + b + " s: " + e.what());
     }
     seed = q;
+    previous_t = t;
     if (r.condition > worst_condition) worst_condition = r.condition, worst_t = t;
     std::snprintf(b, sizeof b, "%.17g", t);
     f << b;
