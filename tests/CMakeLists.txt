@@ -291,6 +291,21 @@ hybridyn_cli_test(ERROR id_trajectory_negative_smoothing "hybridyn: error: traje
   --out ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
 hybridyn_cli_test(ERROR id_trajectory_missing_column "hybridyn: error: .*fivebar_trajectory.csv:1: no column for the actuated coordinate 'd15'"
   hybridyn id --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_trajectory.csv --out ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
+# A trajectory file's columns: one named twice is refused (which would be
+# used?); a file written with ';' says so; given rates whose sign is wrong
+# (theta1 rises 0.1 rad per 0.1 s, theta1_dot says -1 rad/s) get a NOTE.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/duplicate.csv "t,theta1,theta1\n0,1.5708,1.5708\n0.1,1.6708,1.7708\n")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/semicolons.csv "t;theta1\n0;1.5708\n0.1;1.6708\n")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/rates_sign.csv "t,theta1,theta1_dot\n0,1.5708,-1\n0.1,1.6708,-1\n0.2,1.7708,-1\n")
+hybridyn_cli_test(ERROR id_trajectory_duplicate_column
+  "hybridyn: error: .*duplicate.csv:1: the column 'theta1' appears twice \\(columns 2 and 3\\)"
+  hybridyn id --model fourbar --trajectory ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/duplicate.csv --out ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
+hybridyn_cli_test(ERROR id_trajectory_semicolons
+  "hybridyn: error: .*semicolons.csv:1: the first column must be 't', got 't;theta1' \\(the columns are separated by ';': expected ',', with '\\.' as the decimal point\\)"
+  hybridyn id --model fourbar --trajectory ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/semicolons.csv --out ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
+hybridyn_cli_test(OUTPUT id_trajectory_rates_disagree
+  "NOTE: .*rates_sign.csv: theta1_dot: the given rates disagree with the samples: from line 2 to line 3 \\(t = 0 to 0\\.1 s\\) the values change at 1 per s, the rates given there average -1; the given rates are used\nwrote "
+  hybridyn id --model fourbar --trajectory ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/rates_sign.csv --out ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/rates_sign_out.csv)
 hybridyn_cli_test(OUTPUT fourbar_simulate "simulated fourbar from 0 s to 0\\.5 s: .*energy balance"
   hybridyn simulate --model fourbar --to 0.5 --csv ${CMAKE_CURRENT_BINARY_DIR}/fourbar_sim.csv)
 hybridyn_cli_test(OUTPUT fourbar_spring_info_json "\"force_elements\": \\[\n *\"spring\",\n *\"drive\",\n *\"tip_load\",\n *\"rocker_torque\"\n *\\]"

@@ -389,6 +389,31 @@ def test_id_along_rows_far_apart_stays_in_the_reference_poses_mode(fourbar, tmp_
     np.testing.assert_allclose(results[0], results[1], rtol=1e-9, atol=1e-12)
 
 
+def test_id_along_an_angle_read_modulo_2pi_is_the_unwrapped_motion(tmp_path):
+    """The four-bar's crank turning once in 2 s, written as an encoder reports it (wrapped into
+    [-pi, pi)) and with a UTF-8 byte order mark (a spreadsheet's "CSV UTF-8"): the column is unwrapped
+    with a NOTE naming the step, and the efforts are those of the same motion written unwrapped. The
+    spline through the 2 pi jump gave efforts of 1e5."""
+    t = np.linspace(0.0, 2.0, 81)
+    theta = 1.5708 + np.pi * t
+    wrapped = (theta + np.pi) % (2 * np.pi) - np.pi
+    plain, encoder = tmp_path / "plain.csv", tmp_path / "encoder.csv"
+    plain.write_text("t,theta1\n" + "".join(f"{a!r},{b!r}\n" for a, b in zip(t, theta)))
+    encoder.write_bytes(b"\xef\xbb\xbf" + ("t,theta1\n" + "".join(f"{a!r},{b!r}\n" for a, b in zip(t, wrapped))).encode())
+    out = []
+    for csv in (plain, encoder):
+        target = tmp_path / (csv.stem + "_out.csv")
+        stdout, _ = run_cli("id", "--model", "fourbar", "--trajectory", csv, "--out", target)
+        out.append((stdout, np.loadtxt(target, delimiter=",", skiprows=1)))
+    assert "NOTE" not in out[0][0]
+    k = int(np.argmax(np.abs(np.diff(wrapped)) > np.pi)) + 1  # the row after the jump
+    assert re.search(rf"NOTE: .*encoder.csv: theta1: the angle jumps by -6\.[0-9]+ rad from line {k + 1} to line {k + 2} "
+                     r"\(t = [0-9.]+ to [0-9.]+ s\), more than pi: taken as read modulo 2 pi, and unwrapped \(1 such step\)",
+                     out[1][0]), out[1][0]
+    np.testing.assert_allclose(out[1][1], out[0][1], rtol=1e-9, atol=1e-9)
+    assert np.abs(out[1][1][:, 1]).max() < 10  # T1, N m
+
+
 # ---- simulation ---------------------------------------------------------------------------------
 
 def test_simulate_matches_the_command_line(fourbar, tmp_path):

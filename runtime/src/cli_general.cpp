@@ -340,6 +340,7 @@ void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, c
                                        double smoothing) {
   if (out.empty()) throw std::invalid_argument("--trajectory: give --out FILE.csv for the efforts");
   const ActuatorTrajectory traj(m, csv, smoothing);
+  for (const std::string& note : traj.notes()) std::printf("NOTE: %s: %s\n", csv.c_str(), note.c_str());
   const GeneratedModel& g = m.generated();
   const CoordinateRoles roles = coordinate_roles(m);
   prepare_output_file(out);
@@ -456,6 +457,7 @@ void simulate(const Model& m, const SimulateRequest& rq) {
 
 void singular_along_trajectory(const Model& m, const std::string& csv, double step, double smoothing) {
   const ActuatorTrajectory traj(m, csv, smoothing);
+  for (const std::string& note : traj.notes()) std::printf("NOTE: %s: %s\n", csv.c_str(), note.c_str());
   const double span = traj.end() - traj.start();
   if (!(step > 0)) step = span / 200;
   if (step > span) {

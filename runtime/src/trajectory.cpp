@@ -3,7 +3,9 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -32,8 +34,20 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
   if (!in) throw std::runtime_error(path + ": cannot open the trajectory file");
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(path + ": empty trajectory file");
+  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte order mark (a spreadsheet's "CSV UTF-8")
   const std::vector<std::string> header = split(line);
-  if (header.empty() || header[0] != "t") throw std::runtime_error(path + ":1: the first column must be 't'");
+  if (header.empty() || header[0] != "t") {
+    std::string got = header.empty() ? std::string() : header[0];
+    if (got.size() > 40) got = got.substr(0, 40) + "...";
+    const bool semicolons = line.find(';') != std::string::npos && line.find(',') == std::string::npos;
+    throw std::runtime_error(path + ":1: the first column must be 't', got '" + got + "'" +
+                             (semicolons ? " (the columns are separated by ';': expected ',', with '.' as the decimal point)" : ""));
+  }
+  for (std::size_t k = 0; k < header.size(); ++k)
+    for (std::size_t j = 0; j < k; ++j)
+      if (header[j] == header[k] && !header[k].empty())
+        throw std::runtime_error(path + ":1: the column '" + header[k] + "' appears twice (columns " +
+                                 std::to_string(j + 1) + " and " + std::to_string(k + 1) + ")");
   const GeneratedModel& g = m.generated();
   auto find = [&](const std::string& n) {
     for (std::size_t k = 0; k < header.size(); ++k)
@@ -102,6 +116,60 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
       if (given_rates_) rate_(i, a) = rows[i][dcol[a]];
       if (given_accelerations_) acceleration_(i, a) = rows[i][ddcol[a]];
     }
+  char b[320];
+  for (int a = 0; a < g.nu; ++a) {
+    const int c = g.actuated_coordinates[a];
+    const std::string name = g.coordinate_names[c];
+    // An angle read modulo 2 pi (an encoder's, or atan2's): a step of more
+    // than pi between rows is taken as a wrap, and the column unwrapped; the
+    // spline through the jump would give rates and accelerations of 1e5.
+    if (g.coordinate_is_angle[c]) {
+      int wraps = 0, first = -1;
+      double turns = 0;
+      for (int i = 1; i < n; ++i) {
+        const double step = rows[i][col[a]] - rows[i - 1][col[a]];
+        const double k = std::round(step / (2 * M_PI));
+        if (std::fabs(step) > M_PI && k != 0) {
+          if (first < 0) first = i;
+          ++wraps;
+          turns -= k;
+        }
+        value_(i, a) = rows[i][col[a]] + 2 * M_PI * turns;
+      }
+      if (wraps) {
+        std::snprintf(b, sizeof b,
+                      "%s: the angle jumps by %.4g rad from line %d to line %d (t = %.10g to %.10g s), more than pi: "
+                      "taken as read modulo 2 pi, and unwrapped (%d such step%s)",
+                      name.c_str(), rows[first][col[a]] - rows[first - 1][col[a]], first + 1, first + 2,
+                      t_[first - 1], t_[first],
+                      wraps, wraps == 1 ? "" : "s");
+        notes_.push_back(b);
+      }
+    }
+    // Given rates against the samples' differences: the mean of the two
+    // rows' rates is the difference quotient up to O(h^2) for a smooth
+    // motion, far from it for a sign or unit slip.
+    if (given_rates_) {
+      double worst = 0, scale = 0;
+      int at = 1;
+      for (int i = 1; i < n; ++i) {
+        const double h = t_[i] - t_[i - 1], quotient = (value_(i, a) - value_(i - 1, a)) / h;
+        const double off = std::fabs(quotient - 0.5 * (rate_(i - 1, a) + rate_(i, a)));
+        scale = std::max({scale, std::fabs(quotient), std::fabs(rate_(i, a)), std::fabs(rate_(i - 1, a))});
+        if (off > worst) worst = off, at = i;
+      }
+      if (worst > 0.1 * scale) {
+        std::snprintf(b, sizeof b,
+                      "%s_dot: the given rates disagree with the samples: from line %d to line %d (t = %.10g to %.10g "
+                      "s) the values change at %.4g per s, the rates given there average %.4g; the given rates are "
+                      "used",
+                      name.c_str(), at + 1, at + 2, t_[at - 1], t_[at],
+                      (value_(at, a) - value_(at - 1, a)) / (t_[at] - t_[at - 1]),
+                      0.5 * (rate_(at - 1, a) + rate_(at, a)));
+        notes_.push_back(b);
+      }
+    }
+  }
   // Natural cubic (smoothing) spline, Reinsch's form: with h_i = t_{i+1} - t_i,
   // Q (n x n-2) the second differences, R (n-2 x n-2) tridiagonal,
   //   (R + lambda Q^T Q) gamma = Q^T y,   f = y - lambda Q gamma,

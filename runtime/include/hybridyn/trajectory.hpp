@@ -38,6 +38,11 @@ class ActuatorTrajectory {
   Eigen::VectorXd value(double t) const;
   // The largest |y_i - f(t_i)| over samples and coordinates (0 when interpolating).
   double smoothing_residual() const { return smoothing_residual_; }
+  // What the reader changed or doubts, one sentence each (the command line
+  // prints them as NOTEs): an angle column unwrapped where it stepped by more
+  // than pi between rows (read modulo 2 pi), given rates that disagree with
+  // the samples' differences by more than a tenth of their scale.
+  const std::vector<std::string>& notes() const { return notes_; }
 
  private:
   std::vector<double> t_;
@@ -45,6 +50,7 @@ class ActuatorTrajectory {
   Eigen::MatrixXd curvature_;                    // the spline's second derivatives at the samples
   bool given_rates_ = false, given_accelerations_ = false;
   double smoothing_residual_ = 0;
+  std::vector<std::string> notes_;
 };
 
 }  // namespace hybridyn
