@@ -407,8 +407,14 @@ Model parse(const std::string& text, const std::string& file, bool imported) {
     fail(root["name"], child(c, "name"), "expected a model name of letters, digits and '_', got '" + m.name + "'");
   if (root["title"]) m.title = scalar(root["title"], child(c, "title"));
 
-  std::set<std::string> names = {"world", "pi", "Pi"};
+  std::set<std::string> names = {"world"};
   auto claim = [&](const std::string& n, const YAML::Node& node, const Ctx& cc) {
+    // GiNaC's reader takes these as its constants whatever a symbol table
+    // says: a parameter named Euler would silently be 0.5772 in the code.
+    for (const char* constant : {"pi", "Pi", "Euler", "Catalan", "I"})
+      if (n == constant)
+        fail(node, cc, "the name '" + n + "' is reserved: expressions read pi, Pi, Euler, Catalan and I as constants "
+                       "(pi, Euler's gamma 0.5772, Catalan's 0.9160, the imaginary unit); choose another");
     if (!names.insert(n).second) fail(node, cc, "the name '" + n + "' is used twice (or is reserved)");
   };
 

@@ -203,7 +203,7 @@ std::string translate_urdf(const UrdfImport& in) {
     auto [it, fresh] = owner.emplace(native, what);
     if (!fresh) fail(file, what + " and " + it->second + " both become the name '" + native + "' in the native model; rename one");
   };
-  for (const char* reserved : {"world", "pi", "Pi", "g", "t"}) owner[reserved] = std::string("a reserved name");
+  for (const char* reserved : {"world", "pi", "Pi", "Euler", "Catalan", "I", "g", "t"}) owner[reserved] = std::string("a reserved name");
   owner.erase("world");
   frame_of[root] = "world";
   take("world", "the root link '" + root + "'");

@@ -194,6 +194,12 @@ TEST(Generator, ErrorsNameTheFileLineKeyAndWhatWasExpected) {
       {"format: hybridyn-model 1", "format: hybridyn-model 2", "expected 'hybridyn-model 1'"},
       {"parent: crank,", "parent: rocker,", "unknown parent frame 'rocker'"},
       {"{name: theta3, unit: rad, reference: 1.40}", "{name: theta1, unit: rad, reference: 1.40}", "used twice"},
+      // GiNaC's reader takes Euler, Catalan and I as its constants whatever the symbol table says.
+      {"  m1: {value: 0.5,", "  Euler: {value: 0.5,",
+       "parameters.Euler: the name 'Euler' is reserved: expressions read pi, Pi, Euler, Catalan and I as constants"},
+      {"  m1: {value: 0.5,", "  Catalan: {value: 0.5,", "the name 'Catalan' is reserved"},
+      {"  m1: {value: 0.5,", "  I: {value: 0.5,", "the name 'I' is reserved"},
+      {"{name: theta3, unit: rad, reference: 1.40}", "{name: pi, unit: rad, reference: 1.40}", "the name 'pi' is reserved"},
       {"components: [x, y]", "components: [x, x]", "component listed twice"},
       {"reference: 1.40}", "reference: 1.40}\n  - {name: theta5, unit: rad, reference: 0}", "Gruebler"},
       // A coordinate is an angle or a length, in SI units; one name per effort.
