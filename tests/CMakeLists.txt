@@ -526,6 +526,9 @@ hybridyn_cli_test(ERROR nan_strokes "hybridyn: error: --strokes: values must be 
 hybridyn_cli_test(ERROR nan_middle_stroke "hybridyn: error: --strokes: values must be finite, got nan as value 2 of 3" hybridyn fk --strokes 0.9,nan,0.1)
 hybridyn_cli_test(ERROR inf_position "hybridyn: error: --position: values must be finite, got inf as value 1 of 3" hybridyn ik --position inf,0,0.6)
 hybridyn_cli_test(ERROR wrong_count "--strokes: At least 3 required but received 2" hybridyn fk --strokes 0.06,0.06)
+# An empty value (a script's --actuated "$THETA" with THETA unset) was read as 0.
+hybridyn_cli_test(ERROR empty_value "hybridyn: error: --actuated: an empty value \\(expected a number between each two commas; an unset shell variable\\?\\)"
+  hybridyn fk --model fourbar --actuated " ")
 hybridyn_cli_test(ERROR out_of_reach "hybridyn: error: forward kinematics did not converge in 50 iterations \\(max \\|Gamma\\| = [0-9.e+-]+\\) for d15 = 3"
   hybridyn fk --strokes 3,3,3)
 hybridyn_cli_test(ERROR ik_unreachable "hybridyn: error: inverse kinematics did not converge .*the pose is out of the platform's and arm's reach"

@@ -55,6 +55,18 @@ CLI::Validator whole_number(long long lo, long long hi) {
 }
 
 // A finite number > 0 of seconds (a step); "nan", "-1", "0" say what was expected.
+// Each value of a comma-separated list: an empty one (--actuated "" from an
+// unset shell variable, or "1,,2") would otherwise be read as 0 or dropped.
+CLI::Validator listed_value() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        if (s.find_first_not_of(" \t") == std::string::npos)
+          return "an empty value (expected a number between each two commas; an unset shell variable?)";
+        return "";
+      },
+      "NUMBER");
+}
+
 CLI::Validator positive_seconds() {
   return CLI::Validator(
       [](std::string& s) -> std::string {
@@ -169,15 +181,15 @@ int main(int argc, char** argv) {
   bool all_modes = false;
   auto* cmd_fk = app.add_subcommand("fk", "forward kinematics: actuated coordinates -> the assembled pose (3PRS-RRP: slider strokes and arm joints -> platform and tool pose)");
   std::vector<double> actuated_values;
-  cmd_fk->add_option("--actuated", actuated_values, "any model: the actuated coordinates' values in effort order")->delimiter(',');
-  cmd_fk->add_option("--strokes", strokes, "3PRS-RRP: d15,d25,d35 (m)")->delimiter(',')->expected(3);
-  cmd_fk->add_option("--arm", arm, "theta13,theta14,s15 (rad, rad, m)")->delimiter(',')->expected(3)->capture_default_str();
-  cmd_fk->add_option("--seed", seed, "a full pose (nq values, coordinate order) to start Newton from; default the reference pose")->delimiter(',');
+  cmd_fk->add_option("--actuated", actuated_values, "any model: the actuated coordinates' values in effort order")->delimiter(',')->check(listed_value());
+  cmd_fk->add_option("--strokes", strokes, "3PRS-RRP: d15,d25,d35 (m)")->delimiter(',')->check(listed_value())->expected(3);
+  cmd_fk->add_option("--arm", arm, "theta13,theta14,s15 (rad, rad, m)")->delimiter(',')->check(listed_value())->expected(3)->capture_default_str();
+  cmd_fk->add_option("--seed", seed, "a full pose (nq values, coordinate order) to start Newton from; default the reference pose")->delimiter(',')->check(listed_value());
   cmd_fk->add_flag("--all-modes", all_modes, "every real assembly mode, not just the Newton solution");
   auto* cmd_ik = app.add_subcommand("ik", "inverse kinematics: the tool's pose -> every coordinate (3PRS-RRP: arm joints, platform pose and strokes)");
-  cmd_ik->add_option("--position", position, "the tool point in world, x,y,z (m; 3PRS-RRP: e)")->required()->delimiter(',')->expected(3);
-  cmd_ik->add_option("--rotation", rotation, "R_WT row-major, 9 values; omitted: the position alone (3PRS-RRP without --json: the home tool orientation)")->delimiter(',')->expected(9);
-  cmd_ik->add_option("--seed", seed, "a full pose (nq values, coordinate order) to start from; default the reference pose")->delimiter(',');
+  cmd_ik->add_option("--position", position, "the tool point in world, x,y,z (m; 3PRS-RRP: e)")->required()->delimiter(',')->check(listed_value())->expected(3);
+  cmd_ik->add_option("--rotation", rotation, "R_WT row-major, 9 values; omitted: the position alone (3PRS-RRP without --json: the home tool orientation)")->delimiter(',')->check(listed_value())->expected(9);
+  cmd_ik->add_option("--seed", seed, "a full pose (nq values, coordinate order) to start from; default the reference pose")->delimiter(',')->check(listed_value());
   std::string case_name = "alpha";
   double step = 0.1;
   auto* cmd_sing = app.add_subcommand("singular", "locate the singular points along a path of the actuated coordinates (--trajectory; 3PRS-RRP: a case study of MODEL.md)");
@@ -200,7 +212,7 @@ int main(int argc, char** argv) {
   cmd_id->add_option("--time", time,
                      "time on the case study (s); with --state, the time t the model's force elements see")
       ->capture_default_str();
-  cmd_id->add_option("--state", state, "instead: q,qd,qdd (3 nq values), a consistent state")->delimiter(',');
+  cmd_id->add_option("--state", state, "instead: q,qd,qdd (3 nq values), a consistent state")->delimiter(',')->check(listed_value());
   std::string id_trajectory, id_out;
   cmd_id->add_option("--trajectory", id_trajectory,
                      "any model: a CSV with t and the actuated coordinates (optionally <name>_dot, <name>_ddot)");
@@ -223,11 +235,11 @@ int main(int argc, char** argv) {
   cmd_sim->add_option("--q0", q0_values,
                       "any model: the initial coordinates (default the reference pose); assembled from its actuated "
                       "values, the others the seed")
-      ->delimiter(',');
+      ->delimiter(',')->check(listed_value());
   cmd_sim->add_option("--qd0", qd0_values,
                       "any model: the initial rates (default zero); the loop-passive ones are solved from J qd = 0")
-      ->delimiter(',');
-  cmd_sim->add_option("--efforts", effort_values, "any model: constant efforts (default zero)")->delimiter(',');
+      ->delimiter(',')->check(listed_value());
+  cmd_sim->add_option("--efforts", effort_values, "any model: constant efforts (default zero)")->delimiter(',')->check(listed_value());
   cmd_sim->add_option("--rtol", rtol, "relative error tolerance")->capture_default_str();
   cmd_sim->add_option("--atol", atol, "absolute error tolerance")->capture_default_str();
   std::string out_dir = "out";
@@ -271,10 +283,10 @@ int main(int argc, char** argv) {
   std::vector<double> draw_q, draw_view;
   double draw_time = 0;
   auto* cmd_draw = app.add_subcommand("draw", "a 3D line drawing of the model at a pose (PNG, gnuplot)");
-  cmd_draw->add_option("--q", draw_q, "an assembled pose, nq values (default the reference pose)")->delimiter(',');
+  cmd_draw->add_option("--q", draw_q, "an assembled pose, nq values (default the reference pose)")->delimiter(',')->check(listed_value());
   cmd_draw->add_option("--case", case_name, "3PRS-RRP: the pose of a case study, alpha or beta (with --time)");
   cmd_draw->add_option("--time", draw_time, "time on the case study (s)")->capture_default_str();
-  cmd_draw->add_option("--view", draw_view, "azimuth,elevation (deg)")->delimiter(',')->expected(2);
+  cmd_draw->add_option("--view", draw_view, "azimuth,elevation (deg)")->delimiter(',')->check(listed_value())->expected(2);
   cmd_draw->add_flag("--labels", draw_req.labels, "the named points' names");
   cmd_draw->add_flag("--script", draw_req.keep_script,
                      "keep the gnuplot script beside the PNG (OUT.gp; gnuplot OUT.gp redraws it), to restyle the drawing");
