@@ -303,6 +303,9 @@ hybridyn_cli_test(ERROR id_trajectory_duplicate_column
 hybridyn_cli_test(ERROR id_trajectory_semicolons
   "hybridyn: error: .*semicolons.csv:1: the first column must be 't', got 't;theta1' \\(the columns are separated by ';': expected ',', with '\\.' as the decimal point\\)"
   hybridyn id --model fourbar --trajectory ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/semicolons.csv --out ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
+hybridyn_cli_test(ERROR id_trajectory_out_is_the_input
+  "hybridyn: error: --out .*rates_sign.csv is the trajectory file itself: writing the efforts would replace it; give another file"
+  hybridyn id --model fourbar --trajectory ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/rates_sign.csv --out ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/../csv_checks/rates_sign.csv)
 hybridyn_cli_test(OUTPUT id_trajectory_rates_disagree
   "NOTE: .*rates_sign.csv: theta1_dot: the given rates disagree with the samples: from line 2 to line 3 \\(t = 0 to 0\\.1 s\\) the values change at 1 per s, the rates given there average -1; the given rates are used\nwrote "
   hybridyn id --model fourbar --trajectory ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/rates_sign.csv --out ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/rates_sign_out.csv)

@@ -9,6 +9,7 @@
 #include <iterator>
 #include <map>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -339,6 +340,12 @@ void inverse_dynamics(const Model& m, const Eigen::VectorXd& q, const Eigen::Vec
 void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, const std::string& out,
                                        double smoothing) {
   if (out.empty()) throw std::invalid_argument("--trajectory: give --out FILE.csv for the efforts");
+  {
+    std::error_code ec;
+    if (std::filesystem::equivalent(out, csv, ec))
+      throw std::invalid_argument("--out " + out + " is the trajectory file itself: writing the efforts would replace "
+                                  "it; give another file");
+  }
   const ActuatorTrajectory traj(m, csv, smoothing);
   for (const std::string& note : traj.notes()) std::printf("NOTE: %s: %s\n", csv.c_str(), note.c_str());
   const GeneratedModel& g = m.generated();
