@@ -1048,8 +1048,9 @@ PYBIND11_MODULE(hybridyn, mod) {
       "simulate",
       [](PyModel& m, const py::object& q0, const py::object& qd0, double t_end, const py::object& efforts,
          double rtol, double atol, const std::string& stabilization, double output_step, double max_step,
-         double start_time, double baumgarte_omega, bool allow_inconsistent) {
+         double start_time, double baumgarte_omega, bool allow_inconsistent, long long max_steps) {
         hybridyn::ForwardDynamicsOptions o;
+        o.max_steps = max_steps;
         o.allow_inconsistent_start = allow_inconsistent;
         o.relative_tolerance = rtol;
         o.absolute_tolerance = atol;
@@ -1137,7 +1138,7 @@ PYBIND11_MODULE(hybridyn, mod) {
       },
       "q0"_a, "qd0"_a, "t_end"_a, "efforts"_a = py::none(), py::kw_only(), "rtol"_a = 1e-10, "atol"_a = 1e-10,
       "stabilization"_a = "projection", "output_step"_a = 0.01, "max_step"_a = 0.01, "start_time"_a = 0.0,
-      "baumgarte_omega"_a = 20.0, "allow_inconsistent"_a = false,
+      "baumgarte_omega"_a = 20.0, "allow_inconsistent"_a = false, "max_steps"_a = hybridyn::ForwardDynamicsOptions{}.max_steps,
       "Integrates the forward dynamics from a consistent state (q0, qd0) (nq,) each, for t_end seconds\n"
       "(adaptive Cash-Karp 5(4), error control rtol/atol, constraint stabilization 'projection',\n"
       "'baumgarte' (omega baumgarte_omega 1/s) or 'none').\n\n"
@@ -1148,6 +1149,7 @@ PYBIND11_MODULE(hybridyn, mod) {
       "A consistent start: q0 from forward_kinematics, qd0 from consistent_rates; another is refused\n"
       "(ValueError naming max |Gamma| or max |J qd| and its tolerance) unless allow_inconsistent (to go on\n"
       "from the last sample of a run that drifted, say).\n"
+      "max_steps: the most integrator steps for the run; past it SimulationError names the time reached.\n"
       "Raises ValueError, SingularConfigurationError, SimulationError (with the time).");
 
   // ---- the terms of the equations of motion

@@ -309,6 +309,12 @@ hybridyn_cli_test(ERROR id_trajectory_out_is_the_input
 hybridyn_cli_test(OUTPUT id_trajectory_rates_disagree
   "NOTE: .*rates_sign.csv: theta1_dot: the given rates disagree with the samples: from line 2 to line 3 \\(t = 0 to 0\\.1 s\\) the values change at 1 per s, the rates given there average -1; the given rates are used\nwrote "
   hybridyn id --model fourbar --trajectory ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/rates_sign.csv --out ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/rates_sign_out.csv)
+# A step budget: efforts of 1e12 N m made a user's run take millions of
+# steps of 1e-11 s, silently, for minutes; past --max-steps it stops naming
+# the time reached and the fastest coordinate.
+hybridyn_cli_test(ERROR simulate_step_budget
+  "hybridyn: error: simulate: 10 steps \\(the limit, max_steps\\) by t = [0-9.e-]+ s of 1 s, the last of [0-9.e-]+ s; the fastest coordinate theta[123] moves at [0-9.e+-]+ rad/s: the efforts or the state are far beyond the model's scale, or the motion is stiff; raise max_steps \\(--max-steps\\)"
+  hybridyn simulate --model fourbar --efforts 1e12 --to 1 --max-steps 10 --csv ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
 hybridyn_cli_test(OUTPUT fourbar_simulate "simulated fourbar from 0 s to 0\\.5 s: .*energy balance"
   hybridyn simulate --model fourbar --to 0.5 --csv ${CMAKE_CURRENT_BINARY_DIR}/fourbar_sim.csv)
 hybridyn_cli_test(OUTPUT fourbar_spring_info_json "\"force_elements\": \\[\n *\"spring\",\n *\"drive\",\n *\"tip_load\",\n *\"rocker_torque\"\n *\\]"

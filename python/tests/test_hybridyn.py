@@ -440,6 +440,9 @@ def test_simulate_matches_the_command_line(fourbar, tmp_path):
     b = m.simulate(q0, qd0, 0.2, lambda t, q, qd: u)
     np.testing.assert_array_equal(a.q, b.q)
     assert a.input_work[-1] != 0
+    # A run past its step budget stops, naming how far it came (efforts of 1e12 took millions of steps, silently).
+    with pytest.raises(hybridyn.SimulationError, match=r"^simulate: 10 steps \(the limit, max_steps\) by t = [0-9.e-]+ s of 0\.5 s"):
+        m.simulate(q0, qd0, 0.5, max_steps=10)
     # A state that is no motion of the four-bar is refused, not integrated.
     bent = q0.copy()
     bent[roles["loop_passive"][0]] += 0.1

@@ -701,6 +701,8 @@ SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen
           "relative " << o.relative_tolerance << ", absolute " << o.absolute_tolerance;
     throw std::invalid_argument(os.str());
   }
+  if (!(o.max_steps >= 1))
+    throw std::invalid_argument("simulate: max_steps must be at least 1, got " + std::to_string(o.max_steps));
   // From a state that is no motion of the mechanism, the trajectory, its
   // drift and its energy balance would mean nothing.
   const MotionInconsistency c =
@@ -774,6 +776,19 @@ SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen
   record(t);
   int next = 1;
   while (t < t_end - 1e-12) {
+    if (r.accepted_steps + r.rejected_steps >= o.max_steps) {
+      // The fastest coordinate says why the steps are small.
+      Eigen::Index fastest = 0;
+      const double rate = nq ? Eigen::Map<const Eigen::VectorXd>(x.data() + nq, nq).cwiseAbs().maxCoeff(&fastest) : 0.0;
+      std::ostringstream os;
+      os << "simulate: " << r.accepted_steps + r.rejected_steps << " steps (the limit, max_steps) by t = " << t0 + t
+         << " s of " << t0 + t_end << " s, the last of " << dt << " s";
+      if (nq) os << "; the fastest coordinate " << m.generated().coordinate_names[fastest] << " moves at " << rate
+                 << (m.generated().coordinate_is_angle[fastest] ? " rad/s" : " m/s");
+      os << ": the efforts or the state are far beyond the model's scale, or the motion is stiff; raise max_steps "
+            "(--max-steps) for a run that is meant";
+      throw SimulationError(os.str());
+    }
     const double t_out = std::min(t_end, next * o.output_step);
     dt = std::min({dt, o.max_step, t_out - t});
     if (stepper.try_step(system, x, t, dt) == odeint::success) {

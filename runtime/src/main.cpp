@@ -242,6 +242,9 @@ int main(int argc, char** argv) {
   cmd_sim->add_option("--efforts", effort_values, "any model: constant efforts (default zero)")->delimiter(',')->check(listed_value());
   cmd_sim->add_option("--rtol", rtol, "relative error tolerance")->capture_default_str();
   cmd_sim->add_option("--atol", atol, "absolute error tolerance")->capture_default_str();
+  long long max_steps = hybridyn::ForwardDynamicsOptions{}.max_steps;
+  cmd_sim->add_option("--max-steps", max_steps, "the most integrator steps for the run (refused past it, naming the time reached)")
+      ->check(whole_number(1, 1000000000000LL))->capture_default_str();
   std::string out_dir = "out";
   double case_step = 0.1;
   bool quiet = false;
@@ -503,6 +506,7 @@ int main(int argc, char** argv) {
       r.to = sim_to_set ? t_to : r.from + 1.0;
       r.options.relative_tolerance = rtol;
       r.options.absolute_tolerance = atol;
+      r.options.max_steps = max_steps;
       if (stab == "projection") r.options.stabilization = hybridyn::Stabilization::Projection;
       else if (stab == "baumgarte") r.options.stabilization = hybridyn::Stabilization::Baumgarte;
       else if (stab == "none") r.options.stabilization = hybridyn::Stabilization::None;

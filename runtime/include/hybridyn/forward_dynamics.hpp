@@ -48,6 +48,11 @@ struct ForwardDynamicsOptions {
   double absolute_tolerance = 1e-10, relative_tolerance = 1e-10;  // integrator error control
   double output_step = 0.01;      // s between recorded samples
   double max_step = 0.01;         // s
+  // simulate: the most integrator steps (accepted and rejected) for the run.
+  // Past it SimulationError names the time reached and the step size: a
+  // state or efforts far beyond the model's scale (efforts of 1e12, rates of
+  // 1e8) would otherwise take millions of tiny steps, silently, for minutes.
+  long long max_steps = 500000;
   // Refuse the KKT solve beyond this kappa_1 estimate (conditioning.hpp;
   // SingularConfigurationError); infinity skips the estimate. The
   // structured solve runs the estimate only where an upper bound of kappa_1
@@ -67,8 +72,9 @@ struct ForwardDynamicsOptions {
   bool allow_inconsistent_start = false;
 };
 
-// The integration cannot go on (the step size fell below 1e-12 s, or the state
-// could not be brought back onto the constraints); what() says which and when.
+// The integration cannot go on (the step size fell below 1e-12 s, the steps
+// passed max_steps, or the state could not be brought back onto the
+// constraints); what() says which and when.
 class SimulationError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
