@@ -558,6 +558,11 @@ hybridyn_cli_test(ERROR singular_trajectory_out_of_reach
 hybridyn_cli_test(OUTPUT simulate_assembles_q0
   "NOTE: --q0 was assembled from its actuated values \\(the loops did not close\\): the largest change theta2 from -1\\.27 to -1\\.285[0-9]*\n.*NOTE: --qd0 was made consistent .*simulated fourbar"
   hybridyn simulate --model fourbar --q0 1.56468429,-1.27,1.38455854 --qd0 0,1,0 --to 0.01)
+# A closed start whose crank is a whole turn on (1.5708 + 2 pi): no NOTE (it
+# said the loops did not close, the angle only wrapped), and the run starts
+# at the angle given.
+hybridyn_cli_test(OUTPUT simulate_q0_whole_turns "^simulated fourbar from 0 s to 0\\.01 s"
+  hybridyn simulate --model fourbar --q0 7.8539853,-1.2909853804466258,1.3878425878277036 --to 0.01 --csv ${CMAKE_CURRENT_BINARY_DIR}/whole_turns.csv)
 # The same four-bar from 0.3 rad, below the crank's limit: nothing searched.
 hybridyn_cli_test(ERROR singular_trajectory_out_of_reach_at_start
   "hybridyn: error: .*fourbar_crank_out_of_reach_at_start.csv: no pose at the trajectory's start t = 0 s: assembly did not converge"

@@ -487,6 +487,12 @@ int main(int argc, char** argv) {
       Eigen::VectorXd a(m.nu());
       for (int i = 0; i < m.nu(); ++i) a[i] = q0[roles.actuated[i]];
       r.q0 = hybridyn::assemble(m, a, q0).q;
+      // assemble gives angles in (-pi, pi]: the given whole turns are kept
+      // (a start at 7.2 rad stays at 7.2, not 0.917), so the run goes on
+      // from the angles written and a closed start is not "changed".
+      for (int i = 0; i < m.nq(); ++i)
+        if (m.generated().coordinate_is_angle[i])
+          r.q0[i] += 2 * M_PI * std::round((q0[i] - r.q0[i]) / (2 * M_PI));
       const Eigen::VectorXd qd_given = r.qd0;
       r.qd0 = hybridyn::consistent_rates(m, r.q0, r.qd0);
       // The start is not the one given where the given one was no motion: say so.
