@@ -176,6 +176,9 @@ hybridyn_cli_test(OUTPUT workspace_serial_arm "wrote [^ ]*/workspace.csv: 7 x 7 
   hybridyn workspace --model puma560 --axes q2,q3 --range-deg 30 --step-deg 10 --threads 2 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_puma)
 add_test(NAME cli.workspace_images COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn>
          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/workspace_images -P ${CMAKE_CURRENT_SOURCE_DIR}/workspace_images.cmake)
+hybridyn_cli_test(ERROR workspace_mobility_one
+  "hybridyn: error: workspace: a map over two axes needs two degrees of freedom in the loops; model fourbar's loops have 3 coordinates and 2 constraint equations: mobility 1"
+  hybridyn workspace --model fourbar --axes theta1,theta2 --out ${CMAKE_CURRENT_BINARY_DIR}/none.png)
 hybridyn_cli_test(ERROR workspace_bad_axis
   "hybridyn: error: --axes: no coordinate 'alfa' in model 3prs_rrp \\(expected one of d15, d25, d35, alpha, beta, gamma, qx, qy, qz, theta13, theta14, s15\\)"
   hybridyn workspace --axes alfa,beta --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_none)

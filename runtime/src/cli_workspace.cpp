@@ -162,6 +162,19 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
   const std::string n1 = r.axes.empty() ? "alpha" : r.axes[0], n2 = r.axes.empty() ? "beta" : r.axes[1];
   const int c1 = coordinate(m, n1, "--axes"), c2 = coordinate(m, n2, "--axes");
   if (c1 == c2) throw std::invalid_argument("--axes: expected two different coordinates, got '" + n1 + "' twice");
+  {
+    // Two axes in the loops need two degrees of freedom there: a one-motor
+    // linkage (a four-bar, a Jansen leg) has one, and prescribed_pose's
+    // "fix more or fewer coordinates" could not be followed.
+    const GeneratedModel& g = m.generated();
+    int loop = 0;
+    for (int i = 0; i < g.nq; ++i) loop += g.loop_coordinates[i] ? 1 : 0;
+    if (!prs3 && g.loop_coordinates[c1] && g.loop_coordinates[c2] && loop - g.nc < 2)
+      throw std::invalid_argument("workspace: a map over two axes needs two degrees of freedom in the loops; model " +
+                                  m.name() + "'s loops have " + std::to_string(loop) + " coordinates and " +
+                                  std::to_string(g.nc) + " constraint equations: mobility " + std::to_string(loop - g.nc) +
+                                  " (sweep a one-motor mechanism with 'singular --trajectory' or 'id --trajectory')");
+  }
   const AxisUnit u1 = axis_unit(m, c1, r), u2 = axis_unit(m, c2, r);
   if (!std::isnan(r.range) && u1.per_si != 1.0 && u2.per_si != 1.0)
     throw std::invalid_argument("--range, --step: for length axes, and '" + n1 + "' and '" + n2 +
