@@ -764,8 +764,21 @@ class Deriver {
       for (int it = 0; it < 50; ++it) {
         eval();
         if (!G.allFinite() || !J.allFinite()) {
-          if (it == 0 || moves == every)
-            throw ModelError(m_.mobility.where, "the constraints are not finite at the reference pose (check the coordinates' reference values)");
+          if (it == 0 || moves == every) {
+            // Which equation: an expression in it (a point's coordinate with
+            // sqrt of a negative number, a division by zero) is not finite.
+            const std::vector<std::string> names = constraint_equation_names(m_);
+            int bad = 0;
+            while (bad + 1 < nc && std::isfinite(G[bad]) && J.row(bad).allFinite()) ++bad;
+            std::ostringstream os;
+            os << "the constraint equation " << names[bad] << " is " << (std::isfinite(G[bad]) ? "finite" : std::isnan(G[bad]) ? "nan" : fmt(G[bad]))
+               << (J.row(bad).allFinite() ? "" : ", its Jacobian row not finite,") << " at "
+               << (it == 0 ? "the reference pose" : "a pose on the way from the reference pose to an assembled one")
+               << ": an expression of a point or frame in it is not finite for these values (the square root of a "
+                  "negative number: a triangle whose sides cannot close; a division by zero), or check the "
+                  "coordinates' reference values";
+            throw ModelError(m_.mobility.where, os.str());
+          }
           break;  // the motors held: the iterates left the region where the loops are defined; all coordinates next
         }
         if (G.norm() < best_norm) best_norm = G.norm(), best = q;

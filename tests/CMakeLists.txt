@@ -176,6 +176,20 @@ hybridyn_cli_test(OUTPUT workspace_serial_arm "wrote [^ ]*/workspace.csv: 7 x 7 
   hybridyn workspace --model puma560 --axes q2,q3 --range-deg 30 --step-deg 10 --threads 2 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_puma)
 add_test(NAME cli.workspace_images COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn>
          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/workspace_images -P ${CMAKE_CURRENT_SOURCE_DIR}/workspace_images.cmake)
+# A parameter value that makes a point's coordinate NaN (a circle intersection
+# whose circles do not meet, here sqrt(l3 - 1) at l3 = 0.3): the constraint named.
+if(HYBRIDYN_HAVE_GENERATOR)
+  file(READ ${PROJECT_SOURCE_DIR}/models/fourbar.yaml fourbar_text)
+  string(REPLACE "at: [l3, 0, 0]}" "at: [\"sqrt(l3 - 0.2)\", 0, 0]}" fourbar_sqrt "${fourbar_text}")
+  if(fourbar_sqrt STREQUAL fourbar_text)
+    message(FATAL_ERROR "tests: models/fourbar.yaml no longer has the rocker_end line this test rewrites")
+  endif()
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/outside/fourbar_sqrt.yaml "${fourbar_sqrt}")
+  hybridyn_cli_test(ERROR not_finite_constraint_named
+    "hybridyn: error: parameter l3 = 0\\.1: the constraint loop_x is not finite at the model file's reference pose for these values: an expression of a point or frame in it is not finite"
+    hybridyn info --model ${CMAKE_CURRENT_BINARY_DIR}/outside/fourbar_sqrt.yaml --set l3=0.1)
+  set_tests_properties(expect_error.not_finite_constraint_named PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/sqrt-cache")
+endif()
 hybridyn_cli_test(ERROR workspace_mobility_one
   "hybridyn: error: workspace: a map over two axes needs two degrees of freedom in the loops; model fourbar's loops have 3 coordinates and 2 constraint equations: mobility 1"
   hybridyn workspace --model fourbar --axes theta1,theta2 --out ${CMAKE_CURRENT_BINARY_DIR}/none.png)

@@ -194,6 +194,10 @@ TEST(Generator, ErrorsNameTheFileLineKeyAndWhatWasExpected) {
       {"format: hybridyn-model 1", "format: hybridyn-model 2", "expected 'hybridyn-model 1'"},
       {"parent: crank,", "parent: rocker,", "unknown parent frame 'rocker'"},
       {"{name: theta3, unit: rad, reference: 1.40}", "{name: theta1, unit: rad, reference: 1.40}", "used twice"},
+      // A point whose coordinate is the square root of a negative number at the file's values: the equation named.
+      {"at: [l3, 0, 0]}", "at: [\"sqrt(l3 - 1)\", 0, 0]}",
+       "the constraint equation loop_x is nan, its Jacobian row not finite, at the reference pose: an expression of a "
+       "point or frame in it is not finite for these values"},
       // GiNaC's reader takes Euler, Catalan and I as its constants whatever the symbol table says.
       {"  m1: {value: 0.5,", "  Euler: {value: 0.5,",
        "parameters.Euler: the name 'Euler' is reserved: expressions read pi, Pi, Euler, Catalan and I as constants"},

@@ -212,8 +212,14 @@ void Model::update(const std::vector<int>& changed, const std::string& context) 
       eval();
       if (!G.allFinite() || !J.allFinite()) {
         if (held) return false;
-        throw std::invalid_argument(who + "the constraints are not finite on the way from the model file's "
-                                          "reference pose to an assembled one");
+        int bad = 0;
+        while (bad + 1 < g.nc && std::isfinite(G[bad]) && J.row(bad).allFinite()) ++bad;
+        throw std::invalid_argument(who + "the constraint " + g.constraint_names[bad] + " is not finite " +
+                                    (it == 0 ? "at the model file's reference pose"
+                                             : "on the way from the model file's reference pose to an assembled one") +
+                                    " for these values: an expression of a point or frame in it is not finite (the "
+                                    "square root of a negative number: a triangle whose sides cannot close; a division "
+                                    "by zero)");
       }
       if (G.norm() < 1e-14) break;
       if (held)
