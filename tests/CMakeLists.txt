@@ -271,6 +271,11 @@ hybridyn_cli_test(OUTPUT fourbar_info_json "\"mobility\": 1,.*\"motors\": 1" hyb
 # info gives sigma_min/sigma_max of J_p at the reference pose, with a NOTE only
 # where it is below 1e-3: none for the four-bar; for a biglide whose reference
 # values assemble on the stretched pose (links along the rail), the NOTE.
+# info lists the file's reference values that assembly moved, as
+# hybridyn-gen does (cli.gen_reference_moved: the same circle intersection).
+hybridyn_cli_test(OUTPUT info_reference_moved
+  "  moved onto the constraints from the model file's reference values \\(by more than 1e-6\\): theta2 from -1\\.27 to -1\\.29098538, theta3 from 1\\.4 to 1\\.38784259\n"
+  hybridyn info --model fourbar)
 hybridyn_cli_test(OUTPUT info_reference_regular
   "there: sigma_min/sigma_max of J_p \\(the passive loop coordinates' block\\) 0\\.[0-9]+\n  point "
   hybridyn info --model fourbar)

@@ -95,6 +95,25 @@ bool has_limits(const GeneratedModel& g, int i) {
 
 }  // namespace
 
+namespace {
+// The coordinates whose reference pose q differs from the model file's
+// reference value by more than 1e-6 (relative above 1; angles modulo 2 pi),
+// the largest change first.
+std::vector<int> moved_references(const Model& m, const Eigen::VectorXd& q) {
+  const GeneratedModel& g = m.generated();
+  std::vector<std::pair<double, int>> changes;
+  for (int i = 0; i < g.nq; ++i) {
+    double d = q[i] - g.coordinate_references[i];
+    if (g.coordinate_is_angle[i]) d = std::remainder(d, 2 * M_PI);
+    if (std::fabs(d) > 1e-6 * std::max(1.0, std::fabs(g.coordinate_references[i]))) changes.emplace_back(-std::fabs(d), i);
+  }
+  std::sort(changes.begin(), changes.end());
+  std::vector<int> out;
+  for (const auto& c : changes) out.push_back(c.second);
+  return out;
+}
+}  // namespace
+
 void info(const Model& m, bool json) {
   const GeneratedModel& g = m.generated();
   const Eigen::VectorXd& q = m.reference_pose();
@@ -130,6 +149,9 @@ void info(const Model& m, bool json) {
     j["motors"] = g.nu;
     j["passive_modes"] = modes_json(m, modes);
     j["reference_pose"] = named(g.coordinate_names, q);
+    ordered_json mv = ordered_json::object();  // the file's values that assembly moved (by more than 1e-6)
+    for (int i : moved_references(m, q)) mv[g.coordinate_names[i]] = g.coordinate_references[i];
+    j["reference_moved_from"] = mv;
     j["reference_residual"] = residual;
     if (g.nc > 0) {
       const BlockConditioning f = singularity_measures(m, q).forward;
@@ -178,6 +200,15 @@ void info(const Model& m, bool json) {
   }
   std::printf("\n  reference pose:");
   for (int i = 0; i < g.nq; ++i) std::printf(" %s=%.12g", g.coordinate_names[i], q[i]);
+  // Where assembly moved the file's reference values (as hybridyn-gen
+  // reports): a length in cm or an angle in degrees shows here.
+  const std::vector<int> moved = moved_references(m, q);
+  if (!moved.empty()) {
+    std::printf("\n  moved onto the constraints from the model file's reference values (by more than 1e-6):");
+    for (std::size_t k = 0; k < moved.size(); ++k)
+      std::printf("%s %s from %.9g to %.9g", k ? "," : "", g.coordinate_names[moved[k]],
+                  g.coordinate_references[moved[k]], q[moved[k]]);
+  }
   std::printf("\n  there: |Gamma| = %.3g, K = %.6g J, U = %.6g J\n", residual, kinetic_energy(m, q, zero),
               potential_energy(m, q));
   // The reference pose outside the file's own limits (a parameter change
