@@ -65,7 +65,7 @@ void report(const Derivation& d, std::ostream& os) {
     }
     os << "\n  mobility: " << mo.coordinates - mo.jacobian_rank << " = " << mo.coordinates << " coordinates - rank "
        << mo.jacobian_rank << " of J (|Gamma| = " << mo.residual;
-    if (mo.constraint_equations > 0) os << ", sigma_min/sigma_max = " << mo.sigma_min / mo.sigma_max;
+    if (mo.constraint_equations > 0) os << ", sigma_min/sigma_max of J = " << mo.sigma_min / mo.sigma_max;
     os << "); " << motors << " motors"
        << (motors == mo.coordinates - mo.jacobian_rank ? " (fully actuated)"
            : motors < mo.coordinates - mo.jacobian_rank ? " (under-actuated: fewer motors than the mobility)"
@@ -77,7 +77,7 @@ void report(const Derivation& d, std::ostream& os) {
      << " (|Gamma| = " << mo.residual;
   // An open chain has no constraint Jacobian to condition (0/0 would print nan).
   if (mo.constraint_equations > 0)
-    os << ", sigma_min/sigma_max = " << mo.sigma_min / mo.sigma_max;
+    os << ", sigma_min/sigma_max of J = " << mo.sigma_min / mo.sigma_max;
   os << ")\n";
   // The file's reference values were brought onto the constraints: a large
   // change is a wrong value or another assembly mode, and should be seen.
