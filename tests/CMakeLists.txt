@@ -558,6 +558,11 @@ hybridyn_cli_test(ERROR nan_middle_stroke "hybridyn: error: --strokes: values mu
 hybridyn_cli_test(ERROR inf_position "hybridyn: error: --position: values must be finite, got inf as value 1 of 3" hybridyn ik --position inf,0,0.6)
 hybridyn_cli_test(ERROR wrong_count "--strokes: At least 3 required but received 2" hybridyn fk --strokes 0.06,0.06)
 # An empty value (a script's --actuated "$THETA" with THETA unset) was read as 0.
+# Consistent rates of 1e160 (the four-bar's crank at 1e160 rad/s): Jdot qd
+# overflows; it said "max |J qdd + Jdot qd| = nan, tolerance inf".
+hybridyn_cli_test(ERROR id_state_overflow
+  "hybridyn: error: --state: qd or qdd is too large for double precision: J qdd \\+ Jdot qd overflows \\(max \\|qd\\| = 1e\\+160, max \\|qdd\\| = 0\\)"
+  hybridyn id --model fourbar --state 1.5708,-1.2909853804466258,1.3878425878277036,1e+160,-9.41907420874474e+159,5.3703963081929044e+159,0,0,0)
 hybridyn_cli_test(ERROR empty_value "hybridyn: error: --actuated: an empty value \\(expected a number between each two commas; an unset shell variable\\?\\)"
   hybridyn fk --model fourbar --actuated " ")
 hybridyn_cli_test(ERROR out_of_reach "hybridyn: error: forward kinematics did not converge in 50 iterations \\(max \\|Gamma\\| = [0-9.e+-]+\\) for d15 = 3"

@@ -92,6 +92,13 @@ MotionInconsistency inconsistency(const Model& m, const ConstRef& q, const Const
     std::snprintf(b, sizeof b, "qd violates the velocity constraints (max |J qd| = %.3g, tolerance %.3g)", res.velocity,
                   tol.velocity);
     r.what = W::Velocity;
+  } else if (qdd && (!std::isfinite(res.acceleration) || !std::isfinite(tol.acceleration))) {
+    // qd of 1e160: Jdot qd (quadratic in qd) overflows, and NaN <= inf says nothing.
+    std::snprintf(b, sizeof b,
+                  "qd or qdd is too large for double precision: J qdd + Jdot qd overflows (max |qd| = %.3g, max "
+                  "|qdd| = %.3g)",
+                  qd.cwiseAbs().maxCoeff(), qdd->cwiseAbs().maxCoeff());
+    r.what = W::Acceleration;
   } else if (qdd && !(res.acceleration <= tol.acceleration)) {
     std::snprintf(b, sizeof b,
                   "qdd violates the acceleration constraints (max |J qdd + Jdot qd| = %.3g, tolerance %.3g)",
