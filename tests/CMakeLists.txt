@@ -294,6 +294,9 @@ hybridyn_cli_test(OUTPUT fourbar_fk "coordinates: theta1=1\\.2 theta2=.*max \\|G
 # 2.5 rad from the reference crank angle: followed, the rocker stays on the
 # reference pose's side (theta3 = 1.714); one Newton solve from the reference
 # pose (--seed) lands in the other mode (theta3 = -1.069).
+# An actuated angle beyond pi is printed as given (assembly wraps it).
+hybridyn_cli_test(OUTPUT fourbar_fk_whole_turns "coordinates: theta1=7 theta2="
+  hybridyn fk --model fourbar --actuated 7)
 hybridyn_cli_test(OUTPUT fourbar_fk_followed "theta3=1\\.714[0-9]*\n.*followed from the reference pose in 5[01] steps"
   hybridyn fk --model fourbar --actuated -0.93531571)
 hybridyn_cli_test(OUTPUT fourbar_fk_seeded "theta3=-1\\.068[0-9]*\n.*Newton iterations from the seed"

@@ -272,6 +272,13 @@ void forward_kinematics(const Model& m, const Eigen::VectorXd& actuated, const E
   } else {
     f = assemble_from(m, actuated, seed);
   }
+  // Assembly gives angles in (-pi, pi]: the actuated ones are printed as
+  // given (--actuated 7 is theta1=7, not 0.717).
+  const GeneratedModel& gm = m.generated();
+  for (int a = 0; a < gm.nu; ++a) {
+    const int i = gm.actuated_coordinates[a];
+    if (gm.coordinate_is_angle[i]) f.pose.q[i] += 2 * M_PI * std::round((actuated[a] - f.pose.q[i]) / (2 * M_PI));
+  }
   const AssemblyResult& r = f.pose;
   // How near the pose is to a forward singularity, where the actuators no
   // longer determine it (assembly refuses only beyond condition 1e10).
