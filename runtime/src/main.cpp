@@ -64,7 +64,7 @@ CLI::Validator listed_value() {
           return "an empty value (expected a number between each two commas; an unset shell variable?)";
         return "";
       },
-      "NUMBER");
+      "");  // no description: the option's type stays "FLOAT" in CLI11's messages
 }
 
 CLI::Validator positive_seconds() {
