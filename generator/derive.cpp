@@ -800,9 +800,29 @@ class Deriver {
     // from the reference starts at the values written). Where that does not
     // close the loops (the values out of reach, or J_p singular on the way),
     // over every coordinate: the nearest assembled pose.
+    // The held pose is kept only if it is about as near the reference values
+    // as the nearest assembled pose (3 times its largest change, angles
+    // modulo 2 pi): large minimum-norm steps with the motors held, where J_p
+    // is ill-conditioned at the file's values, can land in another mode.
     bool any_motor = false;
     for (int i = 0; i < nq_; ++i) passive[i] = !m_.coordinates[i].actuated, any_motor = any_motor || m_.coordinates[i].actuated;
-    if (!any_motor || !(project(passive) <= 1e-12)) project(every);
+    auto largest_change = [&]() {
+      double d = 0;
+      for (int i = 0; i < nq_; ++i) {
+        const double c = q[i] - m_.coordinates[i].reference;
+        d = std::max(d, std::fabs(m_.coordinates[i].unit == "rad" ? std::remainder(c, 2 * M_PI) : c));
+      }
+      return d;
+    };
+    project(every);
+    if (any_motor) {
+      const std::vector<double> nearest = q;
+      const double nearest_change = largest_change();
+      if (!(project(passive) <= 1e-12 && largest_change() <= 3 * nearest_change + 1e-9)) {
+        q = nearest;
+        eval();
+      }
+    }
     // Moves below rounding level (1e-13, of the coordinate's unit or relative
     // to a reference above 1) are put back: a coordinate the constraints
     // leave at its reference would otherwise carry 1e-25 of noise whose bits

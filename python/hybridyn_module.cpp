@@ -393,7 +393,7 @@ struct PyForwardDynamics {
 struct PyTrajectory {
   py::array_t<double> t, q, qd, kinetic, potential, input_work, dissipated_work, spring_energy, force_work,
       damping_work, position_drift, velocity_drift;
-  int accepted_steps = 0, rejected_steps = 0;
+  long long accepted_steps = 0, rejected_steps = 0;
 };
 struct PyToolIK {
   py::array_t<double> q;
@@ -720,7 +720,8 @@ PYBIND11_MODULE(hybridyn, mod) {
                     "likely a jump of the pose across the gap); 0 otherwise.")
       .def_readonly("end", &hybridyn::PathSingularity::end,
                     "The path's last pose (none past t_high: it leaves the workspace at its edge, or the assembly\n"
-                    "cannot follow it through a branch point), with J_p within 1e-3 of singular; forward, t = t_low.");
+                    "cannot follow it through a branch point), with J_p within 1e-3 of singular and ten times nearer\n"
+                    "than at the walk's step before; forward, t = t_low.");
   using hybridyn::PathDiscontinuity;
   py::class_<PathDiscontinuity>(mod, "PathDiscontinuity",
                                 "A sign change of det J_p or det J_a across which the path jumps (another assembly\n"

@@ -176,11 +176,13 @@ hybridyn_cli_test(OUTPUT workspace_serial_arm "wrote [^ ]*/workspace.csv: 7 x 7 
   hybridyn workspace --model puma560 --axes q2,q3 --range-deg 30 --step-deg 10 --threads 2 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_puma)
 add_test(NAME cli.workspace_images COMMAND ${CMAKE_COMMAND} -DHYBRIDYN=$<TARGET_FILE:hybridyn>
          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/workspace_images -P ${CMAKE_CURRENT_SOURCE_DIR}/workspace_images.cmake)
-# A parameter value that makes a point's coordinate NaN (a circle intersection
-# whose circles do not meet, here sqrt(l3 - 1) at l3 = 0.3): the constraint named.
+# A parameter value that makes a point's coordinate NaN (as a circle
+# intersection whose circles do not meet): the rocker end at sqrt(2 l3^2 -
+# 0.04), which is l3 = 0.2 at the file's value and NaN at l3 = 0.1; the
+# constraint named.
 if(HYBRIDYN_HAVE_GENERATOR)
   file(READ ${PROJECT_SOURCE_DIR}/models/fourbar.yaml fourbar_text)
-  string(REPLACE "at: [l3, 0, 0]}" "at: [\"sqrt(l3 - 0.2)\", 0, 0]}" fourbar_sqrt "${fourbar_text}")
+  string(REPLACE "at: [l3, 0, 0]}" "at: [\"sqrt(2*l3^2 - 0.04)\", 0, 0]}" fourbar_sqrt "${fourbar_text}")
   if(fourbar_sqrt STREQUAL fourbar_text)
     message(FATAL_ERROR "tests: models/fourbar.yaml no longer has the rocker_end line this test rewrites")
   endif()
@@ -335,10 +337,11 @@ hybridyn_cli_test(OUTPUT id_trajectory_rates_disagree
   "NOTE: .*rates_sign.csv: theta1_dot: the given rates disagree with the samples: from line 2 to line 3 \\(t = 0 to 0\\.1 s\\) the values change at 1 per s, the rates given there average -1; the given rates are used\nwrote "
   hybridyn id --model fourbar --trajectory ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/rates_sign.csv --out ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/rates_sign_out.csv)
 # A step budget: efforts of 1e12 N m made a user's run take millions of
-# steps of 1e-11 s, silently, for minutes; past --max-steps it stops naming
-# the time reached and the fastest coordinate.
+# steps of 1e-11 s, silently, for minutes; past the span's steps at max_step
+# (1 s / 0.01 s = 100) and --max-steps more it stops, naming the time
+# reached and the fastest coordinate.
 hybridyn_cli_test(ERROR simulate_step_budget
-  "hybridyn: error: simulate: 10 steps \\(the limit, max_steps\\) by t = [0-9.e-]+ s of 1 s, the last of [0-9.e-]+ s; the fastest coordinate theta[123] moves at [0-9.e+-]+ rad/s: the efforts or the state are far beyond the model's scale, or the motion is stiff; raise max_steps \\(--max-steps\\)"
+  "hybridyn: error: simulate: 1[01][0-9] steps by t = [0-9.e-]+ s of 1 s, the limit \\(the span at max_step 0\\.01 s, and max_steps 10 more\\); the step size is now [0-9.e-]+ s, the fastest coordinate theta[123] at [0-9.e+-]+ rad/s: efforts or a state far beyond the model's scale, or a stiff motion, make the steps this small; raise max_steps \\(--max-steps\\)"
   hybridyn simulate --model fourbar --efforts 1e12 --to 1 --max-steps 10 --csv ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
 hybridyn_cli_test(OUTPUT fourbar_simulate "simulated fourbar from 0 s to 0\\.5 s: .*energy balance"
   hybridyn simulate --model fourbar --to 0.5 --csv ${CMAKE_CURRENT_BINARY_DIR}/fourbar_sim.csv)
@@ -561,13 +564,18 @@ hybridyn_cli_test(ERROR nan_middle_stroke "hybridyn: error: --strokes: values mu
 hybridyn_cli_test(ERROR inf_position "hybridyn: error: --position: values must be finite, got inf as value 1 of 3" hybridyn ik --position inf,0,0.6)
 hybridyn_cli_test(ERROR wrong_count "--strokes: At least 3 required but received 2" hybridyn fk --strokes 0.06,0.06)
 # An empty value (a script's --actuated "$THETA" with THETA unset) was read as 0.
+hybridyn_cli_test(ERROR empty_value "hybridyn: error: --actuated: an empty value \\(expected a number between each two commas; an unset shell variable\\?\\)"
+  hybridyn fk --model fourbar --actuated " ")
+# An empty field ("$A,$B" with one unset): CLI11 drops it while splitting.
+hybridyn_cli_test(ERROR empty_field "hybridyn: error: --seed: an empty value in '1\\.5708,,1\\.39' \\(expected a number between each two commas"
+  hybridyn fk --model fourbar --actuated 1.2 --seed 1.5708,,1.39)
+hybridyn_cli_test(ERROR empty_last_field "hybridyn: error: --actuated: an empty value in '1\\.2,'"
+  hybridyn fk --model fourbar --actuated=1.2,)
 # Consistent rates of 1e160 (the four-bar's crank at 1e160 rad/s): Jdot qd
 # overflows; it said "max |J qdd + Jdot qd| = nan, tolerance inf".
 hybridyn_cli_test(ERROR id_state_overflow
   "hybridyn: error: --state: qd or qdd is too large for double precision: J qdd \\+ Jdot qd overflows \\(max \\|qd\\| = 1e\\+160, max \\|qdd\\| = 0\\)"
   hybridyn id --model fourbar --state 1.5708,-1.2909853804466258,1.3878425878277036,1e+160,-9.41907420874474e+159,5.3703963081929044e+159,0,0,0)
-hybridyn_cli_test(ERROR empty_value "hybridyn: error: --actuated: an empty value \\(expected a number between each two commas; an unset shell variable\\?\\)"
-  hybridyn fk --model fourbar --actuated " ")
 hybridyn_cli_test(ERROR out_of_reach "hybridyn: error: forward kinematics did not converge in 50 iterations \\(max \\|Gamma\\| = [0-9.e+-]+\\) for d15 = 3"
   hybridyn fk --strokes 3,3,3)
 hybridyn_cli_test(ERROR ik_unreachable "hybridyn: error: inverse kinematics did not converge .*the pose is out of the platform's and arm's reach"
@@ -581,7 +589,7 @@ hybridyn_cli_test(ERROR ik_unreachable "hybridyn: error: inverse kinematics did 
 # J_p next to singular there, is the singular point where the trajectory
 # leaves the workspace; then the refusal to call the rest searched.
 hybridyn_cli_test(ERROR singular_trajectory_out_of_reach
-  "^1 singular points along .*\n  t = 1\\.415629314: forward \\(type II\\); sigma_min/sigma_max of J_p [0-9.]+e-0[5-9], of J_a 1\n    the trajectory's last pose: none is found past t = 1\\.4156293140[0-9]* \\(the trajectory leaves the workspace at its edge there, or the assembly cannot follow it through the singular pose, where branches meet\\)\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[5-9] at t = 1\\.415629314, .*hybridyn: error: .*fourbar_crank_out_of_reach.csv: the search stopped at the forward singular point t = 1\\.415629314 s, short of the trajectory's end 2 s: assembly did not converge"
+  "^1 singular points along .*\n  t = 1\\.415629314: forward \\(type II\\); sigma_min/sigma_max of J_p [0-9.]+e-0[5-9], of J_a 1\n    the trajectory's last pose: none at t = 1\\.4156293140[0-9]*, just after \\(the trajectory leaves the workspace at its edge there, or the assembly cannot follow it through the singular pose, where branches meet\\)\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[5-9] at t = 1\\.415629314, .*hybridyn: error: .*fourbar_crank_out_of_reach.csv: the search stopped at the forward singular point t = 1\\.415629314 s, short of the trajectory's end 2 s: assembly did not converge"
   hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_out_of_reach.csv)
 # A start that is no motion is assembled, and the run says so (theta2 = -1.27
 # is the four-bar file's unassembled value; the loop closes near -1.285).
@@ -589,10 +597,9 @@ hybridyn_cli_test(OUTPUT simulate_assembles_q0
   "NOTE: --q0 was assembled from its actuated values \\(the loops did not close\\): the largest change theta2 from -1\\.27 to -1\\.285[0-9]*\n.*NOTE: --qd0 was made consistent .*simulated fourbar"
   hybridyn simulate --model fourbar --q0 1.56468429,-1.27,1.38455854 --qd0 0,1,0 --to 0.01)
 # A closed start whose crank is a whole turn on (1.5708 + 2 pi): no NOTE (it
-# said the loops did not close, the angle only wrapped), and the run starts
-# at the angle given.
+# said the loops did not close, the angle only wrapped).
 hybridyn_cli_test(OUTPUT simulate_q0_whole_turns "^simulated fourbar from 0 s to 0\\.01 s"
-  hybridyn simulate --model fourbar --q0 7.8539853,-1.2909853804466258,1.3878425878277036 --to 0.01 --csv ${CMAKE_CURRENT_BINARY_DIR}/whole_turns.csv)
+  hybridyn simulate --model fourbar --q0 7.853985307179586,-1.2909853804466258,1.3878425878277036 --to 0.01 --csv ${CMAKE_CURRENT_BINARY_DIR}/whole_turns.csv)
 # The same four-bar from 0.3 rad, below the crank's limit: nothing searched.
 hybridyn_cli_test(ERROR singular_trajectory_out_of_reach_at_start
   "hybridyn: error: .*fourbar_crank_out_of_reach_at_start.csv: no pose at the trajectory's start t = 0 s: assembly did not converge"

@@ -34,8 +34,6 @@ TEST(GeneralRuntime, RolesComeFromTheDescriptor) {
   EXPECT_TRUE(r.free_passive.empty());
 }
 
-// The four-bar's crank turns; assembly follows it, and its rates and
-// accelerations are the derivatives of the assembled path.
 // The reference pose holds the motors at the model file's values (the
 // four-bar's crank at 1.5708 rad, the 3PRS-RRP's strokes at 0.064082 m), in
 // the generated pose and when a geometry change makes the runtime assemble it
@@ -61,6 +59,8 @@ TEST(GeneralRuntime, TheReferencePoseHoldsTheMotorsAtTheFilesValues) {
   }
 }
 
+// The four-bar's crank turns; assembly follows it, and its rates and
+// accelerations are the derivatives of the assembled path.
 TEST(GeneralRuntime, AssemblyAlongACrankMotionMatchesDifferences) {
   Model fb(models::fourbar());
   Eigen::VectorXd last = fb.reference_pose();
@@ -712,19 +712,6 @@ TEST(GeneralRuntime, SerialArmDynamicsWithoutConstraints) {
 namespace hybridyn::test {
 namespace {
 
-// A five-bar whose crank theta1 turns a whole revolution, each pose assembled
-// from the reference pose (a fixed seed): Newton lands in another working
-// mode where the seed's basin changes, and det J_p and det J_a change sign
-// across those jumps without passing through zero. None is a singular point:
-// J_p and J_a are far from singular on both sides, and following the same
-// motion by continuation (each pose seeded from the previous) crosses no
-// sign change at all.
-// The minima of sigma_min/sigma_max are searched, the determinants' are not:
-// a path standing still (both ratios constant) is asked exactly once per
-// step, whatever the signs of det J_p and det J_a (a negative determinant was
-// once taken for a minimum below the search's limit, at every step). A path
-// that passes near a singular pose (a V-shaped minimum between two steps)
-// gets the search.
 // The same four-bar driven by its crank, theta1 = 1 - t, assembled by hand
 // (rocker end R on the circles of radius l2 round the crank end C and l3 round
 // the rocker pivot P): no pose once |P - C| < l2 - l3, at theta1* =
@@ -767,6 +754,19 @@ TEST(GeneralRuntime, PathThatLeavesTheWorkspaceAtAFoldEndsAtASingularPoint) {
   EXPECT_EQ(r.smallest_forward_ratio, p.measures.forward.ratio());
 }
 
+// A five-bar whose crank theta1 turns a whole revolution, each pose assembled
+// from the reference pose (a fixed seed): Newton lands in another working
+// mode where the seed's basin changes, and det J_p and det J_a change sign
+// across those jumps without passing through zero. None is a singular point:
+// J_p and J_a are far from singular on both sides, and following the same
+// motion by continuation (each pose seeded from the previous) crosses no
+// sign change at all.
+// The minima of sigma_min/sigma_max are searched, the determinants' are not:
+// a path standing still (both ratios constant) is asked exactly once per
+// step, whatever the signs of det J_p and det J_a (a negative determinant was
+// once taken for a minimum below the search's limit, at every step). A path
+// that passes near a singular pose (a V-shaped minimum between two steps)
+// gets the search.
 TEST(GeneralRuntime, PathWalkSearchesTheRatiosMinimaOnly) {
   const Model fb(models::fivebar());
   const double pi = std::acos(-1.0);

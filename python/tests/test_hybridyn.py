@@ -441,8 +441,9 @@ def test_simulate_matches_the_command_line(fourbar, tmp_path):
     np.testing.assert_array_equal(a.q, b.q)
     assert a.input_work[-1] != 0
     # A run past its step budget stops, naming how far it came (efforts of 1e12 took millions of steps, silently).
-    with pytest.raises(hybridyn.SimulationError, match=r"^simulate: 10 steps \(the limit, max_steps\) by t = [0-9.e-]+ s of 0\.5 s"):
-        m.simulate(q0, qd0, 0.5, max_steps=10)
+    with pytest.raises(hybridyn.SimulationError, match=r"^simulate: [56][0-9] steps by t = [0-9.e-]+ s of 0\.5 s, the limit "
+                                                       r"\(the span at max_step 0\.01 s, and max_steps 10 more\)"):
+        m.simulate(q0, qd0, 0.5, efforts=np.array([1e12]), max_steps=10)
     # A state that is no motion of the four-bar is refused, not integrated.
     bent = q0.copy()
     bent[roles["loop_passive"][0]] += 0.1
@@ -956,7 +957,7 @@ def test_simulate_with_constant_efforts_stops_on_ctrl_c():
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
-            fb.simulate(fb.reference_pose, np.zeros(fb.nq), 50.0, efforts=np.array([1e6, 0.0]))
+            fb.simulate(fb.reference_pose, np.zeros(fb.nq), 50.0, efforts=np.array([1e6, 0.0]), max_steps=10**15)
     finally:
         timer.cancel()
     assert time.monotonic() - start < 5.0

@@ -414,8 +414,24 @@ void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, c
         q = assemble_from(m, a, seed).pose.q;
       } else {
         const double span = (a - traj.value(previous_t)).cwiseAbs().maxCoeff();
-        const int n = std::min(kMaxFollowSteps, std::max(1, static_cast<int>(std::ceil(span / kFollowStep))));
-        for (int k = 1; k < n; ++k) seed = assemble(m, traj.value(previous_t + (t - previous_t) * k / n), seed).q;
+        const int n = static_cast<int>(std::min<double>(kMaxFollowSteps, std::max(1.0, std::ceil(span / kFollowStep))));
+        // Where a sub-step has no pose (the spline between two rows overshoots
+        // past the workspace's edge, which the rows themselves respect), the
+        // row is one solve from the previous row's pose, as before, with a NOTE.
+        Eigen::VectorXd followed = seed;
+        for (int k = 1; k < n; ++k) {
+          const double tk = previous_t + (t - previous_t) * k / n;
+          try {
+            followed = assemble(m, traj.value(tk), followed).q;
+          } catch (const KinematicsError& e) {
+            std::printf("NOTE: %s: at t = %.10g s the sub-step from the previous row has no pose (%s); the row at t = "
+                        "%.10g s is one solve from the previous row's pose, which may be of another assembly mode\n",
+                        csv.c_str(), tk, e.what(), t);
+            followed = seed;
+            break;
+          }
+        }
+        seed = followed;
         q = assemble(m, a, seed).q;
       }
       for (int i = 0; i < g.nu; ++i) {
@@ -477,7 +493,7 @@ void simulate(const Model& m, const SimulateRequest& rq) {
     // W_forces: the force elements' work (springs, dampers, applied loads), zero without them.
     balance = std::max(balance, std::fabs(p.kinetic + p.potential - E0 - p.input_work + p.dissipated_work - p.force_work));
   }
-  std::printf("simulated %s from %g s to %g s: %d steps accepted, %d rejected; max constraint drift %.3g; energy "
+  std::printf("simulated %s from %g s to %g s: %lld steps accepted, %lld rejected; max constraint drift %.3g; energy "
               "balance |K + U - E0 - W_in + W_friction%s| <= %.3g J (E0 = %.6g J)\n",
               m.name().c_str(), rq.from, rq.to, r.accepted_steps, r.rejected_steps, drift,
               m.has_forces() ? " - W_forces" : "", balance, E0);
@@ -554,7 +570,7 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
     if (p.jump > 0)
       std::printf("    the assembly hops there by %.3g between two branches that meet at the singular pose\n", p.jump);
     if (p.end)
-      std::printf("    the trajectory's last pose: none is found past t = %.17g (the trajectory leaves the workspace "
+      std::printf("    the trajectory's last pose: none at t = %.17g, just after (the trajectory leaves the workspace "
                   "at its edge there, or the assembly cannot follow it through the singular pose, where branches "
                   "meet)\n",
                   p.t_high);

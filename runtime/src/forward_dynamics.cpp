@@ -775,18 +775,21 @@ SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen
   double t = 0, dt = std::min(o.max_step, 1e-3);
   record(t);
   int next = 1;
+  // The budget: the steps the span needs at max_step, and max_steps more.
+  const double budget = std::ceil(t_end / o.max_step) + static_cast<double>(o.max_steps);
   while (t < t_end - 1e-12) {
-    if (r.accepted_steps + r.rejected_steps >= o.max_steps) {
+    if (static_cast<double>(r.accepted_steps + r.rejected_steps) >= budget) {
       // The fastest coordinate says why the steps are small.
       Eigen::Index fastest = 0;
       const double rate = nq ? Eigen::Map<const Eigen::VectorXd>(x.data() + nq, nq).cwiseAbs().maxCoeff(&fastest) : 0.0;
       std::ostringstream os;
-      os << "simulate: " << r.accepted_steps + r.rejected_steps << " steps (the limit, max_steps) by t = " << t0 + t
-         << " s of " << t0 + t_end << " s, the last of " << dt << " s";
-      if (nq) os << "; the fastest coordinate " << m.generated().coordinate_names[fastest] << " moves at " << rate
+      os << "simulate: " << r.accepted_steps + r.rejected_steps << " steps by t = " << t0 + t << " s of " << t0 + t_end
+         << " s, the limit (the span at max_step " << o.max_step << " s, and max_steps " << o.max_steps
+         << " more); the step size is now " << dt << " s";
+      if (nq) os << ", the fastest coordinate " << m.generated().coordinate_names[fastest] << " at " << rate
                  << (m.generated().coordinate_is_angle[fastest] ? " rad/s" : " m/s");
-      os << ": the efforts or the state are far beyond the model's scale, or the motion is stiff; raise max_steps "
-            "(--max-steps) for a run that is meant";
+      os << ": efforts or a state far beyond the model's scale, or a stiff motion, make the steps this small; raise "
+            "max_steps (--max-steps) for a run that is meant";
       throw SimulationError(os.str());
     }
     const double t_out = std::min(t_end, next * o.output_step);

@@ -327,6 +327,27 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // An empty field in a comma-separated value ("1,,2", "1,", ",1"): CLI11
+  // drops it while splitting, so a script's "$A,$B" with A unset would pass
+  // one value for two, or B alone for A.
+  for (int i = 1; i + 1 < argc || (i < argc && std::strchr(argv[i], '=')); ++i) {
+    const std::string arg = argv[i];
+    const std::size_t eq = arg.find('=');
+    const std::string name = arg.substr(0, eq);
+    bool listed = false;
+    for (CLI::App* sub : app.get_subcommands({}))
+      for (const CLI::Option* o : sub->get_options())
+        listed = listed || (o->check_lname(name.size() > 2 && name.rfind("--", 0) == 0 ? name.substr(2) : "") &&
+                            o->get_delimiter() == ',');
+    if (!listed) continue;
+    const std::string value = eq == std::string::npos ? argv[i + 1] : arg.substr(eq + 1);
+    if (value.find(',') != std::string::npos &&
+        (value.front() == ',' || value.back() == ',' || value.find(",,") != std::string::npos)) {
+      std::cerr << "hybridyn: error: " << name << ": an empty value in '" << value
+                << "' (expected a number between each two commas; an unset shell variable?)\n";
+      return 2;
+    }
+  }
   // A command line CLI11 refuses gets the same one line as every other
   // error (CLI11_PARSE would print its own format, with its own exit codes).
   try {
@@ -498,9 +519,11 @@ int main(int argc, char** argv) {
       // The start is not the one given where the given one was no motion: say so.
       auto note_change = [&](const char* option, const Eigen::VectorXd& given, const Eigen::VectorXd& used,
                              const char* how) {
+        // Per coordinate: a whole turn on one angle does not loosen the others'.
         Eigen::Index k = 0;
-        const double change = (used - given).cwiseAbs().maxCoeff(&k);
-        if (change > 1e-9 * std::max(1.0, given.cwiseAbs().maxCoeff()))
+        const Eigen::ArrayXd scale = given.cwiseAbs().array().max(1.0);
+        const double change = ((used - given).cwiseAbs().array() / scale).maxCoeff(&k);
+        if (change > 1e-9)
           std::printf("NOTE: %s %s: the largest change %s from %.9g to %.9g\n", option, how,
                       m.generated().coordinate_names[k], given[k] + 0.0, used[k] + 0.0);  // + 0.0: no "-0"
       };
@@ -697,6 +720,7 @@ int main(int argc, char** argv) {
         hybridyn::ForwardDynamicsOptions o;
         o.relative_tolerance = rtol;
         o.absolute_tolerance = atol;
+        o.max_steps = max_steps;
         if (stab == "projection") o.stabilization = hybridyn::Stabilization::Projection;
         else if (stab == "baumgarte") o.stabilization = hybridyn::Stabilization::Baumgarte;
         else if (stab == "none") o.stabilization = hybridyn::Stabilization::None;
@@ -719,7 +743,7 @@ int main(int argc, char** argv) {
           drift = std::max(drift, p.position_drift);
           balance = std::max(balance, std::fabs(p.kinetic + p.potential - E0 - p.input_work + p.dissipated_work));
         }
-        std::printf("simulated %s case from %g s to %g s (%s, %s): %d steps accepted, %d rejected\n", case_name.c_str(),
+        std::printf("simulated %s case from %g s to %g s (%s, %s): %lld steps accepted, %lld rejected\n", case_name.c_str(),
                     t_from, t_to, passive ? "passive" : "driven by inverse dynamics", stab.c_str(), r.accepted_steps,
                     r.rejected_steps);
         std::printf("  max constraint drift %.3g m; energy balance |K + U - E0 - W_in + W_friction| <= %.3g J (E0 = %.6g J)\n",

@@ -230,7 +230,23 @@ void Model::update(const std::vector<int>& changed, const std::string& context) 
     eval();
     return G.norm() <= 1e-12;
   };
-  if (g.nu == 0 || !project(true)) project(false);
+  // The held pose only if about as near the file's values as the nearest
+  // assembled pose (hybridyn-gen's rule: 3 times its largest change, angles
+  // modulo 2 pi); else another mode may have been reached.
+  auto largest_change = [&]() {
+    double d = 0;
+    for (int i = 0; i < g.nq; ++i) {
+      const double c = q[i] - file_reference[i];
+      d = std::max(d, std::fabs(g.coordinate_is_angle[i] ? std::remainder(c, 2 * M_PI) : c));
+    }
+    return d;
+  };
+  project(false);
+  if (g.nu > 0 && g.nc > 0) {
+    const Eigen::VectorXd nearest = q;
+    const double nearest_change = largest_change();
+    if (!(project(true) && largest_change() <= 3 * nearest_change + 1e-9)) q = nearest;
+  }
   if (g.nc > 0) {
     eval();
     const double residual = G.norm();

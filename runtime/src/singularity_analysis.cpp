@@ -127,6 +127,7 @@ PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(d
   // The walk stopped between ta (a pose) and tb (none): where the poses end,
   // by bisection (the indicators are evaluated at each pose it visits).
   auto locate_end = [&](double lo, double hi, Eigen::VectorXd q) {
+    out.end_step_q = q;
     for (int k = 0; k < kMaxHalvings && hi - lo > ttol; ++k) {
       const double mid = 0.5 * (lo + hi);
       if (!(mid > lo && mid < hi)) break;  // as narrow as t allows
@@ -291,7 +292,8 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
   // The last pose next to a forward singularity: the path ends there.
   if (w.end_q.size()) {
     const SingularityMeasures s = singularity_measures(m, w.end_q);
-    if (!(s.forward.ratio() >= kEndRatioBelow)) {
+    const double before = singularity_measures(m, w.end_step_q).forward.ratio();
+    if (!(s.forward.ratio() >= kEndRatioBelow) && !(s.forward.ratio() >= 0.1 * before)) {
       PathSingularity p;
       p.t = p.t_low = w.end_low;
       p.t_high = w.end_high;

@@ -83,6 +83,7 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
   given_rates_ = with_rates == g.nu;
   given_accelerations_ = with_accelerations == g.nu;
   std::vector<std::vector<double>> rows;
+  std::vector<int> line_of;  // each row's line in the file (blank lines skipped)
   std::string previous_t;
   for (int number = 2; std::getline(in, line); ++number) {
     if (line.empty() || line == "\r") continue;
@@ -104,6 +105,7 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
     previous_t = cells[0];  // as written, to quote it as written
     t_.push_back(v[0]);
     rows.push_back(v);
+    line_of.push_back(number);
   }
   const int n = static_cast<int>(t_.size());
   if (n < 2) throw std::runtime_error(path + ": at least two rows are needed, got " + std::to_string(n));
@@ -123,13 +125,16 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
     // An angle read modulo 2 pi (an encoder's, or atan2's): a step of more
     // than pi between rows is taken as a wrap, and the column unwrapped; the
     // spline through the jump would give rates and accelerations of 1e5.
+    // With rates given, a step is a wrap where it is more than pi from what
+    // the rates say (a fast crank sampled coarsely steps by more than pi).
     if (g.coordinate_is_angle[c]) {
       int wraps = 0, first = -1;
       double turns = 0;
       for (int i = 1; i < n; ++i) {
+        const double expected = given_rates_ ? 0.5 * (rate_(i - 1, a) + rate_(i, a)) * (t_[i] - t_[i - 1]) : 0.0;
         const double step = rows[i][col[a]] - rows[i - 1][col[a]];
-        const double k = std::round(step / (2 * M_PI));
-        if (std::fabs(step) > M_PI && k != 0) {
+        const double k = std::round((step - expected) / (2 * M_PI));
+        if (std::fabs(step - expected) > M_PI && k != 0) {
           if (first < 0) first = i;
           ++wraps;
           turns -= k;
@@ -140,7 +145,7 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
         std::snprintf(b, sizeof b,
                       "%s: the angle jumps by %.4g rad from line %d to line %d (t = %.10g to %.10g s), more than pi: "
                       "taken as read modulo 2 pi, and unwrapped (%d such step%s)",
-                      name.c_str(), rows[first][col[a]] - rows[first - 1][col[a]], first + 1, first + 2,
+                      name.c_str(), rows[first][col[a]] - rows[first - 1][col[a]], line_of[first - 1], line_of[first],
                       t_[first - 1], t_[first],
                       wraps, wraps == 1 ? "" : "s");
         notes_.push_back(b);
@@ -149,7 +154,8 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
     // Given rates against the samples' differences: the mean of the two
     // rows' rates is the difference quotient up to O(h^2) for a smooth
     // motion, far from it for a sign or unit slip.
-    if (given_rates_) {
+    // Not with smoothing: noisy samples' differences are noisier still.
+    if (given_rates_ && smoothing == 0) {
       double worst = 0, scale = 0;
       int at = 1;
       for (int i = 1; i < n; ++i) {
@@ -163,7 +169,7 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
                       "%s_dot: the given rates disagree with the samples: from line %d to line %d (t = %.10g to %.10g "
                       "s) the values change at %.4g per s, the rates given there average %.4g; the given rates are "
                       "used",
-                      name.c_str(), at + 1, at + 2, t_[at - 1], t_[at],
+                      name.c_str(), line_of[at - 1], line_of[at], t_[at - 1], t_[at],
                       (value_(at, a) - value_(at - 1, a)) / (t_[at] - t_[at - 1]),
                       0.5 * (rate_(at - 1, a) + rate_(at, a)));
         notes_.push_back(b);

@@ -82,8 +82,10 @@ struct PathSingularity {
   // ends; kJumpClearRatio or more says the sign change may as well be a jump
   // of the pose across the gap. 0 otherwise.
   double clearance = 0;
-  // The path's last pose: it has none past t_high (the walk stopped there),
-  // and J_p at t = t_low is within kEndRatioBelow of singular. No sign change
+  // The path's last pose: it has none at t_high (the walk stopped there),
+  // and J_p at t = t_low is within kEndRatioBelow of singular, and ten times
+  // nearer than at the walk's step before (the ratio fell towards the end, as
+  // at a fold, rather than the assembly failing for another reason). No sign change
   // is needed: the path leaves the workspace at its edge (a fold), or the
   // assembly cannot follow it through a branch point (a biglide's legs in
   // line). Always forward (type II); t = t_low.
@@ -174,9 +176,10 @@ struct PathWalk {
   std::string stopped;              // as PathSingularities::stopped
   // Where the walk stopped after t0: the last t with a pose and the first
   // without, bisected to t_tolerance (or as far as t's resolution allows),
-  // and the pose at end_low. NaN (q empty) otherwise.
+  // and the pose at end_low, and at the step before the bisection
+  // (end_step_q). NaN (q empty) otherwise.
   double end_low = std::numeric_limits<double>::quiet_NaN(), end_high = std::numeric_limits<double>::quiet_NaN();
-  Eigen::VectorXd end_q;
+  Eigen::VectorXd end_q, end_step_q;
 };
 using PathIndicators = std::function<void(double t, const Eigen::VectorXd& q, double* values)>;
 PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(double)>& path, int count,
