@@ -324,6 +324,11 @@ hybridyn_cli_test(ERROR id_trajectory_missing_column "hybridyn: error: .*fivebar
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/duplicate.csv "t,theta1,theta1\n0,1.5708,1.5708\n0.1,1.6708,1.7708\n")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/semicolons.csv "t;theta1\n0;1.5708\n0.1;1.6708\n")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/rates_sign.csv "t,theta1,theta1_dot\n0,1.5708,-1\n0.1,1.6708,-1\n0.2,1.7708,-1\n")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/extra_columns.csv "t,theta1,theta1_dd,theta2\n0,1.5708,0,-1.29\n0.1,1.6708,0,-1.3\n")
+# A misspelt acceleration column and a passive coordinate's are not read: said.
+hybridyn_cli_test(OUTPUT id_trajectory_columns_not_read
+  "NOTE: .*extra_columns.csv: columns not read \\(they name no actuated coordinate, nor its _dot or _ddot\\): 'theta1_dd', 'theta2'\nwrote "
+  hybridyn id --model fourbar --trajectory ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/extra_columns.csv --out ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/extra_columns_out.csv)
 hybridyn_cli_test(ERROR id_trajectory_duplicate_column
   "hybridyn: error: .*duplicate.csv:1: the column 'theta1' appears twice \\(columns 2 and 3\\)"
   hybridyn id --model fourbar --trajectory ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/duplicate.csv --out ${CMAKE_CURRENT_BINARY_DIR}/none.csv)

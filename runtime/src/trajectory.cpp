@@ -54,22 +54,23 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
       if (header[k] == n) return static_cast<int>(k);
     return -1;
   };
+  // The header's columns that name no actuated coordinate (nor its rate or
+  // acceleration): a misspelt name is among them.
+  std::string others;
+  for (std::size_t k = 1; k < header.size(); ++k) {
+    bool known = false;
+    for (int b = 0; b < g.nu && !known; ++b) {
+      const std::string c = g.coordinate_names[g.actuated_coordinates[b]];
+      known = header[k] == c || header[k] == c + "_dot" || header[k] == c + "_ddot";
+    }
+    if (!known) others += (others.empty() ? "" : ", ") + ("'" + header[k] + "'");
+  }
   std::vector<int> col(g.nu), dcol(g.nu), ddcol(g.nu);
   int with_rates = 0, with_accelerations = 0;
   for (int a = 0; a < g.nu; ++a) {
     const std::string n = g.coordinate_names[g.actuated_coordinates[a]];
     col[a] = find(n);
     if (col[a] < 0) {
-      // The header's other columns: a misspelt name is among them.
-      std::string others;
-      for (std::size_t k = 1; k < header.size(); ++k) {
-        bool known = false;
-        for (int b = 0; b < g.nu && !known; ++b) {
-          const std::string c = g.coordinate_names[g.actuated_coordinates[b]];
-          known = header[k] == c || header[k] == c + "_dot" || header[k] == c + "_ddot";
-        }
-        if (!known) others += (others.empty() ? "" : ", ") + ("'" + header[k] + "'");
-      }
       throw std::runtime_error(path + ":1: no column for the actuated coordinate '" + n + "'" +
                                (others.empty() ? std::string() : " (columns that name no actuated coordinate: " + others + ")"));
     }
@@ -118,6 +119,8 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
       if (given_rates_) rate_(i, a) = rows[i][dcol[a]];
       if (given_accelerations_) acceleration_(i, a) = rows[i][ddcol[a]];
     }
+  if (!others.empty())
+    notes_.push_back("columns not read (they name no actuated coordinate, nor its _dot or _ddot): " + others);
   char b[320];
   for (int a = 0; a < g.nu; ++a) {
     const int c = g.actuated_coordinates[a];

@@ -41,7 +41,8 @@ class ActuatorTrajectory {
   // What the reader changed or doubts, one sentence each (the command line
   // prints them as NOTEs): an angle column unwrapped where it stepped by more
   // than pi between rows (read modulo 2 pi), given rates that disagree with
-  // the samples' differences by more than a tenth of their scale.
+  // the samples' differences by more than a tenth of their scale, the
+  // columns not read (a misspelt theta1_ddot, a passive coordinate's).
   const std::vector<std::string>& notes() const { return notes_; }
 
  private:
