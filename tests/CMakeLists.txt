@@ -342,11 +342,11 @@ hybridyn_cli_test(OUTPUT id_trajectory_rates_disagree
   "NOTE: .*rates_sign.csv: theta1_dot: the given rates disagree with the samples: from line 2 to line 3 \\(t = 0 to 0\\.1 s\\) the values change at 1 per s, the rates given there average -1; the given rates are used\nwrote "
   hybridyn id --model fourbar --trajectory ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/rates_sign.csv --out ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/rates_sign_out.csv)
 # A step budget: efforts of 1e12 N m made a user's run take millions of
-# steps of 1e-11 s, silently, for minutes; past the span's steps at max_step
-# (1 s / 0.01 s = 100) and --max-steps more it stops, naming the time
-# reached and the fastest coordinate.
+# steps of 1e-11 s, silently, for minutes; past --max-steps steps shorter
+# than 1e-4 of max_step it stops, naming the time reached and the fastest
+# coordinate.
 hybridyn_cli_test(ERROR simulate_step_budget
-  "hybridyn: error: simulate: 1[01][0-9] steps by t = [0-9.e-]+ s of 1 s, the limit \\(the span at max_step 0\\.01 s, and max_steps 10 more\\); the step size is now [0-9.e-]+ s, the fastest coordinate theta[123] at [0-9.e+-]+ rad/s: efforts or a state far beyond the model's scale, or a stiff motion, make the steps this small; raise max_steps \\(--max-steps\\)"
+  "hybridyn: error: simulate: 10 steps shorter than 1e-06 s \\(1e-4 of max_step; max_steps 10\\) by t = [0-9.e-]+ s of 1 s; the step size is now [0-9.e-]+ s, the fastest coordinate theta[123] at [0-9.e+-]+ rad/s: efforts or a state far beyond the model's scale, or a stiff motion, make the steps this small; raise max_steps \\(--max-steps\\)"
   hybridyn simulate --model fourbar --efforts 1e12 --to 1 --max-steps 10 --csv ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
 hybridyn_cli_test(OUTPUT fourbar_simulate "simulated fourbar from 0 s to 0\\.5 s: .*energy balance"
   hybridyn simulate --model fourbar --to 0.5 --csv ${CMAKE_CURRENT_BINARY_DIR}/fourbar_sim.csv)

@@ -441,8 +441,8 @@ def test_simulate_matches_the_command_line(fourbar, tmp_path):
     np.testing.assert_array_equal(a.q, b.q)
     assert a.input_work[-1] != 0
     # A run past its step budget stops, naming how far it came (efforts of 1e12 took millions of steps, silently).
-    with pytest.raises(hybridyn.SimulationError, match=r"^simulate: [56][0-9] steps by t = [0-9.e-]+ s of 0\.5 s, the limit "
-                                                       r"\(the span at max_step 0\.01 s, and max_steps 10 more\)"):
+    with pytest.raises(hybridyn.SimulationError, match=r"^simulate: 10 steps shorter than 1e-06 s \(1e-4 of max_step; "
+                                                       r"max_steps 10\) by t = [0-9.e-]+ s of 0\.5 s"):
         m.simulate(q0, qd0, 0.5, efforts=np.array([1e12]), max_steps=10)
     # A state that is no motion of the four-bar is refused, not integrated.
     bent = q0.copy()

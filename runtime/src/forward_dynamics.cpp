@@ -775,17 +775,21 @@ SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen
   double t = 0, dt = std::min(o.max_step, 1e-3);
   record(t);
   int next = 1;
-  // The budget: the steps the span needs at max_step, and max_steps more.
-  const double budget = std::ceil(t_end / o.max_step) + static_cast<double>(o.max_steps);
+  // The budget: steps the error control makes shorter than 1e-4 of
+  // max_step (1e-6 s by default), at most max_steps of them. A long run at
+  // ordinary step sizes never meets it (a 5100 s passive four-bar takes a
+  // million steps of 5e-3 s); efforts of 1e12 make every step 1e-11 s.
+  const double small_step = 1e-4 * o.max_step;
+  long long small_steps = 0;
   while (t < t_end - 1e-12) {
-    if (static_cast<double>(r.accepted_steps + r.rejected_steps) >= budget) {
+    if (dt < small_step) ++small_steps;
+    if (small_steps >= o.max_steps) {
       // The fastest coordinate says why the steps are small.
       Eigen::Index fastest = 0;
       const double rate = nq ? Eigen::Map<const Eigen::VectorXd>(x.data() + nq, nq).cwiseAbs().maxCoeff(&fastest) : 0.0;
       std::ostringstream os;
-      os << "simulate: " << r.accepted_steps + r.rejected_steps << " steps by t = " << t0 + t << " s of " << t0 + t_end
-         << " s, the limit (the span at max_step " << o.max_step << " s, and max_steps " << o.max_steps
-         << " more); the step size is now " << dt << " s";
+      os << "simulate: " << small_steps << " steps shorter than " << small_step << " s (1e-4 of max_step; max_steps "
+         << o.max_steps << ") by t = " << t0 + t << " s of " << t0 + t_end << " s; the step size is now " << dt << " s";
       if (nq) os << ", the fastest coordinate " << m.generated().coordinate_names[fastest] << " at " << rate
                  << (m.generated().coordinate_is_angle[fastest] ? " rad/s" : " m/s");
       os << ": efforts or a state far beyond the model's scale, or a stiff motion, make the steps this small; raise "

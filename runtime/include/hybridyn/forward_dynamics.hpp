@@ -48,9 +48,9 @@ struct ForwardDynamicsOptions {
   double absolute_tolerance = 1e-10, relative_tolerance = 1e-10;  // integrator error control
   double output_step = 0.01;      // s between recorded samples
   double max_step = 0.01;         // s
-  // simulate: the most integrator steps (accepted and rejected) beyond the
-  // (t_end - t0) / max_step that the run's span needs at the largest step.
-  // Past it SimulationError names the time reached and the step size: a
+  // simulate: the most integrator steps (tried) that the error control makes
+  // shorter than 1e-4 of max_step. Past it SimulationError names the time
+  // reached and the step size: a
   // state or efforts far beyond the model's scale (efforts of 1e12, rates of
   // 1e8) would otherwise take millions of tiny steps, silently, for minutes.
   long long max_steps = 500000;
