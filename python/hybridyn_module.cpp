@@ -880,6 +880,10 @@ PYBIND11_MODULE(hybridyn, mod) {
            "The value of one parameter (SI). ValueError for an unknown name, listing the known ones.")
       .def_property_readonly("reference_pose", [](const PyModel& m) { return vector_out(m.model.reference_pose()); },
                              "An assembled pose (nq,) for the parameter values in use.")
+      .def_property_readonly("length_scale", [](const PyModel& m) { return m.model.length_scale(); },
+                             "The model's length scale L (m): the farthest named point or frame origin from the "
+                             "world origin (or length coordinate from 0) at the reference pose; 1 if that is 0. "
+                             "What compares lengths with angles (verify, the assembly's steps) divides by it.")
       .def_property_readonly("has_friction", [](const PyModel& m) { return m.model.has_friction(); },
                              "Whether any friction coefficient is non-zero.")
       .def_property_readonly("has_forces", [](const PyModel& m) { return m.model.has_forces(); },

@@ -576,6 +576,8 @@ hybridyn_cli_test(ERROR empty_field "hybridyn: error: --seed: an empty value in 
   hybridyn fk --model fourbar --actuated 1.2 --seed 1.5708,,1.39)
 hybridyn_cli_test(ERROR empty_last_field "hybridyn: error: --actuated: an empty value in '1\\.2,'"
   hybridyn fk --model fourbar --actuated=1.2,)
+hybridyn_cli_test(ERROR blank_field "hybridyn: error: --efforts: an empty value in '1, ,2' \\(expected a number"
+  hybridyn simulate --model fivebar --efforts "1, ,2" --to 0.01)
 # Consistent rates of 1e160 (the four-bar's crank at 1e160 rad/s): Jdot qd
 # overflows; it said "max |J qdd + Jdot qd| = nan, tolerance inf".
 hybridyn_cli_test(ERROR id_state_overflow

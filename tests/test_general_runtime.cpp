@@ -59,6 +59,34 @@ TEST(GeneralRuntime, TheReferencePoseHoldsTheMotorsAtTheFilesValues) {
   }
 }
 
+// L is the farthest point or frame origin at the reference pose: for the
+// four-bar the rocker's pivot (l0 from the origin), the crank's end (l1) or
+// the coupler-rocker pivot R (the circle intersection), and 1000 times that
+// with its lengths in millimetres. assemble_from's steps are 0.05 rad of an
+// angle and 0.05 L of a length.
+TEST(GeneralRuntime, LengthScaleIsTheFarthestPointAndScalesTheFollowSteps) {
+  const Model fb(models::fourbar());
+  const Eigen::VectorXd q = fb.reference_pose();
+  const double l0 = fb.parameter("l0"), l1 = fb.parameter("l1"), l2 = fb.parameter("l2"), l3 = fb.parameter("l3");
+  const Eigen::Vector2d C(l1 * std::cos(q[0]), l1 * std::sin(q[0])), P(l0, 0);
+  const double d = (P - C).norm(), a = (l2 * l2 - l3 * l3 + d * d) / (2 * d), h = std::sqrt(l2 * l2 - a * a);
+  const Eigen::Vector2d e = (P - C) / d, R = C + a * e + h * Eigen::Vector2d(-e.y(), e.x());
+  const double L = std::max({l0, l1, R.norm()});
+  EXPECT_NEAR(fb.length_scale(), L, 1e-12);
+  const Model mm = fb.with_parameters({{"l0", 1000 * l0}, {"l1", 1000 * l1}, {"l2", 1000 * l2}, {"l3", 1000 * l3}});
+  EXPECT_NEAR(mm.length_scale(), 1000 * L, 1e-9);
+  EXPECT_EQ(follow_steps(fb, Eigen::VectorXd::Constant(1, 0.99)), 20);  // rad, whatever the lengths' unit
+  EXPECT_EQ(follow_steps(mm, Eigen::VectorXd::Constant(1, -0.99)), 20);
+  EXPECT_EQ(follow_steps(fb, Eigen::VectorXd::Constant(1, 0.0)), 1);
+  EXPECT_EQ(follow_steps(fb, Eigen::VectorXd::Constant(1, 1e12)), kMaxFollowSteps);
+  const Model prs(models::prs3_rrp());  // strokes in m: 0.05 L each
+  Eigen::VectorXd way = Eigen::VectorXd::Zero(prs.nu());
+  way[0] = 0.09 * prs.length_scale();
+  EXPECT_EQ(follow_steps(prs, way), 2);
+  way[1] = -0.26 * prs.length_scale();
+  EXPECT_EQ(follow_steps(prs, way), 6);
+}
+
 // The four-bar's crank turns; assembly follows it, and its rates and
 // accelerations are the derivatives of the assembled path.
 TEST(GeneralRuntime, AssemblyAlongACrankMotionMatchesDifferences) {
@@ -1149,7 +1177,9 @@ TEST(GeneralRuntime, AssembleFromTheReferencePoseKeepsItsAssemblyMode) {
   EXPECT_GT(mode(f.pose.q) * mode(ref), 0) << f.pose.q.transpose();
   EXPECT_LT(mode(direct) * mode(ref), 0) << direct.transpose();  // the defect the continuation removes
   // Where the line leaves the workspace (the 3PRS-RRP's strokes far apart):
-  // one solve from the start, not followed, and the step that failed named.
+  // one solve from the start, not followed, and the step that failed named
+  // (d15 0.87 m from the reference's in steps of 0.05 L, L = 0.6056 m: 29;
+  // step 17's d15 = 0.064082 + 0.8715412 * 17 / 29).
   const Model prs(models::prs3_rrp());
   Eigen::VectorXd far(6);
   far << 0.9356232236700424, 0.15216447632605132, -0.032906454811447564, -0.3362363754693054, 0.29314670952726624,
@@ -1157,9 +1187,9 @@ TEST(GeneralRuntime, AssembleFromTheReferencePoseKeepsItsAssemblyMode) {
   const FollowedAssembly g = assemble_from(prs, far, prs.reference_pose());
   EXPECT_FALSE(g.followed);
   EXPECT_EQ(g.steps, 1);
-  EXPECT_NE(g.why.find("step 11 of 18: assembly did not converge in 50 iterations (max |Gamma| = "), std::string::npos)
+  EXPECT_NE(g.why.find("step 17 of 29: assembly did not converge in 50 iterations (max |Gamma| = "), std::string::npos)
       << g.why;
-  EXPECT_NE(g.why.find("for d15 = 0.596690526, "), std::string::npos) << g.why;
+  EXPECT_NE(g.why.find("for d15 = 0.574985476, "), std::string::npos) << g.why;
   EXPECT_EQ(g.pose.q, assemble(prs, far, prs.reference_pose()).q);
   // Bad input as assemble says it.
   EXPECT_THROW(assemble_from(m, Eigen::VectorXd::Zero(2), ref), std::invalid_argument);

@@ -116,7 +116,7 @@ def test_forward_kinematics_without_a_seed_keeps_the_reference_mode(prs3):
     # solve from the reference pose, and a RuntimeWarning that says so.
     far = [0.9356232236700424, 0.15216447632605132, -0.032906454811447564, -0.3362363754693054,
            0.29314670952726624, 0.024467622221190772]
-    with pytest.warns(RuntimeWarning, match="not followed from the reference pose \\(step 11 of 18"):
+    with pytest.warns(RuntimeWarning, match="not followed from the reference pose \\(step 17 of 29"):
         q = prs3.forward_kinematics(far)
     np.testing.assert_array_equal(q, prs3.forward_kinematics(far, seed=prs3.reference_pose))
 

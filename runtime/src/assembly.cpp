@@ -29,6 +29,11 @@ void wrap_angles_in_place(const Model& m, Eigen::Ref<Eigen::VectorXd> q) {
     if (m.generated().coordinate_is_angle[i]) q[i] = std::remainder(q[i], 2 * M_PI);
 }
 
+void keep_whole_turns(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& near, Eigen::Ref<Eigen::VectorXd> q) {
+  for (int i = 0; i < m.nq(); ++i)
+    if (m.generated().coordinate_is_angle[i]) q[i] += 2 * M_PI * std::round((near[i] - q[i]) / (2 * M_PI));
+}
+
 Eigen::VectorXd wrap_angles(const Model& m, Eigen::VectorXd q) {
   wrap_angles_in_place(m, q);
   return q;
@@ -178,6 +183,15 @@ AssemblyResult assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>&
   return r;
 }
 
+int follow_steps(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& way) {
+  double span = 0;  // in steps of kFollowStep
+  for (int i = 0; i < m.nu() && i < way.size(); ++i) {
+    const bool angle = m.generated().coordinate_is_angle[m.generated().actuated_coordinates[i]];
+    span = std::max(span, std::fabs(way[i]) / (angle ? kFollowStep : kFollowStep * m.length_scale()));
+  }
+  return static_cast<int>(std::min<double>(kMaxFollowSteps, std::max(1.0, std::ceil(span))));
+}
+
 FollowedAssembly assemble_from(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
                                const Eigen::Ref<const Eigen::VectorXd>& start, const AssemblyOptions& o) {
   FollowedAssembly r;
@@ -198,8 +212,7 @@ FollowedAssembly assemble_from(const Model& m, const Eigen::Ref<const Eigen::Vec
     way[i] = actuated[i] - from[i];
     if (m.generated().coordinate_is_angle[roles.actuated[i]]) way[i] = std::remainder(way[i], 2 * M_PI);
   }
-  const double span = way.cwiseAbs().maxCoeff();
-  const int n = static_cast<int>(std::min<double>(kMaxFollowSteps, std::max(1.0, std::ceil(span / kFollowStep))));
+  const int n = follow_steps(m, way);
   Eigen::VectorXd q = start, a(m.nu());
   try {
     for (int k = 1; k <= n; ++k) {

@@ -153,6 +153,7 @@ void info(const Model& m, bool json) {
     for (int i : moved_references(m, q)) mv[g.coordinate_names[i]] = g.coordinate_references[i];
     j["reference_moved_from"] = mv;
     j["reference_residual"] = residual;
+    j["length_scale"] = m.length_scale();
     if (g.nc > 0) {
       const BlockConditioning f = singularity_measures(m, q).forward;
       j["reference_forward_sigma_ratio"] = f.sigma_min / f.sigma_max;
@@ -209,8 +210,9 @@ void info(const Model& m, bool json) {
       std::printf("%s %s from %.9g to %.9g", k ? "," : "", g.coordinate_names[moved[k]],
                   g.coordinate_references[moved[k]], q[moved[k]]);
   }
-  std::printf("\n  there: |Gamma| = %.3g, K = %.6g J, U = %.6g J\n", residual, kinetic_energy(m, q, zero),
-              potential_energy(m, q));
+  std::printf("\n  there: |Gamma| = %.3g, K = %.6g J, U = %.6g J; length scale L = %.6g m (the farthest point or "
+              "frame origin from the world origin)\n",
+              residual, kinetic_energy(m, q, zero), potential_energy(m, q), m.length_scale());
   // The reference pose outside the file's own limits (a parameter change
   // that assembles the mechanism only in a mode nobody meant): said here.
   for (int i = 0; i < g.nq; ++i)
@@ -272,13 +274,11 @@ void forward_kinematics(const Model& m, const Eigen::VectorXd& actuated, const E
   } else {
     f = assemble_from(m, actuated, seed);
   }
-  // Assembly gives angles in (-pi, pi]: the actuated ones are printed as
-  // given (--actuated 7 is theta1=7, not 0.717).
+  // The actuated angles printed as given (--actuated 7 is theta1=7, not 0.717).
   const GeneratedModel& gm = m.generated();
-  for (int a = 0; a < gm.nu; ++a) {
-    const int i = gm.actuated_coordinates[a];
-    if (gm.coordinate_is_angle[i]) f.pose.q[i] += 2 * M_PI * std::round((actuated[a] - f.pose.q[i]) / (2 * M_PI));
-  }
+  Eigen::VectorXd given = f.pose.q;
+  for (int a = 0; a < gm.nu; ++a) given[gm.actuated_coordinates[a]] = actuated[a];
+  keep_whole_turns(m, given, f.pose.q);
   const AssemblyResult& r = f.pose;
   // How near the pose is to a forward singularity, where the actuators no
   // longer determine it (assembly refuses only beyond condition 1e10).
@@ -407,14 +407,13 @@ void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, c
       // The previous row's pose seeds the next: one assembly mode throughout,
       // the reference pose's from the first row on (fk's without a seed).
       // Rows far apart are followed along the spline in sub-steps of at most
-      // kFollowStep (rad or m), each pose seeding the next: one Newton solve
+      // kFollowStep (rad, or times the length scale: follow_steps), each pose seeding the next: one Newton solve
       // over a long step can land in another mode (a Jansen leg's loop near
       // its fold, with rows 0.157 rad of crank apart, did).
       if (t == traj.times().front()) {
         q = assemble_from(m, a, seed).pose.q;
       } else {
-        const double span = (a - traj.value(previous_t)).cwiseAbs().maxCoeff();
-        const int n = static_cast<int>(std::min<double>(kMaxFollowSteps, std::max(1.0, std::ceil(span / kFollowStep))));
+        const int n = follow_steps(m, a - traj.value(previous_t));
         // Where a sub-step has no pose (the spline between two rows overshoots
         // past the workspace's edge, which the rows themselves respect), the
         // row is one solve from the previous row's pose, as before, with a NOTE.

@@ -55,18 +55,6 @@ CLI::Validator whole_number(long long lo, long long hi) {
 }
 
 // A finite number > 0 of seconds (a step); "nan", "-1", "0" say what was expected.
-// Each value of a comma-separated list: an empty one (--actuated "" from an
-// unset shell variable, or "1,,2") would otherwise be read as 0 or dropped.
-CLI::Validator listed_value() {
-  return CLI::Validator(
-      [](std::string& s) -> std::string {
-        if (s.find_first_not_of(" \t") == std::string::npos)
-          return "an empty value (expected a number between each two commas; an unset shell variable?)";
-        return "";
-      },
-      "");  // no description: the option's type stays "FLOAT" in CLI11's messages
-}
-
 CLI::Validator positive_seconds() {
   return CLI::Validator(
       [](std::string& s) -> std::string {
@@ -181,15 +169,15 @@ int main(int argc, char** argv) {
   bool all_modes = false;
   auto* cmd_fk = app.add_subcommand("fk", "forward kinematics: actuated coordinates -> the assembled pose (3PRS-RRP: slider strokes and arm joints -> platform and tool pose)");
   std::vector<double> actuated_values;
-  cmd_fk->add_option("--actuated", actuated_values, "any model: the actuated coordinates' values in effort order")->delimiter(',')->check(listed_value());
-  cmd_fk->add_option("--strokes", strokes, "3PRS-RRP: d15,d25,d35 (m)")->delimiter(',')->check(listed_value())->expected(3);
-  cmd_fk->add_option("--arm", arm, "theta13,theta14,s15 (rad, rad, m)")->delimiter(',')->check(listed_value())->expected(3)->capture_default_str();
-  cmd_fk->add_option("--seed", seed, "a full pose (nq values, coordinate order) to start Newton from; default the reference pose")->delimiter(',')->check(listed_value());
+  cmd_fk->add_option("--actuated", actuated_values, "any model: the actuated coordinates' values in effort order")->delimiter(',');
+  cmd_fk->add_option("--strokes", strokes, "3PRS-RRP: d15,d25,d35 (m)")->delimiter(',')->expected(3);
+  cmd_fk->add_option("--arm", arm, "theta13,theta14,s15 (rad, rad, m)")->delimiter(',')->expected(3)->capture_default_str();
+  cmd_fk->add_option("--seed", seed, "a full pose (nq values, coordinate order) to start Newton from; default the reference pose")->delimiter(',');
   cmd_fk->add_flag("--all-modes", all_modes, "every real assembly mode, not just the Newton solution");
   auto* cmd_ik = app.add_subcommand("ik", "inverse kinematics: the tool's pose -> every coordinate (3PRS-RRP: arm joints, platform pose and strokes)");
-  cmd_ik->add_option("--position", position, "the tool point in world, x,y,z (m; 3PRS-RRP: e)")->required()->delimiter(',')->check(listed_value())->expected(3);
-  cmd_ik->add_option("--rotation", rotation, "R_WT row-major, 9 values; omitted: the position alone (3PRS-RRP without --json: the home tool orientation)")->delimiter(',')->check(listed_value())->expected(9);
-  cmd_ik->add_option("--seed", seed, "a full pose (nq values, coordinate order) to start from; default the reference pose")->delimiter(',')->check(listed_value());
+  cmd_ik->add_option("--position", position, "the tool point in world, x,y,z (m; 3PRS-RRP: e)")->required()->delimiter(',')->expected(3);
+  cmd_ik->add_option("--rotation", rotation, "R_WT row-major, 9 values; omitted: the position alone (3PRS-RRP without --json: the home tool orientation)")->delimiter(',')->expected(9);
+  cmd_ik->add_option("--seed", seed, "a full pose (nq values, coordinate order) to start from; default the reference pose")->delimiter(',');
   std::string case_name = "alpha";
   double step = 0.1;
   auto* cmd_sing = app.add_subcommand("singular", "locate the singular points along a path of the actuated coordinates (--trajectory; 3PRS-RRP: a case study of MODEL.md)");
@@ -212,7 +200,7 @@ int main(int argc, char** argv) {
   cmd_id->add_option("--time", time,
                      "time on the case study (s); with --state, the time t the model's force elements see")
       ->capture_default_str();
-  cmd_id->add_option("--state", state, "instead: q,qd,qdd (3 nq values), a consistent state")->delimiter(',')->check(listed_value());
+  cmd_id->add_option("--state", state, "instead: q,qd,qdd (3 nq values), a consistent state")->delimiter(',');
   std::string id_trajectory, id_out;
   cmd_id->add_option("--trajectory", id_trajectory,
                      "any model: a CSV with t and the actuated coordinates (optionally <name>_dot, <name>_ddot)");
@@ -235,11 +223,11 @@ int main(int argc, char** argv) {
   cmd_sim->add_option("--q0", q0_values,
                       "any model: the initial coordinates (default the reference pose); assembled from its actuated "
                       "values, the others the seed")
-      ->delimiter(',')->check(listed_value());
+      ->delimiter(',');
   cmd_sim->add_option("--qd0", qd0_values,
                       "any model: the initial rates (default zero); the loop-passive ones are solved from J qd = 0")
-      ->delimiter(',')->check(listed_value());
-  cmd_sim->add_option("--efforts", effort_values, "any model: constant efforts (default zero)")->delimiter(',')->check(listed_value());
+      ->delimiter(',');
+  cmd_sim->add_option("--efforts", effort_values, "any model: constant efforts (default zero)")->delimiter(',');
   cmd_sim->add_option("--rtol", rtol, "relative error tolerance")->capture_default_str();
   cmd_sim->add_option("--atol", atol, "absolute error tolerance")->capture_default_str();
   long long max_steps = hybridyn::ForwardDynamicsOptions{}.max_steps;
@@ -286,10 +274,10 @@ int main(int argc, char** argv) {
   std::vector<double> draw_q, draw_view;
   double draw_time = 0;
   auto* cmd_draw = app.add_subcommand("draw", "a 3D line drawing of the model at a pose (PNG, gnuplot)");
-  cmd_draw->add_option("--q", draw_q, "an assembled pose, nq values (default the reference pose)")->delimiter(',')->check(listed_value());
+  cmd_draw->add_option("--q", draw_q, "an assembled pose, nq values (default the reference pose)")->delimiter(',');
   cmd_draw->add_option("--case", case_name, "3PRS-RRP: the pose of a case study, alpha or beta (with --time)");
   cmd_draw->add_option("--time", draw_time, "time on the case study (s)")->capture_default_str();
-  cmd_draw->add_option("--view", draw_view, "azimuth,elevation (deg)")->delimiter(',')->check(listed_value())->expected(2);
+  cmd_draw->add_option("--view", draw_view, "azimuth,elevation (deg)")->delimiter(',')->expected(2);
   cmd_draw->add_flag("--labels", draw_req.labels, "the named points' names");
   cmd_draw->add_flag("--script", draw_req.keep_script,
                      "keep the gnuplot script beside the PNG (OUT.gp; gnuplot OUT.gp redraws it), to restyle the drawing");
@@ -327,9 +315,11 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  // An empty field in a comma-separated value ("1,,2", "1,", ",1"): CLI11
-  // drops it while splitting, so a script's "$A,$B" with A unset would pass
-  // one value for two, or B alone for A.
+  // An empty value or field of a comma-separated option (--actuated "" from
+  // an unset shell variable, "1,,2", "1,", ",1", "1, ,2"): CLI11 reads a
+  // blank value as 0 and drops an empty field while splitting, so a script's
+  // "$A,$B" with A unset would pass one value for two, or B alone for A.
+  // Checked on the raw arguments, before CLI11 splits them.
   for (int i = 1; i + 1 < argc || (i < argc && std::strchr(argv[i], '=')); ++i) {
     const std::string arg = argv[i];
     const std::size_t eq = arg.find('=');
@@ -341,10 +331,16 @@ int main(int argc, char** argv) {
                             o->get_delimiter() == ',');
     if (!listed) continue;
     const std::string value = eq == std::string::npos ? argv[i + 1] : arg.substr(eq + 1);
-    if (value.find(',') != std::string::npos &&
-        (value.front() == ',' || value.back() == ',' || value.find(",,") != std::string::npos)) {
-      std::cerr << "hybridyn: error: " << name << ": an empty value in '" << value
-                << "' (expected a number between each two commas; an unset shell variable?)\n";
+    bool blank = false;
+    for (std::size_t begin = 0, end = 0; end != std::string::npos && !blank; begin = end + 1) {
+      end = value.find(',', begin);
+      const std::string field = value.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+      blank = field.find_first_not_of(" \t") == std::string::npos;
+    }
+    if (blank) {
+      const bool whole = value.find(',') == std::string::npos;
+      std::cerr << "hybridyn: error: " << name << ": an empty value" << (whole ? "" : " in '" + value + "'")
+                << " (expected a number between each two commas; an unset shell variable?)\n";
       return 2;
     }
   }
@@ -508,12 +504,9 @@ int main(int argc, char** argv) {
       Eigen::VectorXd a(m.nu());
       for (int i = 0; i < m.nu(); ++i) a[i] = q0[roles.actuated[i]];
       r.q0 = hybridyn::assemble(m, a, q0).q;
-      // assemble gives angles in (-pi, pi]: the given whole turns are kept
-      // (a start at 7.2 rad stays at 7.2, not 0.917), so the run goes on
-      // from the angles written and a closed start is not "changed".
-      for (int i = 0; i < m.nq(); ++i)
-        if (m.generated().coordinate_is_angle[i])
-          r.q0[i] += 2 * M_PI * std::round((q0[i] - r.q0[i]) / (2 * M_PI));
+      // The given whole turns kept: the run goes on from the angles written
+      // and a closed start is not "changed".
+      hybridyn::keep_whole_turns(m, q0, r.q0);
       const Eigen::VectorXd qd_given = r.qd0;
       r.qd0 = hybridyn::consistent_rates(m, r.q0, r.qd0);
       // The start is not the one given where the given one was no motion: say so.

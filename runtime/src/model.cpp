@@ -191,6 +191,7 @@ void Model::update(const std::vector<int>& changed, const std::string& context) 
     if (g.constraint_parameters[i] && p_[i] != g.parameter_defaults[i]) geometry.push_back(i);
   if (geometry.empty()) {
     reference_ = Eigen::Map<const Eigen::VectorXd>(g.reference_pose, g.nq);
+    set_length_scale();
     check_finite_dynamics(changed.empty() ? "" : naming(changed));
     return;
   }
@@ -260,7 +261,21 @@ void Model::update(const std::vector<int>& changed, const std::string& context) 
                                   ", expected " + std::to_string(g.nc) + ")");
   }
   reference_ = q;
+  set_length_scale();
   check_finite_dynamics(naming(changed));
+}
+
+void Model::set_length_scale() {
+  const GeneratedModel& g = *g_;
+  double L = 0;
+  std::vector<double> P(static_cast<std::size_t>(3) * g.npoints), F(static_cast<std::size_t>(12) * g.nframes);
+  if (g.npoints > 0) g.points(reference_.data(), nullptr, nullptr, pe_.data(), P.data());
+  if (g.nframes > 0) g.frames(reference_.data(), nullptr, nullptr, pe_.data(), F.data());
+  for (int i = 0; i < g.npoints; ++i) L = std::max(L, Eigen::Map<const Eigen::Vector3d>(&P[3 * i]).norm());
+  for (int i = 0; i < g.nframes; ++i) L = std::max(L, Eigen::Map<const Eigen::Vector3d>(&F[12 * i + 9]).norm());
+  for (int j = 0; j < g.nq; ++j)
+    if (!g.coordinate_is_angle[j]) L = std::max(L, std::fabs(reference_[j]));
+  length_scale_ = L > 1e-9 && std::isfinite(L) ? L : 1.0;
 }
 
 // M and g at the reference pose: a body's mass, centre of mass or inertia

@@ -135,19 +135,7 @@ class Verifier {
   // s_j: 1 for an angle, L for a length; the coordinates are compared as q_j / s_j.
   void scales() {
     const GeneratedModel& g = m_.generated();
-    const Vec q0 = m_.reference_pose();
-    double L = 0;
-    if (g.npoints > 0) {
-      const RowMatrix P = points(m_, q0);
-      for (int i = 0; i < P.rows(); ++i) L = std::max(L, P.row(i).norm());
-    }
-    if (g.nframes > 0) {
-      const RowMatrix F = frames(m_, q0);
-      for (int i = 0; i < F.rows(); ++i) L = std::max(L, F.row(i).tail<3>().norm());
-    }
-    for (int j = 0; j < n_; ++j)
-      if (!g.coordinate_is_angle[j]) L = std::max(L, std::fabs(q0[j]));
-    if (!(L > 1e-9) || !std::isfinite(L)) L = 1.0;
+    const double L = m_.length_scale();
     r_.length_scale = L;
     s_ = Vec::Ones(n_);
     for (int j = 0; j < n_; ++j)

@@ -64,7 +64,8 @@ AssemblyResult assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>&
 // such as Model::reference_pose()): the actuated values are moved from
 // start's to `actuated` along a straight line (an angle the short way round,
 // within pi) in steps of at most
-// kFollowStep (rad or m; at most kMaxFollowSteps steps), each pose seeding
+// kFollowStep (rad, or kFollowStep times the model's length_scale() for a
+// length; at most kMaxFollowSteps steps: follow_steps), each pose seeding
 // the next, so that the passive coordinates stay on start's branch. One
 // Newton solve from start instead can land in another mode far from it (a
 // slider-crank's slider on the other side of the crank's pivot). Where the
@@ -85,6 +86,10 @@ constexpr double kLargestAngle = 1073741824.0;
 constexpr int kMaxFollowSteps = 2000;
 FollowedAssembly assemble_from(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& actuated,
                                const Eigen::Ref<const Eigen::VectorXd>& start, const AssemblyOptions& options = {});
+// The steps of assemble_from for a change `way` of the actuated values (nu,
+// effort order): 1 to kMaxFollowSteps, each at most kFollowStep rad of an
+// angle and kFollowStep length_scale() of a length.
+int follow_steps(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& way);
 
 // Buffers for assemble: reused, so a call allocates nothing when J_p is
 // square with at most kMaxConstraints rows (every model whose motors match
@@ -126,6 +131,10 @@ Eigen::VectorXd consistent_accelerations(const Model& m, const Eigen::Ref<const 
 Eigen::VectorXd wrap_angles(const Model& m, Eigen::VectorXd q);
 // The same in place (no allocation).
 void wrap_angles_in_place(const Model& m, Eigen::Ref<Eigen::VectorXd> q);
+// Every angle coordinate of q moved by whole turns (2 pi) to the one nearest
+// near's (nq values): an assembled pose, whose angles are in (-pi, pi], with
+// the turns a user gave (a start at 7.2 rad stays at 7.2, not 0.917).
+void keep_whole_turns(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& near, Eigen::Ref<Eigen::VectorXd> q);
 
 // "name = value, ..." of the coordinates idx of q, for error messages.
 std::string coordinate_listing(const Model& m, const std::vector<int>& idx, const Eigen::VectorXd& q);

@@ -44,6 +44,13 @@ class Model {
   // does (Gauss-Newton with minimum-norm steps). generated().reference_pose is
   // only valid for the model file's values.
   const Eigen::VectorXd& reference_pose() const { return reference_; }
+  // The model's length scale L (m): the largest distance of a named point or
+  // frame origin from the world origin, or of a length coordinate from 0, at
+  // the reference pose; 1 where that is 0 (below 1e-9 m) or not finite. What
+  // compares a length with an angle (a step of 0.05 is 0.05 rad or 0.05 L)
+  // divides the length by it, so that a robot in millimetres is judged as one
+  // in metres.
+  double length_scale() const { return length_scale_; }
 
   const GeneratedModel& generated() const { return *g_; }
   std::string name() const { return g_->name; }
@@ -77,11 +84,13 @@ class Model {
   // (parameter indices) and `context` name the change in error messages.
   void update(const std::vector<int>& changed, const std::string& context);
   void check_finite_dynamics(const std::string& who) const;  // M and g at the reference pose finite, else throws
+  void set_length_scale();  // length_scale_ at reference_
   void set(std::string_view name, double value);
   const GeneratedModel* g_;
   std::vector<double> p_;
   std::vector<double> pe_;  // p_, then its parameter terms
   Eigen::VectorXd reference_;
+  double length_scale_ = 1;
   bool has_friction_ = true;
 };
 
