@@ -192,6 +192,16 @@ if(HYBRIDYN_HAVE_GENERATOR)
     hybridyn info --model ${CMAKE_CURRENT_BINARY_DIR}/outside/fourbar_sqrt.yaml --set l3=0.1)
   set_tests_properties(expect_error.not_finite_constraint_named PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/sqrt-cache")
 endif()
+# A sweep along one axis: the four-bar with a 0.2 m crank reaches theta1
+# where cos(theta1) <= 0.1075 / 0.12 (theta1 >= 26.38 deg): of the grid
+# 90.0002 +- 180 deg every 0.5, from 26.5002 to the grid's end 270.0002, 488
+# samples; the fold at its first sample is the nearest singular.
+hybridyn_cli_test(OUTPUT workspace_sweep
+  "^wrote [^ ]*/workspace.csv: 721 samples of theta1, 488 reachable \\(from 26\\.5002 to 270 deg\\); workspace.png; efforts.png\nsmallest sigma_min/sigma_max of J_p: 0\\.0[0-9]+ at theta1 = 26\\.5002 deg\n"
+  hybridyn workspace --model fourbar --set l1=0.2 --axes theta1 --range-deg 180 --step-deg 0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_sweep)
+hybridyn_cli_test(ERROR workspace_sweep_needs_fix
+  "hybridyn: error: workspace: a sweep along theta1 holds 1 loop coordinate \\(the axis and --fix\\), expected 2: model fivebar's loops have 4 coordinates and 2 constraint equations \\(fix 1 more with --fix name=value\\)"
+  hybridyn workspace --model fivebar --axes theta1 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_none)
 hybridyn_cli_test(ERROR workspace_mobility_one
   "hybridyn: error: workspace: a map over two axes needs two degrees of freedom in the loops; model fourbar's loops have 3 coordinates and 2 constraint equations: mobility 1"
   hybridyn workspace --model fourbar --axes theta1,theta2 --out ${CMAKE_CURRENT_BINARY_DIR}/none.png)
@@ -596,7 +606,7 @@ hybridyn_cli_test(ERROR ik_unreachable "hybridyn: error: inverse kinematics did 
 # J_p next to singular there, is the singular point where the trajectory
 # leaves the workspace; then the refusal to call the rest searched.
 hybridyn_cli_test(ERROR singular_trajectory_out_of_reach
-  "^1 singular points along .*\n  t = 1\\.415629314: forward \\(type II\\); sigma_min/sigma_max of J_p [0-9.]+e-0[5-9], of J_a 1\n    the trajectory's last pose: none at t = 1\\.4156293140[0-9]*, just after \\(the trajectory leaves the workspace at its edge there, or the assembly cannot follow it through the singular pose, where branches meet\\)\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[5-9] at t = 1\\.415629314, .*hybridyn: error: .*fourbar_crank_out_of_reach.csv: the search stopped at the forward singular point t = 1\\.415629314 s, short of the trajectory's end 2 s: assembly did not converge"
+  "^1 singular points along .*\n  t = 1\\.415629314: forward \\(type II\\); sigma_min/sigma_max of J_p [0-9.]+e-0[5-9], \\|J_a\\| \\(one column\\) [0-9.]+\n    the trajectory's last pose: none at t = 1\\.4156293140[0-9]*, just after \\(the trajectory leaves the workspace at its edge there, or the assembly cannot follow it through the singular pose, where branches meet\\)\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[5-9] at t = 1\\.415629314\n.*hybridyn: error: .*fourbar_crank_out_of_reach.csv: the search stopped at the forward singular point t = 1\\.415629314 s, short of the trajectory's end 2 s: assembly did not converge"
   hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_out_of_reach.csv)
 # A start that is no motion is assembled, and the run says so (theta2 = -1.27
 # is the four-bar file's unassembled value; the loop closes near -1.285).

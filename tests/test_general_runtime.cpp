@@ -11,6 +11,7 @@
 #include "hybridyn/assembly.hpp"
 #include "hybridyn/batch_dynamics.hpp"
 #include "hybridyn/forward_dynamics.hpp"
+#include "hybridyn/grid_continuation.hpp"
 #include "hybridyn/inverse_dynamics.hpp"
 #include "hybridyn/lanes.hpp"
 #include "hybridyn/singularity_analysis.hpp"
@@ -85,6 +86,56 @@ TEST(GeneralRuntime, LengthScaleIsTheFarthestPointAndScalesTheFollowSteps) {
   EXPECT_EQ(follow_steps(prs, way), 2);
   way[1] = -0.26 * prs.length_scale();
   EXPECT_EQ(follow_steps(prs, way), 6);
+}
+
+// A sweep along one axis (sample_grid with no second axis): the four-bar with
+// a 0.2 m crank reaches theta1 only where the coupler and rocker can span the
+// distance d from the crank's end to the rocker's pivot, d >= l2 - l3, i.e.
+// cos(theta1) <= 0.1075 / 0.12. At each reachable sample the passive angles
+// are the circle intersection on the reference pose's branch and the motor's
+// static effort is dU/dtheta1 along the linkage's one-parameter path (central
+// differences of the potential energy of the analytic pose).
+TEST(GeneralRuntime, SweepAlongOneAxisIsTheAnalyticFourBarPath) {
+  const Model fb = Model(models::fourbar()).with_parameter("l1", 0.2);
+  const double l0 = fb.parameter("l0"), l1 = 0.2, l2 = fb.parameter("l2"), l3 = fb.parameter("l3");
+  const double g = fb.parameter("g"), m1 = fb.parameter("m1"), m2 = fb.parameter("m2"), m3 = fb.parameter("m3");
+  const double limit = std::acos(0.1075 / 0.12);
+  const auto pivot = [&](double th, Eigen::Vector2d& C) {  // R, the coupler-rocker pivot
+    C = Eigen::Vector2d(l1 * std::cos(th), l1 * std::sin(th));
+    const Eigen::Vector2d P(l0, 0);
+    const double d = (P - C).norm(), a = (l2 * l2 - l3 * l3 + d * d) / (2 * d), h = std::sqrt(l2 * l2 - a * a);
+    const Eigen::Vector2d e = (P - C) / d;
+    return Eigen::Vector2d(C + a * e + h * Eigen::Vector2d(-e.y(), e.x()));
+  };
+  const auto potential = [&](double th) {
+    Eigen::Vector2d C;
+    const Eigen::Vector2d R = pivot(th, C), P(l0, 0);
+    return g * (m1 * C.y() / 2 + m2 * (C.y() + R.y()) / 2 + m3 * (P.y() + R.y()) / 2);
+  };
+  GridAxis a;
+  a.coordinate = 0;
+  a.first = 0.1;
+  a.last = 1.7;
+  a.count = 161;
+  WorkerPool pool(1);
+  const GridSamples s = sample_grid(fb, fb.reference_pose(), a, GridAxis{}, {}, pool);
+  ASSERT_EQ(s.samples(), 161);
+  int reachable = 0;
+  for (int i = 0; i < a.count; ++i) {
+    const double th = a.value(i);
+    if (std::fabs(th - limit) < 1e-6) continue;  // at the fold: either
+    EXPECT_EQ(s.reachable[i] != 0, th > limit) << "theta1 = " << th;
+    if (!s.reachable[i]) continue;
+    ++reachable;
+    Eigen::Vector2d C;
+    const Eigen::Vector2d R = pivot(th, C);
+    EXPECT_NEAR(std::remainder(s.q(1, i) - (std::atan2(R.y() - C.y(), R.x() - C.x()) - th), 2 * M_PI), 0, 1e-10) << th;
+    EXPECT_NEAR(std::remainder(s.q(2, i) - std::atan2(R.y(), R.x() - l0), 2 * M_PI), 0, 1e-10) << th;
+    const double dU = (potential(th + 1e-6) - potential(th - 1e-6)) / 2e-6;
+    EXPECT_NEAR(s.efforts(0, i), dU, 1e-6 * std::max(1.0, std::fabs(dU))) << th;
+  }
+  EXPECT_GT(reachable, 100);
+  EXPECT_THROW(sample_grid(fb, fb.reference_pose(), GridAxis{}, GridAxis{}, {}, pool), std::invalid_argument);
 }
 
 // The four-bar's crank turns; assembly follows it, and its rates and

@@ -551,9 +551,15 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
               time_text(traj.start()).c_str(), time_text(traj.end()).c_str());
   const GeneratedModel& g = m.generated();
   auto unit = [&](int i) { return g.coordinate_is_angle[i] ? "rad" : "m"; };
+  // J_a of one motor is one column: its sigma ratio is 1 unless the column
+  // vanishes, so its norm says more.
+  const bool one_column = coordinate_roles(m).loop_actuated.size() == 1;
   for (const auto& p : r.points) {
-    std::printf("  t = %s: %s; sigma_min/sigma_max of J_p %.3g, of J_a %.3g\n", time_text(p.t).c_str(), p.kind.c_str(),
-                p.measures.forward.ratio(), p.measures.inverse.ratio());
+    char inverse[64];
+    std::snprintf(inverse, sizeof inverse, one_column ? "|J_a| (one column) %.3g" : "of J_a %.3g",
+                  one_column ? p.measures.inverse.sigma_max : p.measures.inverse.ratio());
+    std::printf("  t = %s: %s; sigma_min/sigma_max of J_p %.3g, %s\n", time_text(p.t).c_str(), p.kind.c_str(),
+                p.measures.forward.ratio(), inverse);
     if (!p.gap && p.t_high - p.t_low > kPathTimeTolerance)
       std::printf("    located to [%.17g, %.17g], as closely as t's own resolution there allows\n", p.t_low, p.t_high);
     if (p.gap) {
@@ -587,7 +593,10 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
                 unit(d.coordinate), which);
     if (both) ++i;
   }
-  if (!std::isnan(r.reached))  // a pose was visited
+  if (!std::isnan(r.reached) && one_column)  // a pose was visited
+    std::printf("smallest sigma_min/sigma_max met: of J_p %.3g at t = %s\n", r.smallest_forward_ratio,
+                time_text(r.smallest_forward_t).c_str());
+  else if (!std::isnan(r.reached))
     std::printf("smallest sigma_min/sigma_max met: of J_p %.3g at t = %s, of J_a %.3g at t = %s\n",
                 r.smallest_forward_ratio, time_text(r.smallest_forward_t).c_str(), r.smallest_inverse_ratio,
                 time_text(r.smallest_inverse_t).c_str());

@@ -139,6 +139,36 @@ std::string map_script(const std::string& png, const std::string& title, const s
   return os.str();
 }
 
+// A sweep's two plots along its axis (workspace.csv's columns: the axis, then
+// reachable, the two sigma ratios, the actuators, the largest effort): the
+// conditioning and, with effort_column > 0, the largest static effort.
+std::string sweep_script(const std::string& title, const std::string& xlabel, double xlo, double xhi,
+                         bool inverse_line, int effort_column, const std::string& effort_title,
+                         const std::string& effort_unit) {
+  std::ostringstream os;
+  const auto plot = [&](const std::string& png, const std::string& t, const std::string& ylabel) {
+    os << "reset session\nset terminal pngcairo size 1000,600 font 'DejaVu Sans,11'\nset output '" << png
+       << ".tmp'\nset datafile separator ','\nset title \"" << t << "\"\nset xlabel \"" << xlabel
+       << "\"\nset ylabel \"" << ylabel << "\"\nset xrange [" << xlo << ":" << xhi
+       << "]\nset yrange [0:*]\nset grid\nset key outside below horizontal\n";
+  };
+  // Unreachable samples: grey points on the axis (the curves have no value there).
+  const std::string unreachable = ", '' every ::1 using 1:(column(2) > 0 ? NaN : 0) with points pt 7 ps 0.5 lc rgb "
+                                  "'#9e9e9e' title 'out of reach'\nunset output\n";
+  plot("workspace.png", "forward conditioning" + title, "σ_{min} / σ_{max}");
+  os << "plot 'workspace.csv' every ::1 using 1:(column(2) > 0 ? column(3) : NaN) with lines lw 2 lc rgb '#d62728' "
+        "title 'of J_p (0: forward, type II, singular)'";
+  if (inverse_line)
+    os << ", '' every ::1 using 1:(column(2) > 0 ? column(4) : NaN) with lines lw 2 dt 2 lc rgb 'black' title 'of J_a'";
+  os << unreachable;
+  if (effort_column > 0) {
+    plot("efforts.png", effort_title + title, "max |effort| (" + effort_unit + ")");
+    os << "plot 'workspace.csv' every ::1 using 1:(column(2) > 0 ? column(" << effort_column
+       << ") : NaN) with lines lw 2 lc rgb '#1f77b4' title 'largest |effort|'" << unreachable;
+  }
+  return os.str();
+}
+
 }  // namespace
 
 void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
@@ -153,16 +183,20 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
                                 " (both set the grid of a length axis)");
   if (!std::isnan(r.range) && (!(r.range > 0) || !std::isfinite(r.range)))
     throw std::invalid_argument("--range: expected a positive length, got " + num(r.range));
-  if (!r.axes.empty() && r.axes.size() != 2)
-    throw std::invalid_argument("--axes: expected two coordinate names, got " + std::to_string(r.axes.size()));
-  const bool orientation_map = prs3 && (r.axes.empty() || (r.axes[0] == "alpha" && r.axes[1] == "beta"));
+  if (r.axes.size() > 2)
+    throw std::invalid_argument("--axes: expected one or two coordinate names, got " + std::to_string(r.axes.size()));
+  // One axis: a sweep along it (a linkage of one degree of freedom, or one
+  // with the others fixed).
+  const bool sweep = r.axes.size() == 1;
+  const bool orientation_map = prs3 && (r.axes.empty() || (!sweep && r.axes[0] == "alpha" && r.axes[1] == "beta"));
   if (!prs3 && r.axes.empty())
-    throw std::invalid_argument("workspace: give --axes name1,name2 (two angle coordinates of model " + m.name() + ")");
+    throw std::invalid_argument("workspace: give --axes name1,name2 (two coordinates of model " + m.name() +
+                                "), or --axes name for a sweep along one");
   if (r.qz_given && !prs3) throw std::invalid_argument("--qz: only for the 3PRS-RRP; use --fix name=value");
-  const std::string n1 = r.axes.empty() ? "alpha" : r.axes[0], n2 = r.axes.empty() ? "beta" : r.axes[1];
-  const int c1 = coordinate(m, n1, "--axes"), c2 = coordinate(m, n2, "--axes");
+  const std::string n1 = r.axes.empty() ? "alpha" : r.axes[0], n2 = r.axes.empty() ? "beta" : sweep ? "" : r.axes[1];
+  const int c1 = coordinate(m, n1, "--axes"), c2 = sweep ? -1 : coordinate(m, n2, "--axes");
   if (c1 == c2) throw std::invalid_argument("--axes: expected two different coordinates, got '" + n1 + "' twice");
-  {
+  if (!sweep) {
     // Two axes in the loops need two degrees of freedom there: a one-motor
     // linkage (a four-bar, a Jansen leg) has one, and prescribed_pose's
     // "fix more or fewer coordinates" could not be followed.
@@ -173,12 +207,12 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
       throw std::invalid_argument("workspace: a map over two axes needs two degrees of freedom in the loops; model " +
                                   m.name() + "'s loops have " + std::to_string(loop) + " coordinates and " +
                                   std::to_string(g.nc) + " constraint equations: mobility " + std::to_string(loop - g.nc) +
-                                  " (sweep a one-motor mechanism with 'singular --trajectory' or 'id --trajectory')");
+                                  " (sweep it along one axis: --axes " + n1 + ")");
   }
-  const AxisUnit u1 = axis_unit(m, c1, r), u2 = axis_unit(m, c2, r);
+  const AxisUnit u1 = axis_unit(m, c1, r), u2 = sweep ? u1 : axis_unit(m, c2, r);
   if (!std::isnan(r.range) && u1.per_si != 1.0 && u2.per_si != 1.0)
-    throw std::invalid_argument("--range, --step: for length axes, and '" + n1 + "' and '" + n2 +
-                                "' are angles (use --range-deg, --step-deg)");
+    throw std::invalid_argument("--range, --step: for length axes, and '" + n1 + (sweep ? "' is an angle" : "' and '" + n2 + "' are angles") +
+                                " (use --range-deg, --step-deg)");
   Eigen::VectorXd start = m.reference_pose();
   std::vector<int> fixed;
   if (prs3) {
@@ -186,7 +220,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     if (!std::isfinite(r.qz)) throw std::invalid_argument("--qz: expected a finite height (m)");
     start[s.qz] = r.qz;
     // q_z is held at --qz, or is an axis about it.
-    if (c1 != s.qz && c2 != s.qz) fixed.push_back(s.qz);
+    if (c1 != s.qz && c2 != s.qz) fixed.push_back(s.qz);  // (c2 is -1 in a sweep)
   }
   for (const std::string& kv : r.fixed) {
     const auto eq = kv.find('=');
@@ -203,7 +237,24 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     start[c] = x;
     fixed.push_back(c);
   }
-  const GridAxis a1 = axis(c1, start[c1], u1), a2 = axis(c2, start[c2], u2);
+  if (sweep && !prs3) {
+    // A sweep holds its axis and the fixed coordinates: as many loop
+    // coordinates as the loops' degrees of freedom (a five-bar's two: one
+    // axis and one --fix).
+    const GeneratedModel& g = m.generated();
+    int loop = 0, held = g.loop_coordinates[c1] ? 1 : 0;
+    for (int i = 0; i < g.nq; ++i) loop += g.loop_coordinates[i] ? 1 : 0;
+    for (int c : fixed) held += g.loop_coordinates[c] ? 1 : 0;
+    const int dof = loop - g.nc;
+    if (g.loop_coordinates[c1] && held != dof)
+      throw std::invalid_argument("workspace: a sweep along " + n1 + " holds " + std::to_string(held) +
+                                  " loop coordinate" + (held == 1 ? "" : "s") + " (the axis and --fix), expected " +
+                                  std::to_string(dof) + ": model " + m.name() + "'s loops have " +
+                                  std::to_string(loop) + " coordinates and " + std::to_string(g.nc) +
+                                  " constraint equations (" + (held < dof ? "fix " + std::to_string(dof - held) +
+                                  " more with --fix name=value" : "fix " + std::to_string(held - dof) + " fewer") + ")");
+  }
+  const GridAxis a1 = axis(c1, start[c1], u1), a2 = sweep ? GridAxis{} : axis(c2, start[c2], u2);
   prepare_output_folder(r.out_dir);
   const fs::path dir(r.out_dir);
 
@@ -259,7 +310,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     effort_column = "max_slider_force_N";
   }
   std::ostringstream csv;
-  csv << n1 << "_" << u1.unit << "," << n2 << "_" << u2.unit << ",reachable,forward_sigma_ratio,inverse_sigma_ratio";
+  csv << n1 << "_" << u1.unit << (sweep ? "" : "," + n2 + "_" + u2.unit) << ",reachable,forward_sigma_ratio,inverse_sigma_ratio";
   for (const auto& n : act_names) csv << "," << n;
   csv << "," << effort_column << "\n";
   int reachable = 0;
@@ -271,7 +322,8 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
       const int k = g.index(i, j);
       const bool ok = g.reachable[k];
       reachable += ok;
-      csv << num(a1.value(i) * u1.per_si, u1.csv_format) << "," << num(a2.value(j) * u2.per_si, u2.csv_format) << "," << (ok ? 1 : 0) << ","
+      csv << num(a1.value(i) * u1.per_si, u1.csv_format) << (sweep ? "" : "," + num(a2.value(j) * u2.per_si, u2.csv_format))
+          << "," << (ok ? 1 : 0) << ","
           << (ok ? num(g.forward_ratio[k]) : "") << "," << (ok ? num(g.inverse_ratio[k]) : "");
       for (int c : act_cols) csv << "," << (ok ? num(g.q(c, k)) : "");
       double big = ok ? 0.0 : NAN;
@@ -338,7 +390,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
                  (angle ? num(start[c] * 180 / M_PI, "%.4g") + " deg" : num(start[c], "%.4g") + " " +
                                                                          m.generated().coordinate_units[c]);
       }
-    std::string script = map_script("workspace.png", "forward conditioning" + where, "σ_{min} / σ_{max} of J_p",
+    std::string script = sweep ? "" : map_script("workspace.png", "forward conditioning" + where, "σ_{min} / σ_{max} of J_p",
                                     xl, yl, "column(4)", x0, x1, y0, y1, orientation_map ? &locus : nullptr, 5.0, marks);
     // What the efforts hold: gravity, and the force elements at rest (t = 0) where the model has them.
     const std::string held = m.has_forces() ? " (static, gravity and force elements)" : " (static, gravity)";
@@ -349,7 +401,14 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     // No motor, no efforts to map; efforts all zero, all the same (gravity
     // held by a vertical slider alone) or within a decade: a linear scale.
     const bool force_map = !act_cols.empty(), log_colour = largest_effort > 10 * smallest_effort;
-    if (force_map)
+    if (sweep) {
+      // N m for motors on angles, N on lengths.
+      int angles = 0;
+      for (int c : act_cols) angles += m.generated().coordinate_is_angle[c] ? 1 : 0;
+      const std::string unit = angles == static_cast<int>(act_cols.size()) ? "N m" : angles == 0 ? "N" : "N or N m";
+      script = sweep_script(" along " + n1 + where, xl, x0, x1, roles.loop_actuated.size() > 1,
+                            force_map ? 5 + static_cast<int>(act_cols.size()) : 0, what, unit);
+    } else if (force_map)
       script += map_script("force_map.png", what + where,
                            orientation_map ? (log_colour ? "max_k |F_k| (N), log scale: unbounded at the forward locus"
                                                          : "max_k |F_k| (N)")
@@ -360,7 +419,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     write_file_atomically(dir / "maps.gp", script);
     const ProcessResult pr = run_process({"gnuplot", "maps.gp"}, (dir / "gnuplot.log").string(), dir.string(), false);
     std::vector<std::string> made = {"workspace.png"};
-    if (force_map) made.push_back("force_map.png");
+    if (force_map) made.push_back(sweep ? "efforts.png" : "force_map.png");
     if (!pr.succeeded()) {
       for (const auto& f : made) fs::remove(dir / (f + ".tmp"));  // no half-written images left behind
       throw std::runtime_error(pr.spawn_error ? "gnuplot could not be started (install gnuplot-nox)"
@@ -373,6 +432,28 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     fs::remove(dir / "gnuplot.log");
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  if (sweep) {
+    // The reachable stretches of the axis, and where J_p is nearest singular.
+    std::string stretches;
+    int lowest = -1;
+    for (int i = 0; i < a1.count; ++i) {
+      if (!g.reachable[i]) continue;
+      if (lowest < 0 || g.forward_ratio[i] < g.forward_ratio[lowest]) lowest = i;
+      if (i > 0 && g.reachable[i - 1]) continue;
+      int e = i;
+      while (e + 1 < a1.count && g.reachable[e + 1]) ++e;
+      stretches += (stretches.empty() ? "" : "; ") + num(a1.value(i) * u1.per_si, "%.6g") + " to " +
+                   num(a1.value(e) * u1.per_si, "%.6g") + " " + u1.unit;
+    }
+    std::printf("wrote %s/workspace.csv: %d samples of %s, %d reachable (%s)", r.out_dir.c_str(), a1.count, n1.c_str(),
+                reachable, stretches.empty() ? "none" : ("from " + stretches).c_str());
+    for (const auto& p : pngs) std::printf("; %s", p.c_str());
+    if (lowest >= 0 && m.nc() > 0)
+      std::printf("\nsmallest sigma_min/sigma_max of J_p: %.3g at %s = %s %s", g.forward_ratio[lowest], n1.c_str(),
+                  num(a1.value(lowest) * u1.per_si, "%.6g").c_str(), u1.unit.c_str());
+    std::printf("\n%.2f s on %d thread%s\n", secs, pool.size(), pool.size() == 1 ? "" : "s");
+    return;
+  }
   std::printf("wrote %s/workspace.csv: %d x %d samples of (%s, %s), %d reachable", r.out_dir.c_str(), a1.count,
               a2.count, n1.c_str(), n2.c_str(), reachable);
   if (orientation_map) std::printf("; singular_locus.csv: %zu points on %d rays", locus.size(), 72);

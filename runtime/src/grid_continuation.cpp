@@ -115,7 +115,10 @@ GridSamples sample_grid(const Model& m, const Eigen::Ref<const Eigen::VectorXd>&
                                 std::to_string(start.size()));
   if (a1.count < 1 || a2.count < 1) throw std::invalid_argument("sample_grid: each axis needs at least one value");
   if (a1.coordinate == a2.coordinate) throw std::invalid_argument("sample_grid: the two axes are the same coordinate");
-  std::vector<int> held = {a1.coordinate, a2.coordinate};
+  if (a1.coordinate < 0 || (a2.coordinate < 0 && a2.count != 1))
+    throw std::invalid_argument("sample_grid: axis 1 needs a coordinate, axis 2 one or a single value");
+  std::vector<int> held = {a1.coordinate};
+  if (a2.coordinate >= 0) held.push_back(a2.coordinate);  // else a sweep along axis 1 alone
   held.insert(held.end(), fixed.begin(), fixed.end());
   const PrescribedPose p = prescribed_pose(m, held);
   GridSamples r;
@@ -138,7 +141,7 @@ GridSamples sample_grid(const Model& m, const Eigen::Ref<const Eigen::VectorXd>&
       if (std::fabs(a.value(i) - start[a.coordinate]) < std::fabs(a.value(best) - start[a.coordinate])) best = i;
     return best;
   };
-  const int i0 = nearest(a1), j0 = nearest(a2);
+  const int i0 = nearest(a1), j0 = a2.coordinate >= 0 ? nearest(a2) : 0;
   std::vector<GridSampleWorkspace> ws;
   ws.reserve(pool.size());
   for (int w = 0; w < pool.size(); ++w) {
@@ -160,7 +163,7 @@ GridSamples sample_grid(const Model& m, const Eigen::Ref<const Eigen::VectorXd>&
     if (seed_pose) q = *seed_pose;
     else q = r.q.col(from);
     q[a1.coordinate] = a1.value(i);
-    q[a2.coordinate] = a2.value(j);
+    if (a2.coordinate >= 0) q[a2.coordinate] = a2.value(j);
     r.reachable[k] = evaluate_grid_sample(m, p, q, w, o, r.forward_ratio[k], r.inverse_ratio[k], r.residual[k],
                                           r.efforts.col(k));
     if (!r.reachable[k]) q.setConstant(nan);

@@ -262,7 +262,7 @@ int main(int argc, char** argv) {
   cmd_ws->add_option("--step-deg", ws_req.step_deg, "grid step (deg); must divide 2 x range")->capture_default_str();
   cmd_ws->add_option("--range", ws_req.range, "a length axis from -range to +range about the start pose (its unit, m)");
   cmd_ws->add_option("--step", ws_req.step, "a length axis' grid step (m); must divide 2 x range");
-  cmd_ws->add_option("--axes", ws_axes, "any model: two coordinates, name1,name2 (3PRS-RRP default alpha,beta)");
+  cmd_ws->add_option("--axes", ws_axes, "any model: two coordinates, name1,name2, or one, a sweep along it (3PRS-RRP default alpha,beta)");
   cmd_ws->add_option("--fix", ws_req.fixed,
                      "name=value: hold a coordinate at this value (SI); the other loop coordinates are solved; repeatable");
   cmd_ws->add_option("--threads", ws_req.threads, "worker threads (0: every core)")

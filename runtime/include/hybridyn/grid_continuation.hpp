@@ -62,7 +62,9 @@ bool solve_prescribed_pose(const Model& m, const PrescribedPose& p, Eigen::Ref<E
                            PrescribedPoseWorkspace& ws, const PrescribedPoseOptions& options = {},
                            double* residual = nullptr);
 
-// One grid axis: count values from first to last (count 1: first only).
+// One grid axis: count values from first to last (count 1: first only). An
+// axis 2 of coordinate -1 and count 1 makes the grid a sweep along axis 1
+// alone (a mechanism of one degree of freedom in its loops).
 struct GridAxis {
   int coordinate = -1;
   double first = 0, last = 0;
