@@ -335,6 +335,11 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/duplicate.csv "t,theta1,theta1
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/semicolons.csv "t;theta1\n0;1.5708\n0.1;1.6708\n")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/rates_sign.csv "t,theta1,theta1_dot\n0,1.5708,-1\n0.1,1.6708,-1\n0.2,1.7708,-1\n")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/extra_columns.csv "t,theta1,theta1_dd,theta2\n0,1.5708,0,-1.29\n0.1,1.6708,0,-1.3\n")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/milliseconds.csv "t,theta1\n0,1.5708\n250,1.6708\n500,1.7708\n750,1.8708\n")
+# A logger's milliseconds read as seconds: the motion would be 1000 times too slow.
+hybridyn_cli_test(OUTPUT id_trajectory_milliseconds
+  "NOTE: .*milliseconds.csv: t: the times run from 0 to 750 in whole steps of 250 or more; t is read in seconds: if these are milliseconds, divide them by 1000\nwrote "
+  hybridyn id --model fourbar --trajectory ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/milliseconds.csv --out ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/milliseconds_out.csv)
 # A misspelt acceleration column and a passive coordinate's are not read: said.
 hybridyn_cli_test(OUTPUT id_trajectory_columns_not_read
   "NOTE: .*extra_columns.csv: columns not read \\(they name no actuated coordinate, nor its _dot or _ddot\\): 'theta1_dd', 'theta2'\nwrote "
@@ -644,13 +649,13 @@ hybridyn_cli_test(ERROR singular_trajectory_out_of_reach_coarse_step
 # The ratio's minimum is searched between the walk's samples (it is about
 # 1e-6 of t from 1: the assembly's own resolution at a singular J_p).
 hybridyn_cli_test(OUTPUT singular_trajectory_touches_fold
-  "^0 singular points along .*\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[6-9] at t = (0\\.99999[0-9]+|1(\\.00000[0-9]+)?), .*\nNOTE: J_p came within sigma_min/sigma_max [0-9.]+e-0[6-9] of singular at t = (0\\.99999[0-9]+|1(\\.00000[0-9]+)?), where det J_p does not change sign: the trajectory touches a forward singularity there or folds back at it"
+  "^0 singular points along .*\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[6-9] at t = (0\\.99999[0-9]+|1(\\.00000[0-9]+)?)\nNOTE: J_p came within sigma_min/sigma_max [0-9.]+e-0[6-9] of singular at t = (0\\.99999[0-9]+|1(\\.00000[0-9]+)?), where det J_p does not change sign: the trajectory touches a forward singularity there or folds back at it"
   hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_touches_fold.csv)
 # The same with the walk's samples at 0.9 and 1.2 s: there sigma_min/sigma_max
 # is 0.027 and more (it falls linearly to the fold), and the search between
 # them still finds the fold.
 hybridyn_cli_test(OUTPUT singular_trajectory_touches_fold_between_steps
-  "smallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[6-9] at t = (0\\.99999[0-9]+|1(\\.00000[0-9]+)?), .*\nNOTE: J_p came within sigma_min/sigma_max [0-9.]+e-0[6-9] of singular at t = (0\\.99999[0-9]+|1(\\.00000[0-9]+)?), where det J_p does not change sign"
+  "smallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[6-9] at t = (0\\.99999[0-9]+|1(\\.00000[0-9]+)?)\nNOTE: J_p came within sigma_min/sigma_max [0-9.]+e-0[6-9] of singular at t = (0\\.99999[0-9]+|1(\\.00000[0-9]+)?), where det J_p does not change sign"
   hybridyn singular --model fourbar --set l1=0.2 --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_touches_fold.csv --step 0.3)
 # id along it: the efforts are computed, and a NOTE says where J_p's
 # condition number is largest.

@@ -122,6 +122,23 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
   if (!others.empty())
     notes_.push_back("columns not read (they name no actuated coordinate, nor its _dot or _ddot): " + others);
   char b[320];
+  // Times in milliseconds (a logger's t = 0, 10, 20, ...) read as seconds give
+  // rates a thousand times too small, and efforts of a motion at rest.
+  {
+    bool whole = true;
+    double shortest = INFINITY;
+    for (int i = 0; i < n && whole; ++i) {
+      whole = t_[i] == std::round(t_[i]);
+      if (i > 0) shortest = std::min(shortest, t_[i] - t_[i - 1]);
+    }
+    if (whole && shortest >= 1 && t_.back() - t_.front() >= 100) {
+      std::snprintf(b, sizeof b,
+                    "t: the times run from %.10g to %.10g in whole steps of %.10g or more; t is read in seconds: if "
+                    "these are milliseconds, divide them by 1000",
+                    t_.front(), t_.back(), shortest);
+      notes_.push_back(b);
+    }
+  }
   for (int a = 0; a < g.nu; ++a) {
     const int c = g.actuated_coordinates[a];
     const std::string name = g.coordinate_names[c];
