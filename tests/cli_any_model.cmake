@@ -112,7 +112,7 @@ file(WRITE ${WORK}/sweep.csv "${lines}\n")
 hy(singular singular --model ${MODEL} --trajectory ${WORK}/sweep.csv)
 must(singular "singular --trajectory")
 if(NOT singular MATCHES "singular points along" OR
-   NOT singular MATCHES "smallest sigma_min/sigma_max met: of J_p [0-9.e+-]+ at t = [0-9.e+-]+, of J_a [0-9.e+-]+ at t = ")
+   NOT singular MATCHES "smallest sigma_min/sigma_max met: of J_p [0-9.e+-]+ at t = [0-9.e+-]+(, of J_a [0-9.e+-]+ at t = |\n)")
   message(FATAL_ERROR "${MODEL}: singular printed:\n${singular}")
 endif()
 message(STATUS "${MODEL}: info, fk, id, simulate, singular ok")

@@ -414,6 +414,31 @@ def test_id_along_an_angle_read_modulo_2pi_is_the_unwrapped_motion(tmp_path):
     assert np.abs(out[1][1][:, 1]).max() < 10  # T1, N m
 
 
+def test_an_actuated_angle_of_1e9_rad_is_its_residue_mod_2pi(fourbar, tmp_path):
+    """theta1 = 1e9 rad (a long run's unwrapped encoder): the pose is that of its residue mod 2 pi,
+    computed here in 60-digit decimal arithmetic. Wrapped by the double's 2 pi (2.4e-16 short), the
+    angle moved by 4e-8 rad and id --trajectory said the loops did not close."""
+    from decimal import Decimal, getcontext
+    getcontext().prec = 60
+    pi = Decimal("3.14159265358979323846264338327950288419716939937510582097494")
+    x = 1e9
+    residue = float(Decimal(x) - 2 * pi * (Decimal(x) / (2 * pi)).to_integral_value())
+    q = fourbar.forward_kinematics([x])
+    near = fourbar.forward_kinematics([residue])
+    assert abs(math.remainder(q[0] - residue, 2 * math.pi)) <= 2 ** -53  # the residue rounded
+    np.testing.assert_allclose(q[1:], near[1:], rtol=0, atol=1e-11)
+    # The same motion, 0.1 rad/s from 1e9 rad and from its residue: the same efforts.
+    t = np.array([0.0, 0.1, 0.2, 0.3])
+    outs = []
+    for start, name in ((x, "big"), (residue, "small")):
+        csv, target = tmp_path / f"{name}.csv", tmp_path / f"{name}_out.csv"
+        csv.write_text("t,theta1,theta1_dot,theta1_ddot\n" + "".join(f"{a!r},{start + 0.1 * a!r},0.1,0\n" for a in t))
+        run_cli("id", "--model", "fourbar", "--trajectory", csv, "--out", target)
+        outs.append(np.loadtxt(target, delimiter=",", skiprows=1))
+    # The rows' angles themselves are rounded to 1e9's spacing (1.2e-7 rad).
+    np.testing.assert_allclose(outs[0], outs[1], rtol=1e-5, atol=1e-5)
+
+
 # ---- simulation ---------------------------------------------------------------------------------
 
 def test_simulate_matches_the_command_line(fourbar, tmp_path):
