@@ -882,7 +882,7 @@ PYBIND11_MODULE(hybridyn, mod) {
                              "An assembled pose (nq,) for the parameter values in use.")
       .def_property_readonly("length_scale", [](const PyModel& m) { return m.model.length_scale(); },
                              "The model's length scale L (m): the farthest named point or frame origin from the "
-                             "world origin (or length coordinate from 0) at the reference pose; 1 if that is 0. "
+                             "world origin (or length coordinate from 0) at the reference pose; 1 where that is below 1e-9 m. "
                              "What compares lengths with angles (verify, the assembly's steps) divides by it.")
       .def_property_readonly("has_friction", [](const PyModel& m) { return m.model.has_friction(); },
                              "Whether any friction coefficient is non-zero.")
@@ -1154,7 +1154,9 @@ PYBIND11_MODULE(hybridyn, mod) {
       "A consistent start: q0 from forward_kinematics, qd0 from consistent_rates; another is refused\n"
       "(ValueError naming max |Gamma| or max |J qd| and its tolerance) unless allow_inconsistent (to go on\n"
       "from the last sample of a run that drifted, say).\n"
-      "max_steps: the most integrator steps for the run; past it SimulationError names the time reached.\n"
+      "max_steps: the most integrator steps shorter than 1e-4 of max_step (states or efforts far beyond the\n"
+      "model's scale); past it SimulationError names the time reached. More than 1e7 samples (t_end /\n"
+      "output_step) or 1e11 steps of max_step: ValueError.\n"
       "Raises ValueError, SingularConfigurationError, SimulationError (with the time).");
 
   // ---- the terms of the equations of motion
@@ -1267,7 +1269,7 @@ PYBIND11_MODULE(hybridyn, mod) {
       "`actuated` (nu,), in effort order, m and rad, and the constraints solved (|Gamma| <= 1e-13) by damped\n"
       "Newton from seed (nq,): the seed picks the assembly mode. Without a seed, the reference pose's\n"
       "mode: the actuated values are moved there from the reference pose's (an angle the short way round)\n"
-      "in steps of at most 0.05 (rad or m), each pose seeding the next; where that line meets a singularity, one solve from the\n"
+      "in steps of at most 0.05 rad, or 0.05 length_scale of a length, each pose seeding the next; where that line meets a singularity, one solve from the\n"
       "reference pose, with a RuntimeWarning saying so.\n"
       "Raises KinematicsError when it does not converge or a Newton step meets a singular J_p,\n"
       "ValueError for shapes/NaN. A seed already on the constraints is returned as it is, also at a\n"

@@ -197,10 +197,10 @@ endif()
 # 90.0002 +- 180 deg every 0.5, from 26.5002 to the grid's end 270.0002, 488
 # samples; the fold at its first sample is the nearest singular.
 hybridyn_cli_test(OUTPUT workspace_sweep
-  "^wrote [^ ]*/workspace.csv: 721 samples of theta1, 488 reachable \\(from 26\\.5002 to 270 deg\\); workspace.png; efforts.png\nsmallest sigma_min/sigma_max of J_p: 0\\.0[0-9]+ at theta1 = 26\\.5002 deg\n"
+  "^wrote [^ ]*/workspace.csv: 721 samples of theta1, 488 reachable \\(from 26\\.50021 to 270\\.00021 deg\\); workspace.png; efforts.png\nsmallest sigma_min/sigma_max of J_p: 0\\.0[0-9]+ at theta1 = 26\\.50021 deg\n"
   hybridyn workspace --model fourbar --set l1=0.2 --axes theta1 --range-deg 180 --step-deg 0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_sweep)
 hybridyn_cli_test(ERROR workspace_sweep_needs_fix
-  "hybridyn: error: workspace: a sweep along theta1 holds 1 loop coordinate \\(the axis and --fix\\), expected 2: model fivebar's loops have 4 coordinates and 2 constraint equations \\(fix 1 more with --fix name=value\\)"
+  "hybridyn: error: workspace: a sweep along theta1 holds 1 loop coordinate \\(the axis, --fix\\), expected 2: model fivebar's loops have 4 coordinates and 2 constraint equations \\(fix 1 more with --fix name=value\\)"
   hybridyn workspace --model fivebar --axes theta1 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_none)
 hybridyn_cli_test(ERROR workspace_mobility_one
   "hybridyn: error: workspace: a map over two axes needs two degrees of freedom in the loops; model fourbar's loops have 3 coordinates and 2 constraint equations: mobility 1"
@@ -228,7 +228,7 @@ hybridyn_cli_test(ERROR workspace_unreachable
   "hybridyn: error: workspace: out of reach: sample_grid: the start pose does not assemble with the fixed coordinates' values \\(qz = 0\\.9\\)"
   hybridyn workspace --qz 0.9 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_none)
 hybridyn_cli_test(ERROR workspace_not_square
-  "hybridyn: error: prescribed pose: the constraints \\(2\\) must determine the loop coordinates left free, expected 2 of them, got 1 \\(theta2\\)"
+  "hybridyn: error: workspace: a map over phi1, phi2 holds 3 loop coordinates \\(the axes, --fix\\), expected 2: model fivebar's loops have 4 coordinates and 2 constraint equations \\(fix 1 fewer\\)"
   hybridyn workspace --model fivebar --axes phi1,phi2 --fix theta1=2.4 --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_none)
 
 # hybridyn draw: a 3D line drawing at a pose.
@@ -584,14 +584,24 @@ hybridyn_cli_test(ERROR nan_middle_stroke "hybridyn: error: --strokes: values mu
 hybridyn_cli_test(ERROR inf_position "hybridyn: error: --position: values must be finite, got inf as value 1 of 3" hybridyn ik --position inf,0,0.6)
 hybridyn_cli_test(ERROR wrong_count "--strokes: At least 3 required but received 2" hybridyn fk --strokes 0.06,0.06)
 # An empty value (a script's --actuated "$THETA" with THETA unset) was read as 0.
-hybridyn_cli_test(ERROR empty_value "hybridyn: error: --actuated: an empty value \\(expected a number between each two commas; an unset shell variable\\?\\)"
+hybridyn_cli_test(ERROR empty_value "hybridyn: error: --actuated: an empty value \\(expected a value between each two commas; an unset shell variable\\?\\)"
   hybridyn fk --model fourbar --actuated " ")
 # An empty field ("$A,$B" with one unset): CLI11 drops it while splitting.
-hybridyn_cli_test(ERROR empty_field "hybridyn: error: --seed: an empty value in '1\\.5708,,1\\.39' \\(expected a number between each two commas"
+hybridyn_cli_test(ERROR empty_field "hybridyn: error: --seed: an empty value in '1\\.5708,,1\\.39' \\(expected a value between each two commas"
   hybridyn fk --model fourbar --actuated 1.2 --seed 1.5708,,1.39)
 hybridyn_cli_test(ERROR empty_last_field "hybridyn: error: --actuated: an empty value in '1\\.2,'"
   hybridyn fk --model fourbar --actuated=1.2,)
-hybridyn_cli_test(ERROR blank_field "hybridyn: error: --efforts: an empty value in '1, ,2' \\(expected a number"
+# A span that cannot be recorded: --to 1e308 grew memory without end.
+hybridyn_cli_test(ERROR simulate_span_too_long
+  "hybridyn: error: simulate: 1e\\+06 s recorded every 0\\.01 s is 1e\\+08 samples, more than 1e\\+07 \\(0\\.48 GB of q and qd\\): shorten the span or record less often"
+  hybridyn simulate --model fourbar --from 0 --to 1e6)
+hybridyn_cli_test(ERROR simulate_span_overflows "hybridyn: error: simulate: 1e\\+308 s recorded every 0\\.01 s is over 1\\.8e\\+308 samples"
+  hybridyn simulate --model fourbar --from 0 --to 1e308)
+# A blank value among an option's separate values (--actuated 2.4 "") was read as 0.
+hybridyn_cli_test(ERROR empty_separate_value
+  "hybridyn: error: --actuated: an empty value \\(expected a value between each two commas"
+  hybridyn fk --model fivebar --actuated 2.4 "")
+hybridyn_cli_test(ERROR blank_field "hybridyn: error: --efforts: an empty value in '1, ,2' \\(expected a value"
   hybridyn simulate --model fivebar --efforts "1, ,2" --to 0.01)
 # Consistent rates of 1e160 (the four-bar's crank at 1e160 rad/s): Jdot qd
 # overflows; it said "max |J qdd + Jdot qd| = nan, tolerance inf".
@@ -700,7 +710,7 @@ hybridyn_cli_test(OUTPUT singular_trajectory_late
   hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_distal_links_in_line_late.csv)
 # The crank turn at the default step: nothing singular, no NOTE.
 hybridyn_cli_test(OUTPUT singular_trajectory_no_jump
-  "^0 singular points along .*fivebar_crank_turn.csv \\(t from 0 to 2\\)\nsmallest sigma_min/sigma_max met: [^\n]*\n$"
+  "^0 singular points along .*fivebar_crank_turn.csv \\(t from 0 to 2\\)\nsmallest sigma_min/sigma_max met: [^\n]*\nNOTE: no inverse \\(type I\\) point: J_a, the motors' columns of J, kept its rank[^\n]*\n$"
   hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv)
 hybridyn_cli_test(ERROR singular_trajectory_negative_step "hybridyn: error: --step: expected a positive number of seconds, got '-1'"
   hybridyn singular --model fourbar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fourbar_crank_out_of_reach.csv --step -1)

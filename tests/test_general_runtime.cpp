@@ -135,7 +135,13 @@ TEST(GeneralRuntime, SweepAlongOneAxisIsTheAnalyticFourBarPath) {
     EXPECT_NEAR(s.efforts(0, i), dU, 1e-6 * std::max(1.0, std::fabs(dU))) << th;
   }
   EXPECT_GT(reachable, 100);
-  EXPECT_THROW(sample_grid(fb, fb.reference_pose(), GridAxis{}, GridAxis{}, {}, pool), std::invalid_argument);
+  try {
+    sample_grid(fb, fb.reference_pose(), GridAxis{}, GridAxis{}, {}, pool);
+    ADD_FAILURE() << "no axis accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "sample_grid: axis 1 needs a coordinate, axis 2 one or a single value");
+  }
+  EXPECT_THROW(follow_steps(fb, Eigen::VectorXd::Zero(2)), std::invalid_argument);
 }
 
 // The four-bar's crank turns; assembly follows it, and its rates and

@@ -414,6 +414,17 @@ def test_id_along_an_angle_read_modulo_2pi_is_the_unwrapped_motion(tmp_path):
     assert np.abs(out[1][1][:, 1]).max() < 10  # T1, N m
 
 
+def test_length_scale_is_the_farthest_point_and_info_prints_it(fourbar):
+    """L: the largest distance of a named point or frame origin from the world origin at the reference
+    pose (points and frames from the generated functions, here through Python), as `info --json` says."""
+    q = fourbar.reference_pose
+    far = max(np.linalg.norm(fourbar.points(q), axis=1).max(), np.linalg.norm(fourbar.frames(q)[:, 9:12], axis=1).max())
+    assert fourbar.length_scale == pytest.approx(far, rel=1e-15)
+    stdout, _ = run_cli("info", "--model", "fourbar", "--json")
+    import json
+    assert json.loads(stdout)["length_scale"] == fourbar.length_scale
+
+
 def test_an_actuated_angle_of_1e9_rad_is_its_residue_mod_2pi(fourbar, tmp_path):
     """theta1 = 1e9 rad (a long run's unwrapped encoder): the pose is that of its residue mod 2 pi,
     computed here in 60-digit decimal arithmetic. Wrapped by the double's 2 pi (2.4e-16 short), the
@@ -425,7 +436,10 @@ def test_an_actuated_angle_of_1e9_rad_is_its_residue_mod_2pi(fourbar, tmp_path):
     residue = float(Decimal(x) - 2 * pi * (Decimal(x) / (2 * pi)).to_integral_value())
     q = fourbar.forward_kinematics([x])
     near = fourbar.forward_kinematics([residue])
-    assert abs(math.remainder(q[0] - residue, 2 * math.pi)) <= 2 ** -53  # the residue rounded
+    assert abs(math.remainder(q[0] - residue, 2 * math.pi)) <= 2 ** -52  # within an ulp (0.5 <= residue < 1)
+    for y in (1073741823.9, 123456789.123, -987654321.5, 7.0, -3.5):  # other turns, both signs
+        r = float(Decimal(y) - 2 * pi * (Decimal(y) / (2 * pi)).to_integral_value())
+        assert abs(math.remainder(fourbar.forward_kinematics([y])[0] - r, 2 * math.pi)) <= 2 * math.ulp(r), y
     np.testing.assert_allclose(q[1:], near[1:], rtol=0, atol=1e-11)
     # The same motion, 0.1 rad/s from 1e9 rad and from its residue: the same efforts.
     t = np.array([0.0, 0.1, 0.2, 0.3])

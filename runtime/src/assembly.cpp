@@ -25,27 +25,23 @@ CoordinateRoles coordinate_roles(const Model& m) {
 }
 
 namespace {
-// 2 pi to the 64 bits of x87's long double (where long double is double, as
-// on MSVC, this is the double's 2 pi). The double's 2 pi is 2.4e-16 short of
-// 2 pi: a remainder by it shifts an angle of k turns by k * 2.4e-16 (4e-8
-// rad at 1e9 rad, and the loops no longer closed where the actuated angle
-// was given that large).
-constexpr long double kTwoPi = 6.283185307179586476925286766559005768L;
-// 2 pi as kTwoPi1 + kTwoPi2 + kTwoPi3 (Cody and Waite): the first two of 32
-// significant bits, so that k times them is exact in long double for k up to
-// 2^31 turns, the third to 64 bits (the sum is 2 pi to 1e-40).
-constexpr long double kTwoPi1 = 0x1.921fb544p+2L, kTwoPi2 = 0x1.0b4611a6p-32L, kTwoPi3 = 0x1.3198a2e03707344ap-67L;
+// 2 pi as kTwoPi1 + kTwoPi2 + kTwoPi3 (Cody and Waite; the sum is 2 pi to
+// 3e-31): the first two of 22 significant bits, so that k times them is
+// exact in double for k up to 2^31 turns. The double's 2 pi alone is 2.4e-16
+// short of 2 pi: a remainder by it shifts an angle of k turns by k * 2.4e-16
+// (4e-8 rad at 1e9 rad, and the loops no longer closed where the actuated
+// angle was given that large).
+constexpr double kTwoPi1 = 0x1.921fbp+2, kTwoPi2 = 0x1.5110bp-20, kTwoPi3 = 0x1.18469898cc517p-42;
 }  // namespace
 
 double wrap_angle(double x) {
   if (std::fabs(x) <= M_PI) return x;
-  const long double k = std::nearbyint(static_cast<long double>(x) / kTwoPi);
-  if (!(std::fabs(k) <= 0x1p31L)) return static_cast<double>(std::remainder(static_cast<long double>(x), kTwoPi));
-  // x - k kTwoPi1 is exact (the two within a factor of 2), and so are the products.
-  long double r = x - k * kTwoPi1;
-  r -= k * kTwoPi2;
-  r -= k * kTwoPi3;
-  return static_cast<double>(r);
+  const double k = std::nearbyint(x / (2 * M_PI));
+  if (!(std::fabs(k) <= 0x1p31)) return std::remainder(x, 2 * M_PI);  // beyond kLargestAngle: no angle anyway
+  // x - k kTwoPi1 is exact (the two within a factor of 2), and so are the
+  // products and, where it is not small, the second subtraction: the result
+  // is within about an ulp of x's residue.
+  return ((x - k * kTwoPi1) - k * kTwoPi2) - k * kTwoPi3;
 }
 
 void wrap_angles_in_place(const Model& m, Eigen::Ref<Eigen::VectorXd> q) {
@@ -55,8 +51,10 @@ void wrap_angles_in_place(const Model& m, Eigen::Ref<Eigen::VectorXd> q) {
 
 void keep_whole_turns(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& near, Eigen::Ref<Eigen::VectorXd> q) {
   for (int i = 0; i < m.nq(); ++i)
-    if (m.generated().coordinate_is_angle[i])
-      q[i] = static_cast<double>(q[i] + kTwoPi * std::round((static_cast<long double>(near[i]) - q[i]) / kTwoPi));
+    if (m.generated().coordinate_is_angle[i]) {
+      const double k = std::round((near[i] - q[i]) / (2 * M_PI));
+      q[i] = ((q[i] + k * kTwoPi3) + k * kTwoPi2) + k * kTwoPi1;  // small to large
+    }
 }
 
 Eigen::VectorXd wrap_angles(const Model& m, Eigen::VectorXd q) {
@@ -209,8 +207,11 @@ AssemblyResult assemble(const Model& m, const Eigen::Ref<const Eigen::VectorXd>&
 }
 
 int follow_steps(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& way) {
+  if (way.size() != m.nu())
+    throw std::invalid_argument("follow_steps: " + std::to_string(way.size()) + " values, expected " +
+                                std::to_string(m.nu()) + " (the actuated coordinates)");
   double span = 0;  // in steps of kFollowStep
-  for (int i = 0; i < m.nu() && i < way.size(); ++i) {
+  for (int i = 0; i < m.nu(); ++i) {
     const bool angle = m.generated().coordinate_is_angle[m.generated().actuated_coordinates[i]];
     span = std::max(span, std::fabs(way[i]) / (angle ? kFollowStep : kFollowStep * m.length_scale()));
   }

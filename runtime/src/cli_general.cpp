@@ -211,7 +211,7 @@ void info(const Model& m, bool json) {
                   g.coordinate_references[moved[k]], q[moved[k]]);
   }
   std::printf("\n  there: |Gamma| = %.3g, K = %.6g J, U = %.6g J; length scale L = %.6g m (the farthest point or "
-              "frame origin from the world origin)\n",
+              "frame origin from the world origin, or length coordinate from 0)\n",
               residual, kinetic_energy(m, q, zero), potential_energy(m, q), m.length_scale());
   // The reference pose outside the file's own limits (a parameter change
   // that assembles the mechanism only in a mode nobody meant): said here.
@@ -389,8 +389,9 @@ void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, c
   const GeneratedModel& g = m.generated();
   const CoordinateRoles roles = coordinate_roles(m);
   prepare_output_file(out);
-  std::ofstream f(out);
-  if (!f) throw std::runtime_error("cannot write " + out);
+  // Written once all rows are solved: a trajectory that fails part-way (it
+  // leaves the workspace) leaves no partial file behind.
+  std::ostringstream f;
   f << "t";
   for (int i = 0; i < g.nu; ++i) f << "," << g.effort_names[i];
   for (int i = 0; i < g.nc; ++i) f << "," << g.constraint_names[i];
@@ -455,7 +456,7 @@ void inverse_dynamics_along_trajectory(const Model& m, const std::string& csv, c
     for (int i = 0; i < g.nc; ++i) std::snprintf(b, sizeof b, ",%.17g", r.multipliers[i]), f << b;
     f << "\n";
   }
-  if (!f.flush()) throw std::runtime_error("cannot write " + out);
+  write_file_atomically(out, f.str());
   if (smoothing > 0)
     std::printf("smoothing spline, lambda = %g s^3: largest departure from the samples %.3g\n", smoothing,
                 traj.smoothing_residual());
@@ -497,8 +498,7 @@ void simulate(const Model& m, const SimulateRequest& rq) {
               m.name().c_str(), rq.from, rq.to, r.accepted_steps, r.rejected_steps, drift,
               m.has_forces() ? " - W_forces" : "", balance, E0);
   if (rq.csv.empty()) return;
-  std::ofstream f(rq.csv);
-  if (!f) throw std::runtime_error("cannot write " + rq.csv);
+  std::ostringstream f;
   const GeneratedModel& g = m.generated();
   f << "t";
   for (int i = 0; i < g.nq; ++i) f << "," << g.coordinate_names[i];
@@ -512,7 +512,7 @@ void simulate(const Model& m, const SimulateRequest& rq) {
     for (int i = 0; i < g.nq; ++i) std::snprintf(b, sizeof b, ",%.17g", p.qd[i]), f << b;
     f << "\n";
   }
-  if (!f.flush()) throw std::runtime_error("cannot write " + rq.csv);
+  write_file_atomically(rq.csv, f.str());
 }
 
 void singular_along_trajectory(const Model& m, const std::string& csv, double step, double smoothing) {
@@ -552,13 +552,16 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
   const GeneratedModel& g = m.generated();
   auto unit = [&](int i) { return g.coordinate_is_angle[i] ? "rad" : "m"; };
   // J_a of one motor is one column: its sigma ratio is 1 unless the column
-  // vanishes, so its norm says more.
-  const bool one_column = coordinate_roles(m).loop_actuated.size() == 1;
+  // vanishes, so its norm says more; without a motor in the loops it has no
+  // column (and no ratio).
+  const std::size_t ja_columns = coordinate_roles(m).loop_actuated.size();
+  const bool one_column = ja_columns == 1;
   for (const auto& p : r.points) {
-    char inverse[64];
-    std::snprintf(inverse, sizeof inverse, one_column ? "|J_a| (one column) %.3g" : "of J_a %.3g",
-                  one_column ? p.measures.inverse.sigma_max : p.measures.inverse.ratio());
-    std::printf("  t = %s: %s; sigma_min/sigma_max of J_p %.3g, %s\n", time_text(p.t).c_str(), p.kind.c_str(),
+    char inverse[64] = "";
+    if (ja_columns > 0)
+      std::snprintf(inverse, sizeof inverse, one_column ? ", |J_a| (one column) %.3g" : ", of J_a %.3g",
+                    one_column ? p.measures.inverse.sigma_max : p.measures.inverse.ratio());
+    std::printf("  t = %s: %s; sigma_min/sigma_max of J_p %.3g%s\n", time_text(p.t).c_str(), p.kind.c_str(),
                 p.measures.forward.ratio(), inverse);
     if (!p.gap && p.t_high - p.t_low > kPathTimeTolerance)
       std::printf("    located to [%.17g, %.17g], as closely as t's own resolution there allows\n", p.t_low, p.t_high);
@@ -593,7 +596,7 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
                 unit(d.coordinate), which);
     if (both) ++i;
   }
-  if (!std::isnan(r.reached) && one_column)  // a pose was visited
+  if (!std::isnan(r.reached) && ja_columns <= 1)  // a pose was visited
     std::printf("smallest sigma_min/sigma_max met: of J_p %.3g at t = %s\n", r.smallest_forward_ratio,
                 time_text(r.smallest_forward_t).c_str());
   else if (!std::isnan(r.reached))
@@ -622,6 +625,14 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
   };
   near_miss(r.smallest_forward_ratio, r.smallest_forward_t, "J_p", "forward");
   near_miss(r.smallest_inverse_ratio, r.smallest_inverse_t, "J_a", "inverse");
+  // The inverse test is J_a's rank, which does not see every inverse
+  // singularity (singularity_analysis.hpp): said where it found none.
+  bool inverse_found = false;
+  for (const auto& p : r.points) inverse_found = inverse_found || p.kind.rfind("inverse", 0) == 0;
+  if (!inverse_found && ja_columns > 0 && !std::isnan(r.reached))
+    std::printf("NOTE: no inverse (type I) point: J_a, the motors' columns of J, kept its rank; where passive joints "
+                "between a motor and the output are coordinates (a 3-RRR's elbows), a leg stretched straight is an "
+                "inverse singularity that J_a does not see\n");
   // What was found is printed; that the rest of the trajectory was not searched is an error.
   if (!r.stopped.empty()) {
     char b[128];

@@ -27,10 +27,18 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
+// A CSV cell: empty where not finite.
 std::string num(double v, const char* fmt = "%.10g") {
   if (!std::isfinite(v)) return "";
   char b[40];
   std::snprintf(b, sizeof b, fmt, v);
+  return b;
+}
+
+// A value in a message: nan and inf as such ("got nan", not "got ").
+std::string shown(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.10g", v);
   return b;
 }
 
@@ -69,14 +77,14 @@ AxisUnit axis_unit(const Model& m, int c, const WorkspaceRequest& r) {
 GridAxis axis(int coord, double center, const AxisUnit& u) {
   if (!(u.step > 0) || !std::isfinite(u.step))
     throw std::invalid_argument(std::string(u.step_option) + ": expected a positive step (" + u.unit + "), got " +
-                                num(u.step));
+                                shown(u.step));
   const double n = 2 * u.range / u.step;
   if (std::fabs(n - std::round(n)) > 1e-9 * std::max(1.0, n))
     throw std::invalid_argument(std::string(u.step_option) + ": expected a step dividing 2 x " + u.range_option +
-                                " = " + num(2 * u.range) + " " + u.unit + " into a whole number of steps, got " +
-                                num(u.step));
+                                " = " + shown(2 * u.range) + " " + u.unit + " into a whole number of steps, got " +
+                                shown(u.step));
   if (std::round(n) > 4000)
-    throw std::invalid_argument(std::string(u.step_option) + ": at most 4000 steps per axis, got " + num(std::round(n)));
+    throw std::invalid_argument(std::string(u.step_option) + ": at most 4000 steps per axis, got " + shown(std::round(n)));
   GridAxis a;
   a.coordinate = coord;
   a.count = static_cast<int>(std::round(n)) + 1;
@@ -174,15 +182,15 @@ std::string sweep_script(const std::string& title, const std::string& xlabel, do
 void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
   const auto t_start = std::chrono::steady_clock::now();
   if (!(r.step_deg > 0) || !std::isfinite(r.step_deg))
-    throw std::invalid_argument("--step-deg: expected a positive number of degrees, got " + num(r.step_deg));
+    throw std::invalid_argument("--step-deg: expected a positive number of degrees, got " + shown(r.step_deg));
   if (!(r.range_deg > 0) || !std::isfinite(r.range_deg) || r.range_deg > 180)
-    throw std::invalid_argument("--range-deg: expected a number of degrees in (0, 180], got " + num(r.range_deg));
+    throw std::invalid_argument("--range-deg: expected a number of degrees in (0, 180], got " + shown(r.range_deg));
   if (std::isnan(r.range) != std::isnan(r.step))
     throw std::invalid_argument(std::string("workspace: ") + (std::isnan(r.range) ? "--step" : "--range") +
                                 " given without " + (std::isnan(r.range) ? "--range" : "--step") +
                                 " (both set the grid of a length axis)");
   if (!std::isnan(r.range) && (!(r.range > 0) || !std::isfinite(r.range)))
-    throw std::invalid_argument("--range: expected a positive length, got " + num(r.range));
+    throw std::invalid_argument("--range: expected a positive length, got " + shown(r.range));
   if (r.axes.size() > 2)
     throw std::invalid_argument("--axes: expected one or two coordinate names, got " + std::to_string(r.axes.size()));
   // One axis: a sweep along it (a linkage of one degree of freedom, or one
@@ -237,22 +245,24 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     start[c] = x;
     fixed.push_back(c);
   }
-  if (sweep && !prs3) {
-    // A sweep holds its axis and the fixed coordinates: as many loop
-    // coordinates as the loops' degrees of freedom (a five-bar's two: one
-    // axis and one --fix).
+  if (m.nc() > 0) {
+    // The axes and the fixed coordinates must hold as many loop coordinates
+    // as the loops' degrees of freedom (a five-bar's sweep: one axis and one
+    // --fix; an axis outside the loops holds none of them).
     const GeneratedModel& g = m.generated();
-    int loop = 0, held = g.loop_coordinates[c1] ? 1 : 0;
+    int loop = 0, held = 0;
     for (int i = 0; i < g.nq; ++i) loop += g.loop_coordinates[i] ? 1 : 0;
+    for (int c : {c1, c2}) held += c >= 0 && g.loop_coordinates[c] ? 1 : 0;
     for (int c : fixed) held += g.loop_coordinates[c] ? 1 : 0;
     const int dof = loop - g.nc;
-    if (g.loop_coordinates[c1] && held != dof)
-      throw std::invalid_argument("workspace: a sweep along " + n1 + " holds " + std::to_string(held) +
-                                  " loop coordinate" + (held == 1 ? "" : "s") + " (the axis and --fix), expected " +
-                                  std::to_string(dof) + ": model " + m.name() + "'s loops have " +
-                                  std::to_string(loop) + " coordinates and " + std::to_string(g.nc) +
-                                  " constraint equations (" + (held < dof ? "fix " + std::to_string(dof - held) +
-                                  " more with --fix name=value" : "fix " + std::to_string(held - dof) + " fewer") + ")");
+    if (held != dof)
+      throw std::invalid_argument(
+          "workspace: " + (sweep ? "a sweep along " + n1 : "a map over " + n1 + ", " + n2) + " holds " +
+          std::to_string(held) + " loop coordinate" + (held == 1 ? "" : "s") + (sweep ? " (the axis, --fix" : " (the axes, --fix") +
+          (prs3 ? ", --qz" : "") + "), expected " + std::to_string(dof) + ": model " + m.name() + "'s loops have " +
+          std::to_string(loop) + " coordinates and " + std::to_string(g.nc) + " constraint equations (" +
+          (held < dof ? "fix " + std::to_string(dof - held) + " more with --fix name=value"
+                      : "fix " + std::to_string(held - dof) + " fewer") + ")");
   }
   const GridAxis a1 = axis(c1, start[c1], u1), a2 = sweep ? GridAxis{} : axis(c2, start[c2], u2);
   prepare_output_folder(r.out_dir);
@@ -317,6 +327,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
   // A log colour scale needs positive values a decade or more apart (gnuplot
   // draws no image over an empty log range, and labels only powers of 10).
   double largest_effort = 0, smallest_effort = INFINITY;
+  bool any_finite_effort = false;
   for (int i = 0; i < a1.count; ++i)
     for (int j = 0; j < a2.count; ++j) {
       const int k = g.index(i, j);
@@ -330,6 +341,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
       for (int e : act_efforts) big = std::max(big, std::fabs(g.efforts(e, k)));  // NaN stays NaN
       for (int e : act_efforts) if (std::isnan(g.efforts(e, k))) big = NAN;
       csv << "," << (ok ? num(big) : "") << "\n";
+      any_finite_effort = any_finite_effort || (ok && std::isfinite(big));
       if (ok && big > 0) largest_effort = std::max(largest_effort, big), smallest_effort = std::min(smallest_effort, big);
     }
   write_file_atomically(dir / "workspace.csv", csv.str());
@@ -345,7 +357,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     home[s.alpha] = home[s.beta] = 0;
     OrientationPoseWorkspace ws(m);
     if (!platform_orientation_pose(m, platform_orientation_problem(m, s), s, 0, 0, home, ws))
-      throw KinematicsError("workspace: out of reach: the home orientation does not assemble at qz = " + num(r.qz));
+      throw KinematicsError("workspace: out of reach: the home orientation does not assemble at qz = " + shown(r.qz));
     locus = singular_locus(m, s, home, pool, lo);
     std::ostringstream lc;
     lc << "direction_deg,alpha_deg,beta_deg,type\n";
@@ -400,7 +412,10 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
                              held;
     // No motor, no efforts to map; efforts all zero, all the same (gravity
     // held by a vertical slider alone) or within a decade: a linear scale.
-    const bool force_map = !act_cols.empty(), log_colour = largest_effort > 10 * smallest_effort;
+    // A sweep's plot of efforts needs one finite value (gnuplot refuses an
+    // empty plot; a pendulum's passive elbow has no static equilibrium).
+    const bool force_map = !act_cols.empty() && (!sweep || largest_effort > 0 || any_finite_effort),
+               log_colour = largest_effort > 10 * smallest_effort;
     if (sweep) {
       // N m for motors on angles, N on lengths.
       int angles = 0;
@@ -442,15 +457,15 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
       if (i > 0 && g.reachable[i - 1]) continue;
       int e = i;
       while (e + 1 < a1.count && g.reachable[e + 1]) ++e;
-      stretches += (stretches.empty() ? "" : "; ") + num(a1.value(i) * u1.per_si, "%.6g") + " to " +
-                   num(a1.value(e) * u1.per_si, "%.6g") + " " + u1.unit;
+      stretches += (stretches.empty() ? "" : "; ") + num(a1.value(i) * u1.per_si, "%.8g") + " to " +
+                   num(a1.value(e) * u1.per_si, "%.8g") + " " + u1.unit;
     }
     std::printf("wrote %s/workspace.csv: %d samples of %s, %d reachable (%s)", r.out_dir.c_str(), a1.count, n1.c_str(),
                 reachable, stretches.empty() ? "none" : ("from " + stretches).c_str());
     for (const auto& p : pngs) std::printf("; %s", p.c_str());
     if (lowest >= 0 && m.nc() > 0)
       std::printf("\nsmallest sigma_min/sigma_max of J_p: %.3g at %s = %s %s", g.forward_ratio[lowest], n1.c_str(),
-                  num(a1.value(lowest) * u1.per_si, "%.6g").c_str(), u1.unit.c_str());
+                  num(a1.value(lowest) * u1.per_si, "%.8g").c_str(), u1.unit.c_str());
     std::printf("\n%.2f s on %d thread%s\n", secs, pool.size(), pool.size() == 1 ? "" : "s");
     return;
   }

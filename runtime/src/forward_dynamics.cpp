@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <boost/numeric/odeint.hpp>
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -703,6 +704,21 @@ SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen
   }
   if (!(o.max_steps >= 1))
     throw std::invalid_argument("simulate: max_steps must be at least 1, got " + std::to_string(o.max_steps));
+  // A span that cannot be recorded or run: --to 1e308 grew memory without end.
+  {
+    const double samples = t_end / o.output_step, steps = t_end / o.max_step;
+    std::ostringstream os;
+    os.precision(3);
+    if (samples > kMaxSimulationSamples)
+      os << "simulate: " << t_end << " s recorded every " << o.output_step << " s is "
+         << (std::isfinite(samples) ? "" : "over ") << (std::isfinite(samples) ? samples : DBL_MAX) << " samples, more than " << kMaxSimulationSamples << " (" << kMaxSimulationSamples * 16 * nq / 1e9
+         << " GB of q and qd): shorten the span or record less often (output_step; Python output_step=)";
+    else if (steps > kMaxSimulationSteps)
+      os << "simulate: " << t_end << " s in steps of at most " << o.max_step << " s is at least "
+         << (std::isfinite(steps) ? steps : DBL_MAX)
+         << " steps, more than " << kMaxSimulationSteps << ": shorten the span or lengthen max_step";
+    if (!os.str().empty()) throw std::invalid_argument(os.str());
+  }
   // From a state that is no motion of the mechanism, the trajectory, its
   // drift and its energy balance would mean nothing.
   const MotionInconsistency c =
@@ -733,6 +749,19 @@ SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen
       std::ostringstream os;
       os << e.what() << ", at t = " << t0 + t << " s";
       throw SingularConfigurationError(os.str(), e.condition());
+    } catch (const std::domain_error& e) {
+      // Values beyond double precision at a stage of a step (rates of 1e10
+      // rad/s): the time and the state's size say more than the force
+      // element or the accelerations the message names.
+      std::ostringstream os;
+      os.precision(3);
+      os << "simulate: at t = " << t0 + t << " s (a stage of a step): " << e.what() << "; the state there: ";
+      if (q.allFinite() && qd.allFinite())
+        os << "max |q| = " << (nq ? q.cwiseAbs().maxCoeff() : 0.0) << ", max |qd| = " << (nq ? qd.cwiseAbs().maxCoeff() : 0.0);
+      else
+        os << "not finite";
+      os << " (rates or efforts far beyond the model's scale?)";
+      throw SimulationError(os.str());
     }
     for (int i = 0; i < nq; ++i) {
       dx[i] = qd[i];

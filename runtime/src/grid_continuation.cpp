@@ -114,9 +114,9 @@ GridSamples sample_grid(const Model& m, const Eigen::Ref<const Eigen::VectorXd>&
     throw std::invalid_argument("sample_grid: start pose: expected " + std::to_string(m.nq()) + " values, got " +
                                 std::to_string(start.size()));
   if (a1.count < 1 || a2.count < 1) throw std::invalid_argument("sample_grid: each axis needs at least one value");
-  if (a1.coordinate == a2.coordinate) throw std::invalid_argument("sample_grid: the two axes are the same coordinate");
   if (a1.coordinate < 0 || (a2.coordinate < 0 && a2.count != 1))
     throw std::invalid_argument("sample_grid: axis 1 needs a coordinate, axis 2 one or a single value");
+  if (a1.coordinate == a2.coordinate) throw std::invalid_argument("sample_grid: the two axes are the same coordinate");
   std::vector<int> held = {a1.coordinate};
   if (a2.coordinate >= 0) held.push_back(a2.coordinate);  // else a sweep along axis 1 alone
   held.insert(held.end(), fixed.begin(), fixed.end());

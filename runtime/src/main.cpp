@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -231,7 +232,7 @@ int main(int argc, char** argv) {
   cmd_sim->add_option("--rtol", rtol, "relative error tolerance")->capture_default_str();
   cmd_sim->add_option("--atol", atol, "absolute error tolerance")->capture_default_str();
   long long max_steps = hybridyn::ForwardDynamicsOptions{}.max_steps;
-  cmd_sim->add_option("--max-steps", max_steps, "the most integrator steps for the run (refused past it, naming the time reached)")
+  cmd_sim->add_option("--max-steps", max_steps, "the most integrator steps shorter than 1e-4 of the largest step (1e-6 s) the run may take (a state or efforts far beyond the model's scale; refused past it, naming the time reached)")
       ->check(whole_number(1, 1000000000000LL))->capture_default_str();
   std::string out_dir = "out";
   double case_step = 0.1;
@@ -254,7 +255,7 @@ int main(int argc, char** argv) {
   std::string ws_axes;
   bool ws_quiet = false;
   auto* cmd_ws = app.add_subcommand(
-      "workspace", "maps over two coordinates: reachability, forward/inverse conditioning, static efforts; "
+      "workspace", "maps over two coordinates (or a sweep along one): reachability, forward/inverse conditioning, static efforts; "
                    "3PRS-RRP: the platform orientations (alpha, beta) at a height, with the singular loci");
   cmd_ws->add_option("--qz", ws_req.qz, "3PRS-RRP: the platform height q_z (m)")->capture_default_str();
   cmd_ws->add_option("--range-deg", ws_req.range_deg, "each axis from -range to +range about the start pose (deg)")
@@ -330,18 +331,28 @@ int main(int argc, char** argv) {
         listed = listed || (o->check_lname(name.size() > 2 && name.rfind("--", 0) == 0 ? name.substr(2) : "") &&
                             o->get_delimiter() == ',');
     if (!listed) continue;
-    const std::string value = eq == std::string::npos ? argv[i + 1] : arg.substr(eq + 1);
-    bool blank = false;
-    for (std::size_t begin = 0, end = 0; end != std::string::npos && !blank; begin = end + 1) {
-      end = value.find(',', begin);
-      const std::string field = value.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
-      blank = field.find_first_not_of(" \t") == std::string::npos;
-    }
-    if (blank) {
-      const bool whole = value.find(',') == std::string::npos;
-      std::cerr << "hybridyn: error: " << name << ": an empty value" << (whole ? "" : " in '" + value + "'")
-                << " (expected a number between each two commas; an unset shell variable?)\n";
-      return 2;
+    // The option's values: after '=', or the arguments up to the next option
+    // (--actuated 2.4 "" passes two values; "-1.5" is a value, "-h" an option).
+    const auto is_option = [](const char* a) {
+      return a[0] == '-' && (a[1] == '-' || (a[1] != '\0' && !std::isdigit(static_cast<unsigned char>(a[1])) && a[1] != '.'));
+    };
+    std::vector<std::string> values;
+    if (eq != std::string::npos) values.push_back(arg.substr(eq + 1));
+    else
+      for (int j = i + 1; j < argc && !is_option(argv[j]); ++j) values.emplace_back(argv[j]);
+    for (const std::string& value : values) {
+      bool blank = false;
+      for (std::size_t begin = 0, end = 0; end != std::string::npos && !blank; begin = end + 1) {
+        end = value.find(',', begin);
+        const std::string field = value.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+        blank = field.find_first_not_of(" \t") == std::string::npos;
+      }
+      if (blank) {
+        const bool whole = value.find(',') == std::string::npos;
+        std::cerr << "hybridyn: error: " << name << ": an empty value" << (whole ? "" : " in '" + value + "'")
+                  << " (expected a value between each two commas; an unset shell variable?)\n";
+        return 2;
+      }
     }
   }
   // A command line CLI11 refuses gets the same one line as every other

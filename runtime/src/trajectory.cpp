@@ -1,5 +1,7 @@
 #include "hybridyn/trajectory.hpp"
 
+#include "hybridyn/assembly.hpp"
+
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -148,6 +150,16 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
     // With rates given, a step is a wrap where it is more than pi from what
     // the rates say (a fast crank sampled coarsely steps by more than pi).
     if (g.coordinate_is_angle[c]) {
+      // Beyond kLargestAngle a double no longer holds an angle to 2.4e-7 rad
+      // (1e300 was "unwrapped" into some angle, and efforts of 2000 N m came out).
+      for (int i = 0; i < n; ++i)
+        if (!(std::fabs(rows[i][col[a]]) <= kLargestAngle)) {
+          std::snprintf(b, sizeof b,
+                        ": %s = %.6g rad is too large for an angle (beyond 2^30 = 1.07e9 rad a double is spaced "
+                        "2.4e-7 rad or more apart); expected the angle within a few turns",
+                        name.c_str(), rows[i][col[a]]);
+          throw std::runtime_error(path + ":" + std::to_string(line_of[i]) + b);
+        }
       int wraps = 0, first = -1;
       double turns = 0;
       for (int i = 1; i < n; ++i) {
@@ -232,6 +244,21 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
       value_ = f;
     }
     curvature_.middleRows(1, k) = gamma;
+  }
+  // Finite samples can still give a spline whose rates or accelerations
+  // overflow (times 1e-300 s apart, or values near 1e308): said here, with
+  // the line, rather than as a coordinate that is "not finite" later.
+  Eigen::VectorXd a, ad, add;
+  double shortest = INFINITY;
+  for (int i = 1; i < n; ++i) shortest = std::min(shortest, t_[i] - t_[i - 1]);
+  for (int i = 0; i < n; ++i) {
+    sample(t_[i], a, ad, add);
+    if (a.allFinite() && ad.allFinite() && add.allFinite()) continue;
+    std::snprintf(b, sizeof b,
+                  ": the spline's %s at t = %.6g s are not finite (the shortest time step is %.3g s): the samples are "
+                  "too close in time or too large for double precision",
+                  !a.allFinite() ? "values" : !ad.allFinite() ? "rates" : "accelerations", t_[i], shortest);
+    throw std::runtime_error(path + ":" + std::to_string(line_of[i]) + b);
   }
 }
 

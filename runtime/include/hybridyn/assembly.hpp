@@ -127,11 +127,11 @@ Eigen::VectorXd consistent_accelerations(const Model& m, const Eigen::Ref<const 
                                          const Eigen::Ref<const Eigen::VectorXd>& qd,
                                          const Eigen::Ref<const Eigen::VectorXd>& qdd_given);
 
-// x wrapped into about [-pi, pi] by whole turns of 2 pi, reduced in extended
-// precision (Cody and Waite): the result is x's residue rounded to double up
-// to |x| = 2^31 turns (x itself where |x| <= pi).
+// x less whole turns of 2 pi, in [-pi, pi] to within rounding, with 2 pi to
+// 3e-31 (Cody and Waite): within about an ulp of x's residue up to 2^31
+// turns (x itself where |x| <= pi).
 double wrap_angle(double x);
-// q with every angle coordinate (unit rad) wrapped into (-pi, pi] (wrap_angle).
+// q with every angle coordinate (unit rad) wrapped by wrap_angle.
 Eigen::VectorXd wrap_angles(const Model& m, Eigen::VectorXd q);
 // The same in place (no allocation).
 void wrap_angles_in_place(const Model& m, Eigen::Ref<Eigen::VectorXd> q);

@@ -73,6 +73,11 @@ struct ForwardDynamicsOptions {
   bool allow_inconsistent_start = false;
 };
 
+// simulate refuses a span of more recorded samples (t_end / output_step) or
+// more steps at max_step (t_end / max_step) than these: it could not be held
+// in memory, or would take days (1e11 steps of a few microseconds).
+constexpr double kMaxSimulationSamples = 1e7, kMaxSimulationSteps = 1e11;
+
 // The integration cannot go on (the step size fell below 1e-12 s, the steps
 // passed max_steps, or the state could not be brought back onto the
 // constraints); what() says which and when.
