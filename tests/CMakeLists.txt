@@ -591,6 +591,12 @@ hybridyn_cli_test(ERROR empty_field "hybridyn: error: --seed: an empty value in 
   hybridyn fk --model fourbar --actuated 1.2 --seed 1.5708,,1.39)
 hybridyn_cli_test(ERROR empty_last_field "hybridyn: error: --actuated: an empty value in '1\\.2,'"
   hybridyn fk --model fourbar --actuated=1.2,)
+# Out of reach both ways: followed from the reference crank angle 1.5708 in 32
+# steps, step 23's 1.5708 (1 - 23/32) = 0.4417875 is the first below the loop's
+# limit acos(0.1075/0.12) = 0.4605 (step 22's is 0.4909); then one solve fails too.
+hybridyn_cli_test(ERROR fk_out_of_reach_followed
+  "hybridyn: error: assembly did not converge in 50 iterations \\(max \\|Gamma\\| = [0-9.]+\\) for theta1 = 0: .* \\(one solve from the start pose, after following the actuated values from it had stopped at step 23 of 32: assembly did not converge .* for theta1 = 0\\.4417875: "
+  hybridyn fk --model fourbar --set l1=0.2 --actuated 0)
 # A span that cannot be recorded: --to 1e308 grew memory without end.
 hybridyn_cli_test(ERROR simulate_span_too_long
   "hybridyn: error: simulate: 1e\\+06 s recorded every 0\\.01 s is 1e\\+08 samples, more than 1e\\+07 \\(0\\.48 GB of q and qd\\): shorten the span or record less often"

@@ -258,7 +258,8 @@ FollowedAssembly assemble_from(const Model& m, const Eigen::Ref<const Eigen::Vec
   try {
     assemble(m, actuated, start, ws, r.pose, o);
   } catch (const KinematicsError& e) {
-    throw KinematicsError(std::string(e.what()) + "; followed from the start pose instead, it stopped at " + r.why);
+    throw KinematicsError(std::string(e.what()) + " (one solve from the start pose, after following the actuated "
+                          "values from it had stopped at " + r.why + ")");
   }
   return r;
 }
