@@ -336,6 +336,16 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/semicolons.csv "t;theta1\n0;1.
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/rates_sign.csv "t,theta1,theta1_dot\n0,1.5708,-1\n0.1,1.6708,-1\n0.2,1.7708,-1\n")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/extra_columns.csv "t,theta1,theta1_dd,theta2\n0,1.5708,0,-1.29\n0.1,1.6708,0,-1.3\n")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/milliseconds.csv "t,theta1\n0,1.5708\n250,1.6708\n500,1.7708\n750,1.8708\n")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/huge_angle.csv "t,theta1\n0,1.5708\n0.1,1073741824.5\n0.2,1.7708\n")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/times_too_close.csv "t,theta1\n0,1.5708\n1e-300,1.5709\n2e-300,1.5711\n")
+# An angle beyond 2^30 rad (1e300 was "unwrapped" into some angle); times
+# 1e-300 s apart (the spline overflows; it said "theta1 is not finite").
+hybridyn_cli_test(ERROR id_trajectory_angle_too_large
+  "hybridyn: error: .*huge_angle.csv:3: theta1 = 1073741824\\.5 rad is too large for an angle"
+  hybridyn id --model fourbar --trajectory ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/huge_angle.csv --out ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
+hybridyn_cli_test(ERROR id_trajectory_times_too_close
+  "hybridyn: error: .*times_too_close.csv:2: the spline through the samples is not finite at t = 0 s \\(its [a-z ]+; the shortest time step is 1e-300 s\\)"
+  hybridyn id --model fourbar --trajectory ${CMAKE_CURRENT_BINARY_DIR}/csv_checks/times_too_close.csv --out ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
 # A logger's milliseconds read as seconds: the motion would be 1000 times too slow.
 hybridyn_cli_test(OUTPUT id_trajectory_milliseconds
   "NOTE: .*milliseconds.csv: t: the times run from 0 to 750 in whole steps of 250 or more; t is read in seconds: if these are milliseconds, divide them by 1000\nwrote "
@@ -603,7 +613,15 @@ hybridyn_cli_test(ERROR simulate_span_too_long
   hybridyn simulate --model fourbar --from 0 --to 1e6)
 hybridyn_cli_test(ERROR simulate_span_overflows "hybridyn: error: simulate: 1e\\+308 s recorded every 0\\.01 s is over 1\\.8e\\+308 samples"
   hybridyn simulate --model fourbar --from 0 --to 1e308)
-# A blank value among an option's separate values (--actuated 2.4 "") was read as 0.
+# A blank value among an option's separate values (--actuated 2.4 "", also
+# after --actuated=2.4) was read as 0.
+hybridyn_cli_test(ERROR empty_value_after_equals
+  "hybridyn: error: --actuated: an empty value \\(expected a value between each two commas"
+  hybridyn fk --model fivebar --actuated=2.4 "")
+# A force element outside its domain at a stage of a step: named with the time.
+hybridyn_cli_test(ERROR simulate_force_domain
+  "hybridyn: error: simulate: at t = 0 s \\(a stage of a step\\): forward dynamics: the force elements' generalized forces are not numbers \\(NaN\\) .*; the state there: max \\|q\\| = 0, max \\|qd\\| = 0"
+  hybridyn simulate --model spring_mass --q0 0 --to 0.01)
 hybridyn_cli_test(ERROR empty_separate_value
   "hybridyn: error: --actuated: an empty value \\(expected a value between each two commas"
   hybridyn fk --model fivebar --actuated 2.4 "")

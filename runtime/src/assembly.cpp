@@ -26,7 +26,7 @@ CoordinateRoles coordinate_roles(const Model& m) {
 
 namespace {
 // 2 pi as kTwoPi1 + kTwoPi2 + kTwoPi3 (Cody and Waite; the sum is 2 pi to
-// 3e-31): the first two of 22 significant bits, so that k times them is
+// 3e-31): the first two of 21 significant bits, so that k times them is
 // exact in double for k up to 2^31 turns. The double's 2 pi alone is 2.4e-16
 // short of 2 pi: a remainder by it shifts an angle of k turns by k * 2.4e-16
 // (4e-8 rad at 1e9 rad, and the loops no longer closed where the actuated
@@ -39,8 +39,8 @@ double wrap_angle(double x) {
   const double k = std::nearbyint(x / (2 * M_PI));
   if (!(std::fabs(k) <= 0x1p31)) return std::remainder(x, 2 * M_PI);  // beyond kLargestAngle: no angle anyway
   // x - k kTwoPi1 is exact (the two within a factor of 2), and so are the
-  // products and, where it is not small, the second subtraction: the result
-  // is within about an ulp of x's residue.
+  // products and the second subtraction: the result is x's residue to about
+  // an ulp of pi (4e-16 rad; a residue near 0 to 1e-20 rad).
   return ((x - k * kTwoPi1) - k * kTwoPi2) - k * kTwoPi3;
 }
 

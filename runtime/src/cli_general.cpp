@@ -629,7 +629,8 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
   // singularity (singularity_analysis.hpp): said where it found none.
   bool inverse_found = false;
   for (const auto& p : r.points) inverse_found = inverse_found || p.kind.rfind("inverse", 0) == 0;
-  if (!inverse_found && ja_columns > 0 && !std::isnan(r.reached))
+  if (!inverse_found && ja_columns > 0 && !std::isnan(r.reached) && r.stopped.empty() &&
+      !(r.smallest_inverse_ratio < kNearSingularRatio))  // else a NOTE above says J_a came near singular
     std::printf("NOTE: no inverse (type I) point: J_a, the motors' columns of J, kept its rank; where passive joints "
                 "between a motor and the output are coordinates (a 3-RRR's elbows), a leg stretched straight is an "
                 "inverse singularity that J_a does not see\n");

@@ -750,18 +750,16 @@ SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen
       os << e.what() << ", at t = " << t0 + t << " s";
       throw SingularConfigurationError(os.str(), e.condition());
     } catch (const std::domain_error& e) {
-      // Values beyond double precision at a stage of a step (rates of 1e10
-      // rad/s): the time and the state's size say more than the force
-      // element or the accelerations the message names.
+      // The time, and the state's size: rates of 1e10 rad/s grow it beyond
+      // double precision at a stage of a step, where the message blamed a
+      // force element (same type: Python's ValueError, as before).
       std::ostringstream os;
       os.precision(3);
-      os << "simulate: at t = " << t0 + t << " s (a stage of a step): " << e.what() << "; the state there: ";
-      if (q.allFinite() && qd.allFinite())
-        os << "max |q| = " << (nq ? q.cwiseAbs().maxCoeff() : 0.0) << ", max |qd| = " << (nq ? qd.cwiseAbs().maxCoeff() : 0.0);
-      else
-        os << "not finite";
-      os << " (rates or efforts far beyond the model's scale?)";
-      throw SimulationError(os.str());
+      const double big = nq ? std::max(q.cwiseAbs().maxCoeff(), qd.cwiseAbs().maxCoeff()) : 0.0;
+      os << "simulate: at t = " << t0 + t << " s (a stage of a step): " << e.what() << "; the state there: max |q| = "
+         << (nq ? q.cwiseAbs().maxCoeff() : 0.0) << ", max |qd| = " << (nq ? qd.cwiseAbs().maxCoeff() : 0.0);
+      if (big > 1e100) os << " (rates or efforts far beyond the model's scale)";
+      throw std::domain_error(os.str());
     }
     for (int i = 0; i < nq; ++i) {
       dx[i] = qd[i];

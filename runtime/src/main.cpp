@@ -336,10 +336,10 @@ int main(int argc, char** argv) {
     const auto is_option = [](const char* a) {
       return a[0] == '-' && (a[1] == '-' || (a[1] != '\0' && !std::isdigit(static_cast<unsigned char>(a[1])) && a[1] != '.'));
     };
+    // --actuated=2.4 "" passes two values too: the arguments after it count.
     std::vector<std::string> values;
     if (eq != std::string::npos) values.push_back(arg.substr(eq + 1));
-    else
-      for (int j = i + 1; j < argc && !is_option(argv[j]); ++j) values.emplace_back(argv[j]);
+    for (int j = i + 1; j < argc && !is_option(argv[j]); ++j) values.emplace_back(argv[j]);
     for (const std::string& value : values) {
       bool blank = false;
       for (std::size_t begin = 0, end = 0; end != std::string::npos && !blank; begin = end + 1) {

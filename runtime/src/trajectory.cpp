@@ -155,7 +155,7 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
       for (int i = 0; i < n; ++i)
         if (!(std::fabs(rows[i][col[a]]) <= kLargestAngle)) {
           std::snprintf(b, sizeof b,
-                        ": %s = %.6g rad is too large for an angle (beyond 2^30 = 1.07e9 rad a double is spaced "
+                        ": %s = %.10g rad is too large for an angle (beyond 2^30 = 1.07e9 rad a double is spaced "
                         "2.4e-7 rad or more apart); expected the angle within a few turns",
                         name.c_str(), rows[i][col[a]]);
           throw std::runtime_error(path + ":" + std::to_string(line_of[i]) + b);
@@ -255,9 +255,10 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
     sample(t_[i], a, ad, add);
     if (a.allFinite() && ad.allFinite() && add.allFinite()) continue;
     std::snprintf(b, sizeof b,
-                  ": the spline's %s at t = %.6g s are not finite (the shortest time step is %.3g s): the samples are "
-                  "too close in time or too large for double precision",
-                  !a.allFinite() ? "values" : !ad.allFinite() ? "rates" : "accelerations", t_[i], shortest);
+                  ": the spline through the samples is not finite at t = %.6g s (its %s; the shortest time step is "
+                  "%.3g s): the samples are too close in time or too large for double precision",
+                  t_[i], !curvature_.row(i).allFinite() ? "second derivatives" : !ad.allFinite() ? "rates" : "values",
+                  shortest);
     throw std::runtime_error(path + ":" + std::to_string(line_of[i]) + b);
   }
 }
@@ -272,8 +273,10 @@ void ActuatorTrajectory::sample(double t, Eigen::VectorXd& a, Eigen::VectorXd& a
   if (!(t >= t_.front() - 1e-12 && t <= t_.back() + 1e-12))
     throw std::invalid_argument("trajectory: t = " + std::to_string(t) + " is outside [" + std::to_string(t_.front()) +
                                 ", " + std::to_string(t_.back()) + "]");
-  std::size_t k = 1;
-  while (k + 1 < t_.size() && t_[k] < t) ++k;
+  // The segment [t_{k-1}, t_k] holding t: the first k >= 1 with t_k >= t
+  // (the last segment past the end), by bisection: a row-by-row scan made a
+  // 160000-row file take 12 s.
+  const std::size_t k = static_cast<std::size_t>(std::lower_bound(t_.begin() + 1, t_.end() - 1, t) - t_.begin());
   const double h = t_[k] - t_[k - 1], A = (t_[k] - t) / h, B = 1 - A;
   const int nu = static_cast<int>(value_.cols());
   a.resize(nu);

@@ -128,8 +128,8 @@ Eigen::VectorXd consistent_accelerations(const Model& m, const Eigen::Ref<const 
                                          const Eigen::Ref<const Eigen::VectorXd>& qdd_given);
 
 // x less whole turns of 2 pi, in [-pi, pi] to within rounding, with 2 pi to
-// 3e-31 (Cody and Waite): within about an ulp of x's residue up to 2^31
-// turns (x itself where |x| <= pi).
+// 3e-31 (Cody and Waite): x's residue to about an ulp of pi (4e-16 rad) up
+// to 2^31 turns (x itself where |x| <= pi).
 double wrap_angle(double x);
 // q with every angle coordinate (unit rad) wrapped by wrap_angle.
 Eigen::VectorXd wrap_angles(const Model& m, Eigen::VectorXd q);
