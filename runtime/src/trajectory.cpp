@@ -155,7 +155,7 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
       for (int i = 0; i < n; ++i)
         if (!(std::fabs(rows[i][col[a]]) <= kLargestAngle)) {
           std::snprintf(b, sizeof b,
-                        ": %s = %.10g rad is too large for an angle (beyond 2^30 = 1.07e9 rad a double is spaced "
+                        ": %s = %.12g rad is too large for an angle (beyond 2^30 = 1.07e9 rad a double is spaced "
                         "2.4e-7 rad or more apart); expected the angle within a few turns",
                         name.c_str(), rows[i][col[a]]);
           throw std::runtime_error(path + ":" + std::to_string(line_of[i]) + b);
