@@ -204,17 +204,17 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
   const std::string n1 = r.axes.empty() ? "alpha" : r.axes[0], n2 = r.axes.empty() ? "beta" : sweep ? "" : r.axes[1];
   const int c1 = coordinate(m, n1, "--axes"), c2 = sweep ? -1 : coordinate(m, n2, "--axes");
   if (c1 == c2) throw std::invalid_argument("--axes: expected two different coordinates, got '" + n1 + "' twice");
+  const GeneratedModel& gm = m.generated();
+  int loop = 0;  // the loop coordinates; loop - nc of them are the loops' degrees of freedom
+  for (int i = 0; i < gm.nq; ++i) loop += gm.loop_coordinates[i] ? 1 : 0;
   if (!sweep) {
     // Two axes in the loops need two degrees of freedom there: a one-motor
     // linkage (a four-bar, a Jansen leg) has one, and prescribed_pose's
     // "fix more or fewer coordinates" could not be followed.
-    const GeneratedModel& g = m.generated();
-    int loop = 0;
-    for (int i = 0; i < g.nq; ++i) loop += g.loop_coordinates[i] ? 1 : 0;
-    if (!prs3 && g.loop_coordinates[c1] && g.loop_coordinates[c2] && loop - g.nc < 2)
+    if (!prs3 && gm.loop_coordinates[c1] && gm.loop_coordinates[c2] && loop - gm.nc < 2)
       throw std::invalid_argument("workspace: a map over two axes needs two degrees of freedom in the loops; model " +
                                   m.name() + "'s loops have " + std::to_string(loop) + " coordinates and " +
-                                  std::to_string(g.nc) + " constraint equations: mobility " + std::to_string(loop - g.nc) +
+                                  std::to_string(gm.nc) + " constraint equations: mobility " + std::to_string(loop - gm.nc) +
                                   " (sweep it along one axis: --axes " + n1 + ")");
   }
   const AxisUnit u1 = axis_unit(m, c1, r), u2 = sweep ? u1 : axis_unit(m, c2, r);
@@ -249,18 +249,16 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     // The axes and the fixed coordinates must hold as many loop coordinates
     // as the loops' degrees of freedom (a five-bar's sweep: one axis and one
     // --fix; an axis outside the loops holds none of them).
-    const GeneratedModel& g = m.generated();
-    int loop = 0, held = 0;
-    for (int i = 0; i < g.nq; ++i) loop += g.loop_coordinates[i] ? 1 : 0;
-    for (int c : {c1, c2}) held += c >= 0 && g.loop_coordinates[c] ? 1 : 0;
-    for (int c : fixed) held += g.loop_coordinates[c] ? 1 : 0;
-    const int dof = loop - g.nc;
+    int held = 0;
+    for (int c : {c1, c2}) held += c >= 0 && gm.loop_coordinates[c] ? 1 : 0;
+    for (int c : fixed) held += gm.loop_coordinates[c] ? 1 : 0;
+    const int dof = loop - gm.nc;
     if (held != dof)
       throw std::invalid_argument(
           "workspace: " + (sweep ? "a sweep along " + n1 : "a map over " + n1 + ", " + n2) + " holds " +
           std::to_string(held) + " loop coordinate" + (held == 1 ? "" : "s") + (sweep ? " (the axis, --fix" : " (the axes, --fix") +
           (prs3 ? ", --qz" : "") + "), expected " + std::to_string(dof) + ": model " + m.name() + "'s loops have " +
-          std::to_string(loop) + " coordinates and " + std::to_string(g.nc) + " constraint equations (" +
+          std::to_string(loop) + " coordinates and " + std::to_string(gm.nc) + " constraint equations (" +
           (held < dof ? "fix " + std::to_string(dof - held) + " more with --fix name=value"
                       : "fix " + std::to_string(held - dof) + " fewer") + ")");
   }
@@ -414,7 +412,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     // held by a vertical slider alone) or within a decade: a linear scale.
     // A sweep's plot of efforts needs one finite value (gnuplot refuses an
     // empty plot; a pendulum's passive elbow has no static equilibrium).
-    const bool force_map = !act_cols.empty() && (!sweep || largest_effort > 0 || any_finite_effort),
+    const bool force_map = !act_cols.empty() && (!sweep || any_finite_effort),
                log_colour = largest_effort > 10 * smallest_effort;
     if (sweep) {
       // N m for motors on angles, N on lengths.

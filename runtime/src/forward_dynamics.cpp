@@ -755,10 +755,10 @@ SimulationResult simulate(const Model& m, const Eigen::VectorXd& q0, const Eigen
       // force element (same type: Python's ValueError, as before).
       std::ostringstream os;
       os.precision(3);
-      const double big = nq ? std::max(q.cwiseAbs().maxCoeff(), qd.cwiseAbs().maxCoeff()) : 0.0;
+      const double q_max = nq ? q.cwiseAbs().maxCoeff() : 0.0, qd_max = nq ? qd.cwiseAbs().maxCoeff() : 0.0;
       os << "simulate: at t = " << t0 + t << " s (a stage of a step): " << e.what() << "; the state there: max |q| = "
-         << (nq ? q.cwiseAbs().maxCoeff() : 0.0) << ", max |qd| = " << (nq ? qd.cwiseAbs().maxCoeff() : 0.0);
-      if (big > 1e100) os << " (rates or efforts far beyond the model's scale)";
+         << q_max << ", max |qd| = " << qd_max;
+      if (std::max(q_max, qd_max) > 1e100) os << " (rates or efforts far beyond the model's scale)";
       throw std::domain_error(os.str());
     }
     for (int i = 0; i < nq; ++i) {

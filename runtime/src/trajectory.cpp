@@ -124,15 +124,13 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
   if (!others.empty())
     notes_.push_back("columns not read (they name no actuated coordinate, nor its _dot or _ddot): " + others);
   char b[320];
+  double shortest = INFINITY;  // time step
+  for (int i = 1; i < n; ++i) shortest = std::min(shortest, t_[i] - t_[i - 1]);
   // Times in milliseconds (a logger's t = 0, 10, 20, ...) read as seconds give
   // rates a thousand times too small, and efforts of a motion at rest.
   {
     bool whole = true;
-    double shortest = INFINITY;
-    for (int i = 0; i < n && whole; ++i) {
-      whole = t_[i] == std::round(t_[i]);
-      if (i > 0) shortest = std::min(shortest, t_[i] - t_[i - 1]);
-    }
+    for (int i = 0; i < n && whole; ++i) whole = t_[i] == std::round(t_[i]);
     if (whole && shortest >= 1 && t_.back() - t_.front() >= 100) {
       std::snprintf(b, sizeof b,
                     "t: the times run from %.10g to %.10g in whole steps of %.10g or more; t is read in seconds: if "
@@ -249,8 +247,6 @@ ActuatorTrajectory::ActuatorTrajectory(const Model& m, const std::string& path, 
   // overflow (times 1e-300 s apart, or values near 1e308): said here, with
   // the line, rather than as a coordinate that is "not finite" later.
   Eigen::VectorXd a, ad, add;
-  double shortest = INFINITY;
-  for (int i = 1; i < n; ++i) shortest = std::min(shortest, t_[i] - t_[i - 1]);
   for (int i = 0; i < n; ++i) {
     sample(t_[i], a, ad, add);
     if (a.allFinite() && ad.allFinite() && add.allFinite()) continue;
