@@ -674,6 +674,26 @@ PYBIND11_MODULE(hybridyn, mod) {
       .def_readonly("condition", &hybridyn::BlockConditioning::condition, "sigma_max / sigma_min (inf when singular).")
       .def_property_readonly("ratio", &hybridyn::BlockConditioning::ratio, "sigma_min / sigma_max (0 when singular).")
       .def("__repr__", &block_repr);
+  py::class_<hybridyn::OutputConditioning>(mod, "OutputConditioning",
+                                           "The output's inverse test: S = [J; J_tool] (loops stacked with the tool\n"
+                                           "frame's twist; length coordinates in units of length_scale).")
+      .def_readonly("available", &hybridyn::OutputConditioning::available,
+                    "False for a model without a tool frame (or where it was not asked for).")
+      .def_readonly("nullity", &hybridyn::OutputConditioning::nullity,
+                    "S's null directions at generic poses assumed (0: the tool fixes every rate; a redundant robot's\n"
+                    "self-motions otherwise).")
+      .def_readonly("sigma_1", &hybridyn::OutputConditioning::sigma_1, "S's largest singular value.")
+      .def_readonly("sigma", &hybridyn::OutputConditioning::sigma,
+                    "S's (nullity + 1)-th smallest singular value: 0 at an inverse (type I) singularity.")
+      .def_readonly("motor_share", &hybridyn::OutputConditioning::motor_share,
+                    "How much the (nullity + 1) smallest directions move the motors (0 to 1; near 0: a passive\n"
+                    "motion the tool does not see, J_p's rank loss).")
+      .def_property_readonly("ratio", &hybridyn::OutputConditioning::ratio, "sigma / sigma_1.")
+      .def("__repr__", [](const hybridyn::OutputConditioning& o) {
+        if (!o.available) return std::string("OutputConditioning(available=False)");
+        return "OutputConditioning(nullity=" + std::to_string(o.nullity) + ", sigma=" + number(o.sigma) +
+               ", sigma_1=" + number(o.sigma_1) + ", motor_share=" + number(o.motor_share) + ")";
+      });
   py::class_<hybridyn::SingularityMeasures>(mod, "SingularityMeasures",
                                             "Closeness to the forward (type II) and inverse (type I) singularities.")
       .def_readonly("forward", &hybridyn::SingularityMeasures::forward,
@@ -688,10 +708,13 @@ PYBIND11_MODULE(hybridyn, mod) {
                     "det J_p when square (NaN otherwise); changes sign through a forward singularity.")
       .def_readonly("inverse_determinant", &hybridyn::SingularityMeasures::inverse_determinant,
                     "det J_a when square (NaN otherwise).")
+      .def_readonly("output", &hybridyn::SingularityMeasures::output,
+                    "OutputConditioning of S = [J; J_tool] (available with a tool frame and output_nullity >= 0).")
       .def("__repr__", [](const hybridyn::SingularityMeasures& s) {
         return "SingularityMeasures(forward=" + block_repr(s.forward) + ", inverse=" + block_repr(s.inverse) +
                ", forward_determinant=" + number(s.forward_determinant) +
-               ", inverse_determinant=" + number(s.inverse_determinant) + ")";
+               ", inverse_determinant=" + number(s.inverse_determinant) +
+               (s.output.available ? ", output_ratio=" + number(s.output.ratio()) : std::string()) + ")";
       });
   py::class_<PyToolIK>(mod, "ToolInverseKinematicsResult", "Inverse kinematics of the tool frame.")
       .def_readonly("q", &PyToolIK::q, "Every coordinate (nq,), angles wrapped into (-pi, pi].")
@@ -761,6 +784,14 @@ PYBIND11_MODULE(hybridyn, mod) {
       .def_readonly("smallest_inverse_ratio", &PathSingularities::smallest_inverse_ratio,
                     "The smallest sigma_min/sigma_max of J_a at the poses visited.")
       .def_readonly("smallest_inverse_t", &PathSingularities::smallest_inverse_t, "Its t.")
+      .def_readonly("inverse_from_output", &PathSingularities::inverse_from_output,
+                    "True: the inverse points are the output's (the tool frame still while a motor moves: S =\n"
+                    "[J; J_tool] gains a null direction); False: det J_a's sign changes.")
+      .def_readonly("output_nullity", &PathSingularities::output_nullity,
+                    "S's null directions at generic poses, counted at the path's start (-1: no tool frame).")
+      .def_readonly("smallest_output_ratio", &PathSingularities::smallest_output_ratio,
+                    "The smallest OutputConditioning.ratio at the poses visited (inf without a tool).")
+      .def_readonly("smallest_output_t", &PathSingularities::smallest_output_t, "Its t.")
       .def("__len__", [](const PathSingularities& r) { return r.points.size(); })
       .def("__getitem__",
            [](const PathSingularities& r, py::ssize_t i) {
@@ -1338,12 +1369,30 @@ PYBIND11_MODULE(hybridyn, mod) {
   // ---- singularities
   model.def(
       "singularity_measures",
-      [](const PyModel& m, const py::object& q) { return hybridyn::singularity_measures(m.model, m.q(q).v); }, "q"_a,
+      [](const PyModel& m, const py::object& q, int output_nullity, bool tool_position_only) {
+        hybridyn::OutputTest test;
+        test.nullity = output_nullity;
+        test.position_only = tool_position_only;
+        return hybridyn::singularity_measures(m.model, m.q(q).v, test);
+      },
+      "q"_a, "output_nullity"_a = -1, "tool_position_only"_a = false,
       "Closeness to a singularity at q (nq,): sigma_min, sigma_max of J_p (forward, type II) and J_a\n"
-      "(inverse, type I) from their SVD, and their determinants when square. Never refuses.");
+      "(inverse, type I) from their SVD, and their determinants when square; with output_nullity >= 0\n"
+      "(output_generic_nullity) and a tool frame, also .output, the output's inverse test (tool_position_only:\n"
+      "on the tool origin's velocity alone). Never refuses.");
+  model.def(
+      "output_generic_nullity",
+      [](const PyModel& m, const py::object& q, bool tool_position_only) {
+        return hybridyn::output_generic_nullity(m.model, m.q(q).v, tool_position_only);
+      },
+      "q"_a, "tool_position_only"_a = false,
+      "The null directions of S = [J; J_tool] at generic poses near the assembled pose q: the fewest at q and\n"
+      "at poses assembled from q's actuated values moved by up to 0.05 rad or 0.05 length_scale (-1 without a\n"
+      "tool frame).");
   model.def(
       "locate_path_singularities",
-      [](const PyModel& m, const py::function& path, double t0, double t1, double dt, double t_tolerance) {
+      [](const PyModel& m, const py::function& path, double t0, double t1, double dt, double t_tolerance,
+         bool tool_position_only) {
         finite_scalar(t0, "t0");
         finite_scalar(t1, "t1");
         if (!(dt > 0) || !std::isfinite(dt)) throw py::value_error("dt: expected a finite step > 0, got " + number(dt));
@@ -1359,11 +1408,12 @@ PYBIND11_MODULE(hybridyn, mod) {
           }
           return m.q(q, ("path(" + number(t) + ")").c_str()).v;
         };
-        return hybridyn::locate_path_singularities(m.model, f, t0, t1, dt, t_tolerance);
+        return hybridyn::locate_path_singularities(m.model, f, t0, t1, dt, t_tolerance, tool_position_only);
       },
-      "path"_a, "t0"_a, "t1"_a, "dt"_a, "t_tolerance"_a = 1e-10,
+      "path"_a, "t0"_a, "t1"_a, "dt"_a, "t_tolerance"_a = 1e-10, "tool_position_only"_a = false,
       "Walks path(t) -> q (nq,) from t0 to t1 in steps dt and bisects each sign change of det J_p and det J_a\n"
-      "to t_tolerance. Returns PathSingularities: the PathSingularity points (t, q, kind, measures) as a\n"
+      "to t_tolerance (with a tool frame, the inverse points are instead the minima of the output's ratio\n"
+      "that reach 0: the tool still while a motor moves; inverse_from_output says which). Returns PathSingularities: the PathSingularity points (t, q, kind, measures) as a\n"
       "sequence, the discontinuities (sign changes across a jump of the pose, as a path assembled from a\n"
       "fixed seed gives: seed each pose from the previous one to follow one assembly mode), and reached,\n"
       "stopped and the smallest sigma_min/sigma_max of J_p and J_a met. A minimum of either ratio below 0.5\n"

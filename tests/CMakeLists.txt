@@ -706,6 +706,34 @@ if(HYBRIDYN_HAVE_GENERATOR)
   hybridyn_cli_test(OUTPUT singular_rrr3_wrist_folds_back
     "^0 singular points along .*\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+e-0[6-9] at t = 0\\.4674[0-9]*, .*\nNOTE: J_p came within sigma_min/sigma_max [0-9.]+e-0[6-9] of singular at t = 0\\.4674[0-9]*, where det J_p does not change sign"
     hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist_type_ii.csv)
+  # The output's inverse (type I) test (the model names its tool frame):
+  # rrr3_wrist_stretched_leg.csv turns theta1 linearly through -pi/2 at
+  # t = 0.37 with theta2, theta3 at their values for the platform at
+  # (0, -0.2, 0), where leg 1 reaches it stretched (|A1 C1| = 0.6 m = l1 + l2;
+  # the other two by the elbows' law of cosines, elbows down): the elbow psi1
+  # passes through 0 there while the platform and the wrist stand still. J_a
+  # (6 x 4) keeps its rank; [J; J_tool] has one null direction at generic
+  # poses (the planar tool leaves the wrist against the platform's turn) and a
+  # second there.
+  hybridyn_cli_test(OUTPUT singular_rrr3_wrist_stretched_leg
+    "^1 singular points along .*\n  t = 0\\.3(7|69999[0-9]*|700000[0-9]*): inverse \\(type I\\); sigma_min/sigma_max of J_p [0-9.]+, sigma/sigma_1 of \\[J; J_tool\\] [0-9.]+e-(0[7-9]|1[0-9])\n.*\ninverse \\(type I\\) test: the tool frame 'tool' still while a motor moves, where \\[J; J_tool\\] gains a null direction beyond the 1 it has at generic poses"
+    hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist_stretched_leg.csv)
+  # The five-bar with its end point as the tool (tests/data/fivebar_tool.yaml),
+  # the crank turning: the end point stands still where leg 1 is folded
+  # (t = 0.5531374110) and stretched (t = 1.5515108893), the times where the
+  # circle of P about B2 meets the line of A1 B1 at |A1 P| = l1 - l2 and
+  # l1 + l2 (computed by hand from the geometry, on this assembly branch).
+  # With the tool's turn as an output too (pose, the default), the end point
+  # still with the distal link turning is no standstill: none.
+  hybridyn_cli_test(OUTPUT singular_fivebar_tool_position
+    "^2 singular points along .*\n  t = 0\\.55313741[0-9]*: inverse \\(type I\\); [^\n]*\n  t = 1\\.551510889[0-9]*: inverse \\(type I\\); .*inverse \\(type I\\) test: the origin of the tool frame 'end' \\(--tool-output position\\) still while a motor moves"
+    hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_tool.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv --tool-output position)
+  hybridyn_cli_test(OUTPUT singular_fivebar_tool_pose
+    "^0 singular points along .*\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+ at t = [0-9.]+, sigma_min/sigma_max of \\[J; J_tool\\] 0\\.0[1-9][0-9]* at t = [0-9.]+\ninverse \\(type I\\) test: the tool frame 'end' still while a motor moves, where \\[J; J_tool\\] gains a null direction\n"
+    hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_tool.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv)
+  hybridyn_cli_test(ERROR singular_tool_output_unknown
+    "hybridyn: error: --tool-output: expected pose or position, got 'orientation'"
+    hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_tool.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv --tool-output orientation)
   hybridyn_cli_test(OUTPUT verify_rrr3_wrist "all 21 checks passed"
     hybridyn verify --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml)
   # From rest at a type II pose of it (every elbow at 90 degrees; the singular
@@ -717,6 +745,12 @@ if(HYBRIDYN_HAVE_GENERATOR)
     hybridyn simulate --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml --to 0.05
     --q0 0.0,0.0,0.6435011087932843,-2.498091544796509,1.5707963267948966,-0.4036964424033136,1.5707963267948957,1.6906986599898817,1.5707963267948966,0.0)
 endif()
+hybridyn_cli_test(ERROR singular_tool_output_without_tool
+  "hybridyn: error: singular --tool-output: model 'fivebar' has no tool frame \\(add outputs: \\{tool: FRAME\\} to its model file\\)"
+  hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv --tool-output position)
+hybridyn_cli_test(ERROR singular_tool_output_without_trajectory
+  "hybridyn: error: --tool-output: only with --trajectory"
+  hybridyn singular --model fivebar --tool-output position)
 # theta1 = pi - s, theta2 = s, s = (t - 1.0123) / 2: at t = 1.0123 both
 # proximal links lie along the base line, the elbows 0.2 + 0.4 cos s = 0.6 m
 # = 2 l2 apart, the distal links in line (a forward singularity; the end

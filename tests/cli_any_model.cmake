@@ -119,8 +119,14 @@ set(one_motor OFF)
 if(loop_motors LESS_EQUAL 1)
   set(one_motor ON)  # J_a is one column or none: no ratio of it
 endif()
+# With a tool frame the inverse test is the output's, [J; J_tool].
+string(JSON tool_type TYPE "${info}" tool)
 must(singular "singular --trajectory")
-if(NOT singular MATCHES "singular points along" OR
+if(tool_type STREQUAL "OBJECT")
+  if(NOT singular MATCHES "smallest sigma_min/sigma_max met: of J_p [0-9.e+-]+ at t = [0-9.e+-]+, sigma(_min/sigma_max|/sigma_1) of \\[J; J_tool\\] [0-9.e+-]+ at t = [^\n]*\n(NOTE: [^\n]*\n)*inverse \\(type I\\) test: the tool frame ")
+    message(FATAL_ERROR "${MODEL}: singular printed (a model with a tool frame):\n${singular}")
+  endif()
+elseif(NOT singular MATCHES "singular points along" OR
    (one_motor AND NOT singular MATCHES "smallest sigma_min/sigma_max met: of J_p [0-9.e+-]+ at t = [0-9.e+-]+\n") OR
    (NOT one_motor AND NOT singular MATCHES "smallest sigma_min/sigma_max met: of J_p [0-9.e+-]+ at t = [0-9.e+-]+, of J_a [0-9.e+-]+ at t = "))
   message(FATAL_ERROR "${MODEL}: singular printed:\n${singular}")

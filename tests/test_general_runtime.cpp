@@ -886,6 +886,60 @@ TEST(GeneralRuntime, PathWalkSearchesTheRatiosMinimaOnly) {
   EXPECT_LT(r.smallest_forward_ratio, singularity_measures(fb, near(0.5)).forward.ratio());
 }
 
+// With a tool frame the inverse test is the output's: S = [J; J_tool] gains a
+// null direction where the tool stands still while a motor moves. On the
+// PUMA 560 (no loops: S is the tool's Jacobian), that is the wrist
+// singularity q5 = 0, where joints 4 and 6 turn about one axis (their
+// columns of the angular Jacobian are equal, a fact of the geometry checked
+// here apart from any SVD). The 3PRS-RRP's home pose is such a pose too:
+// MODEL.md, "the tool axis coincides with the platform normal, so the hybrid
+// inverse kinematics is singular there".
+TEST(GeneralRuntime, OutputInverseSingularityIsTheToolStandingStill) {
+  const Model puma(models::puma560());
+  Eigen::VectorXd q0(6);
+  q0 << 0.3, -0.5, 0.4, 0.7, 0.0, -0.2;
+  auto path = [&](double t) {
+    Eigen::VectorXd q = q0;
+    q[4] = t - 0.3;
+    return q;
+  };
+  EXPECT_EQ(output_generic_nullity(puma, path(0.3)), 0) << "q5 = 0 is singular; the moved poses are not";
+  const PathSingularities r = locate_path_singularities(puma, path, 0.0, 1.0, 0.05);
+  EXPECT_TRUE(r.inverse_from_output);
+  EXPECT_EQ(r.output_nullity, 0);
+  ASSERT_EQ(r.points.size(), 1u);
+  const PathSingularity& p = r.points[0];
+  EXPECT_EQ(p.kind, "inverse (type I)");
+  EXPECT_NEAR(p.t, 0.3, 1e-9);
+  EXPECT_LE(p.t_low, p.t);
+  EXPECT_GE(p.t_high, p.t);
+  EXPECT_LT(p.measures.output.ratio(), kOutputSingularRatio);
+  EXPECT_GT(p.measures.output.motor_share, 0.5);
+  // Joint axes: the angular rows of the tool's Jacobian.
+  auto axes_apart = [&](const Eigen::VectorXd& q) {
+    const RowMatrix T = frame_jacobians(puma, q).middleRows(6 * puma.generated().tool_jacobian, 3);
+    return (T.col(3) - T.col(5)).norm();
+  };
+  EXPECT_LT(axes_apart(p.q), 1e-8) << "joints 4 and 6 about one axis";
+  EXPECT_GT(axes_apart(path(0.8)), 0.1) << "apart where q5 = 0.5";
+  EXPECT_GE(r.smallest_output_ratio, 0.0);
+  EXPECT_LE(r.smallest_output_ratio, p.measures.output.ratio());
+
+  const Model prs(models::prs3_rrp());
+  const OutputTest pose{output_generic_nullity(prs, prs.reference_pose()), false};
+  EXPECT_EQ(pose.nullity, 0);
+  EXPECT_LT(singularity_measures(prs, prs.reference_pose(), pose).output.ratio(), 1e-14);
+
+  // A model without a tool: J_a's test, as before.
+  const Model fb(models::fivebar());
+  EXPECT_EQ(output_generic_nullity(fb, fb.reference_pose()), -1);
+  EXPECT_FALSE(singularity_measures(fb, fb.reference_pose(), {0, false}).output.available);
+  const PathSingularities none = locate_path_singularities(fb, [&](double) { return fb.reference_pose(); }, 0.0, 1.0, 0.1);
+  EXPECT_FALSE(none.inverse_from_output);
+  EXPECT_EQ(none.output_nullity, -1);
+  EXPECT_THROW(output_jacobian(fb, fb.reference_pose()), std::invalid_argument);
+}
+
 TEST(GeneralRuntime, JumpsOfAFixedSeedPathAreNoSingularPoints) {
   Model fb(models::fivebar());
   const Eigen::VectorXd q0 = fb.reference_pose();

@@ -690,6 +690,73 @@ def test_a_fixed_seed_path_jumps_and_the_jumps_are_no_singular_points():
     assert len(c) == 0 and len(c.discontinuities) == 0
 
 
+@pytest.mark.skipif(not have_generator(), reason="the models are files compiled on first use (needs hybridyn-gen)")
+def test_the_outputs_inverse_points_are_where_the_tool_stands_still():
+    # The five-bar with its end point P as the tool (tests/data/fivebar_tool.yaml),
+    # the crank theta1 turning at pi rad/s from the reference pose, theta2 held:
+    # P stands still while theta1 moves where leg 1 is in line, P = A1 + r u(theta1)
+    # with r = l1 + l2 (stretched) or l1 - l2 (folded), and P on its circle of
+    # radius l2 about B2. Solved here from that geometry alone.
+    fb = hybridyn.Model.from_file(str(SOURCE_DIR / "tests" / "data" / "fivebar_tool.yaml"))
+    d, l1, l2 = fb.parameter("d"), fb.parameter("l1"), fb.parameter("l2")
+    q0 = fb.reference_pose
+    last = [q0]
+    def path(t):
+        last[0] = fb.forward_kinematics([q0[0] + np.pi * t, q0[1]], seed=last[0])
+        return last[0]
+    r = fb.locate_path_singularities(path, 0.0, 2.0, 0.01, tool_position_only=True)
+    assert r.inverse_from_output and r.output_nullity == 0 and r.stopped == ""
+    A1 = np.array([-d / 2, 0.0])
+    B2 = np.array([d / 2, 0.0]) + l1 * np.array([np.cos(q0[1]), np.sin(q0[1])])
+    c = A1 - B2
+    def followed(t):  # the path's pose at t, followed from q0 in small steps
+        q = q0
+        for k in range(1, 401):
+            q = fb.forward_kinematics([q0[0] + np.pi * t * k / 400, q0[1]], seed=q)
+        return q
+    p1 = list(fb.point_names).index("P1")
+    roots = []
+    for radius in (l1 + l2, l1 - l2):
+        x = (l2 ** 2 - c @ c - radius ** 2) / (2 * radius * np.linalg.norm(c))
+        for sign in (1, -1):
+            theta = np.arctan2(c[1], c[0]) + sign * np.arccos(x)
+            t = np.remainder(theta - q0[0], 2 * np.pi) / np.pi
+            P = A1 + radius * np.array([np.cos(theta), np.sin(theta)])
+            if np.linalg.norm(fb.points(followed(t))[p1, :2] - P) < 1e-6:  # on the path's assembly branch
+                roots.append(t)
+    assert len(roots) == 2
+    assert [p.kind for p in r] == ["inverse (type I)"] * 2
+    assert [p.t for p in r] == pytest.approx(sorted(roots), abs=1e-8)
+    for p in r:
+        assert abs(np.sin(p.q[2])) < 1e-7  # phi1, leg 1's elbow: 0 or pi
+        assert p.measures.output.ratio < 1e-6 and p.measures.output.motor_share > 0.5
+    # With the tool's turn an output too, P still with the distal link turning
+    # is no standstill: no point.
+    last[0] = q0
+    pose = fb.locate_path_singularities(path, 0.0, 2.0, 0.01)
+    assert pose.inverse_from_output and len(pose) == 0 and pose.smallest_output_ratio > 1e-2
+
+    # The 3-RRR with a wrist (tests/data/rrr3_wrist.yaml): theta1 turned through
+    # -pi/2 at t = 0.37, theta2 and theta3 at the platform pose (0, -0.2, 0),
+    # where leg 1 is stretched (|A1 C1| = 0.6 = l1 + l2). The planar tool
+    # leaves one generic null direction (the wrist against the platform's turn).
+    w = hybridyn.Model.from_file(str(SOURCE_DIR / "tests" / "data" / "rrr3_wrist.yaml"))
+    rows = np.loadtxt(SOURCE_DIR / "tests" / "data" / "rrr3_wrist_stretched_leg.csv", delimiter=",", skiprows=1)
+    seed = [w.forward_kinematics(rows[0, 1:])]
+    def leg(t):
+        seed[0] = w.forward_kinematics([-np.pi / 2 + 0.5 * (t - 0.37), *rows[0, 2:]], seed=seed[0])
+        return seed[0]
+    s = w.locate_path_singularities(leg, 0.0, 1.0, 0.01)
+    assert s.inverse_from_output and s.output_nullity == 1
+    assert len(s) == 1 and s[0].kind == "inverse (type I)" and s[0].t == pytest.approx(0.37, abs=1e-9)
+    names = list(w.coordinate_names)
+    q = s[0].q
+    assert abs(q[names.index("psi1")]) < 1e-8
+    assert q[:3] == pytest.approx([0.0, -0.2, 0.0], abs=1e-9)
+    assert w.singularity_measures(q).output.available is False  # not asked for
+    assert w.singularity_measures(q, output_nullity=1).output.ratio < 1e-6
+
+
 def test_kinematics_error_carries_the_cpp_message(prs3):
     a = [3.0, 3.0, 3.0, 0.0, 0.0, 0.0]
     with pytest.raises(hybridyn.KinematicsError) as e:

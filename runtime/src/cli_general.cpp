@@ -515,7 +515,8 @@ void simulate(const Model& m, const SimulateRequest& rq) {
   write_file_atomically(rq.csv, f.str());
 }
 
-void singular_along_trajectory(const Model& m, const std::string& csv, double step, double smoothing) {
+void singular_along_trajectory(const Model& m, const std::string& csv, double step, double smoothing,
+                               bool tool_position_only) {
   const ActuatorTrajectory traj(m, csv, smoothing);
   for (const std::string& note : traj.notes()) std::printf("NOTE: %s: %s\n", csv.c_str(), note.c_str());
   const double span = traj.end() - traj.start();
@@ -546,7 +547,8 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
     found.erase(found.begin(), found.lower_bound(t - 2.5 * step));
     return q;
   };
-  const PathSingularities r = locate_path_singularities(m, path, traj.start(), traj.end(), step, kPathTimeTolerance);
+  const PathSingularities r = locate_path_singularities(m, path, traj.start(), traj.end(), step, kPathTimeTolerance,
+                                                              tool_position_only);
   std::printf("%zu singular points along %s (t from %s to %s)\n", r.points.size(), csv.c_str(),
               time_text(traj.start()).c_str(), time_text(traj.end()).c_str());
   const GeneratedModel& g = m.generated();
@@ -556,9 +558,17 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
   // column (and no ratio).
   const std::size_t ja_columns = coordinate_roles(m).loop_actuated.size();
   const bool one_column = ja_columns == 1;
+  // With a tool frame the inverse test is the output's: S = [J; J_tool]
+  // (singularity_analysis.hpp); its ratio is sigma_min/sigma_max where the
+  // tool fixes every rate, else the next singular value past the generic
+  // null directions.
+  const bool output = r.inverse_from_output;
+  const char* output_ratio = r.output_nullity > 0 ? "sigma/sigma_1" : "sigma_min/sigma_max";
   for (const auto& p : r.points) {
-    char inverse[64] = "";
-    if (ja_columns > 0)
+    char inverse[96] = "";
+    if (output)
+      std::snprintf(inverse, sizeof inverse, ", %s of [J; J_tool] %.3g", output_ratio, p.measures.output.ratio());
+    else if (ja_columns > 0)
       std::snprintf(inverse, sizeof inverse, one_column ? ", |J_a| (one column) %.3g" : ", of J_a %.3g",
                     one_column ? p.measures.inverse.sigma_max : p.measures.inverse.ratio());
     std::printf("  t = %s: %s; sigma_min/sigma_max of J_p %.3g%s\n", time_text(p.t).c_str(), p.kind.c_str(),
@@ -596,7 +606,11 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
                 unit(d.coordinate), which);
     if (both) ++i;
   }
-  if (!std::isnan(r.reached) && ja_columns <= 1)  // a pose was visited
+  if (!std::isnan(r.reached) && output)
+    std::printf("smallest sigma_min/sigma_max met: of J_p %.3g at t = %s, %s of [J; J_tool] %.3g at t = %s\n",
+                r.smallest_forward_ratio, time_text(r.smallest_forward_t).c_str(), output_ratio,
+                r.smallest_output_ratio, time_text(r.smallest_output_t).c_str());
+  else if (!std::isnan(r.reached) && ja_columns <= 1)  // a pose was visited
     std::printf("smallest sigma_min/sigma_max met: of J_p %.3g at t = %s\n", r.smallest_forward_ratio,
                 time_text(r.smallest_forward_t).c_str());
   else if (!std::isnan(r.reached))
@@ -624,16 +638,44 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
                 block, ratio, t, block, kind[0] == 'i' ? "n" : "", kind);
   };
   near_miss(r.smallest_forward_ratio, r.smallest_forward_t, "J_p", "forward");
-  near_miss(r.smallest_inverse_ratio, r.smallest_inverse_t, "J_a", "inverse");
+  if (!output) near_miss(r.smallest_inverse_ratio, r.smallest_inverse_t, "J_a", "inverse");
+  const GeneratedModel& gm = m.generated();
+  if (output) {
+    const char* tool = gm.jacobian_frames[gm.tool_jacobian];
+    std::printf("inverse (type I) test: %s '%s'%s still while a motor moves, where [J; J_tool] gains a null direction",
+                tool_position_only ? "the origin of the tool frame" : "the tool frame", tool,
+                tool_position_only ? " (--tool-output position)" : "");
+    if (r.output_nullity > 0)
+      std::printf(" beyond the %d it has at generic poses (motions that keep the tool still: redundancy; sigma is "
+                  "the singular value %d from the smallest)",
+                  r.output_nullity, r.output_nullity + 1);
+    std::printf("\n");
+    // Near singular with no point there: touched, or passed close by.
+    bool located = false;
+    for (const auto& p : r.points)
+      located = located || (p.kind.rfind("inverse", 0) == 0 && std::fabs(p.t - r.smallest_output_t) <= step);
+    if (!located && r.smallest_output_ratio < kNearSingularRatio)
+      std::printf("NOTE: [J; J_tool] came within %s %.3g of singular at t = %.10g: the tool frame is %s still there "
+                  "while a motor moves, an inverse (type I) singularity %s\n",
+                  output_ratio, r.smallest_output_ratio, r.smallest_output_t,
+                  r.smallest_output_ratio < 1e-13 ? "(to rounding)" : "nearly",
+                  r.smallest_output_ratio < 1e-13 ? "that the trajectory touches (at its start or end, or without crossing)"
+                                                  : "that the trajectory passes near");
+  } else if (r.output_nullity >= 0 && !std::isnan(r.reached)) {
+    std::printf("NOTE: [J; J_tool] (the tool frame '%s') has no rank beyond its %d null directions at any pose visited: "
+                "the tool fixes none of the motion, and the inverse test is J_a's\n",
+                gm.jacobian_frames[gm.tool_jacobian], r.output_nullity);
+  }
   // The inverse test is J_a's rank, which does not see every inverse
   // singularity (singularity_analysis.hpp): said where it found none.
   bool inverse_found = false;
   for (const auto& p : r.points) inverse_found = inverse_found || p.kind.rfind("inverse", 0) == 0;
-  if (!inverse_found && ja_columns > 0 && !std::isnan(r.reached) && r.stopped.empty() &&
+  if (!output && !inverse_found && ja_columns > 0 && !std::isnan(r.reached) && r.stopped.empty() &&
       !(r.smallest_inverse_ratio < kNearSingularRatio))  // else a NOTE above says J_a came near singular
     std::printf("NOTE: no inverse (type I) point: J_a, the motors' columns of J, kept its rank; where passive joints "
                 "between a motor and the output are coordinates (a 3-RRR's elbows), a leg stretched straight is an "
-                "inverse singularity that J_a does not see\n");
+                "inverse singularity that J_a does not see (name the output in the model file, outputs: {tool: "
+                "FRAME}, and the test is the tool's)\n");
   // What was found is printed; that the rest of the trajectory was not searched is an error.
   if (!r.stopped.empty()) {
     char b[128];

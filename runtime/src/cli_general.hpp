@@ -34,6 +34,7 @@ struct SimulateRequest {
 };
 void simulate(const Model& m, const SimulateRequest& r);
 // A CSV with t and a column per actuated coordinate (named as in the model).
-void singular_along_trajectory(const Model& m, const std::string& csv, double step, double smoothing);
+void singular_along_trajectory(const Model& m, const std::string& csv, double step, double smoothing,
+                               bool tool_position_only);
 
 }  // namespace hybridyn::cli

@@ -29,6 +29,7 @@
 #include "hybridyn/models.hpp"
 #include "hybridyn/output_files.hpp"
 #include "hybridyn/prs3/singularity.hpp"
+#include "hybridyn/tool_kinematics.hpp"
 #include "hybridyn/model_files.hpp"
 #include "hybridyn/parameter_files.hpp"
 #include "hybridyn/verification.hpp"
@@ -190,6 +191,12 @@ int main(int argc, char** argv) {
       ->check(positive_seconds());
   std::string trajectory;
   cmd_sing->add_option("--trajectory", trajectory, "any model: a CSV with t and a column per actuated coordinate");
+  std::string tool_output = "pose";
+  auto* tool_output_opt = cmd_sing->add_option(
+      "--tool-output", tool_output,
+      "with --trajectory on a model with a tool frame, what of the tool is the output whose standstill while a motor "
+      "moves is an inverse (type I) singularity: pose (its turn and its origin's motion) or position (the origin's "
+      "motion alone: a planar linkage's end point on a link that turns)")->capture_default_str();
   double smoothing = 0;
   const char* smoothing_help =
       "with --trajectory: lambda >= 0 (s^3) of the smoothing spline through the samples; 0 interpolates";
@@ -548,8 +555,15 @@ int main(int argc, char** argv) {
       hybridyn::cli::simulate(m, r);
       done = true;
     }
+    if (*cmd_sing && tool_output_opt->count()) {
+      if (tool_output != "pose" && tool_output != "position")
+        throw std::invalid_argument("--tool-output: expected pose or position, got '" + tool_output + "'");
+      if (trajectory.empty()) throw std::invalid_argument("--tool-output: only with --trajectory");
+      hybridyn::need_tool(m, "singular --tool-output");
+    }
     if (*cmd_sing && !trajectory.empty()) {
-      hybridyn::cli::singular_along_trajectory(m, trajectory, sing_step_set ? step : 0.0, smoothing);
+      hybridyn::cli::singular_along_trajectory(m, trajectory, sing_step_set ? step : 0.0, smoothing,
+                                               tool_output == "position");
       done = true;
     }
     if (*cmd_sing && trajectory.empty() && !prs3) throw std::invalid_argument("singular: give --trajectory FILE.csv");

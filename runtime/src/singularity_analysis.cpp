@@ -1,6 +1,7 @@
 #include "hybridyn/singularity_analysis.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -12,6 +13,7 @@
 
 #include "hybridyn/assembly.hpp"
 #include "hybridyn/generated_terms.hpp"
+#include "hybridyn/tool_kinematics.hpp"
 
 namespace hybridyn {
 
@@ -37,7 +39,84 @@ BlockConditioning block_conditioning(const Eigen::MatrixXd& A) {
   return block_conditioning(A, svd);
 }
 
-SingularityMeasures singularity_measures(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q) {
+Eigen::MatrixXd output_jacobian(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q, bool position_only) {
+  need_tool(m, "output_jacobian");
+  const GeneratedModel& g = m.generated();
+  const int nq = m.nq(), nc = m.nc(), nt = position_only ? 3 : 6;
+  const double L = m.length_scale();
+  Eigen::MatrixXd S(nc + nt, nq);
+  if (nc) S.topRows(nc) = constraint_jacobian(m, q);
+  // Rows 6k..6k+2 angular, 6k+3..6k+5 the origin's velocity.
+  S.bottomRows(nt) = frame_jacobians(m, q).middleRows(6 * g.tool_jacobian + 6 - nt, nt);
+  S.bottomRows(3) /= L;
+  for (int j = 0; j < nq; ++j)
+    if (!g.coordinate_is_angle[j]) S.col(j) *= L;
+  return S;
+}
+
+namespace {
+// The singular values of S, nq of them: a wide S (fewer rows than nq) has
+// nq - rows more zeros.
+Eigen::VectorXd padded_singular_values(const Eigen::JacobiSVD<Eigen::MatrixXd>& svd, int nq) {
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(nq);
+  s.head(svd.singularValues().size()) = svd.singularValues();
+  return s;
+}
+}  // namespace
+
+OutputConditioning output_conditioning(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                       const OutputTest& test) {
+  OutputConditioning r;
+  const int nq = m.nq(), nullity = test.nullity;
+  if (nullity < 0 || !has_tool(m) || nullity >= nq) return r;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(output_jacobian(m, q, test.position_only), Eigen::ComputeFullV);
+  const Eigen::VectorXd s = padded_singular_values(svd, nq);
+  r.available = true;
+  r.nullity = nullity;
+  r.sigma_1 = s[0];
+  r.sigma = s[nq - 1 - nullity];
+  // The enlarged null space: V's last nullity + 1 columns (orthonormal).
+  const Eigen::MatrixXd N = svd.matrixV().rightCols(nullity + 1);
+  const std::vector<int> actuated = coordinate_roles(m).actuated;
+  if (static_cast<int>(actuated.size()) >= nullity + 1) {  // else a combination leaves every motor still
+    Eigen::MatrixXd Na(actuated.size(), nullity + 1);
+    for (std::size_t i = 0; i < actuated.size(); ++i) Na.row(i) = N.row(actuated[i]);
+    r.motor_share = block_conditioning(Na).sigma_min;
+  }
+  return r;
+}
+
+int output_generic_nullity(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q, bool position_only) {
+  if (!has_tool(m)) return -1;
+  const GeneratedModel& g = m.generated();
+  const int nq = m.nq(), nu = m.nu();
+  auto nullity = [&](const Eigen::VectorXd& x) {
+    const Eigen::VectorXd s = padded_singular_values(Eigen::JacobiSVD<Eigen::MatrixXd>(output_jacobian(m, x, position_only)), nq);
+    int k = 0;
+    for (int i = 0; i < nq; ++i) k += !(s[i] > kOutputRankTolerance * s[0]);
+    return k;
+  };
+  int fewest = nullity(q);
+  const std::vector<int> roles = coordinate_roles(m).actuated;
+  Eigen::VectorXd actuated(nu);
+  for (int i = 0; i < nu; ++i) actuated[i] = q[roles[i]];
+  const double L = m.length_scale();
+  for (int pattern = 1; pattern <= 4 && fewest > 0; ++pattern) {
+    Eigen::VectorXd moved = actuated;
+    // Fixed, unlike one another: each motor moved by its own fraction of 0.05.
+    for (int i = 0; i < nu; ++i)
+      moved[i] += 0.05 * std::sin(1.3 * pattern * (i + 1) + 0.7) * (g.coordinate_is_angle[roles[i]] ? 1.0 : L);
+    try {
+      fewest = std::min(fewest, nullity(assemble(m, moved, q).q));
+    } catch (const KinematicsError&) {
+      // out of reach or singular there: the other patterns decide
+    }
+  }
+  return fewest;
+}
+
+SingularityMeasures singularity_measures(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                         const OutputTest& output) {
   const CoordinateRoles roles = coordinate_roles(m);
   const RowMatrix J = constraint_jacobian(m, q);
   const Eigen::MatrixXd Jp = select_columns(J, roles.loop_passive), Ja = select_columns(J, roles.loop_actuated);
@@ -47,6 +126,7 @@ SingularityMeasures singularity_measures(const Model& m, const Eigen::Ref<const 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   r.forward_determinant = Jp.rows() == Jp.cols() ? (Jp.size() ? Jp.determinant() : 1.0) : nan;
   r.inverse_determinant = Ja.rows() == Ja.cols() ? (Ja.size() ? Ja.determinant() : 1.0) : nan;
+  r.output = output_conditioning(m, q, output);
   return r;
 }
 
@@ -111,6 +191,7 @@ PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(d
     constexpr double kGolden = 0.3819660112501051;  // 2 - the golden ratio
     // The bracket (lo, mid, hi), f(mid) the smallest: at first the walk's sample.
     double lo = tz, mid = sample, hi = next, fmid = va[c];
+    Eigen::VectorXd qmid = qa;
     for (int k = 0; k < kMaxHalvings && hi - lo > ttol; ++k) {
       const bool right = hi - mid > mid - lo;  // probe the larger side
       const double x = right ? mid + kGolden * (hi - mid) : mid - kGolden * (mid - lo);
@@ -118,11 +199,12 @@ PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(d
       if (!eval(x, qm, vm.data())) break;          // no pose there: what was found stands
       if (vm[c] < fmid) {
         (right ? lo : hi) = mid;
-        mid = x, fmid = vm[c];
+        mid = x, fmid = vm[c], qmid = qm;
       } else {
         (right ? hi : lo) = x;
       }
     }
+    out.minima.push_back({c, mid, lo, hi, fmid, std::move(qmid)});
   };
   // The walk stopped between ta (a pose) and tb (none): where the poses end,
   // by bisection (the indicators are evaluated at each pose it visits).
@@ -249,24 +331,48 @@ bool is_path_discontinuity(const Model& m, const SignChange& c, bool forward) {
 }
 
 PathSingularities locate_path_singularities(const Model& m, const std::function<Eigen::VectorXd(double)>& path,
-                                            double t0, double t1, double dt, double ttol) {
+                                            double t0, double t1, double dt, double ttol, bool tool_position_only) {
   PathSingularities out;
   auto closest = [](double ratio, double t, double& smallest, double& at) {
     if (!std::isnan(smallest) && !(ratio >= smallest)) smallest = ratio, at = t;
   };
+  // The output's generic null directions, counted where the walk begins (a
+  // path with no pose there, or not one of nq finite values, is refused or
+  // reported by the walk; the reference pose then stands in).
+  OutputTest test;
+  test.position_only = tool_position_only;
+  int& nullity = test.nullity;
+  if (has_tool(m)) {
+    Eigen::VectorXd q0 = m.reference_pose();
+    try {
+      const Eigen::VectorXd q = path(t0);
+      if (q.size() == m.nq() && q.allFinite()) q0 = q;
+    } catch (const KinematicsError&) {
+    }
+    nullity = output_generic_nullity(m, q0, tool_position_only);
+  }
+  out.output_nullity = nullity;
   // The determinants change sign at a crossing; the ratios' minima are searched.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   auto indicators = [&](double t, const Eigen::VectorXd& q, double* v) {
-    const SingularityMeasures s = singularity_measures(m, q);
+    const SingularityMeasures s = singularity_measures(m, q, test);
     closest(s.forward.ratio(), t, out.smallest_forward_ratio, out.smallest_forward_t);
     closest(s.inverse.ratio(), t, out.smallest_inverse_ratio, out.smallest_inverse_t);
     v[0] = s.forward_determinant, v[1] = s.inverse_determinant;
     v[2] = s.forward.ratio(), v[3] = s.inverse.ratio();
+    v[4] = s.output.available ? s.output.ratio() : nan;
+    if (s.output.available) {
+      closest(v[4], t, out.smallest_output_ratio, out.smallest_output_t);
+      out.largest_output_ratio = std::max(out.largest_output_ratio, v[4]);
+    }
   };
-  PathWalk w = walk_sign_changes(m, path, 4, indicators, t0, t1, dt, ttol, "locate_path_singularities",
-                                 {0, 0, kRefineRatioBelow, kRefineRatioBelow});
+  PathWalk w = walk_sign_changes(m, path, 5, indicators, t0, t1, dt, ttol, "locate_path_singularities",
+                                 {0, 0, kRefineRatioBelow, kRefineRatioBelow, kRefineRatioBelow});
   out.reached = w.reached;
   out.stopped = std::move(w.stopped);
+  out.inverse_from_output = nullity >= 0 && out.largest_output_ratio >= kOutputRankTolerance;
   for (SignChange& c : w.changes) {
+    if (c.indicator == 1 && out.inverse_from_output) continue;  // the output's test instead
     const char* kind = c.indicator == 0 ? "forward (type II)" : "inverse (type I)";
     if (is_path_discontinuity(m, c, c.indicator == 0)) {
       PathDiscontinuity d;
@@ -286,9 +392,26 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
     p.jump = c.jump ? c.change : 0.0;
     p.gap = c.gap;
     if (c.gap) p.clearance = end_clearance(m, c, c.indicator == 0);
-    p.measures = singularity_measures(m, p.q);
+    p.measures = singularity_measures(m, p.q, test);
     out.points.push_back(std::move(p));
   }
+  // The output's inverse points: minima of its ratio that reach 0 (to the
+  // search's resolution) with the motors moving in the enlarged null space.
+  if (out.inverse_from_output)
+    for (PathWalk::Minimum& mn : w.minima) {
+      if (mn.indicator != 4 || !(mn.value < kOutputSingularRatio)) continue;
+      SingularityMeasures s = singularity_measures(m, mn.q, test);
+      if (!(s.output.motor_share >= kOutputMotorShare)) continue;
+      PathSingularity p;
+      p.t = mn.t, p.t_low = mn.t_low, p.t_high = mn.t_high;
+      p.q = std::move(mn.q);
+      p.kind = "inverse (type I)";
+      p.measures = std::move(s);
+      out.points.push_back(std::move(p));
+    }
+  if (out.inverse_from_output)  // in the order of t, as the walk's own are
+    std::stable_sort(out.points.begin(), out.points.end(),
+                     [](const PathSingularity& a, const PathSingularity& b) { return a.t < b.t; });
   // The last pose next to a forward singularity: the path ends there.
   if (w.end_q.size()) {
     const SingularityMeasures s = singularity_measures(m, w.end_q);
@@ -299,7 +422,7 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
       p.t_high = w.end_high;
       p.q = std::move(w.end_q);
       p.kind = "forward (type II)";
-      p.measures = s;
+      p.measures = singularity_measures(m, p.q, test);
       p.end = true;
       out.points.push_back(std::move(p));
     }

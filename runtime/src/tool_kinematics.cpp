@@ -9,13 +9,13 @@
 
 namespace hybridyn {
 
-namespace {
+bool has_tool(const Model& m) { return m.generated().tool_frame >= 0 && m.generated().tool_jacobian >= 0; }
+
 void need_tool(const Model& m, const char* fn) {
-  if (m.generated().tool_frame < 0 || m.generated().tool_jacobian < 0)
+  if (!has_tool(m))
     throw std::invalid_argument(std::string(fn) + ": model '" + m.name() +
                                 "' has no tool frame (add outputs: {tool: FRAME} to its model file)");
 }
-}  // namespace
 
 Eigen::Vector3d orientation_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& target) {
   Eigen::AngleAxisd aa(R * target.transpose());

@@ -14,8 +14,14 @@
 // stretched straight lets the motor move with the output still but the elbow
 // moving, which J_a does not see; and the five-bar's J_a loses rank when its
 // end point is on the line through the two motors, where the end point can
-// still be moved by them. A type I test for such models needs to know which
-// coordinates are the output; not done yet.
+// still be moved by them.
+// Where the model names its output (outputs.tool), the inverse test is the
+// output's own: an inverse (type I) singularity is a pose where the
+// mechanism gains a motion that leaves the tool frame still, i.e. where the
+// loops' Jacobian stacked with the tool's, S = [J; J_tool], gains a null
+// direction beyond those it has at generic poses (a redundant robot's
+// self-motions; output_conditioning). That sees the 3-RRR's stretched leg,
+// and not the five-bar's motors in line with its end point.
 #pragma once
 
 #include <Eigen/Core>
@@ -52,13 +58,62 @@ BlockConditioning block_conditioning(const Matrix& A, Eigen::JacobiSVD<Matrix>& 
 }
 BlockConditioning block_conditioning(const Eigen::MatrixXd& A);
 
+// The output's inverse test: S = [J; J_tool], (nc + 6) x nq, with the length
+// coordinates' columns in units of the model's length scale L
+// (Model::length_scale(): times L) and the tool's velocity rows divided by
+// L, so that m and rad weigh alike. J_tool is the tool frame's world twist
+// (angular rows first; tool_kinematics.hpp), or with position_only its
+// origin's velocity alone ((nc + 3) x nq: where the tool's turn is not an
+// output, as a five-bar's end point on a distal link). A null vector of S
+// is a motion q_dot with J q_dot = 0 and the tool frame (or its origin)
+// still. S has `nullity` such directions at generic poses (0 where the tool
+// fixes every coordinate's rate; a planar tool on a 3-RRR with a wrist
+// leaves 1: the wrist against the platform's turn); an inverse singularity
+// adds one.
+struct OutputConditioning {
+  bool available = false;  // the model has a tool frame (and nullity >= 0 was given)
+  int nullity = 0;         // the generic null directions assumed
+  double sigma_1 = 0;      // the largest singular value of S
+  // The (nullity + 1)-th smallest singular value of S: 0 at an inverse
+  // singularity, where S's null space grows to nullity + 1 directions.
+  double sigma = 0;
+  // How much that enlarged null space moves the motors: the smallest
+  // singular value of the actuated coordinates' rows of its orthonormal basis
+  // (0 to 1). Near 0, a direction of it leaves every motor still: a passive
+  // motion invisible at the tool, which is J_p's rank loss (forward), not an
+  // inverse singularity.
+  double motor_share = 0;
+  double ratio() const { return sigma_1 > 0 ? sigma / sigma_1 : 0; }
+};
+struct OutputTest {
+  int nullity = -1;            // S's generic null directions (output_generic_nullity); -1: no output test
+  bool position_only = false;  // the tool origin's velocity only (above)
+};
+// S at q (above); throws std::invalid_argument for a model without a tool.
+Eigen::MatrixXd output_jacobian(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q, bool position_only = false);
+// S's measures at q assuming test.nullity generic null directions (not
+// available, all 0, for a model without a tool or nullity < 0).
+OutputConditioning output_conditioning(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                       const OutputTest& test);
+// S's null directions at generic poses: the fewest (singular values below
+// kOutputRankTolerance of the largest) at q and at poses assembled from q's
+// actuated values moved by up to 0.05 rad or 0.05 L (4 patterns; one that
+// does not assemble is skipped): q itself may be singular (the 3PRS-RRP's
+// home pose is, with the tool's axis along the platform's normal). -1 for a
+// model without a tool.
+constexpr double kOutputRankTolerance = 1e-10;
+int output_generic_nullity(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q, bool position_only = false);
+
 struct SingularityMeasures {
   BlockConditioning forward;       // J_p: nc x (passive loop coordinates)
   BlockConditioning inverse;       // J_a: nc x (actuated loop coordinates)
   double forward_determinant = 0;  // det J_p when square (NaN otherwise)
   double inverse_determinant = 0;  // det J_a when square (NaN otherwise)
+  OutputConditioning output;       // S = [J; J_tool] (available only with a tool and output.nullity >= 0)
 };
-SingularityMeasures singularity_measures(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q);
+// output: the output's test (nullity -1, the default: J_p and J_a alone).
+SingularityMeasures singularity_measures(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                         const OutputTest& output = {});
 
 struct PathSingularity {
   double t = 0;
@@ -69,7 +124,7 @@ struct PathSingularity {
   double t_low = 0, t_high = 0;
   Eigen::VectorXd q;
   std::string kind;  // "forward (type II)" or "inverse (type I)"
-  SingularityMeasures measures;
+  SingularityMeasures measures;  // with the output's where the inverse test is the output's
   // 0, or where the path hops across the bracket between branches that are
   // close near a singular pose (its block's sigma_min/sigma_max below
   // kJumpClearRatio at an end): the largest coordinate change (m or rad).
@@ -125,6 +180,15 @@ struct PathSingularities {
   double smallest_forward_t = std::numeric_limits<double>::quiet_NaN();
   double smallest_inverse_ratio = std::numeric_limits<double>::infinity();
   double smallest_inverse_t = std::numeric_limits<double>::quiet_NaN();
+  // The inverse test used: the output's (the model has a tool frame and S
+  // had more than its generic null directions' rank somewhere on the walk:
+  // largest_output_ratio >= kOutputRankTolerance), or J_a's. output_nullity:
+  // S's generic null directions (-1 without a tool).
+  bool inverse_from_output = false;
+  int output_nullity = -1;
+  double smallest_output_ratio = std::numeric_limits<double>::infinity();
+  double smallest_output_t = std::numeric_limits<double>::quiet_NaN();
+  double largest_output_ratio = 0;
 };
 
 // The threshold of sigma_min/sigma_max at the ends of a jump below which it
@@ -180,6 +244,15 @@ struct PathWalk {
   // (end_step_q). NaN (q empty) otherwise.
   double end_low = std::numeric_limits<double>::quiet_NaN(), end_high = std::numeric_limits<double>::quiet_NaN();
   Eigen::VectorXd end_q, end_step_q;
+  // Each searched minimum of a refined indicator (refine_below): the
+  // smallest value the search met, its t and pose, and the search's last
+  // bracket [t_low, t_high].
+  struct Minimum {
+    int indicator = 0;
+    double t = 0, t_low = 0, t_high = 0, value = 0;
+    Eigen::VectorXd q;
+  };
+  std::vector<Minimum> minima;
 };
 using PathIndicators = std::function<void(double t, const Eigen::VectorXd& q, double* values)>;
 PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(double)>& path, int count,
@@ -208,12 +281,26 @@ bool is_path_discontinuity(const Model& m, const SignChange& c, bool forward);
 // step with a pose and the first without), that pose is a singular point
 // too (PathSingularity::end). Refuses (std::invalid_argument)
 // what walk_sign_changes refuses, a path pose off the constraints included.
+// With a tool frame the inverse test is the output's (above): S's generic
+// null directions are counted at path(t0) (output_generic_nullity), the
+// ratio sigma/sigma_1 of output_conditioning is searched for its minima as
+// J_p's is, and a minimum below kOutputSingularRatio whose null space moves
+// a motor (motor_share at least kOutputMotorShare) is an inverse point (at a
+// crossing the ratio falls linearly to 0, and the search narrows it to the t
+// tolerance); det J_a's sign changes are then not inverse points. Where S
+// has no more rank than its generic null directions leave anywhere on the
+// walk (largest_output_ratio below kOutputRankTolerance), the inverse test
+// stays J_a's.
+constexpr double kOutputSingularRatio = 1e-6;
+constexpr double kOutputMotorShare = 1e-3;
 constexpr double kRefineRatioBelow = 0.5;
 constexpr double kEndRatioBelow = 1e-3;
 constexpr double kMaxPathSteps = 1e7;
 constexpr int kContinuityHalvings = 12;
 constexpr double kPathTimeTolerance = 1e-10;  // the default t_tolerance
+// tool_position_only: the output's test on the tool origin's velocity alone (OutputTest).
 PathSingularities locate_path_singularities(const Model& m, const std::function<Eigen::VectorXd(double)>& path,
-                                            double t0, double t1, double dt, double t_tolerance = kPathTimeTolerance);
+                                            double t0, double t1, double dt, double t_tolerance = kPathTimeTolerance,
+                                            bool tool_position_only = false);
 
 }  // namespace hybridyn

@@ -21,6 +21,11 @@ struct ToolPose {
 // angular rows of the frame Jacobians.
 Eigen::Vector3d orientation_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& target);
 
+// Whether the model names a tool frame (outputs.tool); need_tool throws
+// std::invalid_argument, naming fn, where it does not.
+bool has_tool(const Model& m);
+void need_tool(const Model& m, const char* fn);
+
 // The tool frame's pose at q. Throws std::invalid_argument when the model has no tool.
 ToolPose tool_pose(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q);
 
