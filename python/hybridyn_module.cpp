@@ -703,7 +703,8 @@ PYBIND11_MODULE(hybridyn, mod) {
                     "BlockConditioning (sigma_min, sigma_max) of J_a, the block of the actuated loop coordinates:\n"
                     "rank loss = inverse (type I) singularity where the passive coordinates are the output's; with passive\n"
                     "joints between motor and output kept as coordinates (a 3-RRR's elbows, a five-bar's), it misses a\n"
-                    "stretched leg and flags poses that are not singular (singularity_analysis.hpp).")
+                    "stretched leg and flags poses that are not singular (singularity_analysis.hpp); with a tool frame\n"
+                    "the output's test (.output) sees them.")
       .def_readonly("forward_determinant", &hybridyn::SingularityMeasures::forward_determinant,
                     "det J_p when square (NaN otherwise); changes sign through a forward singularity.")
       .def_readonly("inverse_determinant", &hybridyn::SingularityMeasures::inverse_determinant,

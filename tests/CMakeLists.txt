@@ -745,6 +745,14 @@ if(HYBRIDYN_HAVE_GENERATOR)
     hybridyn simulate --model ${CMAKE_CURRENT_SOURCE_DIR}/data/rrr3_wrist.yaml --to 0.05
     --q0 0.0,0.0,0.6435011087932843,-2.498091544796509,1.5707963267948966,-0.4036964424033136,1.5707963267948957,1.6906986599898817,1.5707963267948966,0.0)
 endif()
+# The 3PRS-RRP with its sliders level all the way (0.064082 + 0.02 t each, the
+# arm turning): its tool frame is singular at every such pose (the platform
+# tilts about theta14's axis while theta14 turns back; Python
+# test_the_3prs_rrp_tool_is_singular_with_its_sliders_level), which singular
+# says, keeping det J_a's test.
+hybridyn_cli_test(OUTPUT singular_prs3_sliders_level
+  "^0 singular points along .*\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+ at t = [0-9.]+, of J_a [0-9.]+ at t = [0-9.]+\nNOTE: \\[J; J_tool\\] \\(the tool frame 'tool'\\) was singular at every pose visited \\(sigma_min/sigma_max at most [0-9.]+e-(1[6-9]|2[0-9]), with 0 null directions at generic poses near the start\\): the trajectory keeps to an inverse \\(type I\\) singularity of the tool all the way"
+  hybridyn singular --model 3prs_rrp --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/prs3_sliders_level.csv)
 hybridyn_cli_test(ERROR singular_tool_output_without_tool
   "hybridyn: error: singular --tool-output: model 'fivebar' has no tool frame \\(add outputs: \\{tool: FRAME\\} to its model file\\)"
   hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv --tool-output position)

@@ -757,6 +757,33 @@ def test_the_outputs_inverse_points_are_where_the_tool_stands_still():
     assert w.singularity_measures(q, output_nullity=1).output.ratio < 1e-6
 
 
+def test_the_3prs_rrp_tool_is_singular_with_its_sliders_level(prs3):
+    # MODEL.md: at the home pose the hybrid inverse kinematics is singular. So
+    # is every pose with the sliders level: the platform can tilt about theta14's
+    # (horizontal) axis while theta14 turns back. Sliders apart: regular.
+    rng = np.random.default_rng(3)
+    level, apart = [], []
+    for _ in range(20):
+        d = 0.064082 + 0.03 * rng.uniform(-1, 1)
+        arm = [rng.uniform(-1.5, 1.5), rng.uniform(-0.8, 0.8), rng.uniform(0, 0.05)]
+        q = prs3.forward_kinematics([d, d, d, *arm])
+        level.append(prs3.singularity_measures(q, output_nullity=0).output.ratio)
+        q = prs3.forward_kinematics([*(d + 0.01 * rng.uniform(-1, 1, 3)), *arm])
+        apart.append(prs3.singularity_measures(q, output_nullity=0).output.ratio)
+    assert max(level) < 1e-16
+    assert 1.4e-4 < min(apart) and max(apart) < 3.6e-3  # the README's range
+    assert prs3.output_generic_nullity(prs3.reference_pose) == 0
+    # At theta13 = 0.5, theta14 = 0.3, level: the null motion turns theta14 back
+    # against the platform's tilt (d alpha, d beta about theta14's axis), theta13 still.
+    q = prs3.forward_kinematics([0.064082] * 3 + [0.5, 0.3, 0.0])
+    v = np.linalg.svd(np.vstack([prs3.constraint_jacobian(q), prs3.frame_jacobians(q)[0:6]]))[2][-1]
+    names = list(prs3.coordinate_names)
+    alpha, beta, t13, t14 = (v[names.index(n)] for n in ("alpha", "beta", "theta13", "theta14"))
+    assert abs(t13) < 1e-9 and abs(t14) > 0.1
+    assert np.hypot(alpha, beta) == pytest.approx(abs(t14), rel=1e-6)
+    assert beta / alpha == pytest.approx(-np.tan(0.5), rel=1e-6)  # the tilt axis turned by theta13
+
+
 def test_kinematics_error_carries_the_cpp_message(prs3):
     a = [3.0, 3.0, 3.0, 0.0, 0.0, 0.0]
     with pytest.raises(hybridyn.KinematicsError) as e:

@@ -662,15 +662,17 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
                   r.smallest_output_ratio < 1e-13 ? "that the trajectory touches (at its start or end, or without crossing)"
                                                   : "that the trajectory passes near");
   } else if (r.output_nullity >= 0 && !std::isnan(r.reached)) {
-    std::printf("NOTE: [J; J_tool] (the tool frame '%s') has no rank beyond its %d null directions at any pose visited: "
-                "the tool fixes none of the motion, and the inverse test is J_a's\n",
-                gm.jacobian_frames[gm.tool_jacobian], r.output_nullity);
+    std::printf("NOTE: [J; J_tool] (the tool frame '%s') was singular at every pose visited (%s at most %.3g, with "
+                "%d null direction%s at generic poses near the start): the trajectory keeps to an inverse (type I) "
+                "singularity of the tool all the way, and the inverse points listed are det J_a's sign changes\n",
+                gm.jacobian_frames[gm.tool_jacobian], output_ratio, r.largest_output_ratio, r.output_nullity,
+                r.output_nullity == 1 ? "" : "s");
   }
   // The inverse test is J_a's rank, which does not see every inverse
   // singularity (singularity_analysis.hpp): said where it found none.
   bool inverse_found = false;
   for (const auto& p : r.points) inverse_found = inverse_found || p.kind.rfind("inverse", 0) == 0;
-  if (!output && !inverse_found && ja_columns > 0 && !std::isnan(r.reached) && r.stopped.empty() &&
+  if (r.output_nullity < 0 && !inverse_found && ja_columns > 0 && !std::isnan(r.reached) && r.stopped.empty() &&
       !(r.smallest_inverse_ratio < kNearSingularRatio))  // else a NOTE above says J_a came near singular
     std::printf("NOTE: no inverse (type I) point: J_a, the motors' columns of J, kept its rank; where passive joints "
                 "between a motor and the output are coordinates (a 3-RRR's elbows), a leg stretched straight is an "
