@@ -731,6 +731,12 @@ if(HYBRIDYN_HAVE_GENERATOR)
   hybridyn_cli_test(OUTPUT singular_fivebar_tool_pose
     "^0 singular points along .*\nsmallest sigma_min/sigma_max met: of J_p [0-9.]+ at t = [0-9.]+, sigma_min/sigma_max of \\[J; J_tool\\] 0\\.0[1-9][0-9]* at t = [0-9.]+\ninverse \\(type I\\) test: the tool frame 'end' still while a motor moves, where \\[J; J_tool\\] gains a null direction\n"
     hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_tool.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv)
+  # The same five-bar swept along theta1 (theta2 fixed): workspace.csv's
+  # output_sigma_ratio, nearest 0 at the grid value next to the folded leg's
+  # theta1 = 2.4134643 + pi 0.5531374110 rad = 237.846 deg (above), 237.78132.
+  hybridyn_cli_test(OUTPUT workspace_sweep_tool_output
+    "smallest sigma_min/sigma_max of \\[J; J_tool\\] \\(the inverse test of the tool frame 'end', its origin\\): 0\\.000[0-9]+ at theta1 = 237\\.78132 deg\n"
+    hybridyn workspace --model ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_tool.yaml --axes theta1 --fix theta2=0.7281283350809726 --range-deg 180 --step-deg 0.5 --tool-output position --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_tool_output)
   hybridyn_cli_test(ERROR singular_tool_output_unknown
     "hybridyn: error: --tool-output: expected pose or position, got 'orientation'"
     hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_tool.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv --tool-output orientation)
@@ -756,6 +762,9 @@ hybridyn_cli_test(OUTPUT singular_prs3_sliders_level
 hybridyn_cli_test(ERROR singular_tool_output_without_tool
   "hybridyn: error: singular --tool-output: model 'fivebar' has no tool frame \\(add outputs: \\{tool: FRAME\\} to its model file\\)"
   hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv --tool-output position)
+hybridyn_cli_test(ERROR workspace_tool_output_without_tool
+  "hybridyn: error: workspace --tool-output: model 'fivebar' has no tool frame"
+  hybridyn workspace --model fivebar --axes theta1 --fix theta2=0.7 --tool-output position --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_no_tool)
 hybridyn_cli_test(ERROR singular_tool_output_without_trajectory
   "hybridyn: error: --tool-output: only with --trajectory"
   hybridyn singular --model fivebar --tool-output position)

@@ -924,6 +924,19 @@ TEST(GeneralRuntime, OutputInverseSingularityIsTheToolStandingStill) {
   EXPECT_GT(axes_apart(path(0.8)), 0.1) << "apart where q5 = 0.5";
   EXPECT_GE(r.smallest_output_ratio, 0.0);
   EXPECT_LE(r.smallest_output_ratio, p.measures.output.ratio());
+  // The workspace sweep's allocation-free ratio is the same measure: along
+  // q5 (the other coordinates fixed) to rounding, 0 at q5 = 0.
+  WorkerPool pool(1);
+  GridAxis a;
+  a.coordinate = 4, a.first = -0.3, a.last = 0.7, a.count = 11;
+  const GridSamples g = sample_grid(puma, q0, a, GridAxis{}, {0, 1, 2, 3, 5}, pool);
+  EXPECT_EQ(g.output_nullity, 0);
+  for (int k = 0; k < g.samples(); ++k) {
+    ASSERT_TRUE(g.reachable[k]);
+    const double want = singularity_measures(puma, g.q.col(k), {0, false}).output.ratio();
+    EXPECT_NEAR(g.output_ratio[k], want, 1e-13 * (1 + want)) << "q5 = " << a.value(k);
+  }
+  EXPECT_LT(g.output_ratio[3], 1e-15) << "q5 = 0";
 
   const Model prs(models::prs3_rrp());
   const OutputTest pose{output_generic_nullity(prs, prs.reference_pose()), false};

@@ -121,13 +121,20 @@ int main() {
     const PrescribedPose p = prescribed_pose(m, {s.alpha, s.beta, s.qz});
     GridSampleWorkspace ws(m);
     GridSamplingOptions o;
+    o.output_nullity = 0;  // the tool frame's inverse test too
     Eigen::VectorXd q = x.q, seed = x.q, efforts(m.nu());
-    double fr = 0, ir = 0, res = 0, beta = 0;
-    ok &= no_allocation("workspace map sample", [&] {
-      q = seed;
-      q[s.beta] = beta += 1e-3;
-      evaluate_grid_sample(m, p, q, ws, o, fr, ir, res, efforts);
-    });
+    double fr = 0, ir = 0, res = 0, beta = 0, out = 0;
+    for (bool position : {false, true}) {
+      o.tool_position_only = position;
+      ok &= no_allocation(position ? "workspace map sample, the tool's origin" : "workspace map sample", [&] {
+        q = seed;
+        q[s.beta] = beta += 1e-3;
+        evaluate_grid_sample(m, p, q, ws, o, fr, ir, res, efforts, &out);
+      });
+      // The whole twist: regular with the platform tilted (its origin alone
+      // leaves 3 generic null directions, not the 0 assumed here: ratio 0).
+      if (!position && !(out > 0)) std::printf("workspace map sample: the tool's ratio %g, expected > 0\n", out), ok = false;
+    }
   }
   {
     RowMatrix M(m.nq(), m.nq()), J(m.nc(), m.nq());

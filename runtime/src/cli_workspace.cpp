@@ -152,7 +152,7 @@ std::string map_script(const std::string& png, const std::string& title, const s
 // conditioning and, with effort_column > 0, the largest static effort.
 std::string sweep_script(const std::string& title, const std::string& xlabel, double xlo, double xhi,
                          bool inverse_line, int effort_column, const std::string& effort_title,
-                         const std::string& effort_unit) {
+                         const std::string& effort_unit, int output_column) {
   std::ostringstream os;
   const auto plot = [&](const std::string& png, const std::string& t, const std::string& ylabel) {
     os << "reset session\nset terminal pngcairo size 1000,600 font 'DejaVu Sans,11'\nset output '" << png
@@ -163,11 +163,15 @@ std::string sweep_script(const std::string& title, const std::string& xlabel, do
   // Unreachable samples: grey points on the axis (the curves have no value there).
   const std::string unreachable = ", '' every ::1 using 1:(column(2) > 0 ? NaN : 0) with points pt 7 ps 0.5 lc rgb "
                                   "'#9e9e9e' title 'out of reach'\nunset output\n";
-  plot("workspace.png", "forward conditioning" + title, "σ_{min} / σ_{max}");
+  plot("workspace.png", (output_column > 0 ? "forward and inverse conditioning" : "forward conditioning") + title,
+       "σ_{min} / σ_{max}");
   os << "plot 'workspace.csv' every ::1 using 1:(column(2) > 0 ? column(3) : NaN) with lines lw 2 lc rgb '#d62728' "
         "title 'of J_p (0: forward, type II, singular)'";
   if (inverse_line)
     os << ", '' every ::1 using 1:(column(2) > 0 ? column(4) : NaN) with lines lw 2 dt 2 lc rgb 'black' title 'of J_a'";
+  if (output_column > 0)
+    os << ", '' every ::1 using 1:(column(2) > 0 ? column(" << output_column
+       << ") : NaN) with lines lw 2 lc rgb '#2ca02c' title 'of [J; J_{tool}] (0: inverse, type I, singular)'";
   os << unreachable;
   if (effort_column > 0) {
     plot("efforts.png", effort_title + title, "max |effort| (" + effort_unit + ")");
@@ -268,6 +272,7 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
 
   WorkerPool pool(r.threads);
   GridSamplingOptions go;
+  go.tool_position_only = r.tool_position_only;
   if (r.progress)
     go.progress = [](int done, int total) {
       const int w = 40, k = done * w / total;
@@ -320,7 +325,9 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
   std::ostringstream csv;
   csv << n1 << "_" << u1.unit << (sweep ? "" : "," + n2 + "_" + u2.unit) << ",reachable,forward_sigma_ratio,inverse_sigma_ratio";
   for (const auto& n : act_names) csv << "," << n;
-  csv << "," << effort_column << "\n";
+  // With a tool frame, last: the output's inverse test (singularity_analysis.hpp).
+  const bool output = g.output_nullity >= 0;
+  csv << "," << effort_column << (output ? ",output_sigma_ratio" : "") << "\n";
   int reachable = 0;
   // A log colour scale needs positive values a decade or more apart (gnuplot
   // draws no image over an empty log range, and labels only powers of 10).
@@ -338,7 +345,9 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
       double big = ok ? 0.0 : NAN;
       for (int e : act_efforts) big = std::max(big, std::fabs(g.efforts(e, k)));  // NaN stays NaN
       for (int e : act_efforts) if (std::isnan(g.efforts(e, k))) big = NAN;
-      csv << "," << (ok ? num(big) : "") << "\n";
+      csv << "," << (ok ? num(big) : "");
+      if (output) csv << "," << (ok ? num(g.output_ratio[k]) : "");
+      csv << "\n";
       any_finite_effort = any_finite_effort || (ok && std::isfinite(big));
       if (ok && big > 0) largest_effort = std::max(largest_effort, big), smallest_effort = std::min(smallest_effort, big);
     }
@@ -419,8 +428,9 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
       int angles = 0;
       for (int c : act_cols) angles += m.generated().coordinate_is_angle[c] ? 1 : 0;
       const std::string unit = angles == static_cast<int>(act_cols.size()) ? "N m" : angles == 0 ? "N" : "N or N m";
-      script = sweep_script(" along " + n1 + where, xl, x0, x1, roles.loop_actuated.size() > 1,
-                            force_map ? 5 + static_cast<int>(act_cols.size()) : 0, what, unit);
+      script = sweep_script(" along " + n1 + where, xl, x0, x1, roles.loop_actuated.size() > 1 && !output,
+                            force_map ? 5 + static_cast<int>(act_cols.size()) : 0, what, unit,
+                            output ? 6 + static_cast<int>(act_cols.size()) : 0);
     } else if (force_map)
       script += map_script("force_map.png", what + where,
                            orientation_map ? (log_colour ? "max_k |F_k| (N), log scale: unbounded at the forward locus"
@@ -464,6 +474,15 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     if (lowest >= 0 && m.nc() > 0)
       std::printf("\nsmallest sigma_min/sigma_max of J_p: %.3g at %s = %s %s", g.forward_ratio[lowest], n1.c_str(),
                   num(a1.value(lowest) * u1.per_si, "%.8g").c_str(), u1.unit.c_str());
+    int nearest = -1;  // where the tool is nearest standing still while a motor moves
+    for (int i = 0; output && i < a1.count; ++i)
+      if (g.reachable[i] && (nearest < 0 || g.output_ratio[i] < g.output_ratio[nearest])) nearest = i;
+    if (nearest >= 0)
+      std::printf("\nsmallest %s of [J; J_tool] (the inverse test of the tool frame '%s'%s): %.3g at %s = %s %s",
+                  g.output_nullity > 0 ? "sigma/sigma_1" : "sigma_min/sigma_max",
+                  m.generated().jacobian_frames[m.generated().tool_jacobian],
+                  r.tool_position_only ? ", its origin" : "", g.output_ratio[nearest], n1.c_str(),
+                  num(a1.value(nearest) * u1.per_si, "%.8g").c_str(), u1.unit.c_str());
     std::printf("\n%.2f s on %d thread%s\n", secs, pool.size(), pool.size() == 1 ? "" : "s");
     return;
   }

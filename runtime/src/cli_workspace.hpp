@@ -22,6 +22,7 @@ struct WorkspaceRequest {
   int threads = 0;
   bool progress = false;                // a progress bar on standard error
   bool figures = true;
+  bool tool_position_only = false;      // the output's test on the tool frame's origin alone
 };
 
 void workspace(const Model& m, bool prs3, const WorkspaceRequest& r);

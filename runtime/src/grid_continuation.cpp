@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hybridyn/singularity_analysis.hpp"
+#include "hybridyn/tool_kinematics.hpp"
 
 namespace hybridyn {
 
@@ -69,6 +70,14 @@ GridSampleWorkspace::GridSampleWorkspace(const Model& m)
       dynamics(m) {
   held.efforts.resize(m.nu());
   held.multipliers.resize(m.nc());
+  if (has_tool(m)) {
+    const int nq = m.nq(), nc = m.nc();
+    frames.resize(6 * m.generated().njacobians, nq);
+    output_pose.resize(nc + 6, nq);
+    output_position.resize(nc + 3, nq);
+    output_pose_svd = Eigen::JacobiSVD<Eigen::MatrixXd>(nc + 6, nq);
+    output_position_svd = Eigen::JacobiSVD<Eigen::MatrixXd>(nc + 3, nq);
+  }
 }
 
 double block_sigma_ratio(const RowMatrix& J, const std::vector<int>& cols, GridSampleWorkspace& ws) {
@@ -82,9 +91,11 @@ double block_sigma_ratio(const RowMatrix& J, const std::vector<int>& cols, GridS
 
 bool evaluate_grid_sample(const Model& m, const PrescribedPose& p, Eigen::Ref<Eigen::VectorXd> q,
                           GridSampleWorkspace& ws, const GridSamplingOptions& o, double& forward_ratio,
-                          double& inverse_ratio, double& residual, Eigen::Ref<Eigen::VectorXd> efforts) {
+                          double& inverse_ratio, double& residual, Eigen::Ref<Eigen::VectorXd> efforts,
+                          double* output_ratio) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   forward_ratio = inverse_ratio = residual = nan;
+  if (output_ratio) *output_ratio = nan;
   efforts.setConstant(nan);
   if (!solve_prescribed_pose(m, p, q, ws.solve, o.solve, &residual)) return false;
   if (o.complete) {
@@ -95,6 +106,14 @@ bool evaluate_grid_sample(const Model& m, const PrescribedPose& p, Eigen::Ref<Ei
   constraint_jacobian(m, q, ws.solve.J);  // at the solution
   forward_ratio = block_sigma_ratio(ws.solve.J, ws.roles.loop_passive, ws);
   inverse_ratio = block_sigma_ratio(ws.solve.J, ws.roles.loop_actuated, ws);
+  if (output_ratio && o.output_nullity >= 0 && ws.frames.size()) {
+    frame_jacobians(m, q, ws.frames);
+    Eigen::MatrixXd& S = o.tool_position_only ? ws.output_position : ws.output_pose;
+    Eigen::JacobiSVD<Eigen::MatrixXd>& svd = o.tool_position_only ? ws.output_position_svd : ws.output_pose_svd;
+    output_jacobian(m, ws.solve.J, ws.frames, o.tool_position_only, S);
+    svd.compute(S);
+    *output_ratio = hybridyn::output_ratio(svd.singularValues(), m.nq(), o.output_nullity);
+  }
   if (o.static_efforts) {
     try {
       inverse_dynamics(m, q, ws.zero, ws.zero, ws.dynamics, ws.held);
@@ -131,6 +150,7 @@ GridSamples sample_grid(const Model& m, const Eigen::Ref<const Eigen::VectorXd>&
   r.q = Eigen::MatrixXd::Constant(nq, N, nan);
   r.forward_ratio.assign(N, nan);
   r.inverse_ratio.assign(N, nan);
+  r.output_ratio.assign(N, nan);
   r.residual.assign(N, nan);
   r.efforts = Eigen::MatrixXd::Constant(m.nu(), N, nan);
 
@@ -155,6 +175,14 @@ GridSamples sample_grid(const Model& m, const Eigen::Ref<const Eigen::VectorXd>&
       throw KinematicsError("sample_grid: the start pose does not assemble with the fixed coordinates' values (" +
                             coordinate_listing(m, fixed, seed) + ")");
   }
+  // The output's generic null directions, at the start pose.
+  GridSamplingOptions with_output;
+  const GridSamplingOptions* options = &o;
+  if (has_tool(m)) {
+    with_output = o;
+    with_output.output_nullity = r.output_nullity = output_generic_nullity(m, seed, o.tool_position_only);
+    options = &with_output;
+  }
   // One sample, seeded by the column `from` of r.q (or the start pose):
   // returns whether it assembled.
   auto sample = [&](GridSampleWorkspace& w, int i, int j, const Eigen::VectorXd* seed_pose, int from) {
@@ -164,8 +192,8 @@ GridSamples sample_grid(const Model& m, const Eigen::Ref<const Eigen::VectorXd>&
     else q = r.q.col(from);
     q[a1.coordinate] = a1.value(i);
     if (a2.coordinate >= 0) q[a2.coordinate] = a2.value(j);
-    r.reachable[k] = evaluate_grid_sample(m, p, q, w, o, r.forward_ratio[k], r.inverse_ratio[k], r.residual[k],
-                                          r.efforts.col(k));
+    r.reachable[k] = evaluate_grid_sample(m, p, q, w, *options, r.forward_ratio[k], r.inverse_ratio[k],
+                                          r.residual[k], r.efforts.col(k), &r.output_ratio[k]);
     if (!r.reachable[k]) q.setConstant(nan);
     return r.reachable[k] != 0;
   };

@@ -157,6 +157,14 @@ int cache_command(bool clear, const std::string& folder_option) {
   return 0;
 }
 
+// --tool-output's value (singular, workspace): pose or position, on a model
+// with a tool frame.
+void check_tool_output(const hybridyn::Model& m, const std::string& value, const char* who) {
+  if (value != "pose" && value != "position")
+    throw std::invalid_argument("--tool-output: expected pose or position, got '" + value + "'");
+  hybridyn::need_tool(m, who);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -278,6 +286,12 @@ int main(int argc, char** argv) {
       ->check(whole_number(0, hybridyn::kMaxWorkerThreads));
   cmd_ws->add_option("--out", ws_req.out_dir, "output folder")->capture_default_str();
   cmd_ws->add_flag("--quiet", ws_quiet, "no progress bar");
+  std::string ws_tool_output = "pose";
+  auto* ws_tool_output_opt =
+      cmd_ws->add_option("--tool-output", ws_tool_output,
+                         "on a model with a tool frame, the output of the inverse (type I) test in workspace.csv's "
+                         "output_sigma_ratio: pose or position (the tool frame's origin alone), as singular's")
+          ->capture_default_str();
   hybridyn::cli::DrawRequest draw_req;
   std::vector<double> draw_q, draw_view;
   double draw_time = 0;
@@ -475,6 +489,8 @@ int main(int argc, char** argv) {
         ws_req.axes.push_back(rest);
       }
       ws_req.progress = !ws_quiet && isatty(fileno(stderr));
+      if (ws_tool_output_opt->count()) check_tool_output(m, ws_tool_output, "workspace --tool-output");
+      ws_req.tool_position_only = ws_tool_output == "position";
       hybridyn::cli::workspace(m, prs3, ws_req);
       return 0;
     }
@@ -556,10 +572,8 @@ int main(int argc, char** argv) {
       done = true;
     }
     if (*cmd_sing && tool_output_opt->count()) {
-      if (tool_output != "pose" && tool_output != "position")
-        throw std::invalid_argument("--tool-output: expected pose or position, got '" + tool_output + "'");
       if (trajectory.empty()) throw std::invalid_argument("--tool-output: only with --trajectory");
-      hybridyn::need_tool(m, "singular --tool-output");
+      check_tool_output(m, tool_output, "singular --tool-output");
     }
     if (*cmd_sing && !trajectory.empty()) {
       hybridyn::cli::singular_along_trajectory(m, trajectory, sing_step_set ? step : 0.0, smoothing,

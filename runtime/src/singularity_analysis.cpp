@@ -39,19 +39,37 @@ BlockConditioning block_conditioning(const Eigen::MatrixXd& A) {
   return block_conditioning(A, svd);
 }
 
-Eigen::MatrixXd output_jacobian(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q, bool position_only) {
+void output_jacobian(const Model& m, const RowMatrix& J, const RowMatrix& frames, bool position_only,
+                     Eigen::Ref<Eigen::MatrixXd> S) {
   need_tool(m, "output_jacobian");
   const GeneratedModel& g = m.generated();
   const int nq = m.nq(), nc = m.nc(), nt = position_only ? 3 : 6;
+  if (J.rows() != nc || J.cols() != nq || frames.rows() != 6 * g.njacobians || frames.cols() != nq ||
+      S.rows() != nc + nt || S.cols() != nq)
+    throw std::invalid_argument("output_jacobian: expected J " + std::to_string(nc) + " x " + std::to_string(nq) +
+                                ", the frame Jacobians " + std::to_string(6 * g.njacobians) + " x " +
+                                std::to_string(nq) + " and S " + std::to_string(nc + nt) + " x " + std::to_string(nq));
   const double L = m.length_scale();
-  Eigen::MatrixXd S(nc + nt, nq);
-  if (nc) S.topRows(nc) = constraint_jacobian(m, q);
+  if (nc) S.topRows(nc) = J;
   // Rows 6k..6k+2 angular, 6k+3..6k+5 the origin's velocity.
-  S.bottomRows(nt) = frame_jacobians(m, q).middleRows(6 * g.tool_jacobian + 6 - nt, nt);
+  S.bottomRows(nt) = frames.middleRows(6 * g.tool_jacobian + 6 - nt, nt);
   S.bottomRows(3) /= L;
   for (int j = 0; j < nq; ++j)
     if (!g.coordinate_is_angle[j]) S.col(j) *= L;
+}
+
+Eigen::MatrixXd output_jacobian(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q, bool position_only) {
+  need_tool(m, "output_jacobian");
+  Eigen::MatrixXd S(m.nc() + (position_only ? 3 : 6), m.nq());
+  output_jacobian(m, constraint_jacobian(m, q), frame_jacobians(m, q), position_only, S);
   return S;
+}
+
+double output_ratio(const Eigen::Ref<const Eigen::VectorXd>& singular_values, int nq, int nullity) {
+  const auto& s = singular_values;
+  if (nullity < 0 || nullity >= nq || s.size() == 0 || !(s[0] > 0)) return s.size() && std::isnan(s[0]) ? s[0] : 0.0;
+  const int i = nq - 1 - nullity;  // past the computed ones: a wide S's zeros
+  return i < s.size() ? s[i] / s[0] : 0.0;
 }
 
 namespace {

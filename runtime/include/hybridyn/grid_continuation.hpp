@@ -83,6 +83,13 @@ struct GridSamplingOptions {
   std::function<bool(Eigen::Ref<Eigen::VectorXd> q, int worker)> complete;
   // Called after each row, from the worker that finished it (serialized).
   std::function<void(int rows_done, int rows)> progress;
+  // The output's inverse test at each sample (singularity_analysis.hpp,
+  // OutputConditioning::ratio) for a model with a tool frame: on its origin
+  // alone with tool_position_only. sample_grid counts the generic null
+  // directions at the start pose (output_generic_nullity);
+  // evaluate_grid_sample takes them from output_nullity (-1: not computed).
+  bool tool_position_only = false;
+  int output_nullity = -1;
 };
 
 // Sample (i, j) is axis 1's value i and axis 2's value j, at index i * axis2.count + j.
@@ -92,6 +99,10 @@ struct GridSamples {
   std::vector<unsigned char> reachable;  // 1 where the solve converged
   Eigen::MatrixXd q;                    // nq x samples (NaN where unreachable)
   std::vector<double> forward_ratio, inverse_ratio;  // sigma_min/sigma_max of J_p, J_a (NaN where unreachable)
+  // The output's ratio (NaN where unreachable or without a tool frame), and
+  // the generic null directions it assumes (-1 without a tool frame).
+  std::vector<double> output_ratio;
+  int output_nullity = -1;
   std::vector<double> residual;         // max |Gamma| at the solution
   Eigen::MatrixXd efforts;              // nu x samples: static efforts (NaN where unreachable or singular)
   int samples() const { return axis1.count * axis2.count; }
@@ -117,14 +128,22 @@ struct GridSampleWorkspace {
   InverseDynamicsWorkspace dynamics;
   InverseDynamicsResult held;
   int worker = 0;  // its index in the pool, passed to GridSamplingOptions::complete
+  // The output's test (a model with a tool frame): the frame Jacobians, S
+  // for the whole twist and for the origin alone, and their SVDs (values only).
+  RowMatrix frames;
+  Eigen::MatrixXd output_pose, output_position;
+  Eigen::JacobiSVD<Eigen::MatrixXd> output_pose_svd, output_position_svd;
 };
 // sigma_min/sigma_max of the columns cols of J (1 for no columns). Allocates nothing.
 double block_sigma_ratio(const RowMatrix& J, const std::vector<int>& cols, GridSampleWorkspace& ws);
-// One sample: solves q in place from its seed, then the measures. Returns
-// false where unreachable. Allocates nothing (apart from a refusal of the
-// inverse dynamics at an exactly singular sample, reported as NaN efforts).
+// One sample: solves q in place from its seed, then the measures (and, with
+// output_ratio and options.output_nullity >= 0 on a model with a tool frame,
+// the output's ratio; else NaN). Returns false where unreachable. Allocates
+// nothing (apart from a refusal of the inverse dynamics at an exactly
+// singular sample, reported as NaN efforts).
 bool evaluate_grid_sample(const Model& m, const PrescribedPose& p, Eigen::Ref<Eigen::VectorXd> q,
                           GridSampleWorkspace& ws, const GridSamplingOptions& options, double& forward_ratio,
-                          double& inverse_ratio, double& residual, Eigen::Ref<Eigen::VectorXd> efforts);
+                          double& inverse_ratio, double& residual, Eigen::Ref<Eigen::VectorXd> efforts,
+                          double* output_ratio = nullptr);
 
 }  // namespace hybridyn

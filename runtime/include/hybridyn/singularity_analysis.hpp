@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "generated_terms.hpp"
 #include "model.hpp"
 
 namespace hybridyn {
@@ -91,6 +92,16 @@ struct OutputTest {
 };
 // S at q (above); throws std::invalid_argument for a model without a tool.
 Eigen::MatrixXd output_jacobian(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q, bool position_only = false);
+// The same from J (nc x nq) and the frame Jacobians (frame_jacobians, 6
+// njacobians x nq) at one pose, into S ((nc + 6, or 3 with position_only)
+// x nq): allocates nothing. Throws std::invalid_argument for other sizes.
+void output_jacobian(const Model& m, const RowMatrix& J, const RowMatrix& frames, bool position_only,
+                     Eigen::Ref<Eigen::MatrixXd> S);
+// sigma / sigma_1 from S's singular values (in decreasing order, as an SVD
+// gives them; fewer than nq for a wide S, whose others are 0): its
+// (nullity + 1)-th smallest of nq over the largest; 0 where S is 0, NaN
+// where the values are.
+double output_ratio(const Eigen::Ref<const Eigen::VectorXd>& singular_values, int nq, int nullity);
 // S's measures at q assuming test.nullity generic null directions (not
 // available, all 0, for a model without a tool or nullity < 0).
 OutputConditioning output_conditioning(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
