@@ -682,12 +682,16 @@ PYBIND11_MODULE(hybridyn, mod) {
       .def_readonly("nullity", &hybridyn::OutputConditioning::nullity,
                     "S's null directions at generic poses assumed (0: the tool fixes every rate; a redundant robot's\n"
                     "self-motions otherwise).")
+      .def_readonly("motor_rank", &hybridyn::OutputConditioning::motor_rank,
+                    "The rank with which the generic null directions move the motors (less than nullity where one\n"
+                    "moves no motor: a passive joint beyond the tool).")
       .def_readonly("sigma_1", &hybridyn::OutputConditioning::sigma_1, "S's largest singular value.")
       .def_readonly("sigma", &hybridyn::OutputConditioning::sigma,
                     "S's (nullity + 1)-th smallest singular value: 0 at an inverse (type I) singularity.")
       .def_readonly("motor_share", &hybridyn::OutputConditioning::motor_share,
-                    "How much the (nullity + 1) smallest directions move the motors (0 to 1; near 0: a passive\n"
-                    "motion the tool does not see, J_p's rank loss).")
+                    "How much the enlarged null space's new direction moves the motors: the (motor_rank + 1)-th\n"
+                    "singular value of its motors' rows (0 to 1; near 0: a passive motion the tool does not see,\n"
+                    "J_p's rank loss).")
       .def_property_readonly("ratio", &hybridyn::OutputConditioning::ratio, "sigma / sigma_1.")
       .def("__repr__", [](const hybridyn::OutputConditioning& o) {
         if (!o.available) return std::string("OutputConditioning(available=False)");
@@ -790,6 +794,16 @@ PYBIND11_MODULE(hybridyn, mod) {
                     "[J; J_tool] gains a null direction); False: det J_a's sign changes.")
       .def_readonly("output_nullity", &PathSingularities::output_nullity,
                     "S's null directions at generic poses, counted at the path's start (-1: no tool frame).")
+      .def_readonly("output_motor_rank", &PathSingularities::output_motor_rank,
+                    "The rank with which those directions move the motors (-1: no tool frame).")
+      .def_property_readonly(
+          "output_singular_stretches",
+          [](const PathSingularities& r) {
+            py::list l;
+            for (const auto& st : r.output_singular_stretches) l.append(py::make_tuple(st.t_from, st.t_to, st.samples));
+            return l;
+          },
+          "Where S is singular at two or more of the walk's steps in a row: a list of (t_from, t_to, steps).")
       .def_readonly("smallest_output_ratio", &PathSingularities::smallest_output_ratio,
                     "The smallest OutputConditioning.ratio at the poses visited (inf without a tool).")
       .def_readonly("smallest_output_t", &PathSingularities::smallest_output_t, "Its t.")
@@ -1370,17 +1384,19 @@ PYBIND11_MODULE(hybridyn, mod) {
   // ---- singularities
   model.def(
       "singularity_measures",
-      [](const PyModel& m, const py::object& q, int output_nullity, bool tool_position_only) {
+      [](const PyModel& m, const py::object& q, int output_nullity, bool tool_position_only, int output_motor_rank) {
         hybridyn::OutputTest test;
         test.nullity = output_nullity;
         test.position_only = tool_position_only;
+        test.motor_rank = output_motor_rank;
         return hybridyn::singularity_measures(m.model, m.q(q).v, test);
       },
-      "q"_a, "output_nullity"_a = -1, "tool_position_only"_a = false,
+      "q"_a, "output_nullity"_a = -1, "tool_position_only"_a = false, "output_motor_rank"_a = -1,
       "Closeness to a singularity at q (nq,): sigma_min, sigma_max of J_p (forward, type II) and J_a\n"
       "(inverse, type I) from their SVD, and their determinants when square; with output_nullity >= 0\n"
       "(output_generic_nullity) and a tool frame, also .output, the output's inverse test (tool_position_only:\n"
-      "on the tool origin's velocity alone). Never refuses.");
+      "on the tool origin's velocity alone; output_motor_rank: the generic null directions' rank in the motors,\n"
+      "-1 for output_nullity). Never refuses.");
   model.def(
       "output_generic_nullity",
       [](const PyModel& m, const py::object& q, bool tool_position_only) {

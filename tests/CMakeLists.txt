@@ -737,6 +737,13 @@ if(HYBRIDYN_HAVE_GENERATOR)
   hybridyn_cli_test(OUTPUT workspace_sweep_tool_output
     "smallest sigma_min/sigma_max of \\[J; J_tool\\] \\(the inverse test of the tool frame 'end', its origin\\): 0\\.000[0-9]+ at theta1 = 237\\.78132 deg\n"
     hybridyn workspace --model ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_tool.yaml --axes theta1 --fix theta2=0.7281283350809726 --range-deg 180 --step-deg 0.5 --tool-output position --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_tool_output)
+  # A 2R arm with a passive link hanging beyond its tool (tests/data/arm2r_pend.yaml,
+  # a reviewer's): the tool does not see q3, a generic null direction that
+  # moves no motor; the elbow q2 = t - 0.4123 stretches at t = 0.4123, an
+  # inverse point all the same (before, the passive direction hid it).
+  hybridyn_cli_test(OUTPUT singular_passive_joint_beyond_the_tool
+    "^1 singular points along .*\n  t = 0\\.4123(0000[0-9]*)?: inverse \\(type I\\); .*beyond the 1 it has at generic poses"
+    hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/arm2r_pend.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/arm2r_pend_stretch.csv --tool-output position)
   hybridyn_cli_test(ERROR singular_tool_output_unknown
     "hybridyn: error: --tool-output: expected pose or position, got 'orientation'"
     hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_tool.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv --tool-output orientation)

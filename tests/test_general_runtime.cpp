@@ -898,19 +898,20 @@ TEST(GeneralRuntime, OutputInverseSingularityIsTheToolStandingStill) {
   const Model puma(models::puma560());
   Eigen::VectorXd q0(6);
   q0 << 0.3, -0.5, 0.4, 0.7, 0.0, -0.2;
+  // q5 crosses 0 at t = 0.31234, between the walk's steps.
   auto path = [&](double t) {
     Eigen::VectorXd q = q0;
-    q[4] = t - 0.3;
+    q[4] = t - 0.31234;
     return q;
   };
-  EXPECT_EQ(output_generic_nullity(puma, path(0.3)), 0) << "q5 = 0 is singular; the moved poses are not";
+  EXPECT_EQ(output_generic_nullity(puma, path(0.31234)), 0) << "q5 = 0 is singular; the moved poses are not";
   const PathSingularities r = locate_path_singularities(puma, path, 0.0, 1.0, 0.05);
   EXPECT_TRUE(r.inverse_from_output);
   EXPECT_EQ(r.output_nullity, 0);
   ASSERT_EQ(r.points.size(), 1u);
   const PathSingularity& p = r.points[0];
   EXPECT_EQ(p.kind, "inverse (type I)");
-  EXPECT_NEAR(p.t, 0.3, 1e-9);
+  EXPECT_NEAR(p.t, 0.31234, 1e-9);
   EXPECT_LE(p.t_low, p.t);
   EXPECT_GE(p.t_high, p.t);
   EXPECT_LT(p.measures.output.ratio(), kOutputSingularRatio);
@@ -921,7 +922,7 @@ TEST(GeneralRuntime, OutputInverseSingularityIsTheToolStandingStill) {
     return (T.col(3) - T.col(5)).norm();
   };
   EXPECT_LT(axes_apart(p.q), 1e-8) << "joints 4 and 6 about one axis";
-  EXPECT_GT(axes_apart(path(0.8)), 0.1) << "apart where q5 = 0.5";
+  EXPECT_GT(axes_apart(path(0.8)), 0.1) << "apart where q5 = 0.49";
   EXPECT_GE(r.smallest_output_ratio, 0.0);
   EXPECT_LE(r.smallest_output_ratio, p.measures.output.ratio());
   // The workspace sweep's allocation-free ratio is the same measure: along
@@ -929,6 +930,7 @@ TEST(GeneralRuntime, OutputInverseSingularityIsTheToolStandingStill) {
   WorkerPool pool(1);
   GridAxis a;
   a.coordinate = 4, a.first = -0.3, a.last = 0.7, a.count = 11;
+  q0[4] = 0;
   const GridSamples g = sample_grid(puma, q0, a, GridAxis{}, {0, 1, 2, 3, 5}, pool);
   EXPECT_EQ(g.output_nullity, 0);
   for (int k = 0; k < g.samples(); ++k) {
@@ -937,6 +939,47 @@ TEST(GeneralRuntime, OutputInverseSingularityIsTheToolStandingStill) {
     EXPECT_NEAR(g.output_ratio[k], want, 1e-13 * (1 + want)) << "q5 = " << a.value(k);
   }
   EXPECT_LT(g.output_ratio[3], 1e-15) << "q5 = 0";
+
+  // A pass within 3e-7 of the wrist singularity is no point (its minimum is
+  // not far below the steps on either side, as a crossing's is); a path that
+  // only touches it is one, located to about sqrt(1e-16) of t, where the
+  // ratio is at rounding level.
+  for (double gap : {3e-7, 0.0}) {
+    auto touch = [&](double t) {
+      Eigen::VectorXd q = q0;
+      q[4] = 0.5 * (t - 0.51234) * (t - 0.51234) + gap;
+      return q;
+    };
+    const PathSingularities n = locate_path_singularities(puma, touch, 0.0, 1.0, 0.05);
+    if (gap > 0) {
+      EXPECT_TRUE(n.points.empty()) << n.points.size() << " points, the first at t = " << n.points[0].t;
+      EXPECT_NEAR(n.smallest_output_t, 0.51234, 1e-6);
+      EXPECT_LT(n.smallest_output_ratio, 1e-6);
+    } else {
+      ASSERT_EQ(n.points.size(), 1u);
+      EXPECT_NEAR(n.points[0].t, 0.51234, 3e-8);
+    }
+  }
+
+  // The ratio is the robot's shape's, whatever its size: the delta with
+  // every length 1e-5 times as long, at the same angles.
+  const Model delta(models::delta());
+  Model tiny = delta;
+  for (int i = 0; i < delta.generated().np; ++i)
+    if (std::string(delta.generated().parameter_units[i]) == "m")
+      tiny = tiny.with_parameter(delta.generated().parameter_names[i], 1e-5 * delta.parameters()[i]);
+  const Eigen::VectorXd qd = delta.reference_pose();
+  Eigen::VectorXd qt = qd;  // the same pose: the platform's position 1e-5 times as far
+  for (int i = 0; i < delta.nq(); ++i)
+    if (!delta.generated().coordinate_is_angle[i]) qt[i] *= 1e-5;
+  EXPECT_LT(constraints(tiny, qt).cwiseAbs().maxCoeff(), 1e-5 * 1e-12);
+  EXPECT_NEAR(tiny.length_scale(), 1e-5 * delta.length_scale(), 1e-12 * delta.length_scale());
+  const OutputTest dt{output_generic_nullity(delta, qd), false};
+  EXPECT_EQ(dt.nullity, 0);
+  EXPECT_EQ(output_generic_nullity(tiny, qt), 0);
+  const double big = singularity_measures(delta, qd, dt).output.ratio(), small = singularity_measures(tiny, qt, dt).output.ratio();
+  EXPECT_GT(big, 1e-2);
+  EXPECT_NEAR(small, big, 1e-9 * big);
 
   const Model prs(models::prs3_rrp());
   const OutputTest pose{output_generic_nullity(prs, prs.reference_pose()), false};

@@ -771,7 +771,7 @@ def test_the_3prs_rrp_tool_is_singular_with_its_sliders_level(prs3):
         q = prs3.forward_kinematics([*(d + 0.01 * rng.uniform(-1, 1, 3)), *arm])
         apart.append(prs3.singularity_measures(q, output_nullity=0).output.ratio)
     assert max(level) < 1e-16
-    assert 1.4e-4 < min(apart) and max(apart) < 3.6e-3  # the README's range
+    assert 1.6e-4 < min(apart) and max(apart) < 4.0e-3  # the README's range
     assert prs3.output_generic_nullity(prs3.reference_pose) == 0
     # At theta13 = 0.5, theta14 = 0.3, level: the null motion turns theta14 back
     # against the platform's tilt (d alpha, d beta about theta14's axis), theta13 still.
@@ -782,6 +782,20 @@ def test_the_3prs_rrp_tool_is_singular_with_its_sliders_level(prs3):
     assert abs(t13) < 1e-9 and abs(t14) > 0.1
     assert np.hypot(alpha, beta) == pytest.approx(abs(t14), rel=1e-6)
     assert beta / alpha == pytest.approx(-np.tan(0.5), rel=1e-6)  # the tilt axis turned by theta13
+    # Level for the first half of a path, the sliders apart after: one singular
+    # stretch, not a point at each rounding-noise minimum inside it.
+    last = [prs3.reference_pose]
+    def level_then_apart(t):
+        d = 0.064082 + 0.02 * t
+        apart = 0.02 * max(0.0, t - 0.5) ** 2
+        last[0] = prs3.forward_kinematics([d + apart, d, d - apart, 0.3 * t, 0.5 * t - 0.1, 0.001 * t], seed=last[0])
+        return last[0]
+    r = prs3.locate_path_singularities(level_then_apart, 0.0, 0.6, 0.01)  # (it crosses one at t = 0.6206)
+    assert r.inverse_from_output and r.output_nullity == 0
+    assert len(r) == 0
+    assert len(r.output_singular_stretches) == 1
+    t_from, t_to, steps = r.output_singular_stretches[0]
+    assert t_from == 0 and 0.49 <= t_to <= 0.51 and steps >= 49
 
 
 def test_kinematics_error_carries_the_cpp_message(prs3):

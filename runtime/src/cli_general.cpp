@@ -646,27 +646,44 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
                 tool_position_only ? "the origin of the tool frame" : "the tool frame", tool,
                 tool_position_only ? " (--tool-output position)" : "");
     if (r.output_nullity > 0)
-      std::printf(" beyond the %d it has at generic poses (motions that keep the tool still: redundancy; sigma is "
-                  "the singular value %d from the smallest)",
+      std::printf(" beyond the %d it has at generic poses (motions that keep the tool still everywhere: redundancy, "
+                  "or joints the tool does not see; sigma is the singular value %d from the smallest)",
                   r.output_nullity, r.output_nullity + 1);
     std::printf("\n");
-    // Near singular with no point there: touched, or passed close by.
+    for (const auto& st : r.output_singular_stretches)
+      std::printf("NOTE: [J; J_tool] is singular (%s below %.0e) at each of the %d steps from t = %s to %s: the tool "
+                  "frame stands still there while the mechanism moves, an inverse (type I) singularity the trajectory "
+                  "keeps to; no point is claimed inside\n",
+                  output_ratio, kOutputRankTolerance, st.samples, time_text(st.t_from).c_str(),
+                  time_text(st.t_to).c_str());
+    // Near singular with no point or stretch there: touched, or passed close by.
     bool located = false;
     for (const auto& p : r.points)
       located = located || (p.kind.rfind("inverse", 0) == 0 && std::fabs(p.t - r.smallest_output_t) <= step);
+    for (const auto& st : r.output_singular_stretches)
+      located = located || (r.smallest_output_t >= st.t_from - step && r.smallest_output_t <= st.t_to + step);
     if (!located && r.smallest_output_ratio < kNearSingularRatio)
-      std::printf("NOTE: [J; J_tool] came within %s %.3g of singular at t = %.10g: the tool frame is %s still there "
-                  "while a motor moves, an inverse (type I) singularity %s\n",
+      std::printf("NOTE: [J; J_tool] came within %s %.3g of singular at t = %.10g, with no inverse point there: %s\n",
                   output_ratio, r.smallest_output_ratio, r.smallest_output_t,
-                  r.smallest_output_ratio < 1e-13 ? "(to rounding)" : "nearly",
-                  r.smallest_output_ratio < 1e-13 ? "that the trajectory touches (at its start or end, or without crossing)"
-                                                  : "that the trajectory passes near");
+                  r.smallest_output_ratio < 1e-13
+                      ? "the tool frame is still there (to rounding) while the mechanism moves; where a motor moves in "
+                        "that motion, an inverse (type I) singularity the trajectory touches (at its start or end, or "
+                        "without crossing), where none does, a forward one"
+                      : "the trajectory passes near an inverse (type I) singularity (the tool frame nearly still while a "
+                        "motor moves)");
+  } else if (r.output_nullity >= m.nq()) {
+    std::printf("NOTE: the tool frame '%s' moves with no coordinate (fixed to the world or to a body the "
+                "coordinates do not move): no inverse test from it%s\n",
+                gm.jacobian_frames[gm.tool_jacobian],
+                ja_columns > 0 ? "; the inverse points listed are det J_a's sign changes" : "");
   } else if (r.output_nullity >= 0 && !std::isnan(r.reached)) {
     std::printf("NOTE: [J; J_tool] (the tool frame '%s') was singular at every pose visited (%s at most %.3g, with "
                 "%d null direction%s at generic poses near the start): the trajectory keeps to an inverse (type I) "
-                "singularity of the tool all the way, and the inverse points listed are det J_a's sign changes\n",
+                "singularity of the tool all the way%s\n",
                 gm.jacobian_frames[gm.tool_jacobian], output_ratio, r.largest_output_ratio, r.output_nullity,
-                r.output_nullity == 1 ? "" : "s");
+                r.output_nullity == 1 ? "" : "s",
+                ja_columns > 0 ? ", and the inverse points listed are det J_a's sign changes"
+                               : " (no motor in the loops: no other inverse test)");
   }
   // The inverse test is J_a's rank, which does not see every inverse
   // singularity (singularity_analysis.hpp): said where it found none.

@@ -56,6 +56,13 @@ void output_jacobian(const Model& m, const RowMatrix& J, const RowMatrix& frames
   S.bottomRows(3) /= L;
   for (int j = 0; j < nq; ++j)
     if (!g.coordinate_is_angle[j]) S.col(j) *= L;
+  // The loops' rows in their own units (m for a closure, 1 for an
+  // alignment, m^2 for a squared distance): each to unit length, so that
+  // the ratio is the same for the robot at any size.
+  for (int i = 0; i < nc; ++i) {
+    const double n = S.row(i).norm();
+    if (n > 0 && std::isfinite(n)) S.row(i) /= n;
+  }
 }
 
 Eigen::MatrixXd output_jacobian(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q, bool position_only) {
@@ -80,6 +87,17 @@ Eigen::VectorXd padded_singular_values(const Eigen::JacobiSVD<Eigen::MatrixXd>& 
   s.head(svd.singularValues().size()) = svd.singularValues();
   return s;
 }
+
+// The singular values of the motors' rows of V's last k columns (an
+// orthonormal basis of S's k smallest directions), largest first: how far
+// those directions move the motors.
+Eigen::VectorXd motor_singular_values(const Model& m, const Eigen::MatrixXd& V, int k) {
+  const std::vector<int> actuated = coordinate_roles(m).actuated;
+  if (actuated.empty() || k == 0) return Eigen::VectorXd();
+  Eigen::MatrixXd Na(actuated.size(), k);
+  for (std::size_t i = 0; i < actuated.size(); ++i) Na.row(i) = V.row(actuated[i]).tail(k);
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(Na).singularValues();
+}
 }  // namespace
 
 OutputConditioning output_conditioning(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -91,46 +109,52 @@ OutputConditioning output_conditioning(const Model& m, const Eigen::Ref<const Ei
   const Eigen::VectorXd s = padded_singular_values(svd, nq);
   r.available = true;
   r.nullity = nullity;
+  r.motor_rank = test.motor_rank < 0 ? nullity : test.motor_rank;
   r.sigma_1 = s[0];
   r.sigma = s[nq - 1 - nullity];
-  // The enlarged null space: V's last nullity + 1 columns (orthonormal).
-  const Eigen::MatrixXd N = svd.matrixV().rightCols(nullity + 1);
-  const std::vector<int> actuated = coordinate_roles(m).actuated;
-  if (static_cast<int>(actuated.size()) >= nullity + 1) {  // else a combination leaves every motor still
-    Eigen::MatrixXd Na(actuated.size(), nullity + 1);
-    for (std::size_t i = 0; i < actuated.size(); ++i) Na.row(i) = N.row(actuated[i]);
-    r.motor_share = block_conditioning(Na).sigma_min;
-  }
+  // The enlarged null space: V's last nullity + 1 columns. Its directions
+  // move the motors with rank motor_rank + 1 where the new one moves them.
+  const Eigen::VectorXd a = motor_singular_values(m, svd.matrixV(), nullity + 1);
+  r.motor_share = r.motor_rank < a.size() ? a[r.motor_rank] : 0.0;
   return r;
 }
 
-int output_generic_nullity(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q, bool position_only) {
-  if (!has_tool(m)) return -1;
+OutputGenericRank output_generic_rank(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q, bool position_only) {
+  OutputGenericRank best;
+  if (!has_tool(m)) return best;
   const GeneratedModel& g = m.generated();
   const int nq = m.nq(), nu = m.nu();
-  auto nullity = [&](const Eigen::VectorXd& x) {
-    const Eigen::VectorXd s = padded_singular_values(Eigen::JacobiSVD<Eigen::MatrixXd>(output_jacobian(m, x, position_only)), nq);
-    int k = 0;
-    for (int i = 0; i < nq; ++i) k += !(s[i] > kOutputRankTolerance * s[0]);
-    return k;
+  auto at = [&](const Eigen::VectorXd& x) {
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(output_jacobian(m, x, position_only), Eigen::ComputeFullV);
+    const Eigen::VectorXd s = padded_singular_values(svd, nq);
+    OutputGenericRank r;
+    r.nullity = 0;
+    for (int i = 0; i < nq; ++i) r.nullity += !(s[i] > kOutputRankTolerance * s[0]);
+    const Eigen::VectorXd a = motor_singular_values(m, svd.matrixV(), r.nullity);
+    for (int i = 0; i < a.size(); ++i) r.motor_rank += a[i] >= kOutputMotorShare;
+    if (best.nullity < 0 || r.nullity < best.nullity) best = r;
   };
-  int fewest = nullity(q);
+  at(q);
   const std::vector<int> roles = coordinate_roles(m).actuated;
   Eigen::VectorXd actuated(nu);
   for (int i = 0; i < nu; ++i) actuated[i] = q[roles[i]];
   const double L = m.length_scale();
-  for (int pattern = 1; pattern <= 4 && fewest > 0; ++pattern) {
+  for (int pattern = 1; pattern <= 4 && best.nullity > 0; ++pattern) {
     Eigen::VectorXd moved = actuated;
     // Fixed, unlike one another: each motor moved by its own fraction of 0.05.
     for (int i = 0; i < nu; ++i)
       moved[i] += 0.05 * std::sin(1.3 * pattern * (i + 1) + 0.7) * (g.coordinate_is_angle[roles[i]] ? 1.0 : L);
     try {
-      fewest = std::min(fewest, nullity(assemble(m, moved, q).q));
+      at(assemble(m, moved, q).q);
     } catch (const KinematicsError&) {
       // out of reach or singular there: the other patterns decide
     }
   }
-  return fewest;
+  return best;
+}
+
+int output_generic_nullity(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q, bool position_only) {
+  return output_generic_rank(m, q, position_only).nullity;
 }
 
 SingularityMeasures singularity_measures(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -222,7 +246,7 @@ PathWalk walk_sign_changes(const Model& m, const std::function<Eigen::VectorXd(d
         (right ? hi : lo) = x;
       }
     }
-    out.minima.push_back({c, mid, lo, hi, fmid, std::move(qmid)});
+    out.minima.push_back({c, mid, lo, hi, fmid, vz[c], vb[c], std::move(qmid)});
   };
   // The walk stopped between ta (a pose) and tb (none): where the poses end,
   // by bisection (the indicators are evaluated at each pose it visits).
@@ -359,7 +383,7 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
   // reported by the walk; the reference pose then stands in).
   OutputTest test;
   test.position_only = tool_position_only;
-  int& nullity = test.nullity;
+  const int& nullity = test.nullity;
   if (has_tool(m)) {
     Eigen::VectorXd q0 = m.reference_pose();
     try {
@@ -367,9 +391,19 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
       if (q.size() == m.nq() && q.allFinite()) q0 = q;
     } catch (const KinematicsError&) {
     }
-    nullity = output_generic_nullity(m, q0, tool_position_only);
+    const OutputGenericRank g = output_generic_rank(m, q0, tool_position_only);
+    test.nullity = g.nullity, test.motor_rank = g.motor_rank;
   }
   out.output_nullity = nullity;
+  out.output_motor_rank = test.motor_rank;
+  // Runs of the walk's own samples (t0 + i dt) at which S is singular to
+  // its rank tolerance: two or more in a row are a stretch, not a point.
+  double last_sample = -std::numeric_limits<double>::infinity(), run_from = 0, run_to = 0;
+  int run = 0;
+  auto close_run = [&] {
+    if (run >= 2) out.output_singular_stretches.push_back({run_from, run_to, run});
+    run = 0;
+  };
   // The determinants change sign at a crossing; the ratios' minima are searched.
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto indicators = [&](double t, const Eigen::VectorXd& q, double* v) {
@@ -382,10 +416,21 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
     if (s.output.available) {
       closest(v[4], t, out.smallest_output_ratio, out.smallest_output_t);
       out.largest_output_ratio = std::max(out.largest_output_ratio, v[4]);
+      const double i = std::round((t - t0) / dt);
+      if (t > last_sample && t == std::min(t1, t0 + i * dt)) {  // a sample of the walk, not of a search
+        last_sample = t;
+        if (!(v[4] >= kOutputRankTolerance)) {
+          if (run++ == 0) run_from = t;
+          run_to = t;
+        } else {
+          close_run();
+        }
+      }
     }
   };
   PathWalk w = walk_sign_changes(m, path, 5, indicators, t0, t1, dt, ttol, "locate_path_singularities",
                                  {0, 0, kRefineRatioBelow, kRefineRatioBelow, kRefineRatioBelow});
+  close_run();
   out.reached = w.reached;
   out.stopped = std::move(w.stopped);
   out.inverse_from_output = nullity >= 0 && out.largest_output_ratio >= kOutputRankTolerance;
@@ -413,11 +458,24 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
     p.measures = singularity_measures(m, p.q, test);
     out.points.push_back(std::move(p));
   }
-  // The output's inverse points: minima of its ratio that reach 0 (to the
-  // search's resolution) with the motors moving in the enlarged null space.
+  // The output's inverse points: minima of its ratio that reach 0 to the
+  // search's resolution, with the motors moving in the enlarged null space,
+  // not inside or next to a singular stretch. Reaching 0: below
+  // kOutputSingularRatio, and no more than a crossing leaves there. Where the
+  // ratio crosses 0 at t* between the walk's samples, each at least dt / 2
+  // from t* (else one of them would be the smaller sample), it is at most
+  // 2 max(before, after) / dt times |t - t*|, and the search's best t is
+  // within its last bracket of t*; a pass 3e-7 from singular is far above
+  // that. A touch (the ratio 0 only at t*) is at rounding level there.
   if (out.inverse_from_output)
     for (PathWalk::Minimum& mn : w.minima) {
-      if (mn.indicator != 4 || !(mn.value < kOutputSingularRatio)) continue;
+      const double width = std::max(mn.t_high - mn.t_low, ttol);
+      const double crossing = 4 * std::max(mn.before, mn.after) * width / dt + kOutputRoundingLevel;
+      if (mn.indicator != 4 || !(mn.value < kOutputSingularRatio) || !(mn.value <= crossing)) continue;
+      bool in_stretch = false;
+      for (const auto& st : out.output_singular_stretches)
+        in_stretch = in_stretch || (mn.t >= st.t_from - 1.5 * dt && mn.t <= st.t_to + 1.5 * dt);
+      if (in_stretch) continue;
       SingularityMeasures s = singularity_measures(m, mn.q, test);
       if (!(s.output.motor_share >= kOutputMotorShare)) continue;
       PathSingularity p;

@@ -74,21 +74,25 @@ BlockConditioning block_conditioning(const Eigen::MatrixXd& A);
 struct OutputConditioning {
   bool available = false;  // the model has a tool frame (and nullity >= 0 was given)
   int nullity = 0;         // the generic null directions assumed
+  int motor_rank = 0;      // the rank with which they move the motors (OutputTest)
   double sigma_1 = 0;      // the largest singular value of S
   // The (nullity + 1)-th smallest singular value of S: 0 at an inverse
   // singularity, where S's null space grows to nullity + 1 directions.
   double sigma = 0;
-  // How much that enlarged null space moves the motors: the smallest
-  // singular value of the actuated coordinates' rows of its orthonormal basis
-  // (0 to 1). Near 0, a direction of it leaves every motor still: a passive
-  // motion invisible at the tool, which is J_p's rank loss (forward), not an
-  // inverse singularity.
+  // How much the enlarged null space's new direction moves the motors: the
+  // (motor_rank + 1)-th largest singular value of the actuated coordinates'
+  // rows of its orthonormal basis (0 to 1). Near 0, the new direction leaves
+  // every motor still: a passive motion invisible at the tool, which is
+  // J_p's rank loss (forward), not an inverse singularity. (A generic null
+  // direction that moves no motor, as a passive joint beyond the tool, is
+  // left out by motor_rank.)
   double motor_share = 0;
   double ratio() const { return sigma_1 > 0 ? sigma / sigma_1 : 0; }
 };
 struct OutputTest {
-  int nullity = -1;            // S's generic null directions (output_generic_nullity); -1: no output test
+  int nullity = -1;            // S's generic null directions (output_generic_rank); -1: no output test
   bool position_only = false;  // the tool origin's velocity only (above)
+  int motor_rank = -1;         // the rank with which they move the motors; -1: nullity (each moves a motor)
 };
 // S at q (above); throws std::invalid_argument for a model without a tool.
 Eigen::MatrixXd output_jacobian(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q, bool position_only = false);
@@ -112,7 +116,17 @@ OutputConditioning output_conditioning(const Model& m, const Eigen::Ref<const Ei
 // does not assemble is skipped): q itself may be singular (the 3PRS-RRP's
 // home pose is, with the tool's axis along the platform's normal). -1 for a
 // model without a tool.
+// motor_rank: the rank of the motors' rows of those directions' basis
+// (singular values of at least kOutputMotorShare), at the same pose: less
+// than nullity where a generic null direction moves no motor (a passive
+// joint beyond the tool). nullity -1 for a model without a tool.
 constexpr double kOutputRankTolerance = 1e-10;
+constexpr double kOutputMotorShare = 1e-3;
+struct OutputGenericRank {
+  int nullity = -1, motor_rank = 0;
+};
+OutputGenericRank output_generic_rank(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                      bool position_only = false);
 int output_generic_nullity(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q, bool position_only = false);
 
 struct SingularityMeasures {
@@ -197,6 +211,16 @@ struct PathSingularities {
   // S's generic null directions (-1 without a tool).
   bool inverse_from_output = false;
   int output_nullity = -1;
+  int output_motor_rank = -1;  // the rank with which those directions move the motors
+  // Where S is singular (below kOutputRankTolerance) at two or more of the
+  // walk's samples in a row: from the first such sample to the last. The
+  // tool stands still while the mechanism moves all along (the 3PRS-RRP
+  // with its sliders level); no point is claimed inside.
+  struct Stretch {
+    double t_from = 0, t_to = 0;
+    int samples = 0;
+  };
+  std::vector<Stretch> output_singular_stretches;
   double smallest_output_ratio = std::numeric_limits<double>::infinity();
   double smallest_output_t = std::numeric_limits<double>::quiet_NaN();
   double largest_output_ratio = 0;
@@ -261,6 +285,7 @@ struct PathWalk {
   struct Minimum {
     int indicator = 0;
     double t = 0, t_low = 0, t_high = 0, value = 0;
+    double before = 0, after = 0;  // the indicator at the walk's samples on either side
     Eigen::VectorXd q;
   };
   std::vector<Minimum> minima;
@@ -293,17 +318,23 @@ bool is_path_discontinuity(const Model& m, const SignChange& c, bool forward);
 // too (PathSingularity::end). Refuses (std::invalid_argument)
 // what walk_sign_changes refuses, a path pose off the constraints included.
 // With a tool frame the inverse test is the output's (above): S's generic
-// null directions are counted at path(t0) (output_generic_nullity), the
+// null directions are counted at path(t0) (output_generic_rank), the
 // ratio sigma/sigma_1 of output_conditioning is searched for its minima as
 // J_p's is, and a minimum below kOutputSingularRatio whose null space moves
 // a motor (motor_share at least kOutputMotorShare) is an inverse point (at a
 // crossing the ratio falls linearly to 0, and the search narrows it to the t
-// tolerance); det J_a's sign changes are then not inverse points. Where S
+// tolerance: no more than a crossing leaves there, 4 max(ratio at the
+// samples on either side) times the search's last bracket over dt, plus
+// kOutputRoundingLevel, which a pass within 3e-7 of singular is not; where the path only touches the
+// singularity, the ratio is at rounding level over about sqrt(1e-16) of t
+// round it, and the point is located only that closely); det J_a's sign
+// changes are then not inverse points. Two or more samples in a row at
+// which S is singular are a stretch (output_singular_stretches). Where S
 // has no more rank than its generic null directions leave anywhere on the
 // walk (largest_output_ratio below kOutputRankTolerance), the inverse test
 // stays J_a's.
 constexpr double kOutputSingularRatio = 1e-6;
-constexpr double kOutputMotorShare = 1e-3;
+constexpr double kOutputRoundingLevel = 1e-14;
 constexpr double kRefineRatioBelow = 0.5;
 constexpr double kEndRatioBelow = 1e-3;
 constexpr double kMaxPathSteps = 1e7;
