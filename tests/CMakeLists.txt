@@ -769,6 +769,13 @@ hybridyn_cli_test(OUTPUT singular_prs3_sliders_level
 hybridyn_cli_test(ERROR singular_tool_output_without_tool
   "hybridyn: error: singular --tool-output: model 'fivebar' has no tool frame \\(add outputs: \\{tool: FRAME\\} to its model file\\)"
   hybridyn singular --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv --tool-output position)
+# An --out that cannot be created is refused before the rows are solved.
+hybridyn_cli_test(ERROR id_trajectory_unwritable_out
+  "hybridyn: error: cannot write /proc/hybridyn_efforts\\.csv: cannot create /proc/hybridyn_efforts\\.csv\\.tmp \\("
+  hybridyn id --model fivebar --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv --out /proc/hybridyn_efforts.csv)
+hybridyn_cli_test(ERROR workspace_fix_qz_on_prs3
+  "hybridyn: error: --fix qz=0\\.55: the 3PRS-RRP's platform height is held by --qz \\(give --qz 0\\.55\\)"
+  hybridyn workspace --fix qz=0.55 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_fix_qz)
 hybridyn_cli_test(ERROR workspace_tool_output_without_tool
   "hybridyn: error: workspace --tool-output: model 'fivebar' has no tool frame"
   hybridyn workspace --model fivebar --axes theta1 --fix theta2=0.7 --tool-output position --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/workspace_no_tool)

@@ -244,6 +244,9 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
     if (v.empty() || *end != '\0' || !std::isfinite(x))
       throw std::invalid_argument("--fix " + kv + ": expected a finite number after '='");
     if (c == c1 || c == c2) throw std::invalid_argument("--fix " + kv + ": '" + kv.substr(0, eq) + "' is an axis");
+    if (prs3 && c == prs3_rrp_structure(m).qz)
+      throw std::invalid_argument("--fix " + kv + ": the 3PRS-RRP's platform height is held by --qz (give --qz " + v +
+                                  ")");
     if (std::find(fixed.begin(), fixed.end(), c) != fixed.end())
       throw std::invalid_argument("--fix " + kv + ": '" + kv.substr(0, eq) + "' is fixed twice");
     start[c] = x;

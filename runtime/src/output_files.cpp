@@ -1,5 +1,8 @@
 #include "hybridyn/output_files.hpp"
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <mutex>
 #include <stdexcept>
@@ -60,11 +63,24 @@ void prepare_output_file(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path))
     throw std::runtime_error("cannot write " + path.string() + ": it is a folder (expected a file name)");
   const std::filesystem::path folder = path.parent_path();
-  if (folder.empty()) return;
-  const std::string why = make_folder(folder);
-  if (!why.empty())
-    throw std::runtime_error("cannot write " + path.string() + ": cannot make its folder " + folder.string() + " (" +
-                             why + ")");
+  if (!folder.empty()) {
+    const std::string why = make_folder(folder);
+    if (!why.empty())
+      throw std::runtime_error("cannot write " + path.string() + ": cannot make its folder " + folder.string() + " (" +
+                               why + ")");
+  }
+  // The file write_file_atomically will write, tried now: a folder without
+  // permission (or a read-only file system) is found before the run, not after.
+  std::filesystem::path tmp = path;
+  tmp += ".tmp";
+  const bool existed = std::filesystem::exists(tmp);
+  errno = 0;
+  std::FILE* probe = std::fopen(tmp.c_str(), "a");
+  if (!probe)
+    throw std::runtime_error("cannot write " + path.string() + ": cannot create " + tmp.string() + " (" +
+                             std::strerror(errno) + ")");
+  std::fclose(probe);
+  if (!existed) std::filesystem::remove(tmp);
 }
 
 void prepare_output_folder(const std::filesystem::path& folder) {

@@ -17,7 +17,8 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 // path is found at once, not after the run; every command's output file is
 // treated alike. Throws std::runtime_error "cannot write PATH: ..." naming
 // the folder that cannot be made (a file in the way, no permission).
-// Also refuses a PATH that is itself a folder.
+// Also refuses a PATH that is itself a folder, and one whose file cannot be
+// created there ("cannot write PATH: cannot create PATH.tmp (reason)").
 void prepare_output_file(const std::filesystem::path& path);
 
 // The same for an output folder (cases --out, workspace --out): made where
