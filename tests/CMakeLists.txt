@@ -744,6 +744,11 @@ if(HYBRIDYN_HAVE_GENERATOR)
   hybridyn_cli_test(OUTPUT singular_passive_joint_beyond_the_tool
     "^1 singular points along .*\n  t = 0\\.4123(0000[0-9]*)?: inverse \\(type I\\); .*beyond the 1 it has at generic poses"
     hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/arm2r_pend.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/arm2r_pend_stretch.csv --tool-output position)
+  # The elbow stretched at t = 1.997, within half a step (0.01 s) of the
+  # trajectory's end: not searched, and said so.
+  hybridyn_cli_test(OUTPUT singular_output_crossing_at_the_end
+    "^0 singular points along .*\nNOTE: \\[J; J_tool\\] is smallest \\(sigma/sigma_1 0\\.000[0-9]+\\) at the trajectory's end, t = 2: a crossing within half a step of it is not searched"
+    hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/arm2r_pend.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/arm2r_pend_edge.csv --tool-output position)
   hybridyn_cli_test(ERROR singular_tool_output_unknown
     "hybridyn: error: --tool-output: expected pose or position, got 'orientation'"
     hybridyn singular --model ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_tool.yaml --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/fivebar_crank_turn.csv --tool-output orientation)

@@ -135,6 +135,21 @@ int main() {
       // leaves 3 generic null directions, not the 0 assumed here: ratio 0).
       if (!position && !(out > 0)) std::printf("workspace map sample: the tool's ratio %g, expected > 0\n", out), ok = false;
     }
+    // A tall S (the delta: 3 loop rows and the platform's 6 over 6 coordinates).
+    const Model d(models::delta());
+    const CoordinateRoles dr = coordinate_roles(d);
+    const PrescribedPose dp = prescribed_pose(d, dr.actuated);
+    GridSampleWorkspace dws(d);
+    GridSamplingOptions dop;
+    dop.output_nullity = 0;
+    Eigen::VectorXd dq = d.reference_pose(), dseed = dq, de(d.nu());
+    double t1 = 0;
+    ok &= no_allocation("workspace map sample, a tall [J; J_tool]", [&] {
+      dq = dseed;
+      dq[dr.actuated[0]] += t1 += 1e-4;
+      evaluate_grid_sample(d, dp, dq, dws, dop, fr, ir, res, de, &out);
+    });
+    if (!(out > 0)) std::printf("workspace map sample: the delta's ratio %g, expected > 0\n", out), ok = false;
   }
   {
     RowMatrix M(m.nq(), m.nq()), J(m.nc(), m.nq());

@@ -662,6 +662,18 @@ void singular_along_trajectory(const Model& m, const std::string& csv, double st
       located = located || (p.kind.rfind("inverse", 0) == 0 && std::fabs(p.t - r.smallest_output_t) <= step);
     for (const auto& st : r.output_singular_stretches)
       located = located || (r.smallest_output_t >= st.t_from - step && r.smallest_output_t <= st.t_to + step);
+    if (std::isnan(r.smallest_output_ratio))
+      std::printf("NOTE: [J; J_tool] is not finite at t = %s (the model's tool or loop Jacobian is not defined at "
+                  "that pose): no inverse test there\n",
+                  time_text(r.smallest_output_t).c_str());
+    // The walk searches a minimum between two steps: one within half a step
+    // of the trajectory's start or end is not searched.
+    if (!located && r.smallest_output_ratio < 1e-2 && r.smallest_output_ratio >= kNearSingularRatio &&
+        (r.smallest_output_t == traj.start() || r.smallest_output_t == traj.end()))
+      std::printf("NOTE: [J; J_tool] is smallest (%s %.3g) at the trajectory's %s, t = %s: a crossing within half a "
+                  "step of it is not searched (a smaller --step finds one there)\n",
+                  output_ratio, r.smallest_output_ratio, r.smallest_output_t == traj.start() ? "start" : "end",
+                  time_text(r.smallest_output_t).c_str());
     if (!located && r.smallest_output_ratio < kNearSingularRatio)
       std::printf("NOTE: [J; J_tool] came within %s %.3g of singular at t = %.10g, with no inverse point there: %s\n",
                   output_ratio, r.smallest_output_ratio, r.smallest_output_t,

@@ -171,7 +171,7 @@ std::string sweep_script(const std::string& title, const std::string& xlabel, do
     os << ", '' every ::1 using 1:(column(2) > 0 ? column(4) : NaN) with lines lw 2 dt 2 lc rgb 'black' title 'of J_a'";
   if (output_column > 0)
     os << ", '' every ::1 using 1:(column(2) > 0 ? column(" << output_column
-       << ") : NaN) with lines lw 2 lc rgb '#2ca02c' title 'of [J; J_{tool}] (0: inverse, type I, singular)'";
+       << ") : NaN) with lines lw 2 lc rgb '#2ca02c' title 'of [J; J_{tool}] (0: the tool still, inverse (type I) where a motor moves)'";
   os << unreachable;
   if (effort_column > 0) {
     plot("efforts.png", effort_title + title, "max |effort| (" + effort_unit + ")");
@@ -479,7 +479,9 @@ void workspace(const Model& m, bool prs3, const WorkspaceRequest& r) {
                   num(a1.value(lowest) * u1.per_si, "%.8g").c_str(), u1.unit.c_str());
     int nearest = -1;  // where the tool is nearest standing still while a motor moves
     for (int i = 0; output && i < a1.count; ++i)
-      if (g.reachable[i] && (nearest < 0 || g.output_ratio[i] < g.output_ratio[nearest])) nearest = i;
+      if (g.reachable[i] && !std::isnan(g.output_ratio[i]) &&
+          (nearest < 0 || g.output_ratio[i] < g.output_ratio[nearest]))
+        nearest = i;
     if (nearest >= 0)
       std::printf("\nsmallest %s of [J; J_tool] (the inverse test of the tool frame '%s'%s): %.3g at %s = %s %s",
                   g.output_nullity > 0 ? "sigma/sigma_1" : "sigma_min/sigma_max",

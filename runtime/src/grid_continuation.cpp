@@ -111,8 +111,10 @@ bool evaluate_grid_sample(const Model& m, const PrescribedPose& p, Eigen::Ref<Ei
     Eigen::MatrixXd& S = o.tool_position_only ? ws.output_position : ws.output_pose;
     Eigen::JacobiSVD<Eigen::MatrixXd>& svd = o.tool_position_only ? ws.output_position_svd : ws.output_pose_svd;
     output_jacobian(m, ws.solve.J, ws.frames, o.tool_position_only, S);
-    svd.compute(S);
-    *output_ratio = hybridyn::output_ratio(svd.singularValues(), m.nq(), o.output_nullity);
+    if (S.allFinite()) {  // else NaN: Eigen's SVD leaves its values unset
+      svd.compute(S);
+      *output_ratio = hybridyn::output_ratio(svd.singularValues(), m.nq(), o.output_nullity);
+    }
   }
   if (o.static_efforts) {
     try {

@@ -105,11 +105,16 @@ OutputConditioning output_conditioning(const Model& m, const Eigen::Ref<const Ei
   OutputConditioning r;
   const int nq = m.nq(), nullity = test.nullity;
   if (nullity < 0 || !has_tool(m) || nullity >= nq) return r;
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(output_jacobian(m, q, test.position_only), Eigen::ComputeFullV);
-  const Eigen::VectorXd s = padded_singular_values(svd, nq);
   r.available = true;
   r.nullity = nullity;
   r.motor_rank = test.motor_rank < 0 ? nullity : test.motor_rank;
+  const Eigen::MatrixXd S = output_jacobian(m, q, test.position_only);
+  if (!S.allFinite()) {  // Eigen's SVD leaves its values unset then
+    r.sigma_1 = r.sigma = r.motor_share = std::numeric_limits<double>::quiet_NaN();
+    return r;
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(S, Eigen::ComputeFullV);
+  const Eigen::VectorXd s = padded_singular_values(svd, nq);
   r.sigma_1 = s[0];
   r.sigma = s[nq - 1 - nullity];
   // The enlarged null space: V's last nullity + 1 columns. Its directions
@@ -125,7 +130,9 @@ OutputGenericRank output_generic_rank(const Model& m, const Eigen::Ref<const Eig
   const GeneratedModel& g = m.generated();
   const int nq = m.nq(), nu = m.nu();
   auto at = [&](const Eigen::VectorXd& x) {
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(output_jacobian(m, x, position_only), Eigen::ComputeFullV);
+    const Eigen::MatrixXd S = output_jacobian(m, x, position_only);
+    if (!S.allFinite()) return;  // not defined there: the other poses decide
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(S, Eigen::ComputeFullV);
     const Eigen::VectorXd s = padded_singular_values(svd, nq);
     OutputGenericRank r;
     r.nullity = 0;
@@ -416,8 +423,8 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
     if (s.output.available) {
       closest(v[4], t, out.smallest_output_ratio, out.smallest_output_t);
       out.largest_output_ratio = std::max(out.largest_output_ratio, v[4]);
-      const double i = std::round((t - t0) / dt);
-      if (t > last_sample && t == std::min(t1, t0 + i * dt)) {  // a sample of the walk, not of a search
+      // A sample of the walk (t0 + i dt, or t1 for the last), not of a search.
+      if (t > last_sample && (t == t1 || t == t0 + std::round((t - t0) / dt) * dt)) {
         last_sample = t;
         if (!(v[4] >= kOutputRankTolerance)) {
           if (run++ == 0) run_from = t;

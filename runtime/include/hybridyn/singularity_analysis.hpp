@@ -26,6 +26,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/SVD>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <string>
@@ -87,7 +88,8 @@ struct OutputConditioning {
   // direction that moves no motor, as a passive joint beyond the tool, is
   // left out by motor_rank.)
   double motor_share = 0;
-  double ratio() const { return sigma_1 > 0 ? sigma / sigma_1 : 0; }
+  // NaN where S is not finite (a model that is not defined there).
+  double ratio() const { return sigma_1 > 0 ? sigma / sigma_1 : std::isnan(sigma_1) ? sigma_1 : 0; }
 };
 struct OutputTest {
   int nullity = -1;            // S's generic null directions (output_generic_rank); -1: no output test
