@@ -88,6 +88,15 @@ Eigen::VectorXd padded_singular_values(const Eigen::JacobiSVD<Eigen::MatrixXd>& 
   return s;
 }
 
+// S's SVD (with V) and its nq singular values (padded_singular_values);
+// false where S is not finite (Eigen's SVD leaves its values unset then).
+bool output_svd(const Eigen::MatrixXd& S, int nq, Eigen::JacobiSVD<Eigen::MatrixXd>& svd, Eigen::VectorXd& s) {
+  if (!S.allFinite()) return false;
+  svd.compute(S, Eigen::ComputeFullV);
+  s = padded_singular_values(svd, nq);
+  return true;
+}
+
 // The singular values of the motors' rows of V's last k columns (an
 // orthonormal basis of S's k smallest directions), largest first: how far
 // those directions move the motors.
@@ -98,9 +107,9 @@ Eigen::VectorXd motor_singular_values(const Model& m, const Eigen::MatrixXd& V, 
   for (std::size_t i = 0; i < actuated.size(); ++i) Na.row(i) = V.row(actuated[i]).tail(k);
   return Eigen::JacobiSVD<Eigen::MatrixXd>(Na).singularValues();
 }
-}  // namespace
 
-OutputConditioning output_conditioning(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
+// output_conditioning with the constraint Jacobian J at q already at hand.
+OutputConditioning output_conditioning(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q, const RowMatrix& J,
                                        const OutputTest& test) {
   OutputConditioning r;
   const int nq = m.nq(), nullity = test.nullity;
@@ -108,13 +117,14 @@ OutputConditioning output_conditioning(const Model& m, const Eigen::Ref<const Ei
   r.available = true;
   r.nullity = nullity;
   r.motor_rank = test.motor_rank < 0 ? nullity : test.motor_rank;
-  const Eigen::MatrixXd S = output_jacobian(m, q, test.position_only);
-  if (!S.allFinite()) {  // Eigen's SVD leaves its values unset then
+  Eigen::MatrixXd S(m.nc() + (test.position_only ? 3 : 6), nq);
+  output_jacobian(m, J, frame_jacobians(m, q), test.position_only, S);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd;
+  Eigen::VectorXd s;
+  if (!output_svd(S, nq, svd, s)) {
     r.sigma_1 = r.sigma = r.motor_share = std::numeric_limits<double>::quiet_NaN();
     return r;
   }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(S, Eigen::ComputeFullV);
-  const Eigen::VectorXd s = padded_singular_values(svd, nq);
   r.sigma_1 = s[0];
   r.sigma = s[nq - 1 - nullity];
   // The enlarged null space: V's last nullity + 1 columns. Its directions
@@ -123,17 +133,22 @@ OutputConditioning output_conditioning(const Model& m, const Eigen::Ref<const Ei
   r.motor_share = r.motor_rank < a.size() ? a[r.motor_rank] : 0.0;
   return r;
 }
+}  // namespace
+
+OutputConditioning output_conditioning(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                       const OutputTest& test) {
+  return output_conditioning(m, q, constraint_jacobian(m, q), test);
+}
 
 OutputGenericRank output_generic_rank(const Model& m, const Eigen::Ref<const Eigen::VectorXd>& q, bool position_only) {
   OutputGenericRank best;
   if (!has_tool(m)) return best;
   const GeneratedModel& g = m.generated();
   const int nq = m.nq(), nu = m.nu();
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd;
+  Eigen::VectorXd s;
   auto at = [&](const Eigen::VectorXd& x) {
-    const Eigen::MatrixXd S = output_jacobian(m, x, position_only);
-    if (!S.allFinite()) return;  // not defined there: the other poses decide
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(S, Eigen::ComputeFullV);
-    const Eigen::VectorXd s = padded_singular_values(svd, nq);
+    if (!output_svd(output_jacobian(m, x, position_only), nq, svd, s)) return;  // not defined there: the others decide
     OutputGenericRank r;
     r.nullity = 0;
     for (int i = 0; i < nq; ++i) r.nullity += !(s[i] > kOutputRankTolerance * s[0]);
@@ -175,7 +190,7 @@ SingularityMeasures singularity_measures(const Model& m, const Eigen::Ref<const 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   r.forward_determinant = Jp.rows() == Jp.cols() ? (Jp.size() ? Jp.determinant() : 1.0) : nan;
   r.inverse_determinant = Ja.rows() == Ja.cols() ? (Ja.size() ? Ja.determinant() : 1.0) : nan;
-  r.output = output_conditioning(m, q, output);
+  r.output = output_conditioning(m, q, J, output);
   return r;
 }
 
@@ -390,7 +405,6 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
   // reported by the walk; the reference pose then stands in).
   OutputTest test;
   test.position_only = tool_position_only;
-  const int& nullity = test.nullity;
   if (has_tool(m)) {
     Eigen::VectorXd q0 = m.reference_pose();
     try {
@@ -401,7 +415,7 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
     const OutputGenericRank g = output_generic_rank(m, q0, tool_position_only);
     test.nullity = g.nullity, test.motor_rank = g.motor_rank;
   }
-  out.output_nullity = nullity;
+  out.output_nullity = test.nullity;
   out.output_motor_rank = test.motor_rank;
   // Runs of the walk's own samples (t0 + i dt) at which S is singular to
   // its rank tolerance: two or more in a row are a stretch, not a point.
@@ -440,7 +454,7 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
   close_run();
   out.reached = w.reached;
   out.stopped = std::move(w.stopped);
-  out.inverse_from_output = nullity >= 0 && out.largest_output_ratio >= kOutputRankTolerance;
+  out.inverse_from_output = test.nullity >= 0 && out.largest_output_ratio >= kOutputRankTolerance;
   for (SignChange& c : w.changes) {
     if (c.indicator == 1 && out.inverse_from_output) continue;  // the output's test instead
     const char* kind = c.indicator == 0 ? "forward (type II)" : "inverse (type I)";
@@ -497,7 +511,7 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
                      [](const PathSingularity& a, const PathSingularity& b) { return a.t < b.t; });
   // The last pose next to a forward singularity: the path ends there.
   if (w.end_q.size()) {
-    const SingularityMeasures s = singularity_measures(m, w.end_q);
+    const SingularityMeasures s = singularity_measures(m, w.end_q, test);
     const double before = singularity_measures(m, w.end_step_q).forward.ratio();
     if (!(s.forward.ratio() >= kEndRatioBelow) && !(s.forward.ratio() >= 0.1 * before)) {
       PathSingularity p;
@@ -505,7 +519,7 @@ PathSingularities locate_path_singularities(const Model& m, const std::function<
       p.t_high = w.end_high;
       p.q = std::move(w.end_q);
       p.kind = "forward (type II)";
-      p.measures = singularity_measures(m, p.q, test);
+      p.measures = s;
       p.end = true;
       out.points.push_back(std::move(p));
     }
